@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(autotelic VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(AUTOTELIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AUTOTELIC_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(AUTOTELIC_TESTS "Build the GoogleTest suite in tests/" ON)
+
+# Results must not depend on what the compiler fuses or reorders (STYLE.md, Randomness).
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+if(AUTOTELIC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
+
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE AUTOTELIC_GIT_COMMIT
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT AUTOTELIC_GIT_COMMIT)
+  set(AUTOTELIC_GIT_COMMIT "unknown")
+endif()
+
+add_subdirectory(src/autotelic/core)
+add_subdirectory(src/autotelic/sim)
+add_subdirectory(src/autotelic/learn)
+add_subdirectory(src/autotelic/run)
+add_subdirectory(apps/autotelic)
+
+if(AUTOTELIC_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AUTOTELIC_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,5 @@
+# autotelic_bench(NAME LIB...): bench/NAME.cpp, a Google Benchmark program in build/bin.
+function(autotelic_bench name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark_main)
+endfunction()

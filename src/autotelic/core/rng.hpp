@@ -1,0 +1,47 @@
+#pragma once
+// The project's own random generator: xoshiro256** seeded through SplitMix64.
+// Its output is the same on every standard library and platform, which std::*_distribution is not.
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+namespace autotelic::core {
+
+/// The named random streams of a run. Each run seed gives one independent generator per stream.
+enum class Stream : std::uint64_t {
+  kNetworkInit = 1,  ///< initial weights and biases
+  kMotor = 2,        ///< CRBP bit sampling (step 7)
+  kWorld = 3,        ///< world set-up: the developing robot's initial heading
+};
+
+/// xoshiro256** (Blackman & Vigna). A plain value: copy it to fork, compare it to check a resume.
+class Rng {
+ public:
+  /// A generator for `stream` of run seed `seed`; distinct (seed, stream) pairs give unrelated sequences.
+  Rng(std::uint64_t seed, Stream stream);
+  /// A generator from a raw seed (tests and tools).
+  explicit Rng(std::uint64_t seed);
+
+  /// The next 64 random bits.
+  std::uint64_t next_u64();
+  /// A uniform double in [0, 1), 53 random bits.
+  double uniform();
+  /// A uniform double in [lo, hi).
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+
+  /// The four state words, for checkpoints.
+  const std::array<std::uint64_t, 4>& state() const { return s_; }
+  /// Restores a state read back from a checkpoint.
+  void set_state(const std::array<std::uint64_t, 4>& s) { s_ = s; }
+
+  bool operator==(const Rng&) const = default;
+
+ private:
+  std::array<std::uint64_t, 4> s_{};
+};
+
+/// 64-bit FNV-1a over bytes: used for golden hashes of runs and for file checksums.
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h = 0xcbf29ce484222325ULL);
+
+}  // namespace autotelic::core

@@ -1,0 +1,103 @@
+#pragma once
+// The paper's simple recurrent network (Figure 1) with conx 6.13 bank semantics (SPEC.md, Network).
+//
+// Banks: inputs Min(1), S(400), C(30); hidden H(30); outputs Mout(8), P(400). Every bank is fully
+// connected to H; H, Mout and P have biases. Two passes use two subsets of the banks:
+//   motor pass      (steps 5 and 7): S, C -> H -> Mout   (Min and P disabled)
+//   prediction pass (steps 6 and 8): Min, S, C -> H -> P (Mout disabled)
+// A weight changes only when both of its layers are active, so S->H, C->H and the hidden bias are
+// shared by both tasks, Min->H and H->P belong to prediction, H->Mout to control.
+//
+// Everything is float32 and sized in make_srn; no pass allocates.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "autotelic/core/rng.hpp"
+
+namespace autotelic::learn {
+
+/// The network's sizes and training constants. Defaults from SPEC.md.
+struct SrnParams {
+  int motor_in = 1;     ///< Min: the motor action as one scalar in [0, 1]
+  int state = 400;      ///< S: the 40 x 10 camera image
+  int context = 30;     ///< C: copy of a previous hidden pattern
+  int hidden = 30;      ///< H
+  int motor_out = 8;    ///< Mout: one unit per motor bit
+  int prediction = 400; ///< P: the predicted next image
+  float init_range = 0.1f;  ///< weights and biases start uniform in [-init_range, init_range]
+  float momentum = 0.0f;    ///< dW = eta * delta * a + momentum * dW_prev (conx's default is 0.9)
+  float flat_spot = 0.1f;   ///< conx's sigmoid-prime offset: delta = error * (a(1 - a) + flat_spot)
+};
+
+/// One set of tensors of the network's shape: the weights, or their last changes (momentum).
+/// Input-to-hidden matrices are stored [input][hidden], hidden-to-output ones [hidden][output].
+struct SrnTensors {
+  std::vector<float> w_min_h;   ///< motor_in x hidden
+  std::vector<float> w_s_h;     ///< state x hidden
+  std::vector<float> w_c_h;     ///< context x hidden
+  std::vector<float> b_h;       ///< hidden
+  std::vector<float> w_h_mout;  ///< hidden x motor_out
+  std::vector<float> b_mout;    ///< motor_out
+  std::vector<float> w_h_p;     ///< hidden x prediction
+  std::vector<float> b_p;       ///< prediction
+};
+
+/// The network with its weights, momentum terms, the activations of its last passes and scratch space.
+/// Fields are public for inspection, saving and tests; change them only through the functions below.
+struct Srn {
+  SrnParams params;
+  SrnTensors w;   ///< weights and biases
+  SrnTensors dw;  ///< previous weight change, for momentum
+
+  /// Bumped by every weight update; a pass's cached activations are valid while it is unchanged.
+  std::uint64_t weight_version = 0;
+
+  // Activations of the last motor pass.
+  std::vector<float> motor_hidden;  ///< H of the motor pass
+  std::vector<float> motor_out;     ///< Mout activations in (0, 1)
+  std::uint64_t motor_version = ~std::uint64_t{0};  ///< weight_version the motor pass saw
+
+  // Activations of the last prediction pass.
+  std::vector<float> pred_hidden;  ///< H of the prediction pass (the paper's C_t after step 6)
+  std::vector<float> prediction;   ///< P activations in (0, 1)
+  std::uint64_t pred_version = ~std::uint64_t{0};  ///< weight_version the prediction pass saw
+
+  // Scratch, sized once.
+  std::vector<float> hidden_net;    ///< net input of H from S, C and bias (shared by both passes)
+  std::vector<float> delta_out;     ///< output deltas (max of motor_out, prediction)
+  std::vector<float> delta_hidden;  ///< hidden deltas
+};
+
+/// A network of the given shape, weights drawn from `init` (the run's network-init stream).
+Srn make_srn(const SrnParams& params, core::Rng& init);
+
+/// conx's activation: 1 / (1 + exp(-clip(net, -15, 15))).
+float sigmoid(float net);
+
+/// Motor pass forward (step 7; step 5 reuses it): S, C -> H -> Mout. Fills motor_hidden, motor_out.
+void motor_forward(Srn& net, std::span<const float> s, std::span<const float> c);
+
+/// Prediction pass forward (step 8; step 6 reuses it): Min, S, C -> H -> P.
+/// Fills pred_hidden, prediction.
+void predict_forward(Srn& net, float min, std::span<const float> s, std::span<const float> c);
+
+/// Step 5: one backpropagation pass of the motor pass toward `target` (8 values) with rate `eta`.
+/// If the cached motor pass was made on the same weights (motor_version == weight_version) the caller
+/// promises it was on the same s and c, and its activations are reused; otherwise it runs forward first.
+/// Changes S->H, C->H, b_h, H->Mout, b_mout only.
+void motor_backprop(Srn& net, std::span<const float> s, std::span<const float> c,
+                    std::span<const float> target, float eta);
+
+/// Step 6: one backpropagation pass of the prediction pass toward `target` (400 values), same cache rule.
+/// Changes Min->H, S->H, C->H, b_h, H->P, b_p only. pred_hidden keeps the hidden pattern of its forward
+/// pass (the paper's C_t).
+void predict_backprop(Srn& net, float min, std::span<const float> s, std::span<const float> c,
+                      std::span<const float> target, float eta);
+
+/// Half the summed squared error 0.5 * sum (target - a)^2 of a pass's outputs: the loss whose gradient
+/// backprop follows when flat_spot is 0 (used by the gradient check).
+double half_squared_error(std::span<const float> outputs, std::span<const float> target);
+
+}  // namespace autotelic::learn

@@ -1,0 +1,196 @@
+#include "autotelic/sim/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "autotelic/core/check.hpp"
+
+namespace autotelic::sim {
+namespace {
+
+using core::Vec2;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Angle of ray `i`, relative to the heading, counter-clockwise positive: the rays run clockwise from the
+// lens's left edge, each through the centre of its column.
+double ray_angle(const CameraParams& p, int i) {
+  const double fov = core::deg_to_rad(p.fov_deg);
+  return 0.5 * fov - (i + 0.5) * fov / p.rays;
+}
+
+// The columns whose rays can meet a convex box: seen from outside it, a ray meets the box exactly when
+// its direction lies within the angular span of the box's corners.
+void column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, int& first, int& last) {
+  const Vec2 rel = b.pos - eye;
+  const double centre = core::wrap_angle(std::atan2(rel.y, rel.x) - heading_rad);
+  const Vec2 ax = (0.5 * b.length_m) * core::unit(b.heading_rad);
+  const Vec2 ay = (0.5 * b.width_m) * core::unit(b.heading_rad + 0.5 * std::numbers::pi);
+  double lo = 0.0, hi = 0.0;
+  for (int sx = -1; sx <= 1; sx += 2) {
+    for (int sy = -1; sy <= 1; sy += 2) {
+      const Vec2 c = rel + (double(sx) * ax + double(sy) * ay);
+      const double off = core::wrap_angle(std::atan2(c.y, c.x) - heading_rad - centre);
+      lo = std::min(lo, off);
+      hi = std::max(hi, off);
+    }
+  }
+  lo += centre;
+  hi += centre;
+  const double fov = core::deg_to_rad(p.fov_deg);
+  const double step = fov / p.rays;
+  first = std::max(0, static_cast<int>(std::ceil((0.5 * fov - hi) / step - 0.5)));
+  last = std::min(p.rays - 1, static_cast<int>(std::floor((0.5 * fov - lo) / step - 0.5)));
+}
+
+// Range at the blob's centre column, to the blob's own robot. A bridged gap column misses the robot, so its
+// neighbours stand in.
+double blob_range(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, const Blob& blob) {
+  const int mid = (blob.left + blob.right) / 2;
+  for (int c : {mid, mid + 1, mid - 1}) {
+    const double r = ray_box_range(eye, heading_rad + ray_angle(p, c), b);
+    if (r < kInf) return r;
+  }
+  return norm(b.pos - eye);
+}
+
+}  // namespace
+
+double ray_box_range(Vec2 origin, double dir_rad, const Body& b) {
+  // Slab test in the box's frame.
+  const double c = std::cos(-b.heading_rad), s = std::sin(-b.heading_rad);
+  const Vec2 o = origin - b.pos;
+  const Vec2 lo{c * o.x - s * o.y, s * o.x + c * o.y};
+  const Vec2 d{std::cos(dir_rad - b.heading_rad), std::sin(dir_rad - b.heading_rad)};
+  const double half[2] = {0.5 * b.length_m, 0.5 * b.width_m};
+  const double org[2] = {lo.x, lo.y};
+  const double dir[2] = {d.x, d.y};
+  double t0 = 0.0, t1 = kInf;
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(dir[k]) < 1e-15) {
+      if (std::abs(org[k]) > half[k]) return kInf;
+      continue;
+    }
+    double ta = (-half[k] - org[k]) / dir[k];
+    double tb = (half[k] - org[k]) / dir[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return kInf;
+  }
+  return t0;
+}
+
+CameraFrame make_camera_frame(const CameraParams& p) {
+  CameraFrame f;
+  f.image = core::Image(p.width, p.height);
+  f.column_body.assign(p.rays, -1);
+  f.column_range.assign(p.rays, 0.0);
+  f.column_gray.assign(p.rays, 0.0f);
+  f.column_top.assign(p.rays, -1);
+  f.column_bottom.assign(p.rays, -1);
+  return f;
+}
+
+void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const Body> bodies,
+            CameraFrame& f) {
+  AUTOTELIC_ASSERT(static_cast<int>(f.column_body.size()) == p.rays);
+  AUTOTELIC_ASSERT(static_cast<int>(bodies.size()) <= kMaxBlobs / 2);
+  std::fill(f.column_body.begin(), f.column_body.end(), -1);
+  std::fill(f.column_range.begin(), f.column_range.end(), 0.0);
+
+  // Each ray returns the first robot it meets: where two robots' spans overlap, the nearer one wins.
+  for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
+    int first = 0, last = -1;
+    column_span(p, eye, heading_rad, bodies[b], first, last);
+    for (int c = first; c <= last; ++c) {
+      const int other = f.column_body[c];
+      if (other < 0) {
+        f.column_body[c] = b;
+        continue;
+      }
+      const double dir = heading_rad + ray_angle(p, c);
+      if (f.column_range[c] == 0.0) f.column_range[c] = ray_box_range(eye, dir, bodies[other]);
+      const double r = ray_box_range(eye, dir, bodies[b]);
+      if (r < f.column_range[c]) {
+        f.column_body[c] = b;
+        f.column_range[c] = r;
+      }
+    }
+  }
+
+  // Blobs: runs of one robot's columns; a gap of one column does not split a run.
+  f.blob_count = 0;
+  std::array<int, kMaxBlobs> open;
+  open.fill(-1);
+  for (int c = 0; c < p.rays; ++c) {
+    const int b = f.column_body[c];
+    if (b < 0) continue;
+    if (open[b] >= 0 && c - f.blobs[open[b]].right <= 2) {
+      f.blobs[open[b]].right = c;
+    } else if (f.blob_count < kMaxBlobs) {
+      open[b] = f.blob_count++;
+      f.blobs[open[b]] = Blob{b, c, c, 0, 0, 0.0, bodies[b].gray};
+    }
+  }
+
+  // Synthetic height: rows centre -/+ floor(atan2(height / 2, range) / deg_per_row), clipped.
+  const int centre_row = p.blob_rows / 2;
+  for (int i = 0; i < f.blob_count; ++i) {
+    Blob& blob = f.blobs[i];
+    blob.range_m = blob_range(p, eye, heading_rad, bodies[blob.body], blob);
+    const int half = static_cast<int>(
+        std::floor(core::rad_to_deg(std::atan2(0.5 * p.robot_height_m, blob.range_m)) / p.deg_per_row));
+    blob.top = std::max(0, centre_row - half);
+    blob.bottom = std::min(p.blob_rows - 1, centre_row + half);
+  }
+
+  // Paint the rectangles far to near, so a nearer blob covers a farther one where bridging made them meet.
+  std::array<int, kMaxBlobs> order;
+  for (int i = 0; i < f.blob_count; ++i) order[i] = i;
+  std::sort(order.begin(), order.begin() + f.blob_count,
+            [&](int a, int b) { return f.blobs[a].range_m > f.blobs[b].range_m || (f.blobs[a].range_m ==
+                                        f.blobs[b].range_m && a < b); });
+  std::fill(f.column_gray.begin(), f.column_gray.end(), 0.0f);
+  std::fill(f.column_top.begin(), f.column_top.end(), -1);
+  std::fill(f.column_bottom.begin(), f.column_bottom.end(), -1);
+  for (int k = 0; k < f.blob_count; ++k) {
+    const Blob& blob = f.blobs[order[k]];
+    for (int c = blob.left; c <= blob.right; ++c) {
+      f.column_gray[c] = blob.gray;
+      f.column_top[c] = blob.top;
+      f.column_bottom[c] = blob.bottom;
+    }
+  }
+
+  // Pool the blob image into width x height blocks, each cell the mean of its block.
+  core::fill(f.image, 0.0f);
+  const int block_w = p.rays / p.width;
+  const int block_h = p.blob_rows / p.height;
+  const float inv_area = 1.0f / static_cast<float>(block_w * block_h);
+  for (int c = 0; c < p.rays; ++c) {
+    if (f.column_top[c] < 0) continue;
+    const int cell_col = c / block_w;
+    const int top = f.column_top[c], bottom = f.column_bottom[c];
+    for (int row = top / block_h; row <= bottom / block_h; ++row) {
+      const int count = std::min(bottom, row * block_h + block_h - 1) - std::max(top, row * block_h) + 1;
+      f.image.at(cell_col, row) += f.column_gray[c] * static_cast<float>(count) * inv_area;
+    }
+  }
+}
+
+bool body_in_view(const CameraFrame& f, int index) {
+  return std::find(f.column_body.begin(), f.column_body.end(), index) != f.column_body.end();
+}
+
+void blob_image(const CameraParams& p, const CameraFrame& f, core::Image& out) {
+  if (out.width != p.rays || out.height != p.blob_rows) out = core::Image(p.rays, p.blob_rows);
+  core::fill(out, 0.0f);
+  for (int c = 0; c < p.rays; ++c) {
+    for (int row = f.column_top[c]; row >= 0 && row <= f.column_bottom[c]; ++row) {
+      out.at(c, row) = f.column_gray[c];
+    }
+  }
+}
+
+}  // namespace autotelic::sim

@@ -1,0 +1,69 @@
+#pragma once
+// The developing robot's camera: Stage 1.3's blobfinder (160 rays over a 120 degree lens, the first robot a
+// ray meets, one-column gaps bridged, a synthetic blob height from range) pooled into the paper's 40 x 10
+// gray image in [0, 1] (SPEC.md, Camera).
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "autotelic/core/image.hpp"
+#include "autotelic/core/vec2.hpp"
+#include "autotelic/sim/arena.hpp"
+
+namespace autotelic::sim {
+
+/// Constant parameters of the camera. Defaults from SPEC.md.
+struct CameraParams {
+  double fov_deg = 120.0;        ///< lens angle, centred on the heading
+  int rays = 160;                ///< blob-image columns, one ray each, cast clockwise from the left edge
+  int blob_rows = 120;           ///< blob-image rows
+  double robot_height_m = 0.6;   ///< synthetic height of every robot
+  double deg_per_row = 1.0;      ///< vertical angle of one blob-image row
+  int width = 40;                ///< gray image columns; rays must be a multiple of it
+  int height = 10;               ///< gray image rows; blob_rows must be a multiple of it
+};
+
+/// One blob: a run of columns of one robot, with its rectangle in the blob image.
+struct Blob {
+  int body = -1;        ///< index into the bodies passed to render()
+  int left = 0;         ///< first column (inclusive)
+  int right = 0;        ///< last column (inclusive)
+  int top = 0;          ///< first row (inclusive)
+  int bottom = 0;       ///< last row (inclusive)
+  double range_m = 0.0; ///< range at the blob's centre column, to the robot's near face
+  float gray = 0.0f;
+};
+
+inline constexpr int kMaxBlobs = 32;
+
+/// What one render produces; every buffer sized by make_camera_frame.
+struct CameraFrame {
+  core::Image image;               ///< the 40 x 10 gray image S
+  std::vector<int> column_body;    ///< per ray: index of the first robot it meets, -1 for none
+  std::vector<double> column_range;  ///< scratch: range where two robots' spans overlap, m, else 0
+  std::vector<float> column_gray;  ///< per column of the blob image: painted gray level (0 background)
+  std::vector<int> column_top;     ///< per column: first painted row (-1 when unpainted)
+  std::vector<int> column_bottom;  ///< per column: last painted row
+  std::array<Blob, kMaxBlobs> blobs{};
+  int blob_count = 0;
+};
+
+/// A frame whose buffers fit `params`.
+CameraFrame make_camera_frame(const CameraParams& params);
+
+/// Renders what a camera at `eye` looking along `heading_rad` sees of `bodies` (at most kMaxBlobs / 2).
+/// Pure: the same inputs give the same frame. Never allocates.
+void render(const CameraParams& params, core::Vec2 eye, double heading_rad, std::span<const Body> bodies,
+            CameraFrame& out);
+
+/// True when some ray of the last render met body `index` first (any part of it is in view).
+bool body_in_view(const CameraFrame& frame, int index);
+
+/// The full-resolution blob image (rays x blob_rows, values 0..1) of the last render, for pictures.
+void blob_image(const CameraParams& params, const CameraFrame& frame, core::Image& out);
+
+/// Distance along the ray from `origin` at angle `dir_rad` to the box `body`; +inf when it misses.
+double ray_box_range(core::Vec2 origin, double dir_rad, const Body& body);
+
+}  // namespace autotelic::sim

@@ -1,0 +1,20 @@
+#include "autotelic/sim/motor.hpp"
+
+#include "autotelic/core/check.hpp"
+#include "autotelic/core/vec2.hpp"
+
+namespace autotelic::sim {
+
+int motor_level(std::span<const float> bits) {
+  AUTOTELIC_ASSERT(bits.size() == kMotorBits);
+  int k = 0;
+  for (float b : bits) k += b > 0.5f;
+  return k;
+}
+
+double motor_turn_rate_rad_s(int level, double max_turn_deg_s) {
+  AUTOTELIC_ASSERT(level >= 0 && level <= kMotorBits);
+  return core::deg_to_rad(max_turn_deg_s) * (kStopLevel - level) / kStopLevel;
+}
+
+}  // namespace autotelic::sim

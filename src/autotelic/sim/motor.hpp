@@ -1,0 +1,21 @@
+#pragma once
+// The paper's 8-bit motor code: the number of ones k sets the rotation speed, bit order is irrelevant.
+
+#include <span>
+
+namespace autotelic::sim {
+
+/// Motor levels: k = 0 (fast left) .. 8 (fast right), 4 stops.
+inline constexpr int kMotorBits = 8;
+inline constexpr int kStopLevel = 4;
+
+/// The number of ones in an 8-bit pattern of 0.0f / 1.0f values (a value > 0.5 counts as a one).
+int motor_level(std::span<const float> bits);
+
+/// Rotation speed of level k in rad/s, counter-clockwise positive: (4 - k) / 4 * max_turn.
+double motor_turn_rate_rad_s(int level, double max_turn_deg_s);
+
+/// The Min input of the network for level k: k / 8.
+inline float motor_input(int level) { return static_cast<float>(level) / kMotorBits; }
+
+}  // namespace autotelic::sim

@@ -1,0 +1,206 @@
+#include "autotelic/sim/camera.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "autotelic/core/rng.hpp"
+
+using namespace autotelic;
+using namespace autotelic::sim;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// A decoy at `range_m` from the camera at bearing `bearing_rad`, broadside to it as on its path.
+Body decoy_at(double range_m, double bearing_rad, float gray = 1.0f) {
+  Body b;
+  b.pos = range_m * core::unit(bearing_rad);
+  b.heading_rad = bearing_rad + kPi / 2;
+  b.gray = gray;
+  return b;
+}
+
+int touched_pixels(const core::Image& img) {
+  int n = 0;
+  for (float v : img.data) n += v > 0.0f;
+  return n;
+}
+
+double column_centroid(const core::Image& img) {
+  double sum = 0, mass = 0;
+  for (int r = 0; r < img.height; ++r) {
+    for (int c = 0; c < img.width; ++c) {
+      sum += c * img.at(c, r);
+      mass += img.at(c, r);
+    }
+  }
+  return sum / mass;
+}
+
+}  // namespace
+
+TEST(Camera, DecoyDeadAheadAtOneAndAHalfMetresTouchesAboutSixteenPixels) {
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  const Body b = decoy_at(1.5, 0.0);
+  render(p, {0, 0}, 0.0, std::span(&b, 1), f);
+  const int n = touched_pixels(f.image);
+  EXPECT_GE(n, 13);
+  EXPECT_LE(n, 21);
+  EXPECT_NEAR(column_centroid(f.image), 19.5, 0.5);
+  ASSERT_EQ(f.blob_count, 1);
+  EXPECT_NEAR(f.blobs[0].range_m, 1.5 - 0.165, 1e-3) << "to its near face";
+}
+
+TEST(Camera, ImageValuesStayInTheUnitInterval) {
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  core::Rng rng(5);
+  for (int i = 0; i < 500; ++i) {
+    Body b = decoy_at(rng.uniform(0.4, 1.9), rng.uniform(-kPi, kPi));
+    b.heading_rad = rng.uniform(-kPi, kPi);
+    render(p, {0, 0}, rng.uniform(-kPi, kPi), std::span(&b, 1), f);
+    for (float v : f.image.data) {
+      ASSERT_GE(v, 0.0f);
+      ASSERT_LE(v, 1.0f + 1e-6f);
+    }
+  }
+}
+
+TEST(Camera, DecoyBehindTheRobotGivesAnEmptyImage) {
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  const Body b = decoy_at(1.5, kPi);
+  render(p, {0, 0}, 0.0, std::span(&b, 1), f);
+  EXPECT_EQ(touched_pixels(f.image), 0);
+  EXPECT_EQ(f.blob_count, 0);
+  EXPECT_FALSE(body_in_view(f, 0));
+}
+
+TEST(Camera, DecoyOutsideTheLensButInFrontGivesNothing) {
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  const Body b = decoy_at(1.5, core::deg_to_rad(75.0));  // left of the 60 degree half-angle by its width
+  render(p, {0, 0}, 0.0, std::span(&b, 1), f);
+  EXPECT_EQ(touched_pixels(f.image), 0);
+}
+
+TEST(Camera, DecoyAtTheLeftEdgeFillsTheFirstColumnsOnly) {
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  const Body b = decoy_at(1.5, core::deg_to_rad(60.0));  // centred on the left edge: half of it in view
+  render(p, {0, 0}, 0.0, std::span(&b, 1), f);
+  ASSERT_EQ(f.blob_count, 1);
+  EXPECT_EQ(f.blobs[0].left, 0);
+  EXPECT_LT(f.blobs[0].right, 20);
+  EXPECT_LT(column_centroid(f.image), 2.0);
+}
+
+TEST(Camera, DecoyAtTheRightEdgeFillsTheLastColumnsOnly) {
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  const Body b = decoy_at(1.5, core::deg_to_rad(-60.0));
+  render(p, {0, 0}, 0.0, std::span(&b, 1), f);
+  ASSERT_EQ(f.blob_count, 1);
+  EXPECT_EQ(f.blobs[0].right, p.rays - 1);
+  EXPECT_GT(f.blobs[0].left, p.rays - 20);
+  EXPECT_GT(column_centroid(f.image), 37.5);
+}
+
+TEST(Camera, LeftOfTheHeadingShowsInTheLeftColumns) {
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  const Body b = decoy_at(1.5, core::deg_to_rad(30.0));
+  render(p, {0, 0}, 0.0, std::span(&b, 1), f);
+  // 30 degrees left of centre is a quarter of the lens: column 10 of 40.
+  EXPECT_NEAR(column_centroid(f.image), 9.5, 1.0);
+}
+
+TEST(Camera, NearerDecoyLooksTaller) {
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  const Body near = decoy_at(0.8, 0.0), far = decoy_at(1.8, 0.0);
+  render(p, {0, 0}, 0.0, std::span(&near, 1), f);
+  const int near_rows = f.blobs[0].bottom - f.blobs[0].top;
+  render(p, {0, 0}, 0.0, std::span(&far, 1), f);
+  const int far_rows = f.blobs[0].bottom - f.blobs[0].top;
+  EXPECT_GT(near_rows, far_rows);
+  // Stage's synthetic height: 60 -/+ floor(atan2(0.3, range) / 1 degree).
+  EXPECT_EQ(f.blobs[0].top, 60 - static_cast<int>(core::rad_to_deg(std::atan2(0.3, 1.8 - 0.165))));
+}
+
+TEST(Camera, NearerRobotHidesAFartherOne) {
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  const Body bodies[2] = {decoy_at(1.5, 0.0, 1.0f), decoy_at(0.8, 0.0, 0.5f)};
+  render(p, {0, 0}, 0.0, bodies, f);
+  EXPECT_FALSE(body_in_view(f, 0));
+  EXPECT_TRUE(body_in_view(f, 1));
+  for (float v : f.image.data) EXPECT_LE(v, 0.5f + 1e-6f);
+}
+
+TEST(Camera, PartlyHiddenRobotShowsBesideTheNearerOne) {
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  const Body bodies[2] = {decoy_at(1.5, core::deg_to_rad(25.0), 1.0f), decoy_at(0.8, 0.0, 0.5f)};
+  render(p, {0, 0}, 0.0, bodies, f);
+  EXPECT_TRUE(body_in_view(f, 0));
+  EXPECT_TRUE(body_in_view(f, 1));
+  // Every column showing the far robot lies left of every column showing the near one.
+  int far_right = -1, near_left = p.rays;
+  for (int c = 0; c < p.rays; ++c) {
+    if (f.column_body[c] == 0) far_right = std::max(far_right, c);
+    if (f.column_body[c] == 1) near_left = std::min(near_left, c);
+  }
+  EXPECT_LT(far_right, near_left);
+}
+
+// A thin pole in front of the decoy hides some of its rays: hiding one column leaves the decoy one blob,
+// hiding two splits it in two.
+TEST(Camera, OneColumnGapDoesNotSplitABlobTwoDo) {
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  const double step = core::deg_to_rad(p.fov_deg / p.rays);
+  auto pole_at = [&](double column, double width_m) {
+    Body b = decoy_at(0.75, core::deg_to_rad(p.fov_deg / 2) - (column + 0.5) * step, 0.5f);
+    b.length_m = width_m;
+    b.width_m = 0.005;
+    return b;
+  };
+  auto decoy_blobs = [&]() {
+    int n = 0;
+    for (int i = 0; i < f.blob_count; ++i) n += f.blobs[i].body == 0;
+    return n;
+  };
+  const double ray_gap_m = 0.75 * step;
+  const Body one[2] = {decoy_at(1.5, 0.0), pole_at(80, 0.5 * ray_gap_m)};
+  render(p, {0, 0}, 0.0, one, f);
+  ASSERT_EQ(f.column_body[80], 1);
+  ASSERT_EQ(f.column_body[79], 0);
+  ASSERT_EQ(f.column_body[81], 0);
+  EXPECT_EQ(decoy_blobs(), 1);
+  const Body two[2] = {decoy_at(1.5, 0.0), pole_at(80.5, 1.5 * ray_gap_m)};
+  render(p, {0, 0}, 0.0, two, f);
+  ASSERT_EQ(f.column_body[80], 1);
+  ASSERT_EQ(f.column_body[81], 1);
+  EXPECT_EQ(decoy_blobs(), 2);
+}
+
+TEST(Camera, RayBoxRangeHitsTheNearFace) {
+  Body b;
+  b.pos = {2.0, 0.0};
+  b.heading_rad = 0.0;
+  EXPECT_NEAR(ray_box_range({0, 0}, 0.0, b), 2.0 - 0.22, 1e-12);
+  EXPECT_EQ(ray_box_range({0, 0}, kPi / 2, b), std::numeric_limits<double>::infinity());
+}
+
+TEST(Camera, SameSceneSameImage) {
+  CameraParams p;
+  CameraFrame a = make_camera_frame(p), b = make_camera_frame(p);
+  const Body d = decoy_at(1.4, 0.3);
+  render(p, {0, 0}, 0.1, std::span(&d, 1), a);
+  render(p, {0, 0}, 0.1, std::span(&d, 1), b);
+  EXPECT_EQ(a.image.data, b.image.data);
+}

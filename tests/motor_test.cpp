@@ -1,0 +1,37 @@
+#include "autotelic/sim/motor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+
+#include "autotelic/core/vec2.hpp"
+
+using namespace autotelic::sim;
+
+TEST(Motor, LevelCountsOnesWhateverTheirOrder) {
+  const std::array<float, 8> a = {1, 0, 0, 1, 0, 0, 0, 1};
+  const std::array<float, 8> b = {0, 0, 0, 0, 0, 1, 1, 1};
+  EXPECT_EQ(motor_level(a), 3);
+  EXPECT_EQ(motor_level(b), 3);
+}
+
+TEST(Motor, AllZerosTurnsLeftFastAllOnesRightFastHalfStops) {
+  const double kMax = 65.0;
+  EXPECT_DOUBLE_EQ(motor_turn_rate_rad_s(0, kMax), autotelic::core::deg_to_rad(65.0));
+  EXPECT_DOUBLE_EQ(motor_turn_rate_rad_s(8, kMax), -autotelic::core::deg_to_rad(65.0));
+  EXPECT_DOUBLE_EQ(motor_turn_rate_rad_s(4, kMax), 0.0);
+}
+
+TEST(Motor, NineLevelsAreEvenlySpacedAndMonotone) {
+  const double kMax = 65.0;
+  for (int k = 0; k < 8; ++k) {
+    const double gap = motor_turn_rate_rad_s(k, kMax) - motor_turn_rate_rad_s(k + 1, kMax);
+    EXPECT_NEAR(gap, autotelic::core::deg_to_rad(65.0 / 4), 1e-12) << "level " << k;
+  }
+}
+
+TEST(Motor, InputIsLevelOverEight) {
+  EXPECT_FLOAT_EQ(motor_input(0), 0.0f);
+  EXPECT_FLOAT_EQ(motor_input(4), 0.5f);
+  EXPECT_FLOAT_EQ(motor_input(8), 1.0f);
+}
