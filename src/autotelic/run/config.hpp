@@ -1,0 +1,77 @@
+#pragma once
+// The run's configuration: one TOML file plus `--set key=value` overrides, parsed once here into a Config
+// of the modules' parameter structs. Defaults live in those structs and nowhere else; every key is listed
+// once, in visit_keys (config.cpp), which parsing, validation, printing and `autotelic keys` all share.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "autotelic/learn/crbp.hpp"
+#include "autotelic/learn/reinforcement.hpp"
+#include "autotelic/learn/srn.hpp"
+#include "autotelic/sim/arena.hpp"
+#include "autotelic/sim/camera.hpp"
+
+namespace autotelic::run {
+
+/// What a run does, beyond the world and the learner.
+struct RunParams {
+  std::uint64_t seed = 1;            ///< the run's one seed; every random stream derives from it
+  int trials = 10;                   ///< trials to run (a trial is both legs)
+  std::string controller = "learner";///< "learner" (the paper's developing robot) or "handcoded"
+  bool random_heading = true;        ///< developing robot's first heading uniform in [0, 360) from the seed
+  double initial_heading_deg = 0.0;  ///< its first heading when random_heading is false
+};
+
+/// The hand-coded tracker the paper compares against.
+struct TrackerParams {
+  double gain = 1.0;       ///< motor levels per cell of centroid offset from the image centre
+  int search_levels = 4;   ///< levels from stop used to turn toward where the decoy was last seen
+};
+
+/// How the learning loop uses the network and the signal.
+struct LearningParams {
+  std::string signal = "error-centroid";  ///< reinforcement source (see learn/reinforcement.hpp)
+  float eta_reward = 0.5f;                ///< step 5 learning rate when r = +1
+  float eta_punish = 0.1f;                ///< step 5 learning rate when r = -1
+  float eta_predict = 0.1f;               ///< step 6 learning rate
+  std::string context_on_skip = "keep";   ///< C_t when r = 0: "keep" C_(t-1), or "hidden" of the last
+                                          ///< prediction pass (step 8 of t-1, what step 6 would give)
+};
+
+/// Everything a run needs.
+struct Config {
+  RunParams run;
+  sim::ArenaParams world;
+  sim::CameraParams camera;
+  TrackerParams tracker;
+  learn::SrnParams network;
+  learn::CrbpParams crbp;
+  learn::SignalParams signal;
+  LearningParams learning;
+};
+
+/// The outcome of reading a config: the config and the errors found (empty when fine).
+struct ConfigResult {
+  Config config;
+  std::vector<std::string> errors;  ///< each names the file or flag, the line where there is one, the key
+  bool ok() const { return errors.empty(); }
+};
+
+/// Reads `path` (TOML), then applies `overrides` ("key=value", in order) and validates.
+ConfigResult load_config(const std::string& path, const std::vector<std::string>& overrides);
+
+/// Applies overrides to a default Config and validates (no file).
+ConfigResult config_from_overrides(const std::vector<std::string>& overrides);
+
+/// Messages naming the key of every out-of-range value; empty means fine.
+std::vector<std::string> validate(const Config& config);
+
+/// The resolved config as TOML, every key, grouped by table; reading it back gives the same Config.
+std::string to_toml(const Config& config);
+
+/// One line per key: name, type, default and what it does (for `autotelic keys`).
+std::string describe_keys();
+
+}  // namespace autotelic::run

@@ -1,0 +1,100 @@
+#include "autotelic/run/learner.hpp"
+
+#include <algorithm>
+
+#include "autotelic/core/check.hpp"
+#include "autotelic/run/experiment.hpp"
+#include "autotelic/sim/motor.hpp"
+
+namespace autotelic::run {
+namespace {
+
+constexpr float kContextReset = 0.5f;
+
+double squared_error(std::span<const float> s, std::span<const float> p) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double e = static_cast<double>(s[i]) - p[i];
+    sum += e * e;
+  }
+  return sum;
+}
+
+void copy(std::span<const float> from, std::vector<float>& to) { std::copy(from.begin(), from.end(), to.begin()); }
+
+}  // namespace
+
+Learner make_learner(const Config& config) {
+  Learner l;
+  l.params = config.learning;
+  l.context_hidden_on_skip = config.learning.context_on_skip == "hidden";
+  l.crbp = config.crbp;
+  core::Rng init(config.run.seed, core::Stream::kNetworkInit);
+  l.net = learn::make_srn(config.network, init);
+  l.signal = learn::make_signal(config.learning.signal, config.signal);
+  AUTOTELIC_ASSERT(l.signal != nullptr);
+  l.motor = core::Rng(config.run.seed, core::Stream::kMotor);
+  const int n_s = config.network.state, n_c = config.network.context, n_m = config.network.motor_out;
+  l.s_prev.assign(n_s, 0.0f);
+  l.c_prev.assign(n_c, kContextReset);
+  l.c.assign(n_c, kContextReset);
+  l.m_prev.assign(n_m, 0.0f);
+  l.m.assign(n_m, 0.0f);
+  l.p_prev.assign(config.network.prediction, 0.0f);
+  l.target.assign(n_m, 0.0f);
+  l.error_map.assign(config.network.prediction, 0.0f);
+  return l;
+}
+
+void begin_leg_learner(Learner& l) {
+  std::fill(l.c.begin(), l.c.end(), kContextReset);
+  l.has_previous = false;
+  l.signal->reset();
+}
+
+int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
+  const std::span<const float> s = image.view();
+  learn::Feedback fb;  // a leg's first step only acts: r = 0, tau = 0 (SPEC.md, first steps of a leg)
+  if (l.has_previous) {
+    // step 2: compare S_t to P_(t-1); step 3: reinforcement r and temperature tau
+    fb = l.signal->step(s, l.p_prev, l.error_map);
+    info.has_prediction = true;
+    info.tss = squared_error(s, l.p_prev);
+  }
+  info.has_feedback = true;
+  info.r = fb.r;
+  info.tau = fb.tau;
+
+  // C_(t-1) is this step's C until step 6 replaces it.
+  std::swap(l.c_prev, l.c);
+  if (l.has_previous && fb.r != 0) {
+    // step 4: the motor target is M_(t-1) on reward, its complement on punishment
+    learn::crbp_target(l.m_prev, fb.r, l.target);
+    const float eta = fb.r > 0 ? l.params.eta_reward : l.params.eta_punish;
+    // step 5: motor backprop on S_(t-1), C_(t-1) toward Mtarget (Min and P disabled)
+    learn::motor_backprop(l.net, l.s_prev, l.c_prev, l.target, eta);
+    // step 6: prediction backprop on M_(t-1), S_(t-1), C_(t-1) toward S_t (Mout disabled); C_t = its hidden
+    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, s, l.params.eta_predict);
+    copy(l.net.pred_hidden, l.c);
+  } else if (l.has_previous && l.context_hidden_on_skip) {
+    copy(l.net.pred_hidden, l.c);  // the step-8 pass of t-1 saw what step 6 would have
+  } else {
+    copy(l.c_prev, l.c);  // C_t keeps C_(t-1) (or the leg's 0.5 reset)
+  }
+
+  // step 7: Mout from S_t, C_t (Min and P disabled), binarised with noise set by tau
+  learn::motor_forward(l.net, s, l.c);
+  learn::crbp_binarise(l.crbp, l.net.motor_out, fb.tau, l.motor, l.m);
+  const int level = sim::motor_level(l.m);
+  // step 8: P_t from M_t, S_t, C_t (Mout disabled)
+  learn::predict_forward(l.net, sim::motor_input(level), s, l.c);
+
+  copy(l.net.prediction, l.p_prev);
+  copy(s, l.s_prev);
+  std::swap(l.m_prev, l.m);
+  l.level_prev = level;
+  l.has_previous = true;
+  return level;
+}
+
+}  // namespace autotelic::run

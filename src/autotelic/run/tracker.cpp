@@ -1,0 +1,29 @@
+#include "autotelic/run/tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "autotelic/sim/motor.hpp"
+
+namespace autotelic::run {
+
+int tracker_level(const TrackerParams& p, TrackerState& state, const core::Image& s) {
+  double mass = 0.0, col_sum = 0.0;
+  for (int row = 0; row < s.height; ++row) {
+    for (int col = 0; col < s.width; ++col) {
+      const double v = s.at(col, row);
+      mass += v;
+      col_sum += v * col;
+    }
+  }
+  if (mass <= 0.0) {
+    return state.last_seen_left ? sim::kStopLevel - p.search_levels : sim::kStopLevel + p.search_levels;
+  }
+  // Offset in cells, right positive; a centroid right of centre needs a right turn, a level above 4.
+  const double offset = col_sum / mass - 0.5 * (s.width - 1);
+  state.last_seen_left = offset < 0.0;
+  const int level = sim::kStopLevel + static_cast<int>(std::lround(p.gain * offset));
+  return std::clamp(level, 0, sim::kMotorBits);
+}
+
+}  // namespace autotelic::run
