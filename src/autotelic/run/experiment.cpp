@@ -27,6 +27,7 @@ class LearnerController final : public Controller {
   explicit LearnerController(const Config& c) : learner_(make_learner(c)) {}
   void begin_leg() override { begin_leg_learner(learner_); }
   int decide(const core::Image& s, StepInfo& info) override { return learner_step(learner_, s, info); }
+  const learn::Srn* network() const override { return &learner_.net; }
 
  private:
   Learner learner_;
@@ -74,6 +75,7 @@ RunResult run_experiment(const Config& config, const RunOptions& options) {
     result.trials.push_back(measures.finish(trial));
     if (options.on_trial) options.on_trial(trial, config.run.trials);
   }
+  if (const learn::Srn* net = controller->network()) result.network = *net;
   return result;
 }
 

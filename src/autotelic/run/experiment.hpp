@@ -3,9 +3,11 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "autotelic/core/image.hpp"
+#include "autotelic/learn/srn.hpp"
 #include "autotelic/run/config.hpp"
 #include "autotelic/run/measures.hpp"
 
@@ -28,6 +30,8 @@ class Controller {
   virtual void begin_leg() = 0;
   /// Given S_t (step 1 done), the motor level 0..8 to perform at step 9. Never allocates.
   virtual int decide(const core::Image& s, StepInfo& info) = 0;
+  /// The controller's network, if it has one.
+  virtual const learn::Srn* network() const { return nullptr; }
 };
 
 /// The controller `config.run.controller` names, set up from the run's seed.
@@ -43,6 +47,7 @@ struct RunOptions {
 struct RunResult {
   std::vector<TrialRecord> trials;
   std::vector<core::Image> frames;  ///< the first RunOptions::frames camera images
+  std::optional<learn::Srn> network;  ///< the trained network at the end (learner runs)
 };
 
 /// Runs config.run.trials trials with the controller the config names.

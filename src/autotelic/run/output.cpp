@@ -11,6 +11,7 @@
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb/stb_image_write.h>
 
+#include "autotelic/run/network_file.hpp"
 #include "autotelic/run/version.hpp"
 
 namespace autotelic::run {
@@ -114,6 +115,7 @@ std::string write_run_folder(const std::string& dir, const Config& config, const
   if (err.empty()) err = write_text(tmp / "trials.csv", trials_csv(result.trials));
   if (err.empty()) err = write_text(tmp / "summary.json", summary_json(config, result.trials));
   if (err.empty()) err = write_text(tmp / "VERSION", std::string(kVersion) + "\n");
+  if (err.empty() && result.network) err = save_network((tmp / "network.bin").string(), *result.network);
   if (err.empty() && !result.frames.empty()) {
     fs::create_directories(tmp / "frames", ec);
     constexpr int kFrameScale = 8;  // 40 x 10 becomes 320 x 80: a person can see it

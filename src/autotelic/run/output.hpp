@@ -1,5 +1,6 @@
 #pragma once
-// The run folder: config.toml (the resolved config), trials.csv, summary.json and frames/*.png.
+// The run folder: config.toml (the resolved config), trials.csv, summary.json, VERSION, network.bin (the
+// trained network, learner runs) and frames/*.png.
 // A folder is written whole or not at all: everything goes to a sibling temporary folder first, which is
 // renamed into place at the end.
 

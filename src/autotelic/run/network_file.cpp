@@ -1,0 +1,158 @@
+#include "autotelic/run/network_file.hpp"
+
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "autotelic/core/rng.hpp"
+
+namespace autotelic::run {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "network files are little-endian");
+constexpr char kMagic[8] = {'A', 'T', 'L', 'S', 'R', 'N', '\r', '\n'};
+constexpr std::uint32_t kSizeCount = 6;
+
+template <class T>
+void put(std::string& out, T v) {
+  char b[sizeof(T)];
+  std::memcpy(b, &v, sizeof(T));
+  out.append(b, sizeof(T));
+}
+
+void put_tensors(std::string& out, const learn::SrnTensors& t) {
+  for (const std::vector<float>* v : {&t.w_min_h, &t.w_s_h, &t.w_c_h, &t.b_h, &t.w_h_mout, &t.b_mout, &t.w_h_p, &t.b_p}) {
+    out.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(float));
+  }
+}
+
+// A bounds-checked reader over the file's bytes.
+struct Reader {
+  const std::string& bytes;
+  std::size_t pos = 0;
+  template <class T>
+  bool get(T& v) {
+    if (bytes.size() - pos < sizeof(T)) return false;
+    std::memcpy(&v, bytes.data() + pos, sizeof(T));
+    pos += sizeof(T);
+    return true;
+  }
+  bool get_floats(std::vector<float>& v) {
+    const std::size_t n = v.size() * sizeof(float);
+    if (bytes.size() - pos < n) return false;
+    std::memcpy(v.data(), bytes.data() + pos, n);
+    pos += n;
+    return true;
+  }
+};
+
+bool get_tensors(Reader& r, learn::SrnTensors& t) {
+  for (std::vector<float>* v : {&t.w_min_h, &t.w_s_h, &t.w_c_h, &t.b_h, &t.w_h_mout, &t.b_mout, &t.w_h_p, &t.b_p}) {
+    if (!r.get_floats(*v)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string encode_network(const learn::Srn& net) {
+  const learn::SrnParams& p = net.params;
+  std::string out(kMagic, sizeof kMagic);
+  put<std::uint32_t>(out, kNetworkFormatVersion);
+  put<std::uint32_t>(out, kSizeCount);
+  for (int s : {p.motor_in, p.state, p.context, p.hidden, p.motor_out, p.prediction}) put<std::int32_t>(out, s);
+  put<float>(out, p.init_range);
+  put<float>(out, p.momentum);
+  put<float>(out, p.flat_spot);
+  put_tensors(out, net.w);
+  put_tensors(out, net.dw);
+  put<std::uint64_t>(out, core::fnv1a64(out));
+  return out;
+}
+
+bool decode_network(const std::string& bytes, learn::Srn& net, std::string& error) {
+  constexpr std::size_t kHeader = sizeof kMagic + 8;
+  if (bytes.size() < kHeader + sizeof(std::uint64_t) || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+    error = "not an autotelic network file (bad magic number or too short)";
+    return false;
+  }
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
+  if (stored != core::fnv1a64(std::string_view(bytes.data(), bytes.size() - sizeof stored))) {
+    error = "checksum mismatch: the file is truncated or corrupted";
+    return false;
+  }
+  Reader r{bytes, sizeof kMagic};
+  std::uint32_t version = 0, count = 0;
+  r.get(version);
+  r.get(count);
+  if (version != kNetworkFormatVersion) {
+    error = "format version " + std::to_string(version) + ", this build reads version " +
+            std::to_string(kNetworkFormatVersion);
+    return false;
+  }
+  if (count != kSizeCount) {
+    error = "unexpected header (" + std::to_string(count) + " sizes)";
+    return false;
+  }
+  std::array<std::int32_t, kSizeCount> sizes{};
+  for (auto& s : sizes) {
+    if (!r.get(s) || s < 1 || s > (1 << 20)) {
+      error = "bad network sizes in the header";
+      return false;
+    }
+  }
+  learn::SrnParams p;
+  p.motor_in = sizes[0];
+  p.state = sizes[1];
+  p.context = sizes[2];
+  p.hidden = sizes[3];
+  p.motor_out = sizes[4];
+  p.prediction = sizes[5];
+  if (!r.get(p.init_range) || !r.get(p.momentum) || !r.get(p.flat_spot)) {
+    error = "truncated header";
+    return false;
+  }
+  // The payload's length must match the sizes exactly before anything is allocated from them.
+  const std::size_t per_set = static_cast<std::size_t>(p.motor_in + p.state + p.context + 1) * p.hidden +
+                              static_cast<std::size_t>(p.hidden + 1) * (p.motor_out + p.prediction);
+  if (bytes.size() - r.pos != 2 * per_set * sizeof(float) + sizeof(std::uint64_t)) {
+    error = "file length does not match the network sizes in its header";
+    return false;
+  }
+  core::Rng unused(0);
+  learn::Srn loaded = learn::make_srn(p, unused);
+  if (!get_tensors(r, loaded.w) || !get_tensors(r, loaded.dw)) {
+    error = "truncated tensors";
+    return false;
+  }
+  net = std::move(loaded);
+  return true;
+}
+
+std::string save_network(const std::string& path, const learn::Srn& net) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << encode_network(net);
+    out.close();
+    if (!out) return "cannot write " + tmp;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) return "cannot rename " + tmp + " to " + path;
+  return "";
+}
+
+std::string load_network(const std::string& path, learn::Srn& net) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return path + ": cannot open";
+  std::ostringstream s;
+  s << in.rdbuf();
+  std::string error;
+  if (!decode_network(s.str(), net, error)) return path + ": " + error;
+  return "";
+}
+
+}  // namespace autotelic::run
