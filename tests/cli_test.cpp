@@ -131,3 +131,39 @@ TEST(Cli, KeysListsEveryKeyOfTheResolvedConfig) {
   EXPECT_NE(o.output.find("world.wall_radius_m"), std::string::npos);
   EXPECT_NE(o.output.find("learning.context_on_skip"), std::string::npos);
 }
+
+TEST(Cli, LearnerRunWithSameSeedTwiceGivesIdenticalFolders) {
+  const fs::path a = fresh_dir("learn-a"), b = fresh_dir("learn-b");
+  const std::string args = "run " + data("tiny_learner.toml") + " --seed 5 --out ";
+  ASSERT_EQ(sh(args + a.string()).code, 0);
+  ASSERT_EQ(sh(args + b.string()).code, 0);
+  for (const char* f : {"trials.csv", "config.toml", "summary.json", "network.bin"}) {
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  }
+  EXPECT_FALSE(slurp(a / "network.bin").empty());
+}
+
+TEST(Cli, JobsOneAndJobsTwoGiveIdenticalSeedFolders) {
+  const fs::path one = fresh_dir("jobs-1"), two = fresh_dir("jobs-2"), single = fresh_dir("jobs-single");
+  const std::string args = "run " + data("tiny_learner.toml") + " --seeds 3-6 ";
+  ASSERT_EQ(sh(args + "--jobs 1 --out " + one.string()).code, 0);
+  ASSERT_EQ(sh(args + "--jobs 2 --out " + two.string()).code, 0);
+  ASSERT_EQ(sh("run " + data("tiny_learner.toml") + " --seed 4 --out " + single.string()).code, 0);
+  for (int seed = 3; seed <= 6; ++seed) {
+    const fs::path d = "seed-" + std::to_string(seed);
+    for (const char* f : {"trials.csv", "config.toml", "summary.json", "network.bin"}) {
+      ASSERT_TRUE(fs::exists(one / d / f)) << d / f;
+      EXPECT_EQ(slurp(one / d / f), slurp(two / d / f)) << d / f;
+    }
+  }
+  EXPECT_EQ(slurp(one / "seed-4" / "trials.csv"), slurp(single / "trials.csv"));
+  EXPECT_NE(slurp(one / "seed-3" / "trials.csv"), slurp(one / "seed-4" / "trials.csv"));
+}
+
+TEST(Cli, MalformedSeedRangeExitsTwo) {
+  const fs::path out = fresh_dir("bad-seeds");
+  EXPECT_EQ(sh("run " + data("tiny_learner.toml") + " --seeds 5-2 --out " + out.string()).code, 2);
+  EXPECT_EQ(sh("run " + data("tiny_learner.toml") + " --seeds x --out " + out.string()).code, 2);
+  EXPECT_EQ(sh("run " + data("tiny_learner.toml") + " --seeds 1-2 --seed 3 --out " + out.string()).code, 2);
+  EXPECT_FALSE(fs::exists(out));
+}

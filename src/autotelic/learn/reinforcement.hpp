@@ -18,9 +18,9 @@ struct Centroid {
 
 /// What steps 2 and 3 hand to the learning and control phases.
 struct Feedback {
-  int r = 0;           ///< +1 reward, -1 punishment, 0 skip learning (steps 5 and 6)
-  double tau = 0.0;    ///< temperature for step 7
-  Centroid centroid;   ///< the centroid of this step's map (for logs and figures)
+  int r = 0;          ///< +1 reward, -1 punishment, 0 skip learning (steps 5 and 6)
+  double tau = 0.0;   ///< temperature for step 7
+  Centroid centroid;  ///< the centroid of this step's map (for logs and figures)
 };
 
 /// Constants of the centroid rules. Defaults from SPEC.md.
@@ -30,8 +30,8 @@ struct SignalParams {
   double error_threshold = 0.3;  ///< a cell counts when S_t - P_(t-1) exceeds this ("significantly greater")
   double center_col = 19.5;      ///< the map centre
   double center_row = 4.5;
-  double stay_put_cells = 0.5;   ///< the centroid "stayed put" when it moved less than this
-  double centred_cells = 1.0;    ///< ... and is "not centred" when farther than this from the centre
+  double stay_put_cells = 0.5;  ///< the centroid "stayed put" when it moved less than this
+  double centred_cells = 1.0;   ///< ... and is "not centred" when farther than this from the centre
 };
 
 /// A source of reinforcement and temperature. One object per run; reset() at every leg start.
@@ -48,8 +48,13 @@ class Signal {
   virtual std::string_view name() const = 0;
 };
 
-/// The signal named `name` ("error-centroid", "visual-centroid", "error-magnitude-centroid"), or
-/// nullptr for an unknown name.
+/// The signal named `name`, or nullptr for an unknown name:
+///   "error-centroid"           map S_t - P_(t-1); a cell weighs 1 when above error_threshold (experiment 2)
+///   "error-magnitude-centroid" the same map; a cell above error_threshold weighs its error value
+///   "visual-centroid"          map S_t itself, a pixel weighs 1 when above 0; r is 0 unless this image
+///                              and the previous one both have a centroid; tau is always 0 (experiment 1);
+///                              p_prev is not read.
+/// Thresholds are compared in float: a cell exactly at float(error_threshold) does not count.
 std::unique_ptr<Signal> make_signal(std::string_view name, const SignalParams& params);
 
 /// The names make_signal accepts, comma separated, for error messages and --help.

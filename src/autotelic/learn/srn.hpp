@@ -9,6 +9,17 @@
 // shared by both tasks, Min->H and H->P belong to prediction, H->Mout to control.
 //
 // Everything is float32 and sized in make_srn; no pass allocates.
+//
+// Fixed arithmetic, so that every build and ISA gives the same bits (compiled with -ffp-contract=off,
+// never -ffast-math):
+//   hidden net  = ((b_h + sum over S rows i, increasing) + sum over C rows i, increasing) [+ Min * w_min_h]
+//   output net  = b + sum over hidden units j, increasing, of w[j][k] * h[j]
+//   hidden back = sum_k w[j][k] * delta[k] in 16 partial sums (lane l takes the k with k % 16 == l, in
+//                 increasing k), then lane l += lane l + 8, l += l + 4, l += l + 2, and lane 0 + lane 1
+//   dW          = delta_to * (eta * a_from) [+ momentum * dW_prev]; biases have a_from = 1
+//   sigmoid     uses its own exp (Cody-Waite reduction and Cephes' polynomial, about 1 ulp), not libm's
+// Zero S inputs are skipped in the S->H sums (adding 0 * w changes nothing) and, with momentum 0, in
+// the S->H update (their dW is exactly 0).
 
 #include <cstdint>
 #include <span>
@@ -20,12 +31,12 @@ namespace autotelic::learn {
 
 /// The network's sizes and training constants. Defaults from SPEC.md.
 struct SrnParams {
-  int motor_in = 1;     ///< Min: the motor action as one scalar in [0, 1]
-  int state = 400;      ///< S: the 40 x 10 camera image
-  int context = 30;     ///< C: copy of a previous hidden pattern
-  int hidden = 30;      ///< H
-  int motor_out = 8;    ///< Mout: one unit per motor bit
-  int prediction = 400; ///< P: the predicted next image
+  int motor_in = 1;      ///< Min: the motor action as one scalar in [0, 1]; must be 1 (passes take one float)
+  int state = 400;       ///< S: the 40 x 10 camera image
+  int context = 30;      ///< C: copy of a previous hidden pattern
+  int hidden = 30;       ///< H
+  int motor_out = 8;     ///< Mout: one unit per motor bit
+  int prediction = 400;  ///< P: the predicted next image
   float init_range = 0.1f;  ///< weights and biases start uniform in [-init_range, init_range]
   float momentum = 0.0f;    ///< dW = eta * delta * a + momentum * dW_prev (conx's default is 0.9)
   float flat_spot = 0.1f;   ///< conx's sigmoid-prime offset: delta = error * (a(1 - a) + flat_spot)
@@ -49,14 +60,15 @@ struct SrnTensors {
 struct Srn {
   SrnParams params;
   SrnTensors w;   ///< weights and biases
-  SrnTensors dw;  ///< previous weight change, for momentum
+  SrnTensors dw;  ///< previous weight change, for momentum. Kept only when momentum != 0; with
+                  ///< momentum 0 it is never read and stays 0 (writing it would double the memory traffic)
 
   /// Bumped by every weight update; a pass's cached activations are valid while it is unchanged.
   std::uint64_t weight_version = 0;
 
   // Activations of the last motor pass.
-  std::vector<float> motor_hidden;  ///< H of the motor pass
-  std::vector<float> motor_out;     ///< Mout activations in (0, 1)
+  std::vector<float> motor_hidden;                  ///< H of the motor pass
+  std::vector<float> motor_out;                     ///< Mout activations in (0, 1)
   std::uint64_t motor_version = ~std::uint64_t{0};  ///< weight_version the motor pass saw
 
   // Activations of the last prediction pass.
@@ -65,23 +77,32 @@ struct Srn {
   std::uint64_t pred_version = ~std::uint64_t{0};  ///< weight_version the prediction pass saw
 
   // Scratch, sized once.
-  std::vector<float> hidden_net;    ///< net input of H from S, C and bias (shared by both passes)
+  std::vector<float> hidden_net;    ///< net input of H from S, C and bias of the last motor pass; its
+                                    ///< prediction pass adds Min (predict_forward_after_motor)
   std::vector<float> delta_out;     ///< output deltas (max of motor_out, prediction)
   std::vector<float> delta_hidden;  ///< hidden deltas
 };
 
-/// A network of the given shape, weights drawn from `init` (the run's network-init stream).
+/// A network of the given shape, weights drawn from `init` (the run's network-init stream), one
+/// float(init.uniform(-init_range, init_range)) per value: the tensors in SrnTensors order (w_min_h,
+/// w_s_h, w_c_h, b_h, w_h_mout, b_mout, w_h_p, b_p), each in storage order. dw and activations start at 0.
 Srn make_srn(const SrnParams& params, core::Rng& init);
 
-/// conx's activation: 1 / (1 + exp(-clip(net, -15, 15))).
+/// conx's activation: 1 / (1 + exp(-clip(net, -15, 15))), with the network's own exp (within a few
+/// float ulps of the exact value, the same bits everywhere). The passes use exactly this function.
 float sigmoid(float net);
 
 /// Motor pass forward (step 7; step 5 reuses it): S, C -> H -> Mout. Fills motor_hidden, motor_out.
 void motor_forward(Srn& net, std::span<const float> s, std::span<const float> c);
 
 /// Prediction pass forward (step 8; step 6 reuses it): Min, S, C -> H -> P.
-/// Fills pred_hidden, prediction.
+/// Fills pred_hidden, prediction; leaves hidden_net (the motor pass's) alone.
 void predict_forward(Srn& net, float min, std::span<const float> s, std::span<const float> c);
+
+/// Step 8 right after step 7: the prediction pass on the S and C of the last motor_forward, reusing its
+/// hidden net (only Min is added). Same bits as predict_forward(net, min, s, c). The weights must not
+/// have changed since that motor_forward (motor_version == weight_version, asserted in debug builds).
+void predict_forward_after_motor(Srn& net, float min);
 
 /// Step 5: one backpropagation pass of the motor pass toward `target` (8 values) with rate `eta`.
 /// If the cached motor pass was made on the same weights (motor_version == weight_version) the caller

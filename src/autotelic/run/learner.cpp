@@ -87,7 +87,7 @@ int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
   learn::crbp_binarise(l.crbp, l.net.motor_out, fb.tau, l.motor, l.m);
   const int level = sim::motor_level(l.m);
   // step 8: P_t from M_t, S_t, C_t (Mout disabled)
-  learn::predict_forward(l.net, sim::motor_input(level), s, l.c);
+  learn::predict_forward_after_motor(l.net, sim::motor_input(level));
 
   copy(l.net.prediction, l.p_prev);
   copy(s, l.s_prev);
