@@ -25,7 +25,8 @@ TEST(CrbpBitProbability, IsTheSigmoidOfTheActivation) {
   const CrbpParams p;
   EXPECT_DOUBLE_EQ(crbp_bit_probability(p, 50.0, 0.5), 0.5);
   EXPECT_DOUBLE_EQ(crbp_bit_probability(p, 50.0, 0.6), 1.0 / (1.0 + std::exp(-25.0 * 0.1)));
-  EXPECT_NEAR(crbp_bit_probability(p, 50.0, 0.4), 1.0 - crbp_bit_probability(p, 50.0, 0.6), 1e-15);
+  constexpr double kTol = 1e-15;  // double rounding of 1 - p
+  EXPECT_NEAR(crbp_bit_probability(p, 50.0, 0.4), 1.0 - crbp_bit_probability(p, 50.0, 0.6), kTol);
 }
 
 TEST(CrbpBitProbability, IsAFairCoinAtTau100) {
@@ -133,14 +134,16 @@ std::pair<double, double> train_on_own_action(int r) {
   return {before, action_probability(net, action)};
 }
 
+constexpr double kMinChange = 1.01;  // one pass must move the probability by at least 1 %
+
 TEST(Crbp, RewardMakesTheActionMoreLikely) {
   const auto [before, after] = train_on_own_action(+1);
-  EXPECT_GT(after, before * 1.01);
+  EXPECT_GT(after, before * kMinChange);
 }
 
 TEST(Crbp, PunishmentMakesTheActionLessLikely) {
   const auto [before, after] = train_on_own_action(-1);
-  EXPECT_LT(after, before / 1.01);
+  EXPECT_LT(after, before / kMinChange);
 }
 
 }  // namespace

@@ -40,12 +40,19 @@ std::vector<float> grid(std::initializer_list<std::pair<int, int>> cells, float 
 
 const std::vector<float> kNothing = grid({});
 
+// The threshold these hand-made maps are drawn for (SPEC.md's 0.3, not the shipped default).
+SignalParams params_at_0_3() {
+  SignalParams p;
+  p.error_threshold = 0.3;
+  return p;
+}
+
 // Drives one signal with S_t and P_(t-1) and keeps its map.
 struct Driver {
   std::unique_ptr<Signal> signal;
   std::vector<float> map = std::vector<float>(kWidth * kHeight, -1.0f);
 
-  explicit Driver(const char* name) : signal(make_signal(name, SignalParams{})) {}
+  explicit Driver(const char* name) : signal(make_signal(name, params_at_0_3())) {}
   Feedback step(const std::vector<float>& s, const std::vector<float>& p_prev = kNothing) {
     return signal->step(s, p_prev, map);
   }

@@ -27,7 +27,8 @@ struct Feedback {
 struct SignalParams {
   int width = 40;
   int height = 10;
-  double error_threshold = 0.3;  ///< a cell counts when S_t - P_(t-1) exceeds this ("significantly greater")
+  double error_threshold = 0.2;  ///< a cell counts when S_t - P_(t-1) exceeds this ("significantly greater");
+                                 ///< SPEC.md's 0.3 lost the decoy too early (docs/reproduction.md)
   double center_col = 19.5;      ///< the map centre
   double center_row = 4.5;
   double stay_put_cells = 0.5;  ///< the centroid "stayed put" when it moved less than this
