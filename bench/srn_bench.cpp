@@ -118,7 +118,8 @@ void BM_MotorBackprop(benchmark::State& state) {
 }
 BENCHMARK(BM_MotorBackprop);
 
-void BM_Sigmoid400(benchmark::State& state) {
+// The public scalar sigmoid, one call per value (the passes use a vectorised copy of it).
+void BM_ScalarSigmoid400(benchmark::State& state) {
   std::vector<float> x(400), y(400);
   for (int i = 0; i < 400; ++i) x[i] = -8.0f + 0.04f * static_cast<float>(i);
   for (auto _ : state) {
@@ -127,6 +128,6 @@ void BM_Sigmoid400(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
 }
-BENCHMARK(BM_Sigmoid400);
+BENCHMARK(BM_ScalarSigmoid400);
 
 }  // namespace
