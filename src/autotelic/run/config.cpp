@@ -20,6 +20,9 @@ void visit_keys(Config& c, V& v) {
   v.key("run.controller", c.run.controller, "who turns the developing robot: \"learner\" or \"handcoded\"");
   v.key("run.random_heading", c.run.random_heading, "first heading uniform in [0, 360) degrees from the seed");
   v.key("run.initial_heading_deg", c.run.initial_heading_deg, "first heading when random_heading is false, degrees");
+  v.key("run.init_network", c.run.init_network, "a saved network.bin to start the learner from (\"\" for fresh weights)");
+  v.key("run.checkpoint_every", c.run.checkpoint_every, "checkpoint every this many trials (0: only on SIGINT/SIGTERM)");
+  v.key("run.frames", c.run.frames, "write the camera images of the first this many steps to frames/ (--frames)");
 
   v.key("world.wall_radius_m", c.world.wall_radius_m, "radius of the circular wall, m");
   v.key("world.dt_s", c.world.dt_s, "length of one step, s");
@@ -64,6 +67,7 @@ void visit_keys(Config& c, V& v) {
   v.key("learning.eta_predict", c.learning.eta_predict, "step 6 learning rate (prediction)");
   v.key("learning.context_on_skip", c.learning.context_on_skip,
         "C_t when r = 0 skips learning: \"keep\" C_(t-1), or \"hidden\" of the step-8 pass of t-1");
+  v.key("learning.enabled", c.learning.enabled, "false: the learner never learns (steps 4-6 skipped), as in `autotelic eval`");
   v.key("learning.alpha_max", c.crbp.alpha_max, "CRBP steepness: alpha = alpha_max (1 - tau / 100)");
 
   v.key("signal.error_threshold", c.signal.error_threshold, "a cell counts when S_t - P_(t-1) exceeds this");
@@ -293,6 +297,10 @@ Problems check(const Config& c) {
   };
   const auto& w = c.world;
   need(c.run.trials >= 1, "run.trials", "must be >= 1 (got " + std::to_string(c.run.trials) + ")");
+  need(c.run.checkpoint_every >= 0, "run.checkpoint_every", "must be >= 0");
+  need(c.run.frames >= 0 && c.run.frames <= 1000000, "run.frames", "must be in 0..1000000");
+  need(c.run.init_network.empty() || c.run.controller == "learner", "run.init_network",
+       "only the learner has a network (run.controller is \"" + c.run.controller + "\")");
   need(c.run.controller == "learner" || c.run.controller == "handcoded", "run.controller",
        "must be \"learner\" or \"handcoded\" (got \"" + c.run.controller + "\")");
   positive(w.wall_radius_m, "world.wall_radius_m");

@@ -22,6 +22,9 @@ struct RunParams {
   std::string controller = "learner";///< "learner" (the paper's developing robot) or "handcoded"
   bool random_heading = true;        ///< developing robot's first heading uniform in [0, 360) from the seed
   double initial_heading_deg = 0.0;  ///< its first heading when random_heading is false
+  std::string init_network;          ///< a saved network.bin to start from ("" for fresh weights)
+  int checkpoint_every = 100;        ///< write a checkpoint every this many trials (0: only on SIGINT/SIGTERM)
+  int frames = 0;                    ///< write the camera images of the first this many steps (--frames)
 };
 
 /// The hand-coded tracker the paper compares against.
@@ -38,6 +41,7 @@ struct LearningParams {
   float eta_predict = 0.1f;               ///< step 6 learning rate
   std::string context_on_skip = "keep";   ///< C_t when r = 0: "keep" C_(t-1), or "hidden" of the last
                                           ///< prediction pass (step 8 of t-1, what step 6 would give)
+  bool enabled = true;                    ///< false: never learn (steps 4-6 skipped; `autotelic eval`)
 };
 
 /// Everything a run needs.

@@ -1,11 +1,11 @@
 #include "autotelic/run/experiment.hpp"
 
 #include <numbers>
+#include <utility>
 
 #include "autotelic/core/rng.hpp"
 #include "autotelic/run/learner.hpp"
 #include "autotelic/run/tracker.hpp"
-#include "autotelic/run/world.hpp"
 #include "autotelic/sim/arena.hpp"
 
 namespace autotelic::run {
@@ -16,6 +16,13 @@ class HandcodedController final : public Controller {
   explicit HandcodedController(const TrackerParams& p) : params_(p) {}
   void begin_leg() override {}
   int decide(const core::Image& s, StepInfo&) override { return tracker_level(params_, state_, s); }
+  void save(core::ByteWriter& out) const override { out.put<std::uint8_t>(state_.last_seen_left ? 1 : 0); }
+  std::string restore(core::ByteReader& in) override {
+    std::uint8_t left = 0;
+    if (!in.get(left) || left > 1) return "bad tracker state";
+    state_.last_seen_left = left == 1;
+    return "";
+  }
 
  private:
   TrackerParams params_;
@@ -28,6 +35,9 @@ class LearnerController final : public Controller {
   void begin_leg() override { begin_leg_learner(learner_); }
   int decide(const core::Image& s, StepInfo& info) override { return learner_step(learner_, s, info); }
   const learn::Srn* network() const override { return &learner_.net; }
+  learn::Srn* network() override { return &learner_.net; }
+  void save(core::ByteWriter& out) const override { save_learner(learner_, out); }
+  std::string restore(core::ByteReader& in) override { return restore_learner(learner_, in); }
 
  private:
   Learner learner_;
@@ -46,36 +56,51 @@ double initial_heading_rad(const Config& config) {
   return world.uniform(0.0, 2.0 * std::numbers::pi);
 }
 
-RunResult run_experiment(const Config& config, const RunOptions& options) {
-  RunResult result;
-  result.trials.reserve(config.run.trials);
-  result.frames.assign(options.frames, core::Image(config.camera.width, config.camera.height));
-  World world = make_world(config, initial_heading_rad(config));
-  std::unique_ptr<Controller> controller = make_controller(config);
-  const double half_fov = core::deg_to_rad(0.5 * config.camera.fov_deg);
-  long long step_count = 0;
+RunState start_run(const Config& config, const RunOptions& options) {
+  RunState s;
+  s.config = config;
+  s.world = make_world(config, initial_heading_rad(config));
+  s.controller = make_controller(config);
+  s.trials.reserve(config.run.trials);
+  s.frames.assign(options.frames, core::Image(config.camera.width, config.camera.height));
+  return s;
+}
 
-  for (int trial = 1; trial <= config.run.trials; ++trial) {
-    TrialMeasures measures(half_fov);
-    for (sim::Leg leg : {sim::Leg::kLeftward, sim::Leg::kRightward}) {
-      sim::start_leg(world.arena, world.state, leg);
-      controller->begin_leg();
-      do {
-        observe(world);  // step 1
-        measures.add_view(sim::decoy_bearing_rad(world.state), decoy_in_view(world));
-        if (step_count < options.frames) result.frames[step_count].data = world.frame.image.data;
-        ++step_count;
-        StepInfo info;
-        const int level = controller->decide(world.frame.image, info);  // steps 2 to 8
-        if (info.has_feedback) measures.add_feedback(info.r, info.tau);
-        if (info.has_prediction) measures.add_tss(info.tss);
-        act(world, level);  // step 9
-      } while (!world.state.leg_done);  // step 10
-    }
-    result.trials.push_back(measures.finish(trial));
-    if (options.on_trial) options.on_trial(trial, config.run.trials);
+bool run_trial(RunState& s, const RunOptions& options) {
+  World& world = s.world;
+  Controller& controller = *s.controller;
+  TrialMeasures measures(core::deg_to_rad(0.5 * s.config.camera.fov_deg));
+  const long long frames = static_cast<long long>(s.frames.size());
+  int step_in_trial = 0;
+  for (sim::Leg leg : {sim::Leg::kLeftward, sim::Leg::kRightward}) {
+    sim::start_leg(world.arena, world.state, leg);
+    controller.begin_leg();
+    do {
+      observe(world);  // step 1
+      measures.add_view(sim::decoy_bearing_rad(world.state), decoy_in_view(world));
+      if (s.steps_done < frames) s.frames[s.steps_done].data = world.frame.image.data;
+      ++s.steps_done;
+      StepInfo info;
+      const int level = controller.decide(world.frame.image, info);  // steps 2 to 8
+      if (info.has_feedback) measures.add_feedback(info.r, info.tau);
+      if (info.has_prediction) measures.add_tss(info.tss);
+      act(world, level);  // step 9
+      ++step_in_trial;
+      if (options.after_step && options.after_step(s, step_in_trial)) return false;
+    } while (!world.state.leg_done);  // step 10
   }
-  if (const learn::Srn* net = controller->network()) result.network = *net;
+  s.trials.push_back(measures.finish(static_cast<int>(s.trials.size()) + 1));
+  if (options.on_trial) options.on_trial(static_cast<int>(s.trials.size()), s.config.run.trials);
+  return true;
+}
+
+RunResult run_experiment(const Config& config, const RunOptions& options) {
+  RunState s = start_run(config, options);
+  while (!run_finished(s)) run_trial(s, options);
+  RunResult result;
+  result.trials = std::move(s.trials);
+  result.frames = std::move(s.frames);
+  if (const learn::Srn* net = std::as_const(*s.controller).network()) result.network = *net;
   return result;
 }
 

@@ -1,15 +1,19 @@
 #pragma once
-// Trials and legs: who turns the developing robot, and the run of a whole experiment.
+// Trials and legs: who turns the developing robot, and the run of a whole experiment, one trial at a time
+// so that a run can stop at a trial boundary, be checkpointed and go on.
 
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "autotelic/core/bytes.hpp"
 #include "autotelic/core/image.hpp"
 #include "autotelic/learn/srn.hpp"
 #include "autotelic/run/config.hpp"
 #include "autotelic/run/measures.hpp"
+#include "autotelic/run/world.hpp"
 
 namespace autotelic::run {
 
@@ -32,21 +36,47 @@ class Controller {
   virtual int decide(const core::Image& s, StepInfo& info) = 0;
   /// The controller's network, if it has one.
   virtual const learn::Srn* network() const { return nullptr; }
+  virtual learn::Srn* network() { return nullptr; }
+  /// Appends what the controller carries from one trial to the next (a leg start forgets the rest).
+  virtual void save(core::ByteWriter& out) const = 0;
+  /// Restores what save() wrote; returns "" or what is wrong with the bytes.
+  virtual std::string restore(core::ByteReader& in) = 0;
 };
 
 /// The controller `config.run.controller` names, set up from the run's seed.
 std::unique_ptr<Controller> make_controller(const Config& config);
 
+/// A run in progress: everything needed to run its next trial.
+struct RunState {
+  Config config;
+  World world;
+  std::unique_ptr<Controller> controller;
+  std::vector<TrialRecord> trials;  ///< the trials done so far, in order
+  std::vector<core::Image> frames;  ///< the first `frames` camera images, filled as steps go
+  long long steps_done = 0;         ///< steps of the trials done
+};
+
 /// How to run, beyond the config.
 struct RunOptions {
   int frames = 0;  ///< keep the camera images of the first this many steps
   std::function<void(int trials_done, int trials_total)> on_trial;  ///< progress, called between trials
+  /// Called after every step when set (never in a normal run): returning true ends the trial there.
+  std::function<bool(const RunState& state, int step_in_trial)> after_step;
 };
+
+/// A run at its start: world laid out, controller made, no trial done.
+RunState start_run(const Config& config, const RunOptions& options);
+
+/// Runs the next trial (number trials.size() + 1). Returns false when after_step ended it early.
+bool run_trial(RunState& state, const RunOptions& options);
+
+/// True when every trial of the config is done.
+inline bool run_finished(const RunState& s) { return static_cast<int>(s.trials.size()) >= s.config.run.trials; }
 
 /// What a run produces.
 struct RunResult {
   std::vector<TrialRecord> trials;
-  std::vector<core::Image> frames;  ///< the first RunOptions::frames camera images
+  std::vector<core::Image> frames;    ///< the first RunOptions::frames camera images
   std::optional<learn::Srn> network;  ///< the trained network at the end (learner runs)
 };
 

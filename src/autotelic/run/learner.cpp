@@ -1,8 +1,10 @@
 #include "autotelic/run/learner.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/run/network_file.hpp"
 #include "autotelic/run/experiment.hpp"
 #include "autotelic/sim/motor.hpp"
 
@@ -28,6 +30,7 @@ Learner make_learner(const Config& config) {
   Learner l;
   l.params = config.learning;
   l.context_hidden_on_skip = config.learning.context_on_skip == "hidden";
+  l.learning_enabled = config.learning.enabled;
   l.crbp = config.crbp;
   core::Rng init(config.run.seed, core::Stream::kNetworkInit);
   l.net = learn::make_srn(config.network, init);
@@ -67,7 +70,7 @@ int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
 
   // C_(t-1) is this step's C until step 6 replaces it.
   std::swap(l.c_prev, l.c);
-  if (l.has_previous && fb.r != 0) {
+  if (l.has_previous && fb.r != 0 && l.learning_enabled) {
     // step 4: the motor target is M_(t-1) on reward, its complement on punishment
     learn::crbp_target(l.m_prev, fb.r, l.target);
     const float eta = fb.r > 0 ? l.params.eta_reward : l.params.eta_punish;
@@ -76,8 +79,9 @@ int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
     // step 6: prediction backprop on M_(t-1), S_(t-1), C_(t-1) toward S_t (Mout disabled); C_t = its hidden
     learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, s, l.params.eta_predict);
     copy(l.net.pred_hidden, l.c);
-  } else if (l.has_previous && l.context_hidden_on_skip) {
-    copy(l.net.pred_hidden, l.c);  // the step-8 pass of t-1 saw what step 6 would have
+  } else if (l.has_previous && (l.context_hidden_on_skip || !l.learning_enabled)) {
+    // The step-8 pass of t-1 saw what step 6 would have; without learning it is exactly step 6's pattern.
+    copy(l.net.pred_hidden, l.c);
   } else {
     copy(l.c_prev, l.c);  // C_t keeps C_(t-1) (or the leg's 0.5 reset)
   }
@@ -95,6 +99,43 @@ int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
   l.level_prev = level;
   l.has_previous = true;
   return level;
+}
+
+void save_learner(const Learner& l, core::ByteWriter& out) {
+  out.put_bytes(encode_network(l.net));
+  for (std::uint64_t w : l.motor.state()) out.put(w);
+}
+
+std::string restore_learner(Learner& l, core::ByteReader& in) {
+  std::string_view bytes;
+  if (!in.get_bytes(bytes, std::size_t{1} << 31)) return "truncated learner state";
+  learn::Srn loaded;
+  std::string error;
+  if (!decode_network(std::string(bytes), loaded, error)) return "network: " + error;
+  if (std::string e = adopt_network(l, loaded); !e.empty()) return e;
+  std::array<std::uint64_t, 4> rng{};
+  for (auto& w : rng) {
+    if (!in.get(w)) return "truncated motor stream state";
+  }
+  l.motor.set_state(rng);
+  return "";
+}
+
+std::string adopt_network(Learner& l, const learn::Srn& loaded) {
+  const learn::SrnParams& a = l.net.params;
+  const learn::SrnParams& b = loaded.params;
+  if (a.motor_in != b.motor_in || a.state != b.state || a.context != b.context || a.hidden != b.hidden ||
+      a.motor_out != b.motor_out || a.prediction != b.prediction) {
+    return "network sizes " + std::to_string(b.state) + "/" + std::to_string(b.hidden) + "/" +
+           std::to_string(b.prediction) + " (state/hidden/prediction) do not match the config's " +
+           std::to_string(a.state) + "/" + std::to_string(a.hidden) + "/" + std::to_string(a.prediction);
+  }
+  l.net.w = loaded.w;
+  l.net.dw = loaded.dw;
+  // Cached passes were made on the old weights.
+  l.net.motor_version = l.net.pred_version = ~std::uint64_t{0};
+  ++l.net.weight_version;
+  return "";
 }
 
 }  // namespace autotelic::run

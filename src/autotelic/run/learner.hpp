@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "autotelic/core/bytes.hpp"
 #include "autotelic/core/image.hpp"
 #include "autotelic/core/rng.hpp"
 #include "autotelic/learn/crbp.hpp"
@@ -19,6 +20,7 @@ struct StepInfo;
 struct Learner {
   LearningParams params;
   bool context_hidden_on_skip = false;  ///< learning.context_on_skip == "hidden"
+  bool learning_enabled = true;         ///< learning.enabled: false runs steps 4-6 never (evaluation)
   learn::CrbpParams crbp;
   learn::Srn net;
   std::unique_ptr<learn::Signal> signal;
@@ -44,5 +46,15 @@ void begin_leg_learner(Learner& learner);
 
 /// Steps 2 to 8 at time t, given S_t (step 1); returns the motor level of M_t for step 9.
 int learner_step(Learner& learner, const core::Image& s, StepInfo& info);
+
+/// Appends what the learner carries across a leg start: its network and the motor stream's state.
+void save_learner(const Learner& learner, core::ByteWriter& out);
+
+/// Restores what save_learner wrote into a learner made from the same config; "" or an error.
+std::string restore_learner(Learner& learner, core::ByteReader& in);
+
+/// Replaces the learner's weights (and momentum terms) by those of `loaded`, whose sizes must match;
+/// "" or an error naming the sizes.
+std::string adopt_network(Learner& learner, const learn::Srn& loaded);
 
 }  // namespace autotelic::run

@@ -7,49 +7,22 @@
 #include <fstream>
 #include <sstream>
 
+#include "autotelic/core/bytes.hpp"
 #include "autotelic/core/rng.hpp"
 
 namespace autotelic::run {
 namespace {
 
-static_assert(std::endian::native == std::endian::little, "network files are little-endian");
 constexpr char kMagic[8] = {'A', 'T', 'L', 'S', 'R', 'N', '\r', '\n'};
 constexpr std::uint32_t kSizeCount = 6;
 
-template <class T>
-void put(std::string& out, T v) {
-  char b[sizeof(T)];
-  std::memcpy(b, &v, sizeof(T));
-  out.append(b, sizeof(T));
-}
-
-void put_tensors(std::string& out, const learn::SrnTensors& t) {
+void put_tensors(core::ByteWriter& out, const learn::SrnTensors& t) {
   for (const std::vector<float>* v : {&t.w_min_h, &t.w_s_h, &t.w_c_h, &t.b_h, &t.w_h_mout, &t.b_mout, &t.w_h_p, &t.b_p}) {
-    out.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(float));
+    out.put_floats(*v);
   }
 }
 
-// A bounds-checked reader over the file's bytes.
-struct Reader {
-  const std::string& bytes;
-  std::size_t pos = 0;
-  template <class T>
-  bool get(T& v) {
-    if (bytes.size() - pos < sizeof(T)) return false;
-    std::memcpy(&v, bytes.data() + pos, sizeof(T));
-    pos += sizeof(T);
-    return true;
-  }
-  bool get_floats(std::vector<float>& v) {
-    const std::size_t n = v.size() * sizeof(float);
-    if (bytes.size() - pos < n) return false;
-    std::memcpy(v.data(), bytes.data() + pos, n);
-    pos += n;
-    return true;
-  }
-};
-
-bool get_tensors(Reader& r, learn::SrnTensors& t) {
+bool get_tensors(core::ByteReader& r, learn::SrnTensors& t) {
   for (std::vector<float>* v : {&t.w_min_h, &t.w_s_h, &t.w_c_h, &t.b_h, &t.w_h_mout, &t.b_mout, &t.w_h_p, &t.b_p}) {
     if (!r.get_floats(*v)) return false;
   }
@@ -60,17 +33,18 @@ bool get_tensors(Reader& r, learn::SrnTensors& t) {
 
 std::string encode_network(const learn::Srn& net) {
   const learn::SrnParams& p = net.params;
-  std::string out(kMagic, sizeof kMagic);
-  put<std::uint32_t>(out, kNetworkFormatVersion);
-  put<std::uint32_t>(out, kSizeCount);
-  for (int s : {p.motor_in, p.state, p.context, p.hidden, p.motor_out, p.prediction}) put<std::int32_t>(out, s);
-  put<float>(out, p.init_range);
-  put<float>(out, p.momentum);
-  put<float>(out, p.flat_spot);
+  core::ByteWriter out;
+  out.put_raw(std::string_view(kMagic, sizeof kMagic));
+  out.put<std::uint32_t>(kNetworkFormatVersion);
+  out.put<std::uint32_t>(kSizeCount);
+  for (int s : {p.motor_in, p.state, p.context, p.hidden, p.motor_out, p.prediction}) out.put<std::int32_t>(s);
+  out.put<float>(p.init_range);
+  out.put<float>(p.momentum);
+  out.put<float>(p.flat_spot);
   put_tensors(out, net.w);
   put_tensors(out, net.dw);
-  put<std::uint64_t>(out, core::fnv1a64(out));
-  return out;
+  out.put<std::uint64_t>(core::fnv1a64(out.bytes()));
+  return out.bytes();
 }
 
 bool decode_network(const std::string& bytes, learn::Srn& net, std::string& error) {
@@ -85,7 +59,7 @@ bool decode_network(const std::string& bytes, learn::Srn& net, std::string& erro
     error = "checksum mismatch: the file is truncated or corrupted";
     return false;
   }
-  Reader r{bytes, sizeof kMagic};
+  core::ByteReader r(bytes, sizeof kMagic);
   std::uint32_t version = 0, count = 0;
   r.get(version);
   r.get(count);
@@ -119,7 +93,7 @@ bool decode_network(const std::string& bytes, learn::Srn& net, std::string& erro
   // The payload's length must match the sizes exactly before anything is allocated from them.
   const std::size_t per_set = static_cast<std::size_t>(p.motor_in + p.state + p.context + 1) * p.hidden +
                               static_cast<std::size_t>(p.hidden + 1) * (p.motor_out + p.prediction);
-  if (bytes.size() - r.pos != 2 * per_set * sizeof(float) + sizeof(std::uint64_t)) {
+  if (r.remaining() != 2 * per_set * sizeof(float) + sizeof(std::uint64_t)) {
     error = "file length does not match the network sizes in its header";
     return false;
   }
