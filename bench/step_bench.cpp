@@ -5,6 +5,7 @@
 
 #include "autotelic/run/experiment.hpp"
 #include "autotelic/run/learner.hpp"
+#include "autotelic/run/network_file.hpp"
 #include "autotelic/run/world.hpp"
 #include "autotelic/sim/arena.hpp"
 
@@ -32,7 +33,8 @@ void full_step(benchmark::State& state, const char* signal) {
     }
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["learning_fraction"] = static_cast<double>(learned) / static_cast<double>(state.iterations());
+  state.counters["learning_fraction"] =
+      static_cast<double>(learned) / static_cast<double>(state.iterations());
 }
 
 void BM_FullStepInternal(benchmark::State& state) { full_step(state, "error-centroid"); }
@@ -53,3 +55,16 @@ void BM_Trial(benchmark::State& state) {
 BENCHMARK(BM_FullStepInternal);
 BENCHMARK(BM_FullStepExternal);
 BENCHMARK(BM_Trial)->Unit(benchmark::kMillisecond);
+
+namespace {
+
+// The numeric guard: one scan of every weight tensor, run after each trial (about 360 steps).
+void BM_NumericGuardPerTrial(benchmark::State& state) {
+  run::Config config;
+  run::Learner learner = run::make_learner(config);
+  for (auto _ : state) benchmark::DoNotOptimize(run::first_non_finite_tensor(learner.net));
+}
+
+}  // namespace
+
+BENCHMARK(BM_NumericGuardPerTrial);

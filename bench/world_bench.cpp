@@ -23,7 +23,8 @@ void run_world(benchmark::State& state, bool stationary) {
     sim::render(camera, {0.0, 0.0}, s.heading_rad, std::span(bodies, n), frame);
     benchmark::DoNotOptimize(frame.image.data.data());
     sim::step(arena, s, sim::motor_turn_rate_rad_s(level, arena.max_turn_deg_s));
-    if (s.leg_done) sim::start_leg(arena, s, s.leg == sim::Leg::kLeftward ? sim::Leg::kRightward : sim::Leg::kLeftward);
+    if (s.leg_done)
+      sim::start_leg(arena, s, s.leg == sim::Leg::kLeftward ? sim::Leg::kRightward : sim::Leg::kLeftward);
     level = (level + 1) % 9;
   }
   state.SetItemsProcessed(state.iterations());

@@ -81,7 +81,8 @@ TEST(Arena, ATrialTakesAboutThreeHundredFiftySteps) {
   ArenaParams p;
   ArenaState s = make_arena(p, 0.0);
   double min_r = 10, max_r = 0;
-  const int steps = run_leg(p, s, Leg::kLeftward, min_r, max_r) + run_leg(p, s, Leg::kRightward, min_r, max_r);
+  const int steps =
+      run_leg(p, s, Leg::kLeftward, min_r, max_r) + run_leg(p, s, Leg::kRightward, min_r, max_r);
   EXPECT_GT(steps, 320);
   EXPECT_LT(steps, 380);
 }

@@ -57,9 +57,9 @@ TEST(Cli, HelpDescribesEveryRunFlag) {
 
 TEST(Cli, BadConfigsExitTwoWithTheKeyAndLeaveNoFolder) {
   const std::pair<const char*, const char*> cases[] = {
-      {"unknown_key.toml", "world.wall_radus_m"},   {"wrong_type.toml", "run.trials"},
-      {"negative_radius.toml", "wall_radius_m"},    {"decoy_outside.toml", "decoy.path_radius_m"},
-      {"zero_steps.toml", "world.max_leg_steps"},   {"malformed.toml", "malformed.toml:3"},
+      {"unknown_key.toml", "world.wall_radus_m"}, {"wrong_type.toml", "run.trials"},
+      {"negative_radius.toml", "wall_radius_m"},  {"decoy_outside.toml", "decoy.path_radius_m"},
+      {"zero_steps.toml", "world.max_leg_steps"}, {"malformed.toml", "malformed.toml:3"},
   };
   for (const auto& [file, key] : cases) {
     const fs::path out = fresh_dir(file);

@@ -32,9 +32,7 @@ std::string error_about(const ConfigResult& r, const std::string& key) {
 
 }  // namespace
 
-TEST(Config, DefaultsAreValid) {
-  EXPECT_TRUE(autotelic::run::validate(Config{}).empty());
-}
+TEST(Config, DefaultsAreValid) { EXPECT_TRUE(autotelic::run::validate(Config{}).empty()); }
 
 TEST(Config, UnknownKeyNamesFileLineAndKey) {
   const std::string e = only_error(load_config(data("unknown_key.toml"), {}));
@@ -134,4 +132,11 @@ TEST(Config, ImageSizeSetsTheNetworkBanks) {
 TEST(Config, EveryErrorIsReportedNotJustTheFirst) {
   const ConfigResult r = load_config(data("tiny_handcoded.toml"), {"nope.a=1", "world.zzz=2"});
   EXPECT_EQ(r.errors.size(), 2u);
+}
+
+// Found by config_fuzz: an integer no double holds exactly used to throw out of the parser.
+TEST(Config, HugeIntegerForANumberIsAnOutOfRangeErrorNotACrash) {
+  const ConfigResult r = load_config(data("huge_integer.toml"), {});
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(contains(error_about(r, "decoy.path_radius_m"), "huge_integer.toml:2:"));
 }

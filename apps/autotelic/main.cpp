@@ -4,21 +4,37 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <csignal>
 #include <cstdio>
-#include <filesystem>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "autotelic/run/config.hpp"
 #include "autotelic/run/experiment.hpp"
+#include "autotelic/run/live.hpp"
+#include "autotelic/run/network_file.hpp"
 #include "autotelic/run/output.hpp"
+#include "autotelic/run/report.hpp"
+#include "autotelic/run/session.hpp"
 #include "autotelic/run/version.hpp"
 
 namespace {
 
-constexpr int kExitBadInput = 2;
+using autotelic::run::kExitBadInput;
+
+// Set by SIGINT / SIGTERM; runs checkpoint and stop at the next trial boundary.
+std::atomic<int> g_stop_signal{0};
+
+extern "C" void on_stop_signal(int signo) { g_stop_signal.store(signo); }
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 struct RunArgs {
   std::string config;
@@ -28,7 +44,20 @@ struct RunArgs {
   int jobs = 0;
   int trials = -1;
   std::string out;
-  int frames = 0;
+  int frames = -1;
+  bool force = false;
+  std::string resume;
+  std::string init_network;
+  bool live = false;
+};
+
+struct EvalArgs {
+  std::string network;
+  std::string config;
+  std::vector<std::string> sets;
+  long long seed = -1;
+  int trials = -1;
+  std::string out;
   bool force = false;
 };
 
@@ -40,131 +69,182 @@ int report(const std::vector<std::string>& errors) {
 void progress_bar(int done, int total) {
   constexpr int kWidth = 40;
   const int filled = total > 0 ? done * kWidth / total : kWidth;
-  std::fprintf(stderr, "\r[%.*s%*s] trial %d/%d", filled, "========================================",
-               kWidth - filled, "", done, total);
+  std::fprintf(stderr, "\r[%.*s%*s] %d/%d", filled,
+               "========================================", kWidth - filled, "", done, total);
   if (done == total) std::fputc('\n', stderr);
   std::fflush(stderr);
 }
 
-// "A-B" or "A": the seeds A..B. Returns false on a malformed range.
-bool parse_seeds(const std::string& text, std::vector<std::uint64_t>& seeds) {
-  const auto dash = text.find('-');
-  std::uint64_t lo = 0, hi = 0;
-  try {
-    std::size_t used = 0;
-    lo = std::stoull(text.substr(0, dash), &used);
-    if (used != text.substr(0, dash).size()) return false;
-    hi = lo;
-    if (dash != std::string::npos) {
-      const std::string rest = text.substr(dash + 1);
-      hi = std::stoull(rest, &used);
-      if (used != rest.size()) return false;
-    }
-  } catch (const std::exception&) {
-    return false;
-  }
-  constexpr std::uint64_t kMaxSeeds = 100000;
-  if (hi < lo || hi - lo >= kMaxSeeds || text.find_first_not_of("0123456789-") != std::string::npos) return false;
-  for (std::uint64_t s = lo; s <= hi; ++s) seeds.push_back(s);
-  return true;
+int finish(const autotelic::run::SessionResult& r, const std::string& done_message) {
+  if (!r.message.empty()) std::fprintf(stderr, "autotelic: %s\n", r.message.c_str());
+  if (r.exit_code == 0 && r.message.empty()) std::fprintf(stderr, "autotelic: %s\n", done_message.c_str());
+  return r.exit_code;
 }
 
-// Runs every seed into OUT/seed-K, `jobs` at a time. Each seed's folder depends on its seed alone.
-int run_seeds(const autotelic::run::Config& base, const std::vector<std::uint64_t>& seeds, int jobs,
-              const std::string& out, int frames) {
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) return report({out + ": cannot create: " + ec.message()});
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> failures{0};
-  std::mutex io;
-  std::size_t done = 0;
-  const bool tty = isatty(STDERR_FILENO);
-  auto worker = [&]() {
-    for (std::size_t i = next++; i < seeds.size(); i = next++) {
-      autotelic::run::Config c = base;
-      c.run.seed = seeds[i];
-      autotelic::run::RunOptions options;
-      options.frames = frames;
-      const auto result = autotelic::run::run_experiment(c, options);
-      const std::string dir = out + "/seed-" + std::to_string(seeds[i]);
-      const std::string e = autotelic::run::write_run_folder(dir, c, result);
-      std::lock_guard lock(io);
-      ++done;
-      if (!e.empty()) {
-        std::fprintf(stderr, "autotelic: %s\n", e.c_str());
-        ++failures;
-      } else if (tty) {
-        progress_bar(static_cast<int>(done), static_cast<int>(seeds.size()));
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  const int n = std::max(1, std::min<int>(jobs, static_cast<int>(seeds.size())));
-  for (int k = 0; k < n; ++k) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (failures > 0) return 1;
-  std::fprintf(stderr, "autotelic: wrote %zu seed folders in %s\n", seeds.size(), out.c_str());
+int default_jobs(int jobs) {
+  return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+autotelic::run::SessionOptions session_options() {
+  autotelic::run::SessionOptions o;
+  o.stop = &g_stop_signal;
+  if (isatty(STDERR_FILENO)) {
+    o.on_trial = progress_bar;
+    o.on_seed = [](std::uint64_t, int done, int total) { progress_bar(done, total); };
+  }
+  return o;
+}
+
+// One run with --live: the live view draws on stderr while it goes, in place of the progress bar.
+autotelic::run::SessionResult run_live(const std::string& out, const autotelic::run::Config& config) {
+  autotelic::run::LiveView view(stderr, config);
+  autotelic::run::SessionOptions o = session_options();
+  o.on_trial = nullptr;
+  o.on_step = [&view](const autotelic::run::StepView& step) { view.on_step(step); };
+  return autotelic::run::run_new(out, config, o);
+}
+
+// Writes the HTML report of run folders; bad input exits 2 and leaves no file behind.
+int report_command(const std::vector<std::string>& dirs, std::string out) {
+  if (out.empty()) out = dirs.size() == 1 ? dirs.front() + "/report.html" : "report.html";
+  const autotelic::run::ReportStatus status = autotelic::run::write_report(dirs, out);
+  if (!status.error.empty()) {
+    std::fprintf(stderr, "autotelic: %s\n", status.error.c_str());
+    return status.bad_input ? kExitBadInput : autotelic::run::kExitIo;
+  }
+  std::fprintf(stderr, "autotelic: wrote %s\n", out.c_str());
   return 0;
 }
 
 int run_command(const RunArgs& a) {
+  install_stop_handlers();
+  if (!a.resume.empty()) {
+    return finish(autotelic::run::resume(a.resume, default_jobs(a.jobs), session_options()),
+                  "finished " + a.resume);
+  }
+  if (a.config.empty() || a.out.empty())
+    return report({"run: CONFIG and --out are required (or --resume DIR)"});
   std::vector<std::string> sets = a.sets;
   if (a.seed >= 0) sets.push_back("run.seed=" + std::to_string(a.seed));
   if (a.trials >= 0) sets.push_back("run.trials=" + std::to_string(a.trials));
+  if (a.frames >= 0) sets.push_back("run.frames=" + std::to_string(a.frames));
+  if (!a.init_network.empty()) sets.push_back("run.init_network=\"" + a.init_network + "\"");
   autotelic::run::ConfigResult loaded = autotelic::run::load_config(a.config, sets);
   if (!loaded.ok()) return report(loaded.errors);
   std::vector<std::uint64_t> seeds;
-  if (!a.seeds.empty() && !parse_seeds(a.seeds, seeds)) {
+  if (!a.seeds.empty() && !autotelic::run::parse_seed_range(a.seeds, seeds)) {
     return report({"--seeds " + a.seeds + ": expected A-B with A <= B (or one seed A)"});
   }
   if (const std::string e = autotelic::run::check_out_dir(a.out, a.force); !e.empty()) return report({e});
   if (!seeds.empty()) {
-    const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    return run_seeds(loaded.config, seeds, jobs, a.out, a.frames);
+    return finish(
+        autotelic::run::run_seeds(a.out, loaded.config, seeds, default_jobs(a.jobs), session_options()),
+        "wrote " + std::to_string(seeds.size()) + " seed folders in " + a.out);
   }
+  return finish(a.live ? run_live(a.out, loaded.config)
+                       : autotelic::run::run_new(a.out, loaded.config, session_options()),
+                "wrote " + a.out + " (" + std::to_string(loaded.config.run.trials) + " trials)");
+}
 
-  autotelic::run::RunOptions options;
-  options.frames = a.frames;
-  if (isatty(STDERR_FILENO)) options.on_trial = progress_bar;
-  const autotelic::run::RunResult result = autotelic::run::run_experiment(loaded.config, options);
-  if (const std::string e = autotelic::run::write_run_folder(a.out, loaded.config, result); !e.empty()) {
-    std::fprintf(stderr, "autotelic: %s\n", e.c_str());
-    return 1;
+// Runs a saved network with learning off and prints its figures; --out also keeps the run folder.
+int eval_command(const EvalArgs& a) {
+  install_stop_handlers();
+  std::vector<std::string> sets = a.sets;
+  sets.push_back("run.controller=learner");
+  sets.push_back("learning.enabled=false");
+  sets.push_back("run.checkpoint_every=0");
+  sets.push_back("run.init_network=\"" + a.network + "\"");
+  if (a.seed >= 0) sets.push_back("run.seed=" + std::to_string(a.seed));
+  if (a.trials >= 0) sets.push_back("run.trials=" + std::to_string(a.trials));
+  autotelic::run::ConfigResult loaded = autotelic::run::load_config(a.config, sets);
+  if (!loaded.ok()) return report(loaded.errors);
+  autotelic::learn::Srn probe;
+  if (const std::string e = autotelic::run::load_network(a.network, probe); !e.empty()) return report({e});
+  if (a.out.empty()) {
+    autotelic::run::RunState s = autotelic::run::start_run(loaded.config, {});
+    if (const std::string e = s.controller->adopt_network(probe); !e.empty())
+      return report({a.network + ": " + e});
+    while (!autotelic::run::run_finished(s)) autotelic::run::run_trial(s, {});
+    std::fputs(autotelic::run::summary_json(loaded.config, s.trials).c_str(), stdout);
+    return 0;
   }
-  std::fprintf(stderr, "autotelic: wrote %s (%zu trials)\n", a.out.c_str(), result.trials.size());
-  return 0;
+  if (const std::string e = autotelic::run::check_out_dir(a.out, a.force); !e.empty()) return report({e});
+  const auto r = autotelic::run::run_new(a.out, loaded.config, session_options());
+  if (r.exit_code == 0) std::fputs(autotelic::run::summary_json(loaded.config, {}).c_str(), stdout);
+  return finish(r, "wrote " + a.out);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"autotelic: self-motivated, task-independent reinforcement learning for robots\n"
-               "(Meeden, Marshall & Blank 2004)"};
+  CLI::App app{
+      "autotelic: self-motivated, task-independent reinforcement learning for robots\n"
+      "(Meeden, Marshall & Blank 2004)"};
   app.set_version_flag("--version", std::string(autotelic::kVersion));
   app.require_subcommand(1);
 
   RunArgs run;
   CLI::App* run_cmd = app.add_subcommand("run", "Run an experiment and write its run folder");
-  run_cmd->add_option("config", run.config, "TOML config file (see configs/)")->required();
-  run_cmd->add_option("--set", run.sets, "Override a config key, e.g. --set world.wall_radius_m=2.5 (repeatable)")
+  run_cmd->add_option("config", run.config, "TOML config file (see configs/)");
+  run_cmd
+      ->add_option("--set", run.sets,
+                   "Override a config key, e.g. --set world.wall_radius_m=2.5 (repeatable)")
       ->take_all();
   CLI::Option* seed_opt = run_cmd->add_option("--seed", run.seed, "Run seed (same as --set run.seed=N)")
                               ->check(CLI::NonNegativeNumber);
-  CLI::Option* seeds_opt = run_cmd->add_option(
-      "--seeds", run.seeds, "Run seeds A..B (\"A-B\"), each into OUT/seed-K; bytes per seed as with --seed K");
-  run_cmd->add_option("--jobs", run.jobs, "With --seeds: run this many seeds at once (default: the number of cores)")
+  CLI::Option* seeds_opt =
+      run_cmd->add_option("--seeds", run.seeds,
+                          "Run seeds A..B (\"A-B\"), each into OUT/seed-K; bytes per seed as with --seed K");
+  run_cmd
+      ->add_option("--jobs", run.jobs,
+                   "With --seeds: run this many seeds at once (default: the number of cores)")
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--trials", run.trials, "Number of trials (same as --set run.trials=N)")
       ->check(CLI::PositiveNumber);
-  run_cmd->add_option("--out", run.out, "Run folder to write: config.toml, trials.csv, summary.json, frames/")
-      ->required();
-  run_cmd->add_option("--frames", run.frames, "Also write the camera images of the first N steps to OUT/frames/")
+  run_cmd->add_option("--out", run.out,
+                      "Run folder to write: config.toml, trials.csv, summary.json, network.bin, frames/");
+  run_cmd
+      ->add_option(
+          "--frames", run.frames,
+          "Also write the camera images of the first N steps to OUT/frames/ (same as --set run.frames=N)")
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--force", run.force, "Replace OUT if it exists and is not empty");
+  CLI::Option* resume_opt = run_cmd->add_option("--resume", run.resume,
+                                                "Continue the run (or every unfinished seed) in DIR from its "
+                                                "last checkpoint; a finished run is left alone");
+  run_cmd->add_option("--init-network", run.init_network,
+                      "Start the learner from a saved network.bin (same as --set run.init_network=FILE)");
   seeds_opt->excludes(seed_opt);
+  resume_opt->excludes(seed_opt)->excludes(seeds_opt);
+  run_cmd
+      ->add_flag("--live", run.live,
+                 "Show the camera image, the error map, the trial, the score, r and tau in the "
+                 "terminal while the run goes (one run, not with --seeds or --resume)")
+      ->excludes(seeds_opt)
+      ->excludes(resume_opt);
+
+  EvalArgs eval;
+  CLI::App* eval_cmd =
+      app.add_subcommand("eval", "Run a saved network with learning off and print its figures");
+  eval_cmd->add_option("network", eval.network, "A network.bin from a run folder")->required();
+  eval_cmd->add_option("config", eval.config, "TOML config file of the world to evaluate in")->required();
+  eval_cmd->add_option("--set", eval.sets, "Override a config key (repeatable)")->take_all();
+  eval_cmd->add_option("--seed", eval.seed, "Run seed")->check(CLI::NonNegativeNumber);
+  eval_cmd->add_option("--trials", eval.trials, "Number of trials")->check(CLI::PositiveNumber);
+  eval_cmd->add_option("--out", eval.out, "Also write a run folder");
+  eval_cmd->add_flag("--force", eval.force, "Replace OUT if it exists and is not empty");
 
   CLI::App* keys_cmd = app.add_subcommand("keys", "List every config key with its type, default and meaning");
+
+  std::vector<std::string> report_dirs;
+  std::string report_out;
+  CLI::App* report_cmd = app.add_subcommand(
+      "report", "Write one self-contained HTML report of run folders, with the paper's figures");
+  report_cmd->add_option("run_dirs", report_dirs, "Run folders, or folders of seed-K/ run folders")
+      ->required();
+  report_cmd->add_option(
+      "--out", report_out,
+      "HTML file to write (default: RUN_DIR/report.html for one folder, else ./report.html)");
 
   try {
     app.parse(argc, argv);
@@ -173,6 +253,8 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitBadInput;
   }
   if (*run_cmd) return run_command(run);
+  if (*eval_cmd) return eval_command(eval);
+  if (*report_cmd) return report_command(report_dirs, report_out);
   if (*keys_cmd) {
     std::fputs(autotelic::run::describe_keys().c_str(), stdout);
     return 0;

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace autotelic::core {
@@ -17,6 +18,20 @@ static_assert(std::endian::native == std::endian::little, "autotelic's files are
 /// Appends values to a byte string.
 class ByteWriter {
  public:
+  ByteWriter() = default;
+  /// Writes into `reuse`, emptied first: its capacity is kept, so a writer made again and again on the same
+  /// buffer does not allocate (large fresh allocations cost page faults).
+  explicit ByteWriter(std::string&& reuse) : out_(std::move(reuse)) { out_.clear(); }
+  /// Starts a block: a u64 length, filled in by end_block(start) once the block's bytes are appended.
+  std::size_t begin_block() {
+    put<std::uint64_t>(0);
+    return out_.size();
+  }
+  void end_block(std::size_t start) {
+    const std::uint64_t n = out_.size() - start;
+    std::memcpy(out_.data() + start - sizeof n, &n, sizeof n);
+  }
+  std::size_t size() const { return out_.size(); }
   template <class T>
   void put(T v) {
     static_assert(std::is_trivially_copyable_v<T>);

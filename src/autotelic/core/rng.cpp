@@ -1,5 +1,7 @@
 #include "autotelic/core/rng.hpp"
 
+#include <algorithm>
+
 namespace autotelic::core {
 namespace {
 
@@ -47,6 +49,32 @@ std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h) {
     h *= 0x100000001b3ULL;
   }
   return h;
+}
+
+std::uint64_t checksum64(std::string_view bytes) {
+  constexpr std::uint64_t kMul = 0xff51afd7ed558ccdULL;
+  const auto mix = [](std::uint64_t h, std::uint64_t w) {
+    h = (h ^ w) * kMul;
+    return h ^ (h >> 32);
+  };
+  const auto word = [&](std::size_t at, std::size_t n) {
+    std::uint64_t w = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      w |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + k])) << (8 * k);
+    return w;
+  };
+  std::uint64_t lane[4] = {0x9e3779b97f4a7c15ULL, 0xbf58476d1ce4e5b9ULL, 0x94d049bb133111ebULL,
+                           0xd6e8feb86659fd93ULL ^ bytes.size()};
+  std::size_t i = 0;
+  for (; i + 32 <= bytes.size(); i += 32) {
+    for (int l = 0; l < 4; ++l) lane[l] = mix(lane[l], word(i + 8 * l, 8));
+  }
+  for (int l = 0; i < bytes.size(); ++l, i += 8)
+    lane[l] = mix(lane[l], word(i, std::min<std::size_t>(8, bytes.size() - i)));
+  std::uint64_t h = mix(mix(lane[0], lane[1]), mix(lane[2], lane[3]));
+  h ^= h >> 29;
+  h *= 0xc4ceb9fe1a85ec53ULL;
+  return h ^ (h >> 32);
 }
 
 }  // namespace autotelic::core

@@ -41,7 +41,12 @@ class Rng {
   std::array<std::uint64_t, 4> s_{};
 };
 
-/// 64-bit FNV-1a over bytes: used for golden hashes of runs and for file checksums.
+/// 64-bit FNV-1a over bytes: golden hashes of runs, config hashes, streamed checksums (it can be continued
+/// from a previous value).
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h = 0xcbf29ce484222325ULL);
+
+/// A fast 64-bit checksum of large files (saved networks, checkpoints): four multiply-xorshift lanes over
+/// 8-byte little-endian words, about ten times faster than fnv1a64. Not cryptographic.
+std::uint64_t checksum64(std::string_view bytes);
 
 }  // namespace autotelic::core

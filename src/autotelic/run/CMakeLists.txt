@@ -1,6 +1,7 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/autotelic/run/version.hpp @ONLY)
 
-add_library(autotelic_run config.cpp experiment.cpp learner.cpp network_file.cpp output.cpp tracker.cpp world.cpp)
+add_library(autotelic_run config.cpp experiment.cpp checkpoint.cpp learner.cpp live.cpp network_file.cpp output.cpp
+            recording.cpp report.cpp session.cpp svg.cpp tracker.cpp world.cpp)
 add_library(autotelic::run ALIAS autotelic_run)
 target_include_directories(autotelic_run PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_include_directories(autotelic_run SYSTEM PRIVATE ${STB_INCLUDE_DIR})

@@ -1,13 +1,18 @@
 #include "autotelic/run/config.hpp"
 
+#include <toml++/toml.h>
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
 #include <string_view>
-#include <toml++/toml.h>
 #include <utility>
+
+#include "autotelic/run/recording.hpp"
 
 namespace autotelic::run {
 namespace {
@@ -15,29 +20,42 @@ namespace {
 // Every key of a Config, once. V has `key(name, field, doc)` for each field type.
 template <class V>
 void visit_keys(Config& c, V& v) {
-  v.key("run.seed", c.run.seed, "the run's seed: every random stream (weights, motor sampling, world) derives from it");
+  v.key("run.seed", c.run.seed,
+        "the run's seed: every random stream (weights, motor sampling, world) derives from it");
   v.key("run.trials", c.run.trials, "trials to run; a trial is both legs of the decoy's journey");
   v.key("run.controller", c.run.controller, "who turns the developing robot: \"learner\" or \"handcoded\"");
-  v.key("run.random_heading", c.run.random_heading, "first heading uniform in [0, 360) degrees from the seed");
-  v.key("run.initial_heading_deg", c.run.initial_heading_deg, "first heading when random_heading is false, degrees");
-  v.key("run.init_network", c.run.init_network, "a saved network.bin to start the learner from (\"\" for fresh weights)");
-  v.key("run.checkpoint_every", c.run.checkpoint_every, "checkpoint every this many trials (0: only on SIGINT/SIGTERM)");
-  v.key("run.frames", c.run.frames, "write the camera images of the first this many steps to frames/ (--frames)");
+  v.key("run.random_heading", c.run.random_heading,
+        "first heading uniform in [0, 360) degrees from the seed");
+  v.key("run.initial_heading_deg", c.run.initial_heading_deg,
+        "first heading when random_heading is false, degrees");
+  v.key("run.init_network", c.run.init_network,
+        "a saved network.bin to start the learner from (\"\" for fresh weights)");
+  v.key("run.checkpoint_every", c.run.checkpoint_every,
+        "checkpoint every this many trials (0: only on SIGINT/SIGTERM)");
+  v.key("run.frames", c.run.frames,
+        "write the camera images of the first this many steps to frames/ (--frames)");
 
   v.key("world.wall_radius_m", c.world.wall_radius_m, "radius of the circular wall, m");
   v.key("world.dt_s", c.world.dt_s, "length of one step, s");
-  v.key("world.max_turn_deg_s", c.world.max_turn_deg_s, "fastest rotation of a robot, deg/s (motor level 0 or 8)");
-  v.key("world.robot_length_m", c.world.robot_length_m, "robot box length along its heading, m (Pioneer 2DX)");
+  v.key("world.max_turn_deg_s", c.world.max_turn_deg_s,
+        "fastest rotation of a robot, deg/s (motor level 0 or 8)");
+  v.key("world.robot_length_m", c.world.robot_length_m,
+        "robot box length along its heading, m (Pioneer 2DX)");
   v.key("world.robot_width_m", c.world.robot_width_m, "robot box width, m");
-  v.key("world.max_leg_steps", c.world.max_leg_steps, "a leg that has not reached due south ends after this many steps");
+  v.key("world.max_leg_steps", c.world.max_leg_steps,
+        "a leg that has not reached due south ends after this many steps");
 
-  v.key("decoy.path_radius_m", c.world.decoy.path_radius_m, "distance from the centre the moving decoy keeps, m");
+  v.key("decoy.path_radius_m", c.world.decoy.path_radius_m,
+        "distance from the centre the moving decoy keeps, m");
   v.key("decoy.speed_mps", c.world.decoy.speed_mps, "moving decoy's forward speed, m/s");
   v.key("decoy.gray", c.world.decoy.gray, "moving decoy's gray level in the camera image, (0, 1]");
   v.key("decoy.sensor_range_m", c.world.decoy.sensor_range_m, "range of the decoy's wall sensors, m");
-  v.key("decoy.follow_gain", c.world.decoy.follow_gain, "wall following: turn per m of distance error, rad/s/m");
-  v.key("decoy.follow_damping", c.world.decoy.follow_damping, "wall following: turn per m/s of distance change");
-  v.key("decoy.avoid_distance_m", c.world.decoy.avoid_distance_m, "obstacle ahead closer than this: turn away, m");
+  v.key("decoy.follow_gain", c.world.decoy.follow_gain,
+        "wall following: turn per m of distance error, rad/s/m");
+  v.key("decoy.follow_damping", c.world.decoy.follow_damping,
+        "wall following: turn per m/s of distance change");
+  v.key("decoy.avoid_distance_m", c.world.decoy.avoid_distance_m,
+        "obstacle ahead closer than this: turn away, m");
 
   v.key("stationary_decoy.enabled", c.world.stationary.enabled, "put the stationary decoy in the arena");
   v.key("stationary_decoy.x_m", c.world.stationary.x_m, "its centre, m east of the arena centre");
@@ -54,10 +72,12 @@ void visit_keys(Config& c, V& v) {
   v.key("camera.height", c.camera.height, "gray image rows");
 
   v.key("tracker.gain", c.tracker.gain, "hand-coded tracker: motor levels per cell of centroid offset");
-  v.key("tracker.search_levels", c.tracker.search_levels, "hand-coded tracker: levels from stop when searching");
+  v.key("tracker.search_levels", c.tracker.search_levels,
+        "hand-coded tracker: levels from stop when searching");
 
   v.key("network.hidden", c.network.hidden, "hidden units (the context bank has as many)");
-  v.key("network.init_range", c.network.init_range, "weights and biases start uniform in [-init_range, init_range]");
+  v.key("network.init_range", c.network.init_range,
+        "weights and biases start uniform in [-init_range, init_range]");
   v.key("network.momentum", c.network.momentum, "momentum of every weight update (conx's default is 0.9)");
   v.key("network.flat_spot", c.network.flat_spot, "conx's sigmoid-prime offset added to a(1 - a)");
 
@@ -67,17 +87,26 @@ void visit_keys(Config& c, V& v) {
   v.key("learning.eta_predict", c.learning.eta_predict, "step 6 learning rate (prediction)");
   v.key("learning.context_on_skip", c.learning.context_on_skip,
         "C_t when r = 0 skips learning: \"keep\" C_(t-1), or \"hidden\" of the step-8 pass of t-1");
-  v.key("learning.enabled", c.learning.enabled, "false: the learner never learns (steps 4-6 skipped), as in `autotelic eval`");
+  v.key("learning.enabled", c.learning.enabled,
+        "false: the learner never learns (steps 4-6 skipped), as in `autotelic eval`");
   v.key("learning.alpha_max", c.crbp.alpha_max, "CRBP steepness: alpha = alpha_max (1 - tau / 100)");
 
   v.key("signal.error_threshold", c.signal.error_threshold, "a cell counts when S_t - P_(t-1) exceeds this");
-  v.key("signal.stay_put_cells", c.signal.stay_put_cells, "centroid moved less than this: it stayed put (cells)");
-  v.key("signal.centred_cells", c.signal.centred_cells, "centroid within this of the centre: centred (cells)");
+  v.key("signal.stay_put_cells", c.signal.stay_put_cells,
+        "centroid moved less than this: it stayed put (cells)");
+  v.key("signal.centred_cells", c.signal.centred_cells,
+        "centroid within this of the centre: centred (cells)");
+
+  v.key("record.trials", c.record.trials,
+        "trials whose every step goes to recording.bin: first, mid, last, N or A-B, comma separated (\"\": "
+        "none)");
 }
 
 // Sizes that follow from other keys rather than being keys themselves.
 void derive(Config& c) {
-  c.network.state = c.network.prediction = c.camera.width * c.camera.height;
+  // In 64 bits: the sizes are validated after this, and an absurd width x height must not overflow first.
+  const long long cells = static_cast<long long>(c.camera.width) * c.camera.height;
+  c.network.state = c.network.prediction = static_cast<int>(std::clamp<long long>(cells, 0, 1 << 30));
   c.network.context = c.network.hidden;
   c.signal.width = c.camera.width;
   c.signal.height = c.camera.height;
@@ -87,20 +116,28 @@ void derive(Config& c) {
 
 std::string_view type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    default: return "a date or time";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    default:
+      return "a date or time";
   }
 }
 
 // Assigns a TOML value to a field of the matching type; returns an error text or "".
 std::string assign(const toml::node& n, double& out) {
   if (!n.is_number()) return "expected a number, got " + std::string(type_name(n));
-  out = n.value<double>().value();
+  // toml++'s value<double>() refuses integers a double cannot hold exactly (found by config_fuzz).
+  out = n.is_integer() ? static_cast<double>(n.as_integer()->get()) : n.as_floating_point()->get();
   return std::isfinite(out) ? "" : "expected a finite number";
 }
 std::string assign(const toml::node& n, float& out) {
@@ -112,7 +149,8 @@ std::string assign(const toml::node& n, float& out) {
 std::string assign(const toml::node& n, int& out) {
   if (!n.is_integer()) return "expected an integer, got " + std::string(type_name(n));
   const std::int64_t v = n.as_integer()->get();
-  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) return "integer out of range";
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    return "integer out of range";
   out = static_cast<int>(v);
   return "";
 }
@@ -131,6 +169,32 @@ std::string assign(const toml::node& n, bool& out) {
 std::string assign(const toml::node& n, std::string& out) {
   if (!n.is_string()) return "expected a string, got " + std::string(type_name(n));
   out = n.as_string()->get();
+  return "";
+}
+// A trial list: "first,44,last", 44, or ["first", 44, "last"], kept as its comma separated text.
+std::string assign(const toml::node& n, TrialSpec& out) {
+  auto item = [](const toml::node& v, std::string& text) {
+    if (v.is_string()) {
+      text = v.as_string()->get();
+    } else if (v.is_integer()) {
+      text = std::to_string(v.as_integer()->get());
+    } else {
+      return false;
+    }
+    return true;
+  };
+  std::string text;
+  if (const toml::array* a = n.as_array()) {
+    for (const toml::node& v : *a) {
+      std::string one;
+      if (!item(v, one)) return "expected trials as strings or integers, got " + std::string(type_name(v));
+      text += (text.empty() ? "" : ",") + one;
+    }
+  } else if (!item(n, text)) {
+    return "expected a string such as \"first,44,last\", an integer or an array, got " +
+           std::string(type_name(n));
+  }
+  out.text = std::move(text);
   return "";
 }
 
@@ -173,6 +237,7 @@ std::string format_value(const std::string& v) {
   }
   return s + "\"";
 }
+std::string format_value(const TrialSpec& v) { return format_value(v.text); }
 
 std::string_view type_label(double) { return "number"; }
 std::string_view type_label(float) { return "number"; }
@@ -180,6 +245,7 @@ std::string_view type_label(int) { return "integer"; }
 std::string_view type_label(std::uint64_t) { return "integer"; }
 std::string_view type_label(bool) { return "boolean"; }
 std::string_view type_label(const std::string&) { return "string"; }
+std::string_view type_label(const TrialSpec&) { return "trials"; }
 
 struct TomlWriter {
   std::ostringstream out;
@@ -207,7 +273,9 @@ struct Describer {
 struct KeyLister {
   std::vector<std::string> names;
   template <class T>
-  void key(std::string_view name, T&, std::string_view) { names.emplace_back(name); }
+  void key(std::string_view name, T&, std::string_view) {
+    names.emplace_back(name);
+  }
 };
 
 bool is_table_name(std::string_view t) {
@@ -224,8 +292,8 @@ bool is_table_name(std::string_view t) {
 using Origins = std::map<std::string, std::string>;
 
 // Applies one value; records its origin or an error.
-void apply(Config& c, const std::string& key, const toml::node& node, const std::string& where, Origins& origins,
-           std::vector<std::string>& errors) {
+void apply(Config& c, const std::string& key, const toml::node& node, const std::string& where,
+           Origins& origins, std::vector<std::string>& errors) {
   Setter s{key, &node, false, {}};
   visit_keys(c, s);
   if (!s.found) {
@@ -291,12 +359,15 @@ Problems check(const Config& c) {
   auto need = [&](bool ok, const char* key, const std::string& msg) {
     if (!ok) p.emplace_back(key, msg);
   };
-  auto positive = [&](double v, const char* key) { need(v > 0.0, key, "must be > 0 (got " + format_value(v) + ")"); };
+  auto positive = [&](double v, const char* key) {
+    need(v > 0.0, key, "must be > 0 (got " + format_value(v) + ")");
+  };
   auto gray = [&](float v, const char* key) {
     need(v > 0.0f && v <= 1.0f, key, "must be in (0, 1] (got " + format_value(v) + ")");
   };
   const auto& w = c.world;
-  need(c.run.trials >= 1, "run.trials", "must be >= 1 (got " + std::to_string(c.run.trials) + ")");
+  need(c.run.trials >= 1 && c.run.trials <= 100000000, "run.trials",
+       "must be in 1..100000000 (got " + std::to_string(c.run.trials) + ")");
   need(c.run.checkpoint_every >= 0, "run.checkpoint_every", "must be >= 0");
   need(c.run.frames >= 0 && c.run.frames <= 1000000, "run.frames", "must be in 0..1000000");
   need(c.run.init_network.empty() || c.run.controller == "learner", "run.init_network",
@@ -308,7 +379,8 @@ Problems check(const Config& c) {
   positive(w.max_turn_deg_s, "world.max_turn_deg_s");
   positive(w.robot_length_m, "world.robot_length_m");
   positive(w.robot_width_m, "world.robot_width_m");
-  need(w.max_leg_steps >= 1, "world.max_leg_steps", "must be >= 1 (got " + std::to_string(w.max_leg_steps) + ")");
+  need(w.max_leg_steps >= 1 && w.max_leg_steps <= 1000000, "world.max_leg_steps",
+       "must be in 1..1000000 (got " + std::to_string(w.max_leg_steps) + ")");
   const double half_diag = 0.5 * std::hypot(w.robot_length_m, w.robot_width_m);
   positive(w.decoy.path_radius_m, "decoy.path_radius_m");
   need(w.decoy.path_radius_m + half_diag < w.wall_radius_m && w.decoy.path_radius_m > 2 * half_diag,
@@ -325,23 +397,28 @@ Problems check(const Config& c) {
   if (w.stationary.enabled) {
     const double r = std::hypot(w.stationary.x_m, w.stationary.y_m);
     need(r + half_diag < w.wall_radius_m && r > 2 * half_diag, "stationary_decoy.x_m",
-         "the stationary decoy at (" + format_value(w.stationary.x_m) + ", " + format_value(w.stationary.y_m) +
+         "the stationary decoy at (" + format_value(w.stationary.x_m) + ", " +
+             format_value(w.stationary.y_m) +
              ") m must lie inside the wall and clear of the developing robot");
   }
   gray(w.stationary.gray, "stationary_decoy.gray");
   const auto& cam = c.camera;
-  need(cam.fov_deg > 0 && cam.fov_deg < 180, "camera.fov_deg", "must be in (0, 180) (got " + format_value(cam.fov_deg) + ")");
-  need(cam.width >= 1, "camera.width", "must be >= 1");
-  need(cam.height >= 1, "camera.height", "must be >= 1");
-  need(cam.rays >= 1 && cam.width >= 1 && cam.rays % cam.width == 0, "camera.rays",
-       "must be a positive multiple of camera.width (got " + std::to_string(cam.rays) + ")");
-  need(cam.blob_rows >= 1 && cam.height >= 1 && cam.blob_rows % cam.height == 0, "camera.blob_rows",
-       "must be a positive multiple of camera.height (got " + std::to_string(cam.blob_rows) + ")");
+  need(cam.fov_deg > 0 && cam.fov_deg < 180, "camera.fov_deg",
+       "must be in (0, 180) (got " + format_value(cam.fov_deg) + ")");
+  need(cam.width >= 1 && cam.width <= 1024, "camera.width", "must be in 1..1024");
+  need(cam.height >= 1 && cam.height <= 1024, "camera.height", "must be in 1..1024");
+  need(cam.rays >= 1 && cam.rays <= 16384 && cam.width >= 1 && cam.rays % cam.width == 0, "camera.rays",
+       "must be a positive multiple of camera.width, at most 16384 (got " + std::to_string(cam.rays) + ")");
+  need(cam.blob_rows >= 1 && cam.blob_rows <= 16384 && cam.height >= 1 && cam.blob_rows % cam.height == 0,
+       "camera.blob_rows",
+       "must be a positive multiple of camera.height, at most 16384 (got " + std::to_string(cam.blob_rows) +
+           ")");
   positive(cam.robot_height_m, "camera.robot_height_m");
   positive(cam.deg_per_row, "camera.deg_per_row");
   need(c.tracker.gain > 0, "tracker.gain", "must be > 0");
-  need(c.tracker.search_levels >= 0 && c.tracker.search_levels <= 4, "tracker.search_levels", "must be in 0..4");
-  need(c.network.hidden >= 1, "network.hidden", "must be >= 1");
+  need(c.tracker.search_levels >= 0 && c.tracker.search_levels <= 4, "tracker.search_levels",
+       "must be in 0..4");
+  need(c.network.hidden >= 1 && c.network.hidden <= 4096, "network.hidden", "must be in 1..4096");
   need(c.network.init_range >= 0, "network.init_range", "must be >= 0");
   need(c.network.momentum >= 0 && c.network.momentum < 1, "network.momentum", "must be in [0, 1)");
   need(c.network.flat_spot >= 0, "network.flat_spot", "must be >= 0");
@@ -350,12 +427,16 @@ Problems check(const Config& c) {
   need(c.learning.eta_reward >= 0, "learning.eta_reward", "must be >= 0");
   need(c.learning.eta_punish >= 0, "learning.eta_punish", "must be >= 0");
   need(c.learning.eta_predict >= 0, "learning.eta_predict", "must be >= 0");
-  need(c.learning.context_on_skip == "keep" || c.learning.context_on_skip == "hidden", "learning.context_on_skip",
+  need(c.learning.context_on_skip == "keep" || c.learning.context_on_skip == "hidden",
+       "learning.context_on_skip",
        "must be \"keep\" or \"hidden\" (got \"" + c.learning.context_on_skip + "\")");
   need(c.crbp.alpha_max >= 0, "learning.alpha_max", "must be >= 0");
   need(c.signal.error_threshold >= 0, "signal.error_threshold", "must be >= 0");
   need(c.signal.stay_put_cells >= 0, "signal.stay_put_cells", "must be >= 0");
   need(c.signal.centred_cells >= 0, "signal.centred_cells", "must be >= 0");
+  std::vector<int> recorded;
+  const std::string record_error = parse_recorded_trials(c.record.trials.text, c.run.trials, recorded);
+  need(record_error.empty() || c.run.trials < 1, "record.trials", record_error);
   return p;
 }
 
@@ -373,12 +454,21 @@ ConfigResult finish(Config c, const Origins& origins, std::vector<std::string> e
 }  // namespace
 
 ConfigResult load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {Config{}, {path + ": cannot read the config"}};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_config_text(text.str(), path, overrides);
+}
+
+ConfigResult load_config_text(std::string_view text, const std::string& path,
+                              const std::vector<std::string>& overrides) {
   Config c;
   Origins origins;
   std::vector<std::string> errors;
   toml::table parsed;
   try {
-    parsed = toml::parse_file(path);
+    parsed = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     const std::string desc(e.description());
     if (!e.source().begin) {

@@ -17,20 +17,20 @@ namespace autotelic::run {
 
 /// What a run does, beyond the world and the learner.
 struct RunParams {
-  std::uint64_t seed = 1;            ///< the run's one seed; every random stream derives from it
-  int trials = 10;                   ///< trials to run (a trial is both legs)
-  std::string controller = "learner";///< "learner" (the paper's developing robot) or "handcoded"
-  bool random_heading = true;        ///< developing robot's first heading uniform in [0, 360) from the seed
-  double initial_heading_deg = 0.0;  ///< its first heading when random_heading is false
-  std::string init_network;          ///< a saved network.bin to start from ("" for fresh weights)
-  int checkpoint_every = 100;        ///< write a checkpoint every this many trials (0: only on SIGINT/SIGTERM)
-  int frames = 0;                    ///< write the camera images of the first this many steps (--frames)
+  std::uint64_t seed = 1;              ///< the run's one seed; every random stream derives from it
+  int trials = 10;                     ///< trials to run (a trial is both legs)
+  std::string controller = "learner";  ///< "learner" (the paper's developing robot) or "handcoded"
+  bool random_heading = true;          ///< developing robot's first heading uniform in [0, 360) from the seed
+  double initial_heading_deg = 0.0;    ///< its first heading when random_heading is false
+  std::string init_network;            ///< a saved network.bin to start from ("" for fresh weights)
+  int checkpoint_every = 100;  ///< write a checkpoint every this many trials (0: only on SIGINT/SIGTERM)
+  int frames = 0;              ///< write the camera images of the first this many steps (--frames)
 };
 
 /// The hand-coded tracker the paper compares against.
 struct TrackerParams {
-  double gain = 1.0;       ///< motor levels per cell of centroid offset from the image centre
-  int search_levels = 4;   ///< levels from stop used to turn toward where the decoy was last seen
+  double gain = 1.0;      ///< motor levels per cell of centroid offset from the image centre
+  int search_levels = 4;  ///< levels from stop used to turn toward where the decoy was last seen
 };
 
 /// How the learning loop uses the network and the signal.
@@ -44,6 +44,18 @@ struct LearningParams {
   bool enabled = true;                    ///< false: never learn (steps 4-6 skipped; `autotelic eval`)
 };
 
+/// Trials named as text: "first,mid,last", "1,44,2000", "40-48" (parsed by run/recording.hpp). In TOML a
+/// string, an integer or an array of both.
+struct TrialSpec {
+  std::string text;
+  bool operator==(const TrialSpec&) const = default;
+};
+
+/// Which trials keep every step for the report's figures (run/recording.hpp).
+struct RecordParams {
+  TrialSpec trials{"first,mid,last"};  ///< first, mid, last, N or A-B, comma separated; "" records none
+};
+
 /// Everything a run needs.
 struct Config {
   RunParams run;
@@ -54,6 +66,7 @@ struct Config {
   learn::CrbpParams crbp;
   learn::SignalParams signal;
   LearningParams learning;
+  RecordParams record;
 };
 
 /// The outcome of reading a config: the config and the errors found (empty when fine).
@@ -65,6 +78,10 @@ struct ConfigResult {
 
 /// Reads `path` (TOML), then applies `overrides` ("key=value", in order) and validates.
 ConfigResult load_config(const std::string& path, const std::vector<std::string>& overrides);
+
+/// Parses `text` as if read from a file named `source_name` (for messages), then as load_config.
+ConfigResult load_config_text(std::string_view text, const std::string& source_name,
+                              const std::vector<std::string>& overrides);
 
 /// Applies overrides to a default Config and validates (no file).
 ConfigResult config_from_overrides(const std::vector<std::string>& overrides);

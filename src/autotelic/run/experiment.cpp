@@ -35,7 +35,11 @@ class LearnerController final : public Controller {
   void begin_leg() override { begin_leg_learner(learner_); }
   int decide(const core::Image& s, StepInfo& info) override { return learner_step(learner_, s, info); }
   const learn::Srn* network() const override { return &learner_.net; }
-  learn::Srn* network() override { return &learner_.net; }
+  std::span<const float> prediction() const override { return learner_.p_prev; }
+  std::span<const float> error_map() const override { return learner_.error_map; }
+  std::string adopt_network(const learn::Srn& loaded) override {
+    return run::adopt_network(learner_, loaded);
+  }
   void save(core::ByteWriter& out) const override { save_learner(learner_, out); }
   std::string restore(core::ByteReader& in) override { return restore_learner(learner_, in); }
 
@@ -63,6 +67,7 @@ RunState start_run(const Config& config, const RunOptions& options) {
   s.controller = make_controller(config);
   s.trials.reserve(config.run.trials);
   s.frames.assign(options.frames, core::Image(config.camera.width, config.camera.height));
+  s.recording = make_recording(config);
   return s;
 }
 
@@ -72,6 +77,8 @@ bool run_trial(RunState& s, const RunOptions& options) {
   TrialMeasures measures(core::deg_to_rad(0.5 * s.config.camera.fov_deg));
   const long long frames = static_cast<long long>(s.frames.size());
   int step_in_trial = 0;
+  const int trial = static_cast<int>(s.trials.size()) + 1;
+  TrialRecording* rec = begin_trial_recording(s.recording, trial);  // null when the trial is not recorded
   for (sim::Leg leg : {sim::Leg::kLeftward, sim::Leg::kRightward}) {
     sim::start_leg(world.arena, world.state, leg);
     controller.begin_leg();
@@ -80,12 +87,18 @@ bool run_trial(RunState& s, const RunOptions& options) {
       measures.add_view(sim::decoy_bearing_rad(world.state), decoy_in_view(world));
       if (s.steps_done < frames) s.frames[s.steps_done].data = world.frame.image.data;
       ++s.steps_done;
+      if (rec) record_observation(*rec, world, controller.prediction());
       StepInfo info;
       const int level = controller.decide(world.frame.image, info);  // steps 2 to 8
+      if (rec) record_decision(*rec, info, controller.error_map(), level);
       if (info.has_feedback) measures.add_feedback(info.r, info.tau);
       if (info.has_prediction) measures.add_tss(info.tss);
       act(world, level);  // step 9
       ++step_in_trial;
+      if (options.on_step) {
+        options.on_step({trial, s.config.run.trials, step_in_trial, &world.frame.image,
+                         controller.error_map(), &info, level, &measures, s.trials});
+      }
       if (options.after_step && options.after_step(s, step_in_trial)) return false;
     } while (!world.state.leg_done);  // step 10
   }
@@ -100,7 +113,8 @@ RunResult run_experiment(const Config& config, const RunOptions& options) {
   RunResult result;
   result.trials = std::move(s.trials);
   result.frames = std::move(s.frames);
-  if (const learn::Srn* net = std::as_const(*s.controller).network()) result.network = *net;
+  result.recording = std::move(s.recording);
+  if (const learn::Srn* net = s.controller->network()) result.network = *net;
   return result;
 }
 

@@ -4,8 +4,8 @@
 #include <array>
 
 #include "autotelic/core/check.hpp"
-#include "autotelic/run/network_file.hpp"
 #include "autotelic/run/experiment.hpp"
+#include "autotelic/run/network_file.hpp"
 #include "autotelic/sim/motor.hpp"
 
 namespace autotelic::run {
@@ -22,7 +22,9 @@ double squared_error(std::span<const float> s, std::span<const float> p) {
   return sum;
 }
 
-void copy(std::span<const float> from, std::vector<float>& to) { std::copy(from.begin(), from.end(), to.begin()); }
+void copy(std::span<const float> from, std::vector<float>& to) {
+  std::copy(from.begin(), from.end(), to.begin());
+}
 
 }  // namespace
 
@@ -67,6 +69,7 @@ int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
   info.has_feedback = true;
   info.r = fb.r;
   info.tau = fb.tau;
+  info.centroid = fb.centroid;
 
   // C_(t-1) is this step's C until step 6 replaces it.
   std::swap(l.c_prev, l.c);
@@ -77,7 +80,8 @@ int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
     // step 5: motor backprop on S_(t-1), C_(t-1) toward Mtarget (Min and P disabled)
     learn::motor_backprop(l.net, l.s_prev, l.c_prev, l.target, eta);
     // step 6: prediction backprop on M_(t-1), S_(t-1), C_(t-1) toward S_t (Mout disabled); C_t = its hidden
-    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, s, l.params.eta_predict);
+    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, s,
+                            l.params.eta_predict);
     copy(l.net.pred_hidden, l.c);
   } else if (l.has_previous && (l.context_hidden_on_skip || !l.learning_enabled)) {
     // The step-8 pass of t-1 saw what step 6 would have; without learning it is exactly step 6's pattern.
@@ -102,7 +106,9 @@ int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
 }
 
 void save_learner(const Learner& l, core::ByteWriter& out) {
-  out.put_bytes(encode_network(l.net));
+  const std::size_t block = out.begin_block();
+  append_network(l.net, out);
+  out.end_block(block);
   for (std::uint64_t w : l.motor.state()) out.put(w);
 }
 

@@ -12,6 +12,7 @@
 #include <stb/stb_image_write.h>
 
 #include "autotelic/run/network_file.hpp"
+#include "autotelic/run/recording.hpp"
 #include "autotelic/run/version.hpp"
 
 namespace autotelic::run {
@@ -43,12 +44,18 @@ double mean_score(const std::vector<TrialRecord>& t, std::size_t from) {
 
 std::string trials_csv(const std::vector<TrialRecord>& trials) {
   std::string out = std::string(kTrialsCsvHeader) + "\n";
-  for (const TrialRecord& r : trials) {
-    out += std::to_string(r.trial) + "," + std::to_string(r.steps) + "," + fixed(r.score) + "," +
-           fixed(r.bearing_score) + "," + fixed(r.visible) + "," + fixed(r.tss) + "," + std::to_string(r.reward_pos) +
-           "," + std::to_string(r.reward_neg) + "," + std::to_string(r.reward_zero) + "," + fixed(r.tau_mean) + "\n";
-  }
+  append_trials_csv_rows(trials, 0, out);
   return out;
+}
+
+void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t from, std::string& out) {
+  for (std::size_t i = from; i < trials.size(); ++i) {
+    const TrialRecord& r = trials[i];
+    out += std::to_string(r.trial) + "," + std::to_string(r.steps) + "," + fixed(r.score) + "," +
+           fixed(r.bearing_score) + "," + fixed(r.visible) + "," + fixed(r.tss) + "," +
+           std::to_string(r.reward_pos) + "," + std::to_string(r.reward_neg) + "," +
+           std::to_string(r.reward_zero) + "," + fixed(r.tau_mean) + "\n";
+  }
 }
 
 std::string summary_json(const Config& config, const std::vector<TrialRecord>& trials) {
@@ -116,6 +123,9 @@ std::string write_run_folder(const std::string& dir, const Config& config, const
   if (err.empty()) err = write_text(tmp / "summary.json", summary_json(config, result.trials));
   if (err.empty()) err = write_text(tmp / "VERSION", std::string(kVersion) + "\n");
   if (err.empty() && result.network) err = save_network((tmp / "network.bin").string(), *result.network);
+  if (err.empty() && !result.recording.trials.empty()) {
+    err = write_recording_file((tmp / "recording.bin").string(), result.recording);
+  }
   if (err.empty() && !result.frames.empty()) {
     fs::create_directories(tmp / "frames", ec);
     constexpr int kFrameScale = 8;  // 40 x 10 becomes 320 x 80: a person can see it

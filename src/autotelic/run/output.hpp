@@ -21,10 +21,14 @@ inline constexpr const char* kTrialsCsvHeader =
 /// trials.csv's text: the header and one row per trial.
 std::string trials_csv(const std::vector<TrialRecord>& trials);
 
+/// Appends the trials.csv rows of trials[from..] to `out` (no header).
+void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t from, std::string& out);
+
 /// summary.json's text: seed, version, the trial count and the run's final figures.
 std::string summary_json(const Config& config, const std::vector<TrialRecord>& trials);
 
-/// Writes `image` (values 0..1) as an 8-bit gray PNG, each cell `scale` x `scale` pixels. Returns "" or an error.
+/// Writes `image` (values 0..1) as an 8-bit gray PNG, each cell `scale` x `scale` pixels. Returns "" or an
+/// error.
 std::string write_png(const std::string& path, const core::Image& image, int scale);
 
 /// "" when `dir` may receive a run (it does not exist, is empty, or `force` is set); else the reason.

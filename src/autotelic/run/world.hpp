@@ -13,8 +13,8 @@ struct World {
   sim::ArenaParams arena;
   sim::CameraParams camera;
   sim::ArenaState state;
-  sim::CameraFrame frame;                 ///< the last observation; frame.image is S_t
-  std::array<sim::Body, 2> bodies{};      ///< scratch for the robots in the arena
+  sim::CameraFrame frame;             ///< the last observation; frame.image is S_t
+  std::array<sim::Body, 2> bodies{};  ///< scratch for the robots in the arena
 };
 
 /// A world laid out as `config` says, with the developing robot at `heading_rad`.

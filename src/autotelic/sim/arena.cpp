@@ -64,11 +64,15 @@ void step(const ArenaParams& params, ArenaState& s, double turn_rate_rad_s) {
 
   // The decoy's innate behaviour: keep the wall at a set distance on one side (a PD rule on the side range
   // reading), and turn away from the wall at full rate when something is close ahead (obstacle avoidance).
+  // It reads two of its range sensors (kRangeSensorDeg): the one square to the wall side and the front one.
   const DecoyParams& dp = params.decoy;
-  const auto ranges = read_ranges(params, s.decoy);
   const double side = wall_side(s.leg);
-  const double side_range = ranges[side > 0 ? 0 : 4];
-  const double front_range = ranges[2];
+  const auto sensor = [&](double rel_rad) {
+    return std::min(dp.sensor_range_m,
+                    wall_range(params.wall_radius_m, s.decoy.pos, s.decoy.heading_rad + rel_rad));
+  };
+  const double side_range = sensor(side * 0.5 * kPi);
+  const double front_range = sensor(0.0);
   const double target = params.wall_radius_m - dp.path_radius_m;
   double turn = side * (dp.follow_gain * (side_range - target) +
                         dp.follow_damping * (side_range - s.wall_range_m) / dt);
@@ -92,8 +96,11 @@ int visible_bodies(const ArenaParams& params, const ArenaState& s, std::span<Bod
   out[0] = s.decoy;
   if (!params.stationary.enabled) return 1;
   const StationaryDecoyParams& st = params.stationary;
-  out[1] = Body{{st.x_m, st.y_m}, core::deg_to_rad(st.heading_deg), params.robot_length_m,
-                params.robot_width_m, st.gray};
+  out[1] = Body{{st.x_m, st.y_m},
+                core::deg_to_rad(st.heading_deg),
+                params.robot_length_m,
+                params.robot_width_m,
+                st.gray};
   return 2;
 }
 

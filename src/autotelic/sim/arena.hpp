@@ -13,11 +13,11 @@ namespace autotelic::sim {
 
 /// A robot's box as the camera sees it.
 struct Body {
-  core::Vec2 pos;           ///< centre, m
-  double heading_rad = 0.0; ///< direction of its length
-  double length_m = 0.44;   ///< along the heading (Pioneer 2DX)
-  double width_m = 0.33;    ///< across the heading
-  float gray = 1.0f;        ///< gray level it paints in the camera image, (0, 1]
+  core::Vec2 pos;            ///< centre, m
+  double heading_rad = 0.0;  ///< direction of its length
+  double length_m = 0.44;    ///< along the heading (Pioneer 2DX)
+  double width_m = 0.33;     ///< across the heading
+  float gray = 1.0f;         ///< gray level it paints in the camera image, (0, 1]
 };
 
 /// The moving decoy's wall-following behaviour. Defaults from SPEC.md; the control gains are ours.
@@ -47,7 +47,7 @@ struct ArenaParams {
   double max_turn_deg_s = 65.0;  ///< Pyro's rotation cap, for both robots
   double robot_length_m = 0.44;  ///< Pioneer 2DX box, all robots
   double robot_width_m = 0.33;
-  int max_leg_steps = 1000;      ///< a leg that has not reached due south by then ends anyway
+  int max_leg_steps = 1000;  ///< a leg that has not reached due south by then ends anyway
   DecoyParams decoy;
   StationaryDecoyParams stationary;
 };
@@ -64,11 +64,11 @@ struct ArenaState {
   double heading_rad = 0.0;  ///< the developing robot's heading
   Body decoy;                ///< the moving decoy
   Leg leg = Leg::kLeftward;
-  int leg_steps = 0;            ///< steps taken in this leg
-  double leg_travel_rad = 0.0;  ///< polar angle the decoy has swept around the centre this leg (signed)
-  double decoy_polar_rad = 0.0; ///< its polar angle at the last step
-  double wall_range_m = 0.0;    ///< its wall-side range reading at the last step (for the damping term)
-  bool leg_done = false;        ///< set by step() when the decoy reached due south or max_leg_steps
+  int leg_steps = 0;             ///< steps taken in this leg
+  double leg_travel_rad = 0.0;   ///< polar angle the decoy has swept around the centre this leg (signed)
+  double decoy_polar_rad = 0.0;  ///< its polar angle at the last step
+  double wall_range_m = 0.0;     ///< its wall-side range reading at the last step (for the damping term)
+  bool leg_done = false;         ///< set by step() when the decoy reached due south or max_leg_steps
 };
 
 /// A world with the developing robot at `heading_rad` and the decoy at the start of the leftward leg.

@@ -148,9 +148,9 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   // Paint the rectangles far to near, so a nearer blob covers a farther one where bridging made them meet.
   std::array<int, kMaxBlobs> order;
   for (int i = 0; i < f.blob_count; ++i) order[i] = i;
-  std::sort(order.begin(), order.begin() + f.blob_count,
-            [&](int a, int b) { return f.blobs[a].range_m > f.blobs[b].range_m || (f.blobs[a].range_m ==
-                                        f.blobs[b].range_m && a < b); });
+  std::sort(order.begin(), order.begin() + f.blob_count, [&](int a, int b) {
+    return f.blobs[a].range_m > f.blobs[b].range_m || (f.blobs[a].range_m == f.blobs[b].range_m && a < b);
+  });
   std::fill(f.column_gray.begin(), f.column_gray.end(), 0.0f);
   std::fill(f.column_top.begin(), f.column_top.end(), -1);
   std::fill(f.column_bottom.begin(), f.column_bottom.end(), -1);

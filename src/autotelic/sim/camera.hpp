@@ -15,23 +15,23 @@ namespace autotelic::sim {
 
 /// Constant parameters of the camera. Defaults from SPEC.md.
 struct CameraParams {
-  double fov_deg = 120.0;        ///< lens angle, centred on the heading
-  int rays = 160;                ///< blob-image columns, one ray each, cast clockwise from the left edge
-  int blob_rows = 120;           ///< blob-image rows
-  double robot_height_m = 0.6;   ///< synthetic height of every robot
-  double deg_per_row = 1.0;      ///< vertical angle of one blob-image row
-  int width = 40;                ///< gray image columns; rays must be a multiple of it
-  int height = 10;               ///< gray image rows; blob_rows must be a multiple of it
+  double fov_deg = 120.0;       ///< lens angle, centred on the heading
+  int rays = 160;               ///< blob-image columns, one ray each, cast clockwise from the left edge
+  int blob_rows = 120;          ///< blob-image rows
+  double robot_height_m = 0.6;  ///< synthetic height of every robot
+  double deg_per_row = 1.0;     ///< vertical angle of one blob-image row
+  int width = 40;               ///< gray image columns; rays must be a multiple of it
+  int height = 10;              ///< gray image rows; blob_rows must be a multiple of it
 };
 
 /// One blob: a run of columns of one robot, with its rectangle in the blob image.
 struct Blob {
-  int body = -1;        ///< index into the bodies passed to render()
-  int left = 0;         ///< first column (inclusive)
-  int right = 0;        ///< last column (inclusive)
-  int top = 0;          ///< first row (inclusive)
-  int bottom = 0;       ///< last row (inclusive)
-  double range_m = 0.0; ///< range at the blob's centre column, to the robot's near face
+  int body = -1;         ///< index into the bodies passed to render()
+  int left = 0;          ///< first column (inclusive)
+  int right = 0;         ///< last column (inclusive)
+  int top = 0;           ///< first row (inclusive)
+  int bottom = 0;        ///< last row (inclusive)
+  double range_m = 0.0;  ///< range at the blob's centre column, to the robot's near face
   float gray = 0.0f;
 };
 
@@ -39,12 +39,12 @@ inline constexpr int kMaxBlobs = 32;
 
 /// What one render produces; every buffer sized by make_camera_frame.
 struct CameraFrame {
-  core::Image image;               ///< the 40 x 10 gray image S
-  std::vector<int> column_body;    ///< per ray: index of the first robot it meets, -1 for none
+  core::Image image;                 ///< the 40 x 10 gray image S
+  std::vector<int> column_body;      ///< per ray: index of the first robot it meets, -1 for none
   std::vector<double> column_range;  ///< scratch: range where two robots' spans overlap, m, else 0
-  std::vector<float> column_gray;  ///< per column of the blob image: painted gray level (0 background)
-  std::vector<int> column_top;     ///< per column: first painted row (-1 when unpainted)
-  std::vector<int> column_bottom;  ///< per column: last painted row
+  std::vector<float> column_gray;    ///< per column of the blob image: painted gray level (0 background)
+  std::vector<int> column_top;       ///< per column: first painted row (-1 when unpainted)
+  std::vector<int> column_bottom;    ///< per column: last painted row
   std::array<Blob, kMaxBlobs> blobs{};
   int blob_count = 0;
 };

@@ -1,0 +1,212 @@
+#include "autotelic/run/checkpoint.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "autotelic/core/rng.hpp"
+#include "autotelic/run/network_file.hpp"
+#include "autotelic/run/output.hpp"
+
+using namespace autotelic;
+using namespace autotelic::run;
+namespace fs = std::filesystem;
+
+namespace {
+
+Config small_config(std::uint64_t seed = 1) {
+  Config c;
+  c.run.trials = 6;
+  c.run.seed = seed;
+  c.run.frames = 0;
+  return c;
+}
+
+RunState after_trials(const Config& c, int n) {
+  RunState s = start_run(c, {});
+  for (int i = 0; i < n; ++i) run_trial(s, {});
+  return s;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Outcome {
+  int code = -1;
+  std::string output;
+};
+
+Outcome sh(const std::string& args) {
+  const std::string cmd = std::string(AUTOTELIC_BIN) + " " + args + " 2>&1";
+  Outcome o;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) o.output.append(buf, n);
+  const int status = pclose(p);
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+// A truncated, bit-flipped or shuffled copy of `good`, different for every `i`.
+std::string damaged(const std::string& good, int i, core::Rng& rng) {
+  std::string bad = good;
+  const std::size_t at = static_cast<std::size_t>(rng.uniform() * static_cast<double>(bad.size()));
+  switch (i % 3) {
+    case 0:
+      bad.resize(at);
+      break;
+    case 1:
+      bad[at] = static_cast<char>(bad[at] ^ (1 << (i % 8)));
+      break;
+    default:
+      for (int k = 0; k < 8; ++k)
+        bad[static_cast<std::size_t>(rng.uniform() * bad.size())] = static_cast<char>(rng.next_u64());
+  }
+  return bad;
+}
+
+}  // namespace
+
+TEST(Checkpoint, ResumedRunEqualsTheUninterruptedOne) {
+  const Config c = small_config(3);
+  RunState straight = after_trials(c, 6);
+  RunState first = after_trials(c, 2);
+  const std::string bytes = encode_checkpoint(first);
+  RunState resumed = start_run(c, {});
+  ASSERT_EQ(decode_checkpoint(bytes, resumed), "");
+  while (!run_finished(resumed)) run_trial(resumed, {});
+  EXPECT_EQ(trials_csv(resumed.trials), trials_csv(straight.trials));
+  EXPECT_EQ(encode_network(*resumed.controller->network()), encode_network(*straight.controller->network()));
+}
+
+TEST(Checkpoint, HandcodedRunResumesToo) {
+  Config c = small_config(4);
+  c.run.controller = "handcoded";
+  RunState straight = after_trials(c, 6);
+  RunState first = after_trials(c, 3);
+  RunState resumed = start_run(c, {});
+  ASSERT_EQ(decode_checkpoint(encode_checkpoint(first), resumed), "");
+  while (!run_finished(resumed)) run_trial(resumed, {});
+  EXPECT_EQ(trials_csv(resumed.trials), trials_csv(straight.trials));
+}
+
+TEST(Checkpoint, AnotherConfigIsRefused) {
+  const std::string bytes = encode_checkpoint(after_trials(small_config(1), 1));
+  RunState other = start_run(small_config(2), {});
+  EXPECT_NE(decode_checkpoint(bytes, other).find("another config"), std::string::npos);
+}
+
+TEST(Checkpoint, HundredsOfDamagedCheckpointsAreRefusedWithAMessage) {
+  const Config c = small_config(5);
+  const std::string good = encode_checkpoint(after_trials(c, 2));
+  core::Rng rng(17);
+  RunState s = start_run(c, {});  // a refused checkpoint may leave it unusable: only refusals are asked of it
+  for (int i = 0; i < 300; ++i) EXPECT_NE(decode_checkpoint(damaged(good, i, rng), s), "") << "case " << i;
+  EXPECT_NE(decode_checkpoint("", s), "");
+  EXPECT_NE(decode_checkpoint(encode_network(*after_trials(c, 1).controller->network()), s), "");
+}
+
+TEST(Checkpoint, HundredsOfDamagedNetworksAreRefusedWithAMessage) {
+  const std::string good = encode_network(*after_trials(small_config(6), 1).controller->network());
+  core::Rng rng(23);
+  for (int i = 0; i < 300; ++i) {
+    learn::Srn net;
+    std::string error;
+    EXPECT_FALSE(decode_network(damaged(good, i, rng), net, error)) << "case " << i;
+    EXPECT_FALSE(error.empty());
+  }
+}
+
+// Through the command line: a resume from a damaged checkpoint and an eval of a damaged network exit 2
+// with a message naming the file, and change nothing.
+TEST(Checkpoint, CommandLineRefusesDamagedFilesWithExitTwo) {
+  const fs::path base = fs::path(testing::TempDir()) / "ckpt-cli";
+  fs::remove_all(base);
+  const std::string cfg = std::string(AUTOTELIC_TEST_DATA) + "/tiny_learner.toml";
+  const fs::path done = base / "done";
+  ASSERT_EQ(sh("run " + cfg + " --trials 2 --out " + done.string()).code, 0);
+  // A run stopped at a checkpoint: its folder as SIGINT leaves it.
+  const fs::path stopped = base / "stopped";
+  RunState s = after_trials(small_config(1), 1);
+  fs::create_directories(stopped);
+  Config c = load_config(cfg, {"run.trials=2"}).config;
+  std::ofstream(stopped / "config.toml") << to_toml(c);
+  RunState real = start_run(c, {});
+  run_trial(real, {});
+  const std::string good = encode_checkpoint(real);
+  core::Rng rng(31);
+  for (int i = 0; i < 12; ++i) {
+    std::ofstream(stopped / "checkpoint.bin", std::ios::binary) << damaged(good, i, rng);
+    const Outcome o = sh("run --resume " + stopped.string());
+    EXPECT_EQ(o.code, 2) << o.output;
+    EXPECT_NE(o.output.find("checkpoint.bin"), std::string::npos) << o.output;
+    EXPECT_FALSE(fs::exists(stopped / "summary.json"));
+  }
+  const std::string net = slurp(done / "network.bin");
+  for (int i = 0; i < 12; ++i) {
+    const fs::path bad = base / ("bad-" + std::to_string(i) + ".bin");
+    std::ofstream(bad, std::ios::binary) << damaged(net, i, rng);
+    const Outcome o = sh("eval " + bad.string() + " " + cfg + " --trials 1");
+    EXPECT_EQ(o.code, 2) << o.output;
+    EXPECT_NE(o.output.find(bad.string()), std::string::npos) << o.output;
+  }
+}
+
+TEST(Checkpoint, ResumeOfAFinishedRunChangesNothing) {
+  const fs::path dir = fs::path(testing::TempDir()) / "ckpt-finished";
+  fs::remove_all(dir);
+  const std::string cfg = std::string(AUTOTELIC_TEST_DATA) + "/tiny_learner.toml";
+  ASSERT_EQ(sh("run " + cfg + " --trials 2 --out " + dir.string()).code, 0);
+  const std::string before = slurp(dir / "trials.csv");
+  const auto stamp = fs::last_write_time(dir / "trials.csv");
+  const Outcome o = sh("run --resume " + dir.string());
+  EXPECT_EQ(o.code, 0);
+  EXPECT_NE(o.output.find("already finished"), std::string::npos) << o.output;
+  EXPECT_EQ(slurp(dir / "trials.csv"), before);
+  EXPECT_EQ(fs::last_write_time(dir / "trials.csv"), stamp);
+}
+
+TEST(Checkpoint, NotARunFolderIsBadInput) {
+  const fs::path dir = fs::path(testing::TempDir()) / "ckpt-empty";
+  fs::create_directories(dir);
+  EXPECT_EQ(sh("run --resume " + dir.string()).code, 2);
+}
+
+TEST(SavedNetwork, InitNetworkStartsFromTheSavedWeights) {
+  const fs::path base = fs::path(testing::TempDir()) / "init-net";
+  fs::remove_all(base);
+  const std::string cfg = std::string(AUTOTELIC_TEST_DATA) + "/tiny_learner.toml";
+  ASSERT_EQ(sh("run " + cfg + " --trials 2 --out " + (base / "a").string()).code, 0);
+  const std::string net = (base / "a" / "network.bin").string();
+  const Outcome zero = sh("run " + cfg + " --trials 1 --set learning.enabled=false --init-network " + net +
+                          " --out " + (base / "b").string());
+  ASSERT_EQ(zero.code, 0) << zero.output;
+  // With learning off the network comes out as it went in.
+  EXPECT_EQ(slurp(base / "b" / "network.bin"), slurp(net));
+  const Outcome eval = sh("eval " + net + " " + cfg + " --trials 2");
+  EXPECT_EQ(eval.code, 0) << eval.output;
+  EXPECT_NE(eval.output.find("\"mean_score\""), std::string::npos) << eval.output;
+  const Outcome wrong = sh("eval " + net + " " + cfg + " --trials 1 --set network.hidden=12");
+  EXPECT_EQ(wrong.code, 2) << wrong.output;
+  EXPECT_NE(wrong.output.find("sizes"), std::string::npos) << wrong.output;
+}
+
+TEST(NumericGuard, NonFiniteWeightsStopTheRunNamingTensorTrialAndStep) {
+  const fs::path dir = fs::path(testing::TempDir()) / "numeric";
+  fs::remove_all(dir);
+  const std::string cfg = std::string(AUTOTELIC_TEST_DATA) + "/tiny_learner.toml";
+  const Outcome o =
+      sh("run " + cfg + " --trials 5 --set learning.eta_predict=1e38 --set run.checkpoint_every=1 --out " +
+         dir.string());
+  EXPECT_EQ(o.code, 3) << o.output;
+  EXPECT_NE(o.output.find("non-finite value in"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("trial 1, step"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+}

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Kills runs with SIGKILL at random instants (some during checkpoint writes), resumes them each time, and
+# compares every final folder byte for byte with an uninterrupted run of the same seed.
+# Usage: tests/kill_resume_test.sh AUTOTELIC_BIN CONFIG [RUNS] [KILLS_PER_RUN]
+set -u
+bin=$1 config=$2 runs=${3:-4} kills_per_run=${4:-6}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+RANDOM=12345  # the kill instants are random but the same on every machine run
+
+# Runs long enough to be killed several times; checkpointing often makes many kills land during a write.
+common=(--trials 600 --frames 3)
+kills=0 identical=0
+for r in $(seq 1 "$runs"); do
+  every=$(( r % 2 == 1 ? 1 : 7 ))
+  args=("${common[@]}" --seed "$r" --set run.checkpoint_every=$every)
+  "$bin" run "$config" "${args[@]}" --out "$work/ref-$r" >/dev/null 2>&1 || { echo "reference run $r failed"; exit 1; }
+  out=$work/run-$r
+  "$bin" run "$config" "${args[@]}" --out "$out" >/dev/null 2>&1 &
+  pid=$!
+  for k in $(seq 1 "$kills_per_run"); do
+    sleep "0.$(( RANDOM % 25 + 3 ))"
+    if kill -9 "$pid" 2>/dev/null; then kills=$((kills + 1)); fi
+    wait "$pid" 2>/dev/null
+    "$bin" run --resume "$out" >/dev/null 2>&1 &
+    pid=$!
+  done
+  wait "$pid"
+  rc=$?
+  # A kill may have come after the last checkpoint but before the end: resume until it says finished.
+  for _ in 1 2 3; do
+    [ -f "$out/summary.json" ] && [ ! -f "$out/checkpoint.bin" ] && break
+    "$bin" run --resume "$out" >/dev/null 2>&1
+    rc=$?
+  done
+  if [ "$rc" -eq 0 ] && diff -r "$work/ref-$r" "$out" >/dev/null; then
+    identical=$((identical + 1))
+  else
+    echo "run $r (checkpoint every $every): final folder differs from the uninterrupted run (rc $rc)"
+    diff -r "$work/ref-$r" "$out" | head -5
+  fi
+done
+echo "kill-resume: $kills kills over $runs runs; $identical of $runs final folders identical to uninterrupted runs"
+[ "$kills" -ge 20 ] || { echo "kill-resume: fewer than 20 kills landed"; exit 1; }
+[ "$identical" -eq "$runs" ]

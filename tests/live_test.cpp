@@ -1,0 +1,131 @@
+// The live view: its frames, and that a run drawn live is the same run.
+
+#include "autotelic/run/live.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "autotelic/run/output.hpp"
+
+using namespace autotelic::run;
+namespace fs = std::filesystem;
+
+namespace {
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+int count(const std::string& s, const std::string& part) {
+  int n = 0;
+  for (std::size_t at = s.find(part); at != std::string::npos; at = s.find(part, at + 1)) ++n;
+  return n;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The frames of the first steps of a short learner run that have an error map.
+std::vector<std::string> frames_of_a_run(const LiveLayout& layout, int wanted) {
+  Config c;
+  c.run.trials = 1;
+  std::vector<std::string> frames;
+  RunOptions o;
+  o.on_step = [&](const StepView& v) {
+    if (static_cast<int>(frames.size()) < wanted && v.info->has_prediction)
+      frames.push_back(live_frame(v, layout));
+  };
+  run_experiment(c, o);
+  return frames;
+}
+
+}  // namespace
+
+TEST(Live, FrameShowsTrialScoreFeedbackAndTwoImagesOfHalfBlocks) {
+  LiveLayout layout;
+  layout.scale = 2;
+  const std::vector<std::string> frames = frames_of_a_run(layout, 3);
+  ASSERT_EQ(frames.size(), 3u);
+  const std::string& f = frames.back();
+  EXPECT_EQ(f.rfind("\x1b[H", 0), 0u);  // drawn in place from the home position
+  EXPECT_TRUE(contains(f, "trial 1/1"));
+  EXPECT_TRUE(contains(f, "score so far"));
+  EXPECT_TRUE(contains(f, "r = "));
+  EXPECT_TRUE(contains(f, "tau = "));
+  EXPECT_TRUE(contains(f, "camera image S_t"));
+  EXPECT_TRUE(contains(f, "error map E_t"));
+  // 40 x 10 pixels at scale 2: 80 half-blocks across, 10 text rows per image.
+  EXPECT_EQ(count(f, "\u2580"), 2 * 80 * 10);
+}
+
+TEST(Live, ScaleOneHalvesTheImages) {
+  LiveLayout layout;
+  layout.scale = 1;
+  const std::vector<std::string> frames = frames_of_a_run(layout, 1);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(count(frames[0], "\u2580"), 2 * 40 * 5);
+}
+
+TEST(Live, PlainLayoutHasNoColourEscapes) {
+  LiveLayout layout;
+  layout.color = false;
+  const std::vector<std::string> frames = frames_of_a_run(layout, 1);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_FALSE(contains(frames[0], "\x1b[38;5;"));
+}
+
+TEST(Live, ViewRedrawsAtMostItsRateAndLeavesTheRunUnchanged) {
+  Config c;
+  c.run.trials = 2;
+  const RunResult plain = run_experiment(c, {});
+  std::FILE* sink = std::tmpfile();
+  ASSERT_NE(sink, nullptr);
+  long long steps = 0, drawn = 0;
+  RunResult live;
+  {
+    LiveView view(sink, c, 1e-3);  // one frame per 1000 s: only the first step draws
+    RunOptions o;
+    o.on_step = [&](const StepView& v) {
+      ++steps;
+      view.on_step(v);
+    };
+    live = run_experiment(c, o);
+    drawn = view.frames_drawn();
+  }
+  std::fclose(sink);
+  EXPECT_EQ(trials_csv(live.trials), trials_csv(plain.trials));
+  EXPECT_EQ(steps, plain.trials[0].steps + plain.trials[1].steps);
+  EXPECT_EQ(drawn, 1);
+}
+
+TEST(Live, CommandLineRunWithLiveWritesTheSameFolder) {
+  const fs::path base = fs::path(testing::TempDir()) / ("live-" + std::to_string(getpid()));
+  fs::remove_all(base);
+  const std::string cfg = std::string(AUTOTELIC_TEST_DATA) + "/tiny_learner.toml";
+  const std::string bin = AUTOTELIC_BIN;
+  ASSERT_EQ(std::system((bin + " run " + cfg + " --out " + (base / "a").string() + " 2>/dev/null").c_str()),
+            0);
+  const std::string log = (base / "live.txt").string();
+  ASSERT_EQ(
+      std::system((bin + " run " + cfg + " --live --out " + (base / "b").string() + " 2>" + log).c_str()), 0);
+  EXPECT_EQ(slurp(base / "a" / "trials.csv"), slurp(base / "b" / "trials.csv"));
+  EXPECT_EQ(slurp(base / "a" / "recording.bin"), slurp(base / "b" / "recording.bin"));
+  const std::string shown = slurp(log);
+  EXPECT_TRUE(contains(shown, "autotelic --live")) << shown.substr(0, 200);
+  EXPECT_TRUE(contains(shown, "\u2580"));
+  EXPECT_EQ(std::system((bin + " run " + cfg + " --live --seeds 1-2 --out " + (base / "c").string() +
+                         " >/dev/null 2>&1")
+                            .c_str()) >>
+                8,
+            2);
+  fs::remove_all(base);
+}

@@ -1,0 +1,378 @@
+// `autotelic report`: the charts it draws (parsed back from the SVG text), its grouping, the file it writes,
+// and what it says about bad run folders.
+
+#include "autotelic/run/report.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "autotelic/run/output.hpp"
+#include "autotelic/run/svg.hpp"
+
+using namespace autotelic::run;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kSeeds = 3;
+constexpr int kTrials = 12;
+
+std::string data(const std::string& name) { return std::string(AUTOTELIC_TEST_DATA) + "/" + name; }
+
+struct Outcome {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Outcome sh(const std::string& args) {
+  const std::string cmd = std::string(AUTOTELIC_BIN) + " " + args + " 2>&1";
+  Outcome o;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) o.output.append(buf, n);
+  const int status = pclose(p);
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::path(testing::TempDir()) / ("report-" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Runs made once for the whole file: three seeds of a learner and one hand-coded run.
+struct Runs {
+  fs::path root, learner, handcoded;
+};
+
+const Runs& runs() {
+  static const Runs r = [] {
+    Runs out;
+    out.root = scratch("runs-" + std::to_string(getpid()));  // ctest runs each test in its own process
+    out.learner = out.root / "learner";
+    out.handcoded = out.root / "hand";
+    const Outcome a = sh("run " + data("tiny_learner.toml") + " --seeds 1-" + std::to_string(kSeeds) +
+                         " --trials " + std::to_string(kTrials) + " --out " + out.learner.string());
+    EXPECT_EQ(a.code, 0) << a.output;
+    const Outcome b = sh("run " + data("tiny_handcoded.toml") + " --out " + out.handcoded.string());
+    EXPECT_EQ(b.code, 0) << b.output;
+    return out;
+  }();
+  return r;
+}
+
+std::vector<RunFolder> read_all(const std::vector<std::string>& args) {
+  std::vector<std::string> dirs;
+  EXPECT_EQ(find_run_folders(args, dirs), "");
+  std::vector<RunFolder> out(dirs.size());
+  for (std::size_t i = 0; i < dirs.size(); ++i) EXPECT_EQ(read_run_folder(dirs[i], out[i]), "") << dirs[i];
+  return out;
+}
+
+// The <svg> element with id `id` in `html`, "" when there is none.
+std::string svg_with_id(const std::string& html, const std::string& id) {
+  const std::size_t at = html.find("id=\"" + id + "\"");
+  if (at == std::string::npos) return "";
+  const std::size_t from = html.rfind("<svg", at);
+  const std::size_t to = html.find("</svg>", at);
+  return html.substr(from, to - from);
+}
+
+int count(const std::string& s, const std::string& part) {
+  int n = 0;
+  for (std::size_t at = s.find(part); at != std::string::npos; at = s.find(part, at + 1)) ++n;
+  return n;
+}
+
+// The numbers of the tick labels of class `cls`, in order.
+std::vector<double> ticks(const std::string& svg, const std::string& cls) {
+  std::vector<double> out;
+  const std::string mark = "class=\"" + cls + "\"";
+  for (std::size_t at = svg.find(mark); at != std::string::npos; at = svg.find(mark, at + 1)) {
+    const std::size_t from = svg.find('>', at) + 1;
+    out.push_back(std::stod(svg.substr(from, svg.find('<', from) - from)));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Report, SeedFolderCountsAsAllItsSeeds) {
+  std::vector<std::string> dirs;
+  ASSERT_EQ(find_run_folders({runs().learner.string(), runs().handcoded.string()}, dirs), "");
+  ASSERT_EQ(dirs.size(), static_cast<std::size_t>(kSeeds) + 1);
+  EXPECT_TRUE(contains(dirs[0], "seed-1"));
+  EXPECT_TRUE(contains(dirs[2], "seed-3"));
+  EXPECT_EQ(dirs[3], runs().handcoded.string());
+}
+
+TEST(Report, ScoreChartHoldsOneLinePerSeedWithMedianAndBand) {
+  const std::string html = report_html(read_all({runs().learner.string()}));
+  const std::string fig3 = svg_with_id(html, "fig3-g1");
+  ASSERT_FALSE(fig3.empty());
+  EXPECT_EQ(count(fig3, "class=\"seed-line\""), kSeeds);
+  EXPECT_EQ(count(fig3, "class=\"median-line\""), 1);
+  EXPECT_EQ(count(fig3, "class=\"iqr-band\""), 1);
+  const std::string tss = svg_with_id(html, "fig7-tss-g1");
+  EXPECT_EQ(count(tss, "class=\"seed-line\""), kSeeds);
+}
+
+TEST(Report, AxesSpanTheData) {
+  const std::vector<RunFolder> folders = read_all({runs().learner.string()});
+  const std::string html = report_html(folders);
+  double tss_lo = INFINITY, tss_hi = -INFINITY, score_lo = INFINITY, score_hi = -INFINITY;
+  for (const RunFolder& f : folders) {
+    for (const TrialRecord& t : f.trials) {
+      tss_lo = std::min(tss_lo, t.tss);
+      tss_hi = std::max(tss_hi, t.tss);
+      score_lo = std::min(score_lo, t.score);
+      score_hi = std::max(score_hi, t.score);
+    }
+  }
+  for (const char* id : {"fig3-g1", "fig7-tss-g1"}) {
+    const std::string chart = svg_with_id(html, id);
+    const std::vector<double> x = ticks(chart, "tick-x"), y = ticks(chart, "tick-y");
+    ASSERT_GE(x.size(), 2u) << id;
+    ASSERT_GE(y.size(), 2u) << id;
+    EXPECT_LE(x.front(), 1.0) << id;
+    EXPECT_GE(x.back(), kTrials) << id;
+    EXPECT_TRUE(std::is_sorted(x.begin(), x.end())) << id;
+    EXPECT_TRUE(std::is_sorted(y.begin(), y.end())) << id;
+    const bool is_tss = std::string(id).find("tss") != std::string::npos;
+    EXPECT_LE(y.front(), is_tss ? tss_lo : score_lo) << id;
+    EXPECT_GE(y.back(), is_tss ? tss_hi : score_hi) << id;
+    // A tight axis: the data fill more than a third of it.
+    EXPECT_GT((is_tss ? tss_hi - tss_lo : 1.0) / (y.back() - y.front()), 0.33) << id;
+  }
+}
+
+TEST(Report, HandcodedLevelIsDrawnOnlyWhenAHandcodedRunIsGiven) {
+  const std::string alone = report_html(read_all({runs().learner.string()}));
+  EXPECT_EQ(count(svg_with_id(alone, "fig3-g1"), "class=\"level-line\""), 0);
+  const std::string both = report_html(read_all({runs().learner.string(), runs().handcoded.string()}));
+  EXPECT_EQ(count(svg_with_id(both, "fig3-g1"), "class=\"level-line\""), 1);
+  EXPECT_TRUE(contains(both, "hand-coded tracker"));
+}
+
+TEST(Report, RunsAreGroupedByTheirConfigButForTheSeed) {
+  const std::string html = report_html(read_all({runs().learner.string(), runs().handcoded.string()}));
+  EXPECT_EQ(count(html, "<section class=\"experiment\""), 2);
+  EXPECT_TRUE(contains(html, "id=\"exp-learner\""));
+  EXPECT_TRUE(contains(html, "id=\"exp-hand\""));
+  EXPECT_EQ(count(svg_with_id(html, "fig3-g2"), "class=\"seed-line\""), 1);  // the hand-coded run alone
+}
+
+TEST(Report, HasEveryFigureAndTheRecordedSteps) {
+  const std::string html = report_html(read_all({runs().learner.string()}));
+  for (const char* id :
+       {"fig3-g1", "fig7-tss-g1", "fig7-rmix-g1", "fig7-tau-g1", "fig2-g1", "overview-score"}) {
+    EXPECT_TRUE(contains(html, "id=\"" + std::string(id) + "\"")) << id;
+  }
+  EXPECT_TRUE(contains(html, "class=\"decoy-path\""));
+  EXPECT_TRUE(contains(html, "class=\"fov\""));
+  // first, mid and last of 12 trials, each a strip of four steps with three images a row.
+  for (int t : {1, 6, 12}) EXPECT_TRUE(contains(html, "id=\"strip-g1-t" + std::to_string(t) + "\"")) << t;
+  EXPECT_EQ(count(html, "<img "), 3 * 4 * 3);
+}
+
+TEST(Report, IsSelfContained) {
+  const std::string html = report_html(read_all({runs().learner.string(), runs().handcoded.string()}));
+  EXPECT_FALSE(contains(html, "src=\"http"));
+  EXPECT_FALSE(contains(html, "href=\"http"));
+  EXPECT_FALSE(contains(html, "<script"));
+  EXPECT_FALSE(contains(html, "@import"));
+  EXPECT_EQ(count(html, "url("), count(html, "url(#"));  // only the page's own clip paths
+  EXPECT_GT(count(html, "<img "), 0);
+  EXPECT_EQ(count(html, "<img "), count(html, "src=\"data:image/png;base64,"));
+}
+
+TEST(Report, LongRunsAreAveragedDownToAFewHundredPointsPerLine) {
+  RunFolder r;
+  r.dir = "synthetic/seed-1";
+  r.config.run.trials = 2000;
+  r.config.record.trials.text = "";
+  for (int t = 1; t <= 2000; ++t) {
+    TrialRecord rec;
+    rec.trial = t;
+    rec.steps = 360;
+    rec.score = 0.5 + 0.4 * std::sin(t * 0.01);
+    rec.tss = 1.0 / t;
+    rec.reward_pos = 100;
+    rec.reward_neg = 200;
+    rec.reward_zero = 60;
+    r.trials.push_back(rec);
+  }
+  std::vector<RunFolder> two(2, r);
+  two[1].config.run.seed = 2;
+  const std::string fig5 = svg_with_id(report_html(two), "fig5-g1");
+  ASSERT_EQ(count(fig5, "class=\"seed-line\""), 2);
+  const std::size_t from = fig5.find("class=\"seed-line\"");
+  const std::string first_line = fig5.substr(from, fig5.find("</path>", from) - from);
+  EXPECT_LE(count(first_line, "L") + 1, 400);
+  EXPECT_GE(count(first_line, "L") + 1, 200);
+  EXPECT_GE(ticks(fig5, "tick-x").back(), 2000.0);
+}
+
+TEST(Svg, NiceTicksCoverTheirRangeAtAnEvenStep) {
+  const std::pair<double, double> cases[] = {{1, 150},    {1, 2000}, {0, 1}, {0.013, 0.87},
+                                             {-180, 180}, {5, 5},    {1, 2}};
+  for (const auto& [lo, hi] : cases) {
+    const std::vector<double> t = svg::nice_ticks(lo, hi, 6);
+    ASSERT_GE(t.size(), 2u) << lo << " " << hi;
+    EXPECT_LE(t.front(), lo);
+    EXPECT_GE(t.back(), hi);
+    EXPECT_LE(t.size(), 14u);
+    for (std::size_t i = 2; i < t.size(); ++i)
+      EXPECT_NEAR(t[i] - t[i - 1], t[1] - t[0], 1e-9 * (t[1] - t[0]));
+  }
+  EXPECT_EQ(svg::nice_ticks(1, 150, 6).back(), 150.0);
+  EXPECT_EQ(svg::tick_label(0.25), "0.25");
+  EXPECT_EQ(svg::tick_label(1500), "1500");
+  EXPECT_EQ(svg::escape("a<b & \"c\""), "a&lt;b &amp; &quot;c&quot;");
+}
+
+TEST(ReportInput, TruncatedRowNamesFileLineAndFieldCount) {
+  std::vector<TrialRecord> t;
+  const std::string header = std::string(kTrialsCsvHeader) + "\n";
+  const std::string e =
+      parse_trials_csv(header + "1,360,0.5,0.5,0.5,1.0,1,2,3,50\n2,360,0.5\n", "x/trials.csv", t);
+  EXPECT_TRUE(contains(e, "x/trials.csv:3:")) << e;
+  EXPECT_TRUE(contains(e, "expected 10 fields, got 3")) << e;
+}
+
+TEST(ReportInput, NonNumericFieldNamesItsColumn) {
+  std::vector<TrialRecord> t;
+  const std::string header = std::string(kTrialsCsvHeader) + "\n";
+  const std::string e = parse_trials_csv(header + "1,360,abc,0.5,0.5,1.0,1,2,3,50\n", "trials.csv", t);
+  EXPECT_TRUE(contains(e, "trials.csv:2:")) << e;
+  EXPECT_TRUE(contains(e, "score")) << e;
+  EXPECT_TRUE(contains(e, "abc")) << e;
+  EXPECT_NE(parse_trials_csv("trial,steps\n", "trials.csv", t), "");
+  EXPECT_NE(parse_trials_csv(header + "2,360,0.5,0.5,0.5,1.0,1,2,3,50\n", "trials.csv", t),
+            "");  // not trial 1
+  EXPECT_EQ(parse_trials_csv(header + "1,360,0.5,0.5,0.5,,1,2,3,50\n", "trials.csv", t),
+            "");  // tss may be empty
+  EXPECT_TRUE(std::isnan(t.at(0).tss));
+}
+
+TEST(ReportInput, MalformedSummaryNamesItsLine) {
+  std::vector<std::pair<std::string, std::string>> out;
+  EXPECT_EQ(parse_summary_json("{\n  \"seed\": 3,\n  \"signal\": \"x\"\n}\n", "s.json", out), "");
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].second, "3");
+  const std::string e = parse_summary_json("{\n  \"seed\": 3,\n  \"signal\": \n", "s.json", out);
+  EXPECT_TRUE(contains(e, "s.json:")) << e;
+}
+
+// Bad input to the command: exit 2, a message naming the file, and no report, whole or partial.
+class ReportCli : public testing::Test {
+ protected:
+  fs::path work_ = scratch(testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path out_ = work_ / "out" / "report.html";
+
+  fs::path copy_of_a_run() {
+    const fs::path d = work_ / "run";
+    fs::copy(runs().learner / "seed-1", d, fs::copy_options::recursive);
+    return d;
+  }
+  void expect_refused(const std::string& args, const std::string& message) {
+    const Outcome o = sh("report " + args + " --out " + out_.string());
+    EXPECT_EQ(o.code, 2) << o.output;
+    EXPECT_TRUE(contains(o.output, message)) << o.output;
+    EXPECT_FALSE(fs::exists(out_));
+    if (fs::exists(out_.parent_path())) {
+      EXPECT_TRUE(fs::is_empty(out_.parent_path()));
+    }
+  }
+};
+
+TEST_F(ReportCli, WritesOneFileForSeveralExperiments) {
+  const Outcome o =
+      sh("report " + runs().learner.string() + " " + runs().handcoded.string() + " --out " + out_.string());
+  ASSERT_EQ(o.code, 0) << o.output;
+  const std::string html = slurp(out_);
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_TRUE(contains(html, "</html>"));
+  EXPECT_EQ(count(html, "<section class=\"experiment\""), 2);
+  EXPECT_EQ(std::distance(fs::directory_iterator(out_.parent_path()), fs::directory_iterator()), 1);
+}
+
+TEST_F(ReportCli, FolderThatIsNotARunIsRefused) {
+  fs::create_directories(work_ / "empty");
+  expect_refused((work_ / "empty").string(), "not a run folder");
+  expect_refused((work_ / "nowhere").string(), "no such folder");
+}
+
+TEST_F(ReportCli, TruncatedTrialsCsvIsRefusedWithItsLine) {
+  const fs::path run = copy_of_a_run();
+  std::string csv = slurp(run / "trials.csv");
+  csv.resize(csv.size() - 30);  // cuts the last row short
+  spit(run / "trials.csv", csv);
+  expect_refused(run.string(), (run / "trials.csv").string() + ":" + std::to_string(kTrials + 1) + ":");
+}
+
+TEST_F(ReportCli, MissingRowsAreRefused) {
+  const fs::path run = copy_of_a_run();
+  std::string csv = slurp(run / "trials.csv");
+  csv.resize(csv.rfind('\n', csv.size() - 2) + 1);  // drops the last row whole
+  spit(run / "trials.csv", csv);
+  expect_refused(run.string(), "run.trials = " + std::to_string(kTrials));
+}
+
+TEST_F(ReportCli, NonNumericFieldIsRefusedWithItsColumn) {
+  const fs::path run = copy_of_a_run();
+  std::string csv = slurp(run / "trials.csv");
+  const std::size_t row2 = csv.find("\n2,") + 1;
+  const std::size_t score = csv.find(',', csv.find(',', row2) + 1) + 1;
+  csv.replace(score, csv.find(',', score) - score, "oops");
+  spit(run / "trials.csv", csv);
+  expect_refused(run.string(), "trials.csv:3: column score: expected a number, got \"oops\"");
+}
+
+TEST_F(ReportCli, MissingRecordingIsRefusedNamingTheConfigLine) {
+  const fs::path run = copy_of_a_run();
+  fs::remove(run / "recording.bin");
+  expect_refused(run.string(), (run / "recording.bin").string() + ": missing");
+  expect_refused(run.string(), (run / "config.toml").string() + ":");
+  expect_refused(run.string(), "record.trials");
+}
+
+TEST_F(ReportCli, CorruptRecordingIsRefused) {
+  const fs::path run = copy_of_a_run();
+  std::string bytes = slurp(run / "recording.bin");
+  bytes[bytes.size() / 2] ^= 0x10;
+  spit(run / "recording.bin", bytes);
+  expect_refused(run.string(), "recording.bin: checksum mismatch");
+}
+
+TEST_F(ReportCli, ExistingReportIsLeftAloneOnBadInput) {
+  fs::create_directories(out_.parent_path());
+  spit(out_, "old report");
+  fs::create_directories(work_ / "empty");
+  const Outcome o = sh("report " + (work_ / "empty").string() + " --out " + out_.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(slurp(out_), "old report");
+}
