@@ -10,10 +10,14 @@
 #include "autotelic/core/rng.hpp"
 #include "autotelic/run/network_file.hpp"
 #include "autotelic/run/output.hpp"
+#include "test_support.hpp"
 
 using namespace autotelic;
 using namespace autotelic::run;
 namespace fs = std::filesystem;
+using autotelic::testing_support::Outcome;
+using autotelic::testing_support::sh;
+using autotelic::testing_support::slurp;
 
 namespace {
 
@@ -29,29 +33,6 @@ RunState after_trials(const Config& c, int n) {
   RunState s = start_run(c, {});
   for (int i = 0; i < n; ++i) run_trial(s, {});
   return s;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Outcome {
-  int code = -1;
-  std::string output;
-};
-
-Outcome sh(const std::string& args) {
-  const std::string cmd = std::string(AUTOTELIC_BIN) + " " + args + " 2>&1";
-  Outcome o;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) o.output.append(buf, n);
-  const int status = pclose(p);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
 }
 
 // A truncated, bit-flipped or shuffled copy of `good`, different for every `i`.

@@ -18,39 +18,20 @@
 
 #include "autotelic/run/output.hpp"
 #include "autotelic/run/svg.hpp"
+#include "test_support.hpp"
 
 using namespace autotelic::run;
 namespace fs = std::filesystem;
+
+using autotelic::testing_support::data;
+using autotelic::testing_support::Outcome;
+using autotelic::testing_support::sh;
+using autotelic::testing_support::slurp;
 
 namespace {
 
 constexpr int kSeeds = 3;
 constexpr int kTrials = 12;
-
-std::string data(const std::string& name) { return std::string(AUTOTELIC_TEST_DATA) + "/" + name; }
-
-struct Outcome {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Outcome sh(const std::string& args) {
-  const std::string cmd = std::string(AUTOTELIC_BIN) + " " + args + " 2>&1";
-  Outcome o;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) o.output.append(buf, n);
-  const int status = pclose(p);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 

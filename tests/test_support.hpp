@@ -1,0 +1,45 @@
+#pragma once
+// Helpers shared by the tests that drive the autotelic binary and read the files it writes.
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace autotelic::testing_support {
+
+/// A fixture file of tests/data.
+inline std::string data(const std::string& name) { return std::string(AUTOTELIC_TEST_DATA) + "/" + name; }
+
+/// What a command did.
+struct Outcome {
+  int code = -1;
+  std::string output;  ///< stdout and stderr
+};
+
+#ifdef AUTOTELIC_BIN
+/// Runs `autotelic ARGS` in a shell.
+inline Outcome sh(const std::string& args) {
+  const std::string cmd = std::string(AUTOTELIC_BIN) + " " + args + " 2>&1";
+  Outcome o;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) o.output.append(buf, n);
+  const int status = pclose(p);
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+#endif
+
+/// A whole file's bytes ("" when it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace autotelic::testing_support
