@@ -9,9 +9,12 @@ trap 'rm -rf "$work"' EXIT
 RANDOM=12345  # the kill instants are random but the same on every machine run
 
 # Runs long enough to be killed several times; checkpointing often makes many kills land during a write.
-common=(--trials 600 --frames 3)
-kills=0 identical=0
-for r in $(seq 1 "$runs"); do
+common=(--trials 1000 --frames 3)
+kills=0 identical=0 runs_done=0
+# At least `runs` runs, and more (up to 12) until 20 kills have landed: a kill that comes after a run has
+# finished does not count.
+for r in $(seq 1 12); do
+  [ "$r" -gt "$runs" ] && [ "$kills" -ge 20 ] && break
   every=$(( r % 2 == 1 ? 1 : 7 ))
   args=("${common[@]}" --seed "$r" --set run.checkpoint_every=$every)
   "$bin" run "$config" "${args[@]}" --out "$work/ref-$r" >/dev/null 2>&1 || { echo "reference run $r failed"; exit 1; }
@@ -20,7 +23,8 @@ for r in $(seq 1 "$runs"); do
   pid=$!
   for k in $(seq 1 "$kills_per_run"); do
     sleep "0.$(( RANDOM % 25 + 3 ))"
-    if kill -9 "$pid" 2>/dev/null; then kills=$((kills + 1)); fi
+    kill -9 "$pid" 2>/dev/null || break  # it had finished
+    kills=$((kills + 1))
     wait "$pid" 2>/dev/null
     "$bin" run --resume "$out" >/dev/null 2>&1 &
     pid=$!
@@ -33,6 +37,7 @@ for r in $(seq 1 "$runs"); do
     "$bin" run --resume "$out" >/dev/null 2>&1
     rc=$?
   done
+  runs_done=$r
   if [ "$rc" -eq 0 ] && diff -r "$work/ref-$r" "$out" >/dev/null; then
     identical=$((identical + 1))
   else
@@ -40,6 +45,7 @@ for r in $(seq 1 "$runs"); do
     diff -r "$work/ref-$r" "$out" | head -5
   fi
 done
+runs=$runs_done
 echo "kill-resume: $kills kills over $runs runs; $identical of $runs final folders identical to uninterrupted runs"
 [ "$kills" -ge 20 ] || { echo "kill-resume: fewer than 20 kills landed"; exit 1; }
 [ "$identical" -eq "$runs" ]
