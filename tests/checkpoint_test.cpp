@@ -15,6 +15,7 @@
 using namespace autotelic;
 using namespace autotelic::run;
 namespace fs = std::filesystem;
+using autotelic::testing_support::damaged;
 using autotelic::testing_support::Outcome;
 using autotelic::testing_support::sh;
 using autotelic::testing_support::slurp;
@@ -33,24 +34,6 @@ RunState after_trials(const Config& c, int n) {
   RunState s = start_run(c, {});
   for (int i = 0; i < n; ++i) run_trial(s, {});
   return s;
-}
-
-// A truncated, bit-flipped or shuffled copy of `good`, different for every `i`.
-std::string damaged(const std::string& good, int i, core::Rng& rng) {
-  std::string bad = good;
-  const std::size_t at = static_cast<std::size_t>(rng.uniform() * static_cast<double>(bad.size()));
-  switch (i % 3) {
-    case 0:
-      bad.resize(at);
-      break;
-    case 1:
-      bad[at] = static_cast<char>(bad[at] ^ (1 << (i % 8)));
-      break;
-    default:
-      for (int k = 0; k < 8; ++k)
-        bad[static_cast<std::size_t>(rng.uniform() * bad.size())] = static_cast<char>(rng.next_u64());
-  }
-  return bad;
 }
 
 }  // namespace
@@ -103,6 +86,10 @@ TEST(Checkpoint, HundredsOfDamagedNetworksAreRefusedWithAMessage) {
     EXPECT_FALSE(decode_network(damaged(good, i, rng), net, error)) << "case " << i;
     EXPECT_FALSE(error.empty());
   }
+  learn::Srn net;
+  std::string error;
+  EXPECT_FALSE(decode_network("hello, world", net, error));
+  EXPECT_FALSE(decode_network("", net, error));
 }
 
 // Through the command line: a resume from a damaged checkpoint and an eval of a damaged network exit 2
@@ -174,6 +161,12 @@ TEST(SavedNetwork, InitNetworkStartsFromTheSavedWeights) {
   const Outcome eval = sh("eval " + net + " " + cfg + " --trials 2");
   EXPECT_EQ(eval.code, 0) << eval.output;
   EXPECT_NE(eval.output.find("\"mean_score\""), std::string::npos) << eval.output;
+  EXPECT_NE(eval.output.find("\"trials\": 2"), std::string::npos) << eval.output;
+  // With --out it prints the figures of the folder it wrote, not an empty summary.
+  const Outcome kept = sh("eval " + net + " " + cfg + " --trials 2 --out " + (base / "c").string());
+  EXPECT_EQ(kept.code, 0) << kept.output;
+  EXPECT_NE(kept.output.find("\"trials\": 2"), std::string::npos) << kept.output;
+  EXPECT_NE(kept.output.find(slurp(base / "c" / "summary.json")), std::string::npos) << kept.output;
   const Outcome wrong = sh("eval " + net + " " + cfg + " --trials 1 --set network.hidden=12");
   EXPECT_EQ(wrong.code, 2) << wrong.output;
   EXPECT_NE(wrong.output.find("sizes"), std::string::npos) << wrong.output;

@@ -77,24 +77,3 @@ TEST(NetworkFile, RoundTripGivesTheSameWeights) {
   EXPECT_EQ(back.w.b_p, r.network->w.b_p);
   EXPECT_EQ(encode_network(back), bytes);
 }
-
-TEST(NetworkFile, TruncatedFlippedOrForeignFilesAreRejected) {
-  const RunResult r = run_experiment(short_learner_run(6), {});
-  const std::string good = encode_network(*r.network);
-  learn::Srn net;
-  std::string error;
-  core::Rng rng(9);
-  for (int i = 0; i < 200; ++i) {
-    std::string bad = good;
-    const std::size_t at = static_cast<std::size_t>(rng.uniform() * bad.size());
-    if (i % 2 == 0) {
-      bad.resize(at);
-    } else {
-      bad[at] = static_cast<char>(bad[at] ^ (1 << (i % 8)));
-    }
-    EXPECT_FALSE(decode_network(bad, net, error)) << "case " << i;
-    EXPECT_FALSE(error.empty());
-  }
-  EXPECT_FALSE(decode_network("hello, world", net, error));
-  EXPECT_FALSE(decode_network("", net, error));
-}

@@ -13,6 +13,7 @@
 #include "autotelic/core/rng.hpp"
 #include "autotelic/run/experiment.hpp"
 #include "autotelic/run/output.hpp"
+#include "test_support.hpp"
 
 using namespace autotelic;
 using namespace autotelic::run;
@@ -212,14 +213,8 @@ TEST(RecordingFile, TruncatedFlippedOrForeignFilesAreRejected) {
   std::string error;
   core::Rng rng(11);
   for (int i = 0; i < 200; ++i) {
-    std::string bad = good;
-    const std::size_t at = static_cast<std::size_t>(rng.uniform() * bad.size());
-    if (i % 2 == 0) {
-      bad.resize(at);
-    } else {
-      bad[at] = static_cast<char>(bad[at] ^ (1 << (i % 8)));
-    }
-    EXPECT_FALSE(decode_recording(bad, rec, error)) << "case " << i;
+    EXPECT_FALSE(decode_recording(autotelic::testing_support::damaged(good, i, rng), rec, error))
+        << "case " << i;
     EXPECT_FALSE(error.empty());
   }
   EXPECT_FALSE(decode_recording("hello, world", rec, error));

@@ -8,20 +8,7 @@
 #include <string>
 #include <vector>
 
-// Counts heap allocations, so that a test can check that Signal::step makes none.
-// The replacements pair malloc with free; GCC cannot see that once they are inlined, hence the pragma.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-long g_allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "alloc_counter.hpp"
 
 namespace {
 
@@ -346,12 +333,12 @@ TEST(Signal, StepDoesNotAllocate) {
   for (const char* name : {"error-centroid", "error-magnitude-centroid", "visual-centroid"}) {
     Driver d(name);
     const std::vector<float> a = square(30, 2), b = square(25, 3);
-    const long before = g_allocations;
+    const long before = autotelic::testing_support::allocations();
     d.step(a);
     d.step(b, a);
     d.signal->reset();
     d.step(kNothing, b);
-    EXPECT_EQ(g_allocations, before) << name;
+    EXPECT_EQ(autotelic::testing_support::allocations(), before) << name;
   }
 }
 

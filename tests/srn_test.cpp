@@ -11,23 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "alloc_counter.hpp"
 #include "autotelic/core/rng.hpp"
-
-// Counts heap allocations, so that a test can check that the passes make none (STYLE.md: the per-step
-// path never allocates).
-// The replacements pair malloc with free; GCC cannot see that once they are inlined, hence the pragma.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-long g_allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -528,13 +513,13 @@ TEST(Srn, PassesDoNotAllocate) {
   Srn net = make_srn(SrnParams{}, rng);
   const std::vector<float> c(30, 0.5f), s = decoy_image(12), next = decoy_image(13);
   const std::vector<float> target = {1, 0, 1, 0, 1, 0, 1, 0};
-  const long before = g_allocations;
+  const long before = autotelic::testing_support::allocations();
   motor_backprop(net, s, c, target, 0.5f);
   predict_backprop(net, 0.5f, s, c, next, 0.1f);
   motor_forward(net, next, c);
   predict_forward_after_motor(net, 0.25f);
   predict_forward(net, 0.25f, next, c);
-  EXPECT_EQ(g_allocations, before);
+  EXPECT_EQ(autotelic::testing_support::allocations(), before);
 }
 
 // A seeded run of the learning steps pinned by a hash of the weights: any change of arithmetic, of the

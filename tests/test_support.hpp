@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "autotelic/core/rng.hpp"
+
 namespace autotelic::testing_support {
 
 /// A fixture file of tests/data.
@@ -40,6 +42,24 @@ inline std::string slurp(const std::filesystem::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// A truncated, bit-flipped or shuffled copy of `good`, different for every `i`.
+inline std::string damaged(const std::string& good, int i, core::Rng& rng) {
+  std::string bad = good;
+  const std::size_t at = static_cast<std::size_t>(rng.uniform() * static_cast<double>(bad.size()));
+  switch (i % 3) {
+    case 0:
+      bad.resize(at);
+      break;
+    case 1:
+      bad[at] = static_cast<char>(bad[at] ^ (1 << (i % 8)));
+      break;
+    default:
+      for (int k = 0; k < 8; ++k)
+        bad[static_cast<std::size_t>(rng.uniform() * bad.size())] = static_cast<char>(rng.next_u64());
+  }
+  return bad;
 }
 
 }  // namespace autotelic::testing_support

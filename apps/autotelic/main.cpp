@@ -6,6 +6,8 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
+#include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -170,7 +172,11 @@ int eval_command(const EvalArgs& a) {
   }
   if (const std::string e = autotelic::run::check_out_dir(a.out, a.force); !e.empty()) return report({e});
   const auto r = autotelic::run::run_new(a.out, loaded.config, session_options());
-  if (r.exit_code == 0) std::fputs(autotelic::run::summary_json(loaded.config, {}).c_str(), stdout);
+  if (r.exit_code == 0) {
+    // The figures of the run just made, as its folder keeps them.
+    std::ifstream summary(a.out + "/summary.json");
+    std::cout << summary.rdbuf();
+  }
   return finish(r, "wrote " + a.out);
 }
 
