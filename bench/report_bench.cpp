@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "autotelic/core/rng.hpp"
-#include "autotelic/run/experiment.hpp"
-#include "autotelic/run/output.hpp"
-#include "autotelic/run/recording.hpp"
-#include "autotelic/run/report.hpp"
+#include "autotelic/experiment/step.hpp"
+#include "autotelic/io/run_folder.hpp"
+#include "autotelic/experiment/recording.hpp"
+#include "autotelic/view/report.hpp"
 
 using namespace autotelic;
 namespace fs = std::filesystem;

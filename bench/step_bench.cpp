@@ -3,10 +3,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "autotelic/run/experiment.hpp"
-#include "autotelic/run/learner.hpp"
-#include "autotelic/run/network_file.hpp"
-#include "autotelic/run/world.hpp"
+#include "autotelic/experiment/step.hpp"
+#include "autotelic/agent/learner.hpp"
+#include "autotelic/io/network_file.hpp"
+#include "autotelic/sim/world.hpp"
 #include "autotelic/sim/arena.hpp"
 
 using namespace autotelic;

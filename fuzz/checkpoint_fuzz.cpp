@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "autotelic/run/checkpoint.hpp"
+#include "autotelic/io/checkpoint.hpp"
 #include "fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

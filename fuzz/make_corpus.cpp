@@ -5,8 +5,8 @@
 #include <fstream>
 #include <string>
 
-#include "autotelic/run/checkpoint.hpp"
-#include "autotelic/run/network_file.hpp"
+#include "autotelic/io/checkpoint.hpp"
+#include "autotelic/io/network_file.hpp"
 #include "fuzz_common.hpp"
 
 int main(int argc, char** argv) {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "autotelic/run/network_file.hpp"
+#include "autotelic/io/network_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   autotelic::learn::Srn net;

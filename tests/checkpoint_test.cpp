@@ -1,4 +1,4 @@
-#include "autotelic/run/checkpoint.hpp"
+#include "autotelic/io/checkpoint.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "autotelic/core/rng.hpp"
-#include "autotelic/run/network_file.hpp"
-#include "autotelic/run/output.hpp"
+#include "autotelic/io/network_file.hpp"
+#include "autotelic/io/run_folder.hpp"
 #include "test_support.hpp"
 
 using namespace autotelic;

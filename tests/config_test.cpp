@@ -1,4 +1,4 @@
-#include "autotelic/run/config.hpp"
+#include "autotelic/experiment/config.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
-#include "autotelic/run/experiment.hpp"
+#include "autotelic/experiment/step.hpp"
 
 #include <gtest/gtest.h>
 
 #include "autotelic/core/rng.hpp"
-#include "autotelic/run/network_file.hpp"
-#include "autotelic/run/output.hpp"
+#include "autotelic/io/network_file.hpp"
+#include "autotelic/io/run_folder.hpp"
 
 using namespace autotelic;
 using namespace autotelic::run;

@@ -1,6 +1,6 @@
 // The live view: its frames, and that a run drawn live is the same run.
 
-#include "autotelic/run/live.hpp"
+#include "autotelic/view/live.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "autotelic/run/output.hpp"
+#include "autotelic/io/run_folder.hpp"
 
 using namespace autotelic::run;
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "autotelic/run/recording.hpp"
+#include "autotelic/experiment/recording.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "autotelic/core/rng.hpp"
-#include "autotelic/run/experiment.hpp"
-#include "autotelic/run/output.hpp"
+#include "autotelic/experiment/step.hpp"
+#include "autotelic/io/run_folder.hpp"
 #include "test_support.hpp"
 
 using namespace autotelic;

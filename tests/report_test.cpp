@@ -1,7 +1,7 @@
 // `autotelic report`: the charts it draws (parsed back from the SVG text), its grouping, the file it writes,
 // and what it says about bad run folders.
 
-#include "autotelic/run/report.hpp"
+#include "autotelic/view/report.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "autotelic/run/output.hpp"
-#include "autotelic/run/svg.hpp"
+#include "autotelic/io/run_folder.hpp"
+#include "autotelic/view/svg.hpp"
 #include "test_support.hpp"
 
 using namespace autotelic::run;

@@ -1,8 +1,8 @@
-#include "autotelic/run/tracker.hpp"
+#include "autotelic/agent/tracker.hpp"
 
 #include <gtest/gtest.h>
 
-#include "autotelic/run/experiment.hpp"
+#include "autotelic/experiment/step.hpp"
 
 using namespace autotelic;
 using namespace autotelic::run;

@@ -1,2 +1,2 @@
 add_executable(autotelic main.cpp)
-target_link_libraries(autotelic PRIVATE autotelic::run CLI11::CLI11)
+target_link_libraries(autotelic PRIVATE autotelic::view CLI11::CLI11)

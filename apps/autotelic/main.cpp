@@ -12,18 +12,21 @@
 #include <thread>
 #include <vector>
 
-#include "autotelic/run/config.hpp"
-#include "autotelic/run/experiment.hpp"
-#include "autotelic/run/live.hpp"
-#include "autotelic/run/network_file.hpp"
-#include "autotelic/run/output.hpp"
-#include "autotelic/run/report.hpp"
-#include "autotelic/run/session.hpp"
-#include "autotelic/run/version.hpp"
+#include "autotelic/experiment/config.hpp"
+#include "autotelic/experiment/step.hpp"
+#include "autotelic/view/live.hpp"
+#include "autotelic/io/network_file.hpp"
+#include "autotelic/io/run_folder.hpp"
+#include "autotelic/view/report.hpp"
+#include "autotelic/io/session.hpp"
+#include "autotelic/core/version.hpp"
 
 namespace {
 
-using autotelic::run::kExitBadInput;
+namespace experiment = autotelic::experiment;
+namespace io = autotelic::io;
+namespace view = autotelic::view;
+using io::kExitBadInput;
 
 // Set by SIGINT / SIGTERM; runs checkpoint and stop at the next trial boundary.
 std::atomic<int> g_stop_signal{0};
@@ -77,7 +80,7 @@ void progress_bar(int done, int total) {
   std::fflush(stderr);
 }
 
-int finish(const autotelic::run::SessionResult& r, const std::string& done_message) {
+int finish(const io::SessionResult& r, const std::string& done_message) {
   if (!r.message.empty()) std::fprintf(stderr, "autotelic: %s\n", r.message.c_str());
   if (r.exit_code == 0 && r.message.empty()) std::fprintf(stderr, "autotelic: %s\n", done_message.c_str());
   return r.exit_code;
@@ -87,8 +90,8 @@ int default_jobs(int jobs) {
   return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-autotelic::run::SessionOptions session_options() {
-  autotelic::run::SessionOptions o;
+io::SessionOptions session_options() {
+  io::SessionOptions o;
   o.stop = &g_stop_signal;
   if (isatty(STDERR_FILENO)) {
     o.on_trial = progress_bar;
@@ -98,21 +101,21 @@ autotelic::run::SessionOptions session_options() {
 }
 
 // One run with --live: the live view draws on stderr while it goes, in place of the progress bar.
-autotelic::run::SessionResult run_live(const std::string& out, const autotelic::run::Config& config) {
-  autotelic::run::LiveView view(stderr, config);
-  autotelic::run::SessionOptions o = session_options();
+io::SessionResult run_live(const std::string& out, const experiment::Config& config) {
+  view::LiveView view(stderr, config);
+  io::SessionOptions o = session_options();
   o.on_trial = nullptr;
-  o.on_step = [&view](const autotelic::run::StepView& step) { view.on_step(step); };
-  return autotelic::run::run_new(out, config, o);
+  o.watch = &view;
+  return io::run_new(out, config, o);
 }
 
 // Writes the HTML report of run folders; bad input exits 2 and leaves no file behind.
 int report_command(const std::vector<std::string>& dirs, std::string out) {
   if (out.empty()) out = dirs.size() == 1 ? dirs.front() + "/report.html" : "report.html";
-  const autotelic::run::ReportStatus status = autotelic::run::write_report(dirs, out);
+  const view::ReportStatus status = view::write_report(dirs, out);
   if (!status.error.empty()) {
     std::fprintf(stderr, "autotelic: %s\n", status.error.c_str());
-    return status.bad_input ? kExitBadInput : autotelic::run::kExitIo;
+    return status.bad_input ? kExitBadInput : io::kExitIo;
   }
   std::fprintf(stderr, "autotelic: wrote %s\n", out.c_str());
   return 0;
@@ -121,7 +124,7 @@ int report_command(const std::vector<std::string>& dirs, std::string out) {
 int run_command(const RunArgs& a) {
   install_stop_handlers();
   if (!a.resume.empty()) {
-    return finish(autotelic::run::resume(a.resume, default_jobs(a.jobs), session_options()),
+    return finish(io::resume(a.resume, default_jobs(a.jobs), session_options()),
                   "finished " + a.resume);
   }
   if (a.config.empty() || a.out.empty())
@@ -131,20 +134,20 @@ int run_command(const RunArgs& a) {
   if (a.trials >= 0) sets.push_back("run.trials=" + std::to_string(a.trials));
   if (a.frames >= 0) sets.push_back("run.frames=" + std::to_string(a.frames));
   if (!a.init_network.empty()) sets.push_back("run.init_network=\"" + a.init_network + "\"");
-  autotelic::run::ConfigResult loaded = autotelic::run::load_config(a.config, sets);
+  experiment::ConfigResult loaded = experiment::load_config(a.config, sets);
   if (!loaded.ok()) return report(loaded.errors);
   std::vector<std::uint64_t> seeds;
-  if (!a.seeds.empty() && !autotelic::run::parse_seed_range(a.seeds, seeds)) {
+  if (!a.seeds.empty() && !io::parse_seed_range(a.seeds, seeds)) {
     return report({"--seeds " + a.seeds + ": expected A-B with A <= B (or one seed A)"});
   }
-  if (const std::string e = autotelic::run::check_out_dir(a.out, a.force); !e.empty()) return report({e});
+  if (const std::string e = io::check_out_dir(a.out, a.force); !e.empty()) return report({e});
   if (!seeds.empty()) {
     return finish(
-        autotelic::run::run_seeds(a.out, loaded.config, seeds, default_jobs(a.jobs), session_options()),
+        io::run_seeds(a.out, loaded.config, seeds, default_jobs(a.jobs), session_options()),
         "wrote " + std::to_string(seeds.size()) + " seed folders in " + a.out);
   }
   return finish(a.live ? run_live(a.out, loaded.config)
-                       : autotelic::run::run_new(a.out, loaded.config, session_options()),
+                       : io::run_new(a.out, loaded.config, session_options()),
                 "wrote " + a.out + " (" + std::to_string(loaded.config.run.trials) + " trials)");
 }
 
@@ -158,20 +161,20 @@ int eval_command(const EvalArgs& a) {
   sets.push_back("run.init_network=\"" + a.network + "\"");
   if (a.seed >= 0) sets.push_back("run.seed=" + std::to_string(a.seed));
   if (a.trials >= 0) sets.push_back("run.trials=" + std::to_string(a.trials));
-  autotelic::run::ConfigResult loaded = autotelic::run::load_config(a.config, sets);
+  experiment::ConfigResult loaded = experiment::load_config(a.config, sets);
   if (!loaded.ok()) return report(loaded.errors);
   autotelic::learn::Srn probe;
-  if (const std::string e = autotelic::run::load_network(a.network, probe); !e.empty()) return report({e});
+  if (const std::string e = io::load_network(a.network, probe); !e.empty()) return report({e});
   if (a.out.empty()) {
-    autotelic::run::RunState s = autotelic::run::start_run(loaded.config, {});
+    experiment::RunState s = experiment::start_run(loaded.config);
     if (const std::string e = s.controller->adopt_network(probe); !e.empty())
       return report({a.network + ": " + e});
-    while (!autotelic::run::run_finished(s)) autotelic::run::run_trial(s, {});
-    std::fputs(autotelic::run::summary_json(loaded.config, s.trials).c_str(), stdout);
+    while (!experiment::run_finished(s)) experiment::run_trial(s);
+    std::fputs(io::summary_json(loaded.config, s.trials).c_str(), stdout);
     return 0;
   }
-  if (const std::string e = autotelic::run::check_out_dir(a.out, a.force); !e.empty()) return report({e});
-  const auto r = autotelic::run::run_new(a.out, loaded.config, session_options());
+  if (const std::string e = io::check_out_dir(a.out, a.force); !e.empty()) return report({e});
+  const auto r = io::run_new(a.out, loaded.config, session_options());
   if (r.exit_code == 0) {
     // The figures of the run just made, as its folder keeps them.
     std::ifstream summary(a.out + "/summary.json");
@@ -262,7 +265,7 @@ int main(int argc, char** argv) {
   if (*eval_cmd) return eval_command(eval);
   if (*report_cmd) return report_command(report_dirs, report_out);
   if (*keys_cmd) {
-    std::fputs(autotelic::run::describe_keys().c_str(), stdout);
+    std::fputs(experiment::describe_keys().c_str(), stdout);
     return 0;
   }
   return 0;

@@ -68,6 +68,13 @@ class ByteReader {
     pos_ += sizeof(T);
     return true;
   }
+  /// Copies the next `n` bytes to `to`.
+  bool take(void* to, std::size_t n) {
+    if (remaining() < n) return false;
+    std::memcpy(to, bytes_.data() + pos_, n);
+    pos_ += n;
+    return true;
+  }
   /// Fills `v` (already sized) with floats.
   bool get_floats(std::vector<float>& v) {
     const std::size_t n = v.size() * sizeof(float);

@@ -1,0 +1,50 @@
+#pragma once
+// Who turns the developing robot: a controller sees the camera image S_t and chooses a motor level. The
+// learner (the paper's ten steps) and the hand-coded tracker are the two.
+
+#include <span>
+#include <string>
+
+#include "autotelic/core/bytes.hpp"
+#include "autotelic/core/image.hpp"
+#include "autotelic/learn/signals/signal.hpp"
+#include "autotelic/learn/srn.hpp"
+
+namespace autotelic::agent {
+
+/// What a controller reports about one step, for the measures and observers.
+struct StepInfo {
+  bool has_feedback = false;  ///< r and tau were computed (the learner)
+  int r = 0;
+  double tau = 0.0;
+  bool has_prediction = false;  ///< a prediction P_(t-1) existed, so tss is set
+  double tss = 0.0;             ///< sum over P of (S_t - P_(t-1))^2
+  learn::Centroid centroid;     ///< the centroid of the step-2 map (absent when none), for recordings
+};
+
+/// Chooses the developing robot's motor level from what it sees.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// A leg starts: the decoy was put back due north.
+  virtual void begin_leg() = 0;
+  /// Given S_t (step 1 done), the motor level 0..8 to perform at step 9. Never allocates.
+  virtual int decide(const core::Image& s, StepInfo& info) = 0;
+  /// The controller's network, if it has one.
+  virtual const learn::Srn* network() const { return nullptr; }
+  /// The controller's signal, if it has one (what its map shows).
+  virtual const learn::Signal* signal() const { return nullptr; }
+  /// P_(t-1), the prediction the last decide() compared S_t with; empty for a controller that does not
+  /// predict or when there was none (a leg's first step).
+  virtual std::span<const float> prediction_used() const { return {}; }
+  /// The step-2 map (E_t) of the last decide(); empty for a controller without one.
+  virtual std::span<const float> error_map() const { return {}; }
+  /// Takes the weights of a saved network; "" or why not (no network, other sizes).
+  virtual std::string adopt_network(const learn::Srn&) { return "this controller has no network"; }
+  /// Appends what the controller carries from one trial to the next (a leg start forgets the rest).
+  virtual void save(core::ByteWriter& out) const = 0;
+  /// Restores what save() wrote; returns "" or what is wrong with the bytes.
+  virtual std::string restore(core::ByteReader& in) = 0;
+};
+
+}  // namespace autotelic::agent

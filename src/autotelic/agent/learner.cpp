@@ -1,0 +1,151 @@
+#include "autotelic/agent/learner.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "autotelic/core/check.hpp"
+#include "autotelic/learn/network_codec.hpp"
+#include "autotelic/sim/motor.hpp"
+
+namespace autotelic::agent {
+namespace {
+
+constexpr float kContextReset = 0.5f;
+
+double squared_error(std::span<const float> s, std::span<const float> p) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double e = static_cast<double>(s[i]) - p[i];
+    sum += e * e;
+  }
+  return sum;
+}
+
+void copy(std::span<const float> from, std::vector<float>& to) {
+  std::copy(from.begin(), from.end(), to.begin());
+}
+
+}  // namespace
+
+Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
+                     const learn::CrbpParams& crbp, const learn::SignalParams& signal, std::uint64_t seed) {
+  Learner l;
+  l.params = learning;
+  l.context_hidden_on_skip = learning.context_on_skip == "hidden";
+  l.crbp = crbp;
+  core::Rng init(seed, core::Stream::kNetworkInit);
+  l.net = learn::make_srn(network, init);
+  l.signal = learn::make_signal(learning.signal, signal);
+  AUTOTELIC_ASSERT(l.signal != nullptr);
+  l.motor = core::Rng(seed, core::Stream::kMotor);
+  const int n_s = network.state, n_c = network.context, n_m = network.motor_out;
+  l.s_prev.assign(n_s, 0.0f);
+  l.c_prev.assign(n_c, kContextReset);
+  l.c.assign(n_c, kContextReset);
+  l.m_prev.assign(n_m, 0.0f);
+  l.m.assign(n_m, 0.0f);
+  l.p_prev.assign(network.prediction, 0.0f);
+  l.p_used.assign(network.prediction, 0.0f);
+  l.target.assign(n_m, 0.0f);
+  l.error_map.assign(network.prediction, 0.0f);
+  return l;
+}
+
+void begin_leg_learner(Learner& l) {
+  std::fill(l.c.begin(), l.c.end(), kContextReset);
+  l.has_previous = false;
+  l.signal->reset();
+}
+
+int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
+  const std::span<const float> s = image.view();
+  learn::Feedback fb;  // a leg's first step only acts: r = 0, tau = 0 (SPEC.md, first steps of a leg)
+  if (l.has_previous) {
+    // step 2: compare S_t to P_(t-1); step 3: reinforcement r and temperature tau
+    fb = l.signal->step(s, l.p_prev, l.error_map);
+    info.has_prediction = true;
+    info.tss = squared_error(s, l.p_prev);
+  }
+  l.compared = l.has_previous;
+  info.has_feedback = true;
+  info.r = fb.r;
+  info.tau = fb.tau;
+  info.centroid = fb.centroid;
+
+  // C_(t-1) is this step's C until step 6 replaces it.
+  std::swap(l.c_prev, l.c);
+  if (l.has_previous && fb.r != 0 && l.params.enabled) {
+    // step 4: the motor target is M_(t-1) on reward, its complement on punishment
+    learn::crbp_target(l.m_prev, fb.r, l.target);
+    const float eta = fb.r > 0 ? l.params.eta_reward : l.params.eta_punish;
+    // step 5: motor backprop on S_(t-1), C_(t-1) toward Mtarget (Min and P disabled)
+    learn::motor_backprop(l.net, l.s_prev, l.c_prev, l.target, eta);
+    // step 6: prediction backprop on M_(t-1), S_(t-1), C_(t-1) toward S_t (Mout disabled); C_t = its hidden
+    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, s,
+                            l.params.eta_predict);
+    copy(l.net.pred_hidden, l.c);
+  } else if (l.has_previous && (l.context_hidden_on_skip || !l.params.enabled)) {
+    // The step-8 pass of t-1 saw what step 6 would have; without learning it is exactly step 6's pattern.
+    copy(l.net.pred_hidden, l.c);
+  } else {
+    copy(l.c_prev, l.c);  // C_t keeps C_(t-1) (or the leg's 0.5 reset)
+  }
+
+  // step 7: Mout from S_t, C_t (Min and P disabled), binarised with noise set by tau
+  learn::motor_forward(l.net, s, l.c);
+  learn::crbp_binarise(l.crbp, l.net.motor_out, fb.tau, l.motor, l.m);
+  const int level = sim::motor_level(l.m);
+  // step 8: P_t from M_t, S_t, C_t (Mout disabled)
+  learn::predict_forward_after_motor(l.net, sim::motor_input(level));
+
+  std::swap(l.p_prev, l.p_used);  // P_(t-1) stays readable (prediction_used) without a copy
+  copy(l.net.prediction, l.p_prev);
+  copy(s, l.s_prev);
+  std::swap(l.m_prev, l.m);
+  l.level_prev = level;
+  l.has_previous = true;
+  return level;
+}
+
+void save_learner(const Learner& l, core::ByteWriter& out) {
+  const std::size_t block = out.begin_block();
+  learn::append_network(l.net, out);
+  out.end_block(block);
+  for (std::uint64_t w : l.motor.state()) out.put(w);
+  l.signal->save(out);
+}
+
+std::string restore_learner(Learner& l, core::ByteReader& in) {
+  std::string_view bytes;
+  if (!in.get_bytes(bytes, std::size_t{1} << 31)) return "truncated learner state";
+  learn::Srn loaded;
+  std::string error;
+  if (!learn::decode_network(std::string(bytes), loaded, error)) return "network: " + error;
+  if (std::string e = adopt_network(l, loaded); !e.empty()) return e;
+  std::array<std::uint64_t, 4> rng{};
+  for (auto& w : rng) {
+    if (!in.get(w)) return "truncated motor stream state";
+  }
+  l.motor.set_state(rng);
+  if (std::string e = l.signal->restore(in); !e.empty()) return "signal " + std::string(l.signal->name()) + ": " + e;
+  return "";
+}
+
+std::string adopt_network(Learner& l, const learn::Srn& loaded) {
+  const learn::SrnParams& a = l.net.params;
+  const learn::SrnParams& b = loaded.params;
+  if (a.motor_in != b.motor_in || a.state != b.state || a.context != b.context || a.hidden != b.hidden ||
+      a.motor_out != b.motor_out || a.prediction != b.prediction) {
+    return "network sizes " + std::to_string(b.state) + "/" + std::to_string(b.hidden) + "/" +
+           std::to_string(b.prediction) + " (state/hidden/prediction) do not match the config's " +
+           std::to_string(a.state) + "/" + std::to_string(a.hidden) + "/" + std::to_string(a.prediction);
+  }
+  l.net.w = loaded.w;
+  l.net.dw = loaded.dw;
+  // Cached passes were made on the old weights.
+  l.net.motor_version = l.net.pred_version = ~std::uint64_t{0};
+  ++l.net.weight_version;
+  return "";
+}
+
+}  // namespace autotelic::agent

@@ -1,0 +1,97 @@
+#pragma once
+// The developing robot: the paper's ten steps over the SRN, CRBP and a reinforcement signal.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "autotelic/agent/controller.hpp"
+#include "autotelic/core/bytes.hpp"
+#include "autotelic/core/image.hpp"
+#include "autotelic/core/rng.hpp"
+#include "autotelic/learn/crbp.hpp"
+#include "autotelic/learn/signals/registry.hpp"
+#include "autotelic/learn/srn.hpp"
+
+namespace autotelic::agent {
+
+/// How the ten steps use the network and the signal.
+struct LearningParams {
+  std::string signal = "error-centroid";  ///< reinforcement source (learn/signals/registry.hpp)
+  float eta_reward = 0.5f;                ///< step 5 learning rate when r = +1
+  float eta_punish = 0.1f;                ///< step 5 learning rate when r = -1
+  float eta_predict = 0.1f;               ///< step 6 learning rate
+  std::string context_on_skip = "keep";   ///< C_t when r = 0: "keep" C_(t-1), or "hidden" of the last
+                                          ///< prediction pass (step 8 of t-1, what step 6 would give)
+  bool enabled = true;                    ///< false: never learn (steps 4-6 skipped; `autotelic eval`)
+};
+
+/// The learner's constant settings, network, signal and the memory of the previous step.
+struct Learner {
+  LearningParams params;
+  bool context_hidden_on_skip = false;  ///< learning.context_on_skip == "hidden"
+  learn::CrbpParams crbp;
+  learn::Srn net;
+  std::unique_ptr<learn::Signal> signal;
+  core::Rng motor{0};  ///< CRBP sampling stream
+
+  bool has_previous = false;     ///< P_(t-1), S_(t-1), C_(t-1), M_(t-1) exist (false at a leg's first step)
+  bool compared = false;         ///< the last step compared S_t with P_(t-1) (p_used holds it)
+  std::vector<float> s_prev;     ///< S_(t-1)
+  std::vector<float> c_prev;     ///< C_(t-1)
+  std::vector<float> c;          ///< C_t
+  std::vector<float> m_prev;     ///< M_(t-1), bits
+  std::vector<float> m;          ///< M_t, bits
+  std::vector<float> p_prev;     ///< P_(t-1) before a step, P_t after it
+  std::vector<float> p_used;     ///< after a step: the P_(t-1) it compared S_t with
+  std::vector<float> target;     ///< Mtarget of step 4
+  std::vector<float> error_map;  ///< E_t (or the signal's map)
+  int level_prev = 0;            ///< motor level of M_(t-1)
+};
+
+/// A learner whose weights come from the network-init stream of run seed `seed` and whose CRBP sampling
+/// uses its motor stream. `learning.signal` must name a registered signal.
+Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
+                     const learn::CrbpParams& crbp, const learn::SignalParams& signal, std::uint64_t seed);
+
+/// A leg starts: C is reset to 0.5 [paper] and the previous step is forgotten (SPEC.md, first steps).
+void begin_leg_learner(Learner& learner);
+
+/// Steps 2 to 8 at time t, given S_t (step 1); returns the motor level of M_t for step 9.
+int learner_step(Learner& learner, const core::Image& s, StepInfo& info);
+
+/// Appends what the learner carries across a leg start: its network, the motor stream and the signal.
+void save_learner(const Learner& learner, core::ByteWriter& out);
+
+/// Restores what save_learner wrote into a learner made from the same config; "" or an error.
+std::string restore_learner(Learner& learner, core::ByteReader& in);
+
+/// Replaces the learner's weights (and momentum terms) by those of `loaded`, whose sizes must match;
+/// "" or an error naming the sizes.
+std::string adopt_network(Learner& learner, const learn::Srn& loaded);
+
+/// The learner as a controller.
+class LearnerController final : public Controller {
+ public:
+  explicit LearnerController(Learner learner) : learner_(std::move(learner)) {}
+  void begin_leg() override { begin_leg_learner(learner_); }
+  int decide(const core::Image& s, StepInfo& info) override { return learner_step(learner_, s, info); }
+  const learn::Srn* network() const override { return &learner_.net; }
+  const learn::Signal* signal() const override { return learner_.signal.get(); }
+  std::span<const float> prediction_used() const override {
+    return learner_.compared ? std::span<const float>(learner_.p_used) : std::span<const float>();
+  }
+  std::span<const float> error_map() const override { return learner_.error_map; }
+  std::string adopt_network(const learn::Srn& loaded) override {
+    return agent::adopt_network(learner_, loaded);
+  }
+  void save(core::ByteWriter& out) const override { save_learner(learner_, out); }
+  std::string restore(core::ByteReader& in) override { return restore_learner(learner_, in); }
+  const Learner& learner() const { return learner_; }
+
+ private:
+  Learner learner_;
+};
+
+}  // namespace autotelic::agent

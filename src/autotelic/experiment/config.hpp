@@ -1,0 +1,77 @@
+#pragma once
+// The run's configuration: one TOML file plus `--set key=value` overrides, parsed once here into a Config
+// of the modules' parameter structs. Defaults live in those structs and nowhere else; every key is listed
+// once, in visit_keys (config.cpp), which parsing, validation, printing and `autotelic keys` all share.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "autotelic/agent/learner.hpp"
+#include "autotelic/agent/tracker.hpp"
+#include "autotelic/experiment/trial_spec.hpp"
+#include "autotelic/learn/crbp.hpp"
+#include "autotelic/learn/signals/registry.hpp"
+#include "autotelic/learn/srn.hpp"
+#include "autotelic/sim/arena.hpp"
+#include "autotelic/sim/camera.hpp"
+
+namespace autotelic::experiment {
+
+/// What a run does, beyond the world and the learner.
+struct RunParams {
+  std::uint64_t seed = 1;              ///< the run's one seed; every random stream derives from it
+  int trials = 10;                     ///< trials to run (a trial is both legs)
+  std::string controller = "learner";  ///< "learner" (the paper's developing robot) or "handcoded"
+  bool random_heading = true;          ///< developing robot's first heading uniform in [0, 360) from the seed
+  double initial_heading_deg = 0.0;    ///< its first heading when random_heading is false
+  std::string init_network;            ///< a saved network.bin to start from ("" for fresh weights)
+  int checkpoint_every = 100;  ///< write a checkpoint every this many trials (0: only on SIGINT/SIGTERM)
+  int frames = 0;              ///< write the camera images of the first this many steps (--frames)
+};
+
+/// Which trials keep every step for the report's figures (experiment/recording.hpp).
+struct RecordParams {
+  TrialSpec trials{"first,mid,last"};  ///< first, mid, last, N or A-B, comma separated; "" records none
+};
+
+/// Everything a run needs.
+struct Config {
+  RunParams run;
+  sim::ArenaParams world;
+  sim::CameraParams camera;
+  agent::TrackerParams tracker;
+  learn::SrnParams network;
+  learn::CrbpParams crbp;
+  learn::SignalParams signal;
+  agent::LearningParams learning;
+  RecordParams record;
+};
+
+/// The outcome of reading a config: the config and the errors found (empty when fine).
+struct ConfigResult {
+  Config config;
+  std::vector<std::string> errors;  ///< each names the file or flag, the line where there is one, the key
+  bool ok() const { return errors.empty(); }
+};
+
+/// Reads `path` (TOML), then applies `overrides` ("key=value", in order) and validates.
+ConfigResult load_config(const std::string& path, const std::vector<std::string>& overrides);
+
+/// Parses `text` as if read from a file named `source_name` (for messages), then as load_config.
+ConfigResult load_config_text(std::string_view text, const std::string& source_name,
+                              const std::vector<std::string>& overrides);
+
+/// Applies overrides to a default Config and validates (no file).
+ConfigResult config_from_overrides(const std::vector<std::string>& overrides);
+
+/// Messages naming the key of every out-of-range value; empty means fine.
+std::vector<std::string> validate(const Config& config);
+
+/// The resolved config as TOML, every key, grouped by table; reading it back gives the same Config.
+std::string to_toml(const Config& config);
+
+/// One line per key: name, type, default and what it does (for `autotelic keys`).
+std::string describe_keys();
+
+}  // namespace autotelic::experiment

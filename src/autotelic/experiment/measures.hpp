@@ -1,0 +1,86 @@
+#pragma once
+// The per-trial measures of SPEC.md (Measures): score, bearing_score, visible, tss, and the mix of r and tau.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "autotelic/experiment/observer.hpp"
+
+namespace autotelic::experiment {
+
+/// One row of trials.csv.
+struct TrialRecord {
+  int trial = 0;       ///< from 1
+  int steps = 0;       ///< steps in both legs
+  double score = 0.0;  ///< mean over in-view steps of 1 - min(1, |bearing| / half-fov); 0 if never in view
+  double bearing_score = 0.0;  ///< mean over all steps of 1 - |bearing| / 180 degrees
+  double visible = 0.0;        ///< fraction of steps with the moving decoy in view
+  double tss = std::numeric_limits<double>::quiet_NaN();  ///< mean over predicted steps of sum (S_t - P_(t-1))^2
+  int reward_pos = 0;                                     ///< steps with r = +1
+  int reward_neg = 0;                                     ///< steps with r = -1
+  int reward_zero = 0;                                    ///< steps with r = 0 (no learning)
+  double tau_mean = 0.0;                                  ///< mean temperature used at step 7
+};
+
+/// The paper's measures as an observer: sums over the steps of one trial (no allocation), written into the
+/// trial's row at its end and cleared for the next.
+class TrialMeasures final : public Observer {
+ public:
+  explicit TrialMeasures(double half_fov_rad) : half_fov_rad_(half_fov_rad) {}
+
+  void on_step(const RunState&, const StepView& v) override {
+    add_view(v.decoy_bearing_rad, v.decoy_in_view);
+    if (v.info->has_feedback) add_feedback(v.info->r, v.info->tau);
+    if (v.info->has_prediction) add_tss(v.info->tss);
+  }
+  void on_trial_end(const RunState&, TrialRecord& row) override {
+    finish(row);
+    *this = TrialMeasures(half_fov_rad_);
+  }
+
+  /// Adds one observed step: the decoy's bearing from the heading and whether any of it is in view.
+  void add_view(double bearing_rad, bool in_view) {
+    ++steps_;
+    const double b = std::abs(bearing_rad);
+    bearing_sum_ += 1.0 - b / kPi;
+    if (in_view) {
+      ++visible_;
+      score_sum_ += 1.0 - std::min(1.0, b / half_fov_rad_);
+    }
+  }
+  /// Adds the learner's feedback of one step: r, and tau used at step 7.
+  void add_feedback(int r, double tau) {
+    (r > 0 ? reward_pos_ : r < 0 ? reward_neg_ : reward_zero_) += 1;
+    tau_sum_ += tau;
+  }
+  /// Adds the squared prediction error of a step that had a prediction.
+  void add_tss(double tss) {
+    tss_sum_ += tss;
+    ++tss_steps_;
+  }
+
+  /// Writes the measures of the steps so far into `r` (its trial and steps are left alone).
+  void finish(TrialRecord& r) const {
+    r.score = visible_ > 0 ? score_sum_ / visible_ : 0.0;
+    r.bearing_score = steps_ > 0 ? bearing_sum_ / steps_ : 0.0;
+    r.visible = steps_ > 0 ? static_cast<double>(visible_) / steps_ : 0.0;
+    if (tss_steps_ > 0) r.tss = tss_sum_ / tss_steps_;
+    r.reward_pos = reward_pos_;
+    r.reward_neg = reward_neg_;
+    r.reward_zero = reward_zero_;
+    const int fed = reward_pos_ + reward_neg_ + reward_zero_;
+    r.tau_mean = fed > 0 ? tau_sum_ / fed : 0.0;
+  }
+  /// The steps added so far.
+  int steps() const { return steps_; }
+
+ private:
+  static constexpr double kPi = 3.14159265358979323846;
+  double half_fov_rad_;
+  int steps_ = 0, visible_ = 0, tss_steps_ = 0;
+  int reward_pos_ = 0, reward_neg_ = 0, reward_zero_ = 0;
+  double score_sum_ = 0.0, bearing_sum_ = 0.0, tss_sum_ = 0.0, tau_sum_ = 0.0;
+};
+
+}  // namespace autotelic::experiment

@@ -1,0 +1,136 @@
+#include "autotelic/experiment/recording.hpp"
+
+#include <algorithm>
+
+#include "autotelic/core/check.hpp"
+#include "autotelic/experiment/step.hpp"
+
+namespace autotelic::experiment {
+namespace {
+
+std::uint8_t to_u8(float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
+
+std::int8_t to_i8(float v) {
+  const float x = std::clamp(v, -1.0f, 1.0f) * 127.0f;
+  return static_cast<std::int8_t>(x < 0.0f ? x - 0.5f : x + 0.5f);
+}
+
+}  // namespace
+
+Recording make_recording(const Config& config) {
+  Recording rec;
+  rec.width = config.camera.width;
+  rec.height = config.camera.height;
+  for (const sim::BodyParams& b : config.world.bodies) {
+    if (!b.enabled) continue;
+    if (b.carries_legs) rec.leg_body = static_cast<int>(rec.body_names.size());
+    rec.body_names.push_back(b.name);
+  }
+  std::vector<int> trials;
+  const std::string error = parse_recorded_trials(config.record.trials.text, config.run.trials, trials);
+  AUTOTELIC_ASSERT(error.empty());  // validate() checked record.trials
+  const int capacity = 2 * config.world.max_leg_steps;
+  const std::size_t cells = static_cast<std::size_t>(capacity) * rec.cells();
+  for (int t : trials) {
+    TrialRecording& tr = rec.trials.emplace_back();
+    tr.trial = t;
+    tr.capacity = capacity;
+    tr.bodies = static_cast<int>(rec.body_names.size());
+    tr.leg_body = rec.leg_body;
+    tr.step.assign(capacity, RecordedStep{});
+    tr.pose.assign(static_cast<std::size_t>(capacity) * tr.bodies, RecordedPose{});
+    tr.s.resize(cells);  // uninitialised: record_step writes every value of a step it keeps
+    tr.p.resize(cells);
+    tr.e.resize(cells);
+  }
+  return rec;
+}
+
+void record_step(TrialRecording& rec, const StepView& v) {
+  // A trial ends after 2 * max_leg_steps steps at the latest, which is the capacity; the check keeps a
+  // release build safe should that ever change.
+  AUTOTELIC_ASSERT(rec.steps < rec.capacity);
+  if (rec.steps >= rec.capacity) return;
+  const sim::World& world = *v.world;
+  const std::span<const float> s = world.frame.image.view();
+  const std::size_t n = s.size();
+  const std::size_t at = static_cast<std::size_t>(rec.steps) * n;
+  RecordedStep& st = rec.step[rec.steps];
+  st = RecordedStep{};
+  st.leg = static_cast<std::uint8_t>(v.leg);
+  st.flags = v.decoy_in_view ? RecordedStep::kDecoyInView : 0;
+  st.level = static_cast<std::uint8_t>(v.level);
+  st.heading_rad = static_cast<float>(world.state.heading_rad);
+  RecordedPose* pose = &rec.pose[static_cast<std::size_t>(rec.steps) * rec.bodies];
+  for (int b = 0; b < rec.bodies; ++b) {
+    const sim::Body& body = world.state.bodies[b];
+    pose[b] = {static_cast<float>(body.pos.x), static_cast<float>(body.pos.y),
+               static_cast<float>(body.heading_rad), static_cast<float>(sim::bearing_rad(world.state, b)),
+               static_cast<std::uint8_t>(sim::in_view(world, b) ? 1 : 0)};
+  }
+  const agent::StepInfo& info = *v.info;
+  if (info.has_feedback) {
+    st.flags |= RecordedStep::kHasFeedback;
+    st.r = static_cast<std::int8_t>(info.r);
+    st.tau = static_cast<float>(info.tau);
+  }
+  for (std::size_t i = 0; i < n; ++i) rec.s[at + i] = to_u8(s[i]);
+  // A leg's first step has no P_(t-1) and no map: zeros are kept.
+  if (info.has_prediction) st.flags |= RecordedStep::kHasPrediction;
+  if (info.has_prediction && v.prediction.size() == n) {
+    for (std::size_t i = 0; i < n; ++i) rec.p[at + i] = to_u8(v.prediction[i]);
+  } else {
+    std::fill_n(rec.p.begin() + static_cast<std::ptrdiff_t>(at), n, std::uint8_t{0});
+  }
+  if (info.has_prediction && v.map.size() == n) {
+    for (std::size_t i = 0; i < n; ++i) rec.e[at + i] = to_i8(v.map[i]);
+  } else {
+    std::fill_n(rec.e.begin() + static_cast<std::ptrdiff_t>(at), n, std::int8_t{0});
+  }
+  if (info.centroid.present) {
+    st.flags |= RecordedStep::kHasCentroid;
+    st.centroid_col = static_cast<float>(info.centroid.col);
+    st.centroid_row = static_cast<float>(info.centroid.row);
+  }
+  ++rec.steps;
+}
+
+void Recorder::on_leg_start(const RunState& state, sim::Leg leg) {
+  if (leg != sim::Leg::kLeftward) return;  // a trial starts with its leftward leg
+  current_ = nullptr;
+  const int trial = static_cast<int>(state.trials.size()) + 1;
+  for (TrialRecording& tr : recording_.trials) {
+    if (tr.trial == trial) {
+      tr.steps = 0;
+      current_ = &tr;
+    }
+  }
+}
+
+int recorded_done(const Recording& recording, int trials_done) {
+  int n = 0;
+  for (const TrialRecording& t : recording.trials) n += t.trial <= trials_done;
+  return n;
+}
+
+std::string restore_recording(Recording& into, const Recording& from) {
+  if (from.width != into.width || from.height != into.height) return "recorded images are of another size";
+  if (from.body_names != into.body_names) return "recorded bodies are not the config's";
+  const std::size_t n = static_cast<std::size_t>(into.cells());
+  for (const TrialRecording& f : from.trials) {
+    TrialRecording* t = nullptr;
+    for (TrialRecording& c : into.trials) t = c.trial == f.trial ? &c : t;
+    if (t == nullptr) return "trial " + std::to_string(f.trial) + " is not one record.trials names";
+    if (f.steps > t->capacity)
+      return "trial " + std::to_string(f.trial) + " has more steps than a trial can have";
+    t->steps = f.steps;
+    std::copy_n(f.step.begin(), f.steps, t->step.begin());
+    std::copy_n(f.pose.begin(), static_cast<std::size_t>(f.steps) * f.bodies, t->pose.begin());
+    std::copy_n(f.s.begin(), f.steps * n, t->s.begin());
+    std::copy_n(f.p.begin(), f.steps * n, t->p.begin());
+    std::copy_n(f.e.begin(), f.steps * n, t->e.begin());
+  }
+  return "";
+}
+
+}  // namespace autotelic::experiment

@@ -1,0 +1,92 @@
+#include "autotelic/experiment/step.hpp"
+
+#include <numbers>
+
+#include "autotelic/agent/learner.hpp"
+#include "autotelic/agent/tracker.hpp"
+
+namespace autotelic::experiment {
+
+std::unique_ptr<agent::Controller> make_controller(const Config& config) {
+  if (config.run.controller == "handcoded") return std::make_unique<agent::TrackerController>(config.tracker);
+  return std::make_unique<agent::LearnerController>(
+      agent::make_learner(config.learning, config.network, config.crbp, config.signal, config.run.seed));
+}
+
+double initial_heading_rad(const Config& config, core::Rng& world) {
+  if (!config.run.random_heading) return core::deg_to_rad(config.run.initial_heading_deg);
+  return world.uniform(0.0, 2.0 * std::numbers::pi);
+}
+
+RunState start_run(const Config& config) {
+  RunState s;
+  s.config = config;
+  s.world_rng = core::Rng(config.run.seed, core::Stream::kWorld);
+  s.world = sim::make_world(config.world, config.camera, initial_heading_rad(config, s.world_rng));
+  s.controller = make_controller(config);
+  s.measures = std::make_unique<TrialMeasures>(core::deg_to_rad(0.5 * config.camera.fov_deg));
+  s.trials.reserve(config.run.trials);
+  s.observers.push_back(s.measures.get());
+  return s;
+}
+
+namespace {
+
+void start_leg(RunState& s, sim::Leg leg) {
+  sim::start_leg(s.world.arena, s.world.state, leg);
+  s.controller->begin_leg();
+  for (Observer* o : s.observers) o->on_leg_start(s, leg);
+}
+
+void end_trial(RunState& s) {
+  TrialRecord row;
+  row.trial = static_cast<int>(s.trials.size()) + 1;
+  row.steps = s.step_in_trial;
+  for (Observer* o : s.observers) o->on_trial_end(s, row);
+  s.trials.push_back(row);
+  s.in_trial = false;
+  for (Observer* o : s.observers) o->on_trial_done(s);
+}
+
+}  // namespace
+
+Boundary step(RunState& s) {
+  sim::World& world = s.world;
+  if (!s.in_trial) {
+    s.in_trial = true;
+    s.step_in_trial = 0;
+    start_leg(s, sim::Leg::kLeftward);
+  }
+  sim::observe(world);  // step 1
+  agent::StepInfo info;
+  const int level = s.controller->decide(world.frame.image, info);  // steps 2 to 8
+  ++s.steps_done;
+  ++s.step_in_trial;
+  StepView view;
+  view.trial = static_cast<int>(s.trials.size()) + 1;
+  view.step_in_trial = s.step_in_trial;
+  view.leg = world.state.leg;
+  view.world = &world;
+  view.info = &info;
+  view.prediction = s.controller->prediction_used();
+  if (info.has_prediction) view.map = s.controller->error_map();
+  view.level = level;
+  view.decoy_bearing_rad = sim::decoy_bearing_rad(world.state);
+  view.decoy_in_view = sim::decoy_in_view(world);
+  for (Observer* o : s.observers) o->on_step(s, view);
+  sim::act(world, level, s.world_rng);  // step 9
+  if (!world.state.leg_done) return Boundary::kNone;  // step 10
+  if (world.state.leg == sim::Leg::kLeftward) {
+    start_leg(s, sim::Leg::kRightward);
+    return Boundary::kLegEnd;
+  }
+  end_trial(s);
+  return Boundary::kTrialEnd;
+}
+
+void run_trial(RunState& s) {
+  while (step(s) != Boundary::kTrialEnd) {
+  }
+}
+
+}  // namespace autotelic::experiment

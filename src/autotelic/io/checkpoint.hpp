@@ -1,0 +1,34 @@
+#pragma once
+// Checkpoints: a run's state at a trial boundary, enough to go on as if it had never stopped.
+//
+// Layout, little-endian: magic "ATLCKPT\n" (8 bytes), u32 format version, u64 FNV-1a hash of the resolved
+// config's TOML (a checkpoint only resumes the run it came from), i64 steps done, f64 the developing robot's
+// heading, the world stream's four state words, u32 trial count and that many trial records, the
+// controller's state (u64 length, bytes: for the learner a whole network file, the motor stream and the
+// signal's state), then a u64 core::checksum64 of every byte before it.
+// At a trial boundary the leg body is put back and the learner forgets its previous step (SPEC.md), so
+// nothing else carries over.
+
+#include <string>
+#include <string_view>
+
+#include "autotelic/experiment/step.hpp"
+
+namespace autotelic::io {
+
+inline constexpr unsigned kCheckpointFormatVersion = 3;  // 3: the world stream and the signal's state
+
+/// The checkpoint bytes of `state` (at a trial boundary).
+std::string encode_checkpoint(const experiment::RunState& state);
+
+/// The same into `bytes`, reusing its capacity.
+void encode_checkpoint(const experiment::RunState& state, std::string& bytes);
+
+/// Restores `bytes` into `state`, freshly made by start_run from the same config. On failure returns what is
+/// wrong (never crashes) and leaves `state` unusable.
+std::string decode_checkpoint(std::string_view bytes, experiment::RunState& state);
+
+/// The hash that ties a checkpoint to its config.
+std::uint64_t config_hash(const experiment::Config& config);
+
+}  // namespace autotelic::io

@@ -1,0 +1,19 @@
+#include "autotelic/io/network_file.hpp"
+
+#include "autotelic/io/atomic_file.hpp"
+
+namespace autotelic::io {
+
+std::string save_network(const std::string& path, const learn::Srn& net) {
+  return write_atomic(path, learn::encode_network(net));
+}
+
+std::string load_network(const std::string& path, learn::Srn& net) {
+  std::string bytes;
+  if (std::string e = read_file(path, bytes); !e.empty()) return e;
+  std::string error;
+  if (!learn::decode_network(bytes, net, error)) return path + ": " + error;
+  return "";
+}
+
+}  // namespace autotelic::io

@@ -1,0 +1,39 @@
+#pragma once
+// recording.bin: the recorded trials of a run (experiment/recording.hpp) on disk.
+//
+// Layout, little-endian:
+//   magic "ATLREC\r\n" (8 bytes), u32 format version (2), u32 width, u32 height,
+//   u32 number of bodies, per body its name (u32 length, bytes); i32 the leg body's index (-1: none);
+//   u32 number of trials; per trial: u32 trial number, u32 step count, then per step:
+//     u8 leg (0 leftward, 1 rightward), u8 flags (RecordedStep::kHas*), i8 r, u8 motor level,
+//     f32 tau, f32 centroid column, f32 centroid row (cells), f32 heading (rad),
+//     per body: f32 x (m), f32 y (m), f32 heading (rad), f32 bearing (rad), u8 in view,
+//     u8[width * height] S_t as round(255 v), u8[width * height] P_(t-1) as round(255 v),
+//     i8[width * height] E_t as round(127 e) (values clamped to [0, 1] and [-1, 1]);
+//   last a u64 FNV-1a checksum of every byte before it.
+// Version 1 (before the world was a list of bodies) kept the moving decoy's pose only; it is refused with a
+// message saying so.
+
+#include <string>
+#include <string_view>
+
+#include "autotelic/experiment/recording.hpp"
+
+namespace autotelic::io {
+
+inline constexpr unsigned kRecordingFormatVersion = 2;  // 2: every body's pose, the bodies' names
+
+/// recording.bin's bytes.
+std::string encode_recording(const experiment::Recording& recording);
+
+/// Reads recording.bin's bytes; on failure returns false and says why in `error` (never crashes).
+bool decode_recording(std::string_view bytes, experiment::Recording& recording, std::string& error);
+
+/// Writes recording.bin to `path` atomically (io/atomic_file.hpp), streamed through a small buffer rather
+/// than a copy of the file in memory. Returns "" or an error naming the file.
+std::string write_recording_file(const std::string& path, const experiment::Recording& recording);
+
+/// Reads and decodes `path`. Returns "" or an error naming the file.
+std::string read_recording_file(const std::string& path, experiment::Recording& recording);
+
+}  // namespace autotelic::io

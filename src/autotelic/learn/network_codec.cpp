@@ -1,0 +1,141 @@
+#include "autotelic/learn/network_codec.hpp"
+
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <cstring>
+
+#include "autotelic/core/bytes.hpp"
+#include "autotelic/core/rng.hpp"
+
+namespace autotelic::learn {
+namespace {
+
+constexpr char kMagic[8] = {'A', 'T', 'L', 'S', 'R', 'N', '\r', '\n'};
+constexpr std::uint32_t kSizeCount = 6;
+
+void put_tensors(core::ByteWriter& out, const SrnTensors& t) {
+  for (const std::vector<float>* v :
+       {&t.w_min_h, &t.w_s_h, &t.w_c_h, &t.b_h, &t.w_h_mout, &t.b_mout, &t.w_h_p, &t.b_p}) {
+    out.put_floats(*v);
+  }
+}
+
+bool get_tensors(core::ByteReader& r, SrnTensors& t) {
+  for (std::vector<float>* v :
+       {&t.w_min_h, &t.w_s_h, &t.w_c_h, &t.b_h, &t.w_h_mout, &t.b_mout, &t.w_h_p, &t.b_p}) {
+    if (!r.get_floats(*v)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string encode_network(const Srn& net) {
+  core::ByteWriter out;
+  append_network(net, out);
+  return out.bytes();
+}
+
+void append_network(const Srn& net, core::ByteWriter& out) {
+  const SrnParams& p = net.params;
+  const std::size_t start = out.size();
+  out.put_raw(std::string_view(kMagic, sizeof kMagic));
+  out.put<std::uint32_t>(kNetworkFormatVersion);
+  out.put<std::uint32_t>(kSizeCount);
+  for (int s : {p.motor_in, p.state, p.context, p.hidden, p.motor_out, p.prediction})
+    out.put<std::int32_t>(s);
+  out.put<float>(p.init_range);
+  out.put<float>(p.momentum);
+  out.put<float>(p.flat_spot);
+  put_tensors(out, net.w);
+  put_tensors(out, net.dw);
+  out.put<std::uint64_t>(core::checksum64(std::string_view(out.bytes()).substr(start)));
+}
+
+bool decode_network(const std::string& bytes, Srn& net, std::string& error) {
+  constexpr std::size_t kHeader = sizeof kMagic + 8;
+  if (bytes.size() < kHeader + sizeof(std::uint64_t) ||
+      std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+    error = "not an autotelic network file (bad magic number or too short)";
+    return false;
+  }
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
+#ifndef AUTOTELIC_FUZZING  // fuzz builds skip the checksum so that the fuzzer reaches the parser behind it
+  if (stored != core::checksum64(std::string_view(bytes.data(), bytes.size() - sizeof stored))) {
+    error = "checksum mismatch: the file is truncated or corrupted";
+    return false;
+  }
+#endif
+  core::ByteReader r(bytes, sizeof kMagic);
+  std::uint32_t version = 0, count = 0;
+  r.get(version);
+  r.get(count);
+  if (version != kNetworkFormatVersion) {
+    error = "format version " + std::to_string(version) + ", this build reads version " +
+            std::to_string(kNetworkFormatVersion);
+    return false;
+  }
+  if (count != kSizeCount) {
+    error = "unexpected header (" + std::to_string(count) + " sizes)";
+    return false;
+  }
+  std::array<std::int32_t, kSizeCount> sizes{};
+  for (auto& s : sizes) {
+    if (!r.get(s) || s < 1 || s > (1 << 20)) {
+      error = "bad network sizes in the header";
+      return false;
+    }
+  }
+  if (sizes[0] != 1) {
+    error = "the motor input bank must have 1 unit (got " + std::to_string(sizes[0]) + ")";
+    return false;
+  }
+  SrnParams p;
+  p.motor_in = sizes[0];
+  p.state = sizes[1];
+  p.context = sizes[2];
+  p.hidden = sizes[3];
+  p.motor_out = sizes[4];
+  p.prediction = sizes[5];
+  if (!r.get(p.init_range) || !r.get(p.momentum) || !r.get(p.flat_spot)) {
+    error = "truncated header";
+    return false;
+  }
+  // The payload's length must match the sizes exactly before anything is allocated from them.
+  const std::size_t per_set = static_cast<std::size_t>(p.motor_in + p.state + p.context + 1) * p.hidden +
+                              static_cast<std::size_t>(p.hidden + 1) * (p.motor_out + p.prediction);
+  if (r.remaining() != 2 * per_set * sizeof(float) + sizeof(std::uint64_t)) {
+    error = "file length does not match the network sizes in its header";
+    return false;
+  }
+  core::Rng unused(0);
+  Srn loaded = make_srn(p, unused);
+  if (!get_tensors(r, loaded.w) || !get_tensors(r, loaded.dw)) {
+    error = "truncated tensors";
+    return false;
+  }
+  net = std::move(loaded);
+  return true;
+}
+
+std::string first_non_finite_tensor(const Srn& net) {
+  const std::pair<const char*, const std::vector<float>*> tensors[] = {
+      {"w_min_h", &net.w.w_min_h},      {"w_s_h", &net.w.w_s_h},
+      {"w_c_h", &net.w.w_c_h},          {"b_h", &net.w.b_h},
+      {"w_h_mout", &net.w.w_h_mout},    {"b_mout", &net.w.b_mout},
+      {"w_h_p", &net.w.w_h_p},          {"b_p", &net.w.b_p},
+      {"prediction", &net.prediction},  {"motor_out", &net.motor_out},
+      {"pred_hidden", &net.pred_hidden}};
+  for (const auto& [name, t] : tensors) {
+    // One pass without early exit vectorises; a non-finite float has all exponent bits set.
+    std::uint32_t bad = 0;
+    for (float v : *t)
+      bad |= static_cast<std::uint32_t>((std::bit_cast<std::uint32_t>(v) & 0x7f800000u) == 0x7f800000u);
+    if (bad != 0) return name;
+  }
+  return "";
+}
+
+}  // namespace autotelic::learn

@@ -1,0 +1,32 @@
+#pragma once
+// The saved network's bytes (network.bin in a run folder, and the learner's part of a checkpoint): a
+// trained SRN's weights and momentum terms. The file itself is io/network_file.hpp's.
+//
+// Layout, little-endian: magic "ATLSRN\r\n" (8 bytes), u32 format version, u32 count of int32 sizes (6),
+// the sizes motor_in, state, context, hidden, motor_out, prediction; f32 init_range, momentum, flat_spot;
+// then the eight tensors of SrnTensors in declaration order for the weights, then the same for their last
+// changes, as f32; last a u64 core::checksum64 of every byte before it.
+
+#include <string>
+
+#include "autotelic/core/bytes.hpp"
+#include "autotelic/learn/srn.hpp"
+
+namespace autotelic::learn {
+
+inline constexpr unsigned kNetworkFormatVersion = 2;  // 2: core::checksum64 in place of FNV-1a
+
+/// The file's bytes for `net`.
+std::string encode_network(const Srn& net);
+
+/// Appends the file's bytes for `net` to `out` (to embed a network without a copy).
+void append_network(const Srn& net, core::ByteWriter& out);
+
+/// Reads a network from `bytes`; on failure returns false and says why in `error` (never crashes).
+bool decode_network(const std::string& bytes, Srn& net, std::string& error);
+
+/// The name of the first tensor of `net` (weights, then the last activations) holding a NaN or an infinity,
+/// or "" when all are finite: the run's numeric guard, checked after every trial.
+std::string first_non_finite_tensor(const Srn& net);
+
+}  // namespace autotelic::learn

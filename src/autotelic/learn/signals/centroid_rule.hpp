@@ -1,0 +1,76 @@
+#pragma once
+// The paper's map route from a map to r and tau (SPEC.md, Reinforcement): weigh the map's cells, take their
+// centroid, and compare it with the previous step's. Every centroid signal (error-centroid,
+// error-magnitude-centroid, visual-centroid) is this rule over its own map.
+
+#include <span>
+#include <string>
+
+#include "autotelic/core/bytes.hpp"
+#include "autotelic/learn/signals/signal.hpp"
+
+namespace autotelic::learn {
+
+/// Constants of the centroid rules. Defaults from SPEC.md; the grid's size and centre follow the camera.
+struct CentroidParams {
+  int width = 40;
+  int height = 10;
+  double error_threshold = 0.2;  ///< a cell counts when S_t - P_(t-1) exceeds this ("significantly greater");
+                                 ///< SPEC.md's 0.3 lost the decoy too early (docs/reproduction.md)
+  double center_col = 19.5;      ///< the map centre
+  double center_row = 4.5;
+  double stay_put_cells = 0.5;  ///< the centroid "stayed put" when it moved less than this
+  double centred_cells = 1.0;   ///< ... and is "not centred" when farther than this from the centre
+};
+
+/// The centroid of `weights` (width x height, non-negative); absent when all are zero.
+Centroid weighted_centroid(std::span<const float> weights, int width, int height);
+
+/// Euclidean distance of a centroid from the map centre, in cells.
+double distance_from_center(const CentroidParams& params, const Centroid& c);
+
+/// The paper's r rule: -1 without a centroid now; +1 when there was none before and is one now; else +1
+/// closer to the centre, -1 farther, 0 equal. `had_previous` false (first map of a leg) gives 0.
+int centroid_reinforcement(const CentroidParams& params, bool had_previous, const Centroid& prev,
+                           const Centroid& now);
+
+/// The paper's tau rule: 100 without a centroid now; 50 when it stayed put and is not centred; else 0.
+double centroid_temperature(const CentroidParams& params, bool had_previous, const Centroid& prev,
+                            const Centroid& now);
+
+/// What a cell of the map weighs in the centroid: 1 when it exceeds the threshold ("significantly
+/// greater", the paper's binary weighting), or its own value then ("weighting a value by the magnitude").
+enum class Weighting { kCount, kMagnitude };
+
+/// Whose rule turns two centroids into r and tau: the internal rule of experiment 2, or experiment 1's
+/// external rule (no learning unless this map and the previous one both have a centroid, tau fixed at 0).
+enum class CentroidRule { kInternal, kExternal };
+
+/// The shared map route: a map in, r and tau out, remembering the previous centroid of the leg.
+class CentroidRoute {
+ public:
+  /// `threshold` is compared in float: a cell holding exactly float(threshold) does not count.
+  CentroidRoute(const CentroidParams& params, float threshold, Weighting weighting, CentroidRule rule)
+      : params_(params), threshold_(threshold), weighting_(weighting), rule_(rule) {}
+
+  /// Forgets the previous centroid (a leg start).
+  void reset();
+  /// Step 3 on this step's map (width x height): its centroid against the previous one.
+  Feedback follow(std::span<const float> map);
+  /// The previous centroid and whether there is one, for checkpoints.
+  void save(core::ByteWriter& out) const;
+  std::string restore(core::ByteReader& in);
+
+  const CentroidParams& params() const { return params_; }
+  float threshold() const { return threshold_; }
+
+ private:
+  CentroidParams params_;
+  float threshold_;
+  Weighting weighting_;
+  CentroidRule rule_;
+  bool had_previous_ = false;
+  Centroid prev_;
+};
+
+}  // namespace autotelic::learn

@@ -1,0 +1,42 @@
+#include "autotelic/learn/signals/error_centroid.hpp"
+
+#include <cstddef>
+
+#include "autotelic/core/check.hpp"
+
+namespace autotelic::learn {
+namespace {
+
+class ErrorCentroid final : public Signal {
+ public:
+  ErrorCentroid(const CentroidParams& params, Weighting weighting)
+      : route_(params, static_cast<float>(params.error_threshold), weighting, CentroidRule::kInternal),
+        name_(weighting == Weighting::kCount ? "error-centroid" : "error-magnitude-centroid") {}
+
+  void reset() override { route_.reset(); }
+
+  Feedback step(std::span<const float> s, std::span<const float> p_prev, std::span<float> map) override {
+    const std::size_t n = s.size();
+    AUTOTELIC_ASSERT(p_prev.size() == n && map.size() == n);
+    // Step 2: E_t = S_t - P_(t-1) (SPEC.md, Reinforcement); step 3: its centroid against the last one.
+    for (std::size_t i = 0; i < n; ++i) map[i] = s[i] - p_prev[i];
+    return route_.follow(map);
+  }
+
+  std::string_view name() const override { return name_; }
+  MapInfo map_info() const override { return {MapKind::kError, route_.threshold()}; }
+  void save(core::ByteWriter& out) const override { route_.save(out); }
+  std::string restore(core::ByteReader& in) override { return route_.restore(in); }
+
+ private:
+  CentroidRoute route_;
+  std::string_view name_;
+};
+
+}  // namespace
+
+std::unique_ptr<Signal> make_error_centroid(const CentroidParams& params, Weighting weighting) {
+  return std::make_unique<ErrorCentroid>(params, weighting);
+}
+
+}  // namespace autotelic::learn

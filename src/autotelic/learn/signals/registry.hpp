@@ -1,0 +1,36 @@
+#pragma once
+// The signals by name: what `learning.signal` may say, what `autotelic keys` lists, and what the error for
+// an unknown name offers instead.
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "autotelic/learn/signals/centroid_rule.hpp"
+#include "autotelic/learn/signals/signal.hpp"
+
+namespace autotelic::learn {
+
+/// The parameters of every signal, each in its own struct (the config's `signal.*` keys).
+struct SignalParams {
+  CentroidParams centroid;  ///< the map route's: error-centroid, error-magnitude-centroid, visual-centroid
+};
+
+/// One registered signal.
+struct SignalEntry {
+  std::string_view name;     ///< as in configs
+  std::string_view summary;  ///< one line for `autotelic keys`
+  std::unique_ptr<Signal> (*make)(const SignalParams&);
+};
+
+/// Every signal, in the order `autotelic keys` lists them.
+std::span<const SignalEntry> signal_registry();
+
+/// The signal named `name`, or nullptr for an unknown name.
+std::unique_ptr<Signal> make_signal(std::string_view name, const SignalParams& params);
+
+/// The registered names, comma separated, for error messages and `autotelic keys`.
+std::string signal_names();
+
+}  // namespace autotelic::learn

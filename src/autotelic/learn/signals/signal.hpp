@@ -1,0 +1,59 @@
+#pragma once
+// Steps 2 and 3: from what the robot saw and what it had predicted, a reinforcement r in {-1, 0, +1} and
+// a temperature tau in [0, 100]. One small interface, several signals (SPEC.md, Reinforcement), each in
+// its own file and found by name in registry.hpp.
+
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "autotelic/core/bytes.hpp"
+
+namespace autotelic::learn {
+
+/// A weighted centroid on the 40 x 10 grid, in cell units (column 0..39, row 0..9).
+struct Centroid {
+  bool present = false;  ///< false when no cell had weight
+  double col = 0.0;
+  double row = 0.0;
+};
+
+/// What steps 2 and 3 hand to the learning and control phases.
+struct Feedback {
+  int r = 0;          ///< +1 reward, -1 punishment, 0 skip learning (steps 5 and 6)
+  double tau = 0.0;   ///< temperature for step 7
+  Centroid centroid;  ///< the centroid of this step's map (for logs and figures)
+};
+
+/// What a signal's map holds, so that pictures of it (report, live view) need not know the signal.
+enum class MapKind {
+  kError,  ///< the error map E_t = S_t - P_(t-1), values in [-1, 1]
+  kImage,  ///< the camera image S_t itself, values in [0, 1]
+};
+
+/// How to draw a signal's map: what it is, and above which value a cell counts toward the centroid.
+struct MapInfo {
+  MapKind kind = MapKind::kError;
+  double threshold = 0.0;  ///< a cell counts when its value exceeds this
+};
+
+/// A source of reinforcement and temperature. One object per run; reset() at every leg start.
+class Signal {
+ public:
+  virtual ~Signal() = default;
+  /// Forgets what belongs to the previous steps of a leg (a leg start).
+  virtual void reset() = 0;
+  /// Steps 2 and 3. `s` is S_t, `p_prev` is P_(t-1); writes the step's map (width * height values) to `map`
+  /// and returns r and tau. Right after reset() there is no previous map, so r is 0. Never allocates.
+  virtual Feedback step(std::span<const float> s, std::span<const float> p_prev, std::span<float> map) = 0;
+  /// The name used in configs: "error-centroid", "visual-centroid", ...
+  virtual std::string_view name() const = 0;
+  /// What the map shows and its threshold.
+  virtual MapInfo map_info() const = 0;
+  /// Appends the signal's whole state (what step() remembers), for checkpoints.
+  virtual void save(core::ByteWriter& out) const = 0;
+  /// Restores what save() wrote into a signal made with the same parameters; "" or what is wrong.
+  virtual std::string restore(core::ByteReader& in) = 0;
+};
+
+}  // namespace autotelic::learn

@@ -1,0 +1,32 @@
+#pragma once
+// The world as the step sees it: the arena, the camera and the buffers of one observation, made once.
+
+#include "autotelic/core/rng.hpp"
+#include "autotelic/sim/arena.hpp"
+#include "autotelic/sim/camera.hpp"
+
+namespace autotelic::sim {
+
+struct World {
+  ArenaParams arena;
+  CameraParams camera;
+  ArenaState state;
+  CameraFrame frame;  ///< the last observation; frame.image is S_t
+};
+
+/// A world with the developing robot at `heading_rad`, its buffers sized.
+World make_world(const ArenaParams& arena, const CameraParams& camera, double heading_rad);
+
+/// Step 1: observe the current sensory state S_t (renders world.frame). Never allocates.
+void observe(World& world);
+
+/// Step 9: perform the motor level (0..8) for one time step; `rng` is the run's world stream.
+void act(World& world, int motor_level, core::Rng& rng);
+
+/// True when any part of body `index` (into state.bodies) is in the last observation.
+bool in_view(const World& world, int index);
+
+/// True when any part of the leg body (the paper's moving decoy) is in the last observation.
+bool decoy_in_view(const World& world);
+
+}  // namespace autotelic::sim

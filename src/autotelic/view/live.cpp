@@ -1,0 +1,166 @@
+#include "autotelic/view/live.hpp"
+
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+namespace autotelic::view {
+namespace {
+
+constexpr int kBlack = 16;
+constexpr int kGrayRamp = 232;  // 232..255: 24 grays from near black to near white
+constexpr int kCounted = 196;   // bright red: the cell counts toward the error centroid
+constexpr int kCentroid = 226;  // yellow: the centroid's cell
+constexpr const char* kUpperHalf = "\u2580";
+
+int gray(float v) { return kGrayRamp + static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 23.0f)); }
+
+// Colour of an error-map cell: red above the threshold, dark red below it, blue where P saw more than S.
+int error_color(float e, double threshold) {
+  if (e > threshold) return kCounted;
+  if (e > 0.0f) return e > 0.5 * threshold ? 88 : 52;
+  if (e < -0.5f) return 21;
+  if (e < -0.1f) return 18;
+  return kBlack;
+}
+
+// Plain characters for a terminal without colours, lightest first.
+char shade(int color) {
+  if (color == kCentroid) return 'X';
+  if (color == kCounted) return '#';
+  if (color >= kGrayRamp) return " .:-=+*%#@"[std::clamp((color - kGrayRamp) * 10 / 24, 0, 9)];
+  return color == kBlack ? ' ' : '.';
+}
+
+// Draws a width x height grid of 256-colour indices as half-blocks, `scale` cells per pixel.
+template <class ColorAt>
+void draw_grid(std::string& out, int width, int height, const LiveLayout& layout, ColorAt color_at) {
+  for (int row = 0; row < height * layout.scale; row += 2) {
+    int fg = -1, bg = -1;
+    for (int x = 0; x < width * layout.scale; ++x) {
+      const int col = x / layout.scale;
+      const int top = color_at(col, row / layout.scale);
+      const int bottom = row + 1 < height * layout.scale ? color_at(col, (row + 1) / layout.scale) : kBlack;
+      if (!layout.color) {
+        out += shade(std::max(top, bottom) == kCentroid ? kCentroid : top);
+        continue;
+      }
+      if (top != fg) out += "\x1b[38;5;" + std::to_string(fg = top) + "m";
+      if (bottom != bg) out += "\x1b[48;5;" + std::to_string(bg = bottom) + "m";
+      out += kUpperHalf;
+    }
+    out += layout.color ? "\x1b[0m\x1b[K\n" : "\x1b[K\n";
+  }
+}
+
+std::string fixed(double v, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+LiveLayout live_layout(const experiment::RunState& state) {
+  LiveLayout layout;
+  if (const learn::Signal* signal = state.controller->signal()) {
+    const learn::MapInfo info = signal->map_info();
+    layout.error_threshold = info.threshold;
+    layout.map_kind = info.kind;
+  }
+  return layout;
+}
+
+std::string live_frame(const experiment::RunState& state, const experiment::StepView& v,
+                       const LiveLayout& layout) {
+  const core::Image& s = v.world->frame.image;
+  const agent::StepInfo& info = *v.info;
+  const std::span<const experiment::TrialRecord> trials_done = state.trials;
+  std::string out = "\x1b[H";
+  experiment::TrialRecord now;
+  state.measures->finish(now);
+  double mean = 0.0;
+  for (const experiment::TrialRecord& t : trials_done) mean += t.score;
+  out += "autotelic --live  trial " + std::to_string(v.trial) + "/" + std::to_string(state.config.run.trials) +
+         "  step " + std::to_string(v.step_in_trial) + "  score so far " + fixed(now.score, 3) +
+         " (in view " + fixed(now.visible, 2) + ")\x1b[K\n";
+  if (!trials_done.empty()) {
+    out += "last trial " + fixed(trials_done.back().score, 3) + "  mean of " +
+           std::to_string(trials_done.size()) + " trials " +
+           fixed(mean / static_cast<double>(trials_done.size()), 3) + "  ";
+  }
+  if (info.has_feedback) {
+    out += std::string("r = ") +
+           (info.r > 0   ? "+1"
+            : info.r < 0 ? "-1"
+                         : " 0") +
+           "  tau = " + fixed(info.tau, 0);
+  } else {
+    out += "no r, tau (hand-coded)";
+  }
+  out += "  motor " + std::to_string(v.level) + (v.level < 4 ? " left" : v.level > 4 ? " right" : " stop");
+  out += "\x1b[K\ncamera image S_t\x1b[K\n";
+  draw_grid(out, s.width, s.height, layout, [&](int col, int row) { return gray(s.at(col, row)); });
+
+  const bool has_map = info.has_prediction && v.map.size() == s.data.size();
+  std::string centroid = "none";
+  if (info.centroid.present) {
+    centroid = std::string(1, '(') + fixed(info.centroid.col, 1) + ", " + fixed(info.centroid.row, 1) + ")";
+  }
+  const std::string what = layout.map_kind == learn::MapKind::kImage ? "visual map S_t" : "error map E_t = S_t - P_(t-1)";
+  out += has_map ? what + "  red > " + fixed(layout.error_threshold, 2) +
+                       ", blue < 0, yellow: centroid " + centroid + "\x1b[K\n"
+                 : std::string("error map: none at this step (a leg's first step)\x1b[K\n");
+  const int ccol = static_cast<int>(std::lround(info.centroid.col));
+  const int crow = static_cast<int>(std::lround(info.centroid.row));
+  draw_grid(out, s.width, s.height, layout, [&](int col, int row) {
+    if (!has_map) return kBlack;
+    if (info.centroid.present && col == ccol && row == crow) return kCentroid;
+    return error_color(v.map[static_cast<std::size_t>(row) * s.width + col], layout.error_threshold);
+  });
+  out += "\x1b[J";
+  return out;
+}
+
+LiveView::LiveView(std::FILE* out, const experiment::Config& config, double max_per_s)
+    : out_(out),
+      interval_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(1.0 / std::max(max_per_s, 0.1)))) {
+  winsize ws{};
+  // Two images of 10 rows at scale 2 and five text lines need 25 rows and 80 columns; smaller terminals get
+  // scale 1.
+  if (ioctl(fileno(out), TIOCGWINSZ, &ws) == 0 && ws.ws_row > 0) {
+    const int need_cols = config.camera.width * 2, need_rows = config.camera.height * 2 + 5;
+    layout_.scale = ws.ws_col >= need_cols && ws.ws_row >= need_rows ? 2 : 1;
+  }
+}
+
+LiveView::~LiveView() {
+  if (started_) std::fputs("\x1b[0m\x1b[?25h\n", out_);
+  std::fflush(out_);
+}
+
+void LiveView::on_step(const experiment::RunState& state, const experiment::StepView& step) {
+  const auto now = std::chrono::steady_clock::now();
+  if (now < next_) return;
+  if (!layout_known_) {
+    const int scale = layout_.scale;
+    layout_ = live_layout(state);
+    layout_.scale = scale;
+    layout_known_ = true;
+  }
+  next_ = now + interval_;
+  if (!started_) {
+    std::fputs("\x1b[2J\x1b[?25l", out_);  // clear once, hide the cursor while drawing
+    started_ = true;
+  }
+  const std::string frame = live_frame(state, step, layout_);
+  std::fwrite(frame.data(), 1, frame.size(), out_);
+  std::fflush(out_);
+  ++frames_;
+}
+
+}  // namespace autotelic::view

@@ -1,0 +1,57 @@
+#pragma once
+// `autotelic run --live`: the run drawn in the terminal while it goes. The camera image S_t and the error map
+// E_t as Unicode half-blocks in ANSI 256 colours, with the trial, the score so far, r, tau and the motor
+// level. It is an observer of the step (experiment/step.hpp), so a run without --live pays nothing for it; with
+// it, the step only checks the clock and a redraw happens at most max_per_s times a second.
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "autotelic/experiment/step.hpp"
+#include "autotelic/learn/signals/signal.hpp"
+
+namespace autotelic::view {
+
+/// How a frame of the live view is laid out.
+struct LiveLayout {
+  int scale = 2;                 ///< terminal cells per image pixel across (and half-cells down)
+  double error_threshold = 0.2;  ///< map cells above this are drawn as counted (the signal's MapInfo)
+  learn::MapKind map_kind = learn::MapKind::kError;  ///< what the map holds (the signal's MapInfo)
+  bool color = true;             ///< ANSI colours; false draws shades with plain characters
+};
+
+/// The layout for a run: the signal's map kind and threshold (learn::Signal::map_info).
+LiveLayout live_layout(const experiment::RunState& state);
+
+/// One frame of the live view for `step` of `state`: ANSI text that starts at the terminal's home position
+/// and clears what it overwrites. Pure: the same step gives the same text.
+std::string live_frame(const experiment::RunState& state, const experiment::StepView& step,
+                       const LiveLayout& layout);
+
+/// Draws frames to a terminal at most `max_per_s` times a second (by wall clock): an observer of the step.
+class LiveView final : public experiment::Observer {
+ public:
+  /// Draws to `out` (a terminal); the layout's scale is fitted to the terminal's size when it has one.
+  LiveView(std::FILE* out, const experiment::Config& config, double max_per_s = 15.0);
+  /// Restores the colours and the cursor below the last frame.
+  ~LiveView();
+  LiveView(const LiveView&) = delete;
+  LiveView& operator=(const LiveView&) = delete;
+
+  void on_step(const experiment::RunState& state, const experiment::StepView& step) override;
+
+  /// Redraws so far.
+  long long frames_drawn() const { return frames_; }
+
+ private:
+  std::FILE* out_;
+  LiveLayout layout_;
+  bool layout_known_ = false;
+  std::chrono::steady_clock::duration interval_;
+  std::chrono::steady_clock::time_point next_{};
+  long long frames_ = 0;
+  bool started_ = false;
+};
+
+}  // namespace autotelic::view
