@@ -2,6 +2,8 @@
 function(autotelic_bench name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/scenes.hpp
+  target_compile_definitions(${name} PRIVATE AUTOTELIC_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
 endfunction()
 autotelic_bench(srn_bench autotelic::learn)
 autotelic_bench(world_bench autotelic::sim)

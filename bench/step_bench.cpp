@@ -1,70 +1,61 @@
-// The full step of the developing robot: world, camera, feedback, both backprop passes and both forward
-// passes (the paper's steps 1 to 9), as run_experiment runs it.
+// The full step of the developing robot as a run steps it: experiment::step (world, camera, the signal, both
+// backprop passes and both forward passes, the paper's steps 1 to 10, and the per-trial measures), on the
+// paper's scenes.
 
 #include <benchmark/benchmark.h>
 
 #include "autotelic/experiment/step.hpp"
-#include "autotelic/agent/learner.hpp"
-#include "autotelic/io/network_file.hpp"
-#include "autotelic/sim/world.hpp"
-#include "autotelic/sim/arena.hpp"
+#include "autotelic/learn/network_codec.hpp"
+#include "scenes.hpp"
 
 using namespace autotelic;
 
 namespace {
 
-void full_step(benchmark::State& state, const char* signal) {
-  run::Config config;
-  config.learning.signal = signal;
-  run::World world = run::make_world(config, 1.0);
-  run::Learner learner = run::make_learner(config);
-  run::begin_leg_learner(learner);
-  long long learned = 0;
-  for (auto _ : state) {
-    run::observe(world);
-    run::StepInfo info;
-    const int level = run::learner_step(learner, world.frame.image, info);
-    learned += info.r != 0;
-    run::act(world, level);
-    if (world.state.leg_done) {
-      sim::start_leg(world.arena, world.state,
-                     world.state.leg == sim::Leg::kLeftward ? sim::Leg::kRightward : sim::Leg::kLeftward);
-      run::begin_leg_learner(learner);
-    }
-  }
-  state.SetItemsProcessed(state.iterations());
-  state.counters["learning_fraction"] =
-      static_cast<double>(learned) / static_cast<double>(state.iterations());
+// A run of the scene that never ends within the benchmark, recording nothing.
+experiment::RunState endless_run(const experiment::Config& scene) {
+  experiment::Config c = scene;
+  c.run.trials = 100000000;
+  c.record.trials = {""};
+  return experiment::start_run(c);
 }
 
-void BM_FullStepInternal(benchmark::State& state) { full_step(state, "error-centroid"); }
-void BM_FullStepExternal(benchmark::State& state) { full_step(state, "visual-centroid"); }
-
-// One whole trial (about 360 steps) through run_experiment, for the per-run figure.
-void BM_Trial(benchmark::State& state) {
-  run::Config config;
-  config.run.trials = 1;
+void full_step(benchmark::State& state, const experiment::Config& scene) {
+  experiment::RunState run = endless_run(scene);
+  long long trials = 0;
   for (auto _ : state) {
-    const run::RunResult r = run::run_experiment(config, {});
-    benchmark::DoNotOptimize(r.trials.data());
+    trials += experiment::step(run) == experiment::Boundary::kTrialEnd;
   }
+  long long learned = 0, steps = 0;
+  for (const experiment::TrialRecord& t : run.trials) {
+    learned += t.reward_pos + t.reward_neg;
+    steps += t.steps;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["learning_fraction"] = steps > 0 ? static_cast<double>(learned) / steps : 0.0;
+  state.counters["trials"] = static_cast<double>(trials);
+}
+
+void BM_FullStepInternal(benchmark::State& state) { full_step(state, scenes::paper_internal()); }
+void BM_FullStepExternal(benchmark::State& state) { full_step(state, scenes::paper_external()); }
+void BM_FullStepHandcoded(benchmark::State& state) { full_step(state, scenes::handcoded()); }
+
+// One whole trial (about 360 steps) of the paper's experiment 2, for the per-run figure.
+void BM_Trial(benchmark::State& state) {
+  experiment::RunState run = endless_run(scenes::paper_internal());
+  for (auto _ : state) experiment::run_trial(run);
+}
+
+// The numeric guard: one scan of every weight tensor, run after each trial (about 360 steps).
+void BM_NumericGuardPerTrial(benchmark::State& state) {
+  const experiment::RunState run = endless_run(scenes::paper_internal());
+  for (auto _ : state) benchmark::DoNotOptimize(learn::first_non_finite_tensor(*run.controller->network()));
 }
 
 }  // namespace
 
 BENCHMARK(BM_FullStepInternal);
 BENCHMARK(BM_FullStepExternal);
+BENCHMARK(BM_FullStepHandcoded);
 BENCHMARK(BM_Trial)->Unit(benchmark::kMillisecond);
-
-namespace {
-
-// The numeric guard: one scan of every weight tensor, run after each trial (about 360 steps).
-void BM_NumericGuardPerTrial(benchmark::State& state) {
-  run::Config config;
-  run::Learner learner = run::make_learner(config);
-  for (auto _ : state) benchmark::DoNotOptimize(run::first_non_finite_tensor(learner.net));
-}
-
-}  // namespace
-
 BENCHMARK(BM_NumericGuardPerTrial);

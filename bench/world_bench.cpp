@@ -1,10 +1,11 @@
-// One world step plus one camera render: the cost of the simulated arena per time step.
+// One world step plus one camera render: the cost of the simulated arena per time step. The decoy keeps
+// following the wall after its leg is over (the world does not stop it; experiment::step would start the
+// next leg), so the world is stepped on and on without a copy of the trial's leg logic.
 
 #include <benchmark/benchmark.h>
 
-#include "autotelic/sim/arena.hpp"
-#include "autotelic/sim/camera.hpp"
-#include "autotelic/sim/motor.hpp"
+#include "autotelic/core/rng.hpp"
+#include "autotelic/sim/world.hpp"
 
 using namespace autotelic;
 
@@ -12,19 +13,14 @@ namespace {
 
 void run_world(benchmark::State& state, bool stationary) {
   sim::ArenaParams arena;
-  arena.stationary.enabled = stationary;
-  const sim::CameraParams camera;
-  sim::ArenaState s = sim::make_arena(arena, 1.0);
-  sim::CameraFrame frame = sim::make_camera_frame(camera);
-  sim::Body bodies[2];
+  for (sim::BodyParams& b : arena.bodies) b.enabled = b.enabled || stationary;
+  sim::World world = sim::make_world(arena, sim::CameraParams{}, 1.0);
+  core::Rng rng(1, core::Stream::kWorld);
   int level = 3;
   for (auto _ : state) {
-    const int n = sim::visible_bodies(arena, s, bodies);
-    sim::render(camera, {0.0, 0.0}, s.heading_rad, std::span(bodies, n), frame);
-    benchmark::DoNotOptimize(frame.image.data.data());
-    sim::step(arena, s, sim::motor_turn_rate_rad_s(level, arena.max_turn_deg_s));
-    if (s.leg_done)
-      sim::start_leg(arena, s, s.leg == sim::Leg::kLeftward ? sim::Leg::kRightward : sim::Leg::kLeftward);
+    sim::observe(world);
+    benchmark::DoNotOptimize(world.frame.image.data.data());
+    sim::act(world, level, rng);
     level = (level + 1) % 9;
   }
   state.SetItemsProcessed(state.iterations());

@@ -65,7 +65,7 @@ void record_step(TrialRecording& rec, const StepView& v) {
   for (int b = 0; b < rec.bodies; ++b) {
     const sim::Body& body = world.state.bodies[b];
     pose[b] = {static_cast<float>(body.pos.x), static_cast<float>(body.pos.y),
-               static_cast<float>(body.heading_rad), static_cast<float>(sim::bearing_rad(world.state, b)),
+               static_cast<float>(body.heading_rad), static_cast<float>(sim::seen_bearing_rad(world, b)),
                static_cast<std::uint8_t>(sim::in_view(world, b) ? 1 : 0)};
   }
   const agent::StepInfo& info = *v.info;

@@ -71,7 +71,7 @@ Boundary step(RunState& s) {
   view.prediction = s.controller->prediction_used();
   if (info.has_prediction) view.map = s.controller->error_map();
   view.level = level;
-  view.decoy_bearing_rad = sim::decoy_bearing_rad(world.state);
+  view.decoy_bearing_rad = sim::seen_decoy_bearing_rad(world);  // the camera computed it
   view.decoy_in_view = sim::decoy_in_view(world);
   for (Observer* o : s.observers) o->on_step(s, view);
   sim::act(world, level, s.world_rng);  // step 9
@@ -87,6 +87,10 @@ Boundary step(RunState& s) {
 void run_trial(RunState& s) {
   while (step(s) != Boundary::kTrialEnd) {
   }
+}
+
+void run_to_end(RunState& s) {
+  while (!run_finished(s)) run_trial(s);
 }
 
 }  // namespace autotelic::experiment

@@ -59,6 +59,9 @@ Boundary step(RunState& state);
 /// Steps until the current (or next) trial ends.
 void run_trial(RunState& state);
 
+/// Runs trials until every trial of the config is done (run_trial again and again).
+void run_to_end(RunState& state);
+
 /// True when every trial of the config is done.
 inline bool run_finished(const RunState& s) { return static_cast<int>(s.trials.size()) >= s.config.run.trials; }
 

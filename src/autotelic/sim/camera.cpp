@@ -21,7 +21,8 @@ double ray_angle(const CameraParams& p, int i) {
 
 // The columns whose rays can meet a convex box: seen from outside it, a ray meets the box exactly when
 // its direction lies within the angular span of the box's corners.
-void column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, int& first, int& last) {
+// Returns the bearing of the box's centre from the heading.
+double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, int& first, int& last) {
   const Vec2 rel = b.pos - eye;
   const double centre = core::wrap_angle(std::atan2(rel.y, rel.x) - heading_rad);
   const Vec2 ax = (0.5 * b.length_m) * core::unit(b.heading_rad);
@@ -41,6 +42,7 @@ void column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body
   const double step = fov / p.rays;
   first = std::max(0, static_cast<int>(std::ceil((0.5 * fov - hi) / step - 0.5)));
   last = std::min(p.rays - 1, static_cast<int>(std::floor((0.5 * fov - lo) / step - 0.5)));
+  return centre;
 }
 
 // Range at the blob's centre column, to the blob's own robot. A bridged gap column misses the robot, so its
@@ -95,14 +97,14 @@ CameraFrame make_camera_frame(const CameraParams& p) {
 void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const Body> bodies,
             CameraFrame& f) {
   AUTOTELIC_ASSERT(static_cast<int>(f.column_body.size()) == p.rays);
-  AUTOTELIC_ASSERT(static_cast<int>(bodies.size()) <= kMaxBlobs / 2);
+  AUTOTELIC_ASSERT(static_cast<int>(bodies.size()) <= kMaxBodies);
   std::fill(f.column_body.begin(), f.column_body.end(), -1);
   std::fill(f.column_range.begin(), f.column_range.end(), 0.0);
 
   // Each ray returns the first robot it meets: where two robots' spans overlap, the nearer one wins.
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
     int first = 0, last = -1;
-    column_span(p, eye, heading_rad, bodies[b], first, last);
+    f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], first, last);
     for (int c = first; c <= last; ++c) {
       const int other = f.column_body[c];
       if (other < 0) {
@@ -123,9 +125,11 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   f.blob_count = 0;
   std::array<int, kMaxBlobs> open;
   open.fill(-1);
+  f.in_view.fill(false);
   for (int c = 0; c < p.rays; ++c) {
     const int b = f.column_body[c];
     if (b < 0) continue;
+    f.in_view[b] = true;
     if (open[b] >= 0 && c - f.blobs[open[b]].right <= 2) {
       f.blobs[open[b]].right = c;
     } else if (f.blob_count < kMaxBlobs) {
@@ -180,7 +184,7 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
 }
 
 bool body_in_view(const CameraFrame& f, int index) {
-  return std::find(f.column_body.begin(), f.column_body.end(), index) != f.column_body.end();
+  return index >= 0 && index < kMaxBodies && f.in_view[index];
 }
 
 void blob_image(const CameraParams& p, const CameraFrame& f, core::Image& out) {

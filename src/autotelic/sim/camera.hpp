@@ -36,6 +36,8 @@ struct Blob {
 };
 
 inline constexpr int kMaxBlobs = 32;
+/// The most bodies one render takes.
+inline constexpr int kMaxBodies = kMaxBlobs / 2;
 
 /// What one render produces; every buffer sized by make_camera_frame.
 struct CameraFrame {
@@ -47,12 +49,16 @@ struct CameraFrame {
   std::vector<int> column_bottom;    ///< per column: last painted row
   std::array<Blob, kMaxBlobs> blobs{};
   int blob_count = 0;
+  /// Per body of the last render: the bearing of its centre from the heading, (-pi, pi], left positive
+  /// (the same value as sim::bearing_rad, computed once here), and whether some ray met it first.
+  std::array<double, kMaxBodies> bearing_rad{};
+  std::array<bool, kMaxBodies> in_view{};
 };
 
 /// A frame whose buffers fit `params`.
 CameraFrame make_camera_frame(const CameraParams& params);
 
-/// Renders what a camera at `eye` looking along `heading_rad` sees of `bodies` (at most kMaxBlobs / 2).
+/// Renders what a camera at `eye` looking along `heading_rad` sees of `bodies` (at most kMaxBodies).
 /// Pure: the same inputs give the same frame. Never allocates.
 void render(const CameraParams& params, core::Vec2 eye, double heading_rad, std::span<const Body> bodies,
             CameraFrame& out);

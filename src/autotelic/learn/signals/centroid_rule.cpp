@@ -24,6 +24,28 @@ Centroid centroid_of(std::span<const float> map, int width, Weight weight) {
   return {true, sum_col / sum_w, sum_row / sum_w};
 }
 
+// The centroid of the cells above `threshold`, each weighing 1. The sums are of whole numbers, exact in a
+// double, so counting in integers gives the same bits as centroid_of's double sums, and the loop vectorises.
+Centroid count_centroid(std::span<const float> map, int width, float threshold) {
+  const int height = static_cast<int>(map.size()) / width;
+  long long count = 0, sum_col = 0, sum_row = 0;
+  for (int row = 0; row < height; ++row) {
+    const float* cells = map.data() + static_cast<std::size_t>(row) * width;
+    int row_count = 0, row_cols = 0;
+    for (int col = 0; col < width; ++col) {
+      const int hit = cells[col] > threshold ? 1 : 0;
+      row_count += hit;
+      row_cols += hit * col;
+    }
+    count += row_count;
+    sum_col += row_cols;
+    sum_row += static_cast<long long>(row_count) * row;
+  }
+  if (count == 0) return {};
+  const double sum_w = static_cast<double>(count);
+  return {true, static_cast<double>(sum_col) / sum_w, static_cast<double>(sum_row) / sum_w};
+}
+
 double squared_distance_from_center(const CentroidParams& params, const Centroid& c) {
   const double dc = c.col - params.center_col;
   const double dr = c.row - params.center_row;
@@ -77,7 +99,7 @@ Feedback CentroidRoute::follow(std::span<const float> map) {
   const float threshold = threshold_;
   const Centroid now =
       weighting_ == Weighting::kCount
-          ? centroid_of(map, params_.width, [threshold](float v) { return v > threshold ? 1.0 : 0.0; })
+          ? count_centroid(map, params_.width, threshold)
           : centroid_of(map, params_.width,
                         [threshold](float v) { return v > threshold ? static_cast<double>(v) : 0.0; });
   Feedback fb;
