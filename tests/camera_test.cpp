@@ -16,6 +16,8 @@ constexpr double kPi = std::numbers::pi;
 // A decoy at `range_m` from the camera at bearing `bearing_rad`, broadside to it as on its path.
 Body decoy_at(double range_m, double bearing_rad, float gray = 1.0f) {
   Body b;
+  b.length_m = RobotShape{}.length_m;
+  b.width_m = RobotShape{}.width_m;
   b.pos = range_m * core::unit(bearing_rad);
   b.heading_rad = bearing_rad + kPi / 2;
   b.gray = gray;
@@ -189,7 +191,7 @@ TEST(Camera, OneColumnGapDoesNotSplitABlobTwoDo) {
 }
 
 TEST(Camera, RayBoxRangeHitsTheNearFace) {
-  Body b;
+  Body b = decoy_at(2.0, 0.0);  // a Pioneer's box, 0.44 m long
   b.pos = {2.0, 0.0};
   b.heading_rad = 0.0;
   EXPECT_NEAR(ray_box_range({0, 0}, 0.0, b), 2.0 - 0.22, 1e-12);
@@ -203,4 +205,18 @@ TEST(Camera, SameSceneSameImage) {
   render(p, {0, 0}, 0.1, std::span(&d, 1), a);
   render(p, {0, 0}, 0.1, std::span(&d, 1), b);
   EXPECT_EQ(a.image.data, b.image.data);
+}
+
+TEST(Camera, ReportsEachBodysBearingAndWhetherItIsInView) {
+  const CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  const Body bodies[2] = {decoy_at(1.5, core::deg_to_rad(20.0)), decoy_at(1.2, core::deg_to_rad(150.0))};
+  render(p, {0.0, 0.0}, 0.0, bodies, f);
+  EXPECT_NEAR(f.bearing_rad[0], core::deg_to_rad(20.0), 1e-12);
+  EXPECT_NEAR(f.bearing_rad[1], core::deg_to_rad(150.0), 1e-12);
+  EXPECT_TRUE(f.in_view[0]);
+  EXPECT_FALSE(f.in_view[1]);  // behind the robot
+  EXPECT_TRUE(body_in_view(f, 0));
+  EXPECT_FALSE(body_in_view(f, 1));
+  EXPECT_FALSE(body_in_view(f, 7));
 }

@@ -9,11 +9,14 @@
 
 #include "autotelic/core/rng.hpp"
 #include "autotelic/io/network_file.hpp"
+#include "autotelic/learn/network_codec.hpp"
 #include "autotelic/io/run_folder.hpp"
 #include "test_support.hpp"
 
 using namespace autotelic;
-using namespace autotelic::run;
+using namespace autotelic::experiment;
+using namespace autotelic::io;
+using autotelic::learn::encode_network;
 namespace fs = std::filesystem;
 using autotelic::testing_support::damaged;
 using autotelic::testing_support::Outcome;
@@ -31,8 +34,8 @@ Config small_config(std::uint64_t seed = 1) {
 }
 
 RunState after_trials(const Config& c, int n) {
-  RunState s = start_run(c, {});
-  for (int i = 0; i < n; ++i) run_trial(s, {});
+  RunState s = start_run(c);
+  for (int i = 0; i < n; ++i) run_trial(s);
   return s;
 }
 
@@ -43,9 +46,9 @@ TEST(Checkpoint, ResumedRunEqualsTheUninterruptedOne) {
   RunState straight = after_trials(c, 6);
   RunState first = after_trials(c, 2);
   const std::string bytes = encode_checkpoint(first);
-  RunState resumed = start_run(c, {});
+  RunState resumed = start_run(c);
   ASSERT_EQ(decode_checkpoint(bytes, resumed), "");
-  while (!run_finished(resumed)) run_trial(resumed, {});
+  while (!run_finished(resumed)) run_trial(resumed);
   EXPECT_EQ(trials_csv(resumed.trials), trials_csv(straight.trials));
   EXPECT_EQ(encode_network(*resumed.controller->network()), encode_network(*straight.controller->network()));
 }
@@ -55,15 +58,27 @@ TEST(Checkpoint, HandcodedRunResumesToo) {
   c.run.controller = "handcoded";
   RunState straight = after_trials(c, 6);
   RunState first = after_trials(c, 3);
-  RunState resumed = start_run(c, {});
+  RunState resumed = start_run(c);
   ASSERT_EQ(decode_checkpoint(encode_checkpoint(first), resumed), "");
-  while (!run_finished(resumed)) run_trial(resumed, {});
+  while (!run_finished(resumed)) run_trial(resumed);
   EXPECT_EQ(trials_csv(resumed.trials), trials_csv(straight.trials));
+}
+
+TEST(Checkpoint, KeepsTheWorldStreamAndTheSignalsState) {
+  // The world stream is drawn by random behaviours; the checkpoint carries its state whatever the world.
+  const Config c = small_config(8);
+  RunState first = after_trials(c, 2);
+  first.world_rng.next_u64();  // as a random behaviour would have
+  RunState resumed = start_run(c);
+  ASSERT_EQ(decode_checkpoint(encode_checkpoint(first), resumed), "");
+  EXPECT_EQ(resumed.world_rng, first.world_rng);
+  EXPECT_EQ(resumed.world.state.heading_rad, first.world.state.heading_rad);
+  EXPECT_EQ(resumed.steps_done, first.steps_done);
 }
 
 TEST(Checkpoint, AnotherConfigIsRefused) {
   const std::string bytes = encode_checkpoint(after_trials(small_config(1), 1));
-  RunState other = start_run(small_config(2), {});
+  RunState other = start_run(small_config(2));
   EXPECT_NE(decode_checkpoint(bytes, other).find("another config"), std::string::npos);
 }
 
@@ -71,7 +86,7 @@ TEST(Checkpoint, HundredsOfDamagedCheckpointsAreRefusedWithAMessage) {
   const Config c = small_config(5);
   const std::string good = encode_checkpoint(after_trials(c, 2));
   core::Rng rng(17);
-  RunState s = start_run(c, {});  // a refused checkpoint may leave it unusable: only refusals are asked of it
+  RunState s = start_run(c);  // a refused checkpoint may leave it unusable: only refusals are asked of it
   for (int i = 0; i < 300; ++i) EXPECT_NE(decode_checkpoint(damaged(good, i, rng), s), "") << "case " << i;
   EXPECT_NE(decode_checkpoint("", s), "");
   EXPECT_NE(decode_checkpoint(encode_network(*after_trials(c, 1).controller->network()), s), "");
@@ -106,8 +121,8 @@ TEST(Checkpoint, CommandLineRefusesDamagedFilesWithExitTwo) {
   fs::create_directories(stopped);
   Config c = load_config(cfg, {"run.trials=2"}).config;
   std::ofstream(stopped / "config.toml") << to_toml(c);
-  RunState real = start_run(c, {});
-  run_trial(real, {});
+  RunState real = start_run(c);
+  run_trial(real);
   const std::string good = encode_checkpoint(real);
   core::Rng rng(31);
   for (int i = 0; i < 12; ++i) {

@@ -14,7 +14,8 @@
 
 #include "autotelic/io/run_folder.hpp"
 
-using namespace autotelic::run;
+using namespace autotelic::experiment;
+using namespace autotelic::view;
 namespace fs = std::filesystem;
 
 namespace {
@@ -38,14 +39,19 @@ std::string slurp(const fs::path& p) {
 std::vector<std::string> frames_of_a_run(const LiveLayout& layout, int wanted) {
   Config c;
   c.run.trials = 1;
-  std::vector<std::string> frames;
-  RunOptions o;
-  o.on_step = [&](const StepView& v) {
-    if (static_cast<int>(frames.size()) < wanted && v.info->has_prediction)
-      frames.push_back(live_frame(v, layout));
-  };
-  run_experiment(c, o);
-  return frames;
+  struct Frames final : Observer {
+    const LiveLayout& layout;
+    int wanted;
+    std::vector<std::string> frames;
+    Frames(const LiveLayout& l, int w) : layout(l), wanted(w) {}
+    void on_step(const RunState& s, const StepView& v) override {
+      if (static_cast<int>(frames.size()) < wanted && v.info->has_prediction) frames.push_back(live_frame(s, v, layout));
+    }
+  } watch(layout, wanted);
+  RunState s = start_run(c);
+  s.observers.push_back(&watch);
+  run_to_end(s);
+  return watch.frames;
 }
 
 }  // namespace
@@ -67,6 +73,16 @@ TEST(Live, FrameShowsTrialScoreFeedbackAndTwoImagesOfHalfBlocks) {
   EXPECT_EQ(count(f, "\u2580"), 2 * 80 * 10);
 }
 
+TEST(Live, TheMapsKindAndThresholdComeFromTheSignal) {
+  Config c;
+  c.signal.centroid.error_threshold = 0.35;
+  EXPECT_DOUBLE_EQ(live_layout(start_run(c)).error_threshold, 0.35f);
+  EXPECT_EQ(live_layout(start_run(c)).map_kind, autotelic::learn::MapKind::kError);
+  c.learning.signal = "visual-centroid";
+  EXPECT_EQ(live_layout(start_run(c)).error_threshold, 0.0);
+  EXPECT_EQ(live_layout(start_run(c)).map_kind, autotelic::learn::MapKind::kImage);
+}
+
 TEST(Live, ScaleOneHalvesTheImages) {
   LiveLayout layout;
   layout.scale = 1;
@@ -86,24 +102,22 @@ TEST(Live, PlainLayoutHasNoColourEscapes) {
 TEST(Live, ViewRedrawsAtMostItsRateAndLeavesTheRunUnchanged) {
   Config c;
   c.run.trials = 2;
-  const RunResult plain = run_experiment(c, {});
+  RunState plain = start_run(c);
+  run_to_end(plain);
   std::FILE* sink = std::tmpfile();
   ASSERT_NE(sink, nullptr);
-  long long steps = 0, drawn = 0;
-  RunResult live;
+  long long drawn = 0;
+  RunState live = start_run(c);
   {
     LiveView view(sink, c, 1e-3);  // one frame per 1000 s: only the first step draws
-    RunOptions o;
-    o.on_step = [&](const StepView& v) {
-      ++steps;
-      view.on_step(v);
-    };
-    live = run_experiment(c, o);
+    live.observers.push_back(&view);
+    run_to_end(live);
+    live.observers.pop_back();
     drawn = view.frames_drawn();
   }
   std::fclose(sink);
-  EXPECT_EQ(trials_csv(live.trials), trials_csv(plain.trials));
-  EXPECT_EQ(steps, plain.trials[0].steps + plain.trials[1].steps);
+  EXPECT_EQ(autotelic::io::trials_csv(live.trials), autotelic::io::trials_csv(plain.trials));
+  EXPECT_EQ(live.steps_done, plain.trials[0].steps + plain.trials[1].steps);
   EXPECT_EQ(drawn, 1);
 }
 

@@ -5,7 +5,9 @@
 #include "autotelic/experiment/step.hpp"
 
 using namespace autotelic;
-using namespace autotelic::run;
+using namespace autotelic::agent;
+using autotelic::experiment::Config;
+using autotelic::experiment::RunState;
 
 namespace {
 
@@ -41,6 +43,24 @@ TEST(Tracker, DecoyLeftOfCentreTurnsLeft) {
   EXPECT_LT(tracker_level(p, s, image_with_column(12)), 4);
 }
 
+TEST(Tracker, ControllerStateSurvivesSaveAndRestore) {
+  TrackerController a(TrackerParams{});
+  StepInfo info;
+  a.decide(image_with_column(3), info);  // last seen on the left
+  core::ByteWriter out;
+  a.save(out);
+  TrackerController b(TrackerParams{});
+  core::ByteReader in(out.bytes());
+  ASSERT_EQ(b.restore(in), "");
+  const core::Image empty(40, 10);
+  EXPECT_EQ(b.decide(empty, info), a.decide(empty, info));
+  EXPECT_LT(b.decide(empty, info), 4);
+  std::string bad = out.bytes();
+  bad[0] = 7;
+  core::ByteReader bad_in(bad);
+  EXPECT_NE(b.restore(bad_in), "");
+}
+
 TEST(Tracker, NothingInViewTurnsTowardWhereTheDecoyWasLastSeen) {
   TrackerParams p;
   TrackerState s;
@@ -56,7 +76,8 @@ TEST(Tracker, HandcodedRunScoresAboveNinetyOverTenTrials) {
   Config c;
   c.run.controller = "handcoded";
   c.run.trials = 10;
-  const RunResult r = run_experiment(c, {});
+  RunState r = autotelic::experiment::start_run(c);
+  autotelic::experiment::run_to_end(r);
   ASSERT_EQ(r.trials.size(), 10u);
   double mean = 0.0;
   for (const auto& t : r.trials) mean += t.score / 10;
@@ -70,7 +91,8 @@ TEST(Tracker, RandomHeadingStillFindsTheDecoy) {
     c.run.controller = "handcoded";
     c.run.trials = 2;
     c.run.seed = seed;
-    const RunResult r = run_experiment(c, {});
+    RunState r = autotelic::experiment::start_run(c);
+    autotelic::experiment::run_to_end(r);
     EXPECT_GT(r.trials.back().visible, 0.8) << "seed " << seed;
   }
 }

@@ -10,9 +10,7 @@
 #include <utility>
 
 #include "autotelic/core/version.hpp"
-#include "autotelic/experiment/frames.hpp"
-#include "autotelic/experiment/recording.hpp"
-#include "autotelic/experiment/step.hpp"
+#include "autotelic/experiment/run.hpp"
 #include "autotelic/io/atomic_file.hpp"
 #include "autotelic/io/checkpoint.hpp"
 #include "autotelic/io/frames.hpp"
@@ -29,25 +27,7 @@ namespace {
 
 std::string path_in(const fs::path& dir, const char* file) { return (dir / file).string(); }
 
-// A run in memory with everything that watches it. Observers hold references into it, so it stays where it
-// was made.
-struct Run {
-  explicit Run(const Config& config)
-      : state(experiment::start_run(config)),
-        recording(experiment::make_recording(config)),
-        recorder(recording),
-        frames(config.run.frames, config.camera.width, config.camera.height) {
-    state.observers.push_back(&recorder);
-    state.observers.push_back(&frames);
-  }
-  Run(const Run&) = delete;
-  Run& operator=(const Run&) = delete;
-
-  RunState state;
-  experiment::Recording recording;
-  experiment::Recorder recorder;
-  experiment::FrameKeeper frames;
-};
+using experiment::Run;
 
 // The folder of one run and how far its files are written.
 struct Folder {

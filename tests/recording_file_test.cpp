@@ -1,0 +1,120 @@
+// recording.bin (io/recording_file.hpp): round trips, damaged and older files, the file on disk.
+
+#include "autotelic/io/recording_file.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "autotelic/core/rng.hpp"
+#include "autotelic/experiment/run.hpp"
+#include "test_support.hpp"
+
+using namespace autotelic;
+using namespace autotelic::experiment;
+using namespace autotelic::io;
+
+namespace {
+
+Config short_run(const std::string& record, int trials = 3) {
+  Config c;
+  c.run.trials = trials;
+  c.run.seed = 2;
+  c.record.trials.text = record;
+  return c;
+}
+
+struct Ran : Run {
+  explicit Ran(const Config& c) : Run(c) { run_to_end(state); }
+};
+
+}  // namespace
+
+TEST(RecordingFile, RoundTripGivesTheSameBytes) {
+  const Ran r(short_run("1,3"));
+  const std::string bytes = encode_recording(r.recording);
+  Recording back;
+  std::string error;
+  ASSERT_TRUE(decode_recording(bytes, back, error)) << error;
+  ASSERT_EQ(back.trials.size(), 2u);
+  EXPECT_EQ(back.trials[1].steps, r.recording.trials[1].steps);
+  EXPECT_EQ(encode_recording(back), bytes);
+}
+
+TEST(RecordingFile, TruncatedFlippedOrForeignFilesAreRejected) {
+  const Ran r(short_run("1", 1));
+  const std::string good = encode_recording(r.recording);
+  Recording rec;
+  std::string error;
+  core::Rng rng(11);
+  for (int i = 0; i < 200; ++i) {
+    EXPECT_FALSE(decode_recording(autotelic::testing_support::damaged(good, i, rng), rec, error))
+        << "case " << i;
+    EXPECT_FALSE(error.empty());
+  }
+  EXPECT_FALSE(decode_recording("hello, world", rec, error));
+  EXPECT_FALSE(decode_recording("", rec, error));
+}
+
+TEST(RecordingFile, RestoreFillsTheBuffersOfAFreshRecording) {
+  const Config c = short_run("1,3");
+  const Ran r(c);
+  Recording back;
+  std::string error;
+  ASSERT_TRUE(decode_recording(encode_recording(r.recording), back, error)) << error;
+  Recording fresh = make_recording(c);
+  EXPECT_EQ(restore_recording(fresh, back), "");
+  EXPECT_EQ(fresh.trials[0].capacity, 2 * c.world.max_leg_steps);
+  EXPECT_EQ(encode_recording(fresh), encode_recording(r.recording));
+  Recording other = make_recording(short_run("2"));
+  EXPECT_NE(restore_recording(other, back), "");
+}
+
+TEST(RecordingFile, WrittenFileHoldsTheEncodedBytes) {
+  const Ran r(short_run("1,3"));
+  const std::string path = testing::TempDir() + "/recording-file-" + std::to_string(::getpid()) + ".bin";
+  ASSERT_EQ(write_recording_file(path, r.recording), "");
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(bytes, encode_recording(r.recording));
+  std::remove(path.c_str());
+  EXPECT_NE(write_recording_file("/no/such/folder/recording.bin", r.recording), "");
+}
+
+TEST(RecordingFile, AnOlderFormatIsRefusedWithAMessageSayingSo) {
+  const Ran r(short_run("1", 1));
+  std::string bytes = encode_recording(r.recording);
+  const std::uint32_t old_version = 1;
+  std::memcpy(bytes.data() + 8, &old_version, sizeof old_version);
+  Recording back;
+  std::string error;
+  EXPECT_FALSE(decode_recording(bytes, back, error));
+  EXPECT_NE(error.find("format version 1"), std::string::npos) << error;
+  EXPECT_NE(error.find("older"), std::string::npos) << error;
+}
+
+TEST(RecordingFile, KeepsTheBodiesNamesAndPoses) {
+  Config c = short_run("1", 1);
+  c.world.bodies[1].enabled = true;
+  const Ran r(c);
+  Recording back;
+  std::string error;
+  ASSERT_TRUE(decode_recording(encode_recording(r.recording), back, error)) << error;
+  EXPECT_EQ(back.body_names, r.recording.body_names);
+  EXPECT_EQ(back.leg_body, 0);
+  const TrialRecording& a = r.recording.trials[0];
+  const TrialRecording& b = back.trials[0];
+  ASSERT_EQ(a.steps, b.steps);
+  for (int k = 0; k < a.steps; ++k) {
+    for (int body = 0; body < 2; ++body) {
+      EXPECT_EQ(a.at(k, body).x_m, b.at(k, body).x_m);
+      EXPECT_EQ(a.at(k, body).bearing_rad, b.at(k, body).bearing_rad);
+      EXPECT_EQ(a.at(k, body).in_view, b.at(k, body).in_view);
+    }
+  }
+}

@@ -1,0 +1,55 @@
+#pragma once
+// Hand-made maps and a driver shared by the signal tests (learn/signals/).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "alloc_counter.hpp"
+#include "autotelic/learn/signals/registry.hpp"
+
+namespace autotelic::signal_testing {
+
+using namespace autotelic::learn;
+
+inline constexpr int kWidth = 40;
+inline constexpr int kHeight = 10;
+inline constexpr double kTol = 1e-12;
+
+// A 40 x 10 grid of zeros with the given cells set to `value`.
+inline std::vector<float> grid(std::initializer_list<std::pair<int, int>> cells, float value = 1.0f) {
+  std::vector<float> g(kWidth * kHeight, 0.0f);
+  for (auto [col, row] : cells) g[row * kWidth + col] = value;
+  return g;
+}
+
+inline const std::vector<float> kNothing = grid({});
+
+// The threshold these hand-made maps are drawn for (SPEC.md's 0.3, not the shipped default).
+inline SignalParams params_at_0_3() {
+  SignalParams p;
+  p.centroid.error_threshold = 0.3;
+  return p;
+}
+
+// Drives one signal with S_t and P_(t-1) and keeps its map.
+struct Driver {
+  std::unique_ptr<Signal> signal;
+  std::vector<float> map = std::vector<float>(kWidth * kHeight, -1.0f);
+
+  explicit Driver(const char* name) : signal(make_signal(name, params_at_0_3())) {}
+  Feedback step(const std::vector<float>& s, const std::vector<float>& p_prev = kNothing) {
+    return signal->step(s, p_prev, map);
+  }
+};
+
+// A square of 2 x 2 error cells whose centroid is (col + 0.5, row + 0.5).
+inline std::vector<float> square(int col, int row) {
+  return grid({{col, row}, {col + 1, row}, {col, row + 1}, {col + 1, row + 1}});
+}
+
+}  // namespace autotelic::signal_testing
