@@ -14,7 +14,11 @@ double crbp_alpha(const CrbpParams& params, double tau) {
 double crbp_bit_probability(const CrbpParams& params, double tau, double x) {
   // At tau = 0 the paper's translation is deterministic (SPEC.md, CRBP with temperature).
   if (tau == 0.0) return x > 0.5 ? 1.0 : 0.0;
-  return 1.0 / (1.0 + std::exp(-crbp_alpha(params, tau) * (x - 0.5)));
+  const double alpha = crbp_alpha(params, tau);
+  // A fair coin at alpha 0 (tau 100, the step after a perfect prediction): exp(+-0) is exactly 1, so this
+  // is the formula's own value, without the call.
+  if (alpha == 0.0) return 0.5;
+  return 1.0 / (1.0 + std::exp(-alpha * (x - 0.5)));
 }
 
 void crbp_binarise(const CrbpParams& params, std::span<const float> activations, double tau, core::Rng& motor,

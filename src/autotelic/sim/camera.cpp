@@ -102,9 +102,16 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   std::fill(f.column_range.begin(), f.column_range.end(), 0.0);
 
   // Each ray returns the first robot it meets: where two robots' spans overlap, the nearer one wins.
+  // Columns outside every body's span stay empty, so the loops below visit [lo_col, hi_col] only: the
+  // same columns in the same order as a sweep over all rays, without the empty ones.
+  int lo_col = p.rays, hi_col = -1;
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
     int first = 0, last = -1;
     f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], first, last);
+    if (first <= last) {
+      lo_col = std::min(lo_col, first);
+      hi_col = std::max(hi_col, last);
+    }
     for (int c = first; c <= last; ++c) {
       const int other = f.column_body[c];
       if (other < 0) {
@@ -126,7 +133,7 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   std::array<int, kMaxBlobs> open;
   open.fill(-1);
   f.in_view.fill(false);
-  for (int c = 0; c < p.rays; ++c) {
+  for (int c = lo_col; c <= hi_col; ++c) {
     const int b = f.column_body[c];
     if (b < 0) continue;
     f.in_view[b] = true;
@@ -172,7 +179,7 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   const int block_w = p.rays / p.width;
   const int block_h = p.blob_rows / p.height;
   const float inv_area = 1.0f / static_cast<float>(block_w * block_h);
-  for (int c = 0; c < p.rays; ++c) {
+  for (int c = lo_col; c <= hi_col; ++c) {
     if (f.column_top[c] < 0) continue;
     const int cell_col = c / block_w;
     const int top = f.column_top[c], bottom = f.column_bottom[c];
