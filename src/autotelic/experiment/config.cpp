@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <concepts>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 
 #include "autotelic/core/check.hpp"
@@ -20,8 +22,7 @@
 namespace autotelic::experiment {
 namespace {
 
-// Every key of a Config, once. V has `key(name, field, doc)` for each field type.
-// The body the paper's keys `decoy.*` and `stationary_decoy.*` configure (sim::ArenaParams's defaults
+// The bodies the paper's keys `decoy.*` and `stationary_decoy.*` configure (sim::ArenaParams's defaults
 // always hold both).
 template <class C>  // Config or const Config
 auto& named_body(C& c, std::string_view name) {
@@ -32,86 +33,133 @@ auto& named_body(C& c, std::string_view name) {
   return c.world.bodies.front();
 }
 
+template <class T>
+concept Numeric = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }     // [lo, hi]
+constexpr Range open_low(double lo, double hi) { return {lo, hi, true, false}; }    // (lo, hi]
+constexpr Range open_high(double lo, double hi) { return {lo, hi, false, true}; }   // [lo, hi)
+constexpr Range open(double lo, double hi) { return {lo, hi, true, true}; }         // (lo, hi)
+
+// What visit_keys calls: a numeric key must come with its range (one without does not compile), any other
+// key comes without. The visitor V sees `key(name, field, doc, range)`, range nullptr for non-numeric keys.
 template <class V>
-void visit_keys(Config& c, V& v) {
+struct Keys {
+  V& v;
+  template <Numeric T>
+  void key(std::string_view name, T& field, std::string_view doc, const Range& range) {
+    v.key(name, field, doc, &range);
+  }
+  template <class T>
+    requires(!Numeric<T>)
+  void key(std::string_view name, T& field, std::string_view doc) {
+    v.key(name, field, doc, static_cast<const Range*>(nullptr));
+  }
+};
+
+// Every key of a Config, once, with its range. The ranges are generous (well past anything the paper or a
+// sensible variation of it uses) but keep every run finite: no learning rate, weight or gain that makes the
+// network's floats overflow, no world too large for its doubles, no size that cannot be allocated.
+template <class V>
+void visit_keys(Config& c, V& visitor) {
+  Keys<V> v{visitor};
   sim::BodyParams& decoy = named_body(c, "decoy");
   sim::BodyParams& stationary = named_body(c, "stationary_decoy");
   v.key("run.seed", c.run.seed,
-        "the run's seed: every random stream (weights, motor sampling, world) derives from it");
-  v.key("run.trials", c.run.trials, "trials to run; a trial is both legs of the decoy's journey");
+        "the run's seed: every random stream (weights, motor sampling, world) derives from it",
+        open_high(0, kInf));
+  v.key("run.trials", c.run.trials, "trials to run; a trial is both legs of the decoy's journey",
+        closed(1, 100000000));
   v.key("run.controller", c.run.controller, "who turns the developing robot: \"learner\" or \"handcoded\"");
   v.key("run.random_heading", c.run.random_heading,
         "first heading uniform in [0, 360) degrees from the seed");
   v.key("run.initial_heading_deg", c.run.initial_heading_deg,
-        "first heading when random_heading is false, degrees");
+        "first heading when random_heading is false, degrees", closed(-360, 360));
   v.key("run.init_network", c.run.init_network,
         "a saved network.bin to start the learner from (\"\" for fresh weights)");
   v.key("run.checkpoint_every", c.run.checkpoint_every,
-        "checkpoint every this many trials (0: only on SIGINT/SIGTERM)");
+        "checkpoint every this many trials (0: only on SIGINT/SIGTERM)", closed(0, 100000000));
   v.key("run.frames", c.run.frames,
-        "write the camera images of the first this many steps to frames/ (--frames)");
+        "write the camera images of the first this many steps to frames/ (--frames)", closed(0, 1000000));
 
-  v.key("world.wall_radius_m", c.world.wall_radius_m, "radius of the circular wall, m");
-  v.key("world.dt_s", c.world.dt_s, "length of one step, s");
+  v.key("world.wall_radius_m", c.world.wall_radius_m, "radius of the circular wall, m", open_low(0, 1000));
+  v.key("world.dt_s", c.world.dt_s, "length of one step, s", open_low(0, 10));
   v.key("world.max_turn_deg_s", c.world.max_turn_deg_s,
-        "fastest rotation of a robot, deg/s (motor level 0 or 8)");
+        "fastest rotation of a robot, deg/s (motor level 0 or 8)", open_low(0, 3600));
   v.key("world.robot_length_m", c.world.robot.length_m,
-        "robot box length along its heading, m (Pioneer 2DX)");
-  v.key("world.robot_width_m", c.world.robot.width_m, "robot box width, m");
+        "robot box length along its heading, m (Pioneer 2DX)", open_low(0, 10));
+  v.key("world.robot_width_m", c.world.robot.width_m, "robot box width, m", open_low(0, 10));
   v.key("world.max_leg_steps", c.world.max_leg_steps,
-        "a leg that has not reached due south ends after this many steps");
+        "a leg that has not reached due south ends after this many steps", closed(1, 1000000));
 
   v.key("decoy.path_radius_m", decoy.wall_follow.path_radius_m,
-        "distance from the centre the moving decoy keeps, m");
-  v.key("decoy.speed_mps", decoy.wall_follow.speed_mps, "moving decoy's forward speed, m/s");
-  v.key("decoy.gray", decoy.gray, "moving decoy's gray level in the camera image, (0, 1]");
-  v.key("decoy.sensor_range_m", decoy.wall_follow.sensor_range_m, "range of the decoy's wall sensors, m");
+        "distance from the centre the moving decoy keeps, m", open_low(0, 1000));
+  v.key("decoy.speed_mps", decoy.wall_follow.speed_mps, "moving decoy's forward speed, m/s",
+        open_low(0, 100));
+  v.key("decoy.gray", decoy.gray, "moving decoy's gray level in the camera image", open_low(0, 1));
+  v.key("decoy.sensor_range_m", decoy.wall_follow.sensor_range_m, "range of the decoy's wall sensors, m",
+        open_low(0, 1000));
   v.key("decoy.follow_gain", decoy.wall_follow.follow_gain,
-        "wall following: turn per m of distance error, rad/s/m");
+        "wall following: turn per m of distance error, rad/s/m", closed(0, 1000));
   v.key("decoy.follow_damping", decoy.wall_follow.follow_damping,
-        "wall following: turn per m/s of distance change");
+        "wall following: turn per m/s of distance change", closed(0, 1000));
   v.key("decoy.avoid_distance_m", decoy.wall_follow.avoid_distance_m,
-        "obstacle ahead closer than this: turn away, m");
+        "obstacle ahead closer than this: turn away, m", closed(0, 1000));
 
   v.key("stationary_decoy.enabled", stationary.enabled, "put the stationary decoy in the arena");
-  v.key("stationary_decoy.x_m", stationary.x_m, "its centre, m east of the arena centre");
-  v.key("stationary_decoy.y_m", stationary.y_m, "its centre, m north of the arena centre");
-  v.key("stationary_decoy.heading_deg", stationary.heading_deg, "its heading, degrees from east");
-  v.key("stationary_decoy.gray", stationary.gray, "its gray level in the camera image, (0, 1]");
+  v.key("stationary_decoy.x_m", stationary.x_m, "its centre, m east of the arena centre",
+        closed(-1000, 1000));
+  v.key("stationary_decoy.y_m", stationary.y_m, "its centre, m north of the arena centre",
+        closed(-1000, 1000));
+  v.key("stationary_decoy.heading_deg", stationary.heading_deg, "its heading, degrees from east",
+        closed(-360, 360));
+  v.key("stationary_decoy.gray", stationary.gray, "its gray level in the camera image", open_low(0, 1));
 
-  v.key("camera.fov_deg", c.camera.fov_deg, "lens angle, degrees, centred on the heading");
-  v.key("camera.rays", c.camera.rays, "blobfinder rays (blob-image columns); a multiple of camera.width");
-  v.key("camera.blob_rows", c.camera.blob_rows, "blob-image rows; a multiple of camera.height");
-  v.key("camera.robot_height_m", c.camera.robot_height_m, "synthetic robot height for blob rows, m");
-  v.key("camera.deg_per_row", c.camera.deg_per_row, "vertical angle of one blob-image row, degrees");
-  v.key("camera.width", c.camera.width, "gray image columns (S and P banks are width x height)");
-  v.key("camera.height", c.camera.height, "gray image rows");
+  v.key("camera.fov_deg", c.camera.fov_deg, "lens angle, degrees, centred on the heading", open(0, 180));
+  v.key("camera.rays", c.camera.rays, "blobfinder rays (blob-image columns); a multiple of camera.width",
+        closed(1, 16384));
+  v.key("camera.blob_rows", c.camera.blob_rows, "blob-image rows; a multiple of camera.height",
+        closed(1, 16384));
+  v.key("camera.robot_height_m", c.camera.robot_height_m, "synthetic robot height for blob rows, m",
+        open_low(0, 100));
+  v.key("camera.deg_per_row", c.camera.deg_per_row, "vertical angle of one blob-image row, degrees",
+        open_low(0, 90));
+  v.key("camera.width", c.camera.width, "gray image columns (S and P banks are width x height)",
+        closed(1, 1024));
+  v.key("camera.height", c.camera.height, "gray image rows", closed(1, 1024));
 
-  v.key("tracker.gain", c.tracker.gain, "hand-coded tracker: motor levels per cell of centroid offset");
+  v.key("tracker.gain", c.tracker.gain, "hand-coded tracker: motor levels per cell of centroid offset",
+        open_low(0, 100));
   v.key("tracker.search_levels", c.tracker.search_levels,
-        "hand-coded tracker: levels from stop when searching");
+        "hand-coded tracker: levels from stop when searching", closed(0, 4));
 
-  v.key("network.hidden", c.network.hidden, "hidden units (the context bank has as many)");
+  v.key("network.hidden", c.network.hidden, "hidden units (the context bank has as many)", closed(1, 4096));
   v.key("network.init_range", c.network.init_range,
-        "weights and biases start uniform in [-init_range, init_range]");
-  v.key("network.momentum", c.network.momentum, "momentum of every weight update (conx's default is 0.9)");
-  v.key("network.flat_spot", c.network.flat_spot, "conx's sigmoid-prime offset added to a(1 - a)");
+        "weights and biases start uniform in [-init_range, init_range]", closed(0, 10));
+  v.key("network.momentum", c.network.momentum, "momentum of every weight update (conx's default is 0.9)",
+        open_high(0, 1));
+  v.key("network.flat_spot", c.network.flat_spot, "conx's sigmoid-prime offset added to a(1 - a)",
+        closed(0, 1));
 
   v.key("learning.signal", c.learning.signal, "reinforcement source: " + learn::signal_names());
-  v.key("learning.eta_reward", c.learning.eta_reward, "step 5 learning rate on reward (r = +1)");
-  v.key("learning.eta_punish", c.learning.eta_punish, "step 5 learning rate on punishment (r = -1)");
-  v.key("learning.eta_predict", c.learning.eta_predict, "step 6 learning rate (prediction)");
+  v.key("learning.eta_reward", c.learning.eta_reward, "step 5 learning rate on reward (r = +1)", closed(0, 10));
+  v.key("learning.eta_punish", c.learning.eta_punish, "step 5 learning rate on punishment (r = -1)",
+        closed(0, 10));
+  v.key("learning.eta_predict", c.learning.eta_predict, "step 6 learning rate (prediction)", closed(0, 10));
   v.key("learning.context_on_skip", c.learning.context_on_skip,
         "C_t when r = 0 skips learning: \"keep\" C_(t-1), or \"hidden\" of the step-8 pass of t-1");
   v.key("learning.enabled", c.learning.enabled,
         "false: the learner never learns (steps 4-6 skipped), as in `autotelic eval`");
-  v.key("learning.alpha_max", c.crbp.alpha_max, "CRBP steepness: alpha = alpha_max (1 - tau / 100)");
+  v.key("learning.alpha_max", c.crbp.alpha_max, "CRBP steepness: alpha = alpha_max (1 - tau / 100)",
+        closed(0, 1000));
 
-  v.key("signal.error_threshold", c.signal.centroid.error_threshold, "a cell counts when S_t - P_(t-1) exceeds this");
+  v.key("signal.error_threshold", c.signal.centroid.error_threshold,
+        "a cell counts when S_t - P_(t-1) exceeds this", closed(0, 1));
   v.key("signal.stay_put_cells", c.signal.centroid.stay_put_cells,
-        "centroid moved less than this: it stayed put (cells)");
+        "centroid moved less than this: it stayed put (cells)", closed(0, 1024));
   v.key("signal.centred_cells", c.signal.centroid.centred_cells,
-        "centroid within this of the centre: centred (cells)");
+        "centroid within this of the centre: centred (cells)", closed(0, 1024));
 
   v.key("record.trials", c.record.trials,
         "trials whose every step goes to recording.bin: first, mid, last, N or A-B, comma separated (\"\": "
@@ -149,32 +197,58 @@ std::string_view type_name(const toml::node& n) {
   }
 }
 
-// Assigns a TOML value to a field of the matching type; returns an error text or "".
-std::string assign(const toml::node& n, double& out) {
+// The shortest text that reads back as `v` ("0.1", "10", "1e+300"), for values and range ends in messages.
+template <class F>
+std::string shortest(F v) {
+  char buf[64];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, end);
+}
+
+std::string bound_text(double b, bool integer) {
+  if (std::isinf(b)) return b < 0 ? "-inf" : "inf";
+  return integer ? std::to_string(static_cast<long long>(b)) : shortest(b);
+}
+
+// "[0, 10]", "(0, 1]", "[0, inf)".
+std::string range_text(const Range& r, bool integer) {
+  return std::string(r.lo_open ? "(" : "[") + bound_text(r.lo, integer) + ", " + bound_text(r.hi, integer) +
+         (r.hi_open ? ")" : "]");
+}
+
+std::string out_of_range(const std::string& value, const Range& r, bool integer) {
+  return value + " is out of range " + range_text(r, integer);
+}
+
+// Reads a number (an integer is taken as one) as parsed, before it is narrowed to its field.
+std::string read_number(const toml::node& n, double& out) {
   if (!n.is_number()) return "expected a number, got " + std::string(type_name(n));
   // toml++'s value<double>() refuses integers a double cannot hold exactly (found by config_fuzz).
   out = n.is_integer() ? static_cast<double>(n.as_integer()->get()) : n.as_floating_point()->get();
   return std::isfinite(out) ? "" : "expected a finite number";
 }
-std::string assign(const toml::node& n, float& out) {
-  double d = 0.0;
-  std::string e = assign(n, d);
-  if (e.empty()) out = static_cast<float>(d);
-  return e;
-}
-std::string assign(const toml::node& n, int& out) {
+std::string read_integer(const toml::node& n, std::int64_t& out) {
   if (!n.is_integer()) return "expected an integer, got " + std::string(type_name(n));
-  const std::int64_t v = n.as_integer()->get();
-  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
-    return "integer out of range";
-  out = static_cast<int>(v);
+  out = n.as_integer()->get();
   return "";
 }
-std::string assign(const toml::node& n, std::uint64_t& out) {
-  if (!n.is_integer()) return "expected an integer, got " + std::string(type_name(n));
-  const std::int64_t v = n.as_integer()->get();
-  if (v < 0) return "expected a non-negative integer";
-  out = static_cast<std::uint64_t>(v);
+
+// Assigns a TOML value to a numeric field after checking the value as written against the key's range, so
+// that a float key refuses 1e300 as out of range rather than holding inf. Returns an error text or "".
+template <Numeric T>
+std::string assign(const toml::node& n, T& out, const Range& range) {
+  if constexpr (std::is_floating_point_v<T>) {
+    double d = 0.0;
+    if (std::string e = read_number(n, d); !e.empty()) return e;
+    if (!range.contains(d)) return out_of_range(shortest(d), range, false);
+    out = static_cast<T>(d);
+  } else {
+    std::int64_t i = 0;
+    if (std::string e = read_integer(n, i); !e.empty()) return e;
+    if (!range.contains(static_cast<double>(i))) return out_of_range(std::to_string(i), range, true);
+    if (!std::in_range<T>(i)) return "integer out of range";  // only for a range wider than its field
+    out = static_cast<T>(i);
+  }
   return "";
 }
 std::string assign(const toml::node& n, bool& out) {
@@ -221,24 +295,21 @@ struct Setter {
   bool found = false;
   std::string error;
   template <class T>
-  void key(std::string_view name, T& field, std::string_view) {
+  void key(std::string_view name, T& field, std::string_view, const Range* range) {
     if (name != target) return;
     found = true;
-    error = assign(*node, field);
+    if constexpr (Numeric<T>) {
+      error = assign(*node, field, *range);
+    } else {
+      error = assign(*node, field);
+    }
   }
 };
 
-std::string format_value(double v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, end);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
-std::string format_value(float v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, end);
+// A value as TOML: numbers keep a decimal point ("2.0"), so that they read back as numbers.
+template <std::floating_point F>
+std::string format_value(F v) {
+  std::string s = shortest(v);
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
 }
@@ -267,7 +338,7 @@ struct TomlWriter {
   std::ostringstream out;
   std::string table;
   template <class T>
-  void key(std::string_view name, T& field, std::string_view doc) {
+  void key(std::string_view name, T& field, std::string_view doc, const Range*) {
     const auto dot = name.find('.');
     const std::string_view t = name.substr(0, dot);
     if (t != table) {
@@ -278,28 +349,36 @@ struct TomlWriter {
   }
 };
 
-struct Describer {
-  std::ostringstream out;
+struct KeyLister {
+  std::vector<KeyInfo> keys;
   template <class T>
-  void key(std::string_view name, T& field, std::string_view doc) {
-    out << name << " (" << type_label(field) << ", default " << format_value(field) << "): " << doc << "\n";
+  void key(std::string_view name, T& field, std::string_view doc, const Range* range) {
+    KeyInfo k{std::string(name), std::string(type_label(field)), format_value(field), std::string(doc), {}};
+    if (range) k.range = *range;
+    keys.push_back(std::move(k));
   }
 };
 
-struct KeyLister {
-  std::vector<std::string> names;
+using Problems = std::vector<std::pair<std::string, std::string>>;  // key, message
+
+// Every key's range against the value a Config holds: load_config has checked each value as written, but
+// validate() may be given a Config built in code, and a value can narrow (1e-50 is 0 as a float).
+struct RangeChecker {
+  Problems& problems;
   template <class T>
-  void key(std::string_view name, T&, std::string_view) {
-    names.emplace_back(name);
+  void key(std::string_view name, T& field, std::string_view, const Range* range) {
+    if constexpr (Numeric<T>) {
+      if (!range->contains(static_cast<double>(field))) {
+        const std::string value = std::is_floating_point_v<T> ? shortest(field) : std::to_string(field);
+        problems.emplace_back(std::string(name), out_of_range(value, *range, std::is_integral_v<T>));
+      }
+    }
   }
 };
 
 bool is_table_name(std::string_view t) {
-  Config c;
-  KeyLister l;
-  visit_keys(c, l);
-  for (const auto& n : l.names) {
-    if (std::string_view(n).substr(0, n.find('.')) == t) return true;
+  for (const KeyInfo& k : list_keys()) {
+    if (std::string_view(k.name).substr(0, k.name.find('.')) == t) return true;
   }
   return false;
 }
@@ -368,50 +447,29 @@ void apply_overrides(Config& c, const std::vector<std::string>& overrides, Origi
   }
 }
 
-using Problems = std::vector<std::pair<std::string, std::string>>;  // key, message
-
+// The declared ranges, then what no single key's range can say: how keys fit together, names from a list.
 Problems check(const Config& c) {
   Problems p;
+  Config copy = c;  // visit_keys hands out mutable fields; the checker only reads them
+  RangeChecker ranges{p};
+  visit_keys(copy, ranges);
   auto need = [&](bool ok, const char* key, const std::string& msg) {
     if (!ok) p.emplace_back(key, msg);
-  };
-  auto positive = [&](double v, const char* key) {
-    need(v > 0.0, key, "must be > 0 (got " + format_value(v) + ")");
-  };
-  auto gray = [&](float v, const char* key) {
-    need(v > 0.0f && v <= 1.0f, key, "must be in (0, 1] (got " + format_value(v) + ")");
   };
   const auto& w = c.world;
   const sim::BodyParams& decoy = named_body(c, "decoy");
   const sim::BodyParams& stationary = named_body(c, "stationary_decoy");
-  need(c.run.trials >= 1 && c.run.trials <= 100000000, "run.trials",
-       "must be in 1..100000000 (got " + std::to_string(c.run.trials) + ")");
-  need(c.run.checkpoint_every >= 0, "run.checkpoint_every", "must be >= 0");
-  need(c.run.frames >= 0 && c.run.frames <= 1000000, "run.frames", "must be in 0..1000000");
   need(c.run.init_network.empty() || c.run.controller == "learner", "run.init_network",
        "only the learner has a network (run.controller is \"" + c.run.controller + "\")");
   need(c.run.controller == "learner" || c.run.controller == "handcoded", "run.controller",
        "must be \"learner\" or \"handcoded\" (got \"" + c.run.controller + "\")");
-  positive(w.wall_radius_m, "world.wall_radius_m");
-  positive(w.dt_s, "world.dt_s");
-  positive(w.max_turn_deg_s, "world.max_turn_deg_s");
-  positive(w.robot.length_m, "world.robot_length_m");
-  positive(w.robot.width_m, "world.robot_width_m");
-  need(w.max_leg_steps >= 1 && w.max_leg_steps <= 1000000, "world.max_leg_steps",
-       "must be in 1..1000000 (got " + std::to_string(w.max_leg_steps) + ")");
   const double half_diag = 0.5 * std::hypot(w.robot.length_m, w.robot.width_m);
-  positive(decoy.wall_follow.path_radius_m, "decoy.path_radius_m");
-  need(decoy.wall_follow.path_radius_m + half_diag < w.wall_radius_m && decoy.wall_follow.path_radius_m > 2 * half_diag,
+  need(decoy.wall_follow.path_radius_m + half_diag < w.wall_radius_m &&
+           decoy.wall_follow.path_radius_m > 2 * half_diag,
        "decoy.path_radius_m",
        "the moving decoy must fit between the developing robot and the wall: path radius in (" +
            format_value(2 * half_diag) + ", " + format_value(w.wall_radius_m - half_diag) + ") m (got " +
            format_value(decoy.wall_follow.path_radius_m) + ")");
-  positive(decoy.wall_follow.speed_mps, "decoy.speed_mps");
-  gray(decoy.gray, "decoy.gray");
-  positive(decoy.wall_follow.sensor_range_m, "decoy.sensor_range_m");
-  need(decoy.wall_follow.follow_gain >= 0, "decoy.follow_gain", "must be >= 0");
-  need(decoy.wall_follow.follow_damping >= 0, "decoy.follow_damping", "must be >= 0");
-  need(decoy.wall_follow.avoid_distance_m >= 0, "decoy.avoid_distance_m", "must be >= 0");
   if (stationary.enabled) {
     const double r = std::hypot(stationary.x_m, stationary.y_m);
     need(r + half_diag < w.wall_radius_m && r > 2 * half_diag, "stationary_decoy.x_m",
@@ -419,39 +477,19 @@ Problems check(const Config& c) {
              format_value(stationary.y_m) +
              ") m must lie inside the wall and clear of the developing robot");
   }
-  gray(stationary.gray, "stationary_decoy.gray");
   const auto& cam = c.camera;
-  need(cam.fov_deg > 0 && cam.fov_deg < 180, "camera.fov_deg",
-       "must be in (0, 180) (got " + format_value(cam.fov_deg) + ")");
-  need(cam.width >= 1 && cam.width <= 1024, "camera.width", "must be in 1..1024");
-  need(cam.height >= 1 && cam.height <= 1024, "camera.height", "must be in 1..1024");
-  need(cam.rays >= 1 && cam.rays <= 16384 && cam.width >= 1 && cam.rays % cam.width == 0, "camera.rays",
-       "must be a positive multiple of camera.width, at most 16384 (got " + std::to_string(cam.rays) + ")");
-  need(cam.blob_rows >= 1 && cam.blob_rows <= 16384 && cam.height >= 1 && cam.blob_rows % cam.height == 0,
-       "camera.blob_rows",
-       "must be a positive multiple of camera.height, at most 16384 (got " + std::to_string(cam.blob_rows) +
-           ")");
-  positive(cam.robot_height_m, "camera.robot_height_m");
-  positive(cam.deg_per_row, "camera.deg_per_row");
-  need(c.tracker.gain > 0, "tracker.gain", "must be > 0");
-  need(c.tracker.search_levels >= 0 && c.tracker.search_levels <= 4, "tracker.search_levels",
-       "must be in 0..4");
-  need(c.network.hidden >= 1 && c.network.hidden <= 4096, "network.hidden", "must be in 1..4096");
-  need(c.network.init_range >= 0, "network.init_range", "must be >= 0");
-  need(c.network.momentum >= 0 && c.network.momentum < 1, "network.momentum", "must be in [0, 1)");
-  need(c.network.flat_spot >= 0, "network.flat_spot", "must be >= 0");
+  // The ranges keep width and height >= 1; a Config built in code may not, and % must not divide by 0.
+  need(cam.width >= 1 && cam.rays % cam.width == 0, "camera.rays",
+       "must be a multiple of camera.width (" + std::to_string(cam.width) + ") (got " +
+           std::to_string(cam.rays) + ")");
+  need(cam.height >= 1 && cam.blob_rows % cam.height == 0, "camera.blob_rows",
+       "must be a multiple of camera.height (" + std::to_string(cam.height) + ") (got " +
+           std::to_string(cam.blob_rows) + ")");
   need(learn::make_signal(c.learning.signal, c.signal) != nullptr, "learning.signal",
        "unknown signal \"" + c.learning.signal + "\" (known: " + learn::signal_names() + ")");
-  need(c.learning.eta_reward >= 0, "learning.eta_reward", "must be >= 0");
-  need(c.learning.eta_punish >= 0, "learning.eta_punish", "must be >= 0");
-  need(c.learning.eta_predict >= 0, "learning.eta_predict", "must be >= 0");
   need(c.learning.context_on_skip == "keep" || c.learning.context_on_skip == "hidden",
        "learning.context_on_skip",
        "must be \"keep\" or \"hidden\" (got \"" + c.learning.context_on_skip + "\")");
-  need(c.crbp.alpha_max >= 0, "learning.alpha_max", "must be >= 0");
-  need(c.signal.centroid.error_threshold >= 0, "signal.error_threshold", "must be >= 0");
-  need(c.signal.centroid.stay_put_cells >= 0, "signal.stay_put_cells", "must be >= 0");
-  need(c.signal.centroid.centred_cells >= 0, "signal.centred_cells", "must be >= 0");
   std::vector<int> recorded;
   const std::string record_error = parse_recorded_trials(c.record.trials.text, c.run.trials, recorded);
   need(record_error.empty() || c.run.trials < 1, "record.trials", record_error);
@@ -470,6 +508,17 @@ ConfigResult finish(Config c, const Origins& origins, std::vector<std::string> e
 }
 
 }  // namespace
+
+bool Range::contains(double v) const {
+  return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+}
+
+std::vector<KeyInfo> list_keys() {
+  Config c;
+  KeyLister l;
+  visit_keys(c, l);
+  return std::move(l.keys);
+}
 
 ConfigResult load_config(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path, std::ios::binary);
@@ -523,10 +572,13 @@ std::string to_toml(const Config& config) {
 }
 
 std::string describe_keys() {
-  Config c;
-  Describer d;
-  visit_keys(c, d);
-  return d.out.str();
+  std::ostringstream out;
+  for (const KeyInfo& k : list_keys()) {
+    out << k.name << " (" << k.type << ", default " << k.default_value;
+    if (k.range) out << ", range " << range_text(*k.range, k.type == "integer");
+    out << "): " << k.doc << "\n";
+  }
+  return out.str();
 }
 
 }  // namespace autotelic::experiment

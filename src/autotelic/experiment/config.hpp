@@ -4,7 +4,9 @@
 // once, in visit_keys (config.cpp), which parsing, validation, printing and `autotelic keys` all share.
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "autotelic/agent/learner.hpp"
@@ -55,6 +57,29 @@ struct ConfigResult {
   bool ok() const { return errors.empty(); }
 };
 
+/// The values a numeric key accepts: lo to hi, each end closed (the bound itself is accepted) or open.
+/// Declared once per key, beside it, in visit_keys (config.cpp); an infinite end is always open.
+struct Range {
+  double lo = 0.0;
+  double hi = 0.0;
+  bool lo_open = false;  ///< true: lo itself is refused
+  bool hi_open = false;  ///< true: hi itself is refused
+  /// True when `v` lies in the range; never for NaN.
+  bool contains(double v) const;
+};
+
+/// One key of a Config, as `autotelic keys` describes it.
+struct KeyInfo {
+  std::string name;            ///< "table.key"
+  std::string type;            ///< "number", "integer", "boolean", "string" or "trials"
+  std::string default_value;   ///< the default, as TOML
+  std::string doc;             ///< what it does, with units
+  std::optional<Range> range;  ///< every number and integer has one; the other types none
+};
+
+/// Every key, in the order of `autotelic keys` and of to_toml.
+std::vector<KeyInfo> list_keys();
+
 /// Reads `path` (TOML), then applies `overrides` ("key=value", in order) and validates.
 ConfigResult load_config(const std::string& path, const std::vector<std::string>& overrides);
 
@@ -65,13 +90,14 @@ ConfigResult load_config_text(std::string_view text, const std::string& source_n
 /// Applies overrides to a default Config and validates (no file).
 ConfigResult config_from_overrides(const std::vector<std::string>& overrides);
 
-/// Messages naming the key of every out-of-range value; empty means fine.
+/// Messages naming the key of every out-of-range value (with the value and the key's range) and of every
+/// inconsistency between keys; empty means fine.
 std::vector<std::string> validate(const Config& config);
 
 /// The resolved config as TOML, every key, grouped by table; reading it back gives the same Config.
 std::string to_toml(const Config& config);
 
-/// One line per key: name, type, default and what it does (for `autotelic keys`).
+/// One line per key: name, type, default, range (numeric keys) and what it does (for `autotelic keys`).
 std::string describe_keys();
 
 }  // namespace autotelic::experiment
