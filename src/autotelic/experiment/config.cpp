@@ -3,9 +3,12 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <concepts>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -521,8 +524,18 @@ std::vector<KeyInfo> list_keys() {
 }
 
 ConfigResult load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  // std::ifstream opens a directory without complaint and reads nothing from it, which would run the
+  // defaults; so anything but a regular file (after symlinks) is refused by name first.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  auto refuse = [&](const std::string& why) { return ConfigResult{Config{}, {path + ": " + why}}; };
+  if (st.type() == fs::file_type::not_found) return refuse("no such config file");
+  if (ec) return refuse("cannot read the config: " + ec.message());
+  if (fs::is_directory(st)) return refuse("is a directory, not a TOML config file");
+  if (!fs::is_regular_file(st)) return refuse("not a regular file, not a TOML config file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) return {Config{}, {path + ": cannot read the config"}};
+  if (!in) return refuse(std::string("cannot read the config: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   return load_config_text(text.str(), path, overrides);

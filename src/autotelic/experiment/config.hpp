@@ -80,7 +80,8 @@ struct KeyInfo {
 /// Every key, in the order of `autotelic keys` and of to_toml.
 std::vector<KeyInfo> list_keys();
 
-/// Reads `path` (TOML), then applies `overrides` ("key=value", in order) and validates.
+/// Reads `path` (TOML), then applies `overrides` ("key=value", in order) and validates. A path that is
+/// missing, not a regular file (a directory, a device) or unreadable is an error naming it.
 ConfigResult load_config(const std::string& path, const std::vector<std::string>& overrides);
 
 /// Parses `text` as if read from a file named `source_name` (for messages), then as load_config.
