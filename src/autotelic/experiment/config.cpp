@@ -18,7 +18,6 @@
 #include <utility>
 
 #include "autotelic/core/check.hpp"
-
 #include "autotelic/experiment/trial_spec.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 
@@ -40,10 +39,10 @@ template <class T>
 concept Numeric = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }     // [lo, hi]
-constexpr Range open_low(double lo, double hi) { return {lo, hi, true, false}; }    // (lo, hi]
-constexpr Range open_high(double lo, double hi) { return {lo, hi, false, true}; }   // [lo, hi)
-constexpr Range open(double lo, double hi) { return {lo, hi, true, true}; }         // (lo, hi)
+constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }    // [lo, hi]
+constexpr Range open_low(double lo, double hi) { return {lo, hi, true, false}; }   // (lo, hi]
+constexpr Range open_high(double lo, double hi) { return {lo, hi, false, true}; }  // [lo, hi)
+constexpr Range open(double lo, double hi) { return {lo, hi, true, true}; }        // (lo, hi)
 
 // What visit_keys calls: a numeric key must come with its range (one without does not compile), any other
 // key comes without. The visitor V sees `key(name, field, doc, range)`, range nullptr for non-numeric keys.
@@ -55,8 +54,7 @@ struct Keys {
     v.key(name, field, doc, &range);
   }
   template <class T>
-    requires(!Numeric<T>)
-  void key(std::string_view name, T& field, std::string_view doc) {
+  requires(!Numeric<T>) void key(std::string_view name, T& field, std::string_view doc) {
     v.key(name, field, doc, static_cast<const Range*>(nullptr));
   }
 };
@@ -90,8 +88,8 @@ void visit_keys(Config& c, V& visitor) {
   v.key("world.dt_s", c.world.dt_s, "length of one step, s", open_low(0, 10));
   v.key("world.max_turn_deg_s", c.world.max_turn_deg_s,
         "fastest rotation of a robot, deg/s (motor level 0 or 8)", open_low(0, 3600));
-  v.key("world.robot_length_m", c.world.robot.length_m,
-        "robot box length along its heading, m (Pioneer 2DX)", open_low(0, 10));
+  v.key("world.robot_length_m", c.world.robot.length_m, "robot box length along its heading, m (Pioneer 2DX)",
+        open_low(0, 10));
   v.key("world.robot_width_m", c.world.robot.width_m, "robot box width, m", open_low(0, 10));
   v.key("world.max_leg_steps", c.world.max_leg_steps,
         "a leg that has not reached due south ends after this many steps", closed(1, 1000000));
@@ -146,7 +144,8 @@ void visit_keys(Config& c, V& visitor) {
         closed(0, 1));
 
   v.key("learning.signal", c.learning.signal, "reinforcement source: " + learn::signal_names());
-  v.key("learning.eta_reward", c.learning.eta_reward, "step 5 learning rate on reward (r = +1)", closed(0, 10));
+  v.key("learning.eta_reward", c.learning.eta_reward, "step 5 learning rate on reward (r = +1)",
+        closed(0, 10));
   v.key("learning.eta_punish", c.learning.eta_punish, "step 5 learning rate on punishment (r = -1)",
         closed(0, 10));
   v.key("learning.eta_predict", c.learning.eta_predict, "step 6 learning rate (prediction)", closed(0, 10));
@@ -476,8 +475,7 @@ Problems check(const Config& c) {
   if (stationary.enabled) {
     const double r = std::hypot(stationary.x_m, stationary.y_m);
     need(r + half_diag < w.wall_radius_m && r > 2 * half_diag, "stationary_decoy.x_m",
-         "the stationary decoy at (" + format_value(stationary.x_m) + ", " +
-             format_value(stationary.y_m) +
+         "the stationary decoy at (" + format_value(stationary.x_m) + ", " + format_value(stationary.y_m) +
              ") m must lie inside the wall and clear of the developing robot");
   }
   const auto& cam = c.camera;
@@ -512,9 +510,7 @@ ConfigResult finish(Config c, const Origins& origins, std::vector<std::string> e
 
 }  // namespace
 
-bool Range::contains(double v) const {
-  return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-}
+bool Range::contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
 
 std::vector<KeyInfo> list_keys() {
   Config c;
