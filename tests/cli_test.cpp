@@ -39,9 +39,14 @@ TEST(Cli, HelpDescribesEveryRunFlag) {
 
 TEST(Cli, BadConfigsExitTwoWithTheKeyAndLeaveNoFolder) {
   const std::pair<const char*, const char*> cases[] = {
-      {"unknown_key.toml", "world.wall_radus_m"}, {"wrong_type.toml", "run.trials"},
-      {"negative_radius.toml", "wall_radius_m"},  {"decoy_outside.toml", "decoy.path_radius_m"},
-      {"zero_steps.toml", "world.max_leg_steps"}, {"malformed.toml", "malformed.toml:3"},
+      {"unknown_key.toml", "world.wall_radus_m"},
+      {"wrong_type.toml", "run.trials"},
+      {"negative_radius.toml", "wall_radius_m"},
+      {"decoy_outside.toml", "decoy.path_radius_m"},
+      {"zero_steps.toml", "world.max_leg_steps"},
+      {"malformed.toml", "malformed.toml:3"},
+      {"binary_garbage.toml", "binary_garbage.toml:1: malformed TOML"},
+      {"huge_eta.toml", "huge_eta.toml:2: learning.eta_predict: 1e+300 is out of range [0, 10]"},
   };
   for (const auto& [file, key] : cases) {
     const fs::path out = fresh_dir(file);
@@ -49,6 +54,44 @@ TEST(Cli, BadConfigsExitTwoWithTheKeyAndLeaveNoFolder) {
     EXPECT_EQ(o.code, 2) << file << ": " << o.output;
     EXPECT_NE(o.output.find(key), std::string::npos) << file << ": " << o.output;
     EXPECT_FALSE(fs::exists(out)) << file;
+  }
+}
+
+// std::ifstream opens a directory and reads nothing from it: `run DIR` used to run the defaults and exit 0.
+TEST(Cli, ConfigThatIsNotATomlFileExitsTwoNamingItAndLeavesNoFolder) {
+  const fs::path dir = fresh_dir("config-dir");
+  fs::create_directories(dir);
+  const std::pair<std::string, std::string> cases[] = {
+      {dir.string(), dir.string() + ": is a directory, not a TOML config file"},
+      {data("no_such_file.toml"), data("no_such_file.toml") + ": no such config file"},
+      {"/dev/null", "/dev/null: not a regular file, not a TOML config file"},
+      {data("binary_garbage.toml"), data("binary_garbage.toml") + ":1: malformed TOML"},
+  };
+  for (const auto& [config, message] : cases) {
+    const fs::path out = fresh_dir("not-toml");
+    const Outcome o = sh("run " + config + " --out " + out.string());
+    EXPECT_EQ(o.code, 2) << config << ": " << o.output;
+    EXPECT_NE(o.output.find("autotelic: " + message), std::string::npos) << config << ": " << o.output;
+    EXPECT_FALSE(fs::exists(out)) << config;
+    const Outcome e = sh("eval no_such_network.bin " + config + " --out " + out.string());
+    EXPECT_EQ(e.code, 2) << config << ": " << e.output;
+    EXPECT_NE(e.output.find("autotelic: " + message), std::string::npos) << config << ": " << e.output;
+    EXPECT_FALSE(fs::exists(out)) << config;
+  }
+}
+
+// These used to be accepted; the run then died at its first non-finite weight with exit 3.
+TEST(Cli, HugeLearningRatesWeightRangeAndFlatSpotExitTwoBeforeAnyFolder) {
+  for (const std::string key : {"learning.eta_reward", "learning.eta_punish", "learning.eta_predict",
+                                "network.init_range", "network.flat_spot"}) {
+    const fs::path out = fresh_dir("huge-" + key);
+    const Outcome o =
+        sh("run " + data("tiny_learner.toml") + " --set " + key + "=1e300 --out " + out.string());
+    EXPECT_EQ(o.code, 2) << key << ": " << o.output;
+    EXPECT_NE(o.output.find("autotelic: --set " + key + "=1e300: " + key + ": 1e+300 is out of range ["),
+              std::string::npos)
+        << o.output;
+    EXPECT_FALSE(fs::exists(out)) << key;
   }
 }
 
@@ -112,6 +155,24 @@ TEST(Cli, KeysListsEveryKeyOfTheResolvedConfig) {
   EXPECT_EQ(o.code, 0);
   EXPECT_NE(o.output.find("world.wall_radius_m"), std::string::npos);
   EXPECT_NE(o.output.find("learning.context_on_skip"), std::string::npos);
+}
+
+TEST(Cli, KeysShowsTheRangeOfEveryNumericKey) {
+  const Outcome o = sh("keys");
+  ASSERT_EQ(o.code, 0);
+  EXPECT_NE(o.output.find("learning.eta_predict (number, default 0.1, range [0, 10]): "), std::string::npos)
+      << o.output;
+  EXPECT_NE(o.output.find("world.wall_radius_m (number, default 2.0, range (0, 1000]): "), std::string::npos)
+      << o.output;
+  std::istringstream lines(o.output);
+  int numeric = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const bool is_numeric =
+        line.find(" (number, ") != std::string::npos || line.find(" (integer, ") != std::string::npos;
+    numeric += is_numeric;
+    EXPECT_EQ(line.find(", range ") != std::string::npos, is_numeric) << line;
+  }
+  EXPECT_GE(numeric, 40);
 }
 
 TEST(Cli, LearnerRunWithSameSeedTwiceGivesIdenticalFolders) {

@@ -1,14 +1,26 @@
 #include "autotelic/experiment/config.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
+#include <vector>
 
-using autotelic::run::Config;
-using autotelic::run::ConfigResult;
-using autotelic::run::load_config;
+using autotelic::experiment::Config;
+using autotelic::experiment::config_from_overrides;
+using autotelic::experiment::ConfigResult;
+using autotelic::experiment::KeyInfo;
+using autotelic::experiment::list_keys;
+using autotelic::experiment::load_config;
+using autotelic::experiment::Range;
+using autotelic::experiment::validate;
 
 namespace {
 
@@ -22,6 +34,45 @@ std::string only_error(const ConfigResult& r) {
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
+// The shortest text that reads back as `v`, as a user would type it ("10.000000000000002", "-5e-324").
+std::string shortest(double v) {
+  char buf[64];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, end);
+}
+
+// How a range is written in messages and `autotelic keys`: "[0, 10]", "(0, 1]", "[0, inf)".
+std::string range_text(const Range& r, bool integer) {
+  auto end = [&](double b) {
+    if (std::isinf(b)) return std::string(b < 0 ? "-inf" : "inf");
+    return integer ? std::to_string(static_cast<long long>(b)) : shortest(b);
+  };
+  std::string s = r.lo_open ? "(" : "[";
+  s += end(r.lo);
+  s += ", ";
+  s += end(r.hi);
+  s += r.hi_open ? ")" : "]";
+  return s;
+}
+
+// A key's default reads as a number (its TOML text, not its declared type).
+bool default_is_numeric(const KeyInfo& k) {
+  const std::string& d = k.default_value;
+  if (d.empty() || d == "true" || d == "false" || d.front() == '"') return false;
+  char* end = nullptr;
+  std::strtod(d.c_str(), &end);
+  return *end == '\0';
+}
+
+// The one body of `config` named `name`.
+const autotelic::sim::BodyParams& body(const Config& config, const std::string& name) {
+  for (const auto& b : config.world.bodies) {
+    if (b.name == name) return b;
+  }
+  ADD_FAILURE() << "no body " << name;
+  return config.world.bodies.front();
+}
+
 // The first error that mentions `key` ("" if none does).
 std::string error_about(const ConfigResult& r, const std::string& key) {
   for (const auto& e : r.errors) {
@@ -32,7 +83,7 @@ std::string error_about(const ConfigResult& r, const std::string& key) {
 
 }  // namespace
 
-TEST(Config, DefaultsAreValid) { EXPECT_TRUE(autotelic::run::validate(Config{}).empty()); }
+TEST(Config, DefaultsAreValid) { EXPECT_TRUE(validate(Config{}).empty()); }
 
 TEST(Config, UnknownKeyNamesFileLineAndKey) {
   const std::string e = only_error(load_config(data("unknown_key.toml"), {}));
@@ -48,11 +99,9 @@ TEST(Config, WrongTypeNamesFileLineAndKey) {
 }
 
 TEST(Config, NegativeRadiusIsRejectedWithItsLine) {
-  // The decoy's path no longer fits either, which is a second error about another key.
-  const ConfigResult r = load_config(data("negative_radius.toml"), {});
-  const std::string e = error_about(r, "world.wall_radius_m:");
-  EXPECT_TRUE(contains(e, "negative_radius.toml:3:")) << e;
-  EXPECT_TRUE(contains(e, "must be > 0")) << e;
+  // Refused as it is read, so the decoy's path, which no longer fits either, is not a second error.
+  const std::string e = only_error(load_config(data("negative_radius.toml"), {}));
+  EXPECT_EQ(e, data("negative_radius.toml") + ":3: world.wall_radius_m: -1 is out of range (0, 1000]");
 }
 
 TEST(Config, DecoyOutsideTheWallIsRejected) {
@@ -76,7 +125,32 @@ TEST(Config, MalformedTomlNamesTheLine) {
 
 TEST(Config, MissingFileIsAnError) {
   const std::string e = only_error(load_config(data("no_such_file.toml"), {}));
-  EXPECT_TRUE(contains(e, "no_such_file.toml")) << e;
+  EXPECT_EQ(e, data("no_such_file.toml") + ": no such config file");
+}
+
+// std::ifstream opens a directory and reads nothing: the defaults used to run.
+TEST(Config, DirectoryIsRefusedByName) {
+  const std::string dir = std::string(AUTOTELIC_TEST_DATA);
+  EXPECT_EQ(only_error(load_config(dir, {})), dir + ": is a directory, not a TOML config file");
+}
+
+TEST(Config, DeviceIsRefusedByName) {
+  EXPECT_EQ(only_error(load_config("/dev/null", {})),
+            "/dev/null: not a regular file, not a TOML config file");
+}
+
+TEST(Config, BinaryGarbageIsMalformedTomlNamingTheFile) {
+  const std::string e = only_error(load_config(data("binary_garbage.toml"), {}));
+  EXPECT_TRUE(contains(e, data("binary_garbage.toml") + ":1: malformed TOML")) << e;
+}
+
+TEST(Config, UnreadableFileIsRefusedByName) {
+  if (geteuid() == 0) GTEST_SKIP() << "root reads a file whatever its mode";
+  const std::string path = testing::TempDir() + "/unreadable.toml";
+  std::ofstream(path) << "[run]\ntrials = 3\n";
+  std::filesystem::permissions(path, std::filesystem::perms::none);
+  const std::string e = only_error(load_config(path, {}));
+  EXPECT_EQ(e.rfind(path + ": cannot read the config", 0), 0u) << e;
 }
 
 TEST(Config, SetOverridesTheFile) {
@@ -111,14 +185,14 @@ TEST(Config, ResolvedTomlReadsBackToTheSameConfig) {
   ConfigResult r = load_config(data("tiny_handcoded.toml"),
                                {"network.momentum=0.9", "decoy.gray=0.7", "stationary_decoy.enabled=true"});
   ASSERT_TRUE(r.ok());
-  const std::string text = autotelic::run::to_toml(r.config);
+  const std::string text = autotelic::experiment::to_toml(r.config);
   const std::string path = testing::TempDir() + "/resolved.toml";
   std::ofstream(path) << text;
   const ConfigResult back = load_config(path, {});
   ASSERT_TRUE(back.ok()) << back.errors.front();
-  EXPECT_EQ(autotelic::run::to_toml(back.config), text);
+  EXPECT_EQ(autotelic::experiment::to_toml(back.config), text);
   EXPECT_FLOAT_EQ(back.config.network.momentum, 0.9f);
-  EXPECT_TRUE(back.config.world.stationary.enabled);
+  EXPECT_TRUE(body(back.config, "stationary_decoy").enabled);
 }
 
 TEST(Config, ImageSizeSetsTheNetworkBanks) {
@@ -126,7 +200,7 @@ TEST(Config, ImageSizeSetsTheNetworkBanks) {
   ASSERT_TRUE(r.ok()) << r.errors.front();
   EXPECT_EQ(r.config.network.state, 200);
   EXPECT_EQ(r.config.network.prediction, 200);
-  EXPECT_DOUBLE_EQ(r.config.signal.center_col, 9.5);
+  EXPECT_DOUBLE_EQ(r.config.signal.centroid.center_col, 9.5);
 }
 
 TEST(Config, EveryErrorIsReportedNotJustTheFirst) {
@@ -139,4 +213,112 @@ TEST(Config, HugeIntegerForANumberIsAnOutOfRangeErrorNotACrash) {
   const ConfigResult r = load_config(data("huge_integer.toml"), {});
   EXPECT_FALSE(r.ok());
   EXPECT_TRUE(contains(error_about(r, "decoy.path_radius_m"), "huge_integer.toml:2:"));
+}
+
+TEST(Config, EveryNumericKeyHasARangeAndNoOtherKeyHasOne) {
+  int numeric = 0, ranged = 0;
+  for (const KeyInfo& k : list_keys()) {
+    const bool is_numeric = default_is_numeric(k);
+    EXPECT_EQ(is_numeric, k.type == "number" || k.type == "integer") << k.name;
+    EXPECT_EQ(k.range.has_value(), is_numeric) << k.name;
+    numeric += is_numeric;
+    ranged += k.range.has_value();
+  }
+  EXPECT_EQ(ranged, numeric);
+  EXPECT_GE(numeric, 40);  // the key list itself must not have gone missing
+}
+
+TEST(Config, EveryDefaultLiesInItsRange) {
+  for (const KeyInfo& k : list_keys()) {
+    if (!k.range) continue;
+    EXPECT_TRUE(k.range->contains(std::strtod(k.default_value.c_str(), nullptr))) << k.name;
+  }
+}
+
+// For each finite end of each range, the nearest value outside is refused with the key, the value as typed
+// and the range; the end itself (when closed) passes the key's own check.
+TEST(Config, EveryRangeIsEnforcedJustOutsideEachEnd) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  int ends = 0, ranged = 0;
+  for (const KeyInfo& k : list_keys()) {
+    if (!k.range) continue;
+    ++ranged;
+    const bool integer = k.type == "integer";
+    for (const bool low : {true, false}) {
+      const double end = low ? k.range->lo : k.range->hi;
+      if (!std::isfinite(end)) continue;
+      const bool open = low ? k.range->lo_open : k.range->hi_open;
+      const double outside = open      ? end
+                             : integer ? end + (low ? -1 : 1)
+                                       : std::nextafter(end, low ? -kInf : kInf);
+      const std::string text = integer ? std::to_string(static_cast<long long>(outside)) : shortest(outside);
+      const std::string set = k.name + "=" + text;
+      const std::string e = only_error(config_from_overrides({set}));
+      EXPECT_EQ(e, "--set " + set + ": " + k.name + ": " + text + " is out of range " +
+                       range_text(*k.range, integer));
+      if (!open) {
+        const std::string at =
+            k.name + "=" + (integer ? std::to_string(static_cast<long long>(end)) : shortest(end));
+        for (const std::string& other : config_from_overrides({at}).errors)
+          EXPECT_FALSE(contains(other, "out of range")) << at << ": " << other;
+      }
+      ++ends;
+    }
+  }
+  EXPECT_GE(ends, ranged);  // every range has at least one finite end
+}
+
+TEST(Config, HugeLearningRatesWeightRangeAndFlatSpotAreRefused) {
+  for (const std::string key : {"learning.eta_reward", "learning.eta_punish", "learning.eta_predict",
+                                "network.init_range", "network.flat_spot", "learning.alpha_max"}) {
+    const std::string e = only_error(config_from_overrides({key + "=1e300"}));
+    EXPECT_EQ(e.rfind("--set " + key + "=1e300: " + key + ": 1e+300 is out of range [0, ", 0), 0u) << e;
+  }
+  EXPECT_EQ(only_error(config_from_overrides({"learning.eta_predict=1e300"})),
+            "--set learning.eta_predict=1e300: learning.eta_predict: 1e+300 is out of range [0, 10]");
+}
+
+TEST(Config, OutOfRangeInAFileNamesFileAndLine) {
+  EXPECT_EQ(only_error(load_config(data("huge_eta.toml"), {})),
+            data("huge_eta.toml") + ":2: learning.eta_predict: 1e+300 is out of range [0, 10]");
+}
+
+TEST(Config, IntegerBeyondItsFieldIsOutOfRangeNotWrapped) {
+  EXPECT_EQ(only_error(config_from_overrides({"run.trials=1000000000000"})),
+            "--set run.trials=1000000000000: run.trials: 1000000000000 is out of range [1, 100000000]");
+  EXPECT_EQ(only_error(config_from_overrides({"run.seed=-1"})),
+            "--set run.seed=-1: run.seed: -1 is out of range [0, inf)");
+}
+
+// A value inside its range as written but not once narrowed to its float field.
+TEST(Config, ValueThatNarrowsOutOfItsRangeIsRefused) {
+  EXPECT_EQ(only_error(config_from_overrides({"decoy.gray=1e-50"})),
+            "--set decoy.gray=1e-50: decoy.gray: 0 is out of range (0, 1]");
+}
+
+TEST(Config, ValidateChecksTheRangesOfAConfigBuiltInCode) {
+  Config c;
+  c.learning.eta_predict = 1e30f;
+  c.network.momentum = 1.0f;
+  c.world.dt_s = std::nan("");
+  const std::vector<std::string> e = validate(c);
+  const std::vector<std::string> want = {"world.dt_s: nan is out of range (0, 10]",
+                                         "network.momentum: 1 is out of range [0, 1)",
+                                         "learning.eta_predict: 1e+30 is out of range [0, 10]"};
+  EXPECT_EQ(e, want);
+}
+
+TEST(Config, CrossKeyChecksStayBesideTheRanges) {
+  EXPECT_EQ(only_error(config_from_overrides({"camera.width=7"})),
+            "camera.rays: must be a multiple of camera.width (7) (got 160)");
+  EXPECT_TRUE(contains(only_error(config_from_overrides({"learning.signal=nope"})), "error-centroid"));
+  EXPECT_TRUE(contains(only_error(config_from_overrides({"record.trials=\"zz\""})), "record.trials"));
+}
+
+TEST(Config, DescribeKeysShowsEachRange) {
+  const std::string d = autotelic::experiment::describe_keys();
+  EXPECT_TRUE(contains(d, "learning.eta_predict (number, default 0.1, range [0, 10]): ")) << d;
+  EXPECT_TRUE(contains(d, "run.trials (integer, default 10, range [1, 100000000]): ")) << d;
+  EXPECT_TRUE(contains(d, "network.momentum (number, default 0.0, range [0, 1)): ")) << d;
+  EXPECT_TRUE(contains(d, "run.controller (string, default \"learner\"): ")) << d;
 }
