@@ -9,7 +9,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  const autotelic::run::ConfigResult r = autotelic::run::load_config_text(text, "fuzz.toml", {});
-  if (r.ok()) (void)autotelic::run::to_toml(r.config);
+  const autotelic::experiment::ConfigResult r = autotelic::experiment::load_config_text(text, "fuzz.toml", {});
+  if (r.ok()) (void)autotelic::experiment::to_toml(r.config);
   return 0;
 }
