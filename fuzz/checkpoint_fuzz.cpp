@@ -9,13 +9,13 @@
 #include "fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const autotelic::run::Config config =
-      autotelic::run::config_from_overrides(autotelic::fuzz::small_overrides()).config;
-  autotelic::run::RunState s = autotelic::run::start_run(config, {});
+  static const autotelic::experiment::Config config =
+      autotelic::experiment::config_from_overrides(autotelic::fuzz::small_overrides()).config;
+  autotelic::experiment::RunState s = autotelic::experiment::start_run(config);
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  if (autotelic::run::decode_checkpoint(bytes, s).empty()) {
+  if (autotelic::io::decode_checkpoint(bytes, s).empty()) {
     // A checkpoint that loads must run on.
-    autotelic::run::run_trial(s, {});
+    autotelic::experiment::run_trial(s);
   }
   return 0;
 }

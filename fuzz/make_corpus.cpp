@@ -6,7 +6,7 @@
 #include <string>
 
 #include "autotelic/io/checkpoint.hpp"
-#include "autotelic/io/network_file.hpp"
+#include "autotelic/learn/network_codec.hpp"
 #include "fuzz_common.hpp"
 
 int main(int argc, char** argv) {
@@ -15,16 +15,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string dir = argv[1];
-  const autotelic::run::ConfigResult c =
-      autotelic::run::config_from_overrides(autotelic::fuzz::small_overrides());
+  const autotelic::experiment::ConfigResult c =
+      autotelic::experiment::config_from_overrides(autotelic::fuzz::small_overrides());
   if (!c.ok()) {
     std::fprintf(stderr, "make_corpus: %s\n", c.errors.front().c_str());
     return 2;
   }
-  autotelic::run::RunState s = autotelic::run::start_run(c.config, {});
-  autotelic::run::run_trial(s, {});
-  std::ofstream(dir + "/checkpoint/seed.bin", std::ios::binary) << autotelic::run::encode_checkpoint(s);
+  autotelic::experiment::RunState s = autotelic::experiment::start_run(c.config);
+  autotelic::experiment::run_trial(s);
+  std::ofstream(dir + "/checkpoint/seed.bin", std::ios::binary) << autotelic::io::encode_checkpoint(s);
   std::ofstream(dir + "/network/seed.bin", std::ios::binary)
-      << autotelic::run::encode_network(*s.controller->network());
+      << autotelic::learn::encode_network(*s.controller->network());
   return 0;
 }

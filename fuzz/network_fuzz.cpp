@@ -5,13 +5,13 @@
 #include <cstdint>
 #include <string>
 
-#include "autotelic/io/network_file.hpp"
+#include "autotelic/learn/network_codec.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   autotelic::learn::Srn net;
   std::string error;
-  if (autotelic::run::decode_network(std::string(reinterpret_cast<const char*>(data), size), net, error)) {
-    (void)autotelic::run::encode_network(net);
+  if (autotelic::learn::decode_network(std::string(reinterpret_cast<const char*>(data), size), net, error)) {
+    (void)autotelic::learn::encode_network(net);
   }
   return 0;
 }

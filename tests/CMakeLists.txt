@@ -42,3 +42,7 @@ add_test(NAME kill_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_learner.toml 4 7)
 set_tests_properties(kill_resume PROPERTIES TIMEOUT 600)
+
+# Includes run one way down the layout (STYLE.md); the check itself must catch an upward include.
+add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.sh ${PROJECT_SOURCE_DIR}/scripts/check_layout
+                             ${PROJECT_SOURCE_DIR})

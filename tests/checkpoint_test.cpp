@@ -92,21 +92,6 @@ TEST(Checkpoint, HundredsOfDamagedCheckpointsAreRefusedWithAMessage) {
   EXPECT_NE(decode_checkpoint(encode_network(*after_trials(c, 1).controller->network()), s), "");
 }
 
-TEST(Checkpoint, HundredsOfDamagedNetworksAreRefusedWithAMessage) {
-  const std::string good = encode_network(*after_trials(small_config(6), 1).controller->network());
-  core::Rng rng(23);
-  for (int i = 0; i < 300; ++i) {
-    learn::Srn net;
-    std::string error;
-    EXPECT_FALSE(decode_network(damaged(good, i, rng), net, error)) << "case " << i;
-    EXPECT_FALSE(error.empty());
-  }
-  learn::Srn net;
-  std::string error;
-  EXPECT_FALSE(decode_network("hello, world", net, error));
-  EXPECT_FALSE(decode_network("", net, error));
-}
-
 // Through the command line: a resume from a damaged checkpoint and an eval of a damaged network exit 2
 // with a message naming the file, and change nothing.
 TEST(Checkpoint, CommandLineRefusesDamagedFilesWithExitTwo) {

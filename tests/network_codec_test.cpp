@@ -1,0 +1,86 @@
+// The saved network's bytes (learn/network_codec.hpp): round trips, damaged and foreign bytes, the numeric
+// guard's scan.
+
+#include "autotelic/learn/network_codec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "autotelic/core/rng.hpp"
+#include "test_support.hpp"
+
+using namespace autotelic;
+using namespace autotelic::learn;
+
+namespace {
+
+// A network of the paper's shape whose weights and momentum terms are all set (seeded).
+Srn filled_network(std::uint64_t seed) {
+  core::Rng init(seed, core::Stream::kNetworkInit);
+  Srn net = make_srn(SrnParams{}, init);
+  core::Rng more(seed + 100);
+  for (float& v : net.dw.w_h_p) v = static_cast<float>(more.uniform(-0.01, 0.01));
+  return net;
+}
+
+}  // namespace
+
+TEST(NetworkCodec, RoundTripGivesTheSameWeightsAndBytes) {
+  const Srn net = filled_network(6);
+  const std::string bytes = encode_network(net);
+  Srn back;
+  std::string error;
+  ASSERT_TRUE(decode_network(bytes, back, error)) << error;
+  EXPECT_EQ(back.w.w_s_h, net.w.w_s_h);
+  EXPECT_EQ(back.w.b_p, net.w.b_p);
+  EXPECT_EQ(back.dw.w_h_p, net.dw.w_h_p);
+  EXPECT_EQ(back.params.hidden, net.params.hidden);
+  EXPECT_EQ(encode_network(back), bytes);
+}
+
+TEST(NetworkCodec, AppendEmbedsTheSameBytes) {
+  const Srn net = filled_network(2);
+  core::ByteWriter out;
+  out.put<std::uint32_t>(7);
+  append_network(net, out);
+  EXPECT_EQ(out.bytes().substr(4), encode_network(net));
+}
+
+TEST(NetworkCodec, HundredsOfDamagedNetworksAreRefusedWithAMessage) {
+  const std::string good = encode_network(filled_network(6));
+  core::Rng rng(23);
+  for (int i = 0; i < 300; ++i) {
+    Srn net;
+    std::string error;
+    EXPECT_FALSE(decode_network(testing_support::damaged(good, i, rng), net, error)) << "case " << i;
+    EXPECT_FALSE(error.empty());
+  }
+  Srn net;
+  std::string error;
+  EXPECT_FALSE(decode_network("hello, world", net, error));
+  EXPECT_FALSE(decode_network("", net, error));
+}
+
+TEST(NetworkCodec, AnotherFormatVersionIsRefusedByNumber) {
+  std::string bytes = encode_network(filled_network(1));
+  bytes[8] = static_cast<char>(kNetworkFormatVersion + 1);
+  const std::uint64_t sum = core::checksum64(std::string_view(bytes).substr(0, bytes.size() - 8));
+  std::memcpy(bytes.data() + bytes.size() - 8, &sum, sizeof sum);  // a whole file of another version
+  Srn net;
+  std::string error;
+  EXPECT_FALSE(decode_network(bytes, net, error));
+  EXPECT_NE(error.find("format version"), std::string::npos) << error;
+}
+
+TEST(NumericGuard, NamesTheFirstNonFiniteTensor) {
+  Srn net = filled_network(3);
+  EXPECT_EQ(first_non_finite_tensor(net), "");
+  net.w.w_h_p[17] = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(first_non_finite_tensor(net), "w_h_p");
+  net.w.w_c_h[3] = std::nanf("");
+  EXPECT_EQ(first_non_finite_tensor(net), "w_c_h");  // weights are scanned in SrnTensors order
+}
