@@ -1,16 +1,24 @@
 #include "autotelic/io/run_folder.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <system_error>
 
 #include "autotelic/core/version.hpp"
+#include "autotelic/experiment/trial_spec.hpp"
+#include "autotelic/io/atomic_file.hpp"
+#include "autotelic/io/recording_file.hpp"
 
 namespace autotelic::io {
 using experiment::Config;
 using experiment::TrialRecord;
 namespace fs = std::filesystem;
+// ordered_json keeps keys in insertion (and file) order: summary.json's order is part of its layout.
+using Json = nlohmann::ordered_json;
 namespace {
 
 std::string fixed(double v, int digits = 6) {
@@ -20,10 +28,87 @@ std::string fixed(double v, int digits = 6) {
   return buf;
 }
 
+// Rounded to 6 decimals, a double's shortest decimal form (what nlohmann writes) has at most 6 decimals.
+double round6(double v) { return std::round(v * 1e6) / 1e6; }
+
 double mean_score(const std::vector<TrialRecord>& t, std::size_t from) {
   double sum = 0.0;
   for (std::size_t i = from; i < t.size(); ++i) sum += t[i].score;
   return t.size() > from ? sum / static_cast<double>(t.size() - from) : 0.0;
+}
+
+bool parse_double(std::string_view s, double& out) {
+  if (s.empty()) return false;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && end == s.data() + s.size() && std::isfinite(out);
+}
+
+bool parse_int(std::string_view s, int& out) {
+  if (s.empty()) return false;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && end == s.data() + s.size();
+}
+
+std::vector<std::string_view> split(std::string_view line, char sep) {
+  std::vector<std::string_view> out;
+  while (true) {
+    const std::size_t at = line.find(sep);
+    out.push_back(line.substr(0, at));
+    if (at == std::string_view::npos) return out;
+    line.remove_prefix(at + 1);
+  }
+}
+
+// "path:line:column: " for byte `pos` of `text` (line and column from 1).
+std::string where(const std::string& path, std::string_view text, std::size_t pos) {
+  pos = std::min(pos, text.size());
+  const std::string_view before = text.substr(0, pos);
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+  const std::size_t line_start = before.rfind('\n');
+  const std::size_t column = pos - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1;
+  return path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+}
+
+// The line of `text` holding byte `pos`, from 1.
+int line_of(std::string_view text, std::size_t pos) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + std::min(pos, text.size()), '\n'));
+}
+
+bool is_run_folder(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / kTrialsFile, ec) || fs::is_regular_file(dir / kSummaryFile, ec);
+}
+
+// seed-K/ folders of `dir`, by K.
+std::vector<std::pair<long long, fs::path>> seed_folders(const fs::path& dir) {
+  std::vector<std::pair<long long, fs::path>> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("seed-", 0) != 0 || !e.is_directory(ec)) continue;
+    long long k = 0;
+    const std::string_view digits = std::string_view(name).substr(5);
+    const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), k);
+    if (err != std::errc() || end != digits.data() + digits.size()) continue;
+    out.emplace_back(k, e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string trial_list(const std::vector<int>& trials) {
+  std::string s;
+  for (int t : trials) s += (s.empty() ? "" : ", ") + std::to_string(t);
+  return s;
+}
+
+// The line of config.toml's [record] trials key, for messages (0 when absent). Written by
+// experiment::to_toml as "[record]" and then "trials = ..." at the start of a line.
+int record_key_line(std::string_view toml) {
+  const std::size_t table = toml.find("[record]");
+  if (table == std::string_view::npos) return 0;
+  const std::size_t key = toml.find("\ntrials", table);
+  return key == std::string_view::npos ? 0 : line_of(toml, key + 1);
 }
 
 }  // namespace
@@ -44,6 +129,65 @@ void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t 
   }
 }
 
+std::string parse_trials_csv(std::string_view text, const std::string& path, std::vector<TrialRecord>& out) {
+  out.clear();
+  const std::vector<std::string_view> expected = split(kTrialsCsvHeader, ',');
+  std::size_t pos = 0;
+  int line_no = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const std::string at = path + ":" + std::to_string(line_no) + ": ";
+    const std::vector<std::string_view> fields = split(line, ',');
+    // Columns added at the end by a later version are allowed (kTrialsCsvHeader's contract) and ignored.
+    if (line_no == 1) {
+      if (fields.size() < expected.size() || !std::equal(expected.begin(), expected.end(), fields.begin())) {
+        return at + "expected the header " + std::string(kTrialsCsvHeader);
+      }
+      continue;
+    }
+    if (line.empty() && pos >= text.size()) break;
+    if (fields.size() < expected.size()) {
+      return at + "expected " + std::to_string(expected.size()) + " fields, got " +
+             std::to_string(fields.size()) + " (is the file truncated?)";
+    }
+    TrialRecord r;
+    int* ints[] = {&r.trial, &r.steps, &r.reward_pos, &r.reward_neg, &r.reward_zero};
+    double* reals[] = {&r.score, &r.bearing_score, &r.visible, &r.tss, &r.tau_mean};
+    const int int_columns[] = {0, 1, 6, 7, 8};
+    const int real_columns[] = {2, 3, 4, 5, 9};
+    for (int k = 0; k < 5; ++k) {
+      const std::string_view f = fields[int_columns[k]];
+      if (!parse_int(f, *ints[k])) {
+        return at + "column " + std::string(expected[int_columns[k]]) + ": expected an integer, got \"" +
+               std::string(f) + "\"";
+      }
+    }
+    for (int k = 0; k < 5; ++k) {
+      const std::string_view f = fields[real_columns[k]];
+      if (real_columns[k] == 5 && f.empty()) continue;  // tss is empty for a controller without predictions
+      if (!parse_double(f, *reals[k])) {
+        return at + "column " + std::string(expected[real_columns[k]]) + ": expected a number, got \"" +
+               std::string(f) + "\"";
+      }
+    }
+    if (r.trial != static_cast<int>(out.size()) + 1) {
+      return at + "trial " + std::to_string(r.trial) + " where trial " + std::to_string(out.size() + 1) +
+             " was expected";
+    }
+    if (r.steps < 1 || r.reward_pos < 0 || r.reward_neg < 0 || r.reward_zero < 0) {
+      return at + "steps and reward counts must be non-negative (steps >= 1)";
+    }
+    out.push_back(r);
+  }
+  if (line_no == 0)
+    return path + ":1: empty file (expected the header " + std::string(kTrialsCsvHeader) + ")";
+  return "";
+}
+
 std::string summary_json(const Config& config, const std::vector<TrialRecord>& trials) {
   const std::size_t n = trials.size();
   const std::size_t last10 = n > 10 ? n - 10 : 0;
@@ -55,19 +199,128 @@ std::string summary_json(const Config& config, const std::vector<TrialRecord>& t
       best_trial = r.trial;
     }
   }
-  std::string out = "{\n";
-  out += "  \"version\": \"" + std::string(kVersion) + "\",\n";
-  out += "  \"seed\": " + std::to_string(config.run.seed) + ",\n";
-  out += "  \"controller\": \"" + config.run.controller + "\",\n";
-  out += "  \"signal\": \"" + config.learning.signal + "\",\n";
-  out += "  \"trials\": " + std::to_string(n) + ",\n";
-  out += "  \"mean_score\": " + fixed(mean_score(trials, 0)) + ",\n";
-  out += "  \"mean_score_last10\": " + fixed(mean_score(trials, last10)) + ",\n";
-  out += "  \"final_score\": " + fixed(n ? trials.back().score : 0.0) + ",\n";
-  out += "  \"best_score\": " + fixed(best) + ",\n";
-  out += "  \"best_trial\": " + std::to_string(best_trial) + "\n";
-  out += "}\n";
-  return out;
+  Json j;
+  j["version"] = kVersion;
+  j["seed"] = config.run.seed;
+  j["controller"] = config.run.controller;
+  j["signal"] = config.learning.signal;
+  j["trials"] = n;
+  j["mean_score"] = round6(mean_score(trials, 0));
+  j["mean_score_last10"] = round6(mean_score(trials, last10));
+  j["final_score"] = round6(n ? trials.back().score : 0.0);
+  j["best_score"] = round6(best);
+  j["best_trial"] = best_trial;
+  // `replace`: a config string that is not UTF-8 is written with U+FFFD rather than throwing.
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+std::string parse_summary_json(std::string_view text, const std::string& path,
+                               std::vector<std::pair<std::string, std::string>>& out) {
+  out.clear();
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    // e.byte counts the bytes read up to and including the last one (the end of an unexpected token, or one
+    // past the text at its end): the position nlohmann's own message names. That message repeats it ("parse
+    // error at line L, column C: ..."); only what follows is kept, after our path:line:column.
+    const std::string_view what = e.what();
+    const std::size_t colon = what.find(": ", what.find("parse error"));
+    return where(path, text, e.byte > 0 ? e.byte - 1 : 0) +
+           std::string(colon == std::string_view::npos ? what : what.substr(colon + 2));
+  }
+  if (!j.is_object()) {
+    const std::size_t first = text.find_first_not_of(" \t\r\n");
+    return where(path, text, first == std::string_view::npos ? 0 : first) + "expected a JSON object";
+  }
+  for (const auto& [key, value] : j.items()) {
+    out.emplace_back(key, value.dump(-1, ' ', false, Json::error_handler_t::replace));
+  }
+  return "";
+}
+
+std::string find_run_folders(const std::vector<std::string>& args, std::vector<std::string>& dirs) {
+  dirs.clear();
+  std::error_code ec;
+  for (const std::string& a : args) {
+    const fs::path p(a);
+    if (!fs::is_directory(p, ec)) return a + ": no such folder";
+    if (is_run_folder(p)) {
+      dirs.push_back(a);
+      continue;
+    }
+    std::size_t found = 0;
+    for (const auto& [k, d] : seed_folders(p)) {
+      if (is_run_folder(d)) {
+        dirs.push_back(d.string());
+        ++found;
+      }
+    }
+    if (found == 0) return a + ": not a run folder (no trials.csv, and no seed-K/ run folders in it)";
+  }
+  if (dirs.empty()) return "no run folders given";
+  return "";
+}
+
+std::string read_run_folder(const std::string& dir, RunFolder& out) {
+  out = RunFolder{};
+  out.dir = dir;
+  const fs::path d(dir);
+  std::error_code ec;
+  for (const char* f : {kConfigFile, kTrialsFile, kSummaryFile}) {
+    if (!fs::is_regular_file(d / f, ec)) {
+      return (d / f).string() +
+             ": missing: not a finished run folder (`autotelic run` writes config.toml, "
+             "trials.csv and, when the run is done, summary.json)";
+    }
+  }
+  const std::string config_path = (d / kConfigFile).string();
+  if (std::string e = read_file(config_path, out.config_toml); !e.empty()) return e;
+  const experiment::ConfigResult loaded = experiment::load_config(config_path, {});
+  if (!loaded.ok()) return loaded.errors.front();
+  out.config = loaded.config;
+
+  const std::string trials_path = (d / kTrialsFile).string();
+  std::string text;
+  if (std::string e = read_file(trials_path, text); !e.empty()) return e;
+  if (std::string e = parse_trials_csv(text, trials_path, out.trials); !e.empty()) return e;
+  if (static_cast<int>(out.trials.size()) != out.config.run.trials) {
+    return trials_path + ":" + std::to_string(out.trials.size() + 1) + ": " +
+           std::to_string(out.trials.size()) +
+           " trials, but config.toml says run.trials = " + std::to_string(out.config.run.trials) +
+           " (is the file truncated?)";
+  }
+  const std::string summary_path = (d / kSummaryFile).string();
+  if (std::string e = read_file(summary_path, text); !e.empty()) return e;
+  if (std::string e = parse_summary_json(text, summary_path, out.summary); !e.empty()) return e;
+
+  // A config.toml written before recordings existed has no [record] table and references no recording.
+  std::vector<int> recorded;
+  if (record_key_line(out.config_toml) > 0) {
+    experiment::parse_recorded_trials(out.config.record.trials.text, out.config.run.trials, recorded);
+  }
+  if (recorded.empty()) return "";
+  const std::string rec_path = (d / kRecordingFile).string();
+  const std::string referenced = config_path + ":" + std::to_string(record_key_line(out.config_toml)) +
+                                 ": record.trials names trials " + trial_list(recorded);
+  if (!fs::is_regular_file(rec_path, ec)) return rec_path + ": missing (" + referenced + ")";
+  experiment::Recording rec;
+  if (std::string e = read_recording_file(rec_path, rec); !e.empty()) return e;
+  std::vector<int> in_file;
+  for (const experiment::TrialRecording& tr : rec.trials) {
+    in_file.push_back(tr.trial);
+    const bool has_row = tr.trial >= 1 && tr.trial <= static_cast<int>(out.trials.size());
+    if (!has_row || tr.steps != out.trials[tr.trial - 1].steps) {
+      // trials.csv's line of trial K is K + 1 (the header is line 1).
+      return rec_path + ": trial " + std::to_string(tr.trial) + " has " + std::to_string(tr.steps) +
+             " recorded steps, but trials.csv:" + std::to_string(tr.trial + 1) + " gives it " +
+             (has_row ? std::to_string(out.trials[tr.trial - 1].steps) : std::string("no row"));
+    }
+  }
+  if (in_file != recorded)
+    return rec_path + ": holds trials " + trial_list(in_file) + " (" + referenced + ")";
+  out.recording = std::move(rec);
+  return "";
 }
 
 std::string check_out_dir(const std::string& dir, bool force) {

@@ -2,13 +2,17 @@
 // The run folder's own files, written and parsed here and nowhere else: config.toml (the resolved config),
 // trials.csv, summary.json, VERSION; beside them network.bin (io/network_file.hpp), recording.bin
 // (io/recording_file.hpp), checkpoint.bin (io/checkpoint.hpp) and frames/ (io/frames.hpp). io/session.hpp
-// runs a folder's life from start to finish.
+// runs a folder's life from start to finish; read_run_folder reads a finished one back (the report's input).
 
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "autotelic/experiment/config.hpp"
 #include "autotelic/experiment/measures.hpp"
+#include "autotelic/experiment/recording.hpp"
 
 namespace autotelic::io {
 
@@ -32,8 +36,41 @@ std::string trials_csv(const std::vector<experiment::TrialRecord>& trials);
 void append_trials_csv_rows(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
                             std::string& out);
 
-/// summary.json's text: seed, version, the trial count and the run's final figures.
-std::string summary_json(const experiment::Config& config, const std::vector<experiment::TrialRecord>& trials);
+/// Parses trials.csv's text (`path` for messages) into `out`, trial 1 first. Returns "" or an error naming
+/// path:line and, for a bad field, its column.
+std::string parse_trials_csv(std::string_view text, const std::string& path,
+                             std::vector<experiment::TrialRecord>& out);
+
+/// summary.json's text, one JSON object whose keys are, in order: version, seed, controller, signal, trials,
+/// mean_score, mean_score_last10, final_score, best_score, best_trial. Scores are rounded to 6 decimals.
+std::string summary_json(const experiment::Config& config,
+                         const std::vector<experiment::TrialRecord>& trials);
+
+/// Parses summary.json's top-level object into its keys, in file order, and each value's JSON text (a string
+/// keeps its quotes; a number is written the shortest way that reads back to it). Returns "" or an error
+/// naming path:line:column.
+std::string parse_summary_json(std::string_view text, const std::string& path,
+                               std::vector<std::pair<std::string, std::string>>& out);
+
+/// A finished run folder as read back.
+struct RunFolder {
+  std::string dir;
+  experiment::Config config;                                 ///< config.toml, loaded
+  std::string config_toml;                                   ///< config.toml's text
+  std::vector<experiment::TrialRecord> trials;               ///< trials.csv, trial 1 first
+  std::vector<std::pair<std::string, std::string>> summary;  ///< summary.json: keys and their JSON texts
+  std::optional<experiment::Recording> recording;            ///< recording.bin, when the run recorded trials
+};
+
+/// The run folders `args` names, in order: each argument is a run folder (it holds trials.csv or
+/// summary.json) or a folder of seed-K/ run folders (all of them, by K). Returns "" or an error naming the
+/// argument.
+std::string find_run_folders(const std::vector<std::string>& args, std::vector<std::string>& dirs);
+
+/// Reads the finished run folder `dir`: config.toml, trials.csv (as many rows as run.trials), summary.json
+/// and, when config.toml records trials, recording.bin (the trials record.trials names, each with the step
+/// count of its trials.csv row). Returns "" or an error naming the file (and line).
+std::string read_run_folder(const std::string& dir, RunFolder& out);
 
 /// "" when `dir` may receive a run (it does not exist, is empty, or `force` is set); else the reason.
 std::string check_out_dir(const std::string& dir, bool force);

@@ -1,0 +1,277 @@
+// The run folder's own files (io/run_folder.hpp): trials.csv and summary.json written and parsed back, the
+// messages for bad ones, and a folder found and read whole.
+
+#include "autotelic/io/run_folder.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "autotelic/core/rng.hpp"
+#include "autotelic/core/version.hpp"
+
+using namespace autotelic;
+using experiment::TrialRecord;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kCsvTolerance = 0.5e-6;  // trials.csv keeps 6 decimals
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+TrialRecord record(int trial, double score) {
+  TrialRecord r;
+  r.trial = trial;
+  r.steps = 360;
+  r.score = score;
+  r.bearing_score = 0.75;
+  r.visible = 0.25;
+  r.tss = 1.5;
+  r.reward_pos = 10;
+  r.reward_neg = 20;
+  r.reward_zero = 330;
+  r.tau_mean = 50.0;
+  return r;
+}
+
+// Random rows, as a run could write them: tss empty (NaN) in some.
+std::vector<TrialRecord> random_trials(int n, core::Rng& rng) {
+  std::vector<TrialRecord> out;
+  for (int t = 1; t <= n; ++t) {
+    TrialRecord r;
+    r.trial = t;
+    r.steps = 1 + static_cast<int>(rng.uniform() * 720);
+    r.score = rng.uniform();
+    r.bearing_score = rng.uniform();
+    r.visible = rng.uniform();
+    if (rng.uniform() < 0.8) r.tss = 40.0 * rng.uniform();
+    r.reward_pos = static_cast<int>(rng.uniform() * 300);
+    r.reward_neg = static_cast<int>(rng.uniform() * 300);
+    r.reward_zero = static_cast<int>(rng.uniform() * 300);
+    r.tau_mean = 100.0 * rng.uniform();
+    out.push_back(r);
+  }
+  return out;
+}
+
+void expect_same_values(const TrialRecord& a, const TrialRecord& b, double tolerance) {
+  EXPECT_EQ(a.trial, b.trial);
+  EXPECT_EQ(a.steps, b.steps) << a.trial;
+  EXPECT_NEAR(a.score, b.score, tolerance) << a.trial;
+  EXPECT_NEAR(a.bearing_score, b.bearing_score, tolerance) << a.trial;
+  EXPECT_NEAR(a.visible, b.visible, tolerance) << a.trial;
+  EXPECT_EQ(std::isnan(a.tss), std::isnan(b.tss)) << a.trial;
+  if (!std::isnan(a.tss)) {
+    EXPECT_NEAR(a.tss, b.tss, tolerance) << a.trial;
+  }
+  EXPECT_EQ(a.reward_pos, b.reward_pos) << a.trial;
+  EXPECT_EQ(a.reward_neg, b.reward_neg) << a.trial;
+  EXPECT_EQ(a.reward_zero, b.reward_zero) << a.trial;
+  EXPECT_NEAR(a.tau_mean, b.tau_mean, tolerance) << a.trial;
+}
+
+std::string header() { return std::string(io::kTrialsCsvHeader) + "\n"; }
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::path(testing::TempDir()) / ("run-folder-" + name + "-" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+// A finished folder of `trials` trials, with no recording, written by the run folder's own writers.
+void write_folder(const fs::path& dir, std::uint64_t seed, const std::vector<TrialRecord>& trials) {
+  experiment::Config c;
+  c.run.seed = seed;
+  c.run.trials = static_cast<int>(trials.size());
+  c.record.trials.text = "";
+  fs::create_directories(dir);
+  spit(dir / io::kConfigFile, experiment::to_toml(c));
+  spit(dir / io::kTrialsFile, io::trials_csv(trials));
+  spit(dir / io::kSummaryFile, io::summary_json(c, trials));
+}
+
+}  // namespace
+
+TEST(TrialsCsv, RowsKeepTheirColumnsAndSixDecimals) {
+  TrialRecord a = record(1, 0.5);
+  TrialRecord b = record(2, 1.0 / 3.0);
+  b.tss = std::nan("");
+  EXPECT_EQ(io::trials_csv({a, b}),
+            "trial,steps,score,bearing_score,visible,tss,reward_pos,reward_neg,reward_zero,tau_mean\n"
+            "1,360,0.500000,0.750000,0.250000,1.500000,10,20,330,50.000000\n"
+            "2,360,0.333333,0.750000,0.250000,,10,20,330,50.000000\n");
+}
+
+TEST(TrialsCsv, AppendedRowsAreTheWholeFilesRows) {
+  core::Rng rng(3);
+  const std::vector<TrialRecord> t = random_trials(20, rng);
+  std::string out = header();
+  io::append_trials_csv_rows(t, 0, out);
+  EXPECT_EQ(out, io::trials_csv(t));
+  std::string tail;
+  io::append_trials_csv_rows(t, 15, tail);
+  EXPECT_EQ(io::trials_csv(t).substr(io::trials_csv({t.begin(), t.begin() + 15}).size()), tail);
+}
+
+TEST(TrialsCsv, ParsesBackToTheSameRecords) {
+  core::Rng rng(11);
+  for (int n : {1, 2, 17, 300}) {
+    const std::vector<TrialRecord> written = random_trials(n, rng);
+    std::vector<TrialRecord> read;
+    ASSERT_EQ(io::parse_trials_csv(io::trials_csv(written), "trials.csv", read), "") << n;
+    ASSERT_EQ(read.size(), written.size());
+    for (std::size_t i = 0; i < read.size(); ++i) expect_same_values(read[i], written[i], kCsvTolerance);
+    // What was read back writes the same bytes again.
+    EXPECT_EQ(io::trials_csv(read), io::trials_csv(written)) << n;
+  }
+}
+
+TEST(TrialsCsv, LaterColumnsAndCrlfAreAccepted) {
+  std::vector<TrialRecord> t;
+  const std::string text =
+      std::string(io::kTrialsCsvHeader) + ",extra\r\n1,360,0.5,0.5,0.5,1.0,1,2,3,50,9\r\n";
+  ASSERT_EQ(io::parse_trials_csv(text, "trials.csv", t), "");
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].reward_zero, 3);
+  EXPECT_EQ(t[0].tau_mean, 50.0);
+}
+
+TEST(TrialsCsv, ShortRowNamesFileLineAndFieldCount) {
+  std::vector<TrialRecord> t;
+  const std::string e =
+      io::parse_trials_csv(header() + "1,360,0.5,0.5,0.5,1.0,1,2,3,50\n2,360,0.5\n", "x/trials.csv", t);
+  EXPECT_EQ(e, "x/trials.csv:3: expected 10 fields, got 3 (is the file truncated?)");
+}
+
+TEST(TrialsCsv, BadFieldNamesLineAndColumn) {
+  std::vector<TrialRecord> t;
+  EXPECT_EQ(io::parse_trials_csv(header() + "1,3.5,0.5,0.5,0.5,1.0,1,2,3,50\n", "trials.csv", t),
+            "trials.csv:2: column steps: expected an integer, got \"3.5\"");
+  EXPECT_EQ(io::parse_trials_csv(header() + "1,360,0.5,0.5,0.5,1.0,1,2,3,nan\n", "trials.csv", t),
+            "trials.csv:2: column tau_mean: expected a number, got \"nan\"");
+  EXPECT_EQ(io::parse_trials_csv(header() + "1,360,0.5,0.5,,1.0,1,2,3,50\n", "trials.csv", t),
+            "trials.csv:2: column visible: expected a number, got \"\"");
+}
+
+TEST(TrialsCsv, TrialsOutOfOrderOrNegativeCountsNameTheirLine) {
+  std::vector<TrialRecord> t;
+  const std::string row1 = "1,360,0.5,0.5,0.5,1.0,1,2,3,50\n";
+  EXPECT_EQ(io::parse_trials_csv(header() + row1 + "3,360,0.5,0.5,0.5,1.0,1,2,3,50\n", "trials.csv", t),
+            "trials.csv:3: trial 3 where trial 2 was expected");
+  EXPECT_TRUE(contains(io::parse_trials_csv(header() + "1,360,0.5,0.5,0.5,1.0,-1,2,3,50\n", "trials.csv", t),
+                       "trials.csv:2: steps and reward counts must be non-negative"));
+}
+
+TEST(TrialsCsv, WrongHeaderOrEmptyFileIsLineOne) {
+  std::vector<TrialRecord> t;
+  EXPECT_TRUE(
+      contains(io::parse_trials_csv("trial,steps\n", "trials.csv", t), "trials.csv:1: expected the header"));
+  EXPECT_TRUE(contains(io::parse_trials_csv("", "trials.csv", t), "trials.csv:1: empty file"));
+}
+
+TEST(SummaryJson, ParsesBackToItsKeysInOrderAndItsValues) {
+  experiment::Config c;
+  c.run.seed = 42;
+  std::vector<TrialRecord> t;
+  for (int i = 1; i <= 12; ++i) t.push_back(record(i, i == 5 ? 0.9 : 0.1 * (i % 5)));
+  std::vector<std::pair<std::string, std::string>> out;
+  ASSERT_EQ(io::parse_summary_json(io::summary_json(c, t), "summary.json", out), "");
+  const std::vector<std::string> keys = {"version",    "seed",       "controller",        "signal",
+                                         "trials",     "mean_score", "mean_score_last10", "final_score",
+                                         "best_score", "best_trial"};
+  ASSERT_EQ(out.size(), keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) EXPECT_EQ(out[i].first, keys[i]);
+  EXPECT_EQ(out[0].second, "\"" + std::string(kVersion) + "\"");
+  EXPECT_EQ(out[1].second, "42");
+  EXPECT_EQ(out[2].second, "\"" + c.run.controller + "\"");
+  EXPECT_EQ(out[3].second, "\"" + c.learning.signal + "\"");
+  EXPECT_EQ(out[4].second, "12");
+  double all = 0.0, last10 = 0.0;
+  for (int i = 0; i < 12; ++i) all += t[i].score;
+  for (int i = 2; i < 12; ++i) last10 += t[i].score;
+  EXPECT_NEAR(std::stod(out[5].second), all / 12, kCsvTolerance);
+  EXPECT_NEAR(std::stod(out[6].second), last10 / 10, kCsvTolerance);
+  EXPECT_NEAR(std::stod(out[7].second), t.back().score, kCsvTolerance);
+  EXPECT_EQ(std::stod(out[8].second), 0.9);
+  EXPECT_EQ(out[9].second, "5");
+}
+
+TEST(SummaryJson, ScoresAreRoundedToSixDecimals) {
+  experiment::Config c;
+  const std::string text = io::summary_json(c, {record(1, 1.0 / 3.0)});
+  EXPECT_TRUE(contains(text, "\"mean_score\": 0.333333,\n")) << text;
+  EXPECT_TRUE(contains(text, "{\n  \"version\": ")) << text;  // one key a line, indented by two
+  EXPECT_EQ(text.back(), '\n');
+}
+
+TEST(SummaryJson, BrokenJsonNamesFileLineAndColumn) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const std::string truncated = io::parse_summary_json("{\n  \"seed\": 3,\n  \"signal\": ", "s.json", out);
+  EXPECT_EQ(truncated.rfind("s.json:3:13: ", 0), 0u) << truncated;
+  const std::string no_comma =
+      io::parse_summary_json("{\n  \"seed\": 3\n  \"signal\": \"x\"\n}\n", "s.json", out);
+  // The position is nlohmann's: the last byte it read, here the end of the unexpected "signal".
+  EXPECT_EQ(no_comma.rfind("s.json:3:10: ", 0), 0u) << no_comma;
+  EXPECT_EQ(io::parse_summary_json("\n[1, 2]\n", "s.json", out), "s.json:2:1: expected a JSON object");
+}
+
+TEST(RunFolder, SeedFoldersAreFoundInTheOrderOfTheirNumber) {
+  const fs::path root = scratch("seeds");
+  for (int seed : {10, 2, 1}) write_folder(root / ("seed-" + std::to_string(seed)), seed, {record(1, 0.5)});
+  fs::create_directories(root / "seed-x");  // not a seed folder
+  std::vector<std::string> dirs;
+  ASSERT_EQ(io::find_run_folders({root.string()}, dirs), "");
+  ASSERT_EQ(dirs.size(), 3u);
+  EXPECT_EQ(fs::path(dirs[0]).filename(), "seed-1");
+  EXPECT_EQ(fs::path(dirs[1]).filename(), "seed-2");
+  EXPECT_EQ(fs::path(dirs[2]).filename(), "seed-10");
+  fs::create_directories(root / "empty");
+  EXPECT_TRUE(contains(io::find_run_folders({(root / "empty").string()}, dirs), "not a run folder"));
+  EXPECT_TRUE(contains(io::find_run_folders({(root / "nowhere").string()}, dirs), "no such folder"));
+}
+
+TEST(RunFolder, ReadsBackWhatItsWritersWrote) {
+  const fs::path dir = scratch("whole");
+  core::Rng rng(5);
+  const std::vector<TrialRecord> trials = random_trials(25, rng);
+  write_folder(dir, 7, trials);
+  io::RunFolder f;
+  ASSERT_EQ(io::read_run_folder(dir.string(), f), "");
+  EXPECT_EQ(f.dir, dir.string());
+  EXPECT_EQ(f.config.run.seed, 7u);
+  ASSERT_EQ(f.trials.size(), trials.size());
+  for (std::size_t i = 0; i < trials.size(); ++i) expect_same_values(f.trials[i], trials[i], kCsvTolerance);
+  ASSERT_FALSE(f.summary.empty());
+  EXPECT_EQ(f.summary[1], (std::pair<std::string, std::string>{"seed", "7"}));
+  EXPECT_FALSE(f.recording.has_value());
+}
+
+TEST(RunFolder, FewerRowsThanRunTrialsNamesTheLastLine) {
+  const fs::path dir = scratch("short");
+  write_folder(dir, 1, {record(1, 0.5), record(2, 0.5), record(3, 0.5)});
+  spit(dir / io::kTrialsFile, io::trials_csv({record(1, 0.5), record(2, 0.5)}));
+  io::RunFolder f;
+  const std::string e = io::read_run_folder(dir.string(), f);
+  EXPECT_TRUE(
+      contains(e, (dir / io::kTrialsFile).string() + ":3: 2 trials, but config.toml says run.trials = 3"))
+      << e;
+}
+
+TEST(RunFolder, BrokenSummaryNamesItsFile) {
+  const fs::path dir = scratch("summary");
+  write_folder(dir, 1, {record(1, 0.5)});
+  spit(dir / io::kSummaryFile, "{\n  \"seed\": \n");
+  io::RunFolder f;
+  const std::string e = io::read_run_folder(dir.string(), f);
+  EXPECT_EQ(e.rfind((dir / io::kSummaryFile).string() + ":", 0), 0u) << e;
+}
