@@ -27,11 +27,11 @@ autotelic_test(cli_test autotelic::run)
 autotelic_test(experiment_test autotelic::run)
 autotelic_test(checkpoint_test autotelic::run)
 autotelic_test(recording_test autotelic::run)
-autotelic_test(report_test autotelic::run)
+autotelic_test(report_test autotelic::view)
 autotelic_test(run_folder_test autotelic::io)
 autotelic_test(live_test autotelic::run)
 # Opens a report in headless Chromium (scripts/deps installs it); skips when /usr/bin/chromium is absent.
-autotelic_test(report_browser_test autotelic::run)
+autotelic_test(report_browser_test autotelic::view)
 
 add_test(NAME kill_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>

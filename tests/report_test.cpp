@@ -20,7 +20,9 @@
 #include "autotelic/view/svg.hpp"
 #include "test_support.hpp"
 
-using namespace autotelic::run;
+using namespace autotelic::io;
+using namespace autotelic::view;
+using autotelic::experiment::TrialRecord;
 namespace fs = std::filesystem;
 
 using autotelic::testing_support::data;

@@ -1,5 +1,5 @@
 #pragma once
-// Small SVG charts for the report (run/report.hpp): line charts with labelled axes, ticks, bands and a
+// Small SVG charts for the report (view/report.hpp): line charts with labelled axes, ticks, bands and a
 // legend, written as text with every style as an attribute, so that a page without a stylesheet still draws
 // them.
 //

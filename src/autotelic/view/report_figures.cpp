@@ -1,0 +1,531 @@
+#include "autotelic/view/report_figures.hpp"
+
+#include <stb/stb_image_write.h>  // the implementation is compiled in io/frames.cpp
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <memory>
+#include <numbers>
+#include <utility>
+
+#include "autotelic/core/rng.hpp"
+#include "autotelic/experiment/step.hpp"
+#include "autotelic/learn/signals/registry.hpp"
+#include "autotelic/sim/arena.hpp"
+
+namespace autotelic::view {
+using experiment::Config;
+using experiment::RecordedStep;
+using experiment::TrialRecord;
+using experiment::TrialRecording;
+using io::RunFolder;
+using svg::escape;
+using svg::num;
+namespace {
+
+// Colours: seeds pale, their median dark, the hand-coded tracker red.
+constexpr const char* kSeedColor = "#7f9fc8";
+constexpr const char* kMedianColor = "#1b3a87";
+constexpr const char* kHandColor = "#c0392b";
+constexpr const char* kPaperColor = "#555";
+constexpr const char* kGroupColors[] = {"#1b3a87", "#d35400", "#1e8449", "#7d3c98", "#616a6b", "#b7950b"};
+
+void append_png(void* context, void* data, int size) {
+  static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+}
+
+// An RGB picture being drawn.
+struct Picture {
+  int w = 0, h = 0;
+  std::vector<unsigned char> px;  // w * h * 3
+  Picture(int width, int height)
+      : w(width), h(height), px(static_cast<std::size_t>(width) * height * 3, 255) {}
+  void set(int x, int y, unsigned char r, unsigned char g, unsigned char b) {
+    if (x < 0 || y < 0 || x >= w || y >= h) return;
+    unsigned char* p = &px[(static_cast<std::size_t>(y) * w + x) * 3];
+    p[0] = r;
+    p[1] = g;
+    p[2] = b;
+  }
+  void cell(int col, int row, unsigned char r, unsigned char g, unsigned char b) {
+    for (int y = row * kImageScale; y < (row + 1) * kImageScale; ++y) {
+      for (int x = col * kImageScale; x < (col + 1) * kImageScale; ++x) set(x, y, r, g, b);
+    }
+  }
+};
+
+std::string img_tag(const Picture& p, const std::string& alt) {
+  return "<img class=\"px\" width=\"" + std::to_string(p.w) + "\" height=\"" + std::to_string(p.h) +
+         "\" alt=\"" + escape(alt) + "\" src=\"" + png_data_uri(p.px, p.w, p.h) + "\">";
+}
+
+// A gray image (0..255 for 0..1) drawn light: background white, the decoy (1.0) dark gray, as in the paper.
+Picture gray_picture(const std::uint8_t* v, int width, int height) {
+  Picture p(width * kImageScale, height * kImageScale);
+  for (int row = 0; row < height; ++row) {
+    for (int col = 0; col < width; ++col) {
+      const auto g = static_cast<unsigned char>(255 - v[row * width + col] * 200 / 255);
+      p.cell(col, row, g, g, g);
+    }
+  }
+  return p;
+}
+
+// The step-2 map: black where a cell counts toward the centroid (above `threshold`), gray for smaller
+// positive error, pink where the prediction saw more than the camera; a red cross on the centroid and a blue
+// dot on the map's centre.
+Picture error_picture(const std::int8_t* e, int width, int height, double threshold, const RecordedStep& st) {
+  Picture p(width * kImageScale, height * kImageScale);
+  for (int row = 0; row < height; ++row) {
+    for (int col = 0; col < width; ++col) {
+      const double v = e[row * width + col] / 127.0;
+      if (v > threshold) {
+        p.cell(col, row, 0, 0, 0);
+      } else if (v > 0.0) {
+        const auto g = static_cast<unsigned char>(255 - std::lround(150.0 * v / std::max(threshold, 1e-9)));
+        p.cell(col, row, g, g, g);
+      } else if (v < 0.0) {
+        const auto g = static_cast<unsigned char>(255 - std::lround(120.0 * std::min(1.0, -v)));
+        p.cell(col, row, 255, g, g);
+      }
+    }
+  }
+  const int cx0 = static_cast<int>(std::lround(0.5 * width * kImageScale));
+  const int cy0 = static_cast<int>(std::lround(0.5 * height * kImageScale));
+  for (int dy = -1; dy <= 0; ++dy) {
+    for (int dx = -1; dx <= 0; ++dx) p.set(cx0 + dx, cy0 + dy, 30, 90, 220);
+  }
+  if (st.has(RecordedStep::kHasCentroid)) {
+    const int cx = static_cast<int>(std::lround((st.centroid_col + 0.5) * kImageScale));
+    const int cy = static_cast<int>(std::lround((st.centroid_row + 0.5) * kImageScale));
+    const int arm = 2 * kImageScale;
+    for (int k = -arm; k <= arm; ++k) {
+      for (int t = -1; t <= 0; ++t) {
+        p.set(cx + k, cy + t, 230, 20, 20);
+        p.set(cx + t, cy + k, 230, 20, 20);
+      }
+    }
+  }
+  return p;
+}
+
+// The corners of a length x width box centred on (x, y), m, facing `heading`, as SVG points.
+std::string box_points(double x, double y, double heading, double length, double width) {
+  const double c = std::cos(heading), s = std::sin(heading);
+  std::string pts;
+  for (auto [a, b] : {std::pair{0.5, 0.5}, {0.5, -0.5}, {-0.5, -0.5}, {-0.5, 0.5}}) {
+    const double px = x + a * length * c - b * width * s;
+    const double py = y + a * length * s + b * width * c;
+    pts += num(px, 3) + "," + num(-py, 3) + " ";  // SVG's y points down; north is up
+  }
+  return pts;
+}
+
+// The leg body's (the moving decoy's) bearing at step k, recorded by the run; 0 when it has none.
+double leg_bearing(const TrialRecording& tr, int k) {
+  return tr.leg_body >= 0 ? tr.at(k, tr.leg_body).bearing_rad : 0.0;
+}
+
+// A step's feedback in words: r and tau, "" for a step without feedback (the tracker).
+std::string reward_text(const RecordedStep& st) {
+  if (!st.has(RecordedStep::kHasFeedback)) return "";
+  const char* r = st.r > 0 ? "r = +1" : st.r < 0 ? "r = &minus;1" : "r = 0";
+  return std::string(r) + ", &tau; = " + num(st.tau, 0);
+}
+
+// The leg body's bearing at every step of `tr`, degrees, with the edges of view and the first strip row.
+std::string bearing_chart(const TrialRecording& tr, int from, const std::string& id, double half_fov_deg) {
+  svg::Chart c;
+  c.id = id;
+  c.title = "Trial " + std::to_string(tr.trial) + ": bearing of the moving decoy from the heading, per step";
+  c.x_label = "step of the trial";
+  c.y_label = "bearing, degrees (left +)";
+  c.width_px = 760;
+  c.height_px = 220;
+  c.x_min = 1;
+  c.x_max = std::max(2, tr.steps);
+  c.y_min = -180;
+  c.y_max = 180;
+  c.y_ticks = 6;
+  svg::Line l;
+  l.cls = "bearing-line";
+  l.color = kMedianColor;
+  l.width_px = 1.2;
+  for (int k = 0; k < tr.steps; ++k) {
+    l.x.push_back(k + 1);
+    l.y.push_back(leg_bearing(tr, k) * 180.0 / std::numbers::pi);
+  }
+  c.lines.push_back(l);
+  c.levels.push_back({half_fov_deg, "fov-line", "#777", "edge of view", "4 3"});
+  c.levels.push_back({-half_fov_deg, "fov-line", "#777", "", "4 3"});
+  c.marks.push_back({static_cast<double>(from + 1), leg_bearing(tr, from) * 180.0 / std::numbers::pi,
+                     "rows shown below", "#c0392b"});
+  return svg::render(c);
+}
+
+}  // namespace
+
+ChartSpan span_for(int trials, int limit) {
+  const int last = limit > 0 ? std::min(trials, limit) : trials;
+  return {last, std::max(1, (last + kMaxChartPoints - 1) / kMaxChartPoints)};
+}
+
+std::string per_point(const ChartSpan& s) {
+  return s.bin == 1 ? "one point per trial" : "each point the mean of " + std::to_string(s.bin) + " trials";
+}
+
+std::string seed_label(const RunFolder& r) { return "seed " + std::to_string(r.config.run.seed); }
+
+learn::MapInfo map_info_of(const Config& c) {
+  const std::unique_ptr<learn::Signal> signal = learn::make_signal(c.learning.signal, c.signal);
+  return signal ? signal->map_info() : learn::MapInfo{};
+}
+
+svg::Chart seed_chart(const Group& g, const ChartSpan& span, Measure measure, const std::string& id) {
+  svg::Chart c;
+  c.id = id;
+  c.x_label = "trial";
+  c.x_min = 1;
+  c.x_max = std::max(2, span.last_trial);
+  double lo = kNoValue, hi = kNoValue;
+  for (const RunFolder* r : g.runs) {
+    const Binned b = bin_means(column(*r, measure),
+                               std::min<int>(span.last_trial, static_cast<int>(r->trials.size())), span.bin);
+    for (double y : b.y) {
+      if (std::isnan(y)) continue;
+      lo = std::isnan(lo) ? y : std::min(lo, y);
+      hi = std::isnan(hi) ? y : std::max(hi, y);
+    }
+    c.lines.push_back(
+        {b.x, b.y, "seed-line", kSeedColor, 0.8, g.runs.size() > 1 ? 0.6 : 1.0, "", seed_label(*r)});
+  }
+  c.y_min = std::isnan(lo) ? 0.0 : lo;
+  c.y_max = std::isnan(hi) ? 1.0 : hi;
+  c.legend.push_back(
+      {g.runs.size() == 1 ? seed_label(*g.runs.front()) : "each seed (" + std::to_string(g.runs.size()) + ")",
+       kSeedColor, false, "", 1.0});
+  if (g.runs.size() > 1) {
+    const Spread s = spread(g.runs, span.last_trial, measure);
+    const Binned q1 = bin_means(s.q1, span.last_trial, span.bin),
+                 med = bin_means(s.median, span.last_trial, span.bin),
+                 q3 = bin_means(s.q3, span.last_trial, span.bin);
+    c.areas.push_back({q1.x, q1.y, q3.y, "iqr-band", kSeedColor, 0.35});
+    c.lines.push_back({med.x, med.y, "median-line", kMedianColor, 2.2, 1.0, "", "median across seeds"});
+    c.legend.push_back({"median across seeds", kMedianColor, false, "", 2.2});
+    c.legend.push_back({"interquartile range", kSeedColor, true, "", 2.0});
+  }
+  return c;
+}
+
+svg::Chart score_chart(const Group& g, const ChartSpan& span, double hand_level, const std::string& id,
+                       const std::string& title) {
+  svg::Chart c = seed_chart(g, span, &TrialRecord::score, id);
+  c.title = title;
+  c.y_label = "score";
+  c.y_min = 0.0;  // scores live in [0, 1]; the paper's axes show that whole range
+  c.y_max = 1.0;
+  if (!std::isnan(hand_level)) {
+    const std::string label = "hand-coded tracker " + num(hand_level, 3) + " (paper: 0.92)";
+    c.levels.push_back({hand_level, "level-line", kHandColor, label, "6 4"});
+    c.legend.push_back({"hand-coded tracker", kHandColor, false, "6 4", 1.5});
+  }
+  // The paper's Figure 3 peak is of internal reinforcement (experiment 2): a reference for any signal whose
+  // map is the prediction error, found from the signal's map, not its name.
+  if (!g.handcoded && map_info_of(g.runs.front()->config).kind == learn::MapKind::kError &&
+      span.last_trial >= 44) {
+    c.marks.push_back({44.0, 0.87, "paper: peak 0.87 at trial 44", kPaperColor});
+  }
+  return c;
+}
+
+svg::Chart tss_chart(const Group& g, const ChartSpan& span, const std::string& id) {
+  svg::Chart c = seed_chart(g, span, &TrialRecord::tss, id);
+  c.title = "TSS per trial (mean over steps of the sum over P of (S_t - P_(t-1))^2)";
+  c.y_label = "TSS";
+  c.y_min = std::min(0.0, c.y_min);
+  return c;
+}
+
+svg::Chart reward_mix_chart(const Group& g, const ChartSpan& span, const std::string& id) {
+  svg::Chart mix;
+  mix.id = id;
+  mix.title = "Mix of r per trial (fraction of steps, mean across seeds)";
+  mix.x_label = "trial";
+  mix.y_label = "fraction of steps";
+  mix.x_min = 1;
+  mix.x_max = std::max(2, span.last_trial);
+  mix.height_px = 240;
+  const int n_trials = span.last_trial;
+  std::vector<double> pos(n_trials, 0.0), zero(n_trials, 0.0), neg(n_trials, 0.0);
+  std::vector<int> seen(n_trials, 0);
+  for (const RunFolder* r : g.runs) {
+    for (int i = 0; i < std::min<int>(n_trials, static_cast<int>(r->trials.size())); ++i) {
+      const TrialRecord& t = r->trials[i];
+      const double steps = std::max(1, t.reward_pos + t.reward_neg + t.reward_zero);
+      pos[i] += t.reward_pos / steps;
+      zero[i] += t.reward_zero / steps;
+      neg[i] += t.reward_neg / steps;
+      ++seen[i];
+    }
+  }
+  // Stacked bands: r = +1 from 0 to mid1, r = 0 from mid1 to mid2, r = -1 from mid2 to hi.
+  std::vector<double> lo(n_trials, 0.0), mid1(n_trials), mid2(n_trials), hi(n_trials, 1.0);
+  for (int i = 0; i < n_trials; ++i) {
+    const double n = std::max(1, seen[i]);
+    mid1[i] = pos[i] / n;
+    mid2[i] = mid1[i] + zero[i] / n;
+    hi[i] = mid2[i] + neg[i] / n;
+  }
+  const Binned b_lo = bin_means(lo, n_trials, span.bin), b_m1 = bin_means(mid1, n_trials, span.bin),
+               b_m2 = bin_means(mid2, n_trials, span.bin), b_hi = bin_means(hi, n_trials, span.bin);
+  mix.areas.push_back({b_lo.x, b_lo.y, b_m1.y, "r-pos", "#27ae60", 0.75});
+  mix.areas.push_back({b_m1.x, b_m1.y, b_m2.y, "r-zero", "#bdc3c7", 0.75});
+  mix.areas.push_back({b_m2.x, b_m2.y, b_hi.y, "r-neg", "#c0392b", 0.6});
+  mix.legend = {{"r = +1 (reward)", "#27ae60", true, "", 2.0},
+                {"r = 0 (no learning)", "#bdc3c7", true, "", 2.0},
+                {"r = -1 (punishment)", "#c0392b", true, "", 2.0}};
+  return mix;
+}
+
+svg::Chart tau_chart(const Group& g, const ChartSpan& span, const std::string& id) {
+  svg::Chart c = seed_chart(g, span, &TrialRecord::tau_mean, id);
+  c.title = "Mean temperature tau per trial";
+  c.y_label = "tau";
+  c.y_min = 0.0;
+  c.y_max = std::max(c.y_max, 1.0);
+  c.height_px = 240;
+  return c;
+}
+
+svg::Chart overview_chart(const std::vector<Group>& groups, double hand_level) {
+  int longest = 0;
+  for (const Group& g : groups) longest = std::max(longest, g.trials);
+  const ChartSpan span = span_for(longest, kFigure3Trials);
+  svg::Chart c;
+  c.id = "overview-score";
+  c.title = "Median score per trial of each experiment, trials 1-" + std::to_string(span.last_trial);
+  c.x_label = "trial";
+  c.y_label = "score (median across seeds)";
+  c.x_min = 1;
+  c.x_max = std::max(2, span.last_trial);
+  c.y_min = 0;
+  c.y_max = 1;
+  std::size_t k = 0;
+  for (const Group& g : groups) {
+    if (g.handcoded) continue;
+    const char* color = kGroupColors[k++ % std::size(kGroupColors)];
+    const int n = std::min(span.last_trial, g.trials);
+    const Spread sp = spread(g.runs, n, &TrialRecord::score);
+    const Binned med = bin_means(sp.median, n, span.bin);
+    c.lines.push_back({med.x, med.y, "group-line", color, 2.0, 1.0, "", g.name});
+    c.legend.push_back({g.name + " (" + std::to_string(g.runs.size()) + " seeds)", color, false, "", 2.0});
+  }
+  if (!std::isnan(hand_level)) {
+    c.levels.push_back(
+        {hand_level, "level-line", kHandColor, "hand-coded tracker " + num(hand_level, 3), "6 4"});
+    c.legend.push_back({"hand-coded tracker", kHandColor, false, "6 4", 1.5});
+  }
+  return c;
+}
+
+std::string arena_svg(const Config& c, const TrialRecording* tr, int at_step, const std::string& id) {
+  const sim::ArenaParams& w = c.world;
+  const double r = w.wall_radius_m;
+  const double m = r * 1.12;
+  // Where everything is at the start of a trial (sim's own layout), or at the recorded step.
+  core::Rng world_stream(c.run.seed, core::Stream::kWorld);
+  double heading = experiment::initial_heading_rad(c, world_stream);
+  sim::ArenaState start = sim::make_arena(w, heading);
+  std::vector<sim::Body> bodies = start.bodies;
+  if (tr != nullptr && tr->steps > 0 && tr->bodies == static_cast<int>(bodies.size())) {
+    const int k = std::clamp(at_step, 0, tr->steps - 1);
+    heading = tr->step[k].heading_rad;
+    for (int b = 0; b < tr->bodies; ++b) {
+      const experiment::RecordedPose& p = tr->at(k, b);
+      bodies[b].pos = {p.x_m, p.y_m};
+      bodies[b].heading_rad = p.heading_rad;
+    }
+  }
+  const int leg_body = start.leg_body;
+  std::string s = "<svg class=\"arena\" id=\"" + escape(id) + "\" width=\"360\" height=\"360\" viewBox=\"" +
+                  num(-m, 3) + " " + num(-m, 3) + " " + num(2 * m, 3) + " " + num(2 * m, 3) +
+                  "\" role=\"img\" aria-label=\"the arena from above\">\n";
+  const double sw = r / 150.0;  // one stroke unit, m
+  s += "<rect x=\"" + num(-m, 3) + "\" y=\"" + num(-m, 3) + "\" width=\"" + num(2 * m, 3) + "\" height=\"" +
+       num(2 * m, 3) + "\" fill=\"#fff\"/>\n";
+  s += "<circle class=\"wall\" cx=\"0\" cy=\"0\" r=\"" + num(r, 3) +
+       "\" fill=\"#fafafa\" stroke=\"#222\" stroke-width=\"" + num(3 * sw, 4) + "\"/>\n";
+  // The field of view: two lines from the centre at heading +/- fov / 2, out to the wall.
+  const double half = core::deg_to_rad(0.5 * c.camera.fov_deg);
+  for (double a : {heading + half, heading - half}) {
+    s += "<line class=\"fov\" x1=\"0\" y1=\"0\" x2=\"" + num(r * std::cos(a), 3) + "\" y2=\"" +
+         num(-r * std::sin(a), 3) + "\" stroke=\"#333\" stroke-width=\"" + num(1.2 * sw, 4) + "\"/>\n";
+  }
+  s += "<path d=\"M0 0 L" + num(r * std::cos(heading + half), 3) + " " +
+       num(-r * std::sin(heading + half), 3) + " A" + num(r, 3) + " " + num(r, 3) + " 0 0 1 " +
+       num(r * std::cos(heading - half), 3) + " " + num(-r * std::sin(heading - half), 3) +
+       " Z\" fill=\"#f4d03f\" fill-opacity=\"0.18\" stroke=\"none\"/>\n";
+  // The leg body's path: the recorded positions of both legs, or the nominal circle.
+  if (tr != nullptr && tr->steps > 1 && leg_body >= 0 && tr->bodies == static_cast<int>(bodies.size())) {
+    for (int leg = 0; leg < 2; ++leg) {
+      std::string pts;
+      for (int k = 0; k < tr->steps; ++k) {
+        if (tr->step[k].leg != leg) continue;
+        pts += num(tr->at(k, leg_body).x_m, 3) + "," + num(-tr->at(k, leg_body).y_m, 3) + " ";
+      }
+      s += "<polyline class=\"decoy-path\" points=\"" + pts + "\" fill=\"none\" stroke=\"" +
+           (leg == 0 ? "#2e86c1" : "#e67e22") + "\" stroke-width=\"" + num(1.5 * sw, 4) +
+           "\" stroke-dasharray=\"" + num(6 * sw, 4) + " " + num(3 * sw, 4) + "\"/>\n";
+    }
+  } else if (leg_body >= 0) {
+    const sim::BodyParams& bp = w.bodies[start.body_params[leg_body]];
+    s += "<circle class=\"decoy-path\" cx=\"0\" cy=\"0\" r=\"" + num(bp.wall_follow.path_radius_m, 3) +
+         "\" fill=\"none\" stroke=\"#2e86c1\" stroke-width=\"" + num(1.5 * sw, 4) + "\" stroke-dasharray=\"" +
+         num(6 * sw, 4) + " " + num(3 * sw, 4) + "\"/>\n";
+  }
+  // Every body: the leg body (the moving decoy) dark, the others in their own gray.
+  for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
+    const sim::Body& body = bodies[b];
+    const sim::BodyParams& bp = w.bodies[start.body_params[b]];
+    const bool decoy = b == leg_body;
+    const int g = static_cast<int>(std::lround(std::clamp(1.0f - 0.8f * body.gray, 0.0f, 1.0f) * 255));
+    const std::string fill =
+        decoy ? "#444" : "rgb(" + std::to_string(g) + "," + std::to_string(g) + "," + std::to_string(g) + ")";
+    const std::string cls = decoy                                         ? "decoy"
+                            : bp.behaviour == sim::Behaviour::kStationary ? "stationary-decoy"
+                                                                          : "body";
+    s += "<polygon class=\"" + cls + "\" data-body=\"" + escape(bp.name) + "\" points=\"" +
+         box_points(body.pos.x, body.pos.y, body.heading_rad, body.length_m, body.width_m) + "\" fill=\"" +
+         fill + "\" stroke=\"#222\" stroke-width=\"" + num(sw, 4) + "\"><title>" + escape(bp.name) +
+         "</title></polygon>\n";
+  }
+  s += "<polygon class=\"robot\" points=\"" + box_points(0, 0, heading, w.robot.length_m, w.robot.width_m) +
+       "\" fill=\"#c0392b\" stroke=\"#000\" stroke-width=\"" + num(sw, 4) + "\"/>\n";
+  s += "<line x1=\"0\" y1=\"0\" x2=\"" + num(0.3 * std::cos(heading), 3) + "\" y2=\"" +
+       num(-0.3 * std::sin(heading), 3) + "\" stroke=\"#fff\" stroke-width=\"" + num(1.5 * sw, 4) + "\"/>\n";
+  const std::string font =
+      "font-family=\"Helvetica, Arial, sans-serif\" font-size=\"" + num(0.11 * r, 3) + "\"";
+  s += "<text x=\"0\" y=\"" + num(-r - 0.04 * r, 3) + "\" " + font + " text-anchor=\"middle\">N</text>\n";
+  s += "<text x=\"0\" y=\"" + num(r + 0.11 * r, 3) + "\" " + font + " text-anchor=\"middle\">S</text>\n";
+  s += "<line x1=\"" + num(-m + 0.05, 3) + "\" x2=\"" + num(-m + 1.05, 3) + "\" y1=\"" + num(m - 0.08, 3) +
+       "\" y2=\"" + num(m - 0.08, 3) + "\" stroke=\"#000\" stroke-width=\"" + num(1.5 * sw, 4) + "\"/>\n";
+  s += "<text x=\"" + num(-m + 0.55, 3) + "\" y=\"" + num(m - 0.13, 3) + "\" " + font +
+       " text-anchor=\"middle\">1 m</text>\n";
+  s += "</svg>\n";
+  return s;
+}
+
+const char* phase_of(int trial) {
+  if (trial <= 35) return "early phase";
+  if (trial <= 60) return "middle phase";
+  return "late phase";
+}
+
+int strip_start(const TrialRecording& tr) {
+  const int n = tr.steps;
+  if (n <= kStripRows) return 0;
+  int best = -1;
+  double best_bearing = 0.0;
+  for (int k = 0; k + kStripRows <= n; ++k) {
+    bool good = true;
+    double bearing = 0.0;
+    for (int j = k; j < k + kStripRows && good; ++j) {
+      const RecordedStep& st = tr.step[j];
+      good = st.leg == tr.step[k].leg && st.has(RecordedStep::kDecoyInView) &&
+             (st.has(RecordedStep::kHasPrediction) || !st.has(RecordedStep::kHasFeedback));
+      bearing += std::abs(leg_bearing(tr, j));
+    }
+    if (good && (best < 0 || bearing < best_bearing)) {
+      best = k;
+      best_bearing = bearing;
+    }
+  }
+  return best >= 0 ? best : n / 2 - kStripRows / 2;
+}
+
+std::string strip_legend(const Config& c) {
+  std::string s =
+      "The four consecutive steps with the decoy in view closest to the centre of view; time runs down the "
+      "rows. Camera images and predictions are drawn light, the decoy dark. ";
+  if (c.run.controller == "handcoded") {
+    return s + "The hand-coded tracker predicts nothing: only its camera images and motor levels are kept.";
+  }
+  if (map_info_of(c).kind == learn::MapKind::kImage) {
+    s += "Experiment 1 reinforces on the visual centroid: its map is the camera image itself, black where a "
+         "pixel is above 0, with the visual centroid as a red cross. ";
+  } else {
+    s += "In the error map black cells exceed the threshold (" + num(map_info_of(c).threshold, 2) +
+         ") and count toward the error centroid (red cross); gray cells hold smaller positive error, pink "
+         "cells "
+         "a prediction of something not seen. ";
+  }
+  return s + "The blue dot is the map's centre; r compares a row's centroid with the row above's.";
+}
+
+std::string strip_html(const RunFolder& run, const TrialRecording& tr, int from, const std::string& figure,
+                       const std::string& id) {
+  const int w = run.recording->width, h = run.recording->height;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  std::string s = "<figure class=\"strip\" id=\"" + escape(id) + "\">\n";
+  s += bearing_chart(tr, from, id + "-bearing", 0.5 * run.config.camera.fov_deg);
+  s +=
+      "<table class=\"strip\"><tr><th>step</th><th>camera image S<sub>t</sub></th>"
+      "<th>prediction P<sub>t&minus;1</sub></th><th>" +
+      std::string(map_info_of(run.config).kind == learn::MapKind::kImage ? "visual map (S<sub>t</sub>)"
+                                                                         : "prediction error E<sub>t</sub>") +
+      "</th><th>feedback</th></tr>\n";
+  for (int k = from; k < std::min(tr.steps, from + kStripRows); ++k) {
+    const RecordedStep& st = tr.step[k];
+    const std::string where = "trial " + std::to_string(tr.trial) + " step " + std::to_string(k + 1);
+    s += "<tr><td class=\"k\">" + std::to_string(k + 1) + "<br><span class=\"small\">leg " +
+         std::to_string(st.leg + 1) + "</span></td>";
+    s += "<td>" + img_tag(gray_picture(&tr.s[k * n], w, h), "camera image, " + where) + "</td>";
+    if (st.has(RecordedStep::kHasPrediction)) {
+      s += "<td>" + img_tag(gray_picture(&tr.p[k * n], w, h), "prediction, " + where) + "</td>";
+      s += "<td>" +
+           img_tag(error_picture(&tr.e[k * n], w, h, map_info_of(run.config).threshold, st),
+                   "error map, " + where) +
+           "</td>";
+    } else {
+      s += "<td class=\"none\">no prediction (" +
+           std::string(st.has(RecordedStep::kHasFeedback) ? "first step of a leg" : "hand-coded tracker") +
+           ")</td><td class=\"none\">&mdash;</td>";
+    }
+    std::string fb = reward_text(st);
+    if (st.has(RecordedStep::kHasFeedback))
+      fb += st.has(RecordedStep::kHasCentroid)
+                ? "<br>centroid (" + num(st.centroid_col, 1) + ", " + num(st.centroid_row, 1) + ")"
+                : "<br>no centroid";
+    fb += "<br>motor level " + std::to_string(st.level);
+    s += "<td class=\"fb\">" + fb + "</td></tr>\n";
+  }
+  s += "</table>\n<figcaption>" + figure + "</figcaption>\n</figure>\n";
+  return s;
+}
+
+std::string base64(std::string_view bytes) {
+  static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t a = static_cast<unsigned char>(bytes[i]);
+    const std::uint32_t b = i + 1 < bytes.size() ? static_cast<unsigned char>(bytes[i + 1]) : 0;
+    const std::uint32_t c = i + 2 < bytes.size() ? static_cast<unsigned char>(bytes[i + 2]) : 0;
+    const std::uint32_t v = a << 16 | b << 8 | c;
+    out += kDigits[v >> 18 & 63];
+    out += kDigits[v >> 12 & 63];
+    out += i + 1 < bytes.size() ? kDigits[v >> 6 & 63] : '=';
+    out += i + 2 < bytes.size() ? kDigits[v & 63] : '=';
+  }
+  return out;
+}
+
+std::string png_data_uri(const std::vector<unsigned char>& rgb, int width, int height) {
+  std::string png;
+  stbi_write_png_to_func(append_png, &png, width, height, 3, rgb.data(), width * 3);
+  return "data:image/png;base64," + base64(png);
+}
+
+}  // namespace autotelic::view

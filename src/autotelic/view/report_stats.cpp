@@ -1,0 +1,157 @@
+#include "autotelic/view/report_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <utility>
+
+#include "autotelic/learn/signals/registry.hpp"
+
+namespace autotelic::view {
+using experiment::Config;
+using experiment::TrialRecord;
+using io::RunFolder;
+namespace fs = std::filesystem;
+
+double quantile(std::vector<double>& v, double p) {
+  std::sort(v.begin(), v.end());
+  const double h = (static_cast<double>(v.size()) - 1.0) * p;
+  const std::size_t lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+double mean_of(const std::vector<double>& v) {
+  double sum = 0.0;
+  int n = 0;
+  for (double x : v) {
+    if (!std::isnan(x)) {
+      sum += x;
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : kNoValue;
+}
+
+Spread spread(const std::vector<const RunFolder*>& runs, int trials, Measure measure) {
+  Spread s;
+  s.q1.assign(trials, kNoValue);
+  s.median.assign(trials, kNoValue);
+  s.q3.assign(trials, kNoValue);
+  std::vector<double> v;
+  for (int i = 0; i < trials; ++i) {
+    v.clear();
+    for (const RunFolder* r : runs) {
+      if (i < static_cast<int>(r->trials.size())) {
+        const double x = r->trials[i].*measure;
+        if (!std::isnan(x)) v.push_back(x);
+      }
+    }
+    if (v.empty()) continue;
+    s.q1[i] = quantile(v, 0.25);
+    s.median[i] = quantile(v, 0.5);
+    s.q3[i] = quantile(v, 0.75);
+  }
+  return s;
+}
+
+Binned bin_means(const std::vector<double>& v, int n, int bin) {
+  Binned b;
+  for (int from = 0; from < n; from += bin) {
+    const int to = std::min(n, from + bin);
+    double sum = 0.0;
+    int count = 0;
+    for (int i = from; i < to; ++i) {
+      if (!std::isnan(v[i])) {
+        sum += v[i];
+        ++count;
+      }
+    }
+    // Trials from..to-1 (from 0) are trials from+1..to; their mean is (from + 1 + to) / 2.
+    b.x.push_back(0.5 * (from + 1 + to));
+    b.y.push_back(count > 0 ? sum / count : kNoValue);
+  }
+  return b;
+}
+
+std::vector<double> column(const RunFolder& run, Measure measure) {
+  std::vector<double> v;
+  v.reserve(run.trials.size());
+  for (const TrialRecord& t : run.trials) v.push_back(t.*measure);
+  return v;
+}
+
+int first_moving_average_at(const RunFolder& run, double level) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < run.trials.size(); ++i) {
+    sum += run.trials[i].score;
+    if (i >= kMovingAverageTrials) sum -= run.trials[i - kMovingAverageTrials].score;
+    const double n = static_cast<double>(std::min<std::size_t>(i + 1, kMovingAverageTrials));
+    if (sum / n >= level) return static_cast<int>(i) + 1;
+  }
+  return 0;
+}
+
+std::string folder_name(const std::string& dir) {
+  fs::path p = fs::path(dir).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  const std::string leaf = p.filename().string();
+  if (leaf.rfind("seed-", 0) == 0 && p.has_parent_path() && !p.parent_path().filename().empty()) {
+    return p.parent_path().filename().string();
+  }
+  return leaf;
+}
+
+std::string describe(const Config& c) {
+  if (c.run.controller == "handcoded") return "hand-coded tracker";
+  // The words come from the signal itself (its map) and its registry line, so that a new signal is
+  // described without the report knowing its name. The paper's external reinforcement looks at the camera
+  // image; its internal one at the prediction error.
+  const std::unique_ptr<learn::Signal> signal = learn::make_signal(c.learning.signal, c.signal);
+  if (!signal) return "learner, signal " + c.learning.signal;
+  std::string s = signal->map_info().kind == learn::MapKind::kImage ? "external reinforcement, "
+                                                                    : "internal reinforcement, ";
+  s += c.learning.signal;
+  for (const learn::SignalEntry& e : learn::signal_registry()) {
+    if (e.name == c.learning.signal) s += ": " + std::string(e.summary);
+  }
+  return s;
+}
+
+std::vector<Group> group_runs(const std::vector<RunFolder>& runs) {
+  std::vector<Group> groups;
+  std::vector<std::string> keys;  // per group, its config with the seed zeroed, as TOML
+  for (const RunFolder& r : runs) {
+    Config c = r.config;
+    c.run.seed = 0;
+    const std::string key = to_toml(c);
+    const auto at = std::find(keys.begin(), keys.end(), key);
+    if (at == keys.end()) {
+      keys.push_back(key);
+      Group g;
+      g.name = folder_name(r.dir);
+      g.description = describe(r.config);
+      g.handcoded = r.config.run.controller == "handcoded";
+      groups.push_back(std::move(g));
+      groups.back().runs.push_back(&r);
+    } else {
+      groups[at - keys.begin()].runs.push_back(&r);
+    }
+  }
+  for (Group& g : groups) {
+    for (const RunFolder* r : g.runs) g.trials = std::max(g.trials, static_cast<int>(r->trials.size()));
+  }
+  return groups;
+}
+
+const RunFolder& representative(const Group& g) {
+  std::vector<std::pair<double, const RunFolder*>> by_score;
+  for (const RunFolder* r : g.runs) by_score.emplace_back(mean_of(column(*r, &TrialRecord::score)), r);
+  std::sort(by_score.begin(), by_score.end(), [](const auto& a, const auto& b) {
+    return a.first < b.first || (a.first == b.first && a.second->config.run.seed < b.second->config.run.seed);
+  });
+  return *by_score[(by_score.size() - 1) / 2].second;
+}
+
+}  // namespace autotelic::view
