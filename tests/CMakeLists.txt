@@ -28,6 +28,8 @@ autotelic_test(experiment_test autotelic::run)
 autotelic_test(checkpoint_test autotelic::run)
 autotelic_test(recording_test autotelic::run)
 autotelic_test(report_test autotelic::view)
+autotelic_test(report_stats_test autotelic::view)
+autotelic_test(report_figures_test autotelic::view)
 autotelic_test(run_folder_test autotelic::io)
 autotelic_test(live_test autotelic::run)
 # Opens a report in headless Chromium (scripts/deps installs it); skips when /usr/bin/chromium is absent.
