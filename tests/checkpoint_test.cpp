@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -173,14 +174,21 @@ TEST(SavedNetwork, InitNetworkStartsFromTheSavedWeights) {
 }
 
 TEST(NumericGuard, NonFiniteWeightsStopTheRunNamingTensorTrialAndStep) {
+  // Every key's range keeps a valid config finite, so the weights come poisoned from a saved network.
   const fs::path dir = fs::path(testing::TempDir()) / "numeric";
   fs::remove_all(dir);
+  fs::create_directories(dir);
+  Config c = small_config(2);
+  RunState s = start_run(c);
+  learn::Srn poisoned = *s.controller->network();
+  poisoned.w.w_h_p[5] = std::numeric_limits<float>::infinity();
+  const fs::path net = dir / "poisoned.bin";
+  ASSERT_EQ(save_network(net.string(), poisoned), "");
   const std::string cfg = std::string(AUTOTELIC_TEST_DATA) + "/tiny_learner.toml";
-  const Outcome o =
-      sh("run " + cfg + " --trials 5 --set learning.eta_predict=1e38 --set run.checkpoint_every=1 --out " +
-         dir.string());
+  const Outcome o = sh("run " + cfg + " --trials 5 --init-network " + net.string() +
+                       " --set run.checkpoint_every=1 --out " + (dir / "run").string());
   EXPECT_EQ(o.code, 3) << o.output;
   EXPECT_NE(o.output.find("non-finite value in"), std::string::npos) << o.output;
-  EXPECT_NE(o.output.find("trial 1, step"), std::string::npos) << o.output;
-  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+  EXPECT_NE(o.output.find("trial 1, step 1"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(dir / "run" / "summary.json"));
 }

@@ -1,0 +1,127 @@
+// A run in its folder (io/session.hpp), in process: what a finished folder holds, a stop at a trial
+// boundary and its resume to the same bytes, and the caller's observer.
+
+#include "autotelic/io/session.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <string>
+
+#include "autotelic/experiment/step.hpp"
+#include "autotelic/io/run_folder.hpp"
+#include "scenes.hpp"
+#include "test_support.hpp"
+
+using namespace autotelic;
+namespace fs = std::filesystem;
+using testing_support::slurp;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::path(testing::TempDir()) / ("session-" + name + "-" + std::to_string(getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+experiment::Config small_run() {
+  experiment::Config c = scenes::with(scenes::paper_internal(), 6, 3);
+  c.run.checkpoint_every = 2;
+  c.record.trials = {"2,5"};
+  return c;
+}
+
+}  // namespace
+
+TEST(Session, AFinishedFolderHoldsItsFilesAndNoCheckpoint) {
+  const fs::path d = scratch("finished");
+  const io::SessionResult r = io::run_new(d.string(), small_run(), {});
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  for (const char* f : {io::kConfigFile, io::kTrialsFile, io::kSummaryFile, io::kVersionFile, io::kNetworkFile,
+                        io::kRecordingFile}) {
+    EXPECT_TRUE(fs::is_regular_file(d / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(d / io::kCheckpointFile));
+  std::vector<experiment::TrialRecord> rows;
+  ASSERT_EQ(io::parse_trials_csv(slurp(d / io::kTrialsFile), (d / io::kTrialsFile).string(), rows), "");
+  EXPECT_EQ(rows.size(), 6u);
+  fs::remove_all(d);
+}
+
+TEST(Session, AStopCheckpointsAtATrialBoundaryAndTheResumeGivesTheSameBytes) {
+  const fs::path straight = scratch("straight"), stopped = scratch("stopped");
+  ASSERT_EQ(io::run_new(straight.string(), small_run(), {}).exit_code, 0);
+
+  std::atomic<int> stop{0};
+  io::SessionOptions o;
+  o.stop = &stop;
+  o.on_trial = [&](int done, int) {
+    if (done == 3) stop = SIGTERM;  // as the signal handler would, mid-run
+  };
+  const io::SessionResult r = io::run_new(stopped.string(), small_run(), o);
+  EXPECT_EQ(r.exit_code, 128 + SIGTERM) << r.message;
+  EXPECT_TRUE(fs::exists(stopped / io::kCheckpointFile));
+  EXPECT_FALSE(fs::exists(stopped / io::kSummaryFile));
+
+  const io::SessionResult resumed = io::resume(stopped.string(), 1, {});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.message;
+  for (const char* f : {io::kTrialsFile, io::kSummaryFile, io::kNetworkFile, io::kRecordingFile}) {
+    EXPECT_EQ(slurp(stopped / f), slurp(straight / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(stopped / io::kCheckpointFile));
+  const io::SessionResult again = io::resume(stopped.string(), 1, {});
+  EXPECT_EQ(again.exit_code, 0);
+  EXPECT_NE(again.message.find("already finished"), std::string::npos);
+  fs::remove_all(straight);
+  fs::remove_all(stopped);
+}
+
+TEST(Session, TheCallersObserverSeesEveryStepAndChangesNothing) {
+  struct Count final : experiment::Observer {
+    long long steps = 0;
+    int trials = 0;
+    void on_step(const experiment::RunState&, const experiment::StepView&) override { ++steps; }
+    void on_trial_done(const experiment::RunState&) override { ++trials; }
+  } count;
+  const fs::path plain = scratch("plain"), watched = scratch("watched");
+  ASSERT_EQ(io::run_new(plain.string(), small_run(), {}).exit_code, 0);
+  io::SessionOptions o;
+  o.watch = &count;
+  ASSERT_EQ(io::run_new(watched.string(), small_run(), o).exit_code, 0);
+  std::vector<experiment::TrialRecord> rows;
+  ASSERT_EQ(io::parse_trials_csv(slurp(plain / io::kTrialsFile), "trials.csv", rows), "");
+  long long steps = 0;
+  for (const auto& t : rows) steps += t.steps;
+  EXPECT_EQ(count.steps, steps);
+  EXPECT_EQ(count.trials, 6);
+  EXPECT_EQ(slurp(watched / io::kTrialsFile), slurp(plain / io::kTrialsFile));
+  fs::remove_all(plain);
+  fs::remove_all(watched);
+}
+
+TEST(Session, AnUnreadableInitialNetworkIsBadInputAndMakesNoFolder) {
+  const fs::path d = scratch("badnet");
+  experiment::Config c = small_run();
+  c.run.init_network = "/no/such/network.bin";
+  const io::SessionResult r = io::run_new(d.string(), c, {});
+  EXPECT_EQ(r.exit_code, io::kExitBadInput);
+  EXPECT_NE(r.message.find("run.init_network"), std::string::npos) << r.message;
+  EXPECT_FALSE(fs::exists(d));
+}
+
+TEST(Session, SeedRangesParse) {
+  std::vector<std::uint64_t> seeds;
+  ASSERT_TRUE(io::parse_seed_range("3-5", seeds));
+  EXPECT_EQ(seeds, (std::vector<std::uint64_t>{3, 4, 5}));
+  seeds.clear();
+  ASSERT_TRUE(io::parse_seed_range("7", seeds));
+  EXPECT_EQ(seeds, (std::vector<std::uint64_t>{7}));
+  for (const char* bad : {"", "5-3", "a-b", "1-2-3", "-4", "1-"}) {
+    std::vector<std::uint64_t> none;
+    EXPECT_FALSE(io::parse_seed_range(bad, none)) << bad;
+  }
+}
