@@ -339,6 +339,7 @@ std::string_view type_label(const TrialSpec&) { return "trials"; }
 struct TomlWriter {
   std::ostringstream out;
   std::string table;
+  bool comments = true;
   template <class T>
   void key(std::string_view name, T& field, std::string_view doc, const Range*) {
     const auto dot = name.find('.');
@@ -347,7 +348,9 @@ struct TomlWriter {
       out << (table.empty() ? "" : "\n") << "[" << t << "]\n";
       table = std::string(t);
     }
-    out << name.substr(dot + 1) << " = " << format_value(field) << "  # " << doc << "\n";
+    out << name.substr(dot + 1) << " = " << format_value(field);
+    if (comments) out << "  # " << doc;
+    out << "\n";
   }
 };
 
@@ -576,6 +579,14 @@ std::vector<std::string> validate(const Config& config) {
 std::string to_toml(const Config& config) {
   Config c = config;
   TomlWriter w;
+  visit_keys(c, w);
+  return w.out.str();
+}
+
+std::string to_toml_values(const Config& config) {
+  Config c = config;
+  TomlWriter w;
+  w.comments = false;
   visit_keys(c, w);
   return w.out.str();
 }

@@ -98,6 +98,10 @@ std::vector<std::string> validate(const Config& config);
 /// The resolved config as TOML, every key, grouped by table; reading it back gives the same Config.
 std::string to_toml(const Config& config);
 
+/// The same without the comments: what the config says, whatever its keys' documentation says (the
+/// checkpoint's tie to its config hashes this).
+std::string to_toml_values(const Config& config);
+
 /// One line per key: name, type, default, range (numeric keys) and what it does (for `autotelic keys`).
 std::string describe_keys();
 

@@ -37,7 +37,7 @@ bool get_record(core::ByteReader& in, TrialRecord& r) {
 
 }  // namespace
 
-std::uint64_t config_hash(const Config& config) { return core::fnv1a64(to_toml(config)); }
+std::uint64_t config_hash(const Config& config) { return core::fnv1a64(experiment::to_toml_values(config)); }
 
 std::string encode_checkpoint(const RunState& s) {
   std::string out;

@@ -2,9 +2,9 @@
 // Checkpoints: a run's state at a trial boundary, enough to go on as if it had never stopped.
 //
 // Layout, little-endian: magic "ATLCKPT\n" (8 bytes), u32 format version, u64 FNV-1a hash of the resolved
-// config's TOML (a checkpoint only resumes the run it came from), i64 steps done, f64 the developing robot's
-// heading, the world stream's four state words, u32 trial count and that many trial records, the
-// controller's state (u64 length, bytes: for the learner a whole network file, the motor stream and the
+// config's values (experiment::to_toml_values: a checkpoint only resumes the run it came from, whatever the
+// keys' comments say), i64 steps done, f64 the developing robot's heading, the world stream's four state
+// words, u32 trial count and that many trial records, the controller's state (u64 length, bytes: for the learner a whole network file, the motor stream and the
 // signal's state), then a u64 core::checksum64 of every byte before it.
 // At a trial boundary the leg body is put back and the learner forgets its previous step (SPEC.md), so
 // nothing else carries over.
