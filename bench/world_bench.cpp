@@ -18,7 +18,7 @@ void run_world(benchmark::State& state, bool stationary) {
   core::Rng rng(1, core::Stream::kWorld);
   int level = 3;
   for (auto _ : state) {
-    sim::observe(world);
+    sim::observe(world, rng);
     benchmark::DoNotOptimize(world.frame.image.data.data());
     sim::act(world, level, rng);
     level = (level + 1) % 9;

@@ -293,7 +293,7 @@ TEST(Config, IntegerBeyondItsFieldIsOutOfRangeNotWrapped) {
 // A value inside its range as written but not once narrowed to its float field.
 TEST(Config, ValueThatNarrowsOutOfItsRangeIsRefused) {
   EXPECT_EQ(only_error(config_from_overrides({"decoy.gray=1e-50"})),
-            "--set decoy.gray=1e-50: decoy.gray: 0 is out of range (0, 1]");
+            "--set decoy.gray=1e-50: body.decoy.gray: 0 is out of range (0, 1]");  // the key it is an alias of
 }
 
 TEST(Config, ValidateChecksTheRangesOfAConfigBuiltInCode) {

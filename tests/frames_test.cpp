@@ -26,7 +26,7 @@ TEST(Frames, TheKeeperHoldsTheImagesOfTheFirstSteps) {
     EXPECT_EQ(run.frames.frames()[k].data.size(), 400u);
   }
   experiment::RunState again = experiment::start_run(c);
-  sim::observe(again.world);
+  sim::observe(again.world, again.world_rng);
   EXPECT_EQ(run.frames.frames()[0].data, again.world.frame.image.data);
   for (int k = 0; k < 10; ++k) experiment::step(run.state);  // later steps are not kept
   EXPECT_EQ(run.frames.frames().size(), 3u);

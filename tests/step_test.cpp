@@ -143,7 +143,7 @@ TEST(Step, FramesKeepTheFirstCameraImages) {
   EXPECT_EQ(first.size(), 400u);
   // The first frame is the first observation: a fresh start renders it again.
   RunState again = start_run(c);
-  sim::observe(again.world);
+  sim::observe(again.world, again.world_rng);
   EXPECT_EQ(first, again.world.frame.image.data);
 }
 

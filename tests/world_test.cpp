@@ -26,7 +26,8 @@ World facing_north_with_both_decoys() {
 
 TEST(World, ObserveRendersTheDecoyAheadIntoTheImage) {
   World w = facing_north_with_both_decoys();
-  observe(w);
+  core::Rng rng(1, core::Stream::kWorld);
+  observe(w, rng);
   float mass = 0.0f;
   for (float v : w.frame.image.data) mass += v;
   EXPECT_GT(mass, 0.0f);
@@ -38,7 +39,7 @@ TEST(World, TheCamerasBearingsAreTheArenasBearings) {
   World w = facing_north_with_both_decoys();
   core::Rng rng(1, core::Stream::kWorld);
   for (int k = 0; k < 300; ++k) {
-    observe(w);
+    observe(w, rng);
     for (int b = 0; b < static_cast<int>(w.state.bodies.size()); ++b) {
       EXPECT_EQ(seen_bearing_rad(w, b), bearing_rad(w.state, b)) << "step " << k << " body " << b;
     }
@@ -60,10 +61,11 @@ TEST(World, ActTurnsTheRobotByItsMotorLevel) {
 
 TEST(World, ABodyBehindTheRobotIsNotInView) {
   World w = facing_north_with_both_decoys();
-  observe(w);
+  core::Rng rng(1, core::Stream::kWorld);
+  observe(w, rng);
   EXPECT_FALSE(in_view(w, 1));  // the stationary decoy at (1, 0) m is 90 degrees right, outside the lens
   w.state.heading_rad = 0.0;    // face east, toward it
-  observe(w);
+  observe(w, rng);
   EXPECT_TRUE(in_view(w, 1));
   EXPECT_FALSE(decoy_in_view(w));  // and the decoy, due north, is now 90 degrees left
 }

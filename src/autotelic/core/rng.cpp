@@ -1,5 +1,7 @@
 #include "autotelic/core/rng.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 
 namespace autotelic::core {
@@ -42,6 +44,15 @@ std::uint64_t Rng::next_u64() {
 }
 
 double Rng::uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
+
+void Rng::normal_pair(double& a, double& b) {
+  constexpr double kTwoPi = 6.283185307179586476925286766559;
+  const double u1 = 1.0 - uniform();  // in (0, 1]: its log is finite
+  const double u2 = uniform();
+  const double radius = std::sqrt(-2.0 * std::log(u1));
+  a = radius * std::cos(kTwoPi * u2);
+  b = radius * std::sin(kTwoPi * u2);
+}
 
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h) {
   for (unsigned char c : bytes) {

@@ -30,6 +30,16 @@ class Rng {
   /// A uniform double in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
+  /// Two independent standard normal values (Box-Muller on two uniforms, our own transform: the same on every
+  /// standard library), written to `a` and `b`.
+  void normal_pair(double& a, double& b);
+  /// One standard normal value (draws two uniforms, like normal_pair, and keeps the first).
+  double normal() {
+    double a = 0.0, b = 0.0;
+    normal_pair(a, b);
+    return a;
+  }
+
   /// The four state words, for checkpoints.
   const std::array<std::uint64_t, 4>& state() const { return s_; }
   /// Restores a state read back from a checkpoint.

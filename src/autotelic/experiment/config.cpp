@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <concepts>
@@ -20,6 +21,7 @@
 #include "autotelic/core/check.hpp"
 #include "autotelic/experiment/trial_spec.hpp"
 #include "autotelic/learn/signals/registry.hpp"
+#include "autotelic/sim/camera.hpp"
 
 namespace autotelic::experiment {
 namespace {
@@ -57,7 +59,75 @@ struct Keys {
   requires(!Numeric<T>) void key(std::string_view name, T& field, std::string_view doc) {
     v.key(name, field, doc, static_cast<const Range*>(nullptr));
   }
+  /// `name` is another name of the key `canonical` (the paper's `decoy.*` for `body.decoy.*`): it is read and
+  /// listed, never written (to_toml writes the canonical key) nor checked twice.
+  template <class T>
+  void alias(std::string_view name, std::string_view canonical, T& field, const Range* range) {
+    if constexpr (requires { v.alias(name, canonical, field, range); }) v.alias(name, canonical, field, range);
+  }
 };
+
+// A body's key: "body.NAME.FIELD".
+std::string body_key(const sim::BodyParams& b, std::string_view field) {
+  return "body." + b.name + "." + std::string(field);
+}
+
+// Every key of one body (BEYOND.md, Worlds). Ranges as for the rest: generous, finite.
+template <class V>
+void visit_body(sim::BodyParams& b, Keys<V>& v) {
+  const auto k = [&](std::string_view field) { return body_key(b, field); };
+  v.key(k("enabled"), b.enabled, "this body is in the world");
+  v.key(k("shape"), b.shape, "what it looks like: " + sim::shape_names());
+  v.key(k("panel_width_m"), b.panel_width_m, "a panel's width, m", open_low(0, 10));
+  v.key(k("gray"), b.gray, "its gray level in the camera image", open_low(0, 1));
+  v.key(k("behaviour"), b.behaviour, "what it does: " + sim::behaviour_names());
+  v.key(k("x_m"), b.x_m, "its start (or fixed) centre, m east of the arena centre", closed(-1000, 1000));
+  v.key(k("y_m"), b.y_m, "its start (or fixed) centre, m north of the arena centre", closed(-1000, 1000));
+  v.key(k("heading_deg"), b.heading_deg, "its start heading, degrees from east (a panel faces the centre)",
+        closed(-360, 360));
+  v.key(k("carries_legs"), b.carries_legs,
+        "the trial's two legs are this body's journey, put back due north at each (one body at most)");
+  v.key(k("appear_trial"), b.appear_trial, "first trial it is in the world", closed(1, 100000000));
+  v.key(k("vanish_trial"), b.vanish_trial, "first trial it is gone again (0: never)", closed(0, 100000000));
+  v.key(k("path_radius_m"), b.wall_follow.path_radius_m, "wall-follow: distance from the centre it keeps, m",
+        open_low(0, 1000));
+  v.key(k("speed_mps"), b.wall_follow.speed_mps, "wall-follow and random-walk: forward speed, m/s",
+        open_low(0, 100));
+  v.key(k("sensor_range_m"), b.wall_follow.sensor_range_m,
+        "wall-follow and random-walk: range of its range sensors, m", open_low(0, 1000));
+  v.key(k("follow_gain"), b.wall_follow.follow_gain, "wall-follow: turn per m of distance error, rad/s/m",
+        closed(0, 1000));
+  v.key(k("follow_damping"), b.wall_follow.follow_damping, "wall-follow: turn per m/s of distance change",
+        closed(0, 1000));
+  v.key(k("avoid_distance_m"), b.wall_follow.avoid_distance_m,
+        "wall-follow and random-walk: something ahead closer than this: turn away, m", closed(0, 1000));
+  v.key(k("clockwise"), b.clockwise, "wall-follow without the legs: go round clockwise");
+  v.key(k("angular_speed_deg_s"), b.angular_speed_deg_s,
+        "orbit: degrees per second about the centre, counter-clockwise positive", closed(-3600, 3600));
+  v.key(k("turn_sigma_deg"), b.turn_sigma_deg, "random-walk: standard deviation of each step's turn, degrees",
+        closed(0, 180));
+  v.key(k("gray_lo"), b.gray_lo, "flicker: lowest gray level", open_low(0, 1));
+  v.key(k("gray_hi"), b.gray_hi, "flicker: highest gray level", open_low(0, 1));
+}
+
+// Makes `table.field` another name of body `b`'s key `field`.
+template <class V>
+struct AliasOf {
+  Keys<V>& v;
+  std::string_view field;
+  std::string alias;
+  template <class T>
+  void key(std::string_view name, T& value, std::string_view, const Range* range) {
+    if (name.substr(name.rfind('.') + 1) == field) v.alias(alias, name, value, range);
+  }
+};
+
+template <class V>
+void visit_alias(sim::BodyParams& b, std::string_view table, std::string_view field, Keys<V>& v) {
+  AliasOf<V> a{v, field, std::string(table) + "." + std::string(field)};
+  Keys<AliasOf<V>> inner{a};
+  visit_body(b, inner);
+}
 
 // Every key of a Config, once, with its range. The ranges are generous (well past anything the paper or a
 // sensible variation of it uses) but keep every run finite: no learning rate, weight or gain that makes the
@@ -94,28 +164,12 @@ void visit_keys(Config& c, V& visitor) {
   v.key("world.max_leg_steps", c.world.max_leg_steps,
         "a leg that has not reached due south ends after this many steps", closed(1, 1000000));
 
-  v.key("decoy.path_radius_m", decoy.wall_follow.path_radius_m,
-        "distance from the centre the moving decoy keeps, m", open_low(0, 1000));
-  v.key("decoy.speed_mps", decoy.wall_follow.speed_mps, "moving decoy's forward speed, m/s",
-        open_low(0, 100));
-  v.key("decoy.gray", decoy.gray, "moving decoy's gray level in the camera image", open_low(0, 1));
-  v.key("decoy.sensor_range_m", decoy.wall_follow.sensor_range_m, "range of the decoy's wall sensors, m",
-        open_low(0, 1000));
-  v.key("decoy.follow_gain", decoy.wall_follow.follow_gain,
-        "wall following: turn per m of distance error, rad/s/m", closed(0, 1000));
-  v.key("decoy.follow_damping", decoy.wall_follow.follow_damping,
-        "wall following: turn per m/s of distance change", closed(0, 1000));
-  v.key("decoy.avoid_distance_m", decoy.wall_follow.avoid_distance_m,
-        "obstacle ahead closer than this: turn away, m", closed(0, 1000));
-
-  v.key("stationary_decoy.enabled", stationary.enabled, "put the stationary decoy in the arena");
-  v.key("stationary_decoy.x_m", stationary.x_m, "its centre, m east of the arena centre",
-        closed(-1000, 1000));
-  v.key("stationary_decoy.y_m", stationary.y_m, "its centre, m north of the arena centre",
-        closed(-1000, 1000));
-  v.key("stationary_decoy.heading_deg", stationary.heading_deg, "its heading, degrees from east",
-        closed(-360, 360));
-  v.key("stationary_decoy.gray", stationary.gray, "its gray level in the camera image", open_low(0, 1));
+  // The paper's names for the two bodies it has, kept as other names of their body.* keys.
+  for (const char* f : {"path_radius_m", "speed_mps", "gray", "sensor_range_m", "follow_gain", "follow_damping",
+                        "avoid_distance_m"}) {
+    visit_alias(decoy, "decoy", f, v);
+  }
+  for (const char* f : {"enabled", "x_m", "y_m", "heading_deg", "gray"}) visit_alias(stationary, "stationary_decoy", f, v);
 
   v.key("camera.fov_deg", c.camera.fov_deg, "lens angle, degrees, centred on the heading", open(0, 180));
   v.key("camera.rays", c.camera.rays, "blobfinder rays (blob-image columns); a multiple of camera.width",
@@ -129,6 +183,9 @@ void visit_keys(Config& c, V& visitor) {
   v.key("camera.width", c.camera.width, "gray image columns (S and P banks are width x height)",
         closed(1, 1024));
   v.key("camera.height", c.camera.height, "gray image rows", closed(1, 1024));
+  v.key("camera.noise_sigma", c.camera.noise_sigma,
+        "Gaussian noise added to each gray pixel, clipped to [0, 1] (0: none)", closed(0, 1));
+  v.key("camera.dropout", c.camera.dropout, "probability that a gray pixel reads 0 (0: none)", open_high(0, 1));
 
   v.key("tracker.gain", c.tracker.gain, "hand-coded tracker: motor levels per cell of centroid offset",
         open_low(0, 100));
@@ -166,6 +223,8 @@ void visit_keys(Config& c, V& visitor) {
   v.key("record.trials", c.record.trials,
         "trials whose every step goes to recording.bin: first, mid, last, N or A-B, comma separated (\"\": "
         "none)");
+
+  for (sim::BodyParams& b : c.world.bodies) visit_body(b, v);
 }
 
 // Sizes that follow from other keys rather than being keys themselves.
@@ -263,6 +322,20 @@ std::string assign(const toml::node& n, std::string& out) {
   out = n.as_string()->get();
   return "";
 }
+std::string assign(const toml::node& n, sim::Shape& out) {
+  std::string name;
+  if (std::string e = assign(n, name); !e.empty()) return e;
+  if (!sim::parse_shape(name, out)) return "unknown shape \"" + name + "\" (known: " + sim::shape_names() + ")";
+  return "";
+}
+std::string assign(const toml::node& n, sim::Behaviour& out) {
+  std::string name;
+  if (std::string e = assign(n, name); !e.empty()) return e;
+  if (!sim::parse_behaviour(name, out)) {
+    return "unknown behaviour \"" + name + "\" (known: " + sim::behaviour_names() + ")";
+  }
+  return "";
+}
 // A trial list: "first,44,last", 44, or ["first", 44, "last"], kept as its comma separated text.
 std::string assign(const toml::node& n, TrialSpec& out) {
   auto item = [](const toml::node& v, std::string& text) {
@@ -296,15 +369,23 @@ struct Setter {
   const toml::node* node;
   bool found = false;
   std::string error;
+  std::string canonical;  ///< the key found (an alias names the key it stands for)
   template <class T>
   void key(std::string_view name, T& field, std::string_view, const Range* range) {
     if (name != target) return;
     found = true;
+    canonical = std::string(name);
     if constexpr (Numeric<T>) {
       error = assign(*node, field, *range);
     } else {
       error = assign(*node, field);
     }
+  }
+  template <class T>
+  void alias(std::string_view name, std::string_view of, T& field, const Range* range) {
+    if (name != target) return;
+    key(name, field, "", range);
+    canonical = std::string(of);
   }
 };
 
@@ -327,6 +408,8 @@ std::string format_value(const std::string& v) {
   return s + "\"";
 }
 std::string format_value(const TrialSpec& v) { return format_value(v.text); }
+std::string format_value(sim::Shape v) { return format_value(std::string(sim::shape_name(v))); }
+std::string format_value(sim::Behaviour v) { return format_value(std::string(sim::behaviour_name(v))); }
 
 std::string_view type_label(double) { return "number"; }
 std::string_view type_label(float) { return "number"; }
@@ -335,6 +418,8 @@ std::string_view type_label(std::uint64_t) { return "integer"; }
 std::string_view type_label(bool) { return "boolean"; }
 std::string_view type_label(const std::string&) { return "string"; }
 std::string_view type_label(const TrialSpec&) { return "trials"; }
+std::string_view type_label(sim::Shape) { return "string"; }
+std::string_view type_label(sim::Behaviour) { return "string"; }
 
 struct TomlWriter {
   std::ostringstream out;
@@ -342,9 +427,18 @@ struct TomlWriter {
   bool comments = true;
   template <class T>
   void key(std::string_view name, T& field, std::string_view doc, const Range*) {
-    const auto dot = name.find('.');
-    const std::string_view t = name.substr(0, dot);
-    if (t != table) {
+    auto dot = name.find('.');
+    std::string_view t = name.substr(0, dot);
+    if (t == "body") {
+      // Bodies as an array of tables, each opened by its name: body.NAME.FIELD.
+      const auto second = name.find('.', dot + 1);
+      const std::string_view body = name.substr(dot + 1, second - dot - 1);
+      if ("body." + std::string(body) != table) {
+        table = "body." + std::string(body);
+        out << "\n[[body]]\nname = " << format_value(std::string(body)) << "\n";
+      }
+      dot = second;
+    } else if (t != table) {
       out << (table.empty() ? "" : "\n") << "[" << t << "]\n";
       table = std::string(t);
     }
@@ -361,6 +455,10 @@ struct KeyLister {
     KeyInfo k{std::string(name), std::string(type_label(field)), format_value(field), std::string(doc), {}};
     if (range) k.range = *range;
     keys.push_back(std::move(k));
+  }
+  template <class T>
+  void alias(std::string_view name, std::string_view of, T& field, const Range* range) {
+    key(name, field, "the paper's name for " + std::string(of), range);
   }
 };
 
@@ -394,14 +492,76 @@ using Origins = std::map<std::string, std::string>;
 // Applies one value; records its origin or an error.
 void apply(Config& c, const std::string& key, const toml::node& node, const std::string& where,
            Origins& origins, std::vector<std::string>& errors) {
-  Setter s{key, &node, false, {}};
+  Setter s{key, &node, false, {}, {}};
   visit_keys(c, s);
-  if (!s.found) {
+  if (!s.found && key.rfind("body.", 0) == 0) {
+    const std::string name = key.substr(5, key.find('.', 5) - 5);
+    std::string names;
+    for (const sim::BodyParams& b : c.world.bodies) names += (names.empty() ? "" : ", ") + b.name;
+    const bool known = std::any_of(c.world.bodies.begin(), c.world.bodies.end(),
+                                   [&](const sim::BodyParams& b) { return b.name == name; });
+    errors.push_back(where + ": unknown key '" + key + "' (" +
+                     (known ? "`autotelic keys` lists a body's keys" : "no body is named \"" + name +
+                                                                          "\"; the bodies: " + names) +
+                     ")");
+  } else if (!s.found) {
     errors.push_back(where + ": unknown key '" + key + "' (`autotelic keys` lists them all)");
   } else if (!s.error.empty()) {
     errors.push_back(where + ": " + key + ": " + s.error);
   } else {
     origins[key] = where;
+    origins[s.canonical] = where;  // checks name the body.* key an alias stands for
+  }
+}
+
+// A body's name is part of its keys and of trials.csv's column names: letters, digits, '_' and '-'.
+bool good_body_name(std::string_view name) {
+  return !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char ch) {
+           return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+         });
+}
+
+// [[body]] tables: each names a body (one of the defaults, or a new one) and sets its keys.
+void apply_bodies(Config& c, const toml::node& node, const std::string& path, Origins& origins,
+                  std::vector<std::string>& errors) {
+  const std::string at = path + ":" + std::to_string(node.source().begin.line);
+  const toml::array* bodies = node.as_array();
+  if (bodies == nullptr || !bodies->is_array_of_tables()) {
+    errors.push_back(at + ": body: expected [[body]] tables, each with a name");
+    return;
+  }
+  std::vector<std::string> seen;
+  for (const toml::node& entry : *bodies) {
+    const toml::table& t = *entry.as_table();
+    const std::string where = path + ":" + std::to_string(entry.source().begin.line);
+    const toml::node* name_node = t.get("name");
+    if (name_node == nullptr || !name_node->is_string()) {
+      errors.push_back(where + ": body.name: every [[body]] needs a name (a string)");
+      continue;
+    }
+    const std::string name = name_node->as_string()->get();
+    if (!good_body_name(name)) {
+      errors.push_back(where + ": body.name: \"" + name +
+                       "\" is not a body name (letters, digits, '_' and '-', at most 64)");
+      continue;
+    }
+    if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
+      errors.push_back(where + ": body." + name + ": a second [[body]] of the same name");
+      continue;
+    }
+    seen.push_back(name);
+    const bool exists = std::any_of(c.world.bodies.begin(), c.world.bodies.end(),
+                                    [&](const sim::BodyParams& b) { return b.name == name; });
+    if (!exists) {
+      sim::BodyParams b;
+      b.name = name;
+      c.world.bodies.push_back(b);
+    }
+    for (const auto& [leaf, value] : t) {
+      if (leaf.str() == "name") continue;
+      apply(c, "body." + name + "." + std::string(leaf.str()), value,
+            path + ":" + std::to_string(value.source().begin.line), origins, errors);
+    }
   }
 }
 
@@ -410,6 +570,10 @@ void apply_table(Config& c, const toml::table& root, const std::string& path, Or
   for (const auto& [k, node] : root) {
     const std::string table(k.str());
     const std::string at = path + ":" + std::to_string(node.source().begin.line);
+    if (table == "body") {
+      apply_bodies(c, node, path, origins, errors);
+      continue;
+    }
     if (!node.is_table()) {
       errors.push_back(at + ": unknown key '" + table + "' (keys live in tables such as [run] or [world])");
       continue;
@@ -453,6 +617,63 @@ void apply_overrides(Config& c, const std::vector<std::string>& overrides, Origi
 }
 
 // The declared ranges, then what no single key's range can say: how keys fit together, names from a list.
+// The bodies one by one, then together (BEYOND.md, Worlds): each fits in the arena where it starts, its
+// trials and gray levels make sense, at most one carries the legs, and there are few enough for the camera.
+void check_bodies(const Config& c, Problems& p) {
+  const sim::ArenaParams& w = c.world;
+  const double robot_r = 0.5 * std::hypot(w.robot.length_m, w.robot.width_m);
+  int legs = 0, enabled = 0;
+  std::vector<std::string> names;
+  for (const sim::BodyParams& b : w.bodies) {
+    const auto key = [&](std::string_view f) { return body_key(b, f); };
+    if (!good_body_name(b.name)) p.emplace_back("body." + b.name, "\"" + b.name + "\" is not a body name");
+    if (std::find(names.begin(), names.end(), b.name) != names.end()) {
+      p.emplace_back("body." + b.name, "two bodies are named \"" + b.name + "\"");
+    }
+    names.push_back(b.name);
+    if (!b.enabled) continue;
+    ++enabled;
+    const sim::Body box = sim::body_box(w, b, {b.x_m, b.y_m}, 0.0);
+    const double r = 0.5 * std::hypot(box.length_m, box.width_m);
+    if (b.behaviour == sim::Behaviour::kWallFollow) {
+      const double path = b.wall_follow.path_radius_m;
+      if (!(path + r < w.wall_radius_m && path > robot_r + r)) {
+        p.emplace_back(key("path_radius_m"), "body " + b.name +
+                                                 " must fit between the developing robot and the wall: path radius in (" +
+                                                 format_value(robot_r + r) + ", " + format_value(w.wall_radius_m - r) +
+                                                 ") m (got " + format_value(path) + ")");
+      }
+    }
+    if (!b.carries_legs) {
+      const double d = std::hypot(b.x_m, b.y_m);
+      if (!(d + r < w.wall_radius_m && d > robot_r + r)) {
+        p.emplace_back(key("x_m"), "body " + b.name + " at (" + format_value(b.x_m) + ", " + format_value(b.y_m) +
+                                       ") m must lie inside the wall and clear of the developing robot");
+      }
+    }
+    if (b.carries_legs) {
+      ++legs;
+      if (b.behaviour != sim::Behaviour::kWallFollow) {
+        p.emplace_back(key("carries_legs"), "the legs are a wall follower's journey: body " + b.name + " is " +
+                                                std::string(sim::behaviour_name(b.behaviour)));
+      }
+      if (legs == 2) p.emplace_back(key("carries_legs"), "two bodies carry the legs; at most one may");
+    }
+    if (b.vanish_trial != 0 && b.appear_trial >= b.vanish_trial) {
+      p.emplace_back(key("appear_trial"), "body " + b.name + " appears at trial " + std::to_string(b.appear_trial) +
+                                              ", not before it vanishes at trial " + std::to_string(b.vanish_trial));
+    }
+    if (b.gray_lo > b.gray_hi) {
+      p.emplace_back(key("gray_lo"), "body " + b.name + ": gray_lo " + format_value(b.gray_lo) +
+                                         " is above gray_hi " + format_value(b.gray_hi));
+    }
+  }
+  if (enabled > sim::kMaxBodies) {
+    p.emplace_back("body", std::to_string(enabled) + " bodies; the camera takes at most " +
+                               std::to_string(sim::kMaxBodies));
+  }
+}
+
 Problems check(const Config& c) {
   Problems p;
   Config copy = c;  // visit_keys hands out mutable fields; the checker only reads them
@@ -462,25 +683,11 @@ Problems check(const Config& c) {
     if (!ok) p.emplace_back(key, msg);
   };
   const auto& w = c.world;
-  const sim::BodyParams& decoy = named_body(c, "decoy");
-  const sim::BodyParams& stationary = named_body(c, "stationary_decoy");
   need(c.run.init_network.empty() || c.run.controller == "learner", "run.init_network",
        "only the learner has a network (run.controller is \"" + c.run.controller + "\")");
   need(c.run.controller == "learner" || c.run.controller == "handcoded", "run.controller",
        "must be \"learner\" or \"handcoded\" (got \"" + c.run.controller + "\")");
-  const double half_diag = 0.5 * std::hypot(w.robot.length_m, w.robot.width_m);
-  need(decoy.wall_follow.path_radius_m + half_diag < w.wall_radius_m &&
-           decoy.wall_follow.path_radius_m > 2 * half_diag,
-       "decoy.path_radius_m",
-       "the moving decoy must fit between the developing robot and the wall: path radius in (" +
-           format_value(2 * half_diag) + ", " + format_value(w.wall_radius_m - half_diag) + ") m (got " +
-           format_value(decoy.wall_follow.path_radius_m) + ")");
-  if (stationary.enabled) {
-    const double r = std::hypot(stationary.x_m, stationary.y_m);
-    need(r + half_diag < w.wall_radius_m && r > 2 * half_diag, "stationary_decoy.x_m",
-         "the stationary decoy at (" + format_value(stationary.x_m) + ", " + format_value(stationary.y_m) +
-             ") m must lie inside the wall and clear of the developing robot");
-  }
+  check_bodies(c, p);
   const auto& cam = c.camera;
   // The ranges keep width and height >= 1; a Config built in code may not, and % must not divide by 0.
   need(cam.width >= 1 && cam.rays % cam.width == 0, "camera.rays",

@@ -55,9 +55,10 @@ Boundary step(RunState& s) {
   if (!s.in_trial) {
     s.in_trial = true;
     s.step_in_trial = 0;
+    sim::start_trial(world.arena, world.state, static_cast<int>(s.trials.size()) + 1);  // who is there
     start_leg(s, sim::Leg::kLeftward);
   }
-  sim::observe(world);  // step 1
+  sim::observe(world, s.world_rng);  // step 1
   agent::StepInfo info;
   const int level = s.controller->decide(world.frame.image, info);  // steps 2 to 8
   ++s.steps_done;

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/sim/camera.hpp"
 
 namespace autotelic::sim {
 namespace {
@@ -39,12 +40,155 @@ void wall_follow(const ArenaParams& params, const WallFollowParams& wf, Body& b,
   b.heading_rad = core::wrap_angle(b.heading_rad + dt * turn);
 }
 
+constexpr double kPanelThickness_m = 0.02;  // a panel is a flat board: thin, but a ray still meets it
+constexpr double kClearance_m = 0.02;        // a random walker keeps at least this much air around it
+
+struct Named {
+  const char* name;
+  int value;
+};
+constexpr Named kShapes[] = {{"pioneer", static_cast<int>(Shape::kPioneer)}, {"panel", static_cast<int>(Shape::kPanel)}};
+constexpr Named kBehaviours[] = {{"wall-follow", static_cast<int>(Behaviour::kWallFollow)},
+                                 {"stationary", static_cast<int>(Behaviour::kStationary)},
+                                 {"orbit", static_cast<int>(Behaviour::kOrbit)},
+                                 {"random-walk", static_cast<int>(Behaviour::kRandomWalk)},
+                                 {"flicker", static_cast<int>(Behaviour::kFlicker)}};
+
+template <std::size_t N>
+const char* name_of(const Named (&table)[N], int value) {
+  for (const Named& n : table) {
+    if (n.value == value) return n.name;
+  }
+  return "?";
+}
+
+template <std::size_t N>
+bool value_of(const Named (&table)[N], std::string_view name, int& out) {
+  for (const Named& n : table) {
+    if (name == n.name) {
+      out = n.value;
+      return true;
+    }
+  }
+  return false;
+}
+
+template <std::size_t N>
+std::string names_of(const Named (&table)[N]) {
+  std::string s;
+  for (const Named& n : table) s += (s.empty() ? "" : ", ") + std::string(n.name);
+  return s;
+}
+
+// Where a body starts: its configured pose; a panel faces the centre, an orbiter faces along its circle.
 Body start_pose(const ArenaParams& params, const BodyParams& bp) {
-  return Body{{bp.x_m, bp.y_m}, core::deg_to_rad(bp.heading_deg), params.robot.length_m, params.robot.width_m,
-              bp.gray};
+  double heading = core::deg_to_rad(bp.heading_deg);
+  const double polar = std::atan2(bp.y_m, bp.x_m);
+  if (bp.behaviour == Behaviour::kOrbit) heading = polar + (bp.angular_speed_deg_s >= 0.0 ? 0.5 : -0.5) * kPi;
+  if (bp.shape == Shape::kPanel && bp.behaviour != Behaviour::kOrbit) heading = polar + 0.5 * kPi;
+  return body_box(params, bp, {bp.x_m, bp.y_m}, heading);
+}
+
+double half_diagonal(const Body& b) { return 0.5 * std::hypot(b.length_m, b.width_m); }
+
+// The developing robot as a box at the centre, for the sensors of bodies that see other bodies.
+Body robot_box(const ArenaParams& params, double heading_rad) {
+  return Body{{0.0, 0.0}, heading_rad, params.robot.length_m, params.robot.width_m, 1.0f, true};
+}
+
+void orbit(const ArenaParams& params, const BodyParams& bp, Body& b, BodyMotion& m) {
+  const double radius = std::hypot(bp.x_m, bp.y_m);
+  const double w = core::deg_to_rad(bp.angular_speed_deg_s);
+  m.orbit_rad = core::wrap_angle(m.orbit_rad + params.dt_s * w);
+  b.pos = radius * core::unit(m.orbit_rad);
+  b.heading_rad = core::wrap_angle(m.orbit_rad + (w >= 0.0 ? 0.5 : -0.5) * kPi);
+}
+
+// True when `b` at `pos` would stay inside the wall and clear of every other present body and the robot,
+// by their bounding circles.
+bool clear_at(const ArenaParams& params, const ArenaState& s, int index, core::Vec2 pos) {
+  const Body& b = s.bodies[index];
+  const double r = half_diagonal(b);
+  if (norm(pos) + r + kClearance_m >= params.wall_radius_m) return false;
+  if (norm(pos) < r + half_diagonal(robot_box(params, s.heading_rad)) + kClearance_m) return false;
+  for (std::size_t j = 0; j < s.bodies.size(); ++j) {
+    const Body& o = s.bodies[j];
+    if (static_cast<int>(j) == index || !o.present) continue;
+    if (norm(pos - o.pos) < r + half_diagonal(o) + kClearance_m) return false;
+  }
+  return true;
+}
+
+void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s, int index, core::Rng& rng) {
+  Body& b = s.bodies[index];
+  const double max_turn = core::deg_to_rad(params.max_turn_deg_s) * params.dt_s;
+  const auto ranges = read_ranges_all(params, s, index);
+  const double ahead = std::min({ranges[1], ranges[2], ranges[3]});
+  if (ahead < bp.wall_follow.avoid_distance_m) {
+    // Something close ahead: turn toward the roomier side at full rate (the decoy's obstacle avoidance).
+    b.heading_rad = core::wrap_angle(b.heading_rad + (ranges[1] >= ranges[3] ? max_turn : -max_turn));
+  } else {
+    b.heading_rad = core::wrap_angle(b.heading_rad + core::deg_to_rad(bp.turn_sigma_deg) * rng.normal());
+  }
+  const core::Vec2 next = b.pos + (params.dt_s * bp.wall_follow.speed_mps) * core::unit(b.heading_rad);
+  if (clear_at(params, s, index, next)) b.pos = next;  // else it only turns this step
 }
 
 }  // namespace
+
+const char* shape_name(Shape shape) { return name_of(kShapes, static_cast<int>(shape)); }
+const char* behaviour_name(Behaviour behaviour) { return name_of(kBehaviours, static_cast<int>(behaviour)); }
+bool parse_shape(std::string_view name, Shape& out) {
+  int v = 0;
+  if (!value_of(kShapes, name, v)) return false;
+  out = static_cast<Shape>(v);
+  return true;
+}
+bool parse_behaviour(std::string_view name, Behaviour& out) {
+  int v = 0;
+  if (!value_of(kBehaviours, name, v)) return false;
+  out = static_cast<Behaviour>(v);
+  return true;
+}
+std::string shape_names() { return names_of(kShapes); }
+std::string behaviour_names() { return names_of(kBehaviours); }
+
+Body body_box(const ArenaParams& params, const BodyParams& bp, core::Vec2 pos, double heading_rad) {
+  const bool panel = bp.shape == Shape::kPanel;
+  return Body{pos, heading_rad, panel ? bp.panel_width_m : params.robot.length_m,
+              panel ? kPanelThickness_m : params.robot.width_m, bp.gray, true};
+}
+
+bool present_in(const BodyParams& bp, int trial) {
+  return trial >= bp.appear_trial && (bp.vanish_trial == 0 || trial < bp.vanish_trial);
+}
+
+void start_trial(const ArenaParams& params, ArenaState& s, int trial) {
+  for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+    s.bodies[i].present = present_in(params.bodies[s.body_params[i]], trial);
+  }
+}
+
+std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& params, const ArenaState& s,
+                                                           int index) {
+  const Body& b = s.bodies[index];
+  const double cap = params.bodies[s.body_params[index]].wall_follow.sensor_range_m;
+  const Body robot = robot_box(params, s.heading_rad);
+  std::array<double, kRangeSensorDeg.size()> out{};
+  for (std::size_t k = 0; k < kRangeSensorDeg.size(); ++k) {
+    const double dir = b.heading_rad + core::deg_to_rad(kRangeSensorDeg[k]);
+    double r = std::min(cap, wall_range(params.wall_radius_m, b.pos, dir));
+    r = std::min(r, ray_box_range(b.pos, dir, robot));
+    for (std::size_t j = 0; j < s.bodies.size(); ++j) {
+      const Body& o = s.bodies[j];
+      if (static_cast<int>(j) == index || !o.present) continue;
+      if (norm(o.pos - b.pos) - half_diagonal(o) > r) continue;  // too far to matter
+      r = std::min(r, ray_box_range(b.pos, dir, o));
+    }
+    out[k] = r;
+  }
+  return out;
+}
 
 BodyParams paper_decoy() {
   BodyParams b;
@@ -97,8 +241,10 @@ ArenaState make_arena(const ArenaParams& params, double heading_rad) {
     s.body_params.push_back(i);
     BodyMotion m;
     if (bp.behaviour == Behaviour::kWallFollow) {
+      m.wall_side = bp.clockwise ? 1.0 : -1.0;
       m.wall_range_m = read_ranges(params, bp.wall_follow, s.bodies.back())[m.wall_side < 0 ? 4 : 0];
     }
+    m.orbit_rad = std::atan2(bp.y_m, bp.x_m);
     s.motion.push_back(m);
   }
   start_leg(params, s, Leg::kLeftward);
@@ -106,8 +252,7 @@ ArenaState make_arena(const ArenaParams& params, double heading_rad) {
 }
 
 Body leg_start_pose(const ArenaParams& params, const BodyParams& bp, Leg leg) {
-  return Body{{0.0, bp.wall_follow.path_radius_m}, leg == Leg::kLeftward ? kPi : 0.0, params.robot.length_m,
-              params.robot.width_m, bp.gray};
+  return body_box(params, bp, {0.0, bp.wall_follow.path_radius_m}, leg == Leg::kLeftward ? kPi : 0.0);
 }
 
 void start_leg(const ArenaParams& params, ArenaState& s, Leg leg) {
@@ -118,7 +263,9 @@ void start_leg(const ArenaParams& params, ArenaState& s, Leg leg) {
   if (s.leg_body < 0) return;
   const BodyParams& bp = params.bodies[s.body_params[s.leg_body]];
   Body& b = s.bodies[s.leg_body];
+  const bool present = b.present;
   b = leg_start_pose(params, bp, leg);
+  b.present = present;
   s.leg_polar_rad = std::atan2(b.pos.y, b.pos.x);
   BodyMotion& m = s.motion[s.leg_body];
   m.wall_side = wall_side(leg);
@@ -127,17 +274,28 @@ void start_leg(const ArenaParams& params, ArenaState& s, Leg leg) {
 }
 
 void step(const ArenaParams& params, ArenaState& s, double turn_rate_rad_s, core::Rng& world) {
-  (void)world;  // no behaviour of the paper's world is random
   const double max_turn = core::deg_to_rad(params.max_turn_deg_s);
   s.heading_rad =
       core::wrap_angle(s.heading_rad + params.dt_s * std::clamp(turn_rate_rad_s, -max_turn, max_turn));
+  // Each present body in turn, in the order of ArenaParams::bodies; random behaviours draw from `world` in
+  // that order (a body away for the trial draws nothing).
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+    if (!s.bodies[i].present) continue;
     const BodyParams& bp = params.bodies[s.body_params[i]];
     switch (bp.behaviour) {
       case Behaviour::kWallFollow:
         wall_follow(params, bp.wall_follow, s.bodies[i], s.motion[i]);
         break;
       case Behaviour::kStationary:
+        break;
+      case Behaviour::kOrbit:
+        orbit(params, bp, s.bodies[i], s.motion[i]);
+        break;
+      case Behaviour::kRandomWalk:
+        random_walk(params, bp, s, static_cast<int>(i), world);
+        break;
+      case Behaviour::kFlicker:
+        s.bodies[i].gray = static_cast<float>(bp.gray_lo + (bp.gray_hi - bp.gray_lo) * world.uniform());
         break;
     }
   }

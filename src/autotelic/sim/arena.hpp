@@ -8,6 +8,7 @@
 #include <array>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "autotelic/core/rng.hpp"
@@ -22,6 +23,7 @@ struct Body {
   double length_m = 0.0;     ///< along the heading
   double width_m = 0.0;      ///< across the heading
   float gray = 1.0f;         ///< gray level it paints in the camera image, (0, 1]
+  bool present = true;       ///< false outside its trials (appear_trial, vanish_trial): not seen, not in the way
 };
 
 /// The size of every robot's box: a Pioneer 2DX.
@@ -30,11 +32,30 @@ struct RobotShape {
   double width_m = 0.33;   ///< across it
 };
 
+/// What a body looks like.
+enum class Shape {
+  kPioneer,  ///< the robots' box (RobotShape)
+  kPanel,    ///< a flat upright rectangle, panel_width_m wide, its face toward the centre
+};
+
 /// What a body does by itself.
 enum class Behaviour {
   kWallFollow,  ///< keeps the wall at a set distance on one side, with range sensors (the paper's decoy)
   kStationary,  ///< never moves
+  kOrbit,       ///< circles the centre at a constant angular speed, at the radius it starts at
+  kRandomWalk,  ///< forward at a speed, its heading jittered each step, turning away from walls and bodies
+  kFlicker,     ///< stationary, its gray level drawn uniformly in [gray_lo, gray_hi] every step (a noisy TV)
 };
+
+/// The names configs use: "pioneer", "panel"; "wall-follow", "stationary", "orbit", "random-walk", "flicker".
+const char* shape_name(Shape shape);
+const char* behaviour_name(Behaviour behaviour);
+/// The shape or behaviour `name` names; false for an unknown name.
+bool parse_shape(std::string_view name, Shape& out);
+bool parse_behaviour(std::string_view name, Behaviour& out);
+/// Every shape or behaviour name, comma separated (for error messages).
+std::string shape_names();
+std::string behaviour_names();
 
 /// The wall-following behaviour. Defaults from SPEC.md; the control gains are ours.
 struct WallFollowParams {
@@ -46,17 +67,26 @@ struct WallFollowParams {
   double avoid_distance_m = 0.45;  ///< a front reading below this turns it away from the wall at full rate
 };
 
-/// One body of the world: its name, behaviour, look and where it starts.
+/// One body of the world: its name, look, behaviour and where and when it is (BEYOND.md, Worlds).
 struct BodyParams {
   std::string name;
   bool enabled = true;  ///< false: not in the world at all
+  Shape shape = Shape::kPioneer;
+  double panel_width_m = 0.5;  ///< a panel's width, m
   Behaviour behaviour = Behaviour::kStationary;
   float gray = 1.0f;          ///< its gray level in the camera image, (0, 1]
   double x_m = 0.0;           ///< start (stationary: fixed) centre, m east of the arena centre
   double y_m = 0.0;           ///< ... m north
-  double heading_deg = 0.0;   ///< start heading, degrees from east
+  double heading_deg = 0.0;   ///< start heading, degrees from east (a panel faces the centre instead)
   bool carries_legs = false;  ///< the trial's two legs are this body's journey (put back due north at each)
-  WallFollowParams wall_follow;
+  int appear_trial = 1;       ///< first trial it is in the world
+  int vanish_trial = 0;       ///< first trial it is gone again (0: never)
+  WallFollowParams wall_follow;   ///< wall-follow (and the speed, sensor range and avoid distance of random-walk)
+  bool clockwise = false;         ///< wall-follow without the legs: which way round it goes
+  double angular_speed_deg_s = 6.0;  ///< orbit: degrees per second about the centre, counter-clockwise positive
+  double turn_sigma_deg = 10.0;      ///< random-walk: standard deviation of each step's heading change, degrees
+  float gray_lo = 0.1f;              ///< flicker: its gray level is uniform in [gray_lo, gray_hi] each step
+  float gray_hi = 1.0f;
 };
 
 /// The paper's moving decoy: wall-following, white, carrying the legs.
@@ -83,8 +113,9 @@ inline constexpr std::array<double, 5> kRangeSensorDeg = {90.0, 45.0, 0.0, -45.0
 
 /// What a moving body carries from one step to the next beside its pose.
 struct BodyMotion {
-  double wall_side = -1.0;     ///< wall-following: -1 wall on its right (counter-clockwise), +1 on its left
-  double wall_range_m = 0.0;   ///< its wall-side range reading at the last step (for the damping term)
+  double wall_side = -1.0;    ///< wall-following: -1 wall on its right (counter-clockwise), +1 on its left
+  double wall_range_m = 0.0;  ///< its wall-side range reading at the last step (for the damping term)
+  double orbit_rad = 0.0;     ///< orbit: its polar angle about the centre
 };
 
 /// The world's mutable state.
@@ -112,13 +143,23 @@ Body leg_start_pose(const ArenaParams& params, const BodyParams& body, Leg leg);
 /// Puts the leg body back due north for `leg` [paper]; the developing robot and other bodies stay.
 void start_leg(const ArenaParams& params, ArenaState& state, Leg leg);
 
+/// Trial `trial` (from 1) starts: each body is present when appear_trial <= trial and (vanish_trial is 0 or
+/// trial < vanish_trial).
+void start_trial(const ArenaParams& params, ArenaState& state, int trial);
+
+/// True when body `params` is in the world during trial `trial`.
+bool present_in(const BodyParams& params, int trial);
+
+/// The box the camera sees of a body of `params` at `pos` heading `heading_rad` (a panel's size, or a robot's).
+Body body_box(const ArenaParams& params, const BodyParams& body, core::Vec2 pos, double heading_rad);
+
 /// One step of dt_s: the developing robot turns at `turn_rate_rad_s` (clipped to max_turn_deg_s), each body
 /// follows its behaviour (drawing from `world`, the run's world stream, where a behaviour is random). Sets
 /// leg_done when the leg is over.
 void step(const ArenaParams& params, ArenaState& state, double turn_rate_rad_s, core::Rng& world);
 
 /// A wall follower's range readings against the wall, one per kRangeSensorDeg entry, capped at its
-/// sensor_range_m.
+/// sensor_range_m (the wall only: the paper's decoy senses nothing else).
 std::array<double, kRangeSensorDeg.size()> read_ranges(const ArenaParams& params, const WallFollowParams& wf,
                                                        const Body& body);
 
@@ -133,5 +174,10 @@ int find_body(const ArenaParams& params, const ArenaState& state, const std::str
 
 /// The distance along a ray from `origin` (inside the wall) in direction `dir_rad` to the wall.
 double wall_range(double wall_radius_m, core::Vec2 origin, double dir_rad);
+
+/// A random walker's range readings (one per kRangeSensorDeg entry, capped at sensor_range_m): the nearest of
+/// the wall, every other present body and the developing robot at the centre.
+std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& params, const ArenaState& state,
+                                                           int index);
 
 }  // namespace autotelic::sim

@@ -108,6 +108,7 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
     int first = 0, last = -1;
     f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], first, last);
+    if (!bodies[b].present) continue;  // away this trial: no ray meets it
     if (first <= last) {
       lo_col = std::min(lo_col, first);
       hi_col = std::max(hi_col, last);
@@ -186,6 +187,24 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
     for (int row = top / block_h; row <= bottom / block_h; ++row) {
       const int count = std::min(bottom, row * block_h + block_h - 1) - std::max(top, row * block_h) + 1;
       f.image.at(cell_col, row) += f.column_gray[c] * static_cast<float>(count) * inv_area;
+    }
+  }
+}
+
+void add_noise(const CameraParams& p, core::Rng& rng, core::Image& image) {
+  std::vector<float>& v = image.data;
+  if (p.noise_sigma > 0.0) {
+    // One Box-Muller pair serves two pixels.
+    for (std::size_t i = 0; i < v.size(); i += 2) {
+      double a = 0.0, b = 0.0;
+      rng.normal_pair(a, b);
+      v[i] = static_cast<float>(std::clamp(v[i] + p.noise_sigma * a, 0.0, 1.0));
+      if (i + 1 < v.size()) v[i + 1] = static_cast<float>(std::clamp(v[i + 1] + p.noise_sigma * b, 0.0, 1.0));
+    }
+  }
+  if (p.dropout > 0.0) {
+    for (float& x : v) {
+      if (rng.uniform() < p.dropout) x = 0.0f;
     }
   }
 }

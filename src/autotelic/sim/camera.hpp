@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "autotelic/core/image.hpp"
+#include "autotelic/core/rng.hpp"
 #include "autotelic/core/vec2.hpp"
 #include "autotelic/sim/arena.hpp"
 
@@ -22,7 +23,13 @@ struct CameraParams {
   double deg_per_row = 1.0;     ///< vertical angle of one blob-image row
   int width = 40;               ///< gray image columns; rays must be a multiple of it
   int height = 10;              ///< gray image rows; blob_rows must be a multiple of it
+  double noise_sigma = 0.0;     ///< Gaussian noise added to each gray pixel, then clipped to [0, 1] (0: none)
+  double dropout = 0.0;         ///< probability that a gray pixel reads 0 (0: none)
 };
+
+/// Camera noise on the gray image (BEYOND.md): each pixel gets noise_sigma * N(0, 1) and is clipped to [0, 1],
+/// then reads 0 with probability dropout; draws from `rng` (the world stream) only what is switched on.
+void add_noise(const CameraParams& params, core::Rng& rng, core::Image& image);
 
 /// One blob: a run of columns of one robot, with its rectangle in the blob image.
 struct Blob {

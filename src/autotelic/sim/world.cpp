@@ -13,7 +13,10 @@ World make_world(const ArenaParams& arena, const CameraParams& camera, double he
   return w;
 }
 
-void observe(World& w) { render(w.camera, {0.0, 0.0}, w.state.heading_rad, w.state.bodies, w.frame); }
+void observe(World& w, core::Rng& rng) {
+  render(w.camera, {0.0, 0.0}, w.state.heading_rad, w.state.bodies, w.frame);
+  if (w.camera.noise_sigma > 0.0 || w.camera.dropout > 0.0) add_noise(w.camera, rng, w.frame.image);
+}
 
 void act(World& w, int motor_level, core::Rng& rng) {
   step(w.arena, w.state, motor_turn_rate_rad_s(motor_level, w.arena.max_turn_deg_s), rng);

@@ -17,8 +17,9 @@ struct World {
 /// A world with the developing robot at `heading_rad`, its buffers sized.
 World make_world(const ArenaParams& arena, const CameraParams& camera, double heading_rad);
 
-/// Step 1: observe the current sensory state S_t (renders world.frame). Never allocates.
-void observe(World& world);
+/// Step 1: observe the current sensory state S_t (renders world.frame, then adds the camera's noise from
+/// `rng`, the run's world stream, when the camera has any). Never allocates.
+void observe(World& world, core::Rng& rng);
 
 /// Step 9: perform the motor level (0..8) for one time step; `rng` is the run's world stream.
 void act(World& world, int motor_level, core::Rng& rng);
