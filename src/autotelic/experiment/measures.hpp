@@ -2,12 +2,22 @@
 // The per-trial measures of SPEC.md (Measures): score, bearing_score, visible, tss, and the mix of r and tau.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include "autotelic/experiment/observer.hpp"
+#include "autotelic/sim/camera.hpp"
 
 namespace autotelic::experiment {
+
+/// Where the robot looked at one body over a trial (BEYOND.md, Measures per body), fractions of the trial's
+/// steps.
+struct BodyMeasures {
+  double in_view = 0.0;    ///< any part of it in view
+  double centred = 0.0;    ///< |bearing of its centre| < 15 degrees (the central quarter of the view)
+  double attention = 0.0;  ///< the in-view body nearest the view's centre, and |bearing| < 30 degrees
+};
 
 /// One row of trials.csv.
 struct TrialRecord {
@@ -21,6 +31,8 @@ struct TrialRecord {
   int reward_neg = 0;                                     ///< steps with r = -1
   int reward_zero = 0;                                    ///< steps with r = 0 (no learning)
   double tau_mean = 0.0;                                  ///< mean temperature used at step 7
+  int bodies = 0;                                         ///< the world's bodies, in camera order
+  std::array<BodyMeasures, sim::kMaxBodies> body{};       ///< body[0 .. bodies)
 };
 
 /// The paper's measures as an observer: sums over the steps of one trial (no allocation), written into the
@@ -81,6 +93,47 @@ class TrialMeasures final : public Observer {
   int steps_ = 0, visible_ = 0, tss_steps_ = 0;
   int reward_pos_ = 0, reward_neg_ = 0, reward_zero_ = 0;
   double score_sum_ = 0.0, bearing_sum_ = 0.0, tss_sum_ = 0.0, tau_sum_ = 0.0;
+};
+
+/// The measures per body as an observer: counts over the steps of one trial (no allocation), written into
+/// the trial's row at its end. A body away for the trial (appear_trial, vanish_trial) counts nowhere.
+class BodyAttention final : public Observer {
+ public:
+  static constexpr double kCentredRad = 15.0 * 3.14159265358979323846 / 180.0;
+  static constexpr double kAttendedRad = 30.0 * 3.14159265358979323846 / 180.0;
+
+  void on_step(const RunState&, const StepView& v) override {
+    const sim::World& w = *v.world;
+    const int n = static_cast<int>(w.state.bodies.size());
+    bodies_ = n;
+    ++steps_;
+    int nearest = -1;
+    double nearest_abs = 0.0;
+    for (int b = 0; b < n; ++b) {
+      if (!w.state.bodies[b].present) continue;
+      const double bearing = std::abs(w.frame.bearing_rad[b]);
+      if (bearing < kCentredRad) ++centred_[b];
+      if (!w.frame.in_view[b]) continue;
+      ++in_view_[b];
+      if (nearest < 0 || bearing < nearest_abs) {
+        nearest = b;
+        nearest_abs = bearing;
+      }
+    }
+    if (nearest >= 0 && nearest_abs < kAttendedRad) ++attention_[nearest];
+  }
+  void on_trial_end(const RunState&, TrialRecord& row) override {
+    row.bodies = bodies_;
+    for (int b = 0; b < bodies_; ++b) {
+      const double n = steps_ > 0 ? static_cast<double>(steps_) : 1.0;
+      row.body[b] = {in_view_[b] / n, centred_[b] / n, attention_[b] / n};
+    }
+    *this = BodyAttention();
+  }
+
+ private:
+  int bodies_ = 0, steps_ = 0;
+  std::array<int, sim::kMaxBodies> in_view_{}, centred_{}, attention_{};
 };
 
 }  // namespace autotelic::experiment

@@ -1,5 +1,6 @@
 #include "autotelic/experiment/step.hpp"
 
+#include <algorithm>
 #include <numbers>
 
 #include "autotelic/agent/learner.hpp"
@@ -25,8 +26,12 @@ RunState start_run(const Config& config) {
   s.world = sim::make_world(config.world, config.camera, initial_heading_rad(config, s.world_rng));
   s.controller = make_controller(config);
   s.measures = std::make_unique<TrialMeasures>(core::deg_to_rad(0.5 * config.camera.fov_deg));
-  s.trials.reserve(config.run.trials);
+  s.attention = std::make_unique<BodyAttention>();
+  // Rows for the whole run at once when it is of a usual length (a longer one grows at trial ends, never in
+  // a step).
+  s.trials.reserve(std::min(config.run.trials, 100000));
   s.observers.push_back(s.measures.get());
+  s.observers.push_back(s.attention.get());
   return s;
 }
 

@@ -32,6 +32,7 @@ struct RunState {
   core::Rng world_rng{0};                         ///< the run's world stream (sim::step's behaviours)
   std::unique_ptr<agent::Controller> controller;  ///< who turns the robot
   std::unique_ptr<TrialMeasures> measures;        ///< the paper's per-trial measures, the first observer
+  std::unique_ptr<BodyAttention> attention;       ///< the measures per body, the second
   std::vector<TrialRecord> trials;                ///< the trials done so far, in order
   long long steps_done = 0;                       ///< steps of the run so far
   bool in_trial = false;                          ///< a trial has started and not ended

@@ -20,6 +20,10 @@ void put_record(core::ByteWriter& out, const TrialRecord& r) {
   out.put<std::int32_t>(r.steps);
   for (double v : {r.score, r.bearing_score, r.visible, r.tss, r.tau_mean}) out.put(v);
   for (int v : {r.reward_pos, r.reward_neg, r.reward_zero}) out.put<std::int32_t>(v);
+  out.put<std::int32_t>(r.bodies);
+  for (int b = 0; b < r.bodies; ++b) {
+    for (double v : {r.body[b].in_view, r.body[b].centred, r.body[b].attention}) out.put(v);
+  }
 }
 
 bool get_record(core::ByteReader& in, TrialRecord& r) {
@@ -27,6 +31,13 @@ bool get_record(core::ByteReader& in, TrialRecord& r) {
   bool ok = in.get(trial) && in.get(steps);
   for (double* v : {&r.score, &r.bearing_score, &r.visible, &r.tss, &r.tau_mean}) ok = ok && in.get(*v);
   ok = ok && in.get(pos) && in.get(neg) && in.get(zero);
+  std::int32_t bodies = 0;
+  ok = ok && in.get(bodies) && bodies >= 0 && bodies <= sim::kMaxBodies;
+  if (!ok) return false;
+  r.bodies = bodies;
+  for (int b = 0; b < r.bodies; ++b) {
+    for (double* v : {&r.body[b].in_view, &r.body[b].centred, &r.body[b].attention}) ok = ok && in.get(*v);
+  }
   r.trial = trial;
   r.steps = steps;
   r.reward_pos = pos;

@@ -111,6 +111,13 @@ int record_key_line(std::string_view toml) {
   return key == std::string_view::npos ? 0 : line_of(toml, key + 1);
 }
 
+// The paper's columns of one row (kTrialsCsvHeader), without a line end.
+std::string paper_columns(const TrialRecord& r) {
+  return std::to_string(r.trial) + "," + std::to_string(r.steps) + "," + fixed(r.score) + "," +
+         fixed(r.bearing_score) + "," + fixed(r.visible) + "," + fixed(r.tss) + "," + std::to_string(r.reward_pos) +
+         "," + std::to_string(r.reward_neg) + "," + std::to_string(r.reward_zero) + "," + fixed(r.tau_mean);
+}
+
 }  // namespace
 
 std::string trials_csv(const std::vector<TrialRecord>& trials) {
@@ -120,17 +127,59 @@ std::string trials_csv(const std::vector<TrialRecord>& trials) {
 }
 
 void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t from, std::string& out) {
+  for (std::size_t i = from; i < trials.size(); ++i) out += paper_columns(trials[i]) + "\n";
+}
+
+std::vector<std::string> body_names(const Config& config) {
+  std::vector<std::string> names;
+  for (const sim::BodyParams& b : config.world.bodies) {
+    if (b.enabled) names.push_back(b.name);
+  }
+  return names;
+}
+
+std::string trials_csv_header(const std::vector<std::string>& bodies) {
+  std::string h = kTrialsCsvHeader;
+  for (const std::string& b : bodies) h += ",in_view_" + b + ",centred_" + b + ",attention_" + b;
+  return h;
+}
+
+std::string trials_csv(const std::vector<TrialRecord>& trials, const std::vector<std::string>& bodies) {
+  std::string out = trials_csv_header(bodies) + "\n";
+  append_trials_csv_rows(trials, 0, out, bodies);
+  return out;
+}
+
+void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t from, std::string& out,
+                            const std::vector<std::string>& bodies) {
   for (std::size_t i = from; i < trials.size(); ++i) {
     const TrialRecord& r = trials[i];
-    out += std::to_string(r.trial) + "," + std::to_string(r.steps) + "," + fixed(r.score) + "," +
-           fixed(r.bearing_score) + "," + fixed(r.visible) + "," + fixed(r.tss) + "," +
-           std::to_string(r.reward_pos) + "," + std::to_string(r.reward_neg) + "," +
-           std::to_string(r.reward_zero) + "," + fixed(r.tau_mean) + "\n";
+    std::string row = paper_columns(r);  // the paper's columns, then the bodies'
+
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const experiment::BodyMeasures m = b < static_cast<std::size_t>(r.bodies) ? r.body[b] : experiment::BodyMeasures{};
+      row += "," + fixed(m.in_view) + "," + fixed(m.centred) + "," + fixed(m.attention);
+    }
+    out += row + "\n";
   }
 }
 
 std::string parse_trials_csv(std::string_view text, const std::string& path, std::vector<TrialRecord>& out) {
+  std::vector<std::string> bodies;
+  return parse_trials_csv(text, path, out, bodies);
+}
+
+std::string parse_trials_csv(std::string_view text, const std::string& path, std::vector<TrialRecord>& out,
+                             std::vector<std::string>& bodies) {
   out.clear();
+  bodies.clear();
+  // Per-body columns found in the header: the column, the body's index and which measure.
+  struct BodyColumn {
+    std::size_t column;
+    int body;
+    double experiment::BodyMeasures::*measure;
+  };
+  std::vector<BodyColumn> body_columns;
   const std::vector<std::string_view> expected = split(kTrialsCsvHeader, ',');
   std::size_t pos = 0;
   int line_no = 0;
@@ -146,6 +195,24 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
     if (line_no == 1) {
       if (fields.size() < expected.size() || !std::equal(expected.begin(), expected.end(), fields.begin())) {
         return at + "expected the header " + std::string(kTrialsCsvHeader);
+      }
+      const std::pair<std::string_view, double experiment::BodyMeasures::*> kinds[] = {
+          {"in_view_", &experiment::BodyMeasures::in_view},
+          {"centred_", &experiment::BodyMeasures::centred},
+          {"attention_", &experiment::BodyMeasures::attention}};
+      for (std::size_t c = expected.size(); c < fields.size(); ++c) {
+        for (const auto& [prefix, measure] : kinds) {
+          if (fields[c].substr(0, prefix.size()) != prefix) continue;
+          const std::string name(fields[c].substr(prefix.size()));
+          auto it = std::find(bodies.begin(), bodies.end(), name);
+          if (it == bodies.end()) {
+            if (bodies.size() >= static_cast<std::size_t>(sim::kMaxBodies)) break;
+            bodies.push_back(name);
+            it = bodies.end() - 1;
+          }
+          body_columns.push_back({c, static_cast<int>(it - bodies.begin()), measure});
+          break;
+        }
       }
       continue;
     }
@@ -172,6 +239,13 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
       if (!parse_double(f, *reals[k])) {
         return at + "column " + std::string(expected[real_columns[k]]) + ": expected a number, got \"" +
                std::string(f) + "\"";
+      }
+    }
+    r.bodies = static_cast<int>(bodies.size());
+    for (const BodyColumn& bc : body_columns) {
+      if (bc.column >= fields.size() || !parse_double(fields[bc.column], r.body[bc.body].*bc.measure)) {
+        return at + "column " + std::string(bc.column < fields.size() ? "" : "missing ") + "of body " +
+               bodies[bc.body] + ": expected a number";
       }
     }
     if (r.trial != static_cast<int>(out.size()) + 1) {
@@ -283,7 +357,7 @@ std::string read_run_folder(const std::string& dir, RunFolder& out) {
   const std::string trials_path = (d / kTrialsFile).string();
   std::string text;
   if (std::string e = read_file(trials_path, text); !e.empty()) return e;
-  if (std::string e = parse_trials_csv(text, trials_path, out.trials); !e.empty()) return e;
+  if (std::string e = parse_trials_csv(text, trials_path, out.trials, out.bodies); !e.empty()) return e;
   if (static_cast<int>(out.trials.size()) != out.config.run.trials) {
     return trials_path + ":" + std::to_string(out.trials.size() + 1) + ": " +
            std::to_string(out.trials.size()) +

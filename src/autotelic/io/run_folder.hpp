@@ -36,10 +36,29 @@ std::string trials_csv(const std::vector<experiment::TrialRecord>& trials);
 void append_trials_csv_rows(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
                             std::string& out);
 
+/// The names of the bodies `config`'s world holds, in camera order: the per-body columns of trials.csv.
+std::vector<std::string> body_names(const experiment::Config& config);
+
+/// trials.csv's header with the per-body columns after the paper's: in_view_NAME, centred_NAME,
+/// attention_NAME for each body (BEYOND.md, Measures per body).
+std::string trials_csv_header(const std::vector<std::string>& bodies);
+
+/// trials.csv as a run writes it: the header of trials_csv_header and every column of every row.
+std::string trials_csv(const std::vector<experiment::TrialRecord>& trials, const std::vector<std::string>& bodies);
+
+/// The same rows as append_trials_csv_rows, with the per-body columns (rows hold bodies.size() bodies).
+void append_trials_csv_rows(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
+                            std::string& out, const std::vector<std::string>& bodies);
+
 /// Parses trials.csv's text (`path` for messages) into `out`, trial 1 first. Returns "" or an error naming
 /// path:line and, for a bad field, its column.
 std::string parse_trials_csv(std::string_view text, const std::string& path,
                              std::vector<experiment::TrialRecord>& out);
+
+/// The same, also reading the per-body columns: `bodies` receives the body names the header names (in the
+/// order of their first column), and each row's body measures. A file without them gives no bodies.
+std::string parse_trials_csv(std::string_view text, const std::string& path,
+                             std::vector<experiment::TrialRecord>& out, std::vector<std::string>& bodies);
 
 /// summary.json's text, one JSON object whose keys are, in order: version, seed, controller, signal, trials,
 /// mean_score, mean_score_last10, final_score, best_score, best_trial. Scores are rounded to 6 decimals.
@@ -56,6 +75,7 @@ std::string parse_summary_json(std::string_view text, const std::string& path,
 struct RunFolder {
   std::string dir;
   experiment::Config config;                                 ///< config.toml, loaded
+  std::vector<std::string> bodies;                           ///< the bodies of trials.csv's per-body columns
   std::string config_toml;                                   ///< config.toml's text
   std::vector<experiment::TrialRecord> trials;               ///< trials.csv, trial 1 first
   std::vector<std::pair<std::string, std::string>> summary;  ///< summary.json: keys and their JSON texts

@@ -39,8 +39,9 @@ struct Folder {
 };
 
 const std::string& trials_csv_so_far(Folder& f, const RunState& s) {
-  if (f.csv.empty()) f.csv = std::string(kTrialsCsvHeader) + "\n";
-  append_trials_csv_rows(s.trials, f.csv_rows, f.csv);
+  const std::vector<std::string> bodies = body_names(s.config);
+  if (f.csv.empty()) f.csv = trials_csv_header(bodies) + "\n";
+  append_trials_csv_rows(s.trials, f.csv_rows, f.csv, bodies);
   f.csv_rows = s.trials.size();
   return f.csv;
 }
