@@ -645,8 +645,18 @@ void check_bodies(const Config& c, Problems& p) {
       }
     }
     if (!b.carries_legs) {
+      // Its box where it starts: every corner inside the wall, its centre clear of the developing robot.
+      const sim::Body start = sim::start_pose(w, b);
+      double far = 0.0;
+      for (double sx : {-0.5, 0.5}) {
+        for (double sy : {-0.5, 0.5}) {
+          const core::Vec2 corner = start.pos + (sx * start.length_m) * core::unit(start.heading_rad) +
+                                    (sy * start.width_m) * core::unit(start.heading_rad + 0.5 * 3.14159265358979);
+          far = std::max(far, core::norm(corner));
+        }
+      }
       const double d = std::hypot(b.x_m, b.y_m);
-      if (!(d + r < w.wall_radius_m && d > robot_r + r)) {
+      if (!(far < w.wall_radius_m && d > robot_r + r)) {
         p.emplace_back(key("x_m"), "body " + b.name + " at (" + format_value(b.x_m) + ", " + format_value(b.y_m) +
                                        ") m must lie inside the wall and clear of the developing robot");
       }

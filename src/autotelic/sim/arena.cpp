@@ -80,15 +80,6 @@ std::string names_of(const Named (&table)[N]) {
   return s;
 }
 
-// Where a body starts: its configured pose; a panel faces the centre, an orbiter faces along its circle.
-Body start_pose(const ArenaParams& params, const BodyParams& bp) {
-  double heading = core::deg_to_rad(bp.heading_deg);
-  const double polar = std::atan2(bp.y_m, bp.x_m);
-  if (bp.behaviour == Behaviour::kOrbit) heading = polar + (bp.angular_speed_deg_s >= 0.0 ? 0.5 : -0.5) * kPi;
-  if (bp.shape == Shape::kPanel && bp.behaviour != Behaviour::kOrbit) heading = polar + 0.5 * kPi;
-  return body_box(params, bp, {bp.x_m, bp.y_m}, heading);
-}
-
 double half_diagonal(const Body& b) { return 0.5 * std::hypot(b.length_m, b.width_m); }
 
 // The developing robot as a box at the centre, for the sensors of bodies that see other bodies.
@@ -152,6 +143,14 @@ bool parse_behaviour(std::string_view name, Behaviour& out) {
 }
 std::string shape_names() { return names_of(kShapes); }
 std::string behaviour_names() { return names_of(kBehaviours); }
+
+Body start_pose(const ArenaParams& params, const BodyParams& bp) {
+  double heading = core::deg_to_rad(bp.heading_deg);
+  const double polar = std::atan2(bp.y_m, bp.x_m);
+  if (bp.behaviour == Behaviour::kOrbit) heading = polar + (bp.angular_speed_deg_s >= 0.0 ? 0.5 : -0.5) * kPi;
+  if (bp.shape == Shape::kPanel && bp.behaviour != Behaviour::kOrbit) heading = polar + 0.5 * kPi;
+  return body_box(params, bp, {bp.x_m, bp.y_m}, heading);
+}
 
 Body body_box(const ArenaParams& params, const BodyParams& bp, core::Vec2 pos, double heading_rad) {
   const bool panel = bp.shape == Shape::kPanel;

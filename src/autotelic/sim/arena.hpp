@@ -150,6 +150,10 @@ void start_trial(const ArenaParams& params, ArenaState& state, int trial);
 /// True when body `params` is in the world during trial `trial`.
 bool present_in(const BodyParams& params, int trial);
 
+/// Where and facing which way body `body` starts: its configured pose; a panel faces the centre, an orbiter
+/// faces along its circle.
+Body start_pose(const ArenaParams& params, const BodyParams& body);
+
 /// The box the camera sees of a body of `params` at `pos` heading `heading_rad` (a panel's size, or a robot's).
 Body body_box(const ArenaParams& params, const BodyParams& body, core::Vec2 pos, double heading_rad);
 
