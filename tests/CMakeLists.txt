@@ -59,3 +59,9 @@ set_tests_properties(kill_resume PROPERTIES TIMEOUT 600)
 # Includes run one way down the layout (STYLE.md); the check itself must catch an upward include.
 add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.sh ${PROJECT_SOURCE_DIR}/scripts/check_layout
                              ${PROJECT_SOURCE_DIR})
+
+# The same with random walkers, a flickering panel and camera noise: their state is in every checkpoint.
+add_test(NAME kill_resume_busy_world
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/busy_world.toml 4 7 400)
+set_tests_properties(kill_resume_busy_world PROPERTIES TIMEOUT 600)

@@ -194,3 +194,141 @@ TEST(Arena, WithoutALegBodyLegsEndAtTheirStepLimit) {
   EXPECT_EQ(steps, 25);
   EXPECT_EQ(decoy_bearing_rad(s), 0.0);
 }
+
+namespace {
+
+// An arena with the paper's decoy off and one body of `behaviour` at (x, y).
+ArenaParams with_one(Behaviour behaviour, double x, double y) {
+  ArenaParams p;
+  p.bodies[0].enabled = false;
+  p.bodies[0].carries_legs = false;
+  BodyParams b;
+  b.name = "it";
+  b.behaviour = behaviour;
+  b.x_m = x;
+  b.y_m = y;
+  p.bodies.push_back(b);
+  return p;
+}
+
+}  // namespace
+
+TEST(Behaviours, OrbitKeepsItsRadiusAndAngularSpeed) {
+  ArenaParams p = with_one(Behaviour::kOrbit, 0.0, 1.2);
+  p.bodies.back().angular_speed_deg_s = 6.0;
+  ArenaState s = make_arena(p, 0.0);
+  core::Rng world(1, core::Stream::kWorld);
+  double polar = std::atan2(s.bodies[0].pos.y, s.bodies[0].pos.x);
+  for (int k = 0; k < 2000; ++k) {
+    step(p, s, 0.0, world);
+    const Body& b = s.bodies[0];
+    EXPECT_NEAR(core::norm(b.pos), 1.2, 1e-9) << k;
+    const double now = std::atan2(b.pos.y, b.pos.x);
+    EXPECT_NEAR(core::wrap_angle(now - polar), core::deg_to_rad(6.0) * p.dt_s, 1e-9) << k;
+    // It faces along its circle: its heading is a quarter turn ahead of its polar angle.
+    EXPECT_NEAR(core::wrap_angle(b.heading_rad - now), kPi / 2, 1e-9) << k;
+    polar = now;
+  }
+}
+
+TEST(Behaviours, ARandomWalkerStaysInsideAndClearOfOthersOverALongRun) {
+  ArenaParams p = with_one(Behaviour::kRandomWalk, 0.9, 0.0);
+  BodyParams post;
+  post.name = "post";
+  post.behaviour = Behaviour::kStationary;
+  post.x_m = -0.8;
+  post.y_m = 0.6;
+  p.bodies.push_back(post);
+  ArenaState s = make_arena(p, 0.0);
+  core::Rng world(7, core::Stream::kWorld);
+  const double r = 0.5 * std::hypot(p.robot.length_m, p.robot.width_m);
+  double travelled = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    const core::Vec2 before = s.bodies[0].pos;
+    step(p, s, 0.3, world);
+    const Body& w = s.bodies[0];
+    travelled += core::norm(w.pos - before);
+    ASSERT_LT(core::norm(w.pos) + r, p.wall_radius_m) << "step " << k;  // inside the wall
+    ASSERT_GT(core::norm(w.pos), 2 * r) << "step " << k;                 // clear of the developing robot
+    ASSERT_GT(core::norm(w.pos - s.bodies[1].pos), 2 * r) << "step " << k;  // clear of the post
+  }
+  EXPECT_GT(travelled, 100.0);  // it does walk (0.027 m a step when free)
+}
+
+TEST(Behaviours, ARandomWalkIsTheWorldStreamsAndOnlyIts) {
+  const ArenaParams p = with_one(Behaviour::kRandomWalk, 0.9, 0.0);
+  ArenaState a = make_arena(p, 0.0), b = make_arena(p, 0.0), c = make_arena(p, 0.0);
+  core::Rng ra(3, core::Stream::kWorld), rb(3, core::Stream::kWorld), rc(4, core::Stream::kWorld);
+  for (int k = 0; k < 500; ++k) {
+    step(p, a, 0.0, ra);
+    step(p, b, 0.0, rb);
+    step(p, c, 0.0, rc);
+  }
+  EXPECT_EQ(a.bodies[0].pos.x, b.bodies[0].pos.x);
+  EXPECT_EQ(a.bodies[0].heading_rad, b.bodies[0].heading_rad);
+  EXPECT_NE(a.bodies[0].pos.x, c.bodies[0].pos.x);
+}
+
+TEST(Behaviours, FlickerStaysInItsGrayRangeAndChangesEveryStep) {
+  ArenaParams p = with_one(Behaviour::kFlicker, 1.8, 0.0);
+  p.bodies.back().shape = Shape::kPanel;
+  p.bodies.back().gray_lo = 0.3f;
+  p.bodies.back().gray_hi = 0.7f;
+  ArenaState s = make_arena(p, 0.0);
+  core::Rng world(2, core::Stream::kWorld);
+  float last = -1.0f, lo = 1.0f, hi = 0.0f;
+  const core::Vec2 where = s.bodies[0].pos;
+  for (int k = 0; k < 5000; ++k) {
+    step(p, s, 0.0, world);
+    const float g = s.bodies[0].gray;
+    EXPECT_GE(g, 0.3f);
+    EXPECT_LE(g, 0.7f);
+    EXPECT_NE(g, last) << k;
+    last = g;
+    lo = std::min(lo, g);
+    hi = std::max(hi, g);
+  }
+  EXPECT_LT(lo, 0.31f);  // it spans its range
+  EXPECT_GT(hi, 0.69f);
+  EXPECT_EQ(s.bodies[0].pos.x, where.x);  // and never moves
+}
+
+TEST(Behaviours, APanelFacesTheCentre) {
+  ArenaParams p = with_one(Behaviour::kStationary, 0.0, 1.8);
+  p.bodies.back().shape = Shape::kPanel;
+  const ArenaState s = make_arena(p, 0.0);
+  EXPECT_NEAR(std::cos(s.bodies[0].heading_rad), -1.0, 1e-12);  // its width runs east-west, its face south
+  EXPECT_DOUBLE_EQ(s.bodies[0].length_m, 0.5);
+}
+
+TEST(Behaviours, ABodyIsThereOnlyInItsTrials) {
+  ArenaParams p = with_one(Behaviour::kOrbit, 0.0, 1.2);
+  p.bodies.back().appear_trial = 3;
+  p.bodies.back().vanish_trial = 5;
+  ArenaState s = make_arena(p, 0.0);
+  core::Rng world(1, core::Stream::kWorld);
+  for (int trial = 1; trial <= 6; ++trial) {
+    start_trial(p, s, trial);
+    const core::Vec2 before = s.bodies[0].pos;
+    step(p, s, 0.0, world);
+    const bool there = trial >= 3 && trial < 5;
+    EXPECT_EQ(s.bodies[0].present, there) << trial;
+    EXPECT_EQ(before.x != s.bodies[0].pos.x, there) << trial;  // away, it does not move either
+  }
+}
+
+TEST(Behaviours, NamesParseBackAndUnknownOnesAreRefused) {
+  for (Behaviour b : {Behaviour::kWallFollow, Behaviour::kStationary, Behaviour::kOrbit, Behaviour::kRandomWalk,
+                      Behaviour::kFlicker}) {
+    Behaviour back = Behaviour::kStationary;
+    ASSERT_TRUE(parse_behaviour(behaviour_name(b), back));
+    EXPECT_EQ(back, b);
+  }
+  Shape shape;
+  EXPECT_TRUE(parse_shape("panel", shape));
+  EXPECT_EQ(shape, Shape::kPanel);
+  EXPECT_FALSE(parse_shape("cube", shape));
+  Behaviour b;
+  EXPECT_FALSE(parse_behaviour("dance", b));
+  EXPECT_EQ(behaviour_names(), "wall-follow, stationary, orbit, random-walk, flicker");
+}

@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # Kills runs with SIGKILL at random instants (some during checkpoint writes), resumes them each time, and
 # compares every final folder byte for byte with an uninterrupted run of the same seed.
-# Usage: tests/kill_resume_test.sh AUTOTELIC_BIN CONFIG [RUNS] [KILLS_PER_RUN]
+# Usage: tests/kill_resume_test.sh AUTOTELIC_BIN CONFIG [RUNS] [KILLS_PER_RUN] [TRIALS]
 set -u
-bin=$1 config=$2 runs=${3:-4} kills_per_run=${4:-6}
+bin=$1 config=$2 runs=${3:-4} kills_per_run=${4:-6} trials=${5:-1000}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 RANDOM=12345  # the kill instants are random but the same on every machine run
 
 # Runs long enough to be killed several times; checkpointing often makes many kills land during a write.
-common=(--trials 1000 --frames 3)
+common=(--trials "$trials" --frames 3)
 kills=0 identical=0 runs_done=0
 # At least `runs` runs, and more (up to 12) until 20 kills have landed: a kill that comes after a run has
 # finished does not count.

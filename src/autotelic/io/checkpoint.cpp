@@ -64,6 +64,9 @@ void encode_checkpoint(const RunState& s, std::string& bytes) {
   out.put<std::int64_t>(s.steps_done);
   out.put<double>(s.world.state.heading_rad);
   for (std::uint64_t w : s.world_rng.state()) out.put(w);
+  const std::size_t arena = out.begin_block();
+  sim::save_arena(s.world.state, out);
+  out.end_block(arena);
   out.put<std::uint32_t>(static_cast<std::uint32_t>(s.trials.size()));
   for (const TrialRecord& r : s.trials) put_record(out, r);
   const std::size_t block = out.begin_block();
@@ -100,7 +103,8 @@ std::string decode_checkpoint(std::string_view bytes, RunState& s) {
   std::array<std::uint64_t, 4> world{};
   bool ok = in.get(steps) && in.get(heading);
   for (auto& w : world) ok = ok && in.get(w);
-  if (!ok || !in.get(count)) return "truncated header";
+  std::string_view arena;
+  if (!ok || !in.get_bytes(arena, kMaxControllerBytes) || !in.get(count)) return "truncated header";
   if (steps < 0 || !std::isfinite(heading) || count > static_cast<std::uint32_t>(s.config.run.trials)) {
     return "implausible run position (steps " + std::to_string(steps) + ", trials " + std::to_string(count) +
            ")";
@@ -118,6 +122,9 @@ std::string decode_checkpoint(std::string_view bytes, RunState& s) {
   if (std::string e = s.controller->restore(cin); !e.empty()) return e;
   if (cin.remaining() != 0 || in.remaining() != 0) return "unexpected bytes after the state";
   s.steps_done = steps;
+  core::ByteReader arena_in(arena);
+  if (std::string e = sim::restore_arena(s.world.state, arena_in); !e.empty()) return e;
+  if (arena_in.remaining() != 0) return "unexpected bytes after the arena state";
   s.world.state.heading_rad = heading;
   s.world_rng.set_state(world);
   return "";

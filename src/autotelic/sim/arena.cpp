@@ -112,17 +112,28 @@ bool clear_at(const ArenaParams& params, const ArenaState& s, int index, core::V
 
 void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s, int index, core::Rng& rng) {
   Body& b = s.bodies[index];
+  BodyMotion& m = s.motion[index];
   const double max_turn = core::deg_to_rad(params.max_turn_deg_s) * params.dt_s;
   const auto ranges = read_ranges_all(params, s, index);
   const double ahead = std::min({ranges[1], ranges[2], ranges[3]});
+  // Turning away keeps its direction until the way is free (else it could swing between two blocked
+  // headings): the side whose 45-degree sensor reads farther, chosen when the turn starts.
+  const auto turn_away = [&] {
+    if (m.turn_dir == 0) m.turn_dir = ranges[1] >= ranges[3] ? 1 : -1;
+    b.heading_rad = core::wrap_angle(b.heading_rad + m.turn_dir * max_turn);
+  };
   if (ahead < bp.wall_follow.avoid_distance_m) {
-    // Something close ahead: turn toward the roomier side at full rate (the decoy's obstacle avoidance).
-    b.heading_rad = core::wrap_angle(b.heading_rad + (ranges[1] >= ranges[3] ? max_turn : -max_turn));
+    turn_away();  // the decoy's obstacle avoidance, at full rate
   } else {
+    m.turn_dir = 0;
     b.heading_rad = core::wrap_angle(b.heading_rad + core::deg_to_rad(bp.turn_sigma_deg) * rng.normal());
   }
   const core::Vec2 next = b.pos + (params.dt_s * bp.wall_follow.speed_mps) * core::unit(b.heading_rad);
-  if (clear_at(params, s, index, next)) b.pos = next;  // else it only turns this step
+  if (clear_at(params, s, index, next)) {
+    b.pos = next;
+  } else {
+    turn_away();  // blocked: it stays where it is this step and turns on
+  }
 }
 
 }  // namespace
@@ -308,6 +319,60 @@ void step(const ArenaParams& params, ArenaState& s, double turn_rate_rad_s, core
   const bool at_south = s.leg_body >= 0 &&
                         (s.leg == Leg::kLeftward ? s.leg_travel_rad >= kPi : s.leg_travel_rad <= -kPi);
   s.leg_done = at_south || s.leg_steps >= params.max_leg_steps;
+}
+
+void save_arena(const ArenaState& s, core::ByteWriter& out) {
+  out.put<double>(s.heading_rad);
+  out.put<std::uint32_t>(static_cast<std::uint32_t>(s.bodies.size()));
+  for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+    const Body& b = s.bodies[i];
+    const BodyMotion& m = s.motion[i];
+    for (double v : {b.pos.x, b.pos.y, b.heading_rad, m.wall_side, m.wall_range_m, m.orbit_rad}) out.put(v);
+    out.put<float>(b.gray);
+    out.put<std::uint8_t>(b.present ? 1 : 0);
+    out.put<std::int8_t>(static_cast<std::int8_t>(m.turn_dir));
+  }
+  out.put<std::uint8_t>(static_cast<std::uint8_t>(s.leg));
+  out.put<std::int32_t>(s.leg_steps);
+  out.put<double>(s.leg_travel_rad);
+  out.put<double>(s.leg_polar_rad);
+  out.put<std::uint8_t>(s.leg_done ? 1 : 0);
+}
+
+std::string restore_arena(ArenaState& s, core::ByteReader& in) {
+  std::uint32_t n = 0;
+  double heading = 0.0;
+  if (!in.get(heading) || !in.get(n)) return "truncated arena state";
+  if (n != s.bodies.size()) {
+    return "the arena state holds " + std::to_string(n) + " bodies, the config " + std::to_string(s.bodies.size());
+  }
+  ArenaState r = s;
+  r.heading_rad = heading;
+  for (std::size_t i = 0; i < n; ++i) {
+    Body& b = r.bodies[i];
+    BodyMotion& m = r.motion[i];
+    std::uint8_t present = 0;
+    std::int8_t turn = 0;
+    bool ok = true;
+    for (double* v : {&b.pos.x, &b.pos.y, &b.heading_rad, &m.wall_side, &m.wall_range_m, &m.orbit_rad}) {
+      ok = ok && in.get(*v) && std::isfinite(*v);
+    }
+    ok = ok && in.get(b.gray) && in.get(present) && in.get(turn) && present <= 1 && turn >= -1 && turn <= 1;
+    if (!ok) return "bad arena state of body " + std::to_string(i + 1);
+    b.present = present == 1;
+    m.turn_dir = turn;
+  }
+  std::uint8_t leg = 0, done = 0;
+  std::int32_t steps = 0;
+  if (!in.get(leg) || !in.get(steps) || !in.get(r.leg_travel_rad) || !in.get(r.leg_polar_rad) || !in.get(done) ||
+      leg > 1 || done > 1 || steps < 0 || !std::isfinite(heading)) {
+    return "bad leg state";
+  }
+  r.leg = static_cast<Leg>(leg);
+  r.leg_steps = steps;
+  r.leg_done = done == 1;
+  s = std::move(r);
+  return "";
 }
 
 double bearing_rad(const ArenaState& s, int index) {

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "autotelic/core/bytes.hpp"
 #include "autotelic/core/rng.hpp"
 #include "autotelic/core/vec2.hpp"
 
@@ -116,6 +117,7 @@ struct BodyMotion {
   double wall_side = -1.0;    ///< wall-following: -1 wall on its right (counter-clockwise), +1 on its left
   double wall_range_m = 0.0;  ///< its wall-side range reading at the last step (for the damping term)
   double orbit_rad = 0.0;     ///< orbit: its polar angle about the centre
+  int turn_dir = 0;           ///< random-walk: the way it is turning away from something (+1 left, -1 right, 0)
 };
 
 /// The world's mutable state.
@@ -161,6 +163,14 @@ Body body_box(const ArenaParams& params, const BodyParams& body, core::Vec2 pos,
 /// follows its behaviour (drawing from `world`, the run's world stream, where a behaviour is random). Sets
 /// leg_done when the leg is over.
 void step(const ArenaParams& params, ArenaState& state, double turn_rate_rad_s, core::Rng& world);
+
+/// Appends what the arena carries from step to step (the robot's heading, every body's pose, gray level and
+/// behaviour memory, the leg's progress), for checkpoints: bodies away from the paper's legs keep moving
+/// across trials.
+void save_arena(const ArenaState& state, core::ByteWriter& out);
+
+/// Restores what save_arena wrote into a state made by make_arena from the same params; "" or what is wrong.
+std::string restore_arena(ArenaState& state, core::ByteReader& in);
 
 /// A wall follower's range readings against the wall, one per kRangeSensorDeg entry, capped at its
 /// sensor_range_m (the wall only: the paper's decoy senses nothing else).
