@@ -220,3 +220,113 @@ TEST(Camera, ReportsEachBodysBearingAndWhetherItIsInView) {
   EXPECT_FALSE(body_in_view(f, 1));
   EXPECT_FALSE(body_in_view(f, 7));
 }
+
+namespace {
+
+// A panel of `width_m` at `range_m` dead ahead, its face toward the camera.
+Body panel_at(double range_m, double width_m, float gray = 1.0f) {
+  Body b;
+  b.length_m = width_m;
+  b.width_m = 0.02;
+  b.pos = {range_m, 0.0};
+  b.heading_rad = kPi / 2;
+  b.gray = gray;
+  return b;
+}
+
+int lit_columns(const CameraFrame& f) {
+  int n = 0;
+  for (int c : f.column_body) n += c >= 0;
+  return n;
+}
+
+}  // namespace
+
+TEST(Camera, APanelsWidthInPixelsFollowsItsRange) {
+  const CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  int previous = 1 << 30;
+  for (double range : {0.8, 1.2, 1.6}) {
+    const Body b = panel_at(range, 0.5);
+    render(p, {0, 0}, 0.0, std::span(&b, 1), f);
+    const int cols = lit_columns(f);
+    // Its angular width is 2 atan(0.25 / range); one ray a 0.75 degree column.
+    const double expected = 2.0 * core::rad_to_deg(std::atan(0.25 / range)) / (p.fov_deg / p.rays);
+    EXPECT_NEAR(cols, expected, 2.0) << range;
+    EXPECT_LT(cols, previous);
+    previous = cols;
+  }
+}
+
+TEST(Camera, EachBodyPaintsItsOwnGrayLevel) {
+  const CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  const Body bodies[2] = {decoy_at(1.5, core::deg_to_rad(30.0), 1.0f), decoy_at(1.5, core::deg_to_rad(-30.0), 0.4f)};
+  render(p, {0, 0}, 0.0, bodies, f);
+  float left = 0.0f, right = 0.0f;
+  for (int row = 0; row < f.image.height; ++row) {
+    for (int col = 0; col < 20; ++col) left = std::max(left, f.image.at(col, row));
+    for (int col = 20; col < 40; ++col) right = std::max(right, f.image.at(col, row));
+  }
+  EXPECT_FLOAT_EQ(left, 1.0f);  // a full cell of the white body
+  EXPECT_FLOAT_EQ(right, 0.4f);
+}
+
+TEST(Camera, ABodyAwayForTheTrialIsNeitherSeenNorInTheWay) {
+  const CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  Body near = decoy_at(0.8, 0.0, 0.5f), far = decoy_at(1.5, 0.0, 1.0f);
+  near.present = false;
+  const Body bodies[2] = {near, far};
+  render(p, {0, 0}, 0.0, bodies, f);
+  EXPECT_FALSE(f.in_view[0]);
+  EXPECT_TRUE(f.in_view[1]);  // the far one is no longer hidden
+  float top = 0.0f;
+  for (float v : f.image.data) top = std::max(top, v);
+  EXPECT_FLOAT_EQ(top, 1.0f);
+}
+
+TEST(Camera, NoiseHasItsMeanAndSpreadAndDropoutItsRate) {
+  CameraParams p;
+  p.noise_sigma = 0.1;
+  core::Rng rng(9);
+  double sum = 0.0, sum2 = 0.0;
+  long n = 0;
+  for (int k = 0; k < 500; ++k) {
+    core::Image img(40, 10);
+    core::fill(img, 0.5f);  // away from the clipping at 0 and 1
+    add_noise(p, rng, img);
+    for (float v : img.data) {
+      sum += v - 0.5;
+      sum2 += (v - 0.5) * (v - 0.5);
+      ++n;
+    }
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 0.002);  // 200k draws: the standard error of the mean is 0.0002
+  EXPECT_NEAR(sd, 0.1, 0.002);
+  p.noise_sigma = 0.0;
+  p.dropout = 0.25;
+  long zeros = 0;
+  for (int k = 0; k < 500; ++k) {
+    core::Image img(40, 10);
+    core::fill(img, 1.0f);
+    add_noise(p, rng, img);
+    for (float v : img.data) zeros += v == 0.0f;
+  }
+  EXPECT_NEAR(static_cast<double>(zeros) / n, 0.25, 0.005);
+}
+
+TEST(Camera, NoiseIsClippedToTheUnitInterval) {
+  CameraParams p;
+  p.noise_sigma = 0.5;
+  core::Rng rng(3);
+  core::Image img(40, 10);
+  for (int k = 0; k < 200; ++k) {
+    add_noise(p, rng, img);
+    for (float v : img.data) {
+      ASSERT_GE(v, 0.0f);
+      ASSERT_LE(v, 1.0f);
+    }
+  }
+}

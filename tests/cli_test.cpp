@@ -210,3 +210,29 @@ TEST(Cli, MalformedSeedRangeExitsTwo) {
   EXPECT_EQ(sh("run " + data("tiny_learner.toml") + " --seeds 1-2 --seed 3 --out " + out.string()).code, 2);
   EXPECT_FALSE(fs::exists(out));
 }
+
+TEST(Cli, ABadBodyExitsTwoNamingTheBodyAndKeyAndLeavesNoFolder) {
+  const fs::path dir = fresh_dir("bad-body");
+  const fs::path cfg = dir.string() + ".toml";
+  std::ofstream(cfg) << "[[body]]\nname = \"tv\"\nbehaviour = \"flickr\"\nx_m = 1.8\n";
+  const Outcome o = sh("run " + cfg.string() + " --out " + dir.string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("body.tv.behaviour"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(dir));
+  fs::remove(cfg);
+}
+
+TEST(Cli, RandomWorldsGiveTheSameBytesWhateverJobsIs) {
+  const fs::path one = fresh_dir("busy-1"), two = fresh_dir("busy-2");
+  const std::string args = "run " + data("busy_world.toml") + " --trials 4 --seeds 1-3 ";
+  ASSERT_EQ(sh(args + "--jobs 1 --out " + one.string()).code, 0);
+  ASSERT_EQ(sh(args + "--jobs 2 --out " + two.string()).code, 0);
+  for (int seed = 1; seed <= 3; ++seed) {
+    const fs::path d = "seed-" + std::to_string(seed);
+    for (const char* f : {"trials.csv", "network.bin", "recording.bin"}) {
+      ASSERT_TRUE(fs::exists(one / d / f)) << d / f;
+      EXPECT_EQ(slurp(one / d / f), slurp(two / d / f)) << d / f;
+    }
+  }
+  EXPECT_NE(slurp(one / "seed-1" / "trials.csv"), slurp(one / "seed-2" / "trials.csv"));
+}

@@ -322,3 +322,104 @@ TEST(Config, DescribeKeysShowsEachRange) {
   EXPECT_TRUE(contains(d, "network.momentum (number, default 0.0, range [0, 1)): ")) << d;
   EXPECT_TRUE(contains(d, "run.controller (string, default \"learner\"): ")) << d;
 }
+
+namespace {
+
+// The only error of a config whose text is the paper's world plus `bodies` ([[body]] tables).
+std::string body_error(const std::string& bodies) {
+  return only_error(autotelic::experiment::load_config_text(bodies, "bodies.toml", {}));
+}
+
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST(Bodies, BodyTablesAddBodiesAndSetTheirKeys) {
+  const ConfigResult r = autotelic::experiment::load_config_text(
+      "[[body]]\nname = \"tv\"\nshape = \"panel\"\nbehaviour = \"flicker\"\nx_m = 1.8\n"
+      "[[body]]\nname = \"decoy\"\nspeed_mps = 0.3\n",
+      "b.toml", {"body.tv.gray_lo=0.3"});
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  const auto& bodies = r.config.world.bodies;
+  ASSERT_EQ(bodies.size(), 3u);  // the paper's two and the new one
+  EXPECT_EQ(bodies[2].name, "tv");
+  EXPECT_EQ(bodies[2].shape, autotelic::sim::Shape::kPanel);
+  EXPECT_EQ(bodies[2].behaviour, autotelic::sim::Behaviour::kFlicker);
+  EXPECT_FLOAT_EQ(bodies[2].gray_lo, 0.3f);
+  EXPECT_DOUBLE_EQ(bodies[0].wall_follow.speed_mps, 0.3);  // the decoy, by its name
+}
+
+TEST(Bodies, ThePapersKeysAreNamesOfTheDecoysBodyKeys) {
+  const ConfigResult a = config_from_overrides({"decoy.speed_mps=0.31"});
+  const ConfigResult b = config_from_overrides({"body.decoy.speed_mps=0.31"});
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(autotelic::experiment::to_toml(a.config), autotelic::experiment::to_toml(b.config));
+  EXPECT_FALSE(has(autotelic::experiment::to_toml(a.config), "[decoy]"));  // written once, as [[body]]
+}
+
+TEST(Bodies, TheResolvedConfigReadsBackTheSameBodies) {
+  const ConfigResult r = autotelic::experiment::load_config_text(
+      "[[body]]\nname = \"walker\"\nbehaviour = \"random-walk\"\nx_m = -0.9\nturn_sigma_deg = 4.0\n", "w.toml", {});
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  const std::string text = autotelic::experiment::to_toml(r.config);
+  const ConfigResult back = autotelic::experiment::load_config_text(text, "config.toml", {});
+  ASSERT_TRUE(back.ok()) << back.errors.front();
+  EXPECT_EQ(autotelic::experiment::to_toml(back.config), text);
+}
+
+TEST(Bodies, KeysListEveryBodyField) {
+  int decoy = 0;
+  for (const KeyInfo& k : list_keys()) decoy += k.name.rfind("body.decoy.", 0) == 0;
+  EXPECT_GE(decoy, 20);
+}
+
+TEST(Bodies, UnknownShapeOrBehaviourListsTheValidOnes) {
+  const std::string shape = body_error("[[body]]\nname = \"x\"\nshape = \"cube\"\nx_m = 1.0\n");
+  EXPECT_TRUE(has(shape, "body.x.shape")) << shape;
+  EXPECT_TRUE(has(shape, "pioneer, panel")) << shape;
+  const std::string behaviour = body_error("[[body]]\nname = \"x\"\nbehaviour = \"dance\"\nx_m = 1.0\n");
+  EXPECT_TRUE(has(behaviour, "body.x.behaviour")) << behaviour;
+  EXPECT_TRUE(has(behaviour, "wall-follow, stationary, orbit, random-walk, flicker")) << behaviour;
+}
+
+TEST(Bodies, TwoBodiesCarryingLegsAreRefused) {
+  const std::string e = body_error(
+      "[[body]]\nname = \"second\"\nbehaviour = \"wall-follow\"\ncarries_legs = true\npath_radius_m = 1.2\n");
+  EXPECT_TRUE(has(e, "body.second.carries_legs")) << e;
+  EXPECT_TRUE(has(e, "at most one")) << e;
+}
+
+TEST(Bodies, ABodyOutsideTheWallOrOnTheRobotIsRefused) {
+  const std::string outside = body_error("[[body]]\nname = \"far\"\nx_m = 1.9\n");
+  EXPECT_TRUE(has(outside, "body.far.x_m")) << outside;
+  EXPECT_TRUE(has(outside, "inside the wall")) << outside;
+  const std::string on_robot = body_error("[[body]]\nname = \"near\"\nx_m = 0.2\n");
+  EXPECT_TRUE(has(on_robot, "body.near.x_m")) << on_robot;
+  EXPECT_TRUE(autotelic::experiment::load_config_text("[[body]]\nname = \"ok\"\nx_m = 1.0\n", "ok.toml", {}).ok());
+}
+
+TEST(Bodies, AppearingAfterVanishingIsRefused) {
+  const std::string e = body_error("[[body]]\nname = \"late\"\nx_m = 1.0\nappear_trial = 9\nvanish_trial = 4\n");
+  EXPECT_TRUE(has(e, "body.late.appear_trial")) << e;
+}
+
+TEST(Bodies, FlickerWithLoAboveHiIsRefused) {
+  const std::string e =
+      body_error("[[body]]\nname = \"tv\"\nbehaviour = \"flicker\"\nx_m = 1.0\ngray_lo = 0.8\ngray_hi = 0.2\n");
+  EXPECT_TRUE(has(e, "body.tv.gray_lo")) << e;
+}
+
+TEST(Bodies, DuplicateMissingOrBadNamesAreRefused) {
+  const std::string dup = body_error("[[body]]\nname = \"a\"\nx_m = 1.0\n[[body]]\nname = \"a\"\nx_m = -1.0\n");
+  EXPECT_TRUE(has(dup, "body.a")) << dup;
+  EXPECT_TRUE(has(dup, "same name")) << dup;
+  EXPECT_TRUE(has(body_error("[[body]]\nx_m = 1.0\n"), "needs a name"));
+  EXPECT_TRUE(has(body_error("[[body]]\nname = \"a.b\"\nx_m = 1.0\n"), "not a body name"));
+  EXPECT_TRUE(has(body_error("body = 3\n"), "[[body]]"));
+}
+
+TEST(Bodies, SetOfAnUnknownBodyNamesTheBodies) {
+  const std::string e = only_error(config_from_overrides({"body.nobody.gray=0.5"}));
+  EXPECT_TRUE(has(e, "no body is named \"nobody\"")) << e;
+  EXPECT_TRUE(has(e, "decoy, stationary_decoy")) << e;
+}

@@ -84,3 +84,66 @@ TEST(TrialMeasures, ATrialEndFillsTheRowAndStartsAfresh) {
   EXPECT_NEAR(row.score, 1.0, kTol);
   EXPECT_EQ(m.steps(), 0);
 }
+
+namespace {
+
+// A step view of a world whose frame says which bodies are in view and at what bearing (degrees).
+struct HandMade {
+  autotelic::sim::World world;
+  autotelic::agent::StepInfo info;
+  StepView view;
+  explicit HandMade(int bodies) {
+    world.state.bodies.resize(bodies);
+    view.world = &world;
+    view.info = &info;
+  }
+  const StepView& at(std::initializer_list<std::pair<bool, double>> bodies) {
+    int b = 0;
+    for (auto [in_view, deg] : bodies) {
+      world.frame.in_view[b] = in_view;
+      world.frame.bearing_rad[b] = deg * std::numbers::pi / 180.0;
+      ++b;
+    }
+    return view;
+  }
+};
+
+}  // namespace
+
+TEST(BodyAttention, GoesToTheInViewBodyNearestTheCentreWithinThirtyDegrees) {
+  const RunState run = start_run(Config{});
+  BodyAttention a;
+  HandMade h(3);
+  a.on_step(run, h.at({{true, 10.0}, {true, -5.0}, {false, 1.0}}));  // body 1: nearest in view
+  a.on_step(run, h.at({{true, 40.0}, {true, -35.0}, {false, 0.0}}));  // nobody within 30 degrees
+  a.on_step(run, h.at({{false, 0.0}, {false, 2.0}, {false, 3.0}}));   // none in view: no attention
+  a.on_step(run, h.at({{true, -12.0}, {false, 0.0}, {true, 20.0}}));  // body 0
+  TrialRecord row;
+  a.on_trial_end(run, row);
+  ASSERT_EQ(row.bodies, 3);
+  EXPECT_DOUBLE_EQ(row.body[0].attention, 0.25);
+  EXPECT_DOUBLE_EQ(row.body[1].attention, 0.25);
+  EXPECT_DOUBLE_EQ(row.body[2].attention, 0.0);
+  EXPECT_DOUBLE_EQ(row.body[0].in_view, 0.75);
+  EXPECT_DOUBLE_EQ(row.body[2].in_view, 0.25);
+  // centred: |bearing| < 15 degrees, in view or not (a body behind a nearer one is still centred)
+  EXPECT_DOUBLE_EQ(row.body[0].centred, 0.75);  // 10, 0 and -12 degrees
+  EXPECT_DOUBLE_EQ(row.body[1].centred, 0.75);  // -5, 2 and 0
+  EXPECT_DOUBLE_EQ(row.body[2].centred, 0.75);  // 1, 0 and 3
+  double shares = 0.0;
+  for (int b = 0; b < 3; ++b) shares += row.body[b].attention;
+  EXPECT_LE(shares, 1.0);
+}
+
+TEST(BodyAttention, ABodyAwayForTheTrialCountsNowhere) {
+  const RunState run = start_run(Config{});
+  BodyAttention a;
+  HandMade h(2);
+  h.world.state.bodies[1].present = false;
+  a.on_step(run, h.at({{true, 20.0}, {true, 0.0}}));
+  TrialRecord row;
+  a.on_trial_end(run, row);
+  EXPECT_DOUBLE_EQ(row.body[0].attention, 1.0);  // the absent one, dead ahead, takes none
+  EXPECT_DOUBLE_EQ(row.body[1].in_view, 0.0);
+  EXPECT_DOUBLE_EQ(row.body[1].centred, 0.0);
+}
