@@ -189,3 +189,35 @@ TEST(Png, DataUriHoldsAPng) {
   // "iVBORw0KGgo" is base64 of the PNG signature 89 50 4E 47 0D 0A 1A 0A.
   EXPECT_EQ(uri.rfind("data:image/png;base64,iVBORw0KGgo", 0), 0u) << uri;
 }
+
+TEST(Attention, OneLineAndBandPerBodyAndALineWhereABodyAppears) {
+  std::vector<RunFolder> runs = {run_with_signal("error-centroid", 20), run_with_signal("error-centroid", 20)};
+  for (RunFolder& r : runs) {
+    r.bodies = {"decoy", "newcomer"};
+    experiment::Config& c = r.config;
+    sim::BodyParams newcomer;
+    newcomer.name = "newcomer";
+    newcomer.appear_trial = 8;
+    c.world.bodies.push_back(newcomer);
+    for (TrialRecord& t : r.trials) {
+      t.bodies = 2;
+      t.body[0].attention = t.trial < 8 ? 0.6 : 0.2;
+      t.body[1].attention = t.trial < 8 ? 0.0 : 0.5;
+    }
+  }
+  runs[1].trials[3].body[0].attention = 0.4;  // seeds differ at trial 4: the median is their mean
+  view::Group g;
+  g.name = "x";
+  g.runs = {&runs[0], &runs[1]};
+  g.trials = 20;
+  const view::svg::Chart c = view::attention_chart(g, view::span_for(20, 0), "att");
+  const std::string svg = view::svg::render(c);
+  EXPECT_EQ(count(svg, "class=\"attention-line\""), 2);
+  EXPECT_EQ(count(svg, "class=\"attention-band\""), 2);
+  EXPECT_EQ(count(svg, "class=\"event-line\""), 1);  // the newcomer appears at trial 8; the decoy never moves
+  const view::svg::Line& decoy = c.lines.front();
+  ASSERT_EQ(decoy.y.size(), 20u);
+  EXPECT_DOUBLE_EQ(decoy.y[0], 0.6);
+  EXPECT_DOUBLE_EQ(decoy.y[3], 0.5);
+  EXPECT_DOUBLE_EQ(decoy.y[10], 0.2);
+}

@@ -102,6 +102,19 @@ std::string live_frame(const experiment::RunState& state, const experiment::Step
     out += "no r, tau (hand-coded)";
   }
   out += "  motor " + std::to_string(v.level) + (v.level < 4 ? " left" : v.level > 4 ? " right" : " stop");
+  // Every body: where it is from the heading, and whether the camera sees it.
+  out += "\x1b[K\n";
+  const sim::World& w = *v.world;
+  for (std::size_t b = 0; b < w.state.bodies.size(); ++b) {
+    const std::string& name = w.arena.bodies[w.state.body_params[b]].name;
+    out += (b == 0 ? "" : "  ") + name + " ";
+    if (!w.state.bodies[b].present) {
+      out += "away";
+    } else {
+      out += fixed(w.frame.bearing_rad[b] * 180.0 / 3.14159265358979323846, 0) + "deg" +
+             (w.frame.in_view[b] ? " in view" : "");
+    }
+  }
   out += "\x1b[K\ncamera image S_t\x1b[K\n";
   draw_grid(out, s.width, s.height, layout, [&](int col, int row) { return gray(s.at(col, row)); });
 
@@ -133,7 +146,7 @@ LiveView::LiveView(std::FILE* out, const experiment::Config& config, double max_
   // Two images of 10 rows at scale 2 and five text lines need 25 rows and 80 columns; smaller terminals get
   // scale 1.
   if (ioctl(fileno(out), TIOCGWINSZ, &ws) == 0 && ws.ws_row > 0) {
-    const int need_cols = config.camera.width * 2, need_rows = config.camera.height * 2 + 5;
+    const int need_cols = config.camera.width * 2, need_rows = config.camera.height * 2 + 6;
     layout_.scale = ws.ws_col >= need_cols && ws.ws_row >= need_rows ? 2 : 1;
   }
 }

@@ -139,7 +139,7 @@ std::string reward_text(const RecordedStep& st) {
 std::string bearing_chart(const TrialRecording& tr, int from, const std::string& id, double half_fov_deg) {
   svg::Chart c;
   c.id = id;
-  c.title = "Trial " + std::to_string(tr.trial) + ": bearing of the moving decoy from the heading, per step";
+  c.title = "Trial " + std::to_string(tr.trial) + ": bearing of each body from the heading, per step";
   c.x_label = "step of the trial";
   c.y_label = "bearing, degrees (left +)";
   c.width_px = 760;
@@ -158,6 +158,20 @@ std::string bearing_chart(const TrialRecording& tr, int from, const std::string&
     l.y.push_back(leg_bearing(tr, k) * 180.0 / std::numbers::pi);
   }
   c.lines.push_back(l);
+  // The other bodies, thinner, where they are in the world.
+  static constexpr const char* kOthers[] = {"#c0392b", "#27ae60", "#8e44ad", "#e67e22", "#16a085"};
+  for (int b = 0, other = 0; b < tr.bodies; ++b) {
+    if (b == tr.leg_body) continue;
+    svg::Line o;
+    o.cls = "bearing-line-other";
+    o.color = kOthers[other++ % std::size(kOthers)];
+    o.width_px = 0.9;
+    for (int k = 0; k < tr.steps; ++k) {
+      o.x.push_back(k + 1);
+      o.y.push_back(tr.at(k, b).bearing_rad * 180.0 / std::numbers::pi);
+    }
+    c.lines.push_back(o);
+  }
   c.levels.push_back({half_fov_deg, "fov-line", "#777", "edge of view", "4 3"});
   c.levels.push_back({-half_fov_deg, "fov-line", "#777", "", "4 3"});
   c.marks.push_back({static_cast<double>(from + 1), leg_bearing(tr, from) * 180.0 / std::numbers::pi,
@@ -215,6 +229,49 @@ svg::Chart seed_chart(const Group& g, const ChartSpan& span, Measure measure, co
     c.lines.push_back({med.x, med.y, "median-line", kMedianColor, 2.2, 1.0, "", "median across seeds"});
     c.legend.push_back({"median across seeds", kMedianColor, false, "", 2.2});
     c.legend.push_back({"interquartile range", kSeedColor, true, "", 2.0});
+  }
+  return c;
+}
+
+svg::Chart attention_chart(const Group& g, const ChartSpan& span, const std::string& id) {
+  static constexpr const char* kBodyColors[] = {"#1b3a87", "#c0392b", "#27ae60", "#8e44ad", "#e67e22", "#16a085"};
+  svg::Chart c;
+  c.id = id;
+  c.title = "Attention per body, per trial";
+  c.x_label = "trial";
+  c.y_label = "attention";
+  c.x_min = 1;
+  c.x_max = std::max(2, span.last_trial);
+  c.y_min = 0.0;
+  c.y_max = 1.0;
+  const RunFolder& first = *g.runs.front();
+  for (std::size_t b = 0; b < first.bodies.size(); ++b) {
+    const char* color = kBodyColors[b % std::size(kBodyColors)];
+    std::vector<double> q1(span.last_trial, kNoValue), med(span.last_trial, kNoValue), q3(span.last_trial, kNoValue);
+    for (int t = 0; t < span.last_trial; ++t) {
+      std::vector<double> v;
+      for (const RunFolder* r : g.runs) {
+        if (t < static_cast<int>(r->trials.size()) && b < r->bodies.size()) v.push_back(r->trials[t].body[b].attention);
+      }
+      if (v.empty()) continue;
+      q1[t] = quantile(v, 0.25);
+      med[t] = quantile(v, 0.5);
+      q3[t] = quantile(v, 0.75);
+    }
+    const Binned lo = bin_means(q1, span.last_trial, span.bin), mid = bin_means(med, span.last_trial, span.bin),
+                 hi = bin_means(q3, span.last_trial, span.bin);
+    if (g.runs.size() > 1) c.areas.push_back({lo.x, lo.y, hi.y, "attention-band", color, 0.2});
+    c.lines.push_back({mid.x, mid.y, "attention-line", color, 2.0, 1.0, "", first.bodies[b]});
+    c.legend.push_back({first.bodies[b] + (g.runs.size() > 1 ? " (median, IQR)" : ""), color, false, "", 2.0});
+    // Where it comes and goes, from the config.
+    for (const sim::BodyParams& bp : first.config.world.bodies) {
+      if (bp.name != first.bodies[b]) continue;
+      for (int at : {bp.appear_trial > 1 ? bp.appear_trial : 0, bp.vanish_trial}) {
+        if (at < 1 || at > span.last_trial) continue;
+        c.lines.push_back({{double(at), double(at)}, {0.0, 1.0}, "event-line", color, 1.0, 0.8, "4 3",
+                           first.bodies[b] + (at == bp.vanish_trial ? " vanishes" : " appears")});
+      }
+    }
   }
   return c;
 }
@@ -384,6 +441,18 @@ std::string arena_svg(const Config& c, const TrialRecording* tr, int at_step, co
     s += "<circle class=\"decoy-path\" cx=\"0\" cy=\"0\" r=\"" + num(bp.wall_follow.path_radius_m, 3) +
          "\" fill=\"none\" stroke=\"#2e86c1\" stroke-width=\"" + num(1.5 * sw, 4) + "\" stroke-dasharray=\"" +
          num(6 * sw, 4) + " " + num(3 * sw, 4) + "\"/>\n";
+  }
+  // The recorded paths of the other bodies that move, dotted.
+  if (tr != nullptr && tr->steps > 1 && tr->bodies == static_cast<int>(bodies.size())) {
+    for (int b = 0; b < tr->bodies; ++b) {
+      const sim::Behaviour how = w.bodies[start.body_params[b]].behaviour;
+      if (b == leg_body || how == sim::Behaviour::kStationary || how == sim::Behaviour::kFlicker) continue;
+      std::string pts;
+      for (int k = 0; k < tr->steps; ++k) pts += num(tr->at(k, b).x_m, 3) + "," + num(-tr->at(k, b).y_m, 3) + " ";
+      s += "<polyline class=\"body-path\" data-body=\"" + escape(w.bodies[start.body_params[b]].name) +
+           "\" points=\"" + pts + "\" fill=\"none\" stroke=\"#27ae60\" stroke-width=\"" + num(1.2 * sw, 4) +
+           "\" stroke-dasharray=\"" + num(2 * sw, 4) + " " + num(2 * sw, 4) + "\"/>\n";
+    }
   }
   // Every body: the leg body (the moving decoy) dark, the others in their own gray.
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {

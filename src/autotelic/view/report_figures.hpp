@@ -69,6 +69,11 @@ svg::Chart reward_mix_chart(const Group& group, const ChartSpan& span, const std
 /// Figure 7, bottom: the mean temperature tau per trial.
 svg::Chart tau_chart(const Group& group, const ChartSpan& span, const std::string& id);
 
+/// Where the robot looked (BEYOND.md, Measures per body): per body, the share of steps it had the robot's
+/// attention per trial, the median across seeds ("attention-line") and its interquartile band
+/// ("attention-band"), with a vertical line ("event-line") where a body appears or vanishes.
+svg::Chart attention_chart(const Group& group, const ChartSpan& span, const std::string& id);
+
 /// The median score per trial of every learning experiment over trials 1-150, with the hand-coded tracker's
 /// level (`hand_level`, NaN for none). No lines when every experiment is hand-coded.
 svg::Chart overview_chart(const std::vector<Group>& groups, double hand_level);
