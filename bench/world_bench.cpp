@@ -11,9 +11,7 @@ using namespace autotelic;
 
 namespace {
 
-void run_world(benchmark::State& state, bool stationary) {
-  sim::ArenaParams arena;
-  for (sim::BodyParams& b : arena.bodies) b.enabled = b.enabled || stationary;
+void run_world(benchmark::State& state, const sim::ArenaParams& arena) {
   sim::World world = sim::make_world(arena, sim::CameraParams{}, 1.0);
   core::Rng rng(1, core::Stream::kWorld);
   int level = 3;
@@ -26,10 +24,39 @@ void run_world(benchmark::State& state, bool stationary) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_WorldStepAndRender(benchmark::State& state) { run_world(state, false); }
-void BM_WorldStepAndRenderTwoDecoys(benchmark::State& state) { run_world(state, true); }
+void BM_WorldStepAndRender(benchmark::State& state) { run_world(state, sim::ArenaParams{}); }
+
+void BM_WorldStepAndRenderTwoDecoys(benchmark::State& state) {
+  sim::ArenaParams arena;
+  arena.bodies[1].enabled = true;
+  run_world(state, arena);
+}
+
+// The richer world: two Pioneers (the decoy and one orbiting), a random walker and a flicker panel.
+void BM_WorldStepAndRenderFourBodies(benchmark::State& state) {
+  sim::ArenaParams arena;
+  sim::BodyParams orbiter;
+  orbiter.name = "orbiter";
+  orbiter.behaviour = sim::Behaviour::kOrbit;
+  orbiter.x_m = -1.2;
+  orbiter.gray = 0.6f;
+  sim::BodyParams walker;
+  walker.name = "walker";
+  walker.behaviour = sim::Behaviour::kRandomWalk;
+  walker.x_m = 0.2;
+  walker.y_m = -0.9;
+  walker.gray = 0.7f;
+  sim::BodyParams tv;
+  tv.name = "tv";
+  tv.shape = sim::Shape::kPanel;
+  tv.behaviour = sim::Behaviour::kFlicker;
+  tv.x_m = 1.8;
+  arena.bodies = {sim::paper_decoy(), orbiter, walker, tv};
+  run_world(state, arena);
+}
 
 }  // namespace
 
 BENCHMARK(BM_WorldStepAndRender);
 BENCHMARK(BM_WorldStepAndRenderTwoDecoys);
+BENCHMARK(BM_WorldStepAndRenderFourBodies);

@@ -183,18 +183,22 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& pa
                                                            int index) {
   const Body& b = s.bodies[index];
   const double cap = params.bodies[s.body_params[index]].wall_follow.sensor_range_m;
-  const Body robot = robot_box(params, s.heading_rad);
+  // What the sensors can meet within their range, each box's frame made once for the five rays.
+  std::array<BoxFrame, kMaxBodies + 1> near;
+  int n = 0;
+  near[n++] = box_frame(robot_box(params, s.heading_rad));
+  for (std::size_t j = 0; j < s.bodies.size(); ++j) {
+    const Body& o = s.bodies[j];
+    if (static_cast<int>(j) == index || !o.present) continue;
+    if (norm(o.pos - b.pos) - half_diagonal(o) > cap) continue;  // out of reach
+    near[n++] = box_frame(o);
+  }
   std::array<double, kRangeSensorDeg.size()> out{};
   for (std::size_t k = 0; k < kRangeSensorDeg.size(); ++k) {
     const double dir = b.heading_rad + core::deg_to_rad(kRangeSensorDeg[k]);
+    const core::Vec2 u = core::unit(dir);
     double r = std::min(cap, wall_range(params.wall_radius_m, b.pos, dir));
-    r = std::min(r, ray_box_range(b.pos, dir, robot));
-    for (std::size_t j = 0; j < s.bodies.size(); ++j) {
-      const Body& o = s.bodies[j];
-      if (static_cast<int>(j) == index || !o.present) continue;
-      if (norm(o.pos - b.pos) - half_diagonal(o) > r) continue;  // too far to matter
-      r = std::min(r, ray_box_range(b.pos, dir, o));
-    }
+    for (int j = 0; j < n; ++j) r = std::min(r, ray_box_range(near[j], b.pos, u));
     out[k] = r;
   }
   return out;

@@ -58,15 +58,10 @@ double blob_range(const CameraParams& p, Vec2 eye, double heading_rad, const Bod
 
 }  // namespace
 
-double ray_box_range(Vec2 origin, double dir_rad, const Body& b) {
-  // Slab test in the box's frame.
-  const double c = std::cos(-b.heading_rad), s = std::sin(-b.heading_rad);
-  const Vec2 o = origin - b.pos;
-  const Vec2 lo{c * o.x - s * o.y, s * o.x + c * o.y};
-  const Vec2 d{std::cos(dir_rad - b.heading_rad), std::sin(dir_rad - b.heading_rad)};
-  const double half[2] = {0.5 * b.length_m, 0.5 * b.width_m};
-  const double org[2] = {lo.x, lo.y};
-  const double dir[2] = {d.x, d.y};
+namespace {
+
+// The slab test in the box's frame: `org` the ray's origin and `dir` its direction there.
+double slab_range(const double half[2], const double org[2], const double dir[2]) {
   double t0 = 0.0, t1 = kInf;
   for (int k = 0; k < 2; ++k) {
     if (std::abs(dir[k]) < 1e-15) {
@@ -83,6 +78,32 @@ double ray_box_range(Vec2 origin, double dir_rad, const Body& b) {
   return t0;
 }
 
+}  // namespace
+
+double ray_box_range(Vec2 origin, double dir_rad, const Body& b) {
+  const double c = std::cos(-b.heading_rad), s = std::sin(-b.heading_rad);
+  const Vec2 o = origin - b.pos;
+  const Vec2 lo{c * o.x - s * o.y, s * o.x + c * o.y};
+  const Vec2 d{std::cos(dir_rad - b.heading_rad), std::sin(dir_rad - b.heading_rad)};
+  const double half[2] = {0.5 * b.length_m, 0.5 * b.width_m};
+  const double org[2] = {lo.x, lo.y};
+  const double dir[2] = {d.x, d.y};
+  return slab_range(half, org, dir);
+}
+
+BoxFrame box_frame(const Body& b) {
+  return {b.pos, std::cos(-b.heading_rad), std::sin(-b.heading_rad), 0.5 * b.length_m, 0.5 * b.width_m};
+}
+
+double ray_box_range(const BoxFrame& box, Vec2 origin, Vec2 u) {
+  const double c = box.cos_neg, s = box.sin_neg;
+  const Vec2 o = origin - box.pos;
+  const double half[2] = {box.half_length, box.half_width};
+  const double org[2] = {c * o.x - s * o.y, s * o.x + c * o.y};
+  const double dir[2] = {c * u.x - s * u.y, s * u.x + c * u.y};
+  return slab_range(half, org, dir);
+}
+
 CameraFrame make_camera_frame(const CameraParams& p) {
   CameraFrame f;
   f.image = core::Image(p.width, p.height);
@@ -91,6 +112,8 @@ CameraFrame make_camera_frame(const CameraParams& p) {
   f.column_gray.assign(p.rays, 0.0f);
   f.column_top.assign(p.rays, -1);
   f.column_bottom.assign(p.rays, -1);
+  f.ray_unit.resize(p.rays);
+  for (int c = 0; c < p.rays; ++c) f.ray_unit[c] = core::unit(ray_angle(p, c));
   return f;
 }
 
@@ -105,6 +128,18 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   // Columns outside every body's span stay empty, so the loops below visit [lo_col, hi_col] only: the
   // same columns in the same order as a sweep over all rays, without the empty ones.
   int lo_col = p.rays, hi_col = -1;
+  // Boxes in their own frames, made when a column first needs them (a lone body never does); a column's ray
+  // is its direction relative to the heading, turned by the heading.
+  const Vec2 turn = core::unit(heading_rad);
+  std::array<BoxFrame, kMaxBodies> frames;
+  std::array<bool, kMaxBodies> framed{};
+  const auto frame_of = [&](int b) -> const BoxFrame& {
+    if (!framed[b]) {
+      frames[b] = box_frame(bodies[b]);
+      framed[b] = true;
+    }
+    return frames[b];
+  };
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
     int first = 0, last = -1;
     f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], first, last);
@@ -119,9 +154,10 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
         f.column_body[c] = b;
         continue;
       }
-      const double dir = heading_rad + ray_angle(p, c);
-      if (f.column_range[c] == 0.0) f.column_range[c] = ray_box_range(eye, dir, bodies[other]);
-      const double r = ray_box_range(eye, dir, bodies[b]);
+      const Vec2 rel = f.ray_unit[c];
+      const Vec2 dir{turn.x * rel.x - turn.y * rel.y, turn.y * rel.x + turn.x * rel.y};
+      if (f.column_range[c] == 0.0) f.column_range[c] = ray_box_range(frame_of(other), eye, dir);
+      const double r = ray_box_range(frame_of(b), eye, dir);
       if (r < f.column_range[c]) {
         f.column_body[c] = b;
         f.column_range[c] = r;

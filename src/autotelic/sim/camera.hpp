@@ -54,6 +54,7 @@ struct CameraFrame {
   std::vector<float> column_gray;    ///< per column of the blob image: painted gray level (0 background)
   std::vector<int> column_top;       ///< per column: first painted row (-1 when unpainted)
   std::vector<int> column_bottom;    ///< per column: last painted row
+  std::vector<core::Vec2> ray_unit;  ///< per column: its ray's direction relative to the heading, (cos, sin)
   std::array<Blob, kMaxBlobs> blobs{};
   int blob_count = 0;
   /// Per body of the last render: the bearing of its centre from the heading, (-pi, pi], left positive
@@ -78,5 +79,19 @@ void blob_image(const CameraParams& params, const CameraFrame& frame, core::Imag
 
 /// Distance along the ray from `origin` at angle `dir_rad` to the box `body`; +inf when it misses.
 double ray_box_range(core::Vec2 origin, double dir_rad, const Body& body);
+
+/// A box in its own frame, for many rays against it: its rotation is computed once.
+struct BoxFrame {
+  core::Vec2 pos;
+  double cos_neg = 1.0, sin_neg = 0.0;  ///< cos and sin of -heading
+  double half_length = 0.0, half_width = 0.0;
+};
+
+/// The frame of `body`.
+BoxFrame box_frame(const Body& body);
+
+/// As ray_box_range, for a ray of unit direction `dir` (its cos and sin) against a box's frame: one
+/// rotation instead of two sines and cosines per ray and box. Within a few ulps of ray_box_range.
+double ray_box_range(const BoxFrame& box, core::Vec2 origin, core::Vec2 dir);
 
 }  // namespace autotelic::sim
