@@ -692,7 +692,6 @@ Problems check(const Config& c) {
   auto need = [&](bool ok, const char* key, const std::string& msg) {
     if (!ok) p.emplace_back(key, msg);
   };
-  const auto& w = c.world;
   need(c.run.init_network.empty() || c.run.controller == "learner", "run.init_network",
        "only the learner has a network (run.controller is \"" + c.run.controller + "\")");
   need(c.run.controller == "learner" || c.run.controller == "handcoded", "run.controller",
