@@ -13,27 +13,14 @@
 
 #include "autotelic/core/rng.hpp"
 #include "autotelic/experiment/run.hpp"
+#include "recorded_runs.hpp"
 #include "test_support.hpp"
 
 using namespace autotelic;
 using namespace autotelic::experiment;
+using autotelic::testing_support::Ran;
+using autotelic::testing_support::short_run;
 using namespace autotelic::io;
-
-namespace {
-
-Config short_run(const std::string& record, int trials = 3) {
-  Config c;
-  c.run.trials = trials;
-  c.run.seed = 2;
-  c.record.trials.text = record;
-  return c;
-}
-
-struct Ran : Run {
-  explicit Ran(const Config& c) : Run(c) { run_to_end(state); }
-};
-
-}  // namespace
 
 TEST(RecordingFile, RoundTripGivesTheSameBytes) {
   const Ran r(short_run("1,3"));

@@ -11,28 +11,18 @@
 
 #include "autotelic/core/rng.hpp"
 #include "autotelic/experiment/run.hpp"
+#include "recorded_runs.hpp"
 #include "autotelic/io/run_folder.hpp"
 
 using namespace autotelic;
 using namespace autotelic::experiment;
+using autotelic::testing_support::Ran;
+using autotelic::testing_support::short_run;
 
 namespace {
 
 constexpr double kU8Step = 1.0 / 255.0;  // one step of an 8-bit image value
 constexpr double kI8Step = 1.0 / 127.0;  // one step of an 8-bit error value
-
-Config short_run(const std::string& record, int trials = 3) {
-  Config c;
-  c.run.trials = trials;
-  c.run.seed = 2;
-  c.record.trials.text = record;
-  return c;
-}
-
-// A run of `c` to its end, with its recording and frames.
-struct Ran : Run {
-  explicit Ran(const Config& c) : Run(c) { run_to_end(state); }
-};
 
 }  // namespace
 
