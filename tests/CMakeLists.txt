@@ -28,6 +28,7 @@ foreach(signal_test centroid_rule_test error_centroid_test visual_centroid_test 
 endforeach()
 autotelic_test(config_test autotelic::experiment)
 autotelic_test(tracker_test autotelic::view)
+autotelic_test(external_test autotelic::experiment)
 autotelic_test(cli_test autotelic::view)
 autotelic_test(step_test autotelic::io)
 target_sources(step_test PRIVATE alloc_counter.cpp)

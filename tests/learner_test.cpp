@@ -154,3 +154,27 @@ TEST(Learner, StepsNeverAllocate) {
   for (int k = 0; k < 100; ++k) learner_step(l, next, info);
   EXPECT_EQ(testing_support::allocations(), before);
 }
+
+TEST(Learner, AGivenSignalIsTheOneItSteps) {
+  learn::SignalParams params;
+  auto given = learn::make_signal("visual-centroid", params);
+  const learn::Signal* address = given.get();
+  Learner l = make_learner(LearningParams{}, learn::SrnParams{}, learn::CrbpParams{}, std::move(given), 1);
+  EXPECT_EQ(l.signal.get(), address);
+  EXPECT_EQ(l.signal->name(), "visual-centroid");
+}
+
+TEST(Learner, AGivenSignalOfTheConfigsNameStepsLikeTheNamedOne) {
+  LearningParams learning;
+  Learner named = paper_learner(5, learning);
+  Learner given = make_learner(learning, learn::SrnParams{}, learn::CrbpParams{},
+                               learn::make_signal(learning.signal, learn::SignalParams{}), 5);
+  begin_leg_learner(named);
+  begin_leg_learner(given);
+  for (int k = 0; k < 20; ++k) {
+    StepInfo a, b;
+    EXPECT_EQ(learner_step(named, square_at(k % 30), a), learner_step(given, square_at(k % 30), b));
+    EXPECT_EQ(a.r, b.r);
+  }
+  EXPECT_EQ(learn::encode_network(named.net), learn::encode_network(given.net));
+}

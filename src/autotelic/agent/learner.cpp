@@ -45,13 +45,18 @@ void copy(std::span<const float> from, std::vector<float>& to) {
 
 Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
                      const learn::CrbpParams& crbp, const learn::SignalParams& signal, std::uint64_t seed) {
+  return make_learner(learning, network, crbp, learn::make_signal(learning.signal, signal), seed);
+}
+
+Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
+                     const learn::CrbpParams& crbp, std::unique_ptr<learn::Signal> signal, std::uint64_t seed) {
   Learner l;
   l.params = learning;
   l.context_hidden_on_skip = learning.context_on_skip == "hidden";
   l.crbp = crbp;
   core::Rng init(seed, core::Stream::kNetworkInit);
   l.net = learn::make_srn(network, init);
-  l.signal = learn::make_signal(learning.signal, signal);
+  l.signal = std::move(signal);
   AUTOTELIC_ASSERT(l.signal != nullptr);
   l.motor = core::Rng(seed, core::Stream::kMotor);
   const int n_s = network.state, n_c = network.context, n_m = network.motor_out;

@@ -1,0 +1,28 @@
+#pragma once
+// A controller driven from outside: the caller (an agent in Python, a test) sets the motor level before
+// each experiment::step, which then performs it at step 9. It learns nothing and has no network, so the
+// trial and leg logic stays in experiment::step (the Gymnasium-style environment of python/ is built on it).
+
+#include <string>
+
+#include "autotelic/agent/controller.hpp"
+
+namespace autotelic::agent {
+
+/// Performs the motor level last given to set_level().
+class ActionController final : public Controller {
+ public:
+  /// The level 0..8 the next decide() returns (4, stop, until set).
+  void set_level(int level);
+  int level() const { return level_; }
+  void begin_leg() override {}
+  int decide(const core::Image&, StepInfo&) override { return level_; }
+  /// Writes the pending level (a checkpoint at a trial boundary keeps it).
+  void save(core::ByteWriter& out) const override;
+  std::string restore(core::ByteReader& in) override;
+
+ private:
+  int level_ = 4;
+};
+
+}  // namespace autotelic::agent
