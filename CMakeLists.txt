@@ -30,6 +30,25 @@ endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# The Python bindings (python/): on by default where Debian's pybind11 is installed; the C++ build works without.
+# Debian's interpreter, whose site packages hold pybind11 and numpy (README, Python).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+set(autotelic_python_default OFF)
+if(pybind11_FOUND AND NOT AUTOTELIC_SANITIZE AND NOT AUTOTELIC_FUZZ)
+  set(autotelic_python_default ON)
+endif()
+option(AUTOTELIC_PYTHON "Build the Python module autotelic (python/, needs pybind11)" ${autotelic_python_default})
+if(AUTOTELIC_PYTHON)
+  # The libraries are linked into a shared Python module; position-independent code changes no result.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
@@ -50,6 +69,9 @@ add_subdirectory(src/autotelic/experiment)
 add_subdirectory(src/autotelic/io)
 add_subdirectory(src/autotelic/view)
 add_subdirectory(apps/autotelic)
+if(AUTOTELIC_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(AUTOTELIC_FUZZ)
   add_subdirectory(fuzz)

@@ -1,0 +1,270 @@
+"""autotelic from Python: the arena and the developing robot of Meeden, Marshall & Blank (2004).
+
+Thin bindings over the same C++ as the command line (the C extension ``autotelic._core``): configs are read
+and checked by the C++ config code, runs are driven by the open step ``experiment::step``, and run folders
+are written and read by ``io/``.
+
+    import autotelic
+    cfg = autotelic.load_config("configs/paper-internal.toml", seed=3, trials=20)
+    run = autotelic.Run(cfg)
+    cols = run.run_trials(20)          # trials.csv columns as numpy arrays
+    print(cols["score"][-5:])
+"""
+
+from __future__ import annotations
+
+import tomllib
+from typing import Any, Callable, Iterable, Mapping, Optional, Sequence, Union
+
+from . import _core
+from .env import ArenaEnv
+
+__all__ = ["Config", "Run", "Trials", "ArenaEnv", "load_config", "keys", "run", "read_run", "version"]
+
+version = _core.version
+
+
+def _toml_value(key: str, value: Any) -> str:
+    """A Python value as a TOML literal for a ``key=value`` override (strings are quoted)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return repr(value)
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    raise ValueError(f"{key}: cannot set it to {value!r}: expected a bool, number or string")
+
+
+def _overrides(set: Union[None, Mapping[str, Any], Iterable[str]], seed, trials) -> list:
+    """The ``key=value`` overrides of ``set`` (a mapping, or strings already ``key=value``), then seed, trials."""
+    out = []
+    if set is not None:
+        if isinstance(set, str):
+            set = [set]
+        if isinstance(set, Mapping):
+            out += [f"{k}={_toml_value(k, v)}" for k, v in set.items()]
+        else:
+            out += list(set)
+    if seed is not None:
+        out.append(f"run.seed={int(seed)}")
+    if trials is not None:
+        out.append(f"run.trials={int(trials)}")
+    return out
+
+
+def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict:
+    """A TOML document as {"table.key": value}; arrays of tables stay whole under their key."""
+    out = {}
+    for k, v in table.items():
+        name = prefix + k
+        if isinstance(v, dict):
+            out.update(_flatten(v, name + "."))
+        else:
+            out[name] = v
+    return out
+
+
+class Config:
+    """A resolved, validated config: ``cfg["learning.eta_predict"]``, ``cfg.keys()``, ``cfg.to_toml()``.
+
+    Made by :func:`load_config`; ``cfg.replace(...)`` returns a copy with more overrides.
+    """
+
+    def __init__(self, core: "_core.Config"):
+        self._core = core
+        self._toml = core.to_toml()
+        self._values = _flatten(tomllib.loads(self._toml))
+
+    def __getitem__(self, key: str) -> Any:
+        try:
+            return self._values[key]
+        except KeyError:
+            raise KeyError(f"{key}: no such key (autotelic.keys() lists them)") from None
+
+    def __contains__(self, key: object) -> bool:
+        return key in self._values
+
+    def keys(self) -> list:
+        """Every key of the config, as in ``autotelic keys``."""
+        return list(self._values)
+
+    def items(self) -> list:
+        """(key, value) pairs of every key."""
+        return list(self._values.items())
+
+    def to_toml(self) -> str:
+        """The resolved config as TOML (what a run folder's config.toml holds)."""
+        return self._toml
+
+    def replace(self, set=None, *, seed=None, trials=None) -> "Config":
+        """A copy with further overrides (``set`` as in :func:`load_config`)."""
+        return Config(_core.load_config_text(self._toml, "<config>", _overrides(set, seed, trials)))
+
+    def __repr__(self) -> str:
+        return f"<autotelic.Config seed={self['run.seed']} trials={self['run.trials']} controller={self['run.controller']!r}>"
+
+
+def load_config(path: Optional[str] = None, *, set=None, seed: Optional[int] = None,
+                trials: Optional[int] = None) -> Config:
+    """Read a TOML config (or the defaults when ``path`` is None) with overrides, as ``autotelic run`` does.
+
+    ``set`` is a mapping {"table.key": value} or a list of "table.key=value" strings; ``seed`` and ``trials``
+    are run.seed and run.trials. A bad file, key or value raises ValueError with the command line's message.
+    """
+    return Config(_core.load_config(None if path is None else str(path), _overrides(set, seed, trials)))
+
+
+def _as_config(config) -> Config:
+    if config is None:
+        return load_config()
+    if isinstance(config, Config):
+        return config
+    if isinstance(config, (str, bytes)) or hasattr(config, "__fspath__"):
+        return load_config(config)
+    raise TypeError(f"expected an autotelic.Config, a config path or None, got {type(config).__name__}")
+
+
+def keys() -> list:
+    """Every config key: dicts of name, type, default (as TOML), range ((lo, hi, lo_open, hi_open) or None), doc."""
+    return _core.list_keys()
+
+
+class Trials(dict):
+    """The trials.csv columns (trial, steps, score, bearing_score, visible, tss, reward_pos, reward_neg,
+    reward_zero, tau_mean) as numpy arrays, in the file's order."""
+
+    def to_pandas(self):
+        """The same as a pandas DataFrame (needs pandas)."""
+        import pandas  # noqa: PLC0415 - optional dependency
+
+        return pandas.DataFrame(dict(self))
+
+
+class Run:
+    """One developing robot (learner or hand-coded, as the config says) in its world, in memory.
+
+    ``signal`` is an optional Python callable ``(image, prediction, error_map) -> (r, tau)`` replacing the
+    config's learning.signal (steps 2 and 3): r in {-1, 0, +1}, tau in [0, 100]. It is called at every step
+    that has a previous prediction (not a leg's first step) with read-only (10, 40) float32 views of S_t,
+    P_(t-1) and E_t = S_t - P_(t-1); if it has a ``reset()`` method, that is called at every leg start. An
+    exception it raises propagates; the run is then unusable.
+    """
+
+    def __init__(self, config=None, *, signal: Optional[Callable] = None, _core_run=None):
+        self._run = _core_run if _core_run is not None else _core.Run(_as_config(config)._core, signal)
+
+    def step(self) -> dict:
+        """One time step; returns trial, step (in the trial), leg, r and tau (None when the step had no
+        feedback), motor_level, bearing (degrees, of the moving decoy), visible and interest (the (col, row)
+        centroid of the step's map, or None)."""
+        return self._run.step()
+
+    def run_trials(self, n: int) -> Trials:
+        """Run ``n`` trials (finishing the current one first) with the GIL released; their trials.csv columns."""
+        return Trials(self._run.run_trials(int(n)))
+
+    def trials(self) -> Trials:
+        """The trials.csv columns of every trial so far."""
+        return Trials(self._run.trials())
+
+    def trials_csv(self) -> str:
+        """trials.csv's text for the trials so far, the bytes ``autotelic run`` writes."""
+        return self._run.trials_csv()
+
+    def save(self, path) -> None:
+        """Write a checkpoint into the folder ``path`` (config.toml and checkpoint.bin).
+
+        Checkpoints are taken at a trial boundary only (the checkpoint format, io/checkpoint.hpp): in the
+        middle of a trial, and for a run with a Python signal, this raises ValueError saying why.
+        """
+        self._run.save(str(path))
+
+    @classmethod
+    def load(cls, path) -> "Run":
+        """The run saved in ``path`` by :meth:`save`; it goes on to the same bytes as if never stopped."""
+        return cls(_core_run=_core.Run.load(str(path)))
+
+    def checkpoint_bytes(self) -> bytes:
+        """The checkpoint's bytes now (at a trial boundary), for comparing runs."""
+        return self._run.checkpoint_bytes()
+
+    @property
+    def config(self) -> Config:
+        """The run's config."""
+        return Config(self._run.config)
+
+    @property
+    def image(self):
+        """S_t: the live (10, 40) float32 camera image, read-only, no copy."""
+        return self._run.image
+
+    @property
+    def prediction(self):
+        """P_t: the live (10, 40) prediction of the next image, made by the last step's step 8 (the next step
+        compares S_(t+1) with it); None without a learner."""
+        return self._run.prediction
+
+    @property
+    def error_map(self):
+        """E_t: the live (10, 40) map of the last step's step 2, S_t - P_(t-1) for the error signals (None
+        without a learner)."""
+        return self._run.error_map
+
+    @property
+    def weights(self) -> Optional[dict]:
+        """Tensor name -> live read-only view of the network's weights (None without a network)."""
+        return self._run.weights
+
+    @property
+    def in_trial(self) -> bool:
+        """True between a trial's first and last step (save() refuses then)."""
+        return self._run.in_trial
+
+    @property
+    def steps_done(self) -> int:
+        """Steps run so far."""
+        return self._run.steps_done
+
+    @property
+    def trials_done(self) -> int:
+        """Trials finished so far."""
+        return self._run.trials_done
+
+    @property
+    def heading(self) -> float:
+        """The developing robot's heading, degrees counter-clockwise from east."""
+        return self._run.heading
+
+
+def run(config, out, *, seeds: Optional[Union[Sequence[int], range, str]] = None, jobs: int = 1,
+        force: bool = False) -> str:
+    """Do what ``autotelic run`` does: the config's run into the folder ``out`` (or, with ``seeds``, each
+    seed into out/seed-K, ``jobs`` at a time). ``seeds`` is a sequence of seeds or "A-B". Returns ``out``."""
+    cfg = _as_config(config)
+    if isinstance(seeds, str):
+        a, _, b = seeds.partition("-")
+        try:
+            seeds = range(int(a), int(b or a) + 1)
+        except ValueError:
+            raise ValueError(f"seeds: expected A-B with A <= B (or one seed A), got {seeds!r}") from None
+    seed_list = [int(s) for s in seeds] if seeds is not None else []
+    if seeds is not None and not seed_list:
+        raise ValueError("seeds: no seed given")
+    _core.run_session(cfg._core, str(out), seed_list, int(jobs), bool(force))
+    return str(out)
+
+
+def read_run(dir) -> Trials:
+    """A finished run folder's trials.csv columns as numpy arrays (``.to_pandas()`` gives a DataFrame)."""
+    trials, _config = _core.read_run(str(dir))
+    return Trials(trials)
+
+
+try:  # where gymnasium is installed, ArenaEnv is registered
+    import gymnasium as _gym
+
+    _gym.register(id="autotelic/Arena-v0", entry_point="autotelic.env:ArenaEnv")
+except ImportError:
+    pass
+except Exception:  # already registered (a reload)
+    pass

@@ -1,0 +1,493 @@
+// autotelic._core: thin pybind11 bindings over the open step (experiment/step.hpp), the controllers of agent/,
+// the world of sim/ and the run folders of io/. Nothing here steps a run by itself: Run drives
+// experiment::step and run_trial, EnvCore drives experiment::step with an agent::ActionController. The
+// package's Python files (autotelic/*.py) build the public API on these.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "autotelic/agent/external.hpp"
+#include "autotelic/agent/learner.hpp"
+#include "autotelic/core/version.hpp"
+#include "autotelic/experiment/config.hpp"
+#include "autotelic/experiment/run.hpp"
+#include "autotelic/experiment/step.hpp"
+#include "autotelic/io/atomic_file.hpp"
+#include "autotelic/io/checkpoint.hpp"
+#include "autotelic/io/network_file.hpp"
+#include "autotelic/io/run_folder.hpp"
+#include "autotelic/io/session.hpp"
+#include "autotelic/learn/signals/registry.hpp"
+#include "autotelic/sim/motor.hpp"
+#include "python_signal.hpp"
+
+namespace py = pybind11;
+
+namespace autotelic::python {
+
+namespace {
+
+using experiment::Config;
+
+// A ValueError holding every message of a config, one per line (the command line's text).
+[[noreturn]] void throw_config_errors(const std::vector<std::string>& errors) {
+  std::string text;
+  for (const std::string& e : errors) text += (text.empty() ? "" : "\n") + e;
+  throw py::value_error(text);
+}
+
+Config checked(experiment::ConfigResult r) {
+  if (!r.ok()) throw_config_errors(r.errors);
+  return r.config;
+}
+
+// A read-only view of `n` floats at `data` shaped `shape`, keeping `owner` alive; no copy.
+py::array view(const float* data, std::vector<py::ssize_t> shape, py::handle owner) {
+  std::vector<py::ssize_t> strides(shape.size(), sizeof(float));
+  for (std::size_t i = shape.size(); i-- > 1;) strides[i - 1] = strides[i] * shape[i];
+  py::array a(py::dtype::of<float>(), shape, strides, data, owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+// The trials.csv columns of trials[from..] as numpy arrays, in the file's order.
+py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std::size_t from) {
+  const std::size_t n = trials.size() > from ? trials.size() - from : 0;
+  py::array_t<std::int64_t> trial(n), steps(n), pos(n), neg(n), zero(n);
+  py::array_t<double> score(n), bearing(n), visible(n), tss(n), tau(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const experiment::TrialRecord& t = trials[from + i];
+    trial.mutable_at(i) = t.trial;
+    steps.mutable_at(i) = t.steps;
+    score.mutable_at(i) = t.score;
+    bearing.mutable_at(i) = t.bearing_score;
+    visible.mutable_at(i) = t.visible;
+    tss.mutable_at(i) = t.tss;
+    pos.mutable_at(i) = t.reward_pos;
+    neg.mutable_at(i) = t.reward_neg;
+    zero.mutable_at(i) = t.reward_zero;
+    tau.mutable_at(i) = t.tau_mean;
+  }
+  py::dict d;
+  d["trial"] = trial;
+  d["steps"] = steps;
+  d["score"] = score;
+  d["bearing_score"] = bearing;
+  d["visible"] = visible;
+  d["tss"] = tss;
+  d["reward_pos"] = pos;
+  d["reward_neg"] = neg;
+  d["reward_zero"] = zero;
+  d["tau_mean"] = tau;
+  return d;
+}
+
+// The last step as the Python dict of Run.step(): kept by an observer, read after experiment::step.
+struct LastStep final : experiment::Observer {
+  int trial = 0, step = 0, level = 0, r = 0;
+  sim::Leg leg = sim::Leg::kLeftward;
+  bool has_feedback = false, visible = false;
+  double tau = 0.0, bearing_rad = 0.0;
+  learn::Centroid centroid;
+  void on_step(const experiment::RunState&, const experiment::StepView& v) override {
+    trial = v.trial;
+    step = v.step_in_trial;
+    leg = v.leg;
+    level = v.level;
+    has_feedback = v.info->has_feedback;
+    r = v.info->r;
+    tau = v.info->tau;
+    centroid = v.info->centroid;
+    bearing_rad = v.decoy_bearing_rad;
+    visible = v.decoy_in_view;
+  }
+};
+
+const char* leg_name(sim::Leg leg) { return leg == sim::Leg::kLeftward ? "leftward" : "rightward"; }
+
+// A run in memory (experiment::Run) as Python holds it.
+class PyRun {
+ public:
+  PyRun(const Config& config, py::object signal) : run_(std::make_unique<experiment::Run>(config)) {
+    experiment::RunState& s = run_->state;
+    if (!signal.is_none()) {
+      if (!PyCallable_Check(signal.ptr())) throw py::type_error("signal: expected a callable (image, prediction, error_map) -> (r, tau)");
+      if (config.run.controller != "learner") {
+        throw py::value_error("signal: run.controller is \"" + config.run.controller +
+                              "\"; a signal needs run.controller = \"learner\"");
+      }
+      auto sig = std::make_unique<PythonSignal>(std::move(signal), config.camera.width, config.camera.height,
+                                                config.signal.centroid.error_threshold);
+      python_signal_ = sig.get();
+      s.controller = std::make_unique<agent::LearnerController>(
+          agent::make_learner(config.learning, config.network, config.crbp, std::move(sig), config.run.seed));
+    }
+    if (!config.run.init_network.empty()) {
+      learn::Srn loaded;
+      if (std::string e = io::load_network(config.run.init_network, loaded); !e.empty())
+        throw py::value_error("run.init_network: " + e);
+      if (std::string e = s.controller->adopt_network(loaded); !e.empty())
+        throw py::value_error("run.init_network: " + config.run.init_network + ": " + e);
+    }
+    s.observers.push_back(&last_);
+    learner_ = dynamic_cast<const agent::LearnerController*>(s.controller.get());
+  }
+
+  experiment::RunState& state() { return run_->state; }
+  const agent::Learner* learner() const { return learner_ ? &learner_->learner() : nullptr; }
+  bool has_python_signal() const { return python_signal_ != nullptr; }
+
+  // Before stepping: the arrays the Python signal hands out keep `self` alive; a broken run refuses.
+  void prepare(py::handle self) {
+    if (broken_) {
+      throw std::runtime_error("this Run stopped inside a step when its signal raised; make a new Run");
+    }
+    if (python_signal_) python_signal_->set_owner(self);
+  }
+
+  // Runs `body` (which steps the run), marking the run broken when it throws mid-step.
+  template <class F>
+  void guarded(F&& body) {
+    try {
+      body();
+    } catch (...) {
+      broken_ = true;
+      throw;
+    }
+  }
+
+  py::dict last_step() const {
+    py::dict d;
+    d["trial"] = last_.trial;
+    d["step"] = last_.step;
+    d["leg"] = leg_name(last_.leg);
+    d["r"] = last_.has_feedback ? py::object(py::int_(last_.r)) : py::object(py::none());
+    d["tau"] = last_.has_feedback ? py::object(py::float_(last_.tau)) : py::object(py::none());
+    d["motor_level"] = last_.level;
+    d["bearing"] = last_.bearing_rad * 180.0 / M_PI;
+    d["visible"] = last_.visible;
+    d["interest"] = last_.centroid.present ? py::object(py::make_tuple(last_.centroid.col, last_.centroid.row))
+                                           : py::object(py::none());
+    return d;
+  }
+
+ private:
+  std::unique_ptr<experiment::Run> run_;
+  LastStep last_;
+  PythonSignal* python_signal_ = nullptr;  ///< owned by the learner
+  const agent::LearnerController* learner_ = nullptr;
+  bool broken_ = false;
+};
+
+// What Run.save writes, in the folder `dir`: config.toml and checkpoint.bin, as a run folder keeps them.
+void save_run(PyRun& run, const std::string& dir) {
+  const experiment::RunState& s = run.state();
+  if (run.has_python_signal()) throw py::value_error(std::string("save: ") + kPythonSignalNoCheckpoint);
+  if (s.in_trial) {
+    throw py::value_error("save: the run is in the middle of trial " + std::to_string(s.trials.size() + 1) +
+                          " (step " + std::to_string(s.step_in_trial) +
+                          "); a checkpoint is taken at a trial boundary: step to the trial's end or call "
+                          "run_trials first");
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw py::value_error("save: " + dir + ": " + ec.message());
+  const std::string bytes = io::encode_checkpoint(s);
+  if (std::string e = io::write_atomic(dir + "/" + io::kConfigFile, experiment::to_toml(s.config)); !e.empty())
+    throw py::value_error("save: " + e);
+  if (std::string e = io::write_atomic(dir + "/" + io::kCheckpointFile, bytes); !e.empty())
+    throw py::value_error("save: " + e);
+}
+
+std::unique_ptr<PyRun> load_run(const std::string& dir) {
+  const Config config = checked(experiment::load_config(dir + "/" + io::kConfigFile, {}));
+  auto run = std::make_unique<PyRun>(config, py::none());
+  std::string bytes;
+  if (std::string e = io::read_file(dir + "/" + io::kCheckpointFile, bytes); !e.empty()) throw py::value_error(e);
+  if (std::string e = io::decode_checkpoint(bytes, run->state()); !e.empty())
+    throw py::value_error(dir + "/" + io::kCheckpointFile + ": " + e);
+  return run;
+}
+
+py::dict weights(const learn::Srn& net, py::handle owner) {
+  const learn::SrnParams& p = net.params;
+  const learn::SrnTensors& w = net.w;
+  py::dict d;
+  d["w_min_h"] = view(w.w_min_h.data(), {p.motor_in, p.hidden}, owner);
+  d["w_s_h"] = view(w.w_s_h.data(), {p.state, p.hidden}, owner);
+  d["w_c_h"] = view(w.w_c_h.data(), {p.context, p.hidden}, owner);
+  d["b_h"] = view(w.b_h.data(), {p.hidden}, owner);
+  d["w_h_mout"] = view(w.w_h_mout.data(), {p.hidden, p.motor_out}, owner);
+  d["b_mout"] = view(w.b_mout.data(), {p.motor_out}, owner);
+  d["w_h_p"] = view(w.w_h_p.data(), {p.hidden, p.prediction}, owner);
+  d["b_p"] = view(w.b_p.data(), {p.prediction}, owner);
+  return d;
+}
+
+// The Gymnasium-style environment's core: a run whose controller performs the caller's action, stepped by
+// experiment::step; after each step the world is observed again so that the observation is what the
+// action led to (the next experiment::step renders the same image as its step 1).
+class EnvCore {
+ public:
+  EnvCore(const Config& config, const std::string& reward) : config_(config) {
+    if (reward == "visual-centroid") {
+      signal_ = learn::make_signal("visual-centroid", config.signal);
+      map_.assign(static_cast<std::size_t>(config.camera.width) * config.camera.height, 0.0f);
+      zero_.assign(map_.size(), 0.0f);
+    } else if (reward != "score" && reward != "none") {
+      throw py::value_error("reward: expected \"score\", \"visual-centroid\" or \"none\", got \"" + reward + "\"");
+    }
+    score_reward_ = reward == "score";
+    half_fov_rad_ = 0.5 * config.camera.fov_deg * M_PI / 180.0;
+    const auto& bodies = config.world.bodies;
+    for (const sim::BodyParams& b : bodies)
+      if (b.enabled) names_.push_back(py::str(b.name));
+  }
+
+  // A new run of `seed`; returns the first observation.
+  py::array reset(std::uint64_t seed) {
+    config_.run.seed = seed;
+    state_ = std::make_unique<experiment::RunState>(experiment::start_run(config_));
+    auto owned = std::make_unique<agent::ActionController>();
+    action_ = owned.get();
+    state_->controller = std::move(owned);
+    if (signal_) signal_->reset();
+    sim::observe(state_->world);
+    return observation();
+  }
+
+  py::tuple step(int action) {
+    if (!state_) throw std::runtime_error("step: call reset() first");
+    if (action < 0 || action > sim::kMotorBits) {
+      throw py::value_error("action: expected a motor level 0..8, got " + std::to_string(action));
+    }
+    action_->set_level(action);
+    const experiment::Boundary b = experiment::step(*state_);  // steps 1 to 10, the action at step 9
+    sim::World& world = state_->world;
+    sim::observe(world);  // what the action led to
+    double reward = 0.0;
+    if (score_reward_) {
+      if (sim::decoy_in_view(world))
+        reward = 1.0 - std::min(1.0, std::abs(sim::seen_decoy_bearing_rad(world)) / half_fov_rad_);
+    } else if (signal_) {
+      if (b != experiment::Boundary::kNone) signal_->reset();
+      reward = signal_->step(world.frame.image.data, zero_, map_).r;
+    }
+    return py::make_tuple(observation(), reward, false, b == experiment::Boundary::kTrialEnd, info());
+  }
+
+  // Built with the C API and keys made once: info is on env.step's path (>= 100k steps/s).
+  py::dict info() const {
+    const sim::World& world = state_->world;
+    py::dict d;
+    set(d, keys_.bearing, PyFloat_FromDouble(sim::seen_decoy_bearing_rad(world) * 180.0 / M_PI));
+    set(d, keys_.visible, PyBool_FromLong(sim::decoy_in_view(world)));
+    set(d, keys_.leg, (world.state.leg == sim::Leg::kLeftward ? keys_.leftward : keys_.rightward).inc_ref().ptr());
+    set(d, keys_.trial, PyLong_FromLong(static_cast<long>(state_->trials.size()) + (state_->in_trial ? 1 : 0)));
+    set(d, keys_.step, PyLong_FromLong(state_->step_in_trial));
+    py::dict bodies;
+    for (std::size_t i = 0; i < names_.size(); ++i) {
+      py::dict m;
+      set(m, keys_.bearing, PyFloat_FromDouble(sim::seen_bearing_rad(world, static_cast<int>(i)) * 180.0 / M_PI));
+      set(m, keys_.visible, PyBool_FromLong(sim::in_view(world, static_cast<int>(i))));
+      set(bodies, names_[i], m.release().ptr());
+    }
+    set(d, keys_.bodies, bodies.release().ptr());
+    return d;
+  }
+
+  // What render() draws: the wall, the developing robot's heading and every body's box.
+  py::dict scene() const {
+    if (!state_) throw std::runtime_error("render: call reset() first");
+    const sim::World& w = state_->world;
+    py::list bodies;
+    for (const sim::Body& b : w.state.bodies)
+      bodies.append(py::make_tuple(b.pos.x, b.pos.y, b.heading_rad, b.length_m, b.width_m, b.gray));
+    py::dict d;
+    d["wall_radius"] = w.arena.wall_radius_m;
+    d["heading"] = w.state.heading_rad;
+    d["robot"] = py::make_tuple(w.arena.robot.length_m, w.arena.robot.width_m);
+    d["bodies"] = bodies;
+    return d;
+  }
+
+  py::array observation() const {
+    const core::Image& img = state_->world.frame.image;
+    py::array_t<float> obs({img.height, img.width});
+    std::copy(img.data.begin(), img.data.end(), obs.mutable_data());
+    return obs;
+  }
+
+  bool ready() const { return state_ != nullptr; }
+
+ private:
+  Config config_;
+  std::unique_ptr<experiment::RunState> state_;
+  agent::ActionController* action_ = nullptr;  ///< owned by state_
+  std::unique_ptr<learn::Signal> signal_;      ///< the visual-centroid reward's signal, or none
+  std::vector<float> map_, zero_;
+  bool score_reward_ = true;
+  double half_fov_rad_ = 0.0;
+  std::vector<py::str> names_;
+  struct Keys {
+    py::str bearing{"bearing"}, visible{"visible"}, leg{"leg"}, trial{"trial"}, step{"step"}, bodies{"bodies"};
+    py::str leftward{"leftward"}, rightward{"rightward"};
+  } keys_;
+
+  // d[key] = value, taking the new reference `value`.
+  static void set(py::dict& d, const py::str& key, PyObject* value) {
+    PyDict_SetItem(d.ptr(), key.ptr(), value);
+    Py_DECREF(value);
+  }
+};
+
+// autotelic run: a session into `out` (one seed, or every seed of `seeds`), GIL released.
+void run_session(const Config& config, const std::string& out, const std::vector<std::uint64_t>& seeds,
+                 int jobs, bool force) {
+  if (jobs < 1) throw py::value_error("jobs: expected 1 or more, got " + std::to_string(jobs));
+  if (std::string e = io::check_out_dir(out, force); !e.empty()) throw py::value_error(e);
+  io::SessionResult r;
+  {
+    py::gil_scoped_release release;
+    r = seeds.empty() ? io::run_new(out, config, {}) : io::run_seeds(out, config, seeds, jobs, {});
+  }
+  if (r.exit_code == 0) return;
+  if (r.exit_code == io::kExitBadInput) throw py::value_error(r.message);
+  if (r.exit_code == io::kExitIo) throw std::runtime_error("I/O: " + r.message);
+  if (r.exit_code == io::kExitNumeric) throw std::domain_error(r.message);
+  throw std::runtime_error(r.message);
+}
+
+}  // namespace
+
+}  // namespace autotelic::python
+
+PYBIND11_MODULE(_core, m) {
+  using namespace autotelic;
+  using namespace autotelic::python;
+  m.doc() = "autotelic's C++ core: configs, runs driven by the open step, the arena environment's core, run folders";
+  m.attr("version") = autotelic::kVersion;
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const std::domain_error& e) {
+      PyErr_SetString(PyExc_FloatingPointError, e.what());
+    }
+  });
+
+  py::class_<Config>(m, "Config", "A resolved config (experiment::Config).")
+      .def("to_toml", [](const Config& c) { return experiment::to_toml(c); }, "Every key as TOML.")
+      .def_property_readonly("seed", [](const Config& c) { return c.run.seed; })
+      .def_property_readonly("trials", [](const Config& c) { return c.run.trials; })
+      .def_property_readonly("camera_shape", [](const Config& c) { return py::make_tuple(c.camera.height, c.camera.width); })
+      .def(py::pickle([](const Config& c) { return experiment::to_toml(c); },
+                      [](const std::string& t) { return checked(experiment::load_config_text(t, "<pickle>", {})); }));
+
+  m.def("load_config", [](std::optional<std::string> path, const std::vector<std::string>& overrides) {
+        return checked(path ? experiment::load_config(*path, overrides) : experiment::config_from_overrides(overrides));
+      }, py::arg("path"), py::arg("overrides"), "load_config(path or None, [\"key=value\", ...]) -> Config; ValueError on bad input");
+  m.def("load_config_text", [](const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+        return checked(experiment::load_config_text(text, name, overrides));
+      }, py::arg("text"), py::arg("source_name"), py::arg("overrides"));
+  m.def("list_keys", [] {
+    py::list out;
+    for (const experiment::KeyInfo& k : experiment::list_keys()) {
+      py::dict d;
+      d["name"] = k.name;
+      d["type"] = k.type;
+      d["default"] = k.default_value;
+      d["doc"] = k.doc;
+      d["range"] = k.range ? py::object(py::make_tuple(k.range->lo, k.range->hi, k.range->lo_open, k.range->hi_open))
+                           : py::object(py::none());
+      out.append(d);
+    }
+    return out;
+  }, "Every key: name, type, default (TOML), doc, range (lo, hi, lo_open, hi_open) or None.");
+  m.def("signal_names", [] { return learn::signal_names(); });
+
+  py::class_<PyRun>(m, "Run", "One developing robot in its world, in memory; drives experiment::step.")
+      .def(py::init<const Config&, py::object>(), py::arg("config"), py::arg("signal") = py::none())
+      .def("step", [](py::object self) {
+             PyRun& r = self.cast<PyRun&>();
+             r.prepare(self);
+             r.guarded([&] { experiment::step(r.state()); });
+             return r.last_step();
+           }, "One time step (the paper's steps 1 to 10); returns what it did.")
+      .def("run_trials", [](py::object self, int n) {
+             if (n < 0) throw py::value_error("run_trials: n must be 0 or more, got " + std::to_string(n));
+             PyRun& r = self.cast<PyRun&>();
+             r.prepare(self);
+             const std::size_t from = r.state().trials.size();
+             r.guarded([&] {
+               py::gil_scoped_release release;
+               for (int k = 0; k < n; ++k) experiment::run_trial(r.state());
+             });
+             return trials_columns(r.state().trials, from);
+           }, py::arg("n"), "Runs n trials with the GIL released; returns their trials.csv columns.")
+      .def("trials", [](PyRun& r) { return trials_columns(r.state().trials, 0); })
+      .def("trials_csv", [](PyRun& r) { return io::trials_csv(r.state().trials); }, "trials.csv's text so far.")
+      .def("summary_json", [](PyRun& r) { return io::summary_json(r.state().config, r.state().trials); })
+      .def("checkpoint_bytes", [](PyRun& r) {
+             if (r.has_python_signal()) throw py::value_error(kPythonSignalNoCheckpoint);
+             if (r.state().in_trial) throw py::value_error("checkpoint_bytes: the run is in the middle of a trial");
+             return py::bytes(io::encode_checkpoint(r.state()));
+           }, "The checkpoint's bytes at this trial boundary.")
+      .def("save", &save_run, py::arg("path"))
+      .def_static("load", &load_run, py::arg("path"))
+      .def_property_readonly("config", [](PyRun& r) { return r.state().config; })
+      .def_property_readonly("in_trial", [](PyRun& r) { return r.state().in_trial; })
+      .def_property_readonly("steps_done", [](PyRun& r) { return r.state().steps_done; })
+      .def_property_readonly("trials_done", [](PyRun& r) { return r.state().trials.size(); })
+      .def_property_readonly("image", [](py::object self) {
+             const core::Image& img = self.cast<PyRun&>().state().world.frame.image;
+             return view(img.data.data(), {img.height, img.width}, self);
+           })
+      .def_property_readonly("prediction", [](py::object self) -> py::object {
+             PyRun& r = self.cast<PyRun&>();
+             if (!r.learner()) return py::none();
+             const auto& c = r.state().config.camera;
+             return view(r.learner()->net.prediction.data(), {c.height, c.width}, self);
+           })
+      .def_property_readonly("error_map", [](py::object self) -> py::object {
+             PyRun& r = self.cast<PyRun&>();
+             if (!r.learner()) return py::none();
+             const auto& c = r.state().config.camera;
+             return view(r.learner()->error_map.data(), {c.height, c.width}, self);
+           })
+      .def_property_readonly("weights", [](py::object self) -> py::object {
+             PyRun& r = self.cast<PyRun&>();
+             if (!r.learner()) return py::none();
+             return weights(r.learner()->net, self);
+           })
+      .def_property_readonly("heading", [](PyRun& r) { return r.state().world.state.heading_rad * 180.0 / M_PI; });
+
+  py::class_<EnvCore>(m, "EnvCore", "The arena environment's core: experiment::step with the caller's action.")
+      .def(py::init<const Config&, const std::string&>(), py::arg("config"), py::arg("reward"))
+      .def("reset", &EnvCore::reset, py::arg("seed"))
+      .def("step", &EnvCore::step, py::arg("action"))
+      .def("info", &EnvCore::info)
+      .def("scene", &EnvCore::scene)
+      .def("observation", &EnvCore::observation)
+      .def_property_readonly("ready", &EnvCore::ready);
+
+  m.def("run_session", &run_session, py::arg("config"), py::arg("out"), py::arg("seeds"), py::arg("jobs"),
+        py::arg("force"), "autotelic run into `out` (GIL released).");
+  m.def("read_run", [](const std::string& dir) {
+    io::RunFolder f;
+    if (std::string e = io::read_run_folder(dir, f); !e.empty()) throw py::value_error(e);
+    return py::make_tuple(trials_columns(f.trials, 0), f.config);
+  }, py::arg("dir"), "A finished run folder: (its trials.csv columns, its config).");
+  m.def("parse_trials_csv", [](const std::string& text, const std::string& path) {
+    std::vector<experiment::TrialRecord> trials;
+    if (std::string e = io::parse_trials_csv(text, path, trials); !e.empty()) throw py::value_error(e);
+    return trials_columns(trials, 0);
+  }, py::arg("text"), py::arg("path"));
+}
