@@ -1,0 +1,83 @@
+"""autotelic.load_config, Config and keys(): the command line's config code, its errors as ValueError."""
+
+import pytest
+
+import autotelic
+
+
+def test_defaults_without_a_path():
+    cfg = autotelic.load_config()
+    assert cfg["run.seed"] == 1
+    assert cfg["learning.eta_predict"] == pytest.approx(0.1)
+
+
+def test_a_file_with_overrides_seed_and_trials(configs):
+    cfg = autotelic.load_config(configs / "paper-internal.toml", set={"learning.eta_predict": 0.25}, seed=3,
+                                trials=7)
+    assert (cfg["run.seed"], cfg["run.trials"]) == (3, 7)
+    assert cfg["learning.eta_predict"] == pytest.approx(0.25)
+
+
+def test_overrides_as_key_value_strings():
+    cfg = autotelic.load_config(set=["run.controller=\"handcoded\"", "run.trials=4"])
+    assert cfg["run.controller"] == "handcoded"
+    assert cfg["run.trials"] == 4
+
+
+def test_keys_are_every_key_of_the_command_line():
+    names = [k["name"] for k in autotelic.keys()]
+    assert "learning.eta_predict" in names
+    cfg = autotelic.load_config()
+    for name in names:
+        if name.startswith("world.bodies"):
+            continue
+        assert name in cfg, name
+
+
+def test_every_numeric_key_has_a_range_and_a_doc():
+    for k in autotelic.keys():
+        assert k["doc"], k["name"]
+        if k["type"] in ("number", "integer"):
+            lo, hi, _, _ = k["range"]
+            assert lo <= hi, k["name"]
+
+
+def test_to_toml_reads_back_to_the_same_config():
+    cfg = autotelic.load_config(seed=9, set={"learning.eta_reward": 0.4})
+    again = autotelic.Config(autotelic._core.load_config_text(cfg.to_toml(), "x", []))
+    assert again.to_toml() == cfg.to_toml()
+
+
+def test_an_unknown_key_raises_value_error_naming_it():
+    with pytest.raises(ValueError, match="learning.no_such_key"):
+        autotelic.load_config(set={"learning.no_such_key": 1})
+
+
+def test_a_value_out_of_range_raises_value_error_naming_the_key():
+    with pytest.raises(ValueError, match="learning.eta_predict"):
+        autotelic.load_config(set={"learning.eta_predict": -1.0})
+
+
+def test_a_wrong_type_raises_value_error_naming_the_key():
+    with pytest.raises(ValueError, match="run.trials"):
+        autotelic.load_config(set={"run.trials": "many"})
+
+
+def test_a_missing_file_raises_value_error_naming_it(tmp_path):
+    with pytest.raises(ValueError, match="nope.toml"):
+        autotelic.load_config(tmp_path / "nope.toml")
+
+
+def test_a_malformed_file_raises_value_error(root):
+    with pytest.raises(ValueError, match="malformed.toml"):
+        autotelic.load_config(root / "tests" / "data" / "malformed.toml")
+
+
+def test_a_value_python_cannot_write_as_toml_raises_value_error():
+    with pytest.raises(ValueError, match="run.seed"):
+        autotelic.load_config(set={"run.seed": [1, 2]})
+
+
+def test_an_unknown_key_read_raises_key_error():
+    with pytest.raises(KeyError, match="no.such"):
+        autotelic.load_config()["no.such"]
