@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""The Python bindings' three speed figures (issue 11); a benchmark, not a test: it prints, never fails.
+
+1. ArenaEnv.step in a plain Python loop, steps/s (target >= 100k).
+2. Run.run_trials(N) beside the command line's N-trial run of the same config and seed (target within 5%).
+3. A Python signal: steps/s of a run whose signal is a trivial Python callable (r = 0: no learning), beside
+   the C++ signal with learning off (the same steps skipped), and the extra cost per step beside the cost of
+   calling the same callable from Python.
+
+Usage: PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--trials 2000] [--build build]
+"""
+
+import argparse
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def best_of(repeats, fn):
+    """The shortest of `repeats` timings of fn(), in seconds."""
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def env_steps_per_s(autotelic, steps):
+    env = autotelic.ArenaEnv()
+    env.reset(seed=1)
+    actions = [k % 9 for k in range(steps)]
+
+    def loop():
+        step = env.step
+        for a in actions:
+            if step(a)[3]:
+                env.reset()
+
+    return steps / best_of(3, loop)
+
+
+def run_trials_vs_cli(autotelic, build, trials):
+    config = ROOT / "configs" / "paper-internal.toml"
+    cfg = autotelic.load_config(config, seed=1, trials=trials)
+    py_s = best_of(2, lambda: autotelic.Run(cfg).run_trials(trials))
+    with tempfile.TemporaryDirectory() as tmp:
+        def cli():
+            out = pathlib.Path(tmp) / f"run-{time.monotonic_ns()}"
+            subprocess.run([build / "bin" / "autotelic", "run", config, "--seed", "1", "--trials", str(trials),
+                            "--out", out], check=True, capture_output=True)
+        cli_s = best_of(2, cli)
+    return py_s, cli_s
+
+
+def signal_cost(autotelic, trials):
+    """Steps/s with the C++ error centroid and learning off, and with a Python signal that always returns
+    r = 0 (so neither learns: the same steps 4 to 6 skipped), and the cost of one bare Python call."""
+    config = ROOT / "configs" / "paper-internal.toml"
+    cfg = autotelic.load_config(config, seed=1, trials=trials)
+    off = cfg.replace({"learning.enabled": False})
+
+    def signal(image, prediction, error_map):
+        return 0, 0.0
+
+    def timed(make):
+        run = make()
+        t = best_of(1, lambda: run.run_trials(trials))
+        return run.steps_done, t
+
+    steps_c, t_c = timed(lambda: autotelic.Run(off))
+    steps_py, t_py = timed(lambda: autotelic.Run(cfg, signal=signal))
+    import numpy as np
+
+    a = np.zeros((10, 40), np.float32)
+    n = 200_000
+    t_call = best_of(3, lambda: [signal(a, a, a) for _ in range(n)]) / n
+    return steps_c / t_c, steps_py / t_py, t_call
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--trials", type=int, default=2000, help="trials of figure 2")
+    parser.add_argument("--signal-trials", type=int, default=100, help="trials of figure 3")
+    parser.add_argument("--env-steps", type=int, default=300_000)
+    parser.add_argument("--build", default=os.environ.get("AUTOTELIC_BUILD", str(ROOT / "build")))
+    args = parser.parse_args()
+    build = pathlib.Path(args.build)
+    sys.path.insert(0, str(build / "python"))
+    import autotelic
+
+    print(f"autotelic {autotelic.version}, Python {sys.version.split()[0]}, {os.cpu_count()} cores")
+    rate = env_steps_per_s(autotelic, args.env_steps)
+    print(f"1. ArenaEnv.step, plain Python loop: {rate:,.0f} steps/s (target >= 100,000)")
+    py_s, cli_s = run_trials_vs_cli(autotelic, build, args.trials)
+    print(f"2. Run.run_trials({args.trials}): {py_s:.2f} s; autotelic run --trials {args.trials}: {cli_s:.2f} s;"
+          f" Python / CLI = {py_s / cli_s:.3f} (target <= 1.05)")
+    c_rate, py_rate, t_call = signal_cost(autotelic, args.signal_trials)
+    extra = 1 / py_rate - 1 / c_rate
+    print(f"3. Python signal: {py_rate:,.0f} steps/s beside {c_rate:,.0f} with the C++ signal: "
+          f"{extra * 1e6:.2f} us more per step; a bare Python call of the same callable: {t_call * 1e6:.2f} us")
+
+
+if __name__ == "__main__":
+    main()
