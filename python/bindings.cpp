@@ -58,8 +58,10 @@ py::array view(const float* data, std::vector<py::ssize_t> shape, py::handle own
   return a;
 }
 
-// The trials.csv columns of trials[from..] as numpy arrays, in the file's order.
-py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std::size_t from) {
+// The trials.csv columns of trials[from..] as numpy arrays, in the file's order: the paper's, then
+// in_view_NAME, centred_NAME, attention_NAME for each of `bodies`.
+py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
+                        const std::vector<std::string>& bodies) {
   const std::size_t n = trials.size() > from ? trials.size() - from : 0;
   py::array_t<std::int64_t> trial(n), steps(n), pos(n), neg(n), zero(n);
   py::array_t<double> score(n), bearing(n), visible(n), tss(n), tau(n);
@@ -87,6 +89,19 @@ py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std:
   d["reward_neg"] = neg;
   d["reward_zero"] = zero;
   d["tau_mean"] = tau;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    py::array_t<double> in_view(n), centred(n), attention(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const experiment::TrialRecord& t = trials[from + i];
+      const experiment::BodyMeasures m = b < static_cast<std::size_t>(t.bodies) ? t.body[b] : experiment::BodyMeasures{};
+      in_view.mutable_at(i) = m.in_view;
+      centred.mutable_at(i) = m.centred;
+      attention.mutable_at(i) = m.attention;
+    }
+    d[py::str("in_view_" + bodies[b])] = in_view;
+    d[py::str("centred_" + bodies[b])] = centred;
+    d[py::str("attention_" + bodies[b])] = attention;
+  }
   return d;
 }
 
@@ -145,23 +160,34 @@ class PyRun {
   const agent::Learner* learner() const { return learner_ ? &learner_->learner() : nullptr; }
   bool has_python_signal() const { return python_signal_ != nullptr; }
 
-  // Before stepping: the arrays the Python signal hands out keep `self` alive; a broken run refuses.
+  // Before stepping (with the GIL held): the arrays the Python signal hands out keep `self` alive; a broken
+  // run, or one already stepping (its signal calling back into it, or another thread), refuses.
   void prepare(py::handle self) {
     if (broken_) {
       throw std::runtime_error("this Run stopped inside a step when its signal raised; make a new Run");
     }
+    if (busy_) throw std::runtime_error("this Run is already stepping (from its signal or another thread)");
     if (python_signal_) python_signal_->set_owner(self);
   }
 
-  // Runs `body` (which steps the run), marking the run broken when it throws mid-step.
+  // Runs `body` (which steps the run), marking the run busy meanwhile and broken when it throws mid-step.
   template <class F>
   void guarded(F&& body) {
+    busy_ = true;
     try {
       body();
     } catch (...) {
+      done();
       broken_ = true;
       throw;
     }
+    done();
+  }
+
+  // A call into the run returns to Python (GIL held): no longer busy, the signal's views dropped.
+  void done() {
+    busy_ = false;
+    if (python_signal_) python_signal_->release_views();
   }
 
   py::dict last_step() const {
@@ -185,6 +211,7 @@ class PyRun {
   PythonSignal* python_signal_ = nullptr;  ///< owned by the learner
   const agent::LearnerController* learner_ = nullptr;
   bool broken_ = false;
+  bool busy_ = false;  ///< read and set with the GIL held
 };
 
 // What Run.save writes, in the folder `dir`: config.toml and checkpoint.bin, as a run folder keeps them.
@@ -233,8 +260,9 @@ py::dict weights(const learn::Srn& net, py::handle owner) {
 }
 
 // The Gymnasium-style environment's core: a run whose controller performs the caller's action, stepped by
-// experiment::step; after each step the world is observed again so that the observation is what the
-// action led to (the next experiment::step renders the same image as its step 1).
+// experiment::step. After each step the world is observed again, with a copy of the world stream, so that
+// the observation is what the action led to: the next experiment::step's step 1 draws the same camera noise
+// from the real stream and sees the same image (the stream itself is left as the run would leave it).
 class EnvCore {
  public:
   EnvCore(const Config& config, const std::string& reward) : config_(config) {
@@ -247,9 +275,7 @@ class EnvCore {
     }
     score_reward_ = reward == "score";
     half_fov_rad_ = 0.5 * config.camera.fov_deg * M_PI / 180.0;
-    const auto& bodies = config.world.bodies;
-    for (const sim::BodyParams& b : bodies)
-      if (b.enabled) names_.push_back(py::str(b.name));
+    for (const std::string& name : io::body_names(config)) names_.push_back(py::str(name));
   }
 
   // A new run of `seed`; returns the first observation.
@@ -260,7 +286,8 @@ class EnvCore {
     action_ = owned.get();
     state_->controller = std::move(owned);
     if (signal_) signal_->reset();
-    sim::observe(state_->world);
+    sim::start_trial(config_.world, state_->world.state, 1);  // who is there in trial 1, as step() will say
+    peek();
     return observation();
   }
 
@@ -272,7 +299,7 @@ class EnvCore {
     action_->set_level(action);
     const experiment::Boundary b = experiment::step(*state_);  // steps 1 to 10, the action at step 9
     sim::World& world = state_->world;
-    sim::observe(world);  // what the action led to
+    peek();  // what the action led to
     double reward = 0.0;
     if (score_reward_) {
       if (sim::decoy_in_view(world))
@@ -294,10 +321,12 @@ class EnvCore {
     set(d, keys_.trial, PyLong_FromLong(static_cast<long>(state_->trials.size()) + (state_->in_trial ? 1 : 0)));
     set(d, keys_.step, PyLong_FromLong(state_->step_in_trial));
     py::dict bodies;
-    for (std::size_t i = 0; i < names_.size(); ++i) {
+    const std::size_t n = std::min(names_.size(), world.state.bodies.size());
+    for (std::size_t i = 0; i < n; ++i) {
       py::dict m;
       set(m, keys_.bearing, PyFloat_FromDouble(sim::seen_bearing_rad(world, static_cast<int>(i)) * 180.0 / M_PI));
       set(m, keys_.visible, PyBool_FromLong(sim::in_view(world, static_cast<int>(i))));
+      set(m, keys_.present, PyBool_FromLong(world.state.bodies[i].present));
       set(bodies, names_[i], m.release().ptr());
     }
     set(d, keys_.bodies, bodies.release().ptr());
@@ -310,7 +339,7 @@ class EnvCore {
     const sim::World& w = state_->world;
     py::list bodies;
     for (const sim::Body& b : w.state.bodies)
-      bodies.append(py::make_tuple(b.pos.x, b.pos.y, b.heading_rad, b.length_m, b.width_m, b.gray));
+      if (b.present) bodies.append(py::make_tuple(b.pos.x, b.pos.y, b.heading_rad, b.length_m, b.width_m, b.gray));
     py::dict d;
     d["wall_radius"] = w.arena.wall_radius_m;
     d["heading"] = w.state.heading_rad;
@@ -328,6 +357,12 @@ class EnvCore {
 
   bool ready() const { return state_ != nullptr; }
 
+  // Renders S_(t+1) as the next step 1 will, drawing the camera noise from a copy of the world stream.
+  void peek() {
+    core::Rng copy = state_->world_rng;
+    sim::observe(state_->world, copy);
+  }
+
  private:
   Config config_;
   std::unique_ptr<experiment::RunState> state_;
@@ -338,7 +373,7 @@ class EnvCore {
   double half_fov_rad_ = 0.0;
   std::vector<py::str> names_;
   struct Keys {
-    py::str bearing{"bearing"}, visible{"visible"}, leg{"leg"}, trial{"trial"}, step{"step"}, bodies{"bodies"};
+    py::str bearing{"bearing"}, visible{"visible"}, present{"present"}, leg{"leg"}, trial{"trial"}, step{"step"}, bodies{"bodies"};
     py::str leftward{"leftward"}, rightward{"rightward"};
   } keys_;
 
@@ -430,10 +465,10 @@ PYBIND11_MODULE(_core, m) {
                py::gil_scoped_release release;
                for (int k = 0; k < n; ++k) experiment::run_trial(r.state());
              });
-             return trials_columns(r.state().trials, from);
+             return trials_columns(r.state().trials, from, io::body_names(r.state().config));
            }, py::arg("n"), "Runs n trials with the GIL released; returns their trials.csv columns.")
-      .def("trials", [](PyRun& r) { return trials_columns(r.state().trials, 0); })
-      .def("trials_csv", [](PyRun& r) { return io::trials_csv(r.state().trials); }, "trials.csv's text so far.")
+      .def("trials", [](PyRun& r) { return trials_columns(r.state().trials, 0, io::body_names(r.state().config)); })
+      .def("trials_csv", [](PyRun& r) { return io::trials_csv(r.state().trials, io::body_names(r.state().config)); }, "trials.csv's text so far.")
       .def("summary_json", [](PyRun& r) { return io::summary_json(r.state().config, r.state().trials); })
       .def("checkpoint_bytes", [](PyRun& r) {
              if (r.has_python_signal()) throw py::value_error(kPythonSignalNoCheckpoint);
@@ -483,11 +518,12 @@ PYBIND11_MODULE(_core, m) {
   m.def("read_run", [](const std::string& dir) {
     io::RunFolder f;
     if (std::string e = io::read_run_folder(dir, f); !e.empty()) throw py::value_error(e);
-    return py::make_tuple(trials_columns(f.trials, 0), f.config);
+    return py::make_tuple(trials_columns(f.trials, 0, f.bodies), f.config);
   }, py::arg("dir"), "A finished run folder: (its trials.csv columns, its config).");
   m.def("parse_trials_csv", [](const std::string& text, const std::string& path) {
     std::vector<experiment::TrialRecord> trials;
-    if (std::string e = io::parse_trials_csv(text, path, trials); !e.empty()) throw py::value_error(e);
-    return trials_columns(trials, 0);
+    std::vector<std::string> bodies;
+    if (std::string e = io::parse_trials_csv(text, path, trials, bodies); !e.empty()) throw py::value_error(e);
+    return trials_columns(trials, 0, bodies);
   }, py::arg("text"), py::arg("path"));
 }

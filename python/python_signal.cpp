@@ -31,8 +31,18 @@ PythonSignal::PythonSignal(py::object fn, int width, int height, double threshol
 PythonSignal::~PythonSignal() {
   // The last reference may go while the GIL is released (a Run freed from C++); take it to drop them.
   py::gil_scoped_acquire gil;
+  release_views();
   fn_ = py::object();
   reset_ = py::object();
+}
+
+void PythonSignal::release_views() {
+  for (View* v : {&image_, &map_, &prediction_[0], &prediction_[1]}) *v = View{};
+}
+
+py::object PythonSignal::cached(View& v, std::span<const float> data) {
+  if (v.data != data.data()) v = {data.data(), view(data, width_, height_, owner_)};
+  return v.array;
 }
 
 void PythonSignal::reset() {
@@ -44,8 +54,10 @@ void PythonSignal::reset() {
 learn::Feedback PythonSignal::step(std::span<const float> s, std::span<const float> p_prev, std::span<float> map) {
   for (std::size_t i = 0; i < map.size(); ++i) map[i] = s[i] - p_prev[i];  // step 2: E_t = S_t - P_(t-1)
   py::gil_scoped_acquire gil;
-  const py::object out = fn_(view(s, width_, height_, owner_), view(p_prev, width_, height_, owner_),
-                             view(map, width_, height_, owner_));
+  View* pred = prediction_[0].data == p_prev.data() ? &prediction_[0]
+               : prediction_[1].data == p_prev.data() ? &prediction_[1]
+                                                      : &prediction_[next_prediction_ ^= 1];
+  const py::object out = fn_(cached(image_, s), cached(*pred, p_prev), cached(map_, map));
   py::tuple pair;
   if (!py::isinstance<py::tuple>(out) || (pair = out.cast<py::tuple>()).size() != 2) {
     throw py::value_error("signal: the callable must return a pair (r, tau), got " +

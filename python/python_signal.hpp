@@ -24,6 +24,9 @@ class PythonSignal final : public learn::Signal {
 
   /// The Python object the arrays handed to `fn` keep alive (the Run that owns this signal); borrowed.
   void set_owner(pybind11::handle owner) { owner_ = owner; }
+  /// Drops the views made for `fn` (they hold the owner: kept past a call into the run, they would hold it
+  /// in a cycle). Call with the GIL held when a call into the run returns; the next step makes them again.
+  void release_views();
 
   void reset() override;
   learn::Feedback step(std::span<const float> s, std::span<const float> p_prev, std::span<float> map) override;
@@ -38,6 +41,15 @@ class PythonSignal final : public learn::Signal {
   pybind11::object fn_;
   pybind11::object reset_;  ///< fn.reset, or None
   pybind11::handle owner_;
+  /// Read-only views over the buffers step() is given, made once per call into the run and kept while their
+  /// buffer is the same (P_(t-1) alternates between two buffers of the learner).
+  struct View {
+    const float* data = nullptr;
+    pybind11::object array;
+  };
+  pybind11::object cached(View& v, std::span<const float> data);
+  View image_, map_, prediction_[2];
+  int next_prediction_ = 0;
   int width_, height_;
   double threshold_;
 };

@@ -53,12 +53,15 @@ def _overrides(set: Union[None, Mapping[str, Any], Iterable[str]], seed, trials)
 
 
 def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict:
-    """A TOML document as {"table.key": value}; arrays of tables stay whole under their key."""
+    """A TOML document as {"table.key": value}; an array of named tables ([[body]]) as "body.NAME.key"."""
     out = {}
     for k, v in table.items():
         name = prefix + k
         if isinstance(v, dict):
             out.update(_flatten(v, name + "."))
+        elif isinstance(v, list) and v and all(isinstance(t, dict) and "name" in t for t in v):
+            for t in v:
+                out.update(_flatten({key: val for key, val in t.items() if key != "name"}, f"{name}.{t['name']}."))
         else:
             out[name] = v
     return out
@@ -76,13 +79,13 @@ class Config:
         self._values = _flatten(tomllib.loads(self._toml))
 
     def __getitem__(self, key: str) -> Any:
-        try:
-            return self._values[key]
-        except KeyError:
-            raise KeyError(f"{key}: no such key (autotelic.keys() lists them)") from None
+        for name in (key, "body." + key):  # the paper's decoy.KEY is body.decoy.KEY
+            if name in self._values:
+                return self._values[name]
+        raise KeyError(f"{key}: no such key (autotelic.keys() lists them)")
 
     def __contains__(self, key: object) -> bool:
-        return key in self._values
+        return key in self._values or f"body.{key}" in self._values
 
     def keys(self) -> list:
         """Every key of the config, as in ``autotelic keys``."""
@@ -130,8 +133,9 @@ def keys() -> list:
 
 
 class Trials(dict):
-    """The trials.csv columns (trial, steps, score, bearing_score, visible, tss, reward_pos, reward_neg,
-    reward_zero, tau_mean) as numpy arrays, in the file's order."""
+    """The trials.csv columns as numpy arrays, in the file's order: the paper's (trial, steps, score,
+    bearing_score, visible, tss, reward_pos, reward_neg, reward_zero, tau_mean), then in_view_NAME,
+    centred_NAME and attention_NAME for each body of the world."""
 
     def to_pandas(self):
         """The same as a pandas DataFrame (needs pandas)."""

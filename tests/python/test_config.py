@@ -29,9 +29,8 @@ def test_keys_are_every_key_of_the_command_line():
     assert "learning.eta_predict" in names
     cfg = autotelic.load_config()
     for name in names:
-        if name.startswith("world.bodies"):
-            continue
         assert name in cfg, name
+    assert cfg["decoy.speed_mps"] == cfg["body.decoy.speed_mps"] == pytest.approx(0.27)
 
 
 def test_every_numeric_key_has_a_range_and_a_doc():

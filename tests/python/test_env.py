@@ -191,3 +191,19 @@ def test_the_observation_is_a_copy_the_next_step_leaves_alone(env):
     for _ in range(30):
         env.step(0)
     np.testing.assert_array_equal(obs, kept)
+
+
+def test_with_camera_noise_the_same_seed_and_actions_give_the_same_observations():
+    cfg = autotelic.load_config(set={"camera.noise_sigma": 0.1})
+
+    def rollout():
+        env = autotelic.ArenaEnv(cfg)
+        obs = [env.reset(seed=4)[0]]
+        obs += [env.step(k % 9)[0] for k in range(100)]
+        return obs
+
+    a, b = rollout(), rollout()
+    for x, y in zip(a, b):
+        np.testing.assert_array_equal(x, y)
+    clean = autotelic.ArenaEnv().reset(seed=4)[0]
+    assert not np.array_equal(a[0], clean)  # the noise is there

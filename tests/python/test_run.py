@@ -10,8 +10,9 @@ import pytest
 
 import autotelic
 
-COLUMNS = ["trial", "steps", "score", "bearing_score", "visible", "tss", "reward_pos", "reward_neg",
-           "reward_zero", "tau_mean"]
+PAPER_COLUMNS = ["trial", "steps", "score", "bearing_score", "visible", "tss", "reward_pos", "reward_neg",
+                 "reward_zero", "tau_mean"]
+COLUMNS = PAPER_COLUMNS + ["in_view_decoy", "centred_decoy", "attention_decoy"]  # the paper's world: one body
 
 
 @pytest.fixture(scope="module")
@@ -59,6 +60,7 @@ def test_a_python_run_of_seed_3_gives_the_trials_csv_of_the_command_line(configs
     cols = run.run_trials(20)
     assert run.trials_csv() == (out / "trials.csv").read_text()
     folder = autotelic.read_run(out)
+    assert list(folder) == list(cols) == COLUMNS
     for name in COLUMNS:
         np.testing.assert_array_equal(np.round(cols[name], 6), folder[name], err_msg=name)
 
@@ -163,7 +165,7 @@ def test_another_thread_makes_progress_while_run_trials_runs(internal):
             ticks.append(time.perf_counter())
             time.sleep(0.001)
 
-    worker = threading.Thread(target=run.run_trials, args=(30,))
+    worker = threading.Thread(target=run.run_trials, args=(300,))
     counter = threading.Thread(target=count)
     counter.start()
     time.sleep(0.01)

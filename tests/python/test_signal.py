@@ -117,3 +117,17 @@ def test_a_python_copy_of_the_visual_centroid_signal_gives_the_same_run(configs)
     ours = autotelic.Run(cfg, signal=example.VisualCentroid())
     theirs = autotelic.Run(cfg)
     assert ours.run_trials(3)["score"].tolist() == theirs.run_trials(3)["score"].tolist()
+
+
+def test_a_signal_stepping_its_own_run_is_refused(config):
+    holder = {}
+
+    def signal(s, p, e):
+        holder["run"].step()
+        return 0, 0.0
+
+    run = autotelic.Run(config, signal=signal)
+    holder["run"] = run
+    run.step()
+    with pytest.raises(RuntimeError, match="already stepping"):
+        run.step()
