@@ -69,9 +69,14 @@ def signal_cost(autotelic, trials):
         return 0, 0.0
 
     def timed(make):
-        run = make()
-        t = best_of(1, lambda: run.run_trials(trials))
-        return run.steps_done, t
+        best, steps = float("inf"), 0
+        for _ in range(5):
+            run = make()
+            t0 = time.perf_counter()
+            run.run_trials(trials)
+            best = min(best, time.perf_counter() - t0)
+            steps = run.steps_done
+        return steps, best
 
     steps_c, t_c = timed(lambda: autotelic.Run(off))
     steps_py, t_py = timed(lambda: autotelic.Run(cfg, signal=signal))

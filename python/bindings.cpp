@@ -462,11 +462,18 @@ PYBIND11_MODULE(_core, m) {
              r.prepare(self);
              const std::size_t from = r.state().trials.size();
              r.guarded([&] {
+               if (r.has_python_signal()) {
+                 // The signal runs Python at every step: holding the GIL between its calls spares a release
+                 // and an acquire per step, and the interpreter still hands it to other threads every
+                 // switch interval while the signal runs (sys.getswitchinterval()).
+                 for (int k = 0; k < n; ++k) experiment::run_trial(r.state());
+                 return;
+               }
                py::gil_scoped_release release;
                for (int k = 0; k < n; ++k) experiment::run_trial(r.state());
              });
              return trials_columns(r.state().trials, from, io::body_names(r.state().config));
-           }, py::arg("n"), "Runs n trials with the GIL released; returns their trials.csv columns.")
+           }, py::arg("n"), "Runs n trials with the GIL released (held between a Python signal's calls); their trials.csv columns.")
       .def("trials", [](PyRun& r) { return trials_columns(r.state().trials, 0, io::body_names(r.state().config)); })
       .def("trials_csv", [](PyRun& r) { return io::trials_csv(r.state().trials, io::body_names(r.state().config)); }, "trials.csv's text so far.")
       .def("summary_json", [](PyRun& r) { return io::summary_json(r.state().config, r.state().trials); })

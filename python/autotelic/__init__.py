@@ -164,7 +164,11 @@ class Run:
         return self._run.step()
 
     def run_trials(self, n: int) -> Trials:
-        """Run ``n`` trials (finishing the current one first) with the GIL released; their trials.csv columns."""
+        """Run ``n`` trials (finishing the current one first); their trials.csv columns.
+
+        The GIL is released meanwhile; with a Python signal it is held between the signal's calls (a release
+        and an acquire per step would cost more than the call) and the interpreter hands it to other threads
+        every switch interval while the signal runs."""
         return Trials(self._run.run_trials(int(n)))
 
     def trials(self) -> Trials:

@@ -155,8 +155,9 @@ def test_load_of_a_missing_folder_raises_value_error(tmp_path):
         autotelic.Run.load(tmp_path / "nothing")
 
 
-def test_another_thread_makes_progress_while_run_trials_runs(internal):
-    run = autotelic.Run(internal)
+@pytest.mark.parametrize("signal", [None, lambda s, p, e: (1, 0.0)], ids=["cxx-signal", "python-signal"])
+def test_another_thread_makes_progress_while_run_trials_runs(internal, signal):
+    run = autotelic.Run(internal, signal=signal)
     ticks = []
     stop = threading.Event()
 
