@@ -80,3 +80,11 @@ def test_a_value_python_cannot_write_as_toml_raises_value_error():
 def test_an_unknown_key_read_raises_key_error():
     with pytest.raises(KeyError, match="no.such"):
         autotelic.load_config()["no.such"]
+
+
+def test_every_damaged_config_of_the_test_data_loads_or_raises_value_error(root):
+    for path in sorted((root / "tests" / "data").glob("*.toml")):
+        try:
+            autotelic.load_config(path)
+        except ValueError as e:
+            assert path.name in str(e), (path, e)
