@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -198,7 +199,7 @@ class PyRun {
     d["r"] = last_.has_feedback ? py::object(py::int_(last_.r)) : py::object(py::none());
     d["tau"] = last_.has_feedback ? py::object(py::float_(last_.tau)) : py::object(py::none());
     d["motor_level"] = last_.level;
-    d["bearing"] = last_.bearing_rad * 180.0 / M_PI;
+    d["bearing"] = last_.bearing_rad * 180.0 / std::numbers::pi;
     d["visible"] = last_.visible;
     d["interest"] = last_.centroid.present ? py::object(py::make_tuple(last_.centroid.col, last_.centroid.row))
                                            : py::object(py::none());
@@ -274,7 +275,7 @@ class EnvCore {
       throw py::value_error("reward: expected \"score\", \"visual-centroid\" or \"none\", got \"" + reward + "\"");
     }
     score_reward_ = reward == "score";
-    half_fov_rad_ = 0.5 * config.camera.fov_deg * M_PI / 180.0;
+    half_fov_rad_ = 0.5 * config.camera.fov_deg * std::numbers::pi / 180.0;
     for (const std::string& name : io::body_names(config)) names_.push_back(py::str(name));
   }
 
@@ -315,7 +316,7 @@ class EnvCore {
   py::dict info() const {
     const sim::World& world = state_->world;
     py::dict d;
-    set(d, keys_.bearing, PyFloat_FromDouble(sim::seen_decoy_bearing_rad(world) * 180.0 / M_PI));
+    set(d, keys_.bearing, PyFloat_FromDouble(sim::seen_decoy_bearing_rad(world) * 180.0 / std::numbers::pi));
     set(d, keys_.visible, PyBool_FromLong(sim::decoy_in_view(world)));
     set(d, keys_.leg, (world.state.leg == sim::Leg::kLeftward ? keys_.leftward : keys_.rightward).inc_ref().ptr());
     set(d, keys_.trial, PyLong_FromLong(static_cast<long>(state_->trials.size()) + (state_->in_trial ? 1 : 0)));
@@ -324,7 +325,7 @@ class EnvCore {
     const std::size_t n = std::min(names_.size(), world.state.bodies.size());
     for (std::size_t i = 0; i < n; ++i) {
       py::dict m;
-      set(m, keys_.bearing, PyFloat_FromDouble(sim::seen_bearing_rad(world, static_cast<int>(i)) * 180.0 / M_PI));
+      set(m, keys_.bearing, PyFloat_FromDouble(sim::seen_bearing_rad(world, static_cast<int>(i)) * 180.0 / std::numbers::pi));
       set(m, keys_.visible, PyBool_FromLong(sim::in_view(world, static_cast<int>(i))));
       set(m, keys_.present, PyBool_FromLong(world.state.bodies[i].present));
       set(bodies, names_[i], m.release().ptr());
@@ -509,7 +510,7 @@ PYBIND11_MODULE(_core, m) {
              if (!r.learner()) return py::none();
              return weights(r.learner()->net, self);
            })
-      .def_property_readonly("heading", [](PyRun& r) { return r.state().world.state.heading_rad * 180.0 / M_PI; });
+      .def_property_readonly("heading", [](PyRun& r) { return r.state().world.state.heading_rad * 180.0 / std::numbers::pi; });
 
   py::class_<EnvCore>(m, "EnvCore", "The arena environment's core: experiment::step with the caller's action.")
       .def(py::init<const Config&, const std::string&>(), py::arg("config"), py::arg("reward"))
