@@ -20,6 +20,7 @@
 #include "autotelic/view/report.hpp"
 #include "autotelic/io/session.hpp"
 #include "autotelic/core/version.hpp"
+#include "sweep_cli.hpp"
 
 namespace {
 
@@ -255,6 +256,9 @@ int main(int argc, char** argv) {
       "--out", report_out,
       "HTML file to write (default: RUN_DIR/report.html for one folder, else ./report.html)");
 
+  autotelic::cli::SweepArgs sweep;
+  CLI::App* sweep_cmd = autotelic::cli::add_sweep_command(app, sweep);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -264,6 +268,7 @@ int main(int argc, char** argv) {
   if (*run_cmd) return run_command(run);
   if (*eval_cmd) return eval_command(eval);
   if (*report_cmd) return report_command(report_dirs, report_out);
+  if (*sweep_cmd) return autotelic::cli::sweep_command(sweep);
   if (*keys_cmd) {
     std::fputs(experiment::describe_keys().c_str(), stdout);
     return 0;
