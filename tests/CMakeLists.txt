@@ -47,6 +47,8 @@ autotelic_test(network_codec_test autotelic::learn)
 autotelic_test(network_file_test autotelic::io)
 autotelic_test(frames_test autotelic::io)
 autotelic_test(session_test autotelic::io)
+autotelic_test(sweep_test autotelic::io)
+autotelic_test(sweep_aggregate_test autotelic::view)
 autotelic_test(live_test autotelic::view)
 # Opens a report in headless Chromium (scripts/deps installs it); skips when /usr/bin/chromium is absent.
 autotelic_test(report_browser_test autotelic::view)
@@ -59,3 +61,20 @@ set_tests_properties(kill_resume PROPERTIES TIMEOUT 600)
 # Includes run one way down the layout (STYLE.md); the check itself must catch an upward include.
 add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.sh ${PROJECT_SOURCE_DIR}/scripts/check_layout
                              ${PROJECT_SOURCE_DIR})
+
+# Sweeps from the command line: planning, refusals, idempotence, SIGKILL and rerun, two concurrent runs.
+add_test(NAME sweep_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh $<TARGET_FILE:autotelic>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_learner.toml)
+set_tests_properties(sweep_cli PROPERTIES TIMEOUT 300)
+
+# A real one-node Slurm (slurm-wlm, munge; scripts/deps installs them), run as root from the Release suite only:
+# the sanitized build would only run the same daemons again. They fail, never skip, where Slurm cannot start.
+if(NOT AUTOTELIC_SANITIZE)
+  foreach(mode plain requeue)
+    add_test(NAME slurm_${mode}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:autotelic>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_learner.toml ${mode})
+    set_tests_properties(slurm_${mode} PROPERTIES TIMEOUT 420 LABELS slurm RESOURCE_LOCK slurm)
+  endforeach()
+endif()

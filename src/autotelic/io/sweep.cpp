@@ -452,8 +452,7 @@ SweepRunResult run_sweep(const std::string& dir, const SweepPlan& plan, const Sw
     }
   });
   std::atomic<std::size_t> next{0};
-  SessionOptions per_task = options.session;
-  per_task.on_trial = nullptr;
+  SessionOptions per_task = options.session;  // on_trial is called from the worker threads
   per_task.watch = nullptr;
   auto worker = [&] {
     for (std::size_t i = next++; i < todo.size(); i = next++) {

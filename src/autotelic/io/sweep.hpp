@@ -146,7 +146,7 @@ struct SweepRunOptions {
   int jobs = 1;                       ///< tasks at once (threads)
   std::vector<int> only;              ///< the tasks to run (empty: all)
   ClaimParams claims;
-  SessionOptions session;             ///< its stop flag ends the sweep at the next trial boundary
+  SessionOptions session;  ///< its stop flag ends the sweep at the next trial boundary; on_trial runs per task
   std::function<void(const SweepTask&, const SessionResult&)> on_task;  ///< after each task this process ran
 };
 

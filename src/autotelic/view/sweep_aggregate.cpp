@@ -36,6 +36,12 @@ std::string plain(const std::string& toml_value) {
   return toml_value;
 }
 
+// Appends ",field" to a CSV row.
+void add(std::string& row, const std::string& field) {
+  row += ',';
+  row += field;
+}
+
 }  // namespace
 
 double interquartile_mean(std::vector<double> v) {
@@ -81,9 +87,9 @@ AggregateStatus aggregate_sweep(const std::string& dir) {
   io::SweepPlan plan;
   if (std::string e = io::open_sweep(dir, plan); !e.empty()) return {e, true};
   std::string results = "task,point";
-  for (const auto& a : plan.spec.grid) results += "," + csv_field(a.key);
+  for (const auto& a : plan.spec.grid) add(results, csv_field(a.key));
   results += ",seed";
-  for (const auto& f : kSweepFigures) results += "," + f;
+  for (const auto& f : kSweepFigures) add(results, f);
   results += "\n";
   // values[point][figure]: the figure of each finished seed of the point, in seed order.
   std::vector<std::vector<std::vector<double>>> values(
@@ -100,23 +106,24 @@ AggregateStatus aggregate_sweep(const std::string& dir) {
     std::vector<std::pair<std::string, std::string>> summary;
     if (std::string e = io::read_file(path, text); !e.empty()) return {e, true};
     if (std::string e = io::parse_summary_json(text, path, summary); !e.empty()) return {e, true};
-    results += std::to_string(t.id) + "," + plan.points[t.point].id;
-    for (const auto& o : plan.points[t.point].overrides) results += "," + csv_field(plain(o.substr(o.find('=') + 1)));
-    results += "," + std::to_string(t.seed);
+    results += std::to_string(t.id);
+    add(results, plan.points[t.point].id);
+    for (const auto& o : plan.points[t.point].overrides) add(results, csv_field(plain(o.substr(o.find('=') + 1))));
+    add(results, std::to_string(t.seed));
     for (std::size_t f = 0; f < kSweepFigures.size(); ++f) {
       const auto it = std::find_if(summary.begin(), summary.end(),
                                    [&](const auto& kv) { return kv.first == kSweepFigures[f]; });
       if (it == summary.end()) return {path + ": no " + kSweepFigures[f], true};
       const double v = std::strtod(it->second.c_str(), nullptr);
       values[t.point][f].push_back(v);
-      results += "," + it->second;
+      add(results, it->second);
     }
     results += "\n";
     finished.push_back(run_dir);
     ++status.runs;
   }
   std::string points = "point";
-  for (const auto& a : plan.spec.grid) points += "," + csv_field(a.key);
+  for (const auto& a : plan.spec.grid) add(points, csv_field(a.key));
   points += ",figure,seeds,median,q1,q3,iqr,mean,mean_ci95_low,mean_ci95_high,iqm\n";
   for (std::size_t p = 0; p < plan.points.size(); ++p) {
     for (std::size_t f = 0; f < kSweepFigures.size(); ++f) {
@@ -124,10 +131,13 @@ AggregateStatus aggregate_sweep(const std::string& dir) {
       if (v.empty()) continue;
       const SeedStats s = seed_stats(v);
       points += plan.points[p].id;
-      for (const auto& o : plan.points[p].overrides) points += "," + csv_field(plain(o.substr(o.find('=') + 1)));
-      points += "," + kSweepFigures[f] + "," + std::to_string(s.n) + "," + number(s.median) + "," +
-                number(s.q1) + "," + number(s.q3) + "," + number(s.q3 - s.q1) + "," + number(s.mean) + "," +
-                number(s.ci_low) + "," + number(s.ci_high) + "," + number(s.iqm) + "\n";
+      for (const auto& o : plan.points[p].overrides) add(points, csv_field(plain(o.substr(o.find('=') + 1))));
+      for (const std::string& field : {kSweepFigures[f], std::to_string(s.n), number(s.median), number(s.q1),
+                                       number(s.q3), number(s.q3 - s.q1), number(s.mean), number(s.ci_low),
+                                       number(s.ci_high), number(s.iqm)}) {
+        add(points, field);
+      }
+      points += "\n";
     }
   }
   if (finished.empty()) return {dir + ": no finished task yet; nothing to aggregate", true};

@@ -1,0 +1,159 @@
+#!/usr/bin/env bash
+# `autotelic sweep` from the command line: planning (counts, ids, order, every bad input refused with exit 2,
+# naming the key, and no folder), idempotence, SIGKILL mid-sweep then a rerun ending byte-identical to an
+# unbroken sweep, two concurrent `sweep run` running each task once, status and aggregate.
+# Usage: tests/sweep_cli_test.sh AUTOTELIC_BIN BASE_CONFIG
+set -u
+bin=$1 base=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "sweep-cli: FAIL: $*" >&2; failures=$((failures + 1)); }
+
+# sweep NAME TRIALS SEEDS [EXTRA TOML LINES]: a sweep file over two signals and two wall radii.
+sweep() {
+  cat > "$work/$1.toml" <<SWEEP
+base = "$base"
+seeds = "$3"
+trials = $2
+[grid]
+"learning.signal" = ["error-centroid", "visual-centroid"]
+"world.wall_radius_m" = [2.0, 2.5]
+[set]
+"run.checkpoint_every" = 1
+${4:-}
+SWEEP
+}
+
+# refused NAME WORD TOML...: planning the sweep file (lines given) exits 2, names WORD, and leaves no folder.
+refused() {
+  local name=$1 word=$2
+  shift 2
+  printf '%s\n' "$@" > "$work/$name.toml"
+  out=$("$bin" sweep plan "$work/$name.toml" --out "$work/out-$name" 2>&1)
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "$name: exit $rc, not 2 ($out)"
+  grep -q -- "$word" <<<"$out" || fail "$name: the message does not name $word: $out"
+  [ -e "$work/out-$name" ] && fail "$name: left a folder behind"
+  ls "$work" | grep -q "out-$name" && fail "$name: left a temporary folder behind"
+}
+
+sweep plan 3 1-3
+out=$("$bin" sweep plan "$work/plan.toml" --out "$work/plan")
+[ $? -eq 0 ] || fail "plan: exit code"
+grep -q "4 points x 3 seeds = 12 tasks" <<<"$out" || fail "plan: counts: $out"
+[ "$(tail -n +2 "$work/plan/tasks.tsv" | wc -l)" -eq 12 ] || fail "plan: tasks.tsv rows"
+[ "$(sed -n 2p "$work/plan/tasks.tsv")" = $'0\tp000\t1\tlearning.signal="error-centroid" world.wall_radius_m=2.0' ] ||
+  fail "plan: first task: $(sed -n 2p "$work/plan/tasks.tsv")"
+[ "$(sed -n 6p "$work/plan/tasks.tsv")" = $'4\tp001\t2\tlearning.signal="error-centroid" world.wall_radius_m=2.5' ] ||
+  fail "plan: the last key varies fastest after the seeds: $(sed -n 6p "$work/plan/tasks.tsv")"
+[ "$(tail -1 "$work/plan/tasks.tsv" | cut -f1-3)" = $'11\tp003\t3' ] || fail "plan: last task"
+# The resolved sweep.toml is itself a sweep file: planned again it gives the same tasks.
+"$bin" sweep plan "$work/plan/sweep.toml" --out "$work/replan" >/dev/null || fail "replan of the resolved sweep.toml"
+cmp -s "$work/plan/tasks.tsv" "$work/replan/tasks.tsv" || fail "replan: different tasks"
+cmp -s "$work/plan/sweep.toml" "$work/replan/sweep.toml" || fail "replan: different sweep.toml"
+# Planning the same sweep into its folder again is fine; another sweep there is refused.
+"$bin" sweep plan "$work/plan.toml" --out "$work/plan" >/dev/null || fail "plan twice: exit code"
+sweep other 4 1-3
+before=$(cat "$work/plan/sweep.toml")
+out=$("$bin" sweep plan "$work/other.toml" --out "$work/plan" 2>&1)
+[ $? -eq 2 ] && grep -q "another sweep" <<<"$out" || fail "another sweep into a planned folder: $out"
+[ "$(cat "$work/plan/sweep.toml")" = "$before" ] || fail "another sweep changed the planned folder"
+# A folder planned by another version is refused by run, status, slurm, aggregate and plan.
+cp -r "$work/plan" "$work/oldver"
+sed -i 's/^version = .*/version = "0.0.1+000000000000"/' "$work/oldver/sweep.toml"
+for cmd in run status slurm aggregate; do
+  out=$("$bin" sweep $cmd "$work/oldver" 2>&1)
+  [ $? -eq 2 ] && grep -q "version" <<<"$out" || fail "$cmd of another version's folder: $out"
+done
+[ -e "$work/oldver/points" ] && fail "run of another version's folder ran something"
+out=$("$bin" sweep plan "$work/plan.toml" --out "$work/oldver" 2>&1)
+[ $? -eq 2 ] && grep -q "version" <<<"$out" || fail "plan into another version's folder: $out"
+mkdir -p "$work/notasweep" && touch "$work/notasweep/x"
+out=$("$bin" sweep plan "$work/plan.toml" --out "$work/notasweep" 2>&1)
+[ $? -eq 2 ] || fail "plan into a folder holding something else: $out"
+out=$("$bin" sweep run "$work/notasweep" 2>&1)
+[ $? -eq 2 ] && grep -q "not a sweep folder" <<<"$out" || fail "run of a folder that is no sweep: $out"
+
+b="base = \"$base\""
+refused unknown_key learning.no_such_key "$b" 'seeds = "1-2"' '[grid]' '"learning.no_such_key" = [1, 2]'
+refused empty_list world.wall_radius_m "$b" 'seeds = "1-2"' '[grid]' '"world.wall_radius_m" = []'
+refused out_of_range world.wall_radius_m "$b" 'seeds = "1-2"' '[grid]' '"world.wall_radius_m" = [2.0, -1.0]'
+refused bad_set_value run.checkpoint_every "$b" 'seeds = "1-2"' '[set]' '"run.checkpoint_every" = -3'
+refused bad_seeds seeds "$b" 'seeds = "5-2"' '[grid]' '"world.wall_radius_m" = [2.0]'
+refused junk_seeds seeds "$b" 'seeds = "one"' '[grid]' '"world.wall_radius_m" = [2.0]'
+refused no_seeds seeds "$b" '[grid]' '"world.wall_radius_m" = [2.0]'
+refused seed_in_grid run.seed "$b" 'seeds = "1-2"' '[grid]' '"run.seed" = [1, 2]'
+refused not_a_list world.wall_radius_m "$b" 'seeds = "1-2"' '[grid]' '"world.wall_radius_m" = 2.0'
+refused twice world.wall_radius_m "$b" 'seeds = "1-2"' '[grid]' '"world.wall_radius_m" = [2.0, 2.0]'
+refused grid_and_set world.wall_radius_m "$b" 'seeds = "1-2"' '[grid]' '"world.wall_radius_m" = [2.0]' '[set]' '"world.wall_radius_m" = 2.5'
+refused bad_trials trials "$b" 'seeds = "1-2"' 'trials = 0'
+refused unknown_top seedz "$b" 'seedz = "1-2"' 'seeds = "1-2"'
+refused no_base base 'seeds = "1-2"'
+refused missing_base nowhere.toml 'base = "nowhere.toml"' 'seeds = "1-2"'
+refused bad_signal learning.signal "$b" 'seeds = "1-2"' '[grid]' '"learning.signal" = ["error-centroid", "no-such-signal"]'
+refused malformed malformed.toml 'base = ' 
+out=$("$bin" sweep run "$work/plan" --task 12 2>&1)
+[ $? -eq 2 ] && grep -q -- "--task 12" <<<"$out" || fail "--task past the end: $out"
+out=$(env -u SLURM_ARRAY_TASK_ID "$bin" sweep run "$work/plan" --array-task 2>&1)
+[ $? -eq 2 ] && grep -q SLURM_ARRAY_TASK_ID <<<"$out" || fail "--array-task without SLURM_ARRAY_TASK_ID: $out"
+
+# The reference: an unbroken sweep. Then: idempotence, status and one task, one array element.
+sweep long 40 1-2
+"$bin" sweep plan "$work/long.toml" --out "$work/ref" >/dev/null
+"$bin" sweep run "$work/ref" --jobs 2 >/dev/null 2>&1 || fail "unbroken sweep run"
+out=$("$bin" sweep run "$work/ref" --jobs 2 2>&1)
+grep -q "ran 0 task(s); 8 already done" <<<"$out" || fail "a second sweep run ran something: $out"
+[ -z "$(find "$work/ref/points" -newer "$work/ref/tasks.tsv" -name '*.tmp')" ] || fail "temporary files left"
+out=$("$bin" sweep status "$work/ref")
+grep -q "^done 8$" <<<"$out" && grep -q "^pending 0$" <<<"$out" || fail "status of a finished sweep: $out"
+"$bin" sweep plan "$work/long.toml" --out "$work/one" >/dev/null
+out=$("$bin" sweep run "$work/one" --task 5 2>/dev/null)
+[ "$out" = "task 5 p002 seed 2: done" ] || fail "--task 5: $out"
+out=$(SLURM_ARRAY_TASK_ID=1 "$bin" sweep run "$work/one" --array-task --tasks-per-element 3 2>/dev/null | cut -d' ' -f2 | sort -n | tr '\n' ' ')
+[ "$out" = "3 4 " ] || fail "array element 1 of 3 tasks each ran tasks $out (5 was done)"
+out=$("$bin" sweep status "$work/one")
+grep -q "^done 3$" <<<"$out" && grep -q "^pending 5$" <<<"$out" || fail "status of a partial sweep: $out"
+
+# SIGKILL in the middle (several times), then sweep run again: the same bytes as the unbroken sweep.
+"$bin" sweep plan "$work/long.toml" --out "$work/killed" >/dev/null
+RANDOM=4242
+kills=0
+for k in $(seq 1 6); do
+  "$bin" sweep run "$work/killed" --jobs 2 >/dev/null 2>&1 &
+  pid=$!
+  sleep "0.$(( RANDOM % 30 + 10 ))"
+  kill -9 "$pid" 2>/dev/null && kills=$((kills + 1))
+  wait "$pid" 2>/dev/null
+done
+"$bin" sweep run "$work/killed" --jobs 2 >/dev/null 2>&1 || fail "sweep run after the kills"
+[ "$kills" -ge 3 ] || fail "only $kills kills landed mid-sweep"
+diff -r "$work/ref/points" "$work/killed/points" >/dev/null || fail "killed and rerun sweep differs from the unbroken one"
+[ "$(ls "$work/killed/claims" | grep -cv '\.0$')" -ge 1 ] || fail "no claim of a killed process was taken over"
+
+# Two concurrent sweep runs: every task run exactly once, by one of them.
+"$bin" sweep plan "$work/long.toml" --out "$work/both" >/dev/null
+"$bin" sweep run "$work/both" --jobs 1 >"$work/a.out" 2>/dev/null &
+a=$!
+"$bin" sweep run "$work/both" --jobs 1 >"$work/b.out" 2>/dev/null &
+wait $a $!
+ran=$(cat "$work/a.out" "$work/b.out" | grep -c ": done$")
+uniq=$(cat "$work/a.out" "$work/b.out" | cut -d' ' -f2 | sort -u | wc -l)
+[ "$ran" -eq 8 ] && [ "$uniq" -eq 8 ] || fail "two concurrent runs ran $ran task runs of $uniq tasks (want 8 of 8)"
+[ -s "$work/a.out" ] && [ -s "$work/b.out" ] || fail "one of the concurrent runs ran nothing (no concurrency tested)"
+[ "$(ls "$work/both/claims" | wc -l)" -eq 8 ] || fail "claims taken more than once: $(ls "$work/both/claims")"
+diff -r "$work/ref/points" "$work/both/points" >/dev/null || fail "concurrent sweep differs from the unbroken one"
+
+# Aggregate: the tables and the report, and the same bytes twice (the bootstrap is seeded).
+"$bin" sweep aggregate "$work/ref" 2>/dev/null || fail "aggregate"
+[ "$(wc -l < "$work/ref/results.csv")" -eq 9 ] || fail "results.csv rows"
+[ "$(wc -l < "$work/ref/points.csv")" -eq 17 ] || fail "points.csv rows (4 points x 4 figures)"
+grep -q "<html" "$work/ref/report.html" || fail "report.html"
+cp "$work/ref/points.csv" "$work/points.first"
+"$bin" sweep aggregate "$work/ref" 2>/dev/null
+cmp -s "$work/ref/points.csv" "$work/points.first" || fail "aggregate twice: different points.csv"
+out=$("$bin" sweep aggregate "$work/plan" 2>&1)
+[ $? -eq 2 ] && [ ! -e "$work/plan/results.csv" ] || fail "aggregate of a sweep with nothing finished: $out"
+
+[ "$failures" -eq 0 ] || { echo "sweep-cli: $failures failure(s)"; exit 1; }
+echo "sweep-cli: all checks passed"
