@@ -65,7 +65,7 @@ add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.sh ${P
 # Sweeps from the command line: planning, refusals, idempotence, SIGKILL and rerun, two concurrent runs.
 add_test(NAME sweep_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh $<TARGET_FILE:autotelic>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_learner.toml)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_learner.toml ${PROJECT_SOURCE_DIR}/sweeps)
 set_tests_properties(sweep_cli PROPERTIES TIMEOUT 300)
 
 # A real one-node Slurm (slurm-wlm, munge; scripts/deps installs them), run as root from the Release suite only:

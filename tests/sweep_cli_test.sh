@@ -2,9 +2,9 @@
 # `autotelic sweep` from the command line: planning (counts, ids, order, every bad input refused with exit 2,
 # naming the key, and no folder), idempotence, SIGKILL mid-sweep then a rerun ending byte-identical to an
 # unbroken sweep, two concurrent `sweep run` running each task once, status and aggregate.
-# Usage: tests/sweep_cli_test.sh AUTOTELIC_BIN BASE_CONFIG
+# Usage: tests/sweep_cli_test.sh AUTOTELIC_BIN BASE_CONFIG [SWEEPS_DIR: every sweep file there must plan]
 set -u
-bin=$1 base=$2
+bin=$1 base=$2 sweeps=${3:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -154,6 +154,16 @@ cp "$work/ref/points.csv" "$work/points.first"
 cmp -s "$work/ref/points.csv" "$work/points.first" || fail "aggregate twice: different points.csv"
 out=$("$bin" sweep aggregate "$work/plan" 2>&1)
 [ $? -eq 2 ] && [ ! -e "$work/plan/results.csv" ] || fail "aggregate of a sweep with nothing finished: $out"
+
+# The worked examples of docs/sweeps.md plan as they are.
+if [ -n "$sweeps" ]; then
+  n=0
+  for f in "$sweeps"/*.toml; do
+    "$bin" sweep plan "$f" --out "$work/example-$(basename "$f" .toml)" >/dev/null || fail "$f does not plan"
+    n=$((n + 1))
+  done
+  [ "$n" -ge 4 ] || fail "only $n sweep files in $sweeps"
+fi
 
 [ "$failures" -eq 0 ] || { echo "sweep-cli: $failures failure(s)"; exit 1; }
 echo "sweep-cli: all checks passed"
