@@ -3,7 +3,9 @@
 # folder, ports on localhost), submits the job array `autotelic sweep slurm` wrote, waits (bounded) and checks
 # that every task folder equals an unbroken local sweep's byte for byte. With `requeue` it also requeues a
 # running array element (`scontrol requeue`) and checks that it resumes to the same bytes.
-# Where Slurm cannot start, it fails loudly. Usage: tests/slurm_test.sh AUTOTELIC_BIN BASE_CONFIG [requeue]
+# With `bench` it runs 20 tasks of 60 trials and prints the time from submission to the last task done
+# against `sweep run --jobs 2` (docs/sweeps.md); TASKS_PER_ELEMENT (default 1) packs the array. Where Slurm cannot start, it fails loudly.
+# Usage: tests/slurm_test.sh AUTOTELIC_BIN BASE_CONFIG [plain|requeue|bench]
 set -u
 bin=$1 base=$2 mode=${3:-plain}
 fail() { echo "slurm-test: FAIL: $*" >&2; for f in "$work"/*.log; do [ -f "$f" ] && { echo "== $f" >&2; tail -20 "$f" >&2; }; done; exit 1; }
@@ -77,11 +79,12 @@ for _ in $(seq 60); do sinfo -h -o %T 2>/dev/null | grep -qE "^idle" && break; s
 sinfo -h -o %T | grep -qE "^idle" || fail "the node did not come up idle: $(sinfo 2>&1)"
 
 # The sweep: a few tasks of a tiny config, checkpointing every trial so that a requeue resumes mid-run.
-trials=3
+trials=3 seeds=1-2
 [ "$mode" = requeue ] && trials=60
+[ "$mode" = bench ] && trials=60 seeds=1-10
 cat > "$work/sweep.toml" <<SWEEP
 base = "$base"
-seeds = "1-2"
+seeds = "$seeds"
 trials = $trials
 [grid]
 "learning.signal" = ["error-centroid", "visual-centroid"]
@@ -90,10 +93,12 @@ trials = $trials
 SWEEP
 "$bin" sweep plan "$work/sweep.toml" --out "$work/local" >/dev/null || fail "sweep plan"
 "$bin" sweep plan "$work/sweep.toml" --out "$work/cluster" >/dev/null || fail "sweep plan"
+local_start=$(date +%s.%N)
 "$bin" sweep run "$work/local" --jobs 2 >/dev/null 2>&1 || fail "local sweep run"
+local_s=$(awk -v a="$local_start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
 
 start=$(date +%s.%N)
-job=$("$bin" sweep slurm "$work/cluster" --tasks-per-element 1 --submit) || fail "sweep slurm --submit"
+job=$("$bin" sweep slurm "$work/cluster" --tasks-per-element "${TASKS_PER_ELEMENT:-1}" --submit) || fail "sweep slurm --submit"
 [[ "$job" =~ ^[0-9]+$ ]] || fail "sweep slurm --submit printed \"$job\", not a job id"
 grep -q -- "--signal=B:USR1@" "$work/cluster/sweep.sbatch" || fail "sweep.sbatch asks for no warning signal"
 
@@ -118,7 +123,7 @@ while squeue -h -j "$job" 2>/dev/null | grep -q .; do
   sleep 0.2
 done
 elapsed=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
-echo "slurm-test: job $job finished in ${elapsed}s (submit to last task done)"
+echo "slurm-test: job $job finished in ${elapsed}s (submit to last task done); sweep run --jobs 2: ${local_s}s"
 
 if [ "$mode" = requeue ]; then
   restarts=$(scontrol show job "${job}_0" 2>/dev/null | grep -o "Restarts=[0-9]*" | head -1)
