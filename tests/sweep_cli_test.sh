@@ -129,7 +129,7 @@ done
 "$bin" sweep run "$work/killed" --jobs 2 >/dev/null 2>&1 || fail "sweep run after the kills"
 [ "$kills" -ge 3 ] || fail "only $kills kills landed mid-sweep"
 diff -r "$work/ref/points" "$work/killed/points" >/dev/null || fail "killed and rerun sweep differs from the unbroken one"
-[ "$(ls "$work/killed/claims" | grep -cv '\.0$')" -ge 1 ] || fail "no claim of a killed process was taken over"
+[ "$(ls "$work/killed/claims" | grep -cE '^[0-9]+\.[1-9][0-9]*$')" -ge 1 ] || fail "no claim of a killed process was taken over"
 
 # Two concurrent sweep runs: every task run exactly once, by one of them.
 "$bin" sweep plan "$work/long.toml" --out "$work/both" >/dev/null
@@ -141,7 +141,7 @@ ran=$(cat "$work/a.out" "$work/b.out" | grep -c ": done$")
 uniq=$(cat "$work/a.out" "$work/b.out" | cut -d' ' -f2 | sort -u | wc -l)
 [ "$ran" -eq 8 ] && [ "$uniq" -eq 8 ] || fail "two concurrent runs ran $ran task runs of $uniq tasks (want 8 of 8)"
 [ -s "$work/a.out" ] && [ -s "$work/b.out" ] || fail "one of the concurrent runs ran nothing (no concurrency tested)"
-[ "$(ls "$work/both/claims" | wc -l)" -eq 8 ] || fail "claims taken more than once: $(ls "$work/both/claims")"
+[ "$(ls "$work/both/claims" | grep -cE '^[0-9]+\.0$')" -eq 8 ] && [ "$(ls "$work/both/claims" | wc -l)" -eq 8 ] || fail "claims taken more than once: $(ls "$work/both/claims")"
 diff -r "$work/ref/points" "$work/both/points" >/dev/null || fail "concurrent sweep differs from the unbroken one"
 
 # Aggregate: the tables and the report, and the same bytes twice (the bootstrap is seeded).

@@ -394,7 +394,7 @@ ClaimInfo read_claim(const std::string& claims_dir, int task) {
   read_file(path, text);
   ClaimInfo c = parse_claim(text, g - 1);
   if (c.state.empty()) {
-    // Created but not yet written (or cut short): it holds for one lease from its creation.
+    // Not a claim take_claim wrote (they appear whole): it holds for one lease from its creation.
     c.state = "running";
     c.lease_until = ::stat(path.c_str(), &st) == 0 ? st.st_mtime + ClaimParams{}.lease_s : 0;
   }
@@ -416,12 +416,17 @@ std::string take_claim(const std::string& claims_dir, int task, const ClaimParam
   const ClaimInfo newest = read_claim(claims_dir, task);
   if (claim_holds(newest, std::time(nullptr))) return "";
   const std::string path = claim_path(claims_dir, task, newest.generation + 1);
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) return "";  // another process took this generation first
+  // Written whole beside it, then linked into place: link() fails when the name exists (on NFS too), so of
+  // several takers one wins, and nobody ever sees the claim half-written.
+  const std::string tmp = path + "." + host_name() + "." + std::to_string(getpid()) + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return "";
   const std::string text = claim_text("running", params, "");
-  const bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) && ::fsync(fd) == 0;
+  const bool written = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) && ::fsync(fd) == 0;
   ::close(fd);
-  return ok ? path : "";
+  const bool won = written && ::link(tmp.c_str(), path.c_str()) == 0;
+  ::unlink(tmp.c_str());
+  return won ? path : "";
 }
 
 std::string renew_claim(const std::string& path, const std::string& state, const ClaimParams& params,

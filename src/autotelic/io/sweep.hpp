@@ -6,15 +6,15 @@
 //   DIR/base.toml      the base config, resolved (experiment::to_toml)
 //   DIR/tasks.tsv      one row per task: task id, point id, seed, the point's grid overrides
 //   DIR/points/POINT/seed-K/   one run folder per task (io/session.hpp), finished when summary.json is there
-//   DIR/claims/T.G     who runs task T: generation G of its claim (created with O_CREAT|O_EXCL)
+//   DIR/claims/T.G     who runs task T: generation G of its claim (created exclusively, by link())
 //   DIR/sweep.sbatch   the Slurm job array (sweep_sbatch)
 //
 // Points are the product of the grid's lists, the first key varying slowest (keys in file order); tasks are
 // points x seeds, seeds varying fastest. Ids follow that order, so the same sweep file always gives the same
 // ids. A task's config is the base, then [set], then the point's values, then run.seed and run.trials.
 //
-// Claims. A process runs task T only while it holds T's newest claim, a file T.G created exclusively (so at
-// most one process holds each generation) that names its host and pid and a lease time it renews. A claim
+// Claims. A process runs task T only while it holds T's newest claim, a file T.G written whole and linked into
+// place (link() fails when the name exists, so at most one process holds each generation) that names its host and pid and a lease time it renews. A claim
 // whose holder is dead (same host, no such pid), whose lease ran out, or which its holder released, may be
 // superseded by creating T.(G+1), again exclusively: of several processes taking over, one wins.
 
