@@ -80,7 +80,7 @@ sinfo -h -o %T | grep -qE "^idle" || fail "the node did not come up idle: $(sinf
 
 # The sweep: a few tasks of a tiny config, checkpointing every trial so that a requeue resumes mid-run.
 trials=3 seeds=1-2
-[ "$mode" = requeue ] && trials=60
+[ "$mode" = requeue ] && trials=150  # long enough to be caught mid-run
 [ "$mode" = bench ] && trials=60 seeds=1-10
 cat > "$work/sweep.toml" <<SWEEP
 base = "$base"
