@@ -10,13 +10,13 @@
 #include <charconv>
 #include <chrono>
 #include <condition_variable>
-#include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
 #include <toml++/toml.h>
+#include <tuple>
 
 #include "autotelic/core/version.hpp"
 #include "autotelic/io/atomic_file.hpp"
