@@ -52,6 +52,8 @@ grep -q "4 points x 3 seeds = 12 tasks" <<<"$out" || fail "plan: counts: $out"
 "$bin" sweep plan "$work/plan/sweep.toml" --out "$work/replan" >/dev/null || fail "replan of the resolved sweep.toml"
 cmp -s "$work/plan/tasks.tsv" "$work/replan/tasks.tsv" || fail "replan: different tasks"
 cmp -s "$work/plan/sweep.toml" "$work/replan/sweep.toml" || fail "replan: different sweep.toml"
+"$bin" sweep plan "$work/plan.toml" --out "$work/slash/" >/dev/null && cmp -s "$work/plan/tasks.tsv" "$work/slash/tasks.tsv" ||
+  fail "plan into DIR/ (a trailing slash)"
 # Planning the same sweep into its folder again is fine; another sweep there is refused.
 "$bin" sweep plan "$work/plan.toml" --out "$work/plan" >/dev/null || fail "plan twice: exit code"
 sweep other 4 1-3

@@ -304,7 +304,8 @@ std::string write_sweep_folder(const std::string& dir_text, const SweepPlan& pla
                                bool& bad_input) {
   already = false;
   bad_input = true;
-  const fs::path dir(dir_text);
+  fs::path dir = fs::path(dir_text).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();  // "runs/s/" is runs/s
   const std::string sweep = sweep_toml(plan.spec), tasks = tasks_tsv(plan);
   std::error_code ec;
   if (fs::exists(dir, ec)) {
