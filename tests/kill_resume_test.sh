@@ -26,7 +26,13 @@ for r in $(seq 1 12); do
     kill -9 "$pid" 2>/dev/null || break  # it had finished
     kills=$((kills + 1))
     wait "$pid" 2>/dev/null
-    "$bin" run --resume "$out" >/dev/null 2>&1 &
+    # A run folder appears whole, with its config.toml (io/session.cpp); a kill before that leaves no folder,
+    # and the run is started again, as its user would.
+    if [ -f "$out/config.toml" ]; then
+      "$bin" run --resume "$out" >/dev/null 2>&1 &
+    else
+      "$bin" run "$config" "${args[@]}" --out "$out" >/dev/null 2>&1 &
+    fi
     pid=$!
   done
   wait "$pid"
@@ -34,7 +40,11 @@ for r in $(seq 1 12); do
   # A kill may have come after the last checkpoint but before the end: resume until it says finished.
   for _ in 1 2 3; do
     [ -f "$out/summary.json" ] && [ ! -f "$out/checkpoint.bin" ] && break
-    "$bin" run --resume "$out" >/dev/null 2>&1
+    if [ -f "$out/config.toml" ]; then
+      "$bin" run --resume "$out" >/dev/null 2>&1
+    else
+      "$bin" run "$config" "${args[@]}" --out "$out" >/dev/null 2>&1
+    fi
     rc=$?
   done
   runs_done=$r

@@ -101,7 +101,7 @@ out=$(env -u SLURM_ARRAY_TASK_ID "$bin" sweep run "$work/plan" --array-task 2>&1
 [ $? -eq 2 ] && grep -q SLURM_ARRAY_TASK_ID <<<"$out" || fail "--array-task without SLURM_ARRAY_TASK_ID: $out"
 
 # The reference: an unbroken sweep. Then: idempotence, status and one task, one array element.
-sweep long 40 1-2
+sweep long 200 1-2
 "$bin" sweep plan "$work/long.toml" --out "$work/ref" >/dev/null
 "$bin" sweep run "$work/ref" --jobs 2 >/dev/null 2>&1 || fail "unbroken sweep run"
 out=$("$bin" sweep run "$work/ref" --jobs 2 2>&1)
@@ -121,10 +121,13 @@ grep -q "^done 3$" <<<"$out" && grep -q "^pending 5$" <<<"$out" || fail "status 
 "$bin" sweep plan "$work/long.toml" --out "$work/killed" >/dev/null
 RANDOM=4242
 kills=0
-for k in $(seq 1 6); do
+# Kills at random instants, short ones first, until the sweep is done (at most 20 tries): a fast machine
+# finishes a task between two long sleeps, so the count of kills that landed is what is checked.
+for k in $(seq 1 20); do
+  "$bin" sweep status "$work/killed" 2>/dev/null | grep -q "^pending 0$" && break
   "$bin" sweep run "$work/killed" --jobs 2 >/dev/null 2>&1 &
   pid=$!
-  sleep "0.$(( RANDOM % 30 + 10 ))"
+  if [ "$k" -le 6 ]; then sleep "0.$(( RANDOM % 20 + 2 ))"; else sleep "0.$(( RANDOM % 40 + 10 ))"; fi
   kill -9 "$pid" 2>/dev/null && kills=$((kills + 1))
   wait "$pid" 2>/dev/null
 done

@@ -1,5 +1,7 @@
 #include "autotelic/io/session.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <future>
@@ -244,13 +246,28 @@ SessionResult resume_one(const fs::path& dir, const SessionOptions& options) {
   return drive(f, *run, has_checkpoint ? bytes : std::string(), options);
 }
 
+// A new run folder appears whole: VERSION and config.toml are written into a sibling temporary folder that
+// is then renamed into place, so that a folder without its config.toml (which could not be resumed) never
+// exists, whenever a kill comes.
 std::string start_folder(const fs::path& dir, const Config& config) {
   std::error_code ec;
-  fs::remove_all(dir, ec);
-  fs::create_directories(dir, ec);
-  if (ec) return "cannot create " + dir.string() + ": " + ec.message();
-  if (std::string e = write_atomic(path_in(dir, kVersionFile), std::string(kVersion) + "\n"); !e.empty()) return e;
-  return write_atomic(path_in(dir, kConfigFile), experiment::to_toml(config));
+  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+  const fs::path tmp = parent / (".starting-" + dir.filename().string() + "-" + std::to_string(::getpid()));
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp, ec);
+  if (ec) return "cannot create " + tmp.string() + ": " + ec.message();
+  std::string e = write_atomic(path_in(tmp, kVersionFile), std::string(kVersion) + "\n");
+  if (e.empty()) e = write_atomic(path_in(tmp, kConfigFile), experiment::to_toml(config));
+  if (e.empty()) {
+    fs::remove_all(dir, ec);  // the caller allowed replacing it (empty, or --force)
+    fs::rename(tmp, dir, ec);
+    if (ec) e = "cannot create " + dir.string() + ": " + ec.message();
+  }
+  if (!e.empty()) {
+    fs::remove_all(tmp, ec);
+    return e;
+  }
+  return sync_folder(parent.string());
 }
 // Runs `work(seed, folder)` for every seed, `jobs` at a time; the first failure's result wins.
 SessionResult for_each_seed(const fs::path& dir, const std::vector<std::uint64_t>& seeds, int jobs,
