@@ -9,7 +9,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  const autotelic::experiment::ConfigResult r = autotelic::experiment::load_config_text(text, "fuzz.toml", {});
+  const autotelic::experiment::ConfigResult r =
+      autotelic::experiment::load_config_text(text, "fuzz.toml", {});
   if (r.ok()) (void)autotelic::experiment::to_toml(r.config);
   return 0;
 }

@@ -1,5 +1,5 @@
-// autotelic._core: thin pybind11 bindings over the open step (experiment/step.hpp), the controllers of agent/,
-// the world of sim/ and the run folders of io/. Nothing here steps a run by itself: Run drives
+// autotelic._core: thin pybind11 bindings over the open step (experiment/step.hpp), the controllers of
+// agent/, the world of sim/ and the run folders of io/. Nothing here steps a run by itself: Run drives
 // experiment::step and run_trial, EnvCore drives experiment::step with an agent::ActionController. The
 // package's Python files (autotelic/*.py) build the public API on these.
 
@@ -94,7 +94,8 @@ py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std:
     py::array_t<double> in_view(n), centred(n), attention(n);
     for (std::size_t i = 0; i < n; ++i) {
       const experiment::TrialRecord& t = trials[from + i];
-      const experiment::BodyMeasures m = b < static_cast<std::size_t>(t.bodies) ? t.body[b] : experiment::BodyMeasures{};
+      const experiment::BodyMeasures m =
+          b < static_cast<std::size_t>(t.bodies) ? t.body[b] : experiment::BodyMeasures{};
       in_view.mutable_at(i) = m.in_view;
       centred.mutable_at(i) = m.centred;
       attention.mutable_at(i) = m.attention;
@@ -135,7 +136,8 @@ class PyRun {
   PyRun(const Config& config, py::object signal) : run_(std::make_unique<experiment::Run>(config)) {
     experiment::RunState& s = run_->state;
     if (!signal.is_none()) {
-      if (!PyCallable_Check(signal.ptr())) throw py::type_error("signal: expected a callable (image, prediction, error_map) -> (r, tau)");
+      if (!PyCallable_Check(signal.ptr()))
+        throw py::type_error("signal: expected a callable (image, prediction, error_map) -> (r, tau)");
       if (config.run.controller != "learner") {
         throw py::value_error("signal: run.controller is \"" + config.run.controller +
                               "\"; a signal needs run.controller = \"learner\"");
@@ -201,8 +203,9 @@ class PyRun {
     d["motor_level"] = last_.level;
     d["bearing"] = last_.bearing_rad * 180.0 / std::numbers::pi;
     d["visible"] = last_.visible;
-    d["interest"] = last_.centroid.present ? py::object(py::make_tuple(last_.centroid.col, last_.centroid.row))
-                                           : py::object(py::none());
+    d["interest"] = last_.centroid.present
+                        ? py::object(py::make_tuple(last_.centroid.col, last_.centroid.row))
+                        : py::object(py::none());
     return d;
   }
 
@@ -229,7 +232,8 @@ void save_run(PyRun& run, const std::string& dir) {
   std::filesystem::create_directories(dir, ec);
   if (ec) throw py::value_error("save: " + dir + ": " + ec.message());
   const std::string bytes = io::encode_checkpoint(s);
-  if (std::string e = io::write_atomic(dir + "/" + io::kConfigFile, experiment::to_toml(s.config)); !e.empty())
+  if (std::string e = io::write_atomic(dir + "/" + io::kConfigFile, experiment::to_toml(s.config));
+      !e.empty())
     throw py::value_error("save: " + e);
   if (std::string e = io::write_atomic(dir + "/" + io::kCheckpointFile, bytes); !e.empty())
     throw py::value_error("save: " + e);
@@ -239,7 +243,8 @@ std::unique_ptr<PyRun> load_run(const std::string& dir) {
   const Config config = checked(experiment::load_config(dir + "/" + io::kConfigFile, {}));
   auto run = std::make_unique<PyRun>(config, py::none());
   std::string bytes;
-  if (std::string e = io::read_file(dir + "/" + io::kCheckpointFile, bytes); !e.empty()) throw py::value_error(e);
+  if (std::string e = io::read_file(dir + "/" + io::kCheckpointFile, bytes); !e.empty())
+    throw py::value_error(e);
   if (std::string e = io::decode_checkpoint(bytes, run->state()); !e.empty())
     throw py::value_error(dir + "/" + io::kCheckpointFile + ": " + e);
   return run;
@@ -272,7 +277,8 @@ class EnvCore {
       map_.assign(static_cast<std::size_t>(config.camera.width) * config.camera.height, 0.0f);
       zero_.assign(map_.size(), 0.0f);
     } else if (reward != "score" && reward != "none") {
-      throw py::value_error("reward: expected \"score\", \"visual-centroid\" or \"none\", got \"" + reward + "\"");
+      throw py::value_error("reward: expected \"score\", \"visual-centroid\" or \"none\", got \"" + reward +
+                            "\"");
     }
     score_reward_ = reward == "score";
     half_fov_rad_ = 0.5 * config.camera.fov_deg * std::numbers::pi / 180.0;
@@ -318,14 +324,17 @@ class EnvCore {
     py::dict d;
     set(d, keys_.bearing, PyFloat_FromDouble(sim::seen_decoy_bearing_rad(world) * 180.0 / std::numbers::pi));
     set(d, keys_.visible, PyBool_FromLong(sim::decoy_in_view(world)));
-    set(d, keys_.leg, (world.state.leg == sim::Leg::kLeftward ? keys_.leftward : keys_.rightward).inc_ref().ptr());
-    set(d, keys_.trial, PyLong_FromLong(static_cast<long>(state_->trials.size()) + (state_->in_trial ? 1 : 0)));
+    set(d, keys_.leg,
+        (world.state.leg == sim::Leg::kLeftward ? keys_.leftward : keys_.rightward).inc_ref().ptr());
+    set(d, keys_.trial,
+        PyLong_FromLong(static_cast<long>(state_->trials.size()) + (state_->in_trial ? 1 : 0)));
     set(d, keys_.step, PyLong_FromLong(state_->step_in_trial));
     py::dict bodies;
     const std::size_t n = std::min(names_.size(), world.state.bodies.size());
     for (std::size_t i = 0; i < n; ++i) {
       py::dict m;
-      set(m, keys_.bearing, PyFloat_FromDouble(sim::seen_bearing_rad(world, static_cast<int>(i)) * 180.0 / std::numbers::pi));
+      set(m, keys_.bearing,
+          PyFloat_FromDouble(sim::seen_bearing_rad(world, static_cast<int>(i)) * 180.0 / std::numbers::pi));
       set(m, keys_.visible, PyBool_FromLong(sim::in_view(world, static_cast<int>(i))));
       set(m, keys_.present, PyBool_FromLong(world.state.bodies[i].present));
       set(bodies, names_[i], m.release().ptr());
@@ -340,7 +349,8 @@ class EnvCore {
     const sim::World& w = state_->world;
     py::list bodies;
     for (const sim::Body& b : w.state.bodies)
-      if (b.present) bodies.append(py::make_tuple(b.pos.x, b.pos.y, b.heading_rad, b.length_m, b.width_m, b.gray));
+      if (b.present)
+        bodies.append(py::make_tuple(b.pos.x, b.pos.y, b.heading_rad, b.length_m, b.width_m, b.gray));
     py::dict d;
     d["wall_radius"] = w.arena.wall_radius_m;
     d["heading"] = w.state.heading_rad;
@@ -374,7 +384,8 @@ class EnvCore {
   double half_fov_rad_ = 0.0;
   std::vector<py::str> names_;
   struct Keys {
-    py::str bearing{"bearing"}, visible{"visible"}, present{"present"}, leg{"leg"}, trial{"trial"}, step{"step"}, bodies{"bodies"};
+    py::str bearing{"bearing"}, visible{"visible"}, present{"present"}, leg{"leg"}, trial{"trial"},
+        step{"step"}, bodies{"bodies"};
     py::str leftward{"leftward"}, rightward{"rightward"};
   } keys_;
 
@@ -409,7 +420,9 @@ void run_session(const Config& config, const std::string& out, const std::vector
 PYBIND11_MODULE(_core, m) {
   using namespace autotelic;
   using namespace autotelic::python;
-  m.doc() = "autotelic's C++ core: configs, runs driven by the open step, the arena environment's core, run folders";
+  m.doc() =
+      "autotelic's C++ core: configs, runs driven by the open step, the arena environment's core, run "
+      "folders";
   m.attr("version") = autotelic::kVersion;
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -420,99 +433,137 @@ PYBIND11_MODULE(_core, m) {
   });
 
   py::class_<Config>(m, "Config", "A resolved config (experiment::Config).")
-      .def("to_toml", [](const Config& c) { return experiment::to_toml(c); }, "Every key as TOML.")
+      .def(
+          "to_toml", [](const Config& c) { return experiment::to_toml(c); }, "Every key as TOML.")
       .def_property_readonly("seed", [](const Config& c) { return c.run.seed; })
       .def_property_readonly("trials", [](const Config& c) { return c.run.trials; })
-      .def_property_readonly("camera_shape", [](const Config& c) { return py::make_tuple(c.camera.height, c.camera.width); })
-      .def(py::pickle([](const Config& c) { return experiment::to_toml(c); },
-                      [](const std::string& t) { return checked(experiment::load_config_text(t, "<pickle>", {})); }));
+      .def_property_readonly("camera_shape",
+                             [](const Config& c) { return py::make_tuple(c.camera.height, c.camera.width); })
+      .def(py::pickle(
+          [](const Config& c) { return experiment::to_toml(c); },
+          [](const std::string& t) { return checked(experiment::load_config_text(t, "<pickle>", {})); }));
 
-  m.def("load_config", [](std::optional<std::string> path, const std::vector<std::string>& overrides) {
-        return checked(path ? experiment::load_config(*path, overrides) : experiment::config_from_overrides(overrides));
-      }, py::arg("path"), py::arg("overrides"), "load_config(path or None, [\"key=value\", ...]) -> Config; ValueError on bad input");
-  m.def("load_config_text", [](const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+  m.def(
+      "load_config",
+      [](std::optional<std::string> path, const std::vector<std::string>& overrides) {
+        return checked(path ? experiment::load_config(*path, overrides)
+                            : experiment::config_from_overrides(overrides));
+      },
+      py::arg("path"), py::arg("overrides"),
+      "load_config(path or None, [\"key=value\", ...]) -> Config; ValueError on bad input");
+  m.def(
+      "load_config_text",
+      [](const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
         return checked(experiment::load_config_text(text, name, overrides));
-      }, py::arg("text"), py::arg("source_name"), py::arg("overrides"));
-  m.def("list_keys", [] {
-    py::list out;
-    for (const experiment::KeyInfo& k : experiment::list_keys()) {
-      py::dict d;
-      d["name"] = k.name;
-      d["type"] = k.type;
-      d["default"] = k.default_value;
-      d["doc"] = k.doc;
-      d["range"] = k.range ? py::object(py::make_tuple(k.range->lo, k.range->hi, k.range->lo_open, k.range->hi_open))
-                           : py::object(py::none());
-      out.append(d);
-    }
-    return out;
-  }, "Every key: name, type, default (TOML), doc, range (lo, hi, lo_open, hi_open) or None.");
+      },
+      py::arg("text"), py::arg("source_name"), py::arg("overrides"));
+  m.def(
+      "list_keys",
+      [] {
+        py::list out;
+        for (const experiment::KeyInfo& k : experiment::list_keys()) {
+          py::dict d;
+          d["name"] = k.name;
+          d["type"] = k.type;
+          d["default"] = k.default_value;
+          d["doc"] = k.doc;
+          d["range"] =
+              k.range
+                  ? py::object(py::make_tuple(k.range->lo, k.range->hi, k.range->lo_open, k.range->hi_open))
+                  : py::object(py::none());
+          out.append(d);
+        }
+        return out;
+      },
+      "Every key: name, type, default (TOML), doc, range (lo, hi, lo_open, hi_open) or None.");
   m.def("signal_names", [] { return learn::signal_names(); });
 
   py::class_<PyRun>(m, "Run", "One developing robot in its world, in memory; drives experiment::step.")
       .def(py::init<const Config&, py::object>(), py::arg("config"), py::arg("signal") = py::none())
-      .def("step", [](py::object self) {
-             PyRun& r = self.cast<PyRun&>();
-             r.prepare(self);
-             r.guarded([&] { experiment::step(r.state()); });
-             return r.last_step();
-           }, "One time step (the paper's steps 1 to 10); returns what it did.")
-      .def("run_trials", [](py::object self, int n) {
-             if (n < 0) throw py::value_error("run_trials: n must be 0 or more, got " + std::to_string(n));
-             PyRun& r = self.cast<PyRun&>();
-             r.prepare(self);
-             const std::size_t from = r.state().trials.size();
-             r.guarded([&] {
-               if (r.has_python_signal()) {
-                 // The signal runs Python at every step: holding the GIL between its calls spares a release
-                 // and an acquire per step, and the interpreter still hands it to other threads every
-                 // switch interval while the signal runs (sys.getswitchinterval()).
-                 for (int k = 0; k < n; ++k) experiment::run_trial(r.state());
-                 return;
-               }
-               py::gil_scoped_release release;
-               for (int k = 0; k < n; ++k) experiment::run_trial(r.state());
-             });
-             return trials_columns(r.state().trials, from, io::body_names(r.state().config));
-           }, py::arg("n"), "Runs n trials with the GIL released (held between a Python signal's calls); their trials.csv columns.")
-      .def("trials", [](PyRun& r) { return trials_columns(r.state().trials, 0, io::body_names(r.state().config)); })
-      .def("trials_csv", [](PyRun& r) { return io::trials_csv(r.state().trials, io::body_names(r.state().config)); }, "trials.csv's text so far.")
+      .def(
+          "step",
+          [](py::object self) {
+            PyRun& r = self.cast<PyRun&>();
+            r.prepare(self);
+            r.guarded([&] { experiment::step(r.state()); });
+            return r.last_step();
+          },
+          "One time step (the paper's steps 1 to 10); returns what it did.")
+      .def(
+          "run_trials",
+          [](py::object self, int n) {
+            if (n < 0) throw py::value_error("run_trials: n must be 0 or more, got " + std::to_string(n));
+            PyRun& r = self.cast<PyRun&>();
+            r.prepare(self);
+            const std::size_t from = r.state().trials.size();
+            r.guarded([&] {
+              if (r.has_python_signal()) {
+                // The signal runs Python at every step: holding the GIL between its calls spares a release
+                // and an acquire per step, and the interpreter still hands it to other threads every
+                // switch interval while the signal runs (sys.getswitchinterval()).
+                for (int k = 0; k < n; ++k) experiment::run_trial(r.state());
+                return;
+              }
+              py::gil_scoped_release release;
+              for (int k = 0; k < n; ++k) experiment::run_trial(r.state());
+            });
+            return trials_columns(r.state().trials, from, io::body_names(r.state().config));
+          },
+          py::arg("n"),
+          "Runs n trials with the GIL released (held between a Python signal's calls); their trials.csv "
+          "columns.")
+      .def("trials",
+           [](PyRun& r) { return trials_columns(r.state().trials, 0, io::body_names(r.state().config)); })
+      .def(
+          "trials_csv",
+          [](PyRun& r) { return io::trials_csv(r.state().trials, io::body_names(r.state().config)); },
+          "trials.csv's text so far.")
       .def("summary_json", [](PyRun& r) { return io::summary_json(r.state().config, r.state().trials); })
-      .def("checkpoint_bytes", [](PyRun& r) {
-             if (r.has_python_signal()) throw py::value_error(kPythonSignalNoCheckpoint);
-             if (r.state().in_trial) throw py::value_error("checkpoint_bytes: the run is in the middle of a trial");
-             return py::bytes(io::encode_checkpoint(r.state()));
-           }, "The checkpoint's bytes at this trial boundary.")
+      .def(
+          "checkpoint_bytes",
+          [](PyRun& r) {
+            if (r.has_python_signal()) throw py::value_error(kPythonSignalNoCheckpoint);
+            if (r.state().in_trial)
+              throw py::value_error("checkpoint_bytes: the run is in the middle of a trial");
+            return py::bytes(io::encode_checkpoint(r.state()));
+          },
+          "The checkpoint's bytes at this trial boundary.")
       .def("save", &save_run, py::arg("path"))
       .def_static("load", &load_run, py::arg("path"))
       .def_property_readonly("config", [](PyRun& r) { return r.state().config; })
       .def_property_readonly("in_trial", [](PyRun& r) { return r.state().in_trial; })
       .def_property_readonly("steps_done", [](PyRun& r) { return r.state().steps_done; })
       .def_property_readonly("trials_done", [](PyRun& r) { return r.state().trials.size(); })
-      .def_property_readonly("image", [](py::object self) {
-             const core::Image& img = self.cast<PyRun&>().state().world.frame.image;
-             return view(img.data.data(), {img.height, img.width}, self);
-           })
-      .def_property_readonly("prediction", [](py::object self) -> py::object {
-             PyRun& r = self.cast<PyRun&>();
-             if (!r.learner()) return py::none();
-             const auto& c = r.state().config.camera;
-             return view(r.learner()->net.prediction.data(), {c.height, c.width}, self);
-           })
-      .def_property_readonly("error_map", [](py::object self) -> py::object {
-             PyRun& r = self.cast<PyRun&>();
-             if (!r.learner()) return py::none();
-             const auto& c = r.state().config.camera;
-             return view(r.learner()->error_map.data(), {c.height, c.width}, self);
-           })
-      .def_property_readonly("weights", [](py::object self) -> py::object {
-             PyRun& r = self.cast<PyRun&>();
-             if (!r.learner()) return py::none();
-             return weights(r.learner()->net, self);
-           })
-      .def_property_readonly("heading", [](PyRun& r) { return r.state().world.state.heading_rad * 180.0 / std::numbers::pi; });
+      .def_property_readonly("image",
+                             [](py::object self) {
+                               const core::Image& img = self.cast<PyRun&>().state().world.frame.image;
+                               return view(img.data.data(), {img.height, img.width}, self);
+                             })
+      .def_property_readonly("prediction",
+                             [](py::object self) -> py::object {
+                               PyRun& r = self.cast<PyRun&>();
+                               if (!r.learner()) return py::none();
+                               const auto& c = r.state().config.camera;
+                               return view(r.learner()->net.prediction.data(), {c.height, c.width}, self);
+                             })
+      .def_property_readonly("error_map",
+                             [](py::object self) -> py::object {
+                               PyRun& r = self.cast<PyRun&>();
+                               if (!r.learner()) return py::none();
+                               const auto& c = r.state().config.camera;
+                               return view(r.learner()->error_map.data(), {c.height, c.width}, self);
+                             })
+      .def_property_readonly("weights",
+                             [](py::object self) -> py::object {
+                               PyRun& r = self.cast<PyRun&>();
+                               if (!r.learner()) return py::none();
+                               return weights(r.learner()->net, self);
+                             })
+      .def_property_readonly(
+          "heading", [](PyRun& r) { return r.state().world.state.heading_rad * 180.0 / std::numbers::pi; });
 
-  py::class_<EnvCore>(m, "EnvCore", "The arena environment's core: experiment::step with the caller's action.")
+  py::class_<EnvCore>(m, "EnvCore",
+                      "The arena environment's core: experiment::step with the caller's action.")
       .def(py::init<const Config&, const std::string&>(), py::arg("config"), py::arg("reward"))
       .def("reset", &EnvCore::reset, py::arg("seed"))
       .def("step", &EnvCore::step, py::arg("action"))
@@ -523,15 +574,22 @@ PYBIND11_MODULE(_core, m) {
 
   m.def("run_session", &run_session, py::arg("config"), py::arg("out"), py::arg("seeds"), py::arg("jobs"),
         py::arg("force"), "autotelic run into `out` (GIL released).");
-  m.def("read_run", [](const std::string& dir) {
-    io::RunFolder f;
-    if (std::string e = io::read_run_folder(dir, f); !e.empty()) throw py::value_error(e);
-    return py::make_tuple(trials_columns(f.trials, 0, f.bodies), f.config);
-  }, py::arg("dir"), "A finished run folder: (its trials.csv columns, its config).");
-  m.def("parse_trials_csv", [](const std::string& text, const std::string& path) {
-    std::vector<experiment::TrialRecord> trials;
-    std::vector<std::string> bodies;
-    if (std::string e = io::parse_trials_csv(text, path, trials, bodies); !e.empty()) throw py::value_error(e);
-    return trials_columns(trials, 0, bodies);
-  }, py::arg("text"), py::arg("path"));
+  m.def(
+      "read_run",
+      [](const std::string& dir) {
+        io::RunFolder f;
+        if (std::string e = io::read_run_folder(dir, f); !e.empty()) throw py::value_error(e);
+        return py::make_tuple(trials_columns(f.trials, 0, f.bodies), f.config);
+      },
+      py::arg("dir"), "A finished run folder: (its trials.csv columns, its config).");
+  m.def(
+      "parse_trials_csv",
+      [](const std::string& text, const std::string& path) {
+        std::vector<experiment::TrialRecord> trials;
+        std::vector<std::string> bodies;
+        if (std::string e = io::parse_trials_csv(text, path, trials, bodies); !e.empty())
+          throw py::value_error(e);
+        return trials_columns(trials, 0, bodies);
+      },
+      py::arg("text"), py::arg("path"));
 }

@@ -13,8 +13,8 @@ namespace {
 
 // A read-only (height, width) float32 view of `data`, keeping `owner` alive; no copy.
 py::array view(std::span<const float> data, int width, int height, py::handle owner) {
-  py::array a(py::dtype::of<float>(), {height, width}, {static_cast<py::ssize_t>(width * sizeof(float)),
-                                                        static_cast<py::ssize_t>(sizeof(float))},
+  py::array a(py::dtype::of<float>(), {height, width},
+              {static_cast<py::ssize_t>(width * sizeof(float)), static_cast<py::ssize_t>(sizeof(float))},
               data.data(), owner ? owner : py::none());
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return a;
@@ -24,8 +24,10 @@ py::array view(std::span<const float> data, int width, int height, py::handle ow
 
 PythonSignal::PythonSignal(py::object fn, int width, int height, double threshold)
     : fn_(std::move(fn)), width_(width), height_(height), threshold_(threshold) {
-  if (py::hasattr(fn_, "reset")) reset_ = fn_.attr("reset");
-  else reset_ = py::none();
+  if (py::hasattr(fn_, "reset"))
+    reset_ = fn_.attr("reset");
+  else
+    reset_ = py::none();
 }
 
 PythonSignal::~PythonSignal() {
@@ -51,10 +53,11 @@ void PythonSignal::reset() {
   reset_();
 }
 
-learn::Feedback PythonSignal::step(std::span<const float> s, std::span<const float> p_prev, std::span<float> map) {
+learn::Feedback PythonSignal::step(std::span<const float> s, std::span<const float> p_prev,
+                                   std::span<float> map) {
   for (std::size_t i = 0; i < map.size(); ++i) map[i] = s[i] - p_prev[i];  // step 2: E_t = S_t - P_(t-1)
   py::gil_scoped_acquire gil;
-  View* pred = prediction_[0].data == p_prev.data() ? &prediction_[0]
+  View* pred = prediction_[0].data == p_prev.data()   ? &prediction_[0]
                : prediction_[1].data == p_prev.data() ? &prediction_[1]
                                                       : &prediction_[next_prediction_ ^= 1];
   const py::object out = fn_(cached(image_, s), cached(*pred, p_prev), cached(map_, map));

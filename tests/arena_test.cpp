@@ -248,8 +248,8 @@ TEST(Behaviours, ARandomWalkerStaysInsideAndClearOfOthersOverALongRun) {
     step(p, s, 0.3, world);
     const Body& w = s.bodies[0];
     travelled += core::norm(w.pos - before);
-    ASSERT_LT(core::norm(w.pos) + r, p.wall_radius_m) << "step " << k;  // inside the wall
-    ASSERT_GT(core::norm(w.pos), 2 * r) << "step " << k;                 // clear of the developing robot
+    ASSERT_LT(core::norm(w.pos) + r, p.wall_radius_m) << "step " << k;      // inside the wall
+    ASSERT_GT(core::norm(w.pos), 2 * r) << "step " << k;                    // clear of the developing robot
     ASSERT_GT(core::norm(w.pos - s.bodies[1].pos), 2 * r) << "step " << k;  // clear of the post
   }
   EXPECT_GT(travelled, 100.0);  // it does walk (0.027 m a step when free)
@@ -318,8 +318,8 @@ TEST(Behaviours, ABodyIsThereOnlyInItsTrials) {
 }
 
 TEST(Behaviours, NamesParseBackAndUnknownOnesAreRefused) {
-  for (Behaviour b : {Behaviour::kWallFollow, Behaviour::kStationary, Behaviour::kOrbit, Behaviour::kRandomWalk,
-                      Behaviour::kFlicker}) {
+  for (Behaviour b : {Behaviour::kWallFollow, Behaviour::kStationary, Behaviour::kOrbit,
+                      Behaviour::kRandomWalk, Behaviour::kFlicker}) {
     Behaviour back = Behaviour::kStationary;
     ASSERT_TRUE(parse_behaviour(behaviour_name(b), back));
     EXPECT_EQ(back, b);

@@ -261,7 +261,8 @@ TEST(Camera, APanelsWidthInPixelsFollowsItsRange) {
 TEST(Camera, EachBodyPaintsItsOwnGrayLevel) {
   const CameraParams p;
   CameraFrame f = make_camera_frame(p);
-  const Body bodies[2] = {decoy_at(1.5, core::deg_to_rad(30.0), 1.0f), decoy_at(1.5, core::deg_to_rad(-30.0), 0.4f)};
+  const Body bodies[2] = {decoy_at(1.5, core::deg_to_rad(30.0), 1.0f),
+                          decoy_at(1.5, core::deg_to_rad(-30.0), 0.4f)};
   render(p, {0, 0}, 0.0, bodies, f);
   float left = 0.0f, right = 0.0f;
   for (int row = 0; row < f.image.height; ++row) {

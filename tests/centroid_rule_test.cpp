@@ -90,7 +90,8 @@ TEST(CentroidTemperature, StayedPutButCentredIs0) {
 }
 
 TEST(CentroidTemperature, MovedIs0) {
-  EXPECT_EQ(centroid_temperature(CentroidParams{}, true, kNear, {true, 25.5, 4.5}), 0.0);  // exactly 0.5 apart
+  EXPECT_EQ(centroid_temperature(CentroidParams{}, true, kNear, {true, 25.5, 4.5}),
+            0.0);  // exactly 0.5 apart
   EXPECT_EQ(centroid_temperature(CentroidParams{}, true, kFar, kNear), 0.0);
 }
 
@@ -98,7 +99,6 @@ TEST(CentroidTemperature, NeedsAPreviousCentroidToStayPut) {
   EXPECT_EQ(centroid_temperature(CentroidParams{}, false, kNear, kNear), 0.0);
   EXPECT_EQ(centroid_temperature(CentroidParams{}, true, kAbsent, kNear), 0.0);
 }
-
 
 TEST(CentroidRoute, CountWeightingGivesTheSameBitsAsWeightedCentroidOverRandomMaps) {
   // count_centroid sums whole numbers in integers; weighted_centroid of the 0/1 weights sums doubles.

@@ -4,14 +4,14 @@
 #include <sys/wait.h>
 
 #include <filesystem>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "autotelic/core/rng.hpp"
 #include "autotelic/io/network_file.hpp"
-#include "autotelic/learn/network_codec.hpp"
 #include "autotelic/io/run_folder.hpp"
+#include "autotelic/learn/network_codec.hpp"
 #include "test_support.hpp"
 
 using namespace autotelic;

@@ -292,8 +292,9 @@ TEST(Config, IntegerBeyondItsFieldIsOutOfRangeNotWrapped) {
 
 // A value inside its range as written but not once narrowed to its float field.
 TEST(Config, ValueThatNarrowsOutOfItsRangeIsRefused) {
-  EXPECT_EQ(only_error(config_from_overrides({"decoy.gray=1e-50"})),
-            "--set decoy.gray=1e-50: body.decoy.gray: 0 is out of range (0, 1]");  // the key it is an alias of
+  EXPECT_EQ(
+      only_error(config_from_overrides({"decoy.gray=1e-50"})),
+      "--set decoy.gray=1e-50: body.decoy.gray: 0 is out of range (0, 1]");  // the key it is an alias of
 }
 
 TEST(Config, ValidateChecksTheRangesOfAConfigBuiltInCode) {
@@ -359,7 +360,8 @@ TEST(Bodies, ThePapersKeysAreNamesOfTheDecoysBodyKeys) {
 
 TEST(Bodies, TheResolvedConfigReadsBackTheSameBodies) {
   const ConfigResult r = autotelic::experiment::load_config_text(
-      "[[body]]\nname = \"walker\"\nbehaviour = \"random-walk\"\nx_m = -0.9\nturn_sigma_deg = 4.0\n", "w.toml", {});
+      "[[body]]\nname = \"walker\"\nbehaviour = \"random-walk\"\nx_m = -0.9\nturn_sigma_deg = 4.0\n",
+      "w.toml", {});
   ASSERT_TRUE(r.ok()) << r.errors.front();
   const std::string text = autotelic::experiment::to_toml(r.config);
   const ConfigResult back = autotelic::experiment::load_config_text(text, "config.toml", {});
@@ -395,22 +397,25 @@ TEST(Bodies, ABodyOutsideTheWallOrOnTheRobotIsRefused) {
   EXPECT_TRUE(has(outside, "inside the wall")) << outside;
   const std::string on_robot = body_error("[[body]]\nname = \"near\"\nx_m = 0.2\n");
   EXPECT_TRUE(has(on_robot, "body.near.x_m")) << on_robot;
-  EXPECT_TRUE(autotelic::experiment::load_config_text("[[body]]\nname = \"ok\"\nx_m = 1.0\n", "ok.toml", {}).ok());
+  EXPECT_TRUE(
+      autotelic::experiment::load_config_text("[[body]]\nname = \"ok\"\nx_m = 1.0\n", "ok.toml", {}).ok());
 }
 
 TEST(Bodies, AppearingAfterVanishingIsRefused) {
-  const std::string e = body_error("[[body]]\nname = \"late\"\nx_m = 1.0\nappear_trial = 9\nvanish_trial = 4\n");
+  const std::string e =
+      body_error("[[body]]\nname = \"late\"\nx_m = 1.0\nappear_trial = 9\nvanish_trial = 4\n");
   EXPECT_TRUE(has(e, "body.late.appear_trial")) << e;
 }
 
 TEST(Bodies, FlickerWithLoAboveHiIsRefused) {
-  const std::string e =
-      body_error("[[body]]\nname = \"tv\"\nbehaviour = \"flicker\"\nx_m = 1.0\ngray_lo = 0.8\ngray_hi = 0.2\n");
+  const std::string e = body_error(
+      "[[body]]\nname = \"tv\"\nbehaviour = \"flicker\"\nx_m = 1.0\ngray_lo = 0.8\ngray_hi = 0.2\n");
   EXPECT_TRUE(has(e, "body.tv.gray_lo")) << e;
 }
 
 TEST(Bodies, DuplicateMissingOrBadNamesAreRefused) {
-  const std::string dup = body_error("[[body]]\nname = \"a\"\nx_m = 1.0\n[[body]]\nname = \"a\"\nx_m = -1.0\n");
+  const std::string dup =
+      body_error("[[body]]\nname = \"a\"\nx_m = 1.0\n[[body]]\nname = \"a\"\nx_m = -1.0\n");
   EXPECT_TRUE(has(dup, "body.a")) << dup;
   EXPECT_TRUE(has(dup, "same name")) << dup;
   EXPECT_TRUE(has(body_error("[[body]]\nx_m = 1.0\n"), "needs a name"));

@@ -137,7 +137,6 @@ TEST(ErrorMagnitudeCentroid, FollowsTheSameRules) {
   EXPECT_EQ(fb.tau, 100.0);
 }
 
-
 TEST(ErrorCentroid, SaysItsMapIsTheErrorMapWithItsThreshold) {
   const Driver d("error-centroid");
   EXPECT_EQ(d.signal->map_info().kind, MapKind::kError);

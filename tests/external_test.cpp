@@ -29,7 +29,8 @@ TEST(ActionController, StepPerformsTheLevelItWasGiven) {
   action->set_level(0);  // k = 0: fast left, 65 deg/s for 0.1 s
   const double before = s.world.state.heading_rad;
   experiment::step(s);
-  EXPECT_NEAR(std::remainder(s.world.state.heading_rad - before, 2 * std::numbers::pi), core::deg_to_rad(6.5), kTolRad);
+  EXPECT_NEAR(std::remainder(s.world.state.heading_rad - before, 2 * std::numbers::pi), core::deg_to_rad(6.5),
+              kTolRad);
   action->set_level(4);  // stop
   const double stopped = s.world.state.heading_rad;
   experiment::step(s);

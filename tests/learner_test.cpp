@@ -44,7 +44,7 @@ TEST(Learner, ALegsFirstStepOnlyActs) {
   EXPECT_EQ(info.r, 0);
   EXPECT_EQ(info.tau, 0.0);
   EXPECT_EQ(learn::encode_network(l.net), before);  // no learning without a previous step
-  for (float c : l.c) EXPECT_EQ(c, 0.5f);             // C keeps the leg's reset
+  for (float c : l.c) EXPECT_EQ(c, 0.5f);           // C keeps the leg's reset
 }
 
 TEST(Learner, TheSecondStepComparesWithThePredictionOfTheFirst) {

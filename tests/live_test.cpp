@@ -45,7 +45,8 @@ std::vector<std::string> frames_of_a_run(const LiveLayout& layout, int wanted) {
     std::vector<std::string> frames;
     Frames(const LiveLayout& l, int w) : layout(l), wanted(w) {}
     void on_step(const RunState& s, const StepView& v) override {
-      if (static_cast<int>(frames.size()) < wanted && v.info->has_prediction) frames.push_back(live_frame(s, v, layout));
+      if (static_cast<int>(frames.size()) < wanted && v.info->has_prediction)
+        frames.push_back(live_frame(s, v, layout));
     }
   } watch(layout, wanted);
   RunState s = start_run(c);

@@ -20,8 +20,8 @@ constexpr double kHalfFov = std::numbers::pi / 3;  // 60 degrees
 
 TEST(TrialMeasures, ScoreAveragesOnlyTheStepsInView) {
   TrialMeasures m(kHalfFov);
-  m.add_view(0.0, true);              // dead centre: 1
-  m.add_view(kHalfFov / 2, true);     // half way to the edge: 0.5
+  m.add_view(0.0, true);                // dead centre: 1
+  m.add_view(kHalfFov / 2, true);       // half way to the edge: 0.5
   m.add_view(std::numbers::pi, false);  // behind: not in the score
   TrialRecord r;
   m.finish(r);
@@ -114,7 +114,7 @@ TEST(BodyAttention, GoesToTheInViewBodyNearestTheCentreWithinThirtyDegrees) {
   const RunState run = start_run(Config{});
   BodyAttention a;
   HandMade h(3);
-  a.on_step(run, h.at({{true, 10.0}, {true, -5.0}, {false, 1.0}}));  // body 1: nearest in view
+  a.on_step(run, h.at({{true, 10.0}, {true, -5.0}, {false, 1.0}}));   // body 1: nearest in view
   a.on_step(run, h.at({{true, 40.0}, {true, -35.0}, {false, 0.0}}));  // nobody within 30 degrees
   a.on_step(run, h.at({{false, 0.0}, {false, 2.0}, {false, 3.0}}));   // none in view: no attention
   a.on_step(run, h.at({{true, -12.0}, {false, 0.0}, {true, 20.0}}));  // body 0

@@ -1,7 +1,6 @@
 // network.bin on disk (io/network_file.hpp): written atomically, read back, bad paths named.
 
 #include "autotelic/io/network_file.hpp"
-#include "autotelic/io/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -10,6 +9,7 @@
 #include <string>
 
 #include "autotelic/core/rng.hpp"
+#include "autotelic/io/atomic_file.hpp"
 #include "test_support.hpp"
 
 using namespace autotelic;

@@ -1,5 +1,5 @@
-// The recording in memory (experiment/recording.hpp): what the recorder keeps of each step, and that it changes
-// nothing in the run.
+// The recording in memory (experiment/recording.hpp): what the recorder keeps of each step, and that it
+// changes nothing in the run.
 
 #include "autotelic/experiment/recording.hpp"
 
@@ -11,8 +11,8 @@
 
 #include "autotelic/core/rng.hpp"
 #include "autotelic/experiment/run.hpp"
-#include "recorded_runs.hpp"
 #include "autotelic/io/run_folder.hpp"
+#include "recorded_runs.hpp"
 
 using namespace autotelic;
 using namespace autotelic::experiment;
@@ -40,7 +40,8 @@ TEST(Recording, BuffersAreSizedForTheLongestTrialWhenTheRunStarts) {
 TEST(Recording, DoesNotChangeTheRun) {
   Ran with(short_run("first,mid,last"));
   Ran without(short_run(""));
-  EXPECT_EQ(core::fnv1a64(io::trials_csv(with.state.trials)), core::fnv1a64(io::trials_csv(without.state.trials)));
+  EXPECT_EQ(core::fnv1a64(io::trials_csv(with.state.trials)),
+            core::fnv1a64(io::trials_csv(without.state.trials)));
   EXPECT_TRUE(without.recording.trials.empty());
   ASSERT_EQ(with.recording.trials.size(), 3u);
 }
@@ -63,7 +64,8 @@ TEST(Recording, CameraImagesMatchTheFramesOfTheSameSteps) {
   int in_view = 0;
   for (int k = 0; k < tr.steps; ++k) {
     for (int i = 0; i < 400; ++i) {
-      ASSERT_NEAR(tr.s[k * 400 + i] / 255.0, r.frames.frames()[k].data[i], 0.5 * kU8Step + 1e-9) << "step " << k;
+      ASSERT_NEAR(tr.s[k * 400 + i] / 255.0, r.frames.frames()[k].data[i], 0.5 * kU8Step + 1e-9)
+          << "step " << k;
     }
     in_view += tr.step[k].has(RecordedStep::kDecoyInView);
   }
@@ -150,11 +152,10 @@ TEST(Recording, KeepsEveryBodysPoseAndWhetherItWasInView) {
     decoy_seen += tr.at(k, 0).in_view;
     EXPECT_EQ(tr.at(k, 0).in_view == 1, tr.step[k].has(RecordedStep::kDecoyInView)) << "step " << k;
     // The recorded bearing is the bearing of the recorded pose from the recorded heading.
-    const double expect = std::remainder(std::atan2(tr.at(k, 1).y_m, tr.at(k, 1).x_m) - tr.step[k].heading_rad,
-                                         2 * 3.14159265358979323846);
+    const double expect = std::remainder(
+        std::atan2(tr.at(k, 1).y_m, tr.at(k, 1).x_m) - tr.step[k].heading_rad, 2 * 3.14159265358979323846);
     EXPECT_NEAR(std::remainder(tr.at(k, 1).bearing_rad - expect, 2 * 3.14159265358979323846), 0.0, 1e-5);
   }
   EXPECT_GT(decoy_seen, 0);
   EXPECT_GT(stationary_seen, 0);
 }
-

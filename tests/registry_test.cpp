@@ -46,7 +46,6 @@ TEST(Signal, StepDoesNotAllocate) {
   }
 }
 
-
 TEST(MakeSignal, TheRegistryListsEachNameOnceWithASummary) {
   std::string joined;
   for (const SignalEntry& e : signal_registry()) {

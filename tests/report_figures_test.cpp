@@ -191,7 +191,8 @@ TEST(Png, DataUriHoldsAPng) {
 }
 
 TEST(Attention, OneLineAndBandPerBodyAndALineWhereABodyAppears) {
-  std::vector<RunFolder> runs = {run_with_signal("error-centroid", 20), run_with_signal("error-centroid", 20)};
+  std::vector<RunFolder> runs = {run_with_signal("error-centroid", 20),
+                                 run_with_signal("error-centroid", 20)};
   for (RunFolder& r : runs) {
     r.bodies = {"decoy", "newcomer"};
     experiment::Config& c = r.config;

@@ -2,8 +2,8 @@
 // Shared scenes for tests and benchmarks: the paper's three configs (configs/*.toml) and a tiny learner run
 // (tests/data/tiny_learner.toml), each read and validated once per process.
 
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "autotelic/experiment/config.hpp"
@@ -40,7 +40,8 @@ inline const experiment::Config& handcoded() {
 
 /// tests/data/tiny_learner.toml: a learner for 3 trials, seed 1, nothing recorded beyond the defaults.
 inline const experiment::Config& tiny() {
-  static const experiment::Config c = load_scene(std::string(AUTOTELIC_CONFIGS) + "/../tests/data/tiny_learner.toml");
+  static const experiment::Config c =
+      load_scene(std::string(AUTOTELIC_CONFIGS) + "/../tests/data/tiny_learner.toml");
   return c;
 }
 

@@ -41,8 +41,8 @@ TEST(Session, AFinishedFolderHoldsItsFilesAndNoCheckpoint) {
   const fs::path d = scratch("finished");
   const io::SessionResult r = io::run_new(d.string(), small_run(), {});
   ASSERT_EQ(r.exit_code, 0) << r.message;
-  for (const char* f : {io::kConfigFile, io::kTrialsFile, io::kSummaryFile, io::kVersionFile, io::kNetworkFile,
-                        io::kRecordingFile}) {
+  for (const char* f : {io::kConfigFile, io::kTrialsFile, io::kSummaryFile, io::kVersionFile,
+                        io::kNetworkFile, io::kRecordingFile}) {
     EXPECT_TRUE(fs::is_regular_file(d / f)) << f;
   }
   EXPECT_FALSE(fs::exists(d / io::kCheckpointFile));

@@ -39,7 +39,9 @@ std::uint64_t hash_of_run(const Config& c) { return core::fnv1a64(io::trials_csv
 // Writes down the named points as they come.
 struct Trace final : Observer {
   std::string points;
-  void on_leg_start(const RunState&, sim::Leg leg) override { points += leg == sim::Leg::kLeftward ? "L" : "R"; }
+  void on_leg_start(const RunState&, sim::Leg leg) override {
+    points += leg == sim::Leg::kLeftward ? "L" : "R";
+  }
   void on_step(const RunState&, const StepView&) override { points += "."; }
   void on_trial_end(const RunState&, TrialRecord&) override { points += "E"; }
   void on_trial_done(const RunState&) override { points += "D"; }
@@ -49,7 +51,9 @@ struct Trace final : Observer {
 
 // Golden values pin the whole loop (world, camera, network, CRBP, signals). A change of behaviour changes
 // them; update them only for a change that is meant, and say so in its commit.
-TEST(Step, GoldenHashOfAShortInternalRun) { EXPECT_EQ(hash_of_run(short_learner_run(1)), 10191293631903974965ULL); }
+TEST(Step, GoldenHashOfAShortInternalRun) {
+  EXPECT_EQ(hash_of_run(short_learner_run(1)), 10191293631903974965ULL);
+}
 
 TEST(Step, GoldenHashOfAShortExternalRun) {
   EXPECT_EQ(hash_of_run(short_learner_run(1, "visual-centroid")), 15755754805255572435ULL);

@@ -26,9 +26,9 @@ constexpr double kExact = 1e-12;
 }  // namespace
 
 TEST(SweepStats, InterquartileMeanDropsAQuarterAtEachEnd) {
-  EXPECT_NEAR(view::interquartile_mean({8, 1, 7, 2, 6, 3, 5, 4}), 4.5, kExact);    // mean of 3, 4, 5, 6
+  EXPECT_NEAR(view::interquartile_mean({8, 1, 7, 2, 6, 3, 5, 4}), 4.5, kExact);         // mean of 3, 4, 5, 6
   EXPECT_NEAR(view::interquartile_mean({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}), 5.5, kExact);  // of 3..8
-  EXPECT_NEAR(view::interquartile_mean({100, 1, 10, 2}), 6.0, kExact);             // of 2 and 10
+  EXPECT_NEAR(view::interquartile_mean({100, 1, 10, 2}), 6.0, kExact);                  // of 2 and 10
   EXPECT_NEAR(view::interquartile_mean({0.3, 0.9, 0.5}), (0.3 + 0.9 + 0.5) / 3, kExact);  // floor(3/4) = 0
 }
 
@@ -104,7 +104,8 @@ TEST(SweepAggregate, PointsCsvHoldsTheHandComputedFiguresOfHandMadeFolders) {
   std::istringstream points(slurp(d / "points.csv"));
   std::string header, row;
   std::getline(points, header);
-  EXPECT_EQ(header, "point,world.wall_radius_m,figure,seeds,median,q1,q3,iqr,mean,mean_ci95_low,mean_ci95_high,iqm");
+  EXPECT_EQ(header,
+            "point,world.wall_radius_m,figure,seeds,median,q1,q3,iqr,mean,mean_ci95_low,mean_ci95_high,iqm");
   std::getline(points, row);
   const view::SeedStats st = view::seed_stats({0.1, 0.4, 0.2, 0.9});
   char ci[64];

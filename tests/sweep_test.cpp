@@ -1,5 +1,6 @@
-// Sweeps (io/sweep.hpp): planning (counts, ids, order, refusals), the claims that let several processes share a
-// sweep, the packing of tasks into Slurm array elements, and a sweep run in process resuming to the same bytes.
+// Sweeps (io/sweep.hpp): planning (counts, ids, order, refusals), the claims that let several processes share
+// a sweep, the packing of tasks into Slurm array elements, and a sweep run in process resuming to the same
+// bytes.
 
 #include "autotelic/io/sweep.hpp"
 
@@ -262,8 +263,9 @@ TEST(SweepArray, ARequestedPackingIsKeptWhenItFits) {
 }
 
 TEST(SweepArray, MaxArraySizeIsReadFromScontrolOrDefaults) {
-  EXPECT_EQ(io::parse_max_array_size("MailProg = /bin/mail\nMaxArraySize            = 40001\nMaxJobCount = 1\n"),
-            40001);
+  EXPECT_EQ(
+      io::parse_max_array_size("MailProg = /bin/mail\nMaxArraySize            = 40001\nMaxJobCount = 1\n"),
+      40001);
   EXPECT_EQ(io::parse_max_array_size("no such line\n"), io::kDefaultMaxArraySize);
 }
 
@@ -300,12 +302,14 @@ TEST(SweepRun, AStoppedSweepRunAgainEndsInTheBytesOfAnUnbrokenOne) {
   };
   const io::SweepRunResult cut = io::run_sweep((d / "stopped").string(), plan, first);
   EXPECT_EQ(cut.session.exit_code, 128 + SIGTERM);
-  EXPECT_TRUE(fs::exists(fs::path(io::task_dir((d / "stopped").string(), plan, plan.tasks[0])) / "checkpoint.bin"));
+  EXPECT_TRUE(
+      fs::exists(fs::path(io::task_dir((d / "stopped").string(), plan, plan.tasks[0])) / "checkpoint.bin"));
   EXPECT_EQ(io::sweep_status((d / "stopped").string(), plan).done, 0);
   const io::SweepRunResult rest = io::run_sweep((d / "stopped").string(), plan, o);
   ASSERT_EQ(rest.session.exit_code, 0) << rest.session.message;
   for (const io::SweepTask& t : plan.tasks) {
-    const fs::path a = io::task_dir((d / "ref").string(), plan, t), b = io::task_dir((d / "stopped").string(), plan, t);
+    const fs::path a = io::task_dir((d / "ref").string(), plan, t),
+                   b = io::task_dir((d / "stopped").string(), plan, t);
     for (const char* f : {"config.toml", "trials.csv", "summary.json", "network.bin", "VERSION"}) {
       EXPECT_EQ(slurp(a / f), slurp(b / f)) << a << " " << f;
     }

@@ -69,4 +69,3 @@ TEST(RecordedTrials, ResolvedConfigReadsBackTheSameList) {
   ASSERT_TRUE(c.ok());
   EXPECT_TRUE(contains(to_toml(c.config), "[record]\ntrials = \"2,3\""));
 }
-

@@ -59,7 +59,6 @@ TEST(VisualCentroid, ResetForgetsThePreviousImage) {
   EXPECT_EQ(d.step(square(25, 2)).r, 0);
 }
 
-
 TEST(VisualCentroid, SaysItsMapIsTheImage) {
   const Driver d("visual-centroid");
   EXPECT_EQ(d.signal->map_info().kind, MapKind::kImage);

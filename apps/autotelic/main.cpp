@@ -12,14 +12,14 @@
 #include <thread>
 #include <vector>
 
+#include "autotelic/core/version.hpp"
 #include "autotelic/experiment/config.hpp"
 #include "autotelic/experiment/step.hpp"
-#include "autotelic/view/live.hpp"
 #include "autotelic/io/network_file.hpp"
 #include "autotelic/io/run_folder.hpp"
-#include "autotelic/view/report.hpp"
 #include "autotelic/io/session.hpp"
-#include "autotelic/core/version.hpp"
+#include "autotelic/view/live.hpp"
+#include "autotelic/view/report.hpp"
 #include "sweep_cli.hpp"
 
 namespace {
@@ -125,8 +125,7 @@ int report_command(const std::vector<std::string>& dirs, std::string out) {
 int run_command(const RunArgs& a) {
   install_stop_handlers();
   if (!a.resume.empty()) {
-    return finish(io::resume(a.resume, default_jobs(a.jobs), session_options()),
-                  "finished " + a.resume);
+    return finish(io::resume(a.resume, default_jobs(a.jobs), session_options()), "finished " + a.resume);
   }
   if (a.config.empty() || a.out.empty())
     return report({"run: CONFIG and --out are required (or --resume DIR)"});
@@ -143,13 +142,12 @@ int run_command(const RunArgs& a) {
   }
   if (const std::string e = io::check_out_dir(a.out, a.force); !e.empty()) return report({e});
   if (!seeds.empty()) {
-    return finish(
-        io::run_seeds(a.out, loaded.config, seeds, default_jobs(a.jobs), session_options()),
-        "wrote " + std::to_string(seeds.size()) + " seed folders in " + a.out);
+    return finish(io::run_seeds(a.out, loaded.config, seeds, default_jobs(a.jobs), session_options()),
+                  "wrote " + std::to_string(seeds.size()) + " seed folders in " + a.out);
   }
-  return finish(a.live ? run_live(a.out, loaded.config)
-                       : io::run_new(a.out, loaded.config, session_options()),
-                "wrote " + a.out + " (" + std::to_string(loaded.config.run.trials) + " trials)");
+  return finish(
+      a.live ? run_live(a.out, loaded.config) : io::run_new(a.out, loaded.config, session_options()),
+      "wrote " + a.out + " (" + std::to_string(loaded.config.run.trials) + " trials)");
 }
 
 // Runs a saved network with learning off and prints its figures; --out also keeps the run folder.

@@ -76,14 +76,16 @@ int run_command(const SweepArgs& a) {
   o.jobs = a.jobs;
   const int n = static_cast<int>(plan.tasks.size());
   if (a.task >= 0) {
-    if (a.task >= n) return bad("--task " + std::to_string(a.task) + ": the sweep has tasks 0-" + std::to_string(n - 1));
+    if (a.task >= n)
+      return bad("--task " + std::to_string(a.task) + ": the sweep has tasks 0-" + std::to_string(n - 1));
     o.only = {a.task};
   } else if (a.array_task) {
     const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
     char* end = nullptr;
     const long element = id ? std::strtol(id, &end, 10) : -1;
     if (id == nullptr || *id == '\0' || *end != '\0' || element < 0) {
-      return bad("--array-task: SLURM_ARRAY_TASK_ID is " + std::string(id ? "\"" + std::string(id) + "\"" : "not set") +
+      return bad("--array-task: SLURM_ARRAY_TASK_ID is " +
+                 std::string(id ? "\"" + std::string(id) + "\"" : "not set") +
                  " (an array element's index is expected)");
     }
     const int k = std::max(1, a.tasks_per_element);
@@ -97,7 +99,9 @@ int run_command(const SweepArgs& a) {
     std::lock_guard lock(mu);
     std::printf("task %d %s seed %llu: %s\n", t.id, plan.points[t.point].id.c_str(),
                 static_cast<unsigned long long>(t.seed),
-                r.exit_code == 0 ? "done" : r.exit_code >= 128 ? "stopped" : "failed");
+                r.exit_code == 0     ? "done"
+                : r.exit_code >= 128 ? "stopped"
+                                     : "failed");
     std::fflush(stdout);
   };
   const io::SweepRunResult r = io::run_sweep(a.dir, plan, o);
@@ -121,8 +125,7 @@ int slurm_command(const SweepArgs& a) {
   fs::create_directories(dir + "/slurm", ec);
   const std::string script = dir + "/" + io::kSweepScriptFile;
   const std::string bin = fs::read_symlink("/proc/self/exe", ec).string();
-  if (std::string e = io::write_atomic(script, io::sweep_sbatch(dir, bin, p, packing));
-      !e.empty()) {
+  if (std::string e = io::write_atomic(script, io::sweep_sbatch(dir, bin, p, packing)); !e.empty()) {
     std::fprintf(stderr, "autotelic: %s\n", e.c_str());
     return io::kExitIo;
   }
@@ -163,15 +166,18 @@ int aggregate_command(const SweepArgs& a) {
     std::fprintf(stderr, "autotelic: %s\n", s.error.c_str());
     return s.bad_input ? kExitBadInput : io::kExitIo;
   }
-  std::fprintf(stderr, "autotelic: wrote %s/results.csv, points.csv and report.html (%d runs; %d unfinished left out)\n",
-               a.dir.c_str(), s.runs, s.missing);
+  std::fprintf(
+      stderr,
+      "autotelic: wrote %s/results.csv, points.csv and report.html (%d runs; %d unfinished left out)\n",
+      a.dir.c_str(), s.runs, s.missing);
   return 0;
 }
 
 }  // namespace
 
 CLI::App* add_sweep_command(CLI::App& app, SweepArgs& a) {
-  CLI::App* sweep = app.add_subcommand("sweep", "Plan, run (here or as a Slurm job array) and aggregate a sweep");
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "Plan, run (here or as a Slurm job array) and aggregate a sweep");
   sweep->require_subcommand(1);
   a.plan = sweep->add_subcommand("plan", "Validate a sweep file and write DIR/sweep.toml and DIR/tasks.tsv");
   a.plan->add_option("sweep", a.file, "Sweep file (TOML; see sweeps/ and docs/sweeps.md)")->required();
@@ -180,11 +186,14 @@ CLI::App* add_sweep_command(CLI::App& app, SweepArgs& a) {
   a.run = sweep->add_subcommand("run", "Run the sweep's unfinished tasks that no other process holds");
   a.run->add_option("dir", a.dir, "Sweep folder")->required();
   a.run->add_option("--jobs", a.jobs, "Tasks at once")->check(CLI::PositiveNumber);
-  CLI::Option* task = a.run->add_option("--task", a.task, "Run only task I (tasks.tsv)")->check(CLI::NonNegativeNumber);
+  CLI::Option* task =
+      a.run->add_option("--task", a.task, "Run only task I (tasks.tsv)")->check(CLI::NonNegativeNumber);
   CLI::Option* array = a.run->add_flag("--array-task", a.array_task,
                                        "Run the tasks of Slurm array element SLURM_ARRAY_TASK_ID");
   task->excludes(array);
-  a.run->add_option("--tasks-per-element", a.tasks_per_element, "With --array-task: tasks per element (default 1)")
+  a.run
+      ->add_option("--tasks-per-element", a.tasks_per_element,
+                   "With --array-task: tasks per element (default 1)")
       ->check(CLI::PositiveNumber);
 
   a.slurm = sweep->add_subcommand("slurm", "Write DIR/sweep.sbatch, a Slurm job array of the sweep");
@@ -195,18 +204,21 @@ CLI::App* add_sweep_command(CLI::App& app, SweepArgs& a) {
       ->check(CLI::PositiveNumber);
   a.slurm->add_option("--max-parallel", a.max_parallel, "Elements at once (default: no limit)")
       ->check(CLI::PositiveNumber);
-  a.slurm->add_option("--tasks-per-element", a.tasks_per_element,
-                      "Tasks per element (default: the fewest that fit MaxArraySize)")
+  a.slurm
+      ->add_option("--tasks-per-element", a.tasks_per_element,
+                   "Tasks per element (default: the fewest that fit MaxArraySize)")
       ->check(CLI::PositiveNumber);
-  a.slurm->add_option("--signal-before", a.signal_before_s,
-                      "Seconds before the time limit at which elements checkpoint and requeue (default 120)")
+  a.slurm
+      ->add_option("--signal-before", a.signal_before_s,
+                   "Seconds before the time limit at which elements checkpoint and requeue (default 120)")
       ->check(CLI::PositiveNumber);
   a.slurm->add_flag("--submit", a.submit, "Submit it with sbatch and print the job id");
 
   a.status = sweep->add_subcommand("status", "Count the sweep's tasks: done, running, pending, failed");
   a.status->add_option("dir", a.dir, "Sweep folder")->required();
 
-  a.aggregate = sweep->add_subcommand("aggregate", "Write DIR/results.csv, DIR/points.csv and DIR/report.html");
+  a.aggregate =
+      sweep->add_subcommand("aggregate", "Write DIR/results.csv, DIR/points.csv and DIR/report.html");
   a.aggregate->add_option("dir", a.dir, "Sweep folder")->required();
   return sweep;
 }

@@ -10,7 +10,9 @@ void ActionController::set_level(int level) {
   level_ = level;
 }
 
-void ActionController::save(core::ByteWriter& out) const { out.put<std::uint8_t>(static_cast<std::uint8_t>(level_)); }
+void ActionController::save(core::ByteWriter& out) const {
+  out.put<std::uint8_t>(static_cast<std::uint8_t>(level_));
+}
 
 std::string ActionController::restore(core::ByteReader& in) {
   std::uint8_t level = 0;

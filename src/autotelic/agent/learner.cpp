@@ -49,7 +49,8 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
 }
 
 Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
-                     const learn::CrbpParams& crbp, std::unique_ptr<learn::Signal> signal, std::uint64_t seed) {
+                     const learn::CrbpParams& crbp, std::unique_ptr<learn::Signal> signal,
+                     std::uint64_t seed) {
   Learner l;
   l.params = learning;
   l.context_hidden_on_skip = learning.context_on_skip == "hidden";
@@ -148,7 +149,8 @@ std::string restore_learner(Learner& l, core::ByteReader& in) {
     if (!in.get(w)) return "truncated motor stream state";
   }
   l.motor.set_state(rng);
-  if (std::string e = l.signal->restore(in); !e.empty()) return "signal " + std::string(l.signal->name()) + ": " + e;
+  if (std::string e = l.signal->restore(in); !e.empty())
+    return "signal " + std::string(l.signal->name()) + ": " + e;
   return "";
 }
 

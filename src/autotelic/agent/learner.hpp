@@ -58,7 +58,8 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
 /// The same with `signal` in place of the one `learning.signal` names (a signal written elsewhere, such as
 /// a Python callable); `signal` must not be null.
 Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
-                     const learn::CrbpParams& crbp, std::unique_ptr<learn::Signal> signal, std::uint64_t seed);
+                     const learn::CrbpParams& crbp, std::unique_ptr<learn::Signal> signal,
+                     std::uint64_t seed);
 
 /// A leg starts: C is reset to 0.5 [paper] and the previous step is forgotten (SPEC.md, first steps).
 void begin_leg_learner(Learner& learner);

@@ -1,8 +1,7 @@
 #include "autotelic/core/rng.hpp"
 
-#include <cmath>
-
 #include <algorithm>
+#include <cmath>
 
 namespace autotelic::core {
 namespace {

@@ -3,8 +3,8 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <concepts>
@@ -63,7 +63,8 @@ struct Keys {
   /// listed, never written (to_toml writes the canonical key) nor checked twice.
   template <class T>
   void alias(std::string_view name, std::string_view canonical, T& field, const Range* range) {
-    if constexpr (requires { v.alias(name, canonical, field, range); }) v.alias(name, canonical, field, range);
+    if constexpr (requires { v.alias(name, canonical, field, range); })
+      v.alias(name, canonical, field, range);
   }
 };
 
@@ -165,11 +166,12 @@ void visit_keys(Config& c, V& visitor) {
         "a leg that has not reached due south ends after this many steps", closed(1, 1000000));
 
   // The paper's names for the two bodies it has, kept as other names of their body.* keys.
-  for (const char* f : {"path_radius_m", "speed_mps", "gray", "sensor_range_m", "follow_gain", "follow_damping",
-                        "avoid_distance_m"}) {
+  for (const char* f : {"path_radius_m", "speed_mps", "gray", "sensor_range_m", "follow_gain",
+                        "follow_damping", "avoid_distance_m"}) {
     visit_alias(decoy, "decoy", f, v);
   }
-  for (const char* f : {"enabled", "x_m", "y_m", "heading_deg", "gray"}) visit_alias(stationary, "stationary_decoy", f, v);
+  for (const char* f : {"enabled", "x_m", "y_m", "heading_deg", "gray"})
+    visit_alias(stationary, "stationary_decoy", f, v);
 
   v.key("camera.fov_deg", c.camera.fov_deg, "lens angle, degrees, centred on the heading", open(0, 180));
   v.key("camera.rays", c.camera.rays, "blobfinder rays (blob-image columns); a multiple of camera.width",
@@ -185,7 +187,8 @@ void visit_keys(Config& c, V& visitor) {
   v.key("camera.height", c.camera.height, "gray image rows", closed(1, 1024));
   v.key("camera.noise_sigma", c.camera.noise_sigma,
         "Gaussian noise added to each gray pixel, clipped to [0, 1] (0: none)", closed(0, 1));
-  v.key("camera.dropout", c.camera.dropout, "probability that a gray pixel reads 0 (0: none)", open_high(0, 1));
+  v.key("camera.dropout", c.camera.dropout, "probability that a gray pixel reads 0 (0: none)",
+        open_high(0, 1));
 
   v.key("tracker.gain", c.tracker.gain, "hand-coded tracker: motor levels per cell of centroid offset",
         open_low(0, 100));
@@ -325,7 +328,8 @@ std::string assign(const toml::node& n, std::string& out) {
 std::string assign(const toml::node& n, sim::Shape& out) {
   std::string name;
   if (std::string e = assign(n, name); !e.empty()) return e;
-  if (!sim::parse_shape(name, out)) return "unknown shape \"" + name + "\" (known: " + sim::shape_names() + ")";
+  if (!sim::parse_shape(name, out))
+    return "unknown shape \"" + name + "\" (known: " + sim::shape_names() + ")";
   return "";
 }
 std::string assign(const toml::node& n, sim::Behaviour& out) {
@@ -501,8 +505,8 @@ void apply(Config& c, const std::string& key, const toml::node& node, const std:
     const bool known = std::any_of(c.world.bodies.begin(), c.world.bodies.end(),
                                    [&](const sim::BodyParams& b) { return b.name == name; });
     errors.push_back(where + ": unknown key '" + key + "' (" +
-                     (known ? "`autotelic keys` lists a body's keys" : "no body is named \"" + name +
-                                                                          "\"; the bodies: " + names) +
+                     (known ? "`autotelic keys` lists a body's keys"
+                            : "no body is named \"" + name + "\"; the bodies: " + names) +
                      ")");
   } else if (!s.found) {
     errors.push_back(where + ": unknown key '" + key + "' (`autotelic keys` lists them all)");
@@ -517,8 +521,8 @@ void apply(Config& c, const std::string& key, const toml::node& node, const std:
 // A body's name is part of its keys and of trials.csv's column names: letters, digits, '_' and '-'.
 bool good_body_name(std::string_view name) {
   return !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char ch) {
-           return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
-         });
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+  });
 }
 
 // [[body]] tables: each names a body (one of the defaults, or a new one) and sets its keys.
@@ -638,10 +642,11 @@ void check_bodies(const Config& c, Problems& p) {
     if (b.behaviour == sim::Behaviour::kWallFollow) {
       const double path = b.wall_follow.path_radius_m;
       if (!(path + r < w.wall_radius_m && path > robot_r + r)) {
-        p.emplace_back(key("path_radius_m"), "body " + b.name +
-                                                 " must fit between the developing robot and the wall: path radius in (" +
-                                                 format_value(robot_r + r) + ", " + format_value(w.wall_radius_m - r) +
-                                                 ") m (got " + format_value(path) + ")");
+        p.emplace_back(key("path_radius_m"),
+                       "body " + b.name +
+                           " must fit between the developing robot and the wall: path radius in (" +
+                           format_value(robot_r + r) + ", " + format_value(w.wall_radius_m - r) +
+                           ") m (got " + format_value(path) + ")");
       }
     }
     if (!b.carries_legs) {
@@ -650,28 +655,31 @@ void check_bodies(const Config& c, Problems& p) {
       double far = 0.0;
       for (double sx : {-0.5, 0.5}) {
         for (double sy : {-0.5, 0.5}) {
-          const core::Vec2 corner = start.pos + (sx * start.length_m) * core::unit(start.heading_rad) +
-                                    (sy * start.width_m) * core::unit(start.heading_rad + 0.5 * 3.14159265358979);
+          const core::Vec2 corner =
+              start.pos + (sx * start.length_m) * core::unit(start.heading_rad) +
+              (sy * start.width_m) * core::unit(start.heading_rad + 0.5 * 3.14159265358979);
           far = std::max(far, core::norm(corner));
         }
       }
       const double d = std::hypot(b.x_m, b.y_m);
       if (!(far < w.wall_radius_m && d > robot_r + r)) {
-        p.emplace_back(key("x_m"), "body " + b.name + " at (" + format_value(b.x_m) + ", " + format_value(b.y_m) +
+        p.emplace_back(key("x_m"), "body " + b.name + " at (" + format_value(b.x_m) + ", " +
+                                       format_value(b.y_m) +
                                        ") m must lie inside the wall and clear of the developing robot");
       }
     }
     if (b.carries_legs) {
       ++legs;
       if (b.behaviour != sim::Behaviour::kWallFollow) {
-        p.emplace_back(key("carries_legs"), "the legs are a wall follower's journey: body " + b.name + " is " +
-                                                std::string(sim::behaviour_name(b.behaviour)));
+        p.emplace_back(key("carries_legs"), "the legs are a wall follower's journey: body " + b.name +
+                                                " is " + std::string(sim::behaviour_name(b.behaviour)));
       }
       if (legs == 2) p.emplace_back(key("carries_legs"), "two bodies carry the legs; at most one may");
     }
     if (b.vanish_trial != 0 && b.appear_trial >= b.vanish_trial) {
-      p.emplace_back(key("appear_trial"), "body " + b.name + " appears at trial " + std::to_string(b.appear_trial) +
-                                              ", not before it vanishes at trial " + std::to_string(b.vanish_trial));
+      p.emplace_back(key("appear_trial"),
+                     "body " + b.name + " appears at trial " + std::to_string(b.appear_trial) +
+                         ", not before it vanishes at trial " + std::to_string(b.vanish_trial));
     }
     if (b.gray_lo > b.gray_hi) {
       p.emplace_back(key("gray_lo"), "body " + b.name + ": gray_lo " + format_value(b.gray_lo) +

@@ -26,13 +26,14 @@ struct TrialRecord {
   double score = 0.0;  ///< mean over in-view steps of 1 - min(1, |bearing| / half-fov); 0 if never in view
   double bearing_score = 0.0;  ///< mean over all steps of 1 - |bearing| / 180 degrees
   double visible = 0.0;        ///< fraction of steps with the moving decoy in view
-  double tss = std::numeric_limits<double>::quiet_NaN();  ///< mean over predicted steps of sum (S_t - P_(t-1))^2
-  int reward_pos = 0;                                     ///< steps with r = +1
-  int reward_neg = 0;                                     ///< steps with r = -1
-  int reward_zero = 0;                                    ///< steps with r = 0 (no learning)
-  double tau_mean = 0.0;                                  ///< mean temperature used at step 7
-  int bodies = 0;                                         ///< the world's bodies, in camera order
-  std::array<BodyMeasures, sim::kMaxBodies> body{};       ///< body[0 .. bodies)
+  double tss =
+      std::numeric_limits<double>::quiet_NaN();      ///< mean over predicted steps of sum (S_t - P_(t-1))^2
+  int reward_pos = 0;                                ///< steps with r = +1
+  int reward_neg = 0;                                ///< steps with r = -1
+  int reward_zero = 0;                               ///< steps with r = 0 (no learning)
+  double tau_mean = 0.0;                             ///< mean temperature used at step 7
+  int bodies = 0;                                    ///< the world's bodies, in camera order
+  std::array<BodyMeasures, sim::kMaxBodies> body{};  ///< body[0 .. bodies)
 };
 
 /// The paper's measures as an observer: sums over the steps of one trial (no allocation), written into the

@@ -16,13 +16,13 @@ struct StepView {
   int trial = 0;          ///< trial number, from 1
   int step_in_trial = 0;  ///< from 1
   sim::Leg leg = sim::Leg::kLeftward;
-  const sim::World* world = nullptr;     ///< as S_t saw it: world->frame.image is S_t
+  const sim::World* world = nullptr;      ///< as S_t saw it: world->frame.image is S_t
   const agent::StepInfo* info = nullptr;  ///< r, tau, whether P_(t-1) existed, the map's centroid
-  std::span<const float> prediction;     ///< P_(t-1); empty when there was none
-  std::span<const float> map;            ///< E_t (the signal's map) when info->has_prediction; else empty
-  int level = 0;                         ///< motor level step 9 is about to perform
-  double decoy_bearing_rad = 0.0;        ///< the leg body's bearing from the heading (sim::decoy_bearing_rad)
-  bool decoy_in_view = false;            ///< any part of it in S_t
+  std::span<const float> prediction;      ///< P_(t-1); empty when there was none
+  std::span<const float> map;             ///< E_t (the signal's map) when info->has_prediction; else empty
+  int level = 0;                          ///< motor level step 9 is about to perform
+  double decoy_bearing_rad = 0.0;  ///< the leg body's bearing from the heading (sim::decoy_bearing_rad)
+  bool decoy_in_view = false;      ///< any part of it in S_t
 };
 
 /// Watches a run at the named points (see the top of this file). Never changes the run.

@@ -24,7 +24,6 @@
 
 namespace autotelic::experiment {
 
-
 /// An allocator that leaves values of trivial types uninitialised: sizing a recording's image buffers
 /// reserves their memory when the run starts without writing it, so that only the pages of the steps recorded
 /// are ever touched (a page fault costs as much as recording a step).
@@ -68,7 +67,7 @@ struct RecordedStep {
   float centroid_col = 0.0f;  ///< the map's centroid, cells (column 0..width-1)
   float centroid_row = 0.0f;  ///< cells (row 0..height-1)
   float heading_rad =
-      0.0f;                ///< the developing robot's heading when S_t was seen, counter-clockwise from east
+      0.0f;  ///< the developing robot's heading when S_t was seen, counter-clockwise from east
 
   /// True when flag `bit` (kHas*, kDecoyInView) is set.
   bool has(std::uint8_t bit) const { return (flags & bit) != 0; }
@@ -102,8 +101,8 @@ struct TrialRecording {
 
 /// The recorded trials of a run, in trial order.
 struct Recording {
-  int width = 0;   ///< image columns
-  int height = 0;  ///< image rows
+  int width = 0;                        ///< image columns
+  int height = 0;                       ///< image rows
   std::vector<std::string> body_names;  ///< the world's bodies, in camera order
   int leg_body = -1;                    ///< the one that carries the legs (the paper's decoy), -1 for none
   std::vector<TrialRecording> trials;

@@ -80,7 +80,7 @@ Boundary step(RunState& s) {
   view.decoy_bearing_rad = sim::seen_decoy_bearing_rad(world);  // the camera computed it
   view.decoy_in_view = sim::decoy_in_view(world);
   for (Observer* o : s.observers) o->on_step(s, view);
-  sim::act(world, level, s.world_rng);  // step 9
+  sim::act(world, level, s.world_rng);                // step 9
   if (!world.state.leg_done) return Boundary::kNone;  // step 10
   if (world.state.leg == sim::Leg::kLeftward) {
     start_leg(s, sim::Leg::kRightward);

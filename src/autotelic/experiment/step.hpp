@@ -64,7 +64,9 @@ void run_trial(RunState& state);
 void run_to_end(RunState& state);
 
 /// True when every trial of the config is done.
-inline bool run_finished(const RunState& s) { return static_cast<int>(s.trials.size()) >= s.config.run.trials; }
+inline bool run_finished(const RunState& s) {
+  return static_cast<int>(s.trials.size()) >= s.config.run.trials;
+}
 
 /// The developing robot's first heading for `config` and the world stream after drawing it (SPEC.md Trials).
 double initial_heading_rad(const Config& config, core::Rng& world);

@@ -4,9 +4,10 @@
 // Layout, little-endian: magic "ATLCKPT\n" (8 bytes), u32 format version, u64 FNV-1a hash of the resolved
 // config's values (experiment::to_toml_values: a checkpoint only resumes the run it came from, whatever the
 // keys' comments say), i64 steps done, f64 the developing robot's heading, the world stream's four state
-// words, the arena's state (u64 length, bytes: sim::save_arena, every body's pose and memory), u32 trial count and that many trial records, the controller's state (u64 length, bytes: for the learner a whole network file, the motor stream and the
-// signal's state), then a u64 core::checksum64 of every byte before it.
-// At a trial boundary the leg body is put back and the learner forgets its previous step (SPEC.md); the
+// words, the arena's state (u64 length, bytes: sim::save_arena, every body's pose and memory), u32 trial
+// count and that many trial records, the controller's state (u64 length, bytes: for the learner a whole
+// network file, the motor stream and the signal's state), then a u64 core::checksum64 of every byte before
+// it. At a trial boundary the leg body is put back and the learner forgets its previous step (SPEC.md); the
 // other bodies go on where they were, so the arena is kept whole.
 
 #include <string>
@@ -16,7 +17,8 @@
 
 namespace autotelic::io {
 
-inline constexpr unsigned kCheckpointFormatVersion = 3;  // 3: the world stream, the arena and the signal's state
+inline constexpr unsigned kCheckpointFormatVersion =
+    3;  // 3: the world stream, the arena and the signal's state
 
 /// The checkpoint bytes of `state` (at a trial boundary).
 std::string encode_checkpoint(const experiment::RunState& state);

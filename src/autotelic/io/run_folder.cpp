@@ -114,8 +114,9 @@ int record_key_line(std::string_view toml) {
 // The paper's columns of one row (kTrialsCsvHeader), without a line end.
 std::string paper_columns(const TrialRecord& r) {
   return std::to_string(r.trial) + "," + std::to_string(r.steps) + "," + fixed(r.score) + "," +
-         fixed(r.bearing_score) + "," + fixed(r.visible) + "," + fixed(r.tss) + "," + std::to_string(r.reward_pos) +
-         "," + std::to_string(r.reward_neg) + "," + std::to_string(r.reward_zero) + "," + fixed(r.tau_mean);
+         fixed(r.bearing_score) + "," + fixed(r.visible) + "," + fixed(r.tss) + "," +
+         std::to_string(r.reward_pos) + "," + std::to_string(r.reward_neg) + "," +
+         std::to_string(r.reward_zero) + "," + fixed(r.tau_mean);
 }
 
 }  // namespace
@@ -157,7 +158,8 @@ void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t 
     std::string row = paper_columns(r);  // the paper's columns, then the bodies'
 
     for (std::size_t b = 0; b < bodies.size(); ++b) {
-      const experiment::BodyMeasures m = b < static_cast<std::size_t>(r.bodies) ? r.body[b] : experiment::BodyMeasures{};
+      const experiment::BodyMeasures m =
+          b < static_cast<std::size_t>(r.bodies) ? r.body[b] : experiment::BodyMeasures{};
       row += "," + fixed(m.in_view) + "," + fixed(m.centred) + "," + fixed(m.attention);
     }
     out += row + "\n";

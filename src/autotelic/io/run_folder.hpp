@@ -44,7 +44,8 @@ std::vector<std::string> body_names(const experiment::Config& config);
 std::string trials_csv_header(const std::vector<std::string>& bodies);
 
 /// trials.csv as a run writes it: the header of trials_csv_header and every column of every row.
-std::string trials_csv(const std::vector<experiment::TrialRecord>& trials, const std::vector<std::string>& bodies);
+std::string trials_csv(const std::vector<experiment::TrialRecord>& trials,
+                       const std::vector<std::string>& bodies);
 
 /// The same rows as append_trials_csv_rows, with the per-body columns (rows hold bodies.size() bodies).
 void append_trials_csv_rows(const std::vector<experiment::TrialRecord>& trials, std::size_t from,

@@ -62,7 +62,8 @@ std::string write_recording(Folder& f, const Run& run) {
   if (run.recording.trials.empty()) return "";
   const int done = experiment::recorded_done(run.recording, static_cast<int>(run.state.trials.size()));
   if (done == f.recorded_written) return "";
-  if (std::string e = write_recording_file(path_in(f.dir, kRecordingFile), run.recording); !e.empty()) return e;
+  if (std::string e = write_recording_file(path_in(f.dir, kRecordingFile), run.recording); !e.empty())
+    return e;
   f.recorded_written = done;
   return "";
 }
@@ -78,7 +79,8 @@ std::string fresh_run(const Config& config, std::unique_ptr<Run>& run) {
   run = std::make_unique<Run>(config);
   if (config.run.init_network.empty()) return "";
   learn::Srn loaded;
-  if (std::string e = load_network(config.run.init_network, loaded); !e.empty()) return "run.init_network: " + e;
+  if (std::string e = load_network(config.run.init_network, loaded); !e.empty())
+    return "run.init_network: " + e;
   if (std::string e = run->state.controller->adopt_network(loaded); !e.empty()) {
     return "run.init_network: " + config.run.init_network + ": " + e;
   }
@@ -104,7 +106,10 @@ std::string locate_non_finite(const Config& config, const std::string& last_good
 class Checkpointer final : public experiment::Observer {
  public:
   Checkpointer(Folder& f, Run& run, std::string last_good, const SessionOptions& options)
-      : f_(f), run_(run), last_good_(std::move(last_good)), options_(options),
+      : f_(f),
+        run_(run),
+        last_good_(std::move(last_good)),
+        options_(options),
         good_(static_cast<int>(run.state.trials.size())) {}
 
   void on_trial_done(const RunState& s) override {
@@ -112,11 +117,11 @@ class Checkpointer final : public experiment::Observer {
     if (options_.on_trial) options_.on_trial(done, s.config.run.trials);
     if (const std::string bad = non_finite_tensor(s); !bad.empty()) {
       if (std::string e = wait(); !e.empty()) return end(kExitIo, e);
-      return end(kExitNumeric, f_.dir.string() + ": non-finite value in " + bad + " at trial " +
-                                   std::to_string(done) + locate_non_finite(s.config, last_good_, done) +
-                                   "; the last good checkpoint (" +
-                                   (last_good_.empty() ? std::string("none") : "trial " + std::to_string(good_)) +
-                                   ") is kept");
+      return end(kExitNumeric,
+                 f_.dir.string() + ": non-finite value in " + bad + " at trial " + std::to_string(done) +
+                     locate_non_finite(s.config, last_good_, done) + "; the last good checkpoint (" +
+                     (last_good_.empty() ? std::string("none") : "trial " + std::to_string(good_)) +
+                     ") is kept");
     }
     const int signal = options_.stop ? options_.stop->load() : 0;
     const int every = s.config.run.checkpoint_every;
@@ -179,7 +184,8 @@ class Checkpointer final : public experiment::Observer {
 std::string write_final(Folder& f, const Run& run) {
   const RunState& s = run.state;
   if (std::string e = write_new_frames(f, run); !e.empty()) return e;
-  if (std::string e = write_atomic(path_in(f.dir, kTrialsFile), trials_csv_so_far(f, s)); !e.empty()) return e;
+  if (std::string e = write_atomic(path_in(f.dir, kTrialsFile), trials_csv_so_far(f, s)); !e.empty())
+    return e;
   if (const learn::Srn* net = s.controller->network()) {
     if (std::string e = save_network(path_in(f.dir, kNetworkFile), *net); !e.empty()) return e;
   }
@@ -219,7 +225,8 @@ std::string read_recording(const fs::path& path, Run& run) {
   if (run.recording.trials.empty() || !fs::exists(path, ec)) return "";
   experiment::Recording saved;
   if (std::string e = read_recording_file(path.string(), saved); !e.empty()) return e;
-  if (std::string e = experiment::restore_recording(run.recording, saved); !e.empty()) return path.string() + ": " + e;
+  if (std::string e = experiment::restore_recording(run.recording, saved); !e.empty())
+    return path.string() + ": " + e;
   return "";
 }
 
@@ -235,7 +242,8 @@ SessionResult resume_one(const fs::path& dir, const SessionOptions& options) {
   std::string bytes;
   Folder f{dir, 0, -1, {}, 0};
   if (has_checkpoint) {
-    if (std::string e = read_file(path_in(dir, kCheckpointFile), bytes); !e.empty()) return {kExitBadInput, e};
+    if (std::string e = read_file(path_in(dir, kCheckpointFile), bytes); !e.empty())
+      return {kExitBadInput, e};
     if (std::string e = decode_checkpoint(bytes, run->state); !e.empty()) {
       return {kExitBadInput, path_in(dir, kCheckpointFile) + ": " + e};
     }

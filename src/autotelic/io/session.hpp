@@ -30,7 +30,8 @@ struct SessionOptions {
 
 /// How a session ended: the process exit code and what to tell the user ("" when there is nothing to say).
 struct SessionResult {
-  int exit_code = 0;  ///< 0 done, 1 I/O failure, 2 bad input, 3 non-finite numbers, 128 + N stopped by signal N
+  int exit_code =
+      0;  ///< 0 done, 1 I/O failure, 2 bad input, 3 non-finite numbers, 128 + N stopped by signal N
   std::string message;
 };
 
@@ -39,7 +40,8 @@ inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitNumeric = 3;
 
 /// Runs `config` into the folder `dir` (which must not exist or be empty, or be replaced: the caller checks).
-SessionResult run_new(const std::string& dir, const experiment::Config& config, const SessionOptions& options);
+SessionResult run_new(const std::string& dir, const experiment::Config& config,
+                      const SessionOptions& options);
 
 /// Runs every seed of `seeds` into dir/seed-K, `jobs` at a time; dir keeps config.toml and seeds.txt so that
 /// the whole set can be resumed.

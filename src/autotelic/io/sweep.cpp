@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <toml++/toml.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,7 +16,6 @@
 #include <set>
 #include <sstream>
 #include <thread>
-#include <toml++/toml.h>
 #include <tuple>
 
 #include "autotelic/core/version.hpp"
@@ -30,11 +30,20 @@ std::string quote(std::string_view s) {
   std::string out = "\"";
   for (const char ch : s) {
     switch (ch) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default: out += ch;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        out += ch;
     }
   }
   return out + "\"";
@@ -82,7 +91,6 @@ void flatten(const toml::table& t, const std::string& prefix,
     return std::tie(sa.line, sa.column) < std::tie(sb.line, sb.column);
   });
 }
-
 
 std::string join(const std::vector<std::string>& v, const char* sep) {
   std::string out;
@@ -149,12 +157,17 @@ std::vector<std::string> read_sweep_file(const std::string& path, SweepSpec& out
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
     if (key == "base") {
-      if (!v.is_string()) errors.push_back(at(v, key) + ": expected a string (a config file)");
-      else base_path = v.as_string()->get();
+      if (!v.is_string())
+        errors.push_back(at(v, key) + ": expected a string (a config file)");
+      else
+        base_path = v.as_string()->get();
     } else if (key == "seeds") {
-      if (v.is_string()) out.seeds = v.as_string()->get();
-      else if (v.is_integer()) out.seeds = std::to_string(v.as_integer()->get());
-      else errors.push_back(at(v, key) + ": expected \"A-B\" or one seed");
+      if (v.is_string())
+        out.seeds = v.as_string()->get();
+      else if (v.is_integer())
+        out.seeds = std::to_string(v.as_integer()->get());
+      else
+        errors.push_back(at(v, key) + ": expected \"A-B\" or one seed");
     } else if (key == "trials") {
       if (!v.is_integer() || v.as_integer()->get() < 1 || v.as_integer()->get() > 1000000000) {
         errors.push_back(at(v, key) + ": expected an integer from 1");
@@ -178,7 +191,8 @@ std::vector<std::string> read_sweep_file(const std::string& path, SweepSpec& out
           errors.push_back(at(*node, "grid." + name) + ": expected a list of values");
           continue;
         }
-        if (list->empty()) errors.push_back(at(*node, "grid." + name) + ": empty list (a grid key needs a value)");
+        if (list->empty())
+          errors.push_back(at(*node, "grid." + name) + ": empty list (a grid key needs a value)");
         SweepAxis axis{name, {}};
         for (const toml::node& value : *list) {
           const std::string t = toml_text(value);
@@ -196,8 +210,8 @@ std::vector<std::string> read_sweep_file(const std::string& path, SweepSpec& out
   if (base_path.empty()) errors.push_back(path + ": base: missing (the config file the sweep starts from)");
   if (out.seeds.empty()) errors.push_back(path + ": seeds: missing (\"A-B\")");
   if (!errors.empty()) return errors;
-  const fs::path base = fs::path(base_path).is_absolute() ? fs::path(base_path)
-                                                          : fs::path(path).parent_path() / base_path;
+  const fs::path base =
+      fs::path(base_path).is_absolute() ? fs::path(base_path) : fs::path(path).parent_path() / base_path;
   const experiment::ConfigResult loaded = experiment::load_config(base.string(), {});
   if (!loaded.ok()) {
     for (const auto& e : loaded.errors) errors.push_back(path + ": base: " + e);
@@ -213,7 +227,8 @@ std::vector<std::string> plan_sweep(const SweepSpec& spec, const std::string& so
   out = SweepPlan{spec, {}, {}};
   std::vector<std::uint64_t> seeds;
   if (!parse_seed_range(spec.seeds, seeds)) {
-    errors.push_back(source + ": seeds: \"" + spec.seeds + "\": expected \"A-B\" with A <= B (or one seed A)");
+    errors.push_back(source + ": seeds: \"" + spec.seeds +
+                     "\": expected \"A-B\" with A <= B (or one seed A)");
   }
   if (spec.trials < 1) errors.push_back(source + ": trials: expected an integer from 1");
   std::set<std::string> seen;
@@ -222,12 +237,15 @@ std::vector<std::string> plan_sweep(const SweepSpec& spec, const std::string& so
     if (!seen.insert(key_of(s)).second) errors.push_back(source + ": set." + key_of(s) + ": given twice");
   }
   for (const auto& a : spec.grid) {
-    if (a.values.empty()) errors.push_back(source + ": grid." + a.key + ": empty list (a grid key needs a value)");
-    if (!seen.insert(a.key).second) errors.push_back(source + ": grid." + a.key + ": also in [set] or the grid");
+    if (a.values.empty())
+      errors.push_back(source + ": grid." + a.key + ": empty list (a grid key needs a value)");
+    if (!seen.insert(a.key).second)
+      errors.push_back(source + ": grid." + a.key + ": also in [set] or the grid");
   }
   for (const char* k : {"run.seed", "run.trials"}) {
-    if (seen.count(k)) errors.push_back(source + ": " + k + ": set by the sweep's `" +
-                                        (std::string(k) == "run.seed" ? "seeds" : "trials") + "`, not [grid] or [set]");
+    if (seen.count(k))
+      errors.push_back(source + ": " + k + ": set by the sweep's `" +
+                       (std::string(k) == "run.seed" ? "seeds" : "trials") + "`, not [grid] or [set]");
   }
   if (!errors.empty()) return errors;
   std::size_t points = 1;
@@ -280,8 +298,9 @@ experiment::ConfigResult task_config(const SweepPlan& plan, const SweepTask& tas
 std::string sweep_toml(const SweepSpec& spec) {
   std::ostringstream o;
   o << "# A sweep as `autotelic sweep plan` resolved it; tasks.tsv lists its tasks.\n"
-    << "format = " << kSweepFormat << "\nversion = " << quote(kVersion) << "\nbase = " << quote(kSweepBaseFile)
-    << "\nseeds = " << quote(spec.seeds) << "\ntrials = " << spec.trials << "\n\n[grid]\n";
+    << "format = " << kSweepFormat << "\nversion = " << quote(kVersion)
+    << "\nbase = " << quote(kSweepBaseFile) << "\nseeds = " << quote(spec.seeds)
+    << "\ntrials = " << spec.trials << "\n\n[grid]\n";
   for (const auto& a : spec.grid) o << quote(a.key) << " = [" << join(a.values, ", ") << "]\n";
   o << "\n[set]\n";
   for (const auto& s : spec.sets) {
@@ -348,7 +367,8 @@ std::string open_sweep(const std::string& dir_text, SweepPlan& out) {
   const fs::path dir(dir_text);
   const std::string path = (dir / kSweepFile).string();
   std::error_code ec;
-  if (!fs::exists(path, ec)) return dir_text + ": not a sweep folder (no sweep.toml; see `autotelic sweep plan`)";
+  if (!fs::exists(path, ec))
+    return dir_text + ": not a sweep folder (no sweep.toml; see `autotelic sweep plan`)";
   std::string text;
   if (std::string e = read_file(path, text); !e.empty()) return e;
   toml::table root;
@@ -364,8 +384,8 @@ std::string open_sweep(const std::string& dir_text, SweepPlan& out) {
   }
   const auto version = root["version"].value<std::string>();
   if (!version || *version != kVersion) {
-    return path + ": version: planned by autotelic " + version.value_or("(unknown)") + ", this is " + kVersion +
-           "; its runs would not be comparable (plan it again into a new folder)";
+    return path + ": version: planned by autotelic " + version.value_or("(unknown)") + ", this is " +
+           kVersion + "; its runs would not be comparable (plan it again into a new folder)";
   }
   SweepSpec spec;
   if (auto errors = read_sweep_file(path, spec); !errors.empty()) return errors.front();
@@ -423,7 +443,8 @@ std::string take_claim(const std::string& claims_dir, int task, const ClaimParam
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return "";
   const std::string text = claim_text("running", params, "");
-  const bool written = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) && ::fsync(fd) == 0;
+  const bool written =
+      ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) && ::fsync(fd) == 0;
   ::close(fd);
   const bool won = written && ::link(tmp.c_str(), path.c_str()) == 0;
   ::unlink(tmp.c_str());
@@ -522,8 +543,10 @@ SweepRunResult run_sweep(const std::string& dir, const SweepPlan& plan, const Sw
     result.session = {128 + options.session.stop->load(), ""};
   }
   if (result.session.exit_code >= 128) {
-    result.session.message = dir + ": stopped; the unfinished tasks continue from their checkpoints with "
-                             "`autotelic sweep run " + dir + "`";
+    result.session.message = dir +
+                             ": stopped; the unfinished tasks continue from their checkpoints with "
+                             "`autotelic sweep run " +
+                             dir + "`";
   }
   return result;
 }
@@ -609,8 +632,8 @@ std::string sweep_sbatch(const std::string& dir, const std::string& bin, const S
     << "warned=0\n"
     << "on_warning() { warned=1; kill -USR1 \"$child\" 2>/dev/null; }\n"
     << "trap on_warning USR1\n"
-    << sh(bin) << " sweep run " << sh(dir) << " --array-task --tasks-per-element " << packing.tasks_per_element
-    << " --jobs " << params.cpus_per_task << " &\n"
+    << sh(bin) << " sweep run " << sh(dir) << " --array-task --tasks-per-element "
+    << packing.tasks_per_element << " --jobs " << params.cpus_per_task << " &\n"
     << "child=$!\n"
     << "while :; do\n"
     << "  wait \"$child\"; rc=$?\n"

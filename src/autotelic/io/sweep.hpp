@@ -2,21 +2,21 @@
 // A sweep: many runs of one base config over a grid of keys and a range of seeds, planned once into a folder
 // and run there by any number of processes, on this machine or as the elements of a Slurm job array.
 //
-//   DIR/sweep.toml     the sweep, resolved (format, version, base = "base.toml", seeds, trials, [grid], [set])
-//   DIR/base.toml      the base config, resolved (experiment::to_toml)
-//   DIR/tasks.tsv      one row per task: task id, point id, seed, the point's grid overrides
-//   DIR/points/POINT/seed-K/   one run folder per task (io/session.hpp), finished when summary.json is there
-//   DIR/claims/T.G     who runs task T: generation G of its claim (created exclusively, by link())
-//   DIR/sweep.sbatch   the Slurm job array (sweep_sbatch)
+//   DIR/sweep.toml     the sweep, resolved (format, version, base = "base.toml", seeds, trials, [grid],
+//   [set]) DIR/base.toml      the base config, resolved (experiment::to_toml) DIR/tasks.tsv      one row per
+//   task: task id, point id, seed, the point's grid overrides DIR/points/POINT/seed-K/   one run folder per
+//   task (io/session.hpp), finished when summary.json is there DIR/claims/T.G     who runs task T: generation
+//   G of its claim (created exclusively, by link()) DIR/sweep.sbatch   the Slurm job array (sweep_sbatch)
 //
 // Points are the product of the grid's lists, the first key varying slowest (keys in file order); tasks are
 // points x seeds, seeds varying fastest. Ids follow that order, so the same sweep file always gives the same
 // ids. A task's config is the base, then [set], then the point's values, then run.seed and run.trials.
 //
-// Claims. A process runs task T only while it holds T's newest claim, a file T.G written whole and linked into
-// place (link() fails when the name exists, so at most one process holds each generation) that names its host and pid and a lease time it renews. A claim
-// whose holder is dead (same host, no such pid), whose lease ran out, or which its holder released, may be
-// superseded by creating T.(G+1), again exclusively: of several processes taking over, one wins.
+// Claims. A process runs task T only while it holds T's newest claim, a file T.G written whole and linked
+// into place (link() fails when the name exists, so at most one process holds each generation) that names its
+// host and pid and a lease time it renews. A claim whose holder is dead (same host, no such pid), whose lease
+// ran out, or which its holder released, may be superseded by creating T.(G+1), again exclusively: of several
+// processes taking over, one wins.
 
 #include <atomic>
 #include <cstdint>
@@ -96,8 +96,8 @@ std::string sweep_toml(const SweepSpec& spec);
 std::string tasks_tsv(const SweepPlan& plan);
 
 /// Writes the planned sweep into `dir`, whole or not at all (built beside it, then renamed into place). A
-/// `dir` that already holds the same plan is left alone (`already` set). Returns "" or the reason; `bad_input`
-/// says whether that reason is the caller's (exit 2: `dir` holds something else) or the disk's.
+/// `dir` that already holds the same plan is left alone (`already` set). Returns "" or the reason;
+/// `bad_input` says whether that reason is the caller's (exit 2: `dir` holds something else) or the disk's.
 std::string write_sweep_folder(const std::string& dir, const SweepPlan& plan, bool& already, bool& bad_input);
 
 /// Reads the sweep folder `dir` back and checks it: its format, its version (this build's) and tasks.tsv.
@@ -112,7 +112,7 @@ bool task_done(const std::string& run_dir);
 
 /// A claim file, read.
 struct ClaimInfo {
-  int generation = -1;     ///< -1: the task was never claimed
+  int generation = -1;  ///< -1: the task was never claimed
   std::string host;
   long long pid = 0;
   std::time_t lease_until = 0;  ///< seconds since the epoch
@@ -143,10 +143,11 @@ std::string renew_claim(const std::string& path, const std::string& state, const
 
 /// How a sweep's processes run its tasks.
 struct SweepRunOptions {
-  int jobs = 1;                       ///< tasks at once (threads)
-  std::vector<int> only;              ///< the tasks to run (empty: all)
+  int jobs = 1;           ///< tasks at once (threads)
+  std::vector<int> only;  ///< the tasks to run (empty: all)
   ClaimParams claims;
-  SessionOptions session;  ///< its stop flag ends the sweep at the next trial boundary; on_trial runs per task
+  SessionOptions
+      session;  ///< its stop flag ends the sweep at the next trial boundary; on_trial runs per task
   std::function<void(const SweepTask&, const SessionResult&)> on_task;  ///< after each task this process ran
 };
 
@@ -187,10 +188,10 @@ int parse_max_array_size(std::string_view scontrol_output);
 
 /// What sweep.sbatch asks of Slurm.
 struct SlurmParams {
-  std::string partition;    ///< "" for the cluster's default
-  std::string time;         ///< the time limit ("" for the partition's), e.g. "02:00:00"
-  int cpus_per_task = 1;    ///< also the tasks run at once in an element (--jobs)
-  int max_parallel = 0;     ///< elements at once (0: no limit)
+  std::string partition;      ///< "" for the cluster's default
+  std::string time;           ///< the time limit ("" for the partition's), e.g. "02:00:00"
+  int cpus_per_task = 1;      ///< also the tasks run at once in an element (--jobs)
+  int max_parallel = 0;       ///< elements at once (0: no limit)
   int signal_before_s = 120;  ///< s: SIGUSR1 this long before the time limit: checkpoint and requeue
 };
 

@@ -32,7 +32,8 @@ void wall_follow(const ArenaParams& params, const WallFollowParams& wf, Body& b,
   const double side_range = sensor(params, wf, b, side * 0.5 * kPi);
   const double front_range = sensor(params, wf, b, 0.0);
   const double target = params.wall_radius_m - wf.path_radius_m;
-  double turn = side * (wf.follow_gain * (side_range - target) + wf.follow_damping * (side_range - m.wall_range_m) / dt);
+  double turn = side * (wf.follow_gain * (side_range - target) +
+                        wf.follow_damping * (side_range - m.wall_range_m) / dt);
   if (front_range < wf.avoid_distance_m) turn = -side * max_turn;
   turn = std::clamp(turn, -max_turn, max_turn);
   m.wall_range_m = side_range;
@@ -41,13 +42,14 @@ void wall_follow(const ArenaParams& params, const WallFollowParams& wf, Body& b,
 }
 
 constexpr double kPanelThickness_m = 0.02;  // a panel is a flat board: thin, but a ray still meets it
-constexpr double kClearance_m = 0.02;        // a random walker keeps at least this much air around it
+constexpr double kClearance_m = 0.02;       // a random walker keeps at least this much air around it
 
 struct Named {
   const char* name;
   int value;
 };
-constexpr Named kShapes[] = {{"pioneer", static_cast<int>(Shape::kPioneer)}, {"panel", static_cast<int>(Shape::kPanel)}};
+constexpr Named kShapes[] = {{"pioneer", static_cast<int>(Shape::kPioneer)},
+                             {"panel", static_cast<int>(Shape::kPanel)}};
 constexpr Named kBehaviours[] = {{"wall-follow", static_cast<int>(Behaviour::kWallFollow)},
                                  {"stationary", static_cast<int>(Behaviour::kStationary)},
                                  {"orbit", static_cast<int>(Behaviour::kOrbit)},
@@ -165,8 +167,12 @@ Body start_pose(const ArenaParams& params, const BodyParams& bp) {
 
 Body body_box(const ArenaParams& params, const BodyParams& bp, core::Vec2 pos, double heading_rad) {
   const bool panel = bp.shape == Shape::kPanel;
-  return Body{pos, heading_rad, panel ? bp.panel_width_m : params.robot.length_m,
-              panel ? kPanelThickness_m : params.robot.width_m, bp.gray, true};
+  return Body{pos,
+              heading_rad,
+              panel ? bp.panel_width_m : params.robot.length_m,
+              panel ? kPanelThickness_m : params.robot.width_m,
+              bp.gray,
+              true};
 }
 
 bool present_in(const BodyParams& bp, int trial) {
@@ -320,8 +326,8 @@ void step(const ArenaParams& params, ArenaState& s, double turn_rate_rad_s, core
     s.leg_travel_rad += core::wrap_angle(polar - s.leg_polar_rad);
     s.leg_polar_rad = polar;
   }
-  const bool at_south = s.leg_body >= 0 &&
-                        (s.leg == Leg::kLeftward ? s.leg_travel_rad >= kPi : s.leg_travel_rad <= -kPi);
+  const bool at_south =
+      s.leg_body >= 0 && (s.leg == Leg::kLeftward ? s.leg_travel_rad >= kPi : s.leg_travel_rad <= -kPi);
   s.leg_done = at_south || s.leg_steps >= params.max_leg_steps;
 }
 
@@ -348,7 +354,8 @@ std::string restore_arena(ArenaState& s, core::ByteReader& in) {
   double heading = 0.0;
   if (!in.get(heading) || !in.get(n)) return "truncated arena state";
   if (n != s.bodies.size()) {
-    return "the arena state holds " + std::to_string(n) + " bodies, the config " + std::to_string(s.bodies.size());
+    return "the arena state holds " + std::to_string(n) + " bodies, the config " +
+           std::to_string(s.bodies.size());
   }
   ArenaState r = s;
   r.heading_rad = heading;
@@ -368,8 +375,8 @@ std::string restore_arena(ArenaState& s, core::ByteReader& in) {
   }
   std::uint8_t leg = 0, done = 0;
   std::int32_t steps = 0;
-  if (!in.get(leg) || !in.get(steps) || !in.get(r.leg_travel_rad) || !in.get(r.leg_polar_rad) || !in.get(done) ||
-      leg > 1 || done > 1 || steps < 0 || !std::isfinite(heading)) {
+  if (!in.get(leg) || !in.get(steps) || !in.get(r.leg_travel_rad) || !in.get(r.leg_polar_rad) ||
+      !in.get(done) || leg > 1 || done > 1 || steps < 0 || !std::isfinite(heading)) {
     return "bad leg state";
   }
   r.leg = static_cast<Leg>(leg);

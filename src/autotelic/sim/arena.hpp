@@ -24,7 +24,7 @@ struct Body {
   double length_m = 0.0;     ///< along the heading
   double width_m = 0.0;      ///< across the heading
   float gray = 1.0f;         ///< gray level it paints in the camera image, (0, 1]
-  bool present = true;       ///< false outside its trials (appear_trial, vanish_trial): not seen, not in the way
+  bool present = true;  ///< false outside its trials (appear_trial, vanish_trial): not seen, not in the way
 };
 
 /// The size of every robot's box: a Pioneer 2DX.
@@ -82,11 +82,13 @@ struct BodyParams {
   bool carries_legs = false;  ///< the trial's two legs are this body's journey (put back due north at each)
   int appear_trial = 1;       ///< first trial it is in the world
   int vanish_trial = 0;       ///< first trial it is gone again (0: never)
-  WallFollowParams wall_follow;   ///< wall-follow (and the speed, sensor range and avoid distance of random-walk)
-  bool clockwise = false;         ///< wall-follow without the legs: which way round it goes
-  double angular_speed_deg_s = 6.0;  ///< orbit: degrees per second about the centre, counter-clockwise positive
-  double turn_sigma_deg = 10.0;      ///< random-walk: standard deviation of each step's heading change, degrees
-  float gray_lo = 0.1f;              ///< flicker: its gray level is uniform in [gray_lo, gray_hi] each step
+  WallFollowParams
+      wall_follow;         ///< wall-follow (and the speed, sensor range and avoid distance of random-walk)
+  bool clockwise = false;  ///< wall-follow without the legs: which way round it goes
+  double angular_speed_deg_s =
+      6.0;                       ///< orbit: degrees per second about the centre, counter-clockwise positive
+  double turn_sigma_deg = 10.0;  ///< random-walk: standard deviation of each step's heading change, degrees
+  float gray_lo = 0.1f;          ///< flicker: its gray level is uniform in [gray_lo, gray_hi] each step
   float gray_hi = 1.0f;
 };
 
@@ -117,7 +119,7 @@ struct BodyMotion {
   double wall_side = -1.0;    ///< wall-following: -1 wall on its right (counter-clockwise), +1 on its left
   double wall_range_m = 0.0;  ///< its wall-side range reading at the last step (for the damping term)
   double orbit_rad = 0.0;     ///< orbit: its polar angle about the centre
-  int turn_dir = 0;           ///< random-walk: the way it is turning away from something (+1 left, -1 right, 0)
+  int turn_dir = 0;  ///< random-walk: the way it is turning away from something (+1 left, -1 right, 0)
 };
 
 /// The world's mutable state.
@@ -156,7 +158,8 @@ bool present_in(const BodyParams& params, int trial);
 /// faces along its circle.
 Body start_pose(const ArenaParams& params, const BodyParams& body);
 
-/// The box the camera sees of a body of `params` at `pos` heading `heading_rad` (a panel's size, or a robot's).
+/// The box the camera sees of a body of `params` at `pos` heading `heading_rad` (a panel's size, or a
+/// robot's).
 Body body_box(const ArenaParams& params, const BodyParams& body, core::Vec2 pos, double heading_rad);
 
 /// One step of dt_s: the developing robot turns at `turn_rate_rad_s` (clipped to max_turn_deg_s), each body

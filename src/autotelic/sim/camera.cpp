@@ -22,7 +22,8 @@ double ray_angle(const CameraParams& p, int i) {
 // The columns whose rays can meet a convex box: seen from outside it, a ray meets the box exactly when
 // its direction lies within the angular span of the box's corners.
 // Returns the bearing of the box's centre from the heading.
-double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, int& first, int& last) {
+double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, int& first,
+                   int& last) {
   const Vec2 rel = b.pos - eye;
   const double centre = core::wrap_angle(std::atan2(rel.y, rel.x) - heading_rad);
   const Vec2 ax = (0.5 * b.length_m) * core::unit(b.heading_rad);

@@ -27,8 +27,8 @@ struct CameraParams {
   double dropout = 0.0;         ///< probability that a gray pixel reads 0 (0: none)
 };
 
-/// Camera noise on the gray image (BEYOND.md): each pixel gets noise_sigma * N(0, 1) and is clipped to [0, 1],
-/// then reads 0 with probability dropout; draws from `rng` (the world stream) only what is switched on.
+/// Camera noise on the gray image (BEYOND.md): each pixel gets noise_sigma * N(0, 1) and is clipped to [0,
+/// 1], then reads 0 with probability dropout; draws from `rng` (the world stream) only what is switched on.
 void add_noise(const CameraParams& params, core::Rng& rng, core::Image& image);
 
 /// One blob: a run of columns of one robot, with its rectangle in the blob image.

@@ -24,6 +24,8 @@ void act(World& w, int motor_level, core::Rng& rng) {
 
 bool in_view(const World& w, int index) { return body_in_view(w.frame, index); }
 
-bool decoy_in_view(const World& w) { return w.state.leg_body >= 0 && body_in_view(w.frame, w.state.leg_body); }
+bool decoy_in_view(const World& w) {
+  return w.state.leg_body >= 0 && body_in_view(w.frame, w.state.leg_body);
+}
 
 }  // namespace autotelic::sim

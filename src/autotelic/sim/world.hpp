@@ -30,7 +30,8 @@ bool in_view(const World& world, int index);
 /// True when any part of the leg body (the paper's moving decoy) is in the last observation.
 bool decoy_in_view(const World& world);
 
-/// The bearing of body `index` as the last observation saw it (sim::bearing_rad then, computed by the camera).
+/// The bearing of body `index` as the last observation saw it (sim::bearing_rad then, computed by the
+/// camera).
 inline double seen_bearing_rad(const World& world, int index) { return world.frame.bearing_rad[index]; }
 
 /// The leg body's bearing as the last observation saw it; 0 when there is none.

@@ -84,9 +84,9 @@ std::string live_frame(const experiment::RunState& state, const experiment::Step
   state.measures->finish(now);
   double mean = 0.0;
   for (const experiment::TrialRecord& t : trials_done) mean += t.score;
-  out += "autotelic --live  trial " + std::to_string(v.trial) + "/" + std::to_string(state.config.run.trials) +
-         "  step " + std::to_string(v.step_in_trial) + "  score so far " + fixed(now.score, 3) +
-         " (in view " + fixed(now.visible, 2) + ")\x1b[K\n";
+  out += "autotelic --live  trial " + std::to_string(v.trial) + "/" +
+         std::to_string(state.config.run.trials) + "  step " + std::to_string(v.step_in_trial) +
+         "  score so far " + fixed(now.score, 3) + " (in view " + fixed(now.visible, 2) + ")\x1b[K\n";
   if (!trials_done.empty()) {
     out += "last trial " + fixed(trials_done.back().score, 3) + "  mean of " +
            std::to_string(trials_done.size()) + " trials " +
@@ -123,9 +123,10 @@ std::string live_frame(const experiment::RunState& state, const experiment::Step
   if (info.centroid.present) {
     centroid = std::string(1, '(') + fixed(info.centroid.col, 1) + ", " + fixed(info.centroid.row, 1) + ")";
   }
-  const std::string what = layout.map_kind == learn::MapKind::kImage ? "visual map S_t" : "error map E_t = S_t - P_(t-1)";
-  out += has_map ? what + "  red > " + fixed(layout.error_threshold, 2) +
-                       ", blue < 0, yellow: centroid " + centroid + "\x1b[K\n"
+  const std::string what =
+      layout.map_kind == learn::MapKind::kImage ? "visual map S_t" : "error map E_t = S_t - P_(t-1)";
+  out += has_map ? what + "  red > " + fixed(layout.error_threshold, 2) + ", blue < 0, yellow: centroid " +
+                       centroid + "\x1b[K\n"
                  : std::string("error map: none at this step (a leg's first step)\x1b[K\n");
   const int ccol = static_cast<int>(std::lround(info.centroid.col));
   const int crow = static_cast<int>(std::lround(info.centroid.row));

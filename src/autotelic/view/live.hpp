@@ -1,8 +1,8 @@
 #pragma once
 // `autotelic run --live`: the run drawn in the terminal while it goes. The camera image S_t and the error map
 // E_t as Unicode half-blocks in ANSI 256 colours, with the trial, the score so far, r, tau and the motor
-// level. It is an observer of the step (experiment/step.hpp), so a run without --live pays nothing for it; with
-// it, the step only checks the clock and a redraw happens at most max_per_s times a second.
+// level. It is an observer of the step (experiment/step.hpp), so a run without --live pays nothing for it;
+// with it, the step only checks the clock and a redraw happens at most max_per_s times a second.
 
 #include <chrono>
 #include <cstdio>
@@ -15,10 +15,11 @@ namespace autotelic::view {
 
 /// How a frame of the live view is laid out.
 struct LiveLayout {
-  int scale = 2;                 ///< terminal cells per image pixel across (and half-cells down)
-  double error_threshold = 0.0;  ///< map cells above this are drawn as counted: the signal's MapInfo (live_layout)
+  int scale = 2;  ///< terminal cells per image pixel across (and half-cells down)
+  double error_threshold =
+      0.0;  ///< map cells above this are drawn as counted: the signal's MapInfo (live_layout)
   learn::MapKind map_kind = learn::MapKind::kError;  ///< what the map holds (the signal's MapInfo)
-  bool color = true;             ///< ANSI colours; false draws shades with plain characters
+  bool color = true;  ///< ANSI colours; false draws shades with plain characters
 };
 
 /// The layout for a run: the signal's map kind and threshold (learn::Signal::map_info).

@@ -194,10 +194,12 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
     const ChartSpan all = span_for(g.trials, 0);
     s += "<h3>Attention per body</h3>\n<figure>";
     s += svg::render(attention_chart(g, all, "attention-" + gid));
-    s += "<figcaption>For each body, the share of a trial's steps on which it was the in-view body nearest "
-         "the centre of view and within 30&deg; of it (" + per_point(all) +
-         "; median across seeds, interquartile band); dashed: where a body appears or vanishes. The shares of "
-         "a trial add up to at most 1.</figcaption></figure>\n";
+    s +=
+        "<figcaption>For each body, the share of a trial's steps on which it was the in-view body nearest "
+        "the centre of view and within 30&deg; of it (" +
+        per_point(all) +
+        "; median across seeds, interquartile band); dashed: where a body appears or vanishes. The shares of "
+        "a trial add up to at most 1.</figcaption></figure>\n";
   }
 
   // Figure 2 and Figures 4 and 6, from the representative run's recording.

@@ -234,7 +234,8 @@ svg::Chart seed_chart(const Group& g, const ChartSpan& span, Measure measure, co
 }
 
 svg::Chart attention_chart(const Group& g, const ChartSpan& span, const std::string& id) {
-  static constexpr const char* kBodyColors[] = {"#1b3a87", "#c0392b", "#27ae60", "#8e44ad", "#e67e22", "#16a085"};
+  static constexpr const char* kBodyColors[] = {"#1b3a87", "#c0392b", "#27ae60",
+                                                "#8e44ad", "#e67e22", "#16a085"};
   svg::Chart c;
   c.id = id;
   c.title = "Attention per body, per trial";
@@ -247,28 +248,38 @@ svg::Chart attention_chart(const Group& g, const ChartSpan& span, const std::str
   const RunFolder& first = *g.runs.front();
   for (std::size_t b = 0; b < first.bodies.size(); ++b) {
     const char* color = kBodyColors[b % std::size(kBodyColors)];
-    std::vector<double> q1(span.last_trial, kNoValue), med(span.last_trial, kNoValue), q3(span.last_trial, kNoValue);
+    std::vector<double> q1(span.last_trial, kNoValue), med(span.last_trial, kNoValue),
+        q3(span.last_trial, kNoValue);
     for (int t = 0; t < span.last_trial; ++t) {
       std::vector<double> v;
       for (const RunFolder* r : g.runs) {
-        if (t < static_cast<int>(r->trials.size()) && b < r->bodies.size()) v.push_back(r->trials[t].body[b].attention);
+        if (t < static_cast<int>(r->trials.size()) && b < r->bodies.size())
+          v.push_back(r->trials[t].body[b].attention);
       }
       if (v.empty()) continue;
       q1[t] = quantile(v, 0.25);
       med[t] = quantile(v, 0.5);
       q3[t] = quantile(v, 0.75);
     }
-    const Binned lo = bin_means(q1, span.last_trial, span.bin), mid = bin_means(med, span.last_trial, span.bin),
+    const Binned lo = bin_means(q1, span.last_trial, span.bin),
+                 mid = bin_means(med, span.last_trial, span.bin),
                  hi = bin_means(q3, span.last_trial, span.bin);
     if (g.runs.size() > 1) c.areas.push_back({lo.x, lo.y, hi.y, "attention-band", color, 0.2});
     c.lines.push_back({mid.x, mid.y, "attention-line", color, 2.0, 1.0, "", first.bodies[b]});
-    c.legend.push_back({first.bodies[b] + (g.runs.size() > 1 ? " (median, IQR)" : ""), color, false, "", 2.0});
+    c.legend.push_back(
+        {first.bodies[b] + (g.runs.size() > 1 ? " (median, IQR)" : ""), color, false, "", 2.0});
     // Where it comes and goes, from the config.
     for (const sim::BodyParams& bp : first.config.world.bodies) {
       if (bp.name != first.bodies[b]) continue;
       for (int at : {bp.appear_trial > 1 ? bp.appear_trial : 0, bp.vanish_trial}) {
         if (at < 1 || at > span.last_trial) continue;
-        c.lines.push_back({{double(at), double(at)}, {0.0, 1.0}, "event-line", color, 1.0, 0.8, "4 3",
+        c.lines.push_back({{double(at), double(at)},
+                           {0.0, 1.0},
+                           "event-line",
+                           color,
+                           1.0,
+                           0.8,
+                           "4 3",
                            first.bodies[b] + (at == bp.vanish_trial ? " vanishes" : " appears")});
       }
     }
@@ -448,7 +459,8 @@ std::string arena_svg(const Config& c, const TrialRecording* tr, int at_step, co
       const sim::Behaviour how = w.bodies[start.body_params[b]].behaviour;
       if (b == leg_body || how == sim::Behaviour::kStationary || how == sim::Behaviour::kFlicker) continue;
       std::string pts;
-      for (int k = 0; k < tr->steps; ++k) pts += num(tr->at(k, b).x_m, 3) + "," + num(-tr->at(k, b).y_m, 3) + " ";
+      for (int k = 0; k < tr->steps; ++k)
+        pts += num(tr->at(k, b).x_m, 3) + "," + num(-tr->at(k, b).y_m, 3) + " ";
       s += "<polyline class=\"body-path\" data-body=\"" + escape(w.bodies[start.body_params[b]].name) +
            "\" points=\"" + pts + "\" fill=\"none\" stroke=\"#27ae60\" stroke-width=\"" + num(1.2 * sw, 4) +
            "\" stroke-dasharray=\"" + num(2 * sw, 4) + " " + num(2 * sw, 4) + "\"/>\n";

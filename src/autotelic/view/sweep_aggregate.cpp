@@ -108,7 +108,8 @@ AggregateStatus aggregate_sweep(const std::string& dir) {
     if (std::string e = io::parse_summary_json(text, path, summary); !e.empty()) return {e, true};
     results += std::to_string(t.id);
     add(results, plan.points[t.point].id);
-    for (const auto& o : plan.points[t.point].overrides) add(results, csv_field(plain(o.substr(o.find('=') + 1))));
+    for (const auto& o : plan.points[t.point].overrides)
+      add(results, csv_field(plain(o.substr(o.find('=') + 1))));
     add(results, std::to_string(t.seed));
     for (std::size_t f = 0; f < kSweepFigures.size(); ++f) {
       const auto it = std::find_if(summary.begin(), summary.end(),
@@ -132,9 +133,9 @@ AggregateStatus aggregate_sweep(const std::string& dir) {
       const SeedStats s = seed_stats(v);
       points += plan.points[p].id;
       for (const auto& o : plan.points[p].overrides) add(points, csv_field(plain(o.substr(o.find('=') + 1))));
-      for (const std::string& field : {kSweepFigures[f], std::to_string(s.n), number(s.median), number(s.q1),
-                                       number(s.q3), number(s.q3 - s.q1), number(s.mean), number(s.ci_low),
-                                       number(s.ci_high), number(s.iqm)}) {
+      for (const std::string& field :
+           {kSweepFigures[f], std::to_string(s.n), number(s.median), number(s.q1), number(s.q3),
+            number(s.q3 - s.q1), number(s.mean), number(s.ci_low), number(s.ci_high), number(s.iqm)}) {
         add(points, field);
       }
       points += "\n";

@@ -1,8 +1,8 @@
 #pragma once
-// `autotelic sweep aggregate`: a sweep folder's finished runs gathered into DIR/results.csv (one row per task:
-// the point's values, the seed, the run's summary figures), DIR/points.csv (per point and figure: seeds,
-// median, interquartile range, mean with a bootstrap 95% interval, interquartile mean as in rliable) and
-// DIR/report.html (view/report.hpp, the runs grouped by point).
+// `autotelic sweep aggregate`: a sweep folder's finished runs gathered into DIR/results.csv (one row per
+// task: the point's values, the seed, the run's summary figures), DIR/points.csv (per point and figure:
+// seeds, median, interquartile range, mean with a bootstrap 95% interval, interquartile mean as in rliable)
+// and DIR/report.html (view/report.hpp, the runs grouped by point).
 
 #include <cstdint>
 #include <string>

@@ -97,11 +97,11 @@ void CentroidRoute::reset() {
 
 Feedback CentroidRoute::follow(std::span<const float> map) {
   const float threshold = threshold_;
-  const Centroid now =
-      weighting_ == Weighting::kCount
-          ? count_centroid(map, params_.width, threshold)
-          : centroid_of(map, params_.width,
-                        [threshold](float v) { return v > threshold ? static_cast<double>(v) : 0.0; });
+  const Centroid now = weighting_ == Weighting::kCount
+                           ? count_centroid(map, params_.width, threshold)
+                           : centroid_of(map, params_.width, [threshold](float v) {
+                               return v > threshold ? static_cast<double>(v) : 0.0;
+                             });
   Feedback fb;
   fb.centroid = now;
   if (rule_ == CentroidRule::kInternal) {
