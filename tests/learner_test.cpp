@@ -67,9 +67,8 @@ TEST(Learner, TheSecondStepComparesWithThePredictionOfTheFirst) {
   EXPECT_NEAR(second.tss, plain, 1e-12 * plain);  // the same sum in a fixed order of its own
 }
 
-TEST(Learner, ZeroReinforcementLeavesTheWeightsAlone) {
-  // A still, empty world: the error map has no centroid and no change, so r is -1 (punish) at first...
-  // but a learner with learning off never changes its weights, whatever r is.
+TEST(Learner, WithLearningOffTheWeightsNeverChange) {
+  // learning.enabled = false (`autotelic eval`): steps 4-6 are skipped whatever r is.
   LearningParams off;
   off.enabled = false;
   Learner l = paper_learner(3, off);
