@@ -313,7 +313,7 @@ class EnvCore {
         reward = 1.0 - std::min(1.0, std::abs(sim::seen_decoy_bearing_rad(world)) / half_fov_rad_);
     } else if (signal_) {
       if (b != experiment::Boundary::kNone) signal_->reset();
-      reward = signal_->step(world.frame.image.data, zero_, map_).r;
+      reward = signal_->step({world.frame.image.data, zero_, zero_, 4}, map_).r;
     }
     return py::make_tuple(observation(), reward, false, b == experiment::Boundary::kTrialEnd, info());
   }

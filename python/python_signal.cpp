@@ -53,20 +53,27 @@ void PythonSignal::reset() {
   reset_();
 }
 
-learn::Feedback PythonSignal::step(std::span<const float> s, std::span<const float> p_prev,
-                                   std::span<float> map) {
-  for (std::size_t i = 0; i < map.size(); ++i) map[i] = s[i] - p_prev[i];  // step 2: E_t = S_t - P_(t-1)
+learn::Feedback PythonSignal::step(const learn::SignalInput& in, std::span<float> map) {
+  const std::span<const float> s = in.s, p_prev = in.p_prev;
+  learn::error_map(in, map);  // step 2: E_t = S_t - P_(t-1)
   py::gil_scoped_acquire gil;
   View* pred = prediction_[0].data == p_prev.data()   ? &prediction_[0]
                : prediction_[1].data == p_prev.data() ? &prediction_[1]
                                                       : &prediction_[next_prediction_ ^= 1];
   const py::object out = fn_(cached(image_, s), cached(*pred, p_prev), cached(map_, map));
   py::tuple pair;
-  if (!py::isinstance<py::tuple>(out) || (pair = out.cast<py::tuple>()).size() != 2) {
-    throw py::value_error("signal: the callable must return a pair (r, tau), got " +
+  if (!py::isinstance<py::tuple>(out) || (pair = out.cast<py::tuple>()).size() < 2 || pair.size() > 3) {
+    throw py::value_error("signal: the callable must return a pair (r, tau) or a triple (r, tau, interest), got " +
                           py::repr(out).cast<std::string>());
   }
   learn::Feedback fb;
+  if (pair.size() == 3) {
+    fb.interest = pair[2].cast<double>();
+    if (!std::isfinite(fb.interest)) {
+      throw py::value_error("signal: interest must be a finite number, got " +
+                            py::repr(pair[2]).cast<std::string>());
+    }
+  }
   const double r = pair[0].cast<double>();
   fb.tau = pair[1].cast<double>();
   if (r != -1.0 && r != 0.0 && r != 1.0) {

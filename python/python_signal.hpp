@@ -29,8 +29,7 @@ class PythonSignal final : public learn::Signal {
   void release_views();
 
   void reset() override;
-  learn::Feedback step(std::span<const float> s, std::span<const float> p_prev,
-                       std::span<float> map) override;
+  learn::Feedback step(const learn::SignalInput& in, std::span<float> map) override;
   std::string_view name() const override { return "python"; }
   learn::MapInfo map_info() const override { return {learn::MapKind::kError, threshold_}; }
   /// Refuses: a Python callable's state has no bytes (throws std::logic_error).

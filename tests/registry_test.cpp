@@ -29,8 +29,8 @@ TEST(MakeSignal, UsesTheGivenThreshold) {
   p.centroid.error_threshold = 0.5;
   const auto signal = make_signal("error-centroid", p);
   std::vector<float> map(kWidth * kHeight);
-  EXPECT_FALSE(signal->step(grid({{5, 5}}, 0.45f), kNothing, map).centroid.present);
-  EXPECT_TRUE(signal->step(grid({{5, 5}}, 0.55f), kNothing, map).centroid.present);
+  EXPECT_FALSE(signal->step({grid({{5, 5}}, 0.45f), kNothing, kNothing, 4}, map).centroid.present);
+  EXPECT_TRUE(signal->step({grid({{5, 5}}, 0.55f), kNothing, kNothing, 4}, map).centroid.present);
 }
 
 TEST(Signal, StepDoesNotAllocate) {

@@ -42,8 +42,9 @@ struct Driver {
   std::vector<float> map = std::vector<float>(kWidth * kHeight, -1.0f);
 
   explicit Driver(const char* name) : signal(make_signal(name, params_at_0_3())) {}
-  Feedback step(const std::vector<float>& s, const std::vector<float>& p_prev = kNothing) {
-    return signal->step(s, p_prev, map);
+  Feedback step(const std::vector<float>& s, const std::vector<float>& p_prev = kNothing,
+                const std::vector<float>& s_prev = kNothing, int level_prev = 4) {
+    return signal->step({s, p_prev, s_prev, level_prev}, map);
   }
 };
 

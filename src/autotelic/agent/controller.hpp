@@ -20,6 +20,7 @@ struct StepInfo {
   bool has_prediction = false;  ///< a prediction P_(t-1) existed, so tss is set
   double tss = 0.0;             ///< sum over P of (S_t - P_(t-1))^2
   learn::Centroid centroid;     ///< the centroid of the step-2 map (absent when none), for recordings
+  double interest = 0.0;        ///< the signal's interest (BEYOND.md), set with tss (0 without a signal)
 };
 
 /// Chooses the developing robot's motor level from what it sees.

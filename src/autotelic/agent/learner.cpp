@@ -84,7 +84,7 @@ int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
   learn::Feedback fb;  // a leg's first step only acts: r = 0, tau = 0 (SPEC.md, first steps of a leg)
   if (l.has_previous) {
     // step 2: compare S_t to P_(t-1); step 3: reinforcement r and temperature tau
-    fb = l.signal->step(s, l.p_prev, l.error_map);
+    fb = l.signal->step({s, l.p_prev, l.s_prev, l.level_prev}, l.error_map);
     info.has_prediction = true;
     info.tss = squared_error(s, l.p_prev);
   }
@@ -93,6 +93,7 @@ int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
   info.r = fb.r;
   info.tau = fb.tau;
   info.centroid = fb.centroid;
+  info.interest = fb.interest;
 
   // C_(t-1) is this step's C until step 6 replaces it.
   std::swap(l.c_prev, l.c);

@@ -32,6 +32,7 @@ struct TrialRecord {
   int reward_neg = 0;                                ///< steps with r = -1
   int reward_zero = 0;                               ///< steps with r = 0 (no learning)
   double tau_mean = 0.0;                             ///< mean temperature used at step 7
+  double interest_mean = 0.0;  ///< mean over the signal's steps of its interest (0 for none; BEYOND.md)
   int bodies = 0;                                    ///< the world's bodies, in camera order
   std::array<BodyMeasures, sim::kMaxBodies> body{};  ///< body[0 .. bodies)
 };
@@ -45,7 +46,7 @@ class TrialMeasures final : public Observer {
   void on_step(const RunState&, const StepView& v) override {
     add_view(v.decoy_bearing_rad, v.decoy_in_view);
     if (v.info->has_feedback) add_feedback(v.info->r, v.info->tau);
-    if (v.info->has_prediction) add_tss(v.info->tss);
+    if (v.info->has_prediction) add_tss(v.info->tss, v.info->interest);
   }
   void on_trial_end(const RunState&, TrialRecord& row) override {
     finish(row);
@@ -67,9 +68,10 @@ class TrialMeasures final : public Observer {
     (r > 0 ? reward_pos_ : r < 0 ? reward_neg_ : reward_zero_) += 1;
     tau_sum_ += tau;
   }
-  /// Adds the squared prediction error of a step that had a prediction.
-  void add_tss(double tss) {
+  /// Adds the squared prediction error of a step that had a prediction, and the signal's interest then.
+  void add_tss(double tss, double interest = 0.0) {
     tss_sum_ += tss;
+    interest_sum_ += interest;
     ++tss_steps_;
   }
 
@@ -79,6 +81,7 @@ class TrialMeasures final : public Observer {
     r.bearing_score = steps_ > 0 ? bearing_sum_ / steps_ : 0.0;
     r.visible = steps_ > 0 ? static_cast<double>(visible_) / steps_ : 0.0;
     if (tss_steps_ > 0) r.tss = tss_sum_ / tss_steps_;
+    r.interest_mean = tss_steps_ > 0 ? interest_sum_ / tss_steps_ : 0.0;
     r.reward_pos = reward_pos_;
     r.reward_neg = reward_neg_;
     r.reward_zero = reward_zero_;
@@ -93,7 +96,7 @@ class TrialMeasures final : public Observer {
   double half_fov_rad_;
   int steps_ = 0, visible_ = 0, tss_steps_ = 0;
   int reward_pos_ = 0, reward_neg_ = 0, reward_zero_ = 0;
-  double score_sum_ = 0.0, bearing_sum_ = 0.0, tss_sum_ = 0.0, tau_sum_ = 0.0;
+  double score_sum_ = 0.0, bearing_sum_ = 0.0, tss_sum_ = 0.0, tau_sum_ = 0.0, interest_sum_ = 0.0;
 };
 
 /// The measures per body as an observer: counts over the steps of one trial (no allocation), written into

@@ -18,7 +18,7 @@ constexpr std::size_t kMaxControllerBytes = std::size_t{1} << 31;
 void put_record(core::ByteWriter& out, const TrialRecord& r) {
   out.put<std::int32_t>(r.trial);
   out.put<std::int32_t>(r.steps);
-  for (double v : {r.score, r.bearing_score, r.visible, r.tss, r.tau_mean}) out.put(v);
+  for (double v : {r.score, r.bearing_score, r.visible, r.tss, r.tau_mean, r.interest_mean}) out.put(v);
   for (int v : {r.reward_pos, r.reward_neg, r.reward_zero}) out.put<std::int32_t>(v);
   out.put<std::int32_t>(r.bodies);
   for (int b = 0; b < r.bodies; ++b) {
@@ -29,7 +29,8 @@ void put_record(core::ByteWriter& out, const TrialRecord& r) {
 bool get_record(core::ByteReader& in, TrialRecord& r) {
   std::int32_t trial = 0, steps = 0, pos = 0, neg = 0, zero = 0;
   bool ok = in.get(trial) && in.get(steps);
-  for (double* v : {&r.score, &r.bearing_score, &r.visible, &r.tss, &r.tau_mean}) ok = ok && in.get(*v);
+  for (double* v : {&r.score, &r.bearing_score, &r.visible, &r.tss, &r.tau_mean, &r.interest_mean})
+    ok = ok && in.get(*v);
   ok = ok && in.get(pos) && in.get(neg) && in.get(zero);
   std::int32_t bodies = 0;
   ok = ok && in.get(bodies) && bodies >= 0 && bodies <= sim::kMaxBodies;

@@ -18,7 +18,7 @@
 namespace autotelic::io {
 
 inline constexpr unsigned kCheckpointFormatVersion =
-    3;  // 3: the world stream, the arena and the signal's state
+    4;  // 3: the world stream, the arena and the signal's state; 4: interest_mean
 
 /// The checkpoint bytes of `state` (at a trial boundary).
 std::string encode_checkpoint(const experiment::RunState& state);

@@ -142,7 +142,7 @@ std::vector<std::string> body_names(const Config& config) {
 std::string trials_csv_header(const std::vector<std::string>& bodies) {
   std::string h = kTrialsCsvHeader;
   for (const std::string& b : bodies) h += ",in_view_" + b + ",centred_" + b + ",attention_" + b;
-  return h;
+  return h + "," + std::string(kInterestColumn);
 }
 
 std::string trials_csv(const std::vector<TrialRecord>& trials, const std::vector<std::string>& bodies) {
@@ -162,7 +162,7 @@ void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t 
           b < static_cast<std::size_t>(r.bodies) ? r.body[b] : experiment::BodyMeasures{};
       row += "," + fixed(m.in_view) + "," + fixed(m.centred) + "," + fixed(m.attention);
     }
-    out += row + "\n";
+    out += row + "," + fixed(r.interest_mean) + "\n";
   }
 }
 
@@ -182,6 +182,7 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
     double experiment::BodyMeasures::*measure;
   };
   std::vector<BodyColumn> body_columns;
+  std::size_t interest_column = 0;  // 0: none (a file from before interest_mean)
   const std::vector<std::string_view> expected = split(kTrialsCsvHeader, ',');
   std::size_t pos = 0;
   int line_no = 0;
@@ -203,6 +204,7 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
           {"centred_", &experiment::BodyMeasures::centred},
           {"attention_", &experiment::BodyMeasures::attention}};
       for (std::size_t c = expected.size(); c < fields.size(); ++c) {
+        if (fields[c] == kInterestColumn) interest_column = c;
         for (const auto& [prefix, measure] : kinds) {
           if (fields[c].substr(0, prefix.size()) != prefix) continue;
           const std::string name(fields[c].substr(prefix.size()));
@@ -249,6 +251,10 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
         return at + "column " + std::string(bc.column < fields.size() ? "" : "missing ") + "of body " +
                bodies[bc.body] + ": expected a number";
       }
+    }
+    if (interest_column > 0 &&
+        (interest_column >= fields.size() || !parse_double(fields[interest_column], r.interest_mean))) {
+      return at + "column " + std::string(kInterestColumn) + ": expected a number";
     }
     if (r.trial != static_cast<int>(out.size()) + 1) {
       return at + "trial " + std::to_string(r.trial) + " where trial " + std::to_string(out.size() + 1) +

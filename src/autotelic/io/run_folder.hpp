@@ -29,6 +29,9 @@ inline constexpr const char* kSeedsFile = "seeds.txt";
 inline constexpr const char* kTrialsCsvHeader =
     "trial,steps,score,bearing_score,visible,tss,reward_pos,reward_neg,reward_zero,tau_mean";
 
+/// The column after the per-body ones: the mean interest of the signal per trial (BEYOND.md, Signals).
+inline constexpr const char* kInterestColumn = "interest_mean";
+
 /// trials.csv's text: the header and one row per trial.
 std::string trials_csv(const std::vector<experiment::TrialRecord>& trials);
 
@@ -40,7 +43,7 @@ void append_trials_csv_rows(const std::vector<experiment::TrialRecord>& trials, 
 std::vector<std::string> body_names(const experiment::Config& config);
 
 /// trials.csv's header with the per-body columns after the paper's: in_view_NAME, centred_NAME,
-/// attention_NAME for each body (BEYOND.md, Measures per body).
+/// attention_NAME for each body (BEYOND.md, Measures per body), then interest_mean.
 std::string trials_csv_header(const std::vector<std::string>& bodies);
 
 /// trials.csv as a run writes it: the header of trials_csv_header and every column of every row.

@@ -26,7 +26,7 @@ Centroid centroid_of(std::span<const float> map, int width, Weight weight) {
 
 // The centroid of the cells above `threshold`, each weighing 1. The sums are of whole numbers, exact in a
 // double, so counting in integers gives the same bits as centroid_of's double sums, and the loop vectorises.
-Centroid count_centroid(std::span<const float> map, int width, float threshold) {
+Centroid count_centroid(std::span<const float> map, int width, float threshold, long long& cells) {
   const int height = static_cast<int>(map.size()) / width;
   long long count = 0, sum_col = 0, sum_row = 0;
   for (int row = 0; row < height; ++row) {
@@ -41,6 +41,7 @@ Centroid count_centroid(std::span<const float> map, int width, float threshold) 
     sum_col += row_cols;
     sum_row += static_cast<long long>(row_count) * row;
   }
+  cells = count;
   if (count == 0) return {};
   const double sum_w = static_cast<double>(count);
   return {true, static_cast<double>(sum_col) / sum_w, static_cast<double>(sum_row) / sum_w};
@@ -97,13 +98,17 @@ void CentroidRoute::reset() {
 
 Feedback CentroidRoute::follow(std::span<const float> map) {
   const float threshold = threshold_;
+  long long cells = 0;  // above the threshold: the map route's interest (BEYOND.md)
   const Centroid now = weighting_ == Weighting::kCount
-                           ? count_centroid(map, params_.width, threshold)
-                           : centroid_of(map, params_.width, [threshold](float v) {
-                               return v > threshold ? static_cast<double>(v) : 0.0;
+                           ? count_centroid(map, params_.width, threshold, cells)
+                           : centroid_of(map, params_.width, [threshold, &cells](float v) {
+                               if (!(v > threshold)) return 0.0;
+                               ++cells;
+                               return static_cast<double>(v);
                              });
   Feedback fb;
   fb.centroid = now;
+  fb.interest = static_cast<double>(cells);
   if (rule_ == CentroidRule::kInternal) {
     fb.r = centroid_reinforcement(params_, had_previous_, prev_, now);
     fb.tau = centroid_temperature(params_, had_previous_, prev_, now);

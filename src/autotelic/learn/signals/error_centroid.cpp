@@ -15,11 +15,9 @@ class ErrorCentroid final : public Signal {
 
   void reset() override { route_.reset(); }
 
-  Feedback step(std::span<const float> s, std::span<const float> p_prev, std::span<float> map) override {
-    const std::size_t n = s.size();
-    AUTOTELIC_ASSERT(p_prev.size() == n && map.size() == n);
+  Feedback step(const SignalInput& in, std::span<float> map) override {
     // Step 2: E_t = S_t - P_(t-1) (SPEC.md, Reinforcement); step 3: its centroid against the last one.
-    for (std::size_t i = 0; i < n; ++i) map[i] = s[i] - p_prev[i];
+    error_map(in, map);
     return route_.follow(map);
   }
 

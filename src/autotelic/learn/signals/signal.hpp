@@ -3,11 +3,13 @@
 // a temperature tau in [0, 100]. One small interface, several signals (SPEC.md, Reinforcement), each in
 // its own file and found by name in registry.hpp.
 
+#include <cstddef>
 #include <span>
 #include <string>
 #include <string_view>
 
 #include "autotelic/core/bytes.hpp"
+#include "autotelic/core/check.hpp"
 
 namespace autotelic::learn {
 
@@ -20,15 +22,27 @@ struct Centroid {
 
 /// What steps 2 and 3 hand to the learning and control phases.
 struct Feedback {
-  int r = 0;          ///< +1 reward, -1 punishment, 0 skip learning (steps 5 and 6)
-  double tau = 0.0;   ///< temperature for step 7
-  Centroid centroid;  ///< the centroid of this step's map (for logs and figures)
+  int r = 0;             ///< +1 reward, -1 punishment, 0 skip learning (steps 5 and 6)
+  double tau = 0.0;      ///< temperature for step 7
+  Centroid centroid;     ///< the centroid of this step's map (for logs and figures)
+  double interest = 0.0;  ///< the signal's own measure of the step (BEYOND.md): on the map route the
+                          ///< number of cells above the threshold, on the scalar route the one number
+};
+
+/// What a signal sees at step t (BEYOND.md, Signals): S_t, P_(t-1), and what the robot saw and did at
+/// t - 1. A signal is only asked from a leg's second step on, so all of it exists.
+struct SignalInput {
+  std::span<const float> s;       ///< S_t, the camera image
+  std::span<const float> p_prev;  ///< P_(t-1), the prediction of S_t
+  std::span<const float> s_prev;  ///< S_(t-1)
+  int level_prev = 4;             ///< the motor level 0..8 of M_(t-1), the action that led from S_(t-1) to S_t
 };
 
 /// What a signal's map holds, so that pictures of it (report, live view) need not know the signal.
 enum class MapKind {
-  kError,  ///< the error map E_t = S_t - P_(t-1), values in [-1, 1]
-  kImage,  ///< the camera image S_t itself, values in [0, 1]
+  kError,     ///< the error map E_t = S_t - P_(t-1), values in [-1, 1]
+  kImage,     ///< the camera image S_t itself, values in [0, 1]
+  kProgress,  ///< learning progress per pixel (a fall in squared error), values in [-1, 1]
 };
 
 /// How to draw a signal's map: what it is, and above which value a cell counts toward the centroid.
@@ -37,15 +51,17 @@ struct MapInfo {
   double threshold = 0.0;  ///< a cell counts when its value exceeds this
 };
 
-/// A source of reinforcement and temperature. One object per run; reset() at every leg start.
+/// A source of reinforcement and temperature. One object per run; reset() at every leg start (what a
+/// signal learns over many legs, such as baselines, histories and networks, stays).
 class Signal {
  public:
   virtual ~Signal() = default;
   /// Forgets what belongs to the previous steps of a leg (a leg start).
   virtual void reset() = 0;
-  /// Steps 2 and 3. `s` is S_t, `p_prev` is P_(t-1); writes the step's map (width * height values) to `map`
-  /// and returns r and tau. Right after reset() there is no previous map, so r is 0. Never allocates.
-  virtual Feedback step(std::span<const float> s, std::span<const float> p_prev, std::span<float> map) = 0;
+  /// Steps 2 and 3: writes the step's map (width * height values) to `map` and returns r, tau and the
+  /// interest. Right after reset() there is no previous map, so a map-route signal's r is 0. Never
+  /// allocates. A signal without a map of its own writes E_t = S_t - P_(t-1) there.
+  virtual Feedback step(const SignalInput& in, std::span<float> map) = 0;
   /// The name used in configs: "error-centroid", "visual-centroid", ...
   virtual std::string_view name() const = 0;
   /// What the map shows and its threshold.
@@ -55,5 +71,12 @@ class Signal {
   /// Restores what save() wrote into a signal made with the same parameters; "" or what is wrong.
   virtual std::string restore(core::ByteReader& in) = 0;
 };
+
+/// Step 2's error map E_t = S_t - P_(t-1), written to `map`.
+inline void error_map(const SignalInput& in, std::span<float> map) {
+  const std::size_t n = in.s.size();
+  AUTOTELIC_ASSERT(in.p_prev.size() == n && map.size() == n);
+  for (std::size_t i = 0; i < n; ++i) map[i] = in.s[i] - in.p_prev[i];
+}
 
 }  // namespace autotelic::learn

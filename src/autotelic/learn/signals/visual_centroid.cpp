@@ -14,9 +14,9 @@ class VisualCentroid final : public Signal {
 
   void reset() override { route_.reset(); }
 
-  Feedback step(std::span<const float> s, std::span<const float>, std::span<float> map) override {
-    AUTOTELIC_ASSERT(map.size() == s.size());
-    std::copy(s.begin(), s.end(), map.begin());  // step 2: the image is the map
+  Feedback step(const SignalInput& in, std::span<float> map) override {
+    AUTOTELIC_ASSERT(map.size() == in.s.size());
+    std::copy(in.s.begin(), in.s.end(), map.begin());  // step 2: the image is the map
     return route_.follow(map);
   }
 
