@@ -5,37 +5,13 @@
 
 #include "autotelic/core/check.hpp"
 #include "autotelic/learn/network_codec.hpp"
+#include "autotelic/learn/signals/prediction_error.hpp"
 #include "autotelic/sim/motor.hpp"
 
 namespace autotelic::agent {
 namespace {
 
 constexpr float kContextReset = 0.5f;
-
-// sum over P of (S_t - P_(t-1))^2 in a fixed order, the same on every ISA: 8 partial sums (lane l takes the
-// cells i with i % 8 == l, in increasing i), then lane l += lane l + 4, l += l + 2, and lane 0 + lane 1 (as
-// the SRN fixes its sums, learn/srn.hpp). Each term is exact in a double (a difference of two floats has at
-// most 25 significant bits, its square at most 50); a single chain of 400 dependent additions would cost a
-// tenth of the step. The order differs from a plain left-to-right sum only in the last bits of a double.
-double squared_error(std::span<const float> s, std::span<const float> p) {
-  constexpr std::size_t kLanes = 8;
-  const std::size_t n = s.size();
-  double lane[kLanes] = {};
-  std::size_t i = 0;
-  for (; i + kLanes <= n; i += kLanes) {
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      const double e = static_cast<double>(s[i + l]) - p[i + l];
-      lane[l] += e * e;
-    }
-  }
-  for (std::size_t l = 0; i < n; ++i, ++l) {
-    const double e = static_cast<double>(s[i]) - p[i];
-    lane[l] += e * e;
-  }
-  for (std::size_t l = 0; l < 4; ++l) lane[l] += lane[l + 4];
-  for (std::size_t l = 0; l < 2; ++l) lane[l] += lane[l + 2];
-  return lane[0] + lane[1];
-}
 
 void copy(std::span<const float> from, std::vector<float>& to) {
   std::copy(from.begin(), from.end(), to.begin());
@@ -45,7 +21,7 @@ void copy(std::span<const float> from, std::vector<float>& to) {
 
 Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
                      const learn::CrbpParams& crbp, const learn::SignalParams& signal, std::uint64_t seed) {
-  return make_learner(learning, network, crbp, learn::make_signal(learning.signal, signal), seed);
+  return make_learner(learning, network, crbp, learn::make_signal(learning.signal, signal, seed), seed);
 }
 
 Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
@@ -86,7 +62,7 @@ int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
     // step 2: compare S_t to P_(t-1); step 3: reinforcement r and temperature tau
     fb = l.signal->step({s, l.p_prev, l.s_prev, l.level_prev}, l.error_map);
     info.has_prediction = true;
-    info.tss = squared_error(s, l.p_prev);
+    info.tss = learn::squared_error(s, l.p_prev);
   }
   l.compared = l.has_previous;
   info.has_feedback = true;

@@ -223,6 +223,31 @@ void visit_keys(Config& c, V& visitor) {
   v.key("signal.centred_cells", c.signal.centroid.centred_cells,
         "centroid within this of the centre: centred (cells)", closed(0, 1024));
 
+  v.key("signal.progress_window", c.signal.progress.window.window,
+        "progress-centroid: how far back the older stretch of a pixel's errors starts (steps)", closed(1, 1000));
+  v.key("signal.progress_theta", c.signal.progress.window.theta,
+        "progress-centroid: how many errors each stretch averages", closed(1, 1000));
+  v.key("signal.progress_threshold", c.signal.progress.threshold,
+        "progress-centroid: a cell counts when its progress (fall in squared error) exceeds this",
+        closed(0, 1));
+  v.key("signal.lp_window", c.signal.learning_progress.window.window,
+        "learning-progress: how far back the older stretch of a region's errors starts (steps)",
+        closed(1, 1000));
+  v.key("signal.lp_theta", c.signal.learning_progress.window.theta,
+        "learning-progress: how many errors each stretch averages", closed(1, 1000));
+  v.key("signal.lp_regions", c.signal.learning_progress.regions,
+        std::string("learning-progress regions: ") + learn::kRegionRules +
+            " (motor level x third of the view where S_(t-1)'s visual centroid lay, or one)");
+  v.key("signal.comparison_rate", c.signal.comparison.rate,
+        "scalar route: rate of the running baseline and spread of the interest", closed(0, 1));
+  v.key("signal.comparison_dead_zone", c.signal.comparison.dead_zone,
+        "scalar route: r = 0 while |interest - baseline| <= this x spread", closed(0, 1000));
+  v.key("signal.comparison_tau_rule", c.signal.comparison.tau_rule,
+        std::string("scalar route's tau: ") + learn::kTauRules +
+            " (boredom: 100 when no cell of E_t exceeds signal.error_threshold, else 0)");
+  v.key("signal.comparison_tau", c.signal.comparison.tau,
+        "scalar route: tau when signal.comparison_tau_rule is \"constant\"", closed(0, 100));
+
   v.key("record.trials", c.record.trials,
         "trials whose every step goes to recording.bin: first, mid, last, N or A-B, comma separated (\"\": "
         "none)");
@@ -715,6 +740,13 @@ Problems check(const Config& c) {
            std::to_string(cam.blob_rows) + ")");
   need(learn::make_signal(c.learning.signal, c.signal) != nullptr, "learning.signal",
        "unknown signal \"" + c.learning.signal + "\" (known: " + learn::signal_names() + ")");
+  need(c.signal.learning_progress.regions == "motor-view" || c.signal.learning_progress.regions == "global",
+       "signal.lp_regions",
+       "must be one of " + std::string(learn::kRegionRules) + " (got \"" +
+           c.signal.learning_progress.regions + "\")");
+  need(c.signal.comparison.tau_rule == "boredom" || c.signal.comparison.tau_rule == "constant",
+       "signal.comparison_tau_rule",
+       "must be one of " + std::string(learn::kTauRules) + " (got \"" + c.signal.comparison.tau_rule + "\")");
   need(c.learning.context_on_skip == "keep" || c.learning.context_on_skip == "hidden",
        "learning.context_on_skip",
        "must be \"keep\" or \"hidden\" (got \"" + c.learning.context_on_skip + "\")");

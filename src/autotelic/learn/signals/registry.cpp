@@ -3,27 +3,38 @@
 #include <array>
 
 #include "autotelic/learn/signals/error_centroid.hpp"
+#include "autotelic/learn/signals/prediction_error.hpp"
 #include "autotelic/learn/signals/visual_centroid.hpp"
 
 namespace autotelic::learn {
 namespace {
 
-const std::array<SignalEntry, 3> kRegistry = {{
+const std::array<SignalEntry, 6> kRegistry = {{
     {"error-centroid", "cells of S_t - P_(t-1) above signal.error_threshold weigh 1 (experiment 2)",
-     [](const SignalParams& p) { return make_error_centroid(p.centroid, Weighting::kCount); }},
+     [](const SignalParams& p, std::uint64_t) { return make_error_centroid(p.centroid, Weighting::kCount); }},
     {"error-magnitude-centroid", "the same cells weighed by their error",
-     [](const SignalParams& p) { return make_error_centroid(p.centroid, Weighting::kMagnitude); }},
+     [](const SignalParams& p, std::uint64_t) { return make_error_centroid(p.centroid, Weighting::kMagnitude); }},
     {"visual-centroid", "pixels of S_t above 0; learns only while the decoy is in view (experiment 1)",
-     [](const SignalParams& p) { return make_visual_centroid(p.centroid); }},
+     [](const SignalParams& p, std::uint64_t) { return make_visual_centroid(p.centroid); }},
+    {"progress-centroid",
+     "cells whose squared error fell by more than signal.progress_threshold (learning progress per pixel)",
+     [](const SignalParams& p, std::uint64_t) { return make_progress_centroid(p.centroid, p.progress); }},
+    {"prediction-error", "sum of (S_t - P_(t-1))^2 against a running baseline (novelty; the scalar route)",
+     [](const SignalParams& p, std::uint64_t) { return make_prediction_error(p.centroid, p.comparison); }},
+    {"learning-progress",
+     "the fall of the error in the region (motor level x third of the view) of the transition (IAC)",
+     [](const SignalParams& p, std::uint64_t) {
+       return make_learning_progress(p.centroid, p.learning_progress, p.comparison);
+     }},
 }};
 
 }  // namespace
 
 std::span<const SignalEntry> signal_registry() { return kRegistry; }
 
-std::unique_ptr<Signal> make_signal(std::string_view name, const SignalParams& params) {
+std::unique_ptr<Signal> make_signal(std::string_view name, const SignalParams& params, std::uint64_t seed) {
   for (const SignalEntry& e : kRegistry) {
-    if (e.name == name) return e.make(params);
+    if (e.name == name) return e.make(params, seed);
   }
   return nullptr;
 }

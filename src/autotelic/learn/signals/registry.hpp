@@ -7,28 +7,38 @@
 #include <string>
 #include <string_view>
 
+#include <cstdint>
+
 #include "autotelic/learn/signals/centroid_rule.hpp"
+#include "autotelic/learn/signals/learning_progress.hpp"
+#include "autotelic/learn/signals/progress_centroid.hpp"
+#include "autotelic/learn/signals/scalar_route.hpp"
 #include "autotelic/learn/signals/signal.hpp"
 
 namespace autotelic::learn {
 
 /// The parameters of every signal, each in its own struct (the config's `signal.*` keys).
 struct SignalParams {
-  CentroidParams centroid;  ///< the map route's: error-centroid, error-magnitude-centroid, visual-centroid
+  CentroidParams centroid;  ///< the map route's (error-centroid, error-magnitude-centroid, visual-centroid,
+                            ///< progress-centroid) and the error threshold of the boredom rule
+  ProgressCentroidParams progress;            ///< progress-centroid
+  LearningProgressParams learning_progress;   ///< learning-progress
+  ComparisonParams comparison;                ///< the scalar route's (prediction-error, learning-progress, rnd)
 };
 
 /// One registered signal.
 struct SignalEntry {
   std::string_view name;     ///< as in configs
   std::string_view summary;  ///< one line for `autotelic keys`
-  std::unique_ptr<Signal> (*make)(const SignalParams&);
+  std::unique_ptr<Signal> (*make)(const SignalParams&, std::uint64_t seed);
 };
 
 /// Every signal, in the order `autotelic keys` lists them.
 std::span<const SignalEntry> signal_registry();
 
-/// The signal named `name`, or nullptr for an unknown name.
-std::unique_ptr<Signal> make_signal(std::string_view name, const SignalParams& params);
+/// The signal named `name`, or nullptr for an unknown name. A signal that draws random numbers (rnd) takes
+/// them from run seed `seed`'s signal stream.
+std::unique_ptr<Signal> make_signal(std::string_view name, const SignalParams& params, std::uint64_t seed = 0);
 
 /// The registered names, comma separated, for error messages and `autotelic keys`.
 std::string signal_names();

@@ -1,0 +1,35 @@
+#pragma once
+// "learning-progress" (BEYOND.md, Signals; the scalar route): Intelligent Adaptive Curiosity (Oudeyer,
+// Kaplan & Hafner 2007). The step's squared error e_t = sum (S_t - P_(t-1))^2 is filed in the region of
+// the transition that produced it: by default the motor level of M_(t-1) (9) times where the visual
+// centroid of S_(t-1) lay (none, left, centre or right third of the view), 36 regions; or one region
+// ("global"). interest_t = the progress of the region just filed into (0 until it holds window + theta
+// errors); reinforcement comparison turns it into r, the boredom rule gives tau.
+
+#include <memory>
+#include <string>
+
+#include "autotelic/learn/signals/centroid_rule.hpp"
+#include "autotelic/learn/signals/progress.hpp"
+#include "autotelic/learn/signals/scalar_route.hpp"
+
+namespace autotelic::learn {
+
+/// The regions' constants. Defaults from BEYOND.md.
+struct LearningProgressParams {
+  ProgressWindow window;               ///< window 10, theta 20
+  std::string regions = "motor-view";  ///< "motor-view": motor level x third of the view; "global": one
+};
+
+/// The names `regions` may take, for messages.
+inline constexpr const char* kRegionRules = "motor-view, global";
+
+/// Regions of the view by the visual centroid of an image (pixels above 0): 0 none, 1 left, 2 centre,
+/// 3 right third of the columns (column < width / 3 is left, < 2 width / 3 centre).
+int view_third(std::span<const float> image, int width);
+
+std::unique_ptr<Signal> make_learning_progress(const CentroidParams& centroid,
+                                               const LearningProgressParams& params,
+                                               const ComparisonParams& comparison);
+
+}  // namespace autotelic::learn

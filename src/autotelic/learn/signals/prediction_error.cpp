@@ -1,0 +1,60 @@
+#include "autotelic/learn/signals/prediction_error.hpp"
+
+namespace autotelic::learn {
+namespace {
+
+class PredictionError final : public Signal {
+ public:
+  PredictionError(const CentroidParams& centroid, const ComparisonParams& params)
+      : route_(params, static_cast<float>(centroid.error_threshold)),
+        threshold_(static_cast<float>(centroid.error_threshold)) {}
+
+  void reset() override {}  // the baseline spans legs
+
+  Feedback step(const SignalInput& in, std::span<float> map) override {
+    error_map(in, map);                          // step 2: E_t
+    return route_.follow(squared_error(in.s, in.p_prev), map);  // step 3: its size against the baseline
+  }
+
+  std::string_view name() const override { return "prediction-error"; }
+  MapInfo map_info() const override { return {MapKind::kError, threshold_}; }
+  void save(core::ByteWriter& out) const override { route_.save(out); }
+  std::string restore(core::ByteReader& in) override { return route_.restore(in); }
+
+ private:
+  ScalarRoute route_;
+  float threshold_;  ///< the boredom rule's: a cell of E_t above it is left to learn
+};
+
+}  // namespace
+
+// sum over P of (S_t - P_(t-1))^2 in a fixed order, the same on every ISA: 8 partial sums (lane l takes the
+// cells i with i % 8 == l, in increasing i), then lane l += lane l + 4, l += l + 2, and lane 0 + lane 1 (as
+// the SRN fixes its sums, learn/srn.hpp). Each term is exact in a double (a difference of two floats has at
+// most 25 significant bits, its square at most 50); a single chain of 400 dependent additions would cost a
+// tenth of the step. The order differs from a plain left-to-right sum only in the last bits of a double.
+double squared_error(std::span<const float> s, std::span<const float> p) {
+  constexpr std::size_t kLanes = 8;
+  const std::size_t n = s.size();
+  double lane[kLanes] = {};
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const double e = static_cast<double>(s[i + l]) - p[i + l];
+      lane[l] += e * e;
+    }
+  }
+  for (std::size_t l = 0; i < n; ++i, ++l) {
+    const double e = static_cast<double>(s[i]) - p[i];
+    lane[l] += e * e;
+  }
+  for (std::size_t l = 0; l < 4; ++l) lane[l] += lane[l + 4];
+  for (std::size_t l = 0; l < 2; ++l) lane[l] += lane[l + 2];
+  return lane[0] + lane[1];
+}
+
+std::unique_ptr<Signal> make_prediction_error(const CentroidParams& centroid, const ComparisonParams& params) {
+  return std::make_unique<PredictionError>(centroid, params);
+}
+
+}  // namespace autotelic::learn

@@ -1,0 +1,109 @@
+#pragma once
+// Learning progress over a sliding history of errors (Oudeyer, Kaplan & Hafner 2007; BEYOND.md, Signals):
+// with the last (theta + window) errors newest first, progress = mean(e[window .. window + theta)) -
+// mean(e[0 .. theta)), the fall of the error from an older stretch to the newest. Shared by
+// progress-centroid (a history per pixel) and learning-progress (a history per region).
+
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "autotelic/core/bytes.hpp"
+#include "autotelic/core/check.hpp"
+
+namespace autotelic::learn {
+
+/// The two lengths of a progress history. Defaults: the IAC defaults of Pyro's implementation.
+struct ProgressWindow {
+  int window = 10;  ///< how far back the older stretch starts
+  int theta = 20;   ///< how many errors each stretch averages
+  int length() const { return window + theta; }
+};
+
+/// `count` histories that are all given an error at once (one per pixel), stored slot-major so that one
+/// push touches each history's two running sums. Sums are doubles of floats, kept (and checkpointed)
+/// rather than recomputed, so a push costs four additions per history whatever the window.
+class ProgressHistories {
+ public:
+  ProgressHistories() = default;
+  ProgressHistories(ProgressWindow w, int count)
+      : w_(w),
+        count_(count),
+        ring_(static_cast<std::size_t>(w.length()) * count, 0.0f),
+        sum_new_(count, 0.0),
+        sum_old_(count, 0.0) {
+    AUTOTELIC_ASSERT(w.window >= 1 && w.theta >= 1 && count >= 1);
+  }
+
+  /// Files error e[i] into history i, for every i (e.size() == count). Never allocates.
+  void push(std::span<const float> e) {
+    AUTOTELIC_ASSERT(e.size() == static_cast<std::size_t>(count_));
+    const int len = w_.length();
+    // Newest first, e_old[k] is slot (head - k) mod len; the slot len - 1 back is the one overwritten.
+    const float* leaving_new = slot(w_.theta - 1);  // e_old[theta - 1] leaves the newest stretch
+    const float* entering_old = slot(w_.window - 1);  // e_old[window - 1] enters the older stretch
+    const float* leaving_old = slot(len - 1);         // e_old[len - 1] leaves the older stretch
+    const int next = filled_ == 0 ? 0 : (head_ + 1) % len;
+    float* dst = ring_.data() + static_cast<std::size_t>(next) * count_;
+    for (int i = 0; i < count_; ++i) {
+      const double in = e[i];
+      const double out_new = filled_ >= w_.theta ? leaving_new[i] : 0.0;
+      const double in_old = filled_ >= w_.window ? entering_old[i] : 0.0;
+      const double out_old = filled_ >= len ? leaving_old[i] : 0.0;
+      sum_new_[i] += in - out_new;
+      sum_old_[i] += in_old - out_old;
+      dst[i] = e[i];
+    }
+    head_ = next;
+    if (filled_ < len) ++filled_;
+  }
+
+  /// All histories hold window + theta errors: progress means something.
+  bool full() const { return filled_ >= w_.length(); }
+  /// History i's progress: mean of the older stretch minus mean of the newest (0 before full()).
+  double progress(int i) const { return full() ? (sum_old_[i] - sum_new_[i]) / w_.theta : 0.0; }
+  int count() const { return count_; }
+  int filled() const { return filled_; }
+
+  void save(core::ByteWriter& out) const {
+    out.put<std::int32_t>(head_);
+    out.put<std::int32_t>(filled_);
+    for (float v : ring_) out.put(v);
+    for (double v : sum_new_) out.put(v);
+    for (double v : sum_old_) out.put(v);
+  }
+  std::string restore(core::ByteReader& in) {
+    std::int32_t head = 0, filled = 0;
+    if (!in.get(head) || !in.get(filled)) return "truncated progress history";
+    if (head < 0 || head >= w_.length() || filled < 0 || filled > w_.length()) return "bad progress history";
+    for (float& v : ring_) {
+      if (!in.get(v)) return "truncated progress history";
+    }
+    for (std::vector<double>* sums : {&sum_new_, &sum_old_}) {
+      for (double& v : *sums) {
+        if (!in.get(v) || !std::isfinite(v)) return "truncated or bad progress sums";
+      }
+    }
+    head_ = head;
+    filled_ = filled;
+    return "";
+  }
+
+ private:
+  // The slot of e_old[k] (k back from the newest) before a push; only read for k < filled_.
+  const float* slot(int k) const {
+    const int len = w_.length();
+    return ring_.data() + static_cast<std::size_t>(((head_ - k) % len + len) % len) * count_;
+  }
+
+  ProgressWindow w_;
+  int count_ = 0;
+  int head_ = 0;    ///< the newest slot
+  int filled_ = 0;  ///< errors held per history, up to length()
+  std::vector<float> ring_;
+  std::vector<double> sum_new_, sum_old_;
+};
+
+}  // namespace autotelic::learn

@@ -1,0 +1,57 @@
+#pragma once
+// The scalar route from one number to r and tau (BEYOND.md, Reinforcement comparison): the step's interest
+// against a running baseline b and spread s (Sutton & Barto's reinforcement comparison) gives r; the
+// paper's boredom rule on the error map gives tau. prediction-error, learning-progress and rnd share it.
+
+#include <span>
+#include <string>
+
+#include "autotelic/core/bytes.hpp"
+#include "autotelic/learn/signals/signal.hpp"
+
+namespace autotelic::learn {
+
+/// How the scalar route compares and explores. Defaults from BEYOND.md.
+struct ComparisonParams {
+  double rate = 0.01;                 ///< b and s are exponential means with this rate
+  double dead_zone = 0.1;             ///< r = 0 while |interest - b| <= dead_zone * s
+  std::string tau_rule = "boredom";   ///< "boredom": tau 100 when no cell of E_t exceeds the error
+                                      ///< threshold, else 0; "constant": tau = `tau` always
+  double tau = 0.0;                   ///< the constant tau of tau_rule "constant"
+};
+
+/// The names tau_rule may take, for messages.
+inline constexpr const char* kTauRules = "boredom, constant";
+
+/// Reinforcement comparison and the boredom rule, remembering b and s across legs.
+class ScalarRoute {
+ public:
+  /// `error_threshold`: a cell of E_t above it is something left to learn (compared in float, as the map
+  /// route compares).
+  ScalarRoute(const ComparisonParams& params, float error_threshold);
+
+  /// r from `interest` against b and s (then b and s move toward it), tau from the error map `e`.
+  /// The first interest ever seen only sets b (r = 0).
+  Feedback follow(double interest, std::span<const float> e);
+  /// A step that gives no reinforcement (r = 0) and leaves b and s alone: tau still follows the rule.
+  Feedback hold(double interest, std::span<const float> e) const;
+
+  double baseline() const { return baseline_; }
+  double spread() const { return spread_; }
+  bool started() const { return started_; }
+
+  void save(core::ByteWriter& out) const;
+  std::string restore(core::ByteReader& in);
+
+ private:
+  double temperature(std::span<const float> e) const;
+
+  ComparisonParams params_;
+  bool constant_tau_;
+  float error_threshold_;
+  bool started_ = false;
+  double baseline_ = 0.0;
+  double spread_ = 0.0;
+};
+
+}  // namespace autotelic::learn
