@@ -1,4 +1,4 @@
-add_library(autotelic_learn srn.cpp crbp.cpp network_codec.cpp signals/centroid_rule.cpp
+add_library(autotelic_learn srn.cpp rnd_net.cpp crbp.cpp network_codec.cpp signals/centroid_rule.cpp
             signals/error_centroid.cpp signals/visual_centroid.cpp signals/registry.cpp)
 add_library(autotelic::learn ALIAS autotelic_learn)
 target_link_libraries(autotelic_learn PUBLIC autotelic::core)

@@ -1,0 +1,209 @@
+#include "autotelic/learn/rnd_net.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <utility>
+
+#include "autotelic/core/check.hpp"
+#include "autotelic/learn/srn.hpp"
+
+namespace autotelic::learn {
+namespace {
+
+constexpr double kVarianceFloor = 1e-8;  // sigma = sqrt(var + 1e-8): a constant pixel divides by 1e-4, not 0
+
+std::size_t size_of(int n) { return static_cast<std::size_t>(n); }
+
+void init_tensor(std::vector<float>& t, std::size_t n, double bound, core::Rng& rng) {
+  t.resize(n);
+  for (float& v : t) v = static_cast<float>(rng.uniform(-bound, bound));
+}
+
+// a = 1 / sqrt(fan_in) for a layer's weights and its bias (rnd_net.hpp).
+void init_layers(RndLayers& l, const RndParams& p, core::Rng& rng) {
+  const double a_in = 1.0 / std::sqrt(static_cast<double>(p.inputs));
+  const double a_hidden = 1.0 / std::sqrt(static_cast<double>(p.hidden));
+  init_tensor(l.w_xh, size_of(p.inputs) * size_of(p.hidden), a_in, rng);
+  init_tensor(l.b_h, size_of(p.hidden), a_in, rng);
+  init_tensor(l.w_ho, size_of(p.hidden) * size_of(p.outputs), a_hidden, rng);
+  init_tensor(l.b_o, size_of(p.outputs), a_hidden, rng);
+}
+
+// out[j] = b[j] + sum_i in[i] * w[i][j], rows added in increasing i; the inner loop runs over the
+// contiguous row, so it vectorises without changing any sum's order.
+void affine(const float* __restrict w, const float* __restrict b, const float* __restrict in, int n_in,
+            float* __restrict out, int n_out) {
+  std::copy(b, b + n_out, out);
+  for (int i = 0; i < n_in; ++i) {
+    const float a = in[i];
+    const float* row = w + size_of(i) * size_of(n_out);
+    for (int j = 0; j < n_out; ++j) out[j] += a * row[j];
+  }
+}
+
+void network_forward(const RndParams& p, const RndLayers& l, const float* x, float* hidden, float* out) {
+  affine(l.w_xh.data(), l.b_h.data(), x, p.inputs, hidden, p.hidden);
+  for (int j = 0; j < p.hidden; ++j) hidden[j] = sigmoid(hidden[j]);
+  affine(l.w_ho.data(), l.b_o.data(), hidden, p.hidden, out, p.outputs);
+}
+
+// w[j] += delta[j] * scale over one row.
+void update_row(float* __restrict w, const float* __restrict delta, float scale, int n) {
+  for (int j = 0; j < n; ++j) w[j] += delta[j] * scale;
+}
+
+bool all_finite(const std::vector<float>& v) {
+  return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
+}
+
+bool all_finite(const RndLayers& l) {
+  return all_finite(l.w_xh) && all_finite(l.b_h) && all_finite(l.w_ho) && all_finite(l.b_o);
+}
+
+void put_layers(core::ByteWriter& out, const RndLayers& l) {
+  for (const std::vector<float>* v : {&l.w_xh, &l.b_h, &l.w_ho, &l.b_o}) out.put_floats(*v);
+}
+
+bool get_layers(core::ByteReader& in, RndLayers& l) {
+  for (std::vector<float>* v : {&l.w_xh, &l.b_h, &l.w_ho, &l.b_o}) {
+    if (!in.get_floats(*v)) return false;
+  }
+  return true;
+}
+
+void put_doubles(core::ByteWriter& out, const std::vector<double>& v) {
+  for (double d : v) out.put<double>(d);
+}
+
+bool get_doubles(core::ByteReader& in, std::vector<double>& v) {
+  return in.take(v.data(), v.size() * sizeof(double));
+}
+
+}  // namespace
+
+RndNet make_rnd(const RndParams& params, core::Rng& init) {
+  AUTOTELIC_ASSERT(params.inputs > 0 && params.hidden > 0 && params.outputs > 0);
+  RndNet net;
+  net.params = params;
+  // Draw order (rnd_net.hpp): the target, then the predictor.
+  init_layers(net.target, params, init);
+  init_layers(net.predictor, params, init);
+  const std::size_t ni = size_of(params.inputs), nh = size_of(params.hidden), no = size_of(params.outputs);
+  net.mean.assign(ni, 0.0);
+  net.m2.assign(ni, 0.0);
+  net.x.assign(ni, 0.0f);
+  net.target_hidden.assign(nh, 0.0f);
+  net.target_out.assign(no, 0.0f);
+  net.pred_hidden.assign(nh, 0.0f);
+  net.pred_out.assign(no, 0.0f);
+  net.delta_out.assign(no, 0.0f);
+  net.delta_hidden.assign(nh, 0.0f);
+  return net;
+}
+
+void rnd_observe(RndNet& net, std::span<const float> s) {
+  AUTOTELIC_ASSERT(s.size() == net.mean.size());
+  ++net.count;
+  const double n = static_cast<double>(net.count);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    // Welford (1962): stable where the naive sum of squares would cancel.
+    const double v = s[i];
+    const double d = v - net.mean[i];
+    net.mean[i] += d / n;
+    net.m2[i] += d * (v - net.mean[i]);
+  }
+}
+
+void rnd_normalise(RndNet& net, std::span<const float> s) {
+  AUTOTELIC_ASSERT(s.size() == net.x.size());
+  if (net.count == 0) {
+    std::fill(net.x.begin(), net.x.end(), 0.0f);
+    return;
+  }
+  const double n = static_cast<double>(net.count);
+  const double c = net.params.clip;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double sigma = std::sqrt(net.m2[i] / n + kVarianceFloor);
+    const double z = (static_cast<double>(s[i]) - net.mean[i]) / sigma;
+    net.x[i] = static_cast<float>(std::clamp(z, -c, c));
+  }
+}
+
+double rnd_forward(RndNet& net) {
+  const RndParams& p = net.params;
+  network_forward(p, net.target, net.x.data(), net.target_hidden.data(), net.target_out.data());
+  network_forward(p, net.predictor, net.x.data(), net.pred_hidden.data(), net.pred_out.data());
+  double sum = 0.0;
+  for (int k = 0; k < p.outputs; ++k) {
+    const double e = static_cast<double>(net.pred_out[k]) - static_cast<double>(net.target_out[k]);
+    sum += e * e;
+  }
+  return sum / p.outputs;
+}
+
+void rnd_train(RndNet& net) {
+  const RndParams& p = net.params;
+  RndLayers& g = net.predictor;
+  const float two_over_k = 2.0f / static_cast<float>(p.outputs);
+  const float minus_rate = -p.rate;
+  float* d_out = net.delta_out.data();
+  float* d_hidden = net.delta_hidden.data();
+  for (int k = 0; k < p.outputs; ++k) d_out[k] = two_over_k * (net.pred_out[k] - net.target_out[k]);
+  // Hidden deltas from the output weights before this step's change, then the output layer's update.
+  for (int j = 0; j < p.hidden; ++j) {
+    float* row = g.w_ho.data() + size_of(j) * size_of(p.outputs);
+    float back = 0.0f;
+    for (int k = 0; k < p.outputs; ++k) back += row[k] * d_out[k];
+    const float h = net.pred_hidden[j];
+    d_hidden[j] = back * (h * (1.0f - h));
+    update_row(row, d_out, minus_rate * h, p.outputs);
+  }
+  update_row(g.b_o.data(), d_out, minus_rate, p.outputs);
+  update_row(g.b_h.data(), d_hidden, minus_rate, p.hidden);
+  for (int i = 0; i < p.inputs; ++i) {
+    update_row(g.w_xh.data() + size_of(i) * size_of(p.hidden), d_hidden, minus_rate * net.x[i], p.hidden);
+  }
+}
+
+void save_rnd(const RndNet& net, core::ByteWriter& out) {
+  const RndParams& p = net.params;
+  for (int n : {p.inputs, p.hidden, p.outputs}) out.put<std::int32_t>(n);
+  put_layers(out, net.target);
+  put_layers(out, net.predictor);
+  out.put<std::uint64_t>(net.count);
+  put_doubles(out, net.mean);
+  put_doubles(out, net.m2);
+}
+
+std::string restore_rnd(RndNet& net, core::ByteReader& in) {
+  const RndParams& p = net.params;
+  std::int32_t inputs = 0, hidden = 0, outputs = 0;
+  if (!in.get(inputs) || !in.get(hidden) || !in.get(outputs)) return "truncated rnd state (sizes)";
+  if (inputs != p.inputs || hidden != p.hidden || outputs != p.outputs) {
+    return "rnd state of a " + std::to_string(inputs) + "-" + std::to_string(hidden) + "-" +
+           std::to_string(outputs) + " network, this one is " + std::to_string(p.inputs) + "-" +
+           std::to_string(p.hidden) + "-" + std::to_string(p.outputs);
+  }
+  // Read into a copy, so that bad bytes leave the net as it was.
+  RndNet loaded = net;
+  if (!get_layers(in, loaded.target) || !get_layers(in, loaded.predictor)) {
+    return "truncated rnd state (weights)";
+  }
+  if (!in.get(loaded.count) || !get_doubles(in, loaded.mean) || !get_doubles(in, loaded.m2)) {
+    return "truncated rnd state (normaliser)";
+  }
+  if (!all_finite(loaded.target) || !all_finite(loaded.predictor)) return "non-finite rnd weights";
+  // m2 is not checked for sign: Welford's update can leave a constant pixel an ulp below 0.
+  const auto finite = [](double v) { return std::isfinite(v); };
+  if (!std::all_of(loaded.mean.begin(), loaded.mean.end(), finite) ||
+      !std::all_of(loaded.m2.begin(), loaded.m2.end(), finite)) {
+    return "non-finite rnd normaliser";
+  }
+  net = std::move(loaded);
+  return "";
+}
+
+}  // namespace autotelic::learn
