@@ -10,6 +10,16 @@
 #include "autotelic/core/check.hpp"
 #include "autotelic/learn/srn.hpp"
 
+// As in srn.cpp: on x86-64 GCC also builds AVX2 and AVX-512 copies of the two dense kernels, chosen at load
+// time; the loops fix every sum's order and -ffp-contract=off forbids fusing, so all copies give the same
+// bits.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(AUTOTELIC_NO_SIMD_CLONES)
+#define AUTOTELIC_RND_KERNEL \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), noinline))
+#else
+#define AUTOTELIC_RND_KERNEL
+#endif
+
 namespace autotelic::learn {
 namespace {
 
@@ -34,8 +44,8 @@ void init_layers(RndLayers& l, const RndParams& p, core::Rng& rng) {
 
 // out[j] = b[j] + sum_i in[i] * w[i][j], rows added in increasing i; the inner loop runs over the
 // contiguous row, so it vectorises without changing any sum's order.
-void affine(const float* __restrict w, const float* __restrict b, const float* __restrict in, int n_in,
-            float* __restrict out, int n_out) {
+AUTOTELIC_RND_KERNEL void affine(const float* __restrict w, const float* __restrict b,
+                                 const float* __restrict in, int n_in, float* __restrict out, int n_out) {
   std::copy(b, b + n_out, out);
   for (int i = 0; i < n_in; ++i) {
     const float a = in[i];
@@ -53,6 +63,13 @@ void network_forward(const RndParams& p, const RndLayers& l, const float* x, flo
 // w[j] += delta[j] * scale over one row.
 void update_row(float* __restrict w, const float* __restrict delta, float scale, int n) {
   for (int j = 0; j < n; ++j) w[j] += delta[j] * scale;
+}
+
+// The input layer's update: row i of w (n_out wide) += delta * (minus_rate * x[i]).
+AUTOTELIC_RND_KERNEL void update_input_rows(float* __restrict w, const float* __restrict delta,
+                                            const float* __restrict x, float minus_rate, int n_in,
+                                            int n_out) {
+  for (int i = 0; i < n_in; ++i) update_row(w + size_of(i) * size_of(n_out), delta, minus_rate * x[i], n_out);
 }
 
 bool all_finite(const std::vector<float>& v) {
@@ -163,9 +180,7 @@ void rnd_train(RndNet& net) {
   }
   update_row(g.b_o.data(), d_out, minus_rate, p.outputs);
   update_row(g.b_h.data(), d_hidden, minus_rate, p.hidden);
-  for (int i = 0; i < p.inputs; ++i) {
-    update_row(g.w_xh.data() + size_of(i) * size_of(p.hidden), d_hidden, minus_rate * net.x[i], p.hidden);
-  }
+  update_input_rows(g.w_xh.data(), d_hidden, net.x.data(), minus_rate, p.inputs, p.hidden);
 }
 
 void save_rnd(const RndNet& net, core::ByteWriter& out) {
