@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "autotelic/core/rng.hpp"
+#include "autotelic/learn/rnd_net.hpp"
 #include "autotelic/learn/srn.hpp"
 
 namespace {
@@ -129,5 +130,25 @@ void BM_ScalarSigmoid400(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ScalarSigmoid400);
+
+// The rnd signal's network for one step (BEYOND.md, Signals): statistics, normalised image, both
+// networks forward, one predictor SGD step, on a decoy image that moves one column per step.
+void BM_RndStep(benchmark::State& state) {
+  Rng init(1);
+  learn::RndNet net = learn::make_rnd(learn::RndParams{}, init);
+  std::vector<std::vector<float>> images;
+  for (int left = 0; left <= kWidth - 4; ++left) images.push_back(decoy_image(left));
+  std::size_t t = 0;
+  for (auto _ : state) {
+    const std::vector<float>& s = images[t++ % images.size()];
+    learn::rnd_observe(net, s);
+    learn::rnd_normalise(net, s);
+    benchmark::DoNotOptimize(learn::rnd_forward(net));
+    learn::rnd_train(net);
+    benchmark::DoNotOptimize(net.predictor.w_xh.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RndStep);
 
 }  // namespace
