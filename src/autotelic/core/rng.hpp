@@ -13,6 +13,7 @@ enum class Stream : std::uint64_t {
   kNetworkInit = 1,  ///< initial weights and biases
   kMotor = 2,        ///< CRBP bit sampling (step 7)
   kWorld = 3,        ///< world set-up: the developing robot's initial heading
+  kSignal = 4,       ///< a signal's own randomness: rnd's target and predictor networks
 };
 
 /// xoshiro256** (Blackman & Vigna). A plain value: copy it to fork, compare it to check a resume.

@@ -248,6 +248,16 @@ void visit_keys(Config& c, V& visitor) {
   v.key("signal.comparison_tau", c.signal.comparison.tau,
         "scalar route: tau when signal.comparison_tau_rule is \"constant\"", closed(0, 100));
 
+  v.key("signal.rnd_rate", c.signal.rnd.net.rate, "rnd: the predictor's SGD rate", closed(0, 10));
+  v.key("signal.rnd_warmup_steps", c.signal.rnd.warmup_steps,
+        "rnd: first steps that only gather the image statistics (r = 0)", closed(0, 100000000));
+  v.key("signal.rnd_hidden", c.signal.rnd.net.hidden, "rnd: hidden units of the target and the predictor",
+        closed(1, 4096));
+  v.key("signal.rnd_outputs", c.signal.rnd.net.outputs, "rnd: outputs of the target and the predictor",
+        closed(1, 4096));
+  v.key("signal.rnd_clip", c.signal.rnd.net.clip, "rnd: the normalised image is clipped to [-clip, clip]",
+        closed(0, 1000));
+
   v.key("record.trials", c.record.trials,
         "trials whose every step goes to recording.bin: first, mid, last, N or A-B, comma separated (\"\": "
         "none)");
@@ -265,6 +275,7 @@ void derive(Config& c) {
   c.signal.centroid.height = c.camera.height;
   c.signal.centroid.center_col = 0.5 * (c.camera.width - 1);
   c.signal.centroid.center_row = 0.5 * (c.camera.height - 1);
+  c.signal.rnd.net.inputs = c.network.state;
 }
 
 std::string_view type_name(const toml::node& n) {

@@ -9,7 +9,7 @@
 namespace autotelic::learn {
 namespace {
 
-const std::array<SignalEntry, 6> kRegistry = {{
+const std::array<SignalEntry, 7> kRegistry = {{
     {"error-centroid", "cells of S_t - P_(t-1) above signal.error_threshold weigh 1 (experiment 2)",
      [](const SignalParams& p, std::uint64_t) { return make_error_centroid(p.centroid, Weighting::kCount); }},
     {"error-magnitude-centroid", "the same cells weighed by their error",
@@ -25,6 +25,10 @@ const std::array<SignalEntry, 6> kRegistry = {{
      "the fall of the error in the region (motor level x third of the view) of the transition (IAC)",
      [](const SignalParams& p, std::uint64_t) {
        return make_learning_progress(p.centroid, p.learning_progress, p.comparison);
+     }},
+    {"rnd", "random network distillation: a predictor's miss of a fixed random network on the image",
+     [](const SignalParams& p, std::uint64_t seed) {
+       return make_rnd_signal(p.centroid, p.rnd, p.comparison, seed);
      }},
 }};
 

@@ -12,6 +12,7 @@
 #include "autotelic/learn/signals/centroid_rule.hpp"
 #include "autotelic/learn/signals/learning_progress.hpp"
 #include "autotelic/learn/signals/progress_centroid.hpp"
+#include "autotelic/learn/signals/rnd.hpp"
 #include "autotelic/learn/signals/scalar_route.hpp"
 #include "autotelic/learn/signals/signal.hpp"
 
@@ -24,6 +25,7 @@ struct SignalParams {
   ProgressCentroidParams progress;            ///< progress-centroid
   LearningProgressParams learning_progress;   ///< learning-progress
   ComparisonParams comparison;                ///< the scalar route's (prediction-error, learning-progress, rnd)
+  RndSignalParams rnd;                        ///< rnd
 };
 
 /// One registered signal.

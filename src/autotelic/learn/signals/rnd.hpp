@@ -1,0 +1,28 @@
+#pragma once
+// "rnd" (BEYOND.md, Signals; the scalar route): random network distillation (Burda et al. 2018). A fixed
+// random target network and a trained predictor (learn/rnd_net.hpp) see the normalised image; interest_t is
+// the predictor's mean squared miss, which falls on images seen often and stays high on unfamiliar ones.
+// The first signal.rnd_warmup_steps steps only gather the normaliser's statistics and give r = 0;
+// afterwards the predictor takes one SGD step per step, and reinforcement comparison turns the interest
+// into r, the boredom rule gives tau.
+
+#include <cstdint>
+#include <memory>
+
+#include "autotelic/learn/rnd_net.hpp"
+#include "autotelic/learn/signals/centroid_rule.hpp"
+#include "autotelic/learn/signals/scalar_route.hpp"
+
+namespace autotelic::learn {
+
+/// rnd's constants. Defaults from BEYOND.md.
+struct RndSignalParams {
+  RndParams net;                  ///< 400 -> 32 sigmoid -> 16 linear, SGD rate 0.01, clip 5
+  int warmup_steps = 1000;        ///< steps that only gather the normaliser's statistics (r = 0)
+};
+
+/// The networks start from run seed `seed`'s signal stream (core::Stream::kSignal).
+std::unique_ptr<Signal> make_rnd_signal(const CentroidParams& centroid, const RndSignalParams& params,
+                                        const ComparisonParams& comparison, std::uint64_t seed);
+
+}  // namespace autotelic::learn
