@@ -40,6 +40,13 @@ void BM_FullStepInternal(benchmark::State& state) { full_step(state, scenes::pap
 void BM_FullStepExternal(benchmark::State& state) { full_step(state, scenes::paper_external()); }
 void BM_FullStepHandcoded(benchmark::State& state) { full_step(state, scenes::handcoded()); }
 
+// The full step of paper-internal with another signal in place of the paper's error-centroid (BEYOND.md).
+void full_step_signal(benchmark::State& state, const char* signal) {
+  experiment::Config c = scenes::paper_internal();
+  c.learning.signal = signal;
+  full_step(state, c);
+}
+
 // One whole trial (about 360 steps) of the paper's experiment 2, for the per-run figure.
 void BM_Trial(benchmark::State& state) {
   experiment::RunState run = endless_run(scenes::paper_internal());
@@ -57,5 +64,11 @@ void BM_NumericGuardPerTrial(benchmark::State& state) {
 BENCHMARK(BM_FullStepInternal);
 BENCHMARK(BM_FullStepExternal);
 BENCHMARK(BM_FullStepHandcoded);
+BENCHMARK_CAPTURE(full_step_signal, error_centroid, "error-centroid");
+BENCHMARK_CAPTURE(full_step_signal, error_magnitude_centroid, "error-magnitude-centroid");
+BENCHMARK_CAPTURE(full_step_signal, progress_centroid, "progress-centroid");
+BENCHMARK_CAPTURE(full_step_signal, prediction_error, "prediction-error");
+BENCHMARK_CAPTURE(full_step_signal, learning_progress, "learning-progress");
+BENCHMARK_CAPTURE(full_step_signal, rnd, "rnd");
 BENCHMARK(BM_Trial)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NumericGuardPerTrial);

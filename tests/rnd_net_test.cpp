@@ -372,7 +372,7 @@ TEST(RndNet, GoldenHashOfASeededRun) {
   Rng init(2018), images(2019);
   RndNet net = make_rnd(RndParams{}, init);
   for (int t = 0; t < 200; ++t) full_step(net, random_image(400, images));
-  EXPECT_EQ(autotelic::core::fnv1a64(saved(net)), 15630025945966542925ULL);
+  EXPECT_EQ(autotelic::core::fnv1a64(saved(net)), 5277918790759382844ULL);
 }
 
 TEST(RndNet, StepsDoNotAllocate) {

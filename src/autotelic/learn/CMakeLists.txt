@@ -4,3 +4,5 @@ add_library(autotelic_learn srn.cpp rnd_net.cpp crbp.cpp network_codec.cpp signa
             signals/rnd.cpp signals/registry.cpp)
 add_library(autotelic::learn ALIAS autotelic_learn)
 target_link_libraries(autotelic_learn PUBLIC autotelic::core)
+# sqrtf vectorises only without errno; the square root is correctly rounded either way, so no result changes.
+set_source_files_properties(rnd_net.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

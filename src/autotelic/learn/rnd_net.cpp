@@ -42,15 +42,53 @@ void init_layers(RndLayers& l, const RndParams& p, core::Rng& rng) {
   init_tensor(l.b_o, size_of(p.outputs), a_hidden, rng);
 }
 
-// out[j] = b[j] + sum_i in[i] * w[i][j], rows added in increasing i; the inner loop runs over the
-// contiguous row, so it vectorises without changing any sum's order.
+// out[j] = b[j] + ((acc_0[j] + acc_1[j]) + (acc_2[j] + acc_3[j])), where acc_l[j] sums in[i] * w[i][j]
+// over the rows i with i % 4 == l, in increasing i. Four independent sums hide the latency of the
+// additions (one chain of n_in dependent additions per output was a third of an rnd step); the columns
+// go in blocks of kBlock so that the sums stay in registers. Every SIMD copy gives the same bits.
+constexpr int kLanes = 4;
+constexpr int kBlock = 16;
+
+// One block of kBlock columns (j0 .. j0 + kBlock) of a layer whose width is a multiple of kBlock: the four
+// sums are named arrays of constant size, so they stay in registers.
+inline void affine_block(const float* __restrict w, const float* __restrict in, int n_in, int n_out,
+                         int j0, float* __restrict sum) {
+  float acc0[kBlock] = {}, acc1[kBlock] = {}, acc2[kBlock] = {}, acc3[kBlock] = {};
+  const int n4 = n_in - n_in % kLanes;
+  for (int i = 0; i < n4; i += kLanes) {
+    const float x0 = in[i], x1 = in[i + 1], x2 = in[i + 2], x3 = in[i + 3];
+    const float* r0 = w + size_of(i) * size_of(n_out) + j0;
+    const float* r1 = r0 + n_out;
+    const float* r2 = r1 + n_out;
+    const float* r3 = r2 + n_out;
+    for (int j = 0; j < kBlock; ++j) {
+      acc0[j] += x0 * r0[j];
+      acc1[j] += x1 * r1[j];
+      acc2[j] += x2 * r2[j];
+      acc3[j] += x3 * r3[j];
+    }
+  }
+  float* tail[kLanes] = {acc0, acc1, acc2, acc3};
+  for (int i = n4; i < n_in; ++i) {
+    const float* row = w + size_of(i) * size_of(n_out) + j0;
+    for (int j = 0; j < kBlock; ++j) tail[i - n4][j] += in[i] * row[j];
+  }
+  for (int j = 0; j < kBlock; ++j) sum[j] = (acc0[j] + acc1[j]) + (acc2[j] + acc3[j]);
+}
+
 AUTOTELIC_RND_KERNEL void affine(const float* __restrict w, const float* __restrict b,
                                  const float* __restrict in, int n_in, float* __restrict out, int n_out) {
-  std::copy(b, b + n_out, out);
-  for (int i = 0; i < n_in; ++i) {
-    const float a = in[i];
-    const float* row = w + size_of(i) * size_of(n_out);
-    for (int j = 0; j < n_out; ++j) out[j] += a * row[j];
+  int j0 = 0;
+  for (; j0 + kBlock <= n_out; j0 += kBlock) {
+    float sum[kBlock];
+    affine_block(w, in, n_in, n_out, j0, sum);
+    for (int j = 0; j < kBlock; ++j) out[j0 + j] = b[j0 + j] + sum[j];
+  }
+  // Columns past the last whole block (a width that is not a multiple of kBlock): the same sums, one by one.
+  for (int j = j0; j < n_out; ++j) {
+    float acc[kLanes] = {};
+    for (int i = 0; i < n_in; ++i) acc[i % kLanes] += in[i] * w[size_of(i) * size_of(n_out) + j];
+    out[j] = b[j] + ((acc[0] + acc[1]) + (acc[2] + acc[3]));
   }
 }
 
@@ -121,17 +159,39 @@ RndNet make_rnd(const RndParams& params, core::Rng& init) {
   return net;
 }
 
+namespace {
+
+// Welford (1962), stable where the naive sum of squares would cancel; 1 / count is taken once, so the loop
+// vectorises (each of the SIMD copies gives the same bits).
+AUTOTELIC_RND_KERNEL void welford(double* __restrict mean, double* __restrict m2, const float* __restrict s,
+                                  std::size_t n, double inv_count) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = s[i];
+    const double d = v - mean[i];
+    mean[i] += d * inv_count;
+    m2[i] += d * (v - mean[i]);
+  }
+}
+
+// x = clamp((s - mean) / sigma, -clip, clip), sigma = sqrt(m2 / count + 1e-8), the division and the square
+// root in float (both correctly rounded, so every copy gives the same bits; the file is compiled with
+// -fno-math-errno so that sqrtf vectorises).
+AUTOTELIC_RND_KERNEL void standardise(const double* __restrict mean, const double* __restrict m2,
+                                      const float* __restrict s, float* __restrict x, std::size_t n,
+                                      double inv_count, float clip) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const float var = static_cast<float>(m2[i] * inv_count + kVarianceFloor);
+    const float z = static_cast<float>(static_cast<double>(s[i]) - mean[i]) / std::sqrt(var);
+    x[i] = std::min(clip, std::max(-clip, z));
+  }
+}
+
+}  // namespace
+
 void rnd_observe(RndNet& net, std::span<const float> s) {
   AUTOTELIC_ASSERT(s.size() == net.mean.size());
   ++net.count;
-  const double n = static_cast<double>(net.count);
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    // Welford (1962): stable where the naive sum of squares would cancel.
-    const double v = s[i];
-    const double d = v - net.mean[i];
-    net.mean[i] += d / n;
-    net.m2[i] += d * (v - net.mean[i]);
-  }
+  welford(net.mean.data(), net.m2.data(), s.data(), s.size(), 1.0 / static_cast<double>(net.count));
 }
 
 void rnd_normalise(RndNet& net, std::span<const float> s) {
@@ -140,13 +200,8 @@ void rnd_normalise(RndNet& net, std::span<const float> s) {
     std::fill(net.x.begin(), net.x.end(), 0.0f);
     return;
   }
-  const double n = static_cast<double>(net.count);
-  const double c = net.params.clip;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const double sigma = std::sqrt(net.m2[i] / n + kVarianceFloor);
-    const double z = (static_cast<double>(s[i]) - net.mean[i]) / sigma;
-    net.x[i] = static_cast<float>(std::clamp(z, -c, c));
-  }
+  standardise(net.mean.data(), net.m2.data(), s.data(), net.x.data(), s.size(),
+              1.0 / static_cast<double>(net.count), static_cast<float>(net.params.clip));
 }
 
 double rnd_forward(RndNet& net) {

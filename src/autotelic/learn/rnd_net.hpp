@@ -15,10 +15,11 @@
 // where the two differ by less than 3.1e-7.
 //
 // Fixed arithmetic, so that every build gives the same bits (-ffp-contract=off, no -ffast-math):
-//   hidden net = b_h[j] + sum over inputs i, increasing, of x[i] * w_xh[i][j]
-//   output     = b_o[k] + sum over hidden j, increasing, of h[j] * w_ho[j][k]
+//   every layer's net = b[j] + ((a_0[j] + a_1[j]) + (a_2[j] + a_3[j])), a_l[j] the sum over the inputs i
+//                with i % 4 == l, increasing, of in[i] * w[i][j] (four chains hide the additions' latency)
 //   interest   = (sum over k, increasing, in double, of (g_k - f_k)^2) / K
-//   normaliser: Welford's update in double per pixel; x computed in double and rounded to float.
+//   normaliser: Welford's update in double per pixel, with 1 / count taken once; sigma = sqrtf of the
+//               variance rounded to float, x = float(s - mean) / sigma in float, then clipped.
 //
 // Every buffer is sized in make_rnd; no per-step function allocates.
 

@@ -4,6 +4,7 @@
 // mean(e[0 .. theta)), the fall of the error from an older stretch to the newest. Shared by
 // progress-centroid (a history per pixel) and learning-progress (a history per region).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -33,7 +34,8 @@ class ProgressHistories {
         count_(count),
         ring_(static_cast<std::size_t>(w.length()) * count, 0.0f),
         sum_new_(count, 0.0),
-        sum_old_(count, 0.0) {
+        sum_old_(count, 0.0),
+        zeros_(count, 0.0f) {
     AUTOTELIC_ASSERT(w.window >= 1 && w.theta >= 1 && count >= 1);
   }
 
@@ -41,23 +43,32 @@ class ProgressHistories {
   void push(std::span<const float> e) {
     AUTOTELIC_ASSERT(e.size() == static_cast<std::size_t>(count_));
     const int len = w_.length();
-    // Newest first, e_old[k] is slot (head - k) mod len; the slot len - 1 back is the one overwritten.
-    const float* leaving_new = slot(w_.theta - 1);  // e_old[theta - 1] leaves the newest stretch
-    const float* entering_old = slot(w_.window - 1);  // e_old[window - 1] enters the older stretch
-    const float* leaving_old = slot(len - 1);         // e_old[len - 1] leaves the older stretch
+    // Newest first, e_old[k] is slot (head - k) mod len; the slot len - 1 back is the one overwritten. An
+    // error not yet filed counts as 0 (the zero slot).
+    const float* leaving_new = filled_ >= w_.theta ? slot(w_.theta - 1) : zeros();   // leaves the newest stretch
+    const float* entering_old = filled_ >= w_.window ? slot(w_.window - 1) : zeros();  // enters the older
     const int next = filled_ == 0 ? 0 : (head_ + 1) % len;
     float* dst = ring_.data() + static_cast<std::size_t>(next) * count_;
-    for (int i = 0; i < count_; ++i) {
-      const double in = e[i];
-      const double out_new = filled_ >= w_.theta ? leaving_new[i] : 0.0;
-      const double in_old = filled_ >= w_.window ? entering_old[i] : 0.0;
-      const double out_old = filled_ >= len ? leaving_old[i] : 0.0;
-      sum_new_[i] += in - out_new;
-      sum_old_[i] += in_old - out_old;
-      dst[i] = e[i];
+    if (filled_ >= len) {
+      // e_old[len - 1] leaves the older stretch: it is the slot this push overwrites, read first.
+      push_slots(e.data(), leaving_new, entering_old, dst, dst);
+    } else {
+      push_slots(e.data(), leaving_new, entering_old, zeros(), dst);
     }
     head_ = next;
     if (filled_ < len) ++filled_;
+  }
+
+  /// push(e), then out[i] = float(progress(i)) (0 before full()).
+  void push(std::span<const float> e, std::span<float> out) {
+    AUTOTELIC_ASSERT(out.size() == static_cast<std::size_t>(count_));
+    push(e);
+    if (!full()) {
+      std::fill(out.begin(), out.end(), 0.0f);
+      return;
+    }
+    const double theta = w_.theta;
+    for (int i = 0; i < count_; ++i) out[i] = static_cast<float>((sum_old_[i] - sum_new_[i]) / theta);
   }
 
   /// All histories hold window + theta errors: progress means something.
@@ -92,6 +103,20 @@ class ProgressHistories {
   }
 
  private:
+  // The four running-sum updates of one push over every history; `leaving_old` may be `dst`.
+  void push_slots(const float* __restrict e, const float* __restrict leaving_new,
+                  const float* __restrict entering_old, const float* leaving_old, float* dst) {
+    double* __restrict sum_new = sum_new_.data();
+    double* __restrict sum_old = sum_old_.data();
+    for (int i = 0; i < count_; ++i) {
+      const double out_old = leaving_old[i];
+      sum_new[i] += static_cast<double>(e[i]) - leaving_new[i];
+      sum_old[i] += static_cast<double>(entering_old[i]) - out_old;
+      dst[i] = e[i];
+    }
+  }
+  const float* zeros() const { return zeros_.data(); }
+
   // The slot of e_old[k] (k back from the newest) before a push; only read for k < filled_.
   const float* slot(int k) const {
     const int len = w_.length();
@@ -104,6 +129,7 @@ class ProgressHistories {
   int filled_ = 0;  ///< errors held per history, up to length()
   std::vector<float> ring_;
   std::vector<double> sum_new_, sum_old_;
+  std::vector<float> zeros_;  ///< stands for errors not yet filed
 };
 
 }  // namespace autotelic::learn

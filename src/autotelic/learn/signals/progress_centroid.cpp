@@ -23,8 +23,7 @@ class ProgressCentroid final : public Signal {
       const float e = in.s[i] - in.p_prev[i];
       squared_[i] = e * e;
     }
-    histories_.push(squared_);
-    for (std::size_t i = 0; i < n; ++i) map[i] = static_cast<float>(histories_.progress(static_cast<int>(i)));
+    histories_.push(squared_, map);
     // Step 3: the paper's centroid rule over the cells whose progress exceeds the threshold.
     return route_.follow(map);
   }
