@@ -23,7 +23,9 @@ inline Vec2 unit(double rad) { return {std::cos(rad), std::sin(rad)}; }
 /// `rad` wrapped into (-pi, pi].
 inline double wrap_angle(double rad) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double a = std::fmod(rad + std::numbers::pi, kTwoPi);
+  // fmod is exact and returns an argument already in (0, 2 pi) unchanged: only others need the call.
+  double a = rad + std::numbers::pi;
+  if (!(a > 0.0 && a < kTwoPi)) a = std::fmod(a, kTwoPi);
   if (a <= 0.0) a += kTwoPi;
   return a - std::numbers::pi;
 }
