@@ -21,6 +21,15 @@ double sensor(const ArenaParams& params, const WallFollowParams& wf, const Body&
   return std::min(wf.sensor_range_m, wall_range(params.wall_radius_m, b.pos, b.heading_rad + rel_rad));
 }
 
+// The distance to the wall from `origin` along the unit vector `dir`: as wall_range, whose arithmetic this
+// is, for a caller that has the direction's cosine and sine already.
+double wall_range_along(double wall_radius_m, Vec2 origin, Vec2 dir) {
+  // |origin + t d| = R with |d| = 1: t = -o.d + sqrt((o.d)^2 - (|o|^2 - R^2)), the positive root.
+  const double od = dot(origin, dir);
+  const double c = dot(origin, origin) - wall_radius_m * wall_radius_m;
+  return -od + std::sqrt(std::max(0.0, od * od - c));
+}
+
 // The wall follower's innate behaviour: keep the wall at a set distance on one side (a PD rule on the side
 // range reading), and turn away from the wall at full rate when something is close ahead (obstacle
 // avoidance). It reads two of its range sensors (kRangeSensorDeg): the one square to the wall side and the
@@ -30,14 +39,17 @@ void wall_follow(const ArenaParams& params, const WallFollowParams& wf, Body& b,
   const double dt = params.dt_s;
   const double side = m.wall_side;
   const double side_range = sensor(params, wf, b, side * 0.5 * kPi);
-  const double front_range = sensor(params, wf, b, 0.0);
+  // The front sensor looks along the heading, the way it moves: one cosine and sine serve both.
+  const Vec2 ahead = core::unit(b.heading_rad);
+  const double front_range =
+      std::min(wf.sensor_range_m, wall_range_along(params.wall_radius_m, b.pos, ahead));
   const double target = params.wall_radius_m - wf.path_radius_m;
   double turn = side * (wf.follow_gain * (side_range - target) +
                         wf.follow_damping * (side_range - m.wall_range_m) / dt);
   if (front_range < wf.avoid_distance_m) turn = -side * max_turn;
   turn = std::clamp(turn, -max_turn, max_turn);
   m.wall_range_m = side_range;
-  b.pos = b.pos + (dt * wf.speed_mps) * core::unit(b.heading_rad);
+  b.pos = b.pos + (dt * wf.speed_mps) * ahead;
   b.heading_rad = core::wrap_angle(b.heading_rad + dt * turn);
 }
 
@@ -203,7 +215,7 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& pa
   for (std::size_t k = 0; k < kRangeSensorDeg.size(); ++k) {
     const double dir = b.heading_rad + core::deg_to_rad(kRangeSensorDeg[k]);
     const core::Vec2 u = core::unit(dir);
-    double r = std::min(cap, wall_range(params.wall_radius_m, b.pos, dir));
+    double r = std::min(cap, wall_range_along(params.wall_radius_m, b.pos, u));
     for (int j = 0; j < n; ++j) r = std::min(r, ray_box_range(near[j], b.pos, u));
     out[k] = r;
   }
@@ -234,11 +246,7 @@ BodyParams paper_stationary_decoy() {
 }
 
 double wall_range(double wall_radius_m, Vec2 origin, double dir_rad) {
-  // |origin + t d| = R with |d| = 1: t = -o.d + sqrt((o.d)^2 - (|o|^2 - R^2)), the positive root.
-  const Vec2 d = core::unit(dir_rad);
-  const double od = dot(origin, d);
-  const double c = dot(origin, origin) - wall_radius_m * wall_radius_m;
-  return -od + std::sqrt(std::max(0.0, od * od - c));
+  return wall_range_along(wall_radius_m, origin, core::unit(dir_rad));
 }
 
 std::array<double, kRangeSensorDeg.size()> read_ranges(const ArenaParams& params, const WallFollowParams& wf,
