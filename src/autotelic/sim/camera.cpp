@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "autotelic/core/check.hpp"
 
@@ -19,6 +20,66 @@ double ray_angle(const CameraParams& p, int i) {
   return 0.5 * fov - (i + 0.5) * fov / p.rays;
 }
 
+// atan(t) within 2e-8 rad for every t: the Taylor series to t^15 on |t| <= tan(pi/8), whose remainder is
+// below tan(pi/8)^17 / 17 < 2e-8, after atan(t) = pi/4 + atan((t - 1) / (t + 1)) or pi/2 - atan(1 / t).
+double approx_atan(double t) {
+  constexpr double kTanPi8 = std::numbers::sqrt2 - 1.0, kTan3Pi8 = std::numbers::sqrt2 + 1.0;
+  const double a = std::abs(t);
+  double base = 0.0, u = a;
+  if (a > kTan3Pi8) {
+    base = 0.5 * std::numbers::pi;
+    u = -1.0 / a;
+  } else if (a > kTanPi8) {
+    base = 0.25 * std::numbers::pi;
+    u = (a - 1.0) / (a + 1.0);
+  }
+  const double u2 = u * u;
+  double series = -1.0 / 15.0;
+  for (const double k : {1.0 / 13.0, -1.0 / 11.0, 1.0 / 9.0, -1.0 / 7.0, 1.0 / 5.0, -1.0 / 3.0, 1.0}) {
+    series = k + u2 * series;
+  }
+  const double r = base + u * series;
+  return t < 0.0 ? -r : r;
+}
+
+// A first column's (or last column's) position within this many columns of a column edge is left to the
+// exact span: a thousand times the approximate span's error (2e-8 rad, under 2e-6 columns).
+constexpr double kSpanMargin_cols = 1e-3;
+
+// column_span's columns from cheap corner angles, when they are sure to be the same: each corner's angle
+// from the centre is approx_atan(cross / dot) (one sine and cosine for the box, no atan2), and each end of
+// the span must lie more than kSpanMargin_cols from a column edge, so the floor and ceiling below are
+// those of the exact angles. Only for a box well clear of the eye (farther than twice its half-diagonal,
+// every corner within 30 degrees of the centre); false leaves `first` and `last` to the exact span.
+bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Body& b, int& first, int& last) {
+  const double half_diagonal_sq = 0.25 * (b.length_m * b.length_m + b.width_m * b.width_m);
+  if (dot(rel, rel) <= 4.0 * half_diagonal_sq) return false;
+  const Vec2 along = core::unit(b.heading_rad);
+  const Vec2 ax = (0.5 * b.length_m) * along;
+  const Vec2 ay = (0.5 * b.width_m) * Vec2{-along.y, along.x};
+  double lo = 0.0, hi = 0.0;
+  for (int sx = -1; sx <= 1; sx += 2) {
+    for (int sy = -1; sy <= 1; sy += 2) {
+      const Vec2 c = rel + (double(sx) * ax + double(sy) * ay);
+      const double off = approx_atan(cross(rel, c) / dot(rel, c));
+      lo = std::min(lo, off);
+      hi = std::max(hi, off);
+    }
+  }
+  lo += centre;
+  hi += centre;
+  const double fov = core::deg_to_rad(p.fov_deg);
+  const double step = fov / p.rays;
+  const double first_at = (0.5 * fov - hi) / step - 0.5, last_at = (0.5 * fov - lo) / step - 0.5;
+  if (std::abs(first_at - std::round(first_at)) < kSpanMargin_cols ||
+      std::abs(last_at - std::round(last_at)) < kSpanMargin_cols) {
+    return false;
+  }
+  first = std::max(0, static_cast<int>(std::ceil(first_at)));
+  last = std::min(p.rays - 1, static_cast<int>(std::floor(last_at)));
+  return true;
+}
+
 // The columns whose rays can meet a convex box: seen from outside it, a ray meets the box exactly when
 // its direction lies within the angular span of the box's corners.
 // Returns the bearing of the box's centre from the heading.
@@ -26,6 +87,7 @@ double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Bo
                    int& last) {
   const Vec2 rel = b.pos - eye;
   const double centre = core::wrap_angle(std::atan2(rel.y, rel.x) - heading_rad);
+  if (quick_column_span(p, rel, centre, b, first, last)) return centre;
   const Vec2 ax = (0.5 * b.length_m) * core::unit(b.heading_rad);
   const Vec2 ay = (0.5 * b.width_m) * core::unit(b.heading_rad + 0.5 * std::numbers::pi);
   double lo = 0.0, hi = 0.0;
@@ -217,13 +279,43 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   const int block_w = p.rays / p.width;
   const int block_h = p.blob_rows / p.height;
   const float inv_area = 1.0f / static_cast<float>(block_w * block_h);
-  for (int c = lo_col; c <= hi_col; ++c) {
-    if (f.column_top[c] < 0) continue;
-    const int cell_col = c / block_w;
-    const int top = f.column_top[c], bottom = f.column_bottom[c];
-    for (int row = top / block_h; row <= bottom / block_h; ++row) {
-      const int count = std::min(bottom, row * block_h + block_h - 1) - std::max(top, row * block_h) + 1;
-      f.image.at(cell_col, row) += f.column_gray[c] * static_cast<float>(count) * inv_area;
+  // Each cell adds its block's columns left to right into a register, then stores the sum: the same sums
+  // as adding each column into the image, without each addition waiting on the last one's store. Inside a
+  // blob a block's columns are alike (one rectangle, one gray), so each row's share is worked out once.
+  for (int cell_col = lo_col / block_w; cell_col <= hi_col / block_w; ++cell_col) {
+    const int first = cell_col * block_w, end = first + block_w;
+    const int top = f.column_top[first], bottom = f.column_bottom[first];
+    const float gray = f.column_gray[first];
+    bool alike = top >= 0;
+    for (int c = first + 1; c < end && alike; ++c) {
+      alike = f.column_top[c] == top && f.column_bottom[c] == bottom && f.column_gray[c] == gray;
+    }
+    if (alike) {
+      for (int row = top / block_h; row <= bottom / block_h; ++row) {
+        const int count = std::min(bottom, row * block_h + block_h - 1) - std::max(top, row * block_h) + 1;
+        const float share = gray * static_cast<float>(count) * inv_area;
+        float sum = 0.0f;
+        for (int c = first; c < end; ++c) sum += share;
+        f.image.at(cell_col, row) = sum;
+      }
+      continue;
+    }
+    int rows_top = p.blob_rows, rows_bottom = -1;
+    for (int c = first; c < end; ++c) {
+      if (f.column_top[c] < 0) continue;
+      rows_top = std::min(rows_top, f.column_top[c]);
+      rows_bottom = std::max(rows_bottom, f.column_bottom[c]);
+    }
+    if (rows_bottom < 0) continue;
+    for (int row = rows_top / block_h; row <= rows_bottom / block_h; ++row) {
+      float sum = 0.0f;
+      for (int c = first; c < end; ++c) {
+        if (f.column_top[c] < 0) continue;
+        const int count = std::min(f.column_bottom[c], row * block_h + block_h - 1) -
+                          std::max(f.column_top[c], row * block_h) + 1;
+        if (count > 0) sum += f.column_gray[c] * static_cast<float>(count) * inv_area;
+      }
+      f.image.at(cell_col, row) = sum;
     }
   }
 }
