@@ -141,10 +141,18 @@ double slab_range(const double half[2], const double org[2], const double dir[2]
   return t0;
 }
 
+// The cosine and sine of -heading_rad, from one sincos: cos is even and sin odd to the bit in the C library,
+// so these are the bits of cos(-heading_rad) and sin(-heading_rad).
+Vec2 unit_neg(double heading_rad) {
+  const Vec2 u = core::unit(heading_rad);
+  return {u.x, -u.y};
+}
+
 }  // namespace
 
 double ray_box_range(Vec2 origin, double dir_rad, const Body& b) {
-  const double c = std::cos(-b.heading_rad), s = std::sin(-b.heading_rad);
+  const Vec2 neg = unit_neg(b.heading_rad);
+  const double c = neg.x, s = neg.y;
   const Vec2 o = origin - b.pos;
   const Vec2 lo{c * o.x - s * o.y, s * o.x + c * o.y};
   const Vec2 d{std::cos(dir_rad - b.heading_rad), std::sin(dir_rad - b.heading_rad)};
@@ -155,7 +163,8 @@ double ray_box_range(Vec2 origin, double dir_rad, const Body& b) {
 }
 
 BoxFrame box_frame(const Body& b) {
-  return {b.pos, std::cos(-b.heading_rad), std::sin(-b.heading_rad), 0.5 * b.length_m, 0.5 * b.width_m};
+  const Vec2 neg = unit_neg(b.heading_rad);
+  return {b.pos, neg.x, neg.y, 0.5 * b.length_m, 0.5 * b.width_m};
 }
 
 double ray_box_range(const BoxFrame& box, Vec2 origin, Vec2 u) {
