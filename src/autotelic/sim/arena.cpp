@@ -201,22 +201,44 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& pa
                                                            int index) {
   const Body& b = s.bodies[index];
   const double cap = params.bodies[s.body_params[index]].wall_follow.sensor_range_m;
-  // What the sensors can meet within their range, each box's frame made once for the five rays.
-  std::array<BoxFrame, kMaxBodies + 1> near;
+  // What the sensors can meet within their range, with its bounding circle; each box's frame is made once,
+  // when a ray first reaches that circle.
+  std::array<Body, kMaxBodies + 1> near;
+  std::array<double, kMaxBodies + 1> radius;
+  std::array<BoxFrame, kMaxBodies + 1> frames;
+  std::array<bool, kMaxBodies + 1> framed{};
   int n = 0;
-  near[n++] = box_frame(robot_box(params, s.heading_rad));
+  near[n] = robot_box(params, s.heading_rad);
+  radius[n] = half_diagonal(near[n]);
+  ++n;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
     const Body& o = s.bodies[j];
     if (static_cast<int>(j) == index || !o.present) continue;
-    if (norm(o.pos - b.pos) - half_diagonal(o) > cap) continue;  // out of reach
-    near[n++] = box_frame(o);
+    const double r = half_diagonal(o);
+    if (norm(o.pos - b.pos) - r > cap) continue;  // out of reach
+    near[n] = o;
+    radius[n] = r;
+    ++n;
   }
+  // A ray that passes a box's bounding circle by more than this (or whose circle begins beyond the nearest
+  // reading so far) is not range-tested: it would miss, or not be the nearest, so the readings are the same.
+  constexpr double kCircleSlack_m = 1e-6;
   std::array<double, kRangeSensorDeg.size()> out{};
   for (std::size_t k = 0; k < kRangeSensorDeg.size(); ++k) {
     const double dir = b.heading_rad + core::deg_to_rad(kRangeSensorDeg[k]);
     const core::Vec2 u = core::unit(dir);
     double r = std::min(cap, wall_range_along(params.wall_radius_m, b.pos, u));
-    for (int j = 0; j < n; ++j) r = std::min(r, ray_box_range(near[j], b.pos, u));
+    for (int j = 0; j < n; ++j) {
+      const core::Vec2 rel = near[j].pos - b.pos;
+      const double reach = radius[j] + kCircleSlack_m;
+      const double along = dot(rel, u), across = cross(u, rel);
+      if (std::abs(across) > reach || along + reach < 0.0 || along - reach > r) continue;
+      if (!framed[j]) {
+        frames[j] = box_frame(near[j]);
+        framed[j] = true;
+      }
+      r = std::min(r, ray_box_range(frames[j], b.pos, u));
+    }
     out[k] = r;
   }
   return out;
