@@ -111,14 +111,15 @@ io::SessionResult run_live(const std::string& out, const experiment::Config& con
 }
 
 // Writes the HTML report of run folders; bad input exits 2 and leaves no file behind.
-int report_command(const std::vector<std::string>& dirs, std::string out) {
+int report_command(const std::vector<std::string>& dirs, std::string out, const std::string& tables) {
   if (out.empty()) out = dirs.size() == 1 ? dirs.front() + "/report.html" : "report.html";
-  const view::ReportStatus status = view::write_report(dirs, out);
+  const view::ReportStatus status = view::write_report(dirs, out, tables);
   if (!status.error.empty()) {
     std::fprintf(stderr, "autotelic: %s\n", status.error.c_str());
     return status.bad_input ? kExitBadInput : io::kExitIo;
   }
   std::fprintf(stderr, "autotelic: wrote %s\n", out.c_str());
+  if (!tables.empty()) std::fprintf(stderr, "autotelic: wrote %s\n", tables.c_str());
   return 0;
 }
 
@@ -253,6 +254,9 @@ int main(int argc, char** argv) {
   report_cmd->add_option(
       "--out", report_out,
       "HTML file to write (default: RUN_DIR/report.html for one folder, else ./report.html)");
+  std::string report_tables;
+  report_cmd->add_option("--tables", report_tables,
+                         "Also write the tables comparing experiments that share a world, as Markdown, here");
 
   autotelic::cli::SweepArgs sweep;
   CLI::App* sweep_cmd = autotelic::cli::add_sweep_command(app, sweep);
@@ -265,7 +269,7 @@ int main(int argc, char** argv) {
   }
   if (*run_cmd) return run_command(run);
   if (*eval_cmd) return eval_command(eval);
-  if (*report_cmd) return report_command(report_dirs, report_out);
+  if (*report_cmd) return report_command(report_dirs, report_out, report_tables);
   if (*sweep_cmd) return autotelic::cli::sweep_command(sweep);
   if (*keys_cmd) {
     std::fputs(experiment::describe_keys().c_str(), stdout);

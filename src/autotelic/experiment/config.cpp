@@ -789,6 +789,19 @@ std::vector<KeyInfo> list_keys() {
   return std::move(l.keys);
 }
 
+std::vector<std::pair<std::string, std::string>> key_values(const Config& config) {
+  Config c = config;  // visit_keys hands out mutable fields; the lister only reads them
+  KeyLister l;
+  visit_keys(c, l);
+  std::vector<std::pair<std::string, std::string>> out;
+  out.reserve(l.keys.size());
+  for (KeyInfo& k : l.keys) {
+    if (k.doc.rfind("the paper's name for ", 0) == 0) continue;  // an alias repeats its body's key
+    out.emplace_back(std::move(k.name), std::move(k.default_value));
+  }
+  return out;
+}
+
 ConfigResult load_config(const std::string& path, const std::vector<std::string>& overrides) {
   // std::ifstream opens a directory without complaint and reads nothing from it, which would run the
   // defaults; so anything but a regular file (after symlinks) is refused by name first.

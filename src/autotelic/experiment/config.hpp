@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "autotelic/agent/learner.hpp"
@@ -79,6 +80,9 @@ struct KeyInfo {
 
 /// Every key, in the order of `autotelic keys` and of to_toml.
 std::vector<KeyInfo> list_keys();
+
+/// Every key of `config` (its bodies' included, aliases not) with its value as TOML, in list_keys' order.
+std::vector<std::pair<std::string, std::string>> key_values(const Config& config);
 
 /// Reads `path` (TOML), then applies `overrides` ("key=value", in order) and validates. A path that is
 /// missing, not a regular file (a directory, a device) or unreadable is an error naming it.

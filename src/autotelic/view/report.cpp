@@ -9,6 +9,7 @@
 
 #include "autotelic/core/version.hpp"
 #include "autotelic/io/atomic_file.hpp"
+#include "autotelic/view/report_compare.hpp"
 #include "autotelic/view/report_figures.hpp"
 #include "autotelic/view/report_stats.hpp"
 #include "autotelic/view/svg.hpp"
@@ -285,12 +286,18 @@ std::string report_html(const std::vector<RunFolder>& runs) {
        "Report by autotelic " +
        escape(kVersion) + ".</p>\n";
   s += "<h2>Experiments</h2>\n" + overview_html(groups, hand_level);
+  s += comparison_html(groups);
   for (std::size_t i = 0; i < groups.size(); ++i) s += experiment_html(groups[i], i, hand_level);
   s += "</body>\n</html>\n";
   return s;
 }
 
 ReportStatus write_report(const std::vector<std::string>& args, const std::string& out_path) {
+  return write_report(args, out_path, "");
+}
+
+ReportStatus write_report(const std::vector<std::string>& args, const std::string& out_path,
+                          const std::string& tables_path) {
   std::vector<std::string> dirs;
   if (std::string e = io::find_run_folders(args, dirs); !e.empty()) return {e, true};
   std::vector<RunFolder> runs(dirs.size());
@@ -301,6 +308,12 @@ ReportStatus write_report(const std::vector<std::string>& args, const std::strin
   const fs::path target(out_path);
   std::error_code ec;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+  if (!tables_path.empty()) {
+    const fs::path tables(tables_path);
+    if (tables.has_parent_path()) fs::create_directories(tables.parent_path(), ec);
+    if (std::string e = io::write_atomic(tables_path, comparison_markdown(group_runs(runs))); !e.empty())
+      return {e, false};
+  }
   return {io::write_atomic(out_path, html), false};
 }
 

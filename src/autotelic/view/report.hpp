@@ -35,4 +35,8 @@ struct ReportStatus {
 /// `out_path`, whole or not at all (io::write_atomic); the folder of `out_path` is made when missing.
 ReportStatus write_report(const std::vector<std::string>& args, const std::string& out_path);
 
+/// The same, also writing the comparison tables as Markdown to `tables_path` ("" for none).
+ReportStatus write_report(const std::vector<std::string>& args, const std::string& out_path,
+                          const std::string& tables_path);
+
 }  // namespace autotelic::view

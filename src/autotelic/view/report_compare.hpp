@@ -1,0 +1,60 @@
+#pragma once
+// Experiments side by side (BEYOND.md, Experiments): the experiments of a report that share a world (its
+// bodies and camera) are compared in one section, each labelled by the keys in which it differs from the
+// others (the signal, a control's rates, a sensitivity study's value), with the score per signal, the
+// attention on each body per signal, and a table of score, visible and attention shares per phase.
+
+#include <string>
+#include <vector>
+
+#include "autotelic/view/report_stats.hpp"
+
+namespace autotelic::view {
+
+/// Trials first..last (from 1) of a run, named for the table.
+struct Phase {
+  std::string name;
+  int first = 1, last = 1;
+};
+
+/// The phases of runs of `trials` trials of `config`'s world: the first tenth, the tenth before and the
+/// tenth from each trial where a body appears or vanishes, and the last tenth.
+std::vector<Phase> phases_of(const experiment::Config& config, int trials);
+
+/// Experiments that share a world.
+struct Comparison {
+  std::string world;                 ///< the world in words: its bodies
+  std::vector<const Group*> groups;  ///< in the report's order
+  std::vector<std::string> labels;   ///< per group: the keys that differ among the groups, "key = value"
+  int trials = 0;                    ///< the longest run's
+};
+
+/// The report's groups by world (the world.*, body.* and camera.* keys), in the order of each world's first
+/// group; worlds of one group are left out.
+std::vector<Comparison> compare_groups(const std::vector<Group>& groups);
+
+/// Per seed the mean over trials first..last of `value`, then the median and quartiles across seeds.
+struct Quartiles {
+  double q1 = kNoValue, median = kNoValue, q3 = kNoValue;
+};
+Quartiles across_seeds(const Group& group, int first, int last, double (*value)(const experiment::TrialRecord&, int),
+                       int body);
+
+/// One row of a comparison's table: an experiment's score and visible over the whole run, and its
+/// attention on each body in each phase (phase-major: phase 0's bodies, then phase 1's, ...).
+struct ComparisonRow {
+  std::string label;
+  int seeds = 0;
+  Quartiles score, visible;
+  std::vector<Quartiles> attention;
+};
+std::vector<ComparisonRow> comparison_rows(const Comparison& comparison, const std::vector<Phase>& phases);
+
+/// The comparison tables as Markdown, a "### world" heading and a table per world (`autotelic report
+/// --tables`; docs/beyond.md is made of them).
+std::string comparison_markdown(const std::vector<Group>& groups);
+
+/// The comparison section of the report ("" when no world has two experiments).
+std::string comparison_html(const std::vector<Group>& groups);
+
+}  // namespace autotelic::view
