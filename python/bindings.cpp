@@ -60,12 +60,12 @@ py::array view(const float* data, std::vector<py::ssize_t> shape, py::handle own
 }
 
 // The trials.csv columns of trials[from..] as numpy arrays, in the file's order: the paper's, then
-// in_view_NAME, centred_NAME, attention_NAME for each of `bodies`.
+// in_view_NAME, centred_NAME, attention_NAME for each of `bodies`, then interest_mean.
 py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
                         const std::vector<std::string>& bodies) {
   const std::size_t n = trials.size() > from ? trials.size() - from : 0;
   py::array_t<std::int64_t> trial(n), steps(n), pos(n), neg(n), zero(n);
-  py::array_t<double> score(n), bearing(n), visible(n), tss(n), tau(n);
+  py::array_t<double> score(n), bearing(n), visible(n), tss(n), tau(n), interest(n);
   for (std::size_t i = 0; i < n; ++i) {
     const experiment::TrialRecord& t = trials[from + i];
     trial.mutable_at(i) = t.trial;
@@ -78,6 +78,7 @@ py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std:
     neg.mutable_at(i) = t.reward_neg;
     zero.mutable_at(i) = t.reward_zero;
     tau.mutable_at(i) = t.tau_mean;
+    interest.mutable_at(i) = t.interest_mean;
   }
   py::dict d;
   d["trial"] = trial;
@@ -104,6 +105,7 @@ py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std:
     d[py::str("centred_" + bodies[b])] = centred;
     d[py::str("attention_" + bodies[b])] = attention;
   }
+  d["interest_mean"] = interest;
   return d;
 }
 
@@ -137,7 +139,7 @@ class PyRun {
     experiment::RunState& s = run_->state;
     if (!signal.is_none()) {
       if (!PyCallable_Check(signal.ptr()))
-        throw py::type_error("signal: expected a callable (image, prediction, error_map) -> (r, tau)");
+        throw py::type_error("signal: expected a callable (image, prediction, error_map) -> (r, tau) or (r, tau, interest)");
       if (config.run.controller != "learner") {
         throw py::value_error("signal: run.controller is \"" + config.run.controller +
                               "\"; a signal needs run.controller = \"learner\"");

@@ -63,8 +63,9 @@ learn::Feedback PythonSignal::step(const learn::SignalInput& in, std::span<float
   const py::object out = fn_(cached(image_, s), cached(*pred, p_prev), cached(map_, map));
   py::tuple pair;
   if (!py::isinstance<py::tuple>(out) || (pair = out.cast<py::tuple>()).size() < 2 || pair.size() > 3) {
-    throw py::value_error("signal: the callable must return a pair (r, tau) or a triple (r, tau, interest), got " +
-                          py::repr(out).cast<std::string>());
+    throw py::value_error(
+        "signal: the callable must return a pair (r, tau) or a triple (r, tau, interest), got " +
+        py::repr(out).cast<std::string>());
   }
   learn::Feedback fb;
   if (pair.size() == 3) {

@@ -135,7 +135,8 @@ def keys() -> list:
 class Trials(dict):
     """The trials.csv columns as numpy arrays, in the file's order: the paper's (trial, steps, score,
     bearing_score, visible, tss, reward_pos, reward_neg, reward_zero, tau_mean), then in_view_NAME,
-    centred_NAME and attention_NAME for each body of the world."""
+    centred_NAME and attention_NAME for each body of the world, then interest_mean (the signal's mean
+    interest per trial)."""
 
     def to_pandas(self):
         """The same as a pandas DataFrame (needs pandas)."""
@@ -148,7 +149,8 @@ class Run:
     """One developing robot (learner or hand-coded, as the config says) in its world, in memory.
 
     ``signal`` is an optional Python callable ``(image, prediction, error_map) -> (r, tau)`` replacing the
-    config's learning.signal (steps 2 and 3): r in {-1, 0, +1}, tau in [0, 100]. It is called at every step
+    config's learning.signal (steps 2 and 3): r in {-1, 0, +1}, tau in [0, 100]; it may return
+    ``(r, tau, interest)``, the interest going to the trials' interest_mean. It is called at every step
     that has a previous prediction (not a leg's first step) with read-only (10, 40) float32 views of S_t,
     P_(t-1) and E_t = S_t - P_(t-1); if it has a ``reset()`` method, that is called at every leg start. An
     exception it raises propagates; the run is then unusable.

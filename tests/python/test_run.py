@@ -12,7 +12,7 @@ import autotelic
 
 PAPER_COLUMNS = ["trial", "steps", "score", "bearing_score", "visible", "tss", "reward_pos", "reward_neg",
                  "reward_zero", "tau_mean"]
-COLUMNS = PAPER_COLUMNS + ["in_view_decoy", "centred_decoy", "attention_decoy"]  # the paper's world: one body
+COLUMNS = PAPER_COLUMNS + ["in_view_decoy", "centred_decoy", "attention_decoy", "interest_mean"]  # one body
 
 
 @pytest.fixture(scope="module")

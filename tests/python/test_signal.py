@@ -79,12 +79,25 @@ def test_an_exception_with_the_gil_released_propagates_too(config):
 
 
 @pytest.mark.parametrize("bad, match", [((2, 0.0), "r must be"), ((1, 101.0), "tau must be"),
-                                        ((1, float("nan")), "tau must be"), (None, "pair"), ((1,), "pair")])
+                                        ((1, float("nan")), "tau must be"), (None, "pair"), ((1,), "pair"),
+                                        ((1, 0.0, float("inf")), "interest must be"), ((1, 0.0, 1.0, 2.0), "pair")])
 def test_a_bad_return_raises_value_error(config, bad, match):
     run = autotelic.Run(config, signal=lambda s, p, e: bad)
     run.step()
     with pytest.raises(ValueError, match=match):
         run.step()
+
+
+def test_an_interest_returned_goes_to_interest_mean(config):
+    run = autotelic.Run(config, signal=lambda s, p, e: (0, 0.0, 2.5))
+    run.run_trials(2)
+    assert list(run.trials()["interest_mean"]) == [2.5, 2.5]
+
+
+def test_without_an_interest_interest_mean_is_zero(config):
+    run = autotelic.Run(config, signal=lambda s, p, e: (0, 0.0))
+    run.run_trials(1)
+    assert list(run.trials()["interest_mean"]) == [0.0]
 
 
 def test_a_run_with_a_python_signal_refuses_to_save(config, tmp_path):
