@@ -151,8 +151,13 @@ std::vector<Comparison> compare_groups(const std::vector<Group>& groups) {
       if (std::adjacent_find(v.begin(), v.end(), std::not_equal_to<>()) != v.end()) differing.push_back(k);
     }
     for (std::size_t gi = 0; gi < c.groups.size(); ++gi) {
+      // The hand-coded tracker has no learner: its learner's keys say nothing of it. A learner among
+      // trackers is named by its learner's keys.
+      const bool tracker = c.groups[gi]->handcoded;
       std::string label;
       for (const std::string& k : differing) {
+        if (tracker && !(k.rfind("run.", 0) == 0 || k.rfind("tracker.", 0) == 0)) continue;
+        if (!tracker && (k == "run.controller" || k.rfind("tracker.", 0) == 0) && differing.size() > 1) continue;
         std::string v = seen[k][gi];
         if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
         label += (label.empty() ? "" : ", ") + k + " = " + v;
