@@ -73,6 +73,8 @@ TEST(PhasesOf, ATenthBeforeAndFromABodysArrival) {
   EXPECT_EQ(p[2].last, 399);
   EXPECT_NE(p[2].name.find("newcomer appears"), std::string::npos);
   EXPECT_EQ(p[3].first, 901);
+  EXPECT_EQ(p[1].bodies, std::vector<int>({0}));     // before it appears: the decoy only
+  EXPECT_EQ(p[2].bodies, std::vector<int>({0, 1}));  // from trial 300: both
 }
 
 TEST(CompareGroups, LabelsNameTheKeysThatDiffer) {

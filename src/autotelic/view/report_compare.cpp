@@ -104,6 +104,16 @@ std::vector<Phase> phases_of(const Config& config, int trials) {
     phases.push_back(
         {std::to_string(trials - tenth + 1) + "-" + std::to_string(trials), trials - tenth + 1, trials});
   }
+  // The bodies (trials.csv's order: the enabled ones) there in some trial of each phase.
+  for (Phase& p : phases) {
+    int index = 0;
+    for (const sim::BodyParams& b : config.world.bodies) {
+      if (!b.enabled) continue;
+      const bool there = b.appear_trial <= p.last && (b.vanish_trial == 0 || b.vanish_trial > p.first);
+      if (there) p.bodies.push_back(index);
+      ++index;
+    }
+  }
   return phases;
 }
 
@@ -195,8 +205,9 @@ std::vector<ComparisonRow> comparison_rows(const Comparison& cmp, const std::vec
     ComparisonRow row{cmp.labels[gi], static_cast<int>(g.runs.size()), across_seeds(g, 1, g.trials, score_of, 0),
                       across_seeds(g, 1, g.trials, visible_of, 0), {}};
     for (const Phase& p : phases) {
-      for (std::size_t b = 0; b < bodies; ++b)
-        row.attention.push_back(across_seeds(g, p.first, p.last, attention_of, static_cast<int>(b)));
+      for (int b : p.bodies) {
+        if (b < static_cast<int>(bodies)) row.attention.push_back(across_seeds(g, p.first, p.last, attention_of, b));
+      }
     }
     rows.push_back(std::move(row));
   }
@@ -215,8 +226,9 @@ std::string comparison_markdown(const std::vector<Group>& groups) {
     s += "### " + cmp.world + " (" + std::to_string(cmp.trials) + " trials)\n\n| experiment | seeds | score | visible |";
     std::string rule = "| --- | --- | --- | --- |";
     for (const Phase& p : phases) {
-      for (const std::string& b : first.bodies) {
-        s += " att. " + b + ", " + p.name + " |";
+      for (int b : p.bodies) {
+        if (b >= static_cast<int>(first.bodies.size())) continue;
+        s += " att. " + first.bodies[b] + ", " + p.name + " |";
         rule += " --- |";
       }
     }
@@ -256,13 +268,19 @@ std::string comparison_html(const std::vector<Group>& groups) {
     const std::vector<Phase> phases = phases_of(first.config, cmp.trials);
     s += "<table class=\"compare\"><tr><th rowspan=\"2\">experiment</th><th rowspan=\"2\">seeds</th><th "
          "rowspan=\"2\">score</th><th rowspan=\"2\">visible</th>";
+    auto shown = [&](const Phase& p) {
+      std::vector<int> b;
+      for (int i : p.bodies) {
+        if (i < static_cast<int>(first.bodies.size())) b.push_back(i);
+      }
+      return b;
+    };
     for (const Phase& p : phases) {
-      s += "<th colspan=\"" + std::to_string(first.bodies.size()) + "\">attention, trials " + escape(p.name) +
-           "</th>";
+      s += "<th colspan=\"" + std::to_string(shown(p).size()) + "\">attention, trials " + escape(p.name) + "</th>";
     }
     s += "</tr>\n<tr>";
-    for (std::size_t p = 0; p < phases.size(); ++p) {
-      for (const std::string& b : first.bodies) s += "<th>" + escape(b) + "</th>";
+    for (const Phase& p : phases) {
+      for (int b : shown(p)) s += "<th>" + escape(first.bodies[b]) + "</th>";
     }
     s += "</tr>\n";
     const std::vector<ComparisonRow> rows = comparison_rows(cmp, phases);

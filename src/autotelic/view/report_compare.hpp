@@ -15,10 +15,11 @@ namespace autotelic::view {
 struct Phase {
   std::string name;
   int first = 1, last = 1;
+  std::vector<int> bodies;  ///< the bodies (index in trials.csv's order) in the world in some trial of it
 };
 
 /// The phases of runs of `trials` trials of `config`'s world: the first tenth, the tenth before and the
-/// tenth from each trial where a body appears or vanishes, and the last tenth.
+/// tenth from each trial where a body appears or vanishes, and the last tenth; each with the bodies there.
 std::vector<Phase> phases_of(const experiment::Config& config, int trials);
 
 /// Experiments that share a world.
