@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "autotelic/core/rng.hpp"
@@ -330,4 +332,107 @@ TEST(Camera, NoiseIsClippedToTheUnitInterval) {
       ASSERT_LE(v, 1.0f);
     }
   }
+}
+
+// quick_blob_rows: the blob's range and half-height from a box frame, or false where the exact way must
+// decide.
+TEST(Camera, QuickBlobRowsMatchTheExactRangeAndAtan2) {
+  constexpr double kRangeTolerance_m = 1e-12;
+  CameraParams p;
+  core::Rng rng(7);
+  int quick = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const double bearing = (rng.uniform() - 0.5) * kPi;
+    const Body b = decoy_at(0.6 + 1.6 * rng.uniform(), bearing);
+    const double dir_rad = bearing + 0.05 * (rng.uniform() - 0.5);
+    const double exact = ray_box_range({0, 0}, dir_rad, b);
+    double range = 0.0;
+    int half = -1;
+    if (!quick_blob_rows(p, box_frame(b), {0, 0}, core::unit(dir_rad), range, half)) continue;
+    ++quick;
+    EXPECT_NEAR(range, exact, kRangeTolerance_m);
+    const int exact_half = static_cast<int>(
+        std::floor(core::rad_to_deg(std::atan2(0.5 * p.robot_height_m, exact)) / p.deg_per_row));
+    EXPECT_EQ(half, exact_half) << "range " << exact;
+  }
+  EXPECT_GT(quick, 1900) << "almost every ray takes the quick way";
+}
+
+TEST(Camera, QuickBlobRowsLeaveAWholeRowCountToTheExactWay) {
+  CameraParams p;
+  // A panel face-on dead ahead whose near face is where the half-height is exactly 8 rows.
+  const double face_m = 0.5 * p.robot_height_m / std::tan(core::deg_to_rad(8.0 * p.deg_per_row));
+  Body b;
+  b.length_m = 0.5;
+  b.width_m = 0.02;
+  b.heading_rad = kPi / 2;
+  b.pos = {face_m + 0.01, 0.0};
+  double range = 0.0;
+  int half = -1;
+  EXPECT_FALSE(quick_blob_rows(p, box_frame(b), {0, 0}, {1.0, 0.0}, range, half));
+  b.pos.x += 0.05;
+  EXPECT_TRUE(quick_blob_rows(p, box_frame(b), {0, 0}, {1.0, 0.0}, range, half));
+  EXPECT_EQ(half, 7);
+}
+
+TEST(Camera, QuickBlobRowsLeaveAGrazingRayOrAMissToTheExactWay) {
+  CameraParams p;
+  Body b;
+  b.length_m = 0.4;
+  b.width_m = 0.2;
+  b.heading_rad = 0.3;
+  // Its lowest corner on the ray y = 0, the rest of it above.
+  b.pos = {1.5, 0.5 * b.length_m * std::sin(0.3) + 0.5 * b.width_m * std::cos(0.3)};
+  double range = 0.0;
+  int half = -1;
+  EXPECT_FALSE(quick_blob_rows(p, box_frame(b), {0, 0}, {1.0, 0.0}, range, half)) << "grazing";
+  b.pos.y = 0.3;
+  EXPECT_FALSE(quick_blob_rows(p, box_frame(b), {0, 0}, {1.0, 0.0}, range, half)) << "a miss";
+}
+
+// Overlapping spans decided by bounding circles (or range tests where they cannot decide): each column
+// shows the body whose box its ray meets first, as range-testing every body would find.
+TEST(Camera, EachColumnShowsTheBodyItsRayMeetsFirst) {
+  constexpr double kClear_m = 1e-6;  // columns nearer than this to a tie or an edge are not checked
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  core::Rng rng(11);
+  int checked = 0;
+  for (int scene = 0; scene < 300; ++scene) {
+    std::array<Body, 4> bodies;
+    for (Body& b : bodies) {
+      b = decoy_at(0.5 + 1.5 * rng.uniform(), (rng.uniform() - 0.5) * 2.2);
+      b.heading_rad = 2.0 * kPi * rng.uniform();
+    }
+    const double heading = 0.3 * (rng.uniform() - 0.5);
+    render(p, {0, 0}, heading, bodies, f);
+    for (int c = 0; c < p.rays; ++c) {
+      const double fov = core::deg_to_rad(p.fov_deg);
+      const double dir_rad = heading + 0.5 * fov - (c + 0.5) * fov / p.rays;
+      int best = -1;
+      double best_r = std::numeric_limits<double>::infinity(), second_r = best_r;
+      for (int b = 0; b < 4; ++b) {
+        const double r = ray_box_range({0, 0}, dir_rad, bodies[b]);
+        if (r < best_r) {
+          second_r = best_r;
+          best_r = r;
+          best = b;
+        } else {
+          second_r = std::min(second_r, r);
+        }
+      }
+      // Skip rays that graze a box (a nudge would change what they meet) or meet two at one range.
+      bool grazing = false;
+      for (const Body& b : bodies) {
+        for (double nudge : {-kClear_m, kClear_m}) {
+          const bool hit = ray_box_range({0, 0}, dir_rad, b) < 1e300;
+          grazing = grazing || hit != (ray_box_range({0, 0}, dir_rad + nudge, b) < 1e300);
+        }
+      }
+      if (grazing || second_r - best_r < kClear_m) continue;
+      ++checked;
+      EXPECT_EQ(f.column_body[c], best) << "scene " << scene << " column " << c;
+    }
+  }
+  EXPECT_GT(checked, 5000);
 }

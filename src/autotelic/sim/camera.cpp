@@ -83,11 +83,14 @@ bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Bod
 // The columns whose rays can meet a convex box: seen from outside it, a ray meets the box exactly when
 // its direction lies within the angular span of the box's corners.
 // Returns the bearing of the box's centre from the heading.
-double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, int& first,
-                   int& last) {
+// `quick`, when given, is set true when the quick span served (each of its rays meets the box well inside).
+double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, int& first, int& last,
+                   bool* quick = nullptr) {
   const Vec2 rel = b.pos - eye;
   const double centre = core::wrap_angle(std::atan2(rel.y, rel.x) - heading_rad);
-  if (quick_column_span(p, rel, centre, b, first, last)) return centre;
+  const bool fast = quick_column_span(p, rel, centre, b, first, last);
+  if (quick != nullptr) *quick = fast;
+  if (fast) return centre;
   const Vec2 ax = (0.5 * b.length_m) * core::unit(b.heading_rad);
   const Vec2 ay = (0.5 * b.width_m) * core::unit(b.heading_rad + 0.5 * std::numbers::pi);
   double lo = 0.0, hi = 0.0;
@@ -123,9 +126,11 @@ double blob_range(const CameraParams& p, Vec2 eye, double heading_rad, const Bod
 
 namespace {
 
-// The slab test in the box's frame: `org` the ray's origin and `dir` its direction there.
-double slab_range(const double half[2], const double org[2], const double dir[2]) {
+// The slab test in the box's frame: `org` the ray's origin and `dir` its direction there. `depth`, when
+// given, receives how far the ray runs inside the box (exit minus entry, 0 for a miss).
+double slab_range(const double half[2], const double org[2], const double dir[2], double* depth = nullptr) {
   double t0 = 0.0, t1 = kInf;
+  if (depth != nullptr) *depth = 0.0;
   for (int k = 0; k < 2; ++k) {
     if (std::abs(dir[k]) < 1e-15) {
       if (std::abs(org[k]) > half[k]) return kInf;
@@ -138,6 +143,7 @@ double slab_range(const double half[2], const double org[2], const double dir[2]
     t1 = std::min(t1, tb);
     if (t0 > t1) return kInf;
   }
+  if (depth != nullptr) *depth = t1 - t0;
   return t0;
 }
 
@@ -167,13 +173,30 @@ BoxFrame box_frame(const Body& b) {
   return {b.pos, neg.x, neg.y, 0.5 * b.length_m, 0.5 * b.width_m};
 }
 
-double ray_box_range(const BoxFrame& box, Vec2 origin, Vec2 u) {
+double ray_box_range(const BoxFrame& box, Vec2 origin, Vec2 u, double* depth) {
   const double c = box.cos_neg, s = box.sin_neg;
   const Vec2 o = origin - box.pos;
   const double half[2] = {box.half_length, box.half_width};
   const double org[2] = {c * o.x - s * o.y, s * o.x + c * o.y};
   const double dir[2] = {c * u.x - s * u.y, s * u.x + c * u.y};
-  return slab_range(half, org, dir);
+  return slab_range(half, org, dir, depth);
+}
+
+bool quick_blob_rows(const CameraParams& p, const BoxFrame& box, Vec2 eye, Vec2 dir, double& range_m,
+                     int& half_rows) {
+  // The quick range differs from the exact one by a few ulps: a ray that runs this far inside the box
+  // meets it in both, and a row count this far from a whole number rounds the same way in both.
+  constexpr double kDepthMargin_m = 1e-9;
+  constexpr double kRowMargin_rows = 1e-3;
+  if (p.deg_per_row < 0.01) return false;  // approx_atan's 2e-8 rad would be too many rows
+  double depth = 0.0;
+  const double r = ray_box_range(box, eye, dir, &depth);
+  if (!(r < kInf) || depth <= kDepthMargin_m || r <= 0.0) return false;
+  const double rows = core::rad_to_deg(approx_atan(0.5 * p.robot_height_m / r)) / p.deg_per_row;
+  if (std::abs(rows - std::round(rows)) < kRowMargin_rows) return false;
+  range_m = r;
+  half_rows = static_cast<int>(std::floor(rows));
+  return true;
 }
 
 CameraFrame make_camera_frame(const CameraParams& p) {
@@ -212,22 +235,42 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
     }
     return frames[b];
   };
+  const auto ray_dir = [&](int c) {
+    const Vec2 rel = f.ray_unit[c];
+    return Vec2{turn.x * rel.x - turn.y * rel.y, turn.y * rel.x + turn.x * rel.y};
+  };
+  // Where two spans overlap and one body's bounding circle lies wholly nearer than the other's, it wins
+  // without a range test, if its span is a quick one (every ray in it meets the box well inside its edges,
+  // so the exact test would find it too, and nearer). Otherwise both are range-tested.
+  constexpr double kCircleMargin_m = 1e-9;
+  std::array<double, kMaxBodies> near_m, far_m;
+  std::array<bool, kMaxBodies> sure{};
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
     int first = 0, last = -1;
-    f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], first, last);
+    f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], first, last, &sure[b]);
     if (!bodies[b].present) continue;  // away this trial: no ray meets it
     if (first <= last) {
       lo_col = std::min(lo_col, first);
       hi_col = std::max(hi_col, last);
     }
+    const Body& body = bodies[b];
+    const double centre_m = norm(body.pos - eye);
+    const double radius_m = 0.5 * std::sqrt(body.length_m * body.length_m + body.width_m * body.width_m);
+    near_m[b] = centre_m - radius_m - kCircleMargin_m;
+    far_m[b] = centre_m + radius_m + kCircleMargin_m;
     for (int c = first; c <= last; ++c) {
       const int other = f.column_body[c];
       if (other < 0) {
         f.column_body[c] = b;
         continue;
       }
-      const Vec2 rel = f.ray_unit[c];
-      const Vec2 dir{turn.x * rel.x - turn.y * rel.y, turn.y * rel.x + turn.x * rel.y};
+      if (sure[other] && far_m[other] < near_m[b]) continue;  // the other stays in front
+      if (sure[b] && far_m[b] < near_m[other]) {
+        f.column_body[c] = b;
+        f.column_range[c] = 0.0;  // its range not worked out yet
+        continue;
+      }
+      const Vec2 dir = ray_dir(c);
       if (f.column_range[c] == 0.0) f.column_range[c] = ray_box_range(frame_of(other), eye, dir);
       const double r = ray_box_range(frame_of(b), eye, dir);
       if (r < f.column_range[c]) {
@@ -254,15 +297,33 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
     }
   }
 
-  // Synthetic height: rows centre -/+ floor(atan2(height / 2, range) / deg_per_row), clipped.
+  // Synthetic height: rows centre -/+ floor(atan2(height / 2, range) / deg_per_row), clipped. Each blob's
+  // range and rows come first from its box frame and the centre column's ray (quick_blob_rows); where that
+  // is not sure to give the same rows, or two blobs' ranges are too close to be sure of their painting
+  // order, every blob takes the exact range and atan2.
   const int centre_row = p.blob_rows / 2;
+  std::array<int, kMaxBlobs> half_rows;
+  bool quick = true;
+  for (int i = 0; i < f.blob_count && quick; ++i) {
+    Blob& blob = f.blobs[i];
+    const int mid = (blob.left + blob.right) / 2;
+    quick = quick_blob_rows(p, frame_of(blob.body), eye, ray_dir(mid), blob.range_m, half_rows[i]);
+  }
+  constexpr double kOrderMargin_m = 1e-9;
+  for (int i = 0; i < f.blob_count && quick; ++i) {
+    for (int j = i + 1; j < f.blob_count && quick; ++j) {
+      quick = std::abs(f.blobs[i].range_m - f.blobs[j].range_m) > kOrderMargin_m;
+    }
+  }
   for (int i = 0; i < f.blob_count; ++i) {
     Blob& blob = f.blobs[i];
-    blob.range_m = blob_range(p, eye, heading_rad, bodies[blob.body], blob);
-    const int half = static_cast<int>(
-        std::floor(core::rad_to_deg(std::atan2(0.5 * p.robot_height_m, blob.range_m)) / p.deg_per_row));
-    blob.top = std::max(0, centre_row - half);
-    blob.bottom = std::min(p.blob_rows - 1, centre_row + half);
+    if (!quick) {
+      blob.range_m = blob_range(p, eye, heading_rad, bodies[blob.body], blob);
+      half_rows[i] = static_cast<int>(
+          std::floor(core::rad_to_deg(std::atan2(0.5 * p.robot_height_m, blob.range_m)) / p.deg_per_row));
+    }
+    blob.top = std::max(0, centre_row - half_rows[i]);
+    blob.bottom = std::min(p.blob_rows - 1, centre_row + half_rows[i]);
   }
 
   // Paint the rectangles far to near, so a nearer blob covers a farther one where bridging made them meet.

@@ -91,7 +91,15 @@ struct BoxFrame {
 BoxFrame box_frame(const Body& body);
 
 /// As ray_box_range, for a ray of unit direction `dir` (its cos and sin) against a box's frame: one
-/// rotation instead of two sines and cosines per ray and box. Within a few ulps of ray_box_range.
-double ray_box_range(const BoxFrame& box, core::Vec2 origin, core::Vec2 dir);
+/// rotation instead of two sines and cosines per ray and box. Within a few ulps of ray_box_range. `depth`,
+/// when given, receives how far the ray runs inside the box (0 for a miss).
+double ray_box_range(const BoxFrame& box, core::Vec2 origin, core::Vec2 dir, double* depth = nullptr);
+
+/// A blob's range and half-height in rows (floor(atan2(robot_height / 2, range) / deg_per_row)) from a
+/// box's frame and the unit direction `dir` of its centre column's ray, with an approximate atan: true
+/// when they are sure to be those of the exact range and atan2 (the ray runs more than 1e-9 m inside the
+/// box and the row count is more than 1e-3 from a whole number); false leaves the exact way to the caller.
+bool quick_blob_rows(const CameraParams& params, const BoxFrame& box, core::Vec2 eye, core::Vec2 dir,
+                     double& range_m, int& half_rows);
 
 }  // namespace autotelic::sim
