@@ -109,26 +109,44 @@ void orbit(const ArenaParams& params, const BodyParams& bp, Body& b, BodyMotion&
   b.heading_rad = core::wrap_angle(m.orbit_rad + (w >= 0.0 ? 0.5 : -0.5) * kPi);
 }
 
+// The bounding-circle radii of the bodies (half_diagonal of each) and of the developing robot, worked out
+// once per random-walk step for its sensing and its clearance test.
+struct Radii {
+  std::array<double, kMaxBodies> body_m{};
+  double robot_m = 0.0;
+};
+
+Radii radii_of(const ArenaParams& params, const ArenaState& s) {
+  AUTOTELIC_ASSERT(s.bodies.size() <= kMaxBodies);
+  Radii r;
+  for (std::size_t j = 0; j < s.bodies.size(); ++j) r.body_m[j] = half_diagonal(s.bodies[j]);
+  r.robot_m = half_diagonal(robot_box(params, s.heading_rad));
+  return r;
+}
+
 // True when `b` at `pos` would stay inside the wall and clear of every other present body and the robot,
 // by their bounding circles.
-bool clear_at(const ArenaParams& params, const ArenaState& s, int index, core::Vec2 pos) {
-  const Body& b = s.bodies[index];
-  const double r = half_diagonal(b);
+bool clear_at(const ArenaParams& params, const ArenaState& s, const Radii& radii, int index, core::Vec2 pos) {
+  const double r = radii.body_m[index];
   if (norm(pos) + r + kClearance_m >= params.wall_radius_m) return false;
-  if (norm(pos) < r + half_diagonal(robot_box(params, s.heading_rad)) + kClearance_m) return false;
+  if (norm(pos) < r + radii.robot_m + kClearance_m) return false;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
     const Body& o = s.bodies[j];
     if (static_cast<int>(j) == index || !o.present) continue;
-    if (norm(pos - o.pos) < r + half_diagonal(o) + kClearance_m) return false;
+    if (norm(pos - o.pos) < r + radii.body_m[j] + kClearance_m) return false;
   }
   return true;
 }
+
+std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& params, const ArenaState& s,
+                                                            const Radii& radii, int index);
 
 void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s, int index, core::Rng& rng) {
   Body& b = s.bodies[index];
   BodyMotion& m = s.motion[index];
   const double max_turn = core::deg_to_rad(params.max_turn_deg_s) * params.dt_s;
-  const auto ranges = read_ranges_all(params, s, index);
+  const Radii radii = radii_of(params, s);
+  const auto ranges = read_ranges_near(params, s, radii, index);
   const double ahead = std::min({ranges[1], ranges[2], ranges[3]});
   // Turning away keeps its direction until the way is free (else it could swing between two blocked
   // headings): the side whose 45-degree sensor reads farther, chosen when the turn starts.
@@ -143,7 +161,7 @@ void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s,
     b.heading_rad = core::wrap_angle(b.heading_rad + core::deg_to_rad(bp.turn_sigma_deg) * rng.normal());
   }
   const core::Vec2 next = b.pos + (params.dt_s * bp.wall_follow.speed_mps) * core::unit(b.heading_rad);
-  if (clear_at(params, s, index, next)) {
+  if (clear_at(params, s, radii, index, next)) {
     b.pos = next;
   } else {
     turn_away();  // blocked: it stays where it is this step and turns on
@@ -199,6 +217,13 @@ void start_trial(const ArenaParams& params, ArenaState& s, int trial) {
 
 std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& params, const ArenaState& s,
                                                            int index) {
+  return read_ranges_near(params, s, radii_of(params, s), index);
+}
+
+namespace {
+
+std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& params, const ArenaState& s,
+                                                            const Radii& radii, int index) {
   const Body& b = s.bodies[index];
   const double cap = params.bodies[s.body_params[index]].wall_follow.sensor_range_m;
   // What the sensors can meet within their range, with its bounding circle; each box's frame is made once,
@@ -209,12 +234,12 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& pa
   std::array<bool, kMaxBodies + 1> framed{};
   int n = 0;
   near[n] = robot_box(params, s.heading_rad);
-  radius[n] = half_diagonal(near[n]);
+  radius[n] = radii.robot_m;
   ++n;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
     const Body& o = s.bodies[j];
     if (static_cast<int>(j) == index || !o.present) continue;
-    const double r = half_diagonal(o);
+    const double r = radii.body_m[j];
     if (norm(o.pos - b.pos) - r > cap) continue;  // out of reach
     near[n] = o;
     radius[n] = r;
@@ -243,6 +268,8 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& pa
   }
   return out;
 }
+
+}  // namespace
 
 BodyParams paper_decoy() {
   BodyParams b;
