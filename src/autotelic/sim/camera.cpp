@@ -285,14 +285,18 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   std::array<int, kMaxBlobs> open;
   open.fill(-1);
   f.in_view.fill(false);
+  // Each open blob's last column is kept here too, so a run does not wait on its own store to the blob.
+  std::array<int, kMaxBlobs> open_right;
   for (int c = lo_col; c <= hi_col; ++c) {
     const int b = f.column_body[c];
     if (b < 0) continue;
     f.in_view[b] = true;
-    if (open[b] >= 0 && c - f.blobs[open[b]].right <= 2) {
+    if (open[b] >= 0 && c - open_right[b] <= 2) {
       f.blobs[open[b]].right = c;
+      open_right[b] = c;
     } else if (f.blob_count < kMaxBlobs) {
       open[b] = f.blob_count++;
+      open_right[b] = c;
       f.blobs[open[b]] = Blob{b, c, c, 0, 0, 0.0, bodies[b].gray};
     }
   }
@@ -352,6 +356,8 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   // Each cell adds its block's columns left to right into a register, then stores the sum: the same sums
   // as adding each column into the image, without each addition waiting on the last one's store. Inside a
   // blob a block's columns are alike (one rectangle, one gray), so each row's share is worked out once.
+  // A cell alike the alike cell just before it (the same rectangle and gray) has that cell's sums.
+  int last_alike = -1;
   for (int cell_col = lo_col / block_w; cell_col <= hi_col / block_w; ++cell_col) {
     const int first = cell_col * block_w, end = first + block_w;
     const int top = f.column_top[first], bottom = f.column_bottom[first];
@@ -360,7 +366,16 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
     for (int c = first + 1; c < end && alike; ++c) {
       alike = f.column_top[c] == top && f.column_bottom[c] == bottom && f.column_gray[c] == gray;
     }
+    if (alike && last_alike == cell_col - 1 && f.column_top[first - 1] == top &&
+        f.column_bottom[first - 1] == bottom && f.column_gray[first - 1] == gray) {
+      for (int row = top / block_h; row <= bottom / block_h; ++row) {
+        f.image.at(cell_col, row) = f.image.at(cell_col - 1, row);
+      }
+      last_alike = cell_col;
+      continue;
+    }
     if (alike) {
+      last_alike = cell_col;
       for (int row = top / block_h; row <= bottom / block_h; ++row) {
         const int count = std::min(bottom, row * block_h + block_h - 1) - std::max(top, row * block_h) + 1;
         const float share = gray * static_cast<float>(count) * inv_area;
