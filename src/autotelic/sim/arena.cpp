@@ -248,10 +248,18 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
   // A ray that passes a box's bounding circle by more than this (or whose circle begins beyond the nearest
   // reading so far) is not range-tested: it would miss, or not be the nearest, so the readings are the same.
   constexpr double kCircleSlack_m = 1e-6;
+  // Each sensor's direction is the heading's unit vector turned by the sensor's fixed angle (kSensorTurn,
+  // the cosines and sines of kRangeSensorDeg): one sincos for the five, not five.
+  constexpr double kHalfSqrt2 = 0.5 * std::numbers::sqrt2;  // cos and sin of 45 degrees, correctly rounded
+  constexpr std::array<Vec2, kRangeSensorDeg.size()> kSensorTurn = {
+      {{0.0, 1.0}, {kHalfSqrt2, kHalfSqrt2}, {1.0, 0.0}, {kHalfSqrt2, -kHalfSqrt2}, {0.0, -1.0}}};
+  static_assert(kRangeSensorDeg[0] == 90.0 && kRangeSensorDeg[1] == 45.0 && kRangeSensorDeg[2] == 0.0 &&
+                kRangeSensorDeg[3] == -45.0 && kRangeSensorDeg[4] == -90.0);
+  const Vec2 h = core::unit(b.heading_rad);
   std::array<double, kRangeSensorDeg.size()> out{};
   for (std::size_t k = 0; k < kRangeSensorDeg.size(); ++k) {
-    const double dir = b.heading_rad + core::deg_to_rad(kRangeSensorDeg[k]);
-    const core::Vec2 u = core::unit(dir);
+    const Vec2 t = kSensorTurn[k];
+    const core::Vec2 u{h.x * t.x - h.y * t.y, h.y * t.x + h.x * t.y};
     double r = std::min(cap, wall_range_along(params.wall_radius_m, b.pos, u));
     for (int j = 0; j < n; ++j) {
       const core::Vec2 rel = near[j].pos - b.pos;
