@@ -109,26 +109,44 @@ void orbit(const ArenaParams& params, const BodyParams& bp, Body& b, BodyMotion&
   b.heading_rad = core::wrap_angle(m.orbit_rad + (w >= 0.0 ? 0.5 : -0.5) * kPi);
 }
 
+// The bounding-circle radii of the bodies (half_diagonal of each) and of the developing robot, worked out
+// once per random-walk step for its sensing and its clearance test.
+struct Radii {
+  std::array<double, kMaxBodies> body_m{};
+  double robot_m = 0.0;
+};
+
+Radii radii_of(const ArenaParams& params, const ArenaState& s) {
+  AUTOTELIC_ASSERT(s.bodies.size() <= kMaxBodies);
+  Radii r;
+  for (std::size_t j = 0; j < s.bodies.size(); ++j) r.body_m[j] = half_diagonal(s.bodies[j]);
+  r.robot_m = half_diagonal(robot_box(params, s.heading_rad));
+  return r;
+}
+
 // True when `b` at `pos` would stay inside the wall and clear of every other present body and the robot,
 // by their bounding circles.
-bool clear_at(const ArenaParams& params, const ArenaState& s, int index, core::Vec2 pos) {
-  const Body& b = s.bodies[index];
-  const double r = half_diagonal(b);
+bool clear_at(const ArenaParams& params, const ArenaState& s, const Radii& radii, int index, core::Vec2 pos) {
+  const double r = radii.body_m[index];
   if (norm(pos) + r + kClearance_m >= params.wall_radius_m) return false;
-  if (norm(pos) < r + half_diagonal(robot_box(params, s.heading_rad)) + kClearance_m) return false;
+  if (norm(pos) < r + radii.robot_m + kClearance_m) return false;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
     const Body& o = s.bodies[j];
     if (static_cast<int>(j) == index || !o.present) continue;
-    if (norm(pos - o.pos) < r + half_diagonal(o) + kClearance_m) return false;
+    if (norm(pos - o.pos) < r + radii.body_m[j] + kClearance_m) return false;
   }
   return true;
 }
+
+std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& params, const ArenaState& s,
+                                                            const Radii& radii, int index);
 
 void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s, int index, core::Rng& rng) {
   Body& b = s.bodies[index];
   BodyMotion& m = s.motion[index];
   const double max_turn = core::deg_to_rad(params.max_turn_deg_s) * params.dt_s;
-  const auto ranges = read_ranges_all(params, s, index);
+  const Radii radii = radii_of(params, s);
+  const auto ranges = read_ranges_near(params, s, radii, index);
   const double ahead = std::min({ranges[1], ranges[2], ranges[3]});
   // Turning away keeps its direction until the way is free (else it could swing between two blocked
   // headings): the side whose 45-degree sensor reads farther, chosen when the turn starts.
@@ -143,7 +161,7 @@ void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s,
     b.heading_rad = core::wrap_angle(b.heading_rad + core::deg_to_rad(bp.turn_sigma_deg) * rng.normal());
   }
   const core::Vec2 next = b.pos + (params.dt_s * bp.wall_follow.speed_mps) * core::unit(b.heading_rad);
-  if (clear_at(params, s, index, next)) {
+  if (clear_at(params, s, radii, index, next)) {
     b.pos = next;
   } else {
     turn_away();  // blocked: it stays where it is this step and turns on
@@ -199,6 +217,13 @@ void start_trial(const ArenaParams& params, ArenaState& s, int trial) {
 
 std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& params, const ArenaState& s,
                                                            int index) {
+  return read_ranges_near(params, s, radii_of(params, s), index);
+}
+
+namespace {
+
+std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& params, const ArenaState& s,
+                                                            const Radii& radii, int index) {
   const Body& b = s.bodies[index];
   const double cap = params.bodies[s.body_params[index]].wall_follow.sensor_range_m;
   // What the sensors can meet within their range, with its bounding circle; each box's frame is made once,
@@ -209,12 +234,12 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& pa
   std::array<bool, kMaxBodies + 1> framed{};
   int n = 0;
   near[n] = robot_box(params, s.heading_rad);
-  radius[n] = half_diagonal(near[n]);
+  radius[n] = radii.robot_m;
   ++n;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
     const Body& o = s.bodies[j];
     if (static_cast<int>(j) == index || !o.present) continue;
-    const double r = half_diagonal(o);
+    const double r = radii.body_m[j];
     if (norm(o.pos - b.pos) - r > cap) continue;  // out of reach
     near[n] = o;
     radius[n] = r;
@@ -223,10 +248,18 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& pa
   // A ray that passes a box's bounding circle by more than this (or whose circle begins beyond the nearest
   // reading so far) is not range-tested: it would miss, or not be the nearest, so the readings are the same.
   constexpr double kCircleSlack_m = 1e-6;
+  // Each sensor's direction is the heading's unit vector turned by the sensor's fixed angle (kSensorTurn,
+  // the cosines and sines of kRangeSensorDeg): one sincos for the five, not five.
+  constexpr double kHalfSqrt2 = 0.5 * std::numbers::sqrt2;  // cos and sin of 45 degrees, correctly rounded
+  constexpr std::array<Vec2, kRangeSensorDeg.size()> kSensorTurn = {
+      {{0.0, 1.0}, {kHalfSqrt2, kHalfSqrt2}, {1.0, 0.0}, {kHalfSqrt2, -kHalfSqrt2}, {0.0, -1.0}}};
+  static_assert(kRangeSensorDeg[0] == 90.0 && kRangeSensorDeg[1] == 45.0 && kRangeSensorDeg[2] == 0.0 &&
+                kRangeSensorDeg[3] == -45.0 && kRangeSensorDeg[4] == -90.0);
+  const Vec2 h = core::unit(b.heading_rad);
   std::array<double, kRangeSensorDeg.size()> out{};
   for (std::size_t k = 0; k < kRangeSensorDeg.size(); ++k) {
-    const double dir = b.heading_rad + core::deg_to_rad(kRangeSensorDeg[k]);
-    const core::Vec2 u = core::unit(dir);
+    const Vec2 t = kSensorTurn[k];
+    const core::Vec2 u{h.x * t.x - h.y * t.y, h.y * t.x + h.x * t.y};
     double r = std::min(cap, wall_range_along(params.wall_radius_m, b.pos, u));
     for (int j = 0; j < n; ++j) {
       const core::Vec2 rel = near[j].pos - b.pos;
@@ -243,6 +276,8 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& pa
   }
   return out;
 }
+
+}  // namespace
 
 BodyParams paper_decoy() {
   BodyParams b;
