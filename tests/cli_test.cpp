@@ -236,3 +236,23 @@ TEST(Cli, RandomWorldsGiveTheSameBytesWhateverJobsIs) {
   }
   EXPECT_NE(slurp(one / "seed-1" / "trials.csv"), slurp(one / "seed-2" / "trials.csv"));
 }
+
+TEST(Cli, BadSignalSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"learning.signal=novelty", "learning.signal"},
+      {"signal.progress_window=0", "signal.progress_window"},
+      {"signal.comparison_rate=2", "signal.comparison_rate"},
+      {"signal.lp_regions=pixels", "signal.lp_regions"},
+      {"signal.comparison_tau_rule=warm", "signal.comparison_tau_rule"},
+  };
+  for (const auto& [set, key] : cases) {
+    const fs::path out = fresh_dir(std::string("signal-") + key);
+    const Outcome o = sh("run " + data("tiny_learner.toml") + " --set " + set + " --out " + out.string());
+    EXPECT_EQ(o.code, 2) << set << ": " << o.output;
+    EXPECT_NE(o.output.find(key + std::string(": ")), std::string::npos) << set << ": " << o.output;
+    EXPECT_FALSE(fs::exists(out)) << set;
+  }
+  const Outcome o = sh("run " + data("tiny_learner.toml") + " --set learning.signal=novelty --out " +
+                       fresh_dir("signal-names").string());
+  EXPECT_NE(o.output.find("learning-progress, rnd"), std::string::npos) << o.output;
+}

@@ -428,3 +428,72 @@ TEST(Bodies, SetOfAnUnknownBodyNamesTheBodies) {
   EXPECT_TRUE(has(e, "no body is named \"nobody\"")) << e;
   EXPECT_TRUE(has(e, "decoy, stationary_decoy")) << e;
 }
+
+TEST(Signals, AnUnknownSignalListsEveryRegisteredName) {
+  const std::string e = only_error(config_from_overrides({"learning.signal=novelty"}));
+  EXPECT_TRUE(contains(e, "learning.signal")) << e;
+  EXPECT_TRUE(contains(e, "unknown signal \"novelty\"")) << e;
+  for (const char* name : {"error-centroid", "error-magnitude-centroid", "visual-centroid",
+                           "progress-centroid", "prediction-error", "learning-progress", "rnd"}) {
+    EXPECT_TRUE(contains(e, name)) << name << ": " << e;
+  }
+}
+
+TEST(Signals, EveryRegisteredSignalIsAValidChoice) {
+  for (const char* name : {"progress-centroid", "prediction-error", "learning-progress", "rnd"}) {
+    const ConfigResult r = config_from_overrides({std::string("learning.signal=") + name});
+    EXPECT_TRUE(r.errors.empty()) << name << ": " << (r.errors.empty() ? "" : r.errors.front());
+    EXPECT_EQ(r.config.learning.signal, name);
+  }
+}
+
+TEST(Signals, TheSignalKeysSetTheirParameters) {
+  const ConfigResult r = config_from_overrides(
+      {"signal.progress_window=5", "signal.progress_theta=6", "signal.progress_threshold=0.1",
+       "signal.lp_window=7", "signal.lp_theta=8", "signal.lp_regions=global", "signal.comparison_rate=0.5",
+       "signal.comparison_dead_zone=2", "signal.comparison_tau_rule=constant", "signal.comparison_tau=25",
+       "signal.rnd_rate=0.5", "signal.rnd_warmup_steps=3", "signal.rnd_hidden=9", "signal.rnd_outputs=4",
+       "signal.rnd_clip=2"});
+  ASSERT_TRUE(r.errors.empty()) << r.errors.front();
+  const auto& s = r.config.signal;
+  EXPECT_EQ(s.progress.window.window, 5);
+  EXPECT_EQ(s.progress.window.theta, 6);
+  EXPECT_EQ(s.progress.threshold, 0.1);
+  EXPECT_EQ(s.learning_progress.window.window, 7);
+  EXPECT_EQ(s.learning_progress.window.theta, 8);
+  EXPECT_EQ(s.learning_progress.regions, "global");
+  EXPECT_EQ(s.comparison.rate, 0.5);
+  EXPECT_EQ(s.comparison.dead_zone, 2.0);
+  EXPECT_EQ(s.comparison.tau_rule, "constant");
+  EXPECT_EQ(s.comparison.tau, 25.0);
+  EXPECT_EQ(s.rnd.net.rate, 0.5f);
+  EXPECT_EQ(s.rnd.warmup_steps, 3);
+  EXPECT_EQ(s.rnd.net.hidden, 9);
+  EXPECT_EQ(s.rnd.net.outputs, 4);
+  EXPECT_EQ(s.rnd.net.clip, 2.0);
+  EXPECT_EQ(s.rnd.net.inputs, r.config.network.state);  // the image, not a key
+}
+
+TEST(Signals, OutOfRangeSignalParametersNameTheirKey) {
+  for (const std::string set :
+       {"signal.progress_window=0", "signal.progress_theta=0", "signal.progress_threshold=-0.1",
+        "signal.lp_window=0", "signal.lp_theta=1001", "signal.comparison_rate=2",
+        "signal.comparison_dead_zone=-1", "signal.comparison_tau=101", "signal.rnd_warmup_steps=-1",
+        "signal.rnd_hidden=0", "signal.rnd_rate=-1"}) {
+    const std::string key = set.substr(0, set.find('='));
+    const std::string e = only_error(config_from_overrides({set}));
+    EXPECT_TRUE(contains(e, key + ": ")) << set << ": " << e;
+    EXPECT_TRUE(contains(e, "out of range")) << set << ": " << e;
+  }
+}
+
+TEST(Signals, ABadRegionsOrTauRuleListsTheValidOnes) {
+  const std::string regions = only_error(config_from_overrides({"signal.lp_regions=pixels"}));
+  EXPECT_EQ(regions,
+            "--set signal.lp_regions=pixels: signal.lp_regions: must be one of motor-view, global (got "
+            "\"pixels\")");
+  const std::string rule = only_error(config_from_overrides({"signal.comparison_tau_rule=warm"}));
+  EXPECT_EQ(rule,
+            "--set signal.comparison_tau_rule=warm: signal.comparison_tau_rule: must be one of boredom, "
+            "constant (got \"warm\")");
+}
