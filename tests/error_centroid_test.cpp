@@ -144,3 +144,18 @@ TEST(ErrorCentroid, SaysItsMapIsTheErrorMapWithItsThreshold) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ErrorCentroid, InterestIsTheNumberOfCellsAboveTheThreshold) {
+  for (const char* name : {"error-centroid", "error-magnitude-centroid"}) {
+    Driver d(name);
+    std::vector<float> s = square(10, 2);                              // four cells at error 1
+    s[7 * kWidth + 30] = 0.3f;                                         // at the threshold: not counted
+    s[8 * kWidth + 30] = std::nextafter(0.3f, 1.0f);                   // just above: counted
+    EXPECT_EQ(d.step(s, grid({{0, 0}}, 0.9f)).interest, 5.0) << name;  // over-predicted (0, 0) does not count
+    EXPECT_EQ(d.step(kNothing).interest, 0.0) << name;
+  }
+}
+
+}  // namespace

@@ -147,3 +147,38 @@ TEST(BodyAttention, ABodyAwayForTheTrialCountsNowhere) {
   EXPECT_DOUBLE_EQ(row.body[1].in_view, 0.0);
   EXPECT_DOUBLE_EQ(row.body[1].centred, 0.0);
 }
+
+TEST(TrialMeasures, InterestIsAveragedOverTheStepsWithAPrediction) {
+  HandMade h(1);
+  TrialMeasures m(kHalfFov);
+  const RunState run = start_run(Config{});
+  h.info.has_feedback = true;
+  h.info.has_prediction = false;  // a leg's first step: no prediction, and no interest counted
+  h.info.interest = 100.0;
+  m.on_step(run, h.at({{true, 0.0}}));
+  h.info.has_prediction = true;
+  for (const double interest : {1.0, 2.0, 6.0}) {
+    h.info.interest = interest;
+    m.on_step(run, h.at({{true, 0.0}}));
+  }
+  TrialRecord r;
+  m.finish(r);
+  EXPECT_NEAR(r.interest_mean, 3.0, kTol);
+}
+
+TEST(TrialMeasures, InterestIsZeroWithoutPredictionsAndStartsAfreshEachTrial) {
+  TrialMeasures m(kHalfFov);
+  m.add_view(0.0, true);
+  TrialRecord r;
+  m.finish(r);
+  EXPECT_EQ(r.interest_mean, 0.0);
+  m.add_tss(1.0, 8.0);
+  TrialRecord row;
+  row.trial = 1;
+  row.steps = 1;
+  m.on_trial_end(start_run(Config{}), row);
+  EXPECT_NEAR(row.interest_mean, 8.0, kTol);
+  m.add_tss(1.0, 2.0);
+  m.finish(r);
+  EXPECT_NEAR(r.interest_mean, 2.0, kTol);
+}

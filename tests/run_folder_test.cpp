@@ -275,3 +275,53 @@ TEST(RunFolder, BrokenSummaryNamesItsFile) {
   const std::string e = io::read_run_folder(dir.string(), f);
   EXPECT_EQ(e.rfind((dir / io::kSummaryFile).string() + ":", 0), 0u) << e;
 }
+
+TEST(TrialsCsv, InterestMeanIsTheLastColumn) {
+  TrialRecord a = record(1, 0.5);
+  a.interest_mean = 2.25;
+  a.bodies = 1;
+  a.body[0] = {0.5, 0.25, 0.125};
+  const std::string csv = io::trials_csv({a}, {"decoy"});
+  const std::string head = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(head,
+            std::string(io::kTrialsCsvHeader) + ",in_view_decoy,centred_decoy,attention_decoy,interest_mean");
+  EXPECT_EQ(
+      csv.substr(head.size() + 1),
+      "1,360,0.500000,0.750000,0.250000,1.500000,10,20,330,50.000000,0.500000,0.250000,0.125000,2.250000\n");
+}
+
+TEST(TrialsCsv, InterestMeanParsesBack) {
+  core::Rng rng(13);
+  std::vector<TrialRecord> written = random_trials(40, rng);
+  for (TrialRecord& r : written) {
+    r.interest_mean = rng.uniform(-1.0, 500.0);
+    r.bodies = 2;
+    r.body[1].attention = rng.uniform();
+  }
+  for (const std::vector<std::string>& bodies :
+       {std::vector<std::string>{}, std::vector<std::string>{"a", "b"}}) {
+    std::vector<TrialRecord> read;
+    std::vector<std::string> read_bodies;
+    ASSERT_EQ(io::parse_trials_csv(io::trials_csv(written, bodies), "trials.csv", read, read_bodies), "");
+    ASSERT_EQ(read.size(), written.size());
+    EXPECT_EQ(read_bodies, bodies);
+    for (std::size_t i = 0; i < read.size(); ++i) {
+      expect_same_values(read[i], written[i], kCsvTolerance);
+      EXPECT_NEAR(read[i].interest_mean, written[i].interest_mean, kCsvTolerance) << i;
+    }
+    EXPECT_EQ(io::trials_csv(read, bodies), io::trials_csv(written, bodies));
+  }
+}
+
+TEST(TrialsCsv, AFileWithoutInterestMeanReadsZeroAndABadOneNamesTheColumn) {
+  std::vector<TrialRecord> t;
+  ASSERT_EQ(io::parse_trials_csv(header() + "1,360,0.5,0.5,0.5,1.0,1,2,3,50\n", "trials.csv", t), "");
+  EXPECT_EQ(t[0].interest_mean, 0.0);
+  const std::string with = std::string(io::kTrialsCsvHeader) + ",interest_mean\n";
+  ASSERT_EQ(io::parse_trials_csv(with + "1,360,0.5,0.5,0.5,1.0,1,2,3,50,7.5\n", "trials.csv", t), "");
+  EXPECT_EQ(t[0].interest_mean, 7.5);
+  EXPECT_EQ(io::parse_trials_csv(with + "1,360,0.5,0.5,0.5,1.0,1,2,3,50,x\n", "trials.csv", t),
+            "trials.csv:2: column interest_mean: expected a number");
+  EXPECT_EQ(io::parse_trials_csv(with + "1,360,0.5,0.5,0.5,1.0,1,2,3,50\n", "trials.csv", t),
+            "trials.csv:2: column interest_mean: expected a number");
+}
