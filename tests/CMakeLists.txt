@@ -72,6 +72,15 @@ add_test(NAME kill_resume_busy_world
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/busy_world.toml 4 7 400)
 set_tests_properties(kill_resume_busy_world PROPERTIES TIMEOUT 600)
 
+# The same with the signals that remember most: rnd's networks and image statistics, learning-progress's
+# regions and progress-centroid's per-pixel histories, with the scalar route's baseline.
+foreach(signal rnd learning_progress progress_centroid)
+  add_test(NAME kill_resume_${signal}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/signal_${signal}.toml 4 7 400)
+  set_tests_properties(kill_resume_${signal} PROPERTIES TIMEOUT 600)
+endforeach()
+
 # Sweeps from the command line: planning, refusals, idempotence, SIGKILL and rerun, two concurrent runs.
 add_test(NAME sweep_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh $<TARGET_FILE:autotelic>
