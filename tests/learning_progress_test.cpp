@@ -71,8 +71,10 @@ TEST(ViewThird, SaysWhereTheVisualCentroidLies) {
   EXPECT_EQ(view_third(grid({{26, 0}}), kWidth), 2);  // 26 < 80 / 3
   EXPECT_EQ(view_third(grid({{27, 0}}), kWidth), 3);
   EXPECT_EQ(view_third(grid({{39, 5}}), kWidth), 3);
-  EXPECT_EQ(view_third(grid({{0, 0}, {39, 0}}), kWidth), 2);  // centroid 19.5
-  EXPECT_EQ(view_third(grid({{30, 0}}, -0.5f), kWidth), 0);   // only pixels above 0 count
+  EXPECT_EQ(view_third(grid({{0, 0}, {39, 0}}), kWidth), 2);            // centroid 19.5
+  EXPECT_EQ(view_third(grid({{13, 0}, {13, 1}, {14, 0}}), kWidth), 2);  // exactly 40 / 3: centre
+  EXPECT_EQ(view_third(grid({{26, 0}, {27, 1}, {27, 0}}), kWidth), 3);  // exactly 80 / 3: right
+  EXPECT_EQ(view_third(grid({{30, 0}}, -0.5f), kWidth), 0);             // only pixels above 0 count
 }
 
 TEST(LearningProgress, NothingBeforeARegionIsFull) {

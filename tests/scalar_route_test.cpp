@@ -159,6 +159,19 @@ TEST(ScalarRoute, SaveAndRestoreKeepBaselineSpreadAndStart) {
   EXPECT_EQ(a.baseline(), b.baseline());
 }
 
+TEST(ScalarRoute, ARestoredRouteThatHadNotStartedStartsAtItsFirstInterest) {
+  const ScalarRoute a(halves(), kThreshold);
+  ByteWriter out;
+  a.save(out);
+  ScalarRoute b(halves(), kThreshold);
+  b.follow(10.0, kBusy);
+  ByteReader in(out.bytes());
+  ASSERT_EQ(b.restore(in), "");
+  EXPECT_FALSE(b.started());
+  EXPECT_EQ(b.follow(3.0, kBusy).r, 0);
+  EXPECT_EQ(b.baseline(), 3.0);
+}
+
 TEST(ScalarRoute, TruncatedOrBadBytesAreAnError) {
   ScalarRoute a(halves(), kThreshold);
   a.follow(10.0, kBusy);
