@@ -85,7 +85,7 @@ svg::Chart per_group_chart(const Comparison& cmp, double (*value)(const TrialRec
 std::vector<Phase> phases_of(const Config& config, int trials) {
   const int tenth = std::max(1, trials / 10);
   std::vector<Phase> phases;
-  phases.push_back({"1-" + std::to_string(tenth), 1, tenth});
+  phases.push_back({"1-" + std::to_string(tenth), 1, tenth, {}});
   std::vector<std::pair<int, std::string>> events;
   for (const sim::BodyParams& b : config.world.bodies) {
     if (!b.enabled) continue;
@@ -96,13 +96,13 @@ std::vector<Phase> phases_of(const Config& config, int trials) {
   for (const auto& [at, what] : events) {
     const int before = std::max(1, at - tenth);
     phases.push_back({std::to_string(before) + "-" + std::to_string(at - 1) + " (before " + what + ")", before,
-                      at - 1});
+                      at - 1, {}});
     const int until = std::min(trials, at + tenth - 1);
-    phases.push_back({std::to_string(at) + "-" + std::to_string(until) + " (" + what + ")", at, until});
+    phases.push_back({std::to_string(at) + "-" + std::to_string(until) + " (" + what + ")", at, until, {}});
   }
   if (trials > tenth) {
     phases.push_back(
-        {std::to_string(trials - tenth + 1) + "-" + std::to_string(trials), trials - tenth + 1, trials});
+        {std::to_string(trials - tenth + 1) + "-" + std::to_string(trials), trials - tenth + 1, trials, {}});
   }
   // The bodies (trials.csv's order: the enabled ones) there in some trial of each phase.
   for (Phase& p : phases) {
