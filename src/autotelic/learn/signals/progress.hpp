@@ -23,6 +23,14 @@ struct ProgressWindow {
   int length() const { return window + theta; }
 };
 
+/// The kernels of a push (progress.cpp, with SIMD copies that give the same bits): sum_new[i] += e[i] -
+/// leaving_new[i], sum_old[i] += entering_old[i] - leaving_old[i] (in double), dst[i] = e[i]; `leaving_old`
+/// may be `dst` (read before written).
+void progress_push(const float* e, const float* leaving_new, const float* entering_old, const float* leaving_old,
+                   float* dst, double* sum_new, double* sum_old, int n);
+/// out[i] = float((sum_old[i] - sum_new[i]) * inv_theta).
+void progress_map(const double* sum_old, const double* sum_new, float* out, int n, double inv_theta);
+
 /// `count` histories that are all given an error at once (one per pixel), stored slot-major so that one
 /// push touches each history's two running sums. Sums are doubles of floats, kept (and checkpointed)
 /// rather than recomputed, so a push costs four additions per history whatever the window.
@@ -67,14 +75,13 @@ class ProgressHistories {
       std::fill(out.begin(), out.end(), 0.0f);
       return;
     }
-    const double theta = w_.theta;
-    for (int i = 0; i < count_; ++i) out[i] = static_cast<float>((sum_old_[i] - sum_new_[i]) / theta);
+    progress_map(sum_old_.data(), sum_new_.data(), out.data(), count_, 1.0 / w_.theta);
   }
 
   /// All histories hold window + theta errors: progress means something.
   bool full() const { return filled_ >= w_.length(); }
   /// History i's progress: mean of the older stretch minus mean of the newest (0 before full()).
-  double progress(int i) const { return full() ? (sum_old_[i] - sum_new_[i]) / w_.theta : 0.0; }
+  double progress(int i) const { return full() ? (sum_old_[i] - sum_new_[i]) * (1.0 / w_.theta) : 0.0; }
   int count() const { return count_; }
   int filled() const { return filled_; }
 
@@ -104,16 +111,9 @@ class ProgressHistories {
 
  private:
   // The four running-sum updates of one push over every history; `leaving_old` may be `dst`.
-  void push_slots(const float* __restrict e, const float* __restrict leaving_new,
-                  const float* __restrict entering_old, const float* leaving_old, float* dst) {
-    double* __restrict sum_new = sum_new_.data();
-    double* __restrict sum_old = sum_old_.data();
-    for (int i = 0; i < count_; ++i) {
-      const double out_old = leaving_old[i];
-      sum_new[i] += static_cast<double>(e[i]) - leaving_new[i];
-      sum_old[i] += static_cast<double>(entering_old[i]) - out_old;
-      dst[i] = e[i];
-    }
+  void push_slots(const float* e, const float* leaving_new, const float* entering_old, const float* leaving_old,
+                  float* dst) {
+    progress_push(e, leaving_new, entering_old, leaving_old, dst, sum_new_.data(), sum_old_.data(), count_);
   }
   const float* zeros() const { return zeros_.data(); }
 
