@@ -139,7 +139,8 @@ class PyRun {
     experiment::RunState& s = run_->state;
     if (!signal.is_none()) {
       if (!PyCallable_Check(signal.ptr()))
-        throw py::type_error("signal: expected a callable (image, prediction, error_map) -> (r, tau) or (r, tau, interest)");
+        throw py::type_error(
+            "signal: expected a callable (image, prediction, error_map) -> (r, tau) or (r, tau, interest)");
       if (config.run.controller != "learner") {
         throw py::value_error("signal: run.controller is \"" + config.run.controller +
                               "\"; a signal needs run.controller = \"learner\"");

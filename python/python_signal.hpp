@@ -1,8 +1,8 @@
 #pragma once
 // A reinforcement signal written in Python: a callable (image, prediction, error_map) -> (r, tau) or
-// (r, tau, interest) in place of the config's learning.signal (steps 2 and 3), for prototyping. It is called with the GIL held (it takes
-// it when the step runs with the GIL released, as run_trials does); an exception it raises propagates out
-// of experiment::step as pybind11::error_already_set. It cannot be checkpointed.
+// (r, tau, interest) in place of the config's learning.signal (steps 2 and 3), for prototyping. It is called
+// with the GIL held (it takes it when the step runs with the GIL released, as run_trials does); an exception
+// it raises propagates out of experiment::step as pybind11::error_already_set. It cannot be checkpointed.
 
 #include <pybind11/pybind11.h>
 

@@ -140,7 +140,8 @@ TEST(CompareGroups, TheTrackerIsNamedByItsControllerOnly) {
   Config tracker = with_signal("error-centroid");
   tracker.run.controller = "handcoded";
   std::vector<RunFolder> runs = {run_of(with_signal("error-centroid"), 1, 10, 0.5, 0.2),
-                                 run_of(with_signal("rnd"), 1, 10, 0.5, 0.2), run_of(tracker, 1, 10, 0.9, 0.8)};
+                                 run_of(with_signal("rnd"), 1, 10, 0.5, 0.2),
+                                 run_of(tracker, 1, 10, 0.9, 0.8)};
   runs[2].config.run.controller = "handcoded";
   std::vector<Group> groups = view::group_runs(runs);
   groups[2].handcoded = true;
@@ -148,5 +149,5 @@ TEST(CompareGroups, TheTrackerIsNamedByItsControllerOnly) {
   ASSERT_EQ(cmp.size(), 1u);
   ASSERT_EQ(cmp[0].labels.size(), 3u);
   EXPECT_EQ(cmp[0].labels[0], "learning.signal = error-centroid");  // not run.controller = learner
-  EXPECT_EQ(cmp[0].labels[2], "run.controller = handcoded");          // not its unused signal
+  EXPECT_EQ(cmp[0].labels[2], "run.controller = handcoded");        // not its unused signal
 }

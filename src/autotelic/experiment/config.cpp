@@ -224,7 +224,8 @@ void visit_keys(Config& c, V& visitor) {
         "centroid within this of the centre: centred (cells)", closed(0, 1024));
 
   v.key("signal.progress_window", c.signal.progress.window.window,
-        "progress-centroid: how far back the older stretch of a pixel's errors starts (steps)", closed(1, 1000));
+        "progress-centroid: how far back the older stretch of a pixel's errors starts (steps)",
+        closed(1, 1000));
   v.key("signal.progress_theta", c.signal.progress.window.theta,
         "progress-centroid: how many errors each stretch averages", closed(1, 1000));
   v.key("signal.progress_threshold", c.signal.progress.threshold,

@@ -27,13 +27,13 @@ struct TrialRecord {
   double bearing_score = 0.0;  ///< mean over all steps of 1 - |bearing| / 180 degrees
   double visible = 0.0;        ///< fraction of steps with the moving decoy in view
   double tss =
-      std::numeric_limits<double>::quiet_NaN();      ///< mean over predicted steps of sum (S_t - P_(t-1))^2
-  int reward_pos = 0;                                ///< steps with r = +1
-  int reward_neg = 0;                                ///< steps with r = -1
-  int reward_zero = 0;                               ///< steps with r = 0 (no learning)
-  double tau_mean = 0.0;                             ///< mean temperature used at step 7
+      std::numeric_limits<double>::quiet_NaN();  ///< mean over predicted steps of sum (S_t - P_(t-1))^2
+  int reward_pos = 0;                            ///< steps with r = +1
+  int reward_neg = 0;                            ///< steps with r = -1
+  int reward_zero = 0;                           ///< steps with r = 0 (no learning)
+  double tau_mean = 0.0;                         ///< mean temperature used at step 7
   double interest_mean = 0.0;  ///< mean over the signal's steps of its interest (0 for none; BEYOND.md)
-  int bodies = 0;                                    ///< the world's bodies, in camera order
+  int bodies = 0;              ///< the world's bodies, in camera order
   std::array<BodyMeasures, sim::kMaxBodies> body{};  ///< body[0 .. bodies)
 };
 

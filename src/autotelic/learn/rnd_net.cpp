@@ -51,8 +51,8 @@ constexpr int kBlock = 16;
 
 // One block of kBlock columns (j0 .. j0 + kBlock) of a layer whose width is a multiple of kBlock: the four
 // sums are named arrays of constant size, so they stay in registers.
-inline void affine_block(const float* __restrict w, const float* __restrict in, int n_in, int n_out,
-                         int j0, float* __restrict sum) {
+inline void affine_block(const float* __restrict w, const float* __restrict in, int n_in, int n_out, int j0,
+                         float* __restrict sum) {
   float acc0[kBlock] = {}, acc1[kBlock] = {}, acc2[kBlock] = {}, acc3[kBlock] = {};
   const int n4 = n_in - n_in % kLanes;
   for (int i = 0; i < n4; i += kLanes) {

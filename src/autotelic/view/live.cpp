@@ -123,8 +123,10 @@ std::string live_frame(const experiment::RunState& state, const experiment::Step
   if (info.centroid.present) {
     centroid = std::string(1, '(') + fixed(info.centroid.col, 1) + ", " + fixed(info.centroid.row, 1) + ")";
   }
-  const std::string what =
-      layout.map_kind == learn::MapKind::kImage ? "visual map S_t" : "error map E_t = S_t - P_(t-1)";
+  const std::string what = layout.map_kind == learn::MapKind::kImage ? "visual map S_t"
+                           : layout.map_kind == learn::MapKind::kProgress
+                               ? "progress map (fall of the squared error)"
+                               : "error map E_t = S_t - P_(t-1)";
   out += has_map ? what + "  red > " + fixed(layout.error_threshold, 2) + ", blue < 0, yellow: centroid " +
                        centroid + "\x1b[K\n"
                  : std::string("error map: none at this step (a leg's first step)\x1b[K\n");

@@ -71,7 +71,8 @@ svg::Chart per_group_chart(const Comparison& cmp, double (*value)(const TrialRec
       med[t] = quantile(v, 0.5);
       q3[t] = quantile(v, 0.75);
     }
-    const Binned lo = bin_means(q1, span.last_trial, span.bin), mid = bin_means(med, span.last_trial, span.bin),
+    const Binned lo = bin_means(q1, span.last_trial, span.bin),
+                 mid = bin_means(med, span.last_trial, span.bin),
                  hi = bin_means(q3, span.last_trial, span.bin);
     if (g.runs.size() > 1) c.areas.push_back({lo.x, lo.y, hi.y, "compare-band", color, 0.12});
     c.lines.push_back({mid.x, mid.y, "compare-line", color, 2.0, 1.0, "", cmp.labels[k]});
@@ -89,14 +90,18 @@ std::vector<Phase> phases_of(const Config& config, int trials) {
   std::vector<std::pair<int, std::string>> events;
   for (const sim::BodyParams& b : config.world.bodies) {
     if (!b.enabled) continue;
-    if (b.appear_trial > 1 && b.appear_trial <= trials) events.emplace_back(b.appear_trial, b.name + " appears");
-    if (b.vanish_trial > 1 && b.vanish_trial <= trials) events.emplace_back(b.vanish_trial, b.name + " vanishes");
+    if (b.appear_trial > 1 && b.appear_trial <= trials)
+      events.emplace_back(b.appear_trial, b.name + " appears");
+    if (b.vanish_trial > 1 && b.vanish_trial <= trials)
+      events.emplace_back(b.vanish_trial, b.name + " vanishes");
   }
   std::sort(events.begin(), events.end());
   for (const auto& [at, what] : events) {
     const int before = std::max(1, at - tenth);
-    phases.push_back({std::to_string(before) + "-" + std::to_string(at - 1) + " (before " + what + ")", before,
-                      at - 1, {}});
+    phases.push_back({std::to_string(before) + "-" + std::to_string(at - 1) + " (before " + what + ")",
+                      before,
+                      at - 1,
+                      {}});
     const int until = std::min(trials, at + tenth - 1);
     phases.push_back({std::to_string(at) + "-" + std::to_string(until) + " (" + what + ")", at, until, {}});
   }
@@ -127,7 +132,8 @@ std::vector<Comparison> compare_groups(const std::vector<Group>& groups) {
     for (const auto& [k, v] : values[i]) {
       if (is_world_key(k)) world += k + "=" + v + "\n";
     }
-    const std::size_t at = static_cast<std::size_t>(std::find(worlds.begin(), worlds.end(), world) - worlds.begin());
+    const std::size_t at =
+        static_cast<std::size_t>(std::find(worlds.begin(), worlds.end(), world) - worlds.begin());
     if (at == worlds.size()) {
       worlds.push_back(world);
       Comparison c;
@@ -167,7 +173,8 @@ std::vector<Comparison> compare_groups(const std::vector<Group>& groups) {
       std::string label;
       for (const std::string& k : differing) {
         if (tracker && !(k.rfind("run.", 0) == 0 || k.rfind("tracker.", 0) == 0)) continue;
-        if (!tracker && (k == "run.controller" || k.rfind("tracker.", 0) == 0) && differing.size() > 1) continue;
+        if (!tracker && (k == "run.controller" || k.rfind("tracker.", 0) == 0) && differing.size() > 1)
+          continue;
         std::string v = seen[k][gi];
         if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
         label += (label.empty() ? "" : ", ") + k + " = " + v;
@@ -179,7 +186,8 @@ std::vector<Comparison> compare_groups(const std::vector<Group>& groups) {
   return out;
 }
 
-Quartiles across_seeds(const Group& g, int first, int last, double (*value)(const TrialRecord&, int), int body) {
+Quartiles across_seeds(const Group& g, int first, int last, double (*value)(const TrialRecord&, int),
+                       int body) {
   std::vector<double> per_seed;
   for (const RunFolder* r : g.runs) {
     double sum = 0.0;
@@ -202,11 +210,15 @@ std::vector<ComparisonRow> comparison_rows(const Comparison& cmp, const std::vec
   const std::size_t bodies = cmp.groups.front()->runs.front()->bodies.size();
   for (std::size_t gi = 0; gi < cmp.groups.size(); ++gi) {
     const Group& g = *cmp.groups[gi];
-    ComparisonRow row{cmp.labels[gi], static_cast<int>(g.runs.size()), across_seeds(g, 1, g.trials, score_of, 0),
-                      across_seeds(g, 1, g.trials, visible_of, 0), {}};
+    ComparisonRow row{cmp.labels[gi],
+                      static_cast<int>(g.runs.size()),
+                      across_seeds(g, 1, g.trials, score_of, 0),
+                      across_seeds(g, 1, g.trials, visible_of, 0),
+                      {}};
     for (const Phase& p : phases) {
       for (int b : p.bodies) {
-        if (b < static_cast<int>(bodies)) row.attention.push_back(across_seeds(g, p.first, p.last, attention_of, b));
+        if (b < static_cast<int>(bodies))
+          row.attention.push_back(across_seeds(g, p.first, p.last, attention_of, b));
       }
     }
     rows.push_back(std::move(row));
@@ -223,7 +235,8 @@ std::string comparison_markdown(const std::vector<Group>& groups) {
   for (const Comparison& cmp : compare_groups(groups)) {
     const RunFolder& first = *cmp.groups.front()->runs.front();
     const std::vector<Phase> phases = phases_of(first.config, cmp.trials);
-    s += "### " + cmp.world + " (" + std::to_string(cmp.trials) + " trials)\n\n| experiment | seeds | score | visible |";
+    s += "### " + cmp.world + " (" + std::to_string(cmp.trials) +
+         " trials)\n\n| experiment | seeds | score | visible |";
     std::string rule = "| --- | --- | --- | --- |";
     for (const Phase& p : phases) {
       for (int b : p.bodies) {
@@ -234,7 +247,8 @@ std::string comparison_markdown(const std::vector<Group>& groups) {
     }
     s += "\n" + rule + "\n";
     for (const ComparisonRow& r : comparison_rows(cmp, phases)) {
-      s += "| " + r.label + " | " + std::to_string(r.seeds) + " | " + md(r.score) + " | " + md(r.visible) + " |";
+      s += "| " + r.label + " | " + std::to_string(r.seeds) + " | " + md(r.score) + " | " + md(r.visible) +
+           " |";
       for (const Quartiles& q : r.attention) s += " " + md(q) + " |";
       s += "\n";
     }
@@ -246,11 +260,12 @@ std::string comparison_markdown(const std::vector<Group>& groups) {
 std::string comparison_html(const std::vector<Group>& groups) {
   const std::vector<Comparison> comparisons = compare_groups(groups);
   if (comparisons.empty()) return "";
-  std::string s = "<h2>Experiments compared, world by world</h2>\n<p class=\"note\">Experiments whose worlds "
-                  "are the same (their bodies and camera), side by side, each named by the keys in which it "
-                  "differs from the others. Curves: the median across seeds and its interquartile band. Table: "
-                  "per seed the mean over the trials named, then the median and [quartiles] across "
-                  "seeds.</p>\n";
+  std::string s =
+      "<h2>Experiments compared, world by world</h2>\n<p class=\"note\">Experiments whose worlds "
+      "are the same (their bodies and camera), side by side, each named by the keys in which it "
+      "differs from the others. Curves: the median across seeds and its interquartile band. Table: "
+      "per seed the mean over the trials named, then the median and [quartiles] across "
+      "seeds.</p>\n";
   for (std::size_t ci = 0; ci < comparisons.size(); ++ci) {
     const Comparison& cmp = comparisons[ci];
     const std::string id = "cmp" + std::to_string(ci + 1);
@@ -276,7 +291,8 @@ std::string comparison_html(const std::vector<Group>& groups) {
       return b;
     };
     for (const Phase& p : phases) {
-      s += "<th colspan=\"" + std::to_string(shown(p).size()) + "\">attention, trials " + escape(p.name) + "</th>";
+      s += "<th colspan=\"" + std::to_string(shown(p).size()) + "\">attention, trials " + escape(p.name) +
+           "</th>";
     }
     s += "</tr>\n<tr>";
     for (const Phase& p : phases) {
@@ -286,9 +302,9 @@ std::string comparison_html(const std::vector<Group>& groups) {
     const std::vector<ComparisonRow> rows = comparison_rows(cmp, phases);
     for (std::size_t gi = 0; gi < rows.size(); ++gi) {
       const ComparisonRow& r = rows[gi];
-      s += "<tr><td class=\"k\"><a href=\"#" + escape("exp-" + cmp.groups[gi]->name) + "\">" + escape(r.label) +
-           "</a></td><td>" + std::to_string(r.seeds) + "</td><td>" + cell(r.score) + "</td><td>" +
-           cell(r.visible) + "</td>";
+      s += "<tr><td class=\"k\"><a href=\"#" + escape("exp-" + cmp.groups[gi]->name) + "\">" +
+           escape(r.label) + "</a></td><td>" + std::to_string(r.seeds) + "</td><td>" + cell(r.score) +
+           "</td><td>" + cell(r.visible) + "</td>";
       for (const Quartiles& q : r.attention) s += "<td>" + cell(q) + "</td>";
       s += "</tr>\n";
     }

@@ -536,6 +536,11 @@ std::string strip_legend(const Config& c) {
   if (map_info_of(c).kind == learn::MapKind::kImage) {
     s += "Experiment 1 reinforces on the visual centroid: its map is the camera image itself, black where a "
          "pixel is above 0, with the visual centroid as a red cross. ";
+  } else if (map_info_of(c).kind == learn::MapKind::kProgress) {
+    s +=
+        "The map is each pixel's learning progress (how much its squared error fell); black cells exceed the "
+        "threshold (" +
+        num(map_info_of(c).threshold, 2) + ") and count toward the centroid (red cross). ";
   } else {
     s += "In the error map black cells exceed the threshold (" + num(map_info_of(c).threshold, 2) +
          ") and count toward the error centroid (red cross); gray cells hold smaller positive error, pink "
@@ -551,12 +556,13 @@ std::string strip_html(const RunFolder& run, const TrialRecording& tr, int from,
   const std::size_t n = static_cast<std::size_t>(w) * h;
   std::string s = "<figure class=\"strip\" id=\"" + escape(id) + "\">\n";
   s += bearing_chart(tr, from, id + "-bearing", 0.5 * run.config.camera.fov_deg);
-  s +=
-      "<table class=\"strip\"><tr><th>step</th><th>camera image S<sub>t</sub></th>"
-      "<th>prediction P<sub>t&minus;1</sub></th><th>" +
-      std::string(map_info_of(run.config).kind == learn::MapKind::kImage ? "visual map (S<sub>t</sub>)"
-                                                                         : "prediction error E<sub>t</sub>") +
-      "</th><th>feedback</th></tr>\n";
+  s += "<table class=\"strip\"><tr><th>step</th><th>camera image S<sub>t</sub></th>"
+       "<th>prediction P<sub>t&minus;1</sub></th><th>" +
+       std::string(map_info_of(run.config).kind == learn::MapKind::kImage ? "visual map (S<sub>t</sub>)"
+                   : map_info_of(run.config).kind == learn::MapKind::kProgress
+                       ? "learning progress per pixel"
+                       : "prediction error E<sub>t</sub>") +
+       "</th><th>feedback</th></tr>\n";
   for (int k = from; k < std::min(tr.steps, from + kStripRows); ++k) {
     const RecordedStep& st = tr.step[k];
     const std::string where = "trial " + std::to_string(tr.trial) + " step " + std::to_string(k + 1);

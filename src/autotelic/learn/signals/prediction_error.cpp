@@ -12,7 +12,7 @@ class PredictionError final : public Signal {
   void reset() override {}  // the baseline spans legs
 
   Feedback step(const SignalInput& in, std::span<float> map) override {
-    error_map(in, map);                          // step 2: E_t
+    error_map(in, map);                                         // step 2: E_t
     return route_.follow(squared_error(in.s, in.p_prev), map);  // step 3: its size against the baseline
   }
 
@@ -53,7 +53,8 @@ double squared_error(std::span<const float> s, std::span<const float> p) {
   return lane[0] + lane[1];
 }
 
-std::unique_ptr<Signal> make_prediction_error(const CentroidParams& centroid, const ComparisonParams& params) {
+std::unique_ptr<Signal> make_prediction_error(const CentroidParams& centroid,
+                                              const ComparisonParams& params) {
   return std::make_unique<PredictionError>(centroid, params);
 }
 

@@ -13,8 +13,8 @@ namespace autotelic::learn {
 
 AUTOTELIC_PROGRESS_KERNEL void progress_push(const float* __restrict e, const float* __restrict leaving_new,
                                              const float* __restrict entering_old, const float* leaving_old,
-                                             float* dst, double* __restrict sum_new, double* __restrict sum_old,
-                                             int n) {
+                                             float* dst, double* __restrict sum_new,
+                                             double* __restrict sum_old, int n) {
   for (int i = 0; i < n; ++i) {
     const double out_old = leaving_old[i];
     sum_new[i] += static_cast<double>(e[i]) - leaving_new[i];
@@ -23,8 +23,9 @@ AUTOTELIC_PROGRESS_KERNEL void progress_push(const float* __restrict e, const fl
   }
 }
 
-AUTOTELIC_PROGRESS_KERNEL void progress_map(const double* __restrict sum_old, const double* __restrict sum_new,
-                                            float* __restrict out, int n, double inv_theta) {
+AUTOTELIC_PROGRESS_KERNEL void progress_map(const double* __restrict sum_old,
+                                            const double* __restrict sum_new, float* __restrict out, int n,
+                                            double inv_theta) {
   for (int i = 0; i < n; ++i) out[i] = static_cast<float>((sum_old[i] - sum_new[i]) * inv_theta);
 }
 

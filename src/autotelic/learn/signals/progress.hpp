@@ -26,8 +26,8 @@ struct ProgressWindow {
 /// The kernels of a push (progress.cpp, with SIMD copies that give the same bits): sum_new[i] += e[i] -
 /// leaving_new[i], sum_old[i] += entering_old[i] - leaving_old[i] (in double), dst[i] = e[i]; `leaving_old`
 /// may be `dst` (read before written).
-void progress_push(const float* e, const float* leaving_new, const float* entering_old, const float* leaving_old,
-                   float* dst, double* sum_new, double* sum_old, int n);
+void progress_push(const float* e, const float* leaving_new, const float* entering_old,
+                   const float* leaving_old, float* dst, double* sum_new, double* sum_old, int n);
 /// out[i] = float((sum_old[i] - sum_new[i]) * inv_theta).
 void progress_map(const double* sum_old, const double* sum_new, float* out, int n, double inv_theta);
 
@@ -53,7 +53,8 @@ class ProgressHistories {
     const int len = w_.length();
     // Newest first, e_old[k] is slot (head - k) mod len; the slot len - 1 back is the one overwritten. An
     // error not yet filed counts as 0 (the zero slot).
-    const float* leaving_new = filled_ >= w_.theta ? slot(w_.theta - 1) : zeros();   // leaves the newest stretch
+    const float* leaving_new =
+        filled_ >= w_.theta ? slot(w_.theta - 1) : zeros();  // leaves the newest stretch
     const float* entering_old = filled_ >= w_.window ? slot(w_.window - 1) : zeros();  // enters the older
     const int next = filled_ == 0 ? 0 : (head_ + 1) % len;
     float* dst = ring_.data() + static_cast<std::size_t>(next) * count_;
@@ -111,8 +112,8 @@ class ProgressHistories {
 
  private:
   // The four running-sum updates of one push over every history; `leaving_old` may be `dst`.
-  void push_slots(const float* e, const float* leaving_new, const float* entering_old, const float* leaving_old,
-                  float* dst) {
+  void push_slots(const float* e, const float* leaving_new, const float* entering_old,
+                  const float* leaving_old, float* dst) {
     progress_push(e, leaving_new, entering_old, leaving_old, dst, sum_new_.data(), sum_old_.data(), count_);
   }
   const float* zeros() const { return zeros_.data(); }

@@ -14,8 +14,8 @@ namespace autotelic::learn {
 
 /// The per-pixel progress map's constants. Defaults from BEYOND.md.
 struct ProgressCentroidParams {
-  ProgressWindow window;     ///< window 10, theta 20
-  double threshold = 0.02;   ///< a cell counts when its progress exceeds this
+  ProgressWindow window;    ///< window 10, theta 20
+  double threshold = 0.02;  ///< a cell counts when its progress exceeds this
 };
 
 std::unique_ptr<Signal> make_progress_centroid(const CentroidParams& centroid,

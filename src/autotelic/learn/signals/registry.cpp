@@ -13,7 +13,9 @@ const std::array<SignalEntry, 7> kRegistry = {{
     {"error-centroid", "cells of S_t - P_(t-1) above signal.error_threshold weigh 1 (experiment 2)",
      [](const SignalParams& p, std::uint64_t) { return make_error_centroid(p.centroid, Weighting::kCount); }},
     {"error-magnitude-centroid", "the same cells weighed by their error",
-     [](const SignalParams& p, std::uint64_t) { return make_error_centroid(p.centroid, Weighting::kMagnitude); }},
+     [](const SignalParams& p, std::uint64_t) {
+       return make_error_centroid(p.centroid, Weighting::kMagnitude);
+     }},
     {"visual-centroid", "pixels of S_t above 0; learns only while the decoy is in view (experiment 1)",
      [](const SignalParams& p, std::uint64_t) { return make_visual_centroid(p.centroid); }},
     {"progress-centroid",

@@ -2,12 +2,11 @@
 // The signals by name: what `learning.signal` may say, what `autotelic keys` lists, and what the error for
 // an unknown name offers instead.
 
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
 #include <string_view>
-
-#include <cstdint>
 
 #include "autotelic/learn/signals/centroid_rule.hpp"
 #include "autotelic/learn/signals/learning_progress.hpp"
@@ -22,10 +21,10 @@ namespace autotelic::learn {
 struct SignalParams {
   CentroidParams centroid;  ///< the map route's (error-centroid, error-magnitude-centroid, visual-centroid,
                             ///< progress-centroid) and the error threshold of the boredom rule
-  ProgressCentroidParams progress;            ///< progress-centroid
-  LearningProgressParams learning_progress;   ///< learning-progress
-  ComparisonParams comparison;                ///< the scalar route's (prediction-error, learning-progress, rnd)
-  RndSignalParams rnd;                        ///< rnd
+  ProgressCentroidParams progress;           ///< progress-centroid
+  LearningProgressParams learning_progress;  ///< learning-progress
+  ComparisonParams comparison;  ///< the scalar route's (prediction-error, learning-progress, rnd)
+  RndSignalParams rnd;          ///< rnd
 };
 
 /// One registered signal.
@@ -40,7 +39,8 @@ std::span<const SignalEntry> signal_registry();
 
 /// The signal named `name`, or nullptr for an unknown name. A signal that draws random numbers (rnd) takes
 /// them from run seed `seed`'s signal stream.
-std::unique_ptr<Signal> make_signal(std::string_view name, const SignalParams& params, std::uint64_t seed = 0);
+std::unique_ptr<Signal> make_signal(std::string_view name, const SignalParams& params,
+                                    std::uint64_t seed = 0);
 
 /// The registered names, comma separated, for error messages and `autotelic keys`.
 std::string signal_names();

@@ -17,8 +17,8 @@ namespace autotelic::learn {
 
 /// rnd's constants. Defaults from BEYOND.md.
 struct RndSignalParams {
-  RndParams net;                  ///< 400 -> 32 sigmoid -> 16 linear, SGD rate 0.01, clip 5
-  int warmup_steps = 1000;        ///< steps that only gather the normaliser's statistics (r = 0)
+  RndParams net;            ///< 400 -> 32 sigmoid -> 16 linear, SGD rate 0.01, clip 5
+  int warmup_steps = 1000;  ///< steps that only gather the normaliser's statistics (r = 0)
 };
 
 /// The networks start from run seed `seed`'s signal stream (core::Stream::kSignal).

@@ -13,11 +13,11 @@ namespace autotelic::learn {
 
 /// How the scalar route compares and explores. Defaults from BEYOND.md.
 struct ComparisonParams {
-  double rate = 0.01;                 ///< b and s are exponential means with this rate
-  double dead_zone = 0.1;             ///< r = 0 while |interest - b| <= dead_zone * s
-  std::string tau_rule = "boredom";   ///< "boredom": tau 100 when no cell of E_t exceeds the error
-                                      ///< threshold, else 0; "constant": tau = `tau` always
-  double tau = 0.0;                   ///< the constant tau of tau_rule "constant"
+  double rate = 0.01;                ///< b and s are exponential means with this rate
+  double dead_zone = 0.1;            ///< r = 0 while |interest - b| <= dead_zone * s
+  std::string tau_rule = "boredom";  ///< "boredom": tau 100 when no cell of E_t exceeds the error
+                                     ///< threshold, else 0; "constant": tau = `tau` always
+  double tau = 0.0;                  ///< the constant tau of tau_rule "constant"
 };
 
 /// The names tau_rule may take, for messages.

@@ -22,9 +22,9 @@ struct Centroid {
 
 /// What steps 2 and 3 hand to the learning and control phases.
 struct Feedback {
-  int r = 0;             ///< +1 reward, -1 punishment, 0 skip learning (steps 5 and 6)
-  double tau = 0.0;      ///< temperature for step 7
-  Centroid centroid;     ///< the centroid of this step's map (for logs and figures)
+  int r = 0;              ///< +1 reward, -1 punishment, 0 skip learning (steps 5 and 6)
+  double tau = 0.0;       ///< temperature for step 7
+  Centroid centroid;      ///< the centroid of this step's map (for logs and figures)
   double interest = 0.0;  ///< the signal's own measure of the step (BEYOND.md): on the map route the
                           ///< number of cells above the threshold, on the scalar route the one number
 };
@@ -35,7 +35,7 @@ struct SignalInput {
   std::span<const float> s;       ///< S_t, the camera image
   std::span<const float> p_prev;  ///< P_(t-1), the prediction of S_t
   std::span<const float> s_prev;  ///< S_(t-1)
-  int level_prev = 4;             ///< the motor level 0..8 of M_(t-1), the action that led from S_(t-1) to S_t
+  int level_prev = 4;  ///< the motor level 0..8 of M_(t-1), the action that led from S_(t-1) to S_t
 };
 
 /// What a signal's map holds, so that pictures of it (report, live view) need not know the signal.
