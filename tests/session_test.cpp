@@ -52,6 +52,24 @@ TEST(Session, AFinishedFolderHoldsItsFilesAndNoCheckpoint) {
   fs::remove_all(d);
 }
 
+// A kill between a start's two steps leaves .starting-NAME-HOST-PID beside the folder; the next start of
+// that folder removes it when its process is gone, and leaves a live process's alone.
+TEST(Session, AStartRemovesTheTemporaryFolderOfADeadStartOnly) {
+  const fs::path parent = scratch("dead-start");
+  char host[256] = {};
+  ASSERT_EQ(gethostname(host, sizeof host - 1), 0);
+  const fs::path dead = parent / (std::string(".starting-run-") + host + "-999999999");  // above any pid_max
+  const fs::path live = parent / (std::string(".starting-run-") + host + "-1");          // init never dies
+  const fs::path other = parent / (std::string(".starting-other-") + host + "-999999999");
+  for (const fs::path& p : {dead, live, other}) fs::create_directories(p);
+  const io::SessionResult r = io::run_new((parent / "run").string(), scenes::with(small_run(), 1, 3), {});
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other));  // another folder's start
+  fs::remove_all(parent);
+}
+
 TEST(Session, AStopCheckpointsAtATrialBoundaryAndTheResumeGivesTheSameBytes) {
   const fs::path straight = scratch("straight"), stopped = scratch("stopped");
   ASSERT_EQ(io::run_new(straight.string(), small_run(), {}).exit_code, 0);

@@ -133,7 +133,8 @@ for k in $(seq 1 20); do
 done
 "$bin" sweep run "$work/killed" --jobs 2 >/dev/null 2>&1 || fail "sweep run after the kills"
 [ "$kills" -ge 3 ] || fail "only $kills kills landed mid-sweep"
-diff -r "$work/ref/points" "$work/killed/points" >/dev/null || fail "killed and rerun sweep differs from the unbroken one"
+diff -r "$work/ref/points" "$work/killed/points" >"$work/killed.diff" 2>&1 ||
+  fail "killed and rerun sweep differs from the unbroken one: $(head -c 600 "$work/killed.diff")"
 [ "$(ls "$work/killed/claims" | grep -cE '^[0-9]+\.[1-9][0-9]*$')" -ge 1 ] || fail "no claim of a killed process was taken over"
 
 # Two concurrent sweep runs: every task run exactly once, by one of them.

@@ -1,8 +1,11 @@
 #include "autotelic/io/session.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <filesystem>
 #include <future>
 #include <memory>
@@ -254,13 +257,39 @@ SessionResult resume_one(const fs::path& dir, const SessionOptions& options) {
   return drive(f, *run, has_checkpoint ? bytes : std::string(), options);
 }
 
-// A new run folder appears whole: VERSION and config.toml are written into a sibling temporary folder that
-// is then renamed into place, so that a folder without its config.toml (which could not be resumed) never
-// exists, whenever a kill comes.
+std::string this_host() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0) return "localhost";
+  return name;
+}
+
+// The start of `dir` by another process of this host that died between its two steps (a kill) left its
+// temporary folder; it is removed, so that a started folder's parent holds nothing else (a sweep's points
+// compare byte for byte with an unbroken sweep's).
+void remove_dead_starts(const fs::path& parent, const std::string& prefix) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(parent, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string pid_text = name.substr(prefix.size());
+    if (pid_text.empty() ||
+        !std::all_of(pid_text.begin(), pid_text.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      continue;
+    const long long pid = std::atoll(pid_text.c_str());
+    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+      fs::remove_all(e.path(), ec);
+  }
+}
+
+// A new run folder appears whole: VERSION and config.toml are written into a sibling temporary folder
+// (.starting-NAME-HOST-PID) that is then renamed into place, so that a folder without its config.toml (which
+// could not be resumed) never exists, whenever a kill comes.
 std::string start_folder(const fs::path& dir, const Config& config) {
   std::error_code ec;
   const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
-  const fs::path tmp = parent / (".starting-" + dir.filename().string() + "-" + std::to_string(::getpid()));
+  const std::string prefix = ".starting-" + dir.filename().string() + "-" + this_host() + "-";
+  remove_dead_starts(parent, prefix);
+  const fs::path tmp = parent / (prefix + std::to_string(::getpid()));
   fs::remove_all(tmp, ec);
   fs::create_directories(tmp, ec);
   if (ec) return "cannot create " + tmp.string() + ": " + ec.message();
