@@ -40,7 +40,7 @@ void wall_follow(const ArenaParams& params, const WallFollowParams& wf, Body& b,
   const double side = m.wall_side;
   const double side_range = sensor(params, wf, b, side * 0.5 * kPi);
   // The front sensor looks along the heading, the way it moves: one cosine and sine serve both.
-  const Vec2 ahead = core::unit(b.heading_rad);
+  const Vec2 ahead = heading_unit(b);
   const double front_range =
       std::min(wf.sensor_range_m, wall_range_along(params.wall_radius_m, b.pos, ahead));
   const double target = params.wall_radius_m - wf.path_radius_m;
@@ -160,7 +160,8 @@ void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s,
     m.turn_dir = 0;
     b.heading_rad = core::wrap_angle(b.heading_rad + core::deg_to_rad(bp.turn_sigma_deg) * rng.normal());
   }
-  const core::Vec2 next = b.pos + (params.dt_s * bp.wall_follow.speed_mps) * core::unit(b.heading_rad);
+  remember_heading_unit(b);
+  const core::Vec2 next = b.pos + (params.dt_s * bp.wall_follow.speed_mps) * b.unit;
   if (clear_at(params, s, radii, index, next)) {
     b.pos = next;
   } else {
@@ -255,7 +256,7 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
       {{0.0, 1.0}, {kHalfSqrt2, kHalfSqrt2}, {1.0, 0.0}, {kHalfSqrt2, -kHalfSqrt2}, {0.0, -1.0}}};
   static_assert(kRangeSensorDeg[0] == 90.0 && kRangeSensorDeg[1] == 45.0 && kRangeSensorDeg[2] == 0.0 &&
                 kRangeSensorDeg[3] == -45.0 && kRangeSensorDeg[4] == -90.0);
-  const Vec2 h = core::unit(b.heading_rad);
+  const Vec2 h = heading_unit(b);
   std::array<double, kRangeSensorDeg.size()> out{};
   for (std::size_t k = 0; k < kRangeSensorDeg.size(); ++k) {
     const Vec2 t = kSensorTurn[k];
@@ -267,7 +268,7 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
       const double along = dot(rel, u), across = cross(u, rel);
       if (std::abs(across) > reach || along + reach < 0.0 || along - reach > r) continue;
       if (!framed[j]) {
-        frames[j] = box_frame(near[j]);
+        frames[j] = box_frame(near[j], heading_unit(near[j]));
         framed[j] = true;
       }
       r = std::min(r, ray_box_range(frames[j], b.pos, u));
@@ -383,6 +384,8 @@ void step(const ArenaParams& params, ArenaState& s, double turn_rate_rad_s, core
         s.bodies[i].gray = static_cast<float>(bp.gray_lo + (bp.gray_hi - bp.gray_lo) * world.uniform());
         break;
     }
+    // The camera and the next step read the new heading's unit vector from here.
+    remember_heading_unit(s.bodies[i]);
   }
   ++s.leg_steps;
   if (s.leg_body >= 0) {

@@ -6,6 +6,9 @@
 // (+x); north is +y.
 
 #include <array>
+#include <bit>
+#include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -25,7 +28,26 @@ struct Body {
   double width_m = 0.0;      ///< across the heading
   float gray = 1.0f;         ///< gray level it paints in the camera image, (0, 1]
   bool present = true;  ///< false outside its trials (appear_trial, vanish_trial): not seen, not in the way
+  /// A memo: core::unit(unit_for), kept by step() so the world and the camera work out a heading's cosine
+  /// and sine once (heading_unit). unit_for NaN: none yet.
+  double unit_for = std::numeric_limits<double>::quiet_NaN();
+  core::Vec2 unit{};
 };
+
+/// core::unit(body.heading_rad), from the body's memo when it was made for these very bits of the heading.
+inline core::Vec2 heading_unit(const Body& body) {
+  if (std::bit_cast<std::uint64_t>(body.unit_for) == std::bit_cast<std::uint64_t>(body.heading_rad)) {
+    return body.unit;
+  }
+  return core::unit(body.heading_rad);
+}
+
+/// Makes the body's memo that of its heading.
+inline void remember_heading_unit(Body& body) {
+  if (std::bit_cast<std::uint64_t>(body.unit_for) == std::bit_cast<std::uint64_t>(body.heading_rad)) return;
+  body.unit = core::unit(body.heading_rad);
+  body.unit_for = body.heading_rad;
+}
 
 /// The size of every robot's box: a Pioneer 2DX.
 struct RobotShape {

@@ -50,11 +50,12 @@ constexpr double kSpanMargin_cols = 1e-3;
 // from the centre is approx_atan(cross / dot) (one sine and cosine for the box, no atan2), and each end of
 // the span must lie more than kSpanMargin_cols from a column edge, so the floor and ceiling below are
 // those of the exact angles. Only for a box well clear of the eye (farther than twice its half-diagonal,
-// every corner within 30 degrees of the centre); false leaves `first` and `last` to the exact span.
-bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Body& b, int& first, int& last) {
+// every corner within 30 degrees of the centre); false leaves `first` and `last` to the exact span. `along`
+// is core::unit(b.heading_rad).
+bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Body& b, Vec2 along, int& first,
+                       int& last) {
   const double half_diagonal_sq = 0.25 * (b.length_m * b.length_m + b.width_m * b.width_m);
   if (dot(rel, rel) <= 4.0 * half_diagonal_sq) return false;
-  const Vec2 along = core::unit(b.heading_rad);
   const Vec2 ax = (0.5 * b.length_m) * along;
   const Vec2 ay = (0.5 * b.width_m) * Vec2{-along.y, along.x};
   double lo = 0.0, hi = 0.0;
@@ -83,15 +84,16 @@ bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Bod
 // The columns whose rays can meet a convex box: seen from outside it, a ray meets the box exactly when
 // its direction lies within the angular span of the box's corners.
 // Returns the bearing of the box's centre from the heading.
-// `quick`, when given, is set true when the quick span served (each of its rays meets the box well inside).
-double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, int& first, int& last,
-                   bool* quick = nullptr) {
+// `along` is core::unit(b.heading_rad). `quick`, when given, is set true when the quick span served (each
+// of its rays meets the box well inside).
+double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, Vec2 along, int& first,
+                   int& last, bool* quick = nullptr) {
   const Vec2 rel = b.pos - eye;
   const double centre = core::wrap_angle(std::atan2(rel.y, rel.x) - heading_rad);
-  const bool fast = quick_column_span(p, rel, centre, b, first, last);
+  const bool fast = quick_column_span(p, rel, centre, b, along, first, last);
   if (quick != nullptr) *quick = fast;
   if (fast) return centre;
-  const Vec2 ax = (0.5 * b.length_m) * core::unit(b.heading_rad);
+  const Vec2 ax = (0.5 * b.length_m) * along;
   const Vec2 ay = (0.5 * b.width_m) * core::unit(b.heading_rad + 0.5 * std::numbers::pi);
   double lo = 0.0, hi = 0.0;
   for (int sx = -1; sx <= 1; sx += 2) {
@@ -168,9 +170,11 @@ double ray_box_range(Vec2 origin, double dir_rad, const Body& b) {
   return slab_range(half, org, dir);
 }
 
-BoxFrame box_frame(const Body& b) {
-  const Vec2 neg = unit_neg(b.heading_rad);
-  return {b.pos, neg.x, neg.y, 0.5 * b.length_m, 0.5 * b.width_m};
+BoxFrame box_frame(const Body& b) { return box_frame(b, core::unit(b.heading_rad)); }
+
+BoxFrame box_frame(const Body& b, Vec2 along) {
+  // cos is even and sin odd to the bit: (along.x, -along.y) are the bits of cos and sin of -heading.
+  return {b.pos, along.x, -along.y, 0.5 * b.length_m, 0.5 * b.width_m};
 }
 
 double ray_box_range(const BoxFrame& box, Vec2 origin, Vec2 u, double* depth) {
@@ -223,14 +227,16 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   // Columns outside every body's span stay empty, so the loops below visit [lo_col, hi_col] only: the
   // same columns in the same order as a sweep over all rays, without the empty ones.
   int lo_col = p.rays, hi_col = -1;
-  // Boxes in their own frames, made when a column first needs them (a lone body never does); a column's ray
-  // is its direction relative to the heading, turned by the heading.
+  // Boxes in their own frames, made when a column first needs them (a lone body never does) from each body's
+  // unit heading, worked out once for its span and its frame; a column's ray is its direction relative to
+  // the heading, turned by the heading.
   const Vec2 turn = core::unit(heading_rad);
+  std::array<Vec2, kMaxBodies> along;
   std::array<BoxFrame, kMaxBodies> frames;
   std::array<bool, kMaxBodies> framed{};
   const auto frame_of = [&](int b) -> const BoxFrame& {
     if (!framed[b]) {
-      frames[b] = box_frame(bodies[b]);
+      frames[b] = box_frame(bodies[b], along[b]);
       framed[b] = true;
     }
     return frames[b];
@@ -247,7 +253,8 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   std::array<bool, kMaxBodies> sure{};
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
     int first = 0, last = -1;
-    f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], first, last, &sure[b]);
+    along[b] = heading_unit(bodies[b]);
+    f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], along[b], first, last, &sure[b]);
     if (!bodies[b].present) continue;  // away this trial: no ray meets it
     if (first <= last) {
       lo_col = std::min(lo_col, first);

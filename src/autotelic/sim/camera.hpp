@@ -89,6 +89,8 @@ struct BoxFrame {
 
 /// The frame of `body`.
 BoxFrame box_frame(const Body& body);
+/// The same frame from `along`, core::unit(body.heading_rad), for a caller that has it already.
+BoxFrame box_frame(const Body& body, core::Vec2 along);
 
 /// As ray_box_range, for a ray of unit direction `dir` (its cos and sin) against a box's frame: one
 /// rotation instead of two sines and cosines per ray and box. Within a few ulps of ray_box_range. `depth`,
