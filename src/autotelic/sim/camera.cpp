@@ -220,8 +220,15 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
             CameraFrame& f) {
   AUTOTELIC_ASSERT(static_cast<int>(f.column_body.size()) == p.rays);
   AUTOTELIC_ASSERT(static_cast<int>(bodies.size()) <= kMaxBodies);
-  std::fill(f.column_body.begin(), f.column_body.end(), -1);
-  std::fill(f.column_range.begin(), f.column_range.end(), 0.0);
+  // Only the columns the last render wrote hold anything but the empty values: those are reset.
+  if (f.dirty_lo <= f.dirty_hi) {
+    const int lo = f.dirty_lo, end = f.dirty_hi + 1;
+    std::fill(f.column_body.begin() + lo, f.column_body.begin() + end, -1);
+    std::fill(f.column_range.begin() + lo, f.column_range.begin() + end, 0.0);
+    std::fill(f.column_gray.begin() + lo, f.column_gray.begin() + end, 0.0f);
+    std::fill(f.column_top.begin() + lo, f.column_top.begin() + end, -1);
+    std::fill(f.column_bottom.begin() + lo, f.column_bottom.begin() + end, -1);
+  }
 
   // Each ray returns the first robot it meets: where two robots' spans overlap, the nearer one wins.
   // Columns outside every body's span stay empty, so the loops below visit [lo_col, hi_col] only: the
@@ -292,20 +299,24 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   std::array<int, kMaxBlobs> open;
   open.fill(-1);
   f.in_view.fill(false);
-  // Each open blob's last column is kept here too, so a run does not wait on its own store to the blob.
+  // Each open blob's last column is kept here too, so a run does not wait on its own store to the blob. A
+  // run of one body's columns is taken whole: its first column joins or opens a blob, the rest extend it.
   std::array<int, kMaxBlobs> open_right;
   for (int c = lo_col; c <= hi_col; ++c) {
     const int b = f.column_body[c];
     if (b < 0) continue;
+    int end = c;
+    while (end < hi_col && f.column_body[end + 1] == b) ++end;
     f.in_view[b] = true;
     if (open[b] >= 0 && c - open_right[b] <= 2) {
-      f.blobs[open[b]].right = c;
-      open_right[b] = c;
+      f.blobs[open[b]].right = end;
+      open_right[b] = end;
     } else if (f.blob_count < kMaxBlobs) {
       open[b] = f.blob_count++;
-      open_right[b] = c;
-      f.blobs[open[b]] = Blob{b, c, c, 0, 0, 0.0, bodies[b].gray};
+      open_right[b] = end;
+      f.blobs[open[b]] = Blob{b, c, end, 0, 0, 0.0, bodies[b].gray};
     }
+    c = end;
   }
 
   // Synthetic height: rows centre -/+ floor(atan2(height / 2, range) / deg_per_row), clipped. Each blob's
@@ -343,9 +354,8 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   std::sort(order.begin(), order.begin() + f.blob_count, [&](int a, int b) {
     return f.blobs[a].range_m > f.blobs[b].range_m || (f.blobs[a].range_m == f.blobs[b].range_m && a < b);
   });
-  std::fill(f.column_gray.begin(), f.column_gray.end(), 0.0f);
-  std::fill(f.column_top.begin(), f.column_top.end(), -1);
-  std::fill(f.column_bottom.begin(), f.column_bottom.end(), -1);
+  f.dirty_lo = lo_col;
+  f.dirty_hi = hi_col;
   for (int k = 0; k < f.blob_count; ++k) {
     const Blob& blob = f.blobs[order[k]];
     for (int c = blob.left; c <= blob.right; ++c) {

@@ -55,6 +55,9 @@ struct CameraFrame {
   std::vector<int> column_top;       ///< per column: first painted row (-1 when unpainted)
   std::vector<int> column_bottom;    ///< per column: last painted row
   std::vector<core::Vec2> ray_unit;  ///< per column: its ray's direction relative to the heading, (cos, sin)
+  /// Scratch: the columns the last render may have written, [dirty_lo, dirty_hi] (empty when dirty_lo >
+  /// dirty_hi); every other column holds the empty values (-1, 0).
+  int dirty_lo = 0, dirty_hi = -1;
   std::array<Blob, kMaxBlobs> blobs{};
   int blob_count = 0;
   /// Per body of the last render: the bearing of its centre from the heading, (-pi, pi], left positive
