@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/core/slots.hpp"
 #include "autotelic/sim/camera.hpp"
 
 namespace autotelic::sim {
@@ -229,12 +230,13 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
   const double cap = params.bodies[s.body_params[index]].wall_follow.sensor_range_m;
   // What the sensors can meet within their range, with its bounding circle; each box's frame is made once,
   // when a ray first reaches that circle.
-  std::array<Body, kMaxBodies + 1> near;
+  const Body robot = robot_box(params, s.heading_rad);
+  std::array<const Body*, kMaxBodies + 1> near;
   std::array<double, kMaxBodies + 1> radius;
-  std::array<BoxFrame, kMaxBodies + 1> frames;
+  core::Slots<BoxFrame, kMaxBodies + 1> frames;
   std::array<bool, kMaxBodies + 1> framed{};
   int n = 0;
-  near[n] = robot_box(params, s.heading_rad);
+  near[n] = &robot;
   radius[n] = radii.robot_m;
   ++n;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
@@ -242,7 +244,7 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
     if (static_cast<int>(j) == index || !o.present) continue;
     const double r = radii.body_m[j];
     if (norm(o.pos - b.pos) - r > cap) continue;  // out of reach
-    near[n] = o;
+    near[n] = &o;
     radius[n] = r;
     ++n;
   }
@@ -263,12 +265,12 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
     const core::Vec2 u{h.x * t.x - h.y * t.y, h.y * t.x + h.x * t.y};
     double r = std::min(cap, wall_range_along(params.wall_radius_m, b.pos, u));
     for (int j = 0; j < n; ++j) {
-      const core::Vec2 rel = near[j].pos - b.pos;
+      const core::Vec2 rel = near[j]->pos - b.pos;
       const double reach = radius[j] + kCircleSlack_m;
       const double along = dot(rel, u), across = cross(u, rel);
       if (std::abs(across) > reach || along + reach < 0.0 || along - reach > r) continue;
       if (!framed[j]) {
-        frames[j] = box_frame(near[j], heading_unit(near[j]));
+        frames.set(j, box_frame(*near[j], heading_unit(*near[j])));
         framed[j] = true;
       }
       r = std::min(r, ray_box_range(frames[j], b.pos, u));

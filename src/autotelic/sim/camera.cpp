@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/core/slots.hpp"
 
 namespace autotelic::sim {
 namespace {
@@ -238,12 +239,12 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   // unit heading, worked out once for its span and its frame; a column's ray is its direction relative to
   // the heading, turned by the heading.
   const Vec2 turn = core::unit(heading_rad);
-  std::array<Vec2, kMaxBodies> along;
-  std::array<BoxFrame, kMaxBodies> frames;
+  core::Slots<Vec2, kMaxBodies> along;
+  core::Slots<BoxFrame, kMaxBodies> frames;
   std::array<bool, kMaxBodies> framed{};
   const auto frame_of = [&](int b) -> const BoxFrame& {
     if (!framed[b]) {
-      frames[b] = box_frame(bodies[b], along[b]);
+      frames.set(b, box_frame(bodies[b], along[b]));
       framed[b] = true;
     }
     return frames[b];
@@ -260,7 +261,7 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   std::array<bool, kMaxBodies> sure{};
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
     int first = 0, last = -1;
-    along[b] = heading_unit(bodies[b]);
+    along.set(b, heading_unit(bodies[b]));
     f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], along[b], first, last, &sure[b]);
     if (!bodies[b].present) continue;  // away this trial: no ray meets it
     if (first <= last) {
