@@ -43,6 +43,12 @@ double approx_atan(double t) {
   return t < 0.0 ? -r : r;
 }
 
+// How far `x` lies from the nearest whole number, |x - round(x)|: floor is inlined where round is a call.
+double whole_distance(double x) {
+  const double d = x - std::floor(x);  // exact, in [0, 1)
+  return std::min(d, 1.0 - d);
+}
+
 // A first column's (or last column's) position within this many columns of a column edge is left to the
 // exact span: a thousand times the approximate span's error (2e-8 rad, under 2e-6 columns).
 constexpr double kSpanMargin_cols = 1e-3;
@@ -73,8 +79,7 @@ bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Bod
   const double fov = core::deg_to_rad(p.fov_deg);
   const double step = fov / p.rays;
   const double first_at = (0.5 * fov - hi) / step - 0.5, last_at = (0.5 * fov - lo) / step - 0.5;
-  if (std::abs(first_at - std::round(first_at)) < kSpanMargin_cols ||
-      std::abs(last_at - std::round(last_at)) < kSpanMargin_cols) {
+  if (whole_distance(first_at) < kSpanMargin_cols || whole_distance(last_at) < kSpanMargin_cols) {
     return false;
   }
   first = std::max(0, static_cast<int>(std::ceil(first_at)));
@@ -198,7 +203,7 @@ bool quick_blob_rows(const CameraParams& p, const BoxFrame& box, Vec2 eye, Vec2 
   const double r = ray_box_range(box, eye, dir, &depth);
   if (!(r < kInf) || depth <= kDepthMargin_m || r <= 0.0) return false;
   const double rows = core::rad_to_deg(approx_atan(0.5 * p.robot_height_m / r)) / p.deg_per_row;
-  if (std::abs(rows - std::round(rows)) < kRowMargin_rows) return false;
+  if (whole_distance(rows) < kRowMargin_rows) return false;
   range_m = r;
   half_rows = static_cast<int>(std::floor(rows));
   return true;
