@@ -391,8 +391,8 @@ void step(const ArenaParams& params, ArenaState& s, double turn_rate_rad_s, core
   }
   ++s.leg_steps;
   if (s.leg_body >= 0) {
-    const Body& b = s.bodies[s.leg_body];
-    const double polar = std::atan2(b.pos.y, b.pos.x);
+    // The camera reads the same angle from the memo for the leg body's bearing.
+    const double polar = remember_polar_angle(s.bodies[s.leg_body]);
     s.leg_travel_rad += core::wrap_angle(polar - s.leg_polar_rad);
     s.leg_polar_rad = polar;
   }

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -32,19 +33,42 @@ struct Body {
   /// and sine once (heading_unit). unit_for NaN: none yet.
   double unit_for = std::numeric_limits<double>::quiet_NaN();
   core::Vec2 unit{};
+  /// A memo: atan2(polar_for.y, polar_for.x), the polar angle of the centre, kept by step() for the leg
+  /// body (polar_angle). NaN: none yet.
+  core::Vec2 polar_for{std::numeric_limits<double>::quiet_NaN(), 0.0};
+  double polar = 0.0;
 };
+
+namespace detail {
+inline bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+}  // namespace detail
+
+/// atan2(body.pos.y, body.pos.x), from the body's memo when it was made for these very bits of the position.
+inline double polar_angle(const Body& body) {
+  if (detail::same_bits(body.polar_for.x, body.pos.x) && detail::same_bits(body.polar_for.y, body.pos.y)) {
+    return body.polar;
+  }
+  return std::atan2(body.pos.y, body.pos.x);
+}
+
+/// Makes the body's polar memo that of its position; returns the angle.
+inline double remember_polar_angle(Body& body) {
+  body.polar = polar_angle(body);
+  body.polar_for = body.pos;
+  return body.polar;
+}
 
 /// core::unit(body.heading_rad), from the body's memo when it was made for these very bits of the heading.
 inline core::Vec2 heading_unit(const Body& body) {
-  if (std::bit_cast<std::uint64_t>(body.unit_for) == std::bit_cast<std::uint64_t>(body.heading_rad)) {
-    return body.unit;
-  }
+  if (detail::same_bits(body.unit_for, body.heading_rad)) return body.unit;
   return core::unit(body.heading_rad);
 }
 
 /// Makes the body's memo that of its heading.
 inline void remember_heading_unit(Body& body) {
-  if (std::bit_cast<std::uint64_t>(body.unit_for) == std::bit_cast<std::uint64_t>(body.heading_rad)) return;
+  if (detail::same_bits(body.unit_for, body.heading_rad)) return;
   body.unit = core::unit(body.heading_rad);
   body.unit_for = body.heading_rad;
 }

@@ -95,7 +95,10 @@ bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Bod
 double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, Vec2 along, int& first,
                    int& last, bool* quick = nullptr) {
   const Vec2 rel = b.pos - eye;
-  const double centre = core::wrap_angle(std::atan2(rel.y, rel.x) - heading_rad);
+  // From the eye at +0 rel has the bits of b.pos (x - +0 is x, -0 too), so the body's polar memo serves.
+  const bool at_origin = detail::same_bits(eye.x, 0.0) && detail::same_bits(eye.y, 0.0);
+  const double centre =
+      core::wrap_angle((at_origin ? polar_angle(b) : std::atan2(rel.y, rel.x)) - heading_rad);
   const bool fast = quick_column_span(p, rel, centre, b, along, first, last);
   if (quick != nullptr) *quick = fast;
   if (fast) return centre;
