@@ -332,3 +332,41 @@ TEST(Behaviours, NamesParseBackAndUnknownOnesAreRefused) {
   EXPECT_FALSE(parse_behaviour("dance", b));
   EXPECT_EQ(behaviour_names(), "wall-follow, stationary, orbit, random-walk, flicker");
 }
+
+TEST(Memos, AStepLeavesEachBodysHeadingUnitAndTheLegBodysPolarAngleExact) {
+  ArenaParams p;
+  BodyParams walker;
+  walker.name = "walker";
+  walker.behaviour = Behaviour::kRandomWalk;
+  walker.x_m = 0.2;
+  walker.y_m = -0.9;
+  p.bodies = {paper_decoy(), walker};
+  ArenaState s = make_arena(p, 0.3);
+  core::Rng world(1, core::Stream::kWorld);
+  for (int t = 0; t < 200; ++t) {
+    step(p, s, 0.4, world);
+    for (const Body& b : s.bodies) {
+      const core::Vec2 u = core::unit(b.heading_rad);
+      ASSERT_EQ(b.unit_for, b.heading_rad);
+      ASSERT_EQ(heading_unit(b).x, u.x);
+      ASSERT_EQ(heading_unit(b).y, u.y);
+    }
+    ASSERT_EQ(polar_angle(decoy(s)), std::atan2(decoy(s).pos.y, decoy(s).pos.x));
+  }
+}
+
+TEST(Memos, AStaleMemoIsNotUsed) {
+  Body b{{1.0, 2.0}, 0.5, 0.44, 0.33, 1.0f, true};
+  remember_heading_unit(b);
+  remember_polar_angle(b);
+  b.heading_rad = 0.7;  // moved on without a new memo
+  b.pos = {-1.0, 0.5};
+  EXPECT_EQ(heading_unit(b).x, std::cos(0.7));
+  EXPECT_EQ(heading_unit(b).y, std::sin(0.7));
+  EXPECT_EQ(polar_angle(b), std::atan2(0.5, -1.0));
+  // -0 and +0 are different bits: a memo made for one does not serve the other.
+  b.heading_rad = 0.0;
+  remember_heading_unit(b);
+  b.heading_rad = -0.0;
+  EXPECT_TRUE(std::signbit(heading_unit(b).y));
+}
