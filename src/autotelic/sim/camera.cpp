@@ -374,8 +374,9 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
     }
   }
 
-  // Pool the blob image into width x height blocks, each cell the mean of its block.
-  core::fill(f.image, 0.0f);
+  // Pool the blob image into width x height blocks, each cell the mean of its block (cleared by a memset:
+  // core::fill's gray is not known to be 0 in its own unit).
+  std::fill(f.image.data.begin(), f.image.data.end(), 0.0f);
   const int block_w = p.rays / p.width;
   const int block_h = p.blob_rows / p.height;
   const float inv_area = 1.0f / static_cast<float>(block_w * block_h);
