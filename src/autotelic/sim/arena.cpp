@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/core/slots.hpp"
 #include "autotelic/sim/camera.hpp"
 
 namespace autotelic::sim {
@@ -40,7 +41,7 @@ void wall_follow(const ArenaParams& params, const WallFollowParams& wf, Body& b,
   const double side = m.wall_side;
   const double side_range = sensor(params, wf, b, side * 0.5 * kPi);
   // The front sensor looks along the heading, the way it moves: one cosine and sine serve both.
-  const Vec2 ahead = core::unit(b.heading_rad);
+  const Vec2 ahead = heading_unit(b);
   const double front_range =
       std::min(wf.sensor_range_m, wall_range_along(params.wall_radius_m, b.pos, ahead));
   const double target = params.wall_radius_m - wf.path_radius_m;
@@ -160,7 +161,8 @@ void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s,
     m.turn_dir = 0;
     b.heading_rad = core::wrap_angle(b.heading_rad + core::deg_to_rad(bp.turn_sigma_deg) * rng.normal());
   }
-  const core::Vec2 next = b.pos + (params.dt_s * bp.wall_follow.speed_mps) * core::unit(b.heading_rad);
+  remember_heading_unit(b);
+  const core::Vec2 next = b.pos + (params.dt_s * bp.wall_follow.speed_mps) * b.unit;
   if (clear_at(params, s, radii, index, next)) {
     b.pos = next;
   } else {
@@ -228,12 +230,13 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
   const double cap = params.bodies[s.body_params[index]].wall_follow.sensor_range_m;
   // What the sensors can meet within their range, with its bounding circle; each box's frame is made once,
   // when a ray first reaches that circle.
-  std::array<Body, kMaxBodies + 1> near;
+  const Body robot = robot_box(params, s.heading_rad);
+  std::array<const Body*, kMaxBodies + 1> near;
   std::array<double, kMaxBodies + 1> radius;
-  std::array<BoxFrame, kMaxBodies + 1> frames;
+  core::Slots<BoxFrame, kMaxBodies + 1> frames;
   std::array<bool, kMaxBodies + 1> framed{};
   int n = 0;
-  near[n] = robot_box(params, s.heading_rad);
+  near[n] = &robot;
   radius[n] = radii.robot_m;
   ++n;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
@@ -241,7 +244,7 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
     if (static_cast<int>(j) == index || !o.present) continue;
     const double r = radii.body_m[j];
     if (norm(o.pos - b.pos) - r > cap) continue;  // out of reach
-    near[n] = o;
+    near[n] = &o;
     radius[n] = r;
     ++n;
   }
@@ -255,19 +258,19 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
       {{0.0, 1.0}, {kHalfSqrt2, kHalfSqrt2}, {1.0, 0.0}, {kHalfSqrt2, -kHalfSqrt2}, {0.0, -1.0}}};
   static_assert(kRangeSensorDeg[0] == 90.0 && kRangeSensorDeg[1] == 45.0 && kRangeSensorDeg[2] == 0.0 &&
                 kRangeSensorDeg[3] == -45.0 && kRangeSensorDeg[4] == -90.0);
-  const Vec2 h = core::unit(b.heading_rad);
+  const Vec2 h = heading_unit(b);
   std::array<double, kRangeSensorDeg.size()> out{};
   for (std::size_t k = 0; k < kRangeSensorDeg.size(); ++k) {
     const Vec2 t = kSensorTurn[k];
     const core::Vec2 u{h.x * t.x - h.y * t.y, h.y * t.x + h.x * t.y};
     double r = std::min(cap, wall_range_along(params.wall_radius_m, b.pos, u));
     for (int j = 0; j < n; ++j) {
-      const core::Vec2 rel = near[j].pos - b.pos;
+      const core::Vec2 rel = near[j]->pos - b.pos;
       const double reach = radius[j] + kCircleSlack_m;
       const double along = dot(rel, u), across = cross(u, rel);
       if (std::abs(across) > reach || along + reach < 0.0 || along - reach > r) continue;
       if (!framed[j]) {
-        frames[j] = box_frame(near[j]);
+        frames.set(j, box_frame(*near[j], heading_unit(*near[j])));
         framed[j] = true;
       }
       r = std::min(r, ray_box_range(frames[j], b.pos, u));
@@ -383,11 +386,13 @@ void step(const ArenaParams& params, ArenaState& s, double turn_rate_rad_s, core
         s.bodies[i].gray = static_cast<float>(bp.gray_lo + (bp.gray_hi - bp.gray_lo) * world.uniform());
         break;
     }
+    // The camera and the next step read the new heading's unit vector from here.
+    remember_heading_unit(s.bodies[i]);
   }
   ++s.leg_steps;
   if (s.leg_body >= 0) {
-    const Body& b = s.bodies[s.leg_body];
-    const double polar = std::atan2(b.pos.y, b.pos.x);
+    // The camera reads the same angle from the memo for the leg body's bearing.
+    const double polar = remember_polar_angle(s.bodies[s.leg_body]);
     s.leg_travel_rad += core::wrap_angle(polar - s.leg_polar_rad);
     s.leg_polar_rad = polar;
   }

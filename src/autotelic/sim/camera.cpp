@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/core/slots.hpp"
 
 namespace autotelic::sim {
 namespace {
@@ -42,6 +43,12 @@ double approx_atan(double t) {
   return t < 0.0 ? -r : r;
 }
 
+// How far `x` lies from the nearest whole number, |x - round(x)|: floor is inlined where round is a call.
+double whole_distance(double x) {
+  const double d = x - std::floor(x);  // exact, in [0, 1)
+  return std::min(d, 1.0 - d);
+}
+
 // A first column's (or last column's) position within this many columns of a column edge is left to the
 // exact span: a thousand times the approximate span's error (2e-8 rad, under 2e-6 columns).
 constexpr double kSpanMargin_cols = 1e-3;
@@ -50,11 +57,12 @@ constexpr double kSpanMargin_cols = 1e-3;
 // from the centre is approx_atan(cross / dot) (one sine and cosine for the box, no atan2), and each end of
 // the span must lie more than kSpanMargin_cols from a column edge, so the floor and ceiling below are
 // those of the exact angles. Only for a box well clear of the eye (farther than twice its half-diagonal,
-// every corner within 30 degrees of the centre); false leaves `first` and `last` to the exact span.
-bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Body& b, int& first, int& last) {
+// every corner within 30 degrees of the centre); false leaves `first` and `last` to the exact span. `along`
+// is core::unit(b.heading_rad).
+bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Body& b, Vec2 along, int& first,
+                       int& last) {
   const double half_diagonal_sq = 0.25 * (b.length_m * b.length_m + b.width_m * b.width_m);
   if (dot(rel, rel) <= 4.0 * half_diagonal_sq) return false;
-  const Vec2 along = core::unit(b.heading_rad);
   const Vec2 ax = (0.5 * b.length_m) * along;
   const Vec2 ay = (0.5 * b.width_m) * Vec2{-along.y, along.x};
   double lo = 0.0, hi = 0.0;
@@ -71,8 +79,7 @@ bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Bod
   const double fov = core::deg_to_rad(p.fov_deg);
   const double step = fov / p.rays;
   const double first_at = (0.5 * fov - hi) / step - 0.5, last_at = (0.5 * fov - lo) / step - 0.5;
-  if (std::abs(first_at - std::round(first_at)) < kSpanMargin_cols ||
-      std::abs(last_at - std::round(last_at)) < kSpanMargin_cols) {
+  if (whole_distance(first_at) < kSpanMargin_cols || whole_distance(last_at) < kSpanMargin_cols) {
     return false;
   }
   first = std::max(0, static_cast<int>(std::ceil(first_at)));
@@ -83,15 +90,19 @@ bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Bod
 // The columns whose rays can meet a convex box: seen from outside it, a ray meets the box exactly when
 // its direction lies within the angular span of the box's corners.
 // Returns the bearing of the box's centre from the heading.
-// `quick`, when given, is set true when the quick span served (each of its rays meets the box well inside).
-double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, int& first, int& last,
-                   bool* quick = nullptr) {
+// `along` is core::unit(b.heading_rad). `quick`, when given, is set true when the quick span served (each
+// of its rays meets the box well inside).
+double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, Vec2 along, int& first,
+                   int& last, bool* quick = nullptr) {
   const Vec2 rel = b.pos - eye;
-  const double centre = core::wrap_angle(std::atan2(rel.y, rel.x) - heading_rad);
-  const bool fast = quick_column_span(p, rel, centre, b, first, last);
+  // From the eye at +0 rel has the bits of b.pos (x - +0 is x, -0 too), so the body's polar memo serves.
+  const bool at_origin = detail::same_bits(eye.x, 0.0) && detail::same_bits(eye.y, 0.0);
+  const double centre =
+      core::wrap_angle((at_origin ? polar_angle(b) : std::atan2(rel.y, rel.x)) - heading_rad);
+  const bool fast = quick_column_span(p, rel, centre, b, along, first, last);
   if (quick != nullptr) *quick = fast;
   if (fast) return centre;
-  const Vec2 ax = (0.5 * b.length_m) * core::unit(b.heading_rad);
+  const Vec2 ax = (0.5 * b.length_m) * along;
   const Vec2 ay = (0.5 * b.width_m) * core::unit(b.heading_rad + 0.5 * std::numbers::pi);
   double lo = 0.0, hi = 0.0;
   for (int sx = -1; sx <= 1; sx += 2) {
@@ -168,9 +179,11 @@ double ray_box_range(Vec2 origin, double dir_rad, const Body& b) {
   return slab_range(half, org, dir);
 }
 
-BoxFrame box_frame(const Body& b) {
-  const Vec2 neg = unit_neg(b.heading_rad);
-  return {b.pos, neg.x, neg.y, 0.5 * b.length_m, 0.5 * b.width_m};
+BoxFrame box_frame(const Body& b) { return box_frame(b, core::unit(b.heading_rad)); }
+
+BoxFrame box_frame(const Body& b, Vec2 along) {
+  // cos is even and sin odd to the bit: (along.x, -along.y) are the bits of cos and sin of -heading.
+  return {b.pos, along.x, -along.y, 0.5 * b.length_m, 0.5 * b.width_m};
 }
 
 double ray_box_range(const BoxFrame& box, Vec2 origin, Vec2 u, double* depth) {
@@ -193,7 +206,7 @@ bool quick_blob_rows(const CameraParams& p, const BoxFrame& box, Vec2 eye, Vec2 
   const double r = ray_box_range(box, eye, dir, &depth);
   if (!(r < kInf) || depth <= kDepthMargin_m || r <= 0.0) return false;
   const double rows = core::rad_to_deg(approx_atan(0.5 * p.robot_height_m / r)) / p.deg_per_row;
-  if (std::abs(rows - std::round(rows)) < kRowMargin_rows) return false;
+  if (whole_distance(rows) < kRowMargin_rows) return false;
   range_m = r;
   half_rows = static_cast<int>(std::floor(rows));
   return true;
@@ -216,21 +229,30 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
             CameraFrame& f) {
   AUTOTELIC_ASSERT(static_cast<int>(f.column_body.size()) == p.rays);
   AUTOTELIC_ASSERT(static_cast<int>(bodies.size()) <= kMaxBodies);
-  std::fill(f.column_body.begin(), f.column_body.end(), -1);
-  std::fill(f.column_range.begin(), f.column_range.end(), 0.0);
+  // Only the columns the last render wrote hold anything but the empty values: those are reset.
+  if (f.dirty_lo <= f.dirty_hi) {
+    const int lo = f.dirty_lo, end = f.dirty_hi + 1;
+    std::fill(f.column_body.begin() + lo, f.column_body.begin() + end, -1);
+    std::fill(f.column_range.begin() + lo, f.column_range.begin() + end, 0.0);
+    std::fill(f.column_gray.begin() + lo, f.column_gray.begin() + end, 0.0f);
+    std::fill(f.column_top.begin() + lo, f.column_top.begin() + end, -1);
+    std::fill(f.column_bottom.begin() + lo, f.column_bottom.begin() + end, -1);
+  }
 
   // Each ray returns the first robot it meets: where two robots' spans overlap, the nearer one wins.
   // Columns outside every body's span stay empty, so the loops below visit [lo_col, hi_col] only: the
   // same columns in the same order as a sweep over all rays, without the empty ones.
   int lo_col = p.rays, hi_col = -1;
-  // Boxes in their own frames, made when a column first needs them (a lone body never does); a column's ray
-  // is its direction relative to the heading, turned by the heading.
+  // Boxes in their own frames, made when a column first needs them (a lone body never does) from each body's
+  // unit heading, worked out once for its span and its frame; a column's ray is its direction relative to
+  // the heading, turned by the heading.
   const Vec2 turn = core::unit(heading_rad);
-  std::array<BoxFrame, kMaxBodies> frames;
+  core::Slots<Vec2, kMaxBodies> along;
+  core::Slots<BoxFrame, kMaxBodies> frames;
   std::array<bool, kMaxBodies> framed{};
   const auto frame_of = [&](int b) -> const BoxFrame& {
     if (!framed[b]) {
-      frames[b] = box_frame(bodies[b]);
+      frames.set(b, box_frame(bodies[b], along[b]));
       framed[b] = true;
     }
     return frames[b];
@@ -247,7 +269,8 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   std::array<bool, kMaxBodies> sure{};
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
     int first = 0, last = -1;
-    f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], first, last, &sure[b]);
+    along.set(b, heading_unit(bodies[b]));
+    f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], along[b], first, last, &sure[b]);
     if (!bodies[b].present) continue;  // away this trial: no ray meets it
     if (first <= last) {
       lo_col = std::min(lo_col, first);
@@ -285,20 +308,24 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   std::array<int, kMaxBlobs> open;
   open.fill(-1);
   f.in_view.fill(false);
-  // Each open blob's last column is kept here too, so a run does not wait on its own store to the blob.
+  // Each open blob's last column is kept here too, so a run does not wait on its own store to the blob. A
+  // run of one body's columns is taken whole: its first column joins or opens a blob, the rest extend it.
   std::array<int, kMaxBlobs> open_right;
   for (int c = lo_col; c <= hi_col; ++c) {
     const int b = f.column_body[c];
     if (b < 0) continue;
+    int end = c;
+    while (end < hi_col && f.column_body[end + 1] == b) ++end;
     f.in_view[b] = true;
     if (open[b] >= 0 && c - open_right[b] <= 2) {
-      f.blobs[open[b]].right = c;
-      open_right[b] = c;
+      f.blobs[open[b]].right = end;
+      open_right[b] = end;
     } else if (f.blob_count < kMaxBlobs) {
       open[b] = f.blob_count++;
-      open_right[b] = c;
-      f.blobs[open[b]] = Blob{b, c, c, 0, 0, 0.0, bodies[b].gray};
+      open_right[b] = end;
+      f.blobs[open[b]] = Blob{b, c, end, 0, 0, 0.0, bodies[b].gray};
     }
+    c = end;
   }
 
   // Synthetic height: rows centre -/+ floor(atan2(height / 2, range) / deg_per_row), clipped. Each blob's
@@ -336,9 +363,8 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   std::sort(order.begin(), order.begin() + f.blob_count, [&](int a, int b) {
     return f.blobs[a].range_m > f.blobs[b].range_m || (f.blobs[a].range_m == f.blobs[b].range_m && a < b);
   });
-  std::fill(f.column_gray.begin(), f.column_gray.end(), 0.0f);
-  std::fill(f.column_top.begin(), f.column_top.end(), -1);
-  std::fill(f.column_bottom.begin(), f.column_bottom.end(), -1);
+  f.dirty_lo = lo_col;
+  f.dirty_hi = hi_col;
   for (int k = 0; k < f.blob_count; ++k) {
     const Blob& blob = f.blobs[order[k]];
     for (int c = blob.left; c <= blob.right; ++c) {
@@ -348,8 +374,9 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
     }
   }
 
-  // Pool the blob image into width x height blocks, each cell the mean of its block.
-  core::fill(f.image, 0.0f);
+  // Pool the blob image into width x height blocks, each cell the mean of its block (cleared by a memset:
+  // core::fill's gray is not known to be 0 in its own unit).
+  std::fill(f.image.data.begin(), f.image.data.end(), 0.0f);
   const int block_w = p.rays / p.width;
   const int block_h = p.blob_rows / p.height;
   const float inv_area = 1.0f / static_cast<float>(block_w * block_h);

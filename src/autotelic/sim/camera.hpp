@@ -55,6 +55,9 @@ struct CameraFrame {
   std::vector<int> column_top;       ///< per column: first painted row (-1 when unpainted)
   std::vector<int> column_bottom;    ///< per column: last painted row
   std::vector<core::Vec2> ray_unit;  ///< per column: its ray's direction relative to the heading, (cos, sin)
+  /// Scratch: the columns the last render may have written, [dirty_lo, dirty_hi] (empty when dirty_lo >
+  /// dirty_hi); every other column holds the empty values (-1, 0).
+  int dirty_lo = 0, dirty_hi = -1;
   std::array<Blob, kMaxBlobs> blobs{};
   int blob_count = 0;
   /// Per body of the last render: the bearing of its centre from the heading, (-pi, pi], left positive
@@ -89,6 +92,8 @@ struct BoxFrame {
 
 /// The frame of `body`.
 BoxFrame box_frame(const Body& body);
+/// The same frame from `along`, core::unit(body.heading_rad), for a caller that has it already.
+BoxFrame box_frame(const Body& body, core::Vec2 along);
 
 /// As ray_box_range, for a ray of unit direction `dir` (its cos and sin) against a box's frame: one
 /// rotation instead of two sines and cosines per ray and box. Within a few ulps of ray_box_range. `depth`,
