@@ -384,7 +384,7 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   // as adding each column into the image, without each addition waiting on the last one's store. Inside a
   // blob a block's columns are alike (one rectangle, one gray), so each row's share is worked out once.
   // A cell alike the alike cell just before it (the same rectangle and gray) has that cell's sums.
-  int last_alike = -1;
+  int last_alike = -2;  // the last alike cell; none yet (-1 would be "the cell before cell 0")
   for (int cell_col = lo_col / block_w; cell_col <= hi_col / block_w; ++cell_col) {
     const int first = cell_col * block_w, end = first + block_w;
     const int top = f.column_top[first], bottom = f.column_bottom[first];
