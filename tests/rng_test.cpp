@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 using autotelic::core::Rng;
 using autotelic::core::Stream;
@@ -47,4 +49,17 @@ TEST(Rng, UniformMomentsMatchTheUnitInterval) {
   EXPECT_NEAR(sum_sq / n, 1.0 / 3.0, kTol);
   EXPECT_GE(lo, 0.0);
   EXPECT_LT(hi, 1.0);
+}
+
+// normal() works out only the cosine; its value must be the bits of normal_pair's first, which the paper's
+// runs and every random walker were made with.
+TEST(Rng, NormalIsTheFirstOfAPairToTheBit) {
+  Rng a(11, Stream::kWorld), b(11, Stream::kWorld);
+  for (int i = 0; i < 1000000; ++i) {
+    double x = 0.0, y = 0.0;
+    a.normal_pair(x, y);
+    const double n = b.normal();
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(n), std::bit_cast<std::uint64_t>(x)) << "draw " << i;
+  }
+  EXPECT_EQ(a.next_u64(), b.next_u64());
 }

@@ -44,13 +44,24 @@ std::uint64_t Rng::next_u64() {
 
 double Rng::uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
 
+namespace {
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+}  // namespace
+
 void Rng::normal_pair(double& a, double& b) {
-  constexpr double kTwoPi = 6.283185307179586476925286766559;
   const double u1 = 1.0 - uniform();  // in (0, 1]: its log is finite
   const double u2 = uniform();
   const double radius = std::sqrt(-2.0 * std::log(u1));
   a = radius * std::cos(kTwoPi * u2);
   b = radius * std::sin(kTwoPi * u2);
+}
+
+double Rng::normal() {
+  // cos alone gives the bits of the cosine normal_pair's sincos gives (glibc works both out the same way;
+  // the rng test checks it).
+  const double u1 = 1.0 - uniform();
+  const double u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
 }
 
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h) {

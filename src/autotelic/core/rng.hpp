@@ -34,12 +34,8 @@ class Rng {
   /// Two independent standard normal values (Box-Muller on two uniforms, our own transform: the same on every
   /// standard library), written to `a` and `b`.
   void normal_pair(double& a, double& b);
-  /// One standard normal value (draws two uniforms, like normal_pair, and keeps the first).
-  double normal() {
-    double a = 0.0, b = 0.0;
-    normal_pair(a, b);
-    return a;
-  }
+  /// One standard normal value: normal_pair's first (it draws the same two uniforms), without its sine.
+  double normal();
 
   /// The four state words, for checkpoints.
   const std::array<std::uint64_t, 4>& state() const { return s_; }

@@ -103,51 +103,35 @@ Body robot_box(const ArenaParams& params, double heading_rad) {
 }
 
 void orbit(const ArenaParams& params, const BodyParams& bp, Body& b, BodyMotion& m) {
-  const double radius = std::hypot(bp.x_m, bp.y_m);
+  const double radius = m.orbit_radius_m;
   const double w = core::deg_to_rad(bp.angular_speed_deg_s);
   m.orbit_rad = core::wrap_angle(m.orbit_rad + params.dt_s * w);
   b.pos = radius * core::unit(m.orbit_rad);
   b.heading_rad = core::wrap_angle(m.orbit_rad + (w >= 0.0 ? 0.5 : -0.5) * kPi);
 }
 
-// The bounding-circle radii of the bodies (half_diagonal of each) and of the developing robot, worked out
-// once per random-walk step for its sensing and its clearance test.
-struct Radii {
-  std::array<double, kMaxBodies> body_m{};
-  double robot_m = 0.0;
-};
-
-Radii radii_of(const ArenaParams& params, const ArenaState& s) {
-  AUTOTELIC_ASSERT(s.bodies.size() <= kMaxBodies);
-  Radii r;
-  for (std::size_t j = 0; j < s.bodies.size(); ++j) r.body_m[j] = half_diagonal(s.bodies[j]);
-  r.robot_m = half_diagonal(robot_box(params, s.heading_rad));
-  return r;
-}
-
 // True when `b` at `pos` would stay inside the wall and clear of every other present body and the robot,
 // by their bounding circles.
-bool clear_at(const ArenaParams& params, const ArenaState& s, const Radii& radii, int index, core::Vec2 pos) {
-  const double r = radii.body_m[index];
+bool clear_at(const ArenaParams& params, const ArenaState& s, int index, core::Vec2 pos) {
+  const double r = s.radius_m[index];
   if (norm(pos) + r + kClearance_m >= params.wall_radius_m) return false;
-  if (norm(pos) < r + radii.robot_m + kClearance_m) return false;
+  if (norm(pos) < r + s.robot_radius_m + kClearance_m) return false;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
     const Body& o = s.bodies[j];
     if (static_cast<int>(j) == index || !o.present) continue;
-    if (norm(pos - o.pos) < r + radii.body_m[j] + kClearance_m) return false;
+    if (norm(pos - o.pos) < r + s.radius_m[j] + kClearance_m) return false;
   }
   return true;
 }
 
 std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& params, const ArenaState& s,
-                                                            const Radii& radii, int index);
+                                                            int index);
 
 void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s, int index, core::Rng& rng) {
   Body& b = s.bodies[index];
   BodyMotion& m = s.motion[index];
   const double max_turn = core::deg_to_rad(params.max_turn_deg_s) * params.dt_s;
-  const Radii radii = radii_of(params, s);
-  const auto ranges = read_ranges_near(params, s, radii, index);
+  const auto ranges = read_ranges_near(params, s, index);
   const double ahead = std::min({ranges[1], ranges[2], ranges[3]});
   // Turning away keeps its direction until the way is free (else it could swing between two blocked
   // headings): the side whose 45-degree sensor reads farther, chosen when the turn starts.
@@ -163,7 +147,7 @@ void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s,
   }
   remember_heading_unit(b);
   const core::Vec2 next = b.pos + (params.dt_s * bp.wall_follow.speed_mps) * b.unit;
-  if (clear_at(params, s, radii, index, next)) {
+  if (clear_at(params, s, index, next)) {
     b.pos = next;
   } else {
     turn_away();  // blocked: it stays where it is this step and turns on
@@ -219,13 +203,13 @@ void start_trial(const ArenaParams& params, ArenaState& s, int trial) {
 
 std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& params, const ArenaState& s,
                                                            int index) {
-  return read_ranges_near(params, s, radii_of(params, s), index);
+  return read_ranges_near(params, s, index);
 }
 
 namespace {
 
 std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& params, const ArenaState& s,
-                                                            const Radii& radii, int index) {
+                                                            int index) {
   const Body& b = s.bodies[index];
   const double cap = params.bodies[s.body_params[index]].wall_follow.sensor_range_m;
   // What the sensors can meet within their range, with its bounding circle; each box's frame is made once,
@@ -237,12 +221,12 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
   std::array<bool, kMaxBodies + 1> framed{};
   int n = 0;
   near[n] = &robot;
-  radius[n] = radii.robot_m;
+  radius[n] = s.robot_radius_m;
   ++n;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
     const Body& o = s.bodies[j];
     if (static_cast<int>(j) == index || !o.present) continue;
-    const double r = radii.body_m[j];
+    const double r = s.radius_m[j];
     if (norm(o.pos - b.pos) - r > cap) continue;  // out of reach
     near[n] = &o;
     radius[n] = r;
@@ -333,8 +317,11 @@ ArenaState make_arena(const ArenaParams& params, double heading_rad) {
       m.wall_range_m = read_ranges(params, bp.wall_follow, s.bodies.back())[m.wall_side < 0 ? 4 : 0];
     }
     m.orbit_rad = std::atan2(bp.y_m, bp.x_m);
+    m.orbit_radius_m = std::hypot(bp.x_m, bp.y_m);
     s.motion.push_back(m);
+    s.radius_m.push_back(half_diagonal(s.bodies.back()));
   }
+  s.robot_radius_m = half_diagonal(robot_box(params, s.heading_rad));
   start_leg(params, s, Leg::kLeftward);
   return s;
 }
@@ -386,13 +373,15 @@ void step(const ArenaParams& params, ArenaState& s, double turn_rate_rad_s, core
         s.bodies[i].gray = static_cast<float>(bp.gray_lo + (bp.gray_hi - bp.gray_lo) * world.uniform());
         break;
     }
-    // The camera and the next step read the new heading's unit vector from here.
-    remember_heading_unit(s.bodies[i]);
+    // The camera and the next step read the new heading's unit vector and the polar angle (the bearing)
+    // from here. Only an orbiter's own step never reads its heading's unit vector: the camera works it out
+    // when the orbiter is in view, not every step. A body that does not move keeps its memos.
+    if (bp.behaviour != Behaviour::kOrbit) remember_heading_unit(s.bodies[i]);
+    remember_polar_angle(s.bodies[i]);
   }
   ++s.leg_steps;
   if (s.leg_body >= 0) {
-    // The camera reads the same angle from the memo for the leg body's bearing.
-    const double polar = remember_polar_angle(s.bodies[s.leg_body]);
+    const double polar = polar_angle(s.bodies[s.leg_body]);
     s.leg_travel_rad += core::wrap_angle(polar - s.leg_polar_rad);
     s.leg_polar_rad = polar;
   }

@@ -166,6 +166,8 @@ struct BodyMotion {
   double wall_range_m = 0.0;  ///< its wall-side range reading at the last step (for the damping term)
   double orbit_rad = 0.0;     ///< orbit: its polar angle about the centre
   int turn_dir = 0;  ///< random-walk: the way it is turning away from something (+1 left, -1 right, 0)
+  /// orbit: its radius about the centre, fixed by its start (made by make_arena, not saved).
+  double orbit_radius_m = 0.0;
 };
 
 /// The world's mutable state.
@@ -174,7 +176,11 @@ struct ArenaState {
   std::vector<Body> bodies;        ///< the enabled bodies, in ArenaParams::bodies order
   std::vector<int> body_params;    ///< for each, its index in ArenaParams::bodies
   std::vector<BodyMotion> motion;  ///< for each, its behaviour's memory
-  int leg_body = -1;               ///< index into bodies of the one that carries the legs (-1: none)
+  /// For each body, the radius of its bounding circle (half its diagonal), and the developing robot's:
+  /// fixed by the params, made by make_arena (not saved; a restored state is made by make_arena first).
+  std::vector<double> radius_m;
+  double robot_radius_m = 0.0;
+  int leg_body = -1;  ///< index into bodies of the one that carries the legs (-1: none)
   Leg leg = Leg::kLeftward;
   int leg_steps = 0;            ///< steps taken in this leg
   double leg_travel_rad = 0.0;  ///< polar angle the leg body has swept around the centre this leg (signed)

@@ -65,17 +65,18 @@ bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Bod
   if (dot(rel, rel) <= 4.0 * half_diagonal_sq) return false;
   const Vec2 ax = (0.5 * b.length_m) * along;
   const Vec2 ay = (0.5 * b.width_m) * Vec2{-along.y, along.x};
-  double lo = 0.0, hi = 0.0;
+  // Every corner lies within 30 degrees of the centre, where atan is increasing: the span's ends are the
+  // angles of the least and the greatest tangent, so two atans serve the four corners.
+  double t_lo = 0.0, t_hi = 0.0;
   for (int sx = -1; sx <= 1; sx += 2) {
     for (int sy = -1; sy <= 1; sy += 2) {
       const Vec2 c = rel + (double(sx) * ax + double(sy) * ay);
-      const double off = approx_atan(cross(rel, c) / dot(rel, c));
-      lo = std::min(lo, off);
-      hi = std::max(hi, off);
+      const double t = cross(rel, c) / dot(rel, c);
+      t_lo = std::min(t_lo, t);
+      t_hi = std::max(t_hi, t);
     }
   }
-  lo += centre;
-  hi += centre;
+  const double lo = centre + approx_atan(t_lo), hi = centre + approx_atan(t_hi);
   const double fov = core::deg_to_rad(p.fov_deg);
   const double step = fov / p.rays;
   const double first_at = (0.5 * fov - hi) / step - 0.5, last_at = (0.5 * fov - lo) / step - 0.5;
@@ -87,18 +88,39 @@ bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Bod
   return true;
 }
 
+// True when no ray of the lens can meet the box: its bounding circle, seen from the eye (outside it, at
+// `rel` from it), lies wholly beyond an edge of the lens. The circle's angular radius asin(R / d) is at most
+// its tangent R / sqrt(d^2 - R^2); the margin covers the rounding of both sides, far below a column.
+bool out_of_view(const CameraParams& p, Vec2 rel, double centre, const Body& b) {
+  constexpr double kViewMargin_rad = 1e-9;
+  const double radius_sq = 0.25 * (b.length_m * b.length_m + b.width_m * b.width_m);
+  const double beyond = std::abs(centre) - 0.5 * core::deg_to_rad(p.fov_deg) - kViewMargin_rad;
+  if (beyond <= 0.0) return false;
+  const double clear_sq = dot(rel, rel) - radius_sq;  // d^2 - R^2
+  if (clear_sq <= radius_sq) return false;            // the eye within 45 degrees of the circle: no bound
+  return beyond * beyond * clear_sq > radius_sq;      // beyond > R / sqrt(d^2 - R^2)
+}
+
 // The columns whose rays can meet a convex box: seen from outside it, a ray meets the box exactly when
 // its direction lies within the angular span of the box's corners.
 // Returns the bearing of the box's centre from the heading.
-// `along` is core::unit(b.heading_rad). `quick`, when given, is set true when the quick span served (each
-// of its rays meets the box well inside).
-double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, Vec2 along, int& first,
-                   int& last, bool* quick = nullptr) {
+// A box out of view gets first > last; otherwise `along` is set to core::unit(b.heading_rad), worked out
+// only then. `quick`, when given, is set true when the quick span served (each of its rays meets the box
+// well inside).
+double column_span(const CameraParams& p, Vec2 eye, double heading_rad, const Body& b, Vec2& along,
+                   int& first, int& last, bool* quick = nullptr) {
   const Vec2 rel = b.pos - eye;
   // From the eye at +0 rel has the bits of b.pos (x - +0 is x, -0 too), so the body's polar memo serves.
   const bool at_origin = detail::same_bits(eye.x, 0.0) && detail::same_bits(eye.y, 0.0);
   const double centre =
       core::wrap_angle((at_origin ? polar_angle(b) : std::atan2(rel.y, rel.x)) - heading_rad);
+  if (out_of_view(p, rel, centre, b)) {
+    first = 0;
+    last = -1;
+    if (quick != nullptr) *quick = false;
+    return centre;
+  }
+  along = heading_unit(b);
   const bool fast = quick_column_span(p, rel, centre, b, along, first, last);
   if (quick != nullptr) *quick = fast;
   if (fast) return centre;
@@ -269,13 +291,10 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   std::array<bool, kMaxBodies> sure{};
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
     int first = 0, last = -1;
-    along.set(b, heading_unit(bodies[b]));
-    f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], along[b], first, last, &sure[b]);
-    if (!bodies[b].present) continue;  // away this trial: no ray meets it
-    if (first <= last) {
-      lo_col = std::min(lo_col, first);
-      hi_col = std::max(hi_col, last);
-    }
+    f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], along.set(b, {}), first, last, &sure[b]);
+    if (!bodies[b].present || first > last) continue;  // away this trial, or out of view: no ray meets it
+    lo_col = std::min(lo_col, first);
+    hi_col = std::max(hi_col, last);
     const Body& body = bodies[b];
     const double centre_m = norm(body.pos - eye);
     const double radius_m = 0.5 * std::sqrt(body.length_m * body.length_m + body.width_m * body.width_m);
