@@ -436,3 +436,35 @@ TEST(Camera, EachColumnShowsTheBodyItsRayMeetsFirst) {
   }
   EXPECT_GT(checked, 5000);
 }
+
+// A body near an edge of the lens, on either side: the render finds it in view exactly when some column's
+// ray meets it (the out-of-view shortcut by its bounding circle must never hide a body a ray meets).
+TEST(Camera, ABodyByTheLensEdgeIsInViewExactlyWhenARayMeetsIt) {
+  CameraParams p;
+  CameraFrame f = make_camera_frame(p);
+  core::Rng rng(5);
+  const double fov = core::deg_to_rad(p.fov_deg);
+  int in = 0, out = 0;
+  for (int scene = 0; scene < 4000; ++scene) {
+    const double range = 0.45 + 1.6 * rng.uniform();
+    const double side = rng.uniform() < 0.5 ? -1.0 : 1.0;
+    Body b = decoy_at(range, side * (0.5 * fov + 0.4 * (rng.uniform() - 0.3)));
+    b.heading_rad = 2.0 * kPi * rng.uniform();
+    const Body one[] = {b};
+    render(p, {0, 0}, 0.0, one, f);
+    bool met = false, grazing = false;
+    for (int c = 0; c < p.rays; ++c) {
+      const double dir_rad = 0.5 * fov - (c + 0.5) * fov / p.rays;
+      const bool hit = ray_box_range({0, 0}, dir_rad, b) < 1e300;
+      met = met || hit;
+      for (double nudge : {-1e-9, 1e-9}) {
+        grazing = grazing || hit != (ray_box_range({0, 0}, dir_rad + nudge, b) < 1e300);
+      }
+    }
+    if (grazing) continue;
+    EXPECT_EQ(body_in_view(f, 0), met) << "scene " << scene;
+    (met ? in : out) += 1;
+  }
+  EXPECT_GT(in, 500);
+  EXPECT_GT(out, 500);
+}
