@@ -34,11 +34,12 @@ double approx_atan(double t) {
     base = 0.25 * std::numbers::pi;
     u = (a - 1.0) / (a + 1.0);
   }
-  const double u2 = u * u;
-  double series = -1.0 / 15.0;
-  for (const double k : {1.0 / 13.0, -1.0 / 11.0, 1.0 / 9.0, -1.0 / 7.0, 1.0 / 5.0, -1.0 / 3.0, 1.0}) {
-    series = k + u2 * series;
-  }
+  // The series in x = u^2 by Estrin's scheme: pairs of terms, then pairs of pairs, so that the additions
+  // do not wait on one another in a chain of eight (the rounding differs from Horner's by a few ulps).
+  const double x = u * u, x2 = x * x, x4 = x2 * x2;
+  const double p01 = 1.0 - x * (1.0 / 3.0), p23 = 1.0 / 5.0 - x * (1.0 / 7.0);
+  const double p45 = 1.0 / 9.0 - x * (1.0 / 11.0), p67 = 1.0 / 13.0 - x * (1.0 / 15.0);
+  const double series = (p01 + x2 * p23) + x4 * (p45 + x2 * p67);
   const double r = base + u * series;
   return t < 0.0 ? -r : r;
 }
@@ -404,7 +405,7 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   // blob a block's columns are alike (one rectangle, one gray), so each row's share is worked out once.
   // A cell alike the alike cell just before it (the same rectangle and gray) has that cell's sums.
   int last_alike = -2;  // the last alike cell; none yet (-1 would be "the cell before cell 0")
-  for (int cell_col = lo_col / block_w; cell_col <= hi_col / block_w; ++cell_col) {
+  const auto pool_cell = [&](int cell_col) {
     const int first = cell_col * block_w, end = first + block_w;
     const int top = f.column_top[first], bottom = f.column_bottom[first];
     const float gray = f.column_gray[first];
@@ -418,7 +419,7 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
         f.image.at(cell_col, row) = f.image.at(cell_col - 1, row);
       }
       last_alike = cell_col;
-      continue;
+      return;
     }
     if (alike) {
       last_alike = cell_col;
@@ -429,7 +430,7 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
         for (int c = first; c < end; ++c) sum += share;
         f.image.at(cell_col, row) = sum;
       }
-      continue;
+      return;
     }
     int rows_top = p.blob_rows, rows_bottom = -1;
     for (int c = first; c < end; ++c) {
@@ -437,7 +438,7 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
       rows_top = std::min(rows_top, f.column_top[c]);
       rows_bottom = std::max(rows_bottom, f.column_bottom[c]);
     }
-    if (rows_bottom < 0) continue;
+    if (rows_bottom < 0) return;
     for (int row = rows_top / block_h; row <= rows_bottom / block_h; ++row) {
       float sum = 0.0f;
       for (int c = first; c < end; ++c) {
@@ -448,6 +449,17 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
       }
       f.image.at(cell_col, row) = sum;
     }
+  };
+  // Only the cells under some blob are visited (the others stay 0), left to right: the blobs were opened
+  // left to right, so their first columns increase, and each blob's cells follow the last cell visited.
+  int next_cell = 0;  // cells before this one are done
+  for (int i = 0; i < f.blob_count; ++i) {
+    const int blob_last_cell = f.blobs[i].right / block_w;
+    for (int cell_col = std::max(next_cell, f.blobs[i].left / block_w); cell_col <= blob_last_cell;
+         ++cell_col) {
+      pool_cell(cell_col);
+    }
+    next_cell = std::max(next_cell, blob_last_cell + 1);
   }
 }
 
