@@ -124,14 +124,18 @@ bool clear_at(const ArenaParams& params, const ArenaState& s, int index, core::V
   return true;
 }
 
+// read_ranges_all's readings of sensors first_sensor..last_sensor (indices into kRangeSensorDeg); the
+// others read 0, not worked out.
 std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& params, const ArenaState& s,
-                                                            int index);
+                                                            int index, std::size_t first_sensor,
+                                                            std::size_t last_sensor);
 
 void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s, int index, core::Rng& rng) {
   Body& b = s.bodies[index];
   BodyMotion& m = s.motion[index];
   const double max_turn = core::deg_to_rad(params.max_turn_deg_s) * params.dt_s;
-  const auto ranges = read_ranges_near(params, s, index);
+  // It reads the three sensors ahead (45 degrees left, ahead, 45 degrees right), not the side ones.
+  const auto ranges = read_ranges_near(params, s, index, 1, 3);
   const double ahead = std::min({ranges[1], ranges[2], ranges[3]});
   // Turning away keeps its direction until the way is free (else it could swing between two blocked
   // headings): the side whose 45-degree sensor reads farther, chosen when the turn starts.
@@ -203,13 +207,14 @@ void start_trial(const ArenaParams& params, ArenaState& s, int trial) {
 
 std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& params, const ArenaState& s,
                                                            int index) {
-  return read_ranges_near(params, s, index);
+  return read_ranges_near(params, s, index, 0, kRangeSensorDeg.size() - 1);
 }
 
 namespace {
 
 std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& params, const ArenaState& s,
-                                                            int index) {
+                                                            int index, std::size_t first_sensor,
+                                                            std::size_t last_sensor) {
   const Body& b = s.bodies[index];
   const double cap = params.bodies[s.body_params[index]].wall_follow.sensor_range_m;
   // What the sensors can meet within their range, with its bounding circle; each box's frame is made once,
@@ -217,19 +222,26 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
   const Body robot = robot_box(params, s.heading_rad);
   std::array<const Body*, kMaxBodies + 1> near;
   std::array<double, kMaxBodies + 1> radius;
+  std::array<Vec2, kMaxBodies + 1> rel;  // from the sensing body to each
   core::Slots<BoxFrame, kMaxBodies + 1> frames;
   std::array<bool, kMaxBodies + 1> framed{};
   int n = 0;
   near[n] = &robot;
   radius[n] = s.robot_radius_m;
+  rel[n] = robot.pos - b.pos;
   ++n;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
     const Body& o = s.bodies[j];
     if (static_cast<int>(j) == index || !o.present) continue;
     const double r = s.radius_m[j];
-    if (norm(o.pos - b.pos) - r > cap) continue;  // out of reach
+    const Vec2 to = o.pos - b.pos;
+    // Out of reach when its distance less its radius exceeds the sensor range. Well within reach (the usual
+    // case: the sensors see farther than the arena is wide) is sure from the squared distance.
+    const double within_sq = 0.99 * (cap + r) * (0.99 * (cap + r));
+    if (!(dot(to, to) < within_sq) && norm(to) - r > cap) continue;
     near[n] = &o;
     radius[n] = r;
+    rel[n] = to;
     ++n;
   }
   // A ray that passes a box's bounding circle by more than this (or whose circle begins beyond the nearest
@@ -244,14 +256,13 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
                 kRangeSensorDeg[3] == -45.0 && kRangeSensorDeg[4] == -90.0);
   const Vec2 h = heading_unit(b);
   std::array<double, kRangeSensorDeg.size()> out{};
-  for (std::size_t k = 0; k < kRangeSensorDeg.size(); ++k) {
+  for (std::size_t k = first_sensor; k <= last_sensor; ++k) {
     const Vec2 t = kSensorTurn[k];
     const core::Vec2 u{h.x * t.x - h.y * t.y, h.y * t.x + h.x * t.y};
     double r = std::min(cap, wall_range_along(params.wall_radius_m, b.pos, u));
     for (int j = 0; j < n; ++j) {
-      const core::Vec2 rel = near[j]->pos - b.pos;
       const double reach = radius[j] + kCircleSlack_m;
-      const double along = dot(rel, u), across = cross(u, rel);
+      const double along = dot(rel[j], u), across = cross(u, rel[j]);
       if (std::abs(across) > reach || along + reach < 0.0 || along - reach > r) continue;
       if (!framed[j]) {
         frames.set(j, box_frame(*near[j], heading_unit(*near[j])));

@@ -284,10 +284,11 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
     const Vec2 rel = f.ray_unit[c];
     return Vec2{turn.x * rel.x - turn.y * rel.y, turn.y * rel.x + turn.x * rel.y};
   };
-  // Where two spans overlap and one body's bounding circle lies wholly nearer than the other's, it wins
+  // Where two spans overlap and every point of one box lies nearer than every point of the other, it wins
   // without a range test, if its span is a quick one (every ray in it meets the box well inside its edges,
-  // so the exact test would find it too, and nearer). Otherwise both are range-tested.
-  constexpr double kCircleMargin_m = 1e-9;
+  // so the exact test would find it too, and nearer). Otherwise both are range-tested. A box's points lie
+  // between its distance from the eye and its farthest corner's (the margin covers their rounding).
+  constexpr double kBoxMargin_m = 1e-9;
   std::array<double, kMaxBodies> near_m, far_m;
   std::array<bool, kMaxBodies> sure{};
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
@@ -297,10 +298,12 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
     lo_col = std::min(lo_col, first);
     hi_col = std::max(hi_col, last);
     const Body& body = bodies[b];
-    const double centre_m = norm(body.pos - eye);
-    const double radius_m = 0.5 * std::sqrt(body.length_m * body.length_m + body.width_m * body.width_m);
-    near_m[b] = centre_m - radius_m - kCircleMargin_m;
-    far_m[b] = centre_m + radius_m + kCircleMargin_m;
+    const Vec2 from = eye - body.pos;  // the eye in the box's frame: along its length and across it
+    const double ax = std::abs(dot(along[b], from)), ay = std::abs(cross(along[b], from));
+    const double hx = 0.5 * body.length_m, hy = 0.5 * body.width_m;
+    const double gap_x = std::max(ax - hx, 0.0), gap_y = std::max(ay - hy, 0.0);
+    near_m[b] = std::sqrt(gap_x * gap_x + gap_y * gap_y) - kBoxMargin_m;
+    far_m[b] = std::sqrt((ax + hx) * (ax + hx) + (ay + hy) * (ay + hy)) + kBoxMargin_m;
     for (int c = first; c <= last; ++c) {
       const int other = f.column_body[c];
       if (other < 0) {
