@@ -497,3 +497,22 @@ TEST(Signals, ABadRegionsOrTauRuleListsTheValidOnes) {
             "--set signal.comparison_tau_rule=warm: signal.comparison_tau_rule: must be one of boredom, "
             "constant (got \"warm\")");
 }
+
+// Every key that names one of a few choices says which, and takes a listed choice only whole: neither a
+// piece of one nor the list itself.
+TEST(Config, AKeyOfChoicesListsThemAndTakesOnlyAWholeOne) {
+  EXPECT_EQ(only_error(config_from_overrides({"run.controller=robot"})),
+            "--set run.controller=robot: run.controller: must be one of learner, handcoded (got \"robot\")");
+  EXPECT_EQ(only_error(config_from_overrides({"learning.context_on_skip=drop"})),
+            "--set learning.context_on_skip=drop: learning.context_on_skip: must be one of keep, hidden (got "
+            "\"drop\")");
+  for (const char* bad : {"signal.lp_regions=motor", "signal.lp_regions=motor-view, global",
+                          "signal.lp_regions=", "run.controller=learner, handcoded", "run.controller=hand"}) {
+    EXPECT_FALSE(only_error(config_from_overrides({bad})).empty()) << bad;
+  }
+  for (const char* good :
+       {"signal.lp_regions=global", "signal.lp_regions=motor-view", "run.controller=handcoded",
+        "learning.context_on_skip=hidden", "signal.comparison_tau_rule=constant"}) {
+    EXPECT_TRUE(config_from_overrides({good}).errors.empty()) << good;
+  }
+}

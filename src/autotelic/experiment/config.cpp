@@ -737,10 +737,19 @@ Problems check(const Config& c) {
   auto need = [&](bool ok, const char* key, const std::string& msg) {
     if (!ok) p.emplace_back(key, msg);
   };
+  // A key that names one of the choices in `choices` ("a, b, c").
+  auto need_one_of = [&](const char* key, const std::string& value, std::string_view choices) {
+    bool found = false;
+    for (std::size_t at = 0; at <= choices.size() && !found;) {
+      const std::size_t comma = std::min(choices.find(", ", at), choices.size());
+      found = choices.substr(at, comma - at) == value;
+      at = comma + 2;
+    }
+    need(found, key, "must be one of " + std::string(choices) + " (got \"" + value + "\")");
+  };
   need(c.run.init_network.empty() || c.run.controller == "learner", "run.init_network",
        "only the learner has a network (run.controller is \"" + c.run.controller + "\")");
-  need(c.run.controller == "learner" || c.run.controller == "handcoded", "run.controller",
-       "must be \"learner\" or \"handcoded\" (got \"" + c.run.controller + "\")");
+  need_one_of("run.controller", c.run.controller, "learner, handcoded");
   check_bodies(c, p);
   const auto& cam = c.camera;
   // The ranges keep width and height >= 1; a Config built in code may not, and % must not divide by 0.
@@ -752,16 +761,9 @@ Problems check(const Config& c) {
            std::to_string(cam.blob_rows) + ")");
   need(learn::make_signal(c.learning.signal, c.signal) != nullptr, "learning.signal",
        "unknown signal \"" + c.learning.signal + "\" (known: " + learn::signal_names() + ")");
-  need(c.signal.learning_progress.regions == "motor-view" || c.signal.learning_progress.regions == "global",
-       "signal.lp_regions",
-       "must be one of " + std::string(learn::kRegionRules) + " (got \"" +
-           c.signal.learning_progress.regions + "\")");
-  need(c.signal.comparison.tau_rule == "boredom" || c.signal.comparison.tau_rule == "constant",
-       "signal.comparison_tau_rule",
-       "must be one of " + std::string(learn::kTauRules) + " (got \"" + c.signal.comparison.tau_rule + "\")");
-  need(c.learning.context_on_skip == "keep" || c.learning.context_on_skip == "hidden",
-       "learning.context_on_skip",
-       "must be \"keep\" or \"hidden\" (got \"" + c.learning.context_on_skip + "\")");
+  need_one_of("signal.lp_regions", c.signal.learning_progress.regions, learn::kRegionRules);
+  need_one_of("signal.comparison_tau_rule", c.signal.comparison.tau_rule, learn::kTauRules);
+  need_one_of("learning.context_on_skip", c.learning.context_on_skip, "keep, hidden");
   std::vector<int> recorded;
   const std::string record_error = parse_recorded_trials(c.record.trials.text, c.run.trials, recorded);
   need(record_error.empty() || c.run.trials < 1, "record.trials", record_error);
