@@ -33,7 +33,6 @@ bool is_bookkeeping(const std::string& k) {
 
 double score_of(const TrialRecord& t, int) { return t.score; }
 double visible_of(const TrialRecord& t, int) { return t.visible; }
-double attention_of(const TrialRecord& t, int b) { return b < t.bodies ? t.body[b].attention : kNoValue; }
 
 std::string cell(const Quartiles& q) {
   if (std::isnan(q.median)) return "&ndash;";
@@ -41,8 +40,8 @@ std::string cell(const Quartiles& q) {
 }
 
 // A chart of `value` per group of the comparison: the median across seeds and its interquartile band.
-svg::Chart per_group_chart(const Comparison& cmp, double (*value)(const TrialRecord&, int), int body,
-                           const std::string& id, const std::string& title, const std::string& y_label) {
+svg::Chart per_group_chart(const Comparison& cmp, BodyMeasure value, int body, const std::string& id,
+                           const std::string& title, const std::string& y_label) {
   const ChartSpan span = span_for(cmp.trials, 0);
   svg::Chart c;
   c.id = id;
@@ -57,23 +56,10 @@ svg::Chart per_group_chart(const Comparison& cmp, double (*value)(const TrialRec
   for (std::size_t k = 0; k < cmp.groups.size(); ++k) {
     const Group& g = *cmp.groups[k];
     const char* color = kColors[k % std::size(kColors)];
-    std::vector<double> q1(span.last_trial, kNoValue), med(span.last_trial, kNoValue),
-        q3(span.last_trial, kNoValue);
-    for (int t = 0; t < span.last_trial; ++t) {
-      std::vector<double> v;
-      for (const RunFolder* r : g.runs) {
-        if (t >= static_cast<int>(r->trials.size())) continue;
-        const double x = value(r->trials[t], body);
-        if (!std::isnan(x)) v.push_back(x);
-      }
-      if (v.empty()) continue;
-      q1[t] = quantile(v, 0.25);
-      med[t] = quantile(v, 0.5);
-      q3[t] = quantile(v, 0.75);
-    }
-    const Binned lo = bin_means(q1, span.last_trial, span.bin),
-                 mid = bin_means(med, span.last_trial, span.bin),
-                 hi = bin_means(q3, span.last_trial, span.bin);
+    const Spread s = spread(g.runs, span.last_trial, value, body);
+    const Binned lo = bin_means(s.q1, span.last_trial, span.bin),
+                 mid = bin_means(s.median, span.last_trial, span.bin),
+                 hi = bin_means(s.q3, span.last_trial, span.bin);
     if (g.runs.size() > 1) c.areas.push_back({lo.x, lo.y, hi.y, "compare-band", color, 0.12});
     c.lines.push_back({mid.x, mid.y, "compare-line", color, 2.0, 1.0, "", cmp.labels[k]});
     c.legend.push_back({cmp.labels[k], color, false, "", 2.0});
@@ -186,8 +172,7 @@ std::vector<Comparison> compare_groups(const std::vector<Group>& groups) {
   return out;
 }
 
-Quartiles across_seeds(const Group& g, int first, int last, double (*value)(const TrialRecord&, int),
-                       int body) {
+Quartiles across_seeds(const Group& g, int first, int last, BodyMeasure value, int body) {
   std::vector<double> per_seed;
   for (const RunFolder* r : g.runs) {
     double sum = 0.0;

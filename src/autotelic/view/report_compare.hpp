@@ -38,8 +38,7 @@ std::vector<Comparison> compare_groups(const std::vector<Group>& groups);
 struct Quartiles {
   double q1 = kNoValue, median = kNoValue, q3 = kNoValue;
 };
-Quartiles across_seeds(const Group& group, int first, int last,
-                       double (*value)(const experiment::TrialRecord&, int), int body);
+Quartiles across_seeds(const Group& group, int first, int last, BodyMeasure value, int body);
 
 /// One row of a comparison's table: an experiment's score and visible over the whole run, and its
 /// attention on each body in each phase (phase-major: phase 0's bodies, then phase 1's, ...).

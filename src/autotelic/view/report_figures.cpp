@@ -248,22 +248,10 @@ svg::Chart attention_chart(const Group& g, const ChartSpan& span, const std::str
   const RunFolder& first = *g.runs.front();
   for (std::size_t b = 0; b < first.bodies.size(); ++b) {
     const char* color = kBodyColors[b % std::size(kBodyColors)];
-    std::vector<double> q1(span.last_trial, kNoValue), med(span.last_trial, kNoValue),
-        q3(span.last_trial, kNoValue);
-    for (int t = 0; t < span.last_trial; ++t) {
-      std::vector<double> v;
-      for (const RunFolder* r : g.runs) {
-        if (t < static_cast<int>(r->trials.size()) && b < r->bodies.size())
-          v.push_back(r->trials[t].body[b].attention);
-      }
-      if (v.empty()) continue;
-      q1[t] = quantile(v, 0.25);
-      med[t] = quantile(v, 0.5);
-      q3[t] = quantile(v, 0.75);
-    }
-    const Binned lo = bin_means(q1, span.last_trial, span.bin),
-                 mid = bin_means(med, span.last_trial, span.bin),
-                 hi = bin_means(q3, span.last_trial, span.bin);
+    const Spread s = spread(g.runs, span.last_trial, attention_of, static_cast<int>(b));
+    const Binned lo = bin_means(s.q1, span.last_trial, span.bin),
+                 mid = bin_means(s.median, span.last_trial, span.bin),
+                 hi = bin_means(s.q3, span.last_trial, span.bin);
     if (g.runs.size() > 1) c.areas.push_back({lo.x, lo.y, hi.y, "attention-band", color, 0.2});
     c.lines.push_back({mid.x, mid.y, "attention-line", color, 2.0, 1.0, "", first.bodies[b]});
     c.legend.push_back(

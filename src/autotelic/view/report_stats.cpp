@@ -34,7 +34,11 @@ double mean_of(const std::vector<double>& v) {
   return n > 0 ? sum / n : kNoValue;
 }
 
-Spread spread(const std::vector<const RunFolder*>& runs, int trials, Measure measure) {
+namespace {
+
+// The spread of value(run, trial index) over trials 1..`trials`, NaNs left out.
+template <class Value>
+Spread spread_of(const std::vector<const RunFolder*>& runs, int trials, Value value) {
   Spread s;
   s.q1.assign(trials, kNoValue);
   s.median.assign(trials, kNoValue);
@@ -44,7 +48,7 @@ Spread spread(const std::vector<const RunFolder*>& runs, int trials, Measure mea
     v.clear();
     for (const RunFolder* r : runs) {
       if (i < static_cast<int>(r->trials.size())) {
-        const double x = r->trials[i].*measure;
+        const double x = value(r->trials[i]);
         if (!std::isnan(x)) v.push_back(x);
       }
     }
@@ -54,6 +58,20 @@ Spread spread(const std::vector<const RunFolder*>& runs, int trials, Measure mea
     s.q3[i] = quantile(v, 0.75);
   }
   return s;
+}
+
+}  // namespace
+
+Spread spread(const std::vector<const RunFolder*>& runs, int trials, Measure measure) {
+  return spread_of(runs, trials, [measure](const experiment::TrialRecord& t) { return t.*measure; });
+}
+
+Spread spread(const std::vector<const RunFolder*>& runs, int trials, BodyMeasure value, int body) {
+  return spread_of(runs, trials, [value, body](const experiment::TrialRecord& t) { return value(t, body); });
+}
+
+double attention_of(const experiment::TrialRecord& t, int body) {
+  return body >= 0 && body < t.bodies ? t.body[body].attention : kNoValue;
 }
 
 Binned bin_means(const std::vector<double>& v, int n, int bin) {

@@ -41,6 +41,16 @@ struct Spread {
 /// has rows, and NaN values are left out.
 Spread spread(const std::vector<const io::RunFolder*>& runs, int trials, Measure measure);
 
+/// A per-trial value of a record that may be a body's (`body` an index into its bodies; measures of the
+/// whole trial ignore it); kNoValue where there is none.
+using BodyMeasure = double (*)(const experiment::TrialRecord& record, int body);
+
+/// As spread of a Measure, of value(record, body).
+Spread spread(const std::vector<const io::RunFolder*>& runs, int trials, BodyMeasure value, int body);
+
+/// Body `body`'s attention share in the trial of `record`; kNoValue when the record has no such body.
+double attention_of(const experiment::TrialRecord& record, int body);
+
 /// Points of a chart: x the mean trial number of each bin, y its mean value.
 struct Binned {
   std::vector<double> x, y;
