@@ -33,7 +33,7 @@ void BM_WorldStepAndRenderTwoDecoys(benchmark::State& state) {
 }
 
 // The richer world: two Pioneers (the decoy and one orbiting), a random walker and a flicker panel.
-void BM_WorldStepAndRenderFourBodies(benchmark::State& state) {
+sim::ArenaParams four_bodies() {
   sim::ArenaParams arena;
   sim::BodyParams orbiter;
   orbiter.name = "orbiter";
@@ -52,7 +52,23 @@ void BM_WorldStepAndRenderFourBodies(benchmark::State& state) {
   tv.behaviour = sim::Behaviour::kFlicker;
   tv.x_m = 1.8;
   arena.bodies = {sim::paper_decoy(), orbiter, walker, tv};
-  run_world(state, arena);
+  return arena;
+}
+
+void BM_WorldStepAndRenderFourBodies(benchmark::State& state) { run_world(state, four_bodies()); }
+
+// The world step of the four-body world without the camera: the bodies' behaviours alone (the rest of
+// BM_WorldStepAndRenderFourBodies is the render).
+void BM_WorldStepOnlyFourBodies(benchmark::State& state) {
+  sim::World world = sim::make_world(four_bodies(), sim::CameraParams{}, 1.0);
+  core::Rng rng(1, core::Stream::kWorld);
+  int level = 3;
+  for (auto _ : state) {
+    sim::act(world, level, rng);
+    benchmark::DoNotOptimize(world.state.bodies.data());
+    level = (level + 1) % 9;
+  }
+  state.SetItemsProcessed(state.iterations());
 }
 
 }  // namespace
@@ -60,3 +76,4 @@ void BM_WorldStepAndRenderFourBodies(benchmark::State& state) {
 BENCHMARK(BM_WorldStepAndRender);
 BENCHMARK(BM_WorldStepAndRenderTwoDecoys);
 BENCHMARK(BM_WorldStepAndRenderFourBodies);
+BENCHMARK(BM_WorldStepOnlyFourBodies);
