@@ -468,3 +468,47 @@ TEST(Camera, ABodyByTheLensEdgeIsInViewExactlyWhenARayMeetsIt) {
   EXPECT_GT(in, 500);
   EXPECT_GT(out, 500);
 }
+
+// A lens of very narrow columns (1 degree over 16000 rays, 1.1e-6 rad each), where the approximate span's
+// error would be too many columns: each body must still own exactly the columns its rays meet. A box is
+// convex, so they are one blob; its ends are checked column by column.
+TEST(Camera, NarrowColumnsStillShowTheBodyEachRayMeets) {
+  CameraParams p;
+  p.fov_deg = 1.0;
+  p.rays = 16000;
+  CameraFrame f = make_camera_frame(p);
+  core::Rng rng(3);
+  const double fov = core::deg_to_rad(p.fov_deg);
+  const auto meets = [&](const Body& b, int c) {
+    return c >= 0 && c < p.rays && ray_box_range({0, 0}, 0.5 * fov - (c + 0.5) * fov / p.rays, b) < 1e300;
+  };
+  const auto grazes = [&](const Body& b, int c) {
+    const double dir_rad = 0.5 * fov - (c + 0.5) * fov / p.rays;
+    const bool hit = ray_box_range({0, 0}, dir_rad, b) < 1e300;
+    return hit != (ray_box_range({0, 0}, dir_rad - 1e-12, b) < 1e300) ||
+           hit != (ray_box_range({0, 0}, dir_rad + 1e-12, b) < 1e300);
+  };
+  int ends = 0;
+  for (int scene = 0; scene < 40000; ++scene) {
+    // Near the eye and off to one side: a corner seen some 20-25 degrees from the body's centre (where the
+    // approximate atan is least exact) may fall inside the lens.
+    Body b = decoy_at(0.56 + 0.5 * rng.uniform(), 0.9 * (rng.uniform() - 0.5));
+    b.heading_rad = 2.0 * kPi * rng.uniform();
+    const Body one[] = {b};
+    render(p, {0, 0}, 0.0, one, f);
+    ASSERT_LE(f.blob_count, 1) << "scene " << scene;
+    const int first = f.blob_count == 1 ? f.blobs[0].left : -1,
+              last = f.blob_count == 1 ? f.blobs[0].right : -2;
+    if (first < 0) {
+      ASSERT_FALSE(meets(b, 0) && !grazes(b, 0)) << "scene " << scene;  // cheap: one ray of a tiny lens
+      continue;
+    }
+    for (int c : {first - 1, first, last, last + 1}) {
+      if (c < 0 || c >= p.rays || grazes(b, c)) continue;
+      ++ends;
+      ASSERT_EQ(meets(b, c), c >= first && c <= last) << "scene " << scene << " column " << c;
+      ASSERT_EQ(f.column_body[c], meets(b, c) ? 0 : -1) << "scene " << scene << " column " << c;
+    }
+  }
+  EXPECT_GT(ends, 10000);
+}

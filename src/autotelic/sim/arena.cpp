@@ -222,13 +222,13 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
   const Body robot = robot_box(params, s.heading_rad);
   std::array<const Body*, kMaxBodies + 1> near;
   std::array<double, kMaxBodies + 1> radius;
-  std::array<Vec2, kMaxBodies + 1> rel;  // from the sensing body to each
+  core::Slots<Vec2, kMaxBodies + 1> rel;  // from the sensing body to each
   core::Slots<BoxFrame, kMaxBodies + 1> frames;
   std::array<bool, kMaxBodies + 1> framed{};
   int n = 0;
   near[n] = &robot;
   radius[n] = s.robot_radius_m;
-  rel[n] = robot.pos - b.pos;
+  rel.set(n, robot.pos - b.pos);
   ++n;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
     const Body& o = s.bodies[j];
@@ -241,7 +241,7 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
     if (!(dot(to, to) < within_sq) && norm(to) - r > cap) continue;
     near[n] = &o;
     radius[n] = r;
-    rel[n] = to;
+    rel.set(n, to);
     ++n;
   }
   // A ray that passes a box's bounding circle by more than this (or whose circle begins beyond the nearest
@@ -314,6 +314,9 @@ std::array<double, kRangeSensorDeg.size()> read_ranges(const ArenaParams& params
 }
 
 ArenaState make_arena(const ArenaParams& params, double heading_rad) {
+  // The camera and the walkers' sensing keep per-body scratch on the stack (the config check says so too).
+  AUTOTELIC_ASSERT(std::count_if(params.bodies.begin(), params.bodies.end(),
+                                 [](const BodyParams& b) { return b.enabled; }) <= kMaxBodies);
   ArenaState s;
   s.heading_rad = core::wrap_angle(heading_rad);
   for (int i = 0; i < static_cast<int>(params.bodies.size()); ++i) {
@@ -386,7 +389,7 @@ void step(const ArenaParams& params, ArenaState& s, double turn_rate_rad_s, core
     }
     // The camera and the next step read the new heading's unit vector and the polar angle (the bearing)
     // from here. Only an orbiter's own step never reads its heading's unit vector: the camera works it out
-    // when the orbiter is in view, not every step. A body that does not move keeps its memos.
+    // when the orbiter is in view, not every step. For a body that did not move the memos already hold.
     if (bp.behaviour != Behaviour::kOrbit) remember_heading_unit(s.bodies[i]);
     remember_polar_angle(s.bodies[i]);
   }

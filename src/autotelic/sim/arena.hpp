@@ -29,12 +29,13 @@ struct Body {
   double width_m = 0.0;      ///< across the heading
   float gray = 1.0f;         ///< gray level it paints in the camera image, (0, 1]
   bool present = true;  ///< false outside its trials (appear_trial, vanish_trial): not seen, not in the way
-  /// A memo: core::unit(unit_for), kept by step() so the world and the camera work out a heading's cosine
-  /// and sine once (heading_unit). unit_for NaN: none yet.
+  /// A memo: core::unit(unit_for), kept by step() (for every behaviour but orbit, whose own step never
+  /// reads it) so the world and the camera work out a heading's cosine and sine once (heading_unit).
+  /// unit_for NaN: none yet.
   double unit_for = std::numeric_limits<double>::quiet_NaN();
   core::Vec2 unit{};
-  /// A memo: atan2(polar_for.y, polar_for.x), the polar angle of the centre, kept by step() for the leg
-  /// body (polar_angle). NaN: none yet.
+  /// A memo: atan2(polar_for.y, polar_for.x), the polar angle of the centre, kept by step() for every
+  /// present body (polar_angle: the camera's bearings and the leg's progress). NaN: none yet.
   core::Vec2 polar_for{std::numeric_limits<double>::quiet_NaN(), 0.0};
   double polar = 0.0;
 };

@@ -51,8 +51,11 @@ double whole_distance(double x) {
 }
 
 // A first column's (or last column's) position within this many columns of a column edge is left to the
-// exact span: a thousand times the approximate span's error (2e-8 rad, under 2e-6 columns).
+// exact span: a thousand times the approximate span's error (2e-8 rad, under 2e-6 columns) at the default
+// column of 0.013 rad, and at least a hundred times it for any column the quick span serves.
 constexpr double kSpanMargin_cols = 1e-3;
+// Columns narrower than this get the exact span only: 1e-3 of one is 2e-6 rad, a hundred times 2e-8.
+constexpr double kQuickSpanMinColumn_rad = 2e-3;
 
 // column_span's columns from cheap corner angles, when they are sure to be the same: each corner's angle
 // from the centre is approx_atan(cross / dot) (one sine and cosine for the box, no atan2), and each end of
@@ -62,6 +65,9 @@ constexpr double kSpanMargin_cols = 1e-3;
 // is core::unit(b.heading_rad).
 bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Body& b, Vec2 along, int& first,
                        int& last) {
+  const double fov = core::deg_to_rad(p.fov_deg);
+  const double step = fov / p.rays;
+  if (step < kQuickSpanMinColumn_rad) return false;
   const double half_diagonal_sq = 0.25 * (b.length_m * b.length_m + b.width_m * b.width_m);
   if (dot(rel, rel) <= 4.0 * half_diagonal_sq) return false;
   const Vec2 ax = (0.5 * b.length_m) * along;
@@ -78,8 +84,6 @@ bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Bod
     }
   }
   const double lo = centre + approx_atan(t_lo), hi = centre + approx_atan(t_hi);
-  const double fov = core::deg_to_rad(p.fov_deg);
-  const double step = fov / p.rays;
   const double first_at = (0.5 * fov - hi) / step - 0.5, last_at = (0.5 * fov - lo) / step - 0.5;
   if (whole_distance(first_at) < kSpanMargin_cols || whole_distance(last_at) < kSpanMargin_cols) {
     return false;
@@ -98,8 +102,8 @@ bool out_of_view(const CameraParams& p, Vec2 rel, double centre, const Body& b) 
   const double beyond = std::abs(centre) - 0.5 * core::deg_to_rad(p.fov_deg) - kViewMargin_rad;
   if (beyond <= 0.0) return false;
   const double clear_sq = dot(rel, rel) - radius_sq;  // d^2 - R^2
-  if (clear_sq <= radius_sq) return false;            // the eye within 45 degrees of the circle: no bound
-  return beyond * beyond * clear_sq > radius_sq;      // beyond > R / sqrt(d^2 - R^2)
+  if (clear_sq <= radius_sq) return false;  // d <= sqrt(2) R: the circle spans 90 degrees or more, no bound
+  return beyond * beyond * clear_sq > radius_sq;  // beyond > R / sqrt(d^2 - R^2)
 }
 
 // The columns whose rays can meet a convex box: seen from outside it, a ray meets the box exactly when
