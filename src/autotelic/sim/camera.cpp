@@ -50,6 +50,9 @@ double whole_distance(double x) {
   return std::min(d, 1.0 - d);
 }
 
+// The square of a box's half diagonal: the radius of its bounding circle, squared.
+double half_diagonal_sq(const Body& b) { return 0.25 * (b.length_m * b.length_m + b.width_m * b.width_m); }
+
 // A first column's (or last column's) position within this many columns of a column edge is left to the
 // exact span: a thousand times the approximate span's error (2e-8 rad, under 2e-6 columns) at the default
 // column of 0.013 rad, and at least a hundred times it for any column the quick span serves.
@@ -68,8 +71,7 @@ bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Bod
   const double fov = core::deg_to_rad(p.fov_deg);
   const double step = fov / p.rays;
   if (step < kQuickSpanMinColumn_rad) return false;
-  const double half_diagonal_sq = 0.25 * (b.length_m * b.length_m + b.width_m * b.width_m);
-  if (dot(rel, rel) <= 4.0 * half_diagonal_sq) return false;
+  if (dot(rel, rel) <= 4.0 * half_diagonal_sq(b)) return false;
   const Vec2 ax = (0.5 * b.length_m) * along;
   const Vec2 ay = (0.5 * b.width_m) * Vec2{-along.y, along.x};
   // Every corner lies within 30 degrees of the centre, where atan is increasing: the span's ends are the
@@ -98,7 +100,7 @@ bool quick_column_span(const CameraParams& p, Vec2 rel, double centre, const Bod
 // its tangent R / sqrt(d^2 - R^2); the margin covers the rounding of both sides, far below a column.
 bool out_of_view(const CameraParams& p, Vec2 rel, double centre, const Body& b) {
   constexpr double kViewMargin_rad = 1e-9;
-  const double radius_sq = 0.25 * (b.length_m * b.length_m + b.width_m * b.width_m);
+  const double radius_sq = half_diagonal_sq(b);
   const double beyond = std::abs(centre) - 0.5 * core::deg_to_rad(p.fov_deg) - kViewMargin_rad;
   if (beyond <= 0.0) return false;
   const double clear_sq = dot(rel, rel) - radius_sq;  // d^2 - R^2
