@@ -25,9 +25,9 @@ TEST(MakeSignal, MakesEveryListedSignal) {
   const std::string names = signal_names();
   EXPECT_EQ(names,
             "error-centroid, error-magnitude-centroid, visual-centroid, progress-centroid, prediction-error, "
-            "learning-progress, rnd");
-  for (const char* name : {"error-centroid", "error-magnitude-centroid", "visual-centroid",
-                           "progress-centroid", "prediction-error", "learning-progress", "rnd"}) {
+            "learning-progress, rnd, external-score");
+  for (const char* name : {"error-centroid", "error-magnitude-centroid", "visual-centroid", "progress-centroid",
+                           "prediction-error", "learning-progress", "rnd", "external-score"}) {
     const auto signal = make_signal(name, SignalParams{});
     ASSERT_NE(signal, nullptr) << name;
     EXPECT_EQ(signal->name(), name);

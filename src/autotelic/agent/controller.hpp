@@ -21,6 +21,18 @@ struct StepInfo {
   double tss = 0.0;             ///< sum over P of (S_t - P_(t-1))^2
   learn::Centroid centroid;     ///< the centroid of the step-2 map (absent when none), for recordings
   double interest = 0.0;        ///< the signal's interest (BEYOND.md), set with tss (0 without a signal)
+  bool has_value = false;       ///< the actor-critic: value is V(S_t, C_t) of this step's motor pass
+  double value = 0.0;
+  bool has_td_error = false;    ///< the actor-critic, from a leg's second step: td_error is delta_t
+  double td_error = 0.0;        ///< R_t + gamma V(S_t, C_t) - V(S_(t-1), C_(t-1))
+};
+
+/// What a controller is given at step t: the camera image S_t (step 1 done) and, for external signals only,
+/// the paper's score of the leg body as S_t shows it.
+struct Percept {
+  Percept(const core::Image& s, double score = 0.0) : image(s), leg_body_score(score) {}  // NOLINT: implicit
+  const core::Image& image;
+  double leg_body_score;  ///< 1 - min(1, |bearing| / half-fov) while the leg body is in view, else 0
 };
 
 /// Chooses the developing robot's motor level from what it sees.
@@ -30,7 +42,7 @@ class Controller {
   /// A leg starts: the decoy was put back due north.
   virtual void begin_leg() = 0;
   /// Given S_t (step 1 done), the motor level 0..8 to perform at step 9. Never allocates.
-  virtual int decide(const core::Image& s, StepInfo& info) = 0;
+  virtual int decide(const Percept& in, StepInfo& info) = 0;
   /// The controller's network, if it has one.
   virtual const learn::Srn* network() const { return nullptr; }
   /// The controller's signal, if it has one (what its map shows).
@@ -42,6 +54,9 @@ class Controller {
   virtual std::span<const float> error_map() const { return {}; }
   /// Takes the weights of a saved network; "" or why not (no network, other sizes).
   virtual std::string adopt_network(const learn::Srn&) { return "this controller has no network"; }
+  /// The name of the first of its tensors holding a NaN or an infinity, or "" (the run's numeric guard,
+  /// after every trial): a controller without weights has none.
+  virtual std::string first_non_finite() const { return ""; }
   /// Appends what the controller carries from one trial to the next (a leg start forgets the rest).
   virtual void save(core::ByteWriter& out) const = 0;
   /// Restores what save() wrote; returns "" or what is wrong with the bytes.

@@ -16,7 +16,7 @@ class ActionController final : public Controller {
   void set_level(int level);
   int level() const { return level_; }
   void begin_leg() override {}
-  int decide(const core::Image&, StepInfo&) override { return level_; }
+  int decide(const Percept&, StepInfo&) override { return level_; }
   /// Writes the pending level (a checkpoint at a trial boundary keeps it).
   void save(core::ByteWriter& out) const override;
   std::string restore(core::ByteReader& in) override;

@@ -19,6 +19,21 @@ void copy(std::span<const float> from, std::vector<float>& to) {
 
 }  // namespace
 
+std::string_view learner_name(LearnerKind kind) {
+  return kind == LearnerKind::kCrbp ? "crbp" : "actor-critic";
+}
+
+bool parse_learner(std::string_view name, LearnerKind& out) {
+  if (name == "crbp") {
+    out = LearnerKind::kCrbp;
+  } else if (name == "actor-critic") {
+    out = LearnerKind::kActorCritic;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
                      const learn::CrbpParams& crbp, const learn::SignalParams& signal, std::uint64_t seed) {
   return make_learner(learning, network, crbp, learn::make_signal(learning.signal, signal, seed), seed);
@@ -31,10 +46,19 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
   l.params = learning;
   l.context_hidden_on_skip = learning.context_on_skip == "hidden";
   l.crbp = crbp;
+  const bool actor_critic = learning.learner == LearnerKind::kActorCritic;
+  learn::SrnParams shape = network;
+  shape.value = actor_critic ? 1 : 0;  // the critic's unit; it draws no weights, so the rest is the same
   core::Rng init(seed, core::Stream::kNetworkInit);
-  l.net = learn::make_srn(network, init);
+  l.net = learn::make_srn(shape, init);
   l.signal = std::move(signal);
   AUTOTELIC_ASSERT(l.signal != nullptr);
+  if (actor_critic) {
+    l.scalar_reward = l.signal->route() == learn::Route::kScalar;
+    l.traces = learn::make_traces(shape);
+    l.probs.assign(network.motor_out, 0.0f);
+    l.unit_grad.assign(network.motor_out, 0.0f);
+  }
   l.motor = core::Rng(seed, core::Stream::kMotor);
   const int n_s = network.state, n_c = network.context, n_m = network.motor_out;
   l.s_prev.assign(n_s, 0.0f);
@@ -53,14 +77,19 @@ void begin_leg_learner(Learner& l) {
   std::fill(l.c.begin(), l.c.end(), kContextReset);
   l.has_previous = false;
   l.signal->reset();
+  if (l.params.learner == LearnerKind::kActorCritic) learn::clear_traces(l.traces);  // BEYOND.md: per leg
 }
 
-int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
-  const std::span<const float> s = image.view();
+int learner_step(Learner& l, const Percept& in, StepInfo& info) {
+  return l.params.learner == LearnerKind::kCrbp ? crbp_step(l, in, info) : actor_critic_step(l, in, info);
+}
+
+learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
+  const std::span<const float> s = in.image.view();
   learn::Feedback fb;  // a leg's first step only acts: r = 0, tau = 0 (SPEC.md, first steps of a leg)
   if (l.has_previous) {
     // step 2: compare S_t to P_(t-1); step 3: reinforcement r and temperature tau
-    fb = l.signal->step({s, l.p_prev, l.s_prev, l.level_prev}, l.error_map);
+    fb = l.signal->step({s, l.p_prev, l.s_prev, l.level_prev, in.leg_body_score}, l.error_map);
     info.has_prediction = true;
     info.tss = learn::squared_error(s, l.p_prev);
   }
@@ -70,6 +99,25 @@ int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
   info.tau = fb.tau;
   info.centroid = fb.centroid;
   info.interest = fb.interest;
+  return fb;
+}
+
+int predict_step(Learner& l, std::span<const float> s) {
+  const int level = sim::motor_level(l.m);
+  // step 8: P_t from M_t, S_t, C_t (Mout disabled)
+  learn::predict_forward_after_motor(l.net, sim::motor_input(level));
+  std::swap(l.p_prev, l.p_used);  // P_(t-1) stays readable (prediction_used) without a copy
+  copy(l.net.prediction, l.p_prev);
+  copy(s, l.s_prev);
+  std::swap(l.m_prev, l.m);
+  l.level_prev = level;
+  l.has_previous = true;
+  return level;
+}
+
+int crbp_step(Learner& l, const Percept& in, StepInfo& info) {
+  const std::span<const float> s = in.image.view();
+  const learn::Feedback fb = compare_step(l, in, info);  // steps 2 and 3
 
   // C_(t-1) is this step's C until step 6 replaces it.
   std::swap(l.c_prev, l.c);
@@ -93,17 +141,7 @@ int learner_step(Learner& l, const core::Image& image, StepInfo& info) {
   // step 7: Mout from S_t, C_t (Min and P disabled), binarised with noise set by tau
   learn::motor_forward(l.net, s, l.c);
   learn::crbp_binarise(l.crbp, l.net.motor_out, fb.tau, l.motor, l.m);
-  const int level = sim::motor_level(l.m);
-  // step 8: P_t from M_t, S_t, C_t (Mout disabled)
-  learn::predict_forward_after_motor(l.net, sim::motor_input(level));
-
-  std::swap(l.p_prev, l.p_used);  // P_(t-1) stays readable (prediction_used) without a copy
-  copy(l.net.prediction, l.p_prev);
-  copy(s, l.s_prev);
-  std::swap(l.m_prev, l.m);
-  l.level_prev = level;
-  l.has_previous = true;
-  return level;
+  return predict_step(l, s);  // step 8
 }
 
 void save_learner(const Learner& l, core::ByteWriter& out) {
@@ -112,6 +150,7 @@ void save_learner(const Learner& l, core::ByteWriter& out) {
   out.end_block(block);
   for (std::uint64_t w : l.motor.state()) out.put(w);
   l.signal->save(out);
+  if (l.params.learner == LearnerKind::kActorCritic) learn::save_actor_critic(l.traces, l.reward_scale, out);
 }
 
 std::string restore_learner(Learner& l, core::ByteReader& in) {
@@ -128,6 +167,9 @@ std::string restore_learner(Learner& l, core::ByteReader& in) {
   l.motor.set_state(rng);
   if (std::string e = l.signal->restore(in); !e.empty())
     return "signal " + std::string(l.signal->name()) + ": " + e;
+  if (l.params.learner == LearnerKind::kActorCritic) {
+    if (std::string e = learn::restore_actor_critic(l.traces, l.reward_scale, in); !e.empty()) return e;
+  }
   return "";
 }
 
@@ -140,12 +182,21 @@ std::string adopt_network(Learner& l, const learn::Srn& loaded) {
            std::to_string(b.prediction) + " (state/hidden/prediction) do not match the config's " +
            std::to_string(a.state) + "/" + std::to_string(a.hidden) + "/" + std::to_string(a.prediction);
   }
+  const int value = l.net.params.value;
   l.net.w = loaded.w;
   l.net.dw = loaded.dw;
+  if (b.value != value) {  // a value unit the file lacks starts at 0; one the learner lacks is left out
+    for (learn::SrnTensors* t : {&l.net.w, &l.net.dw}) {
+      t->w_h_v.assign(static_cast<std::size_t>(a.hidden) * value, 0.0f);
+      t->b_v.assign(static_cast<std::size_t>(value), 0.0f);
+    }
+  }
   // Cached passes were made on the old weights.
   l.net.motor_version = l.net.pred_version = ~std::uint64_t{0};
   ++l.net.weight_version;
   return "";
 }
+
+std::string LearnerController::first_non_finite() const { return learn::first_non_finite_tensor(learner_.net); }
 
 }  // namespace autotelic::agent

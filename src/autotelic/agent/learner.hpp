@@ -1,23 +1,42 @@
 #pragma once
-// The developing robot: the paper's ten steps over the SRN, CRBP and a reinforcement signal.
+// The developing robot: the SRN, a reinforcement signal and one of two learners of its motor output
+// (BEYOND.md, Learners). `crbp` is the paper's ten steps; `actor-critic` keeps steps 1-2 and 6-8 and
+// replaces steps 3-5 by a Bernoulli actor and a linear critic with eligibility traces (actor_critic.cpp).
+// Both share the network, the signal, the memory of the previous step and the steps written once here.
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "autotelic/agent/controller.hpp"
 #include "autotelic/core/bytes.hpp"
 #include "autotelic/core/image.hpp"
 #include "autotelic/core/rng.hpp"
+#include "autotelic/learn/actor_critic.hpp"
 #include "autotelic/learn/crbp.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/learn/srn.hpp"
 
 namespace autotelic::agent {
 
-/// How the ten steps use the network and the signal.
+/// Which learner trains the motor output.
+enum class LearnerKind {
+  kCrbp,         ///< the paper's Complementary Reinforcement Backpropagation (steps 3-5)
+  kActorCritic,  ///< a Bernoulli actor and a linear critic with TD(lambda) traces
+};
+
+/// The names `learning.learner` takes, comma separated.
+inline constexpr const char* kLearnerNames = "crbp, actor-critic";
+std::string_view learner_name(LearnerKind kind);
+bool parse_learner(std::string_view name, LearnerKind& out);
+
+/// How the steps use the network and the signal.
 struct LearningParams {
+  LearnerKind learner = LearnerKind::kCrbp;  ///< who trains the motor output
+  learn::ActorCriticParams ac;               ///< the actor-critic's constants (`ac.*`)
   std::string signal = "error-centroid";  ///< reinforcement source (learn/signals/registry.hpp)
   float eta_reward = 0.5f;                ///< step 5 learning rate when r = +1
   float eta_punish = 0.1f;                ///< step 5 learning rate when r = -1
@@ -48,6 +67,14 @@ struct Learner {
   std::vector<float> target;     ///< Mtarget of step 4
   std::vector<float> error_map;  ///< E_t (or the signal's map)
   int level_prev = 0;            ///< motor level of M_(t-1)
+
+  // The actor-critic's memory (learner kActorCritic only; empty for crbp).
+  bool scalar_reward = false;     ///< the signal is on the scalar route: R_t is its (scaled) interest
+  learn::Traces traces;           ///< eligibility traces of the actor and the critic
+  learn::RewardScale reward_scale;  ///< running spread of the interest (ac.reward_norm = "std")
+  float value_prev = 0.0f;        ///< V(S_(t-1), C_(t-1)), after the update of step t-1
+  std::vector<float> probs;       ///< the policy's bit probabilities at step 7
+  std::vector<float> unit_grad;   ///< a gradient at Mout's net inputs (d ln pi, or d H)
 };
 
 /// A learner whose weights come from the network-init stream of run seed `seed` and whose CRBP sampling
@@ -64,8 +91,24 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
 /// A leg starts: C is reset to 0.5 [paper] and the previous step is forgotten (SPEC.md, first steps).
 void begin_leg_learner(Learner& learner);
 
-/// Steps 2 to 8 at time t, given S_t (step 1); returns the motor level of M_t for step 9.
-int learner_step(Learner& learner, const core::Image& s, StepInfo& info);
+/// Steps 2 to 8 at time t, given S_t (step 1), by the learner `learning.learner` names; returns the motor
+/// level of M_t for step 9.
+int learner_step(Learner& learner, const Percept& in, StepInfo& info);
+
+/// The paper's steps 2 to 8 (CRBP).
+int crbp_step(Learner& learner, const Percept& in, StepInfo& info);
+
+/// The actor-critic's step (actor_critic.cpp): steps 2 and 3 for the signal, step 6 on every step, the
+/// motor pass for pi and V, the TD error and the traces' update, M_t drawn from pi, step 8.
+int actor_critic_step(Learner& learner, const Percept& in, StepInfo& info);
+
+/// Steps 2 and 3, both learners': E_t and the signal's r, tau and interest (r = 0, tau = 0 at a leg's first
+/// step, which only acts). Fills info's feedback, tss and interest.
+learn::Feedback compare_step(Learner& learner, const Percept& in, StepInfo& info);
+
+/// Step 8 after M_t is in learner.m, both learners': P_t from M_t, S_t, C_t, then S_t, P_t, M_t become the
+/// previous step's. Returns M_t's motor level.
+int predict_step(Learner& learner, std::span<const float> s);
 
 /// Appends what the learner carries across a leg start: its network, the motor stream and the signal.
 void save_learner(const Learner& learner, core::ByteWriter& out);
@@ -74,7 +117,8 @@ void save_learner(const Learner& learner, core::ByteWriter& out);
 std::string restore_learner(Learner& learner, core::ByteReader& in);
 
 /// Replaces the learner's weights (and momentum terms) by those of `loaded`, whose sizes must match;
-/// "" or an error naming the sizes.
+/// "" or an error naming the sizes. The value unit may differ: an actor-critic given a network without one
+/// starts with V = 0, a crbp learner given one leaves it out.
 std::string adopt_network(Learner& learner, const learn::Srn& loaded);
 
 /// The learner as a controller.
@@ -82,7 +126,7 @@ class LearnerController final : public Controller {
  public:
   explicit LearnerController(Learner learner) : learner_(std::move(learner)) {}
   void begin_leg() override { begin_leg_learner(learner_); }
-  int decide(const core::Image& s, StepInfo& info) override { return learner_step(learner_, s, info); }
+  int decide(const Percept& in, StepInfo& info) override { return learner_step(learner_, in, info); }
   const learn::Srn* network() const override { return &learner_.net; }
   const learn::Signal* signal() const override { return learner_.signal.get(); }
   std::span<const float> prediction_used() const override {
@@ -92,6 +136,7 @@ class LearnerController final : public Controller {
   std::string adopt_network(const learn::Srn& loaded) override {
     return agent::adopt_network(learner_, loaded);
   }
+  std::string first_non_finite() const override;
   void save(core::ByteWriter& out) const override { save_learner(learner_, out); }
   std::string restore(core::ByteReader& in) override { return restore_learner(learner_, in); }
   const Learner& learner() const { return learner_; }

@@ -25,7 +25,7 @@ class TrackerController final : public Controller {
  public:
   explicit TrackerController(const TrackerParams& p) : params_(p) {}
   void begin_leg() override {}
-  int decide(const core::Image& s, StepInfo&) override { return tracker_level(params_, state_, s); }
+  int decide(const Percept& in, StepInfo&) override { return tracker_level(params_, state_, in.image); }
   void save(core::ByteWriter& out) const override;
   std::string restore(core::ByteReader& in) override;
 

@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/experiment/controllers.hpp"
 #include "autotelic/experiment/trial_spec.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/sim/camera.hpp"
@@ -143,7 +144,7 @@ void visit_keys(Config& c, V& visitor) {
         open_high(0, kInf));
   v.key("run.trials", c.run.trials, "trials to run; a trial is both legs of the decoy's journey",
         closed(1, 100000000));
-  v.key("run.controller", c.run.controller, "who turns the developing robot: \"learner\" or \"handcoded\"");
+  v.key("run.controller", c.run.controller, "who turns the developing robot: " + controller_names());
   v.key("run.random_heading", c.run.random_heading,
         "first heading uniform in [0, 360) degrees from the seed");
   v.key("run.initial_heading_deg", c.run.initial_heading_deg,
@@ -203,6 +204,9 @@ void visit_keys(Config& c, V& visitor) {
   v.key("network.flat_spot", c.network.flat_spot, "conx's sigmoid-prime offset added to a(1 - a)",
         closed(0, 1));
 
+  v.key("learning.learner", c.learning.learner,
+        std::string("who trains the motor output: ") + agent::kLearnerNames +
+            " (crbp: the paper's steps 3-5; actor-critic: TD(lambda) with traces, the ac.* keys)");
   v.key("learning.signal", c.learning.signal, "reinforcement source: " + learn::signal_names());
   v.key("learning.eta_reward", c.learning.eta_reward, "step 5 learning rate on reward (r = +1)",
         closed(0, 10));
@@ -215,6 +219,24 @@ void visit_keys(Config& c, V& visitor) {
         "false: the learner never learns (steps 4-6 skipped), as in `autotelic eval`");
   v.key("learning.alpha_max", c.crbp.alpha_max, "CRBP steepness: alpha = alpha_max (1 - tau / 100)",
         closed(0, 1000));
+
+  learn::ActorCriticParams& ac = c.learning.ac;
+  v.key("ac.gamma", ac.gamma, "actor-critic: discount of the return", closed(0, 1));
+  v.key("ac.lambda", ac.lambda, "actor-critic: trace decay (the traces fall by gamma x lambda per step)",
+        closed(0, 1));
+  v.key("ac.eta_actor", ac.eta_actor, "actor-critic: the actor's rate (0: the motor-learning-off control)",
+        closed(0, 10));
+  v.key("ac.eta_critic", ac.eta_critic, "actor-critic: the critic's rate", closed(0, 10));
+  v.key("ac.entropy", ac.entropy, "actor-critic: weight of the policy's entropy bonus (0: none)",
+        closed(0, 100));
+  v.key("ac.reward_norm", ac.reward_norm,
+        std::string("actor-critic, scalar-route signals: the reward is the interest over its running ") +
+            "standard deviation (\"std\") or the interest (\"none\")");
+  v.key("ac.reward_rate", ac.reward_rate, "actor-critic: rate of the interest's running mean and variance",
+        open_low(0, 1));
+  v.key("ac.sampling", ac.sampling,
+        std::string("actor-critic: a bit is 1 with probability o (\"unit\") or CRBP's at the signal's tau ") +
+            "(\"tau\"; tau 0 is the steepest sigmoid)");
 
   v.key("signal.error_threshold", c.signal.centroid.error_threshold,
         "a cell counts when S_t - P_(t-1) exceeds this", closed(0, 1));
@@ -272,6 +294,7 @@ void derive(Config& c) {
   const long long cells = static_cast<long long>(c.camera.width) * c.camera.height;
   c.network.state = c.network.prediction = static_cast<int>(std::clamp<long long>(cells, 0, 1 << 30));
   c.network.context = c.network.hidden;
+  c.network.value = c.learning.learner == agent::LearnerKind::kActorCritic ? 1 : 0;
   c.signal.centroid.width = c.camera.width;
   c.signal.centroid.height = c.camera.height;
   c.signal.centroid.center_col = 0.5 * (c.camera.width - 1);
@@ -377,6 +400,23 @@ std::string assign(const toml::node& n, sim::Behaviour& out) {
   }
   return "";
 }
+// A choice among an enum's names: `parse` reads a name, `known` lists them.
+template <class E>
+std::string assign_choice(const toml::node& n, E& out, bool (*parse)(std::string_view, E&), const char* known) {
+  std::string name;
+  if (std::string e = assign(n, name); !e.empty()) return e;
+  if (!parse(name, out)) return "must be one of " + std::string(known) + " (got \"" + name + "\")";
+  return "";
+}
+std::string assign(const toml::node& n, agent::LearnerKind& out) {
+  return assign_choice(n, out, agent::parse_learner, agent::kLearnerNames);
+}
+std::string assign(const toml::node& n, learn::AcSampling& out) {
+  return assign_choice(n, out, learn::parse_sampling, learn::kAcSamplings);
+}
+std::string assign(const toml::node& n, learn::RewardNorm& out) {
+  return assign_choice(n, out, learn::parse_reward_norm, learn::kRewardNorms);
+}
 // A trial list: "first,44,last", 44, or ["first", 44, "last"], kept as its comma separated text.
 std::string assign(const toml::node& n, TrialSpec& out) {
   auto item = [](const toml::node& v, std::string& text) {
@@ -451,6 +491,9 @@ std::string format_value(const std::string& v) {
 std::string format_value(const TrialSpec& v) { return format_value(v.text); }
 std::string format_value(sim::Shape v) { return format_value(std::string(sim::shape_name(v))); }
 std::string format_value(sim::Behaviour v) { return format_value(std::string(sim::behaviour_name(v))); }
+std::string format_value(agent::LearnerKind v) { return format_value(std::string(agent::learner_name(v))); }
+std::string format_value(learn::AcSampling v) { return format_value(std::string(learn::sampling_name(v))); }
+std::string format_value(learn::RewardNorm v) { return format_value(std::string(learn::reward_norm_name(v))); }
 
 std::string_view type_label(double) { return "number"; }
 std::string_view type_label(float) { return "number"; }
@@ -461,6 +504,9 @@ std::string_view type_label(const std::string&) { return "string"; }
 std::string_view type_label(const TrialSpec&) { return "trials"; }
 std::string_view type_label(sim::Shape) { return "string"; }
 std::string_view type_label(sim::Behaviour) { return "string"; }
+std::string_view type_label(agent::LearnerKind) { return "string"; }
+std::string_view type_label(learn::AcSampling) { return "string"; }
+std::string_view type_label(learn::RewardNorm) { return "string"; }
 
 struct TomlWriter {
   std::ostringstream out;
@@ -747,9 +793,9 @@ Problems check(const Config& c) {
     }
     need(found, key, "must be one of " + std::string(choices) + " (got \"" + value + "\")");
   };
-  need(c.run.init_network.empty() || c.run.controller == "learner", "run.init_network",
-       "only the learner has a network (run.controller is \"" + c.run.controller + "\")");
-  need_one_of("run.controller", c.run.controller, "learner, handcoded");
+  need(c.run.init_network.empty() || controller_learns(c.run.controller), "run.init_network",
+       "only a learning controller has a network (run.controller is \"" + c.run.controller + "\")");
+  need_one_of("run.controller", c.run.controller, controller_names());
   check_bodies(c, p);
   const auto& cam = c.camera;
   // The ranges keep width and height >= 1; a Config built in code may not, and % must not divide by 0.

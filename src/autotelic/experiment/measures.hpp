@@ -11,6 +11,12 @@
 
 namespace autotelic::experiment {
 
+/// The paper's score of one step (SPEC.md, Measures): 1 - min(1, |bearing| / half-fov) while the leg body
+/// is in view, else 0. The trial's score is its mean over the in-view steps; external-score's interest.
+inline double step_score(double bearing_rad, bool in_view, double half_fov_rad) {
+  return in_view ? 1.0 - std::min(1.0, std::abs(bearing_rad) / half_fov_rad) : 0.0;
+}
+
 /// Where the robot looked at one body over a trial (BEYOND.md, Measures per body), fractions of the trial's
 /// steps.
 struct BodyMeasures {
@@ -33,6 +39,9 @@ struct TrialRecord {
   int reward_zero = 0;                           ///< steps with r = 0 (no learning)
   double tau_mean = 0.0;                         ///< mean temperature used at step 7
   double interest_mean = 0.0;  ///< mean over the signal's steps of its interest (0 for none; BEYOND.md)
+  bool has_value = false;      ///< an actor-critic's trial: value_mean and td_error_mean are set
+  double value_mean = 0.0;     ///< mean over the trial's steps of V(S_t, C_t)
+  double td_error_mean = 0.0;  ///< mean over the steps with a TD error of delta_t
   int bodies = 0;              ///< the world's bodies, in camera order
   std::array<BodyMeasures, sim::kMaxBodies> body{};  ///< body[0 .. bodies)
 };
@@ -47,6 +56,8 @@ class TrialMeasures final : public Observer {
     add_view(v.decoy_bearing_rad, v.decoy_in_view);
     if (v.info->has_feedback) add_feedback(v.info->r, v.info->tau);
     if (v.info->has_prediction) add_tss(v.info->tss, v.info->interest);
+    if (v.info->has_value) add_value(v.info->value);
+    if (v.info->has_td_error) add_td_error(v.info->td_error);
   }
   void on_trial_end(const RunState&, TrialRecord& row) override {
     finish(row);
@@ -60,7 +71,7 @@ class TrialMeasures final : public Observer {
     bearing_sum_ += 1.0 - b / kPi;
     if (in_view) {
       ++visible_;
-      score_sum_ += 1.0 - std::min(1.0, b / half_fov_rad_);
+      score_sum_ += step_score(b, true, half_fov_rad_);
     }
   }
   /// Adds the learner's feedback of one step: r, and tau used at step 7.
@@ -75,6 +86,17 @@ class TrialMeasures final : public Observer {
     ++tss_steps_;
   }
 
+  /// Adds the actor-critic's V(S_t, C_t) of one step.
+  void add_value(double value) {
+    value_sum_ += value;
+    ++value_steps_;
+  }
+  /// Adds the actor-critic's TD error of one step.
+  void add_td_error(double delta) {
+    td_sum_ += delta;
+    ++td_steps_;
+  }
+
   /// Writes the measures of the steps so far into `r` (its trial and steps are left alone).
   void finish(TrialRecord& r) const {
     r.score = visible_ > 0 ? score_sum_ / visible_ : 0.0;
@@ -87,6 +109,9 @@ class TrialMeasures final : public Observer {
     r.reward_zero = reward_zero_;
     const int fed = reward_pos_ + reward_neg_ + reward_zero_;
     r.tau_mean = fed > 0 ? tau_sum_ / fed : 0.0;
+    r.has_value = value_steps_ > 0;
+    r.value_mean = value_steps_ > 0 ? value_sum_ / value_steps_ : 0.0;
+    r.td_error_mean = td_steps_ > 0 ? td_sum_ / td_steps_ : 0.0;
   }
   /// The steps added so far.
   int steps() const { return steps_; }
@@ -97,6 +122,8 @@ class TrialMeasures final : public Observer {
   int steps_ = 0, visible_ = 0, tss_steps_ = 0;
   int reward_pos_ = 0, reward_neg_ = 0, reward_zero_ = 0;
   double score_sum_ = 0.0, bearing_sum_ = 0.0, tss_sum_ = 0.0, tau_sum_ = 0.0, interest_sum_ = 0.0;
+  int value_steps_ = 0, td_steps_ = 0;
+  double value_sum_ = 0.0, td_sum_ = 0.0;
 };
 
 /// The measures per body as an observer: counts over the steps of one trial (no allocation), written into

@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <numbers>
 
-#include "autotelic/agent/learner.hpp"
-#include "autotelic/agent/tracker.hpp"
+#include "autotelic/core/check.hpp"
+#include "autotelic/experiment/controllers.hpp"
 
 namespace autotelic::experiment {
 
 std::unique_ptr<agent::Controller> make_controller(const Config& config) {
-  if (config.run.controller == "handcoded") return std::make_unique<agent::TrackerController>(config.tracker);
-  return std::make_unique<agent::LearnerController>(
-      agent::make_learner(config.learning, config.network, config.crbp, config.signal, config.run.seed));
+  const ControllerEntry* entry = find_controller(config.run.controller);
+  AUTOTELIC_ASSERT(entry != nullptr);  // validate() refused any other name
+  return entry->make(config);
 }
 
 double initial_heading_rad(const Config& config, core::Rng& world) {
@@ -64,8 +64,12 @@ Boundary step(RunState& s) {
     start_leg(s, sim::Leg::kLeftward);
   }
   sim::observe(world, s.world_rng);  // step 1
+  const double bearing_rad = sim::seen_decoy_bearing_rad(world);  // the camera computed it
+  const bool in_view = sim::decoy_in_view(world);
+  const double half_fov_rad = core::deg_to_rad(0.5 * s.config.camera.fov_deg);
   agent::StepInfo info;
-  const int level = s.controller->decide(world.frame.image, info);  // steps 2 to 8
+  const agent::Percept percept(world.frame.image, step_score(bearing_rad, in_view, half_fov_rad));
+  const int level = s.controller->decide(percept, info);  // steps 2 to 8
   ++s.steps_done;
   ++s.step_in_trial;
   StepView view;
@@ -77,8 +81,8 @@ Boundary step(RunState& s) {
   view.prediction = s.controller->prediction_used();
   if (info.has_prediction) view.map = s.controller->error_map();
   view.level = level;
-  view.decoy_bearing_rad = sim::seen_decoy_bearing_rad(world);  // the camera computed it
-  view.decoy_in_view = sim::decoy_in_view(world);
+  view.decoy_bearing_rad = bearing_rad;
+  view.decoy_in_view = in_view;
   for (Observer* o : s.observers) o->on_step(s, view);
   sim::act(world, level, s.world_rng);                // step 9
   if (!world.state.leg_done) return Boundary::kNone;  // step 10

@@ -19,6 +19,8 @@ void put_record(core::ByteWriter& out, const TrialRecord& r) {
   out.put<std::int32_t>(r.trial);
   out.put<std::int32_t>(r.steps);
   for (double v : {r.score, r.bearing_score, r.visible, r.tss, r.tau_mean, r.interest_mean}) out.put(v);
+  out.put<std::uint8_t>(r.has_value ? 1 : 0);
+  for (double v : {r.value_mean, r.td_error_mean}) out.put(v);
   for (int v : {r.reward_pos, r.reward_neg, r.reward_zero}) out.put<std::int32_t>(v);
   out.put<std::int32_t>(r.bodies);
   for (int b = 0; b < r.bodies; ++b) {
@@ -31,6 +33,9 @@ bool get_record(core::ByteReader& in, TrialRecord& r) {
   bool ok = in.get(trial) && in.get(steps);
   for (double* v : {&r.score, &r.bearing_score, &r.visible, &r.tss, &r.tau_mean, &r.interest_mean})
     ok = ok && in.get(*v);
+  std::uint8_t has_value = 0;
+  ok = ok && in.get(has_value) && has_value <= 1 && in.get(r.value_mean) && in.get(r.td_error_mean);
+  r.has_value = has_value == 1;
   ok = ok && in.get(pos) && in.get(neg) && in.get(zero);
   std::int32_t bodies = 0;
   ok = ok && in.get(bodies) && bodies >= 0 && bodies <= sim::kMaxBodies;

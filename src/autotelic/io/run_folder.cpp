@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <system_error>
+#include <tuple>
 
 #include "autotelic/core/version.hpp"
+#include "autotelic/experiment/controllers.hpp"
 #include "autotelic/experiment/trial_spec.hpp"
 #include "autotelic/io/atomic_file.hpp"
 #include "autotelic/io/recording_file.hpp"
@@ -139,20 +141,28 @@ std::vector<std::string> body_names(const Config& config) {
   return names;
 }
 
-std::string trials_csv_header(const std::vector<std::string>& bodies) {
-  std::string h = kTrialsCsvHeader;
-  for (const std::string& b : bodies) h += ",in_view_" + b + ",centred_" + b + ",attention_" + b;
-  return h + "," + std::string(kInterestColumn);
+bool has_value_columns(const Config& config) {
+  return experiment::controller_learns(config.run.controller) &&
+         config.learning.learner == agent::LearnerKind::kActorCritic;
 }
 
-std::string trials_csv(const std::vector<TrialRecord>& trials, const std::vector<std::string>& bodies) {
-  std::string out = trials_csv_header(bodies) + "\n";
-  append_trials_csv_rows(trials, 0, out, bodies);
+std::string trials_csv_header(const std::vector<std::string>& bodies, bool value_columns) {
+  std::string h = kTrialsCsvHeader;
+  for (const std::string& b : bodies) h += ",in_view_" + b + ",centred_" + b + ",attention_" + b;
+  h += "," + std::string(kInterestColumn);
+  if (value_columns) h += "," + std::string(kValueColumn) + "," + std::string(kTdErrorColumn);
+  return h;
+}
+
+std::string trials_csv(const std::vector<TrialRecord>& trials, const std::vector<std::string>& bodies,
+                       bool value_columns) {
+  std::string out = trials_csv_header(bodies, value_columns) + "\n";
+  append_trials_csv_rows(trials, 0, out, bodies, value_columns);
   return out;
 }
 
 void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t from, std::string& out,
-                            const std::vector<std::string>& bodies) {
+                            const std::vector<std::string>& bodies, bool value_columns) {
   for (std::size_t i = from; i < trials.size(); ++i) {
     const TrialRecord& r = trials[i];
     std::string row = paper_columns(r);  // the paper's columns, then the bodies'
@@ -162,7 +172,9 @@ void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t 
           b < static_cast<std::size_t>(r.bodies) ? r.body[b] : experiment::BodyMeasures{};
       row += "," + fixed(m.in_view) + "," + fixed(m.centred) + "," + fixed(m.attention);
     }
-    out += row + "," + fixed(r.interest_mean) + "\n";
+    row += "," + fixed(r.interest_mean);
+    if (value_columns) row += "," + fixed(r.value_mean) + "," + fixed(r.td_error_mean);
+    out += row + "\n";
   }
 }
 
@@ -183,6 +195,7 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
   };
   std::vector<BodyColumn> body_columns;
   std::size_t interest_column = 0;  // 0: none (a file from before interest_mean)
+  std::size_t value_column = 0, td_column = 0;  // 0: none (not an actor-critic run)
   const std::vector<std::string_view> expected = split(kTrialsCsvHeader, ',');
   std::size_t pos = 0;
   int line_no = 0;
@@ -205,6 +218,8 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
           {"attention_", &experiment::BodyMeasures::attention}};
       for (std::size_t c = expected.size(); c < fields.size(); ++c) {
         if (fields[c] == kInterestColumn) interest_column = c;
+        if (fields[c] == kValueColumn) value_column = c;
+        if (fields[c] == kTdErrorColumn) td_column = c;
         for (const auto& [prefix, measure] : kinds) {
           if (fields[c].substr(0, prefix.size()) != prefix) continue;
           const std::string name(fields[c].substr(prefix.size()));
@@ -256,6 +271,12 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
         (interest_column >= fields.size() || !parse_double(fields[interest_column], r.interest_mean))) {
       return at + "column " + std::string(kInterestColumn) + ": expected a number";
     }
+    for (const auto& [column, field, name] : {std::tuple{value_column, &r.value_mean, kValueColumn},
+                                              std::tuple{td_column, &r.td_error_mean, kTdErrorColumn}}) {
+      if (column > 0 && (column >= fields.size() || !parse_double(fields[column], *field)))
+        return at + "column " + std::string(name) + ": expected a number";
+    }
+    r.has_value = value_column > 0;
     if (r.trial != static_cast<int>(out.size()) + 1) {
       return at + "trial " + std::to_string(r.trial) + " where trial " + std::to_string(out.size() + 1) +
              " was expected";

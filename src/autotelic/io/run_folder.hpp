@@ -32,6 +32,13 @@ inline constexpr const char* kTrialsCsvHeader =
 /// The column after the per-body ones: the mean interest of the signal per trial (BEYOND.md, Signals).
 inline constexpr const char* kInterestColumn = "interest_mean";
 
+/// The actor-critic's columns after interest_mean: the mean V(S_t, C_t) and the mean TD error per trial.
+inline constexpr const char* kValueColumn = "value_mean";
+inline constexpr const char* kTdErrorColumn = "td_error_mean";
+
+/// Whether a run's trials.csv has the actor-critic's columns (learning.learner = "actor-critic").
+bool has_value_columns(const experiment::Config& config);
+
 /// trials.csv's text: the header and one row per trial.
 std::string trials_csv(const std::vector<experiment::TrialRecord>& trials);
 
@@ -43,16 +50,18 @@ void append_trials_csv_rows(const std::vector<experiment::TrialRecord>& trials, 
 std::vector<std::string> body_names(const experiment::Config& config);
 
 /// trials.csv's header with the per-body columns after the paper's: in_view_NAME, centred_NAME,
-/// attention_NAME for each body (BEYOND.md, Measures per body), then interest_mean.
-std::string trials_csv_header(const std::vector<std::string>& bodies);
+/// attention_NAME for each body (BEYOND.md, Measures per body), then interest_mean, then with
+/// `value_columns` value_mean and td_error_mean.
+std::string trials_csv_header(const std::vector<std::string>& bodies, bool value_columns = false);
 
 /// trials.csv as a run writes it: the header of trials_csv_header and every column of every row.
 std::string trials_csv(const std::vector<experiment::TrialRecord>& trials,
-                       const std::vector<std::string>& bodies);
+                       const std::vector<std::string>& bodies, bool value_columns = false);
 
 /// The same rows as append_trials_csv_rows, with the per-body columns (rows hold bodies.size() bodies).
 void append_trials_csv_rows(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
-                            std::string& out, const std::vector<std::string>& bodies);
+                            std::string& out, const std::vector<std::string>& bodies,
+                            bool value_columns = false);
 
 /// Parses trials.csv's text (`path` for messages) into `out`, trial 1 first. Returns "" or an error naming
 /// path:line and, for a bad field, its column.

@@ -45,8 +45,9 @@ struct Folder {
 
 const std::string& trials_csv_so_far(Folder& f, const RunState& s) {
   const std::vector<std::string> bodies = body_names(s.config);
-  if (f.csv.empty()) f.csv = trials_csv_header(bodies) + "\n";
-  append_trials_csv_rows(s.trials, f.csv_rows, f.csv, bodies);
+  const bool value_columns = has_value_columns(s.config);
+  if (f.csv.empty()) f.csv = trials_csv_header(bodies, value_columns) + "\n";
+  append_trials_csv_rows(s.trials, f.csv_rows, f.csv, bodies, value_columns);
   f.csv_rows = s.trials.size();
   return f.csv;
 }
@@ -71,11 +72,8 @@ std::string write_recording(Folder& f, const Run& run) {
   return "";
 }
 
-// The first tensor of the controller's network holding a non-finite value, or "".
-std::string non_finite_tensor(const RunState& s) {
-  const learn::Srn* net = s.controller->network();
-  return net == nullptr ? "" : learn::first_non_finite_tensor(*net);
-}
+// The first tensor of the controller holding a non-finite value, or "".
+std::string non_finite_tensor(const RunState& s) { return s.controller->first_non_finite(); }
 
 // A run at its start, with its initial network when the config names one.
 std::string fresh_run(const Config& config, std::unique_ptr<Run>& run) {

@@ -12,18 +12,22 @@ namespace autotelic::learn {
 namespace {
 
 constexpr char kMagic[8] = {'A', 'T', 'L', 'S', 'R', 'N', '\r', '\n'};
-constexpr std::uint32_t kSizeCount = 6;
+constexpr std::uint32_t kSizeCount = 6;       // version 2
+constexpr std::uint32_t kSizeCountValue = 7;  // version 3: and the value bank
 
-void put_tensors(core::ByteWriter& out, const SrnTensors& t) {
+void put_tensors(core::ByteWriter& out, const SrnTensors& t, bool with_value) {
   for (const std::vector<float>* v :
        {&t.w_min_h, &t.w_s_h, &t.w_c_h, &t.b_h, &t.w_h_mout, &t.b_mout, &t.w_h_p, &t.b_p}) {
     out.put_floats(*v);
   }
+  if (!with_value) return;
+  out.put_floats(t.w_h_v);
+  out.put_floats(t.b_v);
 }
 
 bool get_tensors(core::ByteReader& r, SrnTensors& t) {
-  for (std::vector<float>* v :
-       {&t.w_min_h, &t.w_s_h, &t.w_c_h, &t.b_h, &t.w_h_mout, &t.b_mout, &t.w_h_p, &t.b_p}) {
+  for (std::vector<float>* v : {&t.w_min_h, &t.w_s_h, &t.w_c_h, &t.b_h, &t.w_h_mout, &t.b_mout, &t.w_h_p,
+                                &t.b_p, &t.w_h_v, &t.b_v}) {
     if (!r.get_floats(*v)) return false;
   }
   return true;
@@ -39,17 +43,19 @@ std::string encode_network(const Srn& net) {
 
 void append_network(const Srn& net, core::ByteWriter& out) {
   const SrnParams& p = net.params;
+  const bool with_value = p.value > 0;
   const std::size_t start = out.size();
   out.put_raw(std::string_view(kMagic, sizeof kMagic));
-  out.put<std::uint32_t>(kNetworkFormatVersion);
-  out.put<std::uint32_t>(kSizeCount);
+  out.put<std::uint32_t>(with_value ? kNetworkFormatVersion : kNetworkFormatNoValue);
+  out.put<std::uint32_t>(with_value ? kSizeCountValue : kSizeCount);
   for (int s : {p.motor_in, p.state, p.context, p.hidden, p.motor_out, p.prediction})
     out.put<std::int32_t>(s);
+  if (with_value) out.put<std::int32_t>(p.value);
   out.put<float>(p.init_range);
   out.put<float>(p.momentum);
   out.put<float>(p.flat_spot);
-  put_tensors(out, net.w);
-  put_tensors(out, net.dw);
+  put_tensors(out, net.w, with_value);
+  put_tensors(out, net.dw, with_value);
   out.put<std::uint64_t>(core::checksum64(std::string_view(out.bytes()).substr(start)));
 }
 
@@ -72,21 +78,26 @@ bool decode_network(const std::string& bytes, Srn& net, std::string& error) {
   std::uint32_t version = 0, count = 0;
   r.get(version);
   r.get(count);
-  if (version != kNetworkFormatVersion) {
-    error = "format version " + std::to_string(version) + ", this build reads version " +
-            std::to_string(kNetworkFormatVersion);
+  if (version != kNetworkFormatVersion && version != kNetworkFormatNoValue) {
+    error = "format version " + std::to_string(version) + ", this build reads versions " +
+            std::to_string(kNetworkFormatNoValue) + " and " + std::to_string(kNetworkFormatVersion);
     return false;
   }
-  if (count != kSizeCount) {
+  const std::uint32_t expected_count = version == kNetworkFormatVersion ? kSizeCountValue : kSizeCount;
+  if (count != expected_count) {
     error = "unexpected header (" + std::to_string(count) + " sizes)";
     return false;
   }
-  std::array<std::int32_t, kSizeCount> sizes{};
-  for (auto& s : sizes) {
-    if (!r.get(s) || s < 1 || s > (1 << 20)) {
+  std::array<std::int32_t, kSizeCountValue> sizes{};
+  for (std::uint32_t k = 0; k < count; ++k) {
+    if (!r.get(sizes[k]) || sizes[k] < 1 || sizes[k] > (1 << 20)) {
       error = "bad network sizes in the header";
       return false;
     }
+  }
+  if (count == kSizeCountValue && sizes[6] != 1) {
+    error = "the value bank must have 1 unit (got " + std::to_string(sizes[6]) + ")";
+    return false;
   }
   if (sizes[0] != 1) {
     error = "the motor input bank must have 1 unit (got " + std::to_string(sizes[0]) + ")";
@@ -99,13 +110,14 @@ bool decode_network(const std::string& bytes, Srn& net, std::string& error) {
   p.hidden = sizes[3];
   p.motor_out = sizes[4];
   p.prediction = sizes[5];
+  p.value = count == kSizeCountValue ? sizes[6] : 0;
   if (!r.get(p.init_range) || !r.get(p.momentum) || !r.get(p.flat_spot)) {
     error = "truncated header";
     return false;
   }
   // The payload's length must match the sizes exactly before anything is allocated from them.
   const std::size_t per_set = static_cast<std::size_t>(p.motor_in + p.state + p.context + 1) * p.hidden +
-                              static_cast<std::size_t>(p.hidden + 1) * (p.motor_out + p.prediction);
+                              static_cast<std::size_t>(p.hidden + 1) * (p.motor_out + p.prediction + p.value);
   if (r.remaining() != 2 * per_set * sizeof(float) + sizeof(std::uint64_t)) {
     error = "file length does not match the network sizes in its header";
     return false;
@@ -126,6 +138,7 @@ std::string first_non_finite_tensor(const Srn& net) {
       {"w_c_h", &net.w.w_c_h},          {"b_h", &net.w.b_h},
       {"w_h_mout", &net.w.w_h_mout},    {"b_mout", &net.w.b_mout},
       {"w_h_p", &net.w.w_h_p},          {"b_p", &net.w.b_p},
+      {"w_h_v", &net.w.w_h_v},          {"b_v", &net.w.b_v},
       {"prediction", &net.prediction},  {"motor_out", &net.motor_out},
       {"pred_hidden", &net.pred_hidden}};
   for (const auto& [name, t] : tensors) {

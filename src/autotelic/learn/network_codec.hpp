@@ -2,10 +2,15 @@
 // The saved network's bytes (network.bin in a run folder, and the learner's part of a checkpoint): a
 // trained SRN's weights and momentum terms. The file itself is io/network_file.hpp's.
 //
-// Layout, little-endian: magic "ATLSRN\r\n" (8 bytes), u32 format version, u32 count of int32 sizes (6),
-// the sizes motor_in, state, context, hidden, motor_out, prediction; f32 init_range, momentum, flat_spot;
-// then the eight tensors of SrnTensors in declaration order for the weights, then the same for their last
-// changes, as f32; last a u64 core::checksum64 of every byte before it.
+// Layout, little-endian: magic "ATLSRN\r\n" (8 bytes), u32 format version, u32 count of int32 sizes (6 in
+// version 2, 7 in version 3), the sizes motor_in, state, context, hidden, motor_out, prediction [, value];
+// f32 init_range, momentum, flat_spot; then the tensors of SrnTensors in declaration order for the weights
+// (eight, and in version 3 the value unit's w_h_v and b_v), then the same for their last changes, as f32;
+// last a u64 core::checksum64 of every byte before it.
+//
+// A network without a value unit (every crbp run) is written as version 2, byte for byte what earlier
+// builds wrote; one with a value unit (actor-critic) as version 3. Both are read; a version-2 file read
+// into an actor-critic learner gives it V = 0 (agent::adopt_network).
 
 #include <string>
 
@@ -14,7 +19,8 @@
 
 namespace autotelic::learn {
 
-inline constexpr unsigned kNetworkFormatVersion = 2;  // 2: core::checksum64 in place of FNV-1a
+inline constexpr unsigned kNetworkFormatVersion = 3;  // 2: core::checksum64 in place of FNV-1a; 3: value unit
+inline constexpr unsigned kNetworkFormatNoValue = 2;  ///< the version written for a network without V
 
 /// The file's bytes for `net`.
 std::string encode_network(const Srn& net);

@@ -375,6 +375,7 @@ void check_inputs(const Srn& net, std::span<const float> s, std::span<const floa
 
 Srn make_srn(const SrnParams& params, core::Rng& init) {
   AUTOTELIC_ASSERT(params.motor_in == 1);
+  AUTOTELIC_ASSERT(params.value == 0 || params.value == 1);
   Srn net;
   net.params = params;
   const auto n = [](int a) { return static_cast<std::size_t>(a); };
@@ -388,6 +389,10 @@ Srn make_srn(const SrnParams& params, core::Rng& init) {
   init_tensor(net.w.b_mout, n(params.motor_out), params.init_range, init);
   init_tensor(net.w.w_h_p, nh * n(params.prediction), params.init_range, init);
   init_tensor(net.w.b_p, n(params.prediction), params.init_range, init);
+  net.w.w_h_v.assign(nh * n(params.value), 0.0f);
+  net.w.b_v.assign(n(params.value), 0.0f);
+  net.dw.w_h_v.assign(net.w.w_h_v.size(), 0.0f);
+  net.dw.b_v.assign(net.w.b_v.size(), 0.0f);
   net.dw.w_min_h.assign(net.w.w_min_h.size(), 0.0f);
   net.dw.w_s_h.assign(net.w.w_s_h.size(), 0.0f);
   net.dw.w_c_h.assign(net.w.w_c_h.size(), 0.0f);

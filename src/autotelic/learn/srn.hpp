@@ -37,6 +37,7 @@ struct SrnParams {
   int hidden = 30;       ///< H
   int motor_out = 8;     ///< Mout: one unit per motor bit
   int prediction = 400;  ///< P: the predicted next image
+  int value = 0;  ///< V: the actor-critic's linear value unit on the motor pass's hidden layer (1), or none (0)
   float init_range = 0.1f;  ///< weights and biases start uniform in [-init_range, init_range]
   float momentum = 0.0f;    ///< dW = eta * delta * a + momentum * dW_prev (conx's default is 0.9)
   float flat_spot = 0.1f;   ///< conx's sigmoid-prime offset: delta = error * (a(1 - a) + flat_spot)
@@ -53,6 +54,8 @@ struct SrnTensors {
   std::vector<float> b_mout;    ///< motor_out
   std::vector<float> w_h_p;     ///< hidden x prediction
   std::vector<float> b_p;       ///< prediction
+  std::vector<float> w_h_v;     ///< hidden x value: the critic's weights (empty without a value unit)
+  std::vector<float> b_v;       ///< value
 };
 
 /// The network with its weights, momentum terms, the activations of its last passes and scratch space.
@@ -86,6 +89,8 @@ struct Srn {
 /// A network of the given shape, weights drawn from `init` (the run's network-init stream), one
 /// float(init.uniform(-init_range, init_range)) per value: the tensors in SrnTensors order (w_min_h,
 /// w_s_h, w_c_h, b_h, w_h_mout, b_mout, w_h_p, b_p), each in storage order. dw and activations start at 0.
+/// A value unit (params.value = 1) starts at 0 and draws nothing, so the other weights are the same bits
+/// with or without it.
 Srn make_srn(const SrnParams& params, core::Rng& init);
 
 /// conx's activation: 1 / (1 + exp(-clip(net, -15, 15))), with the network's own exp (within a few

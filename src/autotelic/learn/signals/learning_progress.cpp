@@ -37,6 +37,7 @@ class LearningProgress final : public Signal {
 
   std::string_view name() const override { return "learning-progress"; }
   MapInfo map_info() const override { return {MapKind::kError, threshold_}; }
+  Route route() const override { return Route::kScalar; }
   void save(core::ByteWriter& out) const override {
     route_.save(out);
     for (const ProgressHistories& h : regions_) h.save(out);

@@ -18,6 +18,7 @@ class PredictionError final : public Signal {
 
   std::string_view name() const override { return "prediction-error"; }
   MapInfo map_info() const override { return {MapKind::kError, threshold_}; }
+  Route route() const override { return Route::kScalar; }
   void save(core::ByteWriter& out) const override { route_.save(out); }
   std::string restore(core::ByteReader& in) override { return route_.restore(in); }
 

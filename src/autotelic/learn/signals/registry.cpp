@@ -3,13 +3,14 @@
 #include <array>
 
 #include "autotelic/learn/signals/error_centroid.hpp"
+#include "autotelic/learn/signals/external_score.hpp"
 #include "autotelic/learn/signals/prediction_error.hpp"
 #include "autotelic/learn/signals/visual_centroid.hpp"
 
 namespace autotelic::learn {
 namespace {
 
-const std::array<SignalEntry, 7> kRegistry = {{
+const std::array<SignalEntry, 8> kRegistry = {{
     {"error-centroid", "cells of S_t - P_(t-1) above signal.error_threshold weigh 1 (experiment 2)",
      [](const SignalParams& p, std::uint64_t) { return make_error_centroid(p.centroid, Weighting::kCount); }},
     {"error-magnitude-centroid", "the same cells weighed by their error",
@@ -32,6 +33,9 @@ const std::array<SignalEntry, 7> kRegistry = {{
      [](const SignalParams& p, std::uint64_t seed) {
        return make_rnd_signal(p.centroid, p.rnd, p.comparison, seed);
      }},
+    {"external-score",
+     "the paper's per-step score of the leg body (external: the learners' sanity check; the scalar route)",
+     [](const SignalParams& p, std::uint64_t) { return make_external_score(p.centroid, p.comparison); }},
 }};
 
 }  // namespace

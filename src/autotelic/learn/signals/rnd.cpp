@@ -31,6 +31,7 @@ class RndSignal final : public Signal {
 
   std::string_view name() const override { return "rnd"; }
   MapInfo map_info() const override { return {MapKind::kError, threshold_}; }
+  Route route() const override { return Route::kScalar; }
   void save(core::ByteWriter& out) const override {
     route_.save(out);
     out.put(steps_);

@@ -36,6 +36,15 @@ struct SignalInput {
   std::span<const float> p_prev;  ///< P_(t-1), the prediction of S_t
   std::span<const float> s_prev;  ///< S_(t-1)
   int level_prev = 4;  ///< the motor level 0..8 of M_(t-1), the action that led from S_(t-1) to S_t
+  double external_score = 0.0;  ///< the paper's score of S_t's leg body (1 - min(1, |bearing| / half-fov)
+                                ///< in view, else 0): what an external signal rewards; internal ones ignore it
+};
+
+/// How a signal turns what it measures into reinforcement (BEYOND.md, the two routes). The actor-critic
+/// takes a map-route signal's r as its reward and a scalar-route signal's interest.
+enum class Route {
+  kMap,     ///< the centroid rule on a map: r from how the map's centroid moved
+  kScalar,  ///< one number, the interest, against a running baseline
 };
 
 /// What a signal's map holds, so that pictures of it (report, live view) need not know the signal.
@@ -66,6 +75,8 @@ class Signal {
   virtual std::string_view name() const = 0;
   /// What the map shows and its threshold.
   virtual MapInfo map_info() const = 0;
+  /// The route of its reinforcement.
+  virtual Route route() const { return Route::kMap; }
   /// Appends the signal's whole state (what step() remembers), for checkpoints.
   virtual void save(core::ByteWriter& out) const = 0;
   /// Restores what save() wrote into a signal made with the same parameters; "" or what is wrong.

@@ -1,0 +1,95 @@
+// The actor-critic's step (BEYOND.md, Learners; Sutton & Barto 2018, section 13.5): the paper's steps 1-2
+// and 6-8 on the same SRN, with steps 3-5 replaced by a TD(lambda) actor-critic. One call per line.
+//
+// Order at time t, S_t given:
+//   steps 2-3   the signal: r, tau and the interest of S_t (compare_step)
+//   step 6      prediction backprop on every step (CRBP's skip at r = 0 is its own); C_t its hidden pattern
+//   step 7      the motor pass on S_t, C_t: pi's Mout activations and V(S_t, C_t)
+//   TD          delta_t = R_t + gamma V(S_t, C_t) - V(S_(t-1), C_(t-1)); every weight of the actor and the
+//               critic steps along delta_t times its trace, the traces fall by gamma lambda, and the motor
+//               pass runs again on the new weights (the policy and the value at S_t that the next step uses)
+//   act         M_t drawn from pi; the traces gain d ln pi(M_t | S_t, C_t) and dV(S_t, C_t)
+//   step 8      P_t (predict_step); then the entropy bonus, if any, steps the weights along dH(pi)
+// The gradient of ln pi at S_t is taken on the weights M_t was drawn with; step 6 of t + 1 changes the
+// shared S->H and C->H weights before delta_(t+1) arrives, as the paper's steps 5 and 6 share them.
+
+#include "autotelic/agent/learner.hpp"
+#include "autotelic/sim/motor.hpp"
+
+namespace autotelic::agent {
+namespace {
+
+// Step 6 on every step that has a previous one, and C_t: the prediction pass's hidden pattern. With
+// learning off, step 8 of t - 1 saw exactly what step 6 would have. At a leg's first step C_t keeps the
+// leg's 0.5 reset.
+void context_step(Learner& l, std::span<const float> s) {
+  std::swap(l.c_prev, l.c);
+  if (!l.has_previous) {
+    std::copy(l.c_prev.begin(), l.c_prev.end(), l.c.begin());
+    return;
+  }
+  if (l.params.enabled) {
+    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, s, l.params.eta_predict);
+  }
+  std::copy(l.net.pred_hidden.begin(), l.net.pred_hidden.end(), l.c.begin());
+}
+
+// R_t: a map-route signal's r; a scalar-route signal's interest, over its running spread (ac.reward_norm).
+double reward(Learner& l, const learn::Feedback& fb) {
+  if (!l.scalar_reward) return fb.r;
+  if (l.params.ac.reward_norm == learn::RewardNorm::kNone) return fb.interest;
+  return learn::scaled_reward(l.reward_scale, l.params.ac.reward_rate, fb.interest);
+}
+
+// The TD error of the step, and the weights' update along it (TD(lambda) with traces).
+double td_update(Learner& l, std::span<const float> s, double r) {
+  const learn::ActorCriticParams& ac = l.params.ac;
+  const double delta = r + ac.gamma * learn::value_of(l.net) - l.value_prev;
+  if (!l.params.enabled) return delta;
+  learn::apply_traces(l.net, l.traces, static_cast<float>(ac.eta_actor * delta),
+                      static_cast<float>(ac.eta_critic * delta), static_cast<float>(ac.gamma * ac.lambda));
+  learn::motor_forward(l.net, s, l.c);  // pi and V at S_t on the new weights
+  return delta;
+}
+
+// The traces gain the gradients at S_t, C_t of ln pi(M_t) (the actor's; none when it does not learn) and of V.
+void extend_traces(Learner& l, std::span<const float> s, double tau) {
+  const learn::ActorCriticParams& ac = l.params.ac;
+  if (ac.eta_actor != 0.0f) {
+    learn::log_probability_gradient(ac.sampling, l.crbp, tau, l.net.motor_out, l.probs, l.m, l.unit_grad);
+    learn::add_motor_gradient(l.net, s, l.c, l.unit_grad, l.traces);
+  }
+  learn::add_value_gradient(l.net, l.traces);
+}
+
+// The entropy bonus at S_t: a step of eta_actor * entropy along dH(pi), no trace.
+void entropy_bonus(Learner& l, std::span<const float> s, double tau) {
+  const learn::ActorCriticParams& ac = l.params.ac;
+  learn::entropy_gradient(ac.sampling, l.crbp, tau, l.net.motor_out, l.probs, l.unit_grad);
+  learn::ascend_motor_gradient(l.net, s, l.c, l.unit_grad, static_cast<float>(ac.eta_actor * ac.entropy));
+}
+
+}  // namespace
+
+int actor_critic_step(Learner& l, const Percept& in, StepInfo& info) {
+  const std::span<const float> s = in.image.view();
+  const learn::ActorCriticParams& ac = l.params.ac;
+  const learn::Feedback fb = compare_step(l, in, info);  // steps 2 and 3: the signal
+  context_step(l, s);                                    // step 6 and C_t
+  learn::motor_forward(l.net, s, l.c);                   // step 7: pi and V at S_t, C_t
+  if (l.has_previous) {
+    info.td_error = td_update(l, s, reward(l, fb));  // delta_t and the actor's and critic's update
+    info.has_td_error = true;
+  }
+  l.value_prev = learn::value_of(l.net);
+  info.has_value = true;
+  info.value = l.value_prev;
+  learn::bit_probabilities(ac.sampling, l.crbp, fb.tau, l.net.motor_out, l.probs);
+  learn::sample_bits(l.probs, l.motor, l.m);  // M_t drawn from pi(. | S_t, C_t)
+  if (l.params.enabled) extend_traces(l, s, fb.tau);
+  const int level = predict_step(l, s);  // step 8
+  if (l.params.enabled && ac.entropy > 0.0 && ac.eta_actor != 0.0f) entropy_bonus(l, s, fb.tau);
+  return level;
+}
+
+}  // namespace autotelic::agent

@@ -1,0 +1,134 @@
+#pragma once
+// The actor-critic's pieces on the paper's SRN (BEYOND.md, Learners): a Bernoulli policy over the 8 Mout
+// units [Williams 1992, Bernoulli-logistic units], the gradient of ln pi through the motor pass, a linear
+// value unit V on the motor pass's hidden layer, the eligibility traces of both and their TD(lambda) update
+// [Sutton & Barto 2018, section 13.5, actor-critic with eligibility traces], and the running spread that
+// scales a scalar signal's interest into a reward. agent/learner.cpp's actor_critic_step puts them together.
+//
+// Gradients are the exact derivatives of the logistic units (no flat spot: that is conx's backprop, not a
+// gradient), in float, in fixed loop orders (the same bits on every build, as srn.hpp). The actor's weights
+// are those of the motor pass: S->H, C->H, the hidden bias, H->Mout and Mout's bias; the critic's are only
+// its own, H->V and V's bias (a linear critic on the features the actor and the predictor shape).
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "autotelic/core/bytes.hpp"
+#include "autotelic/core/rng.hpp"
+#include "autotelic/learn/crbp.hpp"
+#include "autotelic/learn/srn.hpp"
+
+namespace autotelic::learn {
+
+/// How the actor's Bernoulli units draw their bits.
+enum class AcSampling {
+  kUnit,  ///< unit k draws 1 with probability o_k (Ackley & Littman's biased coin; tau unused)
+  kTau,   ///< with CRBP's probability at the signal's tau; tau 0 is the steepest sigmoid (alpha_max)
+};
+
+/// How a scalar-route signal's interest becomes the reward.
+enum class RewardNorm {
+  kStd,   ///< interest over a running standard deviation of the interest
+  kNone,  ///< the interest itself
+};
+
+/// The actor-critic's constants (the config's `ac.*` keys). Defaults chosen on the external tasks only
+/// (docs/beyond.md, the sanity gate), then held fixed for every internal signal.
+struct ActorCriticParams {
+  double gamma = 0.9;       ///< discount of the return
+  double lambda = 0.5;      ///< trace decay: the traces fall by gamma * lambda per step
+  float eta_actor = 0.1f;   ///< the actor's step along delta * its trace (0: the motor-learning-off control)
+  float eta_critic = 0.1f;  ///< the critic's step along delta * its trace
+  double entropy = 0.0;     ///< weight of the policy's entropy bonus (an ascent of eta_actor * entropy * dH)
+  RewardNorm reward_norm = RewardNorm::kStd;  ///< scalar route: how the interest becomes the reward
+  double reward_rate = 0.01;                  ///< rate of the running mean and variance of the interest
+  AcSampling sampling = AcSampling::kUnit;    ///< how the bits are drawn
+};
+
+/// The names the enums take in configs, comma separated (for messages and `autotelic keys`).
+inline constexpr const char* kAcSamplings = "unit, tau";
+inline constexpr const char* kRewardNorms = "std, none";
+std::string_view sampling_name(AcSampling s);
+bool parse_sampling(std::string_view name, AcSampling& out);
+std::string_view reward_norm_name(RewardNorm n);
+bool parse_reward_norm(std::string_view name, RewardNorm& out);
+
+/// One eligibility trace per weight: the actor's (the motor pass's weights) and the critic's (V's). Sized
+/// like the network's tensors, storage order the same.
+struct Traces {
+  std::vector<float> w_s_h, w_c_h, b_h, w_h_mout, b_mout;  ///< actor
+  std::vector<float> w_h_v, b_v;                           ///< critic
+};
+
+/// Zero traces for a network of these sizes (`params.value` must be 1).
+Traces make_traces(const SrnParams& params);
+
+/// Sets every trace to 0 (a leg starts).
+void clear_traces(Traces& z);
+
+/// V(S, C) of the last motor pass: b_v + sum over hidden units j, increasing, of w_h_v[j] * h_j.
+float value_of(const Srn& net);
+
+/// The policy's probability that each motor bit is 1, from the last motor pass's Mout activations: o_k
+/// (kUnit), or 1 / (1 + exp(-alpha (o_k - 0.5))) with alpha = crbp_alpha(tau), alpha_max at tau 0 (kTau).
+void bit_probabilities(AcSampling sampling, const CrbpParams& crbp, double tau, std::span<const float> motor_out,
+                       std::span<float> probs);
+
+/// Draws the bits (0.0f or 1.0f): bit k is 1 when a uniform from `motor` is below probs[k]. One uniform per
+/// bit, in bit order.
+void sample_bits(std::span<const float> probs, core::Rng& motor, std::span<float> bits);
+
+/// ln pi(bits) = sum over k of bits_k ln p_k + (1 - bits_k) ln(1 - p_k), in double.
+double log_probability(std::span<const float> probs, std::span<const float> bits);
+
+/// H(pi) = -sum over k of p_k ln p_k + (1 - p_k) ln(1 - p_k), nats, in double.
+double entropy(std::span<const float> probs);
+
+/// d ln pi(bits) / d net_k at each Mout unit's net input: (bits_k - o_k) for kUnit;
+/// alpha (bits_k - p_k) o_k (1 - o_k) for kTau.
+void log_probability_gradient(AcSampling sampling, const CrbpParams& crbp, double tau,
+                              std::span<const float> motor_out, std::span<const float> probs,
+                              std::span<const float> bits, std::span<float> grad);
+
+/// d H(pi) / d net_k at each Mout unit's net input.
+void entropy_gradient(AcSampling sampling, const CrbpParams& crbp, double tau, std::span<const float> motor_out,
+                      std::span<const float> probs, std::span<float> grad);
+
+/// Adds to the actor's traces the gradient, through the last motor pass on (s, c), of a function whose
+/// gradient at Mout's net inputs is `unit_grad`. Uses net.delta_hidden as scratch; changes no weight.
+void add_motor_gradient(Srn& net, std::span<const float> s, std::span<const float> c,
+                        std::span<const float> unit_grad, Traces& z);
+
+/// Adds dV / dw of the last motor pass to the critic's traces: h_j for w_h_v, 1 for b_v.
+void add_value_gradient(const Srn& net, Traces& z);
+
+/// Steps the weights along that same gradient at once, `eta` times (the entropy bonus, which has no
+/// trace). Changes the motor pass's weights; bumps weight_version.
+void ascend_motor_gradient(Srn& net, std::span<const float> s, std::span<const float> c,
+                           std::span<const float> unit_grad, float eta);
+
+/// The TD(lambda) update: every actor weight += actor_step * its trace, every critic weight +=
+/// critic_step * its trace, then every trace *= decay (gamma * lambda). Bumps weight_version when a weight
+/// was stepped (a step of 0 leaves those weights alone).
+void apply_traces(Srn& net, Traces& z, float actor_step, float critic_step, float decay);
+
+/// The running mean and variance of a scalar signal's interest (exponential, with rate max(rate, 1 / n)
+/// for the n-th interest, so that the first ones are plain averages).
+struct RewardScale {
+  long long count = 0;
+  double mean = 0.0;
+  double variance = 0.0;
+};
+
+/// Adds `interest` to the statistics, then returns interest / their standard deviation (0 while it is 0).
+double scaled_reward(RewardScale& scale, double rate, double interest);
+
+/// Appends the traces and the reward scale (a checkpoint's part of the actor-critic).
+void save_actor_critic(const Traces& z, const RewardScale& scale, core::ByteWriter& out);
+
+/// Restores what save_actor_critic wrote into traces of the same sizes; "" or what is wrong.
+std::string restore_actor_critic(Traces& z, RewardScale& scale, core::ByteReader& in);
+
+}  // namespace autotelic::learn
