@@ -1,0 +1,251 @@
+// The actor-critic learner (agent/actor_critic.cpp) on still images: a task whose reward comes two steps after
+// the action that earns it, which a learner with returns learns and CRBP (the step's own r for the step's own
+// action) does not; and what its step keeps and reports.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "alloc_counter.hpp"
+#include "autotelic/agent/learner.hpp"
+#include "autotelic/learn/network_codec.hpp"
+
+using namespace autotelic;
+using namespace autotelic::agent;
+
+namespace {
+
+constexpr int kRight = 5;  // a level of 5 or more turns right: the earning action
+
+// A three-step episode (one leg): the robot sees image A and acts (a0), then image B and acts (a1), then image
+// C. Turning right at A (a0 level >= 5) gives `now` at once, on B's step, and `later` two steps after it, on
+// C's step; turning left gives `left_now` on B's step. Every other step gives 0. The scalar route, with the
+// reward as the interest and r its sign: CRBP credits a0 with B's step and the irrelevant a1 with C's.
+class DelayedReward final : public learn::Signal {
+ public:
+  DelayedReward(double now, double later, double left_now) : now_(now), later_(later), left_now_(left_now) {}
+  void reset() override { calls_ = 0; }
+  learn::Feedback step(const learn::SignalInput& in, std::span<float> map) override {
+    learn::error_map(in, map);
+    ++calls_;  // call k (from 1) of the leg comes after action a_(k-1)
+    if (calls_ == 1) right_ = in.level_prev >= kRight;
+    learn::Feedback fb;
+    fb.tau = 50.0;
+    if (calls_ == 1) fb.interest = right_ ? now_ : left_now_;
+    if (calls_ == 2 && right_) fb.interest = later_;
+    fb.r = fb.interest > 0 ? 1 : fb.interest < 0 ? -1 : 0;
+    return fb;
+  }
+  std::string_view name() const override { return "delayed-reward"; }
+  learn::MapInfo map_info() const override { return {}; }
+  learn::Route route() const override { return learn::Route::kScalar; }
+  void save(core::ByteWriter&) const override {}
+  std::string restore(core::ByteReader&) override { return ""; }
+
+ private:
+  double now_, later_, left_now_;
+  int calls_ = 0;
+  bool right_ = false;
+};
+
+// A 40 x 10 image with a 4 x 4 white square at column `col` (col < 0: blank).
+core::Image square_at(int col) {
+  core::Image img(40, 10);
+  for (int row = 3; row < 7 && col >= 0; ++row)
+    for (int c = col; c < col + 4; ++c) img.at(c, row) = 1.0f;
+  return img;
+}
+
+LearningParams task_params(LearnerKind kind, double gamma) {
+  LearningParams p;
+  p.learner = kind;
+  p.ac.gamma = gamma;
+  p.ac.lambda = 0.9;
+  p.ac.eta_actor = 0.01f;
+  p.ac.eta_critic = 0.05f;
+  p.ac.reward_norm = learn::RewardNorm::kNone;
+  return p;
+}
+
+// The share of right turns at image A over the last 500 of 3000 episodes.
+double right_share(LearnerKind kind, double now, double later, double left_now, std::uint64_t seed,
+                   double gamma = 0.9) {
+  Learner l = make_learner(task_params(kind, gamma), learn::SrnParams{}, learn::CrbpParams{},
+                           std::make_unique<DelayedReward>(now, later, left_now), seed);
+  const core::Image images[3] = {square_at(5), square_at(30), square_at(-1)};
+  constexpr int kEpisodes = 3000, kCounted = 500;
+  int right = 0;
+  for (int e = 0; e < kEpisodes; ++e) {
+    begin_leg_learner(l);
+    for (int t = 0; t < 3; ++t) {
+      StepInfo info;
+      const int level = learner_step(l, images[t], info);
+      if (t == 0 && e >= kEpisodes - kCounted) right += level >= kRight;
+    }
+  }
+  return static_cast<double>(right) / kCounted;
+}
+
+}  // namespace
+
+// Turning right costs 1 at once and earns 2 two steps later: a return of -1 + 0.9 * 2 = 0.8 against left's 0.
+TEST(DelayedReward, TheActorCriticLearnsARewardTwoStepsLate) {
+  for (std::uint64_t seed : {1, 2, 3, 4}) EXPECT_GT(right_share(LearnerKind::kActorCritic, -1, 2, 0, seed), 0.9);
+}
+
+// CRBP credits the right turn with the cost only, and the later reward with the action after it.
+TEST(DelayedReward, CrbpDoesNotLearnARewardTwoStepsLate) {
+  for (std::uint64_t seed : {1, 2, 3, 4}) EXPECT_LT(right_share(LearnerKind::kCrbp, -1, 2, 0, seed), 0.1);
+}
+
+// With gamma 0 the return is the step's own reward: the actor-critic then shuns the cost as CRBP does (it is
+// the return, not the learner's machinery, that wins above).
+TEST(DelayedReward, WithoutDiscountTheActorCriticShunsTheCostToo) {
+  for (std::uint64_t seed : {1, 2, 3}) EXPECT_LT(right_share(LearnerKind::kActorCritic, -1, 2, 0, seed, 0.0), 0.1);
+}
+
+// The harness is not what stops CRBP: a reward at once (right +1, left -1) it learns (here in 6 of seeds 1-8).
+TEST(DelayedReward, CrbpLearnsTheRewardWhenItComesAtOnce) {
+  for (std::uint64_t seed : {1, 2, 3}) EXPECT_GT(right_share(LearnerKind::kCrbp, 1, 0, -1, seed), 0.9);
+}
+
+namespace {
+
+Learner paper_actor_critic(std::uint64_t seed = 1, const std::string& signal = "error-centroid") {
+  LearningParams p;
+  p.learner = LearnerKind::kActorCritic;
+  p.signal = signal;
+  return make_learner(p, learn::SrnParams{}, learn::CrbpParams{}, learn::SignalParams{}, seed);
+}
+
+// Steps `n` moving squares through `l`, a leg every 50 steps; returns the levels.
+std::vector<int> drive(Learner& l, int n, int from = 0) {
+  std::vector<int> levels;
+  for (int k = from; k < from + n; ++k) {
+    if (k % 50 == 0) begin_leg_learner(l);
+    StepInfo info;
+    levels.push_back(learner_step(l, Percept(square_at(3 + (k * 7) % 33), 0.5), info));
+  }
+  return levels;
+}
+
+}  // namespace
+
+TEST(ActorCriticLearner, HasAValueUnitStartingAtZero) {
+  const Learner l = paper_actor_critic();
+  EXPECT_EQ(l.net.params.value, 1);
+  EXPECT_EQ(l.net.w.w_h_v, std::vector<float>(30, 0.0f));
+  EXPECT_EQ(l.net.w.b_v, std::vector<float>(1, 0.0f));
+}
+
+TEST(ActorCriticLearner, SharesCrbpsInitialWeights) {
+  LearningParams crbp;
+  const Learner a = paper_actor_critic(4);
+  const Learner b = make_learner(crbp, learn::SrnParams{}, learn::CrbpParams{}, learn::SignalParams{}, 4);
+  EXPECT_EQ(a.net.w.w_s_h, b.net.w.w_s_h);
+  EXPECT_EQ(a.net.w.w_h_mout, b.net.w.w_h_mout);
+  EXPECT_EQ(a.net.w.b_p, b.net.w.b_p);
+}
+
+TEST(ActorCriticLearner, ReportsValueAndTdError) {
+  Learner l = paper_actor_critic();
+  begin_leg_learner(l);
+  StepInfo first, second;
+  learner_step(l, square_at(10), first);
+  EXPECT_TRUE(first.has_value);
+  EXPECT_FALSE(first.has_td_error);  // a leg's first step has no previous V
+  learner_step(l, square_at(11), second);
+  EXPECT_TRUE(second.has_td_error);
+  EXPECT_TRUE(std::isfinite(second.td_error));
+}
+
+TEST(ActorCriticLearner, LearnsOnEveryStepAndNotWhenDisabled) {
+  Learner on = paper_actor_critic();
+  drive(on, 200);
+  EXPECT_NE(on.net.w.w_h_v, std::vector<float>(30, 0.0f));
+  Learner off = paper_actor_critic();
+  off.params.enabled = false;
+  const std::string before = learn::encode_network(off.net);
+  drive(off, 200);
+  EXPECT_EQ(learn::encode_network(off.net), before);
+}
+
+TEST(ActorCriticLearner, MotorOffControlLeavesTheActorsOutputWeightsAlone) {
+  Learner l = paper_actor_critic();
+  l.params.ac.eta_actor = 0.0f;
+  const std::vector<float> before = l.net.w.w_h_mout;
+  drive(l, 300);
+  EXPECT_EQ(l.net.w.w_h_mout, before);   // H->Mout is the actor's alone
+  EXPECT_NE(l.net.w.w_h_v, std::vector<float>(30, 0.0f));  // the critic learns
+}
+
+TEST(ActorCriticLearner, ALegStartClearsTheTraces) {
+  Learner l = paper_actor_critic();
+  drive(l, 20);
+  begin_leg_learner(l);
+  for (float v : l.traces.w_s_h) ASSERT_EQ(v, 0.0f);
+  for (float v : l.traces.w_h_v) ASSERT_EQ(v, 0.0f);
+}
+
+TEST(ActorCriticLearner, SameSeedSameLevels) {
+  Learner a = paper_actor_critic(3), b = paper_actor_critic(3);
+  EXPECT_EQ(drive(a, 300), drive(b, 300));
+  EXPECT_EQ(learn::encode_network(a.net), learn::encode_network(b.net));
+}
+
+TEST(ActorCriticLearner, SaveAndRestoreGoOnWithTheSameBits) {
+  for (const char* signal : {"error-centroid", "prediction-error", "external-score"}) {
+    Learner a = paper_actor_critic(2, signal);
+    drive(a, 150);
+    core::ByteWriter out;
+    save_learner(a, out);
+    Learner b = paper_actor_critic(2, signal);
+    core::ByteReader in(out.bytes());
+    ASSERT_EQ(restore_learner(b, in), "") << signal;
+    // A checkpoint is taken at a trial boundary, where a leg starts: drive() starts one at step 150.
+    EXPECT_EQ(drive(a, 200, 150), drive(b, 200, 150)) << signal;
+    EXPECT_EQ(learn::encode_network(a.net), learn::encode_network(b.net)) << signal;
+    EXPECT_EQ(a.reward_scale.variance, b.reward_scale.variance) << signal;
+  }
+}
+
+TEST(ActorCriticLearner, AScalarSignalsRewardIsItsScaledInterest) {
+  Learner l = paper_actor_critic(1, "external-score");
+  EXPECT_TRUE(l.scalar_reward);
+  drive(l, 100);
+  EXPECT_GT(l.reward_scale.count, 0);
+  EXPECT_FALSE(paper_actor_critic(1, "error-centroid").scalar_reward);
+}
+
+TEST(ActorCriticLearner, TakesACrbpNetworkWithAZeroValueUnit) {
+  LearningParams crbp;
+  Learner trained = make_learner(crbp, learn::SrnParams{}, learn::CrbpParams{}, learn::SignalParams{}, 9);
+  drive(trained, 300);
+  Learner l = paper_actor_critic();
+  ASSERT_EQ(adopt_network(l, trained.net), "");
+  EXPECT_EQ(l.net.w.w_s_h, trained.net.w.w_s_h);
+  EXPECT_EQ(l.net.w.w_h_v, std::vector<float>(30, 0.0f));
+  // and the other way: a crbp learner leaves the value unit out
+  Learner back = make_learner(crbp, learn::SrnParams{}, learn::CrbpParams{}, learn::SignalParams{}, 9);
+  ASSERT_EQ(adopt_network(back, l.net), "");
+  EXPECT_TRUE(back.net.w.w_h_v.empty());
+}
+
+TEST(ActorCriticLearner, StepDoesNotAllocate) {
+  for (learn::AcSampling sampling : {learn::AcSampling::kUnit, learn::AcSampling::kTau}) {
+    Learner l = paper_actor_critic(1, "prediction-error");
+    l.params.ac.sampling = sampling;
+    l.params.ac.entropy = 0.01;
+    drive(l, 60);  // the first steps, whatever they size, are done
+    const core::Image a = square_at(4), b = square_at(20);
+    StepInfo info;
+    const long before = testing_support::allocations();
+    for (int k = 0; k < 100; ++k) {
+      if (k % 50 == 0) begin_leg_learner(l);
+      learner_step(l, Percept(k % 3 ? a : b, 0.25), info);
+    }
+    EXPECT_EQ(testing_support::allocations(), before);
+  }
+}
