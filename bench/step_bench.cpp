@@ -47,6 +47,14 @@ void full_step_signal(benchmark::State& state, const char* signal) {
   full_step(state, c);
 }
 
+// The full step of paper-internal (error-centroid) with either learner (issue 17: actor-critic at most 1.3x).
+void full_step_learner(benchmark::State& state, agent::LearnerKind learner) {
+  experiment::Config c = scenes::paper_internal();
+  c.learning.learner = learner;
+  c.network.value = learner == agent::LearnerKind::kActorCritic ? 1 : 0;
+  full_step(state, c);
+}
+
 // One whole trial (about 360 steps) of the paper's experiment 2, for the per-run figure.
 void BM_Trial(benchmark::State& state) {
   experiment::RunState run = endless_run(scenes::paper_internal());
@@ -70,5 +78,8 @@ BENCHMARK_CAPTURE(full_step_signal, progress_centroid, "progress-centroid");
 BENCHMARK_CAPTURE(full_step_signal, prediction_error, "prediction-error");
 BENCHMARK_CAPTURE(full_step_signal, learning_progress, "learning-progress");
 BENCHMARK_CAPTURE(full_step_signal, rnd, "rnd");
+BENCHMARK_CAPTURE(full_step_learner, crbp, agent::LearnerKind::kCrbp)->Name("full_step_learner/crbp");
+BENCHMARK_CAPTURE(full_step_learner, actor_critic, agent::LearnerKind::kActorCritic)
+    ->Name("full_step_learner/actor-critic");
 BENCHMARK(BM_Trial)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NumericGuardPerTrial);

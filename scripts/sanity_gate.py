@@ -6,7 +6,7 @@ Usage: scripts/sanity_gate.py SWEEP_DIR [SWEEP_DIR ...] [--signal NAME] [--from 
 For every point of every sweep (its overrides from tasks.tsv) and every finished seed: the mean score and the
 mean visible over trials A..B (default 201..300). The gate, for external-score: mean score >= 0.80 in at least
 8 of 10 seeds and a median visible >= 0.50. Prints one Markdown row per point, best first (seeds passing,
-then the median score), and which point passes with the highest median score.
+then the median score), and the best passing point by the same order: the defaults' rule.
 """
 
 import argparse
@@ -75,7 +75,7 @@ def main():
         print(f"| {sweep}: {label} | {n} | {passing} | {med:.3f} | {vis:.3f} | {'pass' if ok else 'fail'} |")
     passed = [r for r in rows if r[4]]
     if passed:
-        best = max(passed, key=lambda r: (r[1], r[2]))
+        best = max(passed, key=lambda r: (r[0], r[1], r[2]))
         print(f"\nbest passing point: {best[6]}: {best[5]} (median score {best[1]:.3f}, visible {best[2]:.3f})")
     else:
         print("\nno point passes the gate")

@@ -1,6 +1,6 @@
-// The actor-critic learner (agent/actor_critic.cpp) on still images: a task whose reward comes two steps after
-// the action that earns it, which a learner with returns learns and CRBP (the step's own r for the step's own
-// action) does not; and what its step keeps and reports.
+// The actor-critic learner (agent/actor_critic.cpp) on still images: a task whose reward comes two steps
+// after the action that earns it, which a learner with returns learns and CRBP (the step's own r for the
+// step's own action) does not; and what its step keeps and reports.
 
 #include <gtest/gtest.h>
 
@@ -19,10 +19,11 @@ namespace {
 
 constexpr int kRight = 5;  // a level of 5 or more turns right: the earning action
 
-// A three-step episode (one leg): the robot sees image A and acts (a0), then image B and acts (a1), then image
-// C. Turning right at A (a0 level >= 5) gives `now` at once, on B's step, and `later` two steps after it, on
-// C's step; turning left gives `left_now` on B's step. Every other step gives 0. The scalar route, with the
-// reward as the interest and r its sign: CRBP credits a0 with B's step and the irrelevant a1 with C's.
+// A three-step episode (one leg): the robot sees image A and acts (a0), then image B and acts (a1), then
+// image C. Turning right at A (a0 level >= 5) gives `now` at once, on B's step, and `later` two steps after
+// it, on C's step; turning left gives `left_now` on B's step. Every other step gives 0. The scalar route,
+// with the reward as the interest and r its sign: CRBP credits a0 with B's step and the irrelevant a1 with
+// C's.
 class DelayedReward final : public learn::Signal {
  public:
   DelayedReward(double now, double later, double left_now) : now_(now), later_(later), left_now_(left_now) {}
@@ -92,7 +93,8 @@ double right_share(LearnerKind kind, double now, double later, double left_now, 
 
 // Turning right costs 1 at once and earns 2 two steps later: a return of -1 + 0.9 * 2 = 0.8 against left's 0.
 TEST(DelayedReward, TheActorCriticLearnsARewardTwoStepsLate) {
-  for (std::uint64_t seed : {1, 2, 3, 4}) EXPECT_GT(right_share(LearnerKind::kActorCritic, -1, 2, 0, seed), 0.9);
+  for (std::uint64_t seed : {1, 2, 3, 4})
+    EXPECT_GT(right_share(LearnerKind::kActorCritic, -1, 2, 0, seed), 0.9);
 }
 
 // CRBP credits the right turn with the cost only, and the later reward with the action after it.
@@ -103,10 +105,12 @@ TEST(DelayedReward, CrbpDoesNotLearnARewardTwoStepsLate) {
 // With gamma 0 the return is the step's own reward: the actor-critic then shuns the cost as CRBP does (it is
 // the return, not the learner's machinery, that wins above).
 TEST(DelayedReward, WithoutDiscountTheActorCriticShunsTheCostToo) {
-  for (std::uint64_t seed : {1, 2, 3}) EXPECT_LT(right_share(LearnerKind::kActorCritic, -1, 2, 0, seed, 0.0), 0.1);
+  for (std::uint64_t seed : {1, 2, 3})
+    EXPECT_LT(right_share(LearnerKind::kActorCritic, -1, 2, 0, seed, 0.0), 0.1);
 }
 
-// The harness is not what stops CRBP: a reward at once (right +1, left -1) it learns (here in 6 of seeds 1-8).
+// The harness is not what stops CRBP: a reward at once (right +1, left -1) it learns (here in 6 of seeds
+// 1-8).
 TEST(DelayedReward, CrbpLearnsTheRewardWhenItComesAtOnce) {
   for (std::uint64_t seed : {1, 2, 3}) EXPECT_GT(right_share(LearnerKind::kCrbp, 1, 0, -1, seed), 0.9);
 }
@@ -177,7 +181,7 @@ TEST(ActorCriticLearner, MotorOffControlLeavesTheActorsOutputWeightsAlone) {
   l.params.ac.eta_actor = 0.0f;
   const std::vector<float> before = l.net.w.w_h_mout;
   drive(l, 300);
-  EXPECT_EQ(l.net.w.w_h_mout, before);   // H->Mout is the actor's alone
+  EXPECT_EQ(l.net.w.w_h_mout, before);                     // H->Mout is the actor's alone
   EXPECT_NE(l.net.w.w_h_v, std::vector<float>(30, 0.0f));  // the critic learns
 }
 

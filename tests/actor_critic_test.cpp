@@ -42,8 +42,8 @@ std::vector<float> inputs(int n, core::Rng& rng, bool sparse) {
 double logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
 // ln pi(bits) of the network's motor pass on (s, c), in double from the float pass.
-double log_pi(Srn net, AcSampling sampling, double tau, const std::vector<float>& s, const std::vector<float>& c,
-              const std::vector<float>& bits) {
+double log_pi(Srn net, AcSampling sampling, double tau, const std::vector<float>& s,
+              const std::vector<float>& c, const std::vector<float>& bits) {
   motor_forward(net, s, c);
   std::vector<float> probs(net.params.motor_out);
   bit_probabilities(sampling, CrbpParams{}, tau, net.motor_out, probs);
@@ -263,14 +263,66 @@ TEST(Critic, TdLambdaOnAHandComputedThreeStepChain) {
 TEST(Critic, ApplyingTracesLeavesTheActorAloneAtAZeroActorStep) {
   core::Rng rng(2);
   Srn net = make_srn(small_params(), rng);
-  const Srn before = net;
+  const std::vector<float> s = inputs(12, rng, true), c = inputs(4, rng, false);
+  motor_forward(net, s, c);
   Traces z = make_traces(net.params);
-  for (float& v : z.w_s_h) v = 1.0f;
-  for (float& v : z.w_h_v) v = 1.0f;
+  const std::vector<float> grad(8, 0.5f);
+  add_motor_gradient(net, s, c, grad, z);
+  add_value_gradient(net, z);
+  const Srn before = net;
+  const Traces z_before = z;
   apply_traces(net, z, 0.0f, 0.25f, 0.5f);
   EXPECT_EQ(net.w.w_s_h, before.w.w_s_h);
-  for (float v : net.w.w_h_v) EXPECT_EQ(v, 0.25f);
-  for (float v : z.w_s_h) EXPECT_EQ(v, 0.5f);  // every trace still decays
+  EXPECT_EQ(net.w.w_c_h, before.w.w_c_h);
+  for (int j = 0; j < 5; ++j) EXPECT_EQ(net.w.w_h_v[j], 0.25f * z_before.w_h_v[j]);
+  for (std::size_t i = 0; i < z.w_s_h.size(); ++i)
+    EXPECT_EQ(z.w_s_h[i], 0.5f * z_before.w_s_h[i]);  // all decay
+}
+
+// A live S row, stepped and decayed each step, then cut once decay^age < kTraceCutoff: the weights it moved
+// are those of the dense rule until then.
+TEST(Traces, AnSRowFallsWithTheOthersUntilItIsCut) {
+  core::Rng rng(8);
+  Srn net = make_srn(small_params(), rng);
+  std::vector<float> s(12, 0.0f), c = inputs(4, rng, false);
+  s[3] = 0.5f;
+  motor_forward(net, s, c);
+  Traces z = make_traces(net.params);
+  add_motor_gradient(net, s, c, std::vector<float>(8, 0.5f), z);
+  ASSERT_EQ(z.live_rows, std::vector<int>{3});
+  const std::vector<float> row0(z.w_s_h.begin() + 15, z.w_s_h.begin() + 20);
+  constexpr float kDecay = 0.5f;  // 0.5^27 < 1e-8 <= 0.5^26
+  std::vector<float> w = net.w.w_s_h, dense = row0;
+  for (int step = 1; step <= 26; ++step) {
+    apply_traces(net, z, 0.125f, 0.0f, kDecay);
+    for (int j = 0; j < 5; ++j) {
+      w[15 + j] += 0.125f * dense[j];
+      dense[j] *= kDecay;
+    }
+    EXPECT_EQ(net.w.w_s_h, w) << step;
+    EXPECT_EQ(z.live_rows.size(), 1u) << step;
+  }
+  apply_traces(net, z, 0.125f, 0.0f, kDecay);
+  EXPECT_TRUE(z.live_rows.empty());
+  EXPECT_EQ(z.row_age[3], -1);
+  for (float v : z.w_s_h) EXPECT_EQ(v, 0.0f);
+}
+
+TEST(Traces, ClearingEmptiesEveryTrace) {
+  core::Rng rng(3);
+  Srn net = make_srn(small_params(), rng);
+  const std::vector<float> s = inputs(12, rng, true), c = inputs(4, rng, false);
+  motor_forward(net, s, c);
+  Traces z = make_traces(net.params);
+  add_motor_gradient(net, s, c, std::vector<float>(8, 0.5f), z);
+  add_value_gradient(net, z);
+  clear_traces(z);
+  const Traces zero = make_traces(net.params);
+  EXPECT_EQ(z.w_s_h, zero.w_s_h);
+  EXPECT_EQ(z.w_c_h, zero.w_c_h);
+  EXPECT_EQ(z.w_h_v, zero.w_h_v);
+  EXPECT_EQ(z.row_age, zero.row_age);
+  EXPECT_TRUE(z.live_rows.empty());
 }
 
 TEST(RewardScale, DividesByTheRunningStandardDeviation) {
@@ -293,6 +345,8 @@ TEST(ActorCriticState, SaveAndRestoreGiveTheSameBits) {
   core::Rng rng(4);
   for (float& v : z.w_s_h) v = static_cast<float>(rng.uniform());
   for (float& v : z.b_v) v = static_cast<float>(rng.uniform());
+  z.row_age[2] = 5;
+  z.row_age[7] = 0;
   RewardScale scale;
   scaled_reward(scale, 0.01, 2.0);
   scaled_reward(scale, 0.01, 5.0);
@@ -304,6 +358,8 @@ TEST(ActorCriticState, SaveAndRestoreGiveTheSameBits) {
   ASSERT_EQ(restore_actor_critic(back, scale_back, in), "");
   EXPECT_EQ(back.w_s_h, z.w_s_h);
   EXPECT_EQ(back.b_v, z.b_v);
+  EXPECT_EQ(back.row_age, z.row_age);
+  EXPECT_EQ(back.live_rows, (std::vector<int>{2, 7}));
   EXPECT_EQ(scale_back.count, scale.count);
   EXPECT_EQ(scale_back.mean, scale.mean);
   EXPECT_EQ(scale_back.variance, scale.variance);

@@ -29,7 +29,8 @@ void context_step(Learner& l, std::span<const float> s) {
     return;
   }
   if (l.params.enabled) {
-    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, s, l.params.eta_predict);
+    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, s,
+                            l.params.eta_predict);
   }
   std::copy(l.net.pred_hidden.begin(), l.net.pred_hidden.end(), l.c.begin());
 }
@@ -52,7 +53,8 @@ double td_update(Learner& l, std::span<const float> s, double r) {
   return delta;
 }
 
-// The traces gain the gradients at S_t, C_t of ln pi(M_t) (the actor's; none when it does not learn) and of V.
+// The traces gain the gradients at S_t, C_t of ln pi(M_t) (the actor's; none when it does not learn) and of
+// V.
 void extend_traces(Learner& l, std::span<const float> s, double tau) {
   const learn::ActorCriticParams& ac = l.params.ac;
   if (ac.eta_actor != 0.0f) {

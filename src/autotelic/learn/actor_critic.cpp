@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <type_traits>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/learn/kernels.hpp"
 
 namespace autotelic::learn {
 namespace {
@@ -17,10 +20,10 @@ constexpr double kProbFloor = 1e-12;
 
 double clamp_prob(double p) { return std::clamp(p, kProbFloor, 1.0 - kProbFloor); }
 
-// Calls f(tensor, trace) for every actor tensor, then g(tensor, trace) for every critic one.
+// Calls f(tensor, trace) for every actor tensor but S->H (kept by row), then g(tensor, trace) for every
+// critic one.
 template <class F, class G>
 void for_each_pair(SrnTensors& w, Traces& z, F&& actor, G&& critic) {
-  actor(w.w_s_h, z.w_s_h);
   actor(w.w_c_h, z.w_c_h);
   actor(w.b_h, z.b_h);
   actor(w.w_h_mout, z.w_h_mout);
@@ -38,48 +41,79 @@ void add_motor_gradient_to(Srn& net, std::span<const float> s, std::span<const f
   const SrnParams& p = net.params;
   AUTOTELIC_ASSERT(static_cast<int>(unit_grad.size()) == p.motor_out);
   AUTOTELIC_ASSERT(static_cast<int>(s.size()) == p.state && static_cast<int>(c.size()) == p.context);
-  const int nh = p.hidden, nm = p.motor_out;
-  const float* h = net.motor_hidden.data();
-  float* gh = net.delta_hidden.data();
-  for (int j = 0; j < nh; ++j) {
-    float back = 0.0f;
-    for (int k = 0; k < nm; ++k) back += net.w.w_h_mout[static_cast<std::size_t>(j) * nm + k] * unit_grad[k];
-    gh[j] = back * (h[j] * (1.0f - h[j]));
-  }
-  for (int j = 0; j < nh; ++j) {
-    const float a = scale * h[j];
-    float* row = &out.w_h_mout[static_cast<std::size_t>(j) * nm];
-    for (int k = 0; k < nm; ++k) row[k] += a * unit_grad[k];
-  }
-  for (int k = 0; k < nm; ++k) out.b_mout[k] += scale * unit_grad[k];
-  for (int j = 0; j < nh; ++j) out.b_h[j] += scale * gh[j];
-  // The camera image is mostly background (exactly 0): those rows' gradients are exactly 0.
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == 0.0f) continue;
-    const float a = scale * s[i];
-    float* row = &out.w_s_h[i * nh];
-    for (int j = 0; j < nh; ++j) row[j] += a * gh[j];
-  }
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const float a = scale * c[i];
-    float* row = &out.w_c_h[i * nh];
-    for (int j = 0; j < nh; ++j) row[j] += a * gh[j];
-  }
+  const int nm = p.motor_out;
+  with_paper_size(p.hidden, [&](auto nh) {
+    const float* h = net.motor_hidden.data();
+    float* gh = net.delta_hidden.data();
+    for (int j = 0; j < nh; ++j) {
+      float back = 0.0f;
+      for (int k = 0; k < nm; ++k)
+        back += net.w.w_h_mout[static_cast<std::size_t>(j) * nm + k] * unit_grad[k];
+      gh[j] = back * (h[j] * (1.0f - h[j]));
+    }
+    for (int j = 0; j < nh; ++j) {
+      const float a = scale * h[j];
+      float* row = &out.w_h_mout[static_cast<std::size_t>(j) * nm];
+      for (int k = 0; k < nm; ++k) row[k] += a * unit_grad[k];
+    }
+    for (int k = 0; k < nm; ++k) out.b_mout[k] += scale * unit_grad[k];
+    for (int j = 0; j < nh; ++j) out.b_h[j] += scale * gh[j];
+    // The camera image is mostly background (exactly 0): those rows' gradients are exactly 0.
+    for_each_nonzero(s, [&](std::size_t i, float v) {
+      const float a = scale * v;
+      float* row = &out.w_s_h[i * nh];
+      for (int j = 0; j < nh; ++j) row[j] += a * gh[j];
+      if constexpr (std::is_same_v<Out, Traces>) {
+        if (out.row_age[i] < 0) out.live_rows.push_back(static_cast<int>(i));  // capacity: every row
+        out.row_age[i] = 0;
+      }
+    });
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const float a = scale * c[i];
+      float* row = &out.w_c_h[i * nh];
+      for (int j = 0; j < nh; ++j) row[j] += a * gh[j];
+    }
+  });
 }
 
-// w[i] += step * z[i], then z[i] *= decay.
-void step_and_decay(std::vector<float>& w, std::vector<float>& z, float step, float decay) {
-  const std::size_t n = w.size();
-  float* __restrict wp = w.data();
-  float* __restrict zp = z.data();
+// w[i] += step * z[i], then z[i] *= decay, over n values.
+inline void step_and_decay(float* __restrict w, float* __restrict z, std::size_t n, float step, float decay) {
   if (step != 0.0f) {
-    for (std::size_t i = 0; i < n; ++i) wp[i] += step * zp[i];
+    for (std::size_t i = 0; i < n; ++i) w[i] += step * z[i];
   }
-  if (decay == 0.0f) {
-    std::fill(z.begin(), z.end(), 0.0f);
-  } else {
-    for (std::size_t i = 0; i < n; ++i) zp[i] *= decay;
-  }
+  for (std::size_t i = 0; i < n; ++i) z[i] *= decay;
+}
+
+void step_and_decay(std::vector<float>& w, std::vector<float>& z, float step, float decay) {
+  step_and_decay(w.data(), z.data(), w.size(), step, decay);
+}
+
+// The age at which a live S row is cut: the least n with decay^n < kTraceCutoff (never for decay >= 1).
+int cutoff_age(float decay) {
+  if (decay <= 0.0f) return 1;
+  if (decay >= 1.0f) return std::numeric_limits<int>::max();
+  return static_cast<int>(std::ceil(std::log(kTraceCutoff) / std::log(static_cast<double>(decay))));
+}
+
+// The S->H part of apply_traces: only the live rows, each aged by one step and cut at its cutoff age.
+void step_and_decay_rows(std::vector<float>& w, Traces& z, int hidden, float step, float decay) {
+  with_paper_size(hidden, [&](auto nh) {
+    const int max_age = cutoff_age(decay);
+    std::size_t k = 0;
+    while (k < z.live_rows.size()) {
+      const int i = z.live_rows[k];
+      float* zr = &z.w_s_h[static_cast<std::size_t>(i) * nh];
+      step_and_decay(&w[static_cast<std::size_t>(i) * nh], zr, static_cast<std::size_t>(nh), step, decay);
+      if (++z.row_age[i] >= max_age) {
+        std::fill(zr, zr + nh, 0.0f);
+        z.row_age[i] = -1;
+        z.live_rows[k] = z.live_rows.back();  // rows are independent: their order changes no bit
+        z.live_rows.pop_back();
+      } else {
+        ++k;
+      }
+    }
+  });
 }
 
 }  // namespace
@@ -121,11 +155,19 @@ Traces make_traces(const SrnParams& p) {
   z.b_mout.assign(n(p.motor_out), 0.0f);
   z.w_h_v.assign(n(p.hidden) * n(p.value), 0.0f);
   z.b_v.assign(n(p.value), 0.0f);
+  z.row_age.assign(n(p.state), -1);
+  z.live_rows.reserve(n(p.state));
   return z;
 }
 
 void clear_traces(Traces& z) {
-  for (std::vector<float>* t : {&z.w_s_h, &z.w_c_h, &z.b_h, &z.w_h_mout, &z.b_mout, &z.w_h_v, &z.b_v})
+  const std::size_t nh = z.b_h.size();
+  for (int i : z.live_rows) {
+    std::fill(z.w_s_h.begin() + i * nh, z.w_s_h.begin() + (i + 1) * nh, 0.0f);
+    z.row_age[i] = -1;
+  }
+  z.live_rows.clear();
+  for (std::vector<float>* t : {&z.w_c_h, &z.b_h, &z.w_h_mout, &z.b_mout, &z.w_h_v, &z.b_v})
     std::fill(t->begin(), t->end(), 0.0f);
 }
 
@@ -136,8 +178,8 @@ float value_of(const Srn& net) {
   return v;
 }
 
-void bit_probabilities(AcSampling sampling, const CrbpParams& crbp, double tau, std::span<const float> motor_out,
-                       std::span<float> probs) {
+void bit_probabilities(AcSampling sampling, const CrbpParams& crbp, double tau,
+                       std::span<const float> motor_out, std::span<float> probs) {
   AUTOTELIC_ASSERT(probs.size() == motor_out.size());
   if (sampling == AcSampling::kUnit) {
     std::copy(motor_out.begin(), motor_out.end(), probs.begin());
@@ -186,21 +228,22 @@ void log_probability_gradient(AcSampling sampling, const CrbpParams& crbp, doubl
   }
 }
 
-void entropy_gradient(AcSampling sampling, const CrbpParams& crbp, double tau, std::span<const float> motor_out,
-                      std::span<const float> probs, std::span<float> grad) {
+void entropy_gradient(AcSampling sampling, const CrbpParams& crbp, double tau,
+                      std::span<const float> motor_out, std::span<const float> probs, std::span<float> grad) {
   AUTOTELIC_ASSERT(grad.size() == motor_out.size() && probs.size() == motor_out.size());
   // dH/dp = ln((1 - p) / p); dp/dnet as in log_probability_gradient.
   const double alpha = sampling == AcSampling::kTau ? tau_alpha(crbp, tau) : 1.0;
   for (std::size_t k = 0; k < grad.size(); ++k) {
     const double p = clamp_prob(probs[k]);
     const double o = motor_out[k];
-    const double dp_dnet = sampling == AcSampling::kUnit ? p * (1.0 - p) : alpha * p * (1.0 - p) * o * (1.0 - o);
+    const double dp_dnet =
+        sampling == AcSampling::kUnit ? p * (1.0 - p) : alpha * p * (1.0 - p) * o * (1.0 - o);
     grad[k] = static_cast<float>(std::log((1.0 - p) / p) * dp_dnet);
   }
 }
 
-void add_motor_gradient(Srn& net, std::span<const float> s, std::span<const float> c,
-                        std::span<const float> unit_grad, Traces& z) {
+AUTOTELIC_KERNEL void add_motor_gradient(Srn& net, std::span<const float> s, std::span<const float> c,
+                                         std::span<const float> unit_grad, Traces& z) {
   add_motor_gradient_to(net, s, c, unit_grad, 1.0f, z);
 }
 
@@ -215,9 +258,11 @@ void ascend_motor_gradient(Srn& net, std::span<const float> s, std::span<const f
   ++net.weight_version;
 }
 
-void apply_traces(Srn& net, Traces& z, float actor_step, float critic_step, float decay) {
+AUTOTELIC_KERNEL void apply_traces(Srn& net, Traces& z, float actor_step, float critic_step, float decay) {
+  step_and_decay_rows(net.w.w_s_h, z, net.params.hidden, actor_step, decay);
   for_each_pair(
-      net.w, z, [&](std::vector<float>& w, std::vector<float>& t) { step_and_decay(w, t, actor_step, decay); },
+      net.w, z,
+      [&](std::vector<float>& w, std::vector<float>& t) { step_and_decay(w, t, actor_step, decay); },
       [&](std::vector<float>& w, std::vector<float>& t) { step_and_decay(w, t, critic_step, decay); });
   if (actor_step != 0.0f || critic_step != 0.0f) ++net.weight_version;
 }
@@ -236,6 +281,7 @@ double scaled_reward(RewardScale& scale, double rate, double interest) {
 void save_actor_critic(const Traces& z, const RewardScale& scale, core::ByteWriter& out) {
   for (const std::vector<float>* t : {&z.w_s_h, &z.w_c_h, &z.b_h, &z.w_h_mout, &z.b_mout, &z.w_h_v, &z.b_v})
     out.put_floats(*t);
+  for (int age : z.row_age) out.put<std::int32_t>(age);
   out.put(scale.count);
   out.put(scale.mean);
   out.put(scale.variance);
@@ -245,8 +291,17 @@ std::string restore_actor_critic(Traces& z, RewardScale& scale, core::ByteReader
   for (std::vector<float>* t : {&z.w_s_h, &z.w_c_h, &z.b_h, &z.w_h_mout, &z.b_mout, &z.w_h_v, &z.b_v}) {
     if (!in.get_floats(*t)) return "truncated actor-critic traces";
   }
+  z.live_rows.clear();
+  for (std::size_t i = 0; i < z.row_age.size(); ++i) {
+    std::int32_t age = 0;
+    if (!in.get(age)) return "truncated actor-critic trace ages";
+    if (age < -1) return "bad actor-critic trace age";
+    z.row_age[i] = age;
+    if (age >= 0) z.live_rows.push_back(static_cast<int>(i));
+  }
   RewardScale s;
-  if (!in.get(s.count) || !in.get(s.mean) || !in.get(s.variance)) return "truncated actor-critic reward scale";
+  if (!in.get(s.count) || !in.get(s.mean) || !in.get(s.variance))
+    return "truncated actor-critic reward scale";
   if (s.count < 0 || !std::isfinite(s.mean) || !(s.variance >= 0.0) || !std::isfinite(s.variance))
     return "bad actor-critic reward scale";
   scale = s;

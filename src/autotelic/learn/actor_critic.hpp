@@ -37,11 +37,11 @@ enum class RewardNorm {
 /// The actor-critic's constants (the config's `ac.*` keys). Defaults chosen on the external tasks only
 /// (docs/beyond.md, the sanity gate), then held fixed for every internal signal.
 struct ActorCriticParams {
-  double gamma = 0.9;       ///< discount of the return
-  double lambda = 0.5;      ///< trace decay: the traces fall by gamma * lambda per step
-  float eta_actor = 0.1f;   ///< the actor's step along delta * its trace (0: the motor-learning-off control)
-  float eta_critic = 0.1f;  ///< the critic's step along delta * its trace
-  double entropy = 0.0;     ///< weight of the policy's entropy bonus (an ascent of eta_actor * entropy * dH)
+  double gamma = 0.9;        ///< discount of the return
+  double lambda = 0.5;       ///< trace decay: the traces fall by gamma * lambda per step
+  float eta_actor = 0.001f;  ///< the actor's step along delta * its trace (0: the motor-learning-off control)
+  float eta_critic = 0.01f;  ///< the critic's step along delta * its trace
+  double entropy = 0.0;      ///< weight of the policy's entropy bonus (an ascent of eta_actor * entropy * dH)
   RewardNorm reward_norm = RewardNorm::kStd;  ///< scalar route: how the interest becomes the reward
   double reward_rate = 0.01;                  ///< rate of the running mean and variance of the interest
   AcSampling sampling = AcSampling::kUnit;    ///< how the bits are drawn
@@ -57,10 +57,21 @@ bool parse_reward_norm(std::string_view name, RewardNorm& out);
 
 /// One eligibility trace per weight: the actor's (the motor pass's weights) and the critic's (V's). Sized
 /// like the network's tensors, storage order the same.
+///
+/// The S->H traces are kept by row (one row per pixel). The camera image is mostly background, so most rows
+/// gain nothing on most steps and only fall by gamma lambda. A row is live from the step its pixel is nonzero
+/// until (gamma lambda)^age drops below kTraceCutoff; then it is set to 0 and left out of the update, whose
+/// changes to the weights would by then be below their float rounding (a truncated trace, Sutton & Barto
+/// 2018, section 12.13). Rows never live since the leg start are exactly 0.
 struct Traces {
   std::vector<float> w_s_h, w_c_h, b_h, w_h_mout, b_mout;  ///< actor
   std::vector<float> w_h_v, b_v;                           ///< critic
+  std::vector<int> row_age;    ///< per S row: steps since its pixel was last nonzero, or -1 (the row is 0)
+  std::vector<int> live_rows;  ///< the S rows whose age is >= 0, in no particular order
 };
+
+/// A live S row is cut (set to 0) once (gamma lambda)^age is below this.
+inline constexpr double kTraceCutoff = 1e-8;
 
 /// Zero traces for a network of these sizes (`params.value` must be 1).
 Traces make_traces(const SrnParams& params);
@@ -73,8 +84,8 @@ float value_of(const Srn& net);
 
 /// The policy's probability that each motor bit is 1, from the last motor pass's Mout activations: o_k
 /// (kUnit), or 1 / (1 + exp(-alpha (o_k - 0.5))) with alpha = crbp_alpha(tau), alpha_max at tau 0 (kTau).
-void bit_probabilities(AcSampling sampling, const CrbpParams& crbp, double tau, std::span<const float> motor_out,
-                       std::span<float> probs);
+void bit_probabilities(AcSampling sampling, const CrbpParams& crbp, double tau,
+                       std::span<const float> motor_out, std::span<float> probs);
 
 /// Draws the bits (0.0f or 1.0f): bit k is 1 when a uniform from `motor` is below probs[k]. One uniform per
 /// bit, in bit order.
@@ -93,8 +104,8 @@ void log_probability_gradient(AcSampling sampling, const CrbpParams& crbp, doubl
                               std::span<const float> bits, std::span<float> grad);
 
 /// d H(pi) / d net_k at each Mout unit's net input.
-void entropy_gradient(AcSampling sampling, const CrbpParams& crbp, double tau, std::span<const float> motor_out,
-                      std::span<const float> probs, std::span<float> grad);
+void entropy_gradient(AcSampling sampling, const CrbpParams& crbp, double tau,
+                      std::span<const float> motor_out, std::span<const float> probs, std::span<float> grad);
 
 /// Adds to the actor's traces the gradient, through the last motor pass on (s, c), of a function whose
 /// gradient at Mout's net inputs is `unit_grad`. Uses net.delta_hidden as scratch; changes no weight.
