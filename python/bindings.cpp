@@ -19,6 +19,7 @@
 #include "autotelic/agent/learner.hpp"
 #include "autotelic/core/version.hpp"
 #include "autotelic/experiment/config.hpp"
+#include "autotelic/experiment/controllers.hpp"
 #include "autotelic/experiment/run.hpp"
 #include "autotelic/experiment/step.hpp"
 #include "autotelic/io/atomic_file.hpp"
@@ -60,7 +61,8 @@ py::array view(const float* data, std::vector<py::ssize_t> shape, py::handle own
 }
 
 // The trials.csv columns of trials[from..] as numpy arrays, in the file's order: the paper's, then
-// in_view_NAME, centred_NAME, attention_NAME for each of `bodies`, then interest_mean.
+// in_view_NAME, centred_NAME, attention_NAME for each of `bodies`, then interest_mean, then for an
+// actor-critic run (its rows have a value) value_mean and td_error_mean.
 py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
                         const std::vector<std::string>& bodies) {
   const std::size_t n = trials.size() > from ? trials.size() - from : 0;
@@ -106,6 +108,15 @@ py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std:
     d[py::str("attention_" + bodies[b])] = attention;
   }
   d["interest_mean"] = interest;
+  if (n > 0 && trials[from].has_value) {
+    py::array_t<double> value(n), td(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      value.mutable_at(i) = trials[from + i].value_mean;
+      td.mutable_at(i) = trials[from + i].td_error_mean;
+    }
+    d["value_mean"] = value;
+    d["td_error_mean"] = td;
+  }
   return d;
 }
 
@@ -113,8 +124,8 @@ py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std:
 struct LastStep final : experiment::Observer {
   int trial = 0, step = 0, level = 0, r = 0;
   sim::Leg leg = sim::Leg::kLeftward;
-  bool has_feedback = false, visible = false;
-  double tau = 0.0, bearing_rad = 0.0;
+  bool has_feedback = false, visible = false, has_value = false, has_td_error = false;
+  double tau = 0.0, bearing_rad = 0.0, value = 0.0, td_error = 0.0;
   learn::Centroid centroid;
   void on_step(const experiment::RunState&, const experiment::StepView& v) override {
     trial = v.trial;
@@ -127,6 +138,10 @@ struct LastStep final : experiment::Observer {
     centroid = v.info->centroid;
     bearing_rad = v.decoy_bearing_rad;
     visible = v.decoy_in_view;
+    has_value = v.info->has_value;
+    value = v.info->value;
+    has_td_error = v.info->has_td_error;
+    td_error = v.info->td_error;
   }
 };
 
@@ -141,9 +156,9 @@ class PyRun {
       if (!PyCallable_Check(signal.ptr()))
         throw py::type_error(
             "signal: expected a callable (image, prediction, error_map) -> (r, tau) or (r, tau, interest)");
-      if (config.run.controller != "learner") {
+      if (!experiment::controller_learns(config.run.controller)) {
         throw py::value_error("signal: run.controller is \"" + config.run.controller +
-                              "\"; a signal needs run.controller = \"learner\"");
+                              "\"; a signal needs a learning controller (run.controller = \"learner\")");
       }
       auto sig = std::make_unique<PythonSignal>(std::move(signal), config.camera.width, config.camera.height,
                                                 config.signal.centroid.error_threshold);
@@ -152,18 +167,16 @@ class PyRun {
           agent::make_learner(config.learning, config.network, config.crbp, std::move(sig), config.run.seed));
     }
     if (!config.run.init_network.empty()) {
-      learn::Srn loaded;
-      if (std::string e = io::load_network(config.run.init_network, loaded); !e.empty())
-        throw py::value_error("run.init_network: " + e);
-      if (std::string e = s.controller->adopt_network(loaded); !e.empty())
-        throw py::value_error("run.init_network: " + config.run.init_network + ": " + e);
+      if (std::string e = io::adopt_initial_network(config.run.init_network, *s.controller); !e.empty())
+        throw py::value_error(e);
     }
     s.observers.push_back(&last_);
-    learner_ = dynamic_cast<const agent::LearnerController*>(s.controller.get());
   }
 
   experiment::RunState& state() { return run_->state; }
-  const agent::Learner* learner() const { return learner_ ? &learner_->learner() : nullptr; }
+  /// The controller's network (either learner's), or nullptr for one without.
+  const learn::Srn* network() const { return run_->state.controller->network(); }
+  std::span<const float> error_map() const { return run_->state.controller->error_map(); }
   bool has_python_signal() const { return python_signal_ != nullptr; }
 
   // Before stepping (with the GIL held): the arrays the Python signal hands out keep `self` alive; a broken
@@ -206,6 +219,8 @@ class PyRun {
     d["motor_level"] = last_.level;
     d["bearing"] = last_.bearing_rad * 180.0 / std::numbers::pi;
     d["visible"] = last_.visible;
+    d["value"] = last_.has_value ? py::object(py::float_(last_.value)) : py::object(py::none());
+    d["td_error"] = last_.has_td_error ? py::object(py::float_(last_.td_error)) : py::object(py::none());
     d["interest"] = last_.centroid.present
                         ? py::object(py::make_tuple(last_.centroid.col, last_.centroid.row))
                         : py::object(py::none());
@@ -216,7 +231,6 @@ class PyRun {
   std::unique_ptr<experiment::Run> run_;
   LastStep last_;
   PythonSignal* python_signal_ = nullptr;  ///< owned by the learner
-  const agent::LearnerController* learner_ = nullptr;
   bool broken_ = false;
   bool busy_ = false;  ///< read and set with the GIL held
 };
@@ -265,6 +279,10 @@ py::dict weights(const learn::Srn& net, py::handle owner) {
   d["b_mout"] = view(w.b_mout.data(), {p.motor_out}, owner);
   d["w_h_p"] = view(w.w_h_p.data(), {p.hidden, p.prediction}, owner);
   d["b_p"] = view(w.b_p.data(), {p.prediction}, owner);
+  if (p.value > 0) {  // the actor-critic's value unit
+    d["w_h_v"] = view(w.w_h_v.data(), {p.hidden, p.value}, owner);
+    d["b_v"] = view(w.b_v.data(), {p.value}, owner);
+  }
   return d;
 }
 
@@ -519,7 +537,10 @@ PYBIND11_MODULE(_core, m) {
            [](PyRun& r) { return trials_columns(r.state().trials, 0, io::body_names(r.state().config)); })
       .def(
           "trials_csv",
-          [](PyRun& r) { return io::trials_csv(r.state().trials, io::body_names(r.state().config)); },
+          [](PyRun& r) {
+            const Config& c = r.state().config;
+            return io::trials_csv(r.state().trials, io::body_names(c), io::has_value_columns(c));
+          },
           "trials.csv's text so far.")
       .def("summary_json", [](PyRun& r) { return io::summary_json(r.state().config, r.state().trials); })
       .def(
@@ -545,22 +566,22 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("prediction",
                              [](py::object self) -> py::object {
                                PyRun& r = self.cast<PyRun&>();
-                               if (!r.learner()) return py::none();
+                               if (!r.network()) return py::none();
                                const auto& c = r.state().config.camera;
-                               return view(r.learner()->net.prediction.data(), {c.height, c.width}, self);
+                               return view(r.network()->prediction.data(), {c.height, c.width}, self);
                              })
       .def_property_readonly("error_map",
                              [](py::object self) -> py::object {
                                PyRun& r = self.cast<PyRun&>();
-                               if (!r.learner()) return py::none();
+                               if (r.error_map().empty()) return py::none();
                                const auto& c = r.state().config.camera;
-                               return view(r.learner()->error_map.data(), {c.height, c.width}, self);
+                               return view(r.error_map().data(), {c.height, c.width}, self);
                              })
       .def_property_readonly("weights",
                              [](py::object self) -> py::object {
                                PyRun& r = self.cast<PyRun&>();
-                               if (!r.learner()) return py::none();
-                               return weights(r.learner()->net, self);
+                               if (!r.network()) return py::none();
+                               return weights(*r.network(), self);
                              })
       .def_property_readonly(
           "heading", [](PyRun& r) { return r.state().world.state.heading_rad * 180.0 / std::numbers::pi; });

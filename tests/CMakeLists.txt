@@ -31,6 +31,8 @@ foreach(signal_test centroid_rule_test error_centroid_test visual_centroid_test 
   autotelic_test(${signal_test} autotelic::learn)
   target_sources(${signal_test} PRIVATE alloc_counter.cpp)
 endforeach()
+autotelic_test(external_score_test autotelic::experiment)
+target_sources(external_score_test PRIVATE alloc_counter.cpp)
 autotelic_test(config_test autotelic::experiment)
 autotelic_test(tracker_test autotelic::view)
 autotelic_test(external_test autotelic::experiment)
@@ -84,6 +86,20 @@ foreach(signal rnd learning_progress progress_centroid)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/signal_${signal}.toml 4 7 400)
   set_tests_properties(kill_resume_${signal} PROPERTIES TIMEOUT 600)
+endforeach()
+
+# The actor-critic with a scalar and a map signal: its traces, reward scale and value unit are in every
+# checkpoint. Shorter runs under the sanitizers (the actor-critic's step is the slowest there).
+if(AUTOTELIC_SANITIZE)
+  set(ac_trials 60)
+else()
+  set(ac_trials 400)
+endif()
+foreach(kind scalar map)
+  add_test(NAME kill_resume_ac_${kind}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/ac_${kind}.toml 4 7 ${ac_trials})
+  set_tests_properties(kill_resume_ac_${kind} PROPERTIES TIMEOUT 600)
 endforeach()
 
 # Sweeps from the command line: planning, refusals, idempotence, SIGKILL and rerun, two concurrent runs.

@@ -256,3 +256,44 @@ TEST(Cli, BadSignalSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
                        fresh_dir("signal-names").string());
   EXPECT_NE(o.output.find("learning-progress, rnd"), std::string::npos) << o.output;
 }
+
+TEST(Cli, BadLearnerSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"learning.learner=bogus", "learning.learner"}, {"ac.gamma=2", "ac.gamma"},
+      {"ac.lambda=-1", "ac.lambda"},                  {"ac.eta_actor=100", "ac.eta_actor"},
+      {"ac.eta_critic=-0.5", "ac.eta_critic"},        {"ac.entropy=1000", "ac.entropy"},
+      {"ac.reward_rate=0", "ac.reward_rate"},         {"ac.reward_norm=max", "ac.reward_norm"},
+      {"ac.sampling=coin", "ac.sampling"},
+  };
+  for (const auto& [set, key] : cases) {
+    const fs::path out = fresh_dir(std::string("learner-") + key);
+    const Outcome o = sh("run " + data("tiny_learner.toml") + " --set learning.learner=actor-critic --set " + set +
+                         " --out " + out.string());
+    EXPECT_EQ(o.code, 2) << set << ": " << o.output;
+    EXPECT_NE(o.output.find(key + std::string(": ")), std::string::npos) << set << ": " << o.output;
+    EXPECT_FALSE(fs::exists(out)) << set;
+  }
+  const Outcome o = sh("run " + data("tiny_learner.toml") + " --set learning.learner=bogus --out " +
+                       fresh_dir("learner-names").string());
+  EXPECT_NE(o.output.find("crbp, actor-critic"), std::string::npos) << o.output;
+}
+
+TEST(Cli, AnActorCriticRunWritesItsColumnsAndReruns) {
+  const fs::path a = fresh_dir("ac-a"), b = fresh_dir("ac-b");
+  for (const fs::path& out : {a, b}) {
+    const Outcome o = sh("run " + data("tiny_learner.toml") +
+                         " --set learning.learner=actor-critic --set learning.signal=external-score --out " +
+                         out.string());
+    ASSERT_EQ(o.code, 0) << o.output;
+  }
+  const std::string csv = slurp(a / "trials.csv");
+  EXPECT_NE(csv.substr(0, csv.find('\n')).find(",interest_mean,value_mean,td_error_mean"), std::string::npos)
+      << csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(csv, slurp(b / "trials.csv"));
+  EXPECT_EQ(slurp(a / "network.bin"), slurp(b / "network.bin"));
+  // A crbp run keeps the paper's columns and ends with interest_mean.
+  const fs::path c = fresh_dir("ac-crbp");
+  ASSERT_EQ(sh("run " + data("tiny_learner.toml") + " --out " + c.string()).code, 0);
+  const std::string crbp = slurp(c / "trials.csv");
+  EXPECT_EQ(crbp.find("value_mean"), std::string::npos);
+}

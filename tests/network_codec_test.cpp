@@ -84,3 +84,63 @@ TEST(NumericGuard, NamesTheFirstNonFiniteTensor) {
   net.w.w_c_h[3] = std::nanf("");
   EXPECT_EQ(first_non_finite_tensor(net), "w_c_h");  // weights are scanned in SrnTensors order
 }
+
+namespace {
+
+std::uint32_t version_of(const std::string& bytes) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, bytes.data() + 8, sizeof v);
+  return v;
+}
+
+Srn network_with_value(std::uint64_t seed) {
+  SrnParams p;
+  p.value = 1;
+  core::Rng init(seed, core::Stream::kNetworkInit);
+  Srn net = make_srn(p, init);
+  core::Rng more(seed + 100);
+  for (float& v : net.w.w_h_v) v = static_cast<float>(more.uniform(-1, 1));
+  net.w.b_v[0] = 0.25f;
+  return net;
+}
+
+}  // namespace
+
+// A network without a value unit (every crbp run) keeps the bytes of earlier builds: version 2, six sizes.
+TEST(NetworkCodec, WithoutAValueUnitTheFileIsVersionTwo) {
+  const Srn net = filled_network(6);
+  const std::string bytes = encode_network(net);
+  EXPECT_EQ(version_of(bytes), kNetworkFormatNoValue);
+  const std::size_t per_set = (1 + 400 + 30 + 1) * 30 + (30 + 1) * (8 + 400);
+  EXPECT_EQ(bytes.size(), 8 + 4 + 4 + 6 * 4 + 3 * 4 + 2 * per_set * 4 + 8);
+}
+
+TEST(NetworkCodec, AValueUnitIsVersionThreeAndRoundTrips) {
+  const Srn net = network_with_value(3);
+  const std::string bytes = encode_network(net);
+  EXPECT_EQ(version_of(bytes), kNetworkFormatVersion);
+  Srn back;
+  std::string error;
+  ASSERT_TRUE(decode_network(bytes, back, error)) << error;
+  EXPECT_EQ(back.params.value, 1);
+  EXPECT_EQ(back.w.w_h_v, net.w.w_h_v);
+  EXPECT_EQ(back.w.b_v, net.w.b_v);
+  EXPECT_EQ(back.w.w_s_h, net.w.w_s_h);
+  EXPECT_EQ(encode_network(back), bytes);
+}
+
+TEST(NetworkCodec, DamagedVersionThreeNetworksAreRefused) {
+  const std::string good = encode_network(network_with_value(4));
+  core::Rng rng(29);
+  for (int i = 0; i < 100; ++i) {
+    Srn net;
+    std::string error;
+    EXPECT_FALSE(decode_network(testing_support::damaged(good, i, rng), net, error)) << "case " << i;
+  }
+}
+
+TEST(NumericGuard, ScansTheValueUnit) {
+  Srn net = network_with_value(5);
+  net.w.w_h_v[2] = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(first_non_finite_tensor(net), "w_h_v");
+}

@@ -167,8 +167,8 @@ int eval_command(const EvalArgs& a) {
   if (const std::string e = io::load_network(a.network, probe); !e.empty()) return report({e});
   if (a.out.empty()) {
     experiment::RunState s = experiment::start_run(loaded.config);
-    if (const std::string e = s.controller->adopt_network(probe); !e.empty())
-      return report({a.network + ": " + e});
+    if (const std::string e = io::adopt_initial_network(a.network, *s.controller); !e.empty())
+      return report({e});
     while (!experiment::run_finished(s)) experiment::run_trial(s);
     std::fputs(io::summary_json(loaded.config, s.trials).c_str(), stdout);
     return 0;

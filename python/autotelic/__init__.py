@@ -161,8 +161,9 @@ class Run:
 
     def step(self) -> dict:
         """One time step; returns trial, step (in the trial), leg, r and tau (None when the step had no
-        feedback), motor_level, bearing (degrees, of the moving decoy), visible and interest (the (col, row)
-        centroid of the step's map, or None)."""
+        feedback), motor_level, bearing (degrees, of the moving decoy), visible, interest (the (col, row)
+        centroid of the step's map, or None), and for ``learning.learner = "actor-critic"`` value (V of the
+        step's motor pass) and td_error (None at a leg's first step); both are None for crbp."""
         return self._run.step()
 
     def run_trials(self, n: int) -> Trials:

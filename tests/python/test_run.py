@@ -23,7 +23,9 @@ def internal(configs):
 def test_step_returns_what_the_step_did(internal):
     run = autotelic.Run(internal)
     first = run.step()
-    assert set(first) == {"trial", "step", "leg", "r", "tau", "motor_level", "bearing", "visible", "interest"}
+    assert set(first) == {"trial", "step", "leg", "r", "tau", "motor_level", "bearing", "visible", "interest",
+                          "value", "td_error"}
+    assert first["value"] is None and first["td_error"] is None  # crbp has no critic
     assert (first["trial"], first["step"], first["leg"]) == (1, 1, "leftward")
     assert 0 <= first["motor_level"] <= 8
     second = run.step()
@@ -191,3 +193,26 @@ def test_bad_run_trials_count_raises_value_error(internal):
 def test_run_refuses_something_that_is_not_a_config():
     with pytest.raises(TypeError):
         autotelic.Run(42)
+
+
+def test_the_actor_critic_reports_its_value_and_td_error(internal):
+    run = autotelic.Run(internal.replace(set={"learning.learner": "actor-critic"}))
+    first, second = run.step(), run.step()
+    assert isinstance(first["value"], float) and first["td_error"] is None  # a leg's first step
+    assert isinstance(second["td_error"], float)
+    w = run.weights
+    assert w["w_h_v"].shape == (30, 1) and w["b_v"].shape == (1,)
+    cols = run.run_trials(2)
+    assert list(cols)[-2:] == ["value_mean", "td_error_mean"]
+    assert "w_h_v" not in autotelic.Run(internal).weights  # crbp: the paper's tensors only
+
+
+def test_the_actor_critic_gives_the_command_lines_numbers(internal, tmp_path, cli):
+    cfg = internal.replace(set={"learning.learner": "actor-critic", "learning.signal": "external-score"}, trials=3)
+    run = autotelic.Run(cfg)
+    run.run_trials(3)
+    out = tmp_path / "ac"
+    (tmp_path / "ac.toml").write_text(cfg.to_toml())
+    subprocess.run([cli, "run", str(tmp_path / "ac.toml"), "--out", str(out)], check=True,
+                   capture_output=True)
+    assert run.trials_csv() == (out / "trials.csv").read_text()

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "autotelic/agent/controller.hpp"
 #include "autotelic/learn/network_codec.hpp"
 #include "autotelic/learn/srn.hpp"
 
@@ -13,5 +14,9 @@ std::string save_network(const std::string& path, const learn::Srn& net);
 
 /// Reads `path` into `net`. Returns "" or an error naming the file.
 std::string load_network(const std::string& path, learn::Srn& net);
+
+/// Gives `controller` the weights of the network.bin at `path` (run.init_network): "" or an error naming
+/// the key and the file (missing, damaged, or of other sizes).
+std::string adopt_initial_network(const std::string& path, agent::Controller& controller);
 
 }  // namespace autotelic::io

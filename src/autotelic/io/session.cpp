@@ -79,13 +79,7 @@ std::string non_finite_tensor(const RunState& s) { return s.controller->first_no
 std::string fresh_run(const Config& config, std::unique_ptr<Run>& run) {
   run = std::make_unique<Run>(config);
   if (config.run.init_network.empty()) return "";
-  learn::Srn loaded;
-  if (std::string e = load_network(config.run.init_network, loaded); !e.empty())
-    return "run.init_network: " + e;
-  if (std::string e = run->state.controller->adopt_network(loaded); !e.empty()) {
-    return "run.init_network: " + config.run.init_network + ": " + e;
-  }
-  return "";
+  return adopt_initial_network(config.run.init_network, *run->state.controller);
 }
 
 // Replays from the last good checkpoint (or the start) to find the step where a tensor first went non-finite.

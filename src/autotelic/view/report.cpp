@@ -182,12 +182,19 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
     s += svg::render(tss_chart(g, all, "fig7-tss-" + gid));
     s += svg::render(reward_mix_chart(g, all, "fig7-rmix-" + gid));
     s += svg::render(tau_chart(g, all, "fig7-tau-" + gid));
+    const bool value = g.runs.front()->trials.empty() ? false : g.runs.front()->trials.front().has_value;
+    if (value) s += svg::render(value_chart(g, all, "fig7-value-" + gid));
     s += "<figcaption>Top: TSS, the paper's Figure 7 (" + per_point(all) +
-         "). Middle: the share of steps rewarded (r = +1), punished (r = &minus;1) and skipped (r = 0). "
-         "Bottom: the "
+         "). Then: the share of steps rewarded (r = +1), punished (r = &minus;1) and skipped (r = 0) by the "
+         "signal; the "
          "mean temperature at step 7 (100 when the error map has no centroid, 50 when the centroid stays put "
          "off "
-         "centre).</figcaption></figure>\n";
+         "centre)" +
+         std::string(value ? "; the actor-critic's mean value V(S_t, C_t) and mean TD error per trial (its "
+                             "r counts the signal's own r, which the actor-critic's reward follows on the "
+                             "map route only)"
+                           : "") +
+         ".</figcaption></figure>\n";
   }
 
   // Where the robot looked, per body (BEYOND.md): for runs whose trials.csv has the per-body columns.

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <utility>
 
+#include "autotelic/experiment/controllers.hpp"
 #include "autotelic/core/rng.hpp"
 #include "autotelic/experiment/step.hpp"
 #include "autotelic/learn/signals/registry.hpp"
@@ -355,6 +356,26 @@ svg::Chart tau_chart(const Group& g, const ChartSpan& span, const std::string& i
   return c;
 }
 
+svg::Chart value_chart(const Group& g, const ChartSpan& span, const std::string& id) {
+  svg::Chart c = seed_chart(g, span, &TrialRecord::value_mean, id);
+  const svg::Chart td = seed_chart(g, span, &TrialRecord::td_error_mean, id + "-td");
+  c.title = "Actor-critic: mean value V and mean TD error per trial";
+  c.y_label = "V, TD error";
+  // The TD error's median line, in its own color, over the value's band and lines.
+  for (svg::Line line : td.lines) {
+    if (line.cls != "median-line") continue;
+    line.color = "#c0392b";
+    line.cls = "td-error-line";
+    line.title = "TD error, median across seeds";
+    c.lines.push_back(line);
+  }
+  c.legend.push_back({"TD error (median across seeds)", "#c0392b", false, "", 2.0});
+  c.y_min = std::min(c.y_min, td.y_min);
+  c.y_max = std::max(c.y_max, td.y_max);
+  c.height_px = 240;
+  return c;
+}
+
 svg::Chart overview_chart(const std::vector<Group>& groups, double hand_level) {
   int longest = 0;
   for (const Group& g : groups) longest = std::max(longest, g.trials);
@@ -518,7 +539,7 @@ std::string strip_legend(const Config& c) {
   std::string s =
       "The four consecutive steps with the decoy in view closest to the centre of view; time runs down the "
       "rows. Camera images and predictions are drawn light, the decoy dark. ";
-  if (c.run.controller == "handcoded") {
+  if (!experiment::controller_learns(c.run.controller)) {
     return s + "The hand-coded tracker predicts nothing: only its camera images and motor levels are kept.";
   }
   if (map_info_of(c).kind == learn::MapKind::kImage) {

@@ -69,6 +69,10 @@ svg::Chart reward_mix_chart(const Group& group, const ChartSpan& span, const std
 /// Figure 7, bottom: the mean temperature tau per trial.
 svg::Chart tau_chart(const Group& group, const ChartSpan& span, const std::string& id);
 
+/// The actor-critic's mean V(S_t, C_t) per trial (median and band across seeds) with the median mean TD
+/// error, for runs whose trials.csv has value_mean and td_error_mean.
+svg::Chart value_chart(const Group& group, const ChartSpan& span, const std::string& id);
+
 /// Where the robot looked (BEYOND.md, Measures per body): per body, the share of steps it had the robot's
 /// attention per trial, the median across seeds ("attention-line") and its interquartile band
 /// ("attention-band"), with a vertical line ("event-line") where a body appears or vanishes.

@@ -6,6 +6,7 @@
 #include <memory>
 #include <utility>
 
+#include "autotelic/experiment/controllers.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 
 namespace autotelic::view {
@@ -122,7 +123,8 @@ std::string folder_name(const std::string& dir) {
 }
 
 std::string describe(const Config& c) {
-  if (c.run.controller == "handcoded") return "hand-coded tracker";
+  const experiment::ControllerEntry* controller = experiment::find_controller(c.run.controller);
+  if (controller != nullptr && !controller->learns) return std::string(controller->summary);
   // The words come from the signal itself (its map) and its registry line, so that a new signal is
   // described without the report knowing its name. The paper's external reinforcement looks at the camera
   // image; its internal one at the prediction error.
@@ -134,6 +136,7 @@ std::string describe(const Config& c) {
   for (const learn::SignalEntry& e : learn::signal_registry()) {
     if (e.name == c.learning.signal) s += ": " + std::string(e.summary);
   }
+  if (c.learning.learner != agent::LearnerKind::kCrbp) s += "; learner " + std::string(agent::learner_name(c.learning.learner));
   return s;
 }
 
@@ -150,7 +153,7 @@ std::vector<Group> group_runs(const std::vector<RunFolder>& runs) {
       Group g;
       g.name = folder_name(r.dir);
       g.description = describe(r.config);
-      g.handcoded = r.config.run.controller == "handcoded";
+      g.handcoded = !experiment::controller_learns(r.config.run.controller);
       groups.push_back(std::move(g));
       groups.back().runs.push_back(&r);
     } else {
