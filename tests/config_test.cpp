@@ -461,10 +461,10 @@ TEST(Signals, TheSignalKeysSetTheirParameters) {
   EXPECT_EQ(s.progress.threshold, 0.1);
   EXPECT_EQ(s.learning_progress.window.window, 7);
   EXPECT_EQ(s.learning_progress.window.theta, 8);
-  EXPECT_EQ(s.learning_progress.regions, "global");
+  EXPECT_EQ(s.learning_progress.regions, autotelic::learn::LpRegions::kGlobal);
   EXPECT_EQ(s.comparison.rate, 0.5);
   EXPECT_EQ(s.comparison.dead_zone, 2.0);
-  EXPECT_EQ(s.comparison.tau_rule, "constant");
+  EXPECT_EQ(s.comparison.tau_rule, autotelic::learn::TauRule::kConstant);
   EXPECT_EQ(s.comparison.tau, 25.0);
   EXPECT_EQ(s.rnd.net.rate, 0.5f);
   EXPECT_EQ(s.rnd.warmup_steps, 3);

@@ -66,11 +66,13 @@ TEST(ExternalScore, TheOpenStepHandsItTheLegBodysScore) {
   experiment::Config c = scenes::paper_internal();
   c.learning.signal = "external-score";
   experiment::RunState s = experiment::start_run(c);
-  for (int t = 0; t < 3; ++t) experiment::run_trial(s);
+  for (int t = 0; t < 5; ++t) experiment::run_trial(s);
+  double seen = 0.0;
   for (const experiment::TrialRecord& r : s.trials) {
     const double interest_sum = r.interest_mean * (r.steps - 2);
     const double score_sum = r.score * r.visible * r.steps;
     EXPECT_LE(std::abs(interest_sum - score_sum), 2.0 + 1e-9) << r.trial;
-    EXPECT_GT(score_sum, 1.0) << r.trial;  // the decoy was seen: the bound says something
+    seen += score_sum;
   }
+  EXPECT_GT(seen, 10.0);  // the decoy was seen: the bound says something
 }

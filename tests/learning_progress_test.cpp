@@ -36,7 +36,7 @@ std::vector<float> seen_at(int col) { return col < 0 ? kNothing : grid({{col, 3}
 struct Lp {
   std::unique_ptr<Signal> signal;
   std::vector<float> map = std::vector<float>(kWidth * kHeight);
-  explicit Lp(const std::string& regions = "motor-view") {
+  explicit Lp(LpRegions regions = LpRegions::kMotorView) {
     SignalParams p = params_at_0_3();
     p.learning_progress.regions = regions;
     signal = make_signal("learning-progress", p);
@@ -141,7 +141,7 @@ TEST(LearningProgress, TransitionsAreFiledByTheThirdOfTheViewOfTheImageBefore) {
 }
 
 TEST(LearningProgress, GlobalFilesEveryTransitionInOneRegion) {
-  Lp lp("global");
+  Lp lp(LpRegions::kGlobal);
   Feedback fb;
   for (int t = 0; t < kFull; ++t) fb = lp.step(falling(t), t % 9, t % 3 == 0 ? -1 : 13 * (t % 3));
   EXPECT_NEAR(fb.interest, expected_progress(falling, kFull), kProgressTol);

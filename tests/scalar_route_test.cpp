@@ -121,7 +121,7 @@ TEST(ScalarRoute, FollowTakesTauFromTheBoredomRuleToo) {
 
 TEST(ScalarRoute, TheConstantRuleGivesItsTauWhateverTheMap) {
   ComparisonParams p;
-  p.tau_rule = "constant";
+  p.tau_rule = TauRule::kConstant;
   p.tau = 37.5;
   ScalarRoute route(p, kThreshold);
   EXPECT_EQ(route.follow(1.0, map_with(0.0f)).tau, 37.5);

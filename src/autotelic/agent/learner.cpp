@@ -19,21 +19,6 @@ void copy(std::span<const float> from, std::vector<float>& to) {
 
 }  // namespace
 
-std::string_view learner_name(LearnerKind kind) {
-  return kind == LearnerKind::kCrbp ? "crbp" : "actor-critic";
-}
-
-bool parse_learner(std::string_view name, LearnerKind& out) {
-  if (name == "crbp") {
-    out = LearnerKind::kCrbp;
-  } else if (name == "actor-critic") {
-    out = LearnerKind::kActorCritic;
-  } else {
-    return false;
-  }
-  return true;
-}
-
 Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
                      const learn::CrbpParams& crbp, const learn::SignalParams& signal, std::uint64_t seed) {
   return make_learner(learning, network, crbp, learn::make_signal(learning.signal, signal, seed), seed);
@@ -44,7 +29,6 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
                      std::uint64_t seed) {
   Learner l;
   l.params = learning;
-  l.context_hidden_on_skip = learning.context_on_skip == "hidden";
   l.crbp = crbp;
   const bool actor_critic = learning.learner == LearnerKind::kActorCritic;
   learn::SrnParams shape = network;
@@ -131,7 +115,7 @@ int crbp_step(Learner& l, const Percept& in, StepInfo& info) {
     learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, s,
                             l.params.eta_predict);
     copy(l.net.pred_hidden, l.c);
-  } else if (l.has_previous && (l.context_hidden_on_skip || !l.params.enabled)) {
+  } else if (l.has_previous && (l.params.context_on_skip == ContextOnSkip::kHidden || !l.params.enabled)) {
     // The step-8 pass of t-1 saw what step 6 would have; without learning it is exactly step 6's pattern.
     copy(l.net.pred_hidden, l.c);
   } else {

@@ -13,6 +13,7 @@
 
 #include "autotelic/agent/controller.hpp"
 #include "autotelic/core/bytes.hpp"
+#include "autotelic/core/choices.hpp"
 #include "autotelic/core/image.hpp"
 #include "autotelic/core/rng.hpp"
 #include "autotelic/learn/actor_critic.hpp"
@@ -28,10 +29,18 @@ enum class LearnerKind {
   kActorCritic,  ///< a Bernoulli actor and a linear critic with TD(lambda) traces
 };
 
-/// The names `learning.learner` takes, comma separated.
-inline constexpr const char* kLearnerNames = "crbp, actor-critic";
-std::string_view learner_name(LearnerKind kind);
-bool parse_learner(std::string_view name, LearnerKind& out);
+inline constexpr core::Named<LearnerKind> kLearnerNames[] = {{LearnerKind::kCrbp, "crbp"},
+                                                             {LearnerKind::kActorCritic, "actor-critic"}};
+constexpr std::span<const core::Named<LearnerKind>> choices(LearnerKind) { return kLearnerNames; }
+
+/// C_t on a step whose r = 0 skips CRBP's learning (`learning.context_on_skip`).
+enum class ContextOnSkip {
+  kKeep,    ///< "keep": C_(t-1)
+  kHidden,  ///< "hidden": the hidden pattern of the step-8 pass of t-1 (what step 6 would give)
+};
+inline constexpr core::Named<ContextOnSkip> kContextOnSkipNames[] = {{ContextOnSkip::kKeep, "keep"},
+                                                                     {ContextOnSkip::kHidden, "hidden"}};
+constexpr std::span<const core::Named<ContextOnSkip>> choices(ContextOnSkip) { return kContextOnSkipNames; }
 
 /// How the steps use the network and the signal.
 struct LearningParams {
@@ -41,15 +50,13 @@ struct LearningParams {
   float eta_reward = 0.5f;                ///< step 5 learning rate when r = +1
   float eta_punish = 0.1f;                ///< step 5 learning rate when r = -1
   float eta_predict = 0.1f;               ///< step 6 learning rate
-  std::string context_on_skip = "keep";   ///< C_t when r = 0: "keep" C_(t-1), or "hidden" of the last
-                                          ///< prediction pass (step 8 of t-1, what step 6 would give)
+  ContextOnSkip context_on_skip = ContextOnSkip::kKeep;  ///< C_t when r = 0 skips learning
   bool enabled = true;                    ///< false: never learn (steps 4-6 skipped; `autotelic eval`)
 };
 
 /// The learner's constant settings, network, signal and the memory of the previous step.
 struct Learner {
   LearningParams params;
-  bool context_hidden_on_skip = false;  ///< learning.context_on_skip == "hidden"
   learn::CrbpParams crbp;
   learn::Srn net;
   std::unique_ptr<learn::Signal> signal;

@@ -205,7 +205,7 @@ void visit_keys(Config& c, V& visitor) {
         closed(0, 1));
 
   v.key("learning.learner", c.learning.learner,
-        std::string("who trains the motor output: ") + agent::kLearnerNames +
+        "who trains the motor output: " + core::names_of(choices(c.learning.learner)) +
             " (crbp: the paper's steps 3-5; actor-critic: TD(lambda) with traces, the ac.* keys)");
   v.key("learning.signal", c.learning.signal, "reinforcement source: " + learn::signal_names());
   v.key("learning.eta_reward", c.learning.eta_reward, "step 5 learning rate on reward (r = +1)",
@@ -259,14 +259,14 @@ void visit_keys(Config& c, V& visitor) {
   v.key("signal.lp_theta", c.signal.learning_progress.window.theta,
         "learning-progress: how many errors each stretch averages", closed(1, 1000));
   v.key("signal.lp_regions", c.signal.learning_progress.regions,
-        std::string("learning-progress regions: ") + learn::kRegionRules +
+        "learning-progress regions: " + core::names_of(choices(c.signal.learning_progress.regions)) +
             " (motor level x third of the view where S_(t-1)'s visual centroid lay, or one)");
   v.key("signal.comparison_rate", c.signal.comparison.rate,
         "scalar route: rate of the running baseline and spread of the interest", closed(0, 1));
   v.key("signal.comparison_dead_zone", c.signal.comparison.dead_zone,
         "scalar route: r = 0 while |interest - baseline| <= this x spread", closed(0, 1000));
   v.key("signal.comparison_tau_rule", c.signal.comparison.tau_rule,
-        std::string("scalar route's tau: ") + learn::kTauRules +
+        "scalar route's tau: " + core::names_of(choices(c.signal.comparison.tau_rule)) +
             " (boredom: 100 when no cell of E_t exceeds signal.error_threshold, else 0)");
   v.key("signal.comparison_tau", c.signal.comparison.tau,
         "scalar route: tau when signal.comparison_tau_rule is \"constant\"", closed(0, 100));
@@ -400,22 +400,17 @@ std::string assign(const toml::node& n, sim::Behaviour& out) {
   }
   return "";
 }
-// A choice among an enum's names: `parse` reads a name, `known` lists them.
+// A choice key: an enum with its names (core/choices.hpp).
 template <class E>
-std::string assign_choice(const toml::node& n, E& out, bool (*parse)(std::string_view, E&), const char* known) {
+concept Choice = std::is_enum_v<E> && requires(E e) { choices(e); };
+
+template <Choice E>
+std::string assign(const toml::node& n, E& out) {
   std::string name;
   if (std::string e = assign(n, name); !e.empty()) return e;
-  if (!parse(name, out)) return "must be one of " + std::string(known) + " (got \"" + name + "\")";
+  if (!core::parse_named(choices(out), name, out))
+    return "must be one of " + core::names_of(choices(out)) + " (got \"" + name + "\")";
   return "";
-}
-std::string assign(const toml::node& n, agent::LearnerKind& out) {
-  return assign_choice(n, out, agent::parse_learner, agent::kLearnerNames);
-}
-std::string assign(const toml::node& n, learn::AcSampling& out) {
-  return assign_choice(n, out, learn::parse_sampling, learn::kAcSamplings);
-}
-std::string assign(const toml::node& n, learn::RewardNorm& out) {
-  return assign_choice(n, out, learn::parse_reward_norm, learn::kRewardNorms);
 }
 // A trial list: "first,44,last", 44, or ["first", 44, "last"], kept as its comma separated text.
 std::string assign(const toml::node& n, TrialSpec& out) {
@@ -491,9 +486,10 @@ std::string format_value(const std::string& v) {
 std::string format_value(const TrialSpec& v) { return format_value(v.text); }
 std::string format_value(sim::Shape v) { return format_value(std::string(sim::shape_name(v))); }
 std::string format_value(sim::Behaviour v) { return format_value(std::string(sim::behaviour_name(v))); }
-std::string format_value(agent::LearnerKind v) { return format_value(std::string(agent::learner_name(v))); }
-std::string format_value(learn::AcSampling v) { return format_value(std::string(learn::sampling_name(v))); }
-std::string format_value(learn::RewardNorm v) { return format_value(std::string(learn::reward_norm_name(v))); }
+template <Choice E>
+std::string format_value(E v) {
+  return format_value(std::string(core::name_of(choices(v), v)));
+}
 
 std::string_view type_label(double) { return "number"; }
 std::string_view type_label(float) { return "number"; }
@@ -504,9 +500,10 @@ std::string_view type_label(const std::string&) { return "string"; }
 std::string_view type_label(const TrialSpec&) { return "trials"; }
 std::string_view type_label(sim::Shape) { return "string"; }
 std::string_view type_label(sim::Behaviour) { return "string"; }
-std::string_view type_label(agent::LearnerKind) { return "string"; }
-std::string_view type_label(learn::AcSampling) { return "string"; }
-std::string_view type_label(learn::RewardNorm) { return "string"; }
+template <Choice E>
+std::string_view type_label(E) {
+  return "string";
+}
 
 struct TomlWriter {
   std::ostringstream out;
@@ -807,9 +804,6 @@ Problems check(const Config& c) {
            std::to_string(cam.blob_rows) + ")");
   need(learn::make_signal(c.learning.signal, c.signal) != nullptr, "learning.signal",
        "unknown signal \"" + c.learning.signal + "\" (known: " + learn::signal_names() + ")");
-  need_one_of("signal.lp_regions", c.signal.learning_progress.regions, learn::kRegionRules);
-  need_one_of("signal.comparison_tau_rule", c.signal.comparison.tau_rule, learn::kTauRules);
-  need_one_of("learning.context_on_skip", c.learning.context_on_skip, "keep, hidden");
   std::vector<int> recorded;
   const std::string record_error = parse_recorded_trials(c.record.trials.text, c.run.trials, recorded);
   need(record_error.empty() || c.run.trials < 1, "record.trials", record_error);

@@ -118,32 +118,6 @@ void step_and_decay_rows(std::vector<float>& w, Traces& z, int hidden, float ste
 
 }  // namespace
 
-std::string_view sampling_name(AcSampling s) { return s == AcSampling::kUnit ? "unit" : "tau"; }
-
-bool parse_sampling(std::string_view name, AcSampling& out) {
-  if (name == "unit") {
-    out = AcSampling::kUnit;
-  } else if (name == "tau") {
-    out = AcSampling::kTau;
-  } else {
-    return false;
-  }
-  return true;
-}
-
-std::string_view reward_norm_name(RewardNorm n) { return n == RewardNorm::kStd ? "std" : "none"; }
-
-bool parse_reward_norm(std::string_view name, RewardNorm& out) {
-  if (name == "std") {
-    out = RewardNorm::kStd;
-  } else if (name == "none") {
-    out = RewardNorm::kNone;
-  } else {
-    return false;
-  }
-  return true;
-}
-
 Traces make_traces(const SrnParams& p) {
   AUTOTELIC_ASSERT(p.value == 1);
   const auto n = [](int a) { return static_cast<std::size_t>(a); };

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "autotelic/core/bytes.hpp"
+#include "autotelic/core/choices.hpp"
 #include "autotelic/core/rng.hpp"
 #include "autotelic/learn/crbp.hpp"
 #include "autotelic/learn/srn.hpp"
@@ -47,13 +48,13 @@ struct ActorCriticParams {
   AcSampling sampling = AcSampling::kUnit;    ///< how the bits are drawn
 };
 
-/// The names the enums take in configs, comma separated (for messages and `autotelic keys`).
-inline constexpr const char* kAcSamplings = "unit, tau";
-inline constexpr const char* kRewardNorms = "std, none";
-std::string_view sampling_name(AcSampling s);
-bool parse_sampling(std::string_view name, AcSampling& out);
-std::string_view reward_norm_name(RewardNorm n);
-bool parse_reward_norm(std::string_view name, RewardNorm& out);
+/// Their names in configs (`ac.sampling`, `ac.reward_norm`).
+inline constexpr core::Named<AcSampling> kAcSamplingNames[] = {{AcSampling::kUnit, "unit"},
+                                                               {AcSampling::kTau, "tau"}};
+constexpr std::span<const core::Named<AcSampling>> choices(AcSampling) { return kAcSamplingNames; }
+inline constexpr core::Named<RewardNorm> kRewardNormNames[] = {{RewardNorm::kStd, "std"},
+                                                               {RewardNorm::kNone, "none"}};
+constexpr std::span<const core::Named<RewardNorm>> choices(RewardNorm) { return kRewardNormNames; }
 
 /// One eligibility trace per weight: the actor's (the motor pass's weights) and the critic's (V's). Sized
 /// like the network's tensors, storage order the same.

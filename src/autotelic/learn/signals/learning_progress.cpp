@@ -17,7 +17,7 @@ class LearningProgress final : public Signal {
       : route_(comparison, static_cast<float>(centroid.error_threshold)),
         threshold_(static_cast<float>(centroid.error_threshold)),
         width_(centroid.width),
-        global_(params.regions == "global") {
+        global_(params.regions == LpRegions::kGlobal) {
     regions_.assign(global_ ? 1 : kLevels * kThirds, ProgressHistories(params.window, 1));
   }
 

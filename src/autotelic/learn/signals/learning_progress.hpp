@@ -7,22 +7,32 @@
 // errors); reinforcement comparison turns it into r, the boredom rule gives tau.
 
 #include <memory>
+#include <span>
 #include <string>
 
+#include "autotelic/core/choices.hpp"
 #include "autotelic/learn/signals/centroid_rule.hpp"
 #include "autotelic/learn/signals/progress.hpp"
 #include "autotelic/learn/signals/scalar_route.hpp"
 
 namespace autotelic::learn {
 
+/// How learning-progress splits its transitions into regions (`signal.lp_regions`).
+enum class LpRegions {
+  kMotorView,  ///< "motor-view": 9 motor levels x 4 thirds of the view of S_(t-1)
+  kGlobal,     ///< "global": one region
+};
+inline constexpr core::Named<LpRegions> kLpRegionNames[] = {{LpRegions::kMotorView, "motor-view"},
+                                                            {LpRegions::kGlobal, "global"}};
+constexpr std::span<const core::Named<LpRegions>> choices(LpRegions) { return kLpRegionNames; }
+
 /// The regions' constants. Defaults from BEYOND.md.
 struct LearningProgressParams {
   ProgressWindow window;               ///< window 10, theta 20
-  std::string regions = "motor-view";  ///< "motor-view": motor level x third of the view; "global": one
+  LpRegions regions = LpRegions::kMotorView;  ///< motor level x third of the view, or one region
 };
 
-/// The names `regions` may take, for messages.
-inline constexpr const char* kRegionRules = "motor-view, global";
+
 
 /// Regions of the view by the visual centroid of an image (pixels above 0): 0 none, 1 left, 2 centre,
 /// 3 right third of the columns (column < width / 3 is left, < 2 width / 3 centre).

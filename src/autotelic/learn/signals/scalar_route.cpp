@@ -6,7 +6,7 @@
 namespace autotelic::learn {
 
 ScalarRoute::ScalarRoute(const ComparisonParams& params, float error_threshold)
-    : params_(params), constant_tau_(params.tau_rule == "constant"), error_threshold_(error_threshold) {}
+    : params_(params), constant_tau_(params.tau_rule == TauRule::kConstant), error_threshold_(error_threshold) {}
 
 double ScalarRoute::temperature(std::span<const float> e) const {
   if (constant_tau_) return params_.tau;

@@ -7,21 +7,28 @@
 #include <string>
 
 #include "autotelic/core/bytes.hpp"
+#include "autotelic/core/choices.hpp"
 #include "autotelic/learn/signals/signal.hpp"
 
 namespace autotelic::learn {
 
 /// How the scalar route compares and explores. Defaults from BEYOND.md.
+/// The scalar route's temperature rule (`signal.comparison_tau_rule`).
+enum class TauRule {
+  kBoredom,   ///< "boredom": tau 100 when no cell of E_t exceeds the error threshold, else 0
+  kConstant,  ///< "constant": tau = ComparisonParams::tau always
+};
+inline constexpr core::Named<TauRule> kTauRuleNames[] = {{TauRule::kBoredom, "boredom"},
+                                                         {TauRule::kConstant, "constant"}};
+constexpr std::span<const core::Named<TauRule>> choices(TauRule) { return kTauRuleNames; }
+
 struct ComparisonParams {
   double rate = 0.01;                ///< b and s are exponential means with this rate
   double dead_zone = 0.1;            ///< r = 0 while |interest - b| <= dead_zone * s
-  std::string tau_rule = "boredom";  ///< "boredom": tau 100 when no cell of E_t exceeds the error
-                                     ///< threshold, else 0; "constant": tau = `tau` always
+  TauRule tau_rule = TauRule::kBoredom;  ///< how tau is set
   double tau = 0.0;                  ///< the constant tau of tau_rule "constant"
 };
 
-/// The names tau_rule may take, for messages.
-inline constexpr const char* kTauRules = "boredom, constant";
 
 /// Reinforcement comparison and the boredom rule, remembering b and s across legs.
 class ScalarRoute {
