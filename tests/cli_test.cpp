@@ -259,16 +259,20 @@ TEST(Cli, BadSignalSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
 
 TEST(Cli, BadLearnerSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
   const std::pair<const char*, const char*> cases[] = {
-      {"learning.learner=bogus", "learning.learner"}, {"ac.gamma=2", "ac.gamma"},
-      {"ac.lambda=-1", "ac.lambda"},                  {"ac.eta_actor=100", "ac.eta_actor"},
-      {"ac.eta_critic=-0.5", "ac.eta_critic"},        {"ac.entropy=1000", "ac.entropy"},
-      {"ac.reward_rate=0", "ac.reward_rate"},         {"ac.reward_norm=max", "ac.reward_norm"},
+      {"learning.learner=bogus", "learning.learner"},
+      {"ac.gamma=2", "ac.gamma"},
+      {"ac.lambda=-1", "ac.lambda"},
+      {"ac.eta_actor=100", "ac.eta_actor"},
+      {"ac.eta_critic=-0.5", "ac.eta_critic"},
+      {"ac.entropy=1000", "ac.entropy"},
+      {"ac.reward_rate=0", "ac.reward_rate"},
+      {"ac.reward_norm=max", "ac.reward_norm"},
       {"ac.sampling=coin", "ac.sampling"},
   };
   for (const auto& [set, key] : cases) {
     const fs::path out = fresh_dir(std::string("learner-") + key);
-    const Outcome o = sh("run " + data("tiny_learner.toml") + " --set learning.learner=actor-critic --set " + set +
-                         " --out " + out.string());
+    const Outcome o = sh("run " + data("tiny_learner.toml") + " --set learning.learner=actor-critic --set " +
+                         set + " --out " + out.string());
     EXPECT_EQ(o.code, 2) << set << ": " << o.output;
     EXPECT_NE(o.output.find(key + std::string(": ")), std::string::npos) << set << ": " << o.output;
     EXPECT_FALSE(fs::exists(out)) << set;
@@ -281,9 +285,9 @@ TEST(Cli, BadLearnerSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
 TEST(Cli, AnActorCriticRunWritesItsColumnsAndReruns) {
   const fs::path a = fresh_dir("ac-a"), b = fresh_dir("ac-b");
   for (const fs::path& out : {a, b}) {
-    const Outcome o = sh("run " + data("tiny_learner.toml") +
-                         " --set learning.learner=actor-critic --set learning.signal=external-score --out " +
-                         out.string());
+    const Outcome o =
+        sh("run " + data("tiny_learner.toml") +
+           " --set learning.learner=actor-critic --set learning.signal=external-score --out " + out.string());
     ASSERT_EQ(o.code, 0) << o.output;
   }
   const std::string csv = slurp(a / "trials.csv");

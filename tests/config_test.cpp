@@ -518,8 +518,9 @@ TEST(Config, AKeyOfChoicesListsThemAndTakesOnlyAWholeOne) {
 }
 
 TEST(Learners, AnUnknownLearnerListsTheLearners) {
-  EXPECT_EQ(only_error(config_from_overrides({"learning.learner=bogus"})),
-            "--set learning.learner=bogus: learning.learner: must be one of crbp, actor-critic (got \"bogus\")");
+  EXPECT_EQ(
+      only_error(config_from_overrides({"learning.learner=bogus"})),
+      "--set learning.learner=bogus: learning.learner: must be one of crbp, actor-critic (got \"bogus\")");
 }
 
 TEST(Learners, BadSamplingOrRewardNormListsTheChoices) {
@@ -534,8 +535,9 @@ TEST(Learners, EveryAcKeyIsListedWithARangeOrItsChoices) {
   for (const KeyInfo& k : list_keys()) {
     if (k.name.rfind("ac.", 0) == 0) names.push_back(k.name);
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"ac.gamma", "ac.lambda", "ac.eta_actor", "ac.eta_critic",
-                                             "ac.entropy", "ac.reward_norm", "ac.reward_rate", "ac.sampling"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"ac.gamma", "ac.lambda", "ac.eta_actor", "ac.eta_critic", "ac.entropy",
+                                      "ac.reward_norm", "ac.reward_rate", "ac.sampling"}));
   for (const char* bad : {"ac.gamma=1.5", "ac.lambda=-0.1", "ac.eta_actor=11", "ac.eta_critic=-1",
                           "ac.entropy=-1", "ac.reward_rate=0"}) {
     EXPECT_TRUE(contains(only_error(config_from_overrides({bad})), "out of range")) << bad;
@@ -549,7 +551,8 @@ TEST(Learners, TheActorCriticGetsAValueUnitAndReadsBack) {
   EXPECT_EQ(r.config.network.value, 1);
   EXPECT_EQ(r.config.learning.learner, autotelic::agent::LearnerKind::kActorCritic);
   EXPECT_EQ(r.config.learning.ac.sampling, autotelic::learn::AcSampling::kTau);
-  const ConfigResult back = autotelic::experiment::load_config_text(autotelic::experiment::to_toml(r.config), "config.toml", {});
+  const ConfigResult back =
+      autotelic::experiment::load_config_text(autotelic::experiment::to_toml(r.config), "config.toml", {});
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(autotelic::experiment::to_toml(back.config), autotelic::experiment::to_toml(r.config));
   EXPECT_EQ(config_from_overrides({}).config.network.value, 0);  // crbp: the paper's network

@@ -1,5 +1,5 @@
-// external-score (learn/signals/external_score.hpp): the leg body's score of S_t as the interest of the scalar
-// route, whatever the images; and through the open step, the score the measures count.
+// external-score (learn/signals/external_score.hpp): the leg body's score of S_t as the interest of the
+// scalar route, whatever the images; and through the open step, the score the measures count.
 
 #include "autotelic/learn/signals/external_score.hpp"
 

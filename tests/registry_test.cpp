@@ -26,8 +26,9 @@ TEST(MakeSignal, MakesEveryListedSignal) {
   EXPECT_EQ(names,
             "error-centroid, error-magnitude-centroid, visual-centroid, progress-centroid, prediction-error, "
             "learning-progress, rnd, external-score");
-  for (const char* name : {"error-centroid", "error-magnitude-centroid", "visual-centroid", "progress-centroid",
-                           "prediction-error", "learning-progress", "rnd", "external-score"}) {
+  for (const char* name :
+       {"error-centroid", "error-magnitude-centroid", "visual-centroid", "progress-centroid",
+        "prediction-error", "learning-progress", "rnd", "external-score"}) {
     const auto signal = make_signal(name, SignalParams{});
     ASSERT_NE(signal, nullptr) << name;
     EXPECT_EQ(signal->name(), name);

@@ -181,6 +181,8 @@ std::string adopt_network(Learner& l, const learn::Srn& loaded) {
   return "";
 }
 
-std::string LearnerController::first_non_finite() const { return learn::first_non_finite_tensor(learner_.net); }
+std::string LearnerController::first_non_finite() const {
+  return learn::first_non_finite_tensor(learner_.net);
+}
 
 }  // namespace autotelic::agent

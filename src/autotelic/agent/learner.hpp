@@ -46,12 +46,12 @@ constexpr std::span<const core::Named<ContextOnSkip>> choices(ContextOnSkip) { r
 struct LearningParams {
   LearnerKind learner = LearnerKind::kCrbp;  ///< who trains the motor output
   learn::ActorCriticParams ac;               ///< the actor-critic's constants (`ac.*`)
-  std::string signal = "error-centroid";  ///< reinforcement source (learn/signals/registry.hpp)
-  float eta_reward = 0.5f;                ///< step 5 learning rate when r = +1
-  float eta_punish = 0.1f;                ///< step 5 learning rate when r = -1
-  float eta_predict = 0.1f;               ///< step 6 learning rate
+  std::string signal = "error-centroid";     ///< reinforcement source (learn/signals/registry.hpp)
+  float eta_reward = 0.5f;                   ///< step 5 learning rate when r = +1
+  float eta_punish = 0.1f;                   ///< step 5 learning rate when r = -1
+  float eta_predict = 0.1f;                  ///< step 6 learning rate
   ContextOnSkip context_on_skip = ContextOnSkip::kKeep;  ///< C_t when r = 0 skips learning
-  bool enabled = true;                    ///< false: never learn (steps 4-6 skipped; `autotelic eval`)
+  bool enabled = true;  ///< false: never learn (steps 4-6 skipped; `autotelic eval`)
 };
 
 /// The learner's constant settings, network, signal and the memory of the previous step.
@@ -76,12 +76,12 @@ struct Learner {
   int level_prev = 0;            ///< motor level of M_(t-1)
 
   // The actor-critic's memory (learner kActorCritic only; empty for crbp).
-  bool scalar_reward = false;     ///< the signal is on the scalar route: R_t is its (scaled) interest
-  learn::Traces traces;           ///< eligibility traces of the actor and the critic
+  bool scalar_reward = false;       ///< the signal is on the scalar route: R_t is its (scaled) interest
+  learn::Traces traces;             ///< eligibility traces of the actor and the critic
   learn::RewardScale reward_scale;  ///< running spread of the interest (ac.reward_norm = "std")
-  float value_prev = 0.0f;        ///< V(S_(t-1), C_(t-1)), after the update of step t-1
-  std::vector<float> probs;       ///< the policy's bit probabilities at step 7
-  std::vector<float> unit_grad;   ///< a gradient at Mout's net inputs (d ln pi, or d H)
+  float value_prev = 0.0f;          ///< V(S_(t-1), C_(t-1)), after the update of step t-1
+  std::vector<float> probs;         ///< the policy's bit probabilities at step 7
+  std::vector<float> unit_grad;     ///< a gradient at Mout's net inputs (d ln pi, or d H)
 };
 
 /// A learner whose weights come from the network-init stream of run seed `seed` and whose CRBP sampling

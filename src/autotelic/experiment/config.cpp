@@ -402,7 +402,9 @@ std::string assign(const toml::node& n, sim::Behaviour& out) {
 }
 // A choice key: an enum with its names (core/choices.hpp).
 template <class E>
-concept Choice = std::is_enum_v<E> && requires(E e) { choices(e); };
+concept Choice = std::is_enum_v<E> && requires(E e) {
+  choices(e);
+};
 
 template <Choice E>
 std::string assign(const toml::node& n, E& out) {

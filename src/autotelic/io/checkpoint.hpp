@@ -6,9 +6,9 @@
 // keys' comments say), i64 steps done, f64 the developing robot's heading, the world stream's four state
 // words, the arena's state (u64 length, bytes: sim::save_arena, every body's pose and memory), u32 trial
 // count and that many trial records, the controller's state (u64 length, bytes: for the learner a whole
-// network file, the motor stream, the signal's state and the actor-critic's traces and reward scale), then a u64 core::checksum64 of every byte before
-// it. At a trial boundary the leg body is put back and the learner forgets its previous step (SPEC.md); the
-// other bodies go on where they were, so the arena is kept whole.
+// network file, the motor stream, the signal's state and the actor-critic's traces and reward scale), then a
+// u64 core::checksum64 of every byte before it. At a trial boundary the leg body is put back and the learner
+// forgets its previous step (SPEC.md); the other bodies go on where they were, so the arena is kept whole.
 
 #include <string>
 #include <string_view>
@@ -18,7 +18,8 @@
 namespace autotelic::io {
 
 inline constexpr unsigned kCheckpointFormatVersion =
-    5;  // 3: the world stream, the arena and the signal's state; 4: interest_mean; 5: value_mean, td_error_mean
+    5;  // 3: the world stream, the arena and the signal's state; 4: interest_mean; 5: value_mean,
+        // td_error_mean
 
 /// The checkpoint bytes of `state` (at a trial boundary).
 std::string encode_checkpoint(const experiment::RunState& state);

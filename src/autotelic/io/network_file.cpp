@@ -19,7 +19,8 @@ std::string load_network(const std::string& path, learn::Srn& net) {
 std::string adopt_initial_network(const std::string& path, agent::Controller& controller) {
   learn::Srn loaded;
   if (std::string e = load_network(path, loaded); !e.empty()) return "run.init_network: " + e;
-  if (std::string e = controller.adopt_network(loaded); !e.empty()) return "run.init_network: " + path + ": " + e;
+  if (std::string e = controller.adopt_network(loaded); !e.empty())
+    return "run.init_network: " + path + ": " + e;
   return "";
 }
 

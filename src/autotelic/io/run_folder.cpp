@@ -194,7 +194,7 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
     double experiment::BodyMeasures::*measure;
   };
   std::vector<BodyColumn> body_columns;
-  std::size_t interest_column = 0;  // 0: none (a file from before interest_mean)
+  std::size_t interest_column = 0;              // 0: none (a file from before interest_mean)
   std::size_t value_column = 0, td_column = 0;  // 0: none (not an actor-critic run)
   const std::vector<std::string_view> expected = split(kTrialsCsvHeader, ',');
   std::size_t pos = 0;

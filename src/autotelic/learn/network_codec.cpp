@@ -26,8 +26,8 @@ void put_tensors(core::ByteWriter& out, const SrnTensors& t, bool with_value) {
 }
 
 bool get_tensors(core::ByteReader& r, SrnTensors& t) {
-  for (std::vector<float>* v : {&t.w_min_h, &t.w_s_h, &t.w_c_h, &t.b_h, &t.w_h_mout, &t.b_mout, &t.w_h_p,
-                                &t.b_p, &t.w_h_v, &t.b_v}) {
+  for (std::vector<float>* v :
+       {&t.w_min_h, &t.w_s_h, &t.w_c_h, &t.b_h, &t.w_h_mout, &t.b_mout, &t.w_h_p, &t.b_p, &t.w_h_v, &t.b_v}) {
     if (!r.get_floats(*v)) return false;
   }
   return true;

@@ -10,8 +10,8 @@
 #include <numbers>
 #include <utility>
 
-#include "autotelic/experiment/controllers.hpp"
 #include "autotelic/core/rng.hpp"
+#include "autotelic/experiment/controllers.hpp"
 #include "autotelic/experiment/step.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/sim/arena.hpp"

@@ -28,11 +28,9 @@ constexpr std::span<const core::Named<LpRegions>> choices(LpRegions) { return kL
 
 /// The regions' constants. Defaults from BEYOND.md.
 struct LearningProgressParams {
-  ProgressWindow window;               ///< window 10, theta 20
+  ProgressWindow window;                      ///< window 10, theta 20
   LpRegions regions = LpRegions::kMotorView;  ///< motor level x third of the view, or one region
 };
-
-
 
 /// Regions of the view by the visual centroid of an image (pixels above 0): 0 none, 1 left, 2 centre,
 /// 3 right third of the columns (column < width / 3 is left, < 2 width / 3 centre).

@@ -1,33 +1,6 @@
 #include "autotelic/learn/signals/prediction_error.hpp"
 
 namespace autotelic::learn {
-namespace {
-
-class PredictionError final : public Signal {
- public:
-  PredictionError(const CentroidParams& centroid, const ComparisonParams& params)
-      : route_(params, static_cast<float>(centroid.error_threshold)),
-        threshold_(static_cast<float>(centroid.error_threshold)) {}
-
-  void reset() override {}  // the baseline spans legs
-
-  Feedback step(const SignalInput& in, std::span<float> map) override {
-    error_map(in, map);                                         // step 2: E_t
-    return route_.follow(squared_error(in.s, in.p_prev), map);  // step 3: its size against the baseline
-  }
-
-  std::string_view name() const override { return "prediction-error"; }
-  MapInfo map_info() const override { return {MapKind::kError, threshold_}; }
-  Route route() const override { return Route::kScalar; }
-  void save(core::ByteWriter& out) const override { route_.save(out); }
-  std::string restore(core::ByteReader& in) override { return route_.restore(in); }
-
- private:
-  ScalarRoute route_;
-  float threshold_;  ///< the boredom rule's: a cell of E_t above it is left to learn
-};
-
-}  // namespace
 
 // sum over P of (S_t - P_(t-1))^2 in a fixed order, the same on every ISA: 8 partial sums (lane l takes the
 // cells i with i % 8 == l, in increasing i), then lane l += lane l + 4, l += l + 2, and lane 0 + lane 1 (as
@@ -56,7 +29,10 @@ double squared_error(std::span<const float> s, std::span<const float> p) {
 
 std::unique_ptr<Signal> make_prediction_error(const CentroidParams& centroid,
                                               const ComparisonParams& params) {
-  return std::make_unique<PredictionError>(centroid, params);
+  // step 3: the size of E_t against the baseline
+  return make_scalar_signal(
+      "prediction-error", [](const SignalInput& in) { return squared_error(in.s, in.p_prev); },
+      static_cast<float>(centroid.error_threshold), params);
 }
 
 }  // namespace autotelic::learn

@@ -6,7 +6,9 @@
 namespace autotelic::learn {
 
 ScalarRoute::ScalarRoute(const ComparisonParams& params, float error_threshold)
-    : params_(params), constant_tau_(params.tau_rule == TauRule::kConstant), error_threshold_(error_threshold) {}
+    : params_(params),
+      constant_tau_(params.tau_rule == TauRule::kConstant),
+      error_threshold_(error_threshold) {}
 
 double ScalarRoute::temperature(std::span<const float> e) const {
   if (constant_tau_) return params_.tau;
@@ -56,6 +58,41 @@ std::string ScalarRoute::restore(core::ByteReader& in) {
   baseline_ = b;
   spread_ = s;
   return "";
+}
+
+namespace {
+
+class FunctionSignal final : public Signal {
+ public:
+  FunctionSignal(std::string_view name, double (*interest)(const SignalInput&), float error_threshold,
+                 const ComparisonParams& params)
+      : name_(name), interest_(interest), route_(params, error_threshold), threshold_(error_threshold) {}
+
+  void reset() override {}  // the baseline spans legs
+
+  Feedback step(const SignalInput& in, std::span<float> map) override {
+    error_map(in, map);                        // step 2: E_t
+    return route_.follow(interest_(in), map);  // step 3: the interest against the baseline
+  }
+
+  std::string_view name() const override { return name_; }
+  MapInfo map_info() const override { return {MapKind::kError, threshold_}; }
+  Route route() const override { return Route::kScalar; }
+  void save(core::ByteWriter& out) const override { route_.save(out); }
+  std::string restore(core::ByteReader& in) override { return route_.restore(in); }
+
+ private:
+  std::string_view name_;
+  double (*interest_)(const SignalInput&);
+  ScalarRoute route_;
+  float threshold_;  ///< the boredom rule's: a cell of E_t above it is left to learn
+};
+
+}  // namespace
+
+std::unique_ptr<Signal> make_scalar_signal(std::string_view name, double (*interest)(const SignalInput&),
+                                           float error_threshold, const ComparisonParams& params) {
+  return std::make_unique<FunctionSignal>(name, interest, error_threshold, params);
 }
 
 }  // namespace autotelic::learn

@@ -3,8 +3,10 @@
 // against a running baseline b and spread s (Sutton & Barto's reinforcement comparison) gives r; the
 // paper's boredom rule on the error map gives tau. prediction-error, learning-progress and rnd share it.
 
+#include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "autotelic/core/bytes.hpp"
 #include "autotelic/core/choices.hpp"
@@ -23,12 +25,11 @@ inline constexpr core::Named<TauRule> kTauRuleNames[] = {{TauRule::kBoredom, "bo
 constexpr std::span<const core::Named<TauRule>> choices(TauRule) { return kTauRuleNames; }
 
 struct ComparisonParams {
-  double rate = 0.01;                ///< b and s are exponential means with this rate
-  double dead_zone = 0.1;            ///< r = 0 while |interest - b| <= dead_zone * s
+  double rate = 0.01;                    ///< b and s are exponential means with this rate
+  double dead_zone = 0.1;                ///< r = 0 while |interest - b| <= dead_zone * s
   TauRule tau_rule = TauRule::kBoredom;  ///< how tau is set
-  double tau = 0.0;                  ///< the constant tau of tau_rule "constant"
+  double tau = 0.0;                      ///< the constant tau of tau_rule "constant"
 };
-
 
 /// Reinforcement comparison and the boredom rule, remembering b and s across legs.
 class ScalarRoute {
@@ -60,5 +61,10 @@ class ScalarRoute {
   double baseline_ = 0.0;
   double spread_ = 0.0;
 };
+
+/// A scalar-route signal whose interest is one function of what it sees (prediction-error, external-score):
+/// E_t as its map, the interest through a ScalarRoute, the route's state as its own. `name` must outlive it.
+std::unique_ptr<Signal> make_scalar_signal(std::string_view name, double (*interest)(const SignalInput&),
+                                           float error_threshold, const ComparisonParams& params);
 
 }  // namespace autotelic::learn
