@@ -130,7 +130,7 @@ std::vector<int> drive(Learner& l, int n, int from = 0) {
   for (int k = from; k < from + n; ++k) {
     if (k % 50 == 0) begin_leg_learner(l);
     StepInfo info;
-    levels.push_back(learner_step(l, Percept(square_at(3 + (k * 7) % 33), 0.5), info));
+    levels.push_back(learner_step(l, Percept(square_at(3 + (k * 7) % 33), 0.1 * (k % 9)), info));
   }
   return levels;
 }
@@ -215,12 +215,36 @@ TEST(ActorCriticLearner, SaveAndRestoreGoOnWithTheSameBits) {
   }
 }
 
-TEST(ActorCriticLearner, AScalarSignalsRewardIsItsScaledInterest) {
-  Learner l = paper_actor_critic(1, "external-score");
-  EXPECT_TRUE(l.scalar_reward);
-  drive(l, 100);
-  EXPECT_GT(l.reward_scale.count, 0);
-  EXPECT_FALSE(paper_actor_critic(1, "error-centroid").scalar_reward);
+// With both rates 0 the weights and V stay 0, so delta_t is the reward itself: the scaled interest of a
+// scalar signal (here the score handed in), the r of a map signal.
+TEST(ActorCriticLearner, TheRewardIsTheScaledInterestOrTheMapsR) {
+  for (learn::RewardNorm norm : {learn::RewardNorm::kStd, learn::RewardNorm::kNone}) {
+    Learner l = paper_actor_critic(1, "external-score");
+    l.params.ac.eta_actor = l.params.ac.eta_critic = 0.0f;
+    l.params.ac.reward_norm = norm;
+    EXPECT_TRUE(l.scalar_reward);
+    learn::RewardScale expected;
+    begin_leg_learner(l);
+    for (int k = 0; k < 40; ++k) {
+      const double score = 0.05 * (k % 7);
+      StepInfo info;
+      learner_step(l, Percept(square_at(3 + k % 30), score), info);
+      if (k == 0) continue;  // a leg's first step has no TD error
+      const double reward =
+          norm == learn::RewardNorm::kNone ? score : learn::scaled_reward(expected, 0.01, score);
+      ASSERT_TRUE(info.has_td_error);
+      EXPECT_EQ(info.td_error, reward) << k;
+    }
+  }
+  Learner m = paper_actor_critic(1, "error-centroid");
+  EXPECT_FALSE(m.scalar_reward);
+  m.params.ac.eta_actor = m.params.ac.eta_critic = 0.0f;
+  begin_leg_learner(m);
+  for (int k = 0; k < 40; ++k) {
+    StepInfo info;
+    learner_step(m, square_at(3 + (k * 5) % 30), info);
+    if (info.has_td_error) EXPECT_EQ(info.td_error, info.r) << k;
+  }
 }
 
 TEST(ActorCriticLearner, TakesACrbpNetworkWithAZeroValueUnit) {
@@ -235,6 +259,16 @@ TEST(ActorCriticLearner, TakesACrbpNetworkWithAZeroValueUnit) {
   Learner back = make_learner(crbp, learn::SrnParams{}, learn::CrbpParams{}, learn::SignalParams{}, 9);
   ASSERT_EQ(adopt_network(back, l.net), "");
   EXPECT_TRUE(back.net.w.w_h_v.empty());
+}
+
+TEST(ActorCriticLearner, ACheckpointOfTheOtherLearnerIsRefused) {
+  LearningParams crbp;
+  Learner a = make_learner(crbp, learn::SrnParams{}, learn::CrbpParams{}, learn::SignalParams{}, 1);
+  core::ByteWriter out;
+  save_learner(a, out);
+  Learner b = paper_actor_critic();
+  core::ByteReader in(out.bytes());
+  EXPECT_NE(restore_learner(b, in), "");
 }
 
 TEST(ActorCriticLearner, StepDoesNotAllocate) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "alloc_counter.hpp"
@@ -334,6 +335,11 @@ TEST(RewardScale, DividesByTheRunningStandardDeviation) {
   EXPECT_DOUBLE_EQ(scale.variance, 1.0);
 }
 
+TEST(RewardScale, ANearlyConstantInterestGivesNoHugeReward) {
+  RewardScale scale;
+  for (int k = 0; k < 100; ++k) EXPECT_EQ(scaled_reward(scale, 0.01, 0.7 + (k % 2) * 1e-12), 0.0) << k;
+}
+
 TEST(RewardScale, AConstantInterestGivesNoReward) {
   RewardScale scale;
   for (int k = 0; k < 100; ++k) EXPECT_EQ(scaled_reward(scale, 0.01, 0.7), 0.0);
@@ -343,7 +349,9 @@ TEST(ActorCriticState, SaveAndRestoreGiveTheSameBits) {
   const SrnParams p = small_params();
   Traces z = make_traces(p);
   core::Rng rng(4);
-  for (float& v : z.w_s_h) v = static_cast<float>(rng.uniform());
+  for (int row : {2, 7}) {
+    for (int j = 0; j < 5; ++j) z.w_s_h[row * 5 + j] = static_cast<float>(rng.uniform());
+  }
   for (float& v : z.b_v) v = static_cast<float>(rng.uniform());
   z.row_age[2] = 5;
   z.row_age[7] = 0;
@@ -363,6 +371,22 @@ TEST(ActorCriticState, SaveAndRestoreGiveTheSameBits) {
   EXPECT_EQ(scale_back.count, scale.count);
   EXPECT_EQ(scale_back.mean, scale.mean);
   EXPECT_EQ(scale_back.variance, scale.variance);
+}
+
+// A row that is not live is zero (a leg start clears only the live ones); non-finite traces are refused too.
+TEST(ActorCriticState, InconsistentOrNonFiniteTracesAreRefused) {
+  const SrnParams p = small_params();
+  for (int broken = 0; broken < 2; ++broken) {
+    Traces z = make_traces(p);
+    if (broken == 0) z.w_s_h[3 * 5 + 1] = 0.5f;  // row 3 not live
+    if (broken == 1) z.w_c_h[2] = std::numeric_limits<float>::infinity();
+    core::ByteWriter out;
+    save_actor_critic(z, RewardScale{}, out);
+    Traces back = make_traces(p);
+    RewardScale scale;
+    core::ByteReader in(out.bytes());
+    EXPECT_NE(restore_actor_critic(back, scale, in), "") << broken;
+  }
 }
 
 TEST(ActorCriticState, TruncatedBytesAreRefused) {

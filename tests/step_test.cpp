@@ -59,6 +59,18 @@ TEST(Step, GoldenHashOfAShortExternalRun) {
   EXPECT_EQ(hash_of_run(short_learner_run(1, "visual-centroid")), 15755754805255572435ULL);
 }
 
+TEST(Step, GoldenHashesOfShortActorCriticRuns) {
+  Config map = short_learner_run(1);
+  map.learning.learner = agent::LearnerKind::kActorCritic;
+  map.network.value = 1;
+  Config scalar = map;
+  scalar.learning.signal = "prediction-error";
+  scalar.learning.ac.sampling = learn::AcSampling::kTau;
+  scalar.learning.ac.entropy = 0.01;
+  EXPECT_EQ(hash_of_run(map), 14437454884904668662ULL);
+  EXPECT_EQ(hash_of_run(scalar), 2357676919834087522ULL);
+}
+
 TEST(Step, SameSeedSameTrials) {
   EXPECT_EQ(hash_of_run(short_learner_run(4)), hash_of_run(short_learner_run(4)));
   EXPECT_NE(hash_of_run(short_learner_run(4)), hash_of_run(short_learner_run(5)));

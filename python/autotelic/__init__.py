@@ -153,7 +153,8 @@ class Run:
     ``(r, tau, interest)``, the interest going to the trials' interest_mean. It is called at every step
     that has a previous prediction (not a leg's first step) with read-only (10, 40) float32 views of S_t,
     P_(t-1) and E_t = S_t - P_(t-1); if it has a ``reset()`` method, that is called at every leg start. An
-    exception it raises propagates; the run is then unusable.
+    exception it raises propagates; the run is then unusable. Under ``learning.learner = "actor-critic"`` a
+    Python signal is on the map route: its r is the reward.
     """
 
     def __init__(self, config=None, *, signal: Optional[Callable] = None, _core_run=None):

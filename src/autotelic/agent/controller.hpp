@@ -21,10 +21,10 @@ struct StepInfo {
   double tss = 0.0;             ///< sum over P of (S_t - P_(t-1))^2
   learn::Centroid centroid;     ///< the centroid of the step-2 map (absent when none), for recordings
   double interest = 0.0;        ///< the signal's interest (BEYOND.md), set with tss (0 without a signal)
-  bool has_value = false;       ///< the actor-critic: value is V(S_t, C_t) of this step's motor pass
-  double value = 0.0;
-  bool has_td_error = false;  ///< the actor-critic, from a leg's second step: td_error is delta_t
-  double td_error = 0.0;      ///< R_t + gamma V(S_t, C_t) - V(S_(t-1), C_(t-1))
+  bool has_value = false;       ///< the actor-critic: value is V(S_t, C_t) of the motor pass M_t was drawn
+  double value = 0.0;           ///< from, after this step's update (the next step's V(S_(t-1), C_(t-1)))
+  bool has_td_error = false;    ///< the actor-critic, from a leg's second step: td_error is delta_t
+  double td_error = 0.0;  ///< R_t + gamma V(S_t, C_t) - V(S_(t-1), C_(t-1)), V(S_t, C_t) before the update
 };
 
 /// What a controller is given at step t: the camera image S_t (step 1 done) and, for external signals only,

@@ -143,6 +143,10 @@ std::string restore_learner(Learner& l, core::ByteReader& in) {
   learn::Srn loaded;
   std::string error;
   if (!learn::decode_network(std::string(bytes), loaded, error)) return "network: " + error;
+  if (loaded.params.value != l.net.params.value) {  // a checkpoint is its own learner's, value unit and all
+    return "network: " + std::string(loaded.params.value ? "a" : "no") +
+           " value unit, where the learner has " + (l.net.params.value ? "one" : "none");
+  }
   if (std::string e = adopt_network(l, loaded); !e.empty()) return e;
   std::array<std::uint64_t, 4> rng{};
   for (auto& w : rng) {

@@ -221,7 +221,8 @@ void visit_keys(Config& c, V& visitor) {
         closed(0, 1000));
 
   learn::ActorCriticParams& ac = c.learning.ac;
-  v.key("ac.gamma", ac.gamma, "actor-critic: discount of the return", closed(0, 1));
+  v.key("ac.gamma", ac.gamma, "actor-critic: discount of the return (below 1: legs never end the task)",
+        open_high(0, 1));
   v.key("ac.lambda", ac.lambda, "actor-critic: trace decay (the traces fall by gamma x lambda per step)",
         closed(0, 1));
   v.key("ac.eta_actor", ac.eta_actor, "actor-critic: the actor's rate (0: the motor-learning-off control)",

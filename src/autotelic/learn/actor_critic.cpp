@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <type_traits>
 
 #include "autotelic/core/check.hpp"
@@ -249,7 +250,7 @@ double scaled_reward(RewardScale& scale, double rate, double interest) {
   // The exponentially weighted variance (West 1979): v <- (1 - a) (v + a d^2).
   scale.variance = (1.0 - a) * (scale.variance + a * d * d);
   const double sd = std::sqrt(scale.variance);
-  return sd > 0.0 ? interest / sd : 0.0;
+  return sd > kMinRelativeSpread * (1.0 + std::abs(scale.mean)) ? interest / sd : 0.0;
 }
 
 void save_actor_critic(const Traces& z, const RewardScale& scale, core::ByteWriter& out) {
@@ -265,13 +266,24 @@ std::string restore_actor_critic(Traces& z, RewardScale& scale, core::ByteReader
   for (std::vector<float>* t : {&z.w_s_h, &z.w_c_h, &z.b_h, &z.w_h_mout, &z.b_mout, &z.w_h_v, &z.b_v}) {
     if (!in.get_floats(*t)) return "truncated actor-critic traces";
   }
+  for (const std::vector<float>* t : {&z.w_s_h, &z.w_c_h, &z.b_h, &z.w_h_mout, &z.b_mout, &z.w_h_v, &z.b_v}) {
+    for (float v : *t) {
+      if (!std::isfinite(v)) return "non-finite actor-critic trace";
+    }
+  }
   z.live_rows.clear();
+  const std::size_t nh = z.b_h.size();
   for (std::size_t i = 0; i < z.row_age.size(); ++i) {
     std::int32_t age = 0;
     if (!in.get(age)) return "truncated actor-critic trace ages";
     if (age < -1) return "bad actor-critic trace age";
     z.row_age[i] = age;
-    if (age >= 0) z.live_rows.push_back(static_cast<int>(i));
+    if (age >= 0) {
+      z.live_rows.push_back(static_cast<int>(i));
+    } else if (std::any_of(z.w_s_h.begin() + i * nh, z.w_s_h.begin() + (i + 1) * nh,
+                           [](float v) { return v != 0.0f; })) {
+      return "actor-critic trace row " + std::to_string(i) + " is not live but not zero";  // a leg start
+    }                                                                                      // would keep it
   }
   RewardScale s;
   if (!in.get(s.count) || !in.get(s.mean) || !in.get(s.variance))

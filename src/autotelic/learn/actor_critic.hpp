@@ -61,9 +61,10 @@ constexpr std::span<const core::Named<RewardNorm>> choices(RewardNorm) { return 
 ///
 /// The S->H traces are kept by row (one row per pixel). The camera image is mostly background, so most rows
 /// gain nothing on most steps and only fall by gamma lambda. A row is live from the step its pixel is nonzero
-/// until (gamma lambda)^age drops below kTraceCutoff; then it is set to 0 and left out of the update, whose
-/// changes to the weights would by then be below their float rounding (a truncated trace, Sutton & Barto
-/// 2018, section 12.13). Rows never live since the leg start are exactly 0.
+/// until (gamma lambda)^age drops below kTraceCutoff; then it is set to 0 and left out of the update (a
+/// truncated trace). The updates left out sum to about kTraceCutoff / (1 - gamma lambda)^2 of one step's
+/// gradient: below the weights' float rounding at the defaults (gamma lambda = 0.45), an approximation as
+/// gamma lambda nears 1. Rows never live since the leg start are exactly 0.
 struct Traces {
   std::vector<float> w_s_h, w_c_h, b_h, w_h_mout, b_mout;  ///< actor
   std::vector<float> w_h_v, b_v;                           ///< critic
@@ -134,7 +135,12 @@ struct RewardScale {
   double variance = 0.0;
 };
 
-/// Adds `interest` to the statistics, then returns interest / their standard deviation (0 while it is 0).
+/// Below this spread, relative to 1 + |mean|, the interest has not varied: its reward is 0 (a nearly constant
+/// interest would otherwise give a huge one).
+inline constexpr double kMinRelativeSpread = 1e-6;
+
+/// Adds `interest` to the statistics, then returns interest / their standard deviation (0 while it is below
+/// kMinRelativeSpread * (1 + |mean|)).
 double scaled_reward(RewardScale& scale, double rate, double interest);
 
 /// Appends the traces and the reward scale (a checkpoint's part of the actor-critic).
