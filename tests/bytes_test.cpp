@@ -65,3 +65,18 @@ TEST(Bytes, BlocksRecordTheirLength) {
   ASSERT_TRUE(in.get_bytes(block, 100));
   EXPECT_EQ(block.size(), 4u);
 }
+
+// An empty tensor (a network without a value unit) writes and reads nothing; its data() may be null, which
+// memcpy must not be given (UBSan found it).
+TEST(Bytes, EmptyFloatsWriteAndReadNothing) {
+  autotelic::core::ByteWriter out;
+  out.put_floats(std::vector<float>{});
+  out.put<std::uint32_t>(7);
+  EXPECT_EQ(out.bytes().size(), 4u);
+  autotelic::core::ByteReader in(out.bytes());
+  std::vector<float> none;
+  EXPECT_TRUE(in.get_floats(none));
+  std::uint32_t seven = 0;
+  EXPECT_TRUE(in.get(seven));
+  EXPECT_EQ(seven, 7u);
+}

@@ -41,6 +41,7 @@ class ByteWriter {
   }
   /// The floats of `v`, without a length.
   void put_floats(const std::vector<float>& v) {
+    if (v.empty()) return;  // data() may be null
     out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float));
   }
   /// A u64 length, then the bytes.
@@ -79,6 +80,7 @@ class ByteReader {
   bool get_floats(std::vector<float>& v) {
     const std::size_t n = v.size() * sizeof(float);
     if (remaining() < n) return false;
+    if (n == 0) return true;  // an empty tensor (no value unit): its data() may be null, not memcpy's to take
     std::memcpy(v.data(), bytes_.data() + pos_, n);
     pos_ += n;
     return true;
