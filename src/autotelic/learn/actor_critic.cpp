@@ -12,10 +12,6 @@
 namespace autotelic::learn {
 namespace {
 
-// The kTau policy's steepness is crbp_alpha(tau): alpha_max at tau 0, where CRBP itself thresholds
-// (BEYOND.md: tau 0 is the steepest sigmoid, not a hard threshold, so the policy keeps a gradient).
-double tau_alpha(const CrbpParams& crbp, double tau) { return crbp_alpha(crbp, tau); }
-
 // Probabilities are kept off 0 and 1 in the logs so that ln pi stays finite when a unit saturates.
 constexpr double kProbFloor = 1e-12;
 
@@ -153,6 +149,8 @@ float value_of(const Srn& net) {
   return v;
 }
 
+// The kTau policy's steepness is crbp_alpha(tau): alpha_max at tau 0, where CRBP itself thresholds
+// (BEYOND.md: tau 0 is the steepest sigmoid, not a hard threshold, so the policy keeps a gradient).
 void bit_probabilities(AcSampling sampling, const CrbpParams& crbp, double tau,
                        std::span<const float> motor_out, std::span<float> probs) {
   AUTOTELIC_ASSERT(probs.size() == motor_out.size());
@@ -160,7 +158,7 @@ void bit_probabilities(AcSampling sampling, const CrbpParams& crbp, double tau,
     std::copy(motor_out.begin(), motor_out.end(), probs.begin());
     return;
   }
-  const double alpha = tau_alpha(crbp, tau);
+  const double alpha = crbp_alpha(crbp, tau);
   for (std::size_t k = 0; k < motor_out.size(); ++k) {
     probs[k] = static_cast<float>(1.0 / (1.0 + std::exp(-alpha * (motor_out[k] - 0.5))));
   }
@@ -196,7 +194,7 @@ void log_probability_gradient(AcSampling sampling, const CrbpParams& crbp, doubl
   // ln pi = sum_k m_k ln p_k + (1 - m_k) ln(1 - p_k), so d ln pi / d p_k = (m_k - p_k) / (p_k (1 - p_k)).
   // kUnit: p = o = sigmoid(net), dp/dnet = p (1 - p), so the gradient is m - o [Williams 1992].
   // kTau: p = sigmoid(alpha (o - 0.5)), dp/do = alpha p (1 - p), do/dnet = o (1 - o).
-  const float alpha = sampling == AcSampling::kTau ? static_cast<float>(tau_alpha(crbp, tau)) : 1.0f;
+  const float alpha = sampling == AcSampling::kTau ? static_cast<float>(crbp_alpha(crbp, tau)) : 1.0f;
   for (std::size_t k = 0; k < grad.size(); ++k) {
     const float o = motor_out[k];
     grad[k] = sampling == AcSampling::kUnit ? bits[k] - o : alpha * (bits[k] - probs[k]) * (o * (1.0f - o));
@@ -207,7 +205,7 @@ void entropy_gradient(AcSampling sampling, const CrbpParams& crbp, double tau,
                       std::span<const float> motor_out, std::span<const float> probs, std::span<float> grad) {
   AUTOTELIC_ASSERT(grad.size() == motor_out.size() && probs.size() == motor_out.size());
   // dH/dp = ln((1 - p) / p); dp/dnet as in log_probability_gradient.
-  const double alpha = sampling == AcSampling::kTau ? tau_alpha(crbp, tau) : 1.0;
+  const double alpha = sampling == AcSampling::kTau ? crbp_alpha(crbp, tau) : 1.0;
   for (std::size_t k = 0; k < grad.size(); ++k) {
     const double p = clamp_prob(probs[k]);
     const double o = motor_out[k];
