@@ -1,6 +1,6 @@
 // autotelic._core: thin pybind11 bindings over the open step (experiment/step.hpp), the controllers of
 // agent/, the world of sim/ and the run folders of io/. Nothing here steps a run by itself: Run drives
-// experiment::step and run_trial, EnvCore drives experiment::step with an agent::ActionController. The
+// experiment::step and run_trial; the environments' cores (env_core.cpp) drive experiment/env.hpp. The
 // package's Python files (autotelic/*.py) build the public API on these.
 
 #include <pybind11/numpy.h>
@@ -29,6 +29,7 @@
 #include "autotelic/io/session.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/sim/motor.hpp"
+#include "env_core.hpp"
 #include "python_signal.hpp"
 
 namespace py = pybind11;
@@ -124,8 +125,8 @@ py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std:
 struct LastStep final : experiment::Observer {
   int trial = 0, step = 0, level = 0, r = 0;
   sim::Leg leg = sim::Leg::kLeftward;
-  bool has_feedback = false, visible = false, has_value = false, has_td_error = false;
-  double tau = 0.0, bearing_rad = 0.0, value = 0.0, td_error = 0.0;
+  bool has_feedback = false, has_prediction = false, visible = false, has_value = false, has_td_error = false;
+  double tau = 0.0, bearing_rad = 0.0, value = 0.0, td_error = 0.0, interest = 0.0;
   learn::Centroid centroid;
   void on_step(const experiment::RunState&, const experiment::StepView& v) override {
     trial = v.trial;
@@ -136,6 +137,8 @@ struct LastStep final : experiment::Observer {
     r = v.info->r;
     tau = v.info->tau;
     centroid = v.info->centroid;
+    has_prediction = v.info->has_prediction;
+    interest = v.info->interest;
     bearing_rad = v.decoy_bearing_rad;
     visible = v.decoy_in_view;
     has_value = v.info->has_value;
@@ -221,7 +224,8 @@ class PyRun {
     d["visible"] = last_.visible;
     d["value"] = last_.has_value ? py::object(py::float_(last_.value)) : py::object(py::none());
     d["td_error"] = last_.has_td_error ? py::object(py::float_(last_.td_error)) : py::object(py::none());
-    d["interest"] = last_.centroid.present
+    d["interest"] = last_.has_prediction ? py::object(py::float_(last_.interest)) : py::object(py::none());
+    d["centroid"] = last_.centroid.present
                         ? py::object(py::make_tuple(last_.centroid.col, last_.centroid.row))
                         : py::object(py::none());
     return d;
@@ -285,137 +289,6 @@ py::dict weights(const learn::Srn& net, py::handle owner) {
   }
   return d;
 }
-
-// The Gymnasium-style environment's core: a run whose controller performs the caller's action, stepped by
-// experiment::step. After each step the world is observed again, with a copy of the world stream, so that
-// the observation is what the action led to: the next experiment::step's step 1 draws the same camera noise
-// from the real stream and sees the same image (the stream itself is left as the run would leave it).
-class EnvCore {
- public:
-  EnvCore(const Config& config, const std::string& reward) : config_(config) {
-    if (reward == "visual-centroid") {
-      signal_ = learn::make_signal("visual-centroid", config.signal);
-      map_.assign(static_cast<std::size_t>(config.camera.width) * config.camera.height, 0.0f);
-      zero_.assign(map_.size(), 0.0f);
-    } else if (reward != "score" && reward != "none") {
-      throw py::value_error("reward: expected \"score\", \"visual-centroid\" or \"none\", got \"" + reward +
-                            "\"");
-    }
-    score_reward_ = reward == "score";
-    half_fov_rad_ = 0.5 * config.camera.fov_deg * std::numbers::pi / 180.0;
-    for (const std::string& name : io::body_names(config)) names_.push_back(py::str(name));
-  }
-
-  // A new run of `seed`; returns the first observation.
-  py::array reset(std::uint64_t seed) {
-    config_.run.seed = seed;
-    state_ = std::make_unique<experiment::RunState>(experiment::start_run(config_));
-    auto owned = std::make_unique<agent::ActionController>();
-    action_ = owned.get();
-    state_->controller = std::move(owned);
-    if (signal_) signal_->reset();
-    sim::start_trial(config_.world, state_->world.state, 1);  // who is there in trial 1, as step() will say
-    peek();
-    return observation();
-  }
-
-  py::tuple step(int action) {
-    if (!state_) throw std::runtime_error("step: call reset() first");
-    if (action < 0 || action > sim::kMotorBits) {
-      throw py::value_error("action: expected a motor level 0..8, got " + std::to_string(action));
-    }
-    action_->set_level(action);
-    const experiment::Boundary b = experiment::step(*state_);  // steps 1 to 10, the action at step 9
-    sim::World& world = state_->world;
-    peek();  // what the action led to
-    double reward = 0.0;
-    if (score_reward_) {
-      if (sim::decoy_in_view(world))
-        reward = 1.0 - std::min(1.0, std::abs(sim::seen_decoy_bearing_rad(world)) / half_fov_rad_);
-    } else if (signal_) {
-      if (b != experiment::Boundary::kNone) signal_->reset();
-      reward = signal_->step({world.frame.image.data, zero_, zero_, 4}, map_).r;
-    }
-    return py::make_tuple(observation(), reward, false, b == experiment::Boundary::kTrialEnd, info());
-  }
-
-  // Built with the C API and keys made once: info is on env.step's path (>= 100k steps/s).
-  py::dict info() const {
-    const sim::World& world = state_->world;
-    py::dict d;
-    set(d, keys_.bearing, PyFloat_FromDouble(sim::seen_decoy_bearing_rad(world) * 180.0 / std::numbers::pi));
-    set(d, keys_.visible, PyBool_FromLong(sim::decoy_in_view(world)));
-    set(d, keys_.leg,
-        (world.state.leg == sim::Leg::kLeftward ? keys_.leftward : keys_.rightward).inc_ref().ptr());
-    set(d, keys_.trial,
-        PyLong_FromLong(static_cast<long>(state_->trials.size()) + (state_->in_trial ? 1 : 0)));
-    set(d, keys_.step, PyLong_FromLong(state_->step_in_trial));
-    py::dict bodies;
-    const std::size_t n = std::min(names_.size(), world.state.bodies.size());
-    for (std::size_t i = 0; i < n; ++i) {
-      py::dict m;
-      set(m, keys_.bearing,
-          PyFloat_FromDouble(sim::seen_bearing_rad(world, static_cast<int>(i)) * 180.0 / std::numbers::pi));
-      set(m, keys_.visible, PyBool_FromLong(sim::in_view(world, static_cast<int>(i))));
-      set(m, keys_.present, PyBool_FromLong(world.state.bodies[i].present));
-      set(bodies, names_[i], m.release().ptr());
-    }
-    set(d, keys_.bodies, bodies.release().ptr());
-    return d;
-  }
-
-  // What render() draws: the wall, the developing robot's heading and every body's box.
-  py::dict scene() const {
-    if (!state_) throw std::runtime_error("render: call reset() first");
-    const sim::World& w = state_->world;
-    py::list bodies;
-    for (const sim::Body& b : w.state.bodies)
-      if (b.present)
-        bodies.append(py::make_tuple(b.pos.x, b.pos.y, b.heading_rad, b.length_m, b.width_m, b.gray));
-    py::dict d;
-    d["wall_radius"] = w.arena.wall_radius_m;
-    d["heading"] = w.state.heading_rad;
-    d["robot"] = py::make_tuple(w.arena.robot.length_m, w.arena.robot.width_m);
-    d["bodies"] = bodies;
-    return d;
-  }
-
-  py::array observation() const {
-    const core::Image& img = state_->world.frame.image;
-    py::array_t<float> obs({img.height, img.width});
-    std::copy(img.data.begin(), img.data.end(), obs.mutable_data());
-    return obs;
-  }
-
-  bool ready() const { return state_ != nullptr; }
-
-  // Renders S_(t+1) as the next step 1 will, drawing the camera noise from a copy of the world stream.
-  void peek() {
-    core::Rng copy = state_->world_rng;
-    sim::observe(state_->world, copy);
-  }
-
- private:
-  Config config_;
-  std::unique_ptr<experiment::RunState> state_;
-  agent::ActionController* action_ = nullptr;  ///< owned by state_
-  std::unique_ptr<learn::Signal> signal_;      ///< the visual-centroid reward's signal, or none
-  std::vector<float> map_, zero_;
-  bool score_reward_ = true;
-  double half_fov_rad_ = 0.0;
-  std::vector<py::str> names_;
-  struct Keys {
-    py::str bearing{"bearing"}, visible{"visible"}, present{"present"}, leg{"leg"}, trial{"trial"},
-        step{"step"}, bodies{"bodies"};
-    py::str leftward{"leftward"}, rightward{"rightward"};
-  } keys_;
-
-  // d[key] = value, taking the new reference `value`.
-  static void set(py::dict& d, const py::str& key, PyObject* value) {
-    PyDict_SetItem(d.ptr(), key.ptr(), value);
-    Py_DECREF(value);
-  }
-};
 
 // autotelic run: a session into `out` (one seed, or every seed of `seeds`), GIL released.
 void run_session(const Config& config, const std::string& out, const std::vector<std::uint64_t>& seeds,
@@ -498,6 +371,20 @@ PYBIND11_MODULE(_core, m) {
       },
       "Every key: name, type, default (TOML), doc, range (lo, hi, lo_open, hi_open) or None.");
   m.def("signal_names", [] { return learn::signal_names(); });
+  m.def(
+      "signal_info",
+      [] {
+        py::list out;
+        for (const learn::SignalEntry& e : learn::signal_registry()) {
+          py::dict d;
+          d["name"] = std::string(e.name);
+          d["route"] = e.make({}, 0)->route() == learn::Route::kMap ? "map" : "scalar";
+          d["summary"] = std::string(e.summary);
+          out.append(d);
+        }
+        return out;
+      },
+      "Every registered signal: dicts of name, route (\"map\" or \"scalar\") and summary.");
 
   py::class_<PyRun>(m, "Run", "One developing robot in its world, in memory; drives experiment::step.")
       .def(py::init<const Config&, py::object>(), py::arg("config"), py::arg("signal") = py::none())
@@ -586,15 +473,7 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly(
           "heading", [](PyRun& r) { return r.state().world.state.heading_rad * 180.0 / std::numbers::pi; });
 
-  py::class_<EnvCore>(m, "EnvCore",
-                      "The arena environment's core: experiment::step with the caller's action.")
-      .def(py::init<const Config&, const std::string&>(), py::arg("config"), py::arg("reward"))
-      .def("reset", &EnvCore::reset, py::arg("seed"))
-      .def("step", &EnvCore::step, py::arg("action"))
-      .def("info", &EnvCore::info)
-      .def("scene", &EnvCore::scene)
-      .def("observation", &EnvCore::observation)
-      .def_property_readonly("ready", &EnvCore::ready);
+  bind_envs(m);
 
   m.def("run_session", &run_session, py::arg("config"), py::arg("out"), py::arg("seeds"), py::arg("jobs"),
         py::arg("force"), "autotelic run into `out` (GIL released).");

@@ -13,43 +13,101 @@ are written and read by ``io/``.
 
 from __future__ import annotations
 
-import tomllib
-from typing import Any, Callable, Iterable, Mapping, Optional, Sequence, Union
+import collections.abc as _abc
+import numbers as _numbers
+import tomllib as _tomllib
+import typing as _typing
 
 from . import _core
 from .env import ArenaEnv
+from .vector_env import VectorArenaEnv
 
-__all__ = ["Config", "Run", "Trials", "ArenaEnv", "load_config", "keys", "run", "read_run", "version"]
+if _typing.TYPE_CHECKING:
+    from typing import Any, Callable, Iterable, Mapping, Optional, Sequence, Union
+
+__all__ = ["Config", "Run", "Trials", "ArenaEnv", "VectorArenaEnv", "load_config", "keys", "signals", "run",
+           "read_run", "version"]
 
 version = _core.version
+__version__ = _core.version
+
+
+def __dir__() -> list:
+    """The public names (``__all__``) and the module's dunders, without the imported modules and the typing
+    helpers (PEP 562)."""
+    return sorted(__all__ + [n for n in globals() if n.startswith("__") and n.endswith("__")])
+
+
+def _literal(value: Any) -> str:
+    """``value`` as the user would have written it in Python: its repr, a string in double quotes."""
+    text = repr(value)
+    if isinstance(value, str) and text.startswith("'") and '"' not in value:
+        text = '"' + text[1:-1] + '"'
+    return text
+
+
+def _integer(name: str, value: Any) -> int:
+    """``value`` as an int: an int or a numpy integer (not a bool); else TypeError naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, _numbers.Integral):
+        raise TypeError(f"{name}: expected an integer, got {type(value).__name__} {value!r}")
+    return int(value)
 
 
 def _toml_value(key: str, value: Any) -> str:
     """A Python value as a TOML literal for a ``key=value`` override (strings are quoted)."""
     if isinstance(value, bool):
         return "true" if value else "false"
-    if isinstance(value, (int, float)):
-        return repr(value)
+    if isinstance(value, _numbers.Integral):  # numpy integers too
+        return repr(int(value))
+    if isinstance(value, _numbers.Real):  # a numpy float's str is its shortest digits; its repr is not TOML
+        return str(value) if type(value).__module__ == "numpy" else repr(float(value))
     if isinstance(value, str):
         return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
     raise ValueError(f"{key}: cannot set it to {value!r}: expected a bool, number or string")
 
 
-def _overrides(set: Union[None, Mapping[str, Any], Iterable[str]], seed, trials) -> list:
-    """The ``key=value`` overrides of ``set`` (a mapping, or strings already ``key=value``), then seed, trials."""
+def _overrides(set: Union[None, Mapping[str, Any], Iterable[str]], seed: Any, trials: Any) -> list:
+    """The ``key=value`` overrides of ``set`` (a mapping, or strings already ``key=value``), then seed and
+    trials, each as a pair (override, how the caller wrote it) so that error messages can name the latter."""
     out = []
-    if set is not None:
-        if isinstance(set, str):
-            set = [set]
-        if isinstance(set, Mapping):
-            out += [f"{k}={_toml_value(k, v)}" for k, v in set.items()]
-        else:
-            out += list(set)
+    if isinstance(set, str):
+        out.append((set, f"set={_literal(set)}"))
+    elif isinstance(set, _abc.Mapping):
+        out += [(f"{k}={_toml_value(k, v)}", f"set={{{_literal(k)}: {_literal(v)}}}") for k, v in set.items()]
+    elif set is not None:
+        out += [(o, f"set=[{_literal(o)}]") for o in set]
     if seed is not None:
-        out.append(f"run.seed={int(seed)}")
+        out.append((f"run.seed={_integer('seed', seed)}", f"seed={seed!r}"))
     if trials is not None:
-        out.append(f"run.trials={int(trials)}")
+        out.append((f"run.trials={_integer('trials', trials)}", f"trials={trials!r}"))
     return out
+
+
+def _as_written(message: str, overrides: list) -> str:
+    """The config code's ``message`` with each line's ``--set KEY=VALUE: `` origin (the command line's form)
+    as the caller wrote it in Python, e.g. ``set={"foo.bar": 1}: ``."""
+    prefixes = sorted(((f"--set {o}: ", f"{w}: ") for o, w in overrides), key=lambda p: -len(p[0]))
+    out, i = [], 0
+    while i < len(message):
+        for prefix, written in prefixes:
+            if message.startswith(prefix, i):
+                out.append(written)
+                i += len(prefix)
+                break
+        end = message.find("\n", i)
+        end = len(message) if end < 0 else end + 1
+        out.append(message[i:end])
+        i = end
+    return "".join(out)
+
+
+def _configured(load: Callable[[list], _core.Config], overrides: list) -> Config:
+    """``load(override strings)`` as a Config; its ValueError names each override as the caller wrote it."""
+    try:
+        core = load([o for o, _ in overrides])
+    except ValueError as e:
+        raise ValueError(_as_written(str(e), overrides)) from None
+    return Config(core)
 
 
 def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict:
@@ -76,7 +134,7 @@ class Config:
     def __init__(self, core: "_core.Config"):
         self._core = core
         self._toml = core.to_toml()
-        self._values = _flatten(tomllib.loads(self._toml))
+        self._values = _flatten(_tomllib.loads(self._toml))
 
     def __getitem__(self, key: str) -> Any:
         for name in (key, "body." + key):  # the paper's decoy.KEY is body.decoy.KEY
@@ -101,7 +159,8 @@ class Config:
 
     def replace(self, set=None, *, seed=None, trials=None) -> "Config":
         """A copy with further overrides (``set`` as in :func:`load_config`)."""
-        return Config(_core.load_config_text(self._toml, "<config>", _overrides(set, seed, trials)))
+        return _configured(lambda o: _core.load_config_text(self._toml, "<config>", o),
+                           _overrides(set, seed, trials))
 
     def __repr__(self) -> str:
         return f"<autotelic.Config seed={self['run.seed']} trials={self['run.trials']} controller={self['run.controller']!r}>"
@@ -112,9 +171,12 @@ def load_config(path: Optional[str] = None, *, set=None, seed: Optional[int] = N
     """Read a TOML config (or the defaults when ``path`` is None) with overrides, as ``autotelic run`` does.
 
     ``set`` is a mapping {"table.key": value} or a list of "table.key=value" strings; ``seed`` and ``trials``
-    are run.seed and run.trials. A bad file, key or value raises ValueError with the command line's message.
+    are run.seed and run.trials, integers (Python's or numpy's; anything else raises TypeError). A bad file,
+    key or value raises ValueError with the command line's message, an override named as it was written here
+    (``set={"foo.bar": 1}: unknown key 'foo.bar' ...``).
     """
-    return Config(_core.load_config(None if path is None else str(path), _overrides(set, seed, trials)))
+    return _configured(lambda o: _core.load_config(None if path is None else str(path), o),
+                       _overrides(set, seed, trials))
 
 
 def _as_config(config) -> Config:
@@ -130,6 +192,13 @@ def _as_config(config) -> Config:
 def keys() -> list:
     """Every config key: dicts of name, type, default (as TOML), range ((lo, hi, lo_open, hi_open) or None), doc."""
     return _core.list_keys()
+
+
+def signals() -> list:
+    """Every registered signal (the values of ``learning.signal``) in the order ``autotelic keys`` lists them:
+    dicts of name, route ("map": the paper's centroid rule over a per-pixel map; "scalar": one interest per
+    step against a running baseline) and summary (one line)."""
+    return _core.signal_info()
 
 
 class Trials(dict):
@@ -173,7 +242,7 @@ class Run:
         The GIL is released meanwhile; with a Python signal it is held between the signal's calls (a release
         and an acquire per step would cost more than the call) and the interpreter hands it to other threads
         every switch interval while the signal runs."""
-        return Trials(self._run.run_trials(int(n)))
+        return Trials(self._run.run_trials(_integer("run_trials: n", n)))
 
     def trials(self) -> Trials:
         """The trials.csv columns of every trial so far."""
@@ -251,7 +320,8 @@ class Run:
 def run(config, out, *, seeds: Optional[Union[Sequence[int], range, str]] = None, jobs: int = 1,
         force: bool = False) -> str:
     """Do what ``autotelic run`` does: the config's run into the folder ``out`` (or, with ``seeds``, each
-    seed into out/seed-K, ``jobs`` at a time). ``seeds`` is a sequence of seeds or "A-B". Returns ``out``."""
+    seed into out/seed-K, ``jobs`` at a time). ``seeds`` is a sequence of seeds (integers, 0 or more) or
+    "A-B". Returns ``out``."""
     cfg = _as_config(config)
     if isinstance(seeds, str):
         a, _, b = seeds.partition("-")
@@ -259,10 +329,12 @@ def run(config, out, *, seeds: Optional[Union[Sequence[int], range, str]] = None
             seeds = range(int(a), int(b or a) + 1)
         except ValueError:
             raise ValueError(f"seeds: expected A-B with A <= B (or one seed A), got {seeds!r}") from None
-    seed_list = [int(s) for s in seeds] if seeds is not None else []
+    seed_list = [_integer("seeds", s) for s in seeds] if seeds is not None else []
     if seeds is not None and not seed_list:
         raise ValueError("seeds: no seed given")
-    _core.run_session(cfg._core, str(out), seed_list, int(jobs), bool(force))
+    if any(s < 0 for s in seed_list):
+        raise ValueError(f"seeds: expected seeds of 0 or more, got {min(seed_list)}")
+    _core.run_session(cfg._core, str(out), seed_list, _integer("jobs", jobs), bool(force))
     return str(out)
 
 

@@ -8,7 +8,7 @@ gymnasium's spaces; elsewhere the same class works with the minimal spaces of ``
 
 from __future__ import annotations
 
-from typing import Any, Optional
+from typing import Mapping, Optional, Union
 
 import numpy as np
 
@@ -27,19 +27,67 @@ except ImportError:
 
 _SEED_BOUND = 2**63  # seeds drawn for an unseeded reset lie in [0, 2**63)
 
+Reward = Union[str, Mapping[str, float]]
+
+
+def _reward_parts(reward) -> list:
+    """``reward`` (a name, or a mapping of names to weights) as [(name, weight), ...]; the names are checked by
+    the C++ core (ValueError there)."""
+    if isinstance(reward, str):
+        return [(reward, 1.0)]
+    if isinstance(reward, Mapping):
+        parts = []
+        for name, weight in reward.items():
+            if not isinstance(name, str):
+                raise TypeError(f"reward: expected names (str) as the keys, got {name!r}")
+            if isinstance(weight, (bool, np.bool_)) or not isinstance(weight, (int, float, np.integer, np.floating)):
+                raise TypeError(f"reward: the weight of {name!r} must be a number, got {weight!r}")
+            parts.append((name, float(weight)))
+        if not parts:
+            raise ValueError("reward: an empty dict; give a name and a weight, or \"none\"")
+        return parts
+    raise TypeError(f"reward: expected a name or a dict of names to weights, got {type(reward).__name__}")
+
+
+def _reward_range(reward) -> tuple:
+    if reward == "score":
+        return (0.0, 1.0)
+    if reward == "none":
+        return (0.0, 0.0)
+    return (-float("inf"), float("inf"))
+
+
+def _seed_of(seed, name="seed") -> int:
+    """A run seed from ``seed`` (an int >= 0, Python's or numpy's)."""
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
+        raise TypeError(f"{name}: expected an integer, got {type(seed).__name__} {seed!r}")
+    if seed < 0 or seed >= 2**64:
+        raise ValueError(f"{name}: expected 0 <= seed < 2**64, got {seed}")
+    return int(seed)
+
 
 class ArenaEnv(_Base):
     """The paper's arena (its bodies from ``config``, the paper's world by default).
 
     ``reward``: "score" (per step 1 - min(1, |bearing| / 60 degrees) while the moving decoy is in view, else
-    0), "visual-centroid" (the paper's external r, -1/0/+1) or "none". ``render_mode``: "rgb_array" (the arena
-    from above beside the camera image, uint8 H x W x 3), "ansi" (text) or None. ``info`` holds bearing
-    (degrees), visible, leg, trial, step and per body its bearing and visible.
+    0), "none", any signal of :func:`autotelic.signals` ("visual-centroid", the paper's external r -1/0/+1;
+    "prediction-error", "rnd", "learning-progress", "error-centroid", ...), or a dict of those names to
+    weights, summed. A signal reads the predictions of a curiosity module the env owns: the paper's forward
+    model (the prediction half of its network, Min, S, C -> H -> P, trained by step 6 on every step from the
+    agent's own actions). A map-route signal rewards its r (+1, 0, -1), a scalar-route one its interest. The
+    module keeps learning across resets (``reset`` re-seeds the world, never the module);
+    :meth:`reset_curiosity` makes it new. ``render_mode``: "rgb_array" (the arena from above beside the
+    camera image, uint8 H x W x 3), "ansi" (text) or None.
+
+    ``info`` holds bearing (degrees), visible, leg, trial, step, interest (the signals' weighted interest of
+    the step), tss (the module's summed squared prediction error of the step), per body (``info["bodies"]``)
+    its bearing, visible and present, and at the step that ends the episode ``info["measures"]``: the
+    trial's r (the return), l (its steps), score, visible and attention_NAME per body.
     """
 
     metadata = {"render_modes": ["rgb_array", "ansi"], "render_fps": 10}
 
-    def __init__(self, config=None, *, render_mode: Optional[str] = None, reward: str = "score"):
+    def __init__(self, config=None, *, render_mode: Optional[str] = None, reward: Reward = "score"):
         from . import _as_config  # noqa: PLC0415 - the package imports this module
 
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
@@ -47,11 +95,11 @@ class ArenaEnv(_Base):
         self.config = _as_config(config)
         self.render_mode = render_mode
         self.reward_kind = reward
-        self._core = _core.EnvCore(self.config._core, reward)
+        self._core = _core.EnvCore(self.config._core, _reward_parts(reward))
         height, width = self.config._core.camera_shape
         self.observation_space = _Box(0.0, 1.0, (height, width), np.float32)
         self.action_space = _Discrete(9)
-        self.reward_range = (-1.0, 1.0) if reward == "visual-centroid" else (0.0, 1.0)
+        self.reward_range = _reward_range(reward)
         self.np_random = np.random.default_rng()
         self._np_random_seed = None
         self._closed = False
@@ -60,25 +108,35 @@ class ArenaEnv(_Base):
         """A new run of the world: with ``seed`` its run.seed (and the env's generator reseeded), else a seed
         drawn from the env's generator. ``options`` may hold {"config": Config}. Returns (obs, info)."""
         if seed is not None:
-            self.np_random = np.random.default_rng(seed)
-            self._np_random_seed = seed
-            run_seed = int(seed)
+            run_seed = _seed_of(seed)
+            self.np_random = np.random.default_rng(run_seed)
+            self._np_random_seed = run_seed
         else:
             run_seed = int(self.np_random.integers(0, _SEED_BOUND))
         if options and "config" in options:
             from . import _as_config  # noqa: PLC0415
 
             self.config = _as_config(options["config"])
-            self._core = _core.EnvCore(self.config._core, self.reward_kind)
-        if run_seed < 0:
-            raise ValueError(f"seed: expected 0 or more, got {seed}")
+            self._core = _core.EnvCore(self.config._core, _reward_parts(self.reward_kind))
         obs = self._core.reset(run_seed)
         return obs, self._core.info()
 
     def step(self, action):
-        """Perform motor level ``action`` for one time step: (obs, reward, terminated, truncated, info),
-        truncated at the end of the trial."""
-        return self._core.step(int(action))
+        """Perform motor level ``action`` (an integer 0..8) for one time step: (obs, reward, terminated,
+        truncated, info), truncated at the end of the trial. A float or bool raises TypeError, a level out of
+        range ValueError, a step after the episode ended (before ``reset``) RuntimeError."""
+        return self._core.step(action)
+
+    def reset_curiosity(self) -> None:
+        """Forget what the curiosity module learnt: it is made again (the weights a learner of the last
+        reset's seed starts from). Nothing happens without a signal in the reward."""
+        self._core.reset_curiosity()
+
+    @property
+    def prediction(self):
+        """P_t: the curiosity module's prediction (10, 40) of the observation the last step returned (what
+        the step's reward compared it with), a copy; None without a signal in the reward."""
+        return self._core.prediction()
 
     def render(self):
         """The current frame as the render mode says (None without one)."""

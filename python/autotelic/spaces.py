@@ -69,3 +69,33 @@ class Discrete:
 
     def __repr__(self) -> str:
         return f"Discrete({self.n})"
+
+
+class MultiDiscrete:
+    """A vector of integers, entry i in 0 .. nvec[i] - 1 (an env's batched Discrete actions)."""
+
+    def __init__(self, nvec, seed: Optional[int] = None):
+        self.nvec = np.asarray(nvec, dtype=np.int64)
+        self.shape = self.nvec.shape
+        self.dtype = np.dtype(np.int64)
+        self.seed(seed)
+
+    def seed(self, seed: Optional[int] = None) -> list:
+        """Seeds the generator sample() draws from."""
+        self.np_random = np.random.default_rng(seed)
+        return [seed]
+
+    def sample(self):
+        """Uniform integers, one per entry."""
+        return self.np_random.integers(0, self.nvec, self.shape, dtype=np.int64)
+
+    def contains(self, x) -> bool:
+        """True for an integer array of the space's shape with every entry in range."""
+        a = np.asarray(x)
+        return (a.shape == self.shape and np.issubdtype(a.dtype, np.integer)
+                and bool(np.all(a >= 0)) and bool(np.all(a < self.nvec)))
+
+    __contains__ = contains
+
+    def __repr__(self) -> str:
+        return f"MultiDiscrete({self.nvec.tolist()})"

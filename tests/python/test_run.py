@@ -24,7 +24,7 @@ def test_step_returns_what_the_step_did(internal):
     run = autotelic.Run(internal)
     first = run.step()
     assert set(first) == {"trial", "step", "leg", "r", "tau", "motor_level", "bearing", "visible", "interest",
-                          "value", "td_error"}
+                          "centroid", "value", "td_error"}
     assert first["value"] is None and first["td_error"] is None  # crbp has no critic
     assert (first["trial"], first["step"], first["leg"]) == (1, 1, "leftward")
     assert 0 <= first["motor_level"] <= 8
@@ -33,6 +33,26 @@ def test_step_returns_what_the_step_did(internal):
     assert second["r"] in (-1, 0, 1)
     assert 0.0 <= second["tau"] <= 100.0
     assert -180.0 <= second["bearing"] <= 180.0
+
+
+def test_step_interest_is_the_signals_and_centroid_the_maps(internal):
+    run = autotelic.Run(internal)  # error-centroid: its interest is the count of cells above the threshold
+    first = run.step()
+    assert first["interest"] is None and first["centroid"] is None  # a leg's first step compares nothing
+    threshold = np.float32(run.config["signal.error_threshold"])
+    with_centroid = 0
+    for _ in range(300):
+        s = run.step()
+        if s["interest"] is None:  # a leg's first step
+            assert s["centroid"] is None and s["r"] == 0
+            continue
+        assert s["interest"] == int((run.error_map > threshold).sum())  # this step's E_t
+        assert (s["centroid"] is None) == (s["interest"] == 0)
+        if s["centroid"] is not None:
+            with_centroid += 1
+            col, row = s["centroid"]
+            assert 0.0 <= col <= 39.0 and 0.0 <= row <= 9.0
+    assert with_centroid >= 10
 
 
 def test_steps_reach_the_end_of_a_trial_and_its_row(internal):

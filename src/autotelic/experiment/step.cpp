@@ -63,7 +63,8 @@ Boundary step(RunState& s) {
     sim::start_trial(world.arena, world.state, static_cast<int>(s.trials.size()) + 1);  // who is there
     start_leg(s, sim::Leg::kLeftward);
   }
-  sim::observe(world, s.world_rng);                               // step 1
+  if (!s.observed) sim::observe(world, s.world_rng);  // step 1 (unless observe_ahead did it)
+  s.observed = false;
   const double bearing_rad = sim::seen_decoy_bearing_rad(world);  // the camera computed it
   const bool in_view = sim::decoy_in_view(world);
   const double half_fov_rad = core::deg_to_rad(0.5 * s.config.camera.fov_deg);
@@ -92,6 +93,12 @@ Boundary step(RunState& s) {
   }
   end_trial(s);
   return Boundary::kTrialEnd;
+}
+
+void observe_ahead(RunState& s) {
+  AUTOTELIC_ASSERT(s.in_trial && !s.observed);
+  sim::observe(s.world, s.world_rng);
+  s.observed = true;
 }
 
 void run_trial(RunState& s) {

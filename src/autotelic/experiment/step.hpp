@@ -37,7 +37,8 @@ struct RunState {
   long long steps_done = 0;                       ///< steps of the run so far
   bool in_trial = false;                          ///< a trial has started and not ended
   int step_in_trial = 0;                          ///< steps of the current trial so far
-  std::vector<Observer*> observers;               ///< called in order; measures first; not owned
+  bool observed = false;  ///< step 1 of the next step is done (observe_ahead): world.frame shows S_t
+  std::vector<Observer*> observers;  ///< called in order; measures first; not owned
 };
 
 /// What a step reached.
@@ -56,6 +57,12 @@ RunState start_run(const Config& config);
 /// One time step: starts a trial (and its first leg) when none is running, then steps 1 to 9, then step 10
 /// (the leg or the trial ends when the leg body reached due south). Never allocates.
 Boundary step(RunState& state);
+
+/// Step 1 of the next step, done now: world.frame shows S_(t+1), drawn from the world stream as the next
+/// step() would draw it, and that step() uses it rather than observing again (the same bits either way).
+/// For a caller that reads what an action led to (the environments of python/): one render, not two.
+/// Only inside a trial (the next step continues it); nothing may change the world before that step().
+void observe_ahead(RunState& state);
 
 /// Steps until the current (or next) trial ends.
 void run_trial(RunState& state);

@@ -1,0 +1,165 @@
+"""VectorArenaEnv: many arenas stepped at once in C++, following Gymnasium 1.x's ``VectorEnv`` conventions.
+
+Every env is an :class:`autotelic.ArenaEnv` (the same world, reward and curiosity module per env); a batch
+step runs in C++ with the GIL released, spread over ``threads``. Env i of an env seeded s gives exactly what
+an ``ArenaEnv`` seeded s + i gives for the same actions, autoresets included, whatever ``threads`` is.
+"""
+
+from __future__ import annotations
+
+from typing import Optional, Sequence, Union
+
+import numpy as np
+
+from . import _core, render as _render
+from . import spaces as _spaces
+from .env import ArenaEnv, Reward, _SEED_BOUND, _reward_parts, _reward_range, _seed_of
+
+try:
+    import gymnasium as _gym
+
+    _Base = _gym.vector.VectorEnv
+    _MultiDiscrete = _gym.spaces.MultiDiscrete
+    _Box = _gym.spaces.Box
+    _AUTORESET = {"autoreset_mode": _gym.vector.AutoresetMode.NEXT_STEP} if hasattr(_gym.vector, "AutoresetMode") \
+        else {"autoreset_mode": "next_step"}
+except ImportError:
+    _gym = None
+    _Base = object
+    _MultiDiscrete = _spaces.MultiDiscrete
+    _Box = _spaces.Box
+    _AUTORESET = {"autoreset_mode": "next_step"}
+
+
+class VectorArenaEnv(_Base):
+    """``num_envs`` arenas of ``config`` (the paper's world by default), with ArenaEnv's ``reward``.
+
+    Gymnasium 1.0's conventions: ``reset(seed=, options=)`` returns ``(obs, infos)``; ``step(actions)``
+    returns ``(obs, rewards, terminations, truncations, infos)``, arrays of length ``num_envs``. An env
+    whose episode (one trial) ended is reset by the next ``step`` (its action ignored, reward 0, both flags
+    False): ``metadata["autoreset_mode"]`` is next step. ``infos`` is a dict of arrays with Gymnasium's
+    ``_name`` masks: bearing, visible, leg, step, interest, tss, ``bodies`` (per body bearing, visible and
+    present) and, for the envs whose episode ended at this step, ``measures`` (r, l, score, visible and
+    attention_NAME per body, masked by ``_measures``).
+
+    ``threads``: how many threads step the batch (0: the machine's cores; never more than ``num_envs``).
+    Each env keeps its own curiosity module across resets; :meth:`reset_curiosity` makes them new.
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10, **_AUTORESET}
+
+    def __init__(self, num_envs: int, config=None, *, reward: Reward = "score", threads: int = 0,
+                 render_mode: Optional[str] = None):
+        from . import _as_config  # noqa: PLC0415 - the package imports this module
+        import os  # noqa: PLC0415
+
+        if isinstance(num_envs, (bool, np.bool_)) or not isinstance(num_envs, (int, np.integer)):
+            raise TypeError(f"num_envs: expected an integer, got {type(num_envs).__name__} {num_envs!r}")
+        if num_envs < 1:
+            raise ValueError(f"num_envs: expected 1 or more, got {num_envs}")
+        if isinstance(threads, (bool, np.bool_)) or not isinstance(threads, (int, np.integer)):
+            raise TypeError(f"threads: expected an integer, got {type(threads).__name__} {threads!r}")
+        if threads < 0:
+            raise ValueError(f"threads: expected 0 (the machine's cores) or more, got {threads}")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode: expected one of {self.metadata['render_modes']} or None, got {render_mode!r}")
+        self.config = _as_config(config)
+        self.num_envs = int(num_envs)
+        self.render_mode = render_mode
+        self.reward_kind = reward
+        cores = os.cpu_count() or 1
+        self._core = _core.VectorEnvCore(self.config._core, _reward_parts(reward), self.num_envs,
+                                         int(threads) if threads else cores)
+        height, width = self.config._core.camera_shape
+        self.single_observation_space = _Box(0.0, 1.0, (height, width), np.float32)
+        self.single_action_space = _spaces_discrete(9)
+        self.observation_space = _Box(0.0, 1.0, (self.num_envs, height, width), np.float32)
+        self.action_space = _MultiDiscrete(np.full(self.num_envs, 9, dtype=np.int64))
+        self.reward_range = _reward_range(reward)
+        self.body_names = list(self._core.body_names)
+        self._rngs = [np.random.default_rng() for _ in range(self.num_envs)]
+        self._reset_seeds = np.zeros(self.num_envs, dtype=np.uint64)
+        self._started = False
+        self.closed = False
+
+    @property
+    def threads(self) -> int:
+        """The threads that step the batch."""
+        return self._core.threads
+
+    def reset(self, *, seed: Union[None, int, Sequence[Optional[int]]] = None, options: Optional[dict] = None):
+        """New episodes of every env: ``seed`` an int (env i gets seed + i), a list of seeds (None: drawn)
+        or None (each env draws its seed from its generator, as ArenaEnv does). Returns ``(obs, infos)``.
+        ``options`` is accepted for Gymnasium's signature; none is read."""
+        self._check_open()
+        if seed is None:
+            seeds = [None] * self.num_envs
+        elif isinstance(seed, (list, tuple, np.ndarray)):
+            seeds = list(seed)
+            if len(seeds) != self.num_envs:
+                raise ValueError(f"seed: expected {self.num_envs} seeds, got {len(seeds)}")
+        else:
+            base = _seed_of(seed)
+            seeds = [base + i for i in range(self.num_envs)]
+        run_seeds = np.empty(self.num_envs, dtype=np.uint64)
+        for i, s in enumerate(seeds):
+            if s is None:
+                run_seeds[i] = int(self._rngs[i].integers(0, _SEED_BOUND))
+            else:
+                s = _seed_of(s, f"seed[{i}]")
+                self._rngs[i] = np.random.default_rng(s)
+                run_seeds[i] = s
+        obs, infos = self._core.reset(run_seeds)
+        self._started = True
+        return obs, infos
+
+    def step(self, actions):
+        """One step of every env: ``actions`` an integer array (num_envs,) of motor levels 0..8 (a wrong shape,
+        dtype or level raises ValueError). Returns ``(obs, rewards, terminations, truncations, infos)``."""
+        if not self._started:
+            self._check_open()
+            raise RuntimeError("step: call reset() first")
+        if self._core.any_autoreset():
+            for i in np.flatnonzero(self._core.autoreset()):
+                self._reset_seeds[i] = int(self._rngs[i].integers(0, _SEED_BOUND))
+        return self._core.step(actions, self._reset_seeds)
+
+    def reset_curiosity(self, index: Optional[int] = None) -> None:
+        """Forget what env ``index``'s curiosity module learnt (every env's when None)."""
+        self._core.reset_curiosity(index)
+
+    def prediction(self, index: int):
+        """Env ``index``'s module's prediction (10, 40) of the observation its last step returned, or None."""
+        return self._core.prediction(int(index))
+
+    def render(self):
+        """Env 0 from above beside its camera image (uint8 H x W x 3) with render_mode "rgb_array", else None."""
+        if self.render_mode is None:
+            return None
+        return _render.rgb_array(self._core.scene(0), self._core.observation(0))
+
+    def close(self, **kwargs) -> None:
+        """Stops the threads; calling it again is fine."""
+        if not self.closed:
+            self._core = _ClosedCore()
+            self.closed = True
+
+    def _check_open(self):
+        if self.closed:
+            raise RuntimeError("this VectorArenaEnv is closed")
+
+    def __repr__(self) -> str:
+        return (f"<VectorArenaEnv num_envs={self.num_envs} reward={self.reward_kind!r} "
+                f"threads={self._core.threads if not self.closed else 0}>")
+
+
+class _ClosedCore:
+    threads = 0
+
+    def __getattr__(self, name):
+        raise RuntimeError("this VectorArenaEnv is closed")
+
+
+def _spaces_discrete(n):
+    return _gym.spaces.Discrete(n) if _gym is not None else _spaces.Discrete(n)
+

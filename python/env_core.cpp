@@ -1,0 +1,476 @@
+// The environments' cores: EnvCore (one env, under autotelic.ArenaEnv) and VectorEnvCore (a batch, under
+// autotelic.VectorArenaEnv), thin bindings over experiment/env.hpp and experiment/vector_env.hpp. Their
+// infos are built with the C API and keys made once: they are on env.step's path.
+
+#include "env_core.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <cstring>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "autotelic/experiment/env.hpp"
+#include "autotelic/experiment/vector_env.hpp"
+#include "autotelic/io/run_folder.hpp"
+#include "autotelic/sim/motor.hpp"
+
+namespace py = pybind11;
+
+namespace autotelic::python {
+
+namespace {
+
+using experiment::Config;
+using RewardParts = std::vector<std::pair<std::string, double>>;
+
+std::vector<experiment::RewardTerm> reward_terms(const RewardParts& parts) {
+  std::vector<experiment::RewardTerm> terms;
+  for (const auto& [name, weight] : parts) terms.push_back({name, weight});
+  if (std::string e = experiment::check_reward(terms); !e.empty()) throw py::value_error(e);
+  return terms;
+}
+
+// d[key] = value, taking the new reference `value`.
+void set(PyObject* d, const py::str& key, PyObject* value) {
+  PyDict_SetItem(d, key.ptr(), value);
+  Py_DECREF(value);
+}
+
+void set(PyObject* d, const py::str& key, const py::object& value) {
+  PyDict_SetItem(d, key.ptr(), value.ptr());
+}
+
+double to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+// The motor level an action names: an integer (Python's, numpy's or a 0-d integer array) in 0..8.
+int motor_level(PyObject* action) {
+  if (PyBool_Check(action) || !PyIndex_Check(action)) {
+    throw py::type_error("action: expected an integer motor level 0..8, got " +
+                         std::string(Py_TYPE(action)->tp_name) + " " + py::repr(action).cast<std::string>());
+  }
+  const long level = PyLong_AsLong(py::reinterpret_steal<py::object>(PyNumber_Index(action)).ptr());
+  if (level == -1 && PyErr_Occurred()) throw py::error_already_set();
+  if (level < 0 || level > sim::kMotorBits) {
+    throw py::value_error("action: expected a motor level 0..8, got " + std::to_string(level));
+  }
+  return static_cast<int>(level);
+}
+
+struct Keys {
+  py::str bearing{"bearing"}, visible{"visible"}, present{"present"}, leg{"leg"}, trial{"trial"},
+      step{"step"}, bodies{"bodies"}, interest{"interest"}, tss{"tss"}, measures{"measures"};
+  py::str r{"r"}, l{"l"}, score{"score"};
+  py::str leftward{"leftward"}, rightward{"rightward"};
+  // Gymnasium's masks of a vector env's infos: "_" + key.
+  py::str m_bearing{"_bearing"}, m_visible{"_visible"}, m_present{"_present"}, m_leg{"_leg"}, m_step{"_step"},
+      m_bodies{"_bodies"}, m_interest{"_interest"}, m_tss{"_tss"}, m_measures{"_measures"};
+  py::str m_r{"_r"}, m_l{"_l"}, m_score{"_score"};
+};
+
+// One environment (ArenaEnv's core).
+class EnvCore {
+ public:
+  EnvCore(const Config& config, const RewardParts& reward)
+      : env_(experiment::make_env(config, reward_terms(reward))) {
+    for (const std::string& name : io::body_names(config)) {
+      names_.push_back(py::str(name));
+      attention_keys_.push_back(py::str("attention_" + name));
+    }
+  }
+
+  py::array reset(std::uint64_t seed) {
+    experiment::reset_env(env_, seed);
+    return observation();
+  }
+
+  py::tuple step(py::handle action) {
+    if (!env_.run) throw std::runtime_error("step: call reset() first");
+    if (!env_.run->trials.empty())
+      throw std::runtime_error("step: the episode ended (truncated); call reset()");
+    const experiment::EnvStep s = experiment::step_env(env_, motor_level(action.ptr()));
+    return py::make_tuple(observation(), s.reward, false, s.truncated, info());
+  }
+
+  py::dict info() const {
+    if (!env_.run) throw std::runtime_error("info: call reset() first");
+    const experiment::RunState& run = *env_.run;
+    const sim::World& world = run.world;
+    py::dict d;
+    PyObject* dp = d.ptr();
+    set(dp, keys_.bearing, PyFloat_FromDouble(to_deg(sim::seen_decoy_bearing_rad(world))));
+    set(dp, keys_.visible, PyBool_FromLong(sim::decoy_in_view(world)));
+    set(dp, keys_.leg, world.state.leg == sim::Leg::kLeftward ? keys_.leftward : keys_.rightward);
+    set(dp, keys_.trial, PyLong_FromLong(1));
+    set(dp, keys_.step, PyLong_FromLong(run.in_trial || !run.trials.empty() ? run.step_in_trial : 0));
+    set(dp, keys_.interest, PyFloat_FromDouble(env_.last.interest));
+    set(dp, keys_.tss, PyFloat_FromDouble(env_.last.tss));
+    py::dict bodies;
+    const std::size_t n = std::min(names_.size(), world.state.bodies.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      py::dict m;
+      set(m.ptr(), keys_.bearing,
+          PyFloat_FromDouble(to_deg(sim::seen_bearing_rad(world, static_cast<int>(i)))));
+      set(m.ptr(), keys_.visible, PyBool_FromLong(sim::in_view(world, static_cast<int>(i))));
+      set(m.ptr(), keys_.present, PyBool_FromLong(world.state.bodies[i].present));
+      set(bodies.ptr(), names_[i], m);
+    }
+    set(dp, keys_.bodies, bodies);
+    if (!run.trials.empty()) {  // the episode ended: the trial's measures
+      const experiment::TrialRecord& row = run.trials.back();
+      py::dict m;
+      set(m.ptr(), keys_.r, PyFloat_FromDouble(env_.episode_return));
+      set(m.ptr(), keys_.l, PyLong_FromLong(row.steps));
+      set(m.ptr(), keys_.score, PyFloat_FromDouble(row.score));
+      set(m.ptr(), keys_.visible, PyFloat_FromDouble(row.visible));
+      for (std::size_t b = 0; b < std::min<std::size_t>(attention_keys_.size(), row.bodies); ++b)
+        set(m.ptr(), attention_keys_[b], PyFloat_FromDouble(row.body[b].attention));
+      set(dp, keys_.measures, m);
+    }
+    return d;
+  }
+
+  py::dict scene() const {
+    if (!env_.run) throw std::runtime_error("render: call reset() first");
+    return scene_of(env_);
+  }
+
+  // What render() draws: the wall, the developing robot's heading and every body's box.
+  static py::dict scene_of(const experiment::Env& env) {
+    const sim::World& w = env.run->world;
+    py::list bodies;
+    for (const sim::Body& b : w.state.bodies)
+      if (b.present)
+        bodies.append(py::make_tuple(b.pos.x, b.pos.y, b.heading_rad, b.length_m, b.width_m, b.gray));
+    py::dict d;
+    d["wall_radius"] = w.arena.wall_radius_m;
+    d["heading"] = w.state.heading_rad;
+    d["robot"] = py::make_tuple(w.arena.robot.length_m, w.arena.robot.width_m);
+    d["bodies"] = bodies;
+    return d;
+  }
+
+  py::array observation() const {
+    if (!env_.run) throw std::runtime_error("observation: call reset() first");
+    const core::Image& img = env_.run->world.frame.image;
+    py::array_t<float> obs({img.height, img.width});
+    std::copy(img.data.begin(), img.data.end(), obs.mutable_data());
+    return obs;
+  }
+
+  // P_t: the module's prediction of the observation the last step returned (a copy), or None.
+  static py::object prediction_of(const experiment::Env& env) {
+    if (!env.curiosity) return py::none();
+    const auto& c = env.config.camera;
+    py::array_t<float> p({c.height, c.width});
+    std::copy(env.curiosity->net.prediction.begin(), env.curiosity->net.prediction.end(), p.mutable_data());
+    return p;
+  }
+
+  py::object prediction() const { return prediction_of(env_); }
+  void reset_curiosity() { experiment::reset_curiosity(env_); }
+  bool ready() const { return env_.run != nullptr; }
+  bool has_curiosity() const { return !env_.curiosity_terms.empty(); }
+
+ private:
+  experiment::Env env_;
+  std::vector<py::str> names_, attention_keys_;
+  Keys keys_;
+};
+
+// A batch of environments (VectorArenaEnv's core). Each step allocates its output arrays (the caller may
+// keep them), then releases the GIL while the pool steps the envs into them.
+class VectorEnvCore {
+ public:
+  VectorEnvCore(const Config& config, const RewardParts& reward, int num_envs, int threads)
+      : vec_(config, reward_terms(reward), num_envs, threads), n_(num_envs) {
+    for (const std::string& name : io::body_names(config)) {
+      names_.push_back(py::str(name));
+      attention_keys_.push_back(py::str("attention_" + name));
+      attention_masks_.push_back(py::str("_attention_" + name));
+    }
+    all_ = py::array_t<bool>(n_);
+    std::fill(all_.mutable_data(), all_.mutable_data() + n_, true);
+    py::detail::array_proxy(all_.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    levels_.assign(n_, 4);
+    const auto& c = config.camera;
+    height_ = c.height;
+    width_ = c.width;
+  }
+
+  py::tuple reset(const py::array_t<std::uint64_t, py::array::c_style>& seeds) {
+    if (seeds.ndim() != 1 || seeds.shape(0) != n_)
+      throw py::value_error("seed: expected " + std::to_string(n_) + " seeds, got " +
+                            std::to_string(seeds.size()));
+    Batch b = allocate();
+    {
+      py::gil_scoped_release release;
+      experiment::reset_all(vec_, {seeds.data(), static_cast<std::size_t>(n_)}, b.out);
+    }
+    started_ = true;
+    return py::make_tuple(b.obs, infos(b));
+  }
+
+  py::tuple step(py::handle actions, const py::array_t<std::uint64_t, py::array::c_style>& reset_seeds) {
+    if (!started_) throw std::runtime_error("step: call reset() first");
+    read_levels(actions);
+    if (reset_seeds.ndim() != 1 || reset_seeds.shape(0) != n_)
+      throw py::value_error("reset_seeds: expected " + std::to_string(n_) + " seeds");
+    Batch b = allocate();
+    {
+      py::gil_scoped_release release;
+      experiment::step_all(vec_, levels_, {reset_seeds.data(), static_cast<std::size_t>(n_)}, b.out);
+    }
+    return py::make_tuple(b.obs, b.reward, b.terminated, b.truncated, infos(b));
+  }
+
+  // Which envs the next step resets (their episode ended at the last step).
+  py::array_t<bool> autoreset() const {
+    py::array_t<bool> a(n_);
+    for (int i = 0; i < n_; ++i) a.mutable_data()[i] = vec_.autoreset[i] != 0;
+    return a;
+  }
+
+  bool any_autoreset() const {
+    return std::any_of(vec_.autoreset.begin(), vec_.autoreset.end(), [](std::uint8_t x) { return x != 0; });
+  }
+
+  void reset_curiosity(std::optional<int> index) {
+    if (index) {
+      experiment::reset_curiosity(vec_.envs[checked_index(*index)]);
+      return;
+    }
+    for (experiment::Env& e : vec_.envs) experiment::reset_curiosity(e);
+  }
+
+  py::object prediction(int index) const { return EnvCore::prediction_of(vec_.envs[checked_index(index)]); }
+
+  py::dict scene(int index) const {
+    const experiment::Env& e = vec_.envs[checked_index(index)];
+    if (!e.run) throw std::runtime_error("render: call reset() first");
+    return EnvCore::scene_of(e);
+  }
+
+  py::array observation(int index) const {
+    const experiment::Env& e = vec_.envs[checked_index(index)];
+    if (!e.run) throw std::runtime_error("observation: call reset() first");
+    const core::Image& img = e.run->world.frame.image;
+    py::array_t<float> obs({img.height, img.width});
+    std::copy(img.data.begin(), img.data.end(), obs.mutable_data());
+    return obs;
+  }
+
+  std::vector<std::string> body_names() const { return io::body_names(vec_.envs[0].config); }
+  int num_envs() const { return n_; }
+  int threads() const { return vec_.pool.threads(); }
+
+ private:
+  struct Batch {
+    py::array_t<float> obs;
+    py::array_t<double> reward, bearing, interest, tss, body_bearing, ep_return, ep_score, ep_visible,
+        ep_attention;
+    py::array_t<bool> terminated, truncated, visible, body_visible, body_present, ended;
+    py::array_t<std::int8_t> leg;
+    py::array_t<std::int32_t> step, ep_length;
+    experiment::BatchOut out;
+  };
+
+  int checked_index(int index) const {
+    if (index < 0 || index >= n_)
+      throw py::index_error("env index " + std::to_string(index) + " out of range 0.." +
+                            std::to_string(n_ - 1));
+    return index;
+  }
+
+  void read_levels(py::handle actions) {
+    py::array a = py::array::ensure(actions);
+    if (!a) throw py::error_already_set();
+    if (a.ndim() != 1 || a.shape(0) != n_) {
+      std::string shape = "(";
+      for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
+      shape += a.ndim() == 1 ? ",)" : ")";
+      throw py::value_error("actions: expected shape (" + std::to_string(n_) + ",), got " + shape);
+    }
+    const char kind = a.dtype().kind();
+    if (kind != 'i' && kind != 'u') {
+      throw py::value_error("actions: expected integer motor levels 0..8, got dtype " +
+                            py::str(a.dtype()).cast<std::string>());
+    }
+    const auto ints = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
+    const std::int64_t* p = ints.data();
+    for (int i = 0; i < n_; ++i) {
+      if (p[i] < 0 || p[i] > sim::kMotorBits) {
+        throw py::value_error("actions: expected motor levels 0..8, got " + std::to_string(p[i]) +
+                              " at env " + std::to_string(i));
+      }
+      levels_[i] = static_cast<int>(p[i]);
+    }
+  }
+
+  Batch allocate() const {
+    Batch b;
+    const py::ssize_t n = n_, nb = static_cast<py::ssize_t>(names_.size());
+    b.obs = py::array_t<float>({n, static_cast<py::ssize_t>(height_), static_cast<py::ssize_t>(width_)});
+    b.reward = py::array_t<double>(n);
+    b.terminated = py::array_t<bool>(n);
+    b.truncated = py::array_t<bool>(n);
+    b.bearing = py::array_t<double>(n);
+    b.visible = py::array_t<bool>(n);
+    b.leg = py::array_t<std::int8_t>(n);
+    b.step = py::array_t<std::int32_t>(n);
+    b.interest = py::array_t<double>(n);
+    b.tss = py::array_t<double>(n);
+    b.body_bearing = py::array_t<double>({nb, n});
+    b.body_visible = py::array_t<bool>({nb, n});
+    b.body_present = py::array_t<bool>({nb, n});
+    b.ended = py::array_t<bool>(n);
+    b.ep_return = py::array_t<double>(n);
+    b.ep_length = py::array_t<std::int32_t>(n);
+    b.ep_score = py::array_t<double>(n);
+    b.ep_visible = py::array_t<double>(n);
+    b.ep_attention = py::array_t<double>({nb, n});
+    std::fill_n(b.ep_return.mutable_data(), n, 0.0);
+    std::fill_n(b.ep_length.mutable_data(), n, 0);
+    std::fill_n(b.ep_score.mutable_data(), n, 0.0);
+    std::fill_n(b.ep_visible.mutable_data(), n, 0.0);
+    std::fill_n(b.ep_attention.mutable_data(), n * nb, 0.0);
+    experiment::BatchOut& o = b.out;
+    o.obs = b.obs.mutable_data();
+    o.reward = b.reward.mutable_data();
+    o.terminated = b.terminated.mutable_data();
+    o.truncated = b.truncated.mutable_data();
+    o.bearing_deg = b.bearing.mutable_data();
+    o.visible = b.visible.mutable_data();
+    o.leg = b.leg.mutable_data();
+    o.step = b.step.mutable_data();
+    o.interest = b.interest.mutable_data();
+    o.tss = b.tss.mutable_data();
+    o.body_bearing_deg = b.body_bearing.mutable_data();
+    o.body_visible = b.body_visible.mutable_data();
+    o.body_present = b.body_present.mutable_data();
+    o.ended = b.ended.mutable_data();
+    o.episode_return = b.ep_return.mutable_data();
+    o.episode_length = b.ep_length.mutable_data();
+    o.episode_score = b.ep_score.mutable_data();
+    o.episode_visible = b.ep_visible.mutable_data();
+    o.episode_attention = b.ep_attention.mutable_data();
+    return b;
+  }
+
+  // The leg as ArenaEnv names it, an array of str.
+  py::array leg_names(const py::array_t<std::int8_t>& leg) const {
+    py::array out(leg_dtype_, std::vector<py::ssize_t>{n_});
+    auto* p = static_cast<char32_t*>(out.mutable_data());
+    static constexpr std::u32string_view kNames[2] = {U"leftward\0", U"rightward"};
+    for (int i = 0; i < n_; ++i)
+      std::memcpy(p + 9 * i, kNames[leg.data()[i] != 0].data(), 9 * sizeof(char32_t));
+    return out;
+  }
+
+  // Gymnasium's vector infos: a dict of arrays, each key beside its mask "_key".
+  py::dict infos(const Batch& b) const {
+    py::dict d;
+    PyObject* dp = d.ptr();
+    const py::object all = all_;
+    set(dp, keys_.bearing, b.bearing);
+    set(dp, keys_.m_bearing, all);
+    set(dp, keys_.visible, b.visible);
+    set(dp, keys_.m_visible, all);
+    set(dp, keys_.leg, leg_names(b.leg));
+    set(dp, keys_.m_leg, all);
+    set(dp, keys_.step, b.step);
+    set(dp, keys_.m_step, all);
+    set(dp, keys_.interest, b.interest);
+    set(dp, keys_.m_interest, all);
+    set(dp, keys_.tss, b.tss);
+    set(dp, keys_.m_tss, all);
+    py::dict bodies;
+    for (std::size_t k = 0; k < names_.size(); ++k) {
+      py::dict m;
+      const py::ssize_t row = static_cast<py::ssize_t>(k);
+      set(m.ptr(), keys_.bearing, b.body_bearing[py::int_(row)]);
+      set(m.ptr(), keys_.m_bearing, all);
+      set(m.ptr(), keys_.visible, b.body_visible[py::int_(row)]);
+      set(m.ptr(), keys_.m_visible, all);
+      set(m.ptr(), keys_.present, b.body_present[py::int_(row)]);
+      set(m.ptr(), keys_.m_present, all);
+      set(bodies.ptr(), names_[k], m);
+      set(bodies.ptr(), py::str("_" + names_[k].cast<std::string>()), all);
+    }
+    set(dp, keys_.bodies, bodies);
+    set(dp, keys_.m_bodies, all);
+    const bool* ended = b.ended.data();
+    if (std::any_of(ended, ended + n_, [](bool e) { return e; })) {
+      py::dict m;
+      const py::object mask = b.ended;
+      set(m.ptr(), keys_.r, b.ep_return);
+      set(m.ptr(), keys_.m_r, mask);
+      set(m.ptr(), keys_.l, b.ep_length);
+      set(m.ptr(), keys_.m_l, mask);
+      set(m.ptr(), keys_.score, b.ep_score);
+      set(m.ptr(), keys_.m_score, mask);
+      set(m.ptr(), keys_.visible, b.ep_visible);
+      set(m.ptr(), keys_.m_visible, mask);
+      for (std::size_t k = 0; k < attention_keys_.size(); ++k) {
+        set(m.ptr(), attention_keys_[k], b.ep_attention[py::int_(static_cast<py::ssize_t>(k))]);
+        set(m.ptr(), attention_masks_[k], mask);
+      }
+      set(dp, keys_.measures, m);
+      set(dp, keys_.m_measures, mask);
+    }
+    return d;
+  }
+
+  experiment::VectorEnv vec_;
+  int n_ = 0, height_ = 0, width_ = 0;
+  bool started_ = false;
+  std::vector<int> levels_;
+  py::array_t<bool> all_;
+  py::dtype leg_dtype_{"<U9"};
+  std::vector<py::str> names_, attention_keys_, attention_masks_;
+  Keys keys_;
+};
+
+}  // namespace
+
+void bind_envs(py::module_& m) {
+  py::class_<EnvCore>(m, "EnvCore", "One environment's core (experiment/env.hpp): ArenaEnv's.")
+      .def(py::init<const Config&, const RewardParts&>(), py::arg("config"), py::arg("reward"))
+      .def("reset", &EnvCore::reset, py::arg("seed"),
+           "A new episode of run seed `seed`; its first observation.")
+      .def("step", &EnvCore::step, py::arg("action"), "(obs, reward, terminated, truncated, info).")
+      .def("info", &EnvCore::info, "The info dict of the current step.")
+      .def("scene", &EnvCore::scene, "What render() draws.")
+      .def("observation", &EnvCore::observation, "The current observation (a copy).")
+      .def("prediction", &EnvCore::prediction, "The curiosity module's last prediction, or None.")
+      .def("reset_curiosity", &EnvCore::reset_curiosity, "The module made again from the last reset's seed.")
+      .def_property_readonly("ready", &EnvCore::ready)
+      .def_property_readonly("has_curiosity", &EnvCore::has_curiosity);
+
+  py::class_<VectorEnvCore>(m, "VectorEnvCore",
+                            "A batch of environments (experiment/vector_env.hpp): VectorArenaEnv's core.")
+      .def(py::init<const Config&, const RewardParts&, int, int>(), py::arg("config"), py::arg("reward"),
+           py::arg("num_envs"), py::arg("threads"))
+      .def("reset", &VectorEnvCore::reset, py::arg("seeds"), "Every env reset with its seed: (obs, infos).")
+      .def("step", &VectorEnvCore::step, py::arg("actions"), py::arg("reset_seeds"),
+           "One step of every env (GIL released): (obs, rewards, terminations, truncations, infos).")
+      .def("autoreset", &VectorEnvCore::autoreset, "Which envs the next step resets.")
+      .def("any_autoreset", &VectorEnvCore::any_autoreset, "Whether the next step resets any env.")
+      .def("reset_curiosity", &VectorEnvCore::reset_curiosity, py::arg("index") = py::none(),
+           "Env `index`'s curiosity module (every env's without one) made again.")
+      .def("prediction", &VectorEnvCore::prediction, py::arg("index"),
+           "Env `index`'s module's last prediction, or None.")
+      .def("scene", &VectorEnvCore::scene, py::arg("index"), "What render() draws of env `index`.")
+      .def("observation", &VectorEnvCore::observation, py::arg("index"),
+           "Env `index`'s current observation (a copy).")
+      .def_property_readonly("body_names", &VectorEnvCore::body_names)
+      .def_property_readonly("num_envs", &VectorEnvCore::num_envs)
+      .def_property_readonly("threads", &VectorEnvCore::threads);
+}
+
+}  // namespace autotelic::python

@@ -1,0 +1,104 @@
+#include "autotelic/experiment/env.hpp"
+
+#include <cmath>
+
+#include "autotelic/core/check.hpp"
+#include "autotelic/sim/motor.hpp"
+
+namespace autotelic::experiment {
+
+std::string check_reward(std::span<const RewardTerm> terms) {
+  if (terms.empty()) return "reward: no part given (\"none\" gives 0)";
+  for (const RewardTerm& t : terms) {
+    if (t.name != "score" && t.name != "none" && !learn::make_signal(t.name, {})) {
+      return "reward: unknown \"" + t.name +
+             "\"; expected \"score\", \"none\" or a signal: " + learn::signal_names();
+    }
+    if (!std::isfinite(t.weight)) return "reward: the weight of \"" + t.name + "\" is not finite";
+  }
+  return "";
+}
+
+Env make_env(const Config& config, std::vector<RewardTerm> terms) {
+  AUTOTELIC_ASSERT(check_reward(terms).empty());
+  Env env;
+  env.config = config;
+  env.config.run.trials = 1;                // an episode is one trial
+  env.config.run.controller = "handcoded";  // replaced by the action controller at each reset
+  env.half_fov_rad = core::deg_to_rad(0.5 * config.camera.fov_deg);
+  for (const RewardTerm& t : terms) {
+    if (t.name == "score") {
+      env.score_weight += t.weight;
+    } else if (t.name != "none") {
+      env.curiosity_terms.push_back({t.name, t.weight});
+    }
+  }
+  env.terms = std::move(terms);
+  return env;
+}
+
+void reset_env(Env& env, std::uint64_t seed) {
+  env.seed = seed;
+  env.config.run.seed = seed;
+  env.run = std::make_unique<RunState>(start_run(env.config));
+  auto action = std::make_unique<agent::ActionController>();
+  env.action = action.get();
+  env.run->controller = std::move(action);
+  // Who is there in trial 1, as the first step() will say; S_0 from a copy of the world stream, since the
+  // first step() starts the trial (and renders again) before it observes.
+  sim::World& world = env.run->world;
+  sim::start_trial(env.config.world, world.state, 1);
+  core::Rng copy = env.run->world_rng;
+  sim::observe(world, copy);
+  if (!env.curiosity_terms.empty() && !env.curiosity) {
+    env.curiosity = learn::make_curiosity(env.config.network, env.config.learning.eta_predict,
+                                          env.config.signal, env.curiosity_terms, seed);
+  }
+  if (env.curiosity) learn::begin_leg_curiosity(*env.curiosity);
+  env.episode_return = 0.0;
+  env.last = {};
+}
+
+EnvStep step_env(Env& env, int level) {
+  AUTOTELIC_ASSERT(env.run && env.run->trials.empty());
+  RunState& run = *env.run;
+  sim::World& world = run.world;
+  if (env.curiosity) learn::predict(*env.curiosity, sim::motor_input(level), level, world.frame.image.view());
+  env.action->set_level(level);
+  const Boundary b = step(run);  // steps 1 to 10, the action at step 9
+  if (b == Boundary::kTrialEnd) {
+    core::Rng copy = run.world_rng;  // the trial's last frame; no step follows it
+    sim::observe(world, copy);
+  } else {
+    observe_ahead(run);  // S_(t+1), the next step's step 1
+  }
+  EnvStep out;
+  out.truncated = b == Boundary::kTrialEnd;
+  out.reward = env.score_weight *
+               step_score(sim::seen_decoy_bearing_rad(world), sim::decoy_in_view(world), env.half_fov_rad);
+  if (env.curiosity) {
+    learn::Curiosity& cur = *env.curiosity;
+    if (b == Boundary::kLegEnd) {
+      learn::begin_leg_curiosity(cur);  // the world jumped to the next leg's start: nothing to compare
+    } else {
+      const double score =
+          step_score(sim::seen_decoy_bearing_rad(world), sim::decoy_in_view(world), env.half_fov_rad);
+      const learn::CuriosityStep c = learn::observe(cur, world.frame.image.view(), score);
+      out.reward += c.reward;
+      out.interest = c.interest;
+      out.tss = c.tss;
+    }
+  }
+  env.episode_return += out.reward;
+  env.last = out;
+  return out;
+}
+
+void reset_curiosity(Env& env) {
+  if (!env.curiosity) return;
+  env.curiosity = learn::make_curiosity(env.config.network, env.config.learning.eta_predict,
+                                        env.config.signal, env.curiosity_terms, env.seed);
+  learn::begin_leg_curiosity(*env.curiosity);
+}
+
+}  // namespace autotelic::experiment

@@ -1,0 +1,73 @@
+#pragma once
+// An environment for an agent written elsewhere (issue 19; python/'s ArenaEnv and VectorArenaEnv): a run
+// whose controller performs the caller's action, stepped by experiment::step, and a reward made of weighted
+// parts: the paper's score, or any signal of the registry read from a curiosity module beside the world
+// (learn/curiosity.hpp). An episode is one trial; it is truncated at the trial's end, never terminated.
+//
+// After each step the observation is what the action led to: observe_ahead does the next step's step 1
+// (at a trial's end, where no next step follows, the frame is rendered from a copy of the world stream).
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "autotelic/agent/external.hpp"
+#include "autotelic/experiment/step.hpp"
+#include "autotelic/learn/curiosity.hpp"
+
+namespace autotelic::experiment {
+
+/// One weighted part of a reward: "score" (the paper's score of the new frame: 1 - min(1, |bearing| /
+/// half-fov) while the leg body is in view, else 0), "none" (0), or a signal of the registry.
+struct RewardTerm {
+  std::string name;
+  double weight = 1.0;
+};
+
+/// "" when every term names "score", "none" or a registered signal and every weight is finite, else a
+/// message naming the first that does not ("reward: ...").
+std::string check_reward(std::span<const RewardTerm> terms);
+
+/// What one step gave, beside the observation (world.frame).
+struct EnvStep {
+  double reward = 0.0;     ///< sum over the parts of weight * part
+  double interest = 0.0;   ///< the signals' weighted interest (0 without a signal or a comparison)
+  double tss = 0.0;        ///< sum over P of (S_(t+1) - P_t)^2 of the module (0 without one or a comparison)
+  bool truncated = false;  ///< the trial ended at this step
+};
+
+/// One environment: its config (one trial per episode), the reward's parts, the run of the current episode
+/// and the curiosity module, which outlives the episodes.
+struct Env {
+  Config config;
+  std::vector<RewardTerm> terms;                      ///< the reward's parts, as given
+  double score_weight = 0.0;                          ///< the sum of the "score" parts' weights
+  std::vector<learn::CuriosityTerm> curiosity_terms;  ///< the signal parts
+  std::unique_ptr<RunState> run;                      ///< the current episode (null before the first reset)
+  agent::ActionController* action = nullptr;          ///< run's controller
+  std::optional<learn::Curiosity> curiosity;  ///< made at a reset when there is a signal part and none yet
+  std::uint64_t seed = 0;                     ///< the seed of the last reset
+  double half_fov_rad = 0.0;
+  double episode_return = 0.0;  ///< the sum of the rewards since the last reset
+  EnvStep last;                 ///< the last step's (zero after a reset)
+};
+
+/// An environment of `config`'s world (run.controller and run.trials are set aside) with the reward
+/// `terms` (check_reward must have passed). It has no episode until reset_env.
+Env make_env(const Config& config, std::vector<RewardTerm> terms);
+
+/// A new episode: run seed `seed`'s world at the start of its first trial, world.frame showing S_0. The
+/// curiosity module is kept (made from `seed` if there is none) and begins a leg. Allocates.
+void reset_env(Env& env, std::uint64_t seed);
+
+/// One time step performing motor level `level` (0..8; checked by the caller) on an env that was reset and
+/// whose episode has not ended. Never allocates.
+EnvStep step_env(Env& env, int level);
+
+/// Forgets what the curiosity module learnt: it is made again from the seed of the last reset.
+void reset_curiosity(Env& env);
+
+}  // namespace autotelic::experiment

@@ -1,0 +1,153 @@
+#include "autotelic/experiment/vector_env.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numbers>
+
+#include "autotelic/core/check.hpp"
+
+namespace autotelic::experiment {
+
+namespace {
+
+// How long a worker spins for the next batch before it sleeps: longer than the caller's usual time between
+// two steps of a batch (an agent's forward pass), short beside a scheduler's quantum.
+constexpr auto kSpin = std::chrono::microseconds(50);
+
+void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+double to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+}  // namespace
+
+WorkerPool::WorkerPool(int threads) {
+  for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { work(k); });
+}
+
+WorkerPool::~WorkerPool() {
+  stop_.store(true, std::memory_order_release);
+  generation_.fetch_add(1, std::memory_order_acq_rel);
+  generation_.notify_all();
+  for (std::thread& t : workers_) t.join();
+}
+
+void WorkerPool::work(int index) {
+  std::uint64_t seen = 0;
+  for (;;) {
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    while (generation_.load(std::memory_order_acquire) == seen && std::chrono::steady_clock::now() < until)
+      relax();
+    generation_.wait(seen, std::memory_order_acquire);
+    seen = generation_.load(std::memory_order_acquire);
+    if (stop_.load(std::memory_order_acquire)) return;
+    const int t = threads();
+    (*fn_)(n_ * index / t, n_ * (index + 1) / t);
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
+  }
+}
+
+void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
+  if (workers_.empty()) {
+    fn(0, n);
+    return;
+  }
+  fn_ = &fn;
+  n_ = n;
+  pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
+  generation_.fetch_add(1, std::memory_order_acq_rel);
+  generation_.notify_all();
+  fn(0, n / threads());
+  for (int left = pending_.load(std::memory_order_acquire); left != 0;
+       left = pending_.load(std::memory_order_acquire)) {
+    pending_.wait(left, std::memory_order_acquire);
+  }
+}
+
+VectorEnv::VectorEnv(const Config& config, const std::vector<RewardTerm>& terms, int num_envs, int threads)
+    : pool(std::max(1, std::min(threads, num_envs))) {
+  AUTOTELIC_ASSERT(num_envs >= 1);
+  envs.reserve(num_envs);
+  for (int i = 0; i < num_envs; ++i) envs.push_back(make_env(config, terms));
+  autoreset.assign(num_envs, 0);
+  bodies = static_cast<int>(config.world.bodies.size());
+}
+
+void write_env(const VectorEnv& v, int i, const BatchOut& out) {
+  const Env& env = v.envs[i];
+  const RunState& run = *env.run;
+  const sim::World& world = run.world;
+  const std::size_t n = v.envs.size();
+  if (out.obs) {
+    const std::vector<float>& img = world.frame.image.data;
+    std::copy(img.begin(), img.end(), out.obs + static_cast<std::size_t>(i) * img.size());
+  }
+  if (out.bearing_deg) out.bearing_deg[i] = to_deg(sim::seen_decoy_bearing_rad(world));
+  if (out.visible) out.visible[i] = sim::decoy_in_view(world);
+  if (out.leg) out.leg[i] = world.state.leg == sim::Leg::kLeftward ? 0 : 1;
+  if (out.step) out.step[i] = run.in_trial || !run.trials.empty() ? run.step_in_trial : 0;
+  if (out.interest) out.interest[i] = env.last.interest;
+  if (out.tss) out.tss[i] = env.last.tss;
+  const int bodies = std::min<int>(v.bodies, static_cast<int>(world.state.bodies.size()));
+  for (int b = 0; b < bodies; ++b) {
+    const std::size_t k = static_cast<std::size_t>(b) * n + i;
+    if (out.body_bearing_deg) out.body_bearing_deg[k] = to_deg(sim::seen_bearing_rad(world, b));
+    if (out.body_visible) out.body_visible[k] = sim::in_view(world, b);
+    if (out.body_present) out.body_present[k] = world.state.bodies[b].present;
+  }
+  const bool ended = !run.trials.empty();
+  if (out.ended) out.ended[i] = ended;
+  if (!ended) return;
+  const TrialRecord& row = run.trials.back();
+  if (out.episode_return) out.episode_return[i] = env.episode_return;
+  if (out.episode_length) out.episode_length[i] = row.steps;
+  if (out.episode_score) out.episode_score[i] = row.score;
+  if (out.episode_visible) out.episode_visible[i] = row.visible;
+  for (int b = 0; b < std::min(bodies, row.bodies); ++b) {
+    if (out.episode_attention)
+      out.episode_attention[static_cast<std::size_t>(b) * n + i] = row.body[b].attention;
+  }
+}
+
+void reset_all(VectorEnv& v, std::span<const std::uint64_t> seeds, const BatchOut& out) {
+  AUTOTELIC_ASSERT(seeds.size() == v.envs.size());
+  v.pool.run(static_cast<int>(v.envs.size()), [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      reset_env(v.envs[i], seeds[i]);
+      v.autoreset[i] = 0;
+      if (out.reward) out.reward[i] = 0.0;
+      if (out.terminated) out.terminated[i] = false;
+      if (out.truncated) out.truncated[i] = false;
+      write_env(v, i, out);
+    }
+  });
+}
+
+void step_all(VectorEnv& v, std::span<const int> levels, std::span<const std::uint64_t> reset_seeds,
+              const BatchOut& out) {
+  AUTOTELIC_ASSERT(levels.size() == v.envs.size() && reset_seeds.size() == v.envs.size());
+  v.pool.run(static_cast<int>(v.envs.size()), [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      Env& env = v.envs[i];
+      double reward = 0.0;
+      bool truncated = false;
+      if (v.autoreset[i]) {
+        reset_env(env, reset_seeds[i]);
+      } else {
+        const EnvStep s = step_env(env, levels[i]);
+        reward = s.reward;
+        truncated = s.truncated;
+      }
+      v.autoreset[i] = truncated;
+      if (out.reward) out.reward[i] = reward;
+      if (out.terminated) out.terminated[i] = false;
+      if (out.truncated) out.truncated[i] = truncated;
+      write_env(v, i, out);
+    }
+  });
+}
+
+}  // namespace autotelic::experiment

@@ -1,0 +1,86 @@
+#pragma once
+// Many environments stepped at once (issue 19; python/'s VectorArenaEnv): each Env as env.hpp steps it, the
+// batch spread over a fixed pool of threads, with Gymnasium 1.0's next-step autoreset. Every env is
+// independent (its own run, stream and curiosity module), so the results do not depend on the threads.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <span>
+#include <thread>
+#include <vector>
+
+#include "autotelic/experiment/env.hpp"
+
+namespace autotelic::experiment {
+
+/// A fixed pool: run(n, fn) calls fn(begin, end) on `threads` contiguous slices of [0, n), one on the
+/// calling thread, and returns when all are done. Workers spin briefly, then sleep, between batches.
+class WorkerPool {
+ public:
+  explicit WorkerPool(int threads);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  /// fn must not throw.
+  void run(int n, const std::function<void(int, int)>& fn);
+
+ private:
+  void work(int index);
+  std::vector<std::thread> workers_;
+  const std::function<void(int, int)>* fn_ = nullptr;
+  int n_ = 0;
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<bool> stop_{false};
+};
+
+/// The per-env outputs of one batch step, each an array of num_envs (obs: num_envs * height * width), the
+/// caller's memory; a null pointer is not written.
+struct BatchOut {
+  float* obs = nullptr;
+  double* reward = nullptr;
+  bool* terminated = nullptr;
+  bool* truncated = nullptr;
+  double* bearing_deg = nullptr;  ///< the leg body's seen bearing
+  bool* visible = nullptr;        ///< the leg body in view
+  std::int8_t* leg = nullptr;     ///< 0 leftward, 1 rightward
+  std::int32_t* step = nullptr;   ///< steps of the episode so far
+  double* interest = nullptr;
+  double* tss = nullptr;
+  double* body_bearing_deg = nullptr;  ///< [body * num_envs + env], for every body of the world
+  bool* body_visible = nullptr;        ///< the same layout
+  bool* body_present = nullptr;        ///< the same layout
+  bool* ended = nullptr;               ///< the episode ended at this step (the measures below are set)
+  double* episode_return = nullptr;
+  std::int32_t* episode_length = nullptr;
+  double* episode_score = nullptr;
+  double* episode_visible = nullptr;
+  double* episode_attention = nullptr;  ///< [body * num_envs + env]
+};
+
+/// The batch: its envs, which of them reset at the next step, and the pool.
+struct VectorEnv {
+  std::vector<Env> envs;
+  std::vector<std::uint8_t> autoreset;  ///< env i's episode ended: the next step resets it
+  int bodies = 0;                       ///< bodies of the world (per-body outputs)
+  WorkerPool pool;
+  VectorEnv(const Config& config, const std::vector<RewardTerm>& terms, int num_envs, int threads);
+};
+
+/// Every env reset with seeds[i]; writes the observations and infos (reward 0, flags false).
+void reset_all(VectorEnv& v, std::span<const std::uint64_t> seeds, const BatchOut& out);
+
+/// One step of every env: env i performs levels[i] (0..8, checked by the caller), or, when its episode
+/// ended at the last step, is reset with reset_seeds[i] instead (its level ignored, reward 0, both flags
+/// false), as Gymnasium 1.0's next-step autoreset does.
+void step_all(VectorEnv& v, std::span<const int> levels, std::span<const std::uint64_t> reset_seeds,
+              const BatchOut& out);
+
+/// Writes env i's observation and infos (not its reward or flags) into `out`.
+void write_env(const VectorEnv& v, int i, const BatchOut& out);
+
+}  // namespace autotelic::experiment

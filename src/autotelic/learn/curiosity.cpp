@@ -1,0 +1,76 @@
+#include "autotelic/learn/curiosity.hpp"
+
+#include <algorithm>
+
+#include "autotelic/core/check.hpp"
+#include "autotelic/learn/signals/prediction_error.hpp"
+
+namespace autotelic::learn {
+
+namespace {
+
+constexpr float kContextReset = 0.5f;  // SPEC.md, first steps of a leg
+
+}  // namespace
+
+Curiosity make_curiosity(const SrnParams& network, float eta_predict, const SignalParams& signal,
+                         std::span<const CuriosityTerm> terms, std::uint64_t seed) {
+  Curiosity cur;
+  SrnParams shape = network;
+  shape.value = 0;
+  core::Rng init(seed, core::Stream::kNetworkInit);
+  cur.net = make_srn(shape, init);
+  cur.eta_predict = eta_predict;
+  for (const CuriosityTerm& t : terms) {
+    std::unique_ptr<Signal> s = make_signal(t.signal, signal, seed);
+    AUTOTELIC_ASSERT(s != nullptr);  // the caller checked the names
+    cur.signals.push_back(std::move(s));
+    cur.weights.push_back(t.weight);
+  }
+  cur.part_reward.assign(terms.size(), 0.0);
+  cur.c.assign(shape.context, kContextReset);
+  cur.s_prev.assign(shape.state, 0.0f);
+  cur.map.assign(shape.prediction, 0.0f);
+  return cur;
+}
+
+void begin_leg_curiosity(Curiosity& cur) {
+  std::fill(cur.c.begin(), cur.c.end(), kContextReset);
+  cur.predicted = false;
+  for (auto& s : cur.signals) s->reset();
+}
+
+void predict(Curiosity& cur, float min, int level, std::span<const float> s) {
+  AUTOTELIC_ASSERT(s.size() == cur.s_prev.size());
+  std::copy(s.begin(), s.end(), cur.s_prev.begin());
+  // step 8: P_t from M_t, S_t, C_t (Mout disabled)
+  predict_forward(cur.net, min, cur.s_prev, cur.c);
+  cur.min_prev = min;
+  cur.level_prev = level;
+  cur.predicted = true;
+}
+
+CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double external_score) {
+  CuriosityStep out;
+  std::fill(cur.part_reward.begin(), cur.part_reward.end(), 0.0);
+  if (!cur.predicted) return out;
+  out.compared = true;
+  const std::span<const float> p = cur.net.prediction;
+  out.tss = squared_error(s_next, p);
+  // steps 2 and 3: each part's signal compares S_(t+1) with P_t
+  const SignalInput in{s_next, p, cur.s_prev, cur.level_prev, external_score};
+  for (std::size_t k = 0; k < cur.signals.size(); ++k) {
+    const Feedback fb = cur.signals[k]->step(in, cur.map);
+    const double r = cur.signals[k]->route() == Route::kMap ? static_cast<double>(fb.r) : fb.interest;
+    cur.part_reward[k] = r;
+    out.reward += cur.weights[k] * r;
+    out.interest += cur.weights[k] * fb.interest;
+  }
+  // step 6: the pass of M_t, S_t, C_t toward S_(t+1) (its forward pass is predict's); C_(t+1) = its hidden
+  predict_backprop(cur.net, cur.min_prev, cur.s_prev, cur.c, s_next, cur.eta_predict);
+  std::copy(cur.net.pred_hidden.begin(), cur.net.pred_hidden.end(), cur.c.begin());
+  cur.predicted = false;
+  return out;
+}
+
+}  // namespace autotelic::learn

@@ -1,0 +1,69 @@
+#pragma once
+// A curiosity module beside a world, for any agent (issue 19): the paper's forward model, the prediction
+// half of the SRN (Min, S, C -> H -> P, trained by step 6 on every step from the agent's own actions), and
+// the registry's signals reading its predictions, each as one weighted part of a reward. An environment
+// owns one and keeps it across its resets, as ICM's and RND's modules are kept; only a leg start makes it
+// forget the leg (its context, its previous prediction and the signals' per-leg memory).
+//
+// A part's reward is what the actor-critic takes from its signal (BEYOND.md, Learners): a map-route
+// signal's r (+1, 0, -1), a scalar-route signal's interest (unscaled: the agent may normalise it).
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "autotelic/learn/signals/registry.hpp"
+#include "autotelic/learn/srn.hpp"
+
+namespace autotelic::learn {
+
+/// One weighted part of a reward: a registered signal.
+struct CuriosityTerm {
+  std::string signal;  ///< a name of the signal registry
+  double weight = 1.0;
+};
+
+/// What the module gave for one transition S_t -> S_(t+1).
+struct CuriosityStep {
+  bool compared = false;  ///< a prediction of S_(t+1) existed (false on a leg's first transition)
+  double reward = 0.0;    ///< sum over parts of weight * (r or interest)
+  double interest = 0.0;  ///< sum over parts of weight * interest
+  double tss = 0.0;       ///< sum over P of (S_(t+1) - P_t)^2
+};
+
+/// The forward model, its signals and the memory of the last transition. Sized when made; no call
+/// below allocates.
+struct Curiosity {
+  Srn net;                                       ///< the SRN (its motor output is never trained or read)
+  float eta_predict = 0.1f;                      ///< step 6's rate (learning.eta_predict)
+  std::vector<std::unique_ptr<Signal>> signals;  ///< one per part
+  std::vector<double> weights;                   ///< one per part
+  std::vector<double> part_reward;               ///< the last transition's reward of each part (unweighted)
+  std::vector<float> c;                          ///< C_t
+  std::vector<float> s_prev;                     ///< S_t while the transition to S_(t+1) is made
+  std::vector<float> map;                        ///< the signals' scratch map
+  float min_prev = 0.0f;                         ///< Min of M_t
+  int level_prev = 4;                            ///< M_t's motor level
+  bool predicted = false;                        ///< predict() made P_t since the leg started
+};
+
+/// A module whose SRN has `network`'s shape and is drawn from run seed `seed`'s network-init stream (the
+/// weights a learner of that seed starts from); the parts' signals draw from that seed's signal stream.
+/// Every term must name a registered signal (checked by the caller).
+Curiosity make_curiosity(const SrnParams& network, float eta_predict, const SignalParams& signal,
+                         std::span<const CuriosityTerm> terms, std::uint64_t seed);
+
+/// A leg starts (or the world was reset): C = 0.5 [paper], no prediction, every signal reset.
+void begin_leg_curiosity(Curiosity& cur);
+
+/// Step 8 before the action: P_t from M_t (its input `min` and level), S_t and C_t.
+void predict(Curiosity& cur, float min, int level, std::span<const float> s);
+
+/// After the action, S_(t+1) is seen: steps 2 and 3 of every part on S_(t+1) against P_t, then step 6
+/// (the prediction pass of M_t, S_t, C_t toward S_(t+1)), whose hidden pattern becomes C_(t+1).
+/// `external_score` is S_(t+1)'s score (external-score's interest). Without a P_t it compares nothing.
+CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double external_score);
+
+}  // namespace autotelic::learn

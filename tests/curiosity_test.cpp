@@ -1,0 +1,103 @@
+// The curiosity module (learn/curiosity.hpp): the paper's forward model beside a world, its signals read its
+// predictions, and step 6 trains it on every transition.
+
+#include "autotelic/learn/curiosity.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "alloc_counter.hpp"
+#include "autotelic/core/rng.hpp"
+#include "autotelic/learn/signals/prediction_error.hpp"
+
+using namespace autotelic;
+
+namespace {
+
+constexpr double kTol = 1e-12;
+
+std::vector<float> image(std::uint64_t seed) {
+  core::Rng rng(seed, core::Stream::kWorld);
+  std::vector<float> s(400);
+  for (float& v : s) v = rng.uniform(0.0, 1.0) < 0.2 ? 0.8f : 0.0f;
+  return s;
+}
+
+learn::Curiosity make(std::vector<learn::CuriosityTerm> terms) {
+  return learn::make_curiosity({}, 0.1f, {}, terms, 7);
+}
+
+}  // namespace
+
+TEST(Curiosity, PredictionErrorsRewardIsTheSquaredErrorOfItsOwnPrediction) {
+  learn::Curiosity cur = make({{"prediction-error", 1.0}});
+  learn::begin_leg_curiosity(cur);
+  const std::vector<float> s = image(1), next = image(2);
+  learn::predict(cur, 0.25f, 2, s);
+  const std::vector<float> p = cur.net.prediction;
+  const learn::CuriosityStep out = learn::observe(cur, next, 0.0);
+  EXPECT_TRUE(out.compared);
+  EXPECT_NEAR(out.reward, learn::squared_error(next, p), kTol);
+  EXPECT_NEAR(out.tss, out.reward, kTol);
+}
+
+TEST(Curiosity, WeightsScaleAndSumTheParts) {
+  learn::Curiosity one = make({{"prediction-error", 1.0}});
+  learn::Curiosity two = make({{"prediction-error", 0.5}, {"external-score", 2.0}});
+  for (learn::Curiosity* c : {&one, &two}) {
+    learn::begin_leg_curiosity(*c);
+    learn::predict(*c, 0.5f, 4, image(3));
+  }
+  const double pe = learn::observe(one, image(4), 0.3).reward;
+  EXPECT_NEAR(learn::observe(two, image(4), 0.3).reward, 0.5 * pe + 2.0 * 0.3, kTol);
+}
+
+TEST(Curiosity, StepSixLearnsARepeatedTransition) {
+  learn::Curiosity cur = make({{"prediction-error", 1.0}});
+  const std::vector<float> s = image(5), next = image(6);
+  double first = 0.0, last = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    learn::begin_leg_curiosity(cur);
+    learn::predict(cur, 0.5f, 4, s);
+    last = learn::observe(cur, next, 0.0).tss;
+    if (k == 0) first = last;
+  }
+  EXPECT_LT(last, 0.1 * first);
+}
+
+TEST(Curiosity, ALegStartForgetsThePredictionButNotTheWeights) {
+  learn::Curiosity cur = make({{"prediction-error", 1.0}});
+  learn::predict(cur, 0.5f, 4, image(7));
+  learn::observe(cur, image(8), 0.0);
+  const std::vector<float> trained = cur.net.w.w_h_p;
+  learn::predict(cur, 0.5f, 4, image(8));
+  learn::begin_leg_curiosity(cur);
+  const learn::CuriosityStep out = learn::observe(cur, image(9), 0.0);
+  EXPECT_FALSE(out.compared);
+  EXPECT_EQ(out.reward, 0.0);
+  EXPECT_EQ(cur.net.w.w_h_p, trained);
+  for (float c : cur.c) EXPECT_EQ(c, 0.5f);
+}
+
+TEST(Curiosity, StartsFromTheWeightsOfTheSeedsNetworkInitStream) {
+  learn::Curiosity cur = make({{"rnd", 1.0}});
+  core::Rng init(7, core::Stream::kNetworkInit);
+  const learn::Srn net = learn::make_srn({}, init);
+  EXPECT_EQ(cur.net.w.w_s_h, net.w.w_s_h);
+  EXPECT_EQ(cur.net.w.w_h_p, net.w.w_h_p);
+}
+
+TEST(Curiosity, ATransitionNeverAllocates) {
+  learn::Curiosity cur =
+      make({{"prediction-error", 1.0}, {"rnd", 1.0}, {"learning-progress", 1.0}, {"error-centroid", 1.0}});
+  const std::vector<float> s = image(10), next = image(11);
+  learn::predict(cur, 0.5f, 4, s);
+  learn::observe(cur, next, 0.0);
+  const long before = testing_support::allocations();
+  for (int k = 0; k < 20; ++k) {
+    learn::predict(cur, 0.5f, 4, k % 2 ? s : next);
+    learn::observe(cur, k % 2 ? next : s, 0.0);
+  }
+  EXPECT_EQ(testing_support::allocations(), before);
+}

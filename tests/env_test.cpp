@@ -1,0 +1,146 @@
+// The environment for an outside agent (experiment/env.hpp): one trial per episode, the observation is what
+// the action led to, a reward of weighted parts, and a curiosity module that outlives the episodes.
+
+#include "autotelic/experiment/env.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+#include "alloc_counter.hpp"
+#include "autotelic/agent/external.hpp"
+#include "autotelic/learn/signals/prediction_error.hpp"
+#include "scenes.hpp"
+
+using namespace autotelic;
+
+namespace {
+
+constexpr double kTol = 1e-12;
+
+// A fixed sequence of motor levels, the same for every env of a test.
+int level_at(int k) { return (k * 7 + k / 13) % 9; }
+
+}  // namespace
+
+TEST(CheckReward, RefusesAnUnknownNameAndNamesTheChoices) {
+  const std::string e = experiment::check_reward(std::vector<experiment::RewardTerm>{{"curiosity", 1.0}});
+  EXPECT_NE(e.find("reward: unknown \"curiosity\""), std::string::npos) << e;
+  EXPECT_NE(e.find("prediction-error"), std::string::npos) << e;
+}
+
+TEST(CheckReward, RefusesANonFiniteWeightAndNoParts) {
+  EXPECT_NE(experiment::check_reward(std::vector<experiment::RewardTerm>{{"score", 1.0 / 0.0}}), "");
+  EXPECT_NE(experiment::check_reward(std::vector<experiment::RewardTerm>{}), "");
+  EXPECT_EQ(experiment::check_reward(std::vector<experiment::RewardTerm>{{"score", 1.0}, {"rnd", -0.5}}), "");
+}
+
+TEST(Env, AnEpisodeIsOneTrialEndingTruncated) {
+  experiment::Env env = experiment::make_env(scenes::paper_internal(), {{"score", 1.0}});
+  experiment::reset_env(env, 3);
+  int steps = 0;
+  experiment::EnvStep s;
+  do {
+    s = experiment::step_env(env, level_at(steps));
+    ++steps;
+  } while (!s.truncated);
+  ASSERT_EQ(env.run->trials.size(), 1u);
+  EXPECT_EQ(env.run->trials[0].steps, steps);
+}
+
+// The env's steps see what a plain run with the same actions sees: observe_ahead's frame is step 1's.
+TEST(Env, StepsAsAPlainRunOfTheSameActions) {
+  experiment::Env env = experiment::make_env(scenes::paper_internal(), {{"score", 1.0}});
+  experiment::reset_env(env, 5);
+  experiment::Config plain_config = scenes::paper_internal();
+  plain_config.run.seed = 5;
+  experiment::RunState plain = experiment::start_run(plain_config);
+  auto owned = std::make_unique<agent::ActionController>();
+  agent::ActionController* action = owned.get();
+  plain.controller = std::move(owned);
+  for (int k = 0; !env.run->trials.size(); ++k) {
+    experiment::step_env(env, level_at(k));
+    action->set_level(level_at(k));
+    experiment::step(plain);
+  }
+  ASSERT_EQ(plain.trials.size(), 1u);
+  const experiment::TrialRecord &a = env.run->trials[0], &b = plain.trials[0];
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.score, b.score);
+  EXPECT_EQ(a.bearing_score, b.bearing_score);
+  EXPECT_EQ(a.visible, b.visible);
+  EXPECT_EQ(env.run->world_rng.state(), plain.world_rng.state());
+}
+
+TEST(Env, ScoreRewardIsTheStepScoreOfTheNewFrame) {
+  experiment::Env env = experiment::make_env(scenes::paper_internal(), {{"score", 2.0}});
+  experiment::reset_env(env, 1);
+  for (int k = 0; k < 100; ++k) {
+    const experiment::EnvStep s = experiment::step_env(env, level_at(k));
+    const sim::World& w = env.run->world;
+    EXPECT_NEAR(
+        s.reward,
+        2.0 * experiment::step_score(sim::seen_decoy_bearing_rad(w), sim::decoy_in_view(w), env.half_fov_rad),
+        kTol);
+  }
+}
+
+TEST(Env, SameSeedSameObservationsAndRewards) {
+  experiment::Env a =
+      experiment::make_env(scenes::paper_internal(), {{"prediction-error", 1.0}, {"score", 1.0}});
+  experiment::Env b =
+      experiment::make_env(scenes::paper_internal(), {{"prediction-error", 1.0}, {"score", 1.0}});
+  experiment::reset_env(a, 9);
+  experiment::reset_env(b, 9);
+  for (int k = 0; k < 300; ++k) {
+    const experiment::EnvStep sa = experiment::step_env(a, level_at(k)),
+                              sb = experiment::step_env(b, level_at(k));
+    ASSERT_EQ(sa.reward, sb.reward) << "step " << k;
+    ASSERT_EQ(a.run->world.frame.image.data, b.run->world.frame.image.data) << "step " << k;
+  }
+}
+
+TEST(Env, PredictionErrorRewardsTheModulesSquaredError) {
+  experiment::Env env = experiment::make_env(scenes::paper_internal(), {{"prediction-error", 1.0}});
+  experiment::reset_env(env, 2);
+  int compared = 0;
+  for (int k = 0; k < 200; ++k) {
+    const experiment::EnvStep s = experiment::step_env(env, level_at(k));
+    if (s.tss == 0.0) continue;  // a leg's first transition compares nothing
+    ++compared;
+    EXPECT_NEAR(s.reward,
+                learn::squared_error(env.run->world.frame.image.view(), env.curiosity->net.prediction), kTol);
+  }
+  EXPECT_GT(compared, 150);
+}
+
+TEST(Env, TheModuleOutlivesAResetAndResetCuriosityMakesItNew) {
+  const std::vector<experiment::RewardTerm> terms{{"prediction-error", 1.0}};
+  experiment::Env fresh = experiment::make_env(scenes::paper_internal(), terms);
+  experiment::Env used = experiment::make_env(scenes::paper_internal(), terms);
+  experiment::reset_env(used, 4);
+  for (int k = 0; k < 200; ++k) experiment::step_env(used, level_at(k));
+  experiment::reset_env(used, 4);
+  experiment::reset_env(fresh, 4);
+  EXPECT_NE(experiment::step_env(used, 1).reward,
+            experiment::step_env(fresh, 1).reward);  // the first compares
+  EXPECT_NE(experiment::step_env(used, 1).reward, experiment::step_env(fresh, 1).reward);
+  experiment::reset_curiosity(used);
+  experiment::reset_env(used, 4);
+  experiment::reset_env(fresh, 4);
+  experiment::Env again = experiment::make_env(scenes::paper_internal(), terms);
+  experiment::reset_env(again, 4);
+  for (int k = 0; k < 50; ++k)
+    EXPECT_EQ(experiment::step_env(used, level_at(k)).reward,
+              experiment::step_env(again, level_at(k)).reward);
+}
+
+TEST(Env, AStepNeverAllocates) {
+  experiment::Env env = experiment::make_env(scenes::paper_internal(), {{"score", 1.0}, {"rnd", 1.0}});
+  experiment::reset_env(env, 6);
+  experiment::step_env(env, 4);
+  const long before = testing_support::allocations();
+  for (int k = 0; k < 300 && env.run->trials.empty(); ++k) experiment::step_env(env, level_at(k));
+  EXPECT_EQ(testing_support::allocations(), before);
+}

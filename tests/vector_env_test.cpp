@@ -1,0 +1,99 @@
+// The batch of environments (experiment/vector_env.hpp): the same results on any number of threads, and
+// Gymnasium 1.0's next-step autoreset.
+
+#include "autotelic/experiment/vector_env.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <vector>
+
+#include "scenes.hpp"
+
+using namespace autotelic;
+
+namespace {
+
+constexpr int kEnvs = 5;
+constexpr int kObs = 400;
+
+struct Outputs {
+  std::vector<float> obs = std::vector<float>(kEnvs * kObs);
+  std::vector<double> reward = std::vector<double>(kEnvs);
+  std::unique_ptr<bool[]> truncated = std::make_unique<bool[]>(kEnvs);
+  std::vector<std::int32_t> step = std::vector<std::int32_t>(kEnvs);
+  experiment::BatchOut out() {
+    experiment::BatchOut o;
+    o.obs = obs.data();
+    o.reward = reward.data();
+    o.truncated = truncated.get();
+    o.step = step.data();
+    return o;
+  }
+};
+
+// Every observation and reward of `steps` batch steps on `threads` threads, seeds 10 + i, one reset seed.
+std::vector<double> trace(int threads, int steps) {
+  experiment::VectorEnv v(scenes::paper_internal(), {{"score", 1.0}, {"prediction-error", 0.1}}, kEnvs,
+                          threads);
+  Outputs o;
+  std::vector<std::uint64_t> seeds{10, 11, 12, 13, 14}, again(kEnvs, 77);
+  experiment::reset_all(v, seeds, o.out());
+  std::vector<double> out;
+  std::vector<int> levels(kEnvs);
+  for (int k = 0; k < steps; ++k) {
+    for (int i = 0; i < kEnvs; ++i) levels[i] = (k + 3 * i) % 9;
+    experiment::step_all(v, levels, again, o.out());
+    out.insert(out.end(), o.reward.begin(), o.reward.end());
+    out.insert(out.end(), o.obs.begin(), o.obs.end());
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(WorkerPool, CoversEverySliceOnceOnAnyNumberOfThreads) {
+  for (int threads : {1, 2, 3, 7}) {
+    experiment::WorkerPool pool(threads);
+    for (int n : {0, 1, 5, 64}) {
+      std::vector<std::atomic<int>> hits(n);
+      for (int round = 0; round < 50; ++round) {
+        pool.run(n, [&](int begin, int end) {
+          for (int i = begin; i < end; ++i) hits[i].fetch_add(1);
+        });
+      }
+      for (int i = 0; i < n; ++i)
+        EXPECT_EQ(hits[i].load(), 50) << threads << " threads, n " << n << ", " << i;
+    }
+  }
+}
+
+TEST(VectorEnv, TheSameResultsOnOneTwoAndThreeThreads) {
+  const std::vector<double> one = trace(1, 800);  // past the first trial's end: autoresets included
+  EXPECT_EQ(trace(2, 800), one);
+  EXPECT_EQ(trace(3, 800), one);
+}
+
+TEST(VectorEnv, AnEndedEpisodeIsResetByTheNextStepItsActionIgnored) {
+  experiment::VectorEnv v(scenes::paper_internal(), {{"score", 1.0}}, kEnvs, 1);
+  Outputs o;
+  std::vector<std::uint64_t> seeds{1, 2, 3, 4, 5}, again{21, 22, 23, 24, 25};
+  experiment::reset_all(v, seeds, o.out());
+  std::vector<int> levels(kEnvs, 4);
+  int k = 0;
+  while (!o.truncated[0]) {
+    experiment::step_all(v, levels, again, o.out());
+    ++k;
+  }
+  EXPECT_TRUE(v.autoreset[0]);
+  levels[0] = 0;  // ignored: env 0 is reset
+  experiment::step_all(v, levels, again, o.out());
+  EXPECT_EQ(o.reward[0], 0.0);
+  EXPECT_FALSE(o.truncated[0]);
+  EXPECT_EQ(o.step[0], 0);
+  EXPECT_EQ(v.envs[0].seed, 21u);
+  experiment::Env fresh = experiment::make_env(scenes::paper_internal(), {{"score", 1.0}});
+  experiment::reset_env(fresh, 21);
+  EXPECT_EQ(std::vector<float>(o.obs.begin(), o.obs.begin() + kObs), fresh.run->world.frame.image.data);
+  EXPECT_GT(k, 100);
+}
