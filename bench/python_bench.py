@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""The Python bindings' three speed figures (issue 11); a benchmark, not a test: it prints, never fails.
+"""The Python bindings' speed figures (issues 11 and 19); a benchmark, not a test: it prints, never fails.
 
-1. ArenaEnv.step in a plain Python loop, steps/s (target >= 100k).
+1. ArenaEnv.step in a plain Python loop, steps/s (target >= 100k; no slower than before issue 19).
 2. Run.run_trials(N) beside the command line's N-trial run of the same config and seed (target within 5%).
 3. A Python signal: steps/s of a run whose signal is a trivial Python callable (r = 0: no learning), beside
    the C++ signal with learning off (the same steps skipped), and the extra cost per step beside the cost of
    calling the same callable from Python.
+4. VectorArenaEnv(64, reward="score").step, env steps/s on 1 thread and on 2 (targets >= 2M on 2 threads,
+   2 threads >= 1.8x one), and with reward="prediction-error" (target >= 400k on 2 threads). Random actions
+   drawn beforehand; the autoresets are part of the loop.
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--trials 2000] [--build build]
 """
@@ -43,6 +46,24 @@ def env_steps_per_s(autotelic, steps):
                 env.reset()
 
     return steps / best_of(3, loop)
+
+
+def vector_steps_per_s(autotelic, num_envs, reward, threads, batches):
+    """Env steps/s of VectorArenaEnv(num_envs, reward=reward, threads=threads).step, best of 3."""
+    import numpy as np
+
+    env = autotelic.VectorArenaEnv(num_envs, reward=reward, threads=threads)
+    env.reset(seed=1)
+    actions = np.random.default_rng(0).integers(0, 9, (batches, num_envs))
+
+    def loop():
+        step = env.step
+        for a in actions:
+            step(a)
+
+    rate = num_envs * batches / best_of(3, loop)
+    env.close()
+    return rate
 
 
 def run_trials_vs_cli(autotelic, build, trials):
@@ -93,6 +114,8 @@ def main():
     parser.add_argument("--trials", type=int, default=2000, help="trials of figure 2")
     parser.add_argument("--signal-trials", type=int, default=100, help="trials of figure 3")
     parser.add_argument("--env-steps", type=int, default=300_000)
+    parser.add_argument("--batches", type=int, default=3000, help="batch steps of figure 4 (score)")
+    parser.add_argument("--only-vector", action="store_true", help="figure 4 only")
     parser.add_argument("--build", default=os.environ.get("AUTOTELIC_BUILD", str(ROOT / "build")))
     args = parser.parse_args()
     build = pathlib.Path(args.build)
@@ -100,6 +123,9 @@ def main():
     import autotelic
 
     print(f"autotelic {autotelic.version}, Python {sys.version.split()[0]}, {os.cpu_count()} cores")
+    if args.only_vector:
+        vector_figures(autotelic, args.batches)
+        return
     rate = env_steps_per_s(autotelic, args.env_steps)
     print(f"1. ArenaEnv.step, plain Python loop: {rate:,.0f} steps/s (target >= 100,000)")
     py_s, cli_s = run_trials_vs_cli(autotelic, build, args.trials)
@@ -109,6 +135,18 @@ def main():
     extra = 1 / py_rate - 1 / c_rate
     print(f"3. Python signal: {py_rate:,.0f} steps/s beside {c_rate:,.0f} with the C++ signal: "
           f"{extra * 1e6:.2f} us more per step; a bare Python call of the same callable: {t_call * 1e6:.2f} us")
+    vector_figures(autotelic, args.batches)
+
+
+def vector_figures(autotelic, batches):
+    one = vector_steps_per_s(autotelic, 64, "score", 1, batches)
+    two = vector_steps_per_s(autotelic, 64, "score", 2, batches)
+    print(f"4. VectorArenaEnv(64, reward=\"score\").step: {one:,.0f} env steps/s on 1 thread, {two:,.0f} on 2 "
+          f"({two / one:.2f}x; targets >= 2,000,000 and >= 1.8x)")
+    pe_one = vector_steps_per_s(autotelic, 64, "prediction-error", 1, max(1, batches // 10))
+    pe_two = vector_steps_per_s(autotelic, 64, "prediction-error", 2, max(1, batches // 10))
+    print(f"   reward=\"prediction-error\": {pe_one:,.0f} env steps/s on 1 thread, {pe_two:,.0f} on 2 "
+          f"({pe_two / pe_one:.2f}x; target >= 400,000)")
 
 
 if __name__ == "__main__":

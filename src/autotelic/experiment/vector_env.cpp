@@ -61,6 +61,10 @@ void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
   generation_.fetch_add(1, std::memory_order_acq_rel);
   generation_.notify_all();
   fn(0, n / threads());
+  // The caller's slice is about as long as each worker's: spin for the rest (a sleep and a wake would cost
+  // microseconds, a batch's slice is tens of them), then sleep.
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  while (pending_.load(std::memory_order_acquire) != 0 && std::chrono::steady_clock::now() < until) relax();
   for (int left = pending_.load(std::memory_order_acquire); left != 0;
        left = pending_.load(std::memory_order_acquire)) {
     pending_.wait(left, std::memory_order_acquire);

@@ -1,0 +1,105 @@
+// The environments for outside agents (experiment/env.hpp, experiment/vector_env.hpp) without Python: one
+// env's step, and a batch of 64 on 1 and 2 threads, with reward "score" and "prediction-error"; items are
+// env steps. bench/python_bench.py measures the same through VectorArenaEnv.
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "autotelic/experiment/vector_env.hpp"
+#include "scenes.hpp"
+
+using namespace autotelic;
+
+namespace {
+
+constexpr int kEnvs = 64;
+constexpr int kObs = 400;
+
+void env_step(benchmark::State& state, const std::string& reward) {
+  experiment::Env env = experiment::make_env(scenes::paper_internal(), {{reward, 1.0}});
+  experiment::reset_env(env, 1);
+  int k = 0;
+  for (auto _ : state) {
+    if (experiment::step_env(env, (k++ * 7) % 9).truncated) experiment::reset_env(env, 1 + k);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void batch_step(benchmark::State& state, const std::string& reward) {
+  experiment::VectorEnv v(scenes::paper_internal(), {{reward, 1.0}}, kEnvs, static_cast<int>(state.range(0)));
+  std::vector<float> obs(kEnvs * kObs);
+  std::vector<double> rewards(kEnvs);
+  experiment::BatchOut out;
+  out.obs = obs.data();
+  out.reward = rewards.data();
+  std::vector<std::uint64_t> seeds(kEnvs);
+  for (int i = 0; i < kEnvs; ++i) seeds[i] = 1 + i;
+  experiment::reset_all(v, seeds, out);
+  std::vector<int> levels(kEnvs);
+  int k = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < kEnvs; ++i) levels[i] = (k * 7 + i) % 9;
+    ++k;
+    experiment::step_all(v, levels, seeds, out);
+  }
+  state.SetItemsProcessed(state.iterations() * kEnvs);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(env_step, score, "score");
+BENCHMARK_CAPTURE(env_step, prediction_error, "prediction-error");
+BENCHMARK_CAPTURE(batch_step, score, "score")->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK_CAPTURE(batch_step, prediction_error, "prediction-error")->Arg(1)->Arg(2)->UseRealTime();
+
+namespace {
+
+// The pool alone: 64 items of about 0.3 us of arithmetic each, on 1 and 2 threads.
+void pool_only(benchmark::State& state) {
+  experiment::WorkerPool pool(static_cast<int>(state.range(0)));
+  std::vector<double> sink(kEnvs * 8);
+  for (auto _ : state) {
+    pool.run(kEnvs, [&](int begin, int end) {
+      for (int i = begin; i < end; ++i) {
+        double x = i;
+        for (int k = 0; k < 300; ++k) x = x * 0.999 + 1.0;
+        sink[i * 8] = x;
+      }
+    });
+  }
+  benchmark::DoNotOptimize(sink.data());
+  state.SetItemsProcessed(state.iterations() * kEnvs);
+}
+
+}  // namespace
+
+BENCHMARK(pool_only)->Arg(1)->Arg(2)->UseRealTime();
+
+namespace {
+
+// The pool as an agent drives it: 20 us of the caller's own work between batches (an agent's forward pass).
+void pool_with_gaps(benchmark::State& state) {
+  experiment::WorkerPool pool(static_cast<int>(state.range(0)));
+  std::vector<double> sink(kEnvs * 8);
+  for (auto _ : state) {
+    pool.run(kEnvs, [&](int begin, int end) {
+      for (int i = begin; i < end; ++i) {
+        double x = i;
+        for (int k = 0; k < 300; ++k) x = x * 0.999 + 1.0;
+        sink[i * 8] = x;
+      }
+    });
+    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(20);
+    while (std::chrono::steady_clock::now() < until) {
+    }
+  }
+  benchmark::DoNotOptimize(sink.data());
+  state.SetItemsProcessed(state.iterations() * kEnvs);
+}
+
+}  // namespace
+
+BENCHMARK(pool_with_gaps)->Arg(1)->Arg(2)->UseRealTime();
