@@ -197,6 +197,19 @@ class VectorEnvCore {
     all_ = py::array_t<bool>(n_);
     std::fill(all_.mutable_data(), all_.mutable_data() + n_, true);
     py::detail::array_proxy(all_.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    none_ = py::array_t<bool>(n_);
+    std::fill(none_.mutable_data(), none_.mutable_data() + n_, false);
+    py::detail::array_proxy(none_.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    const std::size_t n = n_, nb = names_.size();
+    body_bearing_.assign(nb * n, 0.0);
+    body_visible_.assign(nb * n, 0);
+    body_present_.assign(nb * n, 0);
+    ended_.assign(n, 0);
+    ep_return_.assign(n, 0.0);
+    ep_score_.assign(n, 0.0);
+    ep_visible_.assign(n, 0.0);
+    ep_length_.assign(n, 0);
+    ep_attention_.assign(nb * n, 0.0);
     levels_.assign(n_, 4);
     const auto& c = config.camera;
     height_ = c.height;
@@ -226,7 +239,7 @@ class VectorEnvCore {
       py::gil_scoped_release release;
       experiment::step_all(vec_, levels_, {reset_seeds.data(), static_cast<std::size_t>(n_)}, b.out);
     }
-    return py::make_tuple(b.obs, b.reward, b.terminated, b.truncated, infos(b));
+    return py::make_tuple(b.obs, b.reward, none_, b.truncated, infos(b));
   }
 
   // Which envs the next step resets (their episode ended at the last step).
@@ -270,13 +283,14 @@ class VectorEnvCore {
   int threads() const { return vec_.pool.threads(); }
 
  private:
+  // One step's outputs: numpy arrays handed to the caller, beside the per-body and per-episode values, which
+  // the step writes into the core's own buffers (copied out after it: fewer arrays made per step).
   struct Batch {
     py::array_t<float> obs;
-    py::array_t<double> reward, bearing, interest, tss, body_bearing, ep_return, ep_score, ep_visible,
-        ep_attention;
-    py::array_t<bool> terminated, truncated, visible, body_visible, body_present, ended;
+    py::array_t<double> reward, bearing, interest, tss;
+    py::array_t<bool> truncated, visible;
     py::array_t<std::int8_t> leg;
-    py::array_t<std::int32_t> step, ep_length;
+    py::array_t<std::int32_t> step;
     experiment::BatchOut out;
   };
 
@@ -312,12 +326,11 @@ class VectorEnvCore {
     }
   }
 
-  Batch allocate() const {
+  Batch allocate() {
     Batch b;
-    const py::ssize_t n = n_, nb = static_cast<py::ssize_t>(names_.size());
+    const py::ssize_t n = n_;
     b.obs = py::array_t<float>({n, static_cast<py::ssize_t>(height_), static_cast<py::ssize_t>(width_)});
     b.reward = py::array_t<double>(n);
-    b.terminated = py::array_t<bool>(n);
     b.truncated = py::array_t<bool>(n);
     b.bearing = py::array_t<double>(n);
     b.visible = py::array_t<bool>(n);
@@ -325,24 +338,9 @@ class VectorEnvCore {
     b.step = py::array_t<std::int32_t>(n);
     b.interest = py::array_t<double>(n);
     b.tss = py::array_t<double>(n);
-    b.body_bearing = py::array_t<double>({nb, n});
-    b.body_visible = py::array_t<bool>({nb, n});
-    b.body_present = py::array_t<bool>({nb, n});
-    b.ended = py::array_t<bool>(n);
-    b.ep_return = py::array_t<double>(n);
-    b.ep_length = py::array_t<std::int32_t>(n);
-    b.ep_score = py::array_t<double>(n);
-    b.ep_visible = py::array_t<double>(n);
-    b.ep_attention = py::array_t<double>({nb, n});
-    std::fill_n(b.ep_return.mutable_data(), n, 0.0);
-    std::fill_n(b.ep_length.mutable_data(), n, 0);
-    std::fill_n(b.ep_score.mutable_data(), n, 0.0);
-    std::fill_n(b.ep_visible.mutable_data(), n, 0.0);
-    std::fill_n(b.ep_attention.mutable_data(), n * nb, 0.0);
     experiment::BatchOut& o = b.out;
     o.obs = b.obs.mutable_data();
     o.reward = b.reward.mutable_data();
-    o.terminated = b.terminated.mutable_data();
     o.truncated = b.truncated.mutable_data();
     o.bearing_deg = b.bearing.mutable_data();
     o.visible = b.visible.mutable_data();
@@ -350,16 +348,24 @@ class VectorEnvCore {
     o.step = b.step.mutable_data();
     o.interest = b.interest.mutable_data();
     o.tss = b.tss.mutable_data();
-    o.body_bearing_deg = b.body_bearing.mutable_data();
-    o.body_visible = b.body_visible.mutable_data();
-    o.body_present = b.body_present.mutable_data();
-    o.ended = b.ended.mutable_data();
-    o.episode_return = b.ep_return.mutable_data();
-    o.episode_length = b.ep_length.mutable_data();
-    o.episode_score = b.ep_score.mutable_data();
-    o.episode_visible = b.ep_visible.mutable_data();
-    o.episode_attention = b.ep_attention.mutable_data();
+    o.body_bearing_deg = body_bearing_.data();
+    o.body_visible = reinterpret_cast<bool*>(body_visible_.data());
+    o.body_present = reinterpret_cast<bool*>(body_present_.data());
+    o.ended = reinterpret_cast<bool*>(ended_.data());
+    o.episode_return = ep_return_.data();
+    o.episode_length = ep_length_.data();
+    o.episode_score = ep_score_.data();
+    o.episode_visible = ep_visible_.data();
+    o.episode_attention = ep_attention_.data();
     return b;
+  }
+
+  // A fresh array of n values copied from `from` (bools are stored as bytes of 0 or 1).
+  template <class T, class S = T>
+  py::array_t<T> copied(const S* from) const {
+    py::array_t<T> a(n_);
+    std::memcpy(a.mutable_data(), from, sizeof(T) * n_);
+    return a;
   }
 
   // The leg as ArenaEnv names it, an array of str.
@@ -373,10 +379,11 @@ class VectorEnvCore {
   }
 
   // Gymnasium's vector infos: a dict of arrays, each key beside its mask "_key".
-  py::dict infos(const Batch& b) const {
+  py::dict infos(const Batch& b) {
     py::dict d;
     PyObject* dp = d.ptr();
     const py::object all = all_;
+    const std::size_t n = n_;
     set(dp, keys_.bearing, b.bearing);
     set(dp, keys_.m_bearing, all);
     set(dp, keys_.visible, b.visible);
@@ -392,32 +399,37 @@ class VectorEnvCore {
     py::dict bodies;
     for (std::size_t k = 0; k < names_.size(); ++k) {
       py::dict m;
-      const py::ssize_t row = static_cast<py::ssize_t>(k);
-      set(m.ptr(), keys_.bearing, b.body_bearing[py::int_(row)]);
+      set(m.ptr(), keys_.bearing, copied<double>(body_bearing_.data() + k * n));
       set(m.ptr(), keys_.m_bearing, all);
-      set(m.ptr(), keys_.visible, b.body_visible[py::int_(row)]);
+      set(m.ptr(), keys_.visible, copied<bool>(body_visible_.data() + k * n));
       set(m.ptr(), keys_.m_visible, all);
-      set(m.ptr(), keys_.present, b.body_present[py::int_(row)]);
+      set(m.ptr(), keys_.present, copied<bool>(body_present_.data() + k * n));
       set(m.ptr(), keys_.m_present, all);
       set(bodies.ptr(), names_[k], m);
       set(bodies.ptr(), py::str("_" + names_[k].cast<std::string>()), all);
     }
     set(dp, keys_.bodies, bodies);
     set(dp, keys_.m_bodies, all);
-    const bool* ended = b.ended.data();
-    if (std::any_of(ended, ended + n_, [](bool e) { return e; })) {
+    if (std::any_of(ended_.begin(), ended_.end(), [](std::uint8_t e) { return e != 0; })) {
+      // The measures of the envs whose episode ended; 0 elsewhere.
+      for (std::size_t i = 0; i < n; ++i) {
+        if (ended_[i]) continue;
+        ep_return_[i] = ep_score_[i] = ep_visible_[i] = 0.0;
+        ep_length_[i] = 0;
+        for (std::size_t k = 0; k < names_.size(); ++k) ep_attention_[k * n + i] = 0.0;
+      }
       py::dict m;
-      const py::object mask = b.ended;
-      set(m.ptr(), keys_.r, b.ep_return);
+      const py::object mask = copied<bool>(ended_.data());
+      set(m.ptr(), keys_.r, copied<double>(ep_return_.data()));
       set(m.ptr(), keys_.m_r, mask);
-      set(m.ptr(), keys_.l, b.ep_length);
+      set(m.ptr(), keys_.l, copied<std::int32_t>(ep_length_.data()));
       set(m.ptr(), keys_.m_l, mask);
-      set(m.ptr(), keys_.score, b.ep_score);
+      set(m.ptr(), keys_.score, copied<double>(ep_score_.data()));
       set(m.ptr(), keys_.m_score, mask);
-      set(m.ptr(), keys_.visible, b.ep_visible);
+      set(m.ptr(), keys_.visible, copied<double>(ep_visible_.data()));
       set(m.ptr(), keys_.m_visible, mask);
       for (std::size_t k = 0; k < attention_keys_.size(); ++k) {
-        set(m.ptr(), attention_keys_[k], b.ep_attention[py::int_(static_cast<py::ssize_t>(k))]);
+        set(m.ptr(), attention_keys_[k], copied<double>(ep_attention_.data() + k * n));
         set(m.ptr(), attention_masks_[k], mask);
       }
       set(dp, keys_.measures, m);
@@ -430,8 +442,12 @@ class VectorEnvCore {
   int n_ = 0, height_ = 0, width_ = 0;
   bool started_ = false;
   std::vector<int> levels_;
-  py::array_t<bool> all_;
+  py::array_t<bool> all_;   ///< every env: the masks of the keys every env has (read-only, shared)
+  py::array_t<bool> none_;  ///< no env: the terminations (never terminated; read-only, shared)
   py::dtype leg_dtype_{"<U9"};
+  std::vector<double> body_bearing_, ep_return_, ep_score_, ep_visible_, ep_attention_;  ///< [body * n + env]
+  std::vector<std::uint8_t> body_visible_, body_present_, ended_;
+  std::vector<std::int32_t> ep_length_;
   std::vector<py::str> names_, attention_keys_, attention_masks_;
   Keys keys_;
 };
