@@ -10,8 +10,8 @@ namespace autotelic::experiment {
 
 namespace {
 
-// How long a worker spins for the next batch before it sleeps: longer than the caller's usual time between
-// two steps of a batch (an agent's forward pass), short beside a scheduler's quantum.
+// How long a worker spins for the next batch before it sleeps (and the caller for the workers' last chunks):
+// longer than the caller's usual time between two steps of a batch, short beside a scheduler's quantum.
 constexpr auto kSpin = std::chrono::microseconds(50);
 
 void relax() {
@@ -25,28 +25,38 @@ double to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 }  // namespace
 
 WorkerPool::WorkerPool(int threads) {
-  for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { work(k); });
+  for (int k = 1; k < threads; ++k) workers_.emplace_back([this] { work(); });
 }
 
 WorkerPool::~WorkerPool() {
-  stop_.store(true, std::memory_order_release);
-  generation_.fetch_add(1, std::memory_order_acq_rel);
+  stop_.store(true);
+  generation_.fetch_add(1);
   generation_.notify_all();
   for (std::thread& t : workers_) t.join();
 }
 
-void WorkerPool::work(int index) {
+void WorkerPool::take_chunks() {
+  for (;;) {
+    const int begin = next_.fetch_add(chunk_, std::memory_order_relaxed);
+    if (begin >= n_) return;
+    (*fn_)(begin, std::min(begin + chunk_, n_));
+  }
+}
+
+void WorkerPool::work() {
   std::uint64_t seen = 0;
   for (;;) {
     const auto until = std::chrono::steady_clock::now() + kSpin;
     while (generation_.load(std::memory_order_acquire) == seen && std::chrono::steady_clock::now() < until)
       relax();
-    generation_.wait(seen, std::memory_order_acquire);
-    seen = generation_.load(std::memory_order_acquire);
-    if (stop_.load(std::memory_order_acquire)) return;
-    const int t = threads();
-    (*fn_)(n_ * index / t, n_ * (index + 1) / t);
-    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
+    generation_.wait(seen);
+    if (stop_.load()) return;
+    seen = generation_.load();
+    // Counted in before looking: either the caller sees this worker active, or this worker sees the batch
+    // closed and leaves it alone (both sequentially consistent).
+    active_.fetch_add(1);
+    if (open_.load() == seen) take_chunks();
+    if (active_.fetch_sub(1) == 1) active_.notify_one();
   }
 }
 
@@ -57,18 +67,18 @@ void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
   }
   fn_ = &fn;
   n_ = n;
-  pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
-  generation_.fetch_add(1, std::memory_order_acq_rel);
+  chunk_ = std::max(1, n / (4 * threads()));  // small enough that a late or preempted thread costs little
+  next_.store(0, std::memory_order_relaxed);
+  const std::uint64_t batch = generation_.load() + 1;
+  open_.store(batch);
+  generation_.store(batch);
   generation_.notify_all();
-  fn(0, n / threads());
-  // The caller's slice is about as long as each worker's: spin for the rest (a sleep and a wake would cost
-  // microseconds, a batch's slice is tens of them), then sleep.
+  take_chunks();
+  open_.store(0);  // closed: a worker that wakes from now on does nothing
+  // The workers still in a chunk finish within a chunk's time: spin for them, then sleep.
   const auto until = std::chrono::steady_clock::now() + kSpin;
-  while (pending_.load(std::memory_order_acquire) != 0 && std::chrono::steady_clock::now() < until) relax();
-  for (int left = pending_.load(std::memory_order_acquire); left != 0;
-       left = pending_.load(std::memory_order_acquire)) {
-    pending_.wait(left, std::memory_order_acquire);
-  }
+  while (active_.load() != 0 && std::chrono::steady_clock::now() < until) relax();
+  for (int left = active_.load(); left != 0; left = active_.load()) active_.wait(left);
 }
 
 VectorEnv::VectorEnv(const Config& config, const std::vector<RewardTerm>& terms, int num_envs, int threads)
@@ -80,15 +90,16 @@ VectorEnv::VectorEnv(const Config& config, const std::vector<RewardTerm>& terms,
   bodies = static_cast<int>(config.world.bodies.size());
 }
 
+namespace {
+void write_obs(const VectorEnv& v, int i, const BatchOut& out);
+}  // namespace
+
 void write_env(const VectorEnv& v, int i, const BatchOut& out) {
   const Env& env = v.envs[i];
   const RunState& run = *env.run;
   const sim::World& world = run.world;
   const std::size_t n = v.envs.size();
-  if (out.obs) {
-    const std::vector<float>& img = world.frame.image.data;
-    std::copy(img.begin(), img.end(), out.obs + static_cast<std::size_t>(i) * img.size());
-  }
+  write_obs(v, i, out);
   if (out.bearing_deg) out.bearing_deg[i] = to_deg(sim::seen_decoy_bearing_rad(world));
   if (out.visible) out.visible[i] = sim::decoy_in_view(world);
   if (out.leg) out.leg[i] = world.state.leg == sim::Leg::kLeftward ? 0 : 1;
@@ -116,17 +127,39 @@ void write_env(const VectorEnv& v, int i, const BatchOut& out) {
   }
 }
 
+namespace {
+
+void write_obs(const VectorEnv& v, int i, const BatchOut& out) {
+  if (!out.obs) return;
+  const std::vector<float>& img = v.envs[i].run->world.frame.image.data;
+  std::copy(img.begin(), img.end(), out.obs + static_cast<std::size_t>(i) * img.size());
+}
+
+// The small outputs (a value each) of envs [begin, end), in one burst after their steps: the short arrays
+// of several slices share cache lines, which the threads would otherwise pass back and forth at every env.
+void write_slice(VectorEnv& v, int begin, int end, const BatchOut& out) {
+  BatchOut small = out;
+  small.obs = nullptr;
+  for (int i = begin; i < end; ++i) {
+    const EnvStep& last = v.envs[i].last;
+    v.autoreset[i] = last.truncated;
+    if (out.reward) out.reward[i] = last.reward;
+    if (out.terminated) out.terminated[i] = false;
+    if (out.truncated) out.truncated[i] = last.truncated;
+    write_env(v, i, small);
+  }
+}
+
+}  // namespace
+
 void reset_all(VectorEnv& v, std::span<const std::uint64_t> seeds, const BatchOut& out) {
   AUTOTELIC_ASSERT(seeds.size() == v.envs.size());
   v.pool.run(static_cast<int>(v.envs.size()), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       reset_env(v.envs[i], seeds[i]);
-      v.autoreset[i] = 0;
-      if (out.reward) out.reward[i] = 0.0;
-      if (out.terminated) out.terminated[i] = false;
-      if (out.truncated) out.truncated[i] = false;
-      write_env(v, i, out);
+      write_obs(v, i, out);
     }
+    write_slice(v, begin, end, out);
   });
 }
 
@@ -136,21 +169,14 @@ void step_all(VectorEnv& v, std::span<const int> levels, std::span<const std::ui
   v.pool.run(static_cast<int>(v.envs.size()), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       Env& env = v.envs[i];
-      double reward = 0.0;
-      bool truncated = false;
       if (v.autoreset[i]) {
-        reset_env(env, reset_seeds[i]);
+        reset_env(env, reset_seeds[i]);  // its last step is zero: reward 0, not truncated
       } else {
-        const EnvStep s = step_env(env, levels[i]);
-        reward = s.reward;
-        truncated = s.truncated;
+        step_env(env, levels[i]);
       }
-      v.autoreset[i] = truncated;
-      if (out.reward) out.reward[i] = reward;
-      if (out.terminated) out.terminated[i] = false;
-      if (out.truncated) out.truncated[i] = truncated;
-      write_env(v, i, out);
+      write_obs(v, i, out);
     }
+    write_slice(v, begin, end, out);
   });
 }
 

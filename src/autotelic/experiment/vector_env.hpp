@@ -16,8 +16,10 @@
 
 namespace autotelic::experiment {
 
-/// A fixed pool: run(n, fn) calls fn(begin, end) on `threads` contiguous slices of [0, n), one on the
-/// calling thread, and returns when all are done. Workers spin briefly, then sleep, between batches.
+/// A fixed pool: run(n, fn) calls fn(begin, end) on chunks of [0, n) (each index once), taken in turn by the
+/// calling thread and the workers, and returns when all are done. A worker that is late (asleep, or
+/// preempted by another process) only misses chunks: the others take them. Workers spin briefly, then
+/// sleep, between batches.
 class WorkerPool {
  public:
   explicit WorkerPool(int threads);
@@ -29,12 +31,15 @@ class WorkerPool {
   void run(int n, const std::function<void(int, int)>& fn);
 
  private:
-  void work(int index);
+  void work();
+  void take_chunks();  ///< calls fn_ on chunks of the open batch until none is left
   std::vector<std::thread> workers_;
   const std::function<void(int, int)>* fn_ = nullptr;
-  int n_ = 0;
-  std::atomic<std::uint64_t> generation_{0};
-  std::atomic<int> pending_{0};
+  int n_ = 0, chunk_ = 1;
+  std::atomic<std::uint64_t> generation_{0};  ///< bumped when a batch opens (and at the end)
+  std::atomic<std::uint64_t> open_{0};        ///< the generation of the open batch; 0 when closed
+  std::atomic<int> next_{0};                  ///< the first index of the next chunk
+  std::atomic<int> active_{0};                ///< workers inside a batch
   std::atomic<bool> stop_{false};
 };
 
