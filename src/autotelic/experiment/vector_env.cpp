@@ -25,7 +25,8 @@ double to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 }  // namespace
 
 WorkerPool::WorkerPool(int threads) {
-  for (int k = 1; k < threads; ++k) workers_.emplace_back([this] { work(); });
+  ranges_ = std::make_unique<Range[]>(threads);
+  for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { work(k); });
 }
 
 WorkerPool::~WorkerPool() {
@@ -35,15 +36,44 @@ WorkerPool::~WorkerPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-void WorkerPool::take_chunks() {
-  for (;;) {
-    const int begin = next_.fetch_add(chunk_, std::memory_order_relaxed);
-    if (begin >= n_) return;
-    (*fn_)(begin, std::min(begin + chunk_, n_));
+namespace {
+
+// A slice [next, end) packed in one word, so that its owner (taking chunks from the front) and a thief
+// (taking them from the back) never take the same index.
+std::uint64_t pack(int next, int end) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(next)) << 32) |
+         static_cast<std::uint32_t>(end);
+}
+int next_of(std::uint64_t s) { return static_cast<int>(s >> 32); }
+int end_of(std::uint64_t s) { return static_cast<int>(s & 0xffffffffu); }
+
+}  // namespace
+
+void WorkerPool::take_chunks(int self) {
+  // Its own slice first, from the front: the same envs as at every batch, whose memory is in this core's
+  // cache. Then the others' from their back, so that what moves between cores is a slice's tail only.
+  const int t = threads();
+  for (int k = 0; k < t; ++k) {
+    std::atomic<std::uint64_t>& slice = ranges_[(self + k) % t].slice;
+    const bool own = k == 0;
+    for (;;) {
+      std::uint64_t s = slice.load(std::memory_order_relaxed);
+      int begin = 0, end = 0;
+      do {
+        const int next = next_of(s), last = end_of(s);
+        begin = end = 0;  // nothing taken unless this try succeeds
+        if (next >= last) break;
+        begin = own ? next : std::max(next, last - chunk_);
+        end = own ? std::min(next + chunk_, last) : last;
+      } while (!slice.compare_exchange_weak(s, own ? pack(end, end_of(s)) : pack(next_of(s), begin),
+                                            std::memory_order_relaxed));
+      if (begin >= end) break;
+      (*fn_)(begin, end);
+    }
   }
 }
 
-void WorkerPool::work() {
+void WorkerPool::work(int self) {
   std::uint64_t seen = 0;
   for (;;) {
     const auto until = std::chrono::steady_clock::now() + kSpin;
@@ -55,7 +85,7 @@ void WorkerPool::work() {
     // Counted in before looking: either the caller sees this worker active, or this worker sees the batch
     // closed and leaves it alone (both sequentially consistent).
     active_.fetch_add(1);
-    if (open_.load() == seen) take_chunks();
+    if (open_.load() == seen) take_chunks(self);
     if (active_.fetch_sub(1) == 1) active_.notify_one();
   }
 }
@@ -67,13 +97,16 @@ void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
   }
   fn_ = &fn;
   n_ = n;
-  chunk_ = std::max(1, n / (4 * threads()));  // small enough that a late or preempted thread costs little
-  next_.store(0, std::memory_order_relaxed);
+  const int t = threads();
+  chunk_ = std::max(1, n / (4 * t));  // small enough that a late or preempted thread costs little
+  for (int k = 0; k < t; ++k) {
+    ranges_[k].slice.store(pack(n * k / t, n * (k + 1) / t), std::memory_order_relaxed);
+  }
   const std::uint64_t batch = generation_.load() + 1;
   open_.store(batch);
   generation_.store(batch);
   generation_.notify_all();
-  take_chunks();
+  take_chunks(0);
   open_.store(0);  // closed: a worker that wakes from now on does nothing
   // The workers still in a chunk finish within a chunk's time: spin for them, then sleep.
   const auto until = std::chrono::steady_clock::now() + kSpin;

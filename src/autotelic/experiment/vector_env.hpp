@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <span>
 #include <thread>
@@ -16,10 +17,10 @@
 
 namespace autotelic::experiment {
 
-/// A fixed pool: run(n, fn) calls fn(begin, end) on chunks of [0, n) (each index once), taken in turn by the
-/// calling thread and the workers, and returns when all are done. A worker that is late (asleep, or
-/// preempted by another process) only misses chunks: the others take them. Workers spin briefly, then
-/// sleep, between batches.
+/// A fixed pool: run(n, fn) calls fn(begin, end) on chunks of [0, n) (each index once) and returns when all
+/// are done. Each thread (the caller is thread 0) takes the chunks of its own slice first, the same slice at
+/// every batch, then takes what is left of the others' from their back: a thread that is late (asleep, or
+/// preempted by another process) only misses chunks. Workers spin briefly, then sleep, between batches.
 class WorkerPool {
  public:
   explicit WorkerPool(int threads);
@@ -31,14 +32,18 @@ class WorkerPool {
   void run(int n, const std::function<void(int, int)>& fn);
 
  private:
-  void work();
-  void take_chunks();  ///< calls fn_ on chunks of the open batch until none is left
+  /// One thread's slice of a batch; a cache line each, since every thread takes from every slice.
+  struct alignas(64) Range {
+    std::atomic<std::uint64_t> slice{0};  ///< what is left of it, [next, end): next << 32 | end
+  };
+  void work(int self);
+  void take_chunks(int self);  ///< calls fn_ on chunks of the open batch until none is left
   std::vector<std::thread> workers_;
+  std::unique_ptr<Range[]> ranges_;  ///< one per thread
   const std::function<void(int, int)>* fn_ = nullptr;
   int n_ = 0, chunk_ = 1;
   std::atomic<std::uint64_t> generation_{0};  ///< bumped when a batch opens (and at the end)
   std::atomic<std::uint64_t> open_{0};        ///< the generation of the open batch; 0 when closed
-  std::atomic<int> next_{0};                  ///< the first index of the next chunk
   std::atomic<int> active_{0};                ///< workers inside a batch
   std::atomic<bool> stop_{false};
 };

@@ -1,0 +1,336 @@
+"""PPO in the paper's arena: CleanRL's single-file ppo.py (discrete actions) in PyTorch on autotelic.VectorArenaEnv.
+
+The policy sees the 40 x 10 camera image (flattened to 400 values) and picks a motor level 0..8; an episode is
+one trial. The reward is the env's: "score" (the task with a known answer: the hand-coded tracker scores
+about 0.94), "visual-centroid", "none", an intrinsic signal ("prediction-error", "rnd", "error-centroid", ...)
+or a weighted mix of them. Writes one CSV row per finished episode and, with --plot, its score, visible and
+attention per body against env steps.
+
+The defaults are CleanRL's but for 16 envs, a learning rate of 2.5e-3 (not 2.5e-4), rewards divided by the
+running std of the discounted return, and truncated episodes bootstrapped from V(final obs); chosen on
+"score", where they reach a running mean score of 0.8 in 17k-35k env steps and 0.94 by 300k (3 seeds).
+
+Usage: python3 examples/ppo_arena.py [--reward score | NAME | NAME=W,NAME=W] [--config TOML]
+       [--total-steps N] [--num-envs N] [--num-steps N] [--seed N] [--out CSV] [--plot PNG]
+"""
+
+import argparse
+import csv
+import time
+
+import numpy as np
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+import torch.optim as optim
+from torch.distributions.categorical import Categorical
+
+import autotelic
+
+
+def parse_reward(text: str):
+    """--reward: a name ("score", "rnd", ...) or a weighted mix "name=w,name=w" as {name: weight}."""
+    if "=" not in text:
+        return text.strip()
+    mix = {}
+    for part in text.split(","):
+        name, sep, weight = part.partition("=")
+        try:
+            mix[name.strip()] = float(weight)
+        except ValueError:
+            sep = ""
+        if not sep or not name.strip():
+            raise argparse.ArgumentTypeError(f"--reward: expected name=weight, got {part!r} in {text!r}")
+    return mix
+
+
+def parse_args(argv=None) -> argparse.Namespace:
+    """The flags; CleanRL's names and defaults where they apply."""
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    flag = argparse.BooleanOptionalAction
+    p.add_argument("--reward", type=parse_reward, default="score", help="a name, or name=weight,name=weight")
+    p.add_argument("--config", default=None, help="a TOML config (default: the paper's world)")
+    p.add_argument("--total-steps", type=int, default=500_000, help="env steps (all envs together)")
+    p.add_argument("--num-envs", type=int, default=16)
+    p.add_argument("--num-steps", type=int, default=128, help="rollout length per env and update")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--threads", type=int, default=1, help="threads stepping the envs (0: one per core)")
+    p.add_argument("--torch-threads", type=int, default=1)
+    p.add_argument("--out", default=None, help="CSV, one row per finished episode")
+    p.add_argument("--plot", default=None, help="PNG of score, visible and attention per body")
+    p.add_argument("--learning-rate", type=float, default=2.5e-3, help="CleanRL: 2.5e-4 (slower here)")
+    p.add_argument("--anneal-lr", action=flag, default=True)
+    p.add_argument("--gamma", type=float, default=0.99)
+    p.add_argument("--gae-lambda", type=float, default=0.95)
+    p.add_argument("--num-minibatches", type=int, default=4)
+    p.add_argument("--update-epochs", type=int, default=4)
+    p.add_argument("--norm-adv", action=flag, default=True)
+    p.add_argument("--clip-coef", type=float, default=0.2)
+    p.add_argument("--clip-vloss", action=flag, default=True)
+    p.add_argument("--ent-coef", type=float, default=0.01)
+    p.add_argument("--vf-coef", type=float, default=0.5)
+    p.add_argument("--max-grad-norm", type=float, default=0.5)
+    p.add_argument("--target-kl", type=float, default=None)
+    p.add_argument("--hidden", type=int, default=64, help="units in each of the two hidden layers")
+    p.add_argument("--norm-reward", action=flag, default=True,
+                   help="divide rewards by a running std of the discounted return (CleanRL's continuous PPO)")
+    p.add_argument("--bootstrap-truncated", action=flag, default=True,
+                   help="bootstrap from V(final obs) where an episode is truncated (CleanRL: no)")
+    p.add_argument("--target-score", type=float, default=0.8)
+    p.add_argument("--window", type=int, default=32, help="episodes in the running mean and median")
+    p.add_argument("--quiet", action="store_true", help="no progress line per update")
+    args = p.parse_args(argv)
+    for name in ("total_steps", "num_envs", "num_steps", "num_minibatches", "update_epochs", "window"):
+        if getattr(args, name) < 1:
+            p.error(f"--{name.replace('_', '-')}: expected 1 or more, got {getattr(args, name)}")
+    return args
+
+
+class Linear(nn.Linear):
+    """nn.Linear (the same parameters and maths) computed as a 1 x 1 convolution. Debian's torch does its
+    matrix products in the reference BLAS and its convolutions in oneDNN: this way PPO runs ~4x faster."""
+
+    def forward(self, x):
+        return F.conv2d(x[:, :, None, None], self.weight[:, :, None, None], self.bias).flatten(1)
+
+
+def layer_init(layer: nn.Linear, std: float = np.sqrt(2), bias_const: float = 0.0) -> nn.Linear:
+    """CleanRL's init: orthogonal weights of gain ``std``, constant bias."""
+    nn.init.orthogonal_(layer.weight, std)
+    nn.init.constant_(layer.bias, bias_const)
+    return layer
+
+
+class Agent(nn.Module):
+    """Separate actor and critic MLPs (inputs-hidden-hidden, tanh) on the flattened image."""
+
+    def __init__(self, inputs: int, actions: int, hidden: int):
+        super().__init__()
+
+        def mlp(outputs, std):
+            return nn.Sequential(layer_init(Linear(inputs, hidden)), nn.Tanh(),
+                                 layer_init(Linear(hidden, hidden)), nn.Tanh(),
+                                 layer_init(Linear(hidden, outputs), std=std))
+
+        self.critic = mlp(1, 1.0)
+        self.actor = mlp(actions, 0.01)
+
+    def get_value(self, x):
+        return self.critic(x)
+
+    def get_action_and_value(self, x, action=None):
+        probs = Categorical(logits=self.actor(x))
+        if action is None:
+            action = probs.sample()
+        return action, probs.log_prob(action), probs.entropy(), self.critic(x)
+
+
+class RewardScale:
+    """Gymnasium's NormalizeReward for a batch of envs: rewards divided by the running standard deviation of
+    each env's discounted return (so a signal's scale, whatever it is, does not set the step size)."""
+
+    def __init__(self, num_envs: int, gamma: float, epsilon: float = 1e-8):
+        self.gamma, self.epsilon = gamma, epsilon
+        self.discounted = np.zeros(num_envs)
+        self.count, self.mean, self.var = epsilon, 0.0, 1.0
+
+    def __call__(self, reward: np.ndarray, ended: np.ndarray) -> np.ndarray:
+        self.discounted = self.discounted * self.gamma + reward
+        batch_mean, batch_var, n = self.discounted.mean(), self.discounted.var(), len(reward)
+        delta, total = batch_mean - self.mean, self.count + n
+        self.var = (self.var * self.count + batch_var * n + delta**2 * self.count * n / total) / total
+        self.mean += delta * n / total
+        self.count = total
+        self.discounted[ended] = 0.0
+        return reward / np.sqrt(self.var + self.epsilon)
+
+
+def episode_rows(infos, global_step: int, wall_s: float, bodies) -> list:
+    """The CSV rows of the episodes that ended at this step: infos["measures"] under its mask (or
+    infos["episode"], Gymnasium's RecordEpisodeStatistics name)."""
+    key = next((k for k in ("measures", "episode") if k in infos), None)
+    if key is None:
+        return []
+    ep = infos[key]
+    rows = []
+    for i in np.flatnonzero(infos["_" + key]):
+        row = {"global_step": global_step, "wall_s": round(wall_s, 3), "env": int(i),
+               "episode_return": float(ep["r"][i]), "length": int(ep["l"][i]),
+               "score": float(ep["score"][i]), "visible": float(ep["visible"][i])}
+        for name in bodies:
+            row[f"attention_{name}"] = float(ep[f"attention_{name}"][i])
+        rows.append(row)
+    return rows
+
+
+def running(values, window: int, how=np.median) -> np.ndarray:
+    """``how`` over the last ``window`` values at each point (fewer at the start)."""
+    v = np.asarray(values, dtype=float)
+    return np.array([how(v[max(0, k + 1 - window):k + 1]) for k in range(len(v))])
+
+
+def plot(rows, bodies, window: int, target: float, path: str, title: str) -> None:
+    """Score, visible and attention per body (running medians over episodes) against env steps."""
+    import matplotlib  # noqa: PLC0415 - only with --plot
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: PLC0415
+
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    steps = np.array([r["global_step"] for r in rows])
+    last = np.append(steps[1:] != steps[:-1], True)  # one point per step at which episodes ended
+    for key in ["score", "visible"] + [f"attention_{b}" for b in bodies]:
+        ax.plot(steps[last], running([r[key] for r in rows], window)[last], label=key, lw=1.5)
+    ax.axhline(target, color="gray", ls="--", lw=1, label=f"score {target}")
+    ax.set(xlabel="env steps", ylabel=f"running median ({window} episodes)", ylim=(0, 1.02), title=title)
+    ax.legend(loc="lower right", fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(argv=None) -> list:
+    """Trains PPO; returns the finished episodes' rows (dicts with the CSV's columns)."""
+    args = parse_args(argv)
+    np.random.seed(args.seed)
+    torch.manual_seed(args.seed)
+    torch.set_num_threads(args.torch_threads)
+    torch.use_deterministic_algorithms(True)
+
+    envs = autotelic.VectorArenaEnv(args.num_envs, args.config, reward=args.reward, threads=args.threads)
+    bodies = list(envs.body_names)
+    obs_size = int(np.prod(envs.single_observation_space.shape))
+    n, steps = args.num_envs, args.num_steps
+    batch_size = n * steps
+    num_updates = max(1, args.total_steps // batch_size)
+
+    scale = RewardScale(n, args.gamma) if args.norm_reward else None
+    agent = Agent(obs_size, int(envs.single_action_space.n), args.hidden)
+    optimizer = optim.Adam(agent.parameters(), lr=args.learning_rate, eps=1e-5)
+
+    obs = torch.zeros((steps, n, obs_size))
+    actions = torch.zeros((steps, n), dtype=torch.long)
+    logprobs = torch.zeros((steps, n))
+    rewards = torch.zeros((steps, n))
+    terminated = torch.zeros((steps, n))
+    ended = torch.zeros((steps, n))  # the episode ended at this step (terminated or truncated)
+    acted = torch.zeros((steps, n), dtype=torch.bool)  # False: an autoreset step, its action ignored
+    values = torch.zeros((steps, n))
+
+    columns = ["global_step", "wall_s", "env", "episode_return", "length", "score", "visible"]
+    columns += [f"attention_{b}" for b in bodies]
+    rows, reached = [], None
+    global_step, start = 0, time.time()
+    next_obs = torch.from_numpy(np.asarray(envs.reset(seed=args.seed)[0], dtype=np.float32).reshape(n, -1))
+    next_reset = torch.zeros(n, dtype=torch.bool)  # Gymnasium 1.0: the next step call resets these envs
+
+    for update in range(1, num_updates + 1):
+        if args.anneal_lr:
+            optimizer.param_groups[0]["lr"] = (1.0 - (update - 1.0) / num_updates) * args.learning_rate
+
+        for step in range(steps):
+            global_step += n
+            obs[step] = next_obs
+            acted[step] = ~next_reset
+            with torch.no_grad():
+                action, logprob, _, value = agent.get_action_and_value(next_obs)
+            values[step] = value.flatten()
+            actions[step] = action
+            logprobs[step] = logprob
+
+            o, reward, term, trunc, infos = envs.step(action.numpy())
+            reward = np.asarray(reward, dtype=np.float64)
+            rewards[step] = torch.from_numpy((scale(reward, term | trunc) if scale else reward).astype(np.float32))
+            terminated[step] = torch.from_numpy(term.astype(np.float32))
+            ended[step] = torch.from_numpy((term | trunc).astype(np.float32))
+            next_obs = torch.from_numpy(np.asarray(o, dtype=np.float32).reshape(n, -1))
+            next_reset = torch.from_numpy(term | trunc)
+
+            for row in episode_rows(infos, global_step, time.time() - start, bodies):
+                rows.append(row)
+                recent = [r["score"] for r in rows[-args.window:]]
+                if reached is None and len(recent) == args.window and np.mean(recent) >= args.target_score:
+                    reached = (row["global_step"], row["wall_s"])
+
+        # GAE. With next-step autoreset the obs after an ended step is its episode's final obs, so
+        # values[t + 1] (or next_value) is V(final obs): a truncated episode bootstraps from it, a terminated
+        # one does not, and the lambda chain stops at every episode's end. Autoreset steps are left out below.
+        with torch.no_grad():
+            next_value = agent.get_value(next_obs).reshape(1, -1)
+            cut = terminated if args.bootstrap_truncated else ended
+            advantages = torch.zeros_like(rewards)
+            lastgaelam = 0
+            for t in reversed(range(steps)):
+                nextvalues = next_value if t == steps - 1 else values[t + 1]
+                delta = rewards[t] + args.gamma * nextvalues * (1.0 - cut[t]) - values[t]
+                advantages[t] = lastgaelam = delta + args.gamma * args.gae_lambda * (1.0 - ended[t]) * lastgaelam
+            returns = advantages + values
+
+        b_obs = obs.reshape(-1, obs_size)
+        b_logprobs, b_actions = logprobs.reshape(-1), actions.reshape(-1)
+        b_advantages, b_returns, b_values = advantages.reshape(-1), returns.reshape(-1), values.reshape(-1)
+        b_inds = np.flatnonzero(acted.reshape(-1).numpy())
+        clipfracs = []
+        for epoch in range(args.update_epochs):
+            np.random.shuffle(b_inds)
+            for mb in np.array_split(b_inds, args.num_minibatches):
+                mb = torch.from_numpy(mb)
+                _, newlogprob, entropy, newvalue = agent.get_action_and_value(b_obs[mb], b_actions[mb])
+                logratio = newlogprob - b_logprobs[mb]
+                ratio = logratio.exp()
+                with torch.no_grad():
+                    approx_kl = ((ratio - 1) - logratio).mean()
+                    clipfracs.append(((ratio - 1.0).abs() > args.clip_coef).float().mean().item())
+
+                mb_adv = b_advantages[mb]
+                if args.norm_adv and len(mb) > 1:
+                    mb_adv = (mb_adv - mb_adv.mean()) / (mb_adv.std() + 1e-8)
+                pg_loss = torch.max(-mb_adv * ratio,
+                                    -mb_adv * torch.clamp(ratio, 1 - args.clip_coef, 1 + args.clip_coef)).mean()
+
+                newvalue = newvalue.view(-1)
+                if args.clip_vloss:
+                    v_clipped = b_values[mb] + torch.clamp(newvalue - b_values[mb], -args.clip_coef, args.clip_coef)
+                    v_loss = 0.5 * torch.max((newvalue - b_returns[mb]) ** 2, (v_clipped - b_returns[mb]) ** 2).mean()
+                else:
+                    v_loss = 0.5 * ((newvalue - b_returns[mb]) ** 2).mean()
+
+                entropy_loss = entropy.mean()
+                loss = pg_loss - args.ent_coef * entropy_loss + args.vf_coef * v_loss
+                optimizer.zero_grad()
+                loss.backward()
+                nn.utils.clip_grad_norm_(agent.parameters(), args.max_grad_norm)
+                optimizer.step()
+            if args.target_kl is not None and approx_kl > args.target_kl:
+                break
+
+        if not args.quiet:
+            recent = rows[-args.window:]
+            mean = (lambda key: np.mean([r[key] for r in recent]) if recent else float("nan"))
+            sps = global_step / (time.time() - start)
+            print(f"update {update}/{num_updates} step {global_step} sps {sps:.0f} episodes {len(rows)} "
+                  f"score {mean('score'):.3f} visible {mean('visible'):.3f} return {mean('episode_return'):.2f} "
+                  f"pg {pg_loss.item():.3f} v {v_loss.item():.4f} ent {entropy_loss.item():.3f} "
+                  f"kl {approx_kl.item():.4f} clip {np.mean(clipfracs):.3f}", flush=True)
+
+    envs.close()
+    wall = time.time() - start
+    if args.out:
+        with open(args.out, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=columns)
+            writer.writeheader()
+            writer.writerows(rows)
+    if args.plot and rows:
+        plot(rows, bodies, args.window, args.target_score, args.plot, f"PPO, reward {args.reward}")
+    print(f"{global_step} env steps in {wall:.1f} s ({global_step / wall:.0f} steps/s), {len(rows)} episodes")
+    if reached:
+        print(f"running mean score of {args.window} episodes first reached {args.target_score} "
+              f"at step {reached[0]} ({reached[1]:.1f} s)")
+    else:
+        print(f"running mean score of {args.window} episodes first reached {args.target_score}: never")
+    return rows
+
+
+if __name__ == "__main__":
+    main()
