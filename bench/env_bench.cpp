@@ -57,10 +57,11 @@ BENCHMARK_CAPTURE(batch_step, prediction_error, "prediction-error")->Arg(1)->Arg
 
 namespace {
 
-// The pool alone: 64 items of about 0.3 us of arithmetic each, on 1 and 2 threads.
-void pool_only(benchmark::State& state) {
+// The pool alone on 64 items of about 0.3 us of arithmetic each, with `gap` of the caller's own busy work
+// between batches (an agent's forward pass).
+void pool_items(benchmark::State& state, std::chrono::microseconds gap) {
   experiment::WorkerPool pool(static_cast<int>(state.range(0)));
-  std::vector<double> sink(kEnvs * 8);
+  std::vector<double> sink(kEnvs * 8);  // one item a cache line
   for (auto _ : state) {
     pool.run(kEnvs, [&](int begin, int end) {
       for (int i = begin; i < end; ++i) {
@@ -69,30 +70,7 @@ void pool_only(benchmark::State& state) {
         sink[i * 8] = x;
       }
     });
-  }
-  benchmark::DoNotOptimize(sink.data());
-  state.SetItemsProcessed(state.iterations() * kEnvs);
-}
-
-}  // namespace
-
-BENCHMARK(pool_only)->Arg(1)->Arg(2)->UseRealTime();
-
-namespace {
-
-// The pool as an agent drives it: 20 us of the caller's own work between batches (an agent's forward pass).
-void pool_with_gaps(benchmark::State& state) {
-  experiment::WorkerPool pool(static_cast<int>(state.range(0)));
-  std::vector<double> sink(kEnvs * 8);
-  for (auto _ : state) {
-    pool.run(kEnvs, [&](int begin, int end) {
-      for (int i = begin; i < end; ++i) {
-        double x = i;
-        for (int k = 0; k < 300; ++k) x = x * 0.999 + 1.0;
-        sink[i * 8] = x;
-      }
-    });
-    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(20);
+    const auto until = std::chrono::steady_clock::now() + gap;
     while (std::chrono::steady_clock::now() < until) {
     }
   }
@@ -100,6 +78,10 @@ void pool_with_gaps(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kEnvs);
 }
 
+void pool_only(benchmark::State& state) { pool_items(state, std::chrono::microseconds(0)); }
+void pool_with_gaps(benchmark::State& state) { pool_items(state, std::chrono::microseconds(20)); }
+
 }  // namespace
 
+BENCHMARK(pool_only)->Arg(1)->Arg(2)->UseRealTime();
 BENCHMARK(pool_with_gaps)->Arg(1)->Arg(2)->UseRealTime();

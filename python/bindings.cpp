@@ -15,7 +15,6 @@
 #include <string>
 #include <vector>
 
-#include "autotelic/agent/external.hpp"
 #include "autotelic/agent/learner.hpp"
 #include "autotelic/core/version.hpp"
 #include "autotelic/experiment/config.hpp"
@@ -28,7 +27,6 @@
 #include "autotelic/io/run_folder.hpp"
 #include "autotelic/io/session.hpp"
 #include "autotelic/learn/signals/registry.hpp"
-#include "autotelic/sim/motor.hpp"
 #include "env_core.hpp"
 #include "python_signal.hpp"
 

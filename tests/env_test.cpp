@@ -128,7 +128,6 @@ TEST(Env, TheModuleOutlivesAResetAndResetCuriosityMakesItNew) {
   EXPECT_NE(experiment::step_env(used, 1).reward, experiment::step_env(fresh, 1).reward);
   experiment::reset_curiosity(used);
   experiment::reset_env(used, 4);
-  experiment::reset_env(fresh, 4);
   experiment::Env again = experiment::make_env(scenes::paper_internal(), terms);
   experiment::reset_env(again, 4);
   for (int k = 0; k < 50; ++k)

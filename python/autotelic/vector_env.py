@@ -13,7 +13,7 @@ import numpy as np
 
 from . import _core, render as _render
 from . import spaces as _spaces
-from .env import ArenaEnv, Reward, _SEED_BOUND, _reward_parts, _reward_range, _seed_of
+from .env import Reward, _SEED_BOUND, _reward_parts, _reward_range, _seed_of
 
 try:
     import gymnasium as _gym

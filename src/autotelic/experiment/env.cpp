@@ -19,7 +19,7 @@ std::string check_reward(std::span<const RewardTerm> terms) {
   return "";
 }
 
-Env make_env(const Config& config, std::vector<RewardTerm> terms) {
+Env make_env(const Config& config, const std::vector<RewardTerm>& terms) {
   AUTOTELIC_ASSERT(check_reward(terms).empty());
   Env env;
   env.config = config;
@@ -33,7 +33,6 @@ Env make_env(const Config& config, std::vector<RewardTerm> terms) {
       env.curiosity_terms.push_back({t.name, t.weight});
     }
   }
-  env.terms = std::move(terms);
   return env;
 }
 
@@ -74,15 +73,14 @@ EnvStep step_env(Env& env, int level) {
   }
   EnvStep out;
   out.truncated = b == Boundary::kTrialEnd;
-  out.reward = env.score_weight *
-               step_score(sim::seen_decoy_bearing_rad(world), sim::decoy_in_view(world), env.half_fov_rad);
+  const double score =  // the new frame's: the "score" part, and external-score's interest
+      step_score(sim::seen_decoy_bearing_rad(world), sim::decoy_in_view(world), env.half_fov_rad);
+  out.reward = env.score_weight * score;
   if (env.curiosity) {
     learn::Curiosity& cur = *env.curiosity;
     if (b == Boundary::kLegEnd) {
       learn::begin_leg_curiosity(cur);  // the world jumped to the next leg's start: nothing to compare
     } else {
-      const double score =
-          step_score(sim::seen_decoy_bearing_rad(world), sim::decoy_in_view(world), env.half_fov_rad);
       const learn::CuriosityStep c = learn::observe(cur, world.frame.image.view(), score);
       out.reward += c.reward;
       out.interest = c.interest;

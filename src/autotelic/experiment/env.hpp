@@ -43,7 +43,6 @@ struct EnvStep {
 /// and the curiosity module, which outlives the episodes.
 struct Env {
   Config config;
-  std::vector<RewardTerm> terms;                      ///< the reward's parts, as given
   double score_weight = 0.0;                          ///< the sum of the "score" parts' weights
   std::vector<learn::CuriosityTerm> curiosity_terms;  ///< the signal parts
   std::unique_ptr<RunState> run;                      ///< the current episode (null before the first reset)
@@ -57,7 +56,7 @@ struct Env {
 
 /// An environment of `config`'s world (run.controller and run.trials are set aside) with the reward
 /// `terms` (check_reward must have passed). It has no episode until reset_env.
-Env make_env(const Config& config, std::vector<RewardTerm> terms);
+Env make_env(const Config& config, const std::vector<RewardTerm>& terms);
 
 /// A new episode: run seed `seed`'s world at the start of its first trial, world.frame showing S_0. The
 /// curiosity module is kept (made from `seed` if there is none) and begins a leg. Allocates.
