@@ -174,7 +174,11 @@ def test_close_twice_is_fine_and_a_closed_env_refuses_to_step(venv):
 
 
 def test_threads_default_to_the_cores_never_more_than_the_envs():
+    import os
+
+    assert autotelic.VectorArenaEnv(8).threads == min(os.cpu_count(), 8)
     assert autotelic.VectorArenaEnv(1).threads == 1
+    assert autotelic.VectorArenaEnv(1, threads=4).threads == 1
     assert autotelic.VectorArenaEnv(8, threads=2).threads == 2
 
 
