@@ -22,14 +22,14 @@ namespace {
 // Step 6 on every step that has a previous one, and C_t: the prediction pass's hidden pattern. With
 // learning off, step 8 of t - 1 saw exactly what step 6 would have. At a leg's first step C_t keeps the
 // leg's 0.5 reset.
-void context_step(Learner& l, std::span<const float> s) {
+void context_step(Learner& l) {
   std::swap(l.c_prev, l.c);
   if (!l.has_previous) {
     std::copy(l.c_prev.begin(), l.c_prev.end(), l.c.begin());
     return;
   }
   if (l.params.enabled) {
-    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, s,
+    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, l.s_target,
                             l.params.eta_predict);
   }
   std::copy(l.net.pred_hidden.begin(), l.net.pred_hidden.end(), l.c.begin());
@@ -74,10 +74,10 @@ void entropy_bonus(Learner& l, std::span<const float> s, double tau) {
 }  // namespace
 
 int actor_critic_step(Learner& l, const Percept& in, StepInfo& info) {
-  const std::span<const float> s = in.image.view();
+  const std::span<const float> s = in.s;
   const learn::ActorCriticParams& ac = l.params.ac;
   const learn::Feedback fb = compare_step(l, in, info);  // steps 2 and 3: the signal
-  context_step(l, s);                                    // step 6 and C_t
+  context_step(l);                                       // step 6 and C_t
   learn::motor_forward(l.net, s, l.c);                   // step 7: pi and V at S_t, C_t
   if (l.has_previous) {
     info.td_error = td_update(l, s, reward(l, fb));  // delta_t and the actor's and critic's update

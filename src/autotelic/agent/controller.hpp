@@ -2,6 +2,7 @@
 // Who turns the developing robot: a controller sees the camera image S_t and chooses a motor level. The
 // learner (the paper's ten steps) and the hand-coded tracker are the two.
 
+#include <array>
 #include <span>
 #include <string>
 
@@ -12,6 +13,9 @@
 
 namespace autotelic::agent {
 
+/// The most banks S can have: one per registered sense (sim/senses/registry.hpp).
+inline constexpr int kMaxBanks = 4;
+
 /// What a controller reports about one step, for the measures and observers.
 struct StepInfo {
   bool has_feedback = false;  ///< r and tau were computed (the learner)
@@ -19,20 +23,28 @@ struct StepInfo {
   double tau = 0.0;
   bool has_prediction = false;  ///< a prediction P_(t-1) existed, so tss is set
   double tss = 0.0;             ///< sum over P of (S_t - P_(t-1))^2
-  learn::Centroid centroid;     ///< the centroid of the step-2 map (absent when none), for recordings
-  double interest = 0.0;        ///< the signal's interest (BEYOND.md), set with tss (0 without a signal)
-  bool has_value = false;       ///< the actor-critic: value is V(S_t, C_t) of the motor pass M_t was drawn
-  double value = 0.0;           ///< from, after this step's update (the next step's V(S_(t-1), C_(t-1)))
-  bool has_td_error = false;    ///< the actor-critic, from a leg's second step: td_error is delta_t
+  /// The same per predicted bank, in P's order, when S has more than one bank (else unset).
+  std::array<double, kMaxBanks> bank_tss{};
+  learn::Centroid centroid;   ///< the centroid of the step-2 map (absent when none), for recordings
+  double interest = 0.0;      ///< the signal's interest (BEYOND.md), set with tss (0 without a signal)
+  bool has_value = false;     ///< the actor-critic: value is V(S_t, C_t) of the motor pass M_t was drawn
+  double value = 0.0;         ///< from, after this step's update (the next step's V(S_(t-1), C_(t-1)))
+  bool has_td_error = false;  ///< the actor-critic, from a leg's second step: td_error is delta_t
   double td_error = 0.0;  ///< R_t + gamma V(S_t, C_t) - V(S_(t-1), C_(t-1)), V(S_t, C_t) before the update
 };
 
-/// What a controller is given at step t: the camera image S_t (step 1 done) and, for external signals only,
-/// the paper's score of the leg body as S_t shows it.
+/// What a controller is given at step t: S_t (step 1 done), every bank of it, the camera image among them,
+/// and, for external signals only, the paper's score of the leg body as S_t shows it.
 struct Percept {
-  Percept(const core::Image& s, double score = 0.0) : image(s), leg_body_score(score) {}  // NOLINT: implicit
-  const core::Image& image;
-  double leg_body_score;  ///< 1 - min(1, |bearing| / half-fov) while the leg body is in view, else 0
+  /// The camera alone: S_t is the image.
+  Percept(const core::Image& image, double score = 0.0)  // NOLINT: implicit
+      : image(image), s(image.view()), leg_body_score(score) {}
+  /// S_t of several banks (`s`), and the camera's image for a controller that looks at it (the tracker).
+  Percept(const core::Image& image, std::span<const float> s, double score)
+      : image(image), s(s), leg_body_score(score) {}
+  const core::Image& image;  ///< the camera's image (in S_t when the camera is one of the senses)
+  std::span<const float> s;  ///< S_t, every bank in the layout's order
+  double leg_body_score;     ///< 1 - min(1, |bearing| / half-fov) while the leg body is in view, else 0
 };
 
 /// Chooses the developing robot's motor level from what it sees.
@@ -52,6 +64,9 @@ class Controller {
   virtual std::span<const float> prediction_used() const { return {}; }
   /// The step-2 map (E_t) of the last decide(); empty for a controller without one.
   virtual std::span<const float> error_map() const { return {}; }
+  /// E_t = S_t - P_(t-1) over the predicted banks at the last decide() (zeros at a leg's first step), what
+  /// the `error` sense shows at t + 1; empty for a controller that does not predict or does not keep it.
+  virtual std::span<const float> last_error() const { return {}; }
   /// Takes the weights of a saved network; "" or why not (no network, other sizes).
   virtual std::string adopt_network(const learn::Srn&) { return "this controller has no network"; }
   /// The name of the first of its tensors holding a NaN or an infinity, or "" (the run's numeric guard,

@@ -35,6 +35,7 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
   shape.value = actor_critic ? 1 : 0;  // the critic's unit; it draws no weights, so the rest is the same
   core::Rng init(seed, core::Stream::kNetworkInit);
   l.net = learn::make_srn(shape, init);
+  l.net.banks = learning.banks;
   l.signal = std::move(signal);
   AUTOTELIC_ASSERT(l.signal != nullptr);
   if (actor_critic) {
@@ -54,12 +55,19 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
   l.p_used.assign(network.prediction, 0.0f);
   l.target.assign(n_m, 0.0f);
   l.error_map.assign(network.prediction, 0.0f);
+  if (!learning.banks.p_is_s()) {
+    l.s_gathered.assign(network.prediction, 0.0f);
+    l.s_prev_p.assign(network.prediction, 0.0f);
+  }
+  l.keeps_error = learning.banks.find("error") != nullptr;
+  if (l.keeps_error) l.e_last.assign(network.prediction, 0.0f);
   return l;
 }
 
 void begin_leg_learner(Learner& l) {
   std::fill(l.c.begin(), l.c.end(), kContextReset);
   l.has_previous = false;
+  std::fill(l.e_last.begin(), l.e_last.end(), 0.0f);
   l.signal->reset();
   if (l.params.learner == LearnerKind::kActorCritic) learn::clear_traces(l.traces);  // BEYOND.md: per leg
 }
@@ -69,13 +77,34 @@ int learner_step(Learner& l, const Percept& in, StepInfo& info) {
 }
 
 learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
-  const std::span<const float> s = in.image.view();
+  // S_t in P's layout: itself when every bank is predicted (the paper), else its predicted banks gathered.
+  if (l.s_gathered.empty()) {
+    l.s_target = in.s;
+  } else {
+    core::gather_predicted(l.params.banks, in.s, l.s_gathered);
+    l.s_target = l.s_gathered;
+  }
+  const std::span<const float> s = l.s_target;
+  const std::span<const float> s_prev = l.s_prev_p.empty() ? std::span<const float>(l.s_prev) : l.s_prev_p;
   learn::Feedback fb;  // a leg's first step only acts: r = 0, tau = 0 (SPEC.md, first steps of a leg)
   if (l.has_previous) {
     // step 2: compare S_t to P_(t-1); step 3: reinforcement r and temperature tau
-    fb = l.signal->step({s, l.p_prev, l.s_prev, l.level_prev, in.leg_body_score}, l.error_map);
+    learn::SignalInput signal_in{s, l.p_prev, s_prev, l.level_prev, in.leg_body_score};
+    signal_in.banks = &l.params.banks;
+    fb = l.signal->step(signal_in, l.error_map);
     info.has_prediction = true;
     info.tss = learn::squared_error(s, l.p_prev);
+    int k = 0;  // per predicted bank, when there are several (the measures' tss_BANK)
+    for (const core::Bank& b : l.params.banks.banks) {
+      if (!b.predicted || l.params.banks.banks.size() == 1) continue;
+      const auto at = static_cast<std::size_t>(b.p_offset), n = static_cast<std::size_t>(b.size());
+      info.bank_tss[static_cast<std::size_t>(k++)] =
+          learn::squared_error(s.subspan(at, n), std::span<const float>(l.p_prev).subspan(at, n));
+    }
+  }
+  if (l.keeps_error) {  // what the `error` sense shows at t + 1
+    for (std::size_t i = 0; i < l.e_last.size(); ++i)
+      l.e_last[i] = l.has_previous ? s[i] - l.p_prev[i] : 0.0f;
   }
   l.compared = l.has_previous;
   info.has_feedback = true;
@@ -93,6 +122,7 @@ int predict_step(Learner& l, std::span<const float> s) {
   std::swap(l.p_prev, l.p_used);  // P_(t-1) stays readable (prediction_used) without a copy
   copy(l.net.prediction, l.p_prev);
   copy(s, l.s_prev);
+  if (!l.s_prev_p.empty()) copy(l.s_target, l.s_prev_p);
   std::swap(l.m_prev, l.m);
   l.level_prev = level;
   l.has_previous = true;
@@ -100,7 +130,7 @@ int predict_step(Learner& l, std::span<const float> s) {
 }
 
 int crbp_step(Learner& l, const Percept& in, StepInfo& info) {
-  const std::span<const float> s = in.image.view();
+  const std::span<const float> s = in.s;
   const learn::Feedback fb = compare_step(l, in, info);  // steps 2 and 3
 
   // C_(t-1) is this step's C until step 6 replaces it.
@@ -112,7 +142,7 @@ int crbp_step(Learner& l, const Percept& in, StepInfo& info) {
     // step 5: motor backprop on S_(t-1), C_(t-1) toward Mtarget (Min and P disabled)
     learn::motor_backprop(l.net, l.s_prev, l.c_prev, l.target, eta);
     // step 6: prediction backprop on M_(t-1), S_(t-1), C_(t-1) toward S_t (Mout disabled); C_t = its hidden
-    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, s,
+    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, l.s_target,
                             l.params.eta_predict);
     copy(l.net.pred_hidden, l.c);
   } else if (l.has_previous && (l.params.context_on_skip == ContextOnSkip::kHidden || !l.params.enabled)) {
@@ -164,6 +194,10 @@ std::string restore_learner(Learner& l, core::ByteReader& in) {
 std::string adopt_network(Learner& l, const learn::Srn& loaded) {
   const learn::SrnParams& a = l.net.params;
   const learn::SrnParams& b = loaded.params;
+  if (!core::same_banks(l.net.banks, loaded.banks)) {
+    return "network banks " + loaded.banks.describe() + " do not match the config's senses, " +
+           l.net.banks.describe();
+  }
   if (a.motor_in != b.motor_in || a.state != b.state || a.context != b.context || a.hidden != b.hidden ||
       a.motor_out != b.motor_out || a.prediction != b.prediction) {
     return "network sizes " + std::to_string(b.state) + "/" + std::to_string(b.hidden) + "/" +

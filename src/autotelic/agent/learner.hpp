@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "autotelic/agent/controller.hpp"
+#include "autotelic/core/bank.hpp"
 #include "autotelic/core/bytes.hpp"
 #include "autotelic/core/choices.hpp"
 #include "autotelic/core/image.hpp"
@@ -52,6 +53,8 @@ struct LearningParams {
   float eta_predict = 0.1f;                  ///< step 6 learning rate
   ContextOnSkip context_on_skip = ContextOnSkip::kKeep;  ///< C_t when r = 0 skips learning
   bool enabled = true;  ///< false: never learn (steps 4-6 skipped; `autotelic eval`)
+  /// S's and P's banks (derived from `senses`, not a key); empty: S is P, the camera alone.
+  core::BankLayout banks;
 };
 
 /// The learner's constant settings, network, signal and the memory of the previous step.
@@ -74,6 +77,14 @@ struct Learner {
   std::vector<float> target;     ///< Mtarget of step 4
   std::vector<float> error_map;  ///< E_t (or the signal's map)
   int level_prev = 0;            ///< motor level of M_(t-1)
+
+  // Several banks (BEYOND.md, Senses): P holds only the predicted ones, so S_t is gathered into P's layout.
+  std::span<const float> s_target;  ///< this step's S_t in P's layout (S_t itself, or s_gathered): set by
+                                    ///< compare_step, what step 6 learns toward and the signals compare
+  std::vector<float> s_gathered;    ///< S_t's predicted banks (empty when P is S)
+  std::vector<float> s_prev_p;      ///< S_(t-1)'s predicted banks (empty when P is S)
+  bool keeps_error = false;         ///< the `error` sense reads e_last
+  std::vector<float> e_last;        ///< E_t = S_t - P_(t-1) over P at the last step (zeros at a leg's first)
 
   // The actor-critic's memory (learner kActorCritic only; empty for crbp).
   bool scalar_reward = false;       ///< the signal is on the scalar route: R_t is its (scaled) interest
@@ -140,6 +151,9 @@ class LearnerController final : public Controller {
     return learner_.compared ? std::span<const float>(learner_.p_used) : std::span<const float>();
   }
   std::span<const float> error_map() const override { return learner_.error_map; }
+  std::span<const float> last_error() const override {
+    return learner_.keeps_error ? std::span<const float>(learner_.e_last) : std::span<const float>();
+  }
   std::string adopt_network(const learn::Srn& loaded) override {
     return agent::adopt_network(learner_, loaded);
   }

@@ -139,6 +139,10 @@ void visit_keys(Config& c, V& visitor) {
   Keys<V> v{visitor};
   sim::BodyParams& decoy = named_body(c, "decoy");
   sim::BodyParams& stationary = named_body(c, "stationary_decoy");
+  // The one key outside a table (TOML writes it before the first one).
+  v.key("senses", c.senses.names,
+        "the banks of S in order (P: the predicted ones): any of " + sim::sense_names() +
+            ", each once ([\"camera\"]: the paper)");
   v.key("run.seed", c.run.seed,
         "the run's seed: every random stream (weights, motor sampling, world) derives from it",
         open_high(0, kInf));
@@ -191,6 +195,25 @@ void visit_keys(Config& c, V& visitor) {
   v.key("camera.dropout", c.camera.dropout, "probability that a gray pixel reads 0 (0: none)",
         open_high(0, 1));
 
+  for (const sim::SenseEntry& e : sim::sense_registry()) {
+    const std::string n(e.name);
+    sim::SenseSettings& s = c.senses.settings(e.name);
+    v.key("sense." + n + ".predict", s.predict,
+          e.can_predict ? "the " + n + " bank is in P too (predicted, and read by the signals)"
+                        : "the " + n + " bank is input only: must stay false");
+    v.key("sense." + n + ".weight", s.weight,
+          "how much the " + n + " bank's cells count in the fused signals (signal.fusion, the scalar route)",
+          closed(0, 1000));
+  }
+  v.key("sonar.cone_deg", c.senses.sonar_ring.cone_deg, "each sonar's cone, full angle, degrees",
+        open_low(0, 180));
+  v.key("sonar.rays", c.senses.sonar_ring.rays, "rays spread across each sonar's cone",
+        closed(1, sim::kMaxSonarRays));
+  v.key("sonar.max_range_m", c.senses.sonar_ring.max_range_m,
+        "a sonar reads nothing beyond this, m (a cell is 1 - range / max_range)", open_low(0, 1000));
+  v.key("sonar.noise_sigma", c.senses.sonar_ring.noise_sigma,
+        "Gaussian noise on each sonar's range, m, from the world stream (0: none)", closed(0, 100));
+
   v.key("tracker.gain", c.tracker.gain, "hand-coded tracker: motor levels per cell of centroid offset",
         open_low(0, 100));
   v.key("tracker.search_levels", c.tracker.search_levels,
@@ -239,6 +262,10 @@ void visit_keys(Config& c, V& visitor) {
         std::string("actor-critic: a bit is 1 with probability o (\"unit\") or CRBP's at the signal's tau ") +
             "(\"tau\"; tau 0 is the steepest sigmoid)");
 
+  v.key("signal.fusion", c.signal.centroid.fusion,
+        "the map route over several banks: " + core::names_of(choices(c.signal.centroid.fusion)) +
+            " (camera: the paper's 2-D centroid on the camera bank; bearing: the weighted mean bearing of "
+            "the cells above threshold in every predicted bank)");
   v.key("signal.error_threshold", c.signal.centroid.error_threshold,
         "a cell counts when S_t - P_(t-1) exceeds this", closed(0, 1));
   v.key("signal.stay_put_cells", c.signal.centroid.stay_put_cells,
@@ -290,6 +317,53 @@ void visit_keys(Config& c, V& visitor) {
 }
 
 // Sizes that follow from other keys rather than being keys themselves.
+// True when `senses` can be laid out: known names, each once (validate() names what is wrong otherwise).
+bool senses_known(const sim::SensesParams& senses) {
+  for (std::size_t i = 0; i < senses.names.size(); ++i) {
+    if (sim::find_sense(senses.names[i]) == nullptr) return false;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (senses.names[j] == senses.names[i]) return false;
+    }
+  }
+  return !senses.names.empty();
+}
+
+// The banks' part of the signals' and the learner's params: P's layout, the camera's place in it, and each
+// cell's bearing and weight for the bearing fusion.
+void derive_banks(Config& c) {
+  learn::CentroidParams& cp = c.signal.centroid;
+  c.learning.banks = {};
+  cp.camera_offset = 0;
+  cp.cells = static_cast<int>(
+      std::clamp<long long>(static_cast<long long>(c.camera.width) * c.camera.height, 0, 1 << 30));
+  cp.cell_bearing_rad.clear();
+  cp.cell_weight.clear();
+  cp.column_rad = core::deg_to_rad(c.camera.fov_deg) / std::max(1, c.camera.width);
+  if (sim::camera_alone(c.senses) || !senses_known(c.senses) || c.camera.width < 1 || c.camera.height < 1 ||
+      static_cast<long long>(c.camera.width) * c.camera.height > (1 << 20))
+    return;  // the paper's camera alone (or a config validate() refuses)
+  core::BankLayout layout = sim::make_bank_layout(c.senses, c.camera);
+  c.network.state = layout.s_size;
+  c.network.prediction = layout.p_size;
+  cp.cells = layout.p_size;
+  if (const core::Bank* cam = layout.find("camera"); cam != nullptr && cam->predicted)
+    cp.camera_offset = cam->p_offset;
+  if (cp.fusion == learn::Fusion::kBearing) {
+    cp.cell_bearing_rad.assign(static_cast<std::size_t>(layout.p_size),
+                               std::numeric_limits<double>::quiet_NaN());
+    cp.cell_weight.assign(static_cast<std::size_t>(layout.p_size), 0.0f);
+    for (const core::Bank& b : layout.banks) {
+      if (!b.predicted) continue;
+      for (int i = 0; i < b.size(); ++i) {
+        const auto at = static_cast<std::size_t>(b.p_offset + i);
+        if (b.has_bearings()) cp.cell_bearing_rad[at] = b.cell_bearing_rad[static_cast<std::size_t>(i)];
+        cp.cell_weight[at] = static_cast<float>(b.weight);
+      }
+    }
+  }
+  c.learning.banks = std::move(layout);
+}
+
 void derive(Config& c) {
   // In 64 bits: the sizes are validated after this, and an absurd width x height must not overflow first.
   const long long cells = static_cast<long long>(c.camera.width) * c.camera.height;
@@ -300,6 +374,7 @@ void derive(Config& c) {
   c.signal.centroid.height = c.camera.height;
   c.signal.centroid.center_col = 0.5 * (c.camera.width - 1);
   c.signal.centroid.center_row = 0.5 * (c.camera.height - 1);
+  derive_banks(c);
   c.signal.rnd.net.inputs = c.network.state;
 }
 
@@ -442,6 +517,33 @@ std::string assign(const toml::node& n, TrialSpec& out) {
   return "";
 }
 
+// A list of names (`senses`): ["camera", "sonar"], or the same comma separated in one string (for --set).
+std::string assign(const toml::node& n, std::vector<std::string>& out) {
+  std::vector<std::string> names;
+  if (const toml::array* a = n.as_array()) {
+    for (const toml::node& v : *a) {
+      if (!v.is_string())
+        return "expected a list of names (strings), got " + std::string(type_name(v)) + " in it";
+      names.push_back(v.as_string()->get());
+    }
+  } else if (n.is_string()) {
+    std::string text = n.as_string()->get();
+    if (text.size() >= 2 && text.front() == '[' && text.back() == ']') text = text.substr(1, text.size() - 2);
+    for (std::size_t at = 0; at <= text.size();) {
+      const std::size_t comma = std::min(text.find(',', at), text.size());
+      std::string one = text.substr(at, comma - at);
+      const auto first = one.find_first_not_of(" \"'"), last = one.find_last_not_of(" \"'");
+      one = first == std::string::npos ? "" : one.substr(first, last - first + 1);
+      if (!one.empty()) names.push_back(one);
+      at = comma + 1;
+    }
+  } else {
+    return "expected a list of names such as [\"camera\", \"sonar\"], got " + std::string(type_name(n));
+  }
+  out = std::move(names);
+  return "";
+}
+
 // Finds the key `target` and assigns `node` to it.
 struct Setter {
   std::string_view target;
@@ -487,6 +589,11 @@ std::string format_value(const std::string& v) {
   return s + "\"";
 }
 std::string format_value(const TrialSpec& v) { return format_value(v.text); }
+std::string format_value(const std::vector<std::string>& v) {
+  std::string s = "[";
+  for (const std::string& one : v) s += (s.size() > 1 ? ", " : "") + format_value(one);
+  return s + "]";
+}
 std::string format_value(sim::Shape v) { return format_value(std::string(sim::shape_name(v))); }
 std::string format_value(sim::Behaviour v) { return format_value(std::string(sim::behaviour_name(v))); }
 template <Choice E>
@@ -501,6 +608,7 @@ std::string_view type_label(std::uint64_t) { return "integer"; }
 std::string_view type_label(bool) { return "boolean"; }
 std::string_view type_label(const std::string&) { return "string"; }
 std::string_view type_label(const TrialSpec&) { return "trials"; }
+std::string_view type_label(const std::vector<std::string>&) { return "list"; }
 std::string_view type_label(sim::Shape) { return "string"; }
 std::string_view type_label(sim::Behaviour) { return "string"; }
 template <Choice E>
@@ -516,6 +624,12 @@ struct TomlWriter {
   void key(std::string_view name, T& field, std::string_view doc, const Range*) {
     auto dot = name.find('.');
     std::string_view t = name.substr(0, dot);
+    if (dot == std::string_view::npos) {  // a key outside every table: visited first, written first
+      out << name << " = " << format_value(field);
+      if (comments) out << "  # " << doc;
+      out << "\n";
+      return;
+    }
     if (t == "body") {
       // Bodies as an array of tables, each opened by its name: body.NAME.FIELD.
       const auto second = name.find('.', dot + 1);
@@ -652,6 +766,20 @@ void apply_bodies(Config& c, const toml::node& node, const std::string& path, Or
   }
 }
 
+// The keys of table `prefix`; a table inside it ([sense.sonar], or sense.sonar.weight written dotted) adds
+// its name to the key.
+void apply_leaves(Config& c, const std::string& prefix, const toml::table& table, const std::string& path,
+                  Origins& origins, std::vector<std::string>& errors) {
+  for (const auto& [leaf, value] : table) {
+    const std::string key = prefix + "." + std::string(leaf.str());
+    if (const toml::table* inner = value.as_table(); inner != nullptr && prefix == "sense") {
+      apply_leaves(c, key, *inner, path, origins, errors);
+      continue;
+    }
+    apply(c, key, value, path + ":" + std::to_string(value.source().begin.line), origins, errors);
+  }
+}
+
 void apply_table(Config& c, const toml::table& root, const std::string& path, Origins& origins,
                  std::vector<std::string>& errors) {
   for (const auto& [k, node] : root) {
@@ -662,6 +790,10 @@ void apply_table(Config& c, const toml::table& root, const std::string& path, Or
       continue;
     }
     if (!node.is_table()) {
+      if (table == "senses") {  // the one key outside a table
+        apply(c, table, node, at, origins, errors);
+        continue;
+      }
       errors.push_back(at + ": unknown key '" + table + "' (keys live in tables such as [run] or [world])");
       continue;
     }
@@ -669,10 +801,7 @@ void apply_table(Config& c, const toml::table& root, const std::string& path, Or
       errors.push_back(at + ": unknown table [" + table + "] (`autotelic keys` lists them all)");
       continue;
     }
-    for (const auto& [leaf, value] : *node.as_table()) {
-      apply(c, table + "." + std::string(leaf.str()), value,
-            path + ":" + std::to_string(value.source().begin.line), origins, errors);
-    }
+    apply_leaves(c, table, *node.as_table(), path, origins, errors);
   }
 }
 
@@ -775,6 +904,8 @@ void check_bodies(const Config& c, Problems& p) {
   }
 }
 
+void check_senses(const Config& c, Problems& p);
+
 Problems check(const Config& c) {
   Problems p;
   Config copy = c;  // visit_keys hands out mutable fields; the checker only reads them
@@ -807,10 +938,58 @@ Problems check(const Config& c) {
            std::to_string(cam.blob_rows) + ")");
   need(learn::make_signal(c.learning.signal, c.signal) != nullptr, "learning.signal",
        "unknown signal \"" + c.learning.signal + "\" (known: " + learn::signal_names() + ")");
+  check_senses(c, p);
   std::vector<int> recorded;
   const std::string record_error = parse_recorded_trials(c.record.trials.text, c.run.trials, recorded);
   need(record_error.empty() || c.run.trials < 1, "record.trials", record_error);
   return p;
+}
+
+// The senses (BEYOND.md, Senses): known, each once, input-only ones unpredicted, something to predict, a
+// fusion the predicted banks can give, and a signal that can read them.
+void check_senses(const Config& c, Problems& p) {
+  const sim::SensesParams& s = c.senses;
+  if (s.names.empty()) p.emplace_back("senses", "lists no sense (the paper's is [\"camera\"])");
+  for (std::size_t i = 0; i < s.names.size(); ++i) {
+    if (sim::find_sense(s.names[i]) == nullptr) {
+      p.emplace_back("senses", "unknown sense \"" + s.names[i] + "\" (known: " + sim::sense_names() + ")");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (s.names[j] == s.names[i]) p.emplace_back("senses", "\"" + s.names[i] + "\" is listed twice");
+    }
+  }
+  for (const sim::SenseEntry& e : sim::sense_registry()) {
+    if (!e.can_predict && s.settings(e.name).predict) {
+      p.emplace_back("sense." + std::string(e.name) + ".predict",
+                     std::string(e.name) + " is input only (BEYOND.md): it cannot be predicted");
+    }
+  }
+  if (!senses_known(s)) return;
+  const core::BankLayout layout = sim::make_bank_layout(s, c.camera);
+  const auto listed = [&]() { return "senses = " + format_value(s.names); };
+  if (layout.p_size == 0) {
+    p.emplace_back("senses",
+                   listed() + " predicts nothing: list camera or sonar with sense.NAME.predict = true");
+    return;
+  }
+  const core::Bank* cam = layout.find("camera");
+  if (c.signal.centroid.fusion == learn::Fusion::kCamera && (cam == nullptr || !cam->predicted)) {
+    p.emplace_back("signal.fusion", "\"camera\" takes the centroid on the camera bank, which " + listed() +
+                                        " does not predict (use \"bearing\")");
+  }
+  const bool bearings = std::any_of(layout.banks.begin(), layout.banks.end(),
+                                    [](const core::Bank& b) { return b.predicted && b.has_bearings(); });
+  if (c.signal.centroid.fusion == learn::Fusion::kBearing && !bearings) {
+    p.emplace_back("signal.fusion",
+                   "\"bearing\" needs a predicted bank whose cells have bearings (camera or "
+                   "sonar); " +
+                       listed() + " has none");
+  }
+  const learn::SignalEntry* signal = learn::find_signal(c.learning.signal);
+  if (signal != nullptr && signal->camera_only && !sim::camera_alone(s)) {
+    p.emplace_back("learning.signal", "\"" + c.learning.signal + "\" reads the camera image alone, not " +
+                                          listed() + " (use senses = [\"camera\"] or another signal)");
+  }
 }
 
 ConfigResult finish(Config c, const Origins& origins, std::vector<std::string> errors) {

@@ -18,6 +18,7 @@
 #include "autotelic/learn/srn.hpp"
 #include "autotelic/sim/arena.hpp"
 #include "autotelic/sim/camera.hpp"
+#include "autotelic/sim/senses/registry.hpp"
 
 namespace autotelic::experiment {
 
@@ -43,6 +44,7 @@ struct Config {
   RunParams run;
   sim::ArenaParams world;
   sim::CameraParams camera;
+  sim::SensesParams senses;  ///< `senses`, `sense.*`, `sonar.*`: S's banks
   agent::TrackerParams tracker;
   learn::SrnParams network;
   learn::CrbpParams crbp;
@@ -72,7 +74,7 @@ struct Range {
 /// One key of a Config, as `autotelic keys` describes it.
 struct KeyInfo {
   std::string name;            ///< "table.key"
-  std::string type;            ///< "number", "integer", "boolean", "string" or "trials"
+  std::string type;            ///< "number", "integer", "boolean", "string", "trials" or "list"
   std::string default_value;   ///< the default, as TOML
   std::string doc;             ///< what it does, with units
   std::optional<Range> range;  ///< every number and integer has one; the other types none

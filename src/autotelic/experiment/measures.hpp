@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "autotelic/agent/controller.hpp"
 #include "autotelic/experiment/observer.hpp"
 #include "autotelic/sim/camera.hpp"
 
@@ -42,7 +43,9 @@ struct TrialRecord {
   bool has_value = false;      ///< an actor-critic's trial: value_mean and td_error_mean are set
   double value_mean = 0.0;     ///< mean over the trial's steps of V(S_t, C_t)
   double td_error_mean = 0.0;  ///< mean over the steps with a TD error of delta_t
-  int bodies = 0;              ///< the world's bodies, in camera order
+  int banks = 0;  ///< predicted banks with a tss of their own (0 with the camera alone: tss is the camera's)
+  std::array<double, agent::kMaxBanks> bank_tss{};  ///< per predicted bank, in P's order: tss over its cells
+  int bodies = 0;                                   ///< the world's bodies, in camera order
   std::array<BodyMeasures, sim::kMaxBodies> body{};  ///< body[0 .. bodies)
 };
 
@@ -50,18 +53,22 @@ struct TrialRecord {
 /// trial's row at its end and cleared for the next.
 class TrialMeasures final : public Observer {
  public:
-  explicit TrialMeasures(double half_fov_rad) : half_fov_rad_(half_fov_rad) {}
+  /// `banks`: how many predicted banks have a tss of their own (0: the camera alone).
+  explicit TrialMeasures(double half_fov_rad, int banks = 0) : half_fov_rad_(half_fov_rad), banks_(banks) {}
 
   void on_step(const RunState&, const StepView& v) override {
     add_view(v.decoy_bearing_rad, v.decoy_in_view);
     if (v.info->has_feedback) add_feedback(v.info->r, v.info->tau);
-    if (v.info->has_prediction) add_tss(v.info->tss, v.info->interest);
+    if (v.info->has_prediction) {
+      add_tss(v.info->tss, v.info->interest);
+      for (int k = 0; k < banks_; ++k) bank_tss_sum_[static_cast<std::size_t>(k)] += v.info->bank_tss[static_cast<std::size_t>(k)];
+    }
     if (v.info->has_value) add_value(v.info->value);
     if (v.info->has_td_error) add_td_error(v.info->td_error);
   }
   void on_trial_end(const RunState&, TrialRecord& row) override {
     finish(row);
-    *this = TrialMeasures(half_fov_rad_);
+    *this = TrialMeasures(half_fov_rad_, banks_);
   }
 
   /// Adds one observed step: the decoy's bearing from the heading and whether any of it is in view.
@@ -112,6 +119,11 @@ class TrialMeasures final : public Observer {
     r.has_value = value_steps_ > 0;
     r.value_mean = value_steps_ > 0 ? value_sum_ / value_steps_ : 0.0;
     r.td_error_mean = td_steps_ > 0 ? td_sum_ / td_steps_ : 0.0;
+    r.banks = banks_;
+    for (int k = 0; k < banks_; ++k) {
+      r.bank_tss[static_cast<std::size_t>(k)] = tss_steps_ > 0 ? bank_tss_sum_[static_cast<std::size_t>(k)] / tss_steps_
+                                                              : std::numeric_limits<double>::quiet_NaN();
+    }
   }
   /// The steps added so far.
   int steps() const { return steps_; }
@@ -119,6 +131,8 @@ class TrialMeasures final : public Observer {
  private:
   static constexpr double kPi = 3.14159265358979323846;
   double half_fov_rad_;
+  int banks_ = 0;
+  std::array<double, agent::kMaxBanks> bank_tss_sum_{};
   int steps_ = 0, visible_ = 0, tss_steps_ = 0;
   int reward_pos_ = 0, reward_neg_ = 0, reward_zero_ = 0;
   double score_sum_ = 0.0, bearing_sum_ = 0.0, tss_sum_ = 0.0, tau_sum_ = 0.0, interest_sum_ = 0.0;

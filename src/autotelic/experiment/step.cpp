@@ -23,9 +23,11 @@ RunState start_run(const Config& config) {
   RunState s;
   s.config = config;
   s.world_rng = core::Rng(config.run.seed, core::Stream::kWorld);
-  s.world = sim::make_world(config.world, config.camera, initial_heading_rad(config, s.world_rng));
+  s.world =
+      sim::make_world(config.world, config.camera, config.senses, initial_heading_rad(config, s.world_rng));
   s.controller = make_controller(config);
-  s.measures = std::make_unique<TrialMeasures>(core::deg_to_rad(0.5 * config.camera.fov_deg));
+  const int own_tss = sim::camera_alone(config.senses) ? 0 : s.world.layout.predicted_count();
+  s.measures = std::make_unique<TrialMeasures>(core::deg_to_rad(0.5 * config.camera.fov_deg), own_tss);
   s.attention = std::make_unique<BodyAttention>();
   // Rows for the whole run at once when it is of a usual length (a longer one grows at trial ends, never in
   // a step).
@@ -41,6 +43,12 @@ void start_leg(RunState& s, sim::Leg leg) {
   sim::start_leg(s.world.arena, s.world.state, leg);
   s.controller->begin_leg();
   for (Observer* o : s.observers) o->on_leg_start(s, leg);
+}
+
+// Step 1: S_t from the world, and E_(t-1) from the controller for the `error` sense.
+void observe_now(RunState& s) {
+  sim::observe(s.world, s.world_rng);
+  if (s.world.error_bank >= 0) sim::fill_error_bank(s.world, s.controller->last_error());
 }
 
 void end_trial(RunState& s) {
@@ -63,13 +71,14 @@ Boundary step(RunState& s) {
     sim::start_trial(world.arena, world.state, static_cast<int>(s.trials.size()) + 1);  // who is there
     start_leg(s, sim::Leg::kLeftward);
   }
-  if (!s.observed) sim::observe(world, s.world_rng);  // step 1 (unless observe_ahead did it)
+  if (!s.observed) observe_now(s);  // step 1 (unless observe_ahead did it)
   s.observed = false;
   const double bearing_rad = sim::seen_decoy_bearing_rad(world);  // the camera computed it
   const bool in_view = sim::decoy_in_view(world);
   const double half_fov_rad = core::deg_to_rad(0.5 * s.config.camera.fov_deg);
   agent::StepInfo info;
-  const agent::Percept percept(world.frame.image, step_score(bearing_rad, in_view, half_fov_rad));
+  const agent::Percept percept(world.frame.image, sim::sensed(world),
+                               step_score(bearing_rad, in_view, half_fov_rad));
   const int level = s.controller->decide(percept, info);  // steps 2 to 8
   ++s.steps_done;
   ++s.step_in_trial;
@@ -97,7 +106,7 @@ Boundary step(RunState& s) {
 
 void observe_ahead(RunState& s) {
   AUTOTELIC_ASSERT(s.in_trial && !s.observed);
-  sim::observe(s.world, s.world_rng);
+  observe_now(s);
   s.observed = true;
 }
 

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "autotelic/core/rng.hpp"
+#include "autotelic/learn/network_codec.hpp"
 
 namespace autotelic::io {
 using experiment::Config;
@@ -26,6 +27,8 @@ void put_record(core::ByteWriter& out, const TrialRecord& r) {
   for (int b = 0; b < r.bodies; ++b) {
     for (double v : {r.body[b].in_view, r.body[b].centred, r.body[b].attention}) out.put(v);
   }
+  out.put<std::int32_t>(r.banks);
+  for (int k = 0; k < r.banks; ++k) out.put(r.bank_tss[static_cast<std::size_t>(k)]);
 }
 
 bool get_record(core::ByteReader& in, TrialRecord& r) {
@@ -44,6 +47,11 @@ bool get_record(core::ByteReader& in, TrialRecord& r) {
   for (int b = 0; b < r.bodies; ++b) {
     for (double* v : {&r.body[b].in_view, &r.body[b].centred, &r.body[b].attention}) ok = ok && in.get(*v);
   }
+  std::int32_t banks = 0;
+  ok = ok && in.get(banks) && banks >= 0 && banks <= agent::kMaxBanks;
+  if (!ok) return false;
+  r.banks = banks;
+  for (int k = 0; k < r.banks; ++k) ok = ok && in.get(r.bank_tss[static_cast<std::size_t>(k)]);
   r.trial = trial;
   r.steps = steps;
   r.reward_pos = pos;
@@ -66,6 +74,7 @@ void encode_checkpoint(const RunState& s, std::string& bytes) {
   core::ByteWriter out(std::move(bytes));
   out.put_raw(std::string_view(kMagic, sizeof kMagic));
   out.put<std::uint32_t>(kCheckpointFormatVersion);
+  learn::put_banks(out, s.world.layout);
   out.put<std::uint64_t>(config_hash(s.config));
   out.put<std::int64_t>(s.steps_done);
   out.put<double>(s.world.state.heading_rad);
@@ -99,6 +108,12 @@ std::string decode_checkpoint(std::string_view bytes, RunState& s) {
   if (version != kCheckpointFormatVersion) {
     return "checkpoint format version " + std::to_string(version) + ", this build reads version " +
            std::to_string(kCheckpointFormatVersion);
+  }
+  core::BankLayout banks;
+  if (!learn::get_banks(in, banks)) return "bad bank layout in the header";
+  if (!core::same_banks(banks, s.world.layout)) {
+    return "the checkpoint's banks (" + banks.describe() + ") are not the config's senses (" +
+           s.world.layout.describe() + ")";
   }
   std::uint64_t hash = 0;
   if (!in.get(hash)) return "truncated header";

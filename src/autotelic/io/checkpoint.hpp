@@ -1,7 +1,8 @@
 #pragma once
 // Checkpoints: a run's state at a trial boundary, enough to go on as if it had never stopped.
 //
-// Layout, little-endian: magic "ATLCKPT\n" (8 bytes), u32 format version, u64 FNV-1a hash of the resolved
+// Layout, little-endian: magic "ATLCKPT\n" (8 bytes), u32 format version, the banks of S
+// (learn::put_banks: names, shapes, predicted), u64 FNV-1a hash of the resolved
 // config's values (experiment::to_toml_values: a checkpoint only resumes the run it came from, whatever the
 // keys' comments say), i64 steps done, f64 the developing robot's heading, the world stream's four state
 // words, the arena's state (u64 length, bytes: sim::save_arena, every body's pose and memory), u32 trial
@@ -18,8 +19,8 @@
 namespace autotelic::io {
 
 inline constexpr unsigned kCheckpointFormatVersion =
-    5;  // 3: the world stream, the arena and the signal's state; 4: interest_mean; 5: value_mean,
-        // td_error_mean
+    6;  // 3: the world stream, the arena and the signal's state; 4: interest_mean; 5: value_mean,
+        // td_error_mean; 6: the banks of S (after the version) and each trial's tss per bank
 
 /// The checkpoint bytes of `state` (at a trial boundary).
 std::string encode_checkpoint(const experiment::RunState& state);

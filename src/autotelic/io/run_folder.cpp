@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <system_error>
 #include <tuple>
@@ -146,23 +147,35 @@ bool has_value_columns(const Config& config) {
          config.learning.learner == agent::LearnerKind::kActorCritic;
 }
 
-std::string trials_csv_header(const std::vector<std::string>& bodies, bool value_columns) {
+std::vector<std::string> tss_bank_names(const Config& config) {
+  std::vector<std::string> names;
+  if (sim::camera_alone(config.senses)) return names;
+  for (const core::Bank& b : config.learning.banks.banks) {
+    if (b.predicted) names.push_back(b.name);
+  }
+  return names;
+}
+
+std::string trials_csv_header(const std::vector<std::string>& bodies, bool value_columns,
+                              const std::vector<std::string>& tss_banks) {
   std::string h = kTrialsCsvHeader;
   for (const std::string& b : bodies) h += ",in_view_" + b + ",centred_" + b + ",attention_" + b;
   h += "," + std::string(kInterestColumn);
   if (value_columns) h += "," + std::string(kValueColumn) + "," + std::string(kTdErrorColumn);
+  for (const std::string& b : tss_banks) h += "," + std::string(kBankTssPrefix) + b;
   return h;
 }
 
 std::string trials_csv(const std::vector<TrialRecord>& trials, const std::vector<std::string>& bodies,
-                       bool value_columns) {
-  std::string out = trials_csv_header(bodies, value_columns) + "\n";
-  append_trials_csv_rows(trials, 0, out, bodies, value_columns);
+                       bool value_columns, const std::vector<std::string>& tss_banks) {
+  std::string out = trials_csv_header(bodies, value_columns, tss_banks) + "\n";
+  append_trials_csv_rows(trials, 0, out, bodies, value_columns, tss_banks);
   return out;
 }
 
 void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t from, std::string& out,
-                            const std::vector<std::string>& bodies, bool value_columns) {
+                            const std::vector<std::string>& bodies, bool value_columns,
+                            const std::vector<std::string>& tss_banks) {
   for (std::size_t i = from; i < trials.size(); ++i) {
     const TrialRecord& r = trials[i];
     std::string row = paper_columns(r);  // the paper's columns, then the bodies'
@@ -174,6 +187,10 @@ void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t 
     }
     row += "," + fixed(r.interest_mean);
     if (value_columns) row += "," + fixed(r.value_mean) + "," + fixed(r.td_error_mean);
+    for (std::size_t k = 0; k < tss_banks.size(); ++k) {
+      const double v = static_cast<int>(k) < r.banks ? r.bank_tss[k] : std::numeric_limits<double>::quiet_NaN();
+      row += "," + (std::isnan(v) ? std::string() : fixed(v));  // empty, as tss, for a trial without predictions
+    }
     out += row + "\n";
   }
 }
@@ -196,6 +213,8 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
   std::vector<BodyColumn> body_columns;
   std::size_t interest_column = 0;              // 0: none (a file from before interest_mean)
   std::size_t value_column = 0, td_column = 0;  // 0: none (not an actor-critic run)
+  std::vector<std::size_t> bank_columns;        // tss_BANK (several senses)
+  bank_columns.reserve(agent::kMaxBanks);
   const std::vector<std::string_view> expected = split(kTrialsCsvHeader, ',');
   std::size_t pos = 0;
   int line_no = 0;
@@ -220,6 +239,8 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
         if (fields[c] == kInterestColumn) interest_column = c;
         if (fields[c] == kValueColumn) value_column = c;
         if (fields[c] == kTdErrorColumn) td_column = c;
+        if (fields[c].substr(0, 4) == kBankTssPrefix && bank_columns.size() < bank_columns.capacity())
+          bank_columns.push_back(c);
         for (const auto& [prefix, measure] : kinds) {
           if (fields[c].substr(0, prefix.size()) != prefix) continue;
           const std::string name(fields[c].substr(prefix.size()));
@@ -277,6 +298,14 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
         return at + "column " + std::string(name) + ": expected a number";
     }
     r.has_value = value_column > 0;
+    r.banks = static_cast<int>(bank_columns.size());
+    for (std::size_t k = 0; k < bank_columns.size(); ++k) {
+      const std::size_t column = bank_columns[k];
+      if (column >= fields.size()) return at + "column " + std::string(expected[0]) + ": missing tss_ column";
+      r.bank_tss[k] = std::numeric_limits<double>::quiet_NaN();
+      if (!fields[column].empty() && !parse_double(fields[column], r.bank_tss[k]))
+        return at + "column " + std::to_string(column + 1) + " (tss_): expected a number";
+    }
     if (r.trial != static_cast<int>(out.size()) + 1) {
       return at + "trial " + std::to_string(r.trial) + " where trial " + std::to_string(out.size() + 1) +
              " was expected";

@@ -39,6 +39,14 @@ inline constexpr const char* kTdErrorColumn = "td_error_mean";
 /// Whether a run's trials.csv has the actor-critic's columns (learning.learner = "actor-critic").
 bool has_value_columns(const experiment::Config& config);
 
+/// The prefix of the last columns: tss_BANK for each predicted bank when the senses are more than the
+/// camera alone (BEYOND.md, Senses), the mean over the trial's predicted steps of that bank's squared error.
+inline constexpr const char* kBankTssPrefix = "tss_";
+
+/// The predicted banks whose tss_BANK columns a run's trials.csv has, in P's order (none for the camera
+/// alone).
+std::vector<std::string> tss_bank_names(const experiment::Config& config);
+
 /// trials.csv's text: the header and one row per trial.
 std::string trials_csv(const std::vector<experiment::TrialRecord>& trials);
 
@@ -52,16 +60,19 @@ std::vector<std::string> body_names(const experiment::Config& config);
 /// trials.csv's header with the per-body columns after the paper's: in_view_NAME, centred_NAME,
 /// attention_NAME for each body (BEYOND.md, Measures per body), then interest_mean, then with
 /// `value_columns` value_mean and td_error_mean.
-std::string trials_csv_header(const std::vector<std::string>& bodies, bool value_columns = false);
+/// Then tss_BANK for each of `tss_banks`.
+std::string trials_csv_header(const std::vector<std::string>& bodies, bool value_columns = false,
+                              const std::vector<std::string>& tss_banks = {});
 
 /// trials.csv as a run writes it: the header of trials_csv_header and every column of every row.
 std::string trials_csv(const std::vector<experiment::TrialRecord>& trials,
-                       const std::vector<std::string>& bodies, bool value_columns = false);
+                       const std::vector<std::string>& bodies, bool value_columns = false,
+                       const std::vector<std::string>& tss_banks = {});
 
 /// The same rows as append_trials_csv_rows, with the per-body columns (rows hold bodies.size() bodies).
 void append_trials_csv_rows(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
                             std::string& out, const std::vector<std::string>& bodies,
-                            bool value_columns = false);
+                            bool value_columns = false, const std::vector<std::string>& tss_banks = {});
 
 /// Parses trials.csv's text (`path` for messages) into `out`, trial 1 first. Returns "" or an error naming
 /// path:line and, for a bad field, its column.

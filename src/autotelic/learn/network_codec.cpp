@@ -35,6 +35,48 @@ bool get_tensors(core::ByteReader& r, SrnTensors& t) {
 
 }  // namespace
 
+void put_banks(core::ByteWriter& out, const core::BankLayout& layout) {
+  out.put<std::uint32_t>(static_cast<std::uint32_t>(layout.banks.size()));
+  for (const core::Bank& b : layout.banks) {
+    out.put<std::uint32_t>(static_cast<std::uint32_t>(b.name.size()));
+    out.put_raw(b.name);
+    out.put<std::int32_t>(b.width);
+    out.put<std::int32_t>(b.height);
+    out.put<std::uint8_t>(b.predicted ? 1 : 0);
+  }
+}
+
+bool get_banks(core::ByteReader& in, core::BankLayout& layout) {
+  constexpr std::uint32_t kMaxBanks = 64, kMaxName = 64;
+  std::uint32_t count = 0;
+  if (!in.get(count) || count > kMaxBanks) return false;
+  layout = {};
+  for (std::uint32_t k = 0; k < count; ++k) {
+    core::Bank b;
+    std::uint32_t length = 0;
+    std::uint8_t predicted = 0;
+    if (!in.get(length) || length > kMaxName || in.remaining() < length) return false;
+    for (std::uint32_t i = 0; i < length; ++i) {
+      char ch = 0;
+      if (!in.get(ch)) return false;
+      b.name += ch;
+    }
+    if (!in.get(b.width) || !in.get(b.height) || !in.get(predicted) || predicted > 1 || b.width < 1 ||
+        b.height < 1 || b.width > (1 << 20) || b.height > (1 << 20) ||
+        static_cast<long long>(b.width) * b.height > (1 << 20))
+      return false;
+    b.predicted = predicted == 1;
+    b.s_offset = layout.s_size;
+    layout.s_size += b.size();
+    if (b.predicted) {
+      b.p_offset = layout.p_size;
+      layout.p_size += b.size();
+    }
+    layout.banks.push_back(std::move(b));
+  }
+  return true;
+}
+
 std::string encode_network(const Srn& net) {
   core::ByteWriter out;
   append_network(net, out);
@@ -45,12 +87,14 @@ void append_network(const Srn& net, core::ByteWriter& out) {
   const SrnParams& p = net.params;
   const bool with_value = p.value > 0;
   const std::size_t start = out.size();
+  const bool with_banks = !net.banks.banks.empty();
   out.put_raw(std::string_view(kMagic, sizeof kMagic));
-  out.put<std::uint32_t>(with_value ? kNetworkFormatVersion : kNetworkFormatNoValue);
+  out.put<std::uint32_t>(with_banks ? kNetworkFormatBanks : with_value ? kNetworkFormatVersion : kNetworkFormatNoValue);
   out.put<std::uint32_t>(with_value ? kSizeCountValue : kSizeCount);
   for (int s : {p.motor_in, p.state, p.context, p.hidden, p.motor_out, p.prediction})
     out.put<std::int32_t>(s);
   if (with_value) out.put<std::int32_t>(p.value);
+  if (with_banks) put_banks(out, net.banks);
   out.put<float>(p.init_range);
   out.put<float>(p.momentum);
   out.put<float>(p.flat_spot);
@@ -78,13 +122,14 @@ bool decode_network(const std::string& bytes, Srn& net, std::string& error) {
   std::uint32_t version = 0, count = 0;
   r.get(version);
   r.get(count);
-  if (version != kNetworkFormatVersion && version != kNetworkFormatNoValue) {
+  if (version != kNetworkFormatVersion && version != kNetworkFormatNoValue && version != kNetworkFormatBanks) {
     error = "format version " + std::to_string(version) + ", this build reads versions " +
-            std::to_string(kNetworkFormatNoValue) + " and " + std::to_string(kNetworkFormatVersion);
+            std::to_string(kNetworkFormatNoValue) + " to " + std::to_string(kNetworkFormatBanks);
     return false;
   }
+  const bool any_count = version == kNetworkFormatBanks && (count == kSizeCount || count == kSizeCountValue);
   const std::uint32_t expected_count = version == kNetworkFormatVersion ? kSizeCountValue : kSizeCount;
-  if (count != expected_count) {
+  if (count != expected_count && !any_count) {
     error = "unexpected header (" + std::to_string(count) + " sizes)";
     return false;
   }
@@ -111,6 +156,18 @@ bool decode_network(const std::string& bytes, Srn& net, std::string& error) {
   p.motor_out = sizes[4];
   p.prediction = sizes[5];
   p.value = count == kSizeCountValue ? sizes[6] : 0;
+  core::BankLayout banks;
+  if (version == kNetworkFormatBanks) {
+    if (!get_banks(r, banks)) {
+      error = "bad bank layout in the header";
+      return false;
+    }
+    if (banks.s_size != p.state || banks.p_size != p.prediction) {
+      error = "the bank layout (" + banks.describe() + ") does not match the network sizes " +
+              std::to_string(p.state) + "/" + std::to_string(p.prediction) + " (state/prediction)";
+      return false;
+    }
+  }
   if (!r.get(p.init_range) || !r.get(p.momentum) || !r.get(p.flat_spot)) {
     error = "truncated header";
     return false;
@@ -128,6 +185,7 @@ bool decode_network(const std::string& bytes, Srn& net, std::string& error) {
     error = "truncated tensors";
     return false;
   }
+  loaded.banks = std::move(banks);
   net = std::move(loaded);
   return true;
 }

@@ -25,6 +25,7 @@
 #include <span>
 #include <vector>
 
+#include "autotelic/core/bank.hpp"
 #include "autotelic/core/rng.hpp"
 
 namespace autotelic::learn {
@@ -63,6 +64,9 @@ struct SrnTensors {
 /// Fields are public for inspection, saving and tests; change them only through the functions below.
 struct Srn {
   SrnParams params;
+  /// The banks of S and P it was made for (BEYOND.md, Senses), recorded in network.bin; empty: the camera
+  /// alone (the paper's).
+  core::BankLayout banks;
   SrnTensors w;   ///< weights and biases
   SrnTensors dw;  ///< previous weight change, for momentum. Kept only when momentum != 0; with
                   ///< momentum 0 it is never read and stays 0 (writing it would double the memory traffic)

@@ -55,6 +55,29 @@ double squared_distance_from_center(const CentroidParams& params, const Centroid
 
 }  // namespace
 
+Centroid bearing_centroid(const CentroidParams& params, std::span<const float> map, float threshold,
+                          bool magnitude, long long& cells) {
+  AUTOTELIC_ASSERT(params.cell_bearing_rad.size() == map.size() && params.cell_weight.size() == map.size());
+  double sum_w = 0.0, sum_sin = 0.0, sum_cos = 0.0;
+  long long count = 0;
+  for (std::size_t i = 0; i < map.size(); ++i) {
+    if (!(map[i] > threshold)) continue;
+    const double bearing = params.cell_bearing_rad[i];
+    if (std::isnan(bearing)) continue;  // a bank without bearings has no say in where
+    ++count;
+    const double w = static_cast<double>(params.cell_weight[i]) * (magnitude ? map[i] : 1.0);
+    if (w == 0.0) continue;
+    sum_w += w;
+    sum_sin += w * std::sin(bearing);
+    sum_cos += w * std::cos(bearing);
+  }
+  cells = count;
+  if (sum_w == 0.0) return {};
+  // A circular mean: cells at -170 and +170 degrees lie behind the robot, not ahead of it.
+  const double mean = std::atan2(sum_sin, sum_cos);
+  return {true, params.center_col - mean / params.column_rad, params.center_row};
+}
+
 Centroid weighted_centroid(std::span<const float> weights, int width, int height) {
   AUTOTELIC_ASSERT(weights.size() == static_cast<std::size_t>(width) * height);
   (void)height;
@@ -96,16 +119,24 @@ void CentroidRoute::reset() {
   prev_ = {};
 }
 
-Feedback CentroidRoute::follow(std::span<const float> map) {
+Feedback CentroidRoute::follow(std::span<const float> whole) {
   const float threshold = threshold_;
   long long cells = 0;  // above the threshold: the map route's interest (BEYOND.md)
-  const Centroid now = weighting_ == Weighting::kCount
-                           ? count_centroid(map, params_.width, threshold, cells)
-                           : centroid_of(map, params_.width, [threshold, &cells](float v) {
-                               if (!(v > threshold)) return 0.0;
-                               ++cells;
-                               return static_cast<double>(v);
-                             });
+  Centroid now;
+  if (params_.fusion == Fusion::kBearing) {
+    now = bearing_centroid(params_, whole, threshold, weighting_ == Weighting::kMagnitude, cells);
+  } else {
+    // The paper's rule on the camera bank (all of P with the camera alone).
+    const std::span<const float> map =
+        whole.subspan(static_cast<std::size_t>(params_.camera_offset),
+                      static_cast<std::size_t>(params_.width) * params_.height);
+    now = weighting_ == Weighting::kCount ? count_centroid(map, params_.width, threshold, cells)
+                                          : centroid_of(map, params_.width, [threshold, &cells](float v) {
+                                              if (!(v > threshold)) return 0.0;
+                                              ++cells;
+                                              return static_cast<double>(v);
+                                            });
+  }
   Feedback fb;
   fb.centroid = now;
   fb.interest = static_cast<double>(cells);

@@ -5,11 +5,22 @@
 
 #include <span>
 #include <string>
+#include <vector>
 
 #include "autotelic/core/bytes.hpp"
+#include "autotelic/core/choices.hpp"
 #include "autotelic/learn/signals/signal.hpp"
 
 namespace autotelic::learn {
+
+/// Which cells the map route's centroid is taken over (`signal.fusion`, BEYOND.md Senses).
+enum class Fusion {
+  kCamera,   ///< "camera": the paper's 2-D centroid on the camera bank alone
+  kBearing,  ///< "bearing": the weighted mean bearing of the cells above threshold in every predicted bank
+};
+inline constexpr core::Named<Fusion> kFusionNames[] = {{Fusion::kCamera, "camera"},
+                                                       {Fusion::kBearing, "bearing"}};
+constexpr std::span<const core::Named<Fusion>> choices(Fusion) { return kFusionNames; }
 
 /// Constants of the centroid rules. Defaults from SPEC.md; the grid's size and centre follow the camera.
 struct CentroidParams {
@@ -21,10 +32,24 @@ struct CentroidParams {
   double center_row = 4.5;
   double stay_put_cells = 0.5;  ///< the centroid "stayed put" when it moved less than this
   double centred_cells = 1.0;   ///< ... and is "not centred" when farther than this from the centre
+  // Several banks (derived from the senses, not keys): P is more than the camera image.
+  Fusion fusion = Fusion::kCamera;            ///< `signal.fusion`
+  int cells = 400;                            ///< cells of P (a map's size)
+  int camera_offset = 0;                      ///< the camera bank's first cell in P (fusion "camera")
+  double column_rad = 0.0523598775598298873;  ///< one camera column's angle (fov / width): a fused
+                                              ///< bearing's unit, so that the paper's cell rules apply to it
+  std::vector<double> cell_bearing_rad;       ///< fusion "bearing": per cell of P its bearing (NaN: none)
+  std::vector<float> cell_weight;             ///< fusion "bearing": per cell of P its bank's weight
 };
 
 /// The centroid of `weights` (width x height, non-negative); absent when all are zero.
 Centroid weighted_centroid(std::span<const float> weights, int width, int height);
+
+/// The fused bearing centroid (BEYOND.md): the weighted circular mean of the bearings of the cells of
+/// `map` (P's layout) above `threshold`, each weighing its bank's weight (times its value, kMagnitude), as
+/// a Centroid in camera columns from the centre; `cells` gets how many counted.
+Centroid bearing_centroid(const CentroidParams& params, std::span<const float> map, float threshold,
+                          bool magnitude, long long& cells);
 
 /// Euclidean distance of a centroid from the map centre, in cells.
 double distance_from_center(const CentroidParams& params, const Centroid& c);

@@ -27,11 +27,23 @@ double squared_error(std::span<const float> s, std::span<const float> p) {
   return lane[0] + lane[1];
 }
 
+double fused_squared_error(const SignalInput& in) {
+  if (in.banks == nullptr || in.banks->predicted_count() <= 1) return squared_error(in.s, in.p_prev);
+  // Several predicted banks (BEYOND.md, Senses): each bank's sum over its cell count, times its weight.
+  double sum = 0.0;
+  for (const core::Bank& b : in.banks->banks) {
+    if (!b.predicted) continue;
+    const auto at = static_cast<std::size_t>(b.p_offset), n = static_cast<std::size_t>(b.size());
+    sum += b.weight * squared_error(in.s.subspan(at, n), in.p_prev.subspan(at, n)) / static_cast<double>(n);
+  }
+  return sum;
+}
+
 std::unique_ptr<Signal> make_prediction_error(const CentroidParams& centroid,
                                               const ComparisonParams& params) {
   // step 3: the size of E_t against the baseline
   return make_scalar_signal(
-      "prediction-error", [](const SignalInput& in) { return squared_error(in.s, in.p_prev); },
+      "prediction-error", [](const SignalInput& in) { return fused_squared_error(in); },
       static_cast<float>(centroid.error_threshold), params);
 }
 

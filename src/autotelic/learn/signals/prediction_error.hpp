@@ -16,4 +16,8 @@ std::unique_ptr<Signal> make_prediction_error(const CentroidParams& centroid, co
 /// tss and prediction-error's interest.
 double squared_error(std::span<const float> s, std::span<const float> p);
 
+/// prediction-error's interest: squared_error over P with one predicted bank (the paper's camera); with
+/// several, each bank's squared error over its cell count times its weight, summed (BEYOND.md, Senses).
+double fused_squared_error(const SignalInput& in);
+
 }  // namespace autotelic::learn

@@ -9,8 +9,8 @@ class ProgressCentroid final : public Signal {
  public:
   ProgressCentroid(const CentroidParams& centroid, const ProgressCentroidParams& params)
       : route_(centroid, static_cast<float>(params.threshold), Weighting::kCount, CentroidRule::kInternal),
-        histories_(params.window, centroid.width * centroid.height),
-        squared_(static_cast<std::size_t>(centroid.width) * centroid.height) {}
+        histories_(params.window, centroid.cells),
+        squared_(static_cast<std::size_t>(centroid.cells)) {}
 
   // A leg start forgets the previous centroid; the pixels' histories span legs (learning goes on).
   void reset() override { route_.reset(); }

@@ -28,11 +28,13 @@ const std::array<SignalEntry, 8> kRegistry = {{
      "the fall of the error in the region (motor level x third of the view) of the transition (IAC)",
      [](const SignalParams& p, std::uint64_t) {
        return make_learning_progress(p.centroid, p.learning_progress, p.comparison);
-     }},
+     },
+     true},
     {"rnd", "random network distillation: a predictor's miss of a fixed random network on the image",
      [](const SignalParams& p, std::uint64_t seed) {
        return make_rnd_signal(p.centroid, p.rnd, p.comparison, seed);
-     }},
+     },
+     true},
     {"external-score",
      "the paper's per-step score of the leg body (external: the learners' sanity check; the scalar route)",
      [](const SignalParams& p, std::uint64_t) { return make_external_score(p.centroid, p.comparison); }},
@@ -41,6 +43,13 @@ const std::array<SignalEntry, 8> kRegistry = {{
 }  // namespace
 
 std::span<const SignalEntry> signal_registry() { return kRegistry; }
+
+const SignalEntry* find_signal(std::string_view name) {
+  for (const SignalEntry& e : kRegistry) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
 
 std::unique_ptr<Signal> make_signal(std::string_view name, const SignalParams& params, std::uint64_t seed) {
   for (const SignalEntry& e : kRegistry) {

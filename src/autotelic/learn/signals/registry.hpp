@@ -32,7 +32,13 @@ struct SignalEntry {
   std::string_view name;     ///< as in configs
   std::string_view summary;  ///< one line for `autotelic keys`
   std::unique_ptr<Signal> (*make)(const SignalParams&, std::uint64_t seed);
+  /// True for a signal that reads the camera image as an image (its view's thirds, a network on its
+  /// pixels): it refuses any senses but the camera alone (BEYOND.md, Senses).
+  bool camera_only = false;
 };
+
+/// The entry of `name`, or nullptr.
+const SignalEntry* find_signal(std::string_view name);
 
 /// Every signal, in the order `autotelic keys` lists them.
 std::span<const SignalEntry> signal_registry();

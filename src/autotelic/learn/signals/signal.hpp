@@ -8,12 +8,15 @@
 #include <string>
 #include <string_view>
 
+#include "autotelic/core/bank.hpp"
 #include "autotelic/core/bytes.hpp"
 #include "autotelic/core/check.hpp"
 
 namespace autotelic::learn {
 
-/// A weighted centroid on the 40 x 10 grid, in cell units (column 0..39, row 0..9).
+/// A weighted centroid on the camera's 40 x 10 grid, in cell units (column 0..39, row 0..9). Fused by
+/// bearing (signal.fusion = "bearing"), col is the fused bearing in camera columns from the centre column
+/// (so outside 0..39 behind the lens) and row the centre row.
 struct Centroid {
   bool present = false;  ///< false when no cell had weight
   double col = 0.0;
@@ -30,15 +33,17 @@ struct Feedback {
 };
 
 /// What a signal sees at step t (BEYOND.md, Signals): S_t, P_(t-1), and what the robot saw and did at
-/// t - 1. A signal is only asked from a leg's second step on, so all of it exists.
+/// t - 1. A signal is only asked from a leg's second step on, so all of it exists. S is in P's layout: the
+/// predicted banks (the camera image alone, in the paper).
 struct SignalInput {
-  std::span<const float> s;       ///< S_t, the camera image
+  std::span<const float> s;       ///< S_t's predicted banks
   std::span<const float> p_prev;  ///< P_(t-1), the prediction of S_t
-  std::span<const float> s_prev;  ///< S_(t-1)
+  std::span<const float> s_prev;  ///< S_(t-1)'s predicted banks
   int level_prev = 4;  ///< the motor level 0..8 of M_(t-1), the action that led from S_(t-1) to S_t
   double external_score =
       0.0;  ///< the paper's score of S_t's leg body (1 - min(1, |bearing| / half-fov)
             ///< in view, else 0): what an external signal rewards; internal ones ignore it
+  const core::BankLayout* banks = nullptr;  ///< the banks of S and P; nullptr or empty: the camera alone
 };
 
 /// How a signal turns what it measures into reinforcement (BEYOND.md, the two routes). The actor-critic
