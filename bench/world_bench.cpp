@@ -4,7 +4,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <array>
+#include <vector>
+
 #include "autotelic/core/rng.hpp"
+#include "autotelic/sim/senses/sonar.hpp"
 #include "autotelic/sim/world.hpp"
 
 using namespace autotelic;
@@ -71,9 +75,56 @@ void BM_WorldStepOnlyFourBodies(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// The sonar ring alone: the world's scenes over 1024 steps (the robot turning, the bodies moving) are
+// recorded first, then sensed in turn from the centre, so that only the sense is timed.
+void run_sonar(benchmark::State& state, const sim::ArenaParams& arena, const sim::SonarParams& sonar) {
+  constexpr int kScenes = 1024;
+  sim::World world = sim::make_world(arena, sim::CameraParams{}, 1.0);
+  core::Rng rng(1, core::Stream::kWorld);
+  std::vector<double> heading_rad(kScenes);
+  std::vector<std::vector<sim::Body>> bodies(kScenes);
+  int level = 3;
+  for (int i = 0; i < kScenes; ++i) {
+    heading_rad[i] = world.state.heading_rad;
+    bodies[i] = world.state.bodies;
+    sim::act(world, level, rng);
+    level = (level + 1) % 9;
+  }
+  std::array<float, sim::kSonarCells> cells{};
+  int i = 0;
+  for (auto _ : state) {
+    sim::sense_sonar(sonar, arena.wall_radius_m, {0.0, 0.0}, heading_rad[i], bodies[i], rng, cells);
+    benchmark::DoNotOptimize(cells.data());
+    i = (i + 1) % kScenes;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// The target: at most 0.15 us a step in the paper's world.
+void BM_SonarPaperWorld(benchmark::State& state) { run_sonar(state, sim::ArenaParams{}, sim::SonarParams{}); }
+
+void BM_SonarTwoDecoys(benchmark::State& state) {
+  sim::ArenaParams arena;
+  arena.bodies[1].enabled = true;
+  run_sonar(state, arena, sim::SonarParams{});
+}
+
+void BM_SonarFourBodies(benchmark::State& state) { run_sonar(state, four_bodies(), sim::SonarParams{}); }
+
+// With noise: eight Box-Muller pairs a step on top.
+void BM_SonarPaperWorldNoisy(benchmark::State& state) {
+  sim::SonarParams sonar;
+  sonar.noise_sigma = 0.02;
+  run_sonar(state, sim::ArenaParams{}, sonar);
+}
+
 }  // namespace
 
 BENCHMARK(BM_WorldStepAndRender);
 BENCHMARK(BM_WorldStepAndRenderTwoDecoys);
 BENCHMARK(BM_WorldStepAndRenderFourBodies);
 BENCHMARK(BM_WorldStepOnlyFourBodies);
+BENCHMARK(BM_SonarPaperWorld);
+BENCHMARK(BM_SonarTwoDecoys);
+BENCHMARK(BM_SonarFourBodies);
+BENCHMARK(BM_SonarPaperWorldNoisy);

@@ -192,14 +192,6 @@ TEST(Camera, OneColumnGapDoesNotSplitABlobTwoDo) {
   EXPECT_EQ(decoy_blobs(), 2);
 }
 
-TEST(Camera, RayBoxRangeHitsTheNearFace) {
-  Body b = decoy_at(2.0, 0.0);  // a Pioneer's box, 0.44 m long
-  b.pos = {2.0, 0.0};
-  b.heading_rad = 0.0;
-  EXPECT_NEAR(ray_box_range({0, 0}, 0.0, b), 2.0 - 0.22, 1e-12);
-  EXPECT_EQ(ray_box_range({0, 0}, kPi / 2, b), std::numeric_limits<double>::infinity());
-}
-
 TEST(Camera, SameSceneSameImage) {
   CameraParams p;
   CameraFrame a = make_camera_frame(p), b = make_camera_frame(p);

@@ -6,7 +6,7 @@
 
 #include "autotelic/core/check.hpp"
 #include "autotelic/core/slots.hpp"
-#include "autotelic/sim/camera.hpp"
+#include "autotelic/sim/geometry.hpp"
 
 namespace autotelic::sim {
 namespace {
@@ -20,15 +20,6 @@ double wall_side(Leg leg) { return leg == Leg::kLeftward ? -1.0 : 1.0; }
 
 double sensor(const ArenaParams& params, const WallFollowParams& wf, const Body& b, double rel_rad) {
   return std::min(wf.sensor_range_m, wall_range(params.wall_radius_m, b.pos, b.heading_rad + rel_rad));
-}
-
-// The distance to the wall from `origin` along the unit vector `dir`: as wall_range, whose arithmetic this
-// is, for a caller that has the direction's cosine and sine already.
-double wall_range_along(double wall_radius_m, Vec2 origin, Vec2 dir) {
-  // |origin + t d| = R with |d| = 1: t = -o.d + sqrt((o.d)^2 - (|o|^2 - R^2)), the positive root.
-  const double od = dot(origin, dir);
-  const double c = dot(origin, origin) - wall_radius_m * wall_radius_m;
-  return -od + std::sqrt(std::max(0.0, od * od - c));
 }
 
 // The wall follower's innate behaviour: keep the wall at a set distance on one side (a PD rule on the side

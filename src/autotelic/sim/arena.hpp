@@ -5,6 +5,7 @@
 // and an optional stationary decoy. Positions in metres, angles in radians counter-clockwise from east
 // (+x); north is +y.
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -244,6 +245,15 @@ int find_body(const ArenaParams& params, const ArenaState& state, const std::str
 
 /// The distance along a ray from `origin` (inside the wall) in direction `dir_rad` to the wall.
 double wall_range(double wall_radius_m, core::Vec2 origin, double dir_rad);
+
+/// As wall_range, whose arithmetic this is, along the unit vector `dir` (its cosine and sine), for a caller
+/// that has it already (the wall followers, the sonar's rays).
+inline double wall_range_along(double wall_radius_m, core::Vec2 origin, core::Vec2 dir) {
+  // |origin + t d| = R with |d| = 1: t = -o.d + sqrt((o.d)^2 - (|o|^2 - R^2)), the positive root.
+  const double od = dot(origin, dir);
+  const double c = dot(origin, origin) - wall_radius_m * wall_radius_m;
+  return -od + std::sqrt(std::max(0.0, od * od - c));
+}
 
 /// A random walker's range readings (one per kRangeSensorDeg entry, capped at sensor_range_m): the nearest of
 /// the wall, every other present body and the developing robot at the centre.

@@ -164,66 +164,6 @@ double blob_range(const CameraParams& p, Vec2 eye, double heading_rad, const Bod
 
 }  // namespace
 
-namespace {
-
-// The slab test in the box's frame: `org` the ray's origin and `dir` its direction there. `depth`, when
-// given, receives how far the ray runs inside the box (exit minus entry, 0 for a miss).
-double slab_range(const double half[2], const double org[2], const double dir[2], double* depth = nullptr) {
-  double t0 = 0.0, t1 = kInf;
-  if (depth != nullptr) *depth = 0.0;
-  for (int k = 0; k < 2; ++k) {
-    if (std::abs(dir[k]) < 1e-15) {
-      if (std::abs(org[k]) > half[k]) return kInf;
-      continue;
-    }
-    double ta = (-half[k] - org[k]) / dir[k];
-    double tb = (half[k] - org[k]) / dir[k];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 > t1) return kInf;
-  }
-  if (depth != nullptr) *depth = t1 - t0;
-  return t0;
-}
-
-// The cosine and sine of -heading_rad, from one sincos: cos is even and sin odd to the bit in the C library,
-// so these are the bits of cos(-heading_rad) and sin(-heading_rad).
-Vec2 unit_neg(double heading_rad) {
-  const Vec2 u = core::unit(heading_rad);
-  return {u.x, -u.y};
-}
-
-}  // namespace
-
-double ray_box_range(Vec2 origin, double dir_rad, const Body& b) {
-  const Vec2 neg = unit_neg(b.heading_rad);
-  const double c = neg.x, s = neg.y;
-  const Vec2 o = origin - b.pos;
-  const Vec2 lo{c * o.x - s * o.y, s * o.x + c * o.y};
-  const Vec2 d{std::cos(dir_rad - b.heading_rad), std::sin(dir_rad - b.heading_rad)};
-  const double half[2] = {0.5 * b.length_m, 0.5 * b.width_m};
-  const double org[2] = {lo.x, lo.y};
-  const double dir[2] = {d.x, d.y};
-  return slab_range(half, org, dir);
-}
-
-BoxFrame box_frame(const Body& b) { return box_frame(b, core::unit(b.heading_rad)); }
-
-BoxFrame box_frame(const Body& b, Vec2 along) {
-  // cos is even and sin odd to the bit: (along.x, -along.y) are the bits of cos and sin of -heading.
-  return {b.pos, along.x, -along.y, 0.5 * b.length_m, 0.5 * b.width_m};
-}
-
-double ray_box_range(const BoxFrame& box, Vec2 origin, Vec2 u, double* depth) {
-  const double c = box.cos_neg, s = box.sin_neg;
-  const Vec2 o = origin - box.pos;
-  const double half[2] = {box.half_length, box.half_width};
-  const double org[2] = {c * o.x - s * o.y, s * o.x + c * o.y};
-  const double dir[2] = {c * u.x - s * u.y, s * u.x + c * u.y};
-  return slab_range(half, org, dir, depth);
-}
-
 bool quick_blob_rows(const CameraParams& p, const BoxFrame& box, Vec2 eye, Vec2 dir, double& range_m,
                      int& half_rows) {
   // The quick range differs from the exact one by a few ulps: a ray that runs this far inside the box

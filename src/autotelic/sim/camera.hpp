@@ -11,6 +11,7 @@
 #include "autotelic/core/rng.hpp"
 #include "autotelic/core/vec2.hpp"
 #include "autotelic/sim/arena.hpp"
+#include "autotelic/sim/geometry.hpp"
 
 namespace autotelic::sim {
 
@@ -42,9 +43,8 @@ struct Blob {
   float gray = 0.0f;
 };
 
-inline constexpr int kMaxBlobs = 32;
-/// The most bodies one render takes.
-inline constexpr int kMaxBodies = kMaxBlobs / 2;
+/// The most blobs one render finds: two per body (geometry.hpp's kMaxBodies).
+inline constexpr int kMaxBlobs = 2 * kMaxBodies;
 
 /// What one render produces; every buffer sized by make_camera_frame.
 struct CameraFrame {
@@ -79,26 +79,6 @@ bool body_in_view(const CameraFrame& frame, int index);
 
 /// The full-resolution blob image (rays x blob_rows, values 0..1) of the last render, for pictures.
 void blob_image(const CameraParams& params, const CameraFrame& frame, core::Image& out);
-
-/// Distance along the ray from `origin` at angle `dir_rad` to the box `body`; +inf when it misses.
-double ray_box_range(core::Vec2 origin, double dir_rad, const Body& body);
-
-/// A box in its own frame, for many rays against it: its rotation is computed once.
-struct BoxFrame {
-  core::Vec2 pos;
-  double cos_neg = 1.0, sin_neg = 0.0;  ///< cos and sin of -heading
-  double half_length = 0.0, half_width = 0.0;
-};
-
-/// The frame of `body`.
-BoxFrame box_frame(const Body& body);
-/// The same frame from `along`, core::unit(body.heading_rad), for a caller that has it already.
-BoxFrame box_frame(const Body& body, core::Vec2 along);
-
-/// As ray_box_range, for a ray of unit direction `dir` (its cos and sin) against a box's frame: one
-/// rotation instead of two sines and cosines per ray and box. Within a few ulps of ray_box_range. `depth`,
-/// when given, receives how far the ray runs inside the box (0 for a miss).
-double ray_box_range(const BoxFrame& box, core::Vec2 origin, core::Vec2 dir, double* depth = nullptr);
 
 /// A blob's range and half-height in rows (floor(atan2(robot_height / 2, range) / deg_per_row)) from a
 /// box's frame and the unit direction `dir` of its centre column's ray, with an approximate atan: true
