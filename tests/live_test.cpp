@@ -144,3 +144,28 @@ TEST(Live, CommandLineRunWithLiveWritesTheSameFolder) {
             2);
   fs::remove_all(base);
 }
+
+TEST(Live, WithTheSonarTheFrameDrawsItsRingBesideTheCameraAndPAndE) {
+  const ConfigResult r = config_from_overrides({"senses=[\"camera\", \"sonar\"]", "run.trials=1"});
+  ASSERT_TRUE(r.ok());
+  LiveLayout layout;
+  layout.scale = 2;
+  struct First final : Observer {
+    const LiveLayout& layout;
+    std::string frame;
+    explicit First(const LiveLayout& l) : layout(l) {}
+    void on_step(const RunState& s, const StepView& v) override {
+      if (frame.empty() && v.info->has_prediction) frame = live_frame(s, v, layout);
+    }
+  } watch(layout);
+  RunState s = start_run(r.config);
+  s.observers.push_back(&watch);
+  for (int k = 0; k < 5; ++k) step(s);
+  const std::string& f = watch.frame;
+  ASSERT_FALSE(f.empty());
+  EXPECT_TRUE(contains(f, "S_t: camera | sonar (16 cells around the robot"));
+  EXPECT_TRUE(contains(f, "prediction P_(t-1): camera | sonar"));
+  EXPECT_TRUE(contains(f, "error map E_t"));
+  // S, P and E, each 40 + 1 + 6 cells across at scale 2: 94 half-blocks across, 10 text rows.
+  EXPECT_EQ(count(f, "\u2580"), 3 * 94 * 10);
+}

@@ -105,3 +105,74 @@ TEST(RecordingFile, KeepsTheBodiesNamesAndPoses) {
     }
   }
 }
+
+namespace {
+
+// The paper's learner with the camera and the sonar ring (BEYOND.md, Senses), recording trial 1.
+Config camera_and_sonar() {
+  const ConfigResult r = config_from_overrides(
+      {"senses=[\"camera\", \"sonar\"]", "run.trials=1", "run.seed=2", "record.trials=\"1\""});
+  EXPECT_TRUE(r.ok());
+  return r.config;
+}
+
+std::uint32_t version_of(const std::string& bytes) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, bytes.data() + 8, sizeof v);
+  return v;
+}
+
+}  // namespace
+
+TEST(RecordingFile, CameraAndSonarRoundTripWithTheirBanks) {
+  const Ran r(camera_and_sonar());
+  const std::string bytes = encode_recording(r.recording);
+  EXPECT_EQ(version_of(bytes), kRecordingFormatBanks);
+  Recording back;
+  std::string error;
+  ASSERT_TRUE(decode_recording(bytes, back, error)) << error;
+  EXPECT_EQ(back.layout.describe(), "camera 40x10 (predicted), sonar 16x1 (predicted)");
+  EXPECT_EQ(back.s_cells(), 416);
+  EXPECT_EQ(back.p_cells(), 416);
+  ASSERT_EQ(back.trials.size(), 1u);
+  const TrialRecording& tr = back.trials[0];
+  ASSERT_GT(tr.steps, 2);
+  EXPECT_EQ(tr.s.size(), static_cast<std::size_t>(tr.steps) * 416);
+  // The wall is within the sonar's range all around: every sonar cell of S_t reads something.
+  for (int i = 400; i < 416; ++i) EXPECT_GT(tr.s[static_cast<std::size_t>(416 + i)], 0) << i;
+  EXPECT_EQ(encode_recording(back), bytes);
+  Recording fresh = make_recording(camera_and_sonar());
+  EXPECT_EQ(restore_recording(fresh, back), "");
+  EXPECT_EQ(encode_recording(fresh), bytes);
+}
+
+TEST(RecordingFile, ARecordingOfOtherBanksIsRefusedNamingBoth) {
+  const Ran sonar(camera_and_sonar());
+  Recording with_sonar;
+  std::string error;
+  ASSERT_TRUE(decode_recording(encode_recording(sonar.recording), with_sonar, error)) << error;
+  Config camera = short_run("1", 1);
+  Recording camera_alone = make_recording(camera);
+  const std::string e = restore_recording(camera_alone, with_sonar);
+  EXPECT_NE(e.find("camera 40x10 (predicted), sonar 16x1 (predicted)"), std::string::npos) << e;
+  EXPECT_NE(e.find("the camera alone"), std::string::npos) << e;
+  Recording other = make_recording(camera_and_sonar());
+  const Ran paper(camera);
+  const std::string back = restore_recording(other, paper.recording);
+  EXPECT_NE(back.find("the recorded banks are the camera alone"), std::string::npos) << back;
+  EXPECT_NE(back.find("but the config's are camera 40x10 (predicted), sonar 16x1"), std::string::npos)
+      << back;
+}
+
+TEST(RecordingFile, TheCameraAloneKeepsVersionTwosBytes) {
+  // Version 2's layout exactly: no banks in the header, 3 x 400 values a step.
+  const Ran r(short_run("1", 1));
+  const std::string bytes = encode_recording(r.recording);
+  EXPECT_EQ(version_of(bytes), 2u);
+  const TrialRecording& tr = r.recording.trials.at(0);
+  std::size_t names = 0;
+  for (const std::string& n : r.recording.body_names) names += 4 + n.size();
+  const std::size_t header = 8 + 4 * 4 + names + 4 + 4 + 8;  // ..., leg body, trial count; trial, steps
+  const std::size_t per_step = 4 + 4 * 4 + tr.bodies * (4 * 4 + 1) + 3 * 400;
+  EXPECT_EQ(bytes.size(), header + tr.steps * per_step + 8);
+}

@@ -359,3 +359,44 @@ TEST_F(ReportCli, ExistingReportIsLeftAloneOnBadInput) {
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(slurp(out_), "old report");
 }
+
+namespace {
+
+// A learner run of tiny_learner.toml with the camera and the sonar ring (BEYOND.md, Senses) in `dir`.
+void run_with_sonar(const fs::path& dir) {
+  const Outcome o = sh("run " + data("tiny_learner.toml") + " --set 'senses=[\"camera\", \"sonar\"]' --out " +
+                       dir.string());
+  ASSERT_EQ(o.code, 0) << o.output;
+}
+
+}  // namespace
+
+TEST(Report, StripsOfACameraAndSonarRunShowTheSonarRingBesideTheCamera) {
+  const fs::path d = scratch("sonar-" + std::to_string(getpid()));
+  run_with_sonar(d / "run");
+  const std::string html = report_html(read_all({(d / "run").string()}));
+  // S, P and E of every strip row hold both banks: 40 + 1 + 6 cells of 6 pixels across.
+  EXPECT_TRUE(contains(html, "alt=\"senses (camera, sonar), trial 1 step"));
+  EXPECT_TRUE(contains(html, "alt=\"prediction (camera, sonar), trial 1 step"));
+  EXPECT_TRUE(contains(html, "alt=\"error map (camera, sonar), trial 1 step"));
+  EXPECT_EQ(count(html, "<img class=\"px\" width=\"282\" height=\"60\""), count(html, "<img "));
+  EXPECT_GT(count(html, "<img "), 0);
+  EXPECT_TRUE(contains(html, "The sonar is a ring of its 16 cells around the robot"));
+  fs::remove_all(d);
+}
+
+TEST(ReportInput, ARecordingOfOtherBanksThanTheConfigsIsRefusedNamingBoth) {
+  const fs::path d = scratch("banks-" + std::to_string(getpid()));
+  run_with_sonar(d / "sonar");
+  const Outcome o = sh("run " + data("tiny_learner.toml") + " --out " + (d / "camera").string());
+  ASSERT_EQ(o.code, 0) << o.output;
+  fs::copy_file(d / "camera" / "recording.bin", d / "sonar" / "recording.bin",
+                fs::copy_options::overwrite_existing);
+  const ReportStatus st = write_report({(d / "sonar").string()}, (d / "report.html").string());
+  EXPECT_TRUE(contains(st.error, (d / "sonar" / "recording.bin").string())) << st.error;
+  EXPECT_TRUE(contains(st.error, "the recorded banks are the camera alone")) << st.error;
+  EXPECT_TRUE(contains(st.error, "the config's are camera 40x10 (predicted), sonar 16x1 (predicted)"))
+      << st.error;
+  EXPECT_FALSE(fs::exists(d / "report.html"));
+  fs::remove_all(d);
+}

@@ -21,6 +21,7 @@ Recording make_recording(const Config& config) {
   Recording rec;
   rec.width = config.camera.width;
   rec.height = config.camera.height;
+  rec.layout = config.learning.banks;
   for (const sim::BodyParams& b : config.world.bodies) {
     if (!b.enabled) continue;
     if (b.carries_legs) rec.leg_body = static_cast<int>(rec.body_names.size());
@@ -30,18 +31,21 @@ Recording make_recording(const Config& config) {
   const std::string error = parse_recorded_trials(config.record.trials.text, config.run.trials, trials);
   AUTOTELIC_ASSERT(error.empty());  // validate() checked record.trials
   const int capacity = 2 * config.world.max_leg_steps;
-  const std::size_t cells = static_cast<std::size_t>(capacity) * rec.cells();
+  const std::size_t s_cells = static_cast<std::size_t>(capacity) * rec.s_cells();
+  const std::size_t p_cells = static_cast<std::size_t>(capacity) * rec.p_cells();
   for (int t : trials) {
     TrialRecording& tr = rec.trials.emplace_back();
     tr.trial = t;
     tr.capacity = capacity;
     tr.bodies = static_cast<int>(rec.body_names.size());
     tr.leg_body = rec.leg_body;
+    tr.s_cells = rec.s_cells();
+    tr.p_cells = rec.p_cells();
     tr.step.assign(capacity, RecordedStep{});
     tr.pose.assign(static_cast<std::size_t>(capacity) * tr.bodies, RecordedPose{});
-    tr.s.resize(cells);  // uninitialised: record_step writes every value of a step it keeps
-    tr.p.resize(cells);
-    tr.e.resize(cells);
+    tr.s.resize(s_cells);  // uninitialised: record_step writes every value of a step it keeps
+    tr.p.resize(p_cells);
+    tr.e.resize(p_cells);
   }
   return rec;
 }
@@ -52,8 +56,12 @@ void record_step(TrialRecording& rec, const StepView& v) {
   AUTOTELIC_ASSERT(rec.steps < rec.capacity);
   if (rec.steps >= rec.capacity) return;
   const sim::World& world = *v.world;
-  const std::span<const float> s = world.frame.image.view();
-  const std::size_t n = s.size();
+  // S_t is every bank (the camera alone: its image); P_(t-1) and E_t are the predicted banks'.
+  const std::span<const float> s = sim::sensed(world);
+  AUTOTELIC_ASSERT(s.size() == static_cast<std::size_t>(rec.s_cells));
+  const std::size_t ns = std::min(s.size(), static_cast<std::size_t>(rec.s_cells));
+  const std::size_t n = static_cast<std::size_t>(rec.p_cells);
+  const std::size_t s_at = static_cast<std::size_t>(rec.steps) * rec.s_cells;
   const std::size_t at = static_cast<std::size_t>(rec.steps) * n;
   RecordedStep& st = rec.step[rec.steps];
   st = RecordedStep{};
@@ -74,7 +82,7 @@ void record_step(TrialRecording& rec, const StepView& v) {
     st.r = static_cast<std::int8_t>(info.r);
     st.tau = static_cast<float>(info.tau);
   }
-  for (std::size_t i = 0; i < n; ++i) rec.s[at + i] = to_u8(s[i]);
+  for (std::size_t i = 0; i < ns; ++i) rec.s[s_at + i] = to_u8(s[i]);
   // A leg's first step has no P_(t-1) and no map: zeros are kept.
   if (info.has_prediction) st.flags |= RecordedStep::kHasPrediction;
   if (info.has_prediction && v.prediction.size() == n) {
@@ -113,10 +121,18 @@ int recorded_done(const Recording& recording, int trials_done) {
   return n;
 }
 
+std::string check_recorded_banks(const Recording& recorded, const core::BankLayout& config_banks) {
+  if (core::same_banks(recorded.layout, config_banks)) return "";
+  return "the recorded banks are " + recorded.layout.describe() + ", but the config's are " +
+         config_banks.describe();
+}
+
 std::string restore_recording(Recording& into, const Recording& from) {
+  if (std::string e = check_recorded_banks(from, into.layout); !e.empty()) return e;
   if (from.width != into.width || from.height != into.height) return "recorded images are of another size";
   if (from.body_names != into.body_names) return "recorded bodies are not the config's";
-  const std::size_t n = static_cast<std::size_t>(into.cells());
+  const std::size_t ns = static_cast<std::size_t>(into.s_cells());
+  const std::size_t n = static_cast<std::size_t>(into.p_cells());
   for (const TrialRecording& f : from.trials) {
     TrialRecording* t = nullptr;
     for (TrialRecording& c : into.trials) t = c.trial == f.trial ? &c : t;
@@ -126,7 +142,7 @@ std::string restore_recording(Recording& into, const Recording& from) {
     t->steps = f.steps;
     std::copy_n(f.step.begin(), f.steps, t->step.begin());
     std::copy_n(f.pose.begin(), static_cast<std::size_t>(f.steps) * f.bodies, t->pose.begin());
-    std::copy_n(f.s.begin(), f.steps * n, t->s.begin());
+    std::copy_n(f.s.begin(), f.steps * ns, t->s.begin());
     std::copy_n(f.p.begin(), f.steps * n, t->p.begin());
     std::copy_n(f.e.begin(), f.steps * n, t->e.begin());
   }

@@ -1,7 +1,9 @@
 #pragma once
 // Recording: every step of a few chosen trials (record.trials), kept for the report's Figures 2, 4 and 6.
-// For each recorded step: the camera image S_t, the prediction P_(t-1), the map of step 2 (E_t), its
-// centroid, r, tau, the motor level, and the arena (the developing robot's heading, every body's pose).
+// For each recorded step: S_t (every bank: with the camera alone, its image), the prediction P_(t-1) and the
+// map of step 2 (E_t) over P's banks, its centroid, r, tau, the motor level, and the arena (the developing
+// robot's heading, every body's pose). The banks (BEYOND.md, Senses) are the config's,
+// Config::learning.banks: empty for the paper's camera alone.
 //
 // The buffers of every recorded trial are sized when the run starts (a trial has at most
 // 2 * world.max_leg_steps steps); the recorder, an observer of the step, only copies into them.
@@ -18,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "autotelic/core/bank.hpp"
 #include "autotelic/experiment/config.hpp"
 #include "autotelic/experiment/observer.hpp"
 #include "autotelic/experiment/trial_spec.hpp"
@@ -89,11 +92,13 @@ struct TrialRecording {
   int capacity = 0;                 ///< steps the buffers hold
   int bodies = 0;                   ///< bodies per step
   int leg_body = -1;                ///< the one carrying the legs (Recording::leg_body)
+  int s_cells = 0;                  ///< values of S_t per step (Recording::s_cells)
+  int p_cells = 0;                  ///< values of P_(t-1) and of E_t per step (Recording::p_cells)
   std::vector<RecordedStep> step;   ///< capacity entries
   std::vector<RecordedPose> pose;   ///< capacity x bodies: pose(k, b) is body b at step k
-  RecordingBuffer<std::uint8_t> s;  ///< capacity x (width * height): S_t, 0..255 (set for the first `steps`)
-  RecordingBuffer<std::uint8_t> p;  ///< P_(t-1), 0..255 (0 where the step has no prediction)
-  RecordingBuffer<std::int8_t> e;   ///< E_t (the signal's map), -127..127 (0 where there is none)
+  RecordingBuffer<std::uint8_t> s;  ///< capacity x s_cells: S_t, 0..255 (set for the first `steps`)
+  RecordingBuffer<std::uint8_t> p;  ///< capacity x p_cells: P_(t-1), 0..255 (0 where the step has none)
+  RecordingBuffer<std::int8_t> e;   ///< capacity x p_cells: E_t (the signal's map), -127..127 (0: none)
 
   /// Body `b` (an index into Recording::body_names) at step `k` (from 0).
   const RecordedPose& at(int k, int b) const { return pose[static_cast<std::size_t>(k) * bodies + b]; }
@@ -101,14 +106,19 @@ struct TrialRecording {
 
 /// The recorded trials of a run, in trial order.
 struct Recording {
-  int width = 0;                        ///< image columns
-  int height = 0;                       ///< image rows
+  int width = 0;                        ///< camera image columns
+  int height = 0;                       ///< camera image rows
+  core::BankLayout layout;              ///< S's and P's banks; empty: the camera alone (S = P = the image)
   std::vector<std::string> body_names;  ///< the world's bodies, in camera order
   int leg_body = -1;                    ///< the one that carries the legs (the paper's decoy), -1 for none
   std::vector<TrialRecording> trials;
 
-  /// Values per image.
+  /// Values per camera image.
   int cells() const { return width * height; }
+  /// Values of S_t per step: every bank's.
+  int s_cells() const { return layout.banks.empty() ? cells() : layout.s_size; }
+  /// Values of P_(t-1) (and of E_t) per step: the predicted banks'.
+  int p_cells() const { return layout.banks.empty() ? cells() : layout.p_size; }
 };
 
 /// A recording for `config` (validated) with the buffers of every trial it records sized.
@@ -137,9 +147,13 @@ class Recorder final : public Observer {
 /// How many of the recorded trials are finished after `trials_done` trials.
 int recorded_done(const Recording& recording, int trials_done);
 
+/// "" when `recorded`'s banks (names, shapes, predicted or not, in order) are `config_banks`
+/// (Config::learning.banks), else a message naming both layouts (core::BankLayout::describe).
+std::string check_recorded_banks(const Recording& recorded, const core::BankLayout& config_banks);
+
 /// Copies the steps of every trial of `from` (a decoded recording.bin, e.g. at a resume) into the same trial
-/// of `into` (made by make_recording). Returns "" or what does not fit (another image size, an unknown trial,
-/// more steps than the buffers hold).
+/// of `into` (made by make_recording). Returns "" or what does not fit (other banks, naming both layouts;
+/// another image size; an unknown trial; more steps than the buffers hold).
 std::string restore_recording(Recording& into, const Recording& from);
 
 }  // namespace autotelic::experiment

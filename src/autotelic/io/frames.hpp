@@ -1,6 +1,7 @@
 #pragma once
 // The PNG files of a run folder: frames/step-NNNNNN.png, the camera images of the first `run.frames` steps
-// (kept in memory by experiment/frames.hpp), 8x enlarged.
+// (kept in memory by experiment/frames.hpp), 8x enlarged; with several banks each picture holds every bank
+// of S_t side by side (experiment::bank_picture: the sonar a ring beside the camera image).
 
 #include <string>
 #include <vector>

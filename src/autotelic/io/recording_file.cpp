@@ -7,6 +7,7 @@
 #include "autotelic/core/bytes.hpp"
 #include "autotelic/core/rng.hpp"
 #include "autotelic/io/atomic_file.hpp"
+#include "autotelic/learn/network_codec.hpp"
 
 namespace autotelic::io {
 namespace {
@@ -30,11 +31,18 @@ void emit(const Recording& recording, Out& out) {
     std::memcpy(b, &v, sizeof v);
     out(std::string_view(b, sizeof v));
   };
-  const std::size_t n = static_cast<std::size_t>(recording.cells());
+  const std::size_t ns = static_cast<std::size_t>(recording.s_cells());
+  const std::size_t n = static_cast<std::size_t>(recording.p_cells());
+  const bool with_banks = !recording.layout.banks.empty();
   out(std::string_view(kMagic, sizeof kMagic));
-  put(std::uint32_t{kRecordingFormatVersion});
+  put(std::uint32_t{with_banks ? kRecordingFormatBanks : kRecordingFormatVersion});
   put(static_cast<std::uint32_t>(recording.width));
   put(static_cast<std::uint32_t>(recording.height));
+  if (with_banks) {
+    core::ByteWriter banks;
+    learn::put_banks(banks, recording.layout);
+    out(banks.bytes());
+  }
   put(static_cast<std::uint32_t>(recording.body_names.size()));
   for (const std::string& name : recording.body_names) {
     put(static_cast<std::uint32_t>(name.size()));
@@ -58,7 +66,7 @@ void emit(const Recording& recording, Out& out) {
         put(p.in_view);
       }
       const std::size_t at = static_cast<std::size_t>(k) * n;
-      out(std::string_view(reinterpret_cast<const char*>(tr.s.data() + at), n));
+      out(std::string_view(reinterpret_cast<const char*>(tr.s.data() + k * ns), ns));
       out(std::string_view(reinterpret_cast<const char*>(tr.p.data() + at), n));
       out(std::string_view(reinterpret_cast<const char*>(tr.e.data() + at), n));
     }
@@ -103,9 +111,9 @@ bool decode_recording(std::string_view bytes, Recording& recording, std::string&
   core::ByteReader r(bytes.substr(0, body), sizeof kMagic);
   std::uint32_t version = 0, width = 0, height = 0, bodies = 0;
   r.get(version);
-  if (version != kRecordingFormatVersion) {
-    error = "format version " + std::to_string(version) + ", this build reads version " +
-            std::to_string(kRecordingFormatVersion) +
+  if (version != kRecordingFormatVersion && version != kRecordingFormatBanks) {
+    error = "format version " + std::to_string(version) + ", this build reads versions " +
+            std::to_string(kRecordingFormatVersion) + " and " + std::to_string(kRecordingFormatBanks) +
             (version < kRecordingFormatVersion
                  ? " (an older autotelic wrote it, before recordings kept every body: run again to record it)"
                  : "");
@@ -117,13 +125,18 @@ bool decode_recording(std::string_view bytes, Recording& recording, std::string&
   }
   r.get(width);
   r.get(height);
+  Recording out;
+  if (version == kRecordingFormatBanks &&
+      (!learn::get_banks(r, out.layout) || out.layout.banks.empty() || out.layout.p_size == 0)) {
+    error = "malformed banks in the header";
+    return false;
+  }
   r.get(bodies);
   constexpr std::uint32_t kMaxSide = 4096;
   if (width == 0 || height == 0 || width > kMaxSide || height > kMaxSide || bodies > kMaxBodies) {
     error = "implausible sizes in the header";
     return false;
   }
-  Recording out;
   out.width = static_cast<int>(width);
   out.height = static_cast<int>(height);
   for (std::uint32_t b = 0; b < bodies; ++b) {
@@ -144,8 +157,9 @@ bool decode_recording(std::string_view bytes, Recording& recording, std::string&
     return false;
   }
   out.leg_body = leg_body;
-  const std::size_t n = static_cast<std::size_t>(width) * height;
-  const std::size_t per_step = kStepScalarBytes + bodies * kPoseBytes + 3 * n;
+  const std::size_t ns = static_cast<std::size_t>(out.s_cells());
+  const std::size_t n = static_cast<std::size_t>(out.p_cells());
+  const std::size_t per_step = kStepScalarBytes + bodies * kPoseBytes + ns + 2 * n;
   for (std::uint32_t t = 0; t < count; ++t) {
     std::uint32_t trial = 0, steps = 0;
     // The step count must fit the bytes left before anything is allocated from it.
@@ -158,9 +172,11 @@ bool decode_recording(std::string_view bytes, Recording& recording, std::string&
     tr.steps = tr.capacity = static_cast<int>(steps);
     tr.bodies = static_cast<int>(bodies);
     tr.leg_body = leg_body;
+    tr.s_cells = static_cast<int>(ns);
+    tr.p_cells = static_cast<int>(n);
     tr.step.resize(steps);
     tr.pose.resize(static_cast<std::size_t>(steps) * bodies);
-    tr.s.resize(steps * n);
+    tr.s.resize(steps * ns);
     tr.p.resize(steps * n);
     tr.e.resize(steps * n);
     for (std::uint32_t k = 0; k < steps; ++k) {
@@ -179,7 +195,7 @@ bool decode_recording(std::string_view bytes, Recording& recording, std::string&
           return false;
         }
       }
-      r.take(tr.s.data() + k * n, n);
+      r.take(tr.s.data() + k * ns, ns);
       r.take(tr.p.data() + k * n, n);
       r.take(tr.e.data() + k * n, n);
       if (st.leg > 1 || st.level > 8 || st.r < -1 || st.r > 1) {

@@ -2,15 +2,20 @@
 // recording.bin: the recorded trials of a run (experiment/recording.hpp) on disk.
 //
 // Layout, little-endian:
-//   magic "ATLREC\r\n" (8 bytes), u32 format version (2), u32 width, u32 height,
+//   magic "ATLREC\r\n" (8 bytes), u32 format version (2 or 3), u32 width, u32 height,
+//   in version 3 only: the banks of S and P as learn::put_banks writes them (u32 count; per bank a u32-length
+//   name, i32 width, i32 height, u8 predicted);
 //   u32 number of bodies, per body its name (u32 length, bytes); i32 the leg body's index (-1: none);
 //   u32 number of trials; per trial: u32 trial number, u32 step count, then per step:
 //     u8 leg (0 leftward, 1 rightward), u8 flags (RecordedStep::kHas*), i8 r, u8 motor level,
 //     f32 tau, f32 centroid column, f32 centroid row (cells), f32 heading (rad),
 //     per body: f32 x (m), f32 y (m), f32 heading (rad), f32 bearing (rad), u8 in view,
-//     u8[width * height] S_t as round(255 v), u8[width * height] P_(t-1) as round(255 v),
-//     i8[width * height] E_t as round(127 e) (values clamped to [0, 1] and [-1, 1]);
+//     u8[S] S_t as round(255 v), u8[P] P_(t-1) as round(255 v), i8[P] E_t as round(127 e) (values clamped
+//     to [0, 1] and [-1, 1]), where S and P are width * height in version 2 and the banks' s_size and p_size
+//     in version 3;
 //   last a u64 FNV-1a checksum of every byte before it.
+// A recording of the camera alone (Recording::layout empty, the paper's) is written as version 2, byte for
+// byte what earlier builds wrote; one of several banks (BEYOND.md, Senses) as version 3. Both are read.
 // Version 1 (before the world was a list of bodies) kept the moving decoy's pose only; it is refused with a
 // message saying so.
 
@@ -22,6 +27,9 @@
 namespace autotelic::io {
 
 inline constexpr unsigned kRecordingFormatVersion = 2;  // 2: every body's pose, the bodies' names
+/// The version written for a recording of several banks: version 2 with the banks after the image size, and
+/// S_t, P_(t-1) and E_t of every bank.
+inline constexpr unsigned kRecordingFormatBanks = 3;
 
 /// recording.bin's bytes.
 std::string encode_recording(const experiment::Recording& recording);

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <span>
 
+#include "autotelic/experiment/frames.hpp"
+
 namespace autotelic::view {
 namespace {
 
@@ -14,6 +16,7 @@ constexpr int kBlack = 16;
 constexpr int kGrayRamp = 232;  // 232..255: 24 grays from near black to near white
 constexpr int kCounted = 196;   // bright red: the cell counts toward the error centroid
 constexpr int kCentroid = 226;  // yellow: the centroid's cell
+constexpr int kRobot = 130;     // brown: the robot inside a ring of cells (the sonar)
 constexpr const char* kUpperHalf = "\u2580";
 
 int gray(float v) { return kGrayRamp + static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 23.0f)); }
@@ -32,6 +35,7 @@ char shade(int color) {
   if (color == kCentroid) return 'X';
   if (color == kCounted) return '#';
   if (color >= kGrayRamp) return " .:-=+*%#@"[std::clamp((color - kGrayRamp) * 10 / 24, 0, 9)];
+  if (color == kRobot) return 'o';
   return color == kBlack ? ' ' : '.';
 }
 
@@ -60,6 +64,75 @@ std::string fixed(double v, int digits) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
+}
+
+// The colour of picture cell (col, row) of `pic`: the robot inside a ring, black outside every bank, else
+// `value_color(index)` of the value drawn there.
+template <class ValueColor>
+int picture_color(const experiment::BankPicture& pic, int col, int row, ValueColor value_color) {
+  const int at = pic.at(col, row);
+  if (at == experiment::BankPicture::kRobot) return kRobot;
+  if (at < 0) return kBlack;
+  return value_color(static_cast<std::size_t>(at));
+}
+
+// The banks drawn side by side, for the titles: "camera | sonar (ring around the robot, front up)".
+std::string picture_title(const experiment::BankPicture& pic) {
+  std::string out;
+  for (const experiment::BankTile& t : pic.tiles) {
+    out += (out.empty() ? "" : " | ") + t.name;
+    if (t.ring)
+      out += " (" + std::to_string(t.cells) + " cells around the robot o, front up, left on the left)";
+  }
+  return out;
+}
+
+// What the step-2 map holds, for its title.
+std::string map_title(const LiveLayout& layout) {
+  return layout.map_kind == learn::MapKind::kImage      ? "visual map S_t"
+         : layout.map_kind == learn::MapKind::kProgress ? "progress map (fall of the squared error)"
+                                                        : "error map E_t = S_t - P_(t-1)";
+}
+
+// Several banks (BEYOND.md, Senses): S_t of every bank, then P_(t-1) and E_t of the predicted ones, each a
+// picture of its banks side by side (experiment::bank_picture); the centroid is on the camera's cells.
+void draw_banks(std::string& out, const experiment::StepView& v, const LiveLayout& layout) {
+  const sim::World& w = *v.world;
+  const agent::StepInfo& info = *v.info;
+  const std::span<const float> s = sim::sensed(w);
+  const experiment::BankPicture sp = experiment::bank_picture(w.layout, false);
+  const experiment::BankPicture pp = experiment::bank_picture(w.layout, true);
+  const auto p_size = static_cast<std::size_t>(w.layout.p_size);
+  out += "S_t: " + picture_title(sp) + "\x1b[K\n";
+  draw_grid(out, sp.width, sp.height, layout, [&](int col, int row) {
+    return picture_color(sp, col, row, [&](std::size_t at) { return gray(s[at]); });
+  });
+  const bool has_p = info.has_prediction && v.prediction.size() == p_size;
+  out += has_p ? "prediction P_(t-1): " + picture_title(pp) + "\x1b[K\n"
+               : std::string("prediction: none at this step (a leg's first step)\x1b[K\n");
+  draw_grid(out, pp.width, pp.height, layout, [&](int col, int row) {
+    if (!has_p) return kBlack;
+    return picture_color(pp, col, row, [&](std::size_t at) { return gray(v.prediction[at]); });
+  });
+  const bool has_map = info.has_prediction && v.map.size() == p_size;
+  const experiment::BankTile* cam = pp.find("camera");
+  std::string centroid = "none";
+  if (info.centroid.present) {
+    centroid = std::string(1, '(') + fixed(info.centroid.col, 1) + ", " + fixed(info.centroid.row, 1) + ")";
+  }
+  out += has_map ? map_title(layout) + "  red > " + fixed(layout.error_threshold, 2) +
+                       ", blue < 0, yellow: centroid " + centroid + " (on the camera's cells)\x1b[K\n"
+                 : std::string("error map: none at this step (a leg's first step)\x1b[K\n");
+  const int ccol = static_cast<int>(std::lround(info.centroid.col));
+  const int crow = static_cast<int>(std::lround(info.centroid.row));
+  draw_grid(out, pp.width, pp.height, layout, [&](int col, int row) {
+    if (!has_map) return kBlack;
+    if (info.centroid.present && cam != nullptr && ccol >= 0 && ccol < cam->width && crow >= 0 &&
+        crow < cam->height && col == cam->x + ccol && row == cam->y + crow)
+      return kCentroid;
+    return picture_color(pp, col, row,
+                         [&](std::size_t at) { return error_color(v.map[at], layout.error_threshold); });
+  });
 }
 
 }  // namespace
@@ -115,7 +188,13 @@ std::string live_frame(const experiment::RunState& state, const experiment::Step
              (w.frame.in_view[b] ? " in view" : "");
     }
   }
-  out += "\x1b[K\ncamera image S_t\x1b[K\n";
+  out += "\x1b[K\n";
+  if (!w.s.empty()) {
+    draw_banks(out, v, layout);
+    out += "\x1b[J";
+    return out;
+  }
+  out += "camera image S_t\x1b[K\n";
   draw_grid(out, s.width, s.height, layout, [&](int col, int row) { return gray(s.at(col, row)); });
 
   const bool has_map = info.has_prediction && v.map.size() == s.data.size();
@@ -123,10 +202,7 @@ std::string live_frame(const experiment::RunState& state, const experiment::Step
   if (info.centroid.present) {
     centroid = std::string(1, '(') + fixed(info.centroid.col, 1) + ", " + fixed(info.centroid.row, 1) + ")";
   }
-  const std::string what = layout.map_kind == learn::MapKind::kImage ? "visual map S_t"
-                           : layout.map_kind == learn::MapKind::kProgress
-                               ? "progress map (fall of the squared error)"
-                               : "error map E_t = S_t - P_(t-1)";
+  const std::string what = map_title(layout);
   out += has_map ? what + "  red > " + fixed(layout.error_threshold, 2) + ", blue < 0, yellow: centroid " +
                        centroid + "\x1b[K\n"
                  : std::string("error map: none at this step (a leg's first step)\x1b[K\n");
@@ -146,10 +222,16 @@ LiveView::LiveView(std::FILE* out, const experiment::Config& config, double max_
       interval_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
           std::chrono::duration<double>(1.0 / std::max(max_per_s, 0.1)))) {
   winsize ws{};
-  // Two images of 10 rows at scale 2 and five text lines need 25 rows and 80 columns; smaller terminals get
-  // scale 1.
+  // The camera alone: two images of 10 rows at scale 2 and five text lines need 25 rows and 80 columns;
+  // several banks: three pictures of them side by side. Smaller terminals get scale 1.
   if (ioctl(fileno(out), TIOCGWINSZ, &ws) == 0 && ws.ws_row > 0) {
-    const int need_cols = config.camera.width * 2, need_rows = config.camera.height * 2 + 6;
+    int need_cols = config.camera.width * 2, need_rows = config.camera.height * 2 + 6;
+    if (!config.learning.banks.banks.empty()) {
+      const experiment::BankPicture sp = experiment::bank_picture(config.learning.banks, false);
+      const experiment::BankPicture pp = experiment::bank_picture(config.learning.banks, true);
+      need_cols = std::max(sp.width, pp.width) * 2;
+      need_rows = sp.height + 2 * pp.height + 7;
+    }
     layout_.scale = ws.ws_col >= need_cols && ws.ws_row >= need_rows ? 2 : 1;
   }
 }

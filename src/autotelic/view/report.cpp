@@ -310,6 +310,14 @@ ReportStatus write_report(const std::vector<std::string>& args, const std::strin
   std::vector<RunFolder> runs(dirs.size());
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     if (std::string e = io::read_run_folder(dirs[i], runs[i]); !e.empty()) return {e, true};
+    // The strips draw the recording by the config's banks (BEYOND.md, Senses): they must be the same.
+    if (runs[i].recording) {
+      if (std::string e = experiment::check_recorded_banks(*runs[i].recording, runs[i].config.learning.banks);
+          !e.empty())
+        return {(fs::path(dirs[i]) / io::kRecordingFile).string() + ": " + e + " (" +
+                    (fs::path(dirs[i]) / io::kConfigFile).string() + ")",
+                true};
+    }
   }
   const std::string html = report_html(runs);
   const fs::path target(out_path);

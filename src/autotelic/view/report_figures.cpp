@@ -12,6 +12,7 @@
 
 #include "autotelic/core/rng.hpp"
 #include "autotelic/experiment/controllers.hpp"
+#include "autotelic/experiment/frames.hpp"
 #include "autotelic/experiment/step.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/sim/arena.hpp"
@@ -74,41 +75,88 @@ Picture gray_picture(const std::uint8_t* v, int width, int height) {
   return p;
 }
 
-// The step-2 map: black where a cell counts toward the centroid (above `threshold`), gray for smaller
-// positive error, pink where the prediction saw more than the camera; a red cross on the centroid and a blue
-// dot on the map's centre.
-Picture error_picture(const std::int8_t* e, int width, int height, double threshold, const RecordedStep& st) {
-  Picture p(width * kImageScale, height * kImageScale);
-  for (int row = 0; row < height; ++row) {
-    for (int col = 0; col < width; ++col) {
-      const double v = e[row * width + col] / 127.0;
-      if (v > threshold) {
-        p.cell(col, row, 0, 0, 0);
-      } else if (v > 0.0) {
-        const auto g = static_cast<unsigned char>(255 - std::lround(150.0 * v / std::max(threshold, 1e-9)));
-        p.cell(col, row, g, g, g);
-      } else if (v < 0.0) {
-        const auto g = static_cast<unsigned char>(255 - std::lround(120.0 * std::min(1.0, -v)));
-        p.cell(col, row, 255, g, g);
-      }
-    }
+// A cell of the step-2 map holding `v`: black when it counts toward the centroid (above `threshold`), gray
+// for smaller positive error, pink where the prediction saw more than the sense; white for none.
+void error_cell(Picture& p, int col, int row, double v, double threshold) {
+  if (v > threshold) {
+    p.cell(col, row, 0, 0, 0);
+  } else if (v > 0.0) {
+    const auto g = static_cast<unsigned char>(255 - std::lround(150.0 * v / std::max(threshold, 1e-9)));
+    p.cell(col, row, g, g, g);
+  } else if (v < 0.0) {
+    const auto g = static_cast<unsigned char>(255 - std::lround(120.0 * std::min(1.0, -v)));
+    p.cell(col, row, 255, g, g);
   }
-  const int cx0 = static_cast<int>(std::lround(0.5 * width * kImageScale));
-  const int cy0 = static_cast<int>(std::lround(0.5 * height * kImageScale));
+}
+
+// A blue dot on the centre of the width x height map whose top-left is cell (x0, y0), and a red cross on the
+// step's centroid (in that map's cells), kept inside the map.
+void mark_centroid(Picture& p, int x0, int y0, int width, int height, const RecordedStep& st) {
+  const int left = x0 * kImageScale, top = y0 * kImageScale;
+  const int right = (x0 + width) * kImageScale, bottom = (y0 + height) * kImageScale;
+  auto set = [&](int x, int y, unsigned char r, unsigned char g, unsigned char b) {
+    if (x >= left && x < right && y >= top && y < bottom) p.set(x, y, r, g, b);
+  };
+  const int cx0 = left + static_cast<int>(std::lround(0.5 * width * kImageScale));
+  const int cy0 = top + static_cast<int>(std::lround(0.5 * height * kImageScale));
   for (int dy = -1; dy <= 0; ++dy) {
-    for (int dx = -1; dx <= 0; ++dx) p.set(cx0 + dx, cy0 + dy, 30, 90, 220);
+    for (int dx = -1; dx <= 0; ++dx) set(cx0 + dx, cy0 + dy, 30, 90, 220);
   }
   if (st.has(RecordedStep::kHasCentroid)) {
-    const int cx = static_cast<int>(std::lround((st.centroid_col + 0.5) * kImageScale));
-    const int cy = static_cast<int>(std::lround((st.centroid_row + 0.5) * kImageScale));
+    const int cx = left + static_cast<int>(std::lround((st.centroid_col + 0.5) * kImageScale));
+    const int cy = top + static_cast<int>(std::lround((st.centroid_row + 0.5) * kImageScale));
     const int arm = 2 * kImageScale;
     for (int k = -arm; k <= arm; ++k) {
       for (int t = -1; t <= 0; ++t) {
-        p.set(cx + k, cy + t, 230, 20, 20);
-        p.set(cx + t, cy + k, 230, 20, 20);
+        set(cx + k, cy + t, 230, 20, 20);
+        set(cx + t, cy + k, 230, 20, 20);
       }
     }
   }
+}
+
+// The step-2 map: error_cell's colours, a red cross on the centroid and a blue dot on the map's centre.
+Picture error_picture(const std::int8_t* e, int width, int height, double threshold, const RecordedStep& st) {
+  Picture p(width * kImageScale, height * kImageScale);
+  for (int row = 0; row < height; ++row) {
+    for (int col = 0; col < width; ++col) error_cell(p, col, row, e[row * width + col] / 127.0, threshold);
+  }
+  mark_centroid(p, 0, 0, width, height, st);
+  return p;
+}
+
+// Several banks (BEYOND.md, Senses): the recorded values `v` of one step (S_t, or P_(t-1)) drawn as `pic`
+// lays them out, light as gray_picture draws them; the robot inside a ring red, as in Figure 2.
+Picture banks_gray_picture(const experiment::BankPicture& pic, const std::uint8_t* v) {
+  Picture p(pic.width * kImageScale, pic.height * kImageScale);
+  for (int row = 0; row < pic.height; ++row) {
+    for (int col = 0; col < pic.width; ++col) {
+      const int at = pic.at(col, row);
+      if (at == experiment::BankPicture::kRobot) {
+        p.cell(col, row, 192, 57, 43);
+      } else if (at >= 0) {
+        const auto g = static_cast<unsigned char>(255 - v[at] * 200 / 255);
+        p.cell(col, row, g, g, g);
+      }
+    }
+  }
+  return p;
+}
+
+// The step-2 map of several banks as error_picture draws the camera's, its centre and centroid on the
+// camera's cells (when the camera is predicted).
+Picture banks_error_picture(const experiment::BankPicture& pic, const std::int8_t* e, double threshold,
+                            const RecordedStep& st) {
+  Picture p(pic.width * kImageScale, pic.height * kImageScale);
+  for (int row = 0; row < pic.height; ++row) {
+    for (int col = 0; col < pic.width; ++col) {
+      const int at = pic.at(col, row);
+      if (at == experiment::BankPicture::kRobot) p.cell(col, row, 192, 57, 43);
+      if (at >= 0) error_cell(p, col, row, e[at] / 127.0, threshold);
+    }
+  }
+  if (const experiment::BankTile* cam = pic.find("camera"))
+    mark_centroid(p, cam->x, cam->y, cam->width, cam->height, st);
   return p;
 }
 
@@ -556,33 +604,68 @@ std::string strip_legend(const Config& c) {
          "cells "
          "a prediction of something not seen. ";
   }
-  return s + "The blue dot is the map's centre; r compares a row's centroid with the row above's.";
+  s += "The blue dot is the map's centre; r compares a row's centroid with the row above's.";
+  if (!c.learning.banks.banks.empty()) {
+    const experiment::BankPicture sp = experiment::bank_picture(c.learning.banks, false);
+    s += " Each picture holds the banks of S (or of P) side by side, in the order of <code>senses</code>: " +
+         escape(sp.names()) + ".";
+    for (const experiment::BankTile& t : sp.tiles) {
+      if (t.ring)
+        s += " The " + escape(t.name) + " is a ring of its " + std::to_string(t.cells) +
+             " cells around the robot (red), front up and the robot's left on the left; a cell is dark when "
+             "something is near.";
+    }
+  }
+  return s;
+}
+
+// The banks a strip draws: the config's (their bearings place a ring's cells) when the recording's are the
+// same, else the recording's own.
+const core::BankLayout& strip_banks(const RunFolder& run) {
+  return core::same_banks(run.recording->layout, run.config.learning.banks) ? run.config.learning.banks
+                                                                            : run.recording->layout;
 }
 
 std::string strip_html(const RunFolder& run, const TrialRecording& tr, int from, const std::string& figure,
                        const std::string& id) {
   const int w = run.recording->width, h = run.recording->height;
-  const std::size_t n = static_cast<std::size_t>(w) * h;
+  const std::size_t ns = static_cast<std::size_t>(run.recording->s_cells());
+  const std::size_t n = static_cast<std::size_t>(run.recording->p_cells());
+  // Several banks (BEYOND.md, Senses): each column a picture of its banks side by side.
+  const bool several = !run.recording->layout.banks.empty();
+  const experiment::BankPicture sp = experiment::bank_picture(strip_banks(run), false);
+  const experiment::BankPicture pp = experiment::bank_picture(strip_banks(run), true);
+  const std::string s_banks = several ? " (" + sp.names() + ")" : "";
+  const std::string p_banks = several ? " (" + pp.names() + ")" : "";
   std::string s = "<figure class=\"strip\" id=\"" + escape(id) + "\">\n";
   s += bearing_chart(tr, from, id + "-bearing", 0.5 * run.config.camera.fov_deg);
-  s += "<table class=\"strip\"><tr><th>step</th><th>camera image S<sub>t</sub></th>"
-       "<th>prediction P<sub>t&minus;1</sub></th><th>" +
+  s += "<table class=\"strip\"><tr><th>step</th><th>" +
+       std::string(several ? "senses S<sub>t</sub>: " + escape(sp.names()) : "camera image S<sub>t</sub>") +
+       "</th><th>prediction P<sub>t&minus;1</sub>" + escape(p_banks) + "</th><th>" +
        std::string(map_info_of(run.config).kind == learn::MapKind::kImage ? "visual map (S<sub>t</sub>)"
                    : map_info_of(run.config).kind == learn::MapKind::kProgress
                        ? "learning progress per pixel"
                        : "prediction error E<sub>t</sub>") +
-       "</th><th>feedback</th></tr>\n";
+       escape(p_banks) + "</th><th>feedback</th></tr>\n";
   for (int k = from; k < std::min(tr.steps, from + kStripRows); ++k) {
     const RecordedStep& st = tr.step[k];
     const std::string where = "trial " + std::to_string(tr.trial) + " step " + std::to_string(k + 1);
     s += "<tr><td class=\"k\">" + std::to_string(k + 1) + "<br><span class=\"small\">leg " +
          std::to_string(st.leg + 1) + "</span></td>";
-    s += "<td>" + img_tag(gray_picture(&tr.s[k * n], w, h), "camera image, " + where) + "</td>";
+    s += "<td>" +
+         (several ? img_tag(banks_gray_picture(sp, &tr.s[k * ns]), "senses" + s_banks + ", " + where)
+                  : img_tag(gray_picture(&tr.s[k * n], w, h), "camera image, " + where)) +
+         "</td>";
     if (st.has(RecordedStep::kHasPrediction)) {
-      s += "<td>" + img_tag(gray_picture(&tr.p[k * n], w, h), "prediction, " + where) + "</td>";
+      const double threshold = map_info_of(run.config).threshold;
       s += "<td>" +
-           img_tag(error_picture(&tr.e[k * n], w, h, map_info_of(run.config).threshold, st),
-                   "error map, " + where) +
+           (several ? img_tag(banks_gray_picture(pp, &tr.p[k * n]), "prediction" + p_banks + ", " + where)
+                    : img_tag(gray_picture(&tr.p[k * n], w, h), "prediction, " + where)) +
+           "</td>";
+      s += "<td>" +
+           (several ? img_tag(banks_error_picture(pp, &tr.e[k * n], threshold, st),
+                              "error map" + p_banks + ", " + where)
+                    : img_tag(error_picture(&tr.e[k * n], w, h, threshold, st), "error map, " + where)) +
            "</td>";
     } else {
       s += "<td class=\"none\">no prediction (" +
