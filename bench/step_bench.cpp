@@ -55,6 +55,23 @@ void full_step_learner(benchmark::State& state, agent::LearnerKind learner) {
   full_step(state, c);
 }
 
+// The full step of configs/sonar.toml (camera + sonar, fused by bearing) against the camera alone in the same
+// world (issue 18: at most 1.15x). Both trained by the paper's error-centroid on crbp.
+void BM_FullStepSonar(benchmark::State& state) {
+  full_step(state, scenes::load_scene(std::string(AUTOTELIC_CONFIGS) + "/sonar.toml"));
+}
+
+// configs/sonar.toml with every other sense too (compass and the error bank as inputs), for the figure.
+void BM_FullStepAllSenses(benchmark::State& state) {
+  const experiment::ConfigResult r = experiment::load_config(std::string(AUTOTELIC_CONFIGS) + "/sonar.toml",
+                                                             {"senses=camera,sonar,heading,error"});
+  if (!r.ok()) {
+    state.SkipWithError(r.errors.front().c_str());
+    return;
+  }
+  full_step(state, r.config);
+}
+
 // One whole trial (about 360 steps) of the paper's experiment 2, for the per-run figure.
 void BM_Trial(benchmark::State& state) {
   experiment::RunState run = endless_run(scenes::paper_internal());
@@ -72,6 +89,8 @@ void BM_NumericGuardPerTrial(benchmark::State& state) {
 BENCHMARK(BM_FullStepInternal);
 BENCHMARK(BM_FullStepExternal);
 BENCHMARK(BM_FullStepHandcoded);
+BENCHMARK(BM_FullStepSonar);
+BENCHMARK(BM_FullStepAllSenses);
 BENCHMARK_CAPTURE(full_step_signal, error_centroid, "error-centroid");
 BENCHMARK_CAPTURE(full_step_signal, error_magnitude_centroid, "error-magnitude-centroid");
 BENCHMARK_CAPTURE(full_step_signal, progress_centroid, "progress-centroid");

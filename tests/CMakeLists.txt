@@ -63,6 +63,7 @@ autotelic_test(actor_critic_learner_test autotelic::agent)
 target_sources(actor_critic_learner_test PRIVATE alloc_counter.cpp)
 target_sources(learner_test PRIVATE alloc_counter.cpp)
 autotelic_test(measures_test autotelic::experiment)
+autotelic_test(senses_test autotelic::experiment)
 autotelic_test(atomic_file_test autotelic::io)
 autotelic_test(network_codec_test autotelic::learn)
 autotelic_test(network_file_test autotelic::io)
@@ -111,6 +112,17 @@ foreach(kind scalar map)
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/ac_${kind}.toml 4 7 ${ac_trials})
   set_tests_properties(kill_resume_ac_${kind} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# Every sense at once, sonar noise on: the world stream's sonar draws and the error bank survive checkpoints.
+if(AUTOTELIC_SANITIZE)
+  set(senses_trials 60)
+else()
+  set(senses_trials 300)
+endif()
+add_test(NAME kill_resume_senses
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/senses_sonar_noise.toml 4 7 ${senses_trials})
+set_tests_properties(kill_resume_senses PROPERTIES TIMEOUT 600)
 
 # Sweeps from the command line: planning, refusals, idempotence, SIGKILL and rerun, two concurrent runs.
 add_test(NAME sweep_cli

@@ -81,7 +81,9 @@ void visit_body(sim::BodyParams& b, Keys<V>& v) {
   v.key(k("enabled"), b.enabled, "this body is in the world");
   v.key(k("shape"), b.shape, "what it looks like: " + sim::shape_names());
   v.key(k("panel_width_m"), b.panel_width_m, "a panel's width, m", open_low(0, 10));
-  v.key(k("gray"), b.gray, "its gray level in the camera image", open_low(0, 1));
+  v.key(k("gray"), b.gray,
+        "its gray level in the camera image (0: it paints nothing, the camera cannot see it; the sonar can)",
+        closed(0, 1));
   v.key(k("behaviour"), b.behaviour, "what it does: " + sim::behaviour_names());
   v.key(k("x_m"), b.x_m, "its start (or fixed) centre, m east of the arena centre", closed(-1000, 1000));
   v.key(k("y_m"), b.y_m, "its start (or fixed) centre, m north of the arena centre", closed(-1000, 1000));
@@ -970,7 +972,6 @@ void check_senses(const Config& c, Problems& p) {
   if (layout.p_size == 0) {
     p.emplace_back("senses",
                    listed() + " predicts nothing: list camera or sonar with sense.NAME.predict = true");
-    return;
   }
   const core::Bank* cam = layout.find("camera");
   if (c.signal.centroid.fusion == learn::Fusion::kCamera && (cam == nullptr || !cam->predicted)) {

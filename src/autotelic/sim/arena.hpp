@@ -28,7 +28,7 @@ struct Body {
   double heading_rad = 0.0;  ///< direction of its length
   double length_m = 0.0;     ///< along the heading
   double width_m = 0.0;      ///< across the heading
-  float gray = 1.0f;         ///< gray level it paints in the camera image, (0, 1]
+  float gray = 1.0f;         ///< gray level it paints in the camera image, [0, 1] (0: paints nothing)
   bool present = true;  ///< false outside its trials (appear_trial, vanish_trial): not seen, not in the way
   /// A memo: core::unit(unit_for), kept by step() (for every behaviour but orbit, whose own step never
   /// reads it) so the world and the camera work out a heading's cosine and sine once (heading_unit).
@@ -123,7 +123,7 @@ struct BodyParams {
   Shape shape = Shape::kPioneer;
   double panel_width_m = 0.5;  ///< a panel's width, m
   Behaviour behaviour = Behaviour::kStationary;
-  float gray = 1.0f;          ///< its gray level in the camera image, (0, 1]
+  float gray = 1.0f;          ///< its gray level in the camera image, [0, 1] (0: seen by the sonar only)
   double x_m = 0.0;           ///< start (stationary: fixed) centre, m east of the arena centre
   double y_m = 0.0;           ///< ... m north
   double heading_deg = 0.0;   ///< start heading, degrees from east (a panel faces the centre instead)
