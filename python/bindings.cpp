@@ -61,9 +61,10 @@ py::array view(const float* data, std::vector<py::ssize_t> shape, py::handle own
 
 // The trials.csv columns of trials[from..] as numpy arrays, in the file's order: the paper's, then
 // in_view_NAME, centred_NAME, attention_NAME for each of `bodies`, then interest_mean, then for an
-// actor-critic run (its rows have a value) value_mean and td_error_mean.
+// actor-critic run (its rows have a value) value_mean and td_error_mean, then tss_BANK for each of
+// `tss_banks` (the predicted banks when the senses are more than the camera; NaN where a row has none).
 py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
-                        const std::vector<std::string>& bodies) {
+                        const std::vector<std::string>& bodies, const std::vector<std::string>& tss_banks) {
   const std::size_t n = trials.size() > from ? trials.size() - from : 0;
   py::array_t<std::int64_t> trial(n), steps(n), pos(n), neg(n), zero(n);
   py::array_t<double> score(n), bearing(n), visible(n), tss(n), tau(n), interest(n);
@@ -116,7 +117,42 @@ py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std:
     d["value_mean"] = value;
     d["td_error_mean"] = td;
   }
+  for (std::size_t k = 0; k < tss_banks.size(); ++k) {
+    py::array_t<double> bank(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const experiment::TrialRecord& t = trials[from + i];
+      bank.mutable_at(i) = static_cast<int>(k) < t.banks ? t.bank_tss[k] : std::nan("");
+    }
+    d[py::str(io::kBankTssPrefix + tss_banks[k])] = bank;
+  }
   return d;
+}
+
+// A run's trials.csv columns (trials[from..]) as its config names them.
+py::dict run_columns(const experiment::RunState& s, std::size_t from) {
+  return trials_columns(s.trials, from, io::body_names(s.config), io::tss_bank_names(s.config));
+}
+
+// The tss_BANK columns a trials.csv header names, in its order.
+std::vector<std::string> tss_columns_of(const std::string& text) {
+  std::vector<std::string> names;
+  const std::string header = text.substr(0, text.find('\n'));
+  const std::string prefix = io::kBankTssPrefix;
+  for (std::size_t at = 0; at <= header.size();) {
+    std::size_t end = header.find(',', at);
+    if (end == std::string::npos) end = header.size();
+    std::string field = header.substr(at, end - at);
+    if (!field.empty() && field.back() == '\r') field.pop_back();
+    if (field.size() > prefix.size() && field.compare(0, prefix.size(), prefix) == 0)
+      names.push_back(field.substr(prefix.size()));
+    at = end + 1;
+  }
+  return names;
+}
+
+// Bank `b`'s cells of `cells` (a buffer in S's layout at `offset`), as a read-only (height, width) view.
+py::array bank_view(const float* cells, const core::Bank& b, int offset, py::handle owner) {
+  return view(cells + offset, {b.height, b.width}, owner);
 }
 
 // The last step as the Python dict of Run.step(): kept by an observer, read after experiment::step.
@@ -161,6 +197,13 @@ class PyRun {
         throw py::value_error("signal: run.controller is \"" + config.run.controller +
                               "\"; a signal needs a learning controller (run.controller = \"learner\")");
       }
+      if (!sim::camera_alone(config.senses)) {
+        std::string listed;
+        for (const std::string& n : config.senses.names)
+          listed += (listed.empty() ? "\"" : ", \"") + n + "\"";
+        throw py::value_error("signal: a Python signal reads the camera image alone, not senses = [" +
+                              listed + "] (use senses = [\"camera\"] or learning.signal)");
+      }
       auto sig = std::make_unique<PythonSignal>(std::move(signal), config.camera.width, config.camera.height,
                                                 config.signal.centroid.error_threshold);
       python_signal_ = sig.get();
@@ -178,6 +221,13 @@ class PyRun {
   /// The controller's network (either learner's), or nullptr for one without.
   const learn::Srn* network() const { return run_->state.controller->network(); }
   std::span<const float> error_map() const { return run_->state.controller->error_map(); }
+  /// S's banks (the camera alone: one bank, the image).
+  const core::BankLayout& layout() const { return run_->state.world.layout; }
+  /// The camera's first cell in P, or -1 when P holds no camera bank.
+  int camera_in_p() const {
+    const core::Bank* cam = layout().find("camera");
+    return cam != nullptr && cam->predicted ? cam->p_offset : -1;
+  }
   bool has_python_signal() const { return python_signal_ != nullptr; }
 
   // Before stepping (with the GIL held): the arrays the Python signal hands out keep `self` alive; a broken
@@ -329,6 +379,20 @@ PYBIND11_MODULE(_core, m) {
           "to_toml", [](const Config& c) { return experiment::to_toml(c); }, "Every key as TOML.")
       .def_property_readonly("seed", [](const Config& c) { return c.run.seed; })
       .def_property_readonly("trials", [](const Config& c) { return c.run.trials; })
+      .def_property_readonly(
+          "banks",
+          [](const Config& c) {
+            py::list out;
+            for (const core::Bank& b : sim::make_bank_layout(c.senses, c.camera).banks) {
+              py::dict d;
+              d["name"] = b.name;
+              d["shape"] = py::make_tuple(b.height, b.width);
+              d["predicted"] = b.predicted;
+              out.append(d);
+            }
+            return out;
+          },
+          "S's banks in order (the senses): dicts of name, shape (height, width) and predicted.")
       .def_property_readonly("camera_shape",
                              [](const Config& c) { return py::make_tuple(c.camera.height, c.camera.width); })
       .def(py::pickle(
@@ -413,18 +477,18 @@ PYBIND11_MODULE(_core, m) {
               py::gil_scoped_release release;
               for (int k = 0; k < n; ++k) experiment::run_trial(r.state());
             });
-            return trials_columns(r.state().trials, from, io::body_names(r.state().config));
+            return run_columns(r.state(), from);
           },
           py::arg("n"),
           "Runs n trials with the GIL released (held between a Python signal's calls); their trials.csv "
           "columns.")
-      .def("trials",
-           [](PyRun& r) { return trials_columns(r.state().trials, 0, io::body_names(r.state().config)); })
+      .def("trials", [](PyRun& r) { return run_columns(r.state(), 0); })
       .def(
           "trials_csv",
           [](PyRun& r) {
             const Config& c = r.state().config;
-            return io::trials_csv(r.state().trials, io::body_names(c), io::has_value_columns(c));
+            return io::trials_csv(r.state().trials, io::body_names(c), io::has_value_columns(c),
+                                  io::tss_bank_names(c));
           },
           "trials.csv's text so far.")
       .def("summary_json", [](PyRun& r) { return io::summary_json(r.state().config, r.state().trials); })
@@ -448,20 +512,46 @@ PYBIND11_MODULE(_core, m) {
                                const core::Image& img = self.cast<PyRun&>().state().world.frame.image;
                                return view(img.data.data(), {img.height, img.width}, self);
                              })
-      .def_property_readonly("prediction",
-                             [](py::object self) -> py::object {
-                               PyRun& r = self.cast<PyRun&>();
-                               if (!r.network()) return py::none();
-                               const auto& c = r.state().config.camera;
-                               return view(r.network()->prediction.data(), {c.height, c.width}, self);
-                             })
+      .def_property_readonly(
+          "prediction",
+          [](py::object self) -> py::object {
+            PyRun& r = self.cast<PyRun&>();
+            if (!r.network() || r.camera_in_p() < 0) return py::none();
+            const auto& c = r.state().config.camera;
+            return view(r.network()->prediction.data() + r.camera_in_p(), {c.height, c.width}, self);
+          })
       .def_property_readonly("error_map",
                              [](py::object self) -> py::object {
                                PyRun& r = self.cast<PyRun&>();
-                               if (r.error_map().empty()) return py::none();
+                               if (r.error_map().empty() || r.camera_in_p() < 0) return py::none();
                                const auto& c = r.state().config.camera;
-                               return view(r.error_map().data(), {c.height, c.width}, self);
+                               return view(r.error_map().data() + r.camera_in_p(), {c.height, c.width}, self);
                              })
+      .def_property_readonly(
+          "banks",
+          [](py::object self) {
+            PyRun& r = self.cast<PyRun&>();
+            const float* s = sim::sensed(r.state().world).data();
+            py::dict d;
+            for (const core::Bank& b : r.layout().banks)
+              d[py::str(b.name)] = bank_view(s, b, b.s_offset, self);
+            return d;
+          },
+          "S_t: bank name -> live read-only (height, width) view of its cells, in the senses' order.")
+      .def_property_readonly(
+          "prediction_banks",
+          [](py::object self) -> py::object {
+            PyRun& r = self.cast<PyRun&>();
+            if (!r.network()) return py::none();
+            const float* p = r.network()->prediction.data();
+            py::dict d;
+            for (const core::Bank& b : r.layout().banks) {
+              if (b.predicted) d[py::str(b.name)] = bank_view(p, b, b.p_offset, self);
+            }
+            return d;
+          },
+          "P_t: predicted bank name -> live read-only (height, width) view of the network's prediction; None "
+          "without a network.")
       .def_property_readonly("weights",
                              [](py::object self) -> py::object {
                                PyRun& r = self.cast<PyRun&>();
@@ -480,7 +570,7 @@ PYBIND11_MODULE(_core, m) {
       [](const std::string& dir) {
         io::RunFolder f;
         if (std::string e = io::read_run_folder(dir, f); !e.empty()) throw py::value_error(e);
-        return py::make_tuple(trials_columns(f.trials, 0, f.bodies), f.config);
+        return py::make_tuple(trials_columns(f.trials, 0, f.bodies, io::tss_bank_names(f.config)), f.config);
       },
       py::arg("dir"), "A finished run folder: (its trials.csv columns, its config).");
   m.def(
@@ -490,7 +580,7 @@ PYBIND11_MODULE(_core, m) {
         std::vector<std::string> bodies;
         if (std::string e = io::parse_trials_csv(text, path, trials, bodies); !e.empty())
           throw py::value_error(e);
-        return trials_columns(trials, 0, bodies);
+        return trials_columns(trials, 0, bodies, tss_columns_of(text));
       },
       py::arg("text"), py::arg("path"));
 }

@@ -1,6 +1,8 @@
 // The environments' cores: EnvCore (one env, under autotelic.ArenaEnv) and VectorEnvCore (a batch, under
 // autotelic.VectorArenaEnv), thin bindings over experiment/env.hpp and experiment/vector_env.hpp. Their
-// infos are built with the C API and keys made once: they are on env.step's path.
+// infos are built with the C API and keys made once: they are on env.step's path. The observation is the
+// camera image, (height, width), or with more senses than the camera (BEYOND.md, Senses) a dict of each
+// bank's cells of S_t, name -> (height, width), in the senses' order.
 
 #include "env_core.hpp"
 
@@ -19,6 +21,7 @@
 #include "autotelic/experiment/vector_env.hpp"
 #include "autotelic/io/run_folder.hpp"
 #include "autotelic/sim/motor.hpp"
+#include "autotelic/sim/senses/registry.hpp"
 
 namespace py = pybind11;
 
@@ -29,11 +32,44 @@ namespace {
 using experiment::Config;
 using RewardParts = std::vector<std::pair<std::string, double>>;
 
-std::vector<experiment::RewardTerm> reward_terms(const RewardParts& parts) {
+std::vector<experiment::RewardTerm> reward_terms(const RewardParts& parts, const Config& config) {
   std::vector<experiment::RewardTerm> terms;
   for (const auto& [name, weight] : parts) terms.push_back({name, weight});
-  if (std::string e = experiment::check_reward(terms); !e.empty()) throw py::value_error(e);
+  if (std::string e = experiment::check_reward(terms, config); !e.empty()) throw py::value_error(e);
   return terms;
+}
+
+// The banks of the observation: S's layout, or an empty one for the camera alone (a plain image).
+core::BankLayout observed_banks(const Config& config) {
+  if (sim::camera_alone(config.senses)) return {};
+  return sim::make_bank_layout(config.senses, config.camera);
+}
+
+// A fresh (rows, cols) float32 array holding `data`.
+py::array_t<float> copy_of(std::span<const float> data, int rows, int cols) {
+  py::array_t<float> a({rows, cols});
+  std::copy(data.begin(), data.end(), a.mutable_data());
+  return a;
+}
+
+// The observation of `world`: a copy of the camera image, or with several banks a dict of copies of each
+// bank's cells of S_t.
+py::object observation_of(const sim::World& world, const core::BankLayout& banks) {
+  if (banks.banks.empty()) {
+    const core::Image& img = world.frame.image;
+    return copy_of(img.data, img.height, img.width);
+  }
+  const std::span<const float> s = sim::sensed(world);
+  py::dict d;
+  for (const core::Bank& b : banks.banks)
+    d[py::str(b.name)] = copy_of(s.subspan(b.s_offset, b.size()), b.height, b.width);
+  return d;
+}
+
+// The camera image of `world` (a copy), what render() draws whatever the senses.
+py::array camera_of(const sim::World& world) {
+  const core::Image& img = world.frame.image;
+  return copy_of(img.data, img.height, img.width);
 }
 
 // d[key] = value, taking the new reference `value`.
@@ -77,14 +113,14 @@ struct Keys {
 class EnvCore {
  public:
   EnvCore(const Config& config, const RewardParts& reward)
-      : env_(experiment::make_env(config, reward_terms(reward))) {
+      : env_(experiment::make_env(config, reward_terms(reward, config))), banks_(observed_banks(config)) {
     for (const std::string& name : io::body_names(config)) {
       names_.push_back(py::str(name));
       attention_keys_.push_back(py::str("attention_" + name));
     }
   }
 
-  py::array reset(std::uint64_t seed) {
+  py::object reset(std::uint64_t seed) {
     experiment::reset_env(env_, seed);
     return observation();
   }
@@ -155,30 +191,37 @@ class EnvCore {
     return d;
   }
 
-  py::array observation() const {
+  py::object observation() const {
     if (!env_.run) throw std::runtime_error("observation: call reset() first");
-    const core::Image& img = env_.run->world.frame.image;
-    py::array_t<float> obs({img.height, img.width});
-    std::copy(img.data.begin(), img.data.end(), obs.mutable_data());
-    return obs;
+    return observation_of(env_.run->world, banks_);
   }
 
-  // P_t: the module's prediction of the observation the last step returned (a copy), or None.
-  static py::object prediction_of(const experiment::Env& env) {
+  py::array camera() const {
+    if (!env_.run) throw std::runtime_error("render: call reset() first");
+    return camera_of(env_.run->world);
+  }
+
+  // P_t: the module's prediction of the observation the last step returned (a copy): the image, or with
+  // several banks a dict of the predicted ones; None without a module.
+  static py::object prediction_of(const experiment::Env& env, const core::BankLayout& banks) {
     if (!env.curiosity) return py::none();
-    const auto& c = env.config.camera;
-    py::array_t<float> p({c.height, c.width});
-    std::copy(env.curiosity->net.prediction.begin(), env.curiosity->net.prediction.end(), p.mutable_data());
-    return p;
+    const std::span<const float> p = env.curiosity->net.prediction;
+    if (banks.banks.empty()) return copy_of(p, env.config.camera.height, env.config.camera.width);
+    py::dict d;
+    for (const core::Bank& b : banks.banks) {
+      if (b.predicted) d[py::str(b.name)] = copy_of(p.subspan(b.p_offset, b.size()), b.height, b.width);
+    }
+    return d;
   }
 
-  py::object prediction() const { return prediction_of(env_); }
+  py::object prediction() const { return prediction_of(env_, banks_); }
   void reset_curiosity() { experiment::reset_curiosity(env_); }
   bool ready() const { return env_.run != nullptr; }
   bool has_curiosity() const { return !env_.curiosity_terms.empty(); }
 
  private:
   experiment::Env env_;
+  core::BankLayout banks_;  ///< the observation's banks; empty: the camera image alone
   std::vector<py::str> names_, attention_keys_;
   Keys keys_;
 };
@@ -188,7 +231,9 @@ class EnvCore {
 class VectorEnvCore {
  public:
   VectorEnvCore(const Config& config, const RewardParts& reward, int num_envs, int threads)
-      : vec_(config, reward_terms(reward), num_envs, threads), n_(num_envs) {
+      : vec_(config, reward_terms(reward, config), num_envs, threads),
+        n_(num_envs),
+        banks_(observed_banks(config)) {
     for (const std::string& name : io::body_names(config)) {
       names_.push_back(py::str(name));
       attention_keys_.push_back(py::str("attention_" + name));
@@ -226,7 +271,7 @@ class VectorEnvCore {
       experiment::reset_all(vec_, {seeds.data(), static_cast<std::size_t>(n_)}, b.out);
     }
     started_ = true;
-    return py::make_tuple(b.obs, infos(b));
+    return py::make_tuple(batched_obs(b.obs), infos(b));
   }
 
   py::tuple step(py::handle actions, const py::array_t<std::uint64_t, py::array::c_style>& reset_seeds) {
@@ -239,7 +284,7 @@ class VectorEnvCore {
       py::gil_scoped_release release;
       experiment::step_all(vec_, levels_, {reset_seeds.data(), static_cast<std::size_t>(n_)}, b.out);
     }
-    return py::make_tuple(b.obs, b.reward, none_, b.truncated, infos(b));
+    return py::make_tuple(batched_obs(b.obs), b.reward, none_, b.truncated, infos(b));
   }
 
   // Which envs the next step resets (their episode ended at the last step).
@@ -261,7 +306,9 @@ class VectorEnvCore {
     for (experiment::Env& e : vec_.envs) experiment::reset_curiosity(e);
   }
 
-  py::object prediction(int index) const { return EnvCore::prediction_of(vec_.envs[checked_index(index)]); }
+  py::object prediction(int index) const {
+    return EnvCore::prediction_of(vec_.envs[checked_index(index)], banks_);
+  }
 
   py::dict scene(int index) const {
     const experiment::Env& e = vec_.envs[checked_index(index)];
@@ -269,13 +316,16 @@ class VectorEnvCore {
     return EnvCore::scene_of(e);
   }
 
-  py::array observation(int index) const {
+  py::object observation(int index) const {
     const experiment::Env& e = vec_.envs[checked_index(index)];
     if (!e.run) throw std::runtime_error("observation: call reset() first");
-    const core::Image& img = e.run->world.frame.image;
-    py::array_t<float> obs({img.height, img.width});
-    std::copy(img.data.begin(), img.data.end(), obs.mutable_data());
-    return obs;
+    return observation_of(e.run->world, banks_);
+  }
+
+  py::array camera(int index) const {
+    const experiment::Env& e = vec_.envs[checked_index(index)];
+    if (!e.run) throw std::runtime_error("render: call reset() first");
+    return camera_of(e.run->world);
   }
 
   std::vector<std::string> body_names() const { return io::body_names(vec_.envs[0].config); }
@@ -329,7 +379,9 @@ class VectorEnvCore {
   Batch allocate() {
     Batch b;
     const py::ssize_t n = n_;
-    b.obs = py::array_t<float>({n, static_cast<py::ssize_t>(height_), static_cast<py::ssize_t>(width_)});
+    b.obs = banks_.banks.empty()
+                ? py::array_t<float>({n, static_cast<py::ssize_t>(height_), static_cast<py::ssize_t>(width_)})
+                : py::array_t<float>({n, static_cast<py::ssize_t>(banks_.s_size)});
     b.reward = py::array_t<double>(n);
     b.truncated = py::array_t<bool>(n);
     b.bearing = py::array_t<double>(n);
@@ -358,6 +410,21 @@ class VectorEnvCore {
     o.episode_visible = ep_visible_.data();
     o.episode_attention = ep_attention_.data();
     return b;
+  }
+
+  // The batch's observations: `obs` itself (n, height, width) for the camera alone, else a dict of each
+  // bank's (n, height, width) views into `obs` (n, S's cells), which they keep alive.
+  py::object batched_obs(const py::array_t<float>& obs) const {
+    if (banks_.banks.empty()) return obs;
+    py::dict d;
+    const auto f = static_cast<py::ssize_t>(sizeof(float));
+    for (const core::Bank& b : banks_.banks) {
+      d[py::str(b.name)] = py::array(py::dtype::of<float>(),
+                                     {static_cast<py::ssize_t>(n_), static_cast<py::ssize_t>(b.height),
+                                      static_cast<py::ssize_t>(b.width)},
+                                     {f * banks_.s_size, f * b.width, f}, obs.data() + b.s_offset, obs);
+    }
+    return d;
   }
 
   // A fresh array of n values copied from `from` (bools are stored as bytes of 0 or 1).
@@ -440,6 +507,7 @@ class VectorEnvCore {
 
   experiment::VectorEnv vec_;
   int n_ = 0, height_ = 0, width_ = 0;
+  core::BankLayout banks_;  ///< the observation's banks; empty: the camera image alone
   bool started_ = false;
   std::vector<int> levels_;
   py::array_t<bool> all_;   ///< every env: the masks of the keys every env has (read-only, shared)
@@ -462,8 +530,11 @@ void bind_envs(py::module_& m) {
       .def("step", &EnvCore::step, py::arg("action"), "(obs, reward, terminated, truncated, info).")
       .def("info", &EnvCore::info, "The info dict of the current step.")
       .def("scene", &EnvCore::scene, "What render() draws.")
-      .def("observation", &EnvCore::observation, "The current observation (a copy).")
-      .def("prediction", &EnvCore::prediction, "The curiosity module's last prediction, or None.")
+      .def("observation", &EnvCore::observation,
+           "The current observation (a copy): the camera image, or a dict of the banks of S_t.")
+      .def("camera", &EnvCore::camera, "The current camera image (a copy), whatever the senses.")
+      .def("prediction", &EnvCore::prediction,
+           "The curiosity module's last prediction (the image, or a dict of the predicted banks), or None.")
       .def("reset_curiosity", &EnvCore::reset_curiosity, "The module made again from the last reset's seed.")
       .def_property_readonly("ready", &EnvCore::ready)
       .def_property_readonly("has_curiosity", &EnvCore::has_curiosity);
@@ -484,6 +555,7 @@ void bind_envs(py::module_& m) {
       .def("scene", &VectorEnvCore::scene, py::arg("index"), "What render() draws of env `index`.")
       .def("observation", &VectorEnvCore::observation, py::arg("index"),
            "Env `index`'s current observation (a copy).")
+      .def("camera", &VectorEnvCore::camera, py::arg("index"), "Env `index`'s camera image (a copy).")
       .def_property_readonly("body_names", &VectorEnvCore::body_names)
       .def_property_readonly("num_envs", &VectorEnvCore::num_envs)
       .def_property_readonly("threads", &VectorEnvCore::threads);

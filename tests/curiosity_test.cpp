@@ -101,3 +101,56 @@ TEST(Curiosity, ATransitionNeverAllocates) {
   }
   EXPECT_EQ(testing_support::allocations(), before);
 }
+
+namespace {
+
+// S of two banks, a predicted one of 3 cells and an input-only one of 2 after it: S has 5 cells, P 3.
+core::BankLayout two_banks() {
+  core::BankLayout l;
+  l.banks.push_back({"camera", 3, 1, true, 1.0, 0, 0, {}});
+  l.banks.push_back({"heading", 2, 1, false, 1.0, 3, -1, {}});
+  l.s_size = 5;
+  l.p_size = 3;
+  return l;
+}
+
+learn::SrnParams shape_of(const core::BankLayout& l) {
+  learn::SrnParams p;
+  p.state = l.s_size;
+  p.prediction = l.p_size;
+  p.hidden = p.context = 4;
+  return p;
+}
+
+}  // namespace
+
+TEST(Curiosity, WithSeveralBanksItReadsAllOfSAndComparesThePredictedBanks) {
+  const core::BankLayout layout = two_banks();
+  const std::vector<learn::CuriosityTerm> terms{{"prediction-error", 1.0}};
+  learn::Curiosity cur = learn::make_curiosity(shape_of(layout), 0.1f, {}, terms, 7, layout);
+  learn::begin_leg_curiosity(cur);
+  const std::vector<float> s{0.1f, 0.2f, 0.3f, 0.9f, 0.8f}, next{0.4f, 0.5f, 0.6f, 0.7f, 0.1f};
+  learn::predict(cur, 0.5f, 4, s);
+  ASSERT_EQ(cur.net.prediction.size(), 3u);
+  const std::vector<float> p = cur.net.prediction;
+  const std::vector<float> target(next.begin(), next.begin() + 3);
+  const learn::CuriosityStep out = learn::observe(cur, next, 0.0);
+  EXPECT_NEAR(out.tss, learn::squared_error(target, p), kTol);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(cur.error[i], target[i] - p[i]);
+}
+
+TEST(Curiosity, WithSeveralBanksTheInputOnlyBankChangesThePredictionNotTheTarget) {
+  const core::BankLayout layout = two_banks();
+  const std::vector<learn::CuriosityTerm> terms{{"prediction-error", 1.0}};
+  learn::Curiosity a = learn::make_curiosity(shape_of(layout), 0.1f, {}, terms, 7, layout);
+  learn::Curiosity b = learn::make_curiosity(shape_of(layout), 0.1f, {}, terms, 7, layout);
+  learn::predict(a, 0.5f, 4, std::vector<float>{0.1f, 0.2f, 0.3f, 0.0f, 0.0f});
+  learn::predict(b, 0.5f, 4, std::vector<float>{0.1f, 0.2f, 0.3f, 1.0f, 1.0f});
+  EXPECT_NE(a.net.prediction, b.net.prediction);  // the heading is an input
+  const std::vector<float> pa = a.net.prediction, pb = b.net.prediction;
+  const std::vector<float> target{0.4f, 0.5f, 0.6f};
+  EXPECT_NEAR(learn::observe(a, std::vector<float>{0.4f, 0.5f, 0.6f, 0.0f, 0.0f}, 0.0).tss,
+              learn::squared_error(target, pa), kTol);
+  EXPECT_NEAR(learn::observe(b, std::vector<float>{0.4f, 0.5f, 0.6f, 1.0f, 1.0f}, 0.0).tss,
+              learn::squared_error(target, pb), kTol);
+}

@@ -143,3 +143,74 @@ TEST(Env, AStepNeverAllocates) {
   for (int k = 0; k < 300 && env.run->trials.empty(); ++k) experiment::step_env(env, level_at(k));
   EXPECT_EQ(testing_support::allocations(), before);
 }
+
+namespace {
+
+// The paper's world with the camera, the sonar ring and the error sense (BEYOND.md, Senses).
+experiment::Config camera_sonar_error() {
+  const experiment::ConfigResult r = experiment::config_from_overrides(
+      {"senses=[\"camera\", \"sonar\", \"error\"]", "signal.fusion=\"bearing\""});
+  EXPECT_TRUE(r.ok());
+  return r.config;
+}
+
+}  // namespace
+
+TEST(CheckReward, RefusesASignalOfTheCameraImageAloneWithOtherSenses) {
+  const std::vector<experiment::RewardTerm> rnd{{"rnd", 1.0}};
+  const std::string e = experiment::check_reward(rnd, camera_sonar_error());
+  EXPECT_NE(e.find("reward: \"rnd\""), std::string::npos) << e;
+  EXPECT_NE(e.find("senses = [\"camera\", \"sonar\", \"error\"]"), std::string::npos) << e;
+  EXPECT_EQ(experiment::check_reward(rnd, scenes::paper_internal()), "");
+  EXPECT_EQ(experiment::check_reward(std::vector<experiment::RewardTerm>{{"prediction-error", 1.0}},
+                                     camera_sonar_error()),
+            "");
+}
+
+// With several banks the module predicts P (camera and sonar) from all of S, and is rewarded for the
+// squared error of S's predicted banks.
+TEST(Env, PredictionErrorOverSeveralBanksIsTheErrorOfThePredictedBanks) {
+  experiment::Env env = experiment::make_env(camera_sonar_error(), {{"prediction-error", 1.0}});
+  experiment::reset_env(env, 2);
+  const core::BankLayout& layout = env.run->world.layout;
+  ASSERT_EQ(env.curiosity->net.prediction.size(), static_cast<std::size_t>(layout.p_size));
+  std::vector<float> target(static_cast<std::size_t>(layout.p_size));
+  int compared = 0;
+  for (int k = 0; k < 100; ++k) {
+    const experiment::EnvStep s = experiment::step_env(env, level_at(k));
+    if (s.tss == 0.0) continue;
+    ++compared;
+    core::gather_predicted(layout, sim::sensed(env.run->world), target);
+    EXPECT_NEAR(s.tss, learn::squared_error(target, env.curiosity->net.prediction), kTol);
+  }
+  EXPECT_GT(compared, 50);
+}
+
+// The error sense of S_(t+1) is E_t, the module's comparison of the step before (BEYOND.md: E_(t-1)).
+TEST(Env, TheErrorSenseShowsTheModulesLastError) {
+  experiment::Env env = experiment::make_env(camera_sonar_error(), {{"prediction-error", 1.0}});
+  experiment::reset_env(env, 3);
+  const sim::World& world = env.run->world;
+  ASSERT_GE(world.error_bank, 0);
+  for (float v : sim::bank_cells(world, world.error_bank)) EXPECT_EQ(v, 0.0f);
+  experiment::step_env(env, 4);
+  std::vector<float> last = env.curiosity->error;
+  for (int k = 0; k < 5; ++k) {
+    experiment::step_env(env, level_at(k));
+    const std::span<const float> shown = sim::bank_cells(world, world.error_bank);
+    ASSERT_EQ(shown.size(), last.size());
+    for (std::size_t i = 0; i < last.size(); ++i)
+      ASSERT_EQ(shown[i], last[i]) << "step " << k << " cell " << i;
+    last = env.curiosity->error;
+  }
+}
+
+TEST(Env, AStepWithSeveralBanksNeverAllocates) {
+  experiment::Env env =
+      experiment::make_env(camera_sonar_error(), {{"score", 1.0}, {"prediction-error", 1.0}});
+  experiment::reset_env(env, 6);
+  experiment::step_env(env, 4);
+  const long before = testing_support::allocations();
+  for (int k = 0; k < 300 && env.run->trials.empty(); ++k) experiment::step_env(env, level_at(k));
+  EXPECT_EQ(testing_support::allocations(), before);
+}

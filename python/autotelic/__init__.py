@@ -54,7 +54,7 @@ def _integer(name: str, value: Any) -> int:
 
 
 def _toml_value(key: str, value: Any) -> str:
-    """A Python value as a TOML literal for a ``key=value`` override (strings are quoted)."""
+    """A Python value as a TOML literal for a ``key=value`` override (strings are quoted, lists are arrays)."""
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, _numbers.Integral):  # numpy integers too
@@ -63,7 +63,9 @@ def _toml_value(key: str, value: Any) -> str:
         return str(value) if type(value).__module__ == "numpy" else repr(float(value))
     if isinstance(value, str):
         return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    raise ValueError(f"{key}: cannot set it to {value!r}: expected a bool, number or string")
+    if isinstance(value, (list, tuple)):  # an array, such as senses = ["camera", "sonar"]
+        return "[" + ", ".join(_toml_value(key, v) for v in value) + "]"
+    raise ValueError(f"{key}: cannot set it to {value!r}: expected a bool, number, string or a list of them")
 
 
 def _overrides(set: Union[None, Mapping[str, Any], Iterable[str]], seed: Any, trials: Any) -> list:
@@ -170,7 +172,8 @@ def load_config(path: Optional[str] = None, *, set=None, seed: Optional[int] = N
                 trials: Optional[int] = None) -> Config:
     """Read a TOML config (or the defaults when ``path`` is None) with overrides, as ``autotelic run`` does.
 
-    ``set`` is a mapping {"table.key": value} or a list of "table.key=value" strings; ``seed`` and ``trials``
+    ``set`` is a mapping {"table.key": value} (a value a bool, number, string or list of them, e.g.
+    ``{"senses": ["camera", "sonar"]}``) or a list of "table.key=value" strings; ``seed`` and ``trials``
     are run.seed and run.trials, integers (Python's or numpy's; anything else raises TypeError). A bad file,
     key or value raises ValueError with the command line's message, an override named as it was written here
     (``set={"foo.bar": 1}: unknown key 'foo.bar' ...``).
@@ -205,7 +208,8 @@ class Trials(dict):
     """The trials.csv columns as numpy arrays, in the file's order: the paper's (trial, steps, score,
     bearing_score, visible, tss, reward_pos, reward_neg, reward_zero, tau_mean), then in_view_NAME,
     centred_NAME and attention_NAME for each body of the world, then interest_mean (the signal's mean
-    interest per trial)."""
+    interest per trial), then for an actor-critic run value_mean and td_error_mean, and when the senses are
+    more than the camera tss_BANK for each predicted bank (the trial's mean squared error of its cells)."""
 
     def to_pandas(self):
         """The same as a pandas DataFrame (needs pandas)."""
@@ -223,7 +227,11 @@ class Run:
     that has a previous prediction (not a leg's first step) with read-only (10, 40) float32 views of S_t,
     P_(t-1) and E_t = S_t - P_(t-1); if it has a ``reset()`` method, that is called at every leg start. An
     exception it raises propagates; the run is then unusable. Under ``learning.learner = "actor-critic"`` a
-    Python signal is on the map route: its r is the reward.
+    Python signal is on the map route: its r is the reward. A Python signal needs the camera alone
+    (``senses = ["camera"]``, the default); with more senses it raises ValueError.
+
+    With more senses than the camera (the config's ``senses``, e.g. configs/sonar.toml), :attr:`banks` shows
+    S_t bank by bank and :attr:`prediction_banks` P_t; :attr:`image` stays the camera's image.
     """
 
     def __init__(self, config=None, *, signal: Optional[Callable] = None, _core_run=None):
@@ -282,14 +290,31 @@ class Run:
     @property
     def prediction(self):
         """P_t: the live (10, 40) prediction of the next image, made by the last step's step 8 (the next step
-        compares S_(t+1) with it); None without a learner."""
+        compares S_(t+1) with it); None without a learner, or when the senses do not predict the camera.
+        With several predicted banks it is the camera's part of P (``prediction_banks["camera"]``)."""
         return self._run.prediction
 
     @property
     def error_map(self):
         """E_t: the live (10, 40) map of the last step's step 2, S_t - P_(t-1) for the error signals (None
-        without a learner)."""
+        without a learner, or when the senses do not predict the camera; with several predicted banks the
+        camera's part of the map)."""
         return self._run.error_map
+
+    @property
+    def banks(self) -> dict:
+        """S_t bank by bank: each sense's name (in the order of the config's ``senses``) -> a live read-only
+        float32 view (height, width) of its cells, no copy: "camera" (10, 40) (the same cells as
+        :attr:`image`), "sonar" (1, 16) in [0, 1], "heading" (1, 12), "error" E_(t-1) (1, cells of P, or the
+        one predicted bank's shape). The camera alone: {"camera": image}."""
+        return self._run.banks
+
+    @property
+    def prediction_banks(self) -> Optional[dict]:
+        """P_t bank by bank: each predicted sense's name -> a live read-only float32 view (height, width) of
+        the network's prediction, made by the last step's step 8, as :attr:`prediction` (the next step
+        compares S_(t+1)'s banks with it; zeros before the first step). None without a learner."""
+        return self._run.prediction_banks
 
     @property
     def weights(self) -> Optional[dict]:

@@ -1,13 +1,15 @@
 """ArenaEnv: the paper's arena as a Gymnasium-style environment, stepped by the same C++ open step.
 
 The action is the developing robot's motor level (0 fast left .. 4 stop .. 8 fast right); the observation is
-its 40 x 10 camera image. An episode is one trial (both legs of the moving decoy): it is truncated at the
+its 40 x 10 camera image, or with more senses than the camera (the config's ``senses``) a dict of each sense's
+bank. An episode is one trial (both legs of the moving decoy): it is truncated at the
 trial's end and never terminated. Where ``gymnasium`` is installed ArenaEnv is a ``gymnasium.Env`` with
 gymnasium's spaces; elsewhere the same class works with the minimal spaces of ``autotelic.spaces``.
 """
 
 from __future__ import annotations
 
+import collections
 from typing import Mapping, Optional, Union
 
 import numpy as np
@@ -19,11 +21,11 @@ try:
     import gymnasium as _gym
 
     _Base = _gym.Env
-    _Box, _Discrete = _gym.spaces.Box, _gym.spaces.Discrete
+    _Box, _Discrete, _Dict = _gym.spaces.Box, _gym.spaces.Discrete, _gym.spaces.Dict
 except ImportError:
     _gym = None
     _Base = object
-    _Box, _Discrete = _spaces.Box, _spaces.Discrete
+    _Box, _Discrete, _Dict = _spaces.Box, _spaces.Discrete, _spaces.Dict
 
 _SEED_BOUND = 2**63  # seeds drawn for an unseeded reset lie in [0, 2**63)
 
@@ -57,6 +59,23 @@ def _reward_range(reward) -> tuple:
     return (-float("inf"), float("inf"))
 
 
+_BANK_BOUNDS = {"error": (-1.0, 1.0)}  # E = S - P; every other sense's cells lie in [0, 1]
+
+
+def _observation_space(config, batch: Optional[int] = None):
+    """The observation space of ``config``'s senses: the camera alone is a Box (height, width) in [0, 1];
+    more senses a Dict of one float32 Box (height, width) per sense, in the senses' order (error in [-1, 1],
+    the others in [0, 1]). With ``batch`` every shape gains a leading ``batch``."""
+    lead = () if batch is None else (batch,)
+    banks = config._core.banks
+    if [b["name"] for b in banks] == ["camera"] and banks[0]["predicted"]:
+        return _Box(0.0, 1.0, lead + tuple(config._core.camera_shape), np.float32)
+    # An OrderedDict: gymnasium's Dict sorts the names of a plain dict; the senses' order is S's.
+    return _Dict(collections.OrderedDict(
+        (b["name"], _Box(*_BANK_BOUNDS.get(b["name"], (0.0, 1.0)), lead + tuple(b["shape"]), np.float32))
+        for b in banks))
+
+
 def _seed_of(seed, name="seed") -> int:
     """A run seed from ``seed`` (an int >= 0, Python's or numpy's)."""
     if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
@@ -79,6 +98,15 @@ class ArenaEnv(_Base):
     :meth:`reset_curiosity` makes it new. ``render_mode``: "rgb_array" (the arena from above beside the
     camera image, uint8 H x W x 3), "ansi" (text) or None.
 
+    The observation is the (10, 40) float32 camera image in [0, 1], a ``Box``. When the config's ``senses``
+    are more than the camera (``set={"senses": ["camera", "sonar"]}``, configs/sonar.toml) it is a dict of
+    each sense's bank of S_t, name -> (height, width) float32 (the sonar ring (1, 16), the compass (1, 12),
+    the error strip (1, cells of P)), and ``observation_space`` a ``Dict`` of one ``Box`` per sense
+    (error in [-1, 1], the others in [0, 1]). The ``error`` sense shows the curiosity module's last error
+    of the predicted banks (zeros without a signal in the reward, and at a leg's start). A signal's module
+    then reads every bank and predicts the predicted ones; "rnd" and "learning-progress", which read the
+    camera image alone, raise ValueError naming ``senses``.
+
     ``info`` holds bearing (degrees), visible, leg, trial, step, interest (the signals' weighted interest of
     the step), tss (the module's summed squared prediction error of the step), per body (``info["bodies"]``)
     its bearing, visible and present, and at the step that ends the episode ``info["measures"]``: the
@@ -96,8 +124,7 @@ class ArenaEnv(_Base):
         self.render_mode = render_mode
         self.reward_kind = reward
         self._core = _core.EnvCore(self.config._core, _reward_parts(reward))
-        height, width = self.config._core.camera_shape
-        self.observation_space = _Box(0.0, 1.0, (height, width), np.float32)
+        self.observation_space = _observation_space(self.config)
         self.action_space = _Discrete(9)
         self.reward_range = _reward_range(reward)
         self.np_random = np.random.default_rng()
@@ -118,6 +145,7 @@ class ArenaEnv(_Base):
 
             self.config = _as_config(options["config"])
             self._core = _core.EnvCore(self.config._core, _reward_parts(self.reward_kind))
+            self.observation_space = _observation_space(self.config)
         obs = self._core.reset(run_seed)
         return obs, self._core.info()
 
@@ -135,14 +163,15 @@ class ArenaEnv(_Base):
     @property
     def prediction(self):
         """P_t: the curiosity module's prediction (10, 40) of the observation the last step returned (what
-        the step's reward compared it with), a copy; None without a signal in the reward."""
+        the step's reward compared it with), a copy; with more senses than the camera a dict of the
+        predicted banks (name -> (height, width)); None without a signal in the reward."""
         return self._core.prediction()
 
     def render(self):
         """The current frame as the render mode says (None without one)."""
         if self.render_mode is None:
             return None
-        obs = self._core.observation()
+        obs = self._core.camera()  # the camera image whatever the senses
         scene = self._core.scene()
         if self.render_mode == "rgb_array":
             return _render.rgb_array(scene, obs)

@@ -1,7 +1,9 @@
-"""Minimal Box and Discrete spaces with the attributes of gymnasium's, for where gymnasium is not installed."""
+"""Minimal Box, Discrete, MultiDiscrete and Dict spaces with the attributes of gymnasium's, for where gymnasium is
+not installed."""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Optional
 
 import numpy as np
@@ -99,3 +101,54 @@ class MultiDiscrete:
 
     def __repr__(self) -> str:
         return f"MultiDiscrete({self.nvec.tolist()})"
+
+
+class Dict:
+    """Named subspaces (an env's observation of several senses): ``spaces`` maps each name to its space, in
+    the order given. Like gymnasium's Dict, its ``shape`` and ``dtype`` are None; it samples and checks dicts
+    of its subspaces' points."""
+
+    def __init__(self, spaces: Mapping, seed: Optional[int] = None):
+        self.spaces = dict(spaces)
+        self.shape = None
+        self.dtype = None
+        self.seed(seed)
+
+    def seed(self, seed: Optional[int] = None) -> list:
+        """Seeds every subspace from one generator seeded with ``seed`` (each subspace its own draw)."""
+        self.np_random = np.random.default_rng(seed)
+        seeds = [None if seed is None else int(self.np_random.integers(2**63)) for _ in self.spaces]
+        for space, s in zip(self.spaces.values(), seeds):
+            space.seed(s)
+        return [seed] + seeds
+
+    def sample(self) -> dict:
+        """A dict of each subspace's sample."""
+        return {name: space.sample() for name, space in self.spaces.items()}
+
+    def contains(self, x) -> bool:
+        """True for a mapping with the space's names, each value in its subspace."""
+        return (isinstance(x, Mapping) and set(x) == set(self.spaces)
+                and all(space.contains(x[name]) for name, space in self.spaces.items()))
+
+    __contains__ = contains
+
+    def __getitem__(self, name: str):
+        return self.spaces[name]
+
+    def __iter__(self):
+        return iter(self.spaces)
+
+    def __len__(self) -> int:
+        return len(self.spaces)
+
+    def keys(self):
+        """The subspaces' names."""
+        return self.spaces.keys()
+
+    def items(self):
+        """(name, subspace) pairs."""
+        return self.spaces.items()
+
+    def __repr__(self) -> str:
+        return "Dict(" + ", ".join(f"{name!r}: {space!r}" for name, space in self.spaces.items()) + ")"

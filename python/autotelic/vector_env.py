@@ -3,6 +3,7 @@
 Every env is an :class:`autotelic.ArenaEnv` (the same world, reward and curiosity module per env); a batch
 step runs in C++ with the GIL released, spread over ``threads``. Env i of an env seeded s gives exactly what
 an ``ArenaEnv`` seeded s + i gives for the same actions, autoresets included, whatever ``threads`` is.
+With more senses than the camera the observations are a dict of each sense's (num_envs, height, width) bank.
 """
 
 from __future__ import annotations
@@ -13,21 +14,19 @@ import numpy as np
 
 from . import _core, render as _render
 from . import spaces as _spaces
-from .env import Reward, _SEED_BOUND, _reward_parts, _reward_range, _seed_of
+from .env import Reward, _SEED_BOUND, _observation_space, _reward_parts, _reward_range, _seed_of
 
 try:
     import gymnasium as _gym
 
     _Base = _gym.vector.VectorEnv
     _MultiDiscrete = _gym.spaces.MultiDiscrete
-    _Box = _gym.spaces.Box
     _AUTORESET = {"autoreset_mode": _gym.vector.AutoresetMode.NEXT_STEP} if hasattr(_gym.vector, "AutoresetMode") \
         else {"autoreset_mode": "next_step"}
 except ImportError:
     _gym = None
     _Base = object
     _MultiDiscrete = _spaces.MultiDiscrete
-    _Box = _spaces.Box
     _AUTORESET = {"autoreset_mode": "next_step"}
 
 
@@ -41,6 +40,10 @@ class VectorArenaEnv(_Base):
     ``_name`` masks: bearing, visible, leg, step, interest, tss, ``bodies`` (per body bearing, visible and
     present) and, for the envs whose episode ended at this step, ``measures`` (r, l, score, visible and
     attention_NAME per body, masked by ``_measures``).
+
+    Observations are ArenaEnv's batched: (num_envs, 10, 40) float32 for the camera alone; with more senses
+    than the camera (the config's ``senses``) a dict of each sense's (num_envs, height, width) bank, and
+    ``single_observation_space`` and ``observation_space`` are ``Dict`` spaces of one ``Box`` per sense.
 
     ``threads``: how many threads step the batch (0: the machine's cores; never more than ``num_envs``).
     Each env keeps its own curiosity module across resets; :meth:`reset_curiosity` makes them new.
@@ -70,10 +73,9 @@ class VectorArenaEnv(_Base):
         cores = os.cpu_count() or 1
         self._core = _core.VectorEnvCore(self.config._core, _reward_parts(reward), self.num_envs,
                                          int(threads) if threads else cores)
-        height, width = self.config._core.camera_shape
-        self.single_observation_space = _Box(0.0, 1.0, (height, width), np.float32)
+        self.single_observation_space = _observation_space(self.config)
         self.single_action_space = _spaces_discrete(9)
-        self.observation_space = _Box(0.0, 1.0, (self.num_envs, height, width), np.float32)
+        self.observation_space = _observation_space(self.config, self.num_envs)
         self.action_space = _MultiDiscrete(np.full(self.num_envs, 9, dtype=np.int64))
         self.reward_range = _reward_range(reward)
         self.body_names = list(self._core.body_names)
@@ -129,14 +131,15 @@ class VectorArenaEnv(_Base):
         self._core.reset_curiosity(index)
 
     def prediction(self, index: int):
-        """Env ``index``'s module's prediction (10, 40) of the observation its last step returned, or None."""
+        """Env ``index``'s module's prediction (10, 40) of the observation its last step returned (with more
+        senses than the camera a dict of the predicted banks), or None."""
         return self._core.prediction(int(index))
 
     def render(self):
         """Env 0 from above beside its camera image (uint8 H x W x 3) with render_mode "rgb_array", else None."""
         if self.render_mode is None:
             return None
-        return _render.rgb_array(self._core.scene(0), self._core.observation(0))
+        return _render.rgb_array(self._core.scene(0), self._core.camera(0))
 
     def close(self, **kwargs) -> None:
         """Stops the threads; calling it again is fine."""

@@ -19,8 +19,39 @@ std::string check_reward(std::span<const RewardTerm> terms) {
   return "";
 }
 
+std::string check_reward(std::span<const RewardTerm> terms, const Config& config) {
+  if (std::string e = check_reward(terms); !e.empty()) return e;
+  if (sim::camera_alone(config.senses)) return "";
+  for (const RewardTerm& t : terms) {
+    const learn::SignalEntry* entry = learn::find_signal(t.name);
+    if (entry == nullptr || !entry->camera_only) continue;
+    std::string listed;
+    for (const std::string& n : config.senses.names) listed += (listed.empty() ? "\"" : ", \"") + n + "\"";
+    return "reward: \"" + t.name + "\" reads the camera image alone, not senses = [" + listed +
+           "] (use senses = [\"camera\"] or another signal)";
+  }
+  return "";
+}
+
+namespace {
+
+learn::Curiosity make_module(const Env& env) {
+  return learn::make_curiosity(env.config.network, env.config.learning.eta_predict, env.config.signal,
+                               env.curiosity_terms, env.seed, env.config.learning.banks);
+}
+
+// The `error` sense of the observation: the module's E_(t-1) (zeros without one or at a leg's start).
+void fill_error(Env& env) {
+  sim::World& world = env.run->world;
+  if (world.error_bank < 0) return;
+  sim::fill_error_bank(
+      world, env.curiosity ? std::span<const float>(env.curiosity->error) : std::span<const float>());
+}
+
+}  // namespace
+
 Env make_env(const Config& config, const std::vector<RewardTerm>& terms) {
-  AUTOTELIC_ASSERT(check_reward(terms).empty());
+  AUTOTELIC_ASSERT(check_reward(terms, config).empty());
   Env env;
   env.config = config;
   env.config.run.trials = 1;                // an episode is one trial
@@ -49,11 +80,9 @@ void reset_env(Env& env, std::uint64_t seed) {
   sim::start_trial(env.config.world, world.state, 1);
   core::Rng copy = env.run->world_rng;
   sim::observe(world, copy);
-  if (!env.curiosity_terms.empty() && !env.curiosity) {
-    env.curiosity = learn::make_curiosity(env.config.network, env.config.learning.eta_predict,
-                                          env.config.signal, env.curiosity_terms, seed);
-  }
+  if (!env.curiosity_terms.empty() && !env.curiosity) env.curiosity = make_module(env);
   if (env.curiosity) learn::begin_leg_curiosity(*env.curiosity);
+  fill_error(env);
   env.episode_return = 0.0;
   env.last = {};
 }
@@ -62,7 +91,7 @@ EnvStep step_env(Env& env, int level) {
   AUTOTELIC_ASSERT(env.run && env.run->trials.empty());
   RunState& run = *env.run;
   sim::World& world = run.world;
-  if (env.curiosity) learn::predict(*env.curiosity, sim::motor_input(level), level, world.frame.image.view());
+  if (env.curiosity) learn::predict(*env.curiosity, sim::motor_input(level), level, sim::sensed(world));
   env.action->set_level(level);
   const Boundary b = step(run);  // steps 1 to 10, the action at step 9
   if (b == Boundary::kTrialEnd) {
@@ -71,6 +100,9 @@ EnvStep step_env(Env& env, int level) {
   } else {
     observe_ahead(run);  // S_(t+1), the next step's step 1
   }
+  // the world jumped to the next leg's start: nothing to compare, and no error to show
+  if (env.curiosity && b == Boundary::kLegEnd) learn::begin_leg_curiosity(*env.curiosity);
+  fill_error(env);  // E_t into S_(t+1), before the module compares S_(t+1) with P_t
   EnvStep out;
   out.truncated = b == Boundary::kTrialEnd;
   const double score =  // the new frame's: the "score" part, and external-score's interest
@@ -78,10 +110,8 @@ EnvStep step_env(Env& env, int level) {
   out.reward = env.score_weight * score;
   if (env.curiosity) {
     learn::Curiosity& cur = *env.curiosity;
-    if (b == Boundary::kLegEnd) {
-      learn::begin_leg_curiosity(cur);  // the world jumped to the next leg's start: nothing to compare
-    } else {
-      const learn::CuriosityStep c = learn::observe(cur, world.frame.image.view(), score);
+    if (b != Boundary::kLegEnd) {
+      const learn::CuriosityStep c = learn::observe(cur, sim::sensed(world), score);
       out.reward += c.reward;
       out.interest = c.interest;
       out.tss = c.tss;
@@ -94,8 +124,7 @@ EnvStep step_env(Env& env, int level) {
 
 void reset_curiosity(Env& env) {
   if (!env.curiosity) return;
-  env.curiosity = learn::make_curiosity(env.config.network, env.config.learning.eta_predict,
-                                        env.config.signal, env.curiosity_terms, env.seed);
+  env.curiosity = make_module(env);
   learn::begin_leg_curiosity(*env.curiosity);
 }
 

@@ -6,6 +6,9 @@
 //
 // After each step the observation is what the action led to: observe_ahead does the next step's step 1
 // (at a trial's end, where no next step follows, the frame is rendered from a copy of the world stream).
+// The observation is S_t, every bank of the config's senses (BEYOND.md, Senses; the camera image alone in
+// the paper): sim::sensed(run->world). The curiosity module reads all of S and predicts its predicted
+// banks; the `error` sense shows the module's E_(t-1) (zeros without a module, and at a leg's start).
 
 #include <cstdint>
 #include <memory>
@@ -31,7 +34,11 @@ struct RewardTerm {
 /// message naming the first that does not ("reward: ...").
 std::string check_reward(std::span<const RewardTerm> terms);
 
-/// What one step gave, beside the observation (world.frame).
+/// The same, and no signal that reads the camera image alone (rnd, learning-progress) when `config`'s
+/// senses are more than the camera ("reward: ... senses = [...]").
+std::string check_reward(std::span<const RewardTerm> terms, const Config& config);
+
+/// What one step gave, beside the observation (sim::sensed(world)).
 struct EnvStep {
   double reward = 0.0;     ///< sum over the parts of weight * part
   double interest = 0.0;   ///< the signals' weighted interest (0 without a signal or a comparison)
@@ -55,10 +62,10 @@ struct Env {
 };
 
 /// An environment of `config`'s world (run.controller and run.trials are set aside) with the reward
-/// `terms` (check_reward must have passed). It has no episode until reset_env.
+/// `terms` (check_reward(terms, config) must have passed). It has no episode until reset_env.
 Env make_env(const Config& config, const std::vector<RewardTerm>& terms);
 
-/// A new episode: run seed `seed`'s world at the start of its first trial, world.frame showing S_0. The
+/// A new episode: run seed `seed`'s world at the start of its first trial, observed: S_0. The
 /// curiosity module is kept (made from `seed` if there is none) and begins a leg. Allocates.
 void reset_env(Env& env, std::uint64_t seed);
 

@@ -164,8 +164,9 @@ namespace {
 
 void write_obs(const VectorEnv& v, int i, const BatchOut& out) {
   if (!out.obs) return;
-  const std::vector<float>& img = v.envs[i].run->world.frame.image.data;
-  std::copy(img.begin(), img.end(), out.obs + static_cast<std::size_t>(i) * img.size());
+  // Every bank of S (the camera alone: its image).
+  const std::span<const float> s = sim::sensed(v.envs[i].run->world);
+  std::copy(s.begin(), s.end(), out.obs + static_cast<std::size_t>(i) * s.size());
 }
 
 // The small outputs (a value each) of envs [begin, end), in one burst after their steps: the short arrays

@@ -48,8 +48,9 @@ class WorkerPool {
   std::atomic<bool> stop_{false};
 };
 
-/// The per-env outputs of one batch step, each an array of num_envs (obs: num_envs * height * width), the
-/// caller's memory; a null pointer is not written.
+/// The per-env outputs of one batch step, each an array of num_envs (obs: num_envs * S's cells, every bank
+/// of the senses in order; the camera alone: num_envs * height * width), the caller's memory; a null
+/// pointer is not written.
 struct BatchOut {
   float* obs = nullptr;
   double* reward = nullptr;

@@ -14,8 +14,12 @@ constexpr float kContextReset = 0.5f;  // SPEC.md, first steps of a leg
 }  // namespace
 
 Curiosity make_curiosity(const SrnParams& network, float eta_predict, const SignalParams& signal,
-                         std::span<const CuriosityTerm> terms, std::uint64_t seed) {
+                         std::span<const CuriosityTerm> terms, std::uint64_t seed,
+                         const core::BankLayout& banks) {
+  AUTOTELIC_ASSERT(banks.banks.empty() ||
+                   (banks.s_size == network.state && banks.p_size == network.prediction));
   Curiosity cur;
+  cur.banks = banks;
   SrnParams shape = network;
   shape.value = 0;
   core::Rng init(seed, core::Stream::kNetworkInit);
@@ -30,12 +34,18 @@ Curiosity make_curiosity(const SrnParams& network, float eta_predict, const Sign
   cur.part_reward.assign(terms.size(), 0.0);
   cur.c.assign(shape.context, kContextReset);
   cur.s_prev.assign(shape.state, 0.0f);
+  if (!banks.p_is_s()) {
+    cur.s_prev_p.assign(shape.prediction, 0.0f);
+    cur.s_next_p.assign(shape.prediction, 0.0f);
+  }
+  cur.error.assign(shape.prediction, 0.0f);
   cur.map.assign(shape.prediction, 0.0f);
   return cur;
 }
 
 void begin_leg_curiosity(Curiosity& cur) {
   std::fill(cur.c.begin(), cur.c.end(), kContextReset);
+  std::fill(cur.error.begin(), cur.error.end(), 0.0f);
   cur.predicted = false;
   for (auto& s : cur.signals) s->reset();
 }
@@ -43,6 +53,7 @@ void begin_leg_curiosity(Curiosity& cur) {
 void predict(Curiosity& cur, float min, int level, std::span<const float> s) {
   AUTOTELIC_ASSERT(s.size() == cur.s_prev.size());
   std::copy(s.begin(), s.end(), cur.s_prev.begin());
+  if (!cur.s_prev_p.empty()) core::gather_predicted(cur.banks, s, cur.s_prev_p);
   // step 8: P_t from M_t, S_t, C_t (Mout disabled)
   predict_forward(cur.net, min, cur.s_prev, cur.c);
   cur.min_prev = min;
@@ -55,10 +66,20 @@ CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double exte
   std::fill(cur.part_reward.begin(), cur.part_reward.end(), 0.0);
   if (!cur.predicted) return out;
   out.compared = true;
+  // S_(t+1) and S_t in P's layout: themselves with the camera alone, else their predicted banks gathered.
+  std::span<const float> target = s_next, s_prev = cur.s_prev;
+  if (!cur.s_next_p.empty()) {
+    core::gather_predicted(cur.banks, s_next, cur.s_next_p);
+    target = cur.s_next_p;
+    s_prev = cur.s_prev_p;
+  }
+  AUTOTELIC_ASSERT(target.size() == cur.net.prediction.size());
   const std::span<const float> p = cur.net.prediction;
-  out.tss = squared_error(s_next, p);
+  out.tss = squared_error(target, p);
+  for (std::size_t i = 0; i < p.size(); ++i) cur.error[i] = target[i] - p[i];
   // steps 2 and 3: each part's signal compares S_(t+1) with P_t
-  const SignalInput in{s_next, p, cur.s_prev, cur.level_prev, external_score};
+  SignalInput in{target, p, s_prev, cur.level_prev, external_score};
+  in.banks = &cur.banks;
   for (std::size_t k = 0; k < cur.signals.size(); ++k) {
     const Feedback fb = cur.signals[k]->step(in, cur.map);
     const double r = cur.signals[k]->route() == Route::kMap ? static_cast<double>(fb.r) : fb.interest;
@@ -67,7 +88,7 @@ CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double exte
     out.interest += cur.weights[k] * fb.interest;
   }
   // step 6: the pass of M_t, S_t, C_t toward S_(t+1) (its forward pass is predict's); C_(t+1) = its hidden
-  predict_backprop(cur.net, cur.min_prev, cur.s_prev, cur.c, s_next, cur.eta_predict);
+  predict_backprop(cur.net, cur.min_prev, cur.s_prev, cur.c, target, cur.eta_predict);
   std::copy(cur.net.pred_hidden.begin(), cur.net.pred_hidden.end(), cur.c.begin());
   cur.predicted = false;
   return out;

@@ -7,6 +7,9 @@
 //
 // A part's reward is what the actor-critic takes from its signal (BEYOND.md, Learners): a map-route
 // signal's r (+1, 0, -1), a scalar-route signal's interest (unscaled: the agent may normalise it).
+//
+// Several senses (BEYOND.md, Senses): the network reads all of S and predicts P, the predicted banks; the
+// target and what the signals compare are S's predicted banks, gathered into P's layout (as the learner's).
 
 #include <cstdint>
 #include <memory>
@@ -14,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "autotelic/core/bank.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/learn/srn.hpp"
 
@@ -42,7 +46,11 @@ struct Curiosity {
   std::vector<double> weights;                   ///< one per part
   std::vector<double> part_reward;               ///< the last transition's reward of each part (unweighted)
   std::vector<float> c;                          ///< C_t
+  core::BankLayout banks;                        ///< S's banks and P's; empty: the camera alone (S is P)
   std::vector<float> s_prev;                     ///< S_t while the transition to S_(t+1) is made
+  std::vector<float> s_prev_p;                   ///< S_t's predicted banks (empty when P is S)
+  std::vector<float> s_next_p;                   ///< S_(t+1)'s predicted banks, the target (or empty)
+  std::vector<float> error;                      ///< E_(t+1) = S_(t+1) - P_t, the last comparison's
   std::vector<float> map;                        ///< the signals' scratch map
   float min_prev = 0.0f;                         ///< Min of M_t
   int level_prev = 4;                            ///< M_t's motor level
@@ -51,19 +59,23 @@ struct Curiosity {
 
 /// A module whose SRN has `network`'s shape and is drawn from run seed `seed`'s network-init stream (the
 /// weights a learner of that seed starts from); the parts' signals draw from that seed's signal stream.
-/// Every term must name a registered signal (checked by the caller).
+/// Every term must name a registered signal (checked by the caller). `banks` is S's layout (the config's
+/// learning.banks): network.state must be its s_size and network.prediction its p_size; empty is the
+/// camera alone.
 Curiosity make_curiosity(const SrnParams& network, float eta_predict, const SignalParams& signal,
-                         std::span<const CuriosityTerm> terms, std::uint64_t seed);
+                         std::span<const CuriosityTerm> terms, std::uint64_t seed,
+                         const core::BankLayout& banks = core::BankLayout{});
 
 /// A leg starts (or the world was reset): C = 0.5 [paper], no prediction, every signal reset.
 void begin_leg_curiosity(Curiosity& cur);
 
-/// Step 8 before the action: P_t from M_t (its input `min` and level), S_t and C_t.
+/// Step 8 before the action: P_t from M_t (its input `min` and level), S_t (every bank) and C_t.
 void predict(Curiosity& cur, float min, int level, std::span<const float> s);
 
 /// After the action, S_(t+1) is seen: steps 2 and 3 of every part on S_(t+1) against P_t, then step 6
 /// (the prediction pass of M_t, S_t, C_t toward S_(t+1)), whose hidden pattern becomes C_(t+1).
-/// `external_score` is S_(t+1)'s score (external-score's interest). Without a P_t it compares nothing.
+/// `s_next` is all of S_(t+1); `external_score` its score (external-score's interest). Without a P_t it
+/// compares nothing (and `error` keeps the last comparison's).
 CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double external_score);
 
 }  // namespace autotelic::learn
