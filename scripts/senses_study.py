@@ -79,7 +79,7 @@ def one_run(job):
         if column in ("score", "visible", "tss") or column.startswith(("attention_", "tss_")):
             result[column] = statistics.fmean(float(v) for v in values[last])
     steps = []
-    while run.trials_done() < trials + TIMED_TRIALS:
+    while run.trials_done < trials + TIMED_TRIALS:
         s = run.step()
         steps.append({"trial": s["trial"], "leg": s["leg"], "visible": bool(s["visible"])})
     times = reacquire_times(steps)

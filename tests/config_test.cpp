@@ -292,9 +292,13 @@ TEST(Config, IntegerBeyondItsFieldIsOutOfRangeNotWrapped) {
 
 // A value inside its range as written but not once narrowed to its float field.
 TEST(Config, ValueThatNarrowsOutOfItsRangeIsRefused) {
-  EXPECT_EQ(
-      only_error(config_from_overrides({"decoy.gray=1e-50"})),
-      "--set decoy.gray=1e-50: body.decoy.gray: 0 is out of range (0, 1]");  // the key it is an alias of
+  EXPECT_EQ(only_error(config_from_overrides({"body.decoy.gray_lo=1e-50"})),
+            "--set body.decoy.gray_lo=1e-50: body.decoy.gray_lo: 0 is out of range (0, 1]");
+}
+
+TEST(Config, AnAliasOutOfRangeIsNamedAsWritten) {
+  EXPECT_EQ(only_error(config_from_overrides({"decoy.gray=2"})),
+            "--set decoy.gray=2: decoy.gray: 2 is out of range [0, 1]");
 }
 
 TEST(Config, ValidateChecksTheRangesOfAConfigBuiltInCode) {
