@@ -47,6 +47,10 @@ TEST(Cli, BadConfigsExitTwoWithTheKeyAndLeaveNoFolder) {
       {"malformed.toml", "malformed.toml:3"},
       {"binary_garbage.toml", "binary_garbage.toml:1: malformed TOML"},
       {"huge_eta.toml", "huge_eta.toml:2: learning.eta_predict: 1e+300 is out of range [0, 10]"},
+      {"unknown_sense.toml", "senses: unknown sense \"nose\""},
+      {"sense_twice.toml", "senses: \"camera\" is listed twice"},
+      {"predicted_error.toml", "sense.error.predict: error is input only"},
+      {"bearing_without_bank.toml", "signal.fusion: \"bearing\" needs a predicted bank"},
   };
   for (const auto& [file, key] : cases) {
     const fs::path out = fresh_dir(file);
