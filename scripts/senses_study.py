@@ -31,17 +31,27 @@ SONAR = {"senses": ["camera", "sonar"], "signal.fusion": "bearing"}
 CAMERA = {"senses": ["camera"], "signal.fusion": "camera"}
 
 # name: (config, overrides, control's name or None, the experiment it answers)
+# name: (config, overrides, the controls it is tested against, the experiment it answers). The controls of
+# the sonar: the camera alone (the comparison) and the camera alone fused by bearing (the same 1-D
+# rule without the sonar), so that what the sonar does is told apart from what the fusion rule does.
 CONDITIONS = {
-    "camera": ("configs/paper-internal.toml", CAMERA, None, 1),
-    "sonar": ("configs/sonar.toml", SONAR, "camera", 1),
-    "ghost-camera": ("configs/ghost.toml", CAMERA, None, 2),
-    "ghost-sonar": ("configs/ghost.toml", SONAR, "ghost-camera", 2),
-    "tv-camera": ("configs/noisy-tv.toml", CAMERA, None, 3),
-    "tv-sonar": ("configs/noisy-tv.toml", SONAR, "tv-camera", 3),
-    "heading": ("configs/paper-internal.toml", {"senses": ["camera", "heading"]}, "camera", 4),
-    "error": ("configs/paper-internal.toml", {"senses": ["camera", "error"]}, "camera", 4),
-    "sonar-w0.25": ("configs/sonar.toml", dict(SONAR, **{"sense.sonar.weight": 0.25}), "sonar", 5),
-    "sonar-w4": ("configs/sonar.toml", dict(SONAR, **{"sense.sonar.weight": 4.0}), "sonar", 5),
+    "camera": ("configs/paper-internal.toml", CAMERA, (), 1),
+    "camera-bearing": ("configs/paper-internal.toml", dict(CAMERA, **{"signal.fusion": "bearing"}), ("camera",), 1),
+    "sonar": ("configs/sonar.toml", SONAR, ("camera", "camera-bearing"), 1),
+    "sonar-camera-fusion": ("configs/sonar.toml", dict(SONAR, **{"signal.fusion": "camera"}), ("camera",), 1),
+    "ghost-camera": ("configs/ghost.toml", CAMERA, (), 2),
+    "ghost-camera-bearing": ("configs/ghost.toml", dict(CAMERA, **{"signal.fusion": "bearing"}), ("ghost-camera",),
+                             2),
+    "ghost-sonar": ("configs/ghost.toml", SONAR, ("ghost-camera", "ghost-camera-bearing"), 2),
+    "ghost-sonar-r2.5": ("configs/ghost.toml", dict(SONAR, **{"sonar.max_range_m": 2.5}),
+                         ("ghost-camera-bearing", "ghost-sonar"), 2),
+    "tv-camera": ("configs/noisy-tv.toml", CAMERA, (), 3),
+    "tv-sonar": ("configs/noisy-tv.toml", SONAR, ("tv-camera",), 3),
+    "heading": ("configs/paper-internal.toml", {"senses": ["camera", "heading"]}, ("camera",), 4),
+    "error": ("configs/paper-internal.toml", {"senses": ["camera", "error"]}, ("camera",), 4),
+    "sonar-w0.25": ("configs/sonar.toml", dict(SONAR, **{"sense.sonar.weight": 0.25}), ("sonar",), 5),
+    "sonar-w4": ("configs/sonar.toml", dict(SONAR, **{"sense.sonar.weight": 4.0}), ("sonar",), 5),
+    "sonar-r2.5": ("configs/sonar.toml", dict(SONAR, **{"sonar.max_range_m": 2.5}), ("camera-bearing", "sonar"), 5),
 }
 LEARNERS = {"crbp": {}, "actor-critic": {"learning.learner": "actor-critic"}}
 LAST = 100          # trained trials the measures average over
@@ -129,8 +139,7 @@ def tables(out, names):
                 runs = load(out, n, learner)
                 if not runs:
                     continue
-                control = CONDITIONS[n][2]
-                base = load(out, control, learner) if control else []
+                controls = [(name, load(out, name, learner)) for name in CONDITIONS[n][2]]
                 cells = []
                 for c in columns:
                     v = [r[c] for r in runs if r.get(c) is not None]
@@ -139,15 +148,15 @@ def tables(out, names):
                         continue
                     lo, med, hi = quartiles(v)
                     cell = f"{med:.3f} [{lo:.3f}, {hi:.3f}]"
-                    b = [r[c] for r in base if r.get(c) is not None]
-                    if b and len(b) == len(v):
-                        cell += f" p={permutation_p(v, b):.3f}"
+                    for name, base in controls:
+                        b = [r[c] for r in base if r.get(c) is not None]
+                        if b and len(b) == len(v):
+                            cell += f" p({name})={permutation_p(v, b):.3f}"
                     cells.append(cell)
                 lines.append(f"| {n} | {learner} | {len(runs)} | " + " | ".join(cells) + " |")
     lines.append("\nMedian [quartiles] over seeds of per-seed means over the last 100 trained trials "
                  "(reacquire_steps: the per-seed median, over 20 further trials); p: a two-sided permutation test "
-                 "of the per-seed values against the condition's control (the row it is compared with in "
-                 "docs/senses.md).")
+                 "of the per-seed values against each of the condition's controls, named.")
     return "\n".join(lines) + "\n"
 
 

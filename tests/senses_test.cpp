@@ -99,23 +99,26 @@ TEST(World, TheCameraAloneIsTheFramesImageItself) {
 // The error bank of S_(t+1) is E_t = S_t - P_(t-1) over the predicted banks, cell for cell; zeros at a
 // leg's first step (no prediction yet).
 TEST(ErrorSense, IsTheLastStepsErrorOfThePredictedBanks) {
-  const experiment::Config c = config_of({"senses=camera,sonar,error", "signal.fusion=bearing"});
+  // The compass first: S's offsets and P's differ, so P's cells must be gathered from S.
+  const experiment::Config c = config_of({"senses=heading,camera,sonar,error", "signal.fusion=bearing"});
   experiment::RunState s = experiment::start_run(c);
   const core::BankLayout& l = s.world.layout;
-  ASSERT_EQ(l.banks[2].name, "error");
+  constexpr int kError = 3, kFirstPredicted = 12;
+  ASSERT_EQ(l.banks[kError].name, "error");
   experiment::step(s);
   experiment::observe_ahead(s);  // S_2: the error bank is E_1, zeros (step 1 had no prediction)
-  for (float v : sim::bank_cells(s.world, 2)) ASSERT_EQ(v, 0.0f);
+  for (float v : sim::bank_cells(s.world, kError)) ASSERT_EQ(v, 0.0f);
   int checked = 0;
   for (int t = 0; t < 30; ++t) {
     // S_t's predicted banks, before step() compares them with P_(t-1).
-    std::vector<float> predicted(sim::sensed(s.world).begin(), sim::sensed(s.world).begin() + l.p_size);
+    std::vector<float> predicted(sim::sensed(s.world).begin() + kFirstPredicted,
+                                 sim::sensed(s.world).begin() + kFirstPredicted + l.p_size);
     experiment::step(s);
     const std::span<const float> p_used = s.controller->prediction_used();
     if (s.world.state.leg_steps == 0) break;  // a leg ended: the next S starts a leg with zeros
     experiment::observe_ahead(s);
     ASSERT_EQ(p_used.size(), static_cast<std::size_t>(l.p_size));
-    const std::span<const float> e = sim::bank_cells(s.world, 2);
+    const std::span<const float> e = sim::bank_cells(s.world, kError);
     for (int i = 0; i < l.p_size; ++i)
       ASSERT_EQ(e[i], predicted[i] - p_used[i]) << "t " << t << " cell " << i;
     ++checked;
@@ -264,16 +267,43 @@ TEST(SensesConfig, EverySignalOfTheRegistryRunsWithEverySenseOrIsRefusedByName) 
           {"senses=camera,sonar,heading,error", "signal.fusion=" + std::string(fusion),
            "learning.signal=" + std::string(signal.name), "run.trials=1"});
       if (!r.ok()) {
-        EXPECT_TRUE(signal.camera_only) << signal.name << ": " << r.errors.front();
+        EXPECT_TRUE(signal.camera_only ||
+                    (signal.name == "visual-centroid" && std::string(fusion) == "bearing"))
+            << signal.name << ": " << r.errors.front();
         EXPECT_TRUE(has(r.errors.front(), std::string(signal.name))) << r.errors.front();
         continue;
       }
       experiment::RunState s = experiment::start_run(r.config);
       experiment::run_to_end(s);
-      EXPECT_EQ(s.trials.size(), 1u) << signal.name;
-      EXPECT_FALSE(std::isnan(s.trials[0].bank_tss[0])) << signal.name;
+      ASSERT_EQ(s.trials.size(), 1u) << signal.name;
+      const experiment::TrialRecord& t = s.trials[0];
+      ASSERT_EQ(t.banks, 2) << signal.name;  // camera and sonar
+      constexpr double kSumTol = 1e-9;       // the banks' squared errors add up to P's
+      EXPECT_NEAR(t.bank_tss[0] + t.bank_tss[1], t.tss, kSumTol * t.tss) << signal.name;
+      EXPECT_GT(t.bank_tss[0], 0.0) << signal.name;
     }
   }
+}
+
+TEST(SensesRun, ASingleBankOtherThanTheCameraHasItsOwnTss) {
+  const experiment::Config c = config_of({"senses=sonar", "signal.fusion=bearing", "run.trials=1"});
+  experiment::RunState s = experiment::start_run(c);
+  experiment::run_to_end(s);
+  ASSERT_EQ(s.trials[0].banks, 1);
+  EXPECT_GT(s.trials[0].bank_tss[0], 0.0);
+  EXPECT_EQ(s.trials[0].bank_tss[0], s.trials[0].tss);
+}
+
+TEST(SensesConfig, RefusesBearingFusionWhoseEveryWeightIsZero) {
+  const std::string e = first_error(
+      {"senses=camera,sonar", "signal.fusion=bearing", "sense.camera.weight=0", "sense.sonar.weight=0"});
+  EXPECT_TRUE(has(e, "signal.fusion") && has(e, "weight")) << e;
+}
+
+TEST(SensesConfig, RefusesTheVisualCentroidOfTheSonarRing) {
+  const std::string e =
+      first_error({"senses=camera,sonar", "signal.fusion=bearing", "learning.signal=visual-centroid"});
+  EXPECT_TRUE(has(e, "learning.signal") && has(e, "visual-centroid")) << e;
 }
 
 TEST(SensesConfig, ResolvedConfigReadsBackTheSameSenses) {

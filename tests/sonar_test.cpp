@@ -106,6 +106,22 @@ TEST(Sonar, GrayZeroBodyIsNotSeenByTheCamera) {
   EXPECT_TRUE(std::all_of(f.image.data.begin(), f.image.data.end(), [](float v) { return v == 0.0f; }));
 }
 
+TEST(Sonar, GrayZeroBodyHidesNothingFromTheCameraButCountsAsFaced) {
+  const Body white = pioneer({1.5, 0.0}, 0.5 * kPi, 1.0f);
+  const Body both[] = {pioneer({0.8, 0.0}, 0.5 * kPi, 0.0f), white};  // the black one in front
+  CameraParams p;
+  CameraFrame alone = make_camera_frame(p), behind = make_camera_frame(p);
+  render(p, {0, 0}, 0.0, std::span(&white, 1), alone);
+  render(p, {0, 0}, 0.0, std::span(both), behind);
+  EXPECT_EQ(behind.image.data, alone.image.data);  // rays pass the gray-0 body by
+  EXPECT_TRUE(behind.in_view[0]);                  // ... which the robot faces
+  EXPECT_TRUE(behind.in_view[1]);
+  CameraFrame away = make_camera_frame(p);
+  const Body behind_robot = pioneer({-1.0, 0.0}, 0.5 * kPi, 0.0f);
+  render(p, {0, 0}, 0.0, std::span(&behind_robot, 1), away);
+  EXPECT_FALSE(away.in_view[0]);
+}
+
 TEST(Sonar, AbsentBodyIsNotFelt) {
   Body b = pioneer({1.0, 0.0}, 0.0);
   b.present = false;

@@ -78,6 +78,8 @@ int learner_step(Learner& l, const Percept& in, StepInfo& info) {
 
 learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
   // S_t in P's layout: itself when every bank is predicted (the paper), else its predicted banks gathered.
+  AUTOTELIC_ASSERT(l.params.banks.banks.empty() ||
+                   in.s.size() == static_cast<std::size_t>(l.params.banks.s_size));
   if (l.s_gathered.empty()) {
     l.s_target = in.s;
   } else {
@@ -96,7 +98,7 @@ learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
     info.tss = learn::squared_error(s, l.p_prev);
     int k = 0;  // per predicted bank, when there are several (the measures' tss_BANK)
     for (const core::Bank& b : l.params.banks.banks) {
-      if (!b.predicted || l.params.banks.banks.size() == 1) continue;
+      if (!b.predicted) continue;  // (the camera alone has no layout here: tss is its tss)
       const auto at = static_cast<std::size_t>(b.p_offset), n = static_cast<std::size_t>(b.size());
       info.bank_tss[static_cast<std::size_t>(k++)] =
           learn::squared_error(s.subspan(at, n), std::span<const float>(l.p_prev).subspan(at, n));

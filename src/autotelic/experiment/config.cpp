@@ -318,7 +318,6 @@ void visit_keys(Config& c, V& visitor) {
   for (sim::BodyParams& b : c.world.bodies) visit_body(b, v);
 }
 
-// Sizes that follow from other keys rather than being keys themselves.
 // True when `senses` can be laid out: known names, each once (validate() names what is wrong otherwise).
 bool senses_known(const sim::SensesParams& senses) {
   for (std::size_t i = 0; i < senses.names.size(); ++i) {
@@ -366,6 +365,7 @@ void derive_banks(Config& c) {
   c.learning.banks = std::move(layout);
 }
 
+// Sizes that follow from other keys rather than being keys themselves.
 void derive(Config& c) {
   // In 64 bits: the sizes are validated after this, and an absurd width x height must not overflow first.
   const long long cells = static_cast<long long>(c.camera.width) * c.camera.height;
@@ -985,6 +985,22 @@ void check_senses(const Config& c, Problems& p) {
                    "\"bearing\" needs a predicted bank whose cells have bearings (camera or "
                    "sonar); " +
                        listed() + " has none");
+  }
+  if (c.signal.centroid.fusion == learn::Fusion::kBearing && bearings &&
+      std::none_of(layout.banks.begin(), layout.banks.end(),
+                   [](const core::Bank& b) { return b.predicted && b.has_bearings() && b.weight > 0.0; })) {
+    p.emplace_back("signal.fusion",
+                   "\"bearing\" weighs every predicted bank's cells by sense.NAME.weight, and "
+                   "every weight of " +
+                       listed() + " is 0: no centroid could ever form");
+  }
+  const core::Bank* sonar = layout.find("sonar");
+  if (c.learning.signal == "visual-centroid" && c.signal.centroid.fusion == learn::Fusion::kBearing &&
+      sonar != nullptr && sonar->predicted) {
+    p.emplace_back("learning.signal",
+                   "\"visual-centroid\" counts every cell above 0, and every sonar reads the "
+                   "wall: fused by bearing, the ring would always outweigh the camera (use "
+                   "signal.fusion = \"camera\")");
   }
   const learn::SignalEntry* signal = learn::find_signal(c.learning.signal);
   if (signal != nullptr && signal->camera_only && !sim::camera_alone(s)) {

@@ -188,8 +188,10 @@ void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t 
     row += "," + fixed(r.interest_mean);
     if (value_columns) row += "," + fixed(r.value_mean) + "," + fixed(r.td_error_mean);
     for (std::size_t k = 0; k < tss_banks.size(); ++k) {
-      const double v = static_cast<int>(k) < r.banks ? r.bank_tss[k] : std::numeric_limits<double>::quiet_NaN();
-      row += "," + (std::isnan(v) ? std::string() : fixed(v));  // empty, as tss, for a trial without predictions
+      const double v =
+          static_cast<int>(k) < r.banks ? r.bank_tss[k] : std::numeric_limits<double>::quiet_NaN();
+      row +=
+          "," + (std::isnan(v) ? std::string() : fixed(v));  // empty, as tss, for a trial without predictions
     }
     out += row + "\n";
   }
@@ -239,7 +241,7 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
         if (fields[c] == kInterestColumn) interest_column = c;
         if (fields[c] == kValueColumn) value_column = c;
         if (fields[c] == kTdErrorColumn) td_column = c;
-        if (fields[c].substr(0, 4) == kBankTssPrefix && bank_columns.size() < bank_columns.capacity())
+        if (fields[c].substr(0, 4) == kBankTssPrefix && bank_columns.size() < agent::kMaxBanks)
           bank_columns.push_back(c);
         for (const auto& [prefix, measure] : kinds) {
           if (fields[c].substr(0, prefix.size()) != prefix) continue;
@@ -301,7 +303,7 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
     r.banks = static_cast<int>(bank_columns.size());
     for (std::size_t k = 0; k < bank_columns.size(); ++k) {
       const std::size_t column = bank_columns[k];
-      if (column >= fields.size()) return at + "column " + std::string(expected[0]) + ": missing tss_ column";
+      if (column >= fields.size()) return at + "column " + std::to_string(column + 1) + " (tss_): missing";
       r.bank_tss[k] = std::numeric_limits<double>::quiet_NaN();
       if (!fields[column].empty() && !parse_double(fields[column], r.bank_tss[k]))
         return at + "column " + std::to_string(column + 1) + " (tss_): expected a number";

@@ -237,10 +237,15 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   constexpr double kBoxMargin_m = 1e-9;
   std::array<double, kMaxBodies> near_m, far_m;
   std::array<bool, kMaxBodies> sure{};
+  std::array<bool, kMaxBodies> unseen_in_lens{};  // a gray-0 body whose span lies in the lens
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
     int first = 0, last = -1;
     f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], along.set(b, {}), first, last, &sure[b]);
     if (!bodies[b].present || first > last) continue;  // away this trial, or out of view: no ray meets it
+    if (bodies[b].gray == 0.0f) {  // gray 0: invisible, rays pass it by (BEYOND.md); only the sonar feels it
+      unseen_in_lens[b] = true;
+      continue;
+    }
     lo_col = std::min(lo_col, first);
     hi_col = std::max(hi_col, last);
     const Body& body = bodies[b];
@@ -276,7 +281,7 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   f.blob_count = 0;
   std::array<int, kMaxBlobs> open;
   open.fill(-1);
-  f.in_view.fill(false);
+  f.in_view = unseen_in_lens;  // a gray-0 body is "in view" when the robot faces it, though nothing shows it
   // Each open blob's last column is kept here too, so a run does not wait on its own store to the blob. A
   // run of one body's columns is taken whole: its first column joins or opens a blob, the rest extend it.
   std::array<int, kMaxBlobs> open_right;

@@ -61,7 +61,9 @@ struct CameraFrame {
   std::array<Blob, kMaxBlobs> blobs{};
   int blob_count = 0;
   /// Per body of the last render: the bearing of its centre from the heading, (-pi, pi], left positive
-  /// (the same value as sim::bearing_rad, computed once here), and whether some ray met it first.
+  /// (the same value as sim::bearing_rad, computed once here), and whether some ray met it first (a gray-0
+  /// body, which no ray meets and nothing shows: whether its span lies in the lens, so that the measures can
+  /// say where the robot faced).
   std::array<double, kMaxBodies> bearing_rad{};
   std::array<bool, kMaxBodies> in_view{};
 };
