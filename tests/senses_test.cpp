@@ -285,6 +285,22 @@ TEST(SensesConfig, EverySignalOfTheRegistryRunsWithEverySenseOrIsRefusedByName) 
   }
 }
 
+TEST(SensesRun, TheCameraAloneFusedByBearingRunsTheOneDimensionalRule) {
+  const experiment::Config c = config_of({"signal.fusion=bearing", "run.trials=3"});
+  ASSERT_EQ(c.signal.centroid.cell_bearing_rad.size(), 400u);
+  const experiment::Config paper = config_of({"run.trials=3"});
+  experiment::RunState s = experiment::start_run(c), p = experiment::start_run(paper);
+  experiment::run_to_end(s);
+  experiment::run_to_end(p);
+  bool differs = false;  // not the paper's 2-D rule: the rows no longer count
+  for (int k = 0; k < 3; ++k) {
+    differs = differs || s.trials[k].reward_pos != p.trials[k].reward_pos ||
+              s.trials[k].reward_neg != p.trials[k].reward_neg ||
+              s.trials[k].tau_mean != p.trials[k].tau_mean;
+  }
+  EXPECT_TRUE(differs);
+}
+
 TEST(SensesRun, ASingleBankOtherThanTheCameraHasItsOwnTss) {
   const experiment::Config c = config_of({"senses=sonar", "signal.fusion=bearing", "run.trials=1"});
   experiment::RunState s = experiment::start_run(c);

@@ -340,16 +340,11 @@ void derive_banks(Config& c) {
   cp.cell_bearing_rad.clear();
   cp.cell_weight.clear();
   cp.column_rad = core::deg_to_rad(c.camera.fov_deg) / std::max(1, c.camera.width);
-  if (sim::camera_alone(c.senses) || !senses_known(c.senses) || c.camera.width < 1 || c.camera.height < 1 ||
+  if (!senses_known(c.senses) || c.camera.width < 1 || c.camera.height < 1 ||
       static_cast<long long>(c.camera.width) * c.camera.height > (1 << 20))
-    return;  // the paper's camera alone (or a config validate() refuses)
+    return;  // a config validate() refuses
   core::BankLayout layout = sim::make_bank_layout(c.senses, c.camera);
-  c.network.state = layout.s_size;
-  c.network.prediction = layout.p_size;
-  cp.cells = layout.p_size;
-  if (const core::Bank* cam = layout.find("camera"); cam != nullptr && cam->predicted)
-    cp.camera_offset = cam->p_offset;
-  if (cp.fusion == learn::Fusion::kBearing) {
+  if (cp.fusion == learn::Fusion::kBearing) {  // the camera alone too: the 1-D rule on its columns
     cp.cell_bearing_rad.assign(static_cast<std::size_t>(layout.p_size),
                                std::numeric_limits<double>::quiet_NaN());
     cp.cell_weight.assign(static_cast<std::size_t>(layout.p_size), 0.0f);
@@ -362,6 +357,12 @@ void derive_banks(Config& c) {
       }
     }
   }
+  if (sim::camera_alone(c.senses)) return;  // the paper's: S is P, no layout for the learner
+  c.network.state = layout.s_size;
+  c.network.prediction = layout.p_size;
+  cp.cells = layout.p_size;
+  if (const core::Bank* cam = layout.find("camera"); cam != nullptr && cam->predicted)
+    cp.camera_offset = cam->p_offset;
   c.learning.banks = std::move(layout);
 }
 
