@@ -133,6 +133,8 @@ TEST(BearingFusion, GivesTheSameCentroidFromOneBankOrSplitAcrossTwo) {
   one.cell_weight = {1.0f, 1.0f, 1.0f, 1.0f};
   learn::CentroidParams two = one;  // the same bearings, the cells in two banks (different weights' order)
   two.cell_bearing_rad = {b, 0.0, a, behind};
+  learn::set_fusion_cells(one);
+  learn::set_fusion_cells(two);
   const std::vector<float> map_one = {0.9f, 0.5f, 0.0f, 0.1f};  // cells a and b above 0.2
   const std::vector<float> map_two = {0.5f, 0.1f, 0.9f, 0.0f};
   long long cells_one = 0, cells_two = 0;
@@ -151,6 +153,7 @@ TEST(BearingFusion, AveragesBearingsRoundTheCircleAndWeighsEachBank) {
   learn::CentroidParams p;
   p.cell_bearing_rad = {170.0 * std::numbers::pi / 180.0, -170.0 * std::numbers::pi / 180.0, 0.1};
   p.cell_weight = {1.0f, 1.0f, 0.0f};  // the third bank weighs nothing
+  learn::set_fusion_cells(p);
   const std::vector<float> map = {1.0f, 1.0f, 1.0f};
   long long cells = 0;
   const learn::Centroid c = learn::bearing_centroid(p, map, 0.2f, false, cells);
@@ -165,6 +168,7 @@ TEST(BearingFusion, NoCellAboveTheThresholdGivesNoCentroid) {
   learn::CentroidParams p;
   p.cell_bearing_rad = {0.1, 0.2};
   p.cell_weight = {1.0f, 1.0f};
+  learn::set_fusion_cells(p);
   const std::vector<float> map = {0.2f, -0.5f};
   long long cells = 0;
   EXPECT_FALSE(learn::bearing_centroid(p, map, 0.2f, false, cells).present);

@@ -22,7 +22,7 @@ struct StepInfo {
   int r = 0;
   double tau = 0.0;
   bool has_prediction = false;  ///< a prediction P_(t-1) existed, so tss is set
-  double tss = 0.0;             ///< sum over P of (S_t - P_(t-1))^2
+  double tss = 0.0;             ///< sum over P of (S_t - P_(t-1))^2 (with several banks, of their bank_tss)
   /// The same per predicted bank, in P's order, when S has more than one bank (else unset).
   std::array<double, kMaxBanks> bank_tss{};
   learn::Centroid centroid;   ///< the centroid of the step-2 map (absent when none), for recordings

@@ -95,13 +95,19 @@ learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
     signal_in.banks = &l.params.banks;
     fb = l.signal->step(signal_in, l.error_map);
     info.has_prediction = true;
-    info.tss = learn::squared_error(s, l.p_prev);
-    int k = 0;  // per predicted bank, when there are several (the measures' tss_BANK)
-    for (const core::Bank& b : l.params.banks.banks) {
-      if (!b.predicted) continue;  // (the camera alone has no layout here: tss is its tss)
-      const auto at = static_cast<std::size_t>(b.p_offset), n = static_cast<std::size_t>(b.size());
-      info.bank_tss[static_cast<std::size_t>(k++)] =
-          learn::squared_error(s.subspan(at, n), std::span<const float>(l.p_prev).subspan(at, n));
+    if (l.params.banks.banks.empty()) {  // the camera alone: tss over the image, the paper's
+      info.tss = learn::squared_error(s, l.p_prev);
+    } else {  // per predicted bank (the measures' tss_BANK), and tss their sum in P's order
+      int k = 0;
+      info.tss = 0.0;
+      for (const core::Bank& b : l.params.banks.banks) {
+        if (!b.predicted) continue;
+        const auto at = static_cast<std::size_t>(b.p_offset), n = static_cast<std::size_t>(b.size());
+        const double bank =
+            learn::squared_error(s.subspan(at, n), std::span<const float>(l.p_prev).subspan(at, n));
+        info.bank_tss[static_cast<std::size_t>(k++)] = bank;
+        info.tss += bank;
+      }
     }
   }
   if (l.keeps_error) {  // what the `error` sense shows at t + 1

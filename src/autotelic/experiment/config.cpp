@@ -356,6 +356,7 @@ void derive_banks(Config& c) {
         cp.cell_weight[at] = static_cast<float>(b.weight);
       }
     }
+    learn::set_fusion_cells(cp);
   }
   if (sim::camera_alone(c.senses)) return;  // the paper's: S is P, no layout for the learner
   c.network.state = layout.s_size;

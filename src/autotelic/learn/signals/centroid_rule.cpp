@@ -55,21 +55,68 @@ double squared_distance_from_center(const CentroidParams& params, const Centroid
 
 }  // namespace
 
+void set_fusion_cells(CentroidParams& p) {
+  p.slot_wsin.clear();
+  p.slot_wcos.clear();
+  p.slot_weight.clear();
+  p.cell_slot.assign(p.cell_bearing_rad.size(), 0);
+  std::vector<double> slot_bearing;
+  for (std::size_t i = 0; i < p.cell_bearing_rad.size(); ++i) {
+    const double bearing = p.cell_bearing_rad[i];
+    if (std::isnan(bearing)) continue;  // the slot of no bearing, below
+    const double weight = p.cell_weight[i];
+    std::size_t s = 0;
+    while (s < slot_bearing.size() && !(slot_bearing[s] == bearing && p.slot_weight[s] == weight)) ++s;
+    if (s == slot_bearing.size()) {
+      slot_bearing.push_back(bearing);
+      p.slot_weight.push_back(weight);
+      p.slot_wsin.push_back(weight == 0.0 ? 0.0 : weight * std::sin(bearing));
+      p.slot_wcos.push_back(weight == 0.0 ? 0.0 : weight * std::cos(bearing));
+    }
+    p.cell_slot[i] = static_cast<int>(s);
+  }
+  // The cells without a bearing: one last slot of weight 0.
+  const int none = static_cast<int>(p.slot_weight.size());
+  for (std::size_t i = 0; i < p.cell_bearing_rad.size(); ++i) {
+    if (std::isnan(p.cell_bearing_rad[i])) p.cell_slot[i] = none;
+  }
+  p.slot_weight.push_back(0.0);
+  p.slot_wsin.push_back(0.0);
+  p.slot_wcos.push_back(0.0);
+}
+
 Centroid bearing_centroid(const CentroidParams& params, std::span<const float> map, float threshold,
                           bool magnitude, long long& cells) {
-  AUTOTELIC_ASSERT(params.cell_bearing_rad.size() == map.size() && params.cell_weight.size() == map.size());
+  std::vector<double> slot_sums(params.slot_weight.size(), 0.0);
+  return bearing_centroid(params, map, threshold, magnitude, cells, slot_sums);
+}
+
+Centroid bearing_centroid(const CentroidParams& params, std::span<const float> map, float threshold,
+                          bool magnitude, long long& cells, std::span<double> slot_sums) {
+  AUTOTELIC_ASSERT(params.cell_slot.size() == map.size() && slot_sums.size() == params.slot_weight.size());
+  // Each cell above the threshold adds 1 (or its value) to its slot, without a branch; then the slots'
+  // weighted sines and cosines are summed in slot order.
+  const int* slot = params.cell_slot.data();
+  for (std::size_t i = 0; i < map.size(); ++i) {
+    const bool hit = map[i] > threshold;
+    slot_sums[static_cast<std::size_t>(slot[i])] +=
+        hit ? (magnitude ? static_cast<double>(map[i]) : 1.0) : 0.0;
+  }
   double sum_w = 0.0, sum_sin = 0.0, sum_cos = 0.0;
   long long count = 0;
-  for (std::size_t i = 0; i < map.size(); ++i) {
-    if (!(map[i] > threshold)) continue;
-    const double bearing = params.cell_bearing_rad[i];
-    if (std::isnan(bearing)) continue;  // a bank without bearings has no say in where
-    ++count;
-    const double w = static_cast<double>(params.cell_weight[i]) * (magnitude ? map[i] : 1.0);
-    if (w == 0.0) continue;
-    sum_w += w;
-    sum_sin += w * std::sin(bearing);
-    sum_cos += w * std::cos(bearing);
+  const std::size_t none = slot_sums.size() - 1;
+  for (std::size_t s = 0; s < slot_sums.size(); ++s) {
+    const double v = slot_sums[s];
+    slot_sums[s] = 0.0;
+    if (v == 0.0 || s == none) continue;
+    if (!magnitude) count += static_cast<long long>(v);  // a whole number of cells
+    sum_w += params.slot_weight[s] * v;
+    sum_sin += params.slot_wsin[s] * v;
+    sum_cos += params.slot_wcos[s] * v;
+  }
+  if (magnitude) {
+    for (std::size_t i = 0; i < map.size(); ++i)
+      count += (map[i] > threshold && slot[i] != static_cast<int>(none)) ? 1 : 0;
   }
   cells = count;
   if (sum_w == 0.0) return {};

@@ -40,14 +40,26 @@ struct CentroidParams {
                                               ///< bearing's unit, so that the paper's cell rules apply to it
   std::vector<double> cell_bearing_rad;       ///< fusion "bearing": per cell of P its bearing (NaN: none)
   std::vector<float> cell_weight;             ///< fusion "bearing": per cell of P its bank's weight
+  /// fusion "bearing", made by set_fusion_cells: the cells' distinct (bearing, weight) pairs ("slots": a
+  /// camera column's ten cells share one), each one's weight x sine and weight x cosine of its bearing, and
+  /// per cell of P its slot (the last slot, of weight 0, for a cell without a bearing).
+  std::vector<double> slot_wsin, slot_wcos, slot_weight;
+  std::vector<int> cell_slot;
 };
 
 /// The centroid of `weights` (width x height, non-negative); absent when all are zero.
 Centroid weighted_centroid(std::span<const float> weights, int width, int height);
 
+/// Makes the slots of the bearing fusion from cell_bearing_rad and cell_weight.
+void set_fusion_cells(CentroidParams& params);
+
 /// The fused bearing centroid (BEYOND.md): the weighted circular mean of the bearings of the cells of
 /// `map` (P's layout) above `threshold`, each weighing its bank's weight (times its value, kMagnitude), as
-/// a Centroid in camera columns from the centre; `cells` gets how many counted.
+/// a Centroid in camera columns from the centre; `cells` gets how many with a bearing counted.
+/// `slot_sums` (params.slot_weight.size() zeros) is scratch, left zero again. Never allocates.
+Centroid bearing_centroid(const CentroidParams& params, std::span<const float> map, float threshold,
+                          bool magnitude, long long& cells, std::span<double> slot_sums);
+/// The same with its own scratch (it allocates: for tests and one-off calls).
 Centroid bearing_centroid(const CentroidParams& params, std::span<const float> map, float threshold,
                           bool magnitude, long long& cells);
 
@@ -76,7 +88,11 @@ class CentroidRoute {
  public:
   /// `threshold` is compared in float: a cell holding exactly float(threshold) does not count.
   CentroidRoute(const CentroidParams& params, float threshold, Weighting weighting, CentroidRule rule)
-      : params_(params), threshold_(threshold), weighting_(weighting), rule_(rule) {}
+      : params_(params),
+        threshold_(threshold),
+        weighting_(weighting),
+        rule_(rule),
+        slot_sums_(params.slot_weight.size(), 0.0) {}
 
   /// Forgets the previous centroid (a leg start).
   void reset();
@@ -96,6 +112,7 @@ class CentroidRoute {
   CentroidRule rule_;
   bool had_previous_ = false;
   Centroid prev_;
+  std::vector<double> slot_sums_;  ///< the bearing fusion's scratch
 };
 
 }  // namespace autotelic::learn
