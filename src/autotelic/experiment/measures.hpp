@@ -44,8 +44,8 @@ struct TrialRecord {
   double value_mean = 0.0;     ///< mean over the trial's steps of V(S_t, C_t)
   double td_error_mean = 0.0;  ///< mean over the steps with a TD error of delta_t
   int banks = 0;  ///< predicted banks with a tss of their own (0 with the camera alone: tss is the camera's)
-  std::array<double, agent::kMaxBanks> bank_tss{};  ///< per predicted bank, in P's order: tss over its cells
-  int bodies = 0;                                   ///< the world's bodies, in camera order
+  std::array<double, agent::kMaxBanks> bank_tss{};   ///< per predicted bank, in P's order: tss over its cells
+  int bodies = 0;                                    ///< the world's bodies, in camera order
   std::array<BodyMeasures, sim::kMaxBodies> body{};  ///< body[0 .. bodies)
 };
 
@@ -61,7 +61,8 @@ class TrialMeasures final : public Observer {
     if (v.info->has_feedback) add_feedback(v.info->r, v.info->tau);
     if (v.info->has_prediction) {
       add_tss(v.info->tss, v.info->interest);
-      for (int k = 0; k < banks_; ++k) bank_tss_sum_[static_cast<std::size_t>(k)] += v.info->bank_tss[static_cast<std::size_t>(k)];
+      for (int k = 0; k < banks_; ++k)
+        bank_tss_sum_[static_cast<std::size_t>(k)] += v.info->bank_tss[static_cast<std::size_t>(k)];
     }
     if (v.info->has_value) add_value(v.info->value);
     if (v.info->has_td_error) add_td_error(v.info->td_error);
@@ -121,8 +122,9 @@ class TrialMeasures final : public Observer {
     r.td_error_mean = td_steps_ > 0 ? td_sum_ / td_steps_ : 0.0;
     r.banks = banks_;
     for (int k = 0; k < banks_; ++k) {
-      r.bank_tss[static_cast<std::size_t>(k)] = tss_steps_ > 0 ? bank_tss_sum_[static_cast<std::size_t>(k)] / tss_steps_
-                                                              : std::numeric_limits<double>::quiet_NaN();
+      r.bank_tss[static_cast<std::size_t>(k)] = tss_steps_ > 0
+                                                    ? bank_tss_sum_[static_cast<std::size_t>(k)] / tss_steps_
+                                                    : std::numeric_limits<double>::quiet_NaN();
     }
   }
   /// The steps added so far.

@@ -89,7 +89,9 @@ void append_network(const Srn& net, core::ByteWriter& out) {
   const std::size_t start = out.size();
   const bool with_banks = !net.banks.banks.empty();
   out.put_raw(std::string_view(kMagic, sizeof kMagic));
-  out.put<std::uint32_t>(with_banks ? kNetworkFormatBanks : with_value ? kNetworkFormatVersion : kNetworkFormatNoValue);
+  out.put<std::uint32_t>(with_banks   ? kNetworkFormatBanks
+                         : with_value ? kNetworkFormatVersion
+                                      : kNetworkFormatNoValue);
   out.put<std::uint32_t>(with_value ? kSizeCountValue : kSizeCount);
   for (int s : {p.motor_in, p.state, p.context, p.hidden, p.motor_out, p.prediction})
     out.put<std::int32_t>(s);
@@ -122,7 +124,8 @@ bool decode_network(const std::string& bytes, Srn& net, std::string& error) {
   std::uint32_t version = 0, count = 0;
   r.get(version);
   r.get(count);
-  if (version != kNetworkFormatVersion && version != kNetworkFormatNoValue && version != kNetworkFormatBanks) {
+  if (version != kNetworkFormatVersion && version != kNetworkFormatNoValue &&
+      version != kNetworkFormatBanks) {
     error = "format version " + std::to_string(version) + ", this build reads versions " +
             std::to_string(kNetworkFormatNoValue) + " to " + std::to_string(kNetworkFormatBanks);
     return false;

@@ -22,8 +22,8 @@ namespace autotelic::learn {
 inline constexpr unsigned kNetworkFormatVersion = 3;  // 2: core::checksum64 in place of FNV-1a; 3: value unit
 inline constexpr unsigned kNetworkFormatNoValue = 2;  ///< the version written for a network without V
 /// The version written for a network of several banks (Srn::banks not empty): version 2's or 3's sizes
-/// (their count, 6 or 7, says whether V is there), then the banks (u32 count; each a u32-length name, i32 width, i32 height,
-/// u8 predicted). A camera-alone network keeps version 2 or 3, byte for byte.
+/// (their count, 6 or 7, says whether V is there), then the banks (u32 count; each a u32-length name, i32
+/// width, i32 height, u8 predicted). A camera-alone network keeps version 2 or 3, byte for byte.
 inline constexpr unsigned kNetworkFormatBanks = 4;
 
 /// The file's bytes for `net`.

@@ -1,6 +1,7 @@
 #include "autotelic/sim/world.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "autotelic/core/check.hpp"
 #include "autotelic/sim/motor.hpp"
@@ -42,10 +43,8 @@ void observe(World& w, core::Rng& rng) {
 }
 
 std::span<float> bank_cells(World& w, int index) {
-  const core::Bank& b = w.layout.banks[static_cast<std::size_t>(index)];
-  if (w.s.empty()) return w.frame.image.view();
-  return std::span<float>(w.s).subspan(static_cast<std::size_t>(b.s_offset),
-                                       static_cast<std::size_t>(b.size()));
+  const std::span<const float> cells = bank_cells(std::as_const(w), index);  // the cells of w's own buffers
+  return {const_cast<float*>(cells.data()), cells.size()};
 }
 
 std::span<const float> bank_cells(const World& w, int index) {

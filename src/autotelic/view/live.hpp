@@ -2,8 +2,9 @@
 // `autotelic run --live`: the run drawn in the terminal while it goes. The camera image S_t and the error map
 // E_t as Unicode half-blocks in ANSI 256 colours, with the trial, the score so far, r, tau and the motor
 // level. With several banks (BEYOND.md, Senses): S_t of every bank, P_(t-1) and E_t of the predicted ones,
-// each a picture of its banks side by side (experiment::bank_picture: the sonar a ring around the robot). It is an observer of the step (experiment/step.hpp), so a run without --live pays nothing for it;
-// with it, the step only checks the clock and a redraw happens at most max_per_s times a second.
+// each a picture of its banks side by side (experiment::bank_picture: the sonar a ring around the robot). It
+// is an observer of the step (experiment/step.hpp), so a run without --live pays nothing for it; with it, the
+// step only checks the clock and a redraw happens at most max_per_s times a second.
 
 #include <chrono>
 #include <cstdio>
