@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 using namespace autotelic;
 using namespace autotelic::sim;
@@ -179,10 +181,11 @@ TEST(Arena, LegStartPoseIsWhereStartLegPutsTheDecoy) {
   }
 }
 
-TEST(Arena, WithoutALegBodyLegsEndAtTheirStepLimit) {
+TEST(Arena, WithoutALegBodyALegEndsAtTrialSteps) {
   ArenaParams p;
   p.bodies[0].carries_legs = false;
-  p.max_leg_steps = 25;
+  p.trial_steps =
+      25;  // BEYOND.md, Drives: a trial is one leg of run.trial_steps (max_leg_steps is the legs')
   ArenaState s = make_arena(p, 0.0);
   EXPECT_EQ(s.leg_body, -1);
   core::Rng world(1, core::Stream::kWorld);
@@ -369,4 +372,281 @@ TEST(Memos, AStaleMemoIsNotUsed) {
   remember_heading_unit(b);
   b.heading_rad = -0.0;
   EXPECT_TRUE(std::signbit(heading_unit(b).y));
+}
+
+namespace {
+
+// A mobile robot alone in the paper's arena (no decoy), at the centre facing `heading_rad`.
+ArenaParams mobile_params() {
+  ArenaParams p;
+  p.mobile.mobile = true;
+  p.bodies[0].enabled = false;  // the decoy: a mobile robot's world has no legs
+  return p;
+}
+
+BodyParams food_at(const std::string& name, double x, double y) {
+  BodyParams b;
+  b.name = name;
+  b.shape = Shape::kFood;
+  b.behaviour = Behaviour::kStationary;
+  b.x_m = x;
+  b.y_m = y;
+  return b;
+}
+
+double robot_radius(const ArenaParams& p) { return 0.5 * std::hypot(p.robot.length_m, p.robot.width_m); }
+
+}  // namespace
+
+TEST(Mobile, ForwardIntoTheWallStopsAtContactAndBumpsEachStepItPushes) {
+  const ArenaParams p = mobile_params();
+  ArenaState s = make_arena(p, 0.0);  // facing east
+  core::Rng world(1, core::Stream::kWorld);
+  const double contact = p.wall_radius_m - robot_radius(p);  // 2 - 0.275
+  int steps = 0;
+  while (!s.events.bumped && steps < 1000) {
+    step(p, s, MotorCommand{0.0, p.mobile.max_speed_mps}, world);
+    ++steps;
+  }
+  ASSERT_TRUE(s.events.bumped);
+  // 0.03 m a step: 57 free steps reach 1.71 m, the 58th stops at contact, 1.725 m, and is a bump.
+  EXPECT_EQ(steps, 58);
+  EXPECT_NEAR(s.robot_pos.x, contact, 1e-12);
+  EXPECT_NEAR(s.robot_pos.y, 0.0, 1e-15);
+  EXPECT_NEAR(s.events.moved_m, contact - 57 * 0.03, 1e-12);
+  for (int k = 0; k < 5; ++k) {  // pushing on: one bump a step, no motion
+    step(p, s, MotorCommand{0.0, p.mobile.max_speed_mps}, world);
+    EXPECT_TRUE(s.events.bumped);
+    EXPECT_EQ(s.events.moved_m, 0.0);
+    EXPECT_NEAR(s.robot_pos.x, contact, 1e-12);
+  }
+  step(p, s, MotorCommand{0.0, -p.mobile.max_speed_mps}, world);  // backing away is free
+  EXPECT_FALSE(s.events.bumped);
+  EXPECT_NEAR(s.robot_pos.x, contact - 0.03, 1e-12);
+}
+
+TEST(Mobile, ATurnInPlaceMovesNothing) {
+  const ArenaParams p = mobile_params();
+  ArenaState s = make_arena(p, 0.3);
+  core::Rng world(1, core::Stream::kWorld);
+  for (int k = 0; k < 20; ++k) {
+    step(p, s, MotorCommand{core::deg_to_rad(65.0), 0.0}, world);
+    EXPECT_EQ(s.robot_pos.x, 0.0);
+    EXPECT_EQ(s.robot_pos.y, 0.0);
+    EXPECT_FALSE(s.events.bumped);
+    EXPECT_FALSE(s.events.still);
+    EXPECT_EQ(s.events.moved_m, 0.0);
+  }
+  EXPECT_NEAR(s.heading_rad, core::wrap_angle(0.3 + 20 * 0.1 * core::deg_to_rad(65.0)), 1e-12);
+  step(p, s, MotorCommand{0.0, 0.0}, world);
+  EXPECT_TRUE(s.events.still);
+}
+
+TEST(Mobile, AFixedRobotIgnoresTheDriveGroup) {
+  ArenaParams p = mobile_params();
+  p.mobile.mobile = false;
+  ArenaState s = make_arena(p, 0.0);
+  core::Rng world(1, core::Stream::kWorld);
+  step(p, s, MotorCommand{0.0, 0.3}, world);
+  EXPECT_EQ(s.robot_pos.x, 0.0);
+  EXPECT_TRUE(s.events.still);
+}
+
+TEST(Mobile, ItStopsAtContactWithASolidBodyAndDrivesOverFood) {
+  ArenaParams p = mobile_params();
+  BodyParams box = paper_stationary_decoy();
+  box.enabled = true;
+  box.x_m = 1.0;
+  box.y_m = 0.0;
+  p.bodies = {box, food_at("food", 0.0, 1.0)};
+  p.food.reach_m = 0.01;  // not eaten on the way: this test drives over it
+  ArenaState s = make_arena(p, 0.0);
+  core::Rng world(1, core::Stream::kWorld);
+  for (int k = 0; k < 100; ++k) step(p, s, MotorCommand{0.0, 0.3}, world);
+  EXPECT_NEAR(s.robot_pos.x, 1.0 - 2 * robot_radius(p), 1e-12);  // two Pioneers' bounding circles touch
+  EXPECT_TRUE(s.events.bumped);
+  // North toward the food: nothing stops it there.
+  ArenaState n = make_arena(p, 0.5 * kPi);
+  for (int k = 0; k < 40; ++k) step(p, n, MotorCommand{0.0, 0.3}, world);
+  EXPECT_NEAR(n.robot_pos.y, 1.2, 1e-9);
+  EXPECT_FALSE(n.events.bumped);
+}
+
+TEST(Food, WithinReachItVanishesAndComesBackAfterItsStepsClearOfEverything) {
+  ArenaParams p = mobile_params();
+  BodyParams box = paper_stationary_decoy();
+  box.enabled = true;
+  p.bodies = {box, food_at("food", 0.3, 0.0)};  // within the 0.35 m reach of the robot at the centre
+  p.food.respawn_steps = 5;
+  p.drives.enabled = true;
+  p.drives.energy_start = 0.5;
+  ArenaState s = make_arena(p, kPi);  // facing away
+  start_trial(p, s, 1);
+  core::Rng world(3, core::Stream::kWorld);
+  step(p, s, MotorCommand{}, world);
+  EXPECT_EQ(s.events.meals, 1);
+  EXPECT_FALSE(s.bodies[1].present);
+  EXPECT_DOUBLE_EQ(s.drives.energy, 0.5 - p.drives.energy_decay + p.drives.food_energy);
+  for (int k = 0; k < 4; ++k) {  // away for respawn_steps steps
+    step(p, s, MotorCommand{}, world);
+    EXPECT_FALSE(s.bodies[1].present) << "step " << k + 2;
+    EXPECT_EQ(s.events.meals, 0);
+  }
+  step(p, s, MotorCommand{}, world);  // the fifth step after the meal: back
+  ASSERT_TRUE(s.bodies[1].present);
+  const core::Vec2 at = s.bodies[1].pos;
+  EXPECT_NE(at.x, 0.3);
+  const double food_r = 0.5 * std::hypot(0.2, 0.2);
+  EXPECT_LT(core::norm(at) + food_r, p.wall_radius_m);
+  EXPECT_GT(core::norm(at - s.robot_pos), p.food.reach_m);
+  EXPECT_GT(core::norm(at - s.bodies[0].pos), food_r + robot_radius(p));
+  // The place comes from the world stream: the same seed, the same place.
+  ArenaState t = make_arena(p, kPi);
+  start_trial(p, t, 1);
+  core::Rng again(3, core::Stream::kWorld);
+  for (int k = 0; k < 6; ++k) step(p, t, MotorCommand{}, again);
+  EXPECT_EQ(t.bodies[1].pos.x, at.x);
+  EXPECT_EQ(t.bodies[1].pos.y, at.y);
+}
+
+TEST(Food, EatenFoodStaysGoneAcrossATrialStartUntilItsTimeIsUp) {
+  ArenaParams p = mobile_params();
+  p.bodies = {food_at("food", 0.3, 0.0)};
+  p.food.respawn_steps = 10;
+  ArenaState s = make_arena(p, 0.0);
+  start_trial(p, s, 1);
+  core::Rng world(3, core::Stream::kWorld);
+  step(p, s, MotorCommand{}, world);
+  ASSERT_FALSE(s.bodies[0].present);
+  start_trial(p, s, 2);
+  EXPECT_FALSE(s.bodies[0].present);
+}
+
+TEST(Mobile, ResetPoseEachTrialPutsTheRobotBackNeverKeepsIt) {
+  ArenaParams p = mobile_params();
+  ArenaState s = make_arena(p, 0.25);
+  core::Rng world(1, core::Stream::kWorld);
+  for (int k = 0; k < 10; ++k) step(p, s, MotorCommand{0.5, 0.3}, world);
+  const core::Vec2 moved = s.robot_pos;
+  start_trial(p, s, 2);
+  EXPECT_EQ(s.robot_pos.x, moved.x);  // never (the default)
+  p.mobile.reset_pose = ResetPose::kEachTrial;
+  start_trial(p, s, 3);
+  EXPECT_EQ(s.robot_pos.x, 0.0);
+  EXPECT_EQ(s.robot_pos.y, 0.0);
+  EXPECT_DOUBLE_EQ(s.heading_rad, 0.25);
+}
+
+TEST(Mobile, WithoutALegBodyALegIsTrialStepsLong) {
+  ArenaParams p = mobile_params();
+  p.trial_steps = 7;
+  ArenaState s = make_arena(p, 0.0);
+  core::Rng world(1, core::Stream::kWorld);
+  for (int k = 0; k < 6; ++k) {
+    step(p, s, MotorCommand{}, world);
+    EXPECT_FALSE(s.leg_done);
+  }
+  step(p, s, MotorCommand{}, world);
+  EXPECT_TRUE(s.leg_done);
+}
+
+TEST(Mobile, BearingsAreFromTheRobotWhereItIs) {
+  ArenaParams p = mobile_params();
+  BodyParams box = paper_stationary_decoy();
+  box.enabled = true;
+  box.x_m = 1.0;
+  box.y_m = 1.0;
+  p.bodies = {box};
+  ArenaState s = make_arena(p, 0.0);
+  s.robot_pos = {1.0, 0.0};
+  s.heading_rad = 0.0;  // facing east; the body is due north of it: 90 degrees left
+  EXPECT_NEAR(bearing_rad(s, 0), 0.5 * kPi, 1e-15);
+  s.heading_rad = 0.5 * kPi;
+  EXPECT_NEAR(bearing_rad(s, 0), 0.0, 1e-15);
+  s.robot_pos = {0.0, 0.0};  // from the centre it is 45 degrees to the right of north
+  EXPECT_NEAR(bearing_rad(s, 0), -0.25 * kPi, 1e-15);
+}
+
+TEST(Mobile, SaveAndRestoreCarryThePoseTheDrivesAndTheFoodTimers) {
+  ArenaParams p = mobile_params();
+  p.bodies = {food_at("a", 0.3, 0.0), food_at("b", -1.0, 0.5)};
+  p.drives.enabled = true;
+  ArenaState s = make_arena(p, 0.1);
+  start_trial(p, s, 1);
+  core::Rng world(5, core::Stream::kWorld);
+  for (int k = 0; k < 30; ++k) step(p, s, MotorCommand{0.3, 0.2}, world);
+  core::ByteWriter out;
+  save_arena(s, out);
+  ArenaState r = make_arena(p, 0.0);
+  core::ByteReader in(out.bytes());
+  ASSERT_EQ(restore_arena(r, in), "");
+  EXPECT_EQ(in.remaining(), 0u);
+  core::Rng w2 = world;
+  for (int k = 0; k < 400; ++k) {
+    step(p, s, MotorCommand{0.3, 0.25}, world);
+    step(p, r, MotorCommand{0.3, 0.25}, w2);
+  }
+  EXPECT_EQ(s.robot_pos.x, r.robot_pos.x);
+  EXPECT_EQ(s.robot_pos.y, r.robot_pos.y);
+  EXPECT_EQ(s.heading_rad, r.heading_rad);
+  EXPECT_EQ(s.drives.energy, r.drives.energy);
+  EXPECT_EQ(s.drives.pain, r.drives.pain);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(s.bodies[i].pos.x, r.bodies[i].pos.x);
+    EXPECT_EQ(s.bodies[i].present, r.bodies[i].present);
+    EXPECT_EQ(s.motion[i].food_timer, r.motion[i].food_timer);
+  }
+}
+
+TEST(Drives, TheirRulesStepByStepOnAScriptedPath) {
+  ArenaParams p = mobile_params();
+  p.drives.enabled = true;
+  p.drives.energy_start = 0.2;
+  p.drives.energy_decay = 0.01;
+  p.drives.pain_decay = 0.25;
+  p.drives.restless_rate = 0.1;
+  p.drives.restless_decay = 0.3;
+  p.drives.w_energy = 2.0;
+  p.drives.w_pain = 0.5;
+  p.drives.w_restless = 1.5;
+  ArenaState s = make_arena(p, 0.0);
+  EXPECT_DOUBLE_EQ(s.drives.wellbeing, 2.0 * 0.2);
+  core::Rng world(1, core::Stream::kWorld);
+  s.robot_pos = {p.wall_radius_m - robot_radius(p), 0.0};  // against the wall, facing it
+  double energy = 0.2, pain = 0.0, restless = 0.0;
+  // The script: push (a bump), stand still three times, turn twice, push again, then 25 still steps.
+  struct Move {
+    MotorCommand command;
+    bool bump, still;
+  };
+  std::vector<Move> script = {
+      {{0.0, 0.3}, true, false},  {{}, false, true},           {{}, false, true},        {{}, false, true},
+      {{0.5, 0.0}, false, false}, {{-0.5, 0.0}, false, false}, {{0.0, 0.3}, true, false}};
+  for (int k = 0; k < 25; ++k) script.push_back({{}, false, true});
+  for (std::size_t k = 0; k < script.size(); ++k) {
+    const Move& m = script[k];
+    // Push once more after turning away and back: heading back to 0 by the two opposite turns.
+    step(p, s, m.command, world);
+    energy = std::max(0.0, energy - 0.01);
+    pain = m.bump ? 1.0 : std::max(0.0, pain - 0.25);
+    restless = m.still ? std::min(1.0, restless + 0.1) : std::max(0.0, restless - 0.3);
+    ASSERT_EQ(s.events.bumped, m.bump) << "step " << k;
+    ASSERT_EQ(s.events.still, m.still) << "step " << k;
+    EXPECT_NEAR(s.drives.energy, energy, 1e-12) << "step " << k;
+    EXPECT_NEAR(s.drives.pain, pain, 1e-12) << "step " << k;
+    EXPECT_NEAR(s.drives.restless, restless, 1e-12) << "step " << k;
+    EXPECT_NEAR(s.drives.wellbeing, 2.0 * energy - 0.5 * pain - 1.5 * restless, 1e-12) << "step " << k;
+  }
+  EXPECT_EQ(s.drives.energy, 0.0);    // 32 steps of 0.01 from 0.2: starving, clamped at 0
+  EXPECT_EQ(s.drives.restless, 1.0);  // 25 still steps: clamped at 1
+}
+
+TEST(Drives, OffTheyStayPutAndWellBeingIsZero) {
+  ArenaParams p = mobile_params();
+  ArenaState s = make_arena(p, 0.0);
+  core::Rng world(1, core::Stream::kWorld);
+  for (int k = 0; k < 10; ++k) step(p, s, MotorCommand{}, world);
+  EXPECT_EQ(s.drives.energy, 1.0);
+  EXPECT_EQ(s.drives.restless, 0.0);
+  EXPECT_EQ(s.drives.wellbeing, 0.0);
 }

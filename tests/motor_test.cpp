@@ -35,3 +35,18 @@ TEST(Motor, InputIsLevelOverEight) {
   EXPECT_FLOAT_EQ(motor_input(4), 0.5f);
   EXPECT_FLOAT_EQ(motor_input(8), 1.0f);
 }
+
+TEST(Motor, DriveGroupsCountsMapToSpeedsAsTheTurnGroupsDo) {
+  const double kMaxTurn = 65.0, kMaxSpeed = 0.3;
+  EXPECT_DOUBLE_EQ(motor_speed_mps(0, kMaxSpeed), -0.3);  // all zeros: backward at the top speed
+  EXPECT_DOUBLE_EQ(motor_speed_mps(8, kMaxSpeed), 0.3);   // all ones: forward at it
+  EXPECT_DOUBLE_EQ(motor_speed_mps(4, kMaxSpeed), 0.0);   // equal counts: still
+  for (int k = 0; k <= 8; ++k) {
+    // The same fraction of the top value as the turn group's, in the same nine even steps.
+    const double turn_fraction = motor_turn_rate_rad_s(k, kMaxTurn) / autotelic::core::deg_to_rad(kMaxTurn);
+    EXPECT_NEAR(motor_speed_mps(k, kMaxSpeed) / kMaxSpeed, -turn_fraction, 1e-15) << "level " << k;
+    const MotorCommand c = motor_command(k, 8 - k, kMaxTurn, kMaxSpeed);
+    EXPECT_DOUBLE_EQ(c.turn_rad_s, motor_turn_rate_rad_s(k, kMaxTurn));
+    EXPECT_DOUBLE_EQ(c.speed_mps, motor_speed_mps(8 - k, kMaxSpeed));
+  }
+}

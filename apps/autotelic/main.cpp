@@ -137,6 +137,7 @@ int run_command(const RunArgs& a) {
   if (!a.init_network.empty()) sets.push_back("run.init_network=\"" + a.init_network + "\"");
   experiment::ConfigResult loaded = experiment::load_config(a.config, sets);
   if (!loaded.ok()) return report(loaded.errors);
+  for (const std::string& w : loaded.warnings) std::fprintf(stderr, "autotelic: warning: %s\n", w.c_str());
   std::vector<std::uint64_t> seeds;
   if (!a.seeds.empty() && !io::parse_seed_range(a.seeds, seeds)) {
     return report({"--seeds " + a.seeds + ": expected A-B with A <= B (or one seed A)"});

@@ -23,6 +23,7 @@
 #include "autotelic/experiment/trial_spec.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/sim/camera.hpp"
+#include "autotelic/sim/motor.hpp"
 
 namespace autotelic::experiment {
 namespace {
@@ -81,6 +82,7 @@ void visit_body(sim::BodyParams& b, Keys<V>& v) {
   v.key(k("enabled"), b.enabled, "this body is in the world");
   v.key(k("shape"), b.shape, "what it looks like: " + sim::shape_names());
   v.key(k("panel_width_m"), b.panel_width_m, "a panel's width, m", open_low(0, 10));
+  v.key(k("radius_m"), b.food_radius_m, "food's radius, m", open_low(0, 10));
   v.key(k("gray"), b.gray,
         "its gray level in the camera image (0: it paints nothing, the camera cannot see it; the sonar can)",
         closed(0, 1));
@@ -161,6 +163,8 @@ void visit_keys(Config& c, V& visitor) {
         "checkpoint every this many trials (0: only on SIGINT/SIGTERM)", closed(0, 100000000));
   v.key("run.frames", c.run.frames,
         "write the camera images of the first this many steps to frames/ (--frames)", closed(0, 1000000));
+  v.key("run.trial_steps", c.world.trial_steps,
+        "a world without a leg body: steps in a trial (one leg; BEYOND.md, Drives)", closed(1, 1000000));
 
   v.key("world.wall_radius_m", c.world.wall_radius_m, "radius of the circular wall, m", open_low(0, 1000));
   v.key("world.dt_s", c.world.dt_s, "length of one step, s", open_low(0, 10));
@@ -171,6 +175,37 @@ void visit_keys(Config& c, V& visitor) {
   v.key("world.robot_width_m", c.world.robot.width_m, "robot box width, m", open_low(0, 10));
   v.key("world.max_leg_steps", c.world.max_leg_steps,
         "a leg that has not reached due south ends after this many steps", closed(1, 1000000));
+
+  // The mobile robot, food and drives (BEYOND.md, Drives).
+  v.key("robot.mobile", c.world.mobile.mobile,
+        "the developing robot drives too: Mout gains the 8-bit drive group, Min its level (false: fixed at "
+        "the centre, the paper's)");
+  v.key("robot.max_speed_mps", c.world.mobile.max_speed_mps,
+        "a mobile robot's speed with every drive bit on (backward with none), m/s", open_low(0, 10));
+  v.key("robot.reset_pose", c.world.mobile.reset_pose,
+        "when a mobile robot goes back to the centre, facing its first heading: never, each-trial");
+  v.key("food.reach_m", c.world.food.reach_m, "the robot eats food whose centre is this near its own, m",
+        open_low(0, 10));
+  v.key("food.respawn_steps", c.world.food.respawn_steps,
+        "steps from a meal until the food is back, at a place drawn from the world stream",
+        closed(1, 100000000));
+  v.key("food.height_m", c.world.food.height_m, "food's height in the camera, m (a robot's is 0.6)",
+        open_low(0, 100));
+  v.key("drives.enabled", c.world.drives.enabled,
+        "the homeostatic drives: energy, pain, restlessness and the well-being they make (false: W = 0)");
+  v.key("drives.energy_start", c.world.drives.energy_start, "energy at the run's start", closed(0, 1));
+  v.key("drives.energy_decay", c.world.drives.energy_decay, "energy lost every step", closed(0, 1));
+  v.key("drives.food_energy", c.world.drives.food_energy, "energy gained by a meal", closed(0, 1));
+  v.key("drives.pain_decay", c.world.drives.pain_decay,
+        "pain jumps to 1 on a bump, then falls by this a step", closed(0, 1));
+  v.key("drives.restless_rate", c.world.drives.restless_rate,
+        "restlessness gained on each step the robot neither turns nor drives", closed(0, 1));
+  v.key("drives.restless_decay", c.world.drives.restless_decay,
+        "restlessness lost on each step the robot turns or drives", closed(0, 1));
+  v.key("drives.w_energy", c.world.drives.w_energy, "well-being's weight of energy", closed(0, 100));
+  v.key("drives.w_pain", c.world.drives.w_pain, "well-being's weight of pain (subtracted)", closed(0, 100));
+  v.key("drives.w_restless", c.world.drives.w_restless, "well-being's weight of restlessness (subtracted)",
+        closed(0, 100));
 
   // The paper's names for the two bodies it has, kept as other names of their body.* keys.
   for (const char* f : {"path_radius_m", "speed_mps", "gray", "sensor_range_m", "follow_gain",
@@ -374,6 +409,9 @@ void derive(Config& c) {
   c.network.state = c.network.prediction = static_cast<int>(std::clamp<long long>(cells, 0, 1 << 30));
   c.network.context = c.network.hidden;
   c.network.value = c.learning.learner == agent::LearnerKind::kActorCritic ? 1 : 0;
+  // A mobile robot's second motor group (BEYOND.md, Drives): Mout 8 + 8 bits, Min the two levels.
+  c.network.motor_in = c.world.mobile.mobile ? 2 : 1;
+  c.network.motor_out = c.world.mobile.mobile ? 2 * sim::kMotorBits : sim::kMotorBits;
   c.signal.centroid.width = c.camera.width;
   c.signal.centroid.height = c.camera.height;
   c.signal.centroid.center_col = 0.5 * (c.camera.width - 1);
@@ -884,6 +922,19 @@ void check_bodies(const Config& c, Problems& p) {
                                        ") m must lie inside the wall and clear of the developing robot");
       }
     }
+    if (b.shape == sim::Shape::kFood && b.behaviour != sim::Behaviour::kStationary) {
+      p.emplace_back(key("behaviour"), "food stays where it is until eaten: body " + b.name + " is " +
+                                           std::string(sim::behaviour_name(b.behaviour)) +
+                                           ", not stationary");
+    }
+    if (b.shape == sim::Shape::kFood && b.carries_legs) {
+      p.emplace_back(key("carries_legs"), "food cannot carry the legs (body " + b.name + ")");
+    }
+    if (b.carries_legs && w.mobile.mobile) {
+      p.emplace_back("robot.mobile", "a mobile robot's world has no legs (they put body " + b.name +
+                                         " back due north, where the robot may be): set body." + b.name +
+                                         ".carries_legs = false, and trials are run.trial_steps long");
+    }
     if (b.carries_legs) {
       ++legs;
       if (b.behaviour != sim::Behaviour::kWallFollow) {
@@ -1019,7 +1070,9 @@ ConfigResult finish(Config c, const Origins& origins, std::vector<std::string> e
       errors.push_back((it != origins.end() ? it->second + ": " : std::string()) + key + ": " + msg);
     }
   }
-  return {std::move(c), std::move(errors)};
+  ConfigResult result{std::move(c), std::move(errors), {}};
+  if (result.ok()) result.warnings = config_warnings(result.config);
+  return result;
 }
 
 }  // namespace
@@ -1052,7 +1105,7 @@ ConfigResult load_config(const std::string& path, const std::vector<std::string>
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
-  auto refuse = [&](const std::string& why) { return ConfigResult{Config{}, {path + ": " + why}}; };
+  auto refuse = [&](const std::string& why) { return ConfigResult{Config{}, {path + ": " + why}, {}}; };
   if (st.type() == fs::file_type::not_found) return refuse("no such config file");
   if (ec) return refuse("cannot read the config: " + ec.message());
   if (fs::is_directory(st)) return refuse("is a directory, not a TOML config file");
@@ -1079,7 +1132,7 @@ ConfigResult load_config_text(std::string_view text, const std::string& path,
     } else {
       errors.push_back(path + ":" + std::to_string(e.source().begin.line) + ": malformed TOML: " + desc);
     }
-    return {std::move(c), std::move(errors)};
+    return {std::move(c), std::move(errors), {}};
   }
   apply_table(c, parsed, path, origins, errors);
   apply_overrides(c, overrides, origins, errors);
@@ -1092,6 +1145,20 @@ ConfigResult config_from_overrides(const std::vector<std::string>& overrides) {
   std::vector<std::string> errors;
   apply_overrides(c, overrides, origins, errors);
   return finish(std::move(c), origins, std::move(errors));
+}
+
+std::vector<std::string> config_warnings(const Config& c) {
+  std::vector<std::string> out;
+  if (c.world.mobile.mobile) return out;
+  for (const sim::BodyParams& b : c.world.bodies) {
+    if (!b.enabled || b.shape != sim::Shape::kFood) continue;
+    if (std::hypot(b.x_m, b.y_m) > c.world.food.reach_m) {
+      out.push_back(body_key(b, "shape") + ": food " + b.name +
+                    " is out of a fixed robot's reach (it never eats it; set robot.mobile = true to let it "
+                    "drive)");
+    }
+  }
+  return out;
 }
 
 std::vector<std::string> validate(const Config& config) {

@@ -56,7 +56,8 @@ struct Config {
 /// The outcome of reading a config: the config and the errors found (empty when fine).
 struct ConfigResult {
   Config config;
-  std::vector<std::string> errors;  ///< each names the file or flag, the line where there is one, the key
+  std::vector<std::string> errors;    ///< each names the file or flag, the line where there is one, the key
+  std::vector<std::string> warnings;  ///< allowed but likely not meant (config_warnings), each naming its key
   bool ok() const { return errors.empty(); }
 };
 
@@ -96,6 +97,10 @@ ConfigResult load_config_text(std::string_view text, const std::string& source_n
 
 /// Applies overrides to a default Config and validates (no file).
 ConfigResult config_from_overrides(const std::vector<std::string>& overrides);
+
+/// What a valid config allows but a user likely did not mean (food a fixed robot cannot reach), each
+/// naming its key.
+std::vector<std::string> config_warnings(const Config& config);
 
 /// Messages naming the key of every out-of-range value (with the value and the key's range) and of every
 /// inconsistency between keys; empty means fine.

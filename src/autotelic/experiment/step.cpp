@@ -96,7 +96,8 @@ Boundary step(RunState& s) {
   for (Observer* o : s.observers) o->on_step(s, view);
   sim::act(world, level, s.world_rng);                // step 9
   if (!world.state.leg_done) return Boundary::kNone;  // step 10
-  if (world.state.leg == sim::Leg::kLeftward) {
+  // The paper's trial is two legs of its leg body; without one, a trial is one leg of trial_steps.
+  if (world.state.leg == sim::Leg::kLeftward && world.state.leg_body >= 0) {
     start_leg(s, sim::Leg::kRightward);
     return Boundary::kLegEnd;
   }

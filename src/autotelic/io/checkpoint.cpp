@@ -77,7 +77,6 @@ void encode_checkpoint(const RunState& s, std::string& bytes) {
   learn::put_banks(out, s.world.layout);
   out.put<std::uint64_t>(config_hash(s.config));
   out.put<std::int64_t>(s.steps_done);
-  out.put<double>(s.world.state.heading_rad);
   for (std::uint64_t w : s.world_rng.state()) out.put(w);
   const std::size_t arena = out.begin_block();
   sim::save_arena(s.world.state, out);
@@ -119,14 +118,13 @@ std::string decode_checkpoint(std::string_view bytes, RunState& s) {
   if (!in.get(hash)) return "truncated header";
   if (hash != config_hash(s.config)) return "the checkpoint was made with another config than config.toml";
   std::int64_t steps = 0;
-  double heading = 0.0;
   std::uint32_t count = 0;
   std::array<std::uint64_t, 4> world{};
-  bool ok = in.get(steps) && in.get(heading);
+  bool ok = in.get(steps);
   for (auto& w : world) ok = ok && in.get(w);
   std::string_view arena;
   if (!ok || !in.get_bytes(arena, kMaxControllerBytes) || !in.get(count)) return "truncated header";
-  if (steps < 0 || !std::isfinite(heading) || count > static_cast<std::uint32_t>(s.config.run.trials)) {
+  if (steps < 0 || count > static_cast<std::uint32_t>(s.config.run.trials)) {
     return "implausible run position (steps " + std::to_string(steps) + ", trials " + std::to_string(count) +
            ")";
   }
@@ -146,7 +144,6 @@ std::string decode_checkpoint(std::string_view bytes, RunState& s) {
   core::ByteReader arena_in(arena);
   if (std::string e = sim::restore_arena(s.world.state, arena_in); !e.empty()) return e;
   if (arena_in.remaining() != 0) return "unexpected bytes after the arena state";
-  s.world.state.heading_rad = heading;
   s.world_rng.set_state(world);
   return "";
 }

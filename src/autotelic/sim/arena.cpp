@@ -53,7 +53,8 @@ struct Named {
   int value;
 };
 constexpr Named kShapes[] = {{"pioneer", static_cast<int>(Shape::kPioneer)},
-                             {"panel", static_cast<int>(Shape::kPanel)}};
+                             {"panel", static_cast<int>(Shape::kPanel)},
+                             {"food", static_cast<int>(Shape::kFood)}};
 constexpr Named kBehaviours[] = {{"wall-follow", static_cast<int>(Behaviour::kWallFollow)},
                                  {"stationary", static_cast<int>(Behaviour::kStationary)},
                                  {"orbit", static_cast<int>(Behaviour::kOrbit)},
@@ -88,9 +89,9 @@ std::string names_of(const Named (&table)[N]) {
 
 double half_diagonal(const Body& b) { return 0.5 * std::hypot(b.length_m, b.width_m); }
 
-// The developing robot as a box at the centre, for the sensors of bodies that see other bodies.
-Body robot_box(const ArenaParams& params, double heading_rad) {
-  return Body{{0.0, 0.0}, heading_rad, params.robot.length_m, params.robot.width_m, 1.0f, true};
+// The developing robot as a box, for the sensors of bodies that see other bodies.
+Body robot_box(const ArenaParams& params, core::Vec2 pos, double heading_rad) {
+  return Body{pos, heading_rad, params.robot.length_m, params.robot.width_m, 1.0f, true};
 }
 
 void orbit(const ArenaParams& params, const BodyParams& bp, Body& b, BodyMotion& m) {
@@ -101,15 +102,14 @@ void orbit(const ArenaParams& params, const BodyParams& bp, Body& b, BodyMotion&
   b.heading_rad = core::wrap_angle(m.orbit_rad + (w >= 0.0 ? 0.5 : -0.5) * kPi);
 }
 
-// True when `b` at `pos` would stay inside the wall and clear of every other present body and the robot,
-// by their bounding circles.
-bool clear_at(const ArenaParams& params, const ArenaState& s, int index, core::Vec2 pos) {
-  const double r = s.radius_m[index];
+// True when something of radius `r` at `pos` would stay inside the wall and clear of the robot and every
+// present solid body but body `index` (-1: none), by their bounding circles.
+bool clear_at(const ArenaParams& params, const ArenaState& s, int index, double r, core::Vec2 pos) {
   if (norm(pos) + r + kClearance_m >= params.wall_radius_m) return false;
-  if (norm(pos) < r + s.robot_radius_m + kClearance_m) return false;
+  if (norm(pos - s.robot_pos) < r + s.robot_radius_m + kClearance_m) return false;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
     const Body& o = s.bodies[j];
-    if (static_cast<int>(j) == index || !o.present) continue;
+    if (static_cast<int>(j) == index || !o.present || !o.solid) continue;
     if (norm(pos - o.pos) < r + s.radius_m[j] + kClearance_m) return false;
   }
   return true;
@@ -142,7 +142,7 @@ void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s,
   }
   remember_heading_unit(b);
   const core::Vec2 next = b.pos + (params.dt_s * bp.wall_follow.speed_mps) * b.unit;
-  if (clear_at(params, s, index, next)) {
+  if (clear_at(params, s, index, s.radius_m[index], next)) {
     b.pos = next;
   } else {
     turn_away();  // blocked: it stays where it is this step and turns on
@@ -172,11 +172,19 @@ Body start_pose(const ArenaParams& params, const BodyParams& bp) {
   double heading = core::deg_to_rad(bp.heading_deg);
   const double polar = std::atan2(bp.y_m, bp.x_m);
   if (bp.behaviour == Behaviour::kOrbit) heading = polar + (bp.angular_speed_deg_s >= 0.0 ? 0.5 : -0.5) * kPi;
-  if (bp.shape == Shape::kPanel && bp.behaviour != Behaviour::kOrbit) heading = polar + 0.5 * kPi;
+  if ((bp.shape == Shape::kPanel || bp.shape == Shape::kFood) && bp.behaviour != Behaviour::kOrbit) {
+    heading = polar + 0.5 * kPi;  // its face toward the centre (food turns to face the robot as it moves)
+  }
   return body_box(params, bp, {bp.x_m, bp.y_m}, heading);
 }
 
 Body body_box(const ArenaParams& params, const BodyParams& bp, core::Vec2 pos, double heading_rad) {
+  if (bp.shape == Shape::kFood) {  // a cylinder, as the square of its diameter turned to face the robot
+    Body b{pos, heading_rad, 2.0 * bp.food_radius_m, 2.0 * bp.food_radius_m, bp.gray, true};
+    b.solid = false;
+    b.height_m = params.food.height_m;
+    return b;
+  }
   const bool panel = bp.shape == Shape::kPanel;
   return Body{pos,
               heading_rad,
@@ -191,8 +199,13 @@ bool present_in(const BodyParams& bp, int trial) {
 }
 
 void start_trial(const ArenaParams& params, ArenaState& s, int trial) {
+  s.trial = trial;
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
-    s.bodies[i].present = present_in(params.bodies[s.body_params[i]], trial);
+    s.bodies[i].present = present_in(params.bodies[s.body_params[i]], trial) && s.motion[i].food_timer == 0;
+  }
+  if (params.mobile.mobile && params.mobile.reset_pose == ResetPose::kEachTrial) {
+    s.robot_pos = {0.0, 0.0};
+    s.heading_rad = s.start_heading_rad;
   }
 }
 
@@ -210,7 +223,7 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
   const double cap = params.bodies[s.body_params[index]].wall_follow.sensor_range_m;
   // What the sensors can meet within their range, with its bounding circle; each box's frame is made once,
   // when a ray first reaches that circle.
-  const Body robot = robot_box(params, s.heading_rad);
+  const Body robot = robot_box(params, s.robot_pos, s.heading_rad);
   std::array<const Body*, kMaxBodies + 1> near;
   std::array<double, kMaxBodies + 1> radius;
   core::Slots<Vec2, kMaxBodies + 1> rel;  // from the sensing body to each
@@ -223,7 +236,7 @@ std::array<double, kRangeSensorDeg.size()> read_ranges_near(const ArenaParams& p
   ++n;
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
     const Body& o = s.bodies[j];
-    if (static_cast<int>(j) == index || !o.present) continue;
+    if (static_cast<int>(j) == index || !o.present || !o.solid) continue;
     const double r = s.radius_m[j];
     const Vec2 to = o.pos - b.pos;
     // Out of reach when its distance less its radius exceeds the sensor range. Well within reach (the usual
@@ -310,6 +323,9 @@ ArenaState make_arena(const ArenaParams& params, double heading_rad) {
                                  [](const BodyParams& b) { return b.enabled; }) <= kMaxBodies);
   ArenaState s;
   s.heading_rad = core::wrap_angle(heading_rad);
+  s.start_heading_rad = s.heading_rad;
+  s.drives.energy = params.drives.energy_start;
+  s.drives.wellbeing = wellbeing(params.drives, s.drives);
   for (int i = 0; i < static_cast<int>(params.bodies.size()); ++i) {
     const BodyParams& bp = params.bodies[i];
     if (!bp.enabled) continue;
@@ -326,7 +342,7 @@ ArenaState make_arena(const ArenaParams& params, double heading_rad) {
     s.motion.push_back(m);
     s.radius_m.push_back(half_diagonal(s.bodies.back()));
   }
-  s.robot_radius_m = half_diagonal(robot_box(params, s.heading_rad));
+  s.robot_radius_m = half_diagonal(robot_box(params, s.robot_pos, s.heading_rad));
   start_leg(params, s, Leg::kLeftward);
   return s;
 }
@@ -353,15 +369,141 @@ void start_leg(const ArenaParams& params, ArenaState& s, Leg leg) {
   m.wall_range_m = read_ranges(params, bp.wall_follow, b)[side_sensor];
 }
 
-void step(const ArenaParams& params, ArenaState& s, double turn_rate_rad_s, core::Rng& world) {
+namespace {
+
+// The smallest t in [0, 1] at which a point moving from `rel` along `move` comes within `reach` of the
+// origin, or 1 when it does not; from within reach, 0 for a move toward the origin, else 1.
+double circle_contact(core::Vec2 rel, core::Vec2 move, double reach) {
+  const double b = dot(rel, move), c = dot(rel, rel) - reach * reach;
+  if (c <= 0.0) return b < 0.0 ? 0.0 : 1.0;
+  if (b >= 0.0) return 1.0;  // moving away
+  const double a = dot(move, move);
+  const double disc = b * b - a * c;
+  if (disc <= 0.0) return 1.0;  // passes by
+  return std::min(1.0, (-b - std::sqrt(disc)) / a);
+}
+
+// The same for staying within `inner` of the origin (the wall less the robot's radius).
+double wall_contact(core::Vec2 pos, core::Vec2 move, double inner) {
+  const double b = dot(pos, move), c = dot(pos, pos) - inner * inner;
+  const double a = dot(move, move);
+  if (a == 0.0) return 1.0;
+  if (c >= 0.0) return b > 0.0 ? 0.0 : 1.0;
+  return std::min(1.0, (-b + std::sqrt(b * b - a * c)) / a);
+}
+
+// A mobile robot's motion for one step after its turn: along its heading at `speed_mps` until contact.
+void drive(const ArenaParams& params, ArenaState& s, double speed_mps) {
+  if (speed_mps == 0.0) return;
+  const core::Vec2 move = (params.dt_s * speed_mps) * core::unit(s.heading_rad);
+  const double t = free_fraction(params, s, s.robot_pos, move);
+  s.robot_pos = s.robot_pos + t * move;
+  s.events.moved_m = t * norm(move);
+  s.events.bumped = t < 1.0;
+}
+
+// The robot eats every present food within reach.
+void eat(const ArenaParams& params, ArenaState& s) {
+  for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+    Body& b = s.bodies[i];
+    if (!b.present || params.bodies[s.body_params[i]].shape != Shape::kFood) continue;
+    const Vec2 to = b.pos - s.robot_pos;
+    if (dot(to, to) > params.food.reach_m * params.food.reach_m) continue;
+    b.present = false;
+    s.motion[i].food_timer = std::max(1, params.food.respawn_steps);
+    ++s.events.meals;
+  }
+}
+
+// A place for food `index` drawn from `world`: uniform over the arena's disc, clear of the robot (and out
+// of its reach), the wall and every solid body; false after kTries draws that were not (it tries again next
+// step).
+bool respawn_place(const ArenaParams& params, const ArenaState& s, int index, core::Rng& world, Vec2& out) {
+  constexpr int kTries = 64;
+  const double r = s.radius_m[index];
+  const double within = params.wall_radius_m - r - kClearance_m;
+  for (int k = 0; k < kTries; ++k) {
+    const Vec2 p{world.uniform(-within, within), world.uniform(-within, within)};
+    if (dot(p, p) >= within * within) continue;
+    if (norm(p - s.robot_pos) <= params.food.reach_m + r) continue;
+    if (!clear_at(params, s, index, r, p)) continue;
+    out = p;
+    return true;
+  }
+  return false;
+}
+
+// Eaten food counts down to its return; back, it is present again during its trials.
+void regrow(const ArenaParams& params, ArenaState& s, int index, core::Rng& world) {
+  BodyMotion& m = s.motion[index];
+  if (m.food_timer == 0 || --m.food_timer > 0) return;
+  Vec2 at;
+  if (!respawn_place(params, s, index, world, at)) {
+    m.food_timer = 1;
+    return;
+  }
+  Body& b = s.bodies[index];
+  b.pos = at;
+  b.present = present_in(params.bodies[s.body_params[index]], s.trial);
+}
+
+// Food turns its face to the robot (a cylinder looks the same from everywhere).
+void face_robot(ArenaState& s, int index) {
+  Body& b = s.bodies[index];
+  const Vec2 to = b.pos - s.robot_pos;
+  b.heading_rad = core::wrap_angle(std::atan2(to.y, to.x) + 0.5 * kPi);
+}
+
+void update_drives(const DriveParams& p, ArenaState& s) {
+  if (!p.enabled) return;
+  DriveState& d = s.drives;
+  d.energy = std::clamp(d.energy - p.energy_decay + s.events.meals * p.food_energy, 0.0, 1.0);
+  d.pain = s.events.bumped ? 1.0 : std::max(0.0, d.pain - p.pain_decay);
+  d.restless = s.events.still ? std::min(1.0, d.restless + p.restless_rate)
+                              : std::max(0.0, d.restless - p.restless_decay);
+  d.wellbeing = wellbeing(p, d);
+}
+
+}  // namespace
+
+double wellbeing(const DriveParams& p, const DriveState& d) {
+  if (!p.enabled) return 0.0;
+  return p.w_energy * d.energy - p.w_pain * d.pain - p.w_restless * d.restless;
+}
+
+double free_fraction(const ArenaParams& params, const ArenaState& s, core::Vec2 pos, core::Vec2 move) {
+  double t = wall_contact(pos, move, params.wall_radius_m - s.robot_radius_m);
+  for (std::size_t j = 0; j < s.bodies.size() && t > 0.0; ++j) {
+    const Body& o = s.bodies[j];
+    if (!o.present || !o.solid) continue;
+    t = std::min(t, circle_contact(pos - o.pos, move, s.robot_radius_m + s.radius_m[j]));
+  }
+  return t;
+}
+
+void step(const ArenaParams& params, ArenaState& s, MotorCommand command, core::Rng& world) {
   const double max_turn = core::deg_to_rad(params.max_turn_deg_s);
-  s.heading_rad =
-      core::wrap_angle(s.heading_rad + params.dt_s * std::clamp(turn_rate_rad_s, -max_turn, max_turn));
+  const double turn = std::clamp(command.turn_rad_s, -max_turn, max_turn);
+  s.heading_rad = core::wrap_angle(s.heading_rad + params.dt_s * turn);
+  s.events = RobotEvents{};
+  const bool mobile = params.mobile.mobile;
+  const double speed =
+      mobile ? std::clamp(command.speed_mps, -params.mobile.max_speed_mps, params.mobile.max_speed_mps) : 0.0;
+  if (mobile) drive(params, s, speed);
+  s.events.still = turn == 0.0 && speed == 0.0;
+  // Eaten food counts down to its return, drawing its place from `world` in body order, before the robot
+  // eats: food back this step is out of its reach, and food eaten now is away for respawn_steps steps.
+  for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+    if (params.bodies[s.body_params[i]].shape == Shape::kFood) regrow(params, s, static_cast<int>(i), world);
+  }
+  eat(params, s);
+  update_drives(params.drives, s);
   // Each present body in turn, in the order of ArenaParams::bodies; random behaviours draw from `world` in
   // that order (a body away for the trial draws nothing).
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
-    if (!s.bodies[i].present) continue;
     const BodyParams& bp = params.bodies[s.body_params[i]];
+    if (bp.shape == Shape::kFood && s.bodies[i].present) face_robot(s, static_cast<int>(i));
+    if (!s.bodies[i].present) continue;
     switch (bp.behaviour) {
       case Behaviour::kWallFollow:
         wall_follow(params, bp.wall_follow, s.bodies[i], s.motion[i]);
@@ -392,67 +534,101 @@ void step(const ArenaParams& params, ArenaState& s, double turn_rate_rad_s, core
   }
   const bool at_south =
       s.leg_body >= 0 && (s.leg == Leg::kLeftward ? s.leg_travel_rad >= kPi : s.leg_travel_rad <= -kPi);
-  s.leg_done = at_south || s.leg_steps >= params.max_leg_steps;
+  // Without a leg body a trial is one leg of trial_steps (BEYOND.md, Drives).
+  s.leg_done = at_south || s.leg_steps >= (s.leg_body >= 0 ? params.max_leg_steps : params.trial_steps);
 }
 
-void save_arena(const ArenaState& s, core::ByteWriter& out) {
-  out.put<double>(s.heading_rad);
-  out.put<std::uint32_t>(static_cast<std::uint32_t>(s.bodies.size()));
+namespace {
+
+// Every field save_arena writes, in order, for both it and restore_arena: `v.real(x)` a double or float
+// (finite), `v.flag(b)` a bool, `v.count(n, lo, hi)` an int in [lo, hi]. `State` is ArenaState, const or
+// not.
+template <class State, class Visitor>
+void arena_fields(State& s, Visitor& v) {
+  v.real(s.heading_rad);
+  v.real(s.robot_pos.x);
+  v.real(s.robot_pos.y);
+  v.real(s.start_heading_rad);
+  v.real(s.drives.energy);
+  v.real(s.drives.pain);
+  v.real(s.drives.restless);
+  v.real(s.drives.wellbeing);
+  v.count(s.trial, 0, std::numeric_limits<int>::max());
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
-    const Body& b = s.bodies[i];
-    const BodyMotion& m = s.motion[i];
-    for (double v : {b.pos.x, b.pos.y, b.heading_rad, m.wall_side, m.wall_range_m, m.orbit_rad}) out.put(v);
-    out.put<float>(b.gray);
-    out.put<std::uint8_t>(b.present ? 1 : 0);
-    out.put<std::int8_t>(static_cast<std::int8_t>(m.turn_dir));
+    auto& b = s.bodies[i];
+    auto& m = s.motion[i];
+    v.real(b.pos.x);
+    v.real(b.pos.y);
+    v.real(b.heading_rad);
+    v.real(m.wall_side);
+    v.real(m.wall_range_m);
+    v.real(m.orbit_rad);
+    v.real(b.gray);
+    v.flag(b.present);
+    v.count(m.turn_dir, -1, 1);
+    v.count(m.food_timer, 0, std::numeric_limits<int>::max());
   }
+  v.count(s.leg_steps, 0, std::numeric_limits<int>::max());
+  v.real(s.leg_travel_rad);
+  v.real(s.leg_polar_rad);
+  v.flag(s.leg_done);
+}
+
+struct ArenaWriter {
+  core::ByteWriter& out;
+  void real(double x) { out.put(x); }
+  void real(float x) { out.put(x); }
+  void flag(bool b) { out.put<std::uint8_t>(b ? 1 : 0); }
+  void count(int n, int, int) { out.put<std::int32_t>(n); }
+};
+
+struct ArenaReader {
+  core::ByteReader& in;
+  bool ok = true;
+  void real(double& x) { ok = ok && in.get(x) && std::isfinite(x); }
+  void real(float& x) { ok = ok && in.get(x) && std::isfinite(x); }
+  void flag(bool& b) {
+    std::uint8_t v = 0;
+    ok = ok && in.get(v) && v <= 1;
+    b = v == 1;
+  }
+  void count(int& n, int lo, int hi) {
+    std::int32_t v = 0;
+    ok = ok && in.get(v) && v >= lo && v <= hi;
+    n = v;
+  }
+};
+
+}  // namespace
+
+void save_arena(const ArenaState& s, core::ByteWriter& out) {
+  out.put<std::uint32_t>(static_cast<std::uint32_t>(s.bodies.size()));
   out.put<std::uint8_t>(static_cast<std::uint8_t>(s.leg));
-  out.put<std::int32_t>(s.leg_steps);
-  out.put<double>(s.leg_travel_rad);
-  out.put<double>(s.leg_polar_rad);
-  out.put<std::uint8_t>(s.leg_done ? 1 : 0);
+  ArenaWriter writer{out};
+  arena_fields(s, writer);
 }
 
 std::string restore_arena(ArenaState& s, core::ByteReader& in) {
   std::uint32_t n = 0;
-  double heading = 0.0;
-  if (!in.get(heading) || !in.get(n)) return "truncated arena state";
+  std::uint8_t leg = 0;
+  if (!in.get(n) || !in.get(leg)) return "truncated arena state";
   if (n != s.bodies.size()) {
     return "the arena state holds " + std::to_string(n) + " bodies, the config " +
            std::to_string(s.bodies.size());
   }
+  if (leg > 1) return "bad leg state";
   ArenaState r = s;
-  r.heading_rad = heading;
-  for (std::size_t i = 0; i < n; ++i) {
-    Body& b = r.bodies[i];
-    BodyMotion& m = r.motion[i];
-    std::uint8_t present = 0;
-    std::int8_t turn = 0;
-    bool ok = true;
-    for (double* v : {&b.pos.x, &b.pos.y, &b.heading_rad, &m.wall_side, &m.wall_range_m, &m.orbit_rad}) {
-      ok = ok && in.get(*v) && std::isfinite(*v);
-    }
-    ok = ok && in.get(b.gray) && in.get(present) && in.get(turn) && present <= 1 && turn >= -1 && turn <= 1;
-    if (!ok) return "bad arena state of body " + std::to_string(i + 1);
-    b.present = present == 1;
-    m.turn_dir = turn;
-  }
-  std::uint8_t leg = 0, done = 0;
-  std::int32_t steps = 0;
-  if (!in.get(leg) || !in.get(steps) || !in.get(r.leg_travel_rad) || !in.get(r.leg_polar_rad) ||
-      !in.get(done) || leg > 1 || done > 1 || steps < 0 || !std::isfinite(heading)) {
-    return "bad leg state";
-  }
   r.leg = static_cast<Leg>(leg);
-  r.leg_steps = steps;
-  r.leg_done = done == 1;
+  ArenaReader reader{in};
+  arena_fields(r, reader);
+  if (!reader.ok) return "bad or truncated arena state";
   s = std::move(r);
   return "";
 }
 
 double bearing_rad(const ArenaState& s, int index) {
-  const Body& b = s.bodies[index];
-  return core::wrap_angle(std::atan2(b.pos.y, b.pos.x) - s.heading_rad);
+  const Vec2 to = s.bodies[index].pos - s.robot_pos;  // the body's own bits for a robot at the centre
+  return core::wrap_angle(std::atan2(to.y, to.x) - s.heading_rad);
 }
 
 double decoy_bearing_rad(const ArenaState& s) { return s.leg_body >= 0 ? bearing_rad(s, s.leg_body) : 0.0; }

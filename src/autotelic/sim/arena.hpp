@@ -1,9 +1,9 @@
 #pragma once
 // The paper's world, a headless stand-in for Stage 1.3 (SPEC.md, World): a circular arena, the developing
-// robot fixed at its centre and turning only, and a list of bodies, each with its own behaviour: the
-// paper's moving decoy (the body named "decoy", which follows the wall and carries the two legs of a trial)
-// and an optional stationary decoy. Positions in metres, angles in radians counter-clockwise from east
-// (+x); north is +y.
+// robot (fixed at its centre and turning only, the paper's; or mobile, BEYOND.md's Drives), and a list of
+// bodies, each with its own behaviour: the paper's moving decoy (the body named "decoy", which follows the
+// wall and carries the two legs of a trial), an optional stationary decoy, and food. Positions in metres,
+// angles in radians counter-clockwise from east (+x); north is +y.
 
 #include <algorithm>
 #include <array>
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "autotelic/core/bytes.hpp"
+#include "autotelic/core/choices.hpp"
 #include "autotelic/core/rng.hpp"
 #include "autotelic/core/vec2.hpp"
 
@@ -30,6 +31,11 @@ struct Body {
   double width_m = 0.0;      ///< across the heading
   float gray = 1.0f;         ///< gray level it paints in the camera image, [0, 1] (0: paints nothing)
   bool present = true;  ///< false outside its trials (appear_trial, vanish_trial): not seen, not in the way
+  /// false for food: short, under every range sensor (the sonar's, the walkers') and in no one's way; the
+  /// camera sees it.
+  bool solid = true;
+  /// Its height in the camera's blob image, m (0: the camera's robot_height_m, every robot's).
+  double height_m = 0.0;
   /// A memo: core::unit(unit_for), kept by step() (for every behaviour but orbit, whose own step never
   /// reads it) so the world and the camera work out a heading's cosine and sine once (heading_unit).
   /// unit_for NaN: none yet.
@@ -85,6 +91,7 @@ struct RobotShape {
 enum class Shape {
   kPioneer,  ///< the robots' box (RobotShape)
   kPanel,    ///< a flat upright rectangle, panel_width_m wide, its face toward the centre
+  kFood,     ///< a short bright cylinder, food_radius_m, eaten within FoodParams::reach_m (BEYOND.md, Drives)
 };
 
 /// What a body does by itself.
@@ -96,7 +103,8 @@ enum class Behaviour {
   kFlicker,     ///< stationary, its gray level drawn uniformly in [gray_lo, gray_hi] every step (a noisy TV)
 };
 
-/// The names configs use: "pioneer", "panel"; "wall-follow", "stationary", "orbit", "random-walk", "flicker".
+/// The names configs use: "pioneer", "panel", "food"; "wall-follow", "stationary", "orbit", "random-walk",
+/// "flicker".
 const char* shape_name(Shape shape);
 const char* behaviour_name(Behaviour behaviour);
 /// The shape or behaviour `name` names; false for an unknown name.
@@ -122,6 +130,7 @@ struct BodyParams {
   bool enabled = true;  ///< false: not in the world at all
   Shape shape = Shape::kPioneer;
   double panel_width_m = 0.5;  ///< a panel's width, m
+  double food_radius_m = 0.1;  ///< food's radius, m
   Behaviour behaviour = Behaviour::kStationary;
   float gray = 1.0f;          ///< its gray level in the camera image, [0, 1] (0: seen by the sonar only)
   double x_m = 0.0;           ///< start (stationary: fixed) centre, m east of the arena centre
@@ -145,6 +154,46 @@ BodyParams paper_decoy();
 /// The paper's optional stationary decoy (off by default); its pose is our default.
 BodyParams paper_stationary_decoy();
 
+/// When a mobile robot goes back to where it started the run (BEYOND.md, Drives).
+enum class ResetPose {
+  kNever,      ///< its pose carries over from trial to trial
+  kEachTrial,  ///< back to the centre, facing its first heading, at each trial start
+};
+
+inline constexpr core::Named<ResetPose> kResetPoseNames[] = {{ResetPose::kNever, "never"},
+                                                             {ResetPose::kEachTrial, "each-trial"}};
+constexpr std::span<const core::Named<ResetPose>> choices(ResetPose) { return kResetPoseNames; }
+
+/// The developing robot's body beyond its box (BEYOND.md, Drives).
+struct RobotParams {
+  bool mobile = false;  ///< false: fixed at the centre, turning only (the paper's); true: it drives too
+  double max_speed_mps = 0.3;  ///< a mobile robot's speed with every drive bit on (backward with none)
+  ResetPose reset_pose = ResetPose::kNever;
+};
+
+/// Food (shape kFood): eaten when the robot's centre comes within reach_m of its centre; back after
+/// respawn_steps at a place drawn from the world stream, clear of the robot, the wall and every solid body.
+struct FoodParams {
+  double reach_m = 0.35;    ///< robot centre to food centre, m (the robot's front half-length 0.22 + 0.13)
+  int respawn_steps = 300;  ///< steps from a meal until it is back
+  double height_m = 0.2;    ///< its height in the camera, m (a robot is 0.6)
+};
+
+/// The homeostatic variables, each in [0, 1] (BEYOND.md, Drives; after Gadanho & Hallam 1998), and the
+/// well-being they make: W = w_energy * energy - w_pain * pain - w_restless * restlessness.
+struct DriveParams {
+  bool enabled = false;          ///< false: no drives (W stays 0)
+  double energy_start = 1.0;     ///< energy at the run's start
+  double energy_decay = 0.001;   ///< energy lost every step
+  double food_energy = 0.3;      ///< energy gained by a meal
+  double pain_decay = 0.1;       ///< pain jumps to 1 on a bump, then falls by this a step
+  double restless_rate = 0.01;   ///< restlessness gained on each step the robot neither turns nor drives
+  double restless_decay = 0.05;  ///< restlessness lost on each step it turns or drives
+  double w_energy = 1.0;         ///< the weights of well-being
+  double w_pain = 1.0;
+  double w_restless = 1.0;
+};
+
 /// Constant parameters of the world.
 struct ArenaParams {
   double wall_radius_m = 2.0;    ///< circular wall [SPEC default]
@@ -152,6 +201,10 @@ struct ArenaParams {
   double max_turn_deg_s = 65.0;  ///< Pyro's rotation cap, for every robot
   RobotShape robot;              ///< every robot's box
   int max_leg_steps = 1000;      ///< a leg that has not reached due south by then ends anyway
+  int trial_steps = 360;         ///< a world without a leg body: a trial is one leg of this many steps
+  RobotParams mobile;            ///< the developing robot: fixed or mobile
+  FoodParams food;
+  DriveParams drives;
   std::vector<BodyParams> bodies = {paper_decoy(), paper_stationary_decoy()};  ///< in camera order
 };
 
@@ -167,14 +220,41 @@ struct BodyMotion {
   double wall_side = -1.0;    ///< wall-following: -1 wall on its right (counter-clockwise), +1 on its left
   double wall_range_m = 0.0;  ///< its wall-side range reading at the last step (for the damping term)
   double orbit_rad = 0.0;     ///< orbit: its polar angle about the centre
-  int turn_dir = 0;  ///< random-walk: the way it is turning away from something (+1 left, -1 right, 0)
+  int turn_dir = 0;    ///< random-walk: the way it is turning away from something (+1 left, -1 right, 0)
+  int food_timer = 0;  ///< food: steps until it is back after a meal (0: there)
   /// orbit: its radius about the centre, fixed by its start (made by make_arena, not saved).
   double orbit_radius_m = 0.0;
+};
+
+/// What the motor groups ask of the developing robot for one step (sim/motor.hpp makes it).
+struct MotorCommand {
+  double turn_rad_s = 0.0;  ///< counter-clockwise positive, clipped to max_turn_deg_s
+  double speed_mps = 0.0;   ///< forward positive, clipped to max_speed_mps; a fixed robot ignores it
+};
+
+/// The drives' values (DriveParams), and what the last step did to them.
+struct DriveState {
+  double energy = 1.0;
+  double pain = 0.0;
+  double restless = 0.0;
+  double wellbeing = 0.0;  ///< W of the values above (0 with the drives off)
+};
+
+/// What the developing robot did in the last step (for the drives and the measures).
+struct RobotEvents {
+  bool bumped = false;   ///< it pushed against the wall or a body
+  int meals = 0;         ///< food it ate
+  double moved_m = 0.0;  ///< distance it went
+  bool still = false;    ///< it neither turned nor drove
 };
 
 /// The world's mutable state.
 struct ArenaState {
   double heading_rad = 0.0;        ///< the developing robot's heading
+  core::Vec2 robot_pos{};          ///< its centre (the arena's centre for a fixed robot)
+  double start_heading_rad = 0.0;  ///< its heading at the run's start (robot.reset_pose = "each-trial")
+  DriveState drives;
+  RobotEvents events;              ///< of the last step (not saved: made anew by each step)
   std::vector<Body> bodies;        ///< the enabled bodies, in ArenaParams::bodies order
   std::vector<int> body_params;    ///< for each, its index in ArenaParams::bodies
   std::vector<BodyMotion> motion;  ///< for each, its behaviour's memory
@@ -182,6 +262,7 @@ struct ArenaState {
   /// fixed by the params, made by make_arena (not saved; a restored state is made by make_arena first).
   std::vector<double> radius_m;
   double robot_radius_m = 0.0;
+  int trial = 0;      ///< the trial start_trial last began (from 1; 0 before the first)
   int leg_body = -1;  ///< index into bodies of the one that carries the legs (-1: none)
   Leg leg = Leg::kLeftward;
   int leg_steps = 0;            ///< steps taken in this leg
@@ -190,8 +271,8 @@ struct ArenaState {
   bool leg_done = false;        ///< set by step() when the leg body reached due south or max_leg_steps
 };
 
-/// A world with the developing robot at `heading_rad`, every enabled body at its start and the leg body at
-/// the start of the leftward leg.
+/// A world with the developing robot at the centre facing `heading_rad`, every enabled body at its start and
+/// the leg body at the start of the leftward leg.
 ArenaState make_arena(const ArenaParams& params, double heading_rad);
 
 /// Where and facing which way a body carrying the legs starts `leg` [paper]: due north on its path,
@@ -202,7 +283,8 @@ Body leg_start_pose(const ArenaParams& params, const BodyParams& body, Leg leg);
 void start_leg(const ArenaParams& params, ArenaState& state, Leg leg);
 
 /// Trial `trial` (from 1) starts: each body is present when appear_trial <= trial and (vanish_trial is 0 or
-/// trial < vanish_trial).
+/// trial < vanish_trial) and, for food, it is not eaten; a mobile robot with reset_pose "each-trial" goes
+/// back to the centre facing start_heading_rad.
 void start_trial(const ArenaParams& params, ArenaState& state, int trial);
 
 /// True when body `params` is in the world during trial `trial`.
@@ -216,14 +298,29 @@ Body start_pose(const ArenaParams& params, const BodyParams& body);
 /// robot's).
 Body body_box(const ArenaParams& params, const BodyParams& body, core::Vec2 pos, double heading_rad);
 
-/// One step of dt_s: the developing robot turns at `turn_rate_rad_s` (clipped to max_turn_deg_s), each body
-/// follows its behaviour (drawing from `world`, the run's world stream, where a behaviour is random). Sets
-/// leg_done when the leg is over.
-void step(const ArenaParams& params, ArenaState& state, double turn_rate_rad_s, core::Rng& world);
+/// One step of dt_s: the developing robot turns at command.turn_rad_s (clipped to max_turn_deg_s) and, when
+/// mobile, then drives at command.speed_mps (clipped to max_speed_mps) along its new heading, stopping at
+/// contact with the wall or a solid body (a bump); it eats the food within reach; the drives follow; then
+/// each body follows its behaviour (drawing from `world`, the run's world stream, where a behaviour is
+/// random) and eaten food counts down to its return. Sets leg_done when the leg is over.
+void step(const ArenaParams& params, ArenaState& state, MotorCommand command, core::Rng& world);
 
-/// Appends what the arena carries from step to step (the robot's heading, every body's pose, gray level and
-/// behaviour memory, the leg's progress), for checkpoints: bodies away from the paper's legs keep moving
-/// across trials.
+/// The paper's turn-only step: step() with command {turn_rate_rad_s, 0}.
+inline void step(const ArenaParams& params, ArenaState& state, double turn_rate_rad_s, core::Rng& world) {
+  step(params, state, MotorCommand{turn_rate_rad_s, 0.0}, world);
+}
+
+/// W of the drive values in `state` under `params` (0 with the drives off).
+double wellbeing(const DriveParams& params, const DriveState& state);
+
+/// How far the robot at `pos` can go along `move` (a step's displacement) before its bounding circle meets
+/// the wall or a present solid body's: the fraction t in [0, 1] of `move`. A body it already overlaps only
+/// stops moves toward it.
+double free_fraction(const ArenaParams& params, const ArenaState& state, core::Vec2 pos, core::Vec2 move);
+
+/// Appends what the arena carries from step to step (the robot's pose and drives, every body's pose, gray
+/// level and behaviour memory, food timers, the leg's progress), for checkpoints: bodies away from the
+/// paper's legs keep moving across trials.
 void save_arena(const ArenaState& state, core::ByteWriter& out);
 
 /// Restores what save_arena wrote into a state made by make_arena from the same params; "" or what is wrong.
@@ -234,7 +331,8 @@ std::string restore_arena(ArenaState& state, core::ByteReader& in);
 std::array<double, kRangeSensorDeg.size()> read_ranges(const ArenaParams& params, const WallFollowParams& wf,
                                                        const Body& body);
 
-/// Bearing of body `index`'s centre from the developing robot's heading, in (-pi, pi], left positive.
+/// Bearing of body `index`'s centre from the developing robot (its position and heading), in (-pi, pi],
+/// left positive.
 double bearing_rad(const ArenaState& state, int index);
 
 /// The bearing of the leg body (the paper's moving decoy); 0 when there is none.
@@ -256,7 +354,7 @@ inline double wall_range_along(double wall_radius_m, core::Vec2 origin, core::Ve
 }
 
 /// A random walker's range readings (one per kRangeSensorDeg entry, capped at sensor_range_m): the nearest of
-/// the wall, every other present body and the developing robot at the centre.
+/// the wall, every other present solid body and the developing robot.
 std::array<double, kRangeSensorDeg.size()> read_ranges_all(const ArenaParams& params, const ArenaState& state,
                                                            int index);
 

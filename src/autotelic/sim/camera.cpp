@@ -165,7 +165,8 @@ double blob_range(const CameraParams& p, Vec2 eye, double heading_rad, const Bod
 }  // namespace
 
 bool quick_blob_rows(const CameraParams& p, const BoxFrame& box, Vec2 eye, Vec2 dir, double& range_m,
-                     int& half_rows) {
+                     int& half_rows, double height_m) {
+  const double height = height_m > 0.0 ? height_m : p.robot_height_m;
   // The quick range differs from the exact one by a few ulps: a ray that runs this far inside the box
   // meets it in both, and a row count this far from a whole number rounds the same way in both.
   constexpr double kDepthMargin_m = 1e-9;
@@ -174,7 +175,7 @@ bool quick_blob_rows(const CameraParams& p, const BoxFrame& box, Vec2 eye, Vec2 
   double depth = 0.0;
   const double r = ray_box_range(box, eye, dir, &depth);
   if (!(r < kInf) || depth <= kDepthMargin_m || r <= 0.0) return false;
-  const double rows = core::rad_to_deg(approx_atan(0.5 * p.robot_height_m / r)) / p.deg_per_row;
+  const double rows = core::rad_to_deg(approx_atan(0.5 * height / r)) / p.deg_per_row;
   if (whole_distance(rows) < kRowMargin_rows) return false;
   range_m = r;
   half_rows = static_cast<int>(std::floor(rows));
@@ -312,7 +313,8 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
   for (int i = 0; i < f.blob_count && quick; ++i) {
     Blob& blob = f.blobs[i];
     const int mid = (blob.left + blob.right) / 2;
-    quick = quick_blob_rows(p, frame_of(blob.body), eye, ray_dir(mid), blob.range_m, half_rows[i]);
+    quick = quick_blob_rows(p, frame_of(blob.body), eye, ray_dir(mid), blob.range_m, half_rows[i],
+                            bodies[blob.body].height_m);
   }
   constexpr double kOrderMargin_m = 1e-9;
   for (int i = 0; i < f.blob_count && quick; ++i) {
@@ -324,8 +326,9 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
     Blob& blob = f.blobs[i];
     if (!quick) {
       blob.range_m = blob_range(p, eye, heading_rad, bodies[blob.body], blob);
+      const double height = bodies[blob.body].height_m > 0.0 ? bodies[blob.body].height_m : p.robot_height_m;
       half_rows[i] = static_cast<int>(
-          std::floor(core::rad_to_deg(std::atan2(0.5 * p.robot_height_m, blob.range_m)) / p.deg_per_row));
+          std::floor(core::rad_to_deg(std::atan2(0.5 * height, blob.range_m)) / p.deg_per_row));
     }
     blob.top = std::max(0, centre_row - half_rows[i]);
     blob.bottom = std::min(p.blob_rows - 1, centre_row + half_rows[i]);

@@ -86,7 +86,8 @@ void blob_image(const CameraParams& params, const CameraFrame& frame, core::Imag
 /// box's frame and the unit direction `dir` of its centre column's ray, with an approximate atan: true
 /// when they are sure to be those of the exact range and atan2 (the ray runs more than 1e-9 m inside the
 /// box and the row count is more than 1e-3 from a whole number); false leaves the exact way to the caller.
+/// `height_m`: the body's height (0: robot_height_m, every robot's).
 bool quick_blob_rows(const CameraParams& params, const BoxFrame& box, core::Vec2 eye, core::Vec2 dir,
-                     double& range_m, int& half_rows);
+                     double& range_m, int& half_rows, double height_m = 0.0);
 
 }  // namespace autotelic::sim

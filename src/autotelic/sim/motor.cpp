@@ -17,4 +17,13 @@ double motor_turn_rate_rad_s(int level, double max_turn_deg_s) {
   return core::deg_to_rad(max_turn_deg_s) * (kStopLevel - level) / kStopLevel;
 }
 
+double motor_speed_mps(int level, double max_speed_mps) {
+  AUTOTELIC_ASSERT(level >= 0 && level <= kMotorBits);
+  return max_speed_mps * (level - kStopLevel) / kStopLevel;
+}
+
+MotorCommand motor_command(int turn_level, int drive_level, double max_turn_deg_s, double max_speed_mps) {
+  return {motor_turn_rate_rad_s(turn_level, max_turn_deg_s), motor_speed_mps(drive_level, max_speed_mps)};
+}
+
 }  // namespace autotelic::sim

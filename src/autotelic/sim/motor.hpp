@@ -1,7 +1,10 @@
 #pragma once
-// The paper's 8-bit motor code: the number of ones k sets the rotation speed, bit order is irrelevant.
+// The paper's 8-bit motor code: the number of ones k sets the rotation speed, bit order is irrelevant. A
+// mobile robot has a second group of 8, `drive`, read the same way for its speed (BEYOND.md, Drives).
 
 #include <span>
+
+#include "autotelic/sim/arena.hpp"
 
 namespace autotelic::sim {
 
@@ -14,6 +17,12 @@ int motor_level(std::span<const float> bits);
 
 /// Rotation speed of level k in rad/s, counter-clockwise positive: (4 - k) / 4 * max_turn.
 double motor_turn_rate_rad_s(int level, double max_turn_deg_s);
+
+/// Forward speed of drive level k in m/s: (k - 4) / 4 * max_speed (all ones: forward at it, none: backward).
+double motor_speed_mps(int level, double max_speed_mps);
+
+/// The command of the turn and drive groups' levels.
+MotorCommand motor_command(int turn_level, int drive_level, double max_turn_deg_s, double max_speed_mps);
 
 /// The Min input of the network for level k: k / 8.
 inline float motor_input(int level) { return static_cast<float>(level) / kMotorBits; }

@@ -33,7 +33,7 @@ World make_world(const ArenaParams& arena, const CameraParams& camera, const Sen
 }
 
 void observe(World& w, core::Rng& rng) {
-  render(w.camera, {0.0, 0.0}, w.state.heading_rad, w.state.bodies, w.frame);
+  render(w.camera, w.state.robot_pos, w.state.heading_rad, w.state.bodies, w.frame);
   if (w.s.empty()) {  // the camera alone (the paper)
     if (w.camera.noise_sigma > 0.0 || w.camera.dropout > 0.0) add_noise(w.camera, rng, w.frame.image);
     return;
@@ -65,8 +65,9 @@ void fill_error_bank(World& w, std::span<const float> last_error) {
   std::copy(last_error.begin(), last_error.end(), out.begin());
 }
 
-void act(World& w, int motor_level, core::Rng& rng) {
-  step(w.arena, w.state, motor_turn_rate_rad_s(motor_level, w.arena.max_turn_deg_s), rng);
+void act(World& w, int turn_level, int drive_level, core::Rng& rng) {
+  step(w.arena, w.state,
+       motor_command(turn_level, drive_level, w.arena.max_turn_deg_s, w.arena.mobile.max_speed_mps), rng);
 }
 
 bool in_view(const World& w, int index) { return body_in_view(w.frame, index); }

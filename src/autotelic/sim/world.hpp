@@ -8,6 +8,7 @@
 #include "autotelic/core/rng.hpp"
 #include "autotelic/sim/arena.hpp"
 #include "autotelic/sim/camera.hpp"
+#include "autotelic/sim/motor.hpp"
 #include "autotelic/sim/senses/registry.hpp"
 
 namespace autotelic::sim {
@@ -51,8 +52,12 @@ std::span<const float> bank_cells(const World& world, int index);
 /// into the `error` bank of S_t, when the senses have one.
 void fill_error_bank(World& world, std::span<const float> last_error);
 
-/// Step 9: perform the motor level (0..8) for one time step; `rng` is the run's world stream.
-void act(World& world, int motor_level, core::Rng& rng);
+/// Step 9: perform the motor levels (0..8 each; the drive group's only moves a mobile robot) for one time
+/// step; `rng` is the run's world stream.
+void act(World& world, int turn_level, int drive_level, core::Rng& rng);
+
+/// The paper's step 9: the turn level alone (the drive group still).
+inline void act(World& world, int turn_level, core::Rng& rng) { act(world, turn_level, kStopLevel, rng); }
 
 /// True when any part of body `index` (into state.bodies) is in the last observation.
 bool in_view(const World& world, int index);

@@ -38,8 +38,8 @@ core::Bank sonar_bank(const SensesParams&, const CameraParams&) {
 }
 
 void sonar_sense(World& w, core::Rng& rng, std::span<float> out) {
-  sense_sonar(w.senses.sonar_ring, w.arena.wall_radius_m, {0.0, 0.0}, w.state.heading_rad, w.state.bodies,
-              rng, out);
+  sense_sonar(w.senses.sonar_ring, w.arena.wall_radius_m, w.state.robot_pos, w.state.heading_rad,
+              w.state.bodies, rng, out);
 }
 
 core::Bank heading_bank(const SensesParams& senses, const CameraParams&) {

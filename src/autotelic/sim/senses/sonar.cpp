@@ -138,7 +138,7 @@ void sense_sonar(const SonarParams& p, double wall_radius_m, Vec2 eye, double he
   // nor a ray whose line passes farther than R from the centre.
   const Vec2 edge = offset[n - 1];  // (cos h, sin h)
   for (const Body& b : bodies) {
-    if (!b.present) continue;  // away this trial: not in the way
+    if (!b.present || !b.solid) continue;  // away this trial, or food (under the ring): not in the way
     const Vec2 rel = b.pos - eye;
     const double radius_sq = 0.25 * (b.length_m * b.length_m + b.width_m * b.width_m);
     const double radius = std::sqrt(radius_sq);
