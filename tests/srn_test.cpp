@@ -222,6 +222,70 @@ TEST(PredictBackprop, FollowsTheFiniteDifferenceGradient) {
       [&](Srn& n) { predict_backprop(n, kMin, s, c, target, kEta); }, kEta);
 }
 
+// A mobile robot's network (BEYOND.md, Drives): two Min units, turn / 8 and drive / 8, and 16 Mout bits.
+TEST(PredictBackprop, FollowsTheFiniteDifferenceGradientWithTwoMotorInputs) {
+  SrnParams p = small_params();
+  p.motor_in = 2;
+  p.motor_out = 16;
+  Rng rng(23);
+  const Srn net = make_srn(p, rng);
+  ASSERT_EQ(net.w.w_min_h.size(), 2u * 5u);
+  const std::vector<float> s = sparse_values(12, rng), c = uniform_values(4, rng, 0, 1);
+  const std::vector<float> target = sparse_values(19, rng);
+  const std::vector<float> min = {0.375f, 0.875f};
+  constexpr float kEta = 0.1f;
+  expect_follows_gradient(
+      net, kPredictionTensors,
+      [&](Srn& n) {
+        predict_forward(n, min, s, c);
+        return half_squared_error(n.prediction, target);
+      },
+      [&](Srn& n) { predict_backprop(n, min, s, c, target, kEta); }, kEta);
+}
+
+TEST(MotorBackprop, FollowsTheFiniteDifferenceGradientWithSixteenMotorBits) {
+  SrnParams p = small_params();
+  p.motor_in = 2;
+  p.motor_out = 16;
+  Rng rng(24);
+  const Srn net = make_srn(p, rng);
+  const std::vector<float> s = sparse_values(12, rng), c = uniform_values(4, rng, 0, 1);
+  std::vector<float> target(16);
+  for (int k = 0; k < 16; ++k) target[k] = static_cast<float>(k % 3 == 0);
+  constexpr float kEta = 0.1f;
+  expect_follows_gradient(
+      net, kMotorTensors,
+      [&](Srn& n) {
+        motor_forward(n, s, c);
+        return half_squared_error(n.motor_out, target);
+      },
+      [&](Srn& n) { motor_backprop(n, s, c, target, kEta); }, kEta);
+}
+
+// hidden net = (S, C and bias) + Min_0 * w_min_h[0] + Min_1 * w_min_h[1], in that order (srn.hpp).
+TEST(PredictForward, AddsTheTwoMotorInputsAfterTheContextInIncreasingOrder) {
+  SrnParams p;
+  p.motor_in = 2;
+  p.motor_out = 16;
+  Rng rng(25);
+  Srn net = make_srn(p, rng);
+  const std::vector<float> s = decoy_image(22), c = uniform_values(30, rng, 0, 1);
+  const std::vector<float> min = {0.625f, 0.125f};
+  motor_forward(net, s, c);
+  const std::vector<float> state_net = net.hidden_net;  // bias, S and C
+  predict_forward(net, min, s, c);
+  const int nh = p.hidden;
+  for (int j = 0; j < nh; ++j) {
+    const float expected =
+        sigmoid((state_net[j] + min[0] * net.w.w_min_h[j]) + min[1] * net.w.w_min_h[nh + j]);
+    EXPECT_EQ(net.pred_hidden[j], expected) << "hidden unit " << j;
+  }
+  Srn other = net;  // the drive input matters
+  const std::vector<float> faster = {0.625f, 1.0f};
+  predict_forward(other, faster, s, c);
+  EXPECT_FALSE(same_bits(net.prediction, other.prediction));
+}
+
 TEST(MotorBackprop, LeavesThePredictionWeightsUnchanged) {
   Rng rng(5);
   SrnParams p;
@@ -326,6 +390,23 @@ TEST(PredictForwardAfterMotor, GivesTheSameBitsAsPredictForward) {
   EXPECT_EQ(a.pred_version, a.weight_version);
 }
 
+TEST(PredictForwardAfterMotor, GivesTheSameBitsAsPredictForwardWithTwoMotorInputs) {
+  SrnParams p;
+  p.motor_in = 2;
+  p.motor_out = 16;
+  Rng rng(15);
+  Srn a = make_srn(p, rng);
+  Srn b = a;
+  const std::vector<float> s = decoy_image(22), c = uniform_values(30, rng, 0, 1);
+  const std::vector<float> min = {0.375f, 0.75f};
+  motor_forward(a, s, c);
+  ASSERT_EQ(a.motor_out.size(), 16u);
+  predict_forward_after_motor(a, min);
+  predict_forward(b, min, s, c);
+  EXPECT_TRUE(same_bits(a.pred_hidden, b.pred_hidden));
+  EXPECT_TRUE(same_bits(a.prediction, b.prediction));
+}
+
 TEST(PredictForward, LeavesTheMotorPassHiddenNetAlone) {
   Rng rng(14);
   Srn net = make_srn(SrnParams{}, rng);
@@ -372,10 +453,11 @@ struct Reference {
     w += change;
     if (momentum != 0.0f) dw = change;
   }
-  // One backprop pass given the pass's hidden and output activations; `with_min` for the prediction pass.
+  // One backprop pass given the pass's hidden and output activations; `min` not empty for the prediction
+  // pass.
   static void backprop(Srn& n, std::vector<float> SrnTensors::*w_out, std::vector<float> SrnTensors::*b_out,
                        const std::vector<float>& hidden, const std::vector<float>& out,
-                       std::span<const float> target, bool with_min, float min, std::span<const float> s,
+                       std::span<const float> target, std::span<const float> min, std::span<const float> s,
                        std::span<const float> c, float eta) {
     const SrnParams& p = n.params;
     const float m = p.momentum;
@@ -392,8 +474,9 @@ struct Reference {
     }
     const int nh = p.hidden;
     for (int j = 0; j < nh; ++j) update(n.w.b_h[j], n.dw.b_h[j], dh[j], eta, m);
-    if (with_min) {
-      for (int j = 0; j < nh; ++j) update(n.w.w_min_h[j], n.dw.w_min_h[j], dh[j], eta * min, m);
+    for (std::size_t i = 0; i < min.size(); ++i) {
+      for (int j = 0; j < nh; ++j)
+        update(n.w.w_min_h[i * nh + j], n.dw.w_min_h[i * nh + j], dh[j], eta * min[i], m);
     }
     for (std::size_t i = 0; i < s.size(); ++i) {
       for (int j = 0; j < nh; ++j)
@@ -411,33 +494,48 @@ struct Reference {
     hidden = net_in;
     for (float& h : hidden) h = sigmoid(h);
     outputs(n.w.w_h_mout, n.w.b_mout, hidden, out);
-    backprop(n, &SrnTensors::w_h_mout, &SrnTensors::b_mout, hidden, out, target, false, 0.0f, s, c, eta);
+    backprop(n, &SrnTensors::w_h_mout, &SrnTensors::b_mout, hidden, out, target, {}, s, c, eta);
   }
-  static void predict_backprop(Srn& n, float min, std::span<const float> s, std::span<const float> c,
-                               std::span<const float> target, float eta) {
+  // The Min units are added after C, in increasing order (srn.hpp).
+  static void predict_backprop(Srn& n, std::span<const float> min, std::span<const float> s,
+                               std::span<const float> c, std::span<const float> target, float eta) {
+    const int nh = n.params.hidden;
     std::vector<float> net_in, hidden, out;
     hidden_net(n, s, c, net_in);
+    for (std::size_t i = 0; i < min.size(); ++i) {
+      for (int j = 0; j < nh; ++j) net_in[j] += min[i] * n.w.w_min_h[i * nh + j];
+    }
     hidden = net_in;
-    for (int j = 0; j < n.params.hidden; ++j) hidden[j] = sigmoid(net_in[j] + min * n.w.w_min_h[j]);
+    for (float& h : hidden) h = sigmoid(h);
     outputs(n.w.w_h_p, n.w.b_p, hidden, out);
-    backprop(n, &SrnTensors::w_h_p, &SrnTensors::b_p, hidden, out, target, true, min, s, c, eta);
+    backprop(n, &SrnTensors::w_h_p, &SrnTensors::b_p, hidden, out, target, min, s, c, eta);
   }
 };
 
-// Steps 5 and 6 over a few steps of a decoy moving across the image, in the library and the reference.
-void expect_matches_reference(float momentum) {
+// Steps 5 and 6 over a few steps of a decoy moving across the image, in the library and the reference;
+// `motor_in` 2 is a mobile robot's network (Min: turn / 8, drive / 8; Mout: 16 bits).
+void expect_matches_reference(float momentum, int motor_in = 1) {
   SrnParams p;
   p.momentum = momentum;
+  p.motor_in = motor_in;
+  p.motor_out = 8 * motor_in;
   Rng rng(31);
   Srn lib = make_srn(p, rng);
   Srn ref = lib;
   std::vector<float> c(30, 0.5f);
-  const std::vector<float> motor_target = {1, 0, 1, 1, 0, 0, 1, 0};
+  std::vector<float> motor_target(p.motor_out);
+  for (int k = 0; k < p.motor_out; ++k) motor_target[k] = static_cast<float>(k % 3 != 1);
   for (int step = 0; step < 6; ++step) {
     const std::vector<float> s = decoy_image(10 + 3 * step), next = decoy_image(13 + 3 * step);
-    const float min = 0.125f * static_cast<float>(step);
+    const std::vector<float> min_both = {0.125f * static_cast<float>(step),
+                                         0.125f * static_cast<float>(7 - step)};
+    const std::span<const float> min = std::span<const float>(min_both).first(motor_in);
     motor_backprop(lib, s, c, motor_target, 0.5f);
-    predict_backprop(lib, min, s, c, next, 0.1f);
+    if (motor_in == 1) {
+      predict_backprop(lib, min[0], s, c, next, 0.1f);  // the paper's single-unit overload
+    } else {
+      predict_backprop(lib, min, s, c, next, 0.1f);
+    }
     Reference::motor_backprop(ref, s, c, motor_target, 0.5f);
     Reference::predict_backprop(ref, min, s, c, next, 0.1f);
     ASSERT_TRUE(same_bits(lib.w, ref.w)) << "step " << step;
@@ -451,6 +549,10 @@ void expect_matches_reference(float momentum) {
 TEST(Srn, SparsePathGivesTheBitsOfTheDenseReference) { expect_matches_reference(0.0f); }
 
 TEST(Srn, MomentumPathGivesTheBitsOfTheDenseReference) { expect_matches_reference(0.9f); }
+
+TEST(Srn, TwoMotorInputsGiveTheBitsOfTheDenseReference) { expect_matches_reference(0.0f, 2); }
+
+TEST(Srn, TwoMotorInputsWithMomentumGiveTheBitsOfTheDenseReference) { expect_matches_reference(0.9f, 2); }
 
 TEST(Srn, MomentumAddsTheScaledPreviousChange) {
   constexpr float kMomentum = 0.5f;
@@ -519,6 +621,25 @@ TEST(Srn, PassesDoNotAllocate) {
   motor_forward(net, next, c);
   predict_forward_after_motor(net, 0.25f);
   predict_forward(net, 0.25f, next, c);
+  EXPECT_EQ(autotelic::testing_support::allocations(), before);
+}
+
+TEST(Srn, PassesWithTwoMotorInputsDoNotAllocate) {
+  SrnParams p;
+  p.motor_in = 2;
+  p.motor_out = 16;
+  Rng rng(45);
+  Srn net = make_srn(p, rng);
+  const std::vector<float> c(30, 0.5f), s = decoy_image(12), next = decoy_image(13);
+  std::vector<float> target(16);
+  for (int k = 0; k < 16; ++k) target[k] = static_cast<float>(k % 2);
+  const std::vector<float> min = {0.25f, 0.625f};
+  const long before = autotelic::testing_support::allocations();
+  motor_backprop(net, s, c, target, 0.5f);
+  predict_backprop(net, min, s, c, next, 0.1f);
+  motor_forward(net, next, c);
+  predict_forward_after_motor(net, min);
+  predict_forward(net, min, next, c);
   EXPECT_EQ(autotelic::testing_support::allocations(), before);
 }
 

@@ -105,11 +105,19 @@ AUTOTELIC_KERNEL void hidden_net_from_state(const SrnTensors& w, int nh, std::sp
   });
 }
 
-// h = sigmoid(net + Min * w_min_h): the prediction pass's hidden units from the shared net input.
-AUTOTELIC_KERNEL void prediction_hidden(const float* __restrict net, float min,
+// h = sigmoid(net + Min * w_min_h): the prediction pass's hidden units from the shared net input. Two Min
+// units (a mobile robot) are added in increasing order, (net + Min_0 * w_0) + Min_1 * w_1 (srn.hpp).
+AUTOTELIC_KERNEL void prediction_hidden(const float* __restrict net, std::span<const float> min,
                                         const float* __restrict w_min_h, float* __restrict h, int nh) {
   with_paper_size(nh, [&](auto n) {
-    for (int j = 0; j < n; ++j) h[j] = logistic(net[j] + min * w_min_h[j]);
+    const float m0 = min[0];
+    if (min.size() == 1) {
+      for (int j = 0; j < n; ++j) h[j] = logistic(net[j] + m0 * w_min_h[j]);
+    } else {
+      const float m1 = min[1];
+      const float* __restrict w1 = w_min_h + n;
+      for (int j = 0; j < n; ++j) h[j] = logistic((net[j] + m0 * w_min_h[j]) + m1 * w1[j]);
+    }
   });
 }
 
@@ -274,15 +282,17 @@ AUTOTELIC_KERNEL void backprop_output(const SrnParams& p, OutputBank bank, std::
   }
 }
 
-// The input side of one backprop pass: b_h, S->H, C->H and, for the prediction pass, Min->H. With
-// momentum 0 the S rows of zero inputs are skipped: their dW is exactly 0.
+// The input side of one backprop pass: b_h, S->H, C->H and, for the prediction pass (`min` not empty),
+// Min->H. With momentum 0 the S rows of zero inputs are skipped: their dW is exactly 0.
 template <bool kMomentum>
-void update_inputs_impl(Srn& net, const int nh, bool with_min, float min, std::span<const float> s,
+void update_inputs_impl(Srn& net, const int nh, std::span<const float> min, std::span<const float> s,
                         std::span<const float> c, float eta) {
   const float m = net.params.momentum;
   const float* dh = net.delta_hidden.data();
   update_row<kMomentum>(net.w.b_h.data(), net.dw.b_h.data(), dh, eta, m, nh);
-  if (with_min) update_row<kMomentum>(net.w.w_min_h.data(), net.dw.w_min_h.data(), dh, eta * min, m, nh);
+  for (std::size_t i = 0; i < min.size(); ++i) {
+    update_row<kMomentum>(&net.w.w_min_h[i * nh], &net.dw.w_min_h[i * nh], dh, eta * min[i], m, nh);
+  }
   if constexpr (kMomentum) {
     for (std::size_t i = 0; i < s.size(); ++i) {
       update_row<true>(&net.w.w_s_h[i * nh], &net.dw.w_s_h[i * nh], dh, eta * s[i], m, nh);
@@ -297,13 +307,12 @@ void update_inputs_impl(Srn& net, const int nh, bool with_min, float min, std::s
   }
 }
 
-AUTOTELIC_KERNEL void update_inputs(Srn& net, bool with_min, float min, std::span<const float> s,
+AUTOTELIC_KERNEL void update_inputs(Srn& net, std::span<const float> min, std::span<const float> s,
                                     std::span<const float> c, float eta) {
   if (net.params.momentum == 0.0f) {
-    with_paper_size(net.params.hidden,
-                    [&](auto nh) { update_inputs_impl<false>(net, nh, with_min, min, s, c, eta); });
+    with_paper_size(net.params.hidden, [&](auto nh) { update_inputs_impl<false>(net, nh, min, s, c, eta); });
   } else {
-    update_inputs_impl<true>(net, net.params.hidden, with_min, min, s, c, eta);
+    update_inputs_impl<true>(net, net.params.hidden, min, s, c, eta);
   }
 }
 
@@ -315,10 +324,16 @@ void check_inputs(const Srn& net, std::span<const float> s, std::span<const floa
   (void)c;
 }
 
+void check_min(const Srn& net, std::span<const float> min) {
+  AUTOTELIC_ASSERT(static_cast<int>(min.size()) == net.params.motor_in);
+  (void)net;
+  (void)min;
+}
+
 }  // namespace
 
 Srn make_srn(const SrnParams& params, core::Rng& init) {
-  AUTOTELIC_ASSERT(params.motor_in == 1);
+  AUTOTELIC_ASSERT(params.motor_in >= 1 && params.motor_in <= kMaxMotorIn);
   AUTOTELIC_ASSERT(params.value == 0 || params.value == 1);
   Srn net;
   net.params = params;
@@ -367,8 +382,9 @@ void motor_forward(Srn& net, std::span<const float> s, std::span<const float> c)
   net.motor_version = net.weight_version;
 }
 
-void predict_forward_after_motor(Srn& net, float min) {
+void predict_forward_after_motor(Srn& net, std::span<const float> min) {
   AUTOTELIC_ASSERT(net.motor_version == net.weight_version);
+  check_min(net, min);
   const SrnParams& p = net.params;
   prediction_hidden(net.hidden_net.data(), min, net.w.w_min_h.data(), net.pred_hidden.data(), p.hidden);
   output_forward(net.w.w_h_p.data(), net.w.b_p.data(), net.pred_hidden.data(), p.hidden,
@@ -376,8 +392,10 @@ void predict_forward_after_motor(Srn& net, float min) {
   net.pred_version = net.weight_version;
 }
 
-void predict_forward(Srn& net, float min, std::span<const float> s, std::span<const float> c) {
+void predict_forward(Srn& net, std::span<const float> min, std::span<const float> s,
+                     std::span<const float> c) {
   check_inputs(net, s, c);
+  check_min(net, min);
   const SrnParams& p = net.params;
   // The same sums as motor_forward + predict_forward_after_motor, so both give the same bits. The net
   // input goes through delta_hidden (scratch here) so that hidden_net keeps the motor pass's.
@@ -399,21 +417,22 @@ void motor_backprop(Srn& net, std::span<const float> s, std::span<const float> c
                   {net.w.w_h_mout.data(), net.dw.w_h_mout.data(), net.w.b_mout.data(), net.dw.b_mout.data(),
                    net.motor_out.data(), net.motor_hidden.data(), net.params.motor_out},
                   target, eta, net.delta_out.data(), net.delta_hidden.data());
-  update_inputs(net, false, 0.0f, s, c, eta);
+  update_inputs(net, {}, s, c, eta);
   ++net.weight_version;
 }
 
-void predict_backprop(Srn& net, float min, std::span<const float> s, std::span<const float> c,
-                      std::span<const float> target, float eta) {
+void predict_backprop(Srn& net, std::span<const float> min, std::span<const float> s,
+                      std::span<const float> c, std::span<const float> target, float eta) {
   AUTOTELIC_ASSERT(static_cast<int>(target.size()) == net.params.prediction);
   check_inputs(net, s, c);
+  check_min(net, min);
   // Step 6: the prediction pass of step 8 one step ago is reused when step 5 was skipped (r = 0).
   if (net.pred_version != net.weight_version) predict_forward(net, min, s, c);
   backprop_output(net.params,
                   {net.w.w_h_p.data(), net.dw.w_h_p.data(), net.w.b_p.data(), net.dw.b_p.data(),
                    net.prediction.data(), net.pred_hidden.data(), net.params.prediction},
                   target, eta, net.delta_out.data(), net.delta_hidden.data());
-  update_inputs(net, true, min, s, c, eta);
+  update_inputs(net, min, s, c, eta);
   ++net.weight_version;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The paper's simple recurrent network (Figure 1) with conx 6.13 bank semantics (SPEC.md, Network).
 //
-// Banks: inputs Min(1), S(400), C(30); hidden H(30); outputs Mout(8), P(400). Every bank is fully
+// Banks: inputs Min(1), S(400), C(30); hidden H(30); outputs Mout(8), P(400). A mobile robot (BEYOND.md,
+// Drives) has Min(2) (turn level / 8, drive level / 8) and Mout(16) (the turn group's 8 bits, then the drive
+// group's). Every bank is fully
 // connected to H; H, Mout and P have biases. Two passes use two subsets of the banks:
 //   motor pass      (steps 5 and 7): S, C -> H -> Mout   (Min and P disabled)
 //   prediction pass (steps 6 and 8): Min, S, C -> H -> P (Mout disabled)
@@ -12,7 +14,8 @@
 //
 // Fixed arithmetic, so that every build and ISA gives the same bits (compiled with -ffp-contract=off,
 // never -ffast-math):
-//   hidden net  = ((b_h + sum over S rows i, increasing) + sum over C rows i, increasing) [+ Min * w_min_h]
+//   hidden net  = ((b_h + sum over S rows i, increasing) + sum over C rows i, increasing)
+//                 [+ sum over Min units i, increasing, of Min_i * w_min_h[i]]
 //   output net  = b + sum over hidden units j, increasing, of w[j][k] * h[j]
 //   hidden back = sum_k w[j][k] * delta[k] in 16 partial sums (lane l takes the k with k % 16 == l, in
 //                 increasing k), then lane l += lane l + 8, l += l + 4, l += l + 2, and lane 0 + lane 1
@@ -32,11 +35,11 @@ namespace autotelic::learn {
 
 /// The network's sizes and training constants. Defaults from SPEC.md.
 struct SrnParams {
-  int motor_in = 1;      ///< Min: the motor action as one scalar in [0, 1]; must be 1 (passes take one float)
-  int state = 400;       ///< S: the 40 x 10 camera image
-  int context = 30;      ///< C: copy of a previous hidden pattern
-  int hidden = 30;       ///< H
-  int motor_out = 8;     ///< Mout: one unit per motor bit
+  int motor_in = 1;   ///< Min: the motor action, one unit in [0, 1] per motor group; 1 or 2 (a mobile robot)
+  int state = 400;    ///< S: the 40 x 10 camera image
+  int context = 30;   ///< C: copy of a previous hidden pattern
+  int hidden = 30;    ///< H
+  int motor_out = 8;  ///< Mout: one unit per motor bit (16 for a mobile robot: turn, then drive)
   int prediction = 400;  ///< P: the predicted next image
   int value =
       0;  ///< V: the actor-critic's linear value unit on the motor pass's hidden layer (1), or none (0)
@@ -105,14 +108,28 @@ float sigmoid(float net);
 /// Motor pass forward (step 7; step 5 reuses it): S, C -> H -> Mout. Fills motor_hidden, motor_out.
 void motor_forward(Srn& net, std::span<const float> s, std::span<const float> c);
 
-/// Prediction pass forward (step 8; step 6 reuses it): Min, S, C -> H -> P.
+/// The most Min units a network can have (a mobile robot's turn and drive).
+inline constexpr int kMaxMotorIn = 2;
+
+/// Prediction pass forward (step 8; step 6 reuses it): Min, S, C -> H -> P, `min` of motor_in values.
 /// Fills pred_hidden, prediction; leaves hidden_net (the motor pass's) alone.
-void predict_forward(Srn& net, float min, std::span<const float> s, std::span<const float> c);
+void predict_forward(Srn& net, std::span<const float> min, std::span<const float> s,
+                     std::span<const float> c);
+
+/// The same for the paper's single Min unit.
+inline void predict_forward(Srn& net, float min, std::span<const float> s, std::span<const float> c) {
+  predict_forward(net, std::span<const float>(&min, 1), s, c);
+}
 
 /// Step 8 right after step 7: the prediction pass on the S and C of the last motor_forward, reusing its
 /// hidden net (only Min is added). Same bits as predict_forward(net, min, s, c). The weights must not
 /// have changed since that motor_forward (motor_version == weight_version, asserted in debug builds).
-void predict_forward_after_motor(Srn& net, float min);
+void predict_forward_after_motor(Srn& net, std::span<const float> min);
+
+/// The same for the paper's single Min unit.
+inline void predict_forward_after_motor(Srn& net, float min) {
+  predict_forward_after_motor(net, std::span<const float>(&min, 1));
+}
 
 /// Step 5: one backpropagation pass of the motor pass toward `target` (8 values) with rate `eta`.
 /// If the cached motor pass was made on the same weights (motor_version == weight_version) the caller
@@ -121,11 +138,17 @@ void predict_forward_after_motor(Srn& net, float min);
 void motor_backprop(Srn& net, std::span<const float> s, std::span<const float> c,
                     std::span<const float> target, float eta);
 
-/// Step 6: one backpropagation pass of the prediction pass toward `target` (400 values), same cache rule.
-/// Changes Min->H, S->H, C->H, b_h, H->P, b_p only. pred_hidden keeps the hidden pattern of its forward
-/// pass (the paper's C_t).
-void predict_backprop(Srn& net, float min, std::span<const float> s, std::span<const float> c,
-                      std::span<const float> target, float eta);
+/// Step 6: one backpropagation pass of the prediction pass toward `target` (400 values), same cache rule;
+/// `min` holds motor_in values. Changes Min->H, S->H, C->H, b_h, H->P, b_p only. pred_hidden keeps the
+/// hidden pattern of its forward pass (the paper's C_t).
+void predict_backprop(Srn& net, std::span<const float> min, std::span<const float> s,
+                      std::span<const float> c, std::span<const float> target, float eta);
+
+/// The same for the paper's single Min unit.
+inline void predict_backprop(Srn& net, float min, std::span<const float> s, std::span<const float> c,
+                             std::span<const float> target, float eta) {
+  predict_backprop(net, std::span<const float>(&min, 1), s, c, target, eta);
+}
 
 /// Half the summed squared error 0.5 * sum (target - a)^2 of a pass's outputs: the loss whose gradient
 /// backprop follows when flat_spot is 0 (used by the gradient check).
