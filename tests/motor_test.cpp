@@ -35,3 +35,12 @@ TEST(Motor, InputIsLevelOverEight) {
   EXPECT_FLOAT_EQ(motor_input(4), 0.5f);
   EXPECT_FLOAT_EQ(motor_input(8), 1.0f);
 }
+
+// A mobile robot's 16 bits (BEYOND.md, Drives): bits 0-7 the turn group, bits 8-15 the drive group.
+TEST(Motor, EachGroupsLevelCountsTheOnesOfItsOwnEightBits) {
+  const std::array<float, 16> bits = {1, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 1, 1};
+  EXPECT_EQ(group_level(bits, kTurnGroup), 3);
+  EXPECT_EQ(group_level(bits, kDriveGroup), 7);
+  const std::array<float, 8> paper = {0, 1, 1, 0, 0, 0, 0, 0};
+  EXPECT_EQ(group_level(paper, kTurnGroup), motor_level(paper));
+}

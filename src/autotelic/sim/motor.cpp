@@ -1,5 +1,7 @@
 #include "autotelic/sim/motor.hpp"
 
+#include <cstddef>
+
 #include "autotelic/core/check.hpp"
 #include "autotelic/core/vec2.hpp"
 
@@ -10,6 +12,12 @@ int motor_level(std::span<const float> bits) {
   int k = 0;
   for (float b : bits) k += b > 0.5f;
   return k;
+}
+
+int group_level(std::span<const float> bits, int group) {
+  const auto first = static_cast<std::size_t>(group) * kMotorBits;
+  AUTOTELIC_ASSERT(group >= 0 && first + kMotorBits <= bits.size());
+  return motor_level(bits.subspan(first, kMotorBits));
 }
 
 double motor_turn_rate_rad_s(int level, double max_turn_deg_s) {
