@@ -144,3 +144,80 @@ TEST(NumericGuard, ScansTheValueUnit) {
   net.w.w_h_v[2] = std::numeric_limits<float>::infinity();
   EXPECT_EQ(first_non_finite_tensor(net), "w_h_v");
 }
+
+namespace {
+
+// A mobile robot's network (BEYOND.md, Drives): Min of 2 units (turn, drive), Mout of 16 bits.
+Srn mobile_network(std::uint64_t seed, int value) {
+  SrnParams p;
+  p.motor_in = 2;
+  p.motor_out = 16;
+  p.value = value;
+  core::Rng init(seed, core::Stream::kNetworkInit);
+  Srn net = make_srn(p, init);
+  core::Rng more(seed + 100);
+  for (float& v : net.dw.w_min_h) v = static_cast<float>(more.uniform(-0.01, 0.01));
+  for (float& v : net.dw.w_h_mout) v = static_cast<float>(more.uniform(-0.01, 0.01));
+  return net;
+}
+
+std::int32_t size_at(const std::string& bytes, int k) {
+  std::int32_t v = 0;
+  std::memcpy(&v, bytes.data() + 16 + 4 * k, sizeof v);
+  return v;
+}
+
+}  // namespace
+
+TEST(NetworkCodec, AMobileNetworkRoundTripsWithItsMotorSizes) {
+  for (int value : {0, 1}) {
+    const Srn net = mobile_network(8, value);
+    const std::string bytes = encode_network(net);
+    EXPECT_EQ(size_at(bytes, 0), 2);   // motor_in
+    EXPECT_EQ(size_at(bytes, 4), 16);  // motor_out
+    Srn back;
+    std::string error;
+    ASSERT_TRUE(decode_network(bytes, back, error)) << error;
+    EXPECT_EQ(back.params.motor_in, 2);
+    EXPECT_EQ(back.params.motor_out, 16);
+    EXPECT_EQ(back.params.value, value);
+    EXPECT_EQ(back.w.w_min_h, net.w.w_min_h);
+    EXPECT_EQ(back.dw.w_min_h, net.dw.w_min_h);
+    EXPECT_EQ(back.w.w_h_mout, net.w.w_h_mout);
+    EXPECT_EQ(back.dw.w_h_mout, net.dw.w_h_mout);
+    EXPECT_EQ(back.w.b_mout, net.w.b_mout);
+    EXPECT_EQ(encode_network(back), bytes);
+  }
+}
+
+TEST(NetworkCodec, DamagedMobileNetworksAreRefused) {
+  const std::string good = encode_network(mobile_network(9, 0));
+  core::Rng rng(31);
+  for (int i = 0; i < 100; ++i) {
+    Srn net;
+    std::string error;
+    EXPECT_FALSE(decode_network(testing_support::damaged(good, i, rng), net, error)) << "case " << i;
+  }
+}
+
+TEST(NetworkCodec, ThreeMotorInputsAreRefusedByName) {
+  std::string bytes = encode_network(filled_network(1));
+  const std::int32_t three = 3;
+  std::memcpy(bytes.data() + 16, &three, sizeof three);
+  const std::uint64_t sum = core::checksum64(std::string_view(bytes).substr(0, bytes.size() - 8));
+  std::memcpy(bytes.data() + bytes.size() - 8, &sum, sizeof sum);
+  Srn net;
+  std::string error;
+  EXPECT_FALSE(decode_network(bytes, net, error));
+  EXPECT_NE(error.find("motor input bank must have 1 or 2 units (got 3)"), std::string::npos) << error;
+}
+
+// The paper's network (motor_in 1, motor_out 8) keeps the bytes of the builds before the mobile robot:
+// the hash of a seeded network's file, pinned on the build before it.
+TEST(NetworkCodec, ThePapersNetworkKeepsItsBytes) {
+  const std::string bytes = encode_network(filled_network(6));
+  EXPECT_EQ(size_at(bytes, 0), 1);
+  EXPECT_EQ(size_at(bytes, 4), 8);
+  const std::uint64_t h = core::fnv1a64(bytes);
+  EXPECT_EQ(h, 0xfd0f68288045be35ULL) << std::hex << h;
+}

@@ -147,8 +147,8 @@ bool decode_network(const std::string& bytes, Srn& net, std::string& error) {
     error = "the value bank must have 1 unit (got " + std::to_string(sizes[6]) + ")";
     return false;
   }
-  if (sizes[0] != 1) {
-    error = "the motor input bank must have 1 unit (got " + std::to_string(sizes[0]) + ")";
+  if (sizes[0] > kMaxMotorIn) {  // the paper's robot's one unit, or a mobile one's turn and drive
+    error = "the motor input bank must have 1 or 2 units (got " + std::to_string(sizes[0]) + ")";
     return false;
   }
   SrnParams p;

@@ -3,7 +3,8 @@
 // trained SRN's weights and momentum terms. The file itself is io/network_file.hpp's.
 //
 // Layout, little-endian: magic "ATLSRN\r\n" (8 bytes), u32 format version, u32 count of int32 sizes (6 in
-// version 2, 7 in version 3), the sizes motor_in, state, context, hidden, motor_out, prediction [, value];
+// version 2, 7 in version 3), the sizes motor_in (1, or 2 for a mobile robot), state, context, hidden,
+// motor_out, prediction [, value];
 // f32 init_range, momentum, flat_spot; then the tensors of SrnTensors in declaration order for the weights
 // (eight, and in version 3 the value unit's w_h_v and b_v), then the same for their last changes, as f32;
 // last a u64 core::checksum64 of every byte before it.
