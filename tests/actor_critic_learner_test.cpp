@@ -4,13 +4,17 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "alloc_counter.hpp"
 #include "autotelic/agent/learner.hpp"
 #include "autotelic/learn/network_codec.hpp"
+#include "autotelic/sim/motor.hpp"
 
 using namespace autotelic;
 using namespace autotelic::agent;
@@ -286,4 +290,127 @@ TEST(ActorCriticLearner, StepDoesNotAllocate) {
     }
     EXPECT_EQ(testing_support::allocations(), before);
   }
+}
+
+namespace {
+
+// A mobile robot's actor-critic (BEYOND.md, Drives): Min of 2 units (turn / 8, drive / 8), Mout of 16 bits.
+Learner mobile_actor_critic(std::uint64_t seed = 1, const std::string& signal = "error-centroid") {
+  LearningParams p;
+  p.learner = LearnerKind::kActorCritic;
+  p.signal = signal;
+  learn::SrnParams net;
+  net.motor_in = 2;
+  net.motor_out = 16;
+  return make_learner(p, net, learn::CrbpParams{}, learn::SignalParams{}, seed);
+}
+
+// The ones among bits [from, from + 8).
+int ones(std::span<const float> bits, int from) {
+  int k = 0;
+  for (int i = from; i < from + 8; ++i) k += bits[i] == 1.0f;
+  return k;
+}
+
+bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+}  // namespace
+
+TEST(MobileActorCritic, HasBernoulliUnitsAndTracesForAllSixteenBits) {
+  const Learner l = mobile_actor_critic();
+  EXPECT_EQ(l.probs.size(), 16u);
+  EXPECT_EQ(l.unit_grad.size(), 16u);
+  EXPECT_EQ(l.traces.w_h_mout.size(), 30u * 16u);
+  EXPECT_EQ(l.traces.b_mout.size(), 16u);
+}
+
+// decide() returns the turn group's level (bits 0-7), info.drive_level the drive group's (bits 8-15).
+TEST(MobileActorCritic, TheLevelsAreTheOnesOfEachGroup) {
+  Learner l = mobile_actor_critic(3);
+  std::array<int, 9> drives{};
+  for (int k = 0; k < 200; ++k) {
+    if (k % 50 == 0) begin_leg_learner(l);
+    StepInfo info;
+    const int turn = learner_step(l, square_at(3 + (k * 7) % 33), info);
+    EXPECT_EQ(turn, ones(l.m_prev, 0)) << k;
+    EXPECT_EQ(info.drive_level, ones(l.m_prev, 8)) << k;
+    EXPECT_EQ(l.drive_level_prev, info.drive_level);
+    ++drives[info.drive_level];
+  }
+  int distinct = 0;
+  for (int n : drives) distinct += n > 0;
+  EXPECT_GE(distinct, 3);  // the drive bits are drawn from the policy's units 8-15
+}
+
+// Step 6 (on every step) trains the prediction pass on Min = {turn / 8, drive / 8} of M_(t-1): the
+// prediction weights are those of a hand call, and not those of another drive level.
+TEST(MobileActorCritic, StepSixTakesTheDriveLevelAsTheSecondMotorInput) {
+  Learner l = mobile_actor_critic(4);
+  begin_leg_learner(l);
+  StepInfo first;
+  learner_step(l, square_at(6), first);
+  for (int k = 0; k < 10; ++k) {
+    const learn::Srn before = l.net;
+    const std::vector<float> s_prev = l.s_prev, c_prev = l.c;
+    const int turn = l.level_prev, drive = l.drive_level_prev;
+    const core::Image s = square_at(7 + 2 * k);
+    StepInfo info;
+    learner_step(l, s, info);
+    const auto by_hand = [&](int drive_level) {
+      learn::Srn net = before;
+      const std::array<float, 2> min = {sim::motor_input(turn), sim::motor_input(drive_level)};
+      learn::predict_backprop(net, min, s_prev, c_prev, s.view(), 0.1f);
+      return net;
+    };
+    const learn::Srn hand = by_hand(drive);
+    // The TD update changes the actor's and the critic's weights only; Min->H and H->P are step 6's.
+    EXPECT_TRUE(same_bits(l.net.w.w_min_h, hand.w.w_min_h)) << k;
+    EXPECT_TRUE(same_bits(l.net.w.w_h_p, hand.w.w_h_p)) << k;
+    EXPECT_TRUE(same_bits(l.net.w.b_p, hand.w.b_p)) << k;
+    EXPECT_TRUE(same_bits(l.c, hand.pred_hidden)) << k;  // C_t
+    EXPECT_FALSE(same_bits(l.net.w.w_min_h, by_hand(drive == 8 ? 0 : drive + 1).w.w_min_h)) << k;
+  }
+}
+
+TEST(MobileActorCritic, StepDoesNotAllocate) {
+  for (learn::AcSampling sampling : {learn::AcSampling::kUnit, learn::AcSampling::kTau}) {
+    Learner l = mobile_actor_critic(1, "prediction-error");
+    l.params.ac.sampling = sampling;
+    l.params.ac.entropy = 0.01;
+    drive(l, 60);
+    const core::Image a = square_at(4), b = square_at(20);
+    StepInfo info;
+    const long before = testing_support::allocations();
+    for (int k = 0; k < 100; ++k) {
+      if (k % 50 == 0) begin_leg_learner(l);
+      learner_step(l, Percept(k % 3 ? a : b, 0.25), info);
+    }
+    EXPECT_EQ(testing_support::allocations(), before);
+  }
+}
+
+TEST(MobileActorCritic, SaveAndRestoreGoOnWithTheSameBits) {
+  Learner a = mobile_actor_critic(2, "prediction-error");
+  drive(a, 150);
+  core::ByteWriter out;
+  save_learner(a, out);
+  Learner b = mobile_actor_critic(2, "prediction-error");
+  core::ByteReader in(out.bytes());
+  ASSERT_EQ(restore_learner(b, in), "");
+  EXPECT_EQ(in.remaining(), 0u);
+  EXPECT_EQ(b.traces.w_h_mout, a.traces.w_h_mout);
+  for (int k = 150; k < 350; ++k) {
+    if (k % 50 == 0) {
+      begin_leg_learner(a);
+      begin_leg_learner(b);
+    }
+    StepInfo ia, ib;
+    const core::Image image = square_at(3 + (k * 7) % 33);
+    const Percept in_k(image, 0.1 * (k % 9));
+    EXPECT_EQ(learner_step(a, in_k, ia), learner_step(b, in_k, ib)) << k;
+    EXPECT_EQ(ia.drive_level, ib.drive_level) << k;
+  }
+  EXPECT_EQ(learn::encode_network(a.net), learn::encode_network(b.net));
 }

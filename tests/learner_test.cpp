@@ -5,11 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <span>
 #include <vector>
 
 #include "alloc_counter.hpp"
 #include "autotelic/learn/network_codec.hpp"
+#include "autotelic/sim/motor.hpp"
 
 using namespace autotelic;
 using namespace autotelic::agent;
@@ -176,4 +180,173 @@ TEST(Learner, AGivenSignalOfTheConfigsNameStepsLikeTheNamedOne) {
     EXPECT_EQ(a.r, b.r);
   }
   EXPECT_EQ(learn::encode_network(named.net), learn::encode_network(given.net));
+}
+
+namespace {
+
+// A mobile robot's learner (BEYOND.md, Drives): Min of 2 units (turn / 8, drive / 8), Mout of 16 bits.
+learn::SrnParams mobile_network() {
+  learn::SrnParams p;
+  p.motor_in = 2;
+  p.motor_out = 16;
+  return p;
+}
+
+Learner mobile_learner(std::uint64_t seed = 1, LearningParams learning = {}) {
+  return make_learner(learning, mobile_network(), learn::CrbpParams{}, learn::SignalParams{}, seed);
+}
+
+// The ones among bits [from, from + 8).
+int ones(std::span<const float> bits, int from) {
+  int k = 0;
+  for (int i = from; i < from + 8; ++i) k += bits[i] == 1.0f;
+  return k;
+}
+
+bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+}  // namespace
+
+TEST(Learner, ThePapersLearnerReportsTheRobotStill) {
+  Learner l = paper_learner(8);
+  begin_leg_learner(l);
+  for (int k = 0; k < 20; ++k) {
+    StepInfo info;
+    info.drive_level = 0;
+    learner_step(l, square_at(5 + k), info);
+    EXPECT_EQ(info.drive_level, sim::kStopLevel);
+    EXPECT_EQ(l.drive_level_prev, sim::kStopLevel);
+  }
+}
+
+TEST(MobileLearner, HasTwoMotorInputsAndSixteenMotorBits) {
+  const Learner l = mobile_learner();
+  EXPECT_EQ(l.net.w.w_min_h.size(), 2u * 30u);
+  EXPECT_EQ(l.net.motor_out.size(), 16u);
+  EXPECT_EQ(l.m.size(), 16u);
+  EXPECT_EQ(l.target.size(), 16u);
+}
+
+// decide() returns the turn group's level (bits 0-7), info.drive_level the drive group's (bits 8-15).
+TEST(MobileLearner, TheLevelsAreTheOnesOfEachGroup) {
+  constexpr float kStrongBias = 20.0f;  // sets a drive bit's activation near 0 or 1 whatever the inputs
+  Learner l = mobile_learner(3);
+  begin_leg_learner(l);
+  std::array<int, 9> drives{};
+  for (int k = 0; k < 200; ++k) {
+    // The drive bits' biases ask for k % 9 ones: the levels then vary (the net alone, still, seldom does).
+    for (int i = 0; i < 8; ++i) l.net.w.b_mout[8 + i] = i < k % 9 ? kStrongBias : -kStrongBias;
+    ++l.net.weight_version;
+    StepInfo info;
+    const int turn = learner_step(l, square_at(3 + (k * 7) % 33), info);
+    ASSERT_EQ(l.m_prev.size(), 16u);  // M_t, now the previous step's
+    EXPECT_EQ(turn, ones(l.m_prev, 0)) << k;
+    EXPECT_EQ(info.drive_level, ones(l.m_prev, 8)) << k;
+    EXPECT_EQ(l.level_prev, turn);
+    EXPECT_EQ(l.drive_level_prev, info.drive_level);
+    ++drives[info.drive_level];
+  }
+  int distinct = 0;
+  for (int n : drives) distinct += n > 0;
+  EXPECT_GE(distinct, 3);  // the drive bits are drawn, not fixed
+}
+
+// Step 6 trains the prediction pass on Min = {turn / 8, drive / 8} of M_(t-1): the same bits as steps 4-6
+// called by hand, and not those of another drive level.
+TEST(MobileLearner, StepSixTakesTheDriveLevelAsTheSecondMotorInput) {
+  Learner l = mobile_learner(4);
+  begin_leg_learner(l);
+  int checked = 0;
+  for (int k = 0; k < 200 && checked < 5; ++k) {
+    const learn::Srn before = l.net;
+    const std::vector<float> s_prev = l.s_prev, c_prev = l.c, m_prev = l.m_prev;
+    const bool had_previous = l.has_previous;
+    const core::Image s = square_at(3 + (k * 5) % 33);
+    StepInfo info;
+    learner_step(l, s, info);
+    if (!had_previous || info.r == 0) continue;
+    const int turn = ones(m_prev, 0), drive = ones(m_prev, 8);
+    const auto by_hand = [&](float min_drive) {
+      learn::Srn net = before;
+      std::vector<float> target(16);
+      learn::crbp_target(m_prev, info.r, target);
+      learn::motor_backprop(net, s_prev, c_prev, target, info.r > 0 ? 0.5f : 0.1f);
+      const std::array<float, 2> min = {sim::motor_input(turn), min_drive};
+      learn::predict_backprop(net, min, s_prev, c_prev, s.view(), 0.1f);
+      return net;
+    };
+    const learn::Srn hand = by_hand(sim::motor_input(drive));
+    EXPECT_TRUE(same_bits(l.net.w.w_min_h, hand.w.w_min_h)) << k;
+    EXPECT_TRUE(same_bits(l.net.w.w_h_p, hand.w.w_h_p)) << k;
+    EXPECT_TRUE(same_bits(l.c, hand.pred_hidden)) << k;  // C_t
+    const float other = sim::motor_input(drive == 8 ? 0 : drive + 1);
+    EXPECT_FALSE(same_bits(l.net.w.w_min_h, by_hand(other).w.w_min_h)) << k;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 5);
+}
+
+// Step 8 predicts P_t from Min = {turn / 8, drive / 8} of M_t.
+TEST(MobileLearner, StepEightTakesTheDriveLevelOfTheNewAction) {
+  LearningParams off;
+  off.enabled = false;  // the weights stay, so a pass by hand on them is step 8's
+  Learner l = mobile_learner(5, off);
+  begin_leg_learner(l);
+  for (int k = 0; k < 20; ++k) {
+    const core::Image s = square_at(3 + k);
+    StepInfo info;
+    const int turn = learner_step(l, s, info);
+    learn::Srn net = l.net;
+    const std::array<float, 2> min = {sim::motor_input(turn), sim::motor_input(info.drive_level)};
+    learn::predict_forward(net, min, s.view(), l.c);
+    EXPECT_TRUE(same_bits(l.p_prev, net.prediction)) << k;
+  }
+}
+
+TEST(MobileLearner, StepsNeverAllocate) {
+  Learner l = mobile_learner(7);
+  begin_leg_learner(l);
+  StepInfo info;
+  learner_step(l, square_at(3), info);
+  const core::Image a = square_at(4), b = square_at(20);
+  const long before = testing_support::allocations();
+  for (int k = 0; k < 100; ++k) learner_step(l, k % 3 ? a : b, info);
+  EXPECT_EQ(testing_support::allocations(), before);
+}
+
+TEST(MobileLearner, SaveAndRestoreGoOnWithTheSameLevels) {
+  Learner a = mobile_learner(6);
+  begin_leg_learner(a);
+  for (int k = 0; k < 40; ++k) {
+    StepInfo info;
+    learner_step(a, square_at(5 + k % 30), info);
+  }
+  core::ByteWriter out;
+  save_learner(a, out);
+  Learner b = mobile_learner(99);
+  core::ByteReader in(out.bytes());
+  ASSERT_EQ(restore_learner(b, in), "");
+  EXPECT_EQ(in.remaining(), 0u);
+  EXPECT_EQ(learn::encode_network(b.net), learn::encode_network(a.net));
+  EXPECT_EQ(b.net.params.motor_in, 2);
+  begin_leg_learner(a);
+  begin_leg_learner(b);
+  for (int k = 0; k < 30; ++k) {
+    StepInfo ia, ib;
+    EXPECT_EQ(learner_step(a, square_at(30 - k), ia), learner_step(b, square_at(30 - k), ib)) << k;
+    EXPECT_EQ(ia.drive_level, ib.drive_level) << k;
+  }
+  EXPECT_EQ(learn::encode_network(b.net), learn::encode_network(a.net));
+}
+
+TEST(MobileLearner, ACheckpointOfThePapersRobotIsRefusedNamingTheMotorSizes) {
+  core::ByteWriter out;
+  save_learner(paper_learner(1), out);
+  Learner l = mobile_learner(1);
+  core::ByteReader in(out.bytes());
+  const std::string e = restore_learner(l, in);
+  EXPECT_NE(e.find("motor sizes 1/8 (motor_in/motor_out) do not match the config's 2/16"), std::string::npos)
+      << e;
 }

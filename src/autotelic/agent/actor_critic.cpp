@@ -13,6 +13,8 @@
 // The gradient of ln pi at S_t is taken on the weights M_t was drawn with; step 6 of t + 1 changes the
 // shared S->H and C->H weights before delta_(t+1) arrives, as the paper's steps 5 and 6 share them.
 
+#include <array>
+
 #include "autotelic/agent/learner.hpp"
 #include "autotelic/sim/motor.hpp"
 
@@ -29,8 +31,9 @@ void context_step(Learner& l) {
     return;
   }
   if (l.params.enabled) {
-    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, l.s_target,
-                            l.params.eta_predict);
+    std::array<float, learn::kMaxMotorIn> min{};
+    learn::predict_backprop(l.net, motor_inputs(l, l.level_prev, l.drive_level_prev, min), l.s_prev, l.c_prev,
+                            l.s_target, l.params.eta_predict);
   }
   std::copy(l.net.pred_hidden.begin(), l.net.pred_hidden.end(), l.c.begin());
 }
@@ -89,7 +92,7 @@ int actor_critic_step(Learner& l, const Percept& in, StepInfo& info) {
   learn::bit_probabilities(ac.sampling, l.crbp, fb.tau, l.net.motor_out, l.probs);
   learn::sample_bits(l.probs, l.motor, l.m);  // M_t drawn from pi(. | S_t, C_t)
   if (l.params.enabled) extend_traces(l, s, fb.tau);
-  const int level = predict_step(l, s);  // step 8
+  const int level = predict_step(l, s, info);  // step 8
   if (l.params.enabled && ac.entropy > 0.0 && ac.eta_actor != 0.0f) entropy_bonus(l, s, fb.tau);
   return level;
 }

@@ -10,6 +10,7 @@
 #include "autotelic/core/image.hpp"
 #include "autotelic/learn/signals/signal.hpp"
 #include "autotelic/learn/srn.hpp"
+#include "autotelic/sim/motor.hpp"
 
 namespace autotelic::agent {
 
@@ -31,6 +32,7 @@ struct StepInfo {
   double value = 0.0;         ///< from, after this step's update (the next step's V(S_(t-1), C_(t-1)))
   bool has_td_error = false;  ///< the actor-critic, from a leg's second step: td_error is delta_t
   double td_error = 0.0;  ///< R_t + gamma V(S_t, C_t) - V(S_(t-1), C_(t-1)), V(S_t, C_t) before the update
+  int drive_level = sim::kStopLevel;  ///< the drive group's level 0..8 (a mobile robot; kStopLevel: still)
 };
 
 /// What a controller is given at step t: S_t (step 1 done), every bank of it, the camera image among them,
@@ -53,7 +55,8 @@ class Controller {
   virtual ~Controller() = default;
   /// A leg starts: the decoy was put back due north.
   virtual void begin_leg() = 0;
-  /// Given S_t (step 1 done), the motor level 0..8 to perform at step 9. Never allocates.
+  /// Given S_t (step 1 done), the motor level 0..8 to perform at step 9 (the turn group's; a mobile
+  /// robot's drive level goes in info.drive_level). Never allocates.
   virtual int decide(const Percept& in, StepInfo& info) = 0;
   /// The controller's network, if it has one.
   virtual const learn::Srn* network() const { return nullptr; }

@@ -34,6 +34,8 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
   learn::SrnParams shape = network;
   shape.value = actor_critic ? 1 : 0;  // the critic's unit; it draws no weights, so the rest is the same
   core::Rng init(seed, core::Stream::kNetworkInit);
+  AUTOTELIC_ASSERT(network.motor_in >= 1 && network.motor_in <= sim::kMotorGroupsMobile);
+  AUTOTELIC_ASSERT(network.motor_out == network.motor_in * sim::kMotorBits);  // one Min unit per group
   l.net = learn::make_srn(shape, init);
   l.net.banks = learning.banks;
   l.signal = std::move(signal);
@@ -123,17 +125,28 @@ learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
   return fb;
 }
 
-int predict_step(Learner& l, std::span<const float> s) {
-  const int level = sim::motor_level(l.m);
+std::span<const float> motor_inputs(const Learner& l, int turn, int drive,
+                                    std::array<float, learn::kMaxMotorIn>& out) {
+  out[0] = sim::motor_input(turn);
+  if (l.net.params.motor_in > 1) out[1] = sim::motor_input(drive);
+  return std::span<const float>(out.data(), static_cast<std::size_t>(l.net.params.motor_in));
+}
+
+int predict_step(Learner& l, std::span<const float> s, StepInfo& info) {
+  const int level = sim::group_level(l.m, sim::kTurnGroup);
+  const int drive = l.net.params.motor_in > 1 ? sim::group_level(l.m, sim::kDriveGroup) : sim::kStopLevel;
   // step 8: P_t from M_t, S_t, C_t (Mout disabled)
-  learn::predict_forward_after_motor(l.net, sim::motor_input(level));
+  std::array<float, learn::kMaxMotorIn> min{};
+  learn::predict_forward_after_motor(l.net, motor_inputs(l, level, drive, min));
   std::swap(l.p_prev, l.p_used);  // P_(t-1) stays readable (prediction_used) without a copy
   copy(l.net.prediction, l.p_prev);
   copy(s, l.s_prev);
   if (!l.s_prev_p.empty()) copy(l.s_target, l.s_prev_p);
   std::swap(l.m_prev, l.m);
   l.level_prev = level;
+  l.drive_level_prev = drive;
   l.has_previous = true;
+  info.drive_level = drive;
   return level;
 }
 
@@ -150,8 +163,9 @@ int crbp_step(Learner& l, const Percept& in, StepInfo& info) {
     // step 5: motor backprop on S_(t-1), C_(t-1) toward Mtarget (Min and P disabled)
     learn::motor_backprop(l.net, l.s_prev, l.c_prev, l.target, eta);
     // step 6: prediction backprop on M_(t-1), S_(t-1), C_(t-1) toward S_t (Mout disabled); C_t = its hidden
-    learn::predict_backprop(l.net, sim::motor_input(l.level_prev), l.s_prev, l.c_prev, l.s_target,
-                            l.params.eta_predict);
+    std::array<float, learn::kMaxMotorIn> min{};
+    learn::predict_backprop(l.net, motor_inputs(l, l.level_prev, l.drive_level_prev, min), l.s_prev, l.c_prev,
+                            l.s_target, l.params.eta_predict);
     copy(l.net.pred_hidden, l.c);
   } else if (l.has_previous && (l.params.context_on_skip == ContextOnSkip::kHidden || !l.params.enabled)) {
     // The step-8 pass of t-1 saw what step 6 would have; without learning it is exactly step 6's pattern.
@@ -163,7 +177,7 @@ int crbp_step(Learner& l, const Percept& in, StepInfo& info) {
   // step 7: Mout from S_t, C_t (Min and P disabled), binarised with noise set by tau
   learn::motor_forward(l.net, s, l.c);
   learn::crbp_binarise(l.crbp, l.net.motor_out, fb.tau, l.motor, l.m);
-  return predict_step(l, s);  // step 8
+  return predict_step(l, s, info);  // step 8
 }
 
 void save_learner(const Learner& l, core::ByteWriter& out) {
@@ -206,8 +220,12 @@ std::string adopt_network(Learner& l, const learn::Srn& loaded) {
     return "network banks " + loaded.banks.describe() + " do not match the config's senses, " +
            l.net.banks.describe();
   }
-  if (a.motor_in != b.motor_in || a.state != b.state || a.context != b.context || a.hidden != b.hidden ||
-      a.motor_out != b.motor_out || a.prediction != b.prediction) {
+  if (a.motor_in != b.motor_in || a.motor_out != b.motor_out) {  // a mobile robot's network, or not
+    return "network motor sizes " + std::to_string(b.motor_in) + "/" + std::to_string(b.motor_out) +
+           " (motor_in/motor_out) do not match the config's " + std::to_string(a.motor_in) + "/" +
+           std::to_string(a.motor_out);
+  }
+  if (a.state != b.state || a.context != b.context || a.hidden != b.hidden || a.prediction != b.prediction) {
     return "network sizes " + std::to_string(b.state) + "/" + std::to_string(b.hidden) + "/" +
            std::to_string(b.prediction) + " (state/hidden/prediction) do not match the config's " +
            std::to_string(a.state) + "/" + std::to_string(a.hidden) + "/" + std::to_string(a.prediction);

@@ -4,6 +4,7 @@
 // replaces steps 3-5 by a Bernoulli actor and a linear critic with eligibility traces (actor_critic.cpp).
 // Both share the network, the signal, the memory of the previous step and the steps written once here.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -21,6 +22,7 @@
 #include "autotelic/learn/crbp.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/learn/srn.hpp"
+#include "autotelic/sim/motor.hpp"
 
 namespace autotelic::agent {
 
@@ -76,7 +78,8 @@ struct Learner {
   std::vector<float> p_used;     ///< after a step: the P_(t-1) it compared S_t with
   std::vector<float> target;     ///< Mtarget of step 4
   std::vector<float> error_map;  ///< E_t (or the signal's map)
-  int level_prev = 0;            ///< motor level of M_(t-1)
+  int level_prev = 0;            ///< motor level of M_(t-1) (its turn group's)
+  int drive_level_prev = sim::kStopLevel;  ///< drive level of M_(t-1) (a mobile robot; else kStopLevel)
 
   // Several banks (BEYOND.md, Senses): P holds only the predicted ones, so S_t is gathered into P's layout.
   std::span<const float> s_target;  ///< this step's S_t in P's layout (S_t itself, or s_gathered): set by
@@ -96,7 +99,9 @@ struct Learner {
 };
 
 /// A learner whose weights come from the network-init stream of run seed `seed` and whose CRBP sampling
-/// uses its motor stream. `learning.signal` must name a registered signal.
+/// uses its motor stream. `learning.signal` must name a registered signal. The network is the paper's robot's
+/// (motor_in 1, motor_out 8: one turn group) or a mobile one's (motor_in 2, motor_out 16: turn, then drive;
+/// BEYOND.md, Drives).
 Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
                      const learn::CrbpParams& crbp, const learn::SignalParams& signal, std::uint64_t seed);
 
@@ -125,8 +130,14 @@ int actor_critic_step(Learner& learner, const Percept& in, StepInfo& info);
 learn::Feedback compare_step(Learner& learner, const Percept& in, StepInfo& info);
 
 /// Step 8 after M_t is in learner.m, both learners': P_t from M_t, S_t, C_t, then S_t, P_t, M_t become the
-/// previous step's. Returns M_t's motor level.
-int predict_step(Learner& learner, std::span<const float> s);
+/// previous step's. Returns M_t's motor level (its turn group's) and sets info.drive_level (a mobile robot's
+/// drive group's, else kStopLevel).
+int predict_step(Learner& learner, std::span<const float> s, StepInfo& info);
+
+/// The prediction pass's Min for a motor pattern of turn level `turn` and drive level `drive`, written into
+/// `out`: turn / 8, then drive / 8 on a mobile robot. Returns the view of its first motor_in values.
+std::span<const float> motor_inputs(const Learner& learner, int turn, int drive,
+                                    std::array<float, learn::kMaxMotorIn>& out);
 
 /// Appends what the learner carries across a leg start: its network, the motor stream and the signal.
 void save_learner(const Learner& learner, core::ByteWriter& out);
