@@ -50,3 +50,12 @@ TEST(Motor, DriveGroupsCountsMapToSpeedsAsTheTurnGroupsDo) {
     EXPECT_DOUBLE_EQ(c.speed_mps, motor_speed_mps(8 - k, kMaxSpeed));
   }
 }
+
+// A mobile robot's 16 bits (BEYOND.md, Drives): bits 0-7 the turn group, bits 8-15 the drive group.
+TEST(Motor, EachGroupsLevelCountsTheOnesOfItsOwnEightBits) {
+  const std::array<float, 16> bits = {1, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 1, 1};
+  EXPECT_EQ(group_level(bits, kTurnGroup), 3);
+  EXPECT_EQ(group_level(bits, kDriveGroup), 7);
+  const std::array<float, 8> paper = {0, 1, 1, 0, 0, 0, 0, 0};
+  EXPECT_EQ(group_level(paper, kTurnGroup), motor_level(paper));
+}
