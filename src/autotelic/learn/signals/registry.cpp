@@ -10,7 +10,7 @@
 namespace autotelic::learn {
 namespace {
 
-const std::array<SignalEntry, 8> kRegistry = {{
+const std::array<SignalEntry, 10> kRegistry = {{
     {"error-centroid", "cells of S_t - P_(t-1) above signal.error_threshold weigh 1 (experiment 2)",
      [](const SignalParams& p, std::uint64_t) { return make_error_centroid(p.centroid, Weighting::kCount); }},
     {"error-magnitude-centroid", "the same cells weighed by their error",
@@ -38,6 +38,12 @@ const std::array<SignalEntry, 8> kRegistry = {{
     {"external-score",
      "the paper's per-step score of the leg body (external: the learners' sanity check; the scalar route)",
      [](const SignalParams& p, std::uint64_t) { return make_external_score(p.centroid, p.comparison); }},
+    {"drives", "the change of the robot's well-being W_t (or its level: drives.reward; the scalar route)",
+     [](const SignalParams& p, std::uint64_t) {
+       return make_drives_signal(p.centroid, p.drives, p.comparison);
+     }},
+    {"mix", "the signals of [signal.mix], weighed: r the sign of their weighted r, tau the largest",
+     [](const SignalParams& p, std::uint64_t seed) { return make_mix(p, seed); }},
 }};
 
 }  // namespace

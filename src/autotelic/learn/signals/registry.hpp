@@ -9,7 +9,9 @@
 #include <string_view>
 
 #include "autotelic/learn/signals/centroid_rule.hpp"
+#include "autotelic/learn/signals/drives.hpp"
 #include "autotelic/learn/signals/learning_progress.hpp"
+#include "autotelic/learn/signals/mix.hpp"
 #include "autotelic/learn/signals/progress_centroid.hpp"
 #include "autotelic/learn/signals/rnd.hpp"
 #include "autotelic/learn/signals/scalar_route.hpp"
@@ -23,8 +25,10 @@ struct SignalParams {
                             ///< progress-centroid) and the error threshold of the boredom rule
   ProgressCentroidParams progress;           ///< progress-centroid
   LearningProgressParams learning_progress;  ///< learning-progress
-  ComparisonParams comparison;  ///< the scalar route's (prediction-error, learning-progress, rnd)
+  ComparisonParams comparison;  ///< the scalar route's (prediction-error, learning-progress, rnd, drives)
   RndSignalParams rnd;          ///< rnd
+  DrivesSignalParams drives;    ///< drives
+  MixParams mix;                ///< mix: its parts and their weights
 };
 
 /// One registered signal.

@@ -3,6 +3,7 @@
 // a temperature tau in [0, 100]. One small interface, several signals (SPEC.md, Reinforcement), each in
 // its own file and found by name in registry.hpp.
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -23,6 +24,10 @@ struct Centroid {
   double row = 0.0;
 };
 
+/// The most signals a `mix` may weigh (`[signal.mix]`, BEYOND.md Drives): Feedback and the learner's
+/// StepInfo carry one interest per part in arrays of this size.
+inline constexpr int kMaxMixParts = 8;
+
 /// What steps 2 and 3 hand to the learning and control phases.
 struct Feedback {
   int r = 0;              ///< +1 reward, -1 punishment, 0 skip learning (steps 5 and 6)
@@ -30,6 +35,11 @@ struct Feedback {
   Centroid centroid;      ///< the centroid of this step's map (for logs and figures)
   double interest = 0.0;  ///< the signal's own measure of the step (BEYOND.md): on the map route the
                           ///< number of cells above the threshold, on the scalar route the one number
+  /// Route::kMixed only: the actor-critic's reward R_t, the weighted sum of the parts' rewards (each part's
+  /// r on the map route, its interest over its running spread on the scalar route). 0 otherwise.
+  double reward = 0.0;
+  int parts = 0;  ///< Route::kMixed only: how many parts the mix has (0 for any other signal)
+  std::array<double, kMaxMixParts> part_interest{};  ///< the mix's parts' interests, in part order
 };
 
 /// What a signal sees at step t (BEYOND.md, Signals): S_t, P_(t-1), and what the robot saw and did at
@@ -44,13 +54,17 @@ struct SignalInput {
       0.0;  ///< the paper's score of S_t's leg body (1 - min(1, |bearing| / half-fov)
             ///< in view, else 0): what an external signal rewards; internal ones ignore it
   const core::BankLayout* banks = nullptr;  ///< the banks of S and P; nullptr or empty: the camera alone
+  double wellbeing = 0.0;  ///< W_t, the robot's well-being at step t (BEYOND.md, Drives: energy - pain -
+                           ///< restlessness, weighted; 0 for a robot without drives): what `drives` reads
 };
 
 /// How a signal turns what it measures into reinforcement (BEYOND.md, the two routes). The actor-critic
-/// takes a map-route signal's r as its reward and a scalar-route signal's interest.
+/// takes a map-route signal's r as its reward, a scalar-route signal's interest, and a mix's
+/// Feedback::reward.
 enum class Route {
   kMap,     ///< the centroid rule on a map: r from how the map's centroid moved
   kScalar,  ///< one number, the interest, against a running baseline
+  kMixed,   ///< a weighted mix of other signals (`mix`): each part takes its own route
 };
 
 /// What a signal's map holds, so that pictures of it (report, live view) need not know the signal.
