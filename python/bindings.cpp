@@ -440,13 +440,16 @@ PYBIND11_MODULE(_core, m) {
         for (const learn::SignalEntry& e : learn::signal_registry()) {
           py::dict d;
           d["name"] = std::string(e.name);
-          d["route"] = e.make({}, 0)->route() == learn::Route::kMap ? "map" : "scalar";
+          const learn::Route route = e.make({}, 0)->route();
+          d["route"] = route == learn::Route::kMap      ? "map"
+                       : route == learn::Route::kScalar ? "scalar"
+                                                        : "mix";
           d["summary"] = std::string(e.summary);
           out.append(d);
         }
         return out;
       },
-      "Every registered signal: dicts of name, route (\"map\" or \"scalar\") and summary.");
+      "Every registered signal: dicts of name, route (\"map\", \"scalar\" or \"mix\") and summary.");
 
   py::class_<PyRun>(m, "Run", "One developing robot in its world, in memory; drives experiment::step.")
       .def(py::init<const Config&, py::object>(), py::arg("config"), py::arg("signal") = py::none())

@@ -200,7 +200,7 @@ def keys() -> list:
 def signals() -> list:
     """Every registered signal (the values of ``learning.signal``) in the order ``autotelic keys`` lists them:
     dicts of name, route ("map": the paper's centroid rule over a per-pixel map; "scalar": one interest per
-    step against a running baseline) and summary (one line)."""
+    step against a running baseline; "mix": the weighted signals of [signal.mix]) and summary (one line)."""
     return _core.signal_info()
 
 

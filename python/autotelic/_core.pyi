@@ -25,7 +25,7 @@ _Observation = NDArray[np.float32] | dict[str, NDArray[np.float32]]
 
 class _SignalInfo(TypedDict):
     name: str
-    route: str  # "map" or "scalar"
+    route: str  # "map", "scalar" or "mix"
     summary: str
 
 class Config:

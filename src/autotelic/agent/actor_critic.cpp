@@ -35,8 +35,10 @@ void context_step(Learner& l) {
   std::copy(l.net.pred_hidden.begin(), l.net.pred_hidden.end(), l.c.begin());
 }
 
-// R_t: a map-route signal's r; a scalar-route signal's interest, over its running spread (ac.reward_norm).
+// R_t: a map-route signal's r; a scalar-route signal's interest, over its running spread (ac.reward_norm);
+// a mix's weighted sum of its parts' rewards, each made by this same rule (learn/signals/mix.hpp).
 double reward(Learner& l, const learn::Feedback& fb) {
+  if (l.mixed_reward) return fb.reward;
   if (!l.scalar_reward) return fb.r;
   if (l.params.ac.reward_norm == learn::RewardNorm::kNone) return fb.interest;
   return learn::scaled_reward(l.reward_scale, l.params.ac.reward_rate, fb.interest);

@@ -31,20 +31,26 @@ struct StepInfo {
   double value = 0.0;         ///< from, after this step's update (the next step's V(S_(t-1), C_(t-1)))
   bool has_td_error = false;  ///< the actor-critic, from a leg's second step: td_error is delta_t
   double td_error = 0.0;  ///< R_t + gamma V(S_t, C_t) - V(S_(t-1), C_(t-1)), V(S_t, C_t) before the update
+  /// The signal `mix`: how many parts it has (0 for any other signal) and each part's interest, in part
+  /// order (learn/signals/mix.hpp), set with interest.
+  int parts = 0;
+  std::array<double, learn::kMaxMixParts> part_interest{};
 };
 
 /// What a controller is given at step t: S_t (step 1 done), every bank of it, the camera image among them,
-/// and, for external signals only, the paper's score of the leg body as S_t shows it.
+/// for external signals only the paper's score of the leg body as S_t shows it, and the robot's well-being.
 struct Percept {
   /// The camera alone: S_t is the image.
   Percept(const core::Image& image, double score = 0.0)  // NOLINT: implicit
       : image(image), s(image.view()), leg_body_score(score) {}
   /// S_t of several banks (`s`), and the camera's image for a controller that looks at it (the tracker).
-  Percept(const core::Image& image, std::span<const float> s, double score)
-      : image(image), s(s), leg_body_score(score) {}
+  Percept(const core::Image& image, std::span<const float> s, double score, double wellbeing = 0.0)
+      : image(image), s(s), leg_body_score(score), wellbeing(wellbeing) {}
   const core::Image& image;  ///< the camera's image (in S_t when the camera is one of the senses)
   std::span<const float> s;  ///< S_t, every bank in the layout's order
   double leg_body_score;     ///< 1 - min(1, |bearing| / half-fov) while the leg body is in view, else 0
+  double wellbeing = 0.0;    ///< W_t (BEYOND.md, Drives): energy - pain - restlessness, weighted; 0 for a
+                             ///< robot without drives (what the `drives` signal reads)
 };
 
 /// Chooses the developing robot's motor level from what it sees.

@@ -21,7 +21,11 @@ void copy(std::span<const float> from, std::vector<float>& to) {
 
 Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
                      const learn::CrbpParams& crbp, const learn::SignalParams& signal, std::uint64_t seed) {
-  return make_learner(learning, network, crbp, learn::make_signal(learning.signal, signal, seed), seed);
+  // A mix scales its scalar parts' rewards as the actor-critic scales a scalar signal's (ac.reward_*).
+  learn::SignalParams with_ac = signal;
+  with_ac.mix.reward_norm = learning.ac.reward_norm;
+  with_ac.mix.reward_rate = learning.ac.reward_rate;
+  return make_learner(learning, network, crbp, learn::make_signal(learning.signal, with_ac, seed), seed);
 }
 
 Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
@@ -40,6 +44,7 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
   AUTOTELIC_ASSERT(l.signal != nullptr);
   if (actor_critic) {
     l.scalar_reward = l.signal->route() == learn::Route::kScalar;
+    l.mixed_reward = l.signal->route() == learn::Route::kMixed;
     l.traces = learn::make_traces(shape);
     l.probs.assign(network.motor_out, 0.0f);
     l.unit_grad.assign(network.motor_out, 0.0f);
@@ -93,6 +98,7 @@ learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
     // step 2: compare S_t to P_(t-1); step 3: reinforcement r and temperature tau
     learn::SignalInput signal_in{s, l.p_prev, s_prev, l.level_prev, in.leg_body_score};
     signal_in.banks = &l.params.banks;
+    signal_in.wellbeing = in.wellbeing;
     fb = l.signal->step(signal_in, l.error_map);
     info.has_prediction = true;
     if (l.params.banks.banks.empty()) {  // the camera alone: tss over the image, the paper's
@@ -120,6 +126,8 @@ learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
   info.tau = fb.tau;
   info.centroid = fb.centroid;
   info.interest = fb.interest;
+  info.parts = fb.parts;
+  info.part_interest = fb.part_interest;
   return fb;
 }
 

@@ -88,6 +88,7 @@ struct Learner {
 
   // The actor-critic's memory (learner kActorCritic only; empty for crbp).
   bool scalar_reward = false;       ///< the signal is on the scalar route: R_t is its (scaled) interest
+  bool mixed_reward = false;        ///< the signal is a mix: R_t is its Feedback::reward
   learn::Traces traces;             ///< eligibility traces of the actor and the critic
   learn::RewardScale reward_scale;  ///< running spread of the interest (ac.reward_norm = "std")
   float value_prev = 0.0f;          ///< V(S_(t-1), C_(t-1)), after the update of step t-1

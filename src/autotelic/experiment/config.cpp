@@ -232,7 +232,8 @@ void visit_keys(Config& c, V& visitor) {
   v.key("learning.learner", c.learning.learner,
         "who trains the motor output: " + core::names_of(choices(c.learning.learner)) +
             " (crbp: the paper's steps 3-5; actor-critic: TD(lambda) with traces, the ac.* keys)");
-  v.key("learning.signal", c.learning.signal, "reinforcement source: " + learn::signal_names());
+  v.key("learning.signal", c.learning.signal,
+        "reinforcement source: " + learn::signal_names() + " (mix: the signals of [signal.mix], weighed)");
   v.key("learning.eta_reward", c.learning.eta_reward, "step 5 learning rate on reward (r = +1)",
         closed(0, 10));
   v.key("learning.eta_punish", c.learning.eta_punish, "step 5 learning rate on punishment (r = -1)",
@@ -310,6 +311,16 @@ void visit_keys(Config& c, V& visitor) {
         closed(1, 4096));
   v.key("signal.rnd_clip", c.signal.rnd.net.clip, "rnd: the normalised image is clipped to [-clip, clip]",
         closed(0, 1000));
+  // The mix's parts, one key each (signal.mix.NAME), in name order; a part is added where a file or --set
+  // names one (apply), so that a default Config lists none.
+  for (auto& [name, weight] : c.signal.mix.parts) {
+    v.key("signal.mix." + name, weight, "mix: the weight of signal " + name + " (learning.signal = \"mix\")",
+          closed(0, 1000));
+  }
+
+  v.key("drives.reward", c.signal.drives.reward,
+        "the drives signal's interest: " + core::names_of(choices(c.signal.drives.reward)) +
+            " (change: W_t - W_(t-1), what Gadanho & Hallam reinforce; level: W_t)");
 
   v.key("record.trials", c.record.trials,
         "trials whose every step goes to recording.bin: first, mid, last, N or A-B, comma separated (\"\": "
@@ -694,11 +705,18 @@ bool is_table_name(std::string_view t) {
 // A key's origin for messages: "file:line" or "--set key=value".
 using Origins = std::map<std::string, std::string>;
 
+// The mix's keys: signal.mix.NAME, one per part.
+constexpr std::string_view kMixPrefix = "signal.mix.";
+
 // Applies one value; records its origin or an error.
 void apply(Config& c, const std::string& key, const toml::node& node, const std::string& where,
            Origins& origins, std::vector<std::string>& errors) {
   Setter s{key, &node, false, {}, {}};
   visit_keys(c, s);
+  if (!s.found && key.rfind(kMixPrefix, 0) == 0) {  // a new part of the mix (check() refuses a bad name)
+    c.signal.mix.parts.emplace(key.substr(kMixPrefix.size()), 0.0);
+    visit_keys(c, s);
+  }
   if (!s.found && key.rfind("body.", 0) == 0) {
     const std::string name = key.substr(5, key.find('.', 5) - 5);
     std::string names;
@@ -776,7 +794,8 @@ void apply_leaves(Config& c, const std::string& prefix, const toml::table& table
                   Origins& origins, std::vector<std::string>& errors) {
   for (const auto& [leaf, value] : table) {
     const std::string key = prefix + "." + std::string(leaf.str());
-    if (const toml::table* inner = value.as_table(); inner != nullptr && prefix == "sense") {
+    const toml::table* inner = value.as_table();
+    if (inner != nullptr && (prefix == "sense" || key == "signal.mix")) {
       apply_leaves(c, key, *inner, path, origins, errors);
       continue;
     }
@@ -910,6 +929,32 @@ void check_bodies(const Config& c, Problems& p) {
 
 void check_senses(const Config& c, Problems& p);
 
+// The mix (BEYOND.md, Drives): its parts known signals other than itself, at most kMaxMixParts, and for
+// learning.signal = "mix" at least one part of weight above 0. The weights' range is each key's.
+void check_mix(const Config& c, Problems& p) {
+  const auto& parts = c.signal.mix.parts;
+  for (const auto& [name, weight] : parts) {
+    const std::string key = std::string(kMixPrefix) + name;
+    if (name == "mix") {
+      p.emplace_back(key, "a mix cannot be a part of itself");
+    } else if (learn::find_signal(name) == nullptr) {
+      p.emplace_back(key, "unknown signal \"" + name + "\" (known: " + learn::signal_names() + ")");
+    }
+  }
+  if (parts.size() > static_cast<std::size_t>(learn::kMaxMixParts)) {
+    p.emplace_back("signal.mix", "has " + std::to_string(parts.size()) + " parts; at most " +
+                                     std::to_string(learn::kMaxMixParts));
+  }
+  if (c.learning.signal != "mix") return;
+  if (parts.empty()) {
+    p.emplace_back(
+        "learning.signal",
+        "\"mix\" needs a [signal.mix] table of signal names to weights (signal.mix.NAME = weight)");
+  } else if (std::all_of(parts.begin(), parts.end(), [](const auto& part) { return part.second == 0.0; })) {
+    p.emplace_back("signal.mix", "every weight is 0: the mix would never reinforce");
+  }
+}
+
 Problems check(const Config& c) {
   Problems p;
   Config copy = c;  // visit_keys hands out mutable fields; the checker only reads them
@@ -940,8 +985,9 @@ Problems check(const Config& c) {
   need(cam.height >= 1 && cam.blob_rows % cam.height == 0, "camera.blob_rows",
        "must be a multiple of camera.height (" + std::to_string(cam.height) + ") (got " +
            std::to_string(cam.blob_rows) + ")");
-  need(learn::make_signal(c.learning.signal, c.signal) != nullptr, "learning.signal",
+  need(learn::find_signal(c.learning.signal) != nullptr, "learning.signal",
        "unknown signal \"" + c.learning.signal + "\" (known: " + learn::signal_names() + ")");
+  check_mix(c, p);
   check_senses(c, p);
   std::vector<int> recorded;
   const std::string record_error = parse_recorded_trials(c.record.trials.text, c.run.trials, recorded);
@@ -997,17 +1043,26 @@ void check_senses(const Config& c, Problems& p) {
                        listed() + " is 0: no centroid could ever form");
   }
   const core::Bank* sonar = layout.find("sonar");
-  if (c.learning.signal == "visual-centroid" && c.signal.centroid.fusion == learn::Fusion::kBearing &&
-      sonar != nullptr && sonar->predicted) {
-    p.emplace_back("learning.signal",
-                   "\"visual-centroid\" counts every cell above 0, and every sonar reads the "
-                   "wall: fused by bearing, the ring would always outweigh the camera (use "
-                   "signal.fusion = \"camera\")");
-  }
-  const learn::SignalEntry* signal = learn::find_signal(c.learning.signal);
-  if (signal != nullptr && signal->camera_only && !sim::camera_alone(s)) {
-    p.emplace_back("learning.signal", "\"" + c.learning.signal + "\" reads the camera image alone, not " +
-                                          listed() + " (use senses = [\"camera\"] or another signal)");
+  // The signal, or each part of a mix (named by its own key).
+  const auto check_signal = [&](const std::string& name, const std::string& key) {
+    if (name == "visual-centroid" && c.signal.centroid.fusion == learn::Fusion::kBearing &&
+        sonar != nullptr && sonar->predicted) {
+      p.emplace_back(key,
+                     "\"visual-centroid\" counts every cell above 0, and every sonar reads the "
+                     "wall: fused by bearing, the ring would always outweigh the camera (use "
+                     "signal.fusion = \"camera\")");
+    }
+    const learn::SignalEntry* signal = learn::find_signal(name);
+    if (signal != nullptr && signal->camera_only && !sim::camera_alone(s)) {
+      p.emplace_back(key, "\"" + name + "\" reads the camera image alone, not " + listed() +
+                              " (use senses = [\"camera\"] or another signal)");
+    }
+  };
+  if (c.learning.signal != "mix") {
+    check_signal(c.learning.signal, "learning.signal");
+  } else {
+    for (const auto& part : c.signal.mix.parts)
+      check_signal(part.first, std::string(kMixPrefix) + part.first);
   }
 }
 

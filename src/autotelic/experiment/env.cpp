@@ -14,6 +14,7 @@ std::string check_reward(std::span<const RewardTerm> terms) {
       return "reward: unknown \"" + t.name +
              "\"; expected \"score\", \"none\" or a signal: " + learn::signal_names();
     }
+    if (t.name == "mix") return "reward: \"mix\" is not a reward part; list the signals it would mix instead";
     if (!std::isfinite(t.weight)) return "reward: the weight of \"" + t.name + "\" is not finite";
   }
   return "";
