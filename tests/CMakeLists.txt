@@ -38,6 +38,10 @@ foreach(signal_test centroid_rule_test error_centroid_test visual_centroid_test 
 endforeach()
 autotelic_test(external_score_test autotelic::experiment)
 target_sources(external_score_test PRIVATE alloc_counter.cpp)
+foreach(signal_test drives_test mix_test)
+  autotelic_test(${signal_test} autotelic::experiment)
+  target_sources(${signal_test} PRIVATE alloc_counter.cpp)
+endforeach()
 autotelic_test(config_test autotelic::experiment)
 autotelic_test(tracker_test autotelic::view)
 autotelic_test(external_test autotelic::experiment)
@@ -112,6 +116,12 @@ foreach(kind scalar map)
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/ac_${kind}.toml 4 7 ${ac_trials})
   set_tests_properties(kill_resume_ac_${kind} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# A mix under the actor-critic: each part's state and its running spread are in every checkpoint.
+add_test(NAME kill_resume_mix
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/signal_mix.toml 4 7 ${ac_trials})
+set_tests_properties(kill_resume_mix PROPERTIES TIMEOUT 600)
 
 # Every sense at once, sonar noise on: the world stream's sonar draws and the error bank survive checkpoints.
 if(AUTOTELIC_SANITIZE)

@@ -261,6 +261,23 @@ TEST(Cli, BadSignalSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
   EXPECT_NE(o.output.find("learning-progress, rnd"), std::string::npos) << o.output;
 }
 
+TEST(Cli, BadMixesExitTwoNamingTheKeyAndLeaveNoFolder) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"--set learning.signal=mix", "learning.signal"},
+      {"--set learning.signal=mix --set signal.mix.novelty=1", "signal.mix.novelty"},
+      {"--set learning.signal=mix --set signal.mix.mix=1", "signal.mix.mix"},
+      {"--set learning.signal=mix --set signal.mix.drives=-1", "signal.mix.drives"},
+      {"--set drives.reward=mood", "drives.reward"},
+  };
+  for (const auto& [sets, key] : cases) {
+    const fs::path out = fresh_dir(std::string("mix-") + key);
+    const Outcome o = sh("run " + data("tiny_learner.toml") + " " + sets + " --out " + out.string());
+    EXPECT_EQ(o.code, 2) << sets << ": " << o.output;
+    EXPECT_NE(o.output.find(key + std::string(": ")), std::string::npos) << sets << ": " << o.output;
+    EXPECT_FALSE(fs::exists(out)) << sets;
+  }
+}
+
 TEST(Cli, BadLearnerSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
   const std::pair<const char*, const char*> cases[] = {
       {"learning.learner=bogus", "learning.learner"},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -560,4 +562,104 @@ TEST(Learners, TheActorCriticGetsAValueUnitAndReadsBack) {
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(autotelic::experiment::to_toml(back.config), autotelic::experiment::to_toml(r.config));
   EXPECT_EQ(config_from_overrides({}).config.network.value, 0);  // crbp: the paper's network
+}
+
+TEST(Drives, TheRewardKeyIsListedAndTakesItsChoices) {
+  const auto keys = list_keys();
+  const auto it =
+      std::find_if(keys.begin(), keys.end(), [](const KeyInfo& k) { return k.name == "drives.reward"; });
+  ASSERT_NE(it, keys.end());
+  EXPECT_EQ(it->default_value, "\"change\"");
+  EXPECT_TRUE(contains(it->doc, "change, level")) << it->doc;
+  const ConfigResult r = config_from_overrides({"learning.signal=drives", "drives.reward=level"});
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  EXPECT_EQ(r.config.signal.drives.reward, autotelic::learn::DrivesReward::kLevel);
+  EXPECT_EQ(only_error(config_from_overrides({"drives.reward=mood"})),
+            "--set drives.reward=mood: drives.reward: must be one of change, level (got \"mood\")");
+}
+
+// [signal.mix] in a file: its parts in name order, whatever the file's order, and read back from to_toml.
+TEST(Mix, ATableOfPartsSetsTheWeightsAndReadsBack) {
+  const ConfigResult r = autotelic::experiment::load_config_text(
+      "[learning]\nsignal = \"mix\"\n[signal.mix]\nerror-centroid = 1.0\ndrives = 0.5\n", "mix.toml", {});
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  const auto& parts = r.config.signal.mix.parts;
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts.begin()->first, "drives");
+  EXPECT_EQ(parts.begin()->second, 0.5);
+  EXPECT_EQ(parts.rbegin()->first, "error-centroid");
+  const std::string text = autotelic::experiment::to_toml(r.config);
+  EXPECT_TRUE(contains(text, "mix.drives = 0.5")) << text;
+  const ConfigResult back = autotelic::experiment::load_config_text(text, "config.toml", {});
+  ASSERT_TRUE(back.ok()) << back.errors.front();
+  EXPECT_EQ(back.config.signal.mix.parts, parts);
+  EXPECT_EQ(autotelic::experiment::to_toml(back.config), text);
+}
+
+TEST(Mix, SetAddsAPartOrChangesItsWeight) {
+  const ConfigResult r = autotelic::experiment::load_config_text(
+      "[learning]\nsignal = \"mix\"\n[signal]\nmix.drives = 1.0\n", "mix.toml",
+      {"signal.mix.drives=0.25", "signal.mix.external-score=2"});
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  EXPECT_EQ(r.config.signal.mix.parts,
+            (std::map<std::string, double>{{"drives", 0.25}, {"external-score", 2.0}}));
+}
+
+TEST(Mix, AMixWithoutPartsIsRefused) {
+  EXPECT_EQ(
+      only_error(config_from_overrides({"learning.signal=mix"})),
+      "--set learning.signal=mix: learning.signal: \"mix\" needs a [signal.mix] table of signal names to "
+      "weights (signal.mix.NAME = weight)");
+  const ConfigResult empty =
+      autotelic::experiment::load_config_text("[learning]\nsignal = \"mix\"\n[signal.mix]\n", "mix.toml", {});
+  EXPECT_TRUE(contains(only_error(empty), "learning.signal: \"mix\" needs a [signal.mix]"))
+      << only_error(empty);
+}
+
+TEST(Mix, AnUnknownPartOrTheMixItselfIsRefusedByItsKey) {
+  const std::string unknown = only_error(
+      autotelic::experiment::load_config_text("[signal.mix]\ndrives = 1\nnovelty = 1\n", "m.toml", {}));
+  EXPECT_TRUE(contains(unknown, "m.toml:3: signal.mix.novelty: unknown signal \"novelty\"")) << unknown;
+  EXPECT_TRUE(contains(unknown, "external-score")) << unknown;  // the known ones are listed
+  const std::string itself = only_error(config_from_overrides({"learning.signal=mix", "signal.mix.mix=1"}));
+  EXPECT_EQ(itself, "--set signal.mix.mix=1: signal.mix.mix: a mix cannot be a part of itself");
+}
+
+TEST(Mix, ANegativeOrNonFiniteWeightIsRefusedByItsKey) {
+  for (const char* set : {"signal.mix.drives=-0.5", "signal.mix.drives=inf", "signal.mix.drives=nan",
+                          "signal.mix.drives=1001", "signal.mix.drives=heavy"}) {
+    const std::string e = only_error(config_from_overrides({"learning.signal=mix", set}));
+    EXPECT_TRUE(contains(e, std::string("--set ") + set + ": signal.mix.drives: ")) << set << ": " << e;
+  }
+  const std::string e = only_error(autotelic::experiment::load_config_text(
+      "[learning]\nsignal = \"mix\"\n[signal.mix]\ndrives = -1.0\n", "m.toml", {}));
+  EXPECT_EQ(e, "m.toml:4: signal.mix.drives: -1 is out of range [0, 1000]");
+}
+
+TEST(Mix, MoreThanTheMostPartsIsRefused) {
+  std::vector<std::string> sets = {"learning.signal=mix"};
+  for (const auto& e : autotelic::learn::signal_registry()) {
+    if (e.name != "mix") sets.push_back("signal.mix." + std::string(e.name) + "=1");
+  }
+  ASSERT_GT(sets.size() - 1, static_cast<std::size_t>(autotelic::learn::kMaxMixParts));
+  const std::string e = only_error(config_from_overrides(sets));
+  EXPECT_EQ(e, "signal.mix: has " + std::to_string(sets.size() - 1) + " parts; at most 8");
+}
+
+TEST(Mix, EveryWeightZeroIsRefused) {
+  const std::string e =
+      only_error(config_from_overrides({"learning.signal=mix", "signal.mix.drives=0", "signal.mix.rnd=0"}));
+  EXPECT_EQ(e, "signal.mix: every weight is 0: the mix would never reinforce");
+}
+
+TEST(Mix, APartThatReadsTheCameraAloneIsRefusedWithOtherSensesByItsKey) {
+  const std::string e = only_error(config_from_overrides(
+      {"senses=camera,sonar", "learning.signal=mix", "signal.mix.drives=1", "signal.mix.rnd=1"}));
+  EXPECT_TRUE(contains(e, "signal.mix.rnd: \"rnd\" reads the camera image alone")) << e;
+}
+
+TEST(Mix, PartsMayBeGivenForAnotherSignal) {
+  // A sweep over learning.signal may keep one [signal.mix] for its mix runs.
+  const ConfigResult r = config_from_overrides({"signal.mix.drives=1"});
+  EXPECT_TRUE(r.ok()) << r.errors.front();
 }

@@ -267,9 +267,13 @@ TEST(SensesConfig, RefusesASignalThatReadsTheCameraImageAlone) {
 TEST(SensesConfig, EverySignalOfTheRegistryRunsWithEverySenseOrIsRefusedByName) {
   for (const learn::SignalEntry& signal : learn::signal_registry()) {
     for (const char* fusion : {"camera", "bearing"}) {
-      const experiment::ConfigResult r = experiment::config_from_overrides(
-          {"senses=camera,sonar,heading,error", "signal.fusion=" + std::string(fusion),
-           "learning.signal=" + std::string(signal.name), "run.trials=1"});
+      std::vector<std::string> overrides = {"senses=camera,sonar,heading,error",
+                                            "signal.fusion=" + std::string(fusion),
+                                            "learning.signal=" + std::string(signal.name), "run.trials=1"};
+      if (signal.name == "mix") {  // a map-route and a scalar-route part
+        overrides.insert(overrides.end(), {"signal.mix.error-centroid=1", "signal.mix.prediction-error=0.5"});
+      }
+      const experiment::ConfigResult r = experiment::config_from_overrides(overrides);
       if (!r.ok()) {
         EXPECT_TRUE(signal.camera_only ||
                     (signal.name == "visual-centroid" && std::string(fusion) == "bearing"))

@@ -90,14 +90,15 @@ def test_signals_are_the_registered_signals_in_order():
 def test_each_signal_has_a_route_and_a_summary():
     for s in autotelic.signals():
         assert set(s) == {"name", "route", "summary"}, s
-        assert s["route"] in ("map", "scalar"), s
+        assert s["route"] in ("map", "scalar", "mix"), s
         assert isinstance(s["summary"], str) and s["summary"], s
 
 
 def test_signal_routes_are_the_registrys():
     routes = {s["name"]: s["route"] for s in autotelic.signals()}
     assert routes["error-centroid"] == routes["visual-centroid"] == routes["progress-centroid"] == "map"
-    assert routes["prediction-error"] == routes["rnd"] == routes["external-score"] == "scalar"
+    assert routes["prediction-error"] == routes["rnd"] == routes["external-score"] == routes["drives"] == "scalar"
+    assert routes["mix"] == "mix"
 
 
 def test_every_listed_signal_is_a_value_of_learning_signal():
