@@ -103,7 +103,8 @@ def test_signal_routes_are_the_registrys():
 
 def test_every_listed_signal_is_a_value_of_learning_signal():
     for s in autotelic.signals():
-        assert autotelic.load_config(set={"learning.signal": s["name"]})["learning.signal"] == s["name"]
+        parts = {"signal.mix.drives": 1.0} if s["name"] == "mix" else {}  # a mix needs its parts
+        assert autotelic.load_config(set={"learning.signal": s["name"], **parts})["learning.signal"] == s["name"]
 
 
 @pytest.fixture(scope="module")

@@ -189,7 +189,12 @@ def test_render_rgb_array_draws_env_0():
     assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
 
 
-SIGNALS = [s["name"] for s in autotelic.signals()]
+SIGNALS = [s["name"] for s in autotelic.signals() if s["route"] != "mix"]  # a reward mixes its own parts
+
+
+def test_a_mix_is_not_a_reward_part():
+    with pytest.raises(ValueError, match='"mix" is not a reward part'):
+        autotelic.VectorArenaEnv(2, reward="mix")
 
 
 @pytest.mark.parametrize("reward", ["score", "none"] + SIGNALS)
