@@ -21,6 +21,7 @@
 #include "autotelic/experiment/controllers.hpp"
 #include "autotelic/experiment/run.hpp"
 #include "autotelic/experiment/step.hpp"
+#include "autotelic/experiment/trial_columns.hpp"
 #include "autotelic/io/atomic_file.hpp"
 #include "autotelic/io/checkpoint.hpp"
 #include "autotelic/io/network_file.hpp"
@@ -59,95 +60,42 @@ py::array view(const float* data, std::vector<py::ssize_t> shape, py::handle own
   return a;
 }
 
-// The trials.csv columns of trials[from..] as numpy arrays, in the file's order: the paper's, then
-// in_view_NAME, centred_NAME, attention_NAME for each of `bodies`, then interest_mean, then for an
-// actor-critic run (its rows have a value) value_mean and td_error_mean, then tss_BANK for each of
-// `tss_banks` (the predicted banks when the senses are more than the camera; NaN where a row has none).
+// The trials.csv columns of trials[from..] as numpy arrays, in the file's order (experiment::kCsvGroups):
+// the paper's, then in_view_NAME, centred_NAME, attention_NAME for each of `columns.bodies`, interest_mean,
+// for an actor-critic run (its rows have a value) value_mean and td_error_mean, tss_BANK for each of
+// `columns.tss_banks` (NaN where a row has none), for a robot with drives (its rows have them) energy_mean ..
+// restless_mean, and interest_NAME for each of `columns.mix_parts`. Int columns are int64, the others
+// float64.
 py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
-                        const std::vector<std::string>& bodies, const std::vector<std::string>& tss_banks) {
+                        experiment::TrialColumnSet columns) {
   const std::size_t n = trials.size() > from ? trials.size() - from : 0;
-  py::array_t<std::int64_t> trial(n), steps(n), pos(n), neg(n), zero(n);
-  py::array_t<double> score(n), bearing(n), visible(n), tss(n), tau(n), interest(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const experiment::TrialRecord& t = trials[from + i];
-    trial.mutable_at(i) = t.trial;
-    steps.mutable_at(i) = t.steps;
-    score.mutable_at(i) = t.score;
-    bearing.mutable_at(i) = t.bearing_score;
-    visible.mutable_at(i) = t.visible;
-    tss.mutable_at(i) = t.tss;
-    pos.mutable_at(i) = t.reward_pos;
-    neg.mutable_at(i) = t.reward_neg;
-    zero.mutable_at(i) = t.reward_zero;
-    tau.mutable_at(i) = t.tau_mean;
-    interest.mutable_at(i) = t.interest_mean;
-  }
+  columns.value = n > 0 && trials[from].has_value;
+  columns.drives = n > 0 && trials[from].has_drives;
   py::dict d;
-  d["trial"] = trial;
-  d["steps"] = steps;
-  d["score"] = score;
-  d["bearing_score"] = bearing;
-  d["visible"] = visible;
-  d["tss"] = tss;
-  d["reward_pos"] = pos;
-  d["reward_neg"] = neg;
-  d["reward_zero"] = zero;
-  d["tau_mean"] = tau;
-  for (std::size_t b = 0; b < bodies.size(); ++b) {
-    py::array_t<double> in_view(n), centred(n), attention(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const experiment::TrialRecord& t = trials[from + i];
-      const experiment::BodyMeasures m =
-          b < static_cast<std::size_t>(t.bodies) ? t.body[b] : experiment::BodyMeasures{};
-      in_view.mutable_at(i) = m.in_view;
-      centred.mutable_at(i) = m.centred;
-      attention.mutable_at(i) = m.attention;
+  for (const experiment::TrialColumnGroup* g : experiment::kCsvGroups) {
+    for (int item = 0; item < g->repeats(columns); ++item) {
+      for (const experiment::TrialColumn& c : g->columns) {
+        const py::str name(g->column_name(c, columns, item));
+        if (c.kind == experiment::ColumnKind::kInt) {
+          py::array_t<std::int64_t> a(n);
+          for (std::size_t i = 0; i < n; ++i)
+            a.mutable_at(i) = static_cast<std::int64_t>(g->value(c, trials[from + i], item));
+          d[name] = a;
+        } else {
+          py::array_t<double> a(n);
+          for (std::size_t i = 0; i < n; ++i) a.mutable_at(i) = g->value(c, trials[from + i], item);
+          d[name] = a;
+        }
+      }
     }
-    d[py::str("in_view_" + bodies[b])] = in_view;
-    d[py::str("centred_" + bodies[b])] = centred;
-    d[py::str("attention_" + bodies[b])] = attention;
-  }
-  d["interest_mean"] = interest;
-  if (n > 0 && trials[from].has_value) {
-    py::array_t<double> value(n), td(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      value.mutable_at(i) = trials[from + i].value_mean;
-      td.mutable_at(i) = trials[from + i].td_error_mean;
-    }
-    d["value_mean"] = value;
-    d["td_error_mean"] = td;
-  }
-  for (std::size_t k = 0; k < tss_banks.size(); ++k) {
-    py::array_t<double> bank(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const experiment::TrialRecord& t = trials[from + i];
-      bank.mutable_at(i) = static_cast<int>(k) < t.banks ? t.bank_tss[k] : std::nan("");
-    }
-    d[py::str(io::kBankTssPrefix + tss_banks[k])] = bank;
   }
   return d;
 }
 
-// A run's trials.csv columns (trials[from..]) as its config names them.
+// A run's trials.csv columns (trials[from..]) as its config names them. No config has a mixed signal yet:
+// its part names wait for [signal.mix].
 py::dict run_columns(const experiment::RunState& s, std::size_t from) {
-  return trials_columns(s.trials, from, io::body_names(s.config), io::tss_bank_names(s.config));
-}
-
-// The tss_BANK columns a trials.csv header names, in its order.
-std::vector<std::string> tss_columns_of(const std::string& text) {
-  std::vector<std::string> names;
-  const std::string header = text.substr(0, text.find('\n'));
-  const std::string prefix = io::kBankTssPrefix;
-  for (std::size_t at = 0; at <= header.size();) {
-    std::size_t end = header.find(',', at);
-    if (end == std::string::npos) end = header.size();
-    std::string field = header.substr(at, end - at);
-    if (!field.empty() && field.back() == '\r') field.pop_back();
-    if (field.size() > prefix.size() && field.compare(0, prefix.size(), prefix) == 0)
-      names.push_back(field.substr(prefix.size()));
-    at = end + 1;
-  }
-  return names;
+  return trials_columns(s.trials, from, io::trial_column_set(s.config, false, {}));
 }
 
 // Bank `b`'s cells of `cells` (a buffer in S's layout at `offset`), as a read-only (height, width) view.
@@ -486,9 +434,7 @@ PYBIND11_MODULE(_core, m) {
       .def(
           "trials_csv",
           [](PyRun& r) {
-            const Config& c = r.state().config;
-            return io::trials_csv(r.state().trials, io::body_names(c), io::has_value_columns(c),
-                                  io::tss_bank_names(c));
+            return io::trials_csv(r.state().trials, io::trial_column_set(r.state().config, false, {}));
           },
           "trials.csv's text so far.")
       .def("summary_json", [](PyRun& r) { return io::summary_json(r.state().config, r.state().trials); })
@@ -570,17 +516,19 @@ PYBIND11_MODULE(_core, m) {
       [](const std::string& dir) {
         io::RunFolder f;
         if (std::string e = io::read_run_folder(dir, f); !e.empty()) throw py::value_error(e);
-        return py::make_tuple(trials_columns(f.trials, 0, f.bodies, io::tss_bank_names(f.config)), f.config);
+        experiment::TrialColumnSet columns = io::trial_column_set(f.config, false, f.mix_parts);
+        columns.bodies = f.bodies;
+        return py::make_tuple(trials_columns(f.trials, 0, columns), f.config);
       },
       py::arg("dir"), "A finished run folder: (its trials.csv columns, its config).");
   m.def(
       "parse_trials_csv",
       [](const std::string& text, const std::string& path) {
         std::vector<experiment::TrialRecord> trials;
-        std::vector<std::string> bodies;
-        if (std::string e = io::parse_trials_csv(text, path, trials, bodies); !e.empty())
+        experiment::TrialColumnSet columns;
+        if (std::string e = io::parse_trials_csv(text, path, trials, columns); !e.empty())
           throw py::value_error(e);
-        return trials_columns(trials, 0, bodies, tss_columns_of(text));
+        return trials_columns(trials, 0, columns);
       },
       py::arg("text"), py::arg("path"));
 }

@@ -77,6 +77,13 @@ void expect_same_values(const TrialRecord& a, const TrialRecord& b, double toler
   EXPECT_NEAR(a.tau_mean, b.tau_mean, tolerance) << a.trial;
 }
 
+// The column set of a run whose world holds `bodies`.
+experiment::TrialColumnSet with_bodies(const std::vector<std::string>& bodies) {
+  experiment::TrialColumnSet set;
+  set.bodies = bodies;
+  return set;
+}
+
 std::string header() { return std::string(io::kTrialsCsvHeader) + "\n"; }
 
 fs::path scratch(const std::string& name) {
@@ -281,7 +288,7 @@ TEST(TrialsCsv, InterestMeanIsTheLastColumn) {
   a.interest_mean = 2.25;
   a.bodies = 1;
   a.body[0] = {0.5, 0.25, 0.125};
-  const std::string csv = io::trials_csv({a}, {"decoy"});
+  const std::string csv = io::trials_csv({a}, with_bodies({"decoy"}));
   const std::string head = csv.substr(0, csv.find('\n'));
   EXPECT_EQ(head,
             std::string(io::kTrialsCsvHeader) + ",in_view_decoy,centred_decoy,attention_decoy,interest_mean");
@@ -302,14 +309,16 @@ TEST(TrialsCsv, InterestMeanParsesBack) {
        {std::vector<std::string>{}, std::vector<std::string>{"a", "b"}}) {
     std::vector<TrialRecord> read;
     std::vector<std::string> read_bodies;
-    ASSERT_EQ(io::parse_trials_csv(io::trials_csv(written, bodies), "trials.csv", read, read_bodies), "");
+    ASSERT_EQ(
+        io::parse_trials_csv(io::trials_csv(written, with_bodies(bodies)), "trials.csv", read, read_bodies),
+        "");
     ASSERT_EQ(read.size(), written.size());
     EXPECT_EQ(read_bodies, bodies);
     for (std::size_t i = 0; i < read.size(); ++i) {
       expect_same_values(read[i], written[i], kCsvTolerance);
       EXPECT_NEAR(read[i].interest_mean, written[i].interest_mean, kCsvTolerance) << i;
     }
-    EXPECT_EQ(io::trials_csv(read, bodies), io::trials_csv(written, bodies));
+    EXPECT_EQ(io::trials_csv(read, with_bodies(bodies)), io::trials_csv(written, with_bodies(bodies)));
   }
 }
 

@@ -208,8 +208,10 @@ class Trials(dict):
     """The trials.csv columns as numpy arrays, in the file's order: the paper's (trial, steps, score,
     bearing_score, visible, tss, reward_pos, reward_neg, reward_zero, tau_mean), then in_view_NAME,
     centred_NAME and attention_NAME for each body of the world, then interest_mean (the signal's mean
-    interest per trial), then for an actor-critic run value_mean and td_error_mean, and when the senses are
-    more than the camera tss_BANK for each predicted bank (the trial's mean squared error of its cells)."""
+    interest per trial), then for an actor-critic run value_mean and td_error_mean, when the senses are
+    more than the camera tss_BANK for each predicted bank (the trial's mean squared error of its cells), for
+    a robot with drives energy_mean, energy_min, starving, bumps, meals, distance_m and restless_mean, and
+    for a mixed signal interest_NAME for each of its parts (the order of experiment/trial_columns.hpp)."""
 
     def to_pandas(self):
         """The same as a pandas DataFrame (needs pandas)."""

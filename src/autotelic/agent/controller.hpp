@@ -16,6 +16,10 @@ namespace autotelic::agent {
 /// The most banks S can have: one per registered sense (sim/senses/registry.hpp).
 inline constexpr int kMaxBanks = 4;
 
+/// The most parts a mixed signal can have (BEYOND.md, Drives: learning.signal = "mix"), each with its own
+/// interest_NAME column in trials.csv.
+inline constexpr int kMaxMixParts = 8;
+
 /// What a controller reports about one step, for the measures and observers.
 struct StepInfo {
   bool has_feedback = false;  ///< r and tau were computed (the learner)

@@ -47,6 +47,17 @@ struct TrialRecord {
   std::array<double, agent::kMaxBanks> bank_tss{};   ///< per predicted bank, in P's order: tss over its cells
   int bodies = 0;                                    ///< the world's bodies, in camera order
   std::array<BodyMeasures, sim::kMaxBodies> body{};  ///< body[0 .. bodies)
+  bool has_drives = false;  ///< a robot with drives (BEYOND.md, Drives): energy_mean .. restless_mean are set
+  double energy_mean = 0.0;    ///< mean over the trial's steps of the energy, in [0, 1]
+  double energy_min = 0.0;     ///< the least energy of the trial's steps
+  double starving = 0.0;       ///< fraction of the trial's steps at energy 0
+  int bumps = 0;               ///< steps spent pushing against a wall or a body
+  int meals = 0;               ///< food eaten
+  double distance_m = 0.0;     ///< m driven over the trial
+  double restless_mean = 0.0;  ///< mean over the trial's steps of the restlessness, in [0, 1]
+  int parts = 0;               ///< parts of a mixed signal with an interest of their own (0: no mix)
+  std::array<double, agent::kMaxMixParts>
+      part_interest{};  ///< per part, in the mix's order: its interest_mean
 };
 
 /// The paper's measures as an observer: sums over the steps of one trial (no allocation), written into the

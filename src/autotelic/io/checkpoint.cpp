@@ -1,10 +1,13 @@
 #include "autotelic/io/checkpoint.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <span>
 
 #include "autotelic/core/rng.hpp"
+#include "autotelic/experiment/trial_columns.hpp"
 #include "autotelic/learn/network_codec.hpp"
 
 namespace autotelic::io {
@@ -16,48 +19,67 @@ namespace {
 constexpr char kMagic[8] = {'A', 'T', 'L', 'C', 'K', 'P', 'T', '\n'};
 constexpr std::size_t kMaxControllerBytes = std::size_t{1} << 31;
 
-void put_record(core::ByteWriter& out, const TrialRecord& r) {
-  out.put<std::int32_t>(r.trial);
-  out.put<std::int32_t>(r.steps);
-  for (double v : {r.score, r.bearing_score, r.visible, r.tss, r.tau_mean, r.interest_mean}) out.put(v);
-  out.put<std::uint8_t>(r.has_value ? 1 : 0);
-  for (double v : {r.value_mean, r.td_error_mean}) out.put(v);
-  for (int v : {r.reward_pos, r.reward_neg, r.reward_zero}) out.put<std::int32_t>(v);
-  out.put<std::int32_t>(r.bodies);
-  for (int b = 0; b < r.bodies; ++b) {
-    for (double v : {r.body[b].in_view, r.body[b].centred, r.body[b].attention}) out.put(v);
-  }
-  out.put<std::int32_t>(r.banks);
-  for (int k = 0; k < r.banks; ++k) out.put(r.bank_tss[static_cast<std::size_t>(k)]);
+// A trial record's layout: its groups in this order, each column an i32 or an f64; a group only some
+// trials have is led by its flag (u8 0 or 1, its columns after it whatever the flag), a group per item by
+// its count (i32, at most its max_items) and that many items of its columns. Format 7
+// (kCheckpointFormatDrives) adds the drives and a mix's parts after format 6's record.
+constexpr const experiment::TrialColumnGroup* kRecordGroups[] = {
+    &experiment::kViewGroup,  &experiment::kTauGroup,    &experiment::kInterestGroup,
+    &experiment::kValueGroup, &experiment::kRewardGroup, &experiment::kBodyGroup,
+    &experiment::kBankGroup,  &experiment::kDriveGroup,  &experiment::kPartGroup,
+};
+constexpr std::size_t kFormat6Groups = 7;
+
+std::span<const experiment::TrialColumnGroup* const> record_groups(unsigned version) {
+  return std::span(kRecordGroups)
+      .first(version == kCheckpointFormatDrives ? std::size(kRecordGroups) : kFormat6Groups);
 }
 
-bool get_record(core::ByteReader& in, TrialRecord& r) {
-  std::int32_t trial = 0, steps = 0, pos = 0, neg = 0, zero = 0;
-  bool ok = in.get(trial) && in.get(steps);
-  for (double* v : {&r.score, &r.bearing_score, &r.visible, &r.tss, &r.tau_mean, &r.interest_mean})
-    ok = ok && in.get(*v);
-  std::uint8_t has_value = 0;
-  ok = ok && in.get(has_value) && has_value <= 1 && in.get(r.value_mean) && in.get(r.td_error_mean);
-  r.has_value = has_value == 1;
-  ok = ok && in.get(pos) && in.get(neg) && in.get(zero);
-  std::int32_t bodies = 0;
-  ok = ok && in.get(bodies) && bodies >= 0 && bodies <= sim::kMaxBodies;
-  if (!ok) return false;
-  r.bodies = bodies;
-  for (int b = 0; b < r.bodies; ++b) {
-    for (double* v : {&r.body[b].in_view, &r.body[b].centred, &r.body[b].attention}) ok = ok && in.get(*v);
+// Whether `r` has what only format 7 holds.
+bool needs_drives_format(const TrialRecord& r) { return r.has_drives || r.parts > 0; }
+
+void put_record(core::ByteWriter& out, const TrialRecord& r, unsigned version) {
+  for (const experiment::TrialColumnGroup* g : record_groups(version)) {
+    if (g->flag) out.put<std::uint8_t>(r.*g->flag ? 1 : 0);
+    if (g->count) out.put<std::int32_t>(r.*g->count);
+    const int items = g->count ? r.*g->count : 1;
+    for (int item = 0; item < items; ++item) {
+      for (const experiment::TrialColumn& c : g->columns) {
+        if (c.kind == experiment::ColumnKind::kInt)
+          out.put<std::int32_t>(static_cast<std::int32_t>(c.get(r, item)));
+        else
+          out.put(c.get(r, item));
+      }
+    }
   }
-  std::int32_t banks = 0;
-  ok = ok && in.get(banks) && banks >= 0 && banks <= agent::kMaxBanks;
-  if (!ok) return false;
-  r.banks = banks;
-  for (int k = 0; k < r.banks; ++k) ok = ok && in.get(r.bank_tss[static_cast<std::size_t>(k)]);
-  r.trial = trial;
-  r.steps = steps;
-  r.reward_pos = pos;
-  r.reward_neg = neg;
-  r.reward_zero = zero;
-  return ok;
+}
+
+bool get_record(core::ByteReader& in, TrialRecord& r, unsigned version) {
+  for (const experiment::TrialColumnGroup* g : record_groups(version)) {
+    if (g->flag) {
+      std::uint8_t flag = 0;
+      if (!in.get(flag) || flag > 1) return false;
+      r.*g->flag = flag == 1;
+    }
+    int items = 1;
+    if (g->count) {
+      std::int32_t count = 0;
+      if (!in.get(count) || count < 0 || count > g->max_items) return false;
+      items = r.*g->count = count;
+    }
+    for (int item = 0; item < items; ++item) {
+      for (const experiment::TrialColumn& c : g->columns) {
+        if (c.kind == experiment::ColumnKind::kReal) {
+          if (!in.get(c.real_at(r, item))) return false;
+          continue;
+        }
+        std::int32_t v = 0;
+        if (!in.get(v)) return false;
+        c.int_at(r, item) = v;
+      }
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -73,7 +95,9 @@ std::string encode_checkpoint(const RunState& s) {
 void encode_checkpoint(const RunState& s, std::string& bytes) {
   core::ByteWriter out(std::move(bytes));
   out.put_raw(std::string_view(kMagic, sizeof kMagic));
-  out.put<std::uint32_t>(kCheckpointFormatVersion);
+  const bool drives = std::any_of(s.trials.begin(), s.trials.end(), needs_drives_format);
+  const unsigned version = drives ? kCheckpointFormatDrives : kCheckpointFormatVersion;
+  out.put<std::uint32_t>(version);
   learn::put_banks(out, s.world.layout);
   out.put<std::uint64_t>(config_hash(s.config));
   out.put<std::int64_t>(s.steps_done);
@@ -83,7 +107,7 @@ void encode_checkpoint(const RunState& s, std::string& bytes) {
   sim::save_arena(s.world.state, out);
   out.end_block(arena);
   out.put<std::uint32_t>(static_cast<std::uint32_t>(s.trials.size()));
-  for (const TrialRecord& r : s.trials) put_record(out, r);
+  for (const TrialRecord& r : s.trials) put_record(out, r, version);
   const std::size_t block = out.begin_block();
   s.controller->save(out);
   out.end_block(block);
@@ -105,9 +129,9 @@ std::string decode_checkpoint(std::string_view bytes, RunState& s) {
   core::ByteReader in(body, sizeof kMagic);
   std::uint32_t version = 0;
   if (!in.get(version)) return "truncated header";
-  if (version != kCheckpointFormatVersion) {
-    return "checkpoint format version " + std::to_string(version) + ", this build reads version " +
-           std::to_string(kCheckpointFormatVersion);
+  if (version != kCheckpointFormatVersion && version != kCheckpointFormatDrives) {
+    return "checkpoint format version " + std::to_string(version) + ", this build reads versions " +
+           std::to_string(kCheckpointFormatVersion) + " and " + std::to_string(kCheckpointFormatDrives);
   }
   core::BankLayout banks;
   if (!learn::get_banks(in, banks)) return "bad bank layout in the header";
@@ -133,7 +157,7 @@ std::string decode_checkpoint(std::string_view bytes, RunState& s) {
   s.trials.clear();
   for (std::uint32_t i = 0; i < count; ++i) {
     TrialRecord r;
-    if (!get_record(in, r)) return "truncated trial records";
+    if (!get_record(in, r, version)) return "truncated trial records";
     if (r.trial != static_cast<int>(i) + 1) return "trial records out of order";
     s.trials.push_back(r);
   }

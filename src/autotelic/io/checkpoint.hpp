@@ -6,7 +6,8 @@
 // config's values (experiment::to_toml_values: a checkpoint only resumes the run it came from, whatever the
 // keys' comments say), i64 steps done, f64 the developing robot's heading, the world stream's four state
 // words, the arena's state (u64 length, bytes: sim::save_arena, every body's pose and memory), u32 trial
-// count and that many trial records, the controller's state (u64 length, bytes: for the learner a whole
+// count and that many trial records (experiment/trial_columns.hpp's groups, in io/checkpoint.cpp's
+// kRecordGroups order), the controller's state (u64 length, bytes: for the learner a whole
 // network file, the motor stream, the signal's state and the actor-critic's traces and reward scale), then a
 // u64 core::checksum64 of every byte before it. At a trial boundary the leg body is put back and the learner
 // forgets its previous step (SPEC.md); the other bodies go on where they were, so the arena is kept whole.
@@ -21,6 +22,11 @@ namespace autotelic::io {
 inline constexpr unsigned kCheckpointFormatVersion =
     6;  // 3: the world stream, the arena and the signal's state; 4: interest_mean; 5: value_mean,
         // td_error_mean; 6: the banks of S (after the version) and each trial's tss per bank
+
+/// The format of a checkpoint some of whose trials have the drives' measures or a mixed signal's parts: each
+/// trial record goes on with them (experiment/trial_columns.hpp); without them a checkpoint keeps format 6
+/// byte for byte.
+inline constexpr unsigned kCheckpointFormatDrives = 7;
 
 /// The checkpoint bytes of `state` (at a trial boundary).
 std::string encode_checkpoint(const experiment::RunState& state);

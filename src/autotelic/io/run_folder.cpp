@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <system_error>
-#include <tuple>
 
 #include "autotelic/core/version.hpp"
 #include "autotelic/experiment/controllers.hpp"
@@ -114,25 +114,56 @@ int record_key_line(std::string_view toml) {
   return key == std::string_view::npos ? 0 : line_of(toml, key + 1);
 }
 
-// The paper's columns of one row (kTrialsCsvHeader), without a line end.
-std::string paper_columns(const TrialRecord& r) {
-  return std::to_string(r.trial) + "," + std::to_string(r.steps) + "," + fixed(r.score) + "," +
-         fixed(r.bearing_score) + "," + fixed(r.visible) + "," + fixed(r.tss) + "," +
-         std::to_string(r.reward_pos) + "," + std::to_string(r.reward_neg) + "," +
-         std::to_string(r.reward_zero) + "," + fixed(r.tau_mean);
+// One field of a row as trials.csv writes it: an int column's integer, a real's 6 decimals ("" for NaN).
+std::string field_text(const experiment::TrialColumn& c, double v) {
+  return c.kind == experiment::ColumnKind::kInt ? std::to_string(static_cast<long long>(v)) : fixed(v);
+}
+
+// Where a column of a header reads into a record: the file's column, the table's column and its item.
+struct Slot {
+  std::size_t at;
+  const experiment::TrialColumnGroup* group;
+  const experiment::TrialColumn* column;
+  int item;
+  std::string_view name;  ///< as the header spells it
+};
+
+// The item of `name` in a group repeated per name, appended to `names` when new; -1 when the group is full.
+int item_of(std::vector<std::string>& names, std::string_view name, int max_items) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it != names.end()) return static_cast<int>(it - names.begin());
+  if (static_cast<int>(names.size()) >= max_items) return -1;
+  names.emplace_back(name);
+  return static_cast<int>(names.size()) - 1;
+}
+
+// The table's column that header field `name` names, after the paper's: an exact name first (interest_mean
+// before the interest_ of the parts), then a prefix of a group repeated per name. Unknown: false.
+bool find_slot(std::string_view name, std::size_t at, experiment::TrialColumnSet& set, Slot& out) {
+  const std::span<const experiment::TrialColumnGroup* const> groups(experiment::kCsvGroups);
+  for (const experiment::TrialColumnGroup* g : groups.subspan(experiment::kPaperGroups)) {
+    if (g->names) continue;
+    for (const experiment::TrialColumn& c : g->columns) {
+      if (c.name != name) continue;
+      if (g->present) set.*g->present = true;
+      out = {at, g, &c, 0, name};
+      return true;
+    }
+  }
+  for (const experiment::TrialColumnGroup* g : groups.subspan(experiment::kPaperGroups)) {
+    if (!g->names) continue;
+    for (const experiment::TrialColumn& c : g->columns) {
+      if (name.substr(0, c.name.size()) != c.name) continue;
+      const int item = item_of(set.*g->names, name.substr(c.name.size()), g->max_items);
+      if (item < 0) return false;
+      out = {at, g, &c, item, name};
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace
-
-std::string trials_csv(const std::vector<TrialRecord>& trials) {
-  std::string out = std::string(kTrialsCsvHeader) + "\n";
-  append_trials_csv_rows(trials, 0, out);
-  return out;
-}
-
-void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t from, std::string& out) {
-  for (std::size_t i = from; i < trials.size(); ++i) out += paper_columns(trials[i]) + "\n";
-}
 
 std::vector<std::string> body_names(const Config& config) {
   std::vector<std::string> names;
@@ -156,67 +187,79 @@ std::vector<std::string> tss_bank_names(const Config& config) {
   return names;
 }
 
-std::string trials_csv_header(const std::vector<std::string>& bodies, bool value_columns,
-                              const std::vector<std::string>& tss_banks) {
-  std::string h = kTrialsCsvHeader;
-  for (const std::string& b : bodies) h += ",in_view_" + b + ",centred_" + b + ",attention_" + b;
-  h += "," + std::string(kInterestColumn);
-  if (value_columns) h += "," + std::string(kValueColumn) + "," + std::string(kTdErrorColumn);
-  for (const std::string& b : tss_banks) h += "," + std::string(kBankTssPrefix) + b;
+experiment::TrialColumnSet trial_column_set(const Config& config, bool drives,
+                                            const std::vector<std::string>& mix_parts) {
+  experiment::TrialColumnSet set;
+  set.bodies = body_names(config);
+  set.value = has_value_columns(config);
+  set.tss_banks = tss_bank_names(config);
+  set.drives = drives;
+  set.mix_parts = mix_parts;
+  return set;
+}
+
+std::string trials_csv_header(const experiment::TrialColumnSet& columns) {
+  std::string h;
+  for (const experiment::TrialColumnGroup* g : experiment::kCsvGroups) {
+    for (int item = 0; item < g->repeats(columns); ++item) {
+      for (const experiment::TrialColumn& c : g->columns) {
+        if (!h.empty()) h += ',';
+        h += g->column_name(c, columns, item);
+      }
+    }
+  }
   return h;
 }
 
-std::string trials_csv(const std::vector<TrialRecord>& trials, const std::vector<std::string>& bodies,
-                       bool value_columns, const std::vector<std::string>& tss_banks) {
-  std::string out = trials_csv_header(bodies, value_columns, tss_banks) + "\n";
-  append_trials_csv_rows(trials, 0, out, bodies, value_columns, tss_banks);
+std::string trials_csv(const std::vector<TrialRecord>& trials, const experiment::TrialColumnSet& columns) {
+  std::string out = trials_csv_header(columns) + "\n";
+  append_trials_csv_rows(trials, 0, out, columns);
   return out;
 }
 
 void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t from, std::string& out,
-                            const std::vector<std::string>& bodies, bool value_columns,
-                            const std::vector<std::string>& tss_banks) {
+                            const experiment::TrialColumnSet& columns) {
   for (std::size_t i = from; i < trials.size(); ++i) {
-    const TrialRecord& r = trials[i];
-    std::string row = paper_columns(r);  // the paper's columns, then the bodies'
-
-    for (std::size_t b = 0; b < bodies.size(); ++b) {
-      const experiment::BodyMeasures m =
-          b < static_cast<std::size_t>(r.bodies) ? r.body[b] : experiment::BodyMeasures{};
-      row += "," + fixed(m.in_view) + "," + fixed(m.centred) + "," + fixed(m.attention);
+    bool first = true;
+    for (const experiment::TrialColumnGroup* g : experiment::kCsvGroups) {
+      for (int item = 0; item < g->repeats(columns); ++item) {
+        for (const experiment::TrialColumn& c : g->columns) {
+          if (!first) out += ',';
+          out += field_text(c, g->value(c, trials[i], item));
+          first = false;
+        }
+      }
     }
-    row += "," + fixed(r.interest_mean);
-    if (value_columns) row += "," + fixed(r.value_mean) + "," + fixed(r.td_error_mean);
-    for (std::size_t k = 0; k < tss_banks.size(); ++k) {
-      const double v =
-          static_cast<int>(k) < r.banks ? r.bank_tss[k] : std::numeric_limits<double>::quiet_NaN();
-      row +=
-          "," + (std::isnan(v) ? std::string() : fixed(v));  // empty, as tss, for a trial without predictions
-    }
-    out += row + "\n";
+    out += '\n';
   }
 }
 
+std::string trials_csv(const std::vector<TrialRecord>& trials) {
+  return trials_csv(trials, experiment::paper_columns_only());
+}
+
+void append_trials_csv_rows(const std::vector<TrialRecord>& trials, std::size_t from, std::string& out) {
+  append_trials_csv_rows(trials, from, out, experiment::paper_columns_only());
+}
+
 std::string parse_trials_csv(std::string_view text, const std::string& path, std::vector<TrialRecord>& out) {
-  std::vector<std::string> bodies;
-  return parse_trials_csv(text, path, out, bodies);
+  experiment::TrialColumnSet columns;
+  return parse_trials_csv(text, path, out, columns);
 }
 
 std::string parse_trials_csv(std::string_view text, const std::string& path, std::vector<TrialRecord>& out,
                              std::vector<std::string>& bodies) {
+  experiment::TrialColumnSet columns;
+  std::string e = parse_trials_csv(text, path, out, columns);
+  bodies = std::move(columns.bodies);
+  return e;
+}
+
+std::string parse_trials_csv(std::string_view text, const std::string& path, std::vector<TrialRecord>& out,
+                             experiment::TrialColumnSet& columns) {
   out.clear();
-  bodies.clear();
-  // Per-body columns found in the header: the column, the body's index and which measure.
-  struct BodyColumn {
-    std::size_t column;
-    int body;
-    double experiment::BodyMeasures::*measure;
-  };
-  std::vector<BodyColumn> body_columns;
-  std::size_t interest_column = 0;              // 0: none (a file from before interest_mean)
-  std::size_t value_column = 0, td_column = 0;  // 0: none (not an actor-critic run)
-  std::vector<std::size_t> bank_columns;        // tss_BANK (several senses)
-  bank_columns.reserve(agent::kMaxBanks);
+  columns = experiment::paper_columns_only();
+  std::vector<Slot> slots;  // the header's known columns, in the file's order
   const std::vector<std::string_view> expected = split(kTrialsCsvHeader, ',');
   std::size_t pos = 0;
   int line_no = 0;
@@ -233,28 +276,17 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
       if (fields.size() < expected.size() || !std::equal(expected.begin(), expected.end(), fields.begin())) {
         return at + "expected the header " + std::string(kTrialsCsvHeader);
       }
-      const std::pair<std::string_view, double experiment::BodyMeasures::*> kinds[] = {
-          {"in_view_", &experiment::BodyMeasures::in_view},
-          {"centred_", &experiment::BodyMeasures::centred},
-          {"attention_", &experiment::BodyMeasures::attention}};
-      for (std::size_t c = expected.size(); c < fields.size(); ++c) {
-        if (fields[c] == kInterestColumn) interest_column = c;
-        if (fields[c] == kValueColumn) value_column = c;
-        if (fields[c] == kTdErrorColumn) td_column = c;
-        if (fields[c].substr(0, 4) == kBankTssPrefix && bank_columns.size() < agent::kMaxBanks)
-          bank_columns.push_back(c);
-        for (const auto& [prefix, measure] : kinds) {
-          if (fields[c].substr(0, prefix.size()) != prefix) continue;
-          const std::string name(fields[c].substr(prefix.size()));
-          auto it = std::find(bodies.begin(), bodies.end(), name);
-          if (it == bodies.end()) {
-            if (bodies.size() >= static_cast<std::size_t>(sim::kMaxBodies)) break;
-            bodies.push_back(name);
-            it = bodies.end() - 1;
-          }
-          body_columns.push_back({c, static_cast<int>(it - bodies.begin()), measure});
-          break;
+      std::size_t c = 0;
+      for (const experiment::TrialColumnGroup* g :
+           std::span(experiment::kCsvGroups, experiment::kPaperGroups)) {
+        for (const experiment::TrialColumn& column : g->columns) {
+          slots.push_back({c, g, &column, 0, fields[c]});
+          ++c;
         }
+      }
+      for (; c < fields.size(); ++c) {
+        Slot s;
+        if (find_slot(fields[c], c, columns, s)) slots.push_back(s);
       }
       continue;
     }
@@ -264,49 +296,22 @@ std::string parse_trials_csv(std::string_view text, const std::string& path, std
              std::to_string(fields.size()) + " (is the file truncated?)";
     }
     TrialRecord r;
-    int* ints[] = {&r.trial, &r.steps, &r.reward_pos, &r.reward_neg, &r.reward_zero};
-    double* reals[] = {&r.score, &r.bearing_score, &r.visible, &r.tss, &r.tau_mean};
-    const int int_columns[] = {0, 1, 6, 7, 8};
-    const int real_columns[] = {2, 3, 4, 5, 9};
-    for (int k = 0; k < 5; ++k) {
-      const std::string_view f = fields[int_columns[k]];
-      if (!parse_int(f, *ints[k])) {
-        return at + "column " + std::string(expected[int_columns[k]]) + ": expected an integer, got \"" +
-               std::string(f) + "\"";
+    for (const experiment::TrialColumnGroup* g : experiment::kCsvGroups) {
+      if (g->flag) r.*g->flag = g->repeats(columns) > 0;
+      if (g->count) r.*g->count = g->repeats(columns);
+    }
+    for (const Slot& s : slots) {
+      const bool paper = s.at < expected.size();  // a paper column's message shows the field
+      const std::string_view f = s.at < fields.size() ? fields[s.at] : std::string_view();
+      const std::string got = paper ? ", got \"" + std::string(f) + "\"" : "";
+      if (s.column->kind == experiment::ColumnKind::kInt) {
+        if (s.at >= fields.size() || !parse_int(f, s.column->int_at(r, s.item)))
+          return at + "column " + std::string(s.name) + ": expected an integer" + got;
+      } else if (s.at < fields.size() && f.empty() && s.column->may_be_empty) {
+        s.column->real_at(r, s.item) = std::numeric_limits<double>::quiet_NaN();
+      } else if (s.at >= fields.size() || !parse_double(f, s.column->real_at(r, s.item))) {
+        return at + "column " + std::string(s.name) + ": expected a number" + got;
       }
-    }
-    for (int k = 0; k < 5; ++k) {
-      const std::string_view f = fields[real_columns[k]];
-      if (real_columns[k] == 5 && f.empty()) continue;  // tss is empty for a controller without predictions
-      if (!parse_double(f, *reals[k])) {
-        return at + "column " + std::string(expected[real_columns[k]]) + ": expected a number, got \"" +
-               std::string(f) + "\"";
-      }
-    }
-    r.bodies = static_cast<int>(bodies.size());
-    for (const BodyColumn& bc : body_columns) {
-      if (bc.column >= fields.size() || !parse_double(fields[bc.column], r.body[bc.body].*bc.measure)) {
-        return at + "column " + std::string(bc.column < fields.size() ? "" : "missing ") + "of body " +
-               bodies[bc.body] + ": expected a number";
-      }
-    }
-    if (interest_column > 0 &&
-        (interest_column >= fields.size() || !parse_double(fields[interest_column], r.interest_mean))) {
-      return at + "column " + std::string(kInterestColumn) + ": expected a number";
-    }
-    for (const auto& [column, field, name] : {std::tuple{value_column, &r.value_mean, kValueColumn},
-                                              std::tuple{td_column, &r.td_error_mean, kTdErrorColumn}}) {
-      if (column > 0 && (column >= fields.size() || !parse_double(fields[column], *field)))
-        return at + "column " + std::string(name) + ": expected a number";
-    }
-    r.has_value = value_column > 0;
-    r.banks = static_cast<int>(bank_columns.size());
-    for (std::size_t k = 0; k < bank_columns.size(); ++k) {
-      const std::size_t column = bank_columns[k];
-      if (column >= fields.size()) return at + "column " + std::to_string(column + 1) + " (tss_): missing";
-      r.bank_tss[k] = std::numeric_limits<double>::quiet_NaN();
-      if (!fields[column].empty() && !parse_double(fields[column], r.bank_tss[k]))
-        return at + "column " + std::to_string(column + 1) + " (tss_): expected a number";
     }
     if (r.trial != static_cast<int>(out.size()) + 1) {
       return at + "trial " + std::to_string(r.trial) + " where trial " + std::to_string(out.size() + 1) +
@@ -417,7 +422,10 @@ std::string read_run_folder(const std::string& dir, RunFolder& out) {
   const std::string trials_path = (d / kTrialsFile).string();
   std::string text;
   if (std::string e = read_file(trials_path, text); !e.empty()) return e;
-  if (std::string e = parse_trials_csv(text, trials_path, out.trials, out.bodies); !e.empty()) return e;
+  experiment::TrialColumnSet columns;
+  if (std::string e = parse_trials_csv(text, trials_path, out.trials, columns); !e.empty()) return e;
+  out.bodies = std::move(columns.bodies);
+  out.mix_parts = std::move(columns.mix_parts);
   if (static_cast<int>(out.trials.size()) != out.config.run.trials) {
     return trials_path + ":" + std::to_string(out.trials.size() + 1) + ": " +
            std::to_string(out.trials.size()) +

@@ -13,6 +13,7 @@
 #include "autotelic/experiment/config.hpp"
 #include "autotelic/experiment/measures.hpp"
 #include "autotelic/experiment/recording.hpp"
+#include "autotelic/experiment/trial_columns.hpp"
 
 namespace autotelic::io {
 
@@ -25,64 +26,63 @@ inline constexpr const char* kRecordingFile = "recording.bin";
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 inline constexpr const char* kSeedsFile = "seeds.txt";
 
-/// The columns of trials.csv, in order. Others may be added at the end; none is renamed.
+/// The paper's columns of trials.csv, every file's first (experiment::kCsvGroups' first kPaperGroups groups).
+/// Others follow (experiment/trial_columns.hpp); more may be added at the end; none is renamed.
 inline constexpr const char* kTrialsCsvHeader =
     "trial,steps,score,bearing_score,visible,tss,reward_pos,reward_neg,reward_zero,tau_mean";
 
-/// The column after the per-body ones: the mean interest of the signal per trial (BEYOND.md, Signals).
-inline constexpr const char* kInterestColumn = "interest_mean";
-
-/// The actor-critic's columns after interest_mean: the mean V(S_t, C_t) and the mean TD error per trial.
-inline constexpr const char* kValueColumn = "value_mean";
-inline constexpr const char* kTdErrorColumn = "td_error_mean";
-
 /// Whether a run's trials.csv has the actor-critic's columns (learning.learner = "actor-critic").
 bool has_value_columns(const experiment::Config& config);
-
-/// The prefix of the last columns: tss_BANK for each predicted bank when the senses are more than the
-/// camera alone (BEYOND.md, Senses), the mean over the trial's predicted steps of that bank's squared error.
-inline constexpr const char* kBankTssPrefix = "tss_";
 
 /// The predicted banks whose tss_BANK columns a run's trials.csv has, in P's order (none for the camera
 /// alone).
 std::vector<std::string> tss_bank_names(const experiment::Config& config);
 
-/// trials.csv's text: the header and one row per trial.
-std::string trials_csv(const std::vector<experiment::TrialRecord>& trials);
-
-/// Appends the trials.csv rows of trials[from..] to `out` (no header).
-void append_trials_csv_rows(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
-                            std::string& out);
-
 /// The names of the bodies `config`'s world holds, in camera order: the per-body columns of trials.csv.
 std::vector<std::string> body_names(const experiment::Config& config);
 
-/// trials.csv's header with the per-body columns after the paper's: in_view_NAME, centred_NAME,
-/// attention_NAME for each body (BEYOND.md, Measures per body), then interest_mean, then with
-/// `value_columns` value_mean and td_error_mean.
-/// Then tss_BANK for each of `tss_banks`.
-std::string trials_csv_header(const std::vector<std::string>& bodies, bool value_columns = false,
-                              const std::vector<std::string>& tss_banks = {});
+/// The columns of `config`'s run's trials.csv: its bodies, interest_mean, the actor-critic's when it has
+/// them, its predicted banks; the drives' columns when `drives`; interest_NAME for each of `mix_parts` (the
+/// parts of a mixed signal, in the mix's order).
+experiment::TrialColumnSet trial_column_set(const experiment::Config& config, bool drives,
+                                            const std::vector<std::string>& mix_parts);
 
-/// trials.csv as a run writes it: the header of trials_csv_header and every column of every row.
+/// trials.csv's header for column set `columns`: the paper's columns, then in_view_NAME, centred_NAME,
+/// attention_NAME for each body (BEYOND.md, Measures per body), interest_mean, value_mean and
+/// td_error_mean, tss_BANK for each bank, the drives' energy_mean, energy_min, starving, bumps, meals,
+/// distance_m, restless_mean, and interest_NAME for each part of a mixed signal, as far as `columns` has
+/// them (experiment::kCsvGroups).
+std::string trials_csv_header(const experiment::TrialColumnSet& columns);
+
+/// trials.csv as a run writes it: the header of trials_csv_header and every column of every row. A row
+/// with fewer bodies than the header writes 0 for the others; fewer banks or parts, empty fields.
 std::string trials_csv(const std::vector<experiment::TrialRecord>& trials,
-                       const std::vector<std::string>& bodies, bool value_columns = false,
-                       const std::vector<std::string>& tss_banks = {});
+                       const experiment::TrialColumnSet& columns);
 
-/// The same rows as append_trials_csv_rows, with the per-body columns (rows hold bodies.size() bodies).
+/// The same rows from trials[from..] appended to `out` (no header).
 void append_trials_csv_rows(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
-                            std::string& out, const std::vector<std::string>& bodies,
-                            bool value_columns = false, const std::vector<std::string>& tss_banks = {});
+                            std::string& out, const experiment::TrialColumnSet& columns);
 
-/// Parses trials.csv's text (`path` for messages) into `out`, trial 1 first. Returns "" or an error naming
-/// path:line and, for a bad field, its column.
+/// trials.csv with the paper's columns only (kTrialsCsvHeader): the golden runs' hashes.
+std::string trials_csv(const std::vector<experiment::TrialRecord>& trials);
+
+/// The rows of that from trials[from..], appended to `out`.
+void append_trials_csv_rows(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
+                            std::string& out);
+
+/// Parses trials.csv's text (`path` for messages) into `out`, trial 1 first, and `columns` as its header
+/// names them (unknown columns are ignored). Returns "" or an error naming path:line and, for a bad field,
+/// its column. A file without a group's columns leaves that group unset in every row.
 std::string parse_trials_csv(std::string_view text, const std::string& path,
-                             std::vector<experiment::TrialRecord>& out);
+                             std::vector<experiment::TrialRecord>& out, experiment::TrialColumnSet& columns);
 
-/// The same, also reading the per-body columns: `bodies` receives the body names the header names (in the
-/// order of their first column), and each row's body measures. A file without them gives no bodies.
+/// The same, keeping of the header only the body names (in the order of their first column).
 std::string parse_trials_csv(std::string_view text, const std::string& path,
                              std::vector<experiment::TrialRecord>& out, std::vector<std::string>& bodies);
+
+/// The same without the header's names.
+std::string parse_trials_csv(std::string_view text, const std::string& path,
+                             std::vector<experiment::TrialRecord>& out);
 
 /// summary.json's text, one JSON object whose keys are, in order: version, seed, controller, signal, trials,
 /// mean_score, mean_score_last10, final_score, best_score, best_trial. Scores are rounded to 6 decimals.
@@ -100,6 +100,7 @@ struct RunFolder {
   std::string dir;
   experiment::Config config;                                 ///< config.toml, loaded
   std::vector<std::string> bodies;                           ///< the bodies of trials.csv's per-body columns
+  std::vector<std::string> mix_parts;                        ///< the parts of its interest_NAME columns
   std::string config_toml;                                   ///< config.toml's text
   std::vector<experiment::TrialRecord> trials;               ///< trials.csv, trial 1 first
   std::vector<std::pair<std::string, std::string>> summary;  ///< summary.json: keys and their JSON texts

@@ -44,11 +44,10 @@ struct Folder {
 };
 
 const std::string& trials_csv_so_far(Folder& f, const RunState& s) {
-  const std::vector<std::string> bodies = body_names(s.config);
-  const bool value_columns = has_value_columns(s.config);
-  const std::vector<std::string> tss_banks = tss_bank_names(s.config);
-  if (f.csv.empty()) f.csv = trials_csv_header(bodies, value_columns, tss_banks) + "\n";
-  append_trials_csv_rows(s.trials, f.csv_rows, f.csv, bodies, value_columns, tss_banks);
+  // No config has drives or a mixed signal yet: their columns wait for robot.mobile and [signal.mix].
+  const experiment::TrialColumnSet columns = trial_column_set(s.config, false, {});
+  if (f.csv.empty()) f.csv = trials_csv_header(columns) + "\n";
+  append_trials_csv_rows(s.trials, f.csv_rows, f.csv, columns);
   f.csv_rows = s.trials.size();
   return f.csv;
 }
