@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -75,6 +76,67 @@ TEST(Checkpoint, KeepsTheWorldStreamAndTheSignalsState) {
   EXPECT_EQ(resumed.world_rng, first.world_rng);
   EXPECT_EQ(resumed.world.state.heading_rad, first.world.state.heading_rad);
   EXPECT_EQ(resumed.steps_done, first.steps_done);
+}
+
+// The u32 format version after the magic number.
+std::uint32_t version_of(const std::string& bytes) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, bytes.data() + 8, sizeof v);
+  return v;
+}
+
+TEST(Checkpoint, WithoutDrivesOrPartsItKeepsFormatSix) {
+  EXPECT_EQ(version_of(encode_checkpoint(after_trials(small_config(1), 2))), kCheckpointFormatVersion);
+  EXPECT_EQ(kCheckpointFormatVersion, 6u);
+}
+
+TEST(Checkpoint, DrivesAndMixPartsRoundTrip) {
+  const Config c = small_config(6);
+  RunState first = after_trials(c, 2);
+  TrialRecord& r = first.trials[1];
+  r.has_drives = true;
+  r.energy_mean = 0.625;
+  r.energy_min = 0.0625;
+  r.starving = 0.25;
+  r.bumps = 7;
+  r.meals = 3;
+  r.distance_m = 1.875;
+  r.restless_mean = 0.375;
+  r.parts = 2;
+  r.part_interest = {0.5, -0.25};
+  const std::string bytes = encode_checkpoint(first);
+  EXPECT_EQ(version_of(bytes), kCheckpointFormatDrives);
+  RunState resumed = start_run(c);
+  ASSERT_EQ(decode_checkpoint(bytes, resumed), "");
+  ASSERT_EQ(resumed.trials.size(), 2u);
+  EXPECT_FALSE(resumed.trials[0].has_drives);
+  EXPECT_EQ(resumed.trials[0].parts, 0);
+  const TrialRecord& got = resumed.trials[1];
+  EXPECT_TRUE(got.has_drives);
+  EXPECT_EQ(got.energy_mean, 0.625);
+  EXPECT_EQ(got.energy_min, 0.0625);
+  EXPECT_EQ(got.starving, 0.25);
+  EXPECT_EQ(got.bumps, 7);
+  EXPECT_EQ(got.meals, 3);
+  EXPECT_EQ(got.distance_m, 1.875);
+  EXPECT_EQ(got.restless_mean, 0.375);
+  EXPECT_EQ(got.parts, 2);
+  EXPECT_EQ(got.part_interest[0], 0.5);
+  EXPECT_EQ(got.part_interest[1], -0.25);
+  EXPECT_EQ(got.score, r.score);
+  EXPECT_EQ(encode_checkpoint(resumed), bytes);
+}
+
+TEST(Checkpoint, AnotherFormatVersionIsRefusedNamingBoth) {
+  std::string bytes = encode_checkpoint(after_trials(small_config(1), 1));
+  for (std::uint32_t v : {5u, 8u}) {
+    std::memcpy(bytes.data() + 8, &v, sizeof v);
+    const std::uint64_t sum = core::checksum64(std::string_view(bytes).substr(0, bytes.size() - 8));
+    std::memcpy(bytes.data() + bytes.size() - 8, &sum, sizeof sum);
+    RunState s = start_run(small_config(1));
+    EXPECT_EQ(decode_checkpoint(bytes, s),
+              "checkpoint format version " + std::to_string(v) + ", this build reads versions 6 and 7");
+  }
 }
 
 TEST(Checkpoint, AnotherConfigIsRefused) {

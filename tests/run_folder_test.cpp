@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -333,4 +334,137 @@ TEST(TrialsCsv, AFileWithoutInterestMeanReadsZeroAndABadOneNamesTheColumn) {
             "trials.csv:2: column interest_mean: expected a number");
   EXPECT_EQ(io::parse_trials_csv(with + "1,360,0.5,0.5,0.5,1.0,1,2,3,50\n", "trials.csv", t),
             "trials.csv:2: column interest_mean: expected a number");
+}
+
+namespace {
+
+// A trial of a robot with drives under a mixed signal of two parts.
+TrialRecord drives_record(int trial) {
+  TrialRecord r = record(trial, 0.5);
+  r.interest_mean = 0.125;
+  r.has_drives = true;
+  r.energy_mean = 0.625;
+  r.energy_min = 0.0625;
+  r.starving = 0.25;
+  r.bumps = 7;
+  r.meals = 3;
+  r.distance_m = 1.875;
+  r.restless_mean = 0.375;
+  r.parts = 2;
+  r.part_interest = {0.5, -0.25};
+  return r;
+}
+
+// Every conditional group there: two bodies, the actor-critic's, two banks, the drives, two parts.
+experiment::TrialColumnSet every_group() {
+  experiment::TrialColumnSet set = with_bodies({"decoy", "walker"});
+  set.value = true;
+  set.tss_banks = {"camera", "sonar"};
+  set.drives = true;
+  set.mix_parts = {"curiosity", "drives"};
+  return set;
+}
+
+std::vector<std::string> header_fields(const std::string& header) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t end = header.find(',', at);
+    out.push_back(header.substr(at, end - at));
+    if (end == std::string::npos) return out;
+    at = end + 1;
+  }
+}
+
+}  // namespace
+
+TEST(TrialsCsv, DrivesAndMixPartsFollowTheBanks) {
+  experiment::TrialColumnSet set;
+  set.tss_banks = {"camera"};
+  set.drives = true;
+  set.mix_parts = {"curiosity", "drives"};
+  TrialRecord r = drives_record(1);
+  r.banks = 1;
+  r.bank_tss[0] = 2.5;
+  const std::string csv = io::trials_csv({r}, set);
+  EXPECT_EQ(csv, std::string(io::kTrialsCsvHeader) +
+                     ",interest_mean,tss_camera,energy_mean,energy_min,starving,bumps,meals,distance_m,"
+                     "restless_mean,interest_curiosity,interest_drives\n"
+                     "1,360,0.500000,0.750000,0.250000,1.500000,10,20,330,50.000000,0.125000,2.500000,"
+                     "0.625000,0.062500,0.250000,7,3,1.875000,0.375000,0.500000,-0.250000\n");
+}
+
+TEST(TrialsCsv, DrivesAndMixPartsParseBack) {
+  experiment::TrialColumnSet set;
+  set.drives = true;
+  set.mix_parts = {"curiosity", "drives"};
+  std::vector<TrialRecord> written = {drives_record(1), drives_record(2)};
+  written[1].parts = 1;  // a row with fewer parts than the header: the other's field is empty
+  written[1].bumps = 0;
+  std::vector<TrialRecord> read;
+  experiment::TrialColumnSet read_set;
+  ASSERT_EQ(io::parse_trials_csv(io::trials_csv(written, set), "trials.csv", read, read_set), "");
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_TRUE(read_set.drives);
+  EXPECT_TRUE(read_set.interest);
+  EXPECT_FALSE(read_set.value);
+  EXPECT_EQ(read_set.mix_parts, set.mix_parts);
+  for (std::size_t i = 0; i < read.size(); ++i) {
+    const TrialRecord &a = read[i], &b = written[i];
+    expect_same_values(a, b, kCsvTolerance);
+    EXPECT_TRUE(a.has_drives);
+    EXPECT_NEAR(a.energy_mean, b.energy_mean, kCsvTolerance);
+    EXPECT_NEAR(a.energy_min, b.energy_min, kCsvTolerance);
+    EXPECT_NEAR(a.starving, b.starving, kCsvTolerance);
+    EXPECT_EQ(a.bumps, b.bumps);
+    EXPECT_EQ(a.meals, b.meals);
+    EXPECT_NEAR(a.distance_m, b.distance_m, kCsvTolerance);
+    EXPECT_NEAR(a.restless_mean, b.restless_mean, kCsvTolerance);
+    EXPECT_EQ(a.parts, 2);
+    EXPECT_NEAR(a.part_interest[0], b.part_interest[0], kCsvTolerance);
+  }
+  EXPECT_NEAR(read[0].part_interest[1], -0.25, kCsvTolerance);
+  EXPECT_TRUE(std::isnan(read[1].part_interest[1]));
+  EXPECT_EQ(io::trials_csv(read, set), io::trials_csv(written, set));
+}
+
+TEST(TrialsCsv, ABadDrivesFieldNamesItsColumn) {
+  experiment::TrialColumnSet set;
+  set.drives = true;
+  const std::string csv = io::trials_csv({drives_record(1)}, set);
+  std::vector<TrialRecord> t;
+  std::string bad = csv;
+  bad.replace(bad.find(",7,3,"), 5, ",7.5,3,");
+  EXPECT_EQ(io::parse_trials_csv(bad, "trials.csv", t), "trials.csv:2: column bumps: expected an integer");
+}
+
+TEST(TrialsCsv, EveryTableColumnIsInTheHeaderExactlyOnce) {
+  const experiment::TrialColumnSet set = every_group();
+  const std::vector<std::string> fields = header_fields(io::trials_csv_header(set));
+  std::size_t columns = 0;
+  for (const experiment::TrialColumnGroup* g : experiment::kCsvGroups) {
+    ASSERT_GT(g->repeats(set), 0);
+    for (int item = 0; item < g->repeats(set); ++item) {
+      for (const experiment::TrialColumn& c : g->columns) {
+        const std::string name = g->column_name(c, set, item);
+        EXPECT_EQ(std::count(fields.begin(), fields.end(), name), 1) << name;
+        ++columns;
+      }
+    }
+  }
+  EXPECT_EQ(fields.size(), columns);
+  EXPECT_EQ(io::trials_csv_header(experiment::paper_columns_only()), io::kTrialsCsvHeader);
+}
+
+TEST(TrialsCsv, EveryGroupParsesBackToItsColumnSet) {
+  const experiment::TrialColumnSet set = every_group();
+  TrialRecord r = drives_record(1);
+  r.bodies = 2;
+  r.has_value = true;
+  r.banks = 2;
+  std::vector<TrialRecord> read;
+  experiment::TrialColumnSet read_set;
+  ASSERT_EQ(io::parse_trials_csv(io::trials_csv({r}, set), "trials.csv", read, read_set), "");
+  EXPECT_EQ(io::trials_csv_header(read_set), io::trials_csv_header(set));
+  EXPECT_EQ(io::trials_csv(read, read_set), io::trials_csv({r}, set));
 }

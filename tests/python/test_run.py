@@ -236,3 +236,22 @@ def test_the_actor_critic_gives_the_command_lines_numbers(internal, tmp_path, cl
     subprocess.run([cli, "run", str(tmp_path / "ac.toml"), "--out", str(out)], check=True,
                    capture_output=True)
     assert run.trials_csv() == (out / "trials.csv").read_text()
+
+
+DRIVE_COLUMNS = ["energy_mean", "energy_min", "starving", "bumps", "meals", "distance_m", "restless_mean"]
+
+
+def test_parsed_trials_gain_the_drives_and_mix_part_columns_when_the_file_has_them():
+    parts = ["interest_curiosity", "interest_drives"]
+    header = ",".join(PAPER_COLUMNS + ["interest_mean"] + DRIVE_COLUMNS + parts)
+    row = "1,360,0.5,0.75,0.25,1.5,10,20,330,50,0.125,0.625,0.0625,0.25,7,3,1.875,0.375,0.5,-0.25"
+    cols = autotelic._core.parse_trials_csv(header + "\n" + row + "\n", "<trials.csv>")
+    assert list(cols) == header.split(",")
+    assert cols["bumps"].dtype == np.int64 and cols["bumps"][0] == 7 and cols["meals"][0] == 3
+    assert cols["energy_min"].dtype == np.float64 and cols["energy_min"][0] == 0.0625
+    assert cols["interest_drives"][0] == -0.25
+
+
+def test_a_paper_run_has_no_drives_or_mix_part_columns(internal):
+    cols = autotelic.Run(internal).run_trials(1)
+    assert list(cols) == COLUMNS
