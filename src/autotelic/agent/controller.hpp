@@ -17,6 +17,10 @@ namespace autotelic::agent {
 /// The most banks S can have: one per registered sense (sim/senses/registry.hpp).
 inline constexpr int kMaxBanks = 4;
 
+/// The most parts a mixed signal can have (learn/signals/signal.hpp), each with its own interest_NAME column
+/// in trials.csv.
+using learn::kMaxMixParts;
+
 /// What a controller reports about one step, for the measures and observers.
 struct StepInfo {
   bool has_feedback = false;  ///< r and tau were computed (the learner)

@@ -1,10 +1,13 @@
 #include "autotelic/io/checkpoint.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <span>
 
 #include "autotelic/core/rng.hpp"
+#include "autotelic/experiment/trial_columns.hpp"
 #include "autotelic/learn/network_codec.hpp"
 
 namespace autotelic::io {
@@ -16,48 +19,57 @@ namespace {
 constexpr char kMagic[8] = {'A', 'T', 'L', 'C', 'K', 'P', 'T', '\n'};
 constexpr std::size_t kMaxControllerBytes = std::size_t{1} << 31;
 
+// A trial record's layout: its groups in this order, each column an i32 or an f64; a group only some
+// trials have is led by its flag (u8 0 or 1, its columns after it whatever the flag), a group per item by
+// its count (i32, at most its max_items) and that many items of its columns. Format 7 added the drives and a
+// mix's parts after format 6's record.
+constexpr const experiment::TrialColumnGroup* kRecordGroups[] = {
+    &experiment::kViewGroup,  &experiment::kTauGroup,    &experiment::kInterestGroup,
+    &experiment::kValueGroup, &experiment::kRewardGroup, &experiment::kBodyGroup,
+    &experiment::kBankGroup,  &experiment::kDriveGroup,  &experiment::kPartGroup,
+};
 void put_record(core::ByteWriter& out, const TrialRecord& r) {
-  out.put<std::int32_t>(r.trial);
-  out.put<std::int32_t>(r.steps);
-  for (double v : {r.score, r.bearing_score, r.visible, r.tss, r.tau_mean, r.interest_mean}) out.put(v);
-  out.put<std::uint8_t>(r.has_value ? 1 : 0);
-  for (double v : {r.value_mean, r.td_error_mean}) out.put(v);
-  for (int v : {r.reward_pos, r.reward_neg, r.reward_zero}) out.put<std::int32_t>(v);
-  out.put<std::int32_t>(r.bodies);
-  for (int b = 0; b < r.bodies; ++b) {
-    for (double v : {r.body[b].in_view, r.body[b].centred, r.body[b].attention}) out.put(v);
+  for (const experiment::TrialColumnGroup* g : kRecordGroups) {
+    if (g->flag) out.put<std::uint8_t>(r.*g->flag ? 1 : 0);
+    if (g->count) out.put<std::int32_t>(r.*g->count);
+    const int items = g->count ? r.*g->count : 1;
+    for (int item = 0; item < items; ++item) {
+      for (const experiment::TrialColumn& c : g->columns) {
+        if (c.kind == experiment::ColumnKind::kInt)
+          out.put<std::int32_t>(static_cast<std::int32_t>(c.get(r, item)));
+        else
+          out.put(c.get(r, item));
+      }
+    }
   }
-  out.put<std::int32_t>(r.banks);
-  for (int k = 0; k < r.banks; ++k) out.put(r.bank_tss[static_cast<std::size_t>(k)]);
 }
 
 bool get_record(core::ByteReader& in, TrialRecord& r) {
-  std::int32_t trial = 0, steps = 0, pos = 0, neg = 0, zero = 0;
-  bool ok = in.get(trial) && in.get(steps);
-  for (double* v : {&r.score, &r.bearing_score, &r.visible, &r.tss, &r.tau_mean, &r.interest_mean})
-    ok = ok && in.get(*v);
-  std::uint8_t has_value = 0;
-  ok = ok && in.get(has_value) && has_value <= 1 && in.get(r.value_mean) && in.get(r.td_error_mean);
-  r.has_value = has_value == 1;
-  ok = ok && in.get(pos) && in.get(neg) && in.get(zero);
-  std::int32_t bodies = 0;
-  ok = ok && in.get(bodies) && bodies >= 0 && bodies <= sim::kMaxBodies;
-  if (!ok) return false;
-  r.bodies = bodies;
-  for (int b = 0; b < r.bodies; ++b) {
-    for (double* v : {&r.body[b].in_view, &r.body[b].centred, &r.body[b].attention}) ok = ok && in.get(*v);
+  for (const experiment::TrialColumnGroup* g : kRecordGroups) {
+    if (g->flag) {
+      std::uint8_t flag = 0;
+      if (!in.get(flag) || flag > 1) return false;
+      r.*g->flag = flag == 1;
+    }
+    int items = 1;
+    if (g->count) {
+      std::int32_t count = 0;
+      if (!in.get(count) || count < 0 || count > g->max_items) return false;
+      items = r.*g->count = count;
+    }
+    for (int item = 0; item < items; ++item) {
+      for (const experiment::TrialColumn& c : g->columns) {
+        if (c.kind == experiment::ColumnKind::kReal) {
+          if (!in.get(c.real_at(r, item))) return false;
+          continue;
+        }
+        std::int32_t v = 0;
+        if (!in.get(v)) return false;
+        c.int_at(r, item) = v;
+      }
+    }
   }
-  std::int32_t banks = 0;
-  ok = ok && in.get(banks) && banks >= 0 && banks <= agent::kMaxBanks;
-  if (!ok) return false;
-  r.banks = banks;
-  for (int k = 0; k < r.banks; ++k) ok = ok && in.get(r.bank_tss[static_cast<std::size_t>(k)]);
-  r.trial = trial;
-  r.steps = steps;
-  r.reward_pos = pos;
-  r.reward_neg = neg;
-  r.reward_zero = zero;
-  return ok;
+  return true;
 }
 
 }  // namespace
