@@ -95,7 +95,7 @@ py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std:
 // A run's trials.csv columns (trials[from..]) as its config names them. No config has a mixed signal yet:
 // its part names wait for [signal.mix].
 py::dict run_columns(const experiment::RunState& s, std::size_t from) {
-  return trials_columns(s.trials, from, io::trial_column_set(s.config, false, {}));
+  return trials_columns(s.trials, from, io::trial_column_set(s.config));
 }
 
 // Bank `b`'s cells of `cells` (a buffer in S's layout at `offset`), as a read-only (height, width) view.
@@ -436,9 +436,7 @@ PYBIND11_MODULE(_core, m) {
       .def("trials", [](PyRun& r) { return run_columns(r.state(), 0); })
       .def(
           "trials_csv",
-          [](PyRun& r) {
-            return io::trials_csv(r.state().trials, io::trial_column_set(r.state().config, false, {}));
-          },
+          [](PyRun& r) { return io::trials_csv(r.state().trials, io::trial_column_set(r.state().config)); },
           "trials.csv's text so far.")
       .def("summary_json", [](PyRun& r) { return io::summary_json(r.state().config, r.state().trials); })
       .def(
@@ -519,7 +517,8 @@ PYBIND11_MODULE(_core, m) {
       [](const std::string& dir) {
         io::RunFolder f;
         if (std::string e = io::read_run_folder(dir, f); !e.empty()) throw py::value_error(e);
-        experiment::TrialColumnSet columns = io::trial_column_set(f.config, false, f.mix_parts);
+        experiment::TrialColumnSet columns =
+            io::trial_column_set(f.config, experiment::has_drive_measures(f.config), f.mix_parts);
         columns.bodies = f.bodies;
         return py::make_tuple(trials_columns(f.trials, 0, columns), f.config);
       },

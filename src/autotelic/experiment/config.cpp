@@ -206,6 +206,9 @@ void visit_keys(Config& c, V& visitor) {
   v.key("drives.w_pain", c.world.drives.w_pain, "well-being's weight of pain (subtracted)", closed(0, 100));
   v.key("drives.w_restless", c.world.drives.w_restless, "well-being's weight of restlessness (subtracted)",
         closed(0, 100));
+  v.key("drives.reward", c.signal.drives.reward,
+        "the drives signal's interest: " + core::names_of(choices(c.signal.drives.reward)) +
+            " (change: W_t - W_(t-1), what Gadanho & Hallam reinforce; level: W_t)");
 
   // The paper's names for the two bodies it has, kept as other names of their body.* keys.
   for (const char* f : {"path_radius_m", "speed_mps", "gray", "sensor_range_m", "follow_gain",
@@ -352,10 +355,6 @@ void visit_keys(Config& c, V& visitor) {
     v.key("signal.mix." + name, weight, "mix: the weight of signal " + name + " (learning.signal = \"mix\")",
           closed(0, 1000));
   }
-
-  v.key("drives.reward", c.signal.drives.reward,
-        "the drives signal's interest: " + core::names_of(choices(c.signal.drives.reward)) +
-            " (change: W_t - W_(t-1), what Gadanho & Hallam reinforce; level: W_t)");
 
   v.key("record.trials", c.record.trials,
         "trials whose every step goes to recording.bin: first, mid, last, N or A-B, comma separated (\"\": "

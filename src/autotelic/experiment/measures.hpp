@@ -74,6 +74,9 @@ class TrialMeasures final : public Observer {
       add_tss(v.info->tss, v.info->interest);
       for (int k = 0; k < banks_; ++k)
         bank_tss_sum_[static_cast<std::size_t>(k)] += v.info->bank_tss[static_cast<std::size_t>(k)];
+      parts_ = v.info->parts;
+      for (int k = 0; k < parts_; ++k)
+        part_sum_[static_cast<std::size_t>(k)] += v.info->part_interest[static_cast<std::size_t>(k)];
     }
     if (v.info->has_value) add_value(v.info->value);
     if (v.info->has_td_error) add_td_error(v.info->td_error);
@@ -137,6 +140,11 @@ class TrialMeasures final : public Observer {
                                                     ? bank_tss_sum_[static_cast<std::size_t>(k)] / tss_steps_
                                                     : std::numeric_limits<double>::quiet_NaN();
     }
+    r.parts = parts_;
+    for (int k = 0; k < parts_; ++k) {
+      r.part_interest[static_cast<std::size_t>(k)] =
+          tss_steps_ > 0 ? part_sum_[static_cast<std::size_t>(k)] / tss_steps_ : 0.0;
+    }
   }
   /// The steps added so far.
   int steps() const { return steps_; }
@@ -146,6 +154,8 @@ class TrialMeasures final : public Observer {
   double half_fov_rad_;
   int banks_ = 0;
   std::array<double, agent::kMaxBanks> bank_tss_sum_{};
+  int parts_ = 0;  ///< a mixed signal's parts (0: none)
+  std::array<double, agent::kMaxMixParts> part_sum_{};
   int steps_ = 0, visible_ = 0, tss_steps_ = 0;
   int reward_pos_ = 0, reward_neg_ = 0, reward_zero_ = 0;
   double score_sum_ = 0.0, bearing_sum_ = 0.0, tss_sum_ = 0.0, tau_sum_ = 0.0, interest_sum_ = 0.0;
@@ -192,6 +202,30 @@ class BodyAttention final : public Observer {
  private:
   int bodies_ = 0, steps_ = 0;
   std::array<int, sim::kMaxBodies> in_view_{}, centred_{}, attention_{};
+};
+
+/// The drives' measures per trial as an observer (BEYOND.md, Drives): the drives as each step saw them
+/// (energy's mean and least, the share of steps starving at energy 0, restlessness's mean), and what the
+/// robot did in the trial's steps (bumps, meals, distance: the arena's totals at the trial's end less those
+/// at its first step). No allocation.
+class DriveMeasures final : public Observer {
+ public:
+  void on_step(const RunState&, const StepView& v) override {
+    const sim::ArenaState& a = v.world->state;
+    if (steps_ == 0) start_ = a.totals;
+    ++steps_;
+    energy_sum_ += a.drives.energy;
+    energy_min_ = std::min(energy_min_, a.drives.energy);
+    starving_ += a.drives.energy <= 0.0 ? 1 : 0;
+    restless_sum_ += a.drives.restless;
+  }
+  void on_trial_end(const RunState& s, TrialRecord& row) override;
+
+ private:
+  int steps_ = 0, starving_ = 0;
+  double energy_sum_ = 0.0, restless_sum_ = 0.0;
+  double energy_min_ = std::numeric_limits<double>::infinity();
+  sim::RobotTotals start_;
 };
 
 }  // namespace autotelic::experiment

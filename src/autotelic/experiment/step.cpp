@@ -34,7 +34,25 @@ RunState start_run(const Config& config) {
   s.trials.reserve(std::min(config.run.trials, 100000));
   s.observers.push_back(s.measures.get());
   s.observers.push_back(s.attention.get());
+  if (has_drive_measures(config)) {
+    s.drives = std::make_unique<DriveMeasures>();
+    s.observers.push_back(s.drives.get());
+  }
   return s;
+}
+
+void DriveMeasures::on_trial_end(const RunState& s, TrialRecord& row) {
+  const sim::RobotTotals& end = s.world.state.totals;
+  row.has_drives = true;
+  const double n = steps_ > 0 ? static_cast<double>(steps_) : 1.0;
+  row.energy_mean = energy_sum_ / n;
+  row.energy_min = steps_ > 0 ? energy_min_ : s.world.state.drives.energy;
+  row.starving = starving_ / n;
+  row.bumps = static_cast<int>(end.bumps - start_.bumps);
+  row.meals = static_cast<int>(end.meals - start_.meals);
+  row.distance_m = end.distance_m - start_.distance_m;
+  row.restless_mean = restless_sum_ / n;
+  *this = DriveMeasures();
 }
 
 namespace {
@@ -78,7 +96,7 @@ Boundary step(RunState& s) {
   const double half_fov_rad = core::deg_to_rad(0.5 * s.config.camera.fov_deg);
   agent::StepInfo info;
   const agent::Percept percept(world.frame.image, sim::sensed(world),
-                               step_score(bearing_rad, in_view, half_fov_rad));
+                               step_score(bearing_rad, in_view, half_fov_rad), world.state.drives.wellbeing);
   const int level = s.controller->decide(percept, info);  // steps 2 to 8
   ++s.steps_done;
   ++s.step_in_trial;
@@ -94,8 +112,8 @@ Boundary step(RunState& s) {
   view.decoy_bearing_rad = bearing_rad;
   view.decoy_in_view = in_view;
   for (Observer* o : s.observers) o->on_step(s, view);
-  sim::act(world, level, s.world_rng);                // step 9
-  if (!world.state.leg_done) return Boundary::kNone;  // step 10
+  sim::act(world, level, info.drive_level, s.world_rng);  // step 9
+  if (!world.state.leg_done) return Boundary::kNone;      // step 10
   // The paper's trial is two legs of its leg body; without one, a trial is one leg of trial_steps.
   if (world.state.leg == sim::Leg::kLeftward && world.state.leg_body >= 0) {
     start_leg(s, sim::Leg::kRightward);

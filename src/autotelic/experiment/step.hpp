@@ -33,10 +33,11 @@ struct RunState {
   std::unique_ptr<agent::Controller> controller;  ///< who turns the robot
   std::unique_ptr<TrialMeasures> measures;        ///< the paper's per-trial measures, the first observer
   std::unique_ptr<BodyAttention> attention;       ///< the measures per body, the second
-  std::vector<TrialRecord> trials;                ///< the trials done so far, in order
-  long long steps_done = 0;                       ///< steps of the run so far
-  bool in_trial = false;                          ///< a trial has started and not ended
-  int step_in_trial = 0;                          ///< steps of the current trial so far
+  std::unique_ptr<DriveMeasures> drives;  ///< the drives' measures, the third (a mobile robot or drives on)
+  std::vector<TrialRecord> trials;        ///< the trials done so far, in order
+  long long steps_done = 0;               ///< steps of the run so far
+  bool in_trial = false;                  ///< a trial has started and not ended
+  int step_in_trial = 0;                  ///< steps of the current trial so far
   bool observed = false;  ///< step 1 of the next step is done (observe_ahead): world.frame shows S_t
   std::vector<Observer*> observers;  ///< called in order; measures first; not owned
 };

@@ -198,6 +198,17 @@ experiment::TrialColumnSet trial_column_set(const Config& config, bool drives,
   return set;
 }
 
+std::vector<std::string> mix_part_names(const Config& config) {
+  std::vector<std::string> names;
+  if (config.learning.signal != "mix") return names;
+  for (const auto& [name, weight] : config.signal.mix.parts) names.push_back(name);
+  return names;
+}
+
+experiment::TrialColumnSet trial_column_set(const Config& config) {
+  return trial_column_set(config, experiment::has_drive_measures(config), mix_part_names(config));
+}
+
 std::string trials_csv_header(const experiment::TrialColumnSet& columns) {
   std::string h;
   for (const experiment::TrialColumnGroup* g : experiment::kCsvGroups) {

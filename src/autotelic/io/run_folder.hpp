@@ -47,6 +47,13 @@ std::vector<std::string> body_names(const experiment::Config& config);
 experiment::TrialColumnSet trial_column_set(const experiment::Config& config, bool drives,
                                             const std::vector<std::string>& mix_parts);
 
+/// The same with what `config` says of them: the drives' columns for a mobile robot or drives on
+/// (experiment::has_drive_measures), interest_NAME for each part of learning.signal = "mix".
+experiment::TrialColumnSet trial_column_set(const experiment::Config& config);
+
+/// The parts of `config`'s mixed signal, in the mix's order (none unless learning.signal is "mix").
+std::vector<std::string> mix_part_names(const experiment::Config& config);
+
 /// trials.csv's header for column set `columns`: the paper's columns, then in_view_NAME, centred_NAME,
 /// attention_NAME for each body (BEYOND.md, Measures per body), interest_mean, value_mean and
 /// td_error_mean, tss_BANK for each bank, the drives' energy_mean, energy_min, starving, bumps, meals,

@@ -45,7 +45,7 @@ struct Folder {
 
 const std::string& trials_csv_so_far(Folder& f, const RunState& s) {
   // No config has drives or a mixed signal yet: their columns wait for robot.mobile and [signal.mix].
-  const experiment::TrialColumnSet columns = trial_column_set(s.config, false, {});
+  const experiment::TrialColumnSet columns = trial_column_set(s.config);
   if (f.csv.empty()) f.csv = trials_csv_header(columns) + "\n";
   append_trials_csv_rows(s.trials, f.csv_rows, f.csv, columns);
   f.csv_rows = s.trials.size();

@@ -497,6 +497,9 @@ void step(const ArenaParams& params, ArenaState& s, MotorCommand command, core::
     if (params.bodies[s.body_params[i]].shape == Shape::kFood) regrow(params, s, static_cast<int>(i), world);
   }
   eat(params, s);
+  s.totals.bumps += s.events.bumped ? 1 : 0;
+  s.totals.meals += s.events.meals;
+  s.totals.distance_m += s.events.moved_m;
   update_drives(params.drives, s);
   // Each present body in turn, in the order of ArenaParams::bodies; random behaviours draw from `world` in
   // that order (a body away for the trial draws nothing).
@@ -541,8 +544,8 @@ void step(const ArenaParams& params, ArenaState& s, MotorCommand command, core::
 namespace {
 
 // Every field save_arena writes, in order, for both it and restore_arena: `v.real(x)` a double or float
-// (finite), `v.flag(b)` a bool, `v.count(n, lo, hi)` an int in [lo, hi]. `State` is ArenaState, const or
-// not.
+// (finite), `v.flag(b)` a bool, `v.count(n, lo, hi)` an int in [lo, hi], `v.total(n)` an int64 >= 0. `State`
+// is ArenaState, const or not.
 template <class State, class Visitor>
 void arena_fields(State& s, Visitor& v) {
   v.real(s.heading_rad);
@@ -554,6 +557,9 @@ void arena_fields(State& s, Visitor& v) {
   v.real(s.drives.restless);
   v.real(s.drives.wellbeing);
   v.count(s.trial, 0, std::numeric_limits<int>::max());
+  v.total(s.totals.bumps);
+  v.total(s.totals.meals);
+  v.real(s.totals.distance_m);
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
     auto& b = s.bodies[i];
     auto& m = s.motion[i];
@@ -580,6 +586,7 @@ struct ArenaWriter {
   void real(float x) { out.put(x); }
   void flag(bool b) { out.put<std::uint8_t>(b ? 1 : 0); }
   void count(int n, int, int) { out.put<std::int32_t>(n); }
+  void total(std::int64_t n) { out.put(n); }
 };
 
 struct ArenaReader {
@@ -597,6 +604,7 @@ struct ArenaReader {
     ok = ok && in.get(v) && v >= lo && v <= hi;
     n = v;
   }
+  void total(std::int64_t& n) { ok = ok && in.get(n) && n >= 0; }
 };
 
 }  // namespace

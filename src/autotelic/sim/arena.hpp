@@ -248,13 +248,21 @@ struct RobotEvents {
   bool still = false;    ///< it neither turned nor drove
 };
 
+/// What the developing robot has done since the run began (the measures take a trial's share).
+struct RobotTotals {
+  std::int64_t bumps = 0;
+  std::int64_t meals = 0;
+  double distance_m = 0.0;
+};
+
 /// The world's mutable state.
 struct ArenaState {
   double heading_rad = 0.0;        ///< the developing robot's heading
   core::Vec2 robot_pos{};          ///< its centre (the arena's centre for a fixed robot)
   double start_heading_rad = 0.0;  ///< its heading at the run's start (robot.reset_pose = "each-trial")
   DriveState drives;
-  RobotEvents events;              ///< of the last step (not saved: made anew by each step)
+  RobotEvents events;  ///< of the last step (not saved: made anew by each step)
+  RobotTotals totals;
   std::vector<Body> bodies;        ///< the enabled bodies, in ArenaParams::bodies order
   std::vector<int> body_params;    ///< for each, its index in ArenaParams::bodies
   std::vector<BodyMotion> motion;  ///< for each, its behaviour's memory
