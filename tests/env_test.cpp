@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -212,5 +213,63 @@ TEST(Env, AStepWithSeveralBanksNeverAllocates) {
   experiment::step_env(env, 4);
   const long before = testing_support::allocations();
   for (int k = 0; k < 300 && env.run->trials.empty(); ++k) experiment::step_env(env, level_at(k));
+  EXPECT_EQ(testing_support::allocations(), before);
+}
+
+namespace {
+
+// A fixed sequence of drive levels, mostly forward (the mobile robot's second motor group).
+int drive_at(int k) { return (k * 5 + 3) % 9 < 3 ? 4 : 8 - (k % 3); }
+
+}  // namespace
+
+// BEYOND.md, Drives: drive level 8 goes forward at robot.max_speed_mps along the heading (unless it bumps),
+// level 4 stays.
+TEST(Env, AMobileRobotDrivesAtItsDriveLevel) {
+  const experiment::Config& config = scenes::homeostasis();
+  experiment::Env env = experiment::make_env(config, {{"score", 1.0}});
+  ASSERT_TRUE(env.mobile);
+  experiment::reset_env(env, 4);
+  const sim::ArenaState& st = env.run->world.state;
+  const core::Vec2 start = st.robot_pos;
+  const double heading = st.heading_rad;
+  experiment::step_env(env, 4, 8);
+  ASSERT_FALSE(st.events.bumped);
+  const double step_m = config.world.mobile.max_speed_mps * config.world.dt_s;
+  EXPECT_NEAR(st.robot_pos.x - start.x, step_m * std::cos(heading), kTol);
+  EXPECT_NEAR(st.robot_pos.y - start.y, step_m * std::sin(heading), kTol);
+  EXPECT_NEAR(st.events.moved_m, step_m, kTol);
+  const core::Vec2 moved = st.robot_pos;
+  experiment::step_env(env, 4, 4);
+  EXPECT_EQ(st.robot_pos.x, moved.x);
+  EXPECT_EQ(st.robot_pos.y, moved.y);
+}
+
+// The drives signal as a reward reads W of the state the action led to: its reward is W's change.
+TEST(Env, TheDrivesRewardIsTheChangeOfWellbeing) {
+  experiment::Env env = experiment::make_env(scenes::homeostasis(), {{"drives", 1.0}});
+  experiment::reset_env(env, 2);
+  double w_prev = env.run->world.state.drives.wellbeing;
+  int changed = 0;
+  for (int k = 0; k < 200; ++k) {
+    const experiment::EnvStep s = experiment::step_env(env, level_at(k), drive_at(k));
+    const double w = env.run->world.state.drives.wellbeing;
+    if (k > 0) {
+      EXPECT_NEAR(s.reward, w - w_prev, kTol) << "step " << k;
+    }
+    changed += s.reward != 0.0;
+    w_prev = w;
+  }
+  EXPECT_GT(changed, 100);
+}
+
+TEST(Env, AMobileStepWithAModuleNeverAllocates) {
+  experiment::Env env =
+      experiment::make_env(scenes::homeostasis(), {{"drives", 1.0}, {"prediction-error", 1.0}});
+  experiment::reset_env(env, 6);
+  experiment::step_env(env, 4, 8);
+  const long before = testing_support::allocations();
+  for (int k = 0; k < 300 && env.run->trials.empty(); ++k)
+    experiment::step_env(env, level_at(k), drive_at(k));
   EXPECT_EQ(testing_support::allocations(), before);
 }

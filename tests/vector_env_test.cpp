@@ -97,3 +97,42 @@ TEST(VectorEnv, AnEndedEpisodeIsResetByTheNextStepItsActionIgnored) {
   EXPECT_EQ(std::vector<float>(o.obs.begin(), o.obs.begin() + kObs), fresh.run->world.frame.image.data);
   EXPECT_GT(k, 100);
 }
+
+// BEYOND.md, Drives: a mobile robot's batch takes a drive level per env beside its turn level; env i goes
+// where a single env of its seed goes with the same two levels.
+TEST(VectorEnv, MobileEnvsDriveAsSingleEnvsOfTheSameLevels) {
+  const std::vector<experiment::RewardTerm> terms{{"drives", 1.0}};
+  experiment::VectorEnv v(scenes::homeostasis(), terms, kEnvs, 2);
+  Outputs o;
+  std::vector<double> x(kEnvs), y(kEnvs), energy(kEnvs);
+  experiment::BatchOut out = o.out();
+  out.x_m = x.data();
+  out.y_m = y.data();
+  out.energy = energy.data();
+  std::vector<std::uint64_t> seeds{30, 31, 32, 33, 34}, again(kEnvs, 77);
+  experiment::reset_all(v, seeds, out);
+  std::vector<experiment::Env> single;
+  for (int i = 0; i < kEnvs; ++i) {
+    single.push_back(experiment::make_env(scenes::homeostasis(), terms));
+    experiment::reset_env(single.back(), seeds[i]);
+  }
+  std::vector<int> levels(kEnvs), drives(kEnvs);
+  double moved = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    for (int i = 0; i < kEnvs; ++i) {
+      levels[i] = (k + 3 * i) % 9;
+      drives[i] = (k / 7 + i) % 2 ? 8 : (k + i) % 9;
+    }
+    experiment::step_all(v, levels, drives, again, out);
+    for (int i = 0; i < kEnvs; ++i) {
+      const experiment::EnvStep s = experiment::step_env(single[i], levels[i], drives[i]);
+      const sim::ArenaState& st = single[i].run->world.state;
+      ASSERT_EQ(o.reward[i], s.reward) << "env " << i << " step " << k;
+      ASSERT_EQ(x[i], st.robot_pos.x) << "env " << i << " step " << k;
+      ASSERT_EQ(y[i], st.robot_pos.y) << "env " << i << " step " << k;
+      ASSERT_EQ(energy[i], st.drives.energy) << "env " << i << " step " << k;
+      moved += st.events.moved_m;
+    }
+  }
+  EXPECT_GT(moved, 1.0);
+}

@@ -10,6 +10,11 @@ void ActionController::set_level(int level) {
   level_ = level;
 }
 
+void ActionController::set_drive_level(int level) {
+  AUTOTELIC_ASSERT(level >= 0 && level <= sim::kMotorBits);
+  drive_level_ = level;
+}
+
 void ActionController::save(core::ByteWriter& out) const {
   out.put<std::uint8_t>(static_cast<std::uint8_t>(level_));
 }

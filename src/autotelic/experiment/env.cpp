@@ -1,5 +1,6 @@
 #include "autotelic/experiment/env.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "autotelic/core/check.hpp"
@@ -58,6 +59,7 @@ Env make_env(const Config& config, const std::vector<RewardTerm>& terms) {
   env.config.run.trials = 1;                // an episode is one trial
   env.config.run.controller = "handcoded";  // replaced by the action controller at each reset
   env.half_fov_rad = core::deg_to_rad(0.5 * config.camera.fov_deg);
+  env.mobile = config.world.mobile.mobile;
   for (const RewardTerm& t : terms) {
     if (t.name == "score") {
       env.score_weight += t.weight;
@@ -88,12 +90,19 @@ void reset_env(Env& env, std::uint64_t seed) {
   env.last = {};
 }
 
-EnvStep step_env(Env& env, int level) {
+EnvStep step_env(Env& env, int level, int drive_level) {
   AUTOTELIC_ASSERT(env.run && env.run->trials.empty());
   RunState& run = *env.run;
   sim::World& world = run.world;
-  if (env.curiosity) learn::predict(*env.curiosity, sim::motor_input(level), level, sim::sensed(world));
+  if (!env.mobile) drive_level = sim::kStopLevel;
+  if (env.curiosity) {
+    // Min: the turn level's input, and a mobile robot's drive level's (the learner's motor_inputs)
+    const std::array<float, learn::kMaxMotorIn> min{sim::motor_input(level), sim::motor_input(drive_level)};
+    const std::size_t units = static_cast<std::size_t>(env.curiosity->net.params.motor_in);
+    learn::predict(*env.curiosity, std::span<const float>(min.data(), units), level, sim::sensed(world));
+  }
   env.action->set_level(level);
+  env.action->set_drive_level(drive_level);
   const Boundary b = step(run);  // steps 1 to 10, the action at step 9
   if (b == Boundary::kTrialEnd) {
     core::Rng copy = run.world_rng;  // the trial's last frame; no step follows it
@@ -112,7 +121,9 @@ EnvStep step_env(Env& env, int level) {
   if (env.curiosity) {
     learn::Curiosity& cur = *env.curiosity;
     if (b != Boundary::kLegEnd) {
-      const learn::CuriosityStep c = learn::observe(cur, sim::sensed(world), score);
+      // W_(t+1) for the drives signal: the well-being the action led to
+      const learn::CuriosityStep c =
+          learn::observe(cur, sim::sensed(world), score, world.state.drives.wellbeing);
       out.reward += c.reward;
       out.interest = c.interest;
       out.tss = c.tss;

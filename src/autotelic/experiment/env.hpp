@@ -57,6 +57,7 @@ struct Env {
   std::optional<learn::Curiosity> curiosity;  ///< made at a reset when there is a signal part and none yet
   std::uint64_t seed = 0;                     ///< the seed of the last reset
   double half_fov_rad = 0.0;
+  bool mobile = false;  ///< robot.mobile: an action is a turn level and a drive level (BEYOND.md, Drives)
   double episode_return = 0.0;  ///< the sum of the rewards since the last reset
   EnvStep last;                 ///< the last step's (zero after a reset)
 };
@@ -70,8 +71,9 @@ Env make_env(const Config& config, const std::vector<RewardTerm>& terms);
 void reset_env(Env& env, std::uint64_t seed);
 
 /// One time step performing motor level `level` (0..8; checked by the caller) on an env that was reset and
-/// whose episode has not ended. Never allocates.
-EnvStep step_env(Env& env, int level);
+/// whose episode has not ended; a mobile robot also drives at `drive_level` (0..8: backward .. 4 still ..
+/// forward; a fixed robot ignores it). Never allocates.
+EnvStep step_env(Env& env, int level, int drive_level = sim::kStopLevel);
 
 /// Forgets what the curiosity module learnt: it is made again from the seed of the last reset.
 void reset_curiosity(Env& env);

@@ -146,6 +146,16 @@ void write_env(const VectorEnv& v, int i, const BatchOut& out) {
     if (out.body_visible) out.body_visible[k] = sim::in_view(world, b);
     if (out.body_present) out.body_present[k] = world.state.bodies[b].present;
   }
+  const sim::ArenaState& st = world.state;
+  if (out.energy) out.energy[i] = st.drives.energy;
+  if (out.pain) out.pain[i] = st.drives.pain;
+  if (out.restless) out.restless[i] = st.drives.restless;
+  if (out.wellbeing) out.wellbeing[i] = st.drives.wellbeing;
+  if (out.bumped) out.bumped[i] = st.events.bumped;
+  if (out.meals) out.meals[i] = st.events.meals;
+  if (out.moved_m) out.moved_m[i] = st.events.moved_m;
+  if (out.x_m) out.x_m[i] = st.robot_pos.x;
+  if (out.y_m) out.y_m[i] = st.robot_pos.y;
   const bool ended = !run.trials.empty();
   if (out.ended) out.ended[i] = ended;
   if (!ended) return;
@@ -197,16 +207,17 @@ void reset_all(VectorEnv& v, std::span<const std::uint64_t> seeds, const BatchOu
   });
 }
 
-void step_all(VectorEnv& v, std::span<const int> levels, std::span<const std::uint64_t> reset_seeds,
-              const BatchOut& out) {
+void step_all(VectorEnv& v, std::span<const int> levels, std::span<const int> drive_levels,
+              std::span<const std::uint64_t> reset_seeds, const BatchOut& out) {
   AUTOTELIC_ASSERT(levels.size() == v.envs.size() && reset_seeds.size() == v.envs.size());
+  AUTOTELIC_ASSERT(drive_levels.empty() || drive_levels.size() == v.envs.size());
   v.pool.run(static_cast<int>(v.envs.size()), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       Env& env = v.envs[i];
       if (v.autoreset[i]) {
         reset_env(env, reset_seeds[i]);  // its last step is zero: reward 0, not truncated
       } else {
-        step_env(env, levels[i]);
+        step_env(env, levels[i], drive_levels.empty() ? sim::kStopLevel : drive_levels[i]);
       }
       write_obs(v, i, out);
     }

@@ -71,6 +71,16 @@ struct BatchOut {
   double* episode_score = nullptr;
   double* episode_visible = nullptr;
   double* episode_attention = nullptr;  ///< [body * num_envs + env]
+  // The drives and the robot's place (BEYOND.md, Drives): sim::ArenaState's drives, events and robot_pos.
+  double* energy = nullptr;
+  double* pain = nullptr;
+  double* restless = nullptr;
+  double* wellbeing = nullptr;
+  bool* bumped = nullptr;         ///< the last step pushed against the wall or a body
+  std::int32_t* meals = nullptr;  ///< food eaten in the last step
+  double* moved_m = nullptr;      ///< distance gone in the last step, m
+  double* x_m = nullptr;          ///< the robot's centre, m
+  double* y_m = nullptr;
 };
 
 /// The batch: its envs, which of them reset at the next step, and the pool.
@@ -87,9 +97,16 @@ void reset_all(VectorEnv& v, std::span<const std::uint64_t> seeds, const BatchOu
 
 /// One step of every env: env i performs levels[i] (0..8, checked by the caller), or, when its episode
 /// ended at the last step, is reset with reset_seeds[i] instead (its level ignored, reward 0, both flags
-/// false), as Gymnasium 1.0's next-step autoreset does.
-void step_all(VectorEnv& v, std::span<const int> levels, std::span<const std::uint64_t> reset_seeds,
-              const BatchOut& out);
+/// false), as Gymnasium 1.0's next-step autoreset does. A mobile robot drives at drive_levels[i] (0..8;
+/// empty: every env still).
+void step_all(VectorEnv& v, std::span<const int> levels, std::span<const int> drive_levels,
+              std::span<const std::uint64_t> reset_seeds, const BatchOut& out);
+
+/// The same, every robot still (a fixed robot's).
+inline void step_all(VectorEnv& v, std::span<const int> levels, std::span<const std::uint64_t> reset_seeds,
+                     const BatchOut& out) {
+  step_all(v, levels, {}, reset_seeds, out);
+}
 
 /// Writes env i's observation and infos (not its reward or flags) into `out`.
 void write_env(const VectorEnv& v, int i, const BatchOut& out);

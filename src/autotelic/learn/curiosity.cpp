@@ -50,18 +50,20 @@ void begin_leg_curiosity(Curiosity& cur) {
   for (auto& s : cur.signals) s->reset();
 }
 
-void predict(Curiosity& cur, float min, int level, std::span<const float> s) {
+void predict(Curiosity& cur, std::span<const float> min, int level, std::span<const float> s) {
   AUTOTELIC_ASSERT(s.size() == cur.s_prev.size());
+  AUTOTELIC_ASSERT(min.size() == static_cast<std::size_t>(cur.net.params.motor_in));
   std::copy(s.begin(), s.end(), cur.s_prev.begin());
   if (!cur.s_prev_p.empty()) core::gather_predicted(cur.banks, s, cur.s_prev_p);
   // step 8: P_t from M_t, S_t, C_t (Mout disabled)
   predict_forward(cur.net, min, cur.s_prev, cur.c);
-  cur.min_prev = min;
+  std::copy(min.begin(), min.end(), cur.min_prev.begin());
   cur.level_prev = level;
   cur.predicted = true;
 }
 
-CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double external_score) {
+CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double external_score,
+                      double wellbeing) {
   CuriosityStep out;
   std::fill(cur.part_reward.begin(), cur.part_reward.end(), 0.0);
   if (!cur.predicted) return out;
@@ -80,6 +82,7 @@ CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double exte
   // steps 2 and 3: each part's signal compares S_(t+1) with P_t
   SignalInput in{target, p, s_prev, cur.level_prev, external_score};
   in.banks = &cur.banks;
+  in.wellbeing = wellbeing;
   for (std::size_t k = 0; k < cur.signals.size(); ++k) {
     const Feedback fb = cur.signals[k]->step(in, cur.map);
     const double r = cur.signals[k]->route() == Route::kMap ? static_cast<double>(fb.r) : fb.interest;
@@ -88,7 +91,8 @@ CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double exte
     out.interest += cur.weights[k] * fb.interest;
   }
   // step 6: the pass of M_t, S_t, C_t toward S_(t+1) (its forward pass is predict's); C_(t+1) = its hidden
-  predict_backprop(cur.net, cur.min_prev, cur.s_prev, cur.c, target, cur.eta_predict);
+  const std::span<const float> min(cur.min_prev.data(), static_cast<std::size_t>(cur.net.params.motor_in));
+  predict_backprop(cur.net, min, cur.s_prev, cur.c, target, cur.eta_predict);
   std::copy(cur.net.pred_hidden.begin(), cur.net.pred_hidden.end(), cur.c.begin());
   cur.predicted = false;
   return out;

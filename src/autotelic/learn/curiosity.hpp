@@ -11,6 +11,7 @@
 // Several senses (BEYOND.md, Senses): the network reads all of S and predicts P, the predicted banks; the
 // target and what the signals compare are S's predicted banks, gathered into P's layout (as the learner's).
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -52,7 +53,7 @@ struct Curiosity {
   std::vector<float> s_next_p;                   ///< S_(t+1)'s predicted banks, the target (or empty)
   std::vector<float> error;                      ///< E_(t+1) = S_(t+1) - P_t, the last comparison's
   std::vector<float> map;                        ///< the signals' scratch map
-  float min_prev = 0.0f;                         ///< Min of M_t
+  std::array<float, kMaxMotorIn> min_prev{};     ///< Min of M_t (its first net.params.motor_in values)
   int level_prev = 4;                            ///< M_t's motor level
   bool predicted = false;                        ///< predict() made P_t since the leg started
 };
@@ -69,13 +70,21 @@ Curiosity make_curiosity(const SrnParams& network, float eta_predict, const Sign
 /// A leg starts (or the world was reset): C = 0.5 [paper], no prediction, every signal reset.
 void begin_leg_curiosity(Curiosity& cur);
 
-/// Step 8 before the action: P_t from M_t (its input `min` and level), S_t (every bank) and C_t.
-void predict(Curiosity& cur, float min, int level, std::span<const float> s);
+/// Step 8 before the action: P_t from M_t (its input `min`, net.params.motor_in values: a mobile robot's
+/// turn and drive, BEYOND.md, Drives; and its turn level), S_t (every bank) and C_t.
+void predict(Curiosity& cur, std::span<const float> min, int level, std::span<const float> s);
+
+/// The same for the paper's single Min unit.
+inline void predict(Curiosity& cur, float min, int level, std::span<const float> s) {
+  predict(cur, std::span<const float>(&min, 1), level, s);
+}
 
 /// After the action, S_(t+1) is seen: steps 2 and 3 of every part on S_(t+1) against P_t, then step 6
 /// (the prediction pass of M_t, S_t, C_t toward S_(t+1)), whose hidden pattern becomes C_(t+1).
 /// `s_next` is all of S_(t+1); `external_score` its score (external-score's interest). Without a P_t it
-/// compares nothing (and `error` keeps the last comparison's).
-CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double external_score);
+/// compares nothing (and `error` keeps the last comparison's). `wellbeing` is W_(t+1), what the drives
+/// signal reads (BEYOND.md, Drives; 0 with the drives off).
+CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double external_score,
+                      double wellbeing = 0.0);
 
 }  // namespace autotelic::learn
