@@ -28,6 +28,7 @@
 #include "autotelic/io/run_folder.hpp"
 #include "autotelic/io/session.hpp"
 #include "autotelic/learn/signals/registry.hpp"
+#include "autotelic/sim/motor.hpp"
 #include "env_core.hpp"
 #include "python_signal.hpp"
 
@@ -105,7 +106,7 @@ py::array bank_view(const float* cells, const core::Bank& b, int offset, py::han
 
 // The last step as the Python dict of Run.step(): kept by an observer, read after experiment::step.
 struct LastStep final : experiment::Observer {
-  int trial = 0, step = 0, level = 0, r = 0;
+  int trial = 0, step = 0, level = 0, r = 0, drive_level = sim::kStopLevel;
   sim::Leg leg = sim::Leg::kLeftward;
   bool has_feedback = false, has_prediction = false, visible = false, has_value = false, has_td_error = false;
   double tau = 0.0, bearing_rad = 0.0, value = 0.0, td_error = 0.0, interest = 0.0;
@@ -115,6 +116,7 @@ struct LastStep final : experiment::Observer {
     step = v.step_in_trial;
     leg = v.leg;
     level = v.level;
+    drive_level = v.info->drive_level;
     has_feedback = v.info->has_feedback;
     r = v.info->r;
     tau = v.info->tau;
@@ -224,6 +226,20 @@ class PyRun {
     d["centroid"] = last_.centroid.present
                         ? py::object(py::make_tuple(last_.centroid.col, last_.centroid.row))
                         : py::object(py::none());
+    const experiment::RunState& s = run_->state;
+    if (experiment::has_drive_measures(s.config)) {  // the drives after the step (BEYOND.md, Drives)
+      const sim::ArenaState& st = s.world.state;
+      d["energy"] = st.drives.energy;
+      d["pain"] = st.drives.pain;
+      d["restless"] = st.drives.restless;
+      d["wellbeing"] = st.drives.wellbeing;
+      d["bumped"] = st.events.bumped;
+      d["meals"] = st.events.meals;
+      d["moved_m"] = st.events.moved_m;
+      d["drive_level"] = last_.drive_level;
+      d["x_m"] = st.robot_pos.x;
+      d["y_m"] = st.robot_pos.y;
+    }
     return d;
   }
 
@@ -506,7 +522,14 @@ PYBIND11_MODULE(_core, m) {
                                return weights(*r.network(), self);
                              })
       .def_property_readonly(
-          "heading", [](PyRun& r) { return r.state().world.state.heading_rad * 180.0 / std::numbers::pi; });
+          "heading", [](PyRun& r) { return r.state().world.state.heading_rad * 180.0 / std::numbers::pi; })
+      .def_property_readonly(
+          "position",
+          [](PyRun& r) {
+            const core::Vec2& p = r.state().world.state.robot_pos;
+            return py::make_tuple(p.x, p.y);
+          },
+          "The developing robot's centre (x, y) in m (the arena's centre for a fixed robot).");
 
   bind_envs(m);
 

@@ -98,6 +98,46 @@ int motor_level(PyObject* action) {
   return static_cast<int>(level);
 }
 
+// A mobile robot's action (BEYOND.md, Drives): two integer levels (turn, drive), each 0..8, as a sequence
+// or array of length 2. Anything else raises ValueError naming what is wrong.
+std::array<int, 2> motor_levels(py::handle action) {
+  if (PyUnicode_Check(action.ptr()) || PyBytes_Check(action.ptr()) || PyDict_Check(action.ptr()) ||
+      PyAnySet_Check(action.ptr())) {
+    throw py::value_error("action: expected two integer levels (turn, drive), each 0..8, got " +
+                          std::string(Py_TYPE(action.ptr())->tp_name) + " " +
+                          py::repr(action).cast<std::string>());
+  }
+  py::array a = py::array::ensure(action);
+  if (!a) {
+    PyErr_Clear();
+    throw py::value_error("action: expected two integer levels (turn, drive), each 0..8, got " +
+                          std::string(Py_TYPE(action.ptr())->tp_name));
+  }
+  if (a.ndim() != 1 || a.shape(0) != 2) {
+    std::string shape = "(";
+    for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
+    shape += a.ndim() == 1 ? ",)" : ")";
+    throw py::value_error("action: expected two levels (turn, drive), shape (2,), got shape " + shape);
+  }
+  const char kind = a.dtype().kind();
+  if (kind != 'i' && kind != 'u') {
+    throw py::value_error("action: expected integer levels (turn, drive) 0..8, got dtype " +
+                          py::str(a.dtype()).cast<std::string>());
+  }
+  const auto ints = py::array_t<std::int64_t, py::array::forcecast>::ensure(a);
+  static constexpr const char* kGroup[2] = {"turn", "drive"};
+  std::array<int, 2> out{};
+  for (int g = 0; g < 2; ++g) {
+    const std::int64_t level = ints.at(g);
+    if (level < 0 || level > sim::kMotorBits) {
+      throw py::value_error(std::string("action: expected a ") + kGroup[g] + " level 0..8, got " +
+                            std::to_string(level));
+    }
+    out[g] = static_cast<int>(level);
+  }
+  return out;
+}
+
 struct Keys {
   py::str bearing{"bearing"}, visible{"visible"}, present{"present"}, leg{"leg"}, trial{"trial"},
       step{"step"}, bodies{"bodies"}, interest{"interest"}, tss{"tss"}, measures{"measures"};
@@ -107,13 +147,32 @@ struct Keys {
   py::str m_bearing{"_bearing"}, m_visible{"_visible"}, m_present{"_present"}, m_leg{"_leg"}, m_step{"_step"},
       m_bodies{"_bodies"}, m_interest{"_interest"}, m_tss{"_tss"}, m_measures{"_measures"};
   py::str m_r{"_r"}, m_l{"_l"}, m_score{"_score"};
+  // The drives and the robot's place (BEYOND.md, Drives), in the order of drive_keys(), and their masks.
+  std::array<py::str, 9> drives{py::str("energy"),    py::str("pain"),   py::str("restless"),
+                                py::str("wellbeing"), py::str("bumped"), py::str("meals"),
+                                py::str("moved_m"),   py::str("x_m"),    py::str("y_m")};
+  std::array<py::str, 9> m_drives{py::str("_energy"),    py::str("_pain"),   py::str("_restless"),
+                                  py::str("_wellbeing"), py::str("_bumped"), py::str("_meals"),
+                                  py::str("_moved_m"),   py::str("_x_m"),    py::str("_y_m")};
 };
+
+// The drives' info values of `world`, in Keys::drives' order, as new references.
+std::array<PyObject*, 9> drive_values(const sim::World& world) {
+  const sim::ArenaState& st = world.state;
+  return {PyFloat_FromDouble(st.drives.energy),   PyFloat_FromDouble(st.drives.pain),
+          PyFloat_FromDouble(st.drives.restless), PyFloat_FromDouble(st.drives.wellbeing),
+          PyBool_FromLong(st.events.bumped),      PyLong_FromLong(st.events.meals),
+          PyFloat_FromDouble(st.events.moved_m),  PyFloat_FromDouble(st.robot_pos.x),
+          PyFloat_FromDouble(st.robot_pos.y)};
+}
 
 // One environment (ArenaEnv's core).
 class EnvCore {
  public:
   EnvCore(const Config& config, const RewardParts& reward)
-      : env_(experiment::make_env(config, reward_terms(reward, config))), banks_(observed_banks(config)) {
+      : env_(experiment::make_env(config, reward_terms(reward, config))),
+        banks_(observed_banks(config)),
+        drives_(experiment::has_drive_measures(config)) {
     for (const std::string& name : io::body_names(config)) {
       names_.push_back(py::str(name));
       attention_keys_.push_back(py::str("attention_" + name));
@@ -129,7 +188,13 @@ class EnvCore {
     if (!env_.run) throw std::runtime_error("step: call reset() first");
     if (!env_.run->trials.empty())
       throw std::runtime_error("step: the episode ended (truncated); call reset()");
-    const experiment::EnvStep s = experiment::step_env(env_, motor_level(action.ptr()));
+    experiment::EnvStep s;
+    if (env_.mobile) {
+      const std::array<int, 2> levels = motor_levels(action);
+      s = experiment::step_env(env_, levels[0], levels[1]);
+    } else {
+      s = experiment::step_env(env_, motor_level(action.ptr()));
+    }
     return py::make_tuple(observation(), s.reward, false, s.truncated, info());
   }
 
@@ -157,6 +222,10 @@ class EnvCore {
       set(bodies.ptr(), names_[i], m);
     }
     set(dp, keys_.bodies, bodies);
+    if (drives_) {
+      const std::array<PyObject*, 9> values = drive_values(world);
+      for (std::size_t k = 0; k < values.size(); ++k) set(dp, keys_.drives[k], values[k]);
+    }
     if (!run.trials.empty()) {  // the episode ended: the trial's measures
       const experiment::TrialRecord& row = run.trials.back();
       py::dict m;
@@ -176,7 +245,8 @@ class EnvCore {
     return scene_of(env_);
   }
 
-  // What render() draws: the wall, the developing robot's heading and every body's box.
+  // What render() draws: the wall, the developing robot (its place and heading) and every present body's
+  // box (eaten food is absent).
   static py::dict scene_of(const experiment::Env& env) {
     const sim::World& w = env.run->world;
     py::list bodies;
@@ -186,6 +256,7 @@ class EnvCore {
     py::dict d;
     d["wall_radius"] = w.arena.wall_radius_m;
     d["heading"] = w.state.heading_rad;
+    d["robot_pos"] = py::make_tuple(w.state.robot_pos.x, w.state.robot_pos.y);
     d["robot"] = py::make_tuple(w.arena.robot.length_m, w.arena.robot.width_m);
     d["bodies"] = bodies;
     return d;
@@ -218,10 +289,12 @@ class EnvCore {
   void reset_curiosity() { experiment::reset_curiosity(env_); }
   bool ready() const { return env_.run != nullptr; }
   bool has_curiosity() const { return !env_.curiosity_terms.empty(); }
+  bool mobile() const { return env_.mobile; }
 
  private:
   experiment::Env env_;
   core::BankLayout banks_;  ///< the observation's banks; empty: the camera image alone
+  bool drives_ = false;     ///< the info holds the drives (experiment::has_drive_measures)
   std::vector<py::str> names_, attention_keys_;
   Keys keys_;
 };
@@ -233,7 +306,9 @@ class VectorEnvCore {
   VectorEnvCore(const Config& config, const RewardParts& reward, int num_envs, int threads)
       : vec_(config, reward_terms(reward, config), num_envs, threads),
         n_(num_envs),
-        banks_(observed_banks(config)) {
+        banks_(observed_banks(config)),
+        mobile_(config.world.mobile.mobile),
+        drives_(experiment::has_drive_measures(config)) {
     for (const std::string& name : io::body_names(config)) {
       names_.push_back(py::str(name));
       attention_keys_.push_back(py::str("attention_" + name));
@@ -255,7 +330,8 @@ class VectorEnvCore {
     ep_visible_.assign(n, 0.0);
     ep_length_.assign(n, 0);
     ep_attention_.assign(nb * n, 0.0);
-    levels_.assign(n_, 4);
+    levels_.assign(n_, sim::kStopLevel);
+    if (mobile_) drive_levels_.assign(n_, sim::kStopLevel);
     const auto& c = config.camera;
     height_ = c.height;
     width_ = c.width;
@@ -282,7 +358,8 @@ class VectorEnvCore {
     Batch b = allocate();
     {
       py::gil_scoped_release release;
-      experiment::step_all(vec_, levels_, {reset_seeds.data(), static_cast<std::size_t>(n_)}, b.out);
+      experiment::step_all(vec_, levels_, drive_levels_, {reset_seeds.data(), static_cast<std::size_t>(n_)},
+                           b.out);
     }
     return py::make_tuple(batched_obs(b.obs), b.reward, none_, b.truncated, infos(b));
   }
@@ -330,6 +407,7 @@ class VectorEnvCore {
 
   std::vector<std::string> body_names() const { return io::body_names(vec_.envs[0].config); }
   int num_envs() const { return n_; }
+  bool mobile() const { return mobile_; }
   int threads() const { return vec_.pool.threads(); }
 
  private:
@@ -341,6 +419,11 @@ class VectorEnvCore {
     py::array_t<bool> truncated, visible;
     py::array_t<std::int8_t> leg;
     py::array_t<std::int32_t> step;
+    // The drives (a config with drives measures): energy, pain, restless, wellbeing, moved_m, x_m, y_m
+    // (Keys::drives' order without bumped and meals), bumped, meals.
+    std::array<py::array_t<double>, 7> drives;
+    py::array_t<bool> bumped;
+    py::array_t<std::int32_t> meals;
     experiment::BatchOut out;
   };
 
@@ -351,14 +434,18 @@ class VectorEnvCore {
     return index;
   }
 
+  // The actions into levels_ (and a mobile robot's drive_levels_): (n,) motor levels, or for a mobile
+  // robot (n, 2) levels (turn, drive), every one an integer 0..8; anything else raises ValueError.
   void read_levels(py::handle actions) {
     py::array a = py::array::ensure(actions);
     if (!a) throw py::error_already_set();
-    if (a.ndim() != 1 || a.shape(0) != n_) {
+    const int columns = mobile_ ? 2 : 1;
+    if (a.ndim() != columns || a.shape(0) != n_ || (mobile_ && a.shape(1) != 2)) {
       std::string shape = "(";
       for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
       shape += a.ndim() == 1 ? ",)" : ")";
-      throw py::value_error("actions: expected shape (" + std::to_string(n_) + ",), got " + shape);
+      throw py::value_error("actions: expected shape (" + std::to_string(n_) + (mobile_ ? ", 2)" : ",)") +
+                            ", got " + shape);
     }
     const char kind = a.dtype().kind();
     if (kind != 'i' && kind != 'u') {
@@ -368,11 +455,16 @@ class VectorEnvCore {
     const auto ints = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
     const std::int64_t* p = ints.data();
     for (int i = 0; i < n_; ++i) {
-      if (p[i] < 0 || p[i] > sim::kMotorBits) {
-        throw py::value_error("actions: expected motor levels 0..8, got " + std::to_string(p[i]) +
-                              " at env " + std::to_string(i));
+      for (int g = 0; g < columns; ++g) {
+        const std::int64_t level = p[i * columns + g];
+        if (level < 0 || level > sim::kMotorBits) {
+          const std::string what = !mobile_ ? "motor levels" : g == 0 ? "turn levels" : "drive levels";
+          throw py::value_error("actions: expected " + what + " 0..8, got " + std::to_string(level) +
+                                " at env " + std::to_string(i));
+        }
       }
-      levels_[i] = static_cast<int>(p[i]);
+      levels_[i] = static_cast<int>(p[i * columns]);
+      if (mobile_) drive_levels_[i] = static_cast<int>(p[i * columns + 1]);
     }
   }
 
@@ -409,6 +501,20 @@ class VectorEnvCore {
     o.episode_score = ep_score_.data();
     o.episode_visible = ep_visible_.data();
     o.episode_attention = ep_attention_.data();
+    if (drives_) {
+      for (py::array_t<double>& a : b.drives) a = py::array_t<double>(n);
+      b.bumped = py::array_t<bool>(n);
+      b.meals = py::array_t<std::int32_t>(n);
+      o.energy = b.drives[0].mutable_data();
+      o.pain = b.drives[1].mutable_data();
+      o.restless = b.drives[2].mutable_data();
+      o.wellbeing = b.drives[3].mutable_data();
+      o.moved_m = b.drives[4].mutable_data();
+      o.x_m = b.drives[5].mutable_data();
+      o.y_m = b.drives[6].mutable_data();
+      o.bumped = b.bumped.mutable_data();
+      o.meals = b.meals.mutable_data();
+    }
     return b;
   }
 
@@ -477,6 +583,14 @@ class VectorEnvCore {
     }
     set(dp, keys_.bodies, bodies);
     set(dp, keys_.m_bodies, all);
+    if (drives_) {  // Keys::drives: energy, pain, restless, wellbeing, bumped, meals, moved_m, x_m, y_m
+      const std::array<py::object, 9> values{b.drives[0], b.drives[1], b.drives[2], b.drives[3], b.bumped,
+                                             b.meals,     b.drives[4], b.drives[5], b.drives[6]};
+      for (std::size_t k = 0; k < values.size(); ++k) {
+        set(dp, keys_.drives[k], values[k]);
+        set(dp, keys_.m_drives[k], all);
+      }
+    }
     if (std::any_of(ended_.begin(), ended_.end(), [](std::uint8_t e) { return e != 0; })) {
       // The measures of the envs whose episode ended; 0 elsewhere.
       for (std::size_t i = 0; i < n; ++i) {
@@ -508,10 +622,13 @@ class VectorEnvCore {
   experiment::VectorEnv vec_;
   int n_ = 0, height_ = 0, width_ = 0;
   core::BankLayout banks_;  ///< the observation's banks; empty: the camera image alone
+  bool mobile_ = false;     ///< robot.mobile: an action is (turn, drive)
+  bool drives_ = false;     ///< the infos hold the drives (experiment::has_drive_measures)
   bool started_ = false;
   std::vector<int> levels_;
-  py::array_t<bool> all_;   ///< every env: the masks of the keys every env has (read-only, shared)
-  py::array_t<bool> none_;  ///< no env: the terminations (never terminated; read-only, shared)
+  std::vector<int> drive_levels_;  ///< a mobile robot's (empty for a fixed one)
+  py::array_t<bool> all_;          ///< every env: the masks of the keys every env has (read-only, shared)
+  py::array_t<bool> none_;         ///< no env: the terminations (never terminated; read-only, shared)
   py::dtype leg_dtype_{"<U9"};
   std::vector<double> body_bearing_, ep_return_, ep_score_, ep_visible_, ep_attention_;  ///< [body * n + env]
   std::vector<std::uint8_t> body_visible_, body_present_, ended_;
@@ -537,7 +654,8 @@ void bind_envs(py::module_& m) {
            "The curiosity module's last prediction (the image, or a dict of the predicted banks), or None.")
       .def("reset_curiosity", &EnvCore::reset_curiosity, "The module made again from the last reset's seed.")
       .def_property_readonly("ready", &EnvCore::ready)
-      .def_property_readonly("has_curiosity", &EnvCore::has_curiosity);
+      .def_property_readonly("has_curiosity", &EnvCore::has_curiosity)
+      .def_property_readonly("mobile", &EnvCore::mobile);
 
   py::class_<VectorEnvCore>(m, "VectorEnvCore",
                             "A batch of environments (experiment/vector_env.hpp): VectorArenaEnv's core.")
@@ -558,6 +676,7 @@ void bind_envs(py::module_& m) {
       .def("camera", &VectorEnvCore::camera, py::arg("index"), "Env `index`'s camera image (a copy).")
       .def_property_readonly("body_names", &VectorEnvCore::body_names)
       .def_property_readonly("num_envs", &VectorEnvCore::num_envs)
+      .def_property_readonly("mobile", &VectorEnvCore::mobile)
       .def_property_readonly("threads", &VectorEnvCore::threads);
 }
 

@@ -243,7 +243,12 @@ class Run:
         """One time step; returns trial, step (in the trial), leg, r and tau (None when the step had no
         feedback), motor_level, bearing (degrees, of the moving decoy), visible, interest (the (col, row)
         centroid of the step's map, or None), and for ``learning.learner = "actor-critic"`` value (V of the
-        step's motor pass) and td_error (None at a leg's first step); both are None for crbp."""
+        step's motor pass) and td_error (None at a leg's first step); both are None for crbp.
+
+        With the drives' measures (``robot.mobile = true`` or ``drives.enabled``; BEYOND.md, Drives) also the
+        drives after the step: energy, pain, restless, wellbeing (W_t, each in [0, 1] but W), what the step did:
+        bumped, meals, moved_m (m), drive_level (the drive group's level 0..8, 4 still), and the robot's centre
+        x_m, y_m (m)."""
         return self._run.step()
 
     def run_trials(self, n: int) -> Trials:
@@ -342,6 +347,12 @@ class Run:
     def heading(self) -> float:
         """The developing robot's heading, degrees counter-clockwise from east."""
         return self._run.heading
+
+    @property
+    def position(self) -> tuple:
+        """The developing robot's centre (x, y) in m from the arena's centre (always (0, 0) for the paper's
+        fixed robot; a mobile robot's moves)."""
+        return self._run.position
 
 
 def run(config, out, *, seeds: Optional[Union[Sequence[int], range, str]] = None, jobs: int = 1,

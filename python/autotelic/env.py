@@ -22,10 +22,12 @@ try:
 
     _Base = _gym.Env
     _Box, _Discrete, _Dict = _gym.spaces.Box, _gym.spaces.Discrete, _gym.spaces.Dict
+    _MultiDiscrete = _gym.spaces.MultiDiscrete
 except ImportError:
     _gym = None
     _Base = object
     _Box, _Discrete, _Dict = _spaces.Box, _spaces.Discrete, _spaces.Dict
+    _MultiDiscrete = _spaces.MultiDiscrete
 
 _SEED_BOUND = 2**63  # seeds drawn for an unseeded reset lie in [0, 2**63)
 
@@ -76,6 +78,14 @@ def _observation_space(config, batch: Optional[int] = None):
         for b in banks))
 
 
+def _action_space(core):
+    """Discrete(9), the paper's motor level; a mobile robot's (``robot.mobile = true``) MultiDiscrete([9, 9]),
+    its turn and drive levels."""
+    if core.mobile:
+        return _MultiDiscrete(np.array([9, 9], dtype=np.int64))
+    return _Discrete(9)
+
+
 def _seed_of(seed, name="seed") -> int:
     """A run seed from ``seed`` (an int >= 0, Python's or numpy's)."""
     if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
@@ -111,6 +121,12 @@ class ArenaEnv(_Base):
     the step), tss (the module's summed squared prediction error of the step), per body (``info["bodies"]``)
     its bearing, visible and present, and at the step that ends the episode ``info["measures"]``: the
     trial's r (the return), l (its steps), score, visible and attention_NAME per body.
+
+    A mobile robot (``robot.mobile = true``, configs/homeostasis.toml; BEYOND.md, Drives) has the action
+    space ``MultiDiscrete([9, 9])``: a turn level and a drive level. With the drives' measures (a mobile
+    robot, or ``drives.enabled``) ``info`` also holds the drives after the step (energy, pain, restless,
+    wellbeing), what the step did (bumped, meals, moved_m) and the robot's centre (x_m, y_m). The "drives"
+    reward reads the well-being the step led to.
     """
 
     metadata = {"render_modes": ["rgb_array", "ansi"], "render_fps": 10}
@@ -125,7 +141,7 @@ class ArenaEnv(_Base):
         self.reward_kind = reward
         self._core = _core.EnvCore(self.config._core, _reward_parts(reward))
         self.observation_space = _observation_space(self.config)
-        self.action_space = _Discrete(9)
+        self.action_space = _action_space(self._core)
         self.reward_range = _reward_range(reward)
         self.np_random = np.random.default_rng()
         self._np_random_seed = None
@@ -146,13 +162,16 @@ class ArenaEnv(_Base):
             self.config = _as_config(options["config"])
             self._core = _core.EnvCore(self.config._core, _reward_parts(self.reward_kind))
             self.observation_space = _observation_space(self.config)
+            self.action_space = _action_space(self._core)
         obs = self._core.reset(run_seed)
         return obs, self._core.info()
 
     def step(self, action):
         """Perform motor level ``action`` (an integer 0..8) for one time step: (obs, reward, terminated,
         truncated, info), truncated at the end of the trial. A float or bool raises TypeError, a level out of
-        range ValueError, a step after the episode ended (before ``reset``) RuntimeError."""
+        range ValueError, a step after the episode ended (before ``reset``) RuntimeError. A mobile robot's
+        action is two integer levels (turn, drive), each 0..8 (a length-2 sequence or array; drive 0 backward
+        at robot.max_speed_mps, 4 still, 8 forward); a wrong length, type or level raises ValueError."""
         return self._core.step(action)
 
     def reset_curiosity(self) -> None:

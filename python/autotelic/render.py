@@ -23,8 +23,8 @@ def _paint_box(img, x, y, heading, length, width, colour, m_per_px, centre):
 
 
 def rgb_array(scene: dict, obs: np.ndarray) -> np.ndarray:
-    """The arena from above (the wall, every body, the developing robot and its heading) beside the camera
-    image scaled up, as uint8 (200, 400, 3)."""
+    """The arena from above (the wall, every present body, food included, the developing robot where it is
+    and its heading) beside the camera image scaled up, as uint8 (200, 400, 3)."""
     n = _ARENA_PX
     wall = scene["wall_radius"]
     m_per_px = 2.2 * wall / n
@@ -38,11 +38,16 @@ def rgb_array(scene: dict, obs: np.ndarray) -> np.ndarray:
         g = int(round(255 * gray))
         _paint_box(arena, x, y, heading, length, width, (g, g, 0), m_per_px, centre)
     length, width = scene["robot"]
-    _paint_box(arena, 0.0, 0.0, scene["heading"], length, width, (60, 120, 255), m_per_px, centre)
-    for k in range(int(wall / m_per_px)):
+    x0, y0 = scene.get("robot_pos", (0.0, 0.0))  # a mobile robot's place; a fixed one's is the centre
+    _paint_box(arena, x0, y0, scene["heading"], length, width, (60, 120, 255), m_per_px, centre)
+    ux, uy = math.cos(scene["heading"]), math.sin(scene["heading"])
+    along = -(x0 * ux + y0 * uy)  # the heading's ray meets the wall at along + sqrt(...) from the robot
+    reach = along + math.sqrt(max(0.0, along * along - (x0 * x0 + y0 * y0) + wall * wall))
+    for k in range(int(reach / m_per_px)):
         d = k * m_per_px
-        c = int(round(centre + d * math.cos(scene["heading"]) / m_per_px))
-        rr = int(round(centre - d * math.sin(scene["heading"]) / m_per_px))
+        x, y = x0 + d * ux, y0 + d * uy
+        c = int(round(centre + x / m_per_px))
+        rr = int(round(centre - y / m_per_px))
         if 0 <= rr < n and 0 <= c < n:
             arena[rr, c] = (255, 60, 60)
     cam = (np.clip(obs, 0.0, 1.0) * 255).astype(np.uint8)

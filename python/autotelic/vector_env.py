@@ -39,7 +39,10 @@ class VectorArenaEnv(_Base):
     False): ``metadata["autoreset_mode"]`` is next step. ``infos`` is a dict of arrays with Gymnasium's
     ``_name`` masks: bearing, visible, leg, step, interest, tss, ``bodies`` (per body bearing, visible and
     present) and, for the envs whose episode ended at this step, ``measures`` (r, l, score, visible and
-    attention_NAME per body, masked by ``_measures``).
+    attention_NAME per body, masked by ``_measures``). With the drives' measures (a mobile robot, or
+    ``drives.enabled``) also energy, pain, restless, wellbeing, bumped, meals, moved_m, x_m and y_m.
+    A mobile robot's actions are (num_envs, 2): a turn and a drive level per env (``single_action_space``
+    ``MultiDiscrete([9, 9])``).
 
     Observations are ArenaEnv's batched: (num_envs, 10, 40) float32 for the camera alone; with more senses
     than the camera (the config's ``senses``) a dict of each sense's (num_envs, height, width) bank, and
@@ -74,9 +77,13 @@ class VectorArenaEnv(_Base):
         self._core = _core.VectorEnvCore(self.config._core, _reward_parts(reward), self.num_envs,
                                          int(threads) if threads else cores)
         self.single_observation_space = _observation_space(self.config)
-        self.single_action_space = _spaces_discrete(9)
         self.observation_space = _observation_space(self.config, self.num_envs)
-        self.action_space = _MultiDiscrete(np.full(self.num_envs, 9, dtype=np.int64))
+        if self._core.mobile:  # a turn and a drive level per env
+            self.single_action_space = _MultiDiscrete(np.array([9, 9], dtype=np.int64))
+            self.action_space = _MultiDiscrete(np.full((self.num_envs, 2), 9, dtype=np.int64))
+        else:
+            self.single_action_space = _spaces_discrete(9)
+            self.action_space = _MultiDiscrete(np.full(self.num_envs, 9, dtype=np.int64))
         self.reward_range = _reward_range(reward)
         self.body_names = list(self._core.body_names)
         self._rngs = [np.random.default_rng() for _ in range(self.num_envs)]
@@ -116,8 +123,9 @@ class VectorArenaEnv(_Base):
         return obs, infos
 
     def step(self, actions):
-        """One step of every env: ``actions`` an integer array (num_envs,) of motor levels 0..8 (a wrong shape,
-        dtype or level raises ValueError). Returns ``(obs, rewards, terminations, truncations, infos)``."""
+        """One step of every env: ``actions`` an integer array (num_envs,) of motor levels 0..8, or for a mobile
+        robot (num_envs, 2) of (turn, drive) levels 0..8 (a wrong shape, dtype or level raises ValueError).
+        Returns ``(obs, rewards, terminations, truncations, infos)``."""
         if not self._started:
             self._check_open()
             raise RuntimeError("step: call reset() first")
