@@ -278,6 +278,55 @@ TEST(Cli, BadMixesExitTwoNamingTheKeyAndLeaveNoFolder) {
   }
 }
 
+// The mobile robot, food and drives (BEYOND.md, Drives): a negative rate, a mobile robot whose world still
+// has the paper's legs, and food that walks.
+TEST(Cli, BadDrivesAndMobileSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"--set drives.energy_decay=-0.1", "drives.energy_decay"},
+      {"--set robot.mobile=true", "robot.mobile"},  // the paper's decoy still carries the legs
+  };
+  for (const auto& [sets, key] : cases) {
+    const fs::path out = fresh_dir(std::string("drives-") + key);
+    const Outcome o = sh("run " + data("tiny_learner.toml") + " " + sets + " --out " + out.string());
+    EXPECT_EQ(o.code, 2) << sets << ": " << o.output;
+    EXPECT_NE(o.output.find(key + std::string(": ")), std::string::npos) << sets << ": " << o.output;
+    EXPECT_FALSE(fs::exists(out)) << sets;
+  }
+  const fs::path dir = fresh_dir("walking-food");
+  const fs::path cfg = dir.string() + ".toml";
+  std::ofstream(cfg)
+      << "[[body]]\nname = \"apple\"\nshape = \"food\"\nbehaviour = \"random-walk\"\nx_m = 1.0\n";
+  const Outcome o = sh("run " + cfg.string() + " --out " + dir.string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("body.apple.behaviour: "), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(dir));
+  fs::remove(cfg);
+}
+
+// Food a fixed robot cannot reach is allowed (the run is the paper's with a bright cylinder in view) but
+// likely not meant: the run goes ahead and stderr says so, naming the body's key.
+TEST(Cli, FoodOutOfAFixedRobotsReachRunsButWarnsOnStderrNamingTheBody) {
+  const fs::path dir = fresh_dir("far-food");
+  const fs::path cfg = dir.string() + ".toml", err = dir.string() + ".err";
+  std::ofstream(cfg) << "[run]\ntrials = 1\n\n[[body]]\nname = \"apple\"\nshape = \"food\"\nx_m = 1.0\n";
+  const int status = std::system((std::string(AUTOTELIC_BIN) + " run " + cfg.string() + " --out " +
+                                  dir.string() + " >/dev/null 2>" + err.string())
+                                     .c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  const std::string stderr_text = slurp(err);
+  EXPECT_NE(stderr_text.find("autotelic: warning: body.apple.shape: "), std::string::npos) << stderr_text;
+  EXPECT_NE(stderr_text.find("food apple"), std::string::npos) << stderr_text;
+  EXPECT_TRUE(fs::exists(dir / "trials.csv"));
+  // Within its reach, no warning.
+  const fs::path near = fresh_dir("near-food");
+  const Outcome o = sh("run " + cfg.string() + " --set food.reach_m=1.5 --out " + near.string());
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_EQ(o.output.find("warning"), std::string::npos) << o.output;
+  fs::remove(cfg);
+  fs::remove(err);
+}
+
 TEST(Cli, BadLearnerSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
   const std::pair<const char*, const char*> cases[] = {
       {"learning.learner=bogus", "learning.learner"},
