@@ -1,6 +1,6 @@
 #pragma once
-// Shared scenes for tests and benchmarks: the paper's three configs (configs/*.toml) and a tiny learner run
-// (tests/data/tiny_learner.toml), each read and validated once per process.
+// Shared scenes for tests and benchmarks: the paper's three configs (configs/*.toml), the homeostasis world
+// and a tiny learner run (tests/data/tiny_learner.toml), each read and validated once per process.
 
 #include <cstdio>
 #include <cstdlib>
@@ -35,6 +35,12 @@ inline const experiment::Config& paper_external() {
 /// configs/handcoded.toml: the hand-coded tracker.
 inline const experiment::Config& handcoded() {
   static const experiment::Config c = load_scene(std::string(AUTOTELIC_CONFIGS) + "/handcoded.toml");
+  return c;
+}
+
+/// configs/homeostasis.toml: the mobile robot with food and drives, trained by the drives signal (BEYOND.md).
+inline const experiment::Config& homeostasis() {
+  static const experiment::Config c = load_scene(std::string(AUTOTELIC_CONFIGS) + "/homeostasis.toml");
   return c;
 }
 

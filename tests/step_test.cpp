@@ -71,6 +71,29 @@ TEST(Step, GoldenHashesOfShortActorCriticRuns) {
   EXPECT_EQ(hash_of_run(scalar), 2357676919834087522ULL);
 }
 
+// The paper's three configs as their files give them (configs/*.toml, 3 trials, seed 1): the robot fixed at
+// the centre, no food, no drives. A change to the mobile path, food or drives must leave these bytes alone.
+TEST(Step, GoldenHashesOfThePapersConfigs) {
+  const std::uint64_t internal = hash_of_run(scenes::with(scenes::paper_internal(), 3, 1));
+  const std::uint64_t external = hash_of_run(scenes::with(scenes::paper_external(), 3, 1));
+  const std::uint64_t handcoded = hash_of_run(scenes::with(scenes::handcoded(), 3, 1));
+  EXPECT_EQ(internal, 10191293631903974965ULL) << internal;  // the defaults' (above): the paper's
+  EXPECT_EQ(external, 11410649754336851039ULL) << external;
+  EXPECT_EQ(handcoded, 3836491563984496492ULL) << handcoded;
+}
+
+// configs/homeostasis.toml for 3 trials (run.trial_steps = 360 each), seed 1: the mobile robot, its drive
+// group, three foods, the drives and the drives signal, and trials.csv's drives columns. The value pins the
+// behaviour of main at 3e7dc04 (computed from that build, not derived by hand): a later change to the mobile
+// path shows here; update it only for a change that is meant, and say so in its commit.
+TEST(Step, GoldenHashOfAShortHomeostasisRun) {
+  const Config c = scenes::with(scenes::homeostasis(), 3, 1);
+  ASSERT_TRUE(c.world.mobile.mobile);
+  const std::uint64_t h = hash_of_run(c);
+  EXPECT_EQ(h, 6996992061636337695ULL) << h;
+  EXPECT_EQ(hash_of_run(c), h);  // same seed, same bytes
+}
+
 TEST(Step, SameSeedSameTrials) {
   EXPECT_EQ(hash_of_run(short_learner_run(4)), hash_of_run(short_learner_run(4)));
   EXPECT_NE(hash_of_run(short_learner_run(4)), hash_of_run(short_learner_run(5)));
