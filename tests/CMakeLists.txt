@@ -134,6 +134,19 @@ add_test(NAME kill_resume_senses
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/senses_sonar_noise.toml 4 7 ${senses_trials})
 set_tests_properties(kill_resume_senses PROPERTIES TIMEOUT 600)
 
+# The mobile robot with food and drives (configs/homeostasis.toml, crbp on the drives signal, its recorded
+# trials too), and the same world under the actor-critic with a mix, the pose reset each trial: the pose, the
+# drives, the food timers and the world stream's respawn draws survive checkpoints. Shorter under the
+# sanitizers, as for the senses and the actor-critic.
+add_test(NAME kill_resume_homeostasis
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                 ${PROJECT_SOURCE_DIR}/configs/homeostasis.toml 4 7 ${senses_trials})
+set_tests_properties(kill_resume_homeostasis PROPERTIES TIMEOUT 600)
+add_test(NAME kill_resume_homeostasis_ac_mix
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/homeostasis_ac_mix.toml 4 7 ${ac_trials})
+set_tests_properties(kill_resume_homeostasis_ac_mix PROPERTIES TIMEOUT 600)
+
 # Sweeps from the command line: planning, refusals, idempotence, SIGKILL and rerun, two concurrent runs.
 add_test(NAME sweep_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh $<TARGET_FILE:autotelic>
