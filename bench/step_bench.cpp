@@ -72,6 +72,23 @@ void BM_FullStepAllSenses(benchmark::State& state) {
   full_step(state, r.config);
 }
 
+// The full step of configs/homeostasis.toml (BEYOND.md, Drives): the mobile robot (Mout 16 bits, Min 2), its
+// motion, three foods and the drives, trained by the drives signal; against the same world and config with
+// the robot fixed at the centre (robot.mobile = false: Mout 8 bits, the foods out of its reach). Target: the
+// mobile step at most 1.2x the fixed one.
+void full_step_homeostasis(benchmark::State& state, bool mobile) {
+  const experiment::ConfigResult r =
+      experiment::load_config(std::string(AUTOTELIC_CONFIGS) + "/homeostasis.toml",
+                              {mobile ? "robot.mobile=true" : "robot.mobile=false"});
+  if (!r.ok()) {
+    state.SkipWithError(r.errors.front().c_str());
+    return;
+  }
+  full_step(state, r.config);
+}
+void BM_FullStepHomeostasis(benchmark::State& state) { full_step_homeostasis(state, true); }
+void BM_FullStepHomeostasisFixed(benchmark::State& state) { full_step_homeostasis(state, false); }
+
 // One whole trial (about 360 steps) of the paper's experiment 2, for the per-run figure.
 void BM_Trial(benchmark::State& state) {
   experiment::RunState run = endless_run(scenes::paper_internal());
@@ -91,6 +108,8 @@ BENCHMARK(BM_FullStepExternal);
 BENCHMARK(BM_FullStepHandcoded);
 BENCHMARK(BM_FullStepSonar);
 BENCHMARK(BM_FullStepAllSenses);
+BENCHMARK(BM_FullStepHomeostasis);
+BENCHMARK(BM_FullStepHomeostasisFixed);
 BENCHMARK_CAPTURE(full_step_signal, error_centroid, "error-centroid");
 BENCHMARK_CAPTURE(full_step_signal, error_magnitude_centroid, "error-magnitude-centroid");
 BENCHMARK_CAPTURE(full_step_signal, progress_centroid, "progress-centroid");

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "autotelic/core/rng.hpp"
@@ -75,6 +76,70 @@ void BM_WorldStepOnlyFourBodies(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// configs/homeostasis.toml's world (BEYOND.md, Drives): the decoy without the legs and three foods, the
+// drives on. One observe and one act a step, the turn and drive levels cycling (the robot drives about,
+// bumps, eats); mobile or fixed at the centre.
+sim::ArenaParams homeostasis_world(bool mobile) {
+  sim::ArenaParams arena;
+  sim::BodyParams decoy = sim::paper_decoy();
+  decoy.carries_legs = false;
+  arena.bodies = {decoy};
+  const double food_xy[3][2] = {{1.0, 0.0}, {-0.5, 0.866}, {-0.5, -0.866}};
+  for (int i = 0; i < 3; ++i) {
+    sim::BodyParams food;
+    food.name = "food" + std::to_string(i + 1);
+    food.shape = sim::Shape::kFood;
+    food.gray = 0.8f;
+    food.x_m = food_xy[i][0];
+    food.y_m = food_xy[i][1];
+    arena.bodies.push_back(food);
+  }
+  arena.mobile.mobile = mobile;
+  arena.drives.enabled = true;
+  return arena;
+}
+
+void run_homeostasis_world(benchmark::State& state, bool mobile) {
+  const sim::ArenaParams arena = homeostasis_world(mobile);
+  sim::World world = sim::make_world(arena, sim::CameraParams{}, 1.0);
+  sim::start_trial(arena, world.state, 1);
+  core::Rng rng(1, core::Stream::kWorld);
+  int turn = 3, drive = 6;
+  for (auto _ : state) {
+    sim::observe(world, rng);
+    benchmark::DoNotOptimize(world.frame.image.data.data());
+    sim::act(world, turn, drive, rng);
+    turn = (turn + 1) % 9;
+    drive = (drive + 2) % 9;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["meals"] = static_cast<double>(world.state.totals.meals);
+  state.counters["bumps"] = static_cast<double>(world.state.totals.bumps);
+}
+
+void BM_WorldStepAndRenderMobileThreeFoods(benchmark::State& state) { run_homeostasis_world(state, true); }
+void BM_WorldStepAndRenderFixedThreeFoods(benchmark::State& state) { run_homeostasis_world(state, false); }
+
+// The same worlds' act alone (the robot's motion, bumps, meals, the drives and the bodies; no render): the
+// split of the two benchmarks above.
+void run_homeostasis_act(benchmark::State& state, bool mobile) {
+  const sim::ArenaParams arena = homeostasis_world(mobile);
+  sim::World world = sim::make_world(arena, sim::CameraParams{}, 1.0);
+  sim::start_trial(arena, world.state, 1);
+  core::Rng rng(1, core::Stream::kWorld);
+  int turn = 3, drive = 6;
+  for (auto _ : state) {
+    sim::act(world, turn, drive, rng);
+    benchmark::DoNotOptimize(world.state.bodies.data());
+    turn = (turn + 1) % 9;
+    drive = (drive + 2) % 9;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_WorldStepOnlyMobileThreeFoods(benchmark::State& state) { run_homeostasis_act(state, true); }
+void BM_WorldStepOnlyFixedThreeFoods(benchmark::State& state) { run_homeostasis_act(state, false); }
+
 // The sonar ring alone: the world's scenes over 1024 steps (the robot turning, the bodies moving) are
 // recorded first, then sensed in turn from the centre, so that only the sense is timed.
 void run_sonar(benchmark::State& state, const sim::ArenaParams& arena, const sim::SonarParams& sonar) {
@@ -124,6 +189,10 @@ BENCHMARK(BM_WorldStepAndRender);
 BENCHMARK(BM_WorldStepAndRenderTwoDecoys);
 BENCHMARK(BM_WorldStepAndRenderFourBodies);
 BENCHMARK(BM_WorldStepOnlyFourBodies);
+BENCHMARK(BM_WorldStepAndRenderMobileThreeFoods);
+BENCHMARK(BM_WorldStepAndRenderFixedThreeFoods);
+BENCHMARK(BM_WorldStepOnlyMobileThreeFoods);
+BENCHMARK(BM_WorldStepOnlyFixedThreeFoods);
 BENCHMARK(BM_SonarPaperWorld);
 BENCHMARK(BM_SonarTwoDecoys);
 BENCHMARK(BM_SonarFourBodies);
