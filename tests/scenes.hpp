@@ -1,6 +1,6 @@
 #pragma once
-// Shared scenes for tests and benchmarks: the paper's three configs (configs/*.toml) and a tiny learner run
-// (tests/data/tiny_learner.toml), each read and validated once per process.
+// Shared scenes for tests and benchmarks: the paper's three configs (configs/*.toml), the homeostasis world
+// and a tiny learner run (tests/data/tiny_learner.toml), each read and validated once per process.
 
 #include <cstdio>
 #include <cstdlib>
