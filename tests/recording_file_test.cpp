@@ -14,6 +14,7 @@
 #include "autotelic/core/rng.hpp"
 #include "autotelic/experiment/run.hpp"
 #include "recorded_runs.hpp"
+#include "scenes.hpp"
 #include "test_support.hpp"
 
 using namespace autotelic;
@@ -175,4 +176,64 @@ TEST(RecordingFile, TheCameraAloneKeepsVersionTwosBytes) {
   const std::size_t header = 8 + 4 * 4 + names + 4 + 4 + 8;  // ..., leg body, trial count; trial, steps
   const std::size_t per_step = 4 + 4 * 4 + tr.bodies * (4 * 4 + 1) + 3 * 400;
   EXPECT_EQ(bytes.size(), header + tr.steps * per_step + 8);
+}
+
+namespace {
+
+// configs/homeostasis.toml (a mobile robot with drives and food) for 2 short trials, both recorded.
+Config homeostasis_run() {
+  Config c = scenes::with(scenes::homeostasis(), 2, 3);
+  c.world.trial_steps = 80;
+  c.record.trials.text = "1,2";
+  return c;
+}
+
+}  // namespace
+
+TEST(RecordingFile, AMobileRobotKeepsItsPathAndDrivesInVersionFour) {
+  const Ran r(homeostasis_run());
+  ASSERT_TRUE(r.recording.mobile);
+  const std::string bytes = encode_recording(r.recording);
+  EXPECT_EQ(version_of(bytes), kRecordingFormatMobile);
+  Recording back;
+  std::string error;
+  ASSERT_TRUE(decode_recording(bytes, back, error)) << error;
+  EXPECT_TRUE(back.mobile);
+  EXPECT_TRUE(back.layout.banks.empty());
+  ASSERT_EQ(back.trials.size(), 2u);
+  const TrialRecording& a = r.recording.trials[1];
+  const TrialRecording& b = back.trials[1];
+  ASSERT_EQ(a.steps, b.steps);
+  bool moved = false, energy_changed = false;
+  for (int k = 0; k < a.steps; ++k) {
+    EXPECT_EQ(a.step[k].x_m, b.step[k].x_m);
+    EXPECT_EQ(a.step[k].y_m, b.step[k].y_m);
+    EXPECT_EQ(a.step[k].energy, b.step[k].energy);
+    EXPECT_EQ(a.step[k].pain, b.step[k].pain);
+    EXPECT_EQ(a.step[k].restless, b.step[k].restless);
+    for (int body = 0; body < a.bodies; ++body) EXPECT_EQ(a.at(k, body).present, b.at(k, body).present);
+    moved |= b.step[k].x_m != b.step[0].x_m || b.step[k].y_m != b.step[0].y_m;
+    energy_changed |= b.step[k].energy != b.step[0].energy;
+  }
+  EXPECT_TRUE(moved);
+  EXPECT_TRUE(energy_changed);
+  EXPECT_EQ(encode_recording(back), bytes);
+  Recording fresh = make_recording(homeostasis_run());
+  EXPECT_EQ(restore_recording(fresh, back), "");
+  EXPECT_EQ(encode_recording(fresh), bytes);
+}
+
+TEST(RecordingFile, AFixedRobotsRecordingReadsWithoutPathOrDrives) {
+  const Ran r(short_run("1", 1));
+  Recording back;
+  std::string error;
+  ASSERT_TRUE(decode_recording(encode_recording(r.recording), back, error)) << error;
+  EXPECT_FALSE(back.mobile);
+  const TrialRecording& tr = back.trials.at(0);
+  ASSERT_GT(tr.steps, 0);
+  EXPECT_EQ(tr.step[0].x_m, 0.0f);
+  EXPECT_EQ(tr.step[0].energy, 0.0f);
+  EXPECT_EQ(tr.at(0, 0).present, 1);
+  Recording mobile = make_recording(homeostasis_run());
+  EXPECT_NE(restore_recording(mobile, back), "");
 }

@@ -38,6 +38,12 @@ inline const experiment::Config& handcoded() {
   return c;
 }
 
+/// configs/homeostasis.toml: a mobile robot with drives and food, no leg body (BEYOND.md, Drives).
+inline const experiment::Config& homeostasis() {
+  static const experiment::Config c = load_scene(std::string(AUTOTELIC_CONFIGS) + "/homeostasis.toml");
+  return c;
+}
+
 /// tests/data/tiny_learner.toml: a learner for 3 trials, seed 1, nothing recorded beyond the defaults.
 inline const experiment::Config& tiny() {
   static const experiment::Config c =

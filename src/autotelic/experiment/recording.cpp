@@ -22,6 +22,7 @@ Recording make_recording(const Config& config) {
   rec.width = config.camera.width;
   rec.height = config.camera.height;
   rec.layout = config.learning.banks;
+  rec.mobile = has_drive_measures(config);
   for (const sim::BodyParams& b : config.world.bodies) {
     if (!b.enabled) continue;
     if (b.carries_legs) rec.leg_body = static_cast<int>(rec.body_names.size());
@@ -69,12 +70,20 @@ void record_step(TrialRecording& rec, const StepView& v) {
   st.flags = v.decoy_in_view ? RecordedStep::kDecoyInView : 0;
   st.level = static_cast<std::uint8_t>(v.level);
   st.heading_rad = static_cast<float>(world.state.heading_rad);
+  st.x_m = static_cast<float>(world.state.robot_pos.x);
+  st.y_m = static_cast<float>(world.state.robot_pos.y);
+  st.energy = static_cast<float>(world.state.drives.energy);
+  st.pain = static_cast<float>(world.state.drives.pain);
+  st.restless = static_cast<float>(world.state.drives.restless);
   RecordedPose* pose = &rec.pose[static_cast<std::size_t>(rec.steps) * rec.bodies];
   for (int b = 0; b < rec.bodies; ++b) {
     const sim::Body& body = world.state.bodies[b];
-    pose[b] = {static_cast<float>(body.pos.x), static_cast<float>(body.pos.y),
-               static_cast<float>(body.heading_rad), static_cast<float>(sim::seen_bearing_rad(world, b)),
-               static_cast<std::uint8_t>(sim::in_view(world, b) ? 1 : 0)};
+    pose[b] = {static_cast<float>(body.pos.x),
+               static_cast<float>(body.pos.y),
+               static_cast<float>(body.heading_rad),
+               static_cast<float>(sim::seen_bearing_rad(world, b)),
+               static_cast<std::uint8_t>(sim::in_view(world, b) ? 1 : 0),
+               static_cast<std::uint8_t>(body.present ? 1 : 0)};
   }
   const agent::StepInfo& info = *v.info;
   if (info.has_feedback) {
@@ -131,6 +140,7 @@ std::string restore_recording(Recording& into, const Recording& from) {
   if (std::string e = check_recorded_banks(from, into.layout); !e.empty()) return e;
   if (from.width != into.width || from.height != into.height) return "recorded images are of another size";
   if (from.body_names != into.body_names) return "recorded bodies are not the config's";
+  if (from.mobile != into.mobile) return "the recording's robot is not the config's (mobile or with drives)";
   const std::size_t ns = static_cast<std::size_t>(into.s_cells());
   const std::size_t n = static_cast<std::size_t>(into.p_cells());
   for (const TrialRecording& f : from.trials) {

@@ -2,8 +2,8 @@
 // Recording: every step of a few chosen trials (record.trials), kept for the report's Figures 2, 4 and 6.
 // For each recorded step: S_t (every bank: with the camera alone, its image), the prediction P_(t-1) and the
 // map of step 2 (E_t) over P's banks, its centroid, r, tau, the motor level, and the arena (the developing
-// robot's heading, every body's pose). The banks (BEYOND.md, Senses) are the config's,
-// Config::learning.banks: empty for the paper's camera alone.
+// robot's heading, every body's pose; with drives, the robot's position and drives too). The banks
+// (BEYOND.md, Senses) are the config's, Config::learning.banks: empty for the paper's camera alone.
 //
 // The buffers of every recorded trial are sized when the run starts (a trial has at most
 // 2 * world.max_leg_steps steps); the recorder, an observer of the step, only copies into them.
@@ -71,6 +71,12 @@ struct RecordedStep {
   float centroid_row = 0.0f;  ///< cells (row 0..height-1)
   float heading_rad =
       0.0f;  ///< the developing robot's heading when S_t was seen, counter-clockwise from east
+  // A mobile robot's (Recording::mobile; 0 otherwise):
+  float x_m = 0.0f;     ///< the developing robot's centre when S_t was seen, m east of the arena centre
+  float y_m = 0.0f;     ///< m north
+  float energy = 0.0f;  ///< its drives then (BEYOND.md, Drives), each in [0, 1]
+  float pain = 0.0f;
+  float restless = 0.0f;
 
   /// True when flag `bit` (kHas*, kDecoyInView) is set.
   bool has(std::uint8_t bit) const { return (flags & bit) != 0; }
@@ -83,6 +89,8 @@ struct RecordedPose {
   float heading_rad = 0.0f;  ///< counter-clockwise from east
   float bearing_rad = 0.0f;  ///< bearing from the developing robot's heading, left positive
   std::uint8_t in_view = 0;  ///< 1 when some part of it was in S_t
+  std::uint8_t present =
+      1;  ///< 0 while it is gone (food eaten); formats 2 and 3 keep no such flag and read 1
 };
 
 /// Every step of one recorded trial. Buffers hold `capacity` steps; the first `steps` are filled.
@@ -111,6 +119,9 @@ struct Recording {
   core::BankLayout layout;              ///< S's and P's banks; empty: the camera alone (S = P = the image)
   std::vector<std::string> body_names;  ///< the world's bodies, in camera order
   int leg_body = -1;                    ///< the one that carries the legs (the paper's decoy), -1 for none
+  /// The run has drives (experiment::has_drive_measures: a mobile robot, or the drives on): each step keeps
+  /// the robot's position and drives and each body whether it is present.
+  bool mobile = false;
   std::vector<TrialRecording> trials;
 
   /// Values per camera image.

@@ -20,6 +20,8 @@ using experiment::TrialRecording;
 constexpr char kMagic[8] = {'A', 'T', 'L', 'R', 'E', 'C', '\r', '\n'};
 constexpr std::size_t kStepScalarBytes = 4 + 4 * sizeof(float);  // u8 x 4, then four f32
 constexpr std::size_t kPoseBytes = 4 * sizeof(float) + 1;
+constexpr std::size_t kMobileStepBytes = 5 * sizeof(float);  // format 4: x, y, energy, pain, restless
+constexpr std::size_t kMobilePoseBytes = 1;                  // format 4: present
 constexpr std::uint32_t kMaxBodies = 1024;
 constexpr std::uint32_t kMaxName = 256;
 
@@ -33,9 +35,12 @@ void emit(const Recording& recording, Out& out) {
   };
   const std::size_t ns = static_cast<std::size_t>(recording.s_cells());
   const std::size_t n = static_cast<std::size_t>(recording.p_cells());
-  const bool with_banks = !recording.layout.banks.empty();
+  const bool mobile = recording.mobile;
+  const bool with_banks = mobile || !recording.layout.banks.empty();
   out(std::string_view(kMagic, sizeof kMagic));
-  put(std::uint32_t{with_banks ? kRecordingFormatBanks : kRecordingFormatVersion});
+  put(std::uint32_t{mobile       ? kRecordingFormatMobile
+                    : with_banks ? kRecordingFormatBanks
+                                 : kRecordingFormatVersion});
   put(static_cast<std::uint32_t>(recording.width));
   put(static_cast<std::uint32_t>(recording.height));
   if (with_banks) {
@@ -60,10 +65,14 @@ void emit(const Recording& recording, Out& out) {
       put(st.r);
       put(st.level);
       for (float v : {st.tau, st.centroid_col, st.centroid_row, st.heading_rad}) put(v);
+      if (mobile) {
+        for (float v : {st.x_m, st.y_m, st.energy, st.pain, st.restless}) put(v);
+      }
       for (int b = 0; b < tr.bodies; ++b) {
         const RecordedPose& p = tr.at(k, b);
         for (float v : {p.x_m, p.y_m, p.heading_rad, p.bearing_rad}) put(v);
         put(p.in_view);
+        if (mobile) put(p.present);
       }
       const std::size_t at = static_cast<std::size_t>(k) * n;
       out(std::string_view(reinterpret_cast<const char*>(tr.s.data() + k * ns), ns));
@@ -111,9 +120,10 @@ bool decode_recording(std::string_view bytes, Recording& recording, std::string&
   core::ByteReader r(bytes.substr(0, body), sizeof kMagic);
   std::uint32_t version = 0, width = 0, height = 0, bodies = 0;
   r.get(version);
-  if (version != kRecordingFormatVersion && version != kRecordingFormatBanks) {
+  if (version != kRecordingFormatVersion && version != kRecordingFormatBanks &&
+      version != kRecordingFormatMobile) {
     error = "format version " + std::to_string(version) + ", this build reads versions " +
-            std::to_string(kRecordingFormatVersion) + " and " + std::to_string(kRecordingFormatBanks) +
+            std::to_string(kRecordingFormatVersion) + " to " + std::to_string(kRecordingFormatMobile) +
             (version < kRecordingFormatVersion
                  ? " (an older autotelic wrote it, before recordings kept every body: run again to record it)"
                  : "");
@@ -126,8 +136,11 @@ bool decode_recording(std::string_view bytes, Recording& recording, std::string&
   r.get(width);
   r.get(height);
   Recording out;
-  if (version == kRecordingFormatBanks &&
-      (!learn::get_banks(r, out.layout) || out.layout.banks.empty() || out.layout.p_size == 0)) {
+  out.mobile = version == kRecordingFormatMobile;
+  // Format 4 keeps the banks as format 3 does, none for the camera alone.
+  if (version != kRecordingFormatVersion &&
+      (!learn::get_banks(r, out.layout) || (version == kRecordingFormatBanks && out.layout.banks.empty()) ||
+       (!out.layout.banks.empty() && out.layout.p_size == 0))) {
     error = "malformed banks in the header";
     return false;
   }
@@ -159,7 +172,8 @@ bool decode_recording(std::string_view bytes, Recording& recording, std::string&
   out.leg_body = leg_body;
   const std::size_t ns = static_cast<std::size_t>(out.s_cells());
   const std::size_t n = static_cast<std::size_t>(out.p_cells());
-  const std::size_t per_step = kStepScalarBytes + bodies * kPoseBytes + ns + 2 * n;
+  const std::size_t per_step = kStepScalarBytes + bodies * kPoseBytes + ns + 2 * n +
+                               (out.mobile ? kMobileStepBytes + bodies * kMobilePoseBytes : 0);
   for (std::uint32_t t = 0; t < count; ++t) {
     std::uint32_t trial = 0, steps = 0;
     // The step count must fit the bytes left before anything is allocated from it.
@@ -186,12 +200,17 @@ bool decode_recording(std::string_view bytes, Recording& recording, std::string&
       r.get(st.r);
       r.get(st.level);
       for (float* v : {&st.tau, &st.centroid_col, &st.centroid_row, &st.heading_rad}) r.get(*v);
+      if (out.mobile) {
+        for (float* v : {&st.x_m, &st.y_m, &st.energy, &st.pain, &st.restless}) r.get(*v);
+      }
       for (std::uint32_t b = 0; b < bodies; ++b) {
         RecordedPose& p = tr.pose[static_cast<std::size_t>(k) * bodies + b];
         for (float* v : {&p.x_m, &p.y_m, &p.heading_rad, &p.bearing_rad}) r.get(*v);
         r.get(p.in_view);
-        if (p.in_view > 1) {
-          error = "trial " + std::to_string(trial) + " step " + std::to_string(k + 1) + ": bad in-view flag";
+        if (out.mobile) r.get(p.present);
+        if (p.in_view > 1 || p.present > 1) {
+          error = "trial " + std::to_string(trial) + " step " + std::to_string(k + 1) +
+                  ": bad in-view or present flag";
           return false;
         }
       }
