@@ -400,3 +400,71 @@ TEST(ReportInput, ARecordingOfOtherBanksThanTheConfigsIsRefusedNamingBoth) {
   EXPECT_FALSE(fs::exists(d / "report.html"));
   fs::remove_all(d);
 }
+
+namespace {
+
+// Two seeds of configs/homeostasis.toml (a mobile robot with drives and food, no leg body), short trials,
+// in `dir`.
+void run_homeostasis(const fs::path& dir) {
+  const Outcome o =
+      sh("run " + std::string(AUTOTELIC_CONFIGS) +
+         "/homeostasis.toml --seeds 1-2 --trials 6 --set run.trial_steps=120 --out " + dir.string());
+  ASSERT_EQ(o.code, 0) << o.output;
+}
+
+// The points of the first polyline of class `cls` in `svg`, as (x, y) pairs.
+std::vector<std::pair<double, double>> polyline_points(const std::string& svg, const std::string& cls) {
+  std::vector<std::pair<double, double>> out;
+  const std::size_t at = svg.find("<polyline class=\"" + cls + "\"");
+  if (at == std::string::npos) return out;
+  const std::size_t from = svg.find("points=\"", at) + 8;
+  std::istringstream in(svg.substr(from, svg.find('"', from) - from));
+  double x = 0, y = 0;
+  char comma = 0;
+  while (in >> x >> comma >> y) out.emplace_back(x, y);
+  return out;
+}
+
+}  // namespace
+
+TEST(Report, AHomeostasisRunHasTheRobotsPathAndTheDrivesPerTrial) {
+  const fs::path d = scratch("homeostasis-" + std::to_string(getpid()));
+  run_homeostasis(d / "runs");
+  const std::string html = report_html(read_all({(d / "runs").string()}));
+  const std::string fig2 = svg_with_id(html, "fig2-g1");
+  ASSERT_FALSE(fig2.empty());
+  const auto path = polyline_points(fig2, "robot-path");
+  ASSERT_GT(path.size(), 100u);
+  // The robot drove: its path is not one point, and it is drawn where the path has it.
+  bool moved = false;
+  for (const auto& [x, y] : path) moved |= std::hypot(x - path[0].first, y - path[0].second) > 0.02;
+  EXPECT_TRUE(moved);
+  const std::string robot_mark = "<polygon class=\"robot\" data-x=\"";
+  const std::size_t robot = fig2.find(robot_mark);
+  ASSERT_NE(robot, std::string::npos);
+  const double robot_x = std::stod(fig2.substr(robot + robot_mark.size()));
+  EXPECT_NE(robot_x, 0.0);
+  EXPECT_TRUE(std::any_of(path.begin(), path.end(), [&](const auto& p) { return p.first == robot_x; }))
+      << robot_x;
+  EXPECT_TRUE(contains(fig2, "class=\"food-place\""));
+  EXPECT_FALSE(contains(fig2, "class=\"decoy-path\""));  // no leg body
+  for (const char* id : {"drives-g1-energy-mean", "drives-g1-energy-min", "drives-g1-starving",
+                         "drives-g1-meals", "drives-g1-bumps"}) {
+    const std::string chart = svg_with_id(html, id);
+    EXPECT_FALSE(chart.empty()) << id;
+    // Two seeds: a line each and their median.
+    EXPECT_EQ(count(chart, "class=\"seed-line\""), 2) << id;
+    EXPECT_EQ(count(chart, "class=\"median-line\""), 1) << id;
+  }
+  for (const char* bad : {"\"nan", "nan\"", ">nan", "nan<", " nan "})
+    EXPECT_FALSE(contains(html, bad)) << bad;
+  fs::remove_all(d);
+}
+
+TEST(Report, APaperRunHasNeitherTheRobotsPathNorTheDrives) {
+  const std::string html = report_html(read_all({runs().learner.string()}));
+  EXPECT_FALSE(contains(html, "class=\"robot-path\""));
+  EXPECT_FALSE(contains(html, "class=\"food-place\""));
+  EXPECT_FALSE(contains(html, "id=\"drives-g1"));
+  EXPECT_FALSE(contains(html, "Drives per trial"));
+}

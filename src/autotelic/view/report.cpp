@@ -210,6 +210,20 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
         "a trial add up to at most 1.</figcaption></figure>\n";
   }
 
+  // The drives per trial (BEYOND.md, Drives): for runs whose trials.csv has the drives' columns.
+  if (!g.runs.front()->trials.empty() && g.runs.front()->trials.front().has_drives) {
+    const ChartSpan all = span_for(g.trials, 0);
+    s += "<h3>Drives per trial</h3>\n<figure class=\"drives\" id=\"drives-" + gid + "\">";
+    for (const svg::Chart& c : drives_charts(g, all, "drives-" + gid)) s += svg::render(c);
+    s += "<figcaption>The robot's drives per trial (" + per_point(all) +
+         "): its mean and least energy, the share of steps it starved (energy 0), the food it ate and the "
+         "steps it spent pushing against a wall or a body. Each seed a thin line" +
+         std::string(g.runs.size() > 1 ? "; the dark line is the median across seeds and the band its "
+                                         "interquartile range"
+                                       : "") +
+         ".</figcaption></figure>\n";
+  }
+
   // Figure 2 and Figures 4 and 6, from the representative run's recording.
   const RunFolder& rep = representative(g);
   const TrialRecording* shown = nullptr;
@@ -238,15 +252,27 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
   }
   s += "<h3>Figure 2: the arena from above</h3>\n<div class=\"row\"><figure>";
   s += arena_svg(rep.config, shown, shown_step, "fig2-" + gid);
-  s += "<figcaption>The wall (radius " + num(rep.config.world.wall_radius_m, 2) +
-       " m), the developing robot (red) at the centre with its " + num(rep.config.camera.fov_deg, 0) +
-       "&deg; field of view, the moving decoy (dark)" +
-       (rep.config.world.bodies.size() > 1 ? ", the other bodies in their gray levels" : "") +
-       (shown ? " and its path in trial " + std::to_string(shown->trial) + " of " + seed_label(rep) +
-                    " (blue: leg 1, leftward from due north; orange: leg 2, rightward), at step " +
-                    std::to_string(shown_step + 1) + "."
-              : " at the start of a trial and its nominal path (no recording).") +
-       "</figcaption></figure></div>\n";
+  if (experiment::has_drive_measures(rep.config)) {
+    s += "<figcaption>The wall (radius " + num(rep.config.world.wall_radius_m, 2) +
+         " m), the developing robot (red) with its " + num(rep.config.camera.fov_deg, 0) +
+         "&deg; field of view and every body of the world in its gray level" +
+         (shown ? ", at step " + std::to_string(shown_step + 1) + " of trial " +
+                      std::to_string(shown->trial) + " of " + seed_label(rep) +
+                      "; the red line is the robot's path over that trial, the dashed green circles every "
+                      "place food was at during it (eaten food is not drawn)."
+                : ", at the start of a trial (no recording: no path).") +
+         "</figcaption></figure></div>\n";
+  } else {
+    s += "<figcaption>The wall (radius " + num(rep.config.world.wall_radius_m, 2) +
+         " m), the developing robot (red) at the centre with its " + num(rep.config.camera.fov_deg, 0) +
+         "&deg; field of view, the moving decoy (dark)" +
+         (rep.config.world.bodies.size() > 1 ? ", the other bodies in their gray levels" : "") +
+         (shown ? " and its path in trial " + std::to_string(shown->trial) + " of " + seed_label(rep) +
+                      " (blue: leg 1, leftward from due north; orange: leg 2, rightward), at step " +
+                      std::to_string(shown_step + 1) + "."
+                : " at the start of a trial and its nominal path (no recording).") +
+         "</figcaption></figure></div>\n";
+  }
   if (!strips.empty()) {
     s += "<h3>Figures 4 and 6: recorded steps</h3>\n<p class=\"note\">From " + escape(rep.dir) +
          ", the run whose mean score is the median of this experiment's.</p>\n" + strips;

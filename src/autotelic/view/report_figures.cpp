@@ -246,7 +246,13 @@ learn::MapInfo map_info_of(const Config& c) {
   return signal ? signal->map_info() : learn::MapInfo{};
 }
 
-svg::Chart seed_chart(const Group& g, const ChartSpan& span, Measure measure, const std::string& id) {
+namespace {
+
+// seed_chart of the per-trial value `column_of(run)` (trial 1 first) with its spread across seeds
+// `spread_of(runs, trials)`.
+template <class Column, class SpreadOf>
+svg::Chart seed_chart_of(const Group& g, const ChartSpan& span, Column column_of, SpreadOf spread_of,
+                         const std::string& id) {
   svg::Chart c;
   c.id = id;
   c.x_label = "trial";
@@ -254,7 +260,7 @@ svg::Chart seed_chart(const Group& g, const ChartSpan& span, Measure measure, co
   c.x_max = std::max(2, span.last_trial);
   double lo = kNoValue, hi = kNoValue;
   for (const RunFolder* r : g.runs) {
-    const Binned b = bin_means(column(*r, measure),
+    const Binned b = bin_means(column_of(*r),
                                std::min<int>(span.last_trial, static_cast<int>(r->trials.size())), span.bin);
     for (double y : b.y) {
       if (std::isnan(y)) continue;
@@ -270,7 +276,7 @@ svg::Chart seed_chart(const Group& g, const ChartSpan& span, Measure measure, co
       {g.runs.size() == 1 ? seed_label(*g.runs.front()) : "each seed (" + std::to_string(g.runs.size()) + ")",
        kSeedColor, false, "", 1.0});
   if (g.runs.size() > 1) {
-    const Spread s = spread(g.runs, span.last_trial, measure);
+    const Spread s = spread_of(g.runs, span.last_trial);
     const Binned q1 = bin_means(s.q1, span.last_trial, span.bin),
                  med = bin_means(s.median, span.last_trial, span.bin),
                  q3 = bin_means(s.q3, span.last_trial, span.bin);
@@ -280,6 +286,51 @@ svg::Chart seed_chart(const Group& g, const ChartSpan& span, Measure measure, co
     c.legend.push_back({"interquartile range", kSeedColor, true, "", 2.0});
   }
   return c;
+}
+
+double meals_of(const TrialRecord& t, int) { return t.meals; }
+double bumps_of(const TrialRecord& t, int) { return t.bumps; }
+
+// seed_chart of a count column (meals, bumps) as doubles.
+svg::Chart count_chart(const Group& g, const ChartSpan& span, BodyMeasure value, const std::string& id) {
+  return seed_chart_of(
+      g, span,
+      [value](const RunFolder& r) {
+        std::vector<double> v;
+        v.reserve(r.trials.size());
+        for (const TrialRecord& t : r.trials) v.push_back(value(t, 0));
+        return v;
+      },
+      [value](const std::vector<const RunFolder*>& runs, int n) { return spread(runs, n, value, 0); }, id);
+}
+
+}  // namespace
+
+svg::Chart seed_chart(const Group& g, const ChartSpan& span, Measure measure, const std::string& id) {
+  return seed_chart_of(
+      g, span, [measure](const RunFolder& r) { return column(r, measure); },
+      [measure](const std::vector<const RunFolder*>& runs, int n) { return spread(runs, n, measure); }, id);
+}
+
+std::vector<svg::Chart> drives_charts(const Group& g, const ChartSpan& span, const std::string& id) {
+  std::vector<svg::Chart> charts;
+  auto add = [&](svg::Chart c, const char* title, const char* y_label, bool unit_range) {
+    c.title = title;
+    c.y_label = y_label;
+    c.y_min = std::min(0.0, c.y_min);
+    c.y_max = unit_range ? 1.0 : std::max(c.y_max, c.y_min + 1.0);  // a count that never changes still spans
+    c.height_px = 200;
+    charts.push_back(std::move(c));
+  };
+  add(seed_chart(g, span, &TrialRecord::energy_mean, id + "-energy-mean"), "Mean energy per trial", "energy",
+      true);
+  add(seed_chart(g, span, &TrialRecord::energy_min, id + "-energy-min"), "Least energy per trial", "energy",
+      true);
+  add(seed_chart(g, span, &TrialRecord::starving, id + "-starving"),
+      "Starving: fraction of a trial's steps at energy 0", "fraction of steps", true);
+  add(count_chart(g, span, meals_of, id + "-meals"), "Meals per trial", "meals", false);
+  add(count_chart(g, span, bumps_of, id + "-bumps"), "Bumps per trial", "bumps", false);
+  return charts;
 }
 
 svg::Chart attention_chart(const Group& g, const ChartSpan& span, const std::string& id) {
@@ -464,15 +515,23 @@ std::string arena_svg(const Config& c, const TrialRecording* tr, int at_step, co
   double heading = experiment::initial_heading_rad(c, world_stream);
   sim::ArenaState start = sim::make_arena(w, heading);
   std::vector<sim::Body> bodies = start.bodies;
-  if (tr != nullptr && tr->steps > 0 && tr->bodies == static_cast<int>(bodies.size())) {
+  // A robot with drives moves (BEYOND.md, Drives): it is drawn where the recording has it, with its path;
+  // the paper's fixed robot stays at the centre, drawn as it always was.
+  const bool mobile = experiment::has_drive_measures(c);
+  core::Vec2 robot = start.robot_pos;
+  const bool recorded = tr != nullptr && tr->steps > 0 && tr->bodies == static_cast<int>(bodies.size());
+  if (recorded) {
     const int k = std::clamp(at_step, 0, tr->steps - 1);
     heading = tr->step[k].heading_rad;
+    if (mobile) robot = {tr->step[k].x_m, tr->step[k].y_m};
     for (int b = 0; b < tr->bodies; ++b) {
       const experiment::RecordedPose& p = tr->at(k, b);
       bodies[b].pos = {p.x_m, p.y_m};
       bodies[b].heading_rad = p.heading_rad;
+      if (mobile) bodies[b].present = p.present != 0;
     }
   }
+  auto xy = [](double x, double y) { return num(x, 3) + " " + num(-y, 3); };
   const int leg_body = start.leg_body;
   std::string s = "<svg class=\"arena\" id=\"" + escape(id) + "\" width=\"360\" height=\"360\" viewBox=\"" +
                   num(-m, 3) + " " + num(-m, 3) + " " + num(2 * m, 3) + " " + num(2 * m, 3) +
@@ -484,14 +543,39 @@ std::string arena_svg(const Config& c, const TrialRecording* tr, int at_step, co
        "\" fill=\"#fafafa\" stroke=\"#222\" stroke-width=\"" + num(3 * sw, 4) + "\"/>\n";
   // The field of view: two lines from the centre at heading +/- fov / 2, out to the wall.
   const double half = core::deg_to_rad(0.5 * c.camera.fov_deg);
+  if (mobile) {
+    // From the robot: where a ray along `a` meets the wall, and the wall's arc between the two rays.
+    auto wall_point = [&](double a) {
+      const core::Vec2 d{std::cos(a), std::sin(a)};
+      const double pd = robot.x * d.x + robot.y * d.y;
+      const double t =
+          -pd + std::sqrt(std::max(0.0, pd * pd - (robot.x * robot.x + robot.y * robot.y) + r * r));
+      return core::Vec2{robot.x + t * d.x, robot.y + t * d.y};
+    };
+    const core::Vec2 left = wall_point(heading + half), right = wall_point(heading - half);
+    for (const core::Vec2& e : {left, right}) {
+      s += "<line class=\"fov\" x1=\"" + num(robot.x, 3) + "\" y1=\"" + num(-robot.y, 3) + "\" x2=\"" +
+           num(e.x, 3) + "\" y2=\"" + num(-e.y, 3) + "\" stroke=\"#333\" stroke-width=\"" + num(1.2 * sw, 4) +
+           "\"/>\n";
+    }
+    // Clockwise along the wall from the left ray's end to the right one's.
+    double span = std::atan2(left.y, left.x) - std::atan2(right.y, right.x);
+    while (span < 0.0) span += 2.0 * std::numbers::pi;
+    s += "<path d=\"M" + xy(robot.x, robot.y) + " L" + xy(left.x, left.y) + " A" + num(r, 3) + " " +
+         num(r, 3) + " 0 " + (span > std::numbers::pi ? "1" : "0") + " 1 " + xy(right.x, right.y) +
+         " Z\" fill=\"#f4d03f\" fill-opacity=\"0.18\" stroke=\"none\"/>\n";
+  }
   for (double a : {heading + half, heading - half}) {
+    if (mobile) break;
     s += "<line class=\"fov\" x1=\"0\" y1=\"0\" x2=\"" + num(r * std::cos(a), 3) + "\" y2=\"" +
          num(-r * std::sin(a), 3) + "\" stroke=\"#333\" stroke-width=\"" + num(1.2 * sw, 4) + "\"/>\n";
   }
-  s += "<path d=\"M0 0 L" + num(r * std::cos(heading + half), 3) + " " +
-       num(-r * std::sin(heading + half), 3) + " A" + num(r, 3) + " " + num(r, 3) + " 0 0 1 " +
-       num(r * std::cos(heading - half), 3) + " " + num(-r * std::sin(heading - half), 3) +
-       " Z\" fill=\"#f4d03f\" fill-opacity=\"0.18\" stroke=\"none\"/>\n";
+  if (!mobile) {
+    s += "<path d=\"M0 0 L" + num(r * std::cos(heading + half), 3) + " " +
+         num(-r * std::sin(heading + half), 3) + " A" + num(r, 3) + " " + num(r, 3) + " 0 0 1 " +
+         num(r * std::cos(heading - half), 3) + " " + num(-r * std::sin(heading - half), 3) +
+         " Z\" fill=\"#f4d03f\" fill-opacity=\"0.18\" stroke=\"none\"/>\n";
+  }
   // The leg body's path: the recorded positions of both legs, or the nominal circle.
   if (tr != nullptr && tr->steps > 1 && leg_body >= 0 && tr->bodies == static_cast<int>(bodies.size())) {
     for (int leg = 0; leg < 2; ++leg) {
@@ -523,10 +607,34 @@ std::string arena_svg(const Config& c, const TrialRecording* tr, int at_step, co
            "\" stroke-dasharray=\"" + num(2 * sw, 4) + " " + num(2 * sw, 4) + "\"/>\n";
     }
   }
+  // A mobile robot's path over the recorded trial, and every place food was at during it.
+  if (mobile && recorded) {
+    std::string pts;
+    for (int k = 0; k < tr->steps; ++k) pts += num(tr->step[k].x_m, 3) + "," + num(-tr->step[k].y_m, 3) + " ";
+    s += "<polyline class=\"robot-path\" points=\"" + pts +
+         "\" fill=\"none\" stroke=\"#c0392b\" stroke-width=\"" + num(1.2 * sw, 4) +
+         "\" stroke-opacity=\"0.7\"><title>the robot's path in trial " + std::to_string(tr->trial) +
+         "</title></polyline>\n";
+    for (int b = 0; b < tr->bodies; ++b) {
+      const sim::BodyParams& bp = w.bodies[start.body_params[b]];
+      if (bp.shape != sim::Shape::kFood) continue;
+      for (int k = 0; k < tr->steps; ++k) {
+        const experiment::RecordedPose& p = tr->at(k, b);
+        if (p.present == 0 || (k > 0 && tr->at(k - 1, b).present != 0 && tr->at(k - 1, b).x_m == p.x_m &&
+                               tr->at(k - 1, b).y_m == p.y_m))
+          continue;
+        s += "<circle class=\"food-place\" data-body=\"" + escape(bp.name) + "\" cx=\"" + num(p.x_m, 3) +
+             "\" cy=\"" + num(-p.y_m, 3) + "\" r=\"" + num(0.5 * bodies[b].length_m, 3) +
+             "\" fill=\"none\" stroke=\"#27ae60\" stroke-width=\"" + num(sw, 4) + "\" stroke-dasharray=\"" +
+             num(2 * sw, 4) + " " + num(2 * sw, 4) + "\"/>\n";
+      }
+    }
+  }
   // Every body: the leg body (the moving decoy) dark, the others in their own gray.
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
     const sim::Body& body = bodies[b];
     const sim::BodyParams& bp = w.bodies[start.body_params[b]];
+    if (mobile && !body.present) continue;  // eaten food, a body outside its trials
     const bool decoy = b == leg_body;
     const int g = static_cast<int>(std::lround(std::clamp(1.0f - 0.8f * body.gray, 0.0f, 1.0f) * 255));
     const std::string fill =
@@ -534,15 +642,33 @@ std::string arena_svg(const Config& c, const TrialRecording* tr, int at_step, co
     const std::string cls = decoy                                         ? "decoy"
                             : bp.behaviour == sim::Behaviour::kStationary ? "stationary-decoy"
                                                                           : "body";
+    if (bp.shape == sim::Shape::kFood) {  // a short cylinder: a disc from above, green-edged
+      s += "<circle class=\"food\" data-body=\"" + escape(bp.name) + "\" cx=\"" + num(body.pos.x, 3) +
+           "\" cy=\"" + num(-body.pos.y, 3) + "\" r=\"" + num(0.5 * body.length_m, 3) + "\" fill=\"" + fill +
+           "\" stroke=\"#27ae60\" stroke-width=\"" + num(2 * sw, 4) + "\"><title>" + escape(bp.name) +
+           "</title></circle>\n";
+      continue;
+    }
     s += "<polygon class=\"" + cls + "\" data-body=\"" + escape(bp.name) + "\" points=\"" +
          box_points(body.pos.x, body.pos.y, body.heading_rad, body.length_m, body.width_m) + "\" fill=\"" +
          fill + "\" stroke=\"#222\" stroke-width=\"" + num(sw, 4) + "\"><title>" + escape(bp.name) +
          "</title></polygon>\n";
   }
-  s += "<polygon class=\"robot\" points=\"" + box_points(0, 0, heading, w.robot.length_m, w.robot.width_m) +
-       "\" fill=\"#c0392b\" stroke=\"#000\" stroke-width=\"" + num(sw, 4) + "\"/>\n";
-  s += "<line x1=\"0\" y1=\"0\" x2=\"" + num(0.3 * std::cos(heading), 3) + "\" y2=\"" +
-       num(-0.3 * std::sin(heading), 3) + "\" stroke=\"#fff\" stroke-width=\"" + num(1.5 * sw, 4) + "\"/>\n";
+  if (!mobile) {
+    s += "<polygon class=\"robot\" points=\"" + box_points(0, 0, heading, w.robot.length_m, w.robot.width_m) +
+         "\" fill=\"#c0392b\" stroke=\"#000\" stroke-width=\"" + num(sw, 4) + "\"/>\n";
+    s += "<line x1=\"0\" y1=\"0\" x2=\"" + num(0.3 * std::cos(heading), 3) + "\" y2=\"" +
+         num(-0.3 * std::sin(heading), 3) + "\" stroke=\"#fff\" stroke-width=\"" + num(1.5 * sw, 4) +
+         "\"/>\n";
+  } else {
+    s += "<polygon class=\"robot\" data-x=\"" + num(robot.x, 3) + "\" data-y=\"" + num(robot.y, 3) +
+         "\" points=\"" + box_points(robot.x, robot.y, heading, w.robot.length_m, w.robot.width_m) +
+         "\" fill=\"#c0392b\" stroke=\"#000\" stroke-width=\"" + num(sw, 4) + "\"/>\n";
+    s += "<line x1=\"" + num(robot.x, 3) + "\" y1=\"" + num(-robot.y, 3) + "\" x2=\"" +
+         num(robot.x + 0.3 * std::cos(heading), 3) + "\" y2=\"" +
+         num(-(robot.y + 0.3 * std::sin(heading)), 3) + "\" stroke=\"#fff\" stroke-width=\"" +
+         num(1.5 * sw, 4) + "\"/>\n";
+  }
   const std::string font =
       "font-family=\"Helvetica, Arial, sans-serif\" font-size=\"" + num(0.11 * r, 3) + "\"";
   s += "<text x=\"0\" y=\"" + num(-r - 0.04 * r, 3) + "\" " + font + " text-anchor=\"middle\">N</text>\n";

@@ -4,7 +4,9 @@
 //                    band, the hand-coded tracker's level
 //   Figure 7         TSS per trial, the mix of r (+, -, 0) per trial and the mean temperature per trial
 //   Figure 2         the arena from above at a recorded step: the wall, the developing robot and its field of
-//                    view, every body of the world, the leg body's path
+//                    view, every body of the world, the leg body's path; a mobile robot where it was, its
+//                    path and the places food was at
+//   Drives           energy, starving, meals and bumps per trial, for runs with drives
 //   Figures 4 and 6  strips of four recorded steps: camera image, prediction and the signal's map, as PNG
 //                    images inline (data URIs)
 // and the overview chart of every experiment's median score. Where things are in the arena is asked of sim
@@ -77,6 +79,12 @@ svg::Chart value_chart(const Group& group, const ChartSpan& span, const std::str
 /// attention per trial, the median across seeds ("attention-line") and its interquartile band
 /// ("attention-band"), with a vertical line ("event-line") where a body appears or vanishes.
 svg::Chart attention_chart(const Group& group, const ChartSpan& span, const std::string& id);
+
+/// The drives per trial (BEYOND.md, Drives), for runs whose trials.csv has the drives' columns: one chart
+/// each of energy_mean, energy_min, starving, meals and bumps, drawn as seed_chart draws (each seed a line,
+/// with several seeds the median and its band), with ids `id`-energy-mean, -energy-min, -starving, -meals and
+/// -bumps.
+std::vector<svg::Chart> drives_charts(const Group& group, const ChartSpan& span, const std::string& id);
 
 /// The median score per trial of every learning experiment over trials 1-150, with the hand-coded tracker's
 /// level (`hand_level`, NaN for none). No lines when every experiment is hand-coded.
