@@ -13,6 +13,7 @@
 #include <string>
 
 #include "autotelic/io/run_folder.hpp"
+#include "scenes.hpp"
 
 using namespace autotelic::experiment;
 using namespace autotelic::view;
@@ -168,4 +169,68 @@ TEST(Live, WithTheSonarTheFrameDrawsItsRingBesideTheCameraAndPAndE) {
   EXPECT_TRUE(contains(f, "error map E_t"));
   // S, P and E, each 40 + 1 + 6 cells across at scale 2: 94 half-blocks across, 10 text rows.
   EXPECT_EQ(count(f, "\u2580"), 3 * 94 * 10);
+}
+
+namespace {
+
+// The last frame (plain layout) and the arena map of a short run of configs/homeostasis.toml: a mobile robot
+// with drives and food.
+struct MobileFrame {
+  std::string frame;
+  LiveArena arena;
+  double distance_m = 0.0;
+};
+
+MobileFrame last_frame_of_a_mobile_run() {
+  Config c = autotelic::scenes::with(autotelic::scenes::homeostasis(), 1, 3);
+  c.world.trial_steps = 240;
+  struct Last final : Observer {
+    LiveLayout layout;
+    MobileFrame out;
+    void on_step(const RunState& s, const StepView& v) override {
+      out.frame = live_frame(s, v, layout);
+      out.arena = live_arena(*v.world, 24);
+      out.distance_m = v.world->state.totals.distance_m;
+    }
+  } watch;
+  watch.layout.color = false;
+  RunState s = start_run(c);
+  s.observers.push_back(&watch);
+  run_to_end(s);
+  return watch.out;
+}
+
+}  // namespace
+
+TEST(Live, AMobileRobotIsDrawnWhereItIsWithItsDrives) {
+  const MobileFrame m = last_frame_of_a_mobile_run();
+  ASSERT_GT(m.distance_m, 0.5);  // it drove somewhere
+  EXPECT_TRUE(m.arena.robot_col != 12 || m.arena.robot_row != 12)
+      << m.arena.robot_col << "," << m.arena.robot_row;
+  EXPECT_EQ(m.arena.at(m.arena.robot_col, m.arena.robot_row), 160);
+  EXPECT_TRUE(contains(m.frame, "energy "));
+  EXPECT_TRUE(contains(m.frame, "restless "));
+  EXPECT_TRUE(contains(m.frame, "  W "));
+  EXPECT_TRUE(contains(m.frame, "arena from above"));
+  EXPECT_TRUE(contains(m.frame, "R"));
+}
+
+TEST(Live, ARobotAtTheCentreIsInTheMiddlePixelAndFoodIsGreen) {
+  Config c = autotelic::scenes::with(autotelic::scenes::homeostasis(), 1, 3);
+  const RunState s = start_run(c);
+  const LiveArena a = live_arena(s.world, 24);
+  EXPECT_EQ(a.robot_col, 12);
+  EXPECT_EQ(a.robot_row, 12);
+  // food1 at (1, 0): east of the centre, on the middle row.
+  int green_east = 0;
+  for (int col = 13; col < 24; ++col) green_east += a.at(col, 12) == 34;
+  EXPECT_EQ(green_east, 1);
+}
+
+TEST(Live, AFixedRobotsFrameHasNoArenaOrDrives) {
+  LiveLayout layout;
+  const std::vector<std::string> frames = frames_of_a_run(layout, 1);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_FALSE(contains(frames[0], "arena from above"));
+  EXPECT_FALSE(contains(frames[0], "energy "));
 }

@@ -17,6 +17,11 @@ constexpr int kGrayRamp = 232;  // 232..255: 24 grays from near black to near wh
 constexpr int kCounted = 196;   // bright red: the cell counts toward the error centroid
 constexpr int kCentroid = 226;  // yellow: the centroid's cell
 constexpr int kRobot = 130;     // brown: the robot inside a ring of cells (the sonar)
+constexpr int kSelf = 160;      // red: the mobile robot in the arena map
+constexpr int kFood = 34;       // green: food in the arena map
+constexpr int kFloor = 234;     // the arena's floor, dark gray
+constexpr int kWall = 250;      // its wall, light gray
+constexpr int kArenaSize = 24;  // the arena map's pixels across and down
 constexpr const char* kUpperHalf = "\u2580";
 
 int gray(float v) { return kGrayRamp + static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 23.0f)); }
@@ -36,6 +41,8 @@ char shade(int color) {
   if (color == kCounted) return '#';
   if (color >= kGrayRamp) return " .:-=+*%#@"[std::clamp((color - kGrayRamp) * 10 / 24, 0, 9)];
   if (color == kRobot) return 'o';
+  if (color == kSelf) return 'R';
+  if (color == kFood) return 'f';
   return color == kBlack ? ' ' : '.';
 }
 
@@ -135,7 +142,53 @@ void draw_banks(std::string& out, const experiment::StepView& v, const LiveLayou
   });
 }
 
+// The drives (BEYOND.md, Drives) in one line.
+std::string drives_line(const sim::World& w) {
+  const sim::DriveState& d = w.state.drives;
+  return "energy " + fixed(d.energy, 2) + "  pain " + fixed(d.pain, 2) + "  restless " +
+         fixed(d.restless, 2) + "  W " + fixed(d.wellbeing, 2) + "  at (" + fixed(w.state.robot_pos.x, 2) +
+         ", " + fixed(w.state.robot_pos.y, 2) + ") m  meals " + std::to_string(w.state.totals.meals) +
+         "  bumps " + std::to_string(w.state.totals.bumps) + "\x1b[K\n";
+}
+
 }  // namespace
+
+LiveArena live_arena(const sim::World& w, int size) {
+  LiveArena a;
+  a.size = std::max(size, 3);
+  a.color.assign(static_cast<std::size_t>(a.size) * a.size, kBlack);
+  const double r = w.arena.wall_radius_m;
+  const double pixel_m = 2.0 * r / a.size;
+  auto pixel_of = [&](core::Vec2 p, int& col, int& row) {
+    col = std::clamp(static_cast<int>(std::floor((p.x + r) / pixel_m)), 0, a.size - 1);
+    row = std::clamp(static_cast<int>(std::floor((r - p.y) / pixel_m)), 0, a.size - 1);
+  };
+  for (int row = 0; row < a.size; ++row) {
+    for (int col = 0; col < a.size; ++col) {
+      const double x = -r + (col + 0.5) * pixel_m, y = r - (row + 0.5) * pixel_m;
+      const double d = std::sqrt(x * x + y * y);
+      a.color[static_cast<std::size_t>(row) * a.size + col] = d > r + 0.5 * pixel_m   ? kBlack
+                                                              : d > r - 0.5 * pixel_m ? kWall
+                                                                                      : kFloor;
+    }
+  }
+  for (std::size_t b = 0; b < w.state.bodies.size(); ++b) {
+    const sim::Body& body = w.state.bodies[b];
+    if (!body.present) continue;
+    const bool food = w.arena.bodies[w.state.body_params[b]].shape == sim::Shape::kFood;
+    int col = 0, row = 0;
+    pixel_of(body.pos, col, row);
+    a.color[static_cast<std::size_t>(row) * a.size + col] = food ? kFood : gray(0.2f + 0.8f * body.gray);
+  }
+  const core::Vec2 ahead{w.state.robot_pos.x + 1.5 * pixel_m * std::cos(w.state.heading_rad),
+                         w.state.robot_pos.y + 1.5 * pixel_m * std::sin(w.state.heading_rad)};
+  int col = 0, row = 0;
+  pixel_of(ahead, col, row);
+  a.color[static_cast<std::size_t>(row) * a.size + col] = kCentroid;
+  pixel_of(w.state.robot_pos, a.robot_col, a.robot_row);
+  a.color[static_cast<std::size_t>(a.robot_row) * a.size + a.robot_col] = kSelf;
+  return a;
+}
 
 LiveLayout live_layout(const experiment::RunState& state) {
   LiveLayout layout;
@@ -189,6 +242,12 @@ std::string live_frame(const experiment::RunState& state, const experiment::Step
     }
   }
   out += "\x1b[K\n";
+  if (experiment::has_drive_measures(state.config)) {
+    out += drives_line(w);
+    out += "arena from above (north up): robot red, yellow ahead of it, food green\x1b[K\n";
+    const LiveArena arena = live_arena(w, kArenaSize);
+    draw_grid(out, arena.size, arena.size, layout, [&](int c, int r) { return arena.at(c, r); });
+  }
   if (!w.s.empty()) {
     draw_banks(out, v, layout);
     out += "\x1b[J";
@@ -232,6 +291,7 @@ LiveView::LiveView(std::FILE* out, const experiment::Config& config, double max_
       need_cols = std::max(sp.width, pp.width) * 2;
       need_rows = sp.height + 2 * pp.height + 7;
     }
+    if (experiment::has_drive_measures(config)) need_rows += kArenaSize + 2;  // the drives and the arena
     layout_.scale = ws.ws_col >= need_cols && ws.ws_row >= need_rows ? 2 : 1;
   }
 }

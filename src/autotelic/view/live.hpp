@@ -2,13 +2,16 @@
 // `autotelic run --live`: the run drawn in the terminal while it goes. The camera image S_t and the error map
 // E_t as Unicode half-blocks in ANSI 256 colours, with the trial, the score so far, r, tau and the motor
 // level. With several banks (BEYOND.md, Senses): S_t of every bank, P_(t-1) and E_t of the predicted ones,
-// each a picture of its banks side by side (experiment::bank_picture: the sonar a ring around the robot). It
+// each a picture of its banks side by side (experiment::bank_picture: the sonar a ring around the robot). A
+// run with drives (BEYOND.md, Drives) also shows the arena from above (the robot where it is, food that is
+// there) and a line of its drives: energy, pain, restlessness and well-being W. It
 // is an observer of the step (experiment/step.hpp), so a run without --live pays nothing for it; with it, the
 // step only checks the clock and a redraw happens at most max_per_s times a second.
 
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "autotelic/experiment/step.hpp"
 #include "autotelic/learn/signals/signal.hpp"
@@ -23,6 +26,19 @@ struct LiveLayout {
   learn::MapKind map_kind = learn::MapKind::kError;  ///< what the map holds (the signal's MapInfo)
   bool color = true;  ///< ANSI colours; false draws shades with plain characters
 };
+
+/// The arena from above as a square of pixels (256-colour indices, row 0 north), for the live view of a run
+/// with drives: the wall, the floor, every present body (food green), the robot and the cell ahead of it.
+struct LiveArena {
+  int size = 0;            ///< pixels across and down
+  std::vector<int> color;  ///< size x size, row by row
+  int robot_col = 0;       ///< the pixel of the robot's centre
+  int robot_row = 0;
+  int at(int col, int row) const { return color[static_cast<std::size_t>(row) * size + col]; }
+};
+
+/// The arena of `world` drawn `size` pixels across (the wall's circle touching the square's edges).
+LiveArena live_arena(const sim::World& world, int size);
 
 /// The layout for a run: the signal's map kind and threshold (learn::Signal::map_info).
 LiveLayout live_layout(const experiment::RunState& state);
