@@ -199,6 +199,7 @@ TEST(RecordingFile, AMobileRobotKeepsItsPathAndDrivesInVersionFour) {
   std::string error;
   ASSERT_TRUE(decode_recording(bytes, back, error)) << error;
   EXPECT_TRUE(back.mobile);
+  EXPECT_TRUE(back.trials.at(0).mobile);
   EXPECT_TRUE(back.layout.banks.empty());
   ASSERT_EQ(back.trials.size(), 2u);
   const TrialRecording& a = r.recording.trials[1];

@@ -42,6 +42,7 @@ Recording make_recording(const Config& config) {
     tr.leg_body = rec.leg_body;
     tr.s_cells = rec.s_cells();
     tr.p_cells = rec.p_cells();
+    tr.mobile = rec.mobile;
     tr.step.assign(capacity, RecordedStep{});
     tr.pose.assign(static_cast<std::size_t>(capacity) * tr.bodies, RecordedPose{});
     tr.s.resize(s_cells);  // uninitialised: record_step writes every value of a step it keeps

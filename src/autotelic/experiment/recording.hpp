@@ -102,6 +102,7 @@ struct TrialRecording {
   int leg_body = -1;                ///< the one carrying the legs (Recording::leg_body)
   int s_cells = 0;                  ///< values of S_t per step (Recording::s_cells)
   int p_cells = 0;                  ///< values of P_(t-1) and of E_t per step (Recording::p_cells)
+  bool mobile = false;              ///< the steps keep the robot's position and drives (Recording::mobile)
   std::vector<RecordedStep> step;   ///< capacity entries
   std::vector<RecordedPose> pose;   ///< capacity x bodies: pose(k, b) is body b at step k
   RecordingBuffer<std::uint8_t> s;  ///< capacity x s_cells: S_t, 0..255 (set for the first `steps`)

@@ -188,6 +188,7 @@ bool decode_recording(std::string_view bytes, Recording& recording, std::string&
     tr.leg_body = leg_body;
     tr.s_cells = static_cast<int>(ns);
     tr.p_cells = static_cast<int>(n);
+    tr.mobile = out.mobile;
     tr.step.resize(steps);
     tr.pose.resize(static_cast<std::size_t>(steps) * bodies);
     tr.s.resize(steps * ns);

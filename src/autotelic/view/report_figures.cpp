@@ -520,15 +520,17 @@ std::string arena_svg(const Config& c, const TrialRecording* tr, int at_step, co
   const bool mobile = experiment::has_drive_measures(c);
   core::Vec2 robot = start.robot_pos;
   const bool recorded = tr != nullptr && tr->steps > 0 && tr->bodies == static_cast<int>(bodies.size());
+  // A recording of an older build (before version 4) has no path: the robot stays at its start.
+  const bool path = recorded && tr->mobile;
   if (recorded) {
     const int k = std::clamp(at_step, 0, tr->steps - 1);
     heading = tr->step[k].heading_rad;
-    if (mobile) robot = {tr->step[k].x_m, tr->step[k].y_m};
+    if (path) robot = {tr->step[k].x_m, tr->step[k].y_m};
     for (int b = 0; b < tr->bodies; ++b) {
       const experiment::RecordedPose& p = tr->at(k, b);
       bodies[b].pos = {p.x_m, p.y_m};
       bodies[b].heading_rad = p.heading_rad;
-      if (mobile) bodies[b].present = p.present != 0;
+      if (path) bodies[b].present = p.present != 0;
     }
   }
   auto xy = [](double x, double y) { return num(x, 3) + " " + num(-y, 3); };
@@ -608,7 +610,7 @@ std::string arena_svg(const Config& c, const TrialRecording* tr, int at_step, co
     }
   }
   // A mobile robot's path over the recorded trial, and every place food was at during it.
-  if (mobile && recorded) {
+  if (mobile && path) {
     std::string pts;
     for (int k = 0; k < tr->steps; ++k) pts += num(tr->step[k].x_m, 3) + "," + num(-tr->step[k].y_m, 3) + " ";
     s += "<polyline class=\"robot-path\" points=\"" + pts +
