@@ -284,6 +284,8 @@ TEST(Cli, BadDrivesAndMobileSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
   const std::pair<const char*, const char*> cases[] = {
       {"--set drives.energy_decay=-0.1", "drives.energy_decay"},
       {"--set robot.mobile=true", "robot.mobile"},  // the paper's decoy still carries the legs
+      {"--set robot.mobile=true --set body.decoy.carries_legs=false --set world.wall_radius_m=0.2",
+       "world.wall_radius_m"},  // the robot does not fit inside the wall
   };
   for (const auto& [sets, key] : cases) {
     const fs::path out = fresh_dir(std::string("drives-") + key);
@@ -299,6 +301,12 @@ TEST(Cli, BadDrivesAndMobileSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
   const Outcome o = sh("run " + cfg.string() + " --out " + dir.string());
   EXPECT_EQ(o.code, 2) << o.output;
   EXPECT_NE(o.output.find("body.apple.behaviour: "), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(dir));
+  // A reach that leaves eaten food no place to come back to.
+  std::ofstream(cfg) << "[[body]]\nname = \"apple\"\nshape = \"food\"\nx_m = 1.0\n";
+  const Outcome far = sh("run " + cfg.string() + " --set food.reach_m=4 --out " + dir.string());
+  EXPECT_EQ(far.code, 2) << far.output;
+  EXPECT_NE(far.output.find("food.reach_m: "), std::string::npos) << far.output;
   EXPECT_FALSE(fs::exists(dir));
   fs::remove(cfg);
 }
@@ -318,6 +326,15 @@ TEST(Cli, FoodOutOfAFixedRobotsReachRunsButWarnsOnStderrNamingTheBody) {
   EXPECT_NE(stderr_text.find("autotelic: warning: body.apple.shape: "), std::string::npos) << stderr_text;
   EXPECT_NE(stderr_text.find("food apple"), std::string::npos) << stderr_text;
   EXPECT_TRUE(fs::exists(dir / "trials.csv"));
+  // The drives signal with the drives off: W is 0, it never reinforces; the run goes ahead, warned.
+  const fs::path off = fresh_dir("drives-off");
+  const int off_status =
+      std::system((std::string(AUTOTELIC_BIN) + " run " + data("tiny_learner.toml") +
+                   " --set learning.signal=drives --out " + off.string() + " >/dev/null 2>" + err.string())
+                      .c_str());
+  ASSERT_TRUE(WIFEXITED(off_status));
+  EXPECT_EQ(WEXITSTATUS(off_status), 0);
+  EXPECT_NE(slurp(err).find("autotelic: warning: drives.enabled: "), std::string::npos) << slurp(err);
   // Within its reach, no warning.
   const fs::path near = fresh_dir("near-food");
   const Outcome o = sh("run " + cfg.string() + " --set food.reach_m=1.5 --out " + near.string());

@@ -37,6 +37,23 @@ TEST(Recording, BuffersAreSizedForTheLongestTrialWhenTheRunStarts) {
   EXPECT_EQ(r.trials[0].steps, 0);
 }
 
+// Without a leg body a trial is run.trial_steps long, whatever max_leg_steps says: a recorded trial keeps
+// every one of its steps.
+TEST(Recording, WithoutALegBodyTheBuffersHoldTrialStepsAndKeepEveryStep) {
+  Config c = short_run("1");
+  c.run.trials = 1;
+  for (auto& b : c.world.bodies) b.carries_legs = false;
+  c.world.max_leg_steps = 50;  // 100 steps would be too few for the trial of 300
+  c.world.trial_steps = 300;
+  const Recording empty = make_recording(c);
+  ASSERT_EQ(empty.trials.size(), 1u);
+  EXPECT_EQ(empty.trials[0].capacity, 300);
+  const Ran r(c);
+  ASSERT_EQ(r.state.trials.size(), 1u);
+  EXPECT_EQ(r.state.trials[0].steps, 300);
+  EXPECT_EQ(r.recording.trials[0].steps, 300);
+}
+
 TEST(Recording, DoesNotChangeTheRun) {
   Ran with(short_run("first,mid,last"));
   Ran without(short_run(""));

@@ -893,6 +893,30 @@ void apply_overrides(Config& c, const std::vector<std::string>& overrides, Origi
 }
 
 // The declared ranges, then what no single key's range can say: how keys fit together, names from a list.
+// The mobile robot and food (BEYOND.md, Drives): the robot fits inside the wall, and eaten food can come
+// back (respawn needs a place out of the robot's reach inside the arena).
+void check_mobile(const Config& c, Problems& p) {
+  const sim::ArenaParams& w = c.world;
+  const double robot_r = 0.5 * std::hypot(w.robot.length_m, w.robot.width_m);
+  if (w.mobile.mobile && !(w.wall_radius_m > robot_r + 0.02)) {
+    p.emplace_back("world.wall_radius_m", "a mobile robot (half-diagonal " + format_value(robot_r) +
+                                              " m) must fit inside the wall with room to move (got " +
+                                              format_value(w.wall_radius_m) + " m)");
+  }
+  for (const sim::BodyParams& b : w.bodies) {
+    if (!b.enabled || b.shape != sim::Shape::kFood) continue;
+    const double r = std::sqrt(2.0) * b.food_radius_m;  // its square's half-diagonal
+    const double room = 2.0 * (w.wall_radius_m - r - 0.02);
+    if (!(w.food.reach_m + r < room)) {
+      p.emplace_back("food.reach_m", format_value(w.food.reach_m) + " m leaves body " + b.name +
+                                         " no place out of the robot's reach to come back to in a wall of " +
+                                         format_value(w.wall_radius_m) +
+                                         " m (reach + its radius must be below " + format_value(room) +
+                                         " m)");
+    }
+  }
+}
+
 // The bodies one by one, then together (BEYOND.md, Worlds): each fits in the arena where it starts, its
 // trials and gray levels make sense, at most one carries the legs, and there are few enough for the camera.
 void check_bodies(const Config& c, Problems& p) {
@@ -975,6 +999,7 @@ void check_bodies(const Config& c, Problems& p) {
     p.emplace_back("body", std::to_string(enabled) + " bodies; the camera takes at most " +
                                std::to_string(sim::kMaxBodies));
   }
+  check_mobile(c, p);
 }
 
 void check_senses(const Config& c, Problems& p);
@@ -1203,6 +1228,16 @@ ConfigResult config_from_overrides(const std::vector<std::string>& overrides) {
 
 std::vector<std::string> config_warnings(const Config& c) {
   std::vector<std::string> out;
+  const auto& parts = c.signal.mix.parts;
+  const auto drives_part = parts.find("drives");
+  const bool reads_drives =
+      c.learning.signal == "drives" ||
+      (c.learning.signal == "mix" && drives_part != parts.end() && drives_part->second > 0.0);
+  if (reads_drives && !c.world.drives.enabled) {
+    out.push_back(
+        "drives.enabled: the drives signal reads well-being, which is 0 with the drives off: it never "
+        "reinforces (set drives.enabled = true)");
+  }
   if (c.world.mobile.mobile) return out;
   for (const sim::BodyParams& b : c.world.bodies) {
     if (!b.enabled || b.shape != sim::Shape::kFood) continue;

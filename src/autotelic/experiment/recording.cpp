@@ -31,7 +31,8 @@ Recording make_recording(const Config& config) {
   std::vector<int> trials;
   const std::string error = parse_recorded_trials(config.record.trials.text, config.run.trials, trials);
   AUTOTELIC_ASSERT(error.empty());  // validate() checked record.trials
-  const int capacity = 2 * config.world.max_leg_steps;
+  // The longest a trial can be: both legs at their step limit, or, without a leg body, run.trial_steps.
+  const int capacity = rec.leg_body >= 0 ? 2 * config.world.max_leg_steps : config.world.trial_steps;
   const std::size_t s_cells = static_cast<std::size_t>(capacity) * rec.s_cells();
   const std::size_t p_cells = static_cast<std::size_t>(capacity) * rec.p_cells();
   for (int t : trials) {
@@ -53,8 +54,8 @@ Recording make_recording(const Config& config) {
 }
 
 void record_step(TrialRecording& rec, const StepView& v) {
-  // A trial ends after 2 * max_leg_steps steps at the latest, which is the capacity; the check keeps a
-  // release build safe should that ever change.
+  // A trial ends after 2 * max_leg_steps steps at the latest (trial_steps without a leg body), which is
+  // the capacity; the check keeps a release build safe should that ever change.
   AUTOTELIC_ASSERT(rec.steps < rec.capacity);
   if (rec.steps >= rec.capacity) return;
   const sim::World& world = *v.world;

@@ -6,7 +6,8 @@
 // (BEYOND.md, Senses) are the config's, Config::learning.banks: empty for the paper's camera alone.
 //
 // The buffers of every recorded trial are sized when the run starts (a trial has at most
-// 2 * world.max_leg_steps steps); the recorder, an observer of the step, only copies into them.
+// 2 * world.max_leg_steps steps, or run.trial_steps without a leg body); the recorder, an observer of the
+// step, only copies into them.
 //
 // The file recording.bin is io/recording_file.hpp's.
 

@@ -13,7 +13,8 @@ struct TrialSpec {
   bool operator==(const TrialSpec&) const = default;
 };
 
-/// At most this many trials are recorded in one run (each may hold 2 * world.max_leg_steps steps).
+/// At most this many trials are recorded in one run (each may hold 2 * world.max_leg_steps steps, or
+/// run.trial_steps).
 inline constexpr int kMaxRecordedTrials = 50;
 
 /// The trials `spec` names in a run of `trials` trials, sorted, each once. `spec` is a comma separated list

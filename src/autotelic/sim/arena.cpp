@@ -206,6 +206,11 @@ void start_trial(const ArenaParams& params, ArenaState& s, int trial) {
   if (params.mobile.mobile && params.mobile.reset_pose == ResetPose::kEachTrial) {
     s.robot_pos = {0.0, 0.0};
     s.heading_rad = s.start_heading_rad;
+    for (std::size_t i = 0; i < s.bodies.size(); ++i) {  // food faces the robot where it now is
+      Body& b = s.bodies[i];
+      if (params.bodies[s.body_params[i]].shape != Shape::kFood) continue;
+      b.heading_rad = core::wrap_angle(std::atan2(b.pos.y, b.pos.x) + 0.5 * kPi);
+    }
   }
 }
 

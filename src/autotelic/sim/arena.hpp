@@ -308,9 +308,10 @@ Body body_box(const ArenaParams& params, const BodyParams& body, core::Vec2 pos,
 
 /// One step of dt_s: the developing robot turns at command.turn_rad_s (clipped to max_turn_deg_s) and, when
 /// mobile, then drives at command.speed_mps (clipped to max_speed_mps) along its new heading, stopping at
-/// contact with the wall or a solid body (a bump); it eats the food within reach; the drives follow; then
-/// each body follows its behaviour (drawing from `world`, the run's world stream, where a behaviour is
-/// random) and eaten food counts down to its return. Sets leg_done when the leg is over.
+/// contact with the wall or a solid body (a bump); eaten food counts down to its return (drawing its place
+/// from `world`, the run's world stream); the robot eats the food within reach; the drives follow; then
+/// each body follows its behaviour (drawing from `world` where a behaviour is random). Sets leg_done when the
+/// leg is over.
 void step(const ArenaParams& params, ArenaState& state, MotorCommand command, core::Rng& world);
 
 /// The paper's turn-only step: step() with command {turn_rate_rad_s, 0}.
