@@ -17,7 +17,7 @@ namespace learn = autotelic::learn;
 constexpr int kWidth = 40;
 constexpr int kHeight = 10;
 
-// A camera image like the blob camera's (SPEC.md, Camera): background exactly 0 and a decoy rectangle
+// A camera image like the blob camera's (docs/model.md, Camera): background exactly 0 and a decoy rectangle
 // 4 columns x 5 rows with partly covered edge columns, 20 nonzero pixels out of 400.
 std::vector<float> decoy_image(int left_col) {
   std::vector<float> s(kWidth * kHeight, 0.0f);
@@ -131,7 +131,7 @@ void BM_ScalarSigmoid400(benchmark::State& state) {
 }
 BENCHMARK(BM_ScalarSigmoid400);
 
-// The rnd signal's network for one step (BEYOND.md, Signals): statistics, normalised image, both
+// The rnd signal's network for one step (docs/how-to/signals.md): statistics, normalised image, both
 // networks forward, one predictor SGD step, on a decoy image that moves one column per step.
 void BM_RndStep(benchmark::State& state) {
   Rng init(1);

@@ -40,7 +40,7 @@ void BM_FullStepInternal(benchmark::State& state) { full_step(state, scenes::pap
 void BM_FullStepExternal(benchmark::State& state) { full_step(state, scenes::paper_external()); }
 void BM_FullStepHandcoded(benchmark::State& state) { full_step(state, scenes::handcoded()); }
 
-// The full step of paper-internal with another signal in place of the paper's error-centroid (BEYOND.md).
+// The full step of paper-internal with another signal in place of the paper's error-centroid (docs/beyond.md).
 void full_step_signal(benchmark::State& state, const char* signal) {
   experiment::Config c = scenes::paper_internal();
   c.learning.signal = signal;
@@ -72,7 +72,7 @@ void BM_FullStepAllSenses(benchmark::State& state) {
   full_step(state, r.config);
 }
 
-// The full step of configs/homeostasis.toml (BEYOND.md, Drives): the mobile robot (Mout 16 bits, Min 2), its
+// The full step of configs/homeostasis.toml (docs/how-to/drives.md): the mobile robot (Mout 16 bits, Min 2), its
 // motion, three foods and the drives, trained by the drives signal; against the same world and config with
 // the robot fixed at the centre (robot.mobile = false: Mout 8 bits, the foods out of its reach). Target: the
 // mobile step at most 1.2x the fixed one.

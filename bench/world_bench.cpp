@@ -76,7 +76,7 @@ void BM_WorldStepOnlyFourBodies(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// configs/homeostasis.toml's world (BEYOND.md, Drives): the decoy without the legs and three foods, the
+// configs/homeostasis.toml's world (docs/how-to/drives.md): the decoy without the legs and three foods, the
 // drives on. One observe and one act a step, the turn and drive levels cycling (the robot drives about,
 // bumps, eats); mobile or fixed at the centre.
 sim::ArenaParams homeostasis_world(bool mobile) {

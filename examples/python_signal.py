@@ -1,5 +1,5 @@
 """The paper's experiment 1 with its signal written in Python: external reinforcement from the visual
-centroid of the camera image, tau fixed at 0, no learning while the decoy is out of view (SPEC.md).
+centroid of the camera image, tau fixed at 0, no learning while the decoy is out of view (docs/model.md).
 
 Usage: python3 examples/python_signal.py [--seed N] [--trials N]
 """

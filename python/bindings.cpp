@@ -227,7 +227,7 @@ class PyRun {
                         ? py::object(py::make_tuple(last_.centroid.col, last_.centroid.row))
                         : py::object(py::none());
     const experiment::RunState& s = run_->state;
-    if (experiment::has_drive_measures(s.config)) {  // the drives after the step (BEYOND.md, Drives)
+    if (experiment::has_drive_measures(s.config)) {  // the drives after the step (docs/how-to/drives.md)
       const sim::ArenaState& st = s.world.state;
       d["energy"] = st.drives.energy;
       d["pain"] = st.drives.pain;

@@ -1,7 +1,7 @@
 // The environments' cores: EnvCore (one env, under autotelic.ArenaEnv) and VectorEnvCore (a batch, under
 // autotelic.VectorArenaEnv), thin bindings over experiment/env.hpp and experiment/vector_env.hpp. Their
 // infos are built with the C API and keys made once: they are on env.step's path. The observation is the
-// camera image, (height, width), or with more senses than the camera (BEYOND.md, Senses) a dict of each
+// camera image, (height, width), or with more senses than the camera (docs/how-to/senses.md) a dict of each
 // bank's cells of S_t, name -> (height, width), in the senses' order.
 
 #include "env_core.hpp"
@@ -98,7 +98,7 @@ int motor_level(PyObject* action) {
   return static_cast<int>(level);
 }
 
-// A mobile robot's action (BEYOND.md, Drives): two integer levels (turn, drive), each 0..8, as a sequence
+// A mobile robot's action (docs/how-to/drives.md): two integer levels (turn, drive), each 0..8, as a sequence
 // or array of length 2. Anything else raises ValueError naming what is wrong.
 std::array<int, 2> motor_levels(py::handle action) {
   if (PyUnicode_Check(action.ptr()) || PyBytes_Check(action.ptr()) || PyDict_Check(action.ptr()) ||
@@ -147,7 +147,7 @@ struct Keys {
   py::str m_bearing{"_bearing"}, m_visible{"_visible"}, m_present{"_present"}, m_leg{"_leg"}, m_step{"_step"},
       m_bodies{"_bodies"}, m_interest{"_interest"}, m_tss{"_tss"}, m_measures{"_measures"};
   py::str m_r{"_r"}, m_l{"_l"}, m_score{"_score"};
-  // The drives and the robot's place (BEYOND.md, Drives), in the order of drive_keys(), and their masks.
+  // The drives and the robot's place (docs/how-to/drives.md), in the order of drive_keys(), and their masks.
   std::array<py::str, 9> drives{py::str("energy"),    py::str("pain"),   py::str("restless"),
                                 py::str("wellbeing"), py::str("bumped"), py::str("meals"),
                                 py::str("moved_m"),   py::str("x_m"),    py::str("y_m")};

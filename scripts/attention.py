@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Where the robot looked: per body, the mean of attention_NAME (and in_view_NAME) of each seed over trial
-windows, then the median and interquartile range across seeds (BEYOND.md, Measures per body).
+windows, then the median and interquartile range across seeds (docs/how-to/run-folder.md).
 
 Usage: scripts/attention.py RUN_DIR [FROM-TO ...]   (RUN_DIR: a run folder or a folder of seed-K/ folders;
 default windows: the first, middle and last tenth of the run). Standard library only."""

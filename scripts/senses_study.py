@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The experiments of docs/senses.md (issue 18, BEYOND.md Senses): the camera against camera + sonar fused by
+"""The experiments of docs/senses.md (issue 18, docs/how-to/senses.md): the camera against camera + sonar fused by
 bearing, a gray-0 walker the camera cannot see, the noisy TV with sonar, the compass and the robot's own
 error as inputs, and the sonar's weight; both learners, 10 seeds each.
 

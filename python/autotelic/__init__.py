@@ -245,7 +245,7 @@ class Run:
         centroid of the step's map, or None), and for ``learning.learner = "actor-critic"`` value (V of the
         step's motor pass) and td_error (None at a leg's first step); both are None for crbp.
 
-        With the drives' measures (``robot.mobile = true`` or ``drives.enabled``; BEYOND.md, Drives) also the
+        With the drives' measures (``robot.mobile = true`` or ``drives.enabled``; docs/how-to/drives.md) also the
         drives after the step: energy, pain, restless, wellbeing (W_t, each in [0, 1] but W), what the step did:
         bumped, meals, moved_m (m), drive_level (the drive group's level 0..8, 4 still), and the robot's centre
         x_m, y_m (m)."""

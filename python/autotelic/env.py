@@ -122,7 +122,7 @@ class ArenaEnv(_Base):
     its bearing, visible and present, and at the step that ends the episode ``info["measures"]``: the
     trial's r (the return), l (its steps), score, visible and attention_NAME per body.
 
-    A mobile robot (``robot.mobile = true``, configs/homeostasis.toml; BEYOND.md, Drives) has the action
+    A mobile robot (``robot.mobile = true``, configs/homeostasis.toml; docs/how-to/drives.md) has the action
     space ``MultiDiscrete([9, 9])``: a turn level and a drive level. With the drives' measures (a mobile
     robot, or ``drives.enabled``) ``info`` also holds the drives after the step (energy, pain, restless,
     wellbeing), what the step did (bumped, meals, moved_m) and the robot's centre (x_m, y_m). The "drives"
