@@ -60,11 +60,35 @@ def runnable_blocks(markdown):
     return re.findall(re.escape(RUNNABLE) + r"\n```sh\n(.*?)\n```", markdown, flags=re.S)
 
 
-def test_site_builds_with_no_warning(tmp_path):
-    result = subprocess.run([MKDOCS, "build", "--strict", "--quiet", "--site-dir", str(tmp_path / "site")],
-                            cwd=ROOT, capture_output=True, text=True)
+@pytest.fixture(scope="module")
+def site(tmp_path_factory):
+    """The site, built once with `mkdocs build --strict` (a warning fails the build)."""
+    out = tmp_path_factory.mktemp("site")
+    result = subprocess.run([MKDOCS, "build", "--strict", "--quiet", "--site-dir", str(out)], cwd=ROOT,
+                            capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
-    assert (tmp_path / "site" / "index.html").exists()
+    return out
+
+
+def test_site_builds_with_no_warning(site):
+    assert (site / "index.html").exists()
+    assert (site / "tutorial.html").exists()
+
+
+def test_every_link_to_a_section_finds_it(site):
+    """mkdocs checks that linked pages exist, not the #sections in them."""
+    ids = {}
+    for page in site.rglob("*.html"):
+        ids[page.resolve()] = set(re.findall(r'\bid="([^"]+)"', page.read_text(errors="replace")))
+    broken = []
+    for page in site.rglob("*.html"):
+        if "search" in page.parts:
+            continue
+        for target, fragment in re.findall(r'href="([^"#:]*\.html|)#([^"]+)"', page.read_text(errors="replace")):
+            linked = (page.parent / target).resolve() if target else page.resolve()
+            if linked in ids and fragment not in ids[linked]:
+                broken.append(f"{page.relative_to(site)} -> {target}#{fragment}")
+    assert broken == []
 
 
 def test_every_page_is_in_the_navigation():
