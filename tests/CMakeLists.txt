@@ -15,6 +15,7 @@ endfunction()
 
 autotelic_test(rng_test autotelic::core)
 autotelic_test(bytes_test autotelic::core)
+autotelic_test(nearest_test autotelic::core)
 autotelic_test(motor_test autotelic::sim)
 autotelic_test(arena_test autotelic::sim)
 autotelic_test(camera_test autotelic::sim)
