@@ -110,6 +110,22 @@ TEST(Cli, BadFlagsExitTwo) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(Cli, AMistypedConfigKeyNamesTheNearestKey) {
+  const fs::path out = fresh_dir("mistyped-key");
+  const Outcome o =
+      sh("run " + data("tiny_handcoded.toml") + " --set learning.sigal=x --out " + out.string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("autotelic: --set learning.sigal=x: unknown key 'learning.sigal' (`autotelic keys` "
+                          "lists them all); did you mean 'learning.signal'?\n"),
+            std::string::npos)
+      << o.output;
+  const Outcome f = sh("run " + data("unknown_key.toml") + " --out " + out.string());
+  EXPECT_EQ(f.code, 2) << f.output;
+  EXPECT_NE(f.output.find("unknown_key.toml:"), std::string::npos) << f.output;
+  EXPECT_NE(f.output.find("did you mean 'world.wall_radius_m'?"), std::string::npos) << f.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, NonEmptyOutFolderIsRefusedAndLeftAlone) {
   const fs::path out = fresh_dir("occupied");
   fs::create_directories(out);

@@ -177,6 +177,29 @@ TEST(Config, BadSetIsRejected) {
   EXPECT_TRUE(contains(only_error(load_config(f, {"run.controller=robot"})), "run.controller"));
 }
 
+TEST(Config, AnUnknownKeyNamesTheNearestKnownOne) {
+  const auto f = data("tiny_handcoded.toml");
+  EXPECT_EQ(only_error(load_config(f, {"learning.sigal=x"})),
+            "--set learning.sigal=x: unknown key 'learning.sigal' (`autotelic keys` lists them all); did you "
+            "mean 'learning.signal'?");
+  EXPECT_TRUE(contains(only_error(load_config(f, {"run.trial=3"})), "; did you mean 'run.trials'?"));
+  EXPECT_TRUE(
+      contains(only_error(load_config(f, {"body.decoy.gry=0.5"})), "did you mean 'body.decoy.gray'?"));
+  EXPECT_TRUE(
+      contains(only_error(load_config(f, {"body.decoi.gray=0.5"})), "did you mean 'body.decoy.gray'?"));
+  EXPECT_EQ(only_error(load_config(f, {"world.nope=1"})),
+            "--set world.nope=1: unknown key 'world.nope' (`autotelic keys` lists them all)");
+}
+
+TEST(Config, AnUnknownKeyInAFileKeepsItsFileAndLineAndNamesTheNearest) {
+  EXPECT_EQ(only_error(autotelic::experiment::load_config_text("[run]\ntrials = 2\n\n[learning]\nsigal = 1\n",
+                                                               "c.toml", {})),
+            "c.toml:5: unknown key 'learning.sigal' (`autotelic keys` lists them all); did you mean "
+            "'learning.signal'?");
+  EXPECT_EQ(only_error(autotelic::experiment::load_config_text("[lerning]\nsignal = 1\n", "c.toml", {})),
+            "c.toml:1: unknown table [lerning] (`autotelic keys` lists them all); did you mean [learning]?");
+}
+
 TEST(Config, IntegerIsAcceptedForANumberButNotTheOtherWay) {
   const auto f = data("tiny_handcoded.toml");
   EXPECT_TRUE(load_config(f, {"world.wall_radius_m=3"}).ok());

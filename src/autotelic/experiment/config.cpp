@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/core/nearest.hpp"
 #include "autotelic/experiment/controllers.hpp"
 #include "autotelic/experiment/trial_spec.hpp"
 #include "autotelic/learn/signals/registry.hpp"
@@ -732,6 +733,27 @@ struct RangeChecker {
   }
 };
 
+// The name of every key of a Config, its bodies' and aliases included: what a mistyped key is matched to.
+struct NameLister {
+  std::vector<std::string> names;
+  template <class T>
+  void key(std::string_view name, T&, std::string_view, const Range*) {
+    names.emplace_back(name);
+  }
+  template <class T>
+  void alias(std::string_view name, std::string_view, T&, const Range*) {
+    names.emplace_back(name);
+  }
+};
+
+// "; did you mean 'K'?" naming the key of `c` nearest `key`, or "" when none is close.
+std::string did_you_mean(Config& c, const std::string& key) {
+  NameLister names;
+  visit_keys(c, names);
+  const std::string near = core::nearest(key, names.names);
+  return near.empty() ? "" : "; did you mean '" + near + "'?";
+}
+
 bool is_table_name(std::string_view t) {
   for (const KeyInfo& k : list_keys()) {
     if (std::string_view(k.name).substr(0, k.name.find('.')) == t) return true;
@@ -763,9 +785,10 @@ void apply(Config& c, const std::string& key, const toml::node& node, const std:
     errors.push_back(where + ": unknown key '" + key + "' (" +
                      (known ? "`autotelic keys` lists a body's keys"
                             : "no body is named \"" + name + "\"; the bodies: " + names) +
-                     ")");
+                     ")" + did_you_mean(c, key));
   } else if (!s.found) {
-    errors.push_back(where + ": unknown key '" + key + "' (`autotelic keys` lists them all)");
+    errors.push_back(where + ": unknown key '" + key + "' (`autotelic keys` lists them all)" +
+                     did_you_mean(c, key));
   } else if (!s.error.empty()) {
     errors.push_back(where + ": " + key + ": " + s.error);
   } else {
@@ -858,7 +881,16 @@ void apply_table(Config& c, const toml::table& root, const std::string& path, Or
       continue;
     }
     if (!is_table_name(table)) {
-      errors.push_back(at + ": unknown table [" + table + "] (`autotelic keys` lists them all)");
+      std::vector<std::string> tables;
+      for (const KeyInfo& key : list_keys()) {
+        const std::string t = key.name.substr(0, key.name.find('.'));
+        if (key.name.find('.') != std::string::npos &&
+            std::find(tables.begin(), tables.end(), t) == tables.end())
+          tables.push_back(t);
+      }
+      const std::string near = core::nearest(table, tables);
+      errors.push_back(at + ": unknown table [" + table + "] (`autotelic keys` lists them all)" +
+                       (near.empty() ? "" : "; did you mean [" + near + "]?"));
       continue;
     }
     apply_leaves(c, table, *node.as_table(), path, origins, errors);
