@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "autotelic/experiment/config.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -124,6 +125,25 @@ TEST(Cli, AMistypedConfigKeyNamesTheNearestKey) {
   EXPECT_NE(f.output.find("unknown_key.toml:"), std::string::npos) << f.output;
   EXPECT_NE(f.output.find("did you mean 'world.wall_radius_m'?"), std::string::npos) << f.output;
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, KeysMarkdownPrintsTheSameKeysAsKeysAsMarkdownTables) {
+  const Outcome plain = sh("keys");
+  const Outcome md = sh("keys --markdown");
+  ASSERT_EQ(plain.code, 0);
+  ASSERT_EQ(md.code, 0);
+  EXPECT_EQ(plain.output, autotelic::experiment::describe_keys());
+  EXPECT_EQ(md.output, autotelic::experiment::describe_keys_markdown());
+  EXPECT_EQ(md.output, sh("keys --markdown").output);
+  EXPECT_EQ(md.output.rfind("# Config keys\n", 0), 0u);
+  std::istringstream lines(plain.output);
+  std::size_t n = 0;
+  for (std::string line; std::getline(lines, line); ++n) {
+    const std::string name = line.substr(0, line.find(' '));
+    EXPECT_NE(md.output.find("\n| `" + name + "` | "), std::string::npos) << name;
+  }
+  EXPECT_GT(n, 100u);
+  EXPECT_NE(sh("keys --help").output.find("--markdown"), std::string::npos);
 }
 
 TEST(Cli, NonEmptyOutFolderIsRefusedAndLeftAlone) {

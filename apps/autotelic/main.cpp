@@ -245,6 +245,11 @@ int main(int argc, char** argv) {
   eval_cmd->add_flag("--force", eval.force, "Replace OUT if it exists and is not empty");
 
   CLI::App* keys_cmd = app.add_subcommand("keys", "List every config key with its type, default and meaning");
+  bool keys_markdown = false;
+  keys_cmd->add_flag(
+      "--markdown", keys_markdown,
+      "Print the keys as Markdown: a table per group (run, world, body.NAME, ...) of key, type, "
+      "default, range and meaning");
 
   std::vector<std::string> report_dirs;
   std::string report_out;
@@ -273,7 +278,8 @@ int main(int argc, char** argv) {
   if (*report_cmd) return report_command(report_dirs, report_out, report_tables);
   if (*sweep_cmd) return autotelic::cli::sweep_command(sweep);
   if (*keys_cmd) {
-    std::fputs(experiment::describe_keys().c_str(), stdout);
+    std::fputs((keys_markdown ? experiment::describe_keys_markdown() : experiment::describe_keys()).c_str(),
+               stdout);
     return 0;
   }
   return 0;

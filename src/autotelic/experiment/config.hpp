@@ -122,4 +122,14 @@ std::string to_toml_values(const Config& config);
 /// One line per key: name, type, default, range (numeric keys) and what it does (for `autotelic keys`).
 std::string describe_keys();
 
+/// The group a key is listed under in describe_keys_markdown: its table ("run", "learning"), a body's
+/// "body.NAME", or the key itself when it is outside every table ("senses").
+std::string key_group(std::string_view key);
+
+/// The same keys as describe_keys, in the same order, as Markdown (for `autotelic keys --markdown`): a
+/// "# Config keys" heading, a line saying how it was made, then per group (key_group, in the order of its
+/// first key) a "## GROUP" heading and a table | key | type | default | range | meaning |, '|' in a cell
+/// escaped as "\|". The range is empty for a key that is not a number.
+std::string describe_keys_markdown();
+
 }  // namespace autotelic::experiment
