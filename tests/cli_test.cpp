@@ -32,7 +32,7 @@ fs::path fresh_dir(const std::string& name) {
 TEST(Cli, HelpDescribesEveryRunFlag) {
   const Outcome o = sh("run --help");
   EXPECT_EQ(o.code, 0);
-  for (const char* flag : {"--set", "--seed", "--trials", "--out", "--frames", "--force"}) {
+  for (const char* flag : {"--set", "--seed", "--trials", "--out", "--frames", "--force", "--live-rate"}) {
     EXPECT_NE(o.output.find(flag), std::string::npos) << flag;
   }
   EXPECT_EQ(sh("--help").code, 0);

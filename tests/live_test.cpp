@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -121,6 +122,90 @@ TEST(Live, ViewRedrawsAtMostItsRateAndLeavesTheRunUnchanged) {
   EXPECT_EQ(autotelic::io::trials_csv(live.trials), autotelic::io::trials_csv(plain.trials));
   EXPECT_EQ(live.steps_done, plain.trials[0].steps + plain.trials[1].steps);
   EXPECT_EQ(drawn, 1);
+}
+
+TEST(Live, RateIsAPositiveNumberOfStepsPerSecondOrReal) {
+  double r = 0.0;
+  EXPECT_EQ(parse_live_rate("real", r), "");
+  EXPECT_EQ(r, 10.0);
+  EXPECT_EQ(r, kRealStepsPerS);
+  EXPECT_EQ(parse_live_rate("2.5", r), "");
+  EXPECT_EQ(r, 2.5);
+  EXPECT_EQ(parse_live_rate("1000", r), "");
+  EXPECT_EQ(r, 1000.0);
+  for (const char* bad : {"0", "-1", "abc", "", "inf", "nan", "5x", "Real", " 5"}) {
+    r = 7.0;
+    EXPECT_EQ(parse_live_rate(bad, r),
+              "--live-rate " + std::string(bad) +
+                  ": expected a positive number of steps per second, or real (10 steps/s, the paper's robot)")
+        << bad;
+    EXPECT_EQ(r, 7.0) << bad;
+  }
+}
+
+TEST(Live, StepKIsDueKOverTheRateSecondsAfterTheFirst) {
+  const auto start = std::chrono::steady_clock::time_point{} + std::chrono::seconds(100);
+  EXPECT_EQ(live_step_due(start, 0, 10.0), start);
+  EXPECT_EQ(live_step_due(start, 10, 10.0), start + std::chrono::seconds(1));
+  EXPECT_EQ(live_step_due(start, 5, 2.0), start + std::chrono::milliseconds(2500));
+}
+
+TEST(Live, TheViewKeepsThePaceItIsGivenAndNoneByDefault) {
+  Config c;
+  std::FILE* sink = std::tmpfile();
+  ASSERT_NE(sink, nullptr);
+  {
+    LiveView plain(sink, c);
+    EXPECT_EQ(plain.steps_per_s(), 0.0);
+    LiveView paced(sink, c, 15.0, kRealStepsPerS);
+    EXPECT_EQ(paced.steps_per_s(), 10.0);
+  }
+  std::fclose(sink);
+}
+
+TEST(Live, APacedViewLeavesTheRunUnchanged) {
+  Config c;
+  c.run.trials = 1;
+  RunState plain = start_run(c);
+  run_to_end(plain);
+  std::FILE* sink = std::tmpfile();
+  ASSERT_NE(sink, nullptr);
+  RunState live = start_run(c);
+  {
+    LiveView view(sink, c, 15.0, 1e7);  // a pace far above what the run reaches: no waiting to speak of
+    live.observers.push_back(&view);
+    run_to_end(live);
+    live.observers.pop_back();
+  }
+  std::fclose(sink);
+  EXPECT_EQ(autotelic::io::trials_csv(live.trials), autotelic::io::trials_csv(plain.trials));
+}
+
+TEST(Live, CommandLineLiveRateNeedsLiveAndAGoodRate) {
+  const fs::path base = fs::path(testing::TempDir()) / ("live-rate-" + std::to_string(getpid()));
+  fs::remove_all(base);
+  const std::string cfg = std::string(AUTOTELIC_TEST_DATA) + "/tiny_learner.toml";
+  const std::string bin = AUTOTELIC_BIN;
+  const auto run = [&](const std::string& flags, const std::string& log) {
+    return std::system((bin + " run " + cfg + " " + flags + " --out " + (base / "out").string() + " 2>" + log)
+                           .c_str()) >>
+           8;
+  };
+  fs::create_directories(base);
+  const std::string log = (base / "log.txt").string();
+  EXPECT_EQ(run("--live-rate 5", log), 2);
+  EXPECT_TRUE(contains(slurp(log), "autotelic: run: --live-rate 5 paces the live view: it needs --live"))
+      << slurp(log);
+  EXPECT_FALSE(fs::exists(base / "out"));
+  for (const char* bad : {"0", "-2", "fast"}) {
+    EXPECT_EQ(run("--live --live-rate " + std::string(bad), log), 2) << bad;
+    EXPECT_TRUE(contains(slurp(log), "autotelic: --live-rate " + std::string(bad) + ": expected a positive"))
+        << slurp(log);
+    EXPECT_FALSE(fs::exists(base / "out")) << bad;
+  }
+  EXPECT_EQ(run("--live --live-rate 1e7", log), 0) << slurp(log);
+  EXPECT_TRUE(fs::exists(base / "out" / "summary.json"));
+  fs::remove_all(base);
 }
 
 TEST(Live, CommandLineRunWithLiveWritesTheSameFolder) {

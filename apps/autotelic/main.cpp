@@ -55,6 +55,7 @@ struct RunArgs {
   std::string resume;
   std::string init_network;
   bool live = false;
+  std::string live_rate;  ///< --live-rate: steps per second or "real" ("": as fast as it goes)
 };
 
 struct EvalArgs {
@@ -101,9 +102,10 @@ io::SessionOptions session_options() {
   return o;
 }
 
-// One run with --live: the live view draws on stderr while it goes, in place of the progress bar.
-io::SessionResult run_live(const std::string& out, const experiment::Config& config) {
-  view::LiveView view(stderr, config);
+// One run with --live: the live view draws on stderr while it goes, in place of the progress bar, and holds
+// the run to `steps_per_s` (0: no pace).
+io::SessionResult run_live(const std::string& out, const experiment::Config& config, double steps_per_s) {
+  view::LiveView view(stderr, config, 15.0, steps_per_s);
   io::SessionOptions o = session_options();
   o.on_trial = nullptr;
   o.watch = &view;
@@ -130,6 +132,11 @@ int run_command(const RunArgs& a) {
   }
   if (a.config.empty() || a.out.empty())
     return report({"run: CONFIG and --out are required (or --resume DIR)"});
+  double steps_per_s = 0.0;
+  if (!a.live_rate.empty()) {
+    if (!a.live) return report({"run: --live-rate " + a.live_rate + " paces the live view: it needs --live"});
+    if (const std::string e = view::parse_live_rate(a.live_rate, steps_per_s); !e.empty()) return report({e});
+  }
   std::vector<std::string> sets = a.sets;
   if (a.seed >= 0) sets.push_back("run.seed=" + std::to_string(a.seed));
   if (a.trials >= 0) sets.push_back("run.trials=" + std::to_string(a.trials));
@@ -147,9 +154,9 @@ int run_command(const RunArgs& a) {
     return finish(io::run_seeds(a.out, loaded.config, seeds, default_jobs(a.jobs), session_options()),
                   "wrote " + std::to_string(seeds.size()) + " seed folders in " + a.out);
   }
-  return finish(
-      a.live ? run_live(a.out, loaded.config) : io::run_new(a.out, loaded.config, session_options()),
-      "wrote " + a.out + " (" + std::to_string(loaded.config.run.trials) + " trials)");
+  return finish(a.live ? run_live(a.out, loaded.config, steps_per_s)
+                       : io::run_new(a.out, loaded.config, session_options()),
+                "wrote " + a.out + " (" + std::to_string(loaded.config.run.trials) + " trials)");
 }
 
 // Runs a saved network with learning off and prints its figures; --out also keeps the run folder.
@@ -232,6 +239,10 @@ int main(int argc, char** argv) {
                  "terminal while the run goes (one run, not with --seeds or --resume)")
       ->excludes(seeds_opt)
       ->excludes(resume_opt);
+  run_cmd->add_option(
+      "--live-rate", run.live_rate,
+      "With --live: hold the run to R steps per second, or \"real\" for 10 (the paper's robot's "
+      "rate); default: as fast as it goes");
 
   EvalArgs eval;
   CLI::App* eval_cmd =

@@ -4,8 +4,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <span>
+#include <system_error>
+#include <thread>
 
 #include "autotelic/experiment/frames.hpp"
 
@@ -276,10 +279,33 @@ std::string live_frame(const experiment::RunState& state, const experiment::Step
   return out;
 }
 
-LiveView::LiveView(std::FILE* out, const experiment::Config& config, double max_per_s)
+std::string parse_live_rate(const std::string& text, double& steps_per_s) {
+  if (text == "real") {
+    steps_per_s = kRealStepsPerS;
+    return "";
+  }
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(v) || !(v > 0.0)) {
+    return "--live-rate " + text + ": expected a positive number of steps per second, or real (" +
+           std::to_string(static_cast<int>(kRealStepsPerS)) + " steps/s, the paper's robot)";
+  }
+  steps_per_s = v;
+  return "";
+}
+
+std::chrono::steady_clock::time_point live_step_due(std::chrono::steady_clock::time_point start,
+                                                    long long steps_done, double steps_per_s) {
+  return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(static_cast<double>(steps_done) / steps_per_s));
+}
+
+LiveView::LiveView(std::FILE* out, const experiment::Config& config, double max_per_s, double steps_per_s)
     : out_(out),
       interval_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-          std::chrono::duration<double>(1.0 / std::max(max_per_s, 0.1)))) {
+          std::chrono::duration<double>(1.0 / std::max(max_per_s, 0.1)))),
+      steps_per_s_(steps_per_s) {
   winsize ws{};
   // The camera alone: two images of 10 rows at scale 2 and five text lines need 25 rows and 80 columns;
   // several banks: three pictures of them side by side. Smaller terminals get scale 1.
@@ -302,6 +328,12 @@ LiveView::~LiveView() {
 }
 
 void LiveView::on_step(const experiment::RunState& state, const experiment::StepView& step) {
+  if (steps_per_s_ > 0.0) {
+    // Step k waits for start + k / rate, counted from the first step this view sees.
+    if (steps_seen_ == 0) paced_from_ = std::chrono::steady_clock::now();
+    std::this_thread::sleep_until(live_step_due(paced_from_, steps_seen_, steps_per_s_));
+    ++steps_seen_;
+  }
   const auto now = std::chrono::steady_clock::now();
   if (now < next_) return;
   if (!layout_known_) {

@@ -6,7 +6,8 @@
 // run with drives (BEYOND.md, Drives) also shows the arena from above (the robot where it is, food that is
 // there) and a line of its drives: energy, pain, restlessness and well-being W. It
 // is an observer of the step (experiment/step.hpp), so a run without --live pays nothing for it; with it, the
-// step only checks the clock and a redraw happens at most max_per_s times a second.
+// step only checks the clock and a redraw happens at most max_per_s times a second. `--live-rate` paces the
+// run by sleeping here, in the observer, never in the step.
 
 #include <chrono>
 #include <cstdio>
@@ -48,11 +49,26 @@ LiveLayout live_layout(const experiment::RunState& state);
 std::string live_frame(const experiment::RunState& state, const experiment::StepView& step,
                        const LiveLayout& layout);
 
+/// The robot of the paper steps 10 times a second (`--live-rate real`).
+inline constexpr double kRealStepsPerS = 10.0;
+
+/// Reads `--live-rate`'s value: a positive, finite number of steps per second, or "real" (kRealStepsPerS).
+/// Returns "" and sets `steps_per_s`, or the reason it is refused.
+std::string parse_live_rate(const std::string& text, double& steps_per_s);
+
+/// When step number `steps_done` (counted from 0 at `start`) may run at `steps_per_s` steps a second:
+/// start + steps_done / steps_per_s. Pure; LiveView sleeps until it.
+std::chrono::steady_clock::time_point live_step_due(std::chrono::steady_clock::time_point start,
+                                                    long long steps_done, double steps_per_s);
+
 /// Draws frames to a terminal at most `max_per_s` times a second (by wall clock): an observer of the step.
+/// With a pace (`steps_per_s` > 0) it also holds the run to that many steps a second, by sleeping in
+/// on_step; 0 (the default) lets the run go as fast as it can.
 class LiveView final : public experiment::Observer {
  public:
   /// Draws to `out` (a terminal); the layout's scale is fitted to the terminal's size when it has one.
-  LiveView(std::FILE* out, const experiment::Config& config, double max_per_s = 15.0);
+  LiveView(std::FILE* out, const experiment::Config& config, double max_per_s = 15.0,
+           double steps_per_s = 0.0);
   /// Restores the colours and the cursor below the last frame.
   ~LiveView();
   LiveView(const LiveView&) = delete;
@@ -62,6 +78,8 @@ class LiveView final : public experiment::Observer {
 
   /// Redraws so far.
   long long frames_drawn() const { return frames_; }
+  /// The pace it holds the run to, steps per second (0: none).
+  double steps_per_s() const { return steps_per_s_; }
 
  private:
   std::FILE* out_;
@@ -71,6 +89,9 @@ class LiveView final : public experiment::Observer {
   std::chrono::steady_clock::time_point next_{};
   long long frames_ = 0;
   bool started_ = false;
+  double steps_per_s_ = 0.0;
+  long long steps_seen_ = 0;
+  std::chrono::steady_clock::time_point paced_from_{};
 };
 
 }  // namespace autotelic::view
