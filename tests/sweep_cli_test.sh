@@ -95,6 +95,47 @@ refused no_base base 'seeds = "1-2"'
 refused missing_base nowhere.toml 'base = "nowhere.toml"' 'seeds = "1-2"'
 refused bad_signal learning.signal "$b" 'seeds = "1-2"' '[grid]' '"learning.signal" = ["error-centroid", "no-such-signal"]'
 refused malformed malformed.toml 'base = ' 
+# --seeds, --trials and --set on `sweep plan` override the sweep file for every point; sweep.toml keeps the
+# effective values, so that it plans again (and runs) the same; bad values exit 2 naming the flag, no folder.
+out=$("$bin" sweep plan "$work/plan.toml" --out "$work/over" --seeds 4-5 --trials 2 --set run.checkpoint_every=2 --set learning.eta_predict=0.25)
+[ $? -eq 0 ] || fail "plan with overrides: exit code"
+grep -q "4 points x 2 seeds = 8 tasks of 2 trials" <<<"$out" || fail "plan with overrides: counts: $out"
+grep -q '^seeds = "4-5"$' "$work/over/sweep.toml" && grep -q '^trials = 2$' "$work/over/sweep.toml" ||
+  fail "plan with overrides: sweep.toml does not keep the seeds and trials: $(cat "$work/over/sweep.toml")"
+grep -q '^"run.checkpoint_every" = 2$' "$work/over/sweep.toml" && grep -q '^"learning.eta_predict" = 0.25$' "$work/over/sweep.toml" ||
+  fail "plan with overrides: sweep.toml does not keep the sets: $(cat "$work/over/sweep.toml")"
+[ "$(grep -c 'run.checkpoint_every' "$work/over/sweep.toml")" -eq 1 ] || fail "plan with overrides: the file's [set] value was not replaced"
+[ "$(sed -n 2p "$work/over/tasks.tsv" | cut -f1-3)" = $'0\tp000\t4' ] || fail "plan with overrides: first task: $(sed -n 2p "$work/over/tasks.tsv")"
+"$bin" sweep plan "$work/over/sweep.toml" --out "$work/over-replan" >/dev/null && cmp -s "$work/over/tasks.tsv" "$work/over-replan/tasks.tsv" &&
+  cmp -s "$work/over/sweep.toml" "$work/over-replan/sweep.toml" || fail "replan of an overridden sweep.toml"
+"$bin" sweep plan "$work/plan.toml" --out "$work/over" --seeds 4-5 --trials 2 --set run.checkpoint_every=2 --set learning.eta_predict=0.25 >/dev/null ||
+  fail "plan with the same overrides twice"
+out=$("$bin" sweep plan "$work/plan.toml" --out "$work/over" --seeds 4-6 2>&1)
+[ $? -eq 2 ] && grep -q "another sweep" <<<"$out" || fail "other overrides into a planned folder: $out"
+out=$("$bin" sweep run "$work/over" --task 0 2>/dev/null)
+[ "$out" = "task 0 p000 seed 4: done" ] || fail "run of an overridden sweep: $out"
+[ "$(tail -n +2 "$work/over/points/p000/seed-4/trials.csv" | wc -l)" -eq 2 ] || fail "run of an overridden sweep: not 2 trials"
+grep -q '^eta_predict = 0.25' "$work/over/points/p000/seed-4/config.toml" || fail "run of an overridden sweep: --set not applied"
+# refused_flags NAME WORD FLAGS...: planning plan.toml with FLAGS exits 2, names WORD, and leaves no folder.
+refused_flags() {
+  local name=$1 word=$2
+  shift 2
+  out=$("$bin" sweep plan "$work/plan.toml" --out "$work/out-$name" "$@" 2>&1)
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "$name: exit $rc, not 2 ($out)"
+  grep -q -- "$word" <<<"$out" || fail "$name: the message does not name $word: $out"
+  [ -e "$work/out-$name" ] && fail "$name: left a folder behind"
+  ls "$work" | grep -q "out-$name" && fail "$name: left a temporary folder behind"
+}
+refused_flags flag_bad_seeds "--seeds 5-2: expected A-B" --seeds 5-2
+refused_flags flag_junk_seeds "--seeds one" --seeds one
+refused_flags flag_zero_trials "--trials" --trials 0
+refused_flags flag_set_seed "use --seeds" --set run.seed=3
+refused_flags flag_set_trials "use --trials" --set run.trials=3
+refused_flags flag_set_grid_key "learning.signal is a key of the sweep's \[grid\]" --set learning.signal=error-centroid
+refused_flags flag_set_no_value "--set nonsense: expected key=value" --set nonsense
+refused_flags flag_set_unknown "did you mean 'learning.eta_predict'" --set learning.eta_predic=0.1
+refused_flags flag_set_out_of_range "learning.eta_predict: 1e+300 is out of range" --set learning.eta_predict=1e300
 out=$("$bin" sweep run "$work/plan" --task 12 2>&1)
 [ $? -eq 2 ] && grep -q -- "--task 12" <<<"$out" || fail "--task past the end: $out"
 out=$(env -u SLURM_ARRAY_TASK_ID "$bin" sweep run "$work/plan" --array-task 2>&1)

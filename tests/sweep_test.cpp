@@ -55,6 +55,70 @@ void write(const fs::path& p, const std::string& text) { std::ofstream(p) << tex
 
 }  // namespace
 
+TEST(SweepOverride, SeedsTrialsAndSetsReplaceTheFilesAndSweepTomlKeepsThem) {
+  io::SweepSpec s = two_by_three();
+  ASSERT_TRUE(
+      io::override_sweep(
+          s, {"7-8", 5, {"run.checkpoint_every=3", "learning.eta_predict=0.25", "run.controller=handcoded"}})
+          .empty());
+  EXPECT_EQ(s.seeds, "7-8");
+  EXPECT_EQ(s.trials, 5);
+  EXPECT_EQ(s.sets, (std::vector<std::string>{"run.checkpoint_every=3", "learning.eta_predict=0.25",
+                                              "run.controller=\"handcoded\""}));
+  io::SweepPlan plan;
+  ASSERT_TRUE(io::plan_sweep(s, "s.toml", plan).empty());
+  ASSERT_EQ(plan.tasks.size(), 12u);
+  EXPECT_EQ(plan.tasks[1].seed, 8u);
+  const experiment::ConfigResult c = io::task_config(plan, plan.tasks[0]);
+  ASSERT_TRUE(c.ok());
+  EXPECT_EQ(c.config.run.trials, 5);
+  EXPECT_EQ(c.config.run.checkpoint_every, 3);
+  EXPECT_EQ(c.config.run.controller, "handcoded");
+  const std::string toml = io::sweep_toml(s);
+  EXPECT_NE(toml.find("seeds = \"7-8\"\ntrials = 5\n"), std::string::npos) << toml;
+  EXPECT_NE(toml.find("\"run.checkpoint_every\" = 3\n"), std::string::npos) << toml;
+  EXPECT_NE(toml.find("\"run.controller\" = \"handcoded\"\n"), std::string::npos) << toml;
+}
+
+TEST(SweepOverride, NothingGivenLeavesTheSpecAsItWas) {
+  io::SweepSpec s = two_by_three();
+  ASSERT_TRUE(io::override_sweep(s, {}).empty());
+  EXPECT_EQ(io::sweep_toml(s), io::sweep_toml(two_by_three()));
+}
+
+TEST(SweepOverride, BadOverridesAreRefusedNamingTheFlag) {
+  const std::pair<io::SweepOverrides, std::string> cases[] = {
+      {{"5-2", 0, {}}, "--seeds 5-2: expected A-B with A <= B (or one seed A)"},
+      {{"one", 0, {}}, "--seeds one"},
+      {{"", -1, {}}, "--trials -1: expected an integer from 1"},
+      {{"", 0, {"nonsense"}}, "--set nonsense: expected key=value"},
+      {{"", 0, {"=3"}}, "--set =3: expected key=value"},
+      {{"", 0, {"run.seed=3"}}, "--set run.seed=3: run.seed is set by the sweep's `seeds` (use --seeds)"},
+      {{"", 0, {"run.trials=3"}},
+       "--set run.trials=3: run.trials is set by the sweep's `trials` (use --trials)"},
+      {{"", 0, {"world.wall_radius_m=2.1"}},
+       "--set world.wall_radius_m=2.1: world.wall_radius_m is a key of the sweep's [grid], which gives its "
+       "values"},
+  };
+  for (const auto& [o, message] : cases) {
+    io::SweepSpec s = two_by_three();
+    const std::vector<std::string> errors = io::override_sweep(s, o);
+    EXPECT_TRUE(mentions(errors, message)) << message << (errors.empty() ? "" : ": " + errors.front());
+  }
+}
+
+TEST(SweepOverride, AnUnknownOrOutOfRangeSetIsRefusedWhenPlanned) {
+  io::SweepSpec s = two_by_three();
+  ASSERT_TRUE(io::override_sweep(s, {"", 0, {"learning.eta_predic=0.1"}}).empty());
+  io::SweepPlan plan;
+  const auto errors = io::plan_sweep(s, "s.toml", plan);
+  EXPECT_TRUE(mentions(errors, "--set learning.eta_predic=0.1: unknown key")) << errors.front();
+  EXPECT_TRUE(mentions(errors, "did you mean 'learning.eta_predict'?"));
+  io::SweepSpec r = two_by_three();
+  ASSERT_TRUE(io::override_sweep(r, {"", 0, {"learning.eta_predict=1e300"}}).empty());
+  EXPECT_TRUE(mentions(io::plan_sweep(r, "s.toml", plan), "learning.eta_predict: 1e+300 is out of range"));
+}
+
 TEST(SweepPlan, PointsAreTheGridsProductAndTasksThePointsTimesSeeds) {
   io::SweepPlan plan;
   ASSERT_TRUE(io::plan_sweep(two_by_three(), "s.toml", plan).empty());

@@ -53,6 +53,10 @@ int plan_command(const SweepArgs& a) {
     for (const auto& e : errors) std::fprintf(stderr, "autotelic: %s\n", e.c_str());
     return kExitBadInput;
   }
+  if (auto errors = io::override_sweep(spec, {a.seeds, a.trials, a.sets}); !errors.empty()) {
+    for (const auto& e : errors) std::fprintf(stderr, "autotelic: %s\n", e.c_str());
+    return kExitBadInput;
+  }
   io::SweepPlan plan;
   if (auto errors = io::plan_sweep(spec, a.file, plan); !errors.empty()) {
     for (const auto& e : errors) std::fprintf(stderr, "autotelic: %s\n", e.c_str());
@@ -182,6 +186,16 @@ CLI::App* add_sweep_command(CLI::App& app, SweepArgs& a) {
   a.plan = sweep->add_subcommand("plan", "Validate a sweep file and write DIR/sweep.toml and DIR/tasks.tsv");
   a.plan->add_option("sweep", a.file, "Sweep file (TOML; see sweeps/ and docs/sweeps.md)")->required();
   a.plan->add_option("--out", a.out, "Sweep folder to write")->required();
+  a.plan->add_option(
+      "--seeds", a.seeds,
+      "Seeds A..B (\"A-B\", or one seed A) of every point, in place of the sweep file's seeds");
+  a.plan->add_option("--trials", a.trials, "Trials per run, in place of the sweep file's trials")
+      ->check(CLI::PositiveNumber);
+  a.plan
+      ->add_option("--set", a.sets,
+                   "Override a key of the base config for every point, e.g. --set run.checkpoint_every=10 "
+                   "(repeatable; replaces the sweep file's [set] value of that key; kept in DIR/sweep.toml)")
+      ->take_all();
 
   a.run = sweep->add_subcommand("run", "Run the sweep's unfinished tasks that no other process holds");
   a.run->add_option("dir", a.dir, "Sweep folder")->required();

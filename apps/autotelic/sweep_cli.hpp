@@ -3,12 +3,16 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 namespace autotelic::cli {
 
 /// The arguments of every sweep subcommand.
 struct SweepArgs {
   std::string file, dir, out;
+  std::string seeds;              ///< plan --seeds ("": the sweep file's)
+  int trials = 0;                 ///< plan --trials (0: the sweep file's)
+  std::vector<std::string> sets;  ///< plan --set key=value, in order
   int jobs = 1;
   int task = -1;
   bool array_task = false;

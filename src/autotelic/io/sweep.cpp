@@ -222,6 +222,58 @@ std::vector<std::string> read_sweep_file(const std::string& path, SweepSpec& out
   return errors;
 }
 
+std::vector<std::string> override_sweep(SweepSpec& spec, const SweepOverrides& o) {
+  std::vector<std::string> errors;
+  if (!o.seeds.empty()) {
+    std::vector<std::uint64_t> seeds;
+    if (parse_seed_range(o.seeds, seeds)) {
+      spec.seeds = o.seeds;
+    } else {
+      errors.push_back("--seeds " + o.seeds + ": expected A-B with A <= B (or one seed A)");
+    }
+  }
+  if (o.trials < 0 || o.trials > 1000000000) {
+    errors.push_back("--trials " + std::to_string(o.trials) + ": expected an integer from 1");
+  } else if (o.trials > 0) {
+    spec.trials = o.trials;
+  }
+  for (const std::string& set : o.sets) {
+    const auto eq = set.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      errors.push_back("--set " + set + ": expected key=value");
+      continue;
+    }
+    const std::string key = set.substr(0, eq), text = set.substr(eq + 1);
+    if (key == "run.seed" || key == "run.trials") {
+      errors.push_back("--set " + set + ": " + key + " is set by the sweep's `" +
+                       (key == "run.seed" ? "seeds` (use --seeds)" : "trials` (use --trials)"));
+      continue;
+    }
+    if (std::any_of(spec.grid.begin(), spec.grid.end(), [&](const SweepAxis& a) { return a.key == key; })) {
+      errors.push_back("--set " + set + ": " + key +
+                       " is a key of the sweep's [grid], which gives its values");
+      continue;
+    }
+    // As `run --set` reads it: a TOML value, or else a bare string; kept as TOML text for sweep.toml.
+    std::string value;
+    try {
+      const toml::table parsed = toml::parse("v = " + text);
+      if (parsed.size() == 1 && parsed.get("v")) value = toml_text(*parsed.get("v"));
+    } catch (const toml::parse_error&) {
+    }
+    if (value.empty()) value = quote(text);
+    const std::string entry = key + "=" + value;
+    const auto same = std::find_if(spec.sets.begin(), spec.sets.end(),
+                                   [&](const std::string& s) { return s.substr(0, s.find('=')) == key; });
+    if (same != spec.sets.end()) {
+      *same = entry;
+    } else {
+      spec.sets.push_back(entry);
+    }
+  }
+  return errors;
+}
+
 std::vector<std::string> plan_sweep(const SweepSpec& spec, const std::string& source, SweepPlan& out) {
   std::vector<std::string> errors;
   out = SweepPlan{spec, {}, {}};

@@ -82,6 +82,20 @@ struct SweepPlan {
 /// file and key; empty means fine.
 std::vector<std::string> read_sweep_file(const std::string& path, SweepSpec& out);
 
+/// What `autotelic sweep plan` may change for every point of a sweep file: its seeds, its trials and fixed
+/// keys of its base config.
+struct SweepOverrides {
+  std::string seeds;              ///< "A-B" or "A" in place of the file's `seeds` ("": the file's)
+  int trials = 0;                 ///< in place of the file's `trials` (0: the file's)
+  std::vector<std::string> sets;  ///< "key=value", in order: into [set], replacing the key there if it is
+};
+
+/// Applies `overrides` to `spec`, so that the sweep.toml planned from it records them. A value of a set that
+/// does not read as TOML is taken as a string (as `run --set` takes it). Returns the errors, each naming the
+/// flag (a bad seed range or trial count, a set without '=', run.seed or run.trials, a key of the grid);
+/// empty means fine. What the keys and values do to every point's config plan_sweep checks, as for [set].
+std::vector<std::string> override_sweep(SweepSpec& spec, const SweepOverrides& overrides);
+
 /// Plans `spec` into points and tasks and validates every point's config as `autotelic run` would.
 /// `source` names the sweep file in messages. Returns the errors; empty means fine.
 std::vector<std::string> plan_sweep(const SweepSpec& spec, const std::string& source, SweepPlan& out);
