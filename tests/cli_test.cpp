@@ -111,6 +111,47 @@ TEST(Cli, BadFlagsExitTwo) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(Cli, AnUnknownFlagNamesTheNearestFlagOfItsSubcommandAndExitsTwoWithNoFolder) {
+  const fs::path out = fresh_dir("unknown-flag");
+  const std::string cfg = data("tiny_handcoded.toml"), o = " --out " + out.string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"run " + cfg + " --trial 5" + o, "autotelic: run: unknown flag --trial (did you mean --trials?)\n"},
+      {"run " + cfg + " --trial=5" + o, "autotelic: run: unknown flag --trial (did you mean --trials?)\n"},
+      {"run " + cfg + " --seeed 5" + o, "autotelic: run: unknown flag --seeed (did you mean --seed?)\n"},
+      {"run " + cfg + " --init 5" + o,
+       "autotelic: run: unknown flag --init (did you mean --init-network?)\n"},
+      {"run " + cfg + " --xyz" + o, "autotelic: run: unknown flag --xyz (autotelic run --help lists them)\n"},
+      {"run --trial 5 " + cfg + o, "autotelic: run: unknown flag --trial (did you mean --trials?)\n"},
+      {"run " + cfg + " extra" + o,
+       "autotelic: run: unexpected argument 'extra' (autotelic run --help lists what it takes)\n"},
+      {"eval net.bin " + cfg + " --seeds 3" + o,
+       "autotelic: eval: unknown flag --seeds (did you mean --seed?)\n"},
+      {"keys --markdwn", "autotelic: keys: unknown flag --markdwn (did you mean --markdown?)\n"},
+      {"keys extra",
+       "autotelic: keys: unexpected argument 'extra' (autotelic keys --help lists what it takes)\n"},
+      {"report " + out.string() + " --tabels t.md",
+       "autotelic: report: unknown flag --tabels (did you mean --tables?)\n"},
+      {"sweep plan s.toml" + o + " --seed 1-2",
+       "autotelic: sweep plan: unknown flag --seed (did you mean --seeds?)\n"},
+      {"sweep plan s.toml --ot " + out.string(),
+       "autotelic: sweep plan: unknown flag --ot (did you mean --out?)\n"},
+      {"sweep run " + out.string() + " --job 2",
+       "autotelic: sweep run: unknown flag --job (did you mean --jobs?)\n"},
+      {"sweep slurm " + out.string() + " --partiton x",
+       "autotelic: sweep slurm: unknown flag --partiton (did you mean --partition?)\n"},
+      {"sweep status " + out.string() + " --verbose",
+       "autotelic: sweep status: unknown flag --verbose (autotelic sweep status --help lists them)\n"},
+      {"sweep aggregate " + out.string() + " --hlep",
+       "autotelic: sweep aggregate: unknown flag --hlep (did you mean --help?)\n"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Outcome r = sh(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.output;
+    EXPECT_EQ(r.output, message) << args;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+}
+
 TEST(Cli, AMistypedConfigKeyNamesTheNearestKey) {
   const fs::path out = fresh_dir("mistyped-key");
   const Outcome o =

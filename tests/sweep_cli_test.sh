@@ -136,6 +136,7 @@ refused_flags flag_set_grid_key "learning.signal is a key of the sweep's \[grid\
 refused_flags flag_set_no_value "--set nonsense: expected key=value" --set nonsense
 refused_flags flag_set_unknown "did you mean 'learning.eta_predict'" --set learning.eta_predic=0.1
 refused_flags flag_set_out_of_range "learning.eta_predict: 1e+300 is out of range" --set learning.eta_predict=1e300
+refused_flags flag_unknown "sweep plan: unknown flag --seed (did you mean --seeds?)" --seed 3
 out=$("$bin" sweep run "$work/plan" --task 12 2>&1)
 [ $? -eq 2 ] && grep -q -- "--task 12" <<<"$out" || fail "--task past the end: $out"
 out=$(env -u SLURM_ARRAY_TASK_ID "$bin" sweep run "$work/plan" --array-task 2>&1)

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "autotelic/core/nearest.hpp"
 #include "autotelic/core/version.hpp"
 #include "autotelic/experiment/config.hpp"
 #include "autotelic/experiment/step.hpp"
@@ -191,6 +192,44 @@ int eval_command(const EvalArgs& a) {
   return finish(r, "wrote " + a.out);
 }
 
+// The subcommand that was parsed deepest ("sweep plan" is plan, not sweep), and its path of names.
+const CLI::App* parsed_leaf(const CLI::App& app, std::string& path) {
+  for (const CLI::App* sub : app.get_subcommands()) {  // the parsed ones
+    path += (path.empty() ? "" : " ") + sub->get_name();
+    return parsed_leaf(*sub, path);
+  }
+  return &app;
+}
+
+// What CLI11 left over in the parsed subcommand, said the way a user can fix it: each unknown flag with
+// the nearest of that subcommand's flags, or else the first argument that has no place. "" when nothing was
+// left over (CLI11's own message is then the one to print).
+std::vector<std::string> leftover_messages(const CLI::App& app) {
+  std::string path;
+  const CLI::App* leaf = parsed_leaf(app, path);
+  if (leaf == &app) return {};
+  const std::vector<std::string> left = leaf->remaining();
+  if (left.empty()) return {};
+  std::vector<std::string> flags;  // without their dashes
+  for (const CLI::Option* o : leaf->get_options()) {
+    for (const std::string& n : o->get_lnames()) flags.push_back(n);
+  }
+  std::vector<std::string> messages;
+  for (const std::string& arg : left) {
+    if (arg.size() < 2 || arg[0] != '-') continue;
+    const std::string flag = arg.substr(0, arg.find('='));  // --flag=value
+    const std::string near = autotelic::core::nearest(flag.substr(flag.find_first_not_of('-')), flags);
+    messages.push_back(
+        path + ": unknown flag " + flag +
+        (near.empty() ? " (autotelic " + path + " --help lists them)" : " (did you mean --" + near + "?)"));
+  }
+  if (messages.empty()) {
+    messages.push_back(path + ": unexpected argument '" + left.front() + "' (autotelic " + path +
+                       " --help lists what it takes)");
+  }
+  return messages;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -281,6 +320,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() != 0) {
+      if (const auto m = leftover_messages(app); !m.empty()) return report(m);
+    }
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
