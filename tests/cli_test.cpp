@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "autotelic/experiment/config.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -31,7 +32,7 @@ fs::path fresh_dir(const std::string& name) {
 TEST(Cli, HelpDescribesEveryRunFlag) {
   const Outcome o = sh("run --help");
   EXPECT_EQ(o.code, 0);
-  for (const char* flag : {"--set", "--seed", "--trials", "--out", "--frames", "--force"}) {
+  for (const char* flag : {"--set", "--seed", "--trials", "--out", "--frames", "--force", "--live-rate"}) {
     EXPECT_NE(o.output.find(flag), std::string::npos) << flag;
   }
   EXPECT_EQ(sh("--help").code, 0);
@@ -108,6 +109,82 @@ TEST(Cli, BadFlagsExitTwo) {
   EXPECT_EQ(sh("run " + cfg + " --out " + out.string() + " --set nonsense").code, 2);
   EXPECT_EQ(sh("run " + cfg).code, 2);  // --out is required
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, AnUnknownFlagNamesTheNearestFlagOfItsSubcommandAndExitsTwoWithNoFolder) {
+  const fs::path out = fresh_dir("unknown-flag");
+  const std::string cfg = data("tiny_handcoded.toml"), o = " --out " + out.string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"run " + cfg + " --trial 5" + o, "autotelic: run: unknown flag --trial (did you mean --trials?)\n"},
+      {"run " + cfg + " --trial=5" + o, "autotelic: run: unknown flag --trial (did you mean --trials?)\n"},
+      {"run " + cfg + " --seeed 5" + o, "autotelic: run: unknown flag --seeed (did you mean --seed?)\n"},
+      {"run " + cfg + " --init 5" + o,
+       "autotelic: run: unknown flag --init (did you mean --init-network?)\n"},
+      {"run " + cfg + " --xyz" + o, "autotelic: run: unknown flag --xyz (autotelic run --help lists them)\n"},
+      {"run --trial 5 " + cfg + o, "autotelic: run: unknown flag --trial (did you mean --trials?)\n"},
+      {"run " + cfg + " extra" + o,
+       "autotelic: run: unexpected argument 'extra' (autotelic run --help lists what it takes)\n"},
+      {"eval net.bin " + cfg + " --seeds 3" + o,
+       "autotelic: eval: unknown flag --seeds (did you mean --seed?)\n"},
+      {"keys --markdwn", "autotelic: keys: unknown flag --markdwn (did you mean --markdown?)\n"},
+      {"keys extra",
+       "autotelic: keys: unexpected argument 'extra' (autotelic keys --help lists what it takes)\n"},
+      {"report " + out.string() + " --tabels t.md",
+       "autotelic: report: unknown flag --tabels (did you mean --tables?)\n"},
+      {"sweep plan s.toml" + o + " --seed 1-2",
+       "autotelic: sweep plan: unknown flag --seed (did you mean --seeds?)\n"},
+      {"sweep plan s.toml --ot " + out.string(),
+       "autotelic: sweep plan: unknown flag --ot (did you mean --out?)\n"},
+      {"sweep run " + out.string() + " --job 2",
+       "autotelic: sweep run: unknown flag --job (did you mean --jobs?)\n"},
+      {"sweep slurm " + out.string() + " --partiton x",
+       "autotelic: sweep slurm: unknown flag --partiton (did you mean --partition?)\n"},
+      {"sweep status " + out.string() + " --verbose",
+       "autotelic: sweep status: unknown flag --verbose (autotelic sweep status --help lists them)\n"},
+      {"sweep aggregate " + out.string() + " --hlep",
+       "autotelic: sweep aggregate: unknown flag --hlep (did you mean --help?)\n"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Outcome r = sh(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.output;
+    EXPECT_EQ(r.output, message) << args;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+}
+
+TEST(Cli, AMistypedConfigKeyNamesTheNearestKey) {
+  const fs::path out = fresh_dir("mistyped-key");
+  const Outcome o =
+      sh("run " + data("tiny_handcoded.toml") + " --set learning.sigal=x --out " + out.string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("autotelic: --set learning.sigal=x: unknown key 'learning.sigal' (`autotelic keys` "
+                          "lists them all); did you mean 'learning.signal'?\n"),
+            std::string::npos)
+      << o.output;
+  const Outcome f = sh("run " + data("unknown_key.toml") + " --out " + out.string());
+  EXPECT_EQ(f.code, 2) << f.output;
+  EXPECT_NE(f.output.find("unknown_key.toml:"), std::string::npos) << f.output;
+  EXPECT_NE(f.output.find("did you mean 'world.wall_radius_m'?"), std::string::npos) << f.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, KeysMarkdownPrintsTheSameKeysAsKeysAsMarkdownTables) {
+  const Outcome plain = sh("keys");
+  const Outcome md = sh("keys --markdown");
+  ASSERT_EQ(plain.code, 0);
+  ASSERT_EQ(md.code, 0);
+  EXPECT_EQ(plain.output, autotelic::experiment::describe_keys());
+  EXPECT_EQ(md.output, autotelic::experiment::describe_keys_markdown());
+  EXPECT_EQ(md.output, sh("keys --markdown").output);
+  EXPECT_EQ(md.output.rfind("# Config keys\n", 0), 0u);
+  std::istringstream lines(plain.output);
+  std::size_t n = 0;
+  for (std::string line; std::getline(lines, line); ++n) {
+    const std::string name = line.substr(0, line.find(' '));
+    EXPECT_NE(md.output.find("\n| `" + name + "` | "), std::string::npos) << name;
+  }
+  EXPECT_GT(n, 100u);
+  EXPECT_NE(sh("keys --help").output.find("--markdown"), std::string::npos);
 }
 
 TEST(Cli, NonEmptyOutFolderIsRefusedAndLeftAlone) {

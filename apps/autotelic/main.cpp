@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "autotelic/core/nearest.hpp"
 #include "autotelic/core/version.hpp"
 #include "autotelic/experiment/config.hpp"
 #include "autotelic/experiment/step.hpp"
@@ -55,6 +56,7 @@ struct RunArgs {
   std::string resume;
   std::string init_network;
   bool live = false;
+  std::string live_rate;  ///< --live-rate: steps per second or "real" ("": as fast as it goes)
 };
 
 struct EvalArgs {
@@ -101,9 +103,10 @@ io::SessionOptions session_options() {
   return o;
 }
 
-// One run with --live: the live view draws on stderr while it goes, in place of the progress bar.
-io::SessionResult run_live(const std::string& out, const experiment::Config& config) {
-  view::LiveView view(stderr, config);
+// One run with --live: the live view draws on stderr while it goes, in place of the progress bar, and holds
+// the run to `steps_per_s` (0: no pace).
+io::SessionResult run_live(const std::string& out, const experiment::Config& config, double steps_per_s) {
+  view::LiveView view(stderr, config, 15.0, steps_per_s);
   io::SessionOptions o = session_options();
   o.on_trial = nullptr;
   o.watch = &view;
@@ -130,6 +133,11 @@ int run_command(const RunArgs& a) {
   }
   if (a.config.empty() || a.out.empty())
     return report({"run: CONFIG and --out are required (or --resume DIR)"});
+  double steps_per_s = 0.0;
+  if (!a.live_rate.empty()) {
+    if (!a.live) return report({"run: --live-rate " + a.live_rate + " paces the live view: it needs --live"});
+    if (const std::string e = view::parse_live_rate(a.live_rate, steps_per_s); !e.empty()) return report({e});
+  }
   std::vector<std::string> sets = a.sets;
   if (a.seed >= 0) sets.push_back("run.seed=" + std::to_string(a.seed));
   if (a.trials >= 0) sets.push_back("run.trials=" + std::to_string(a.trials));
@@ -147,9 +155,9 @@ int run_command(const RunArgs& a) {
     return finish(io::run_seeds(a.out, loaded.config, seeds, default_jobs(a.jobs), session_options()),
                   "wrote " + std::to_string(seeds.size()) + " seed folders in " + a.out);
   }
-  return finish(
-      a.live ? run_live(a.out, loaded.config) : io::run_new(a.out, loaded.config, session_options()),
-      "wrote " + a.out + " (" + std::to_string(loaded.config.run.trials) + " trials)");
+  return finish(a.live ? run_live(a.out, loaded.config, steps_per_s)
+                       : io::run_new(a.out, loaded.config, session_options()),
+                "wrote " + a.out + " (" + std::to_string(loaded.config.run.trials) + " trials)");
 }
 
 // Runs a saved network with learning off and prints its figures; --out also keeps the run folder.
@@ -182,6 +190,44 @@ int eval_command(const EvalArgs& a) {
     std::cout << summary.rdbuf();
   }
   return finish(r, "wrote " + a.out);
+}
+
+// The subcommand that was parsed deepest ("sweep plan" is plan, not sweep), and its path of names.
+const CLI::App* parsed_leaf(const CLI::App& app, std::string& path) {
+  for (const CLI::App* sub : app.get_subcommands()) {  // the parsed ones
+    path += (path.empty() ? "" : " ") + sub->get_name();
+    return parsed_leaf(*sub, path);
+  }
+  return &app;
+}
+
+// What CLI11 left over in the parsed subcommand, said the way a user can fix it: each unknown flag with
+// the nearest of that subcommand's flags, or else the first argument that has no place. "" when nothing was
+// left over (CLI11's own message is then the one to print).
+std::vector<std::string> leftover_messages(const CLI::App& app) {
+  std::string path;
+  const CLI::App* leaf = parsed_leaf(app, path);
+  if (leaf == &app) return {};
+  const std::vector<std::string> left = leaf->remaining();
+  if (left.empty()) return {};
+  std::vector<std::string> flags;  // without their dashes
+  for (const CLI::Option* o : leaf->get_options()) {
+    for (const std::string& n : o->get_lnames()) flags.push_back(n);
+  }
+  std::vector<std::string> messages;
+  for (const std::string& arg : left) {
+    if (arg.size() < 2 || arg[0] != '-') continue;
+    const std::string flag = arg.substr(0, arg.find('='));  // --flag=value
+    const std::string near = autotelic::core::nearest(flag.substr(flag.find_first_not_of('-')), flags);
+    messages.push_back(
+        path + ": unknown flag " + flag +
+        (near.empty() ? " (autotelic " + path + " --help lists them)" : " (did you mean --" + near + "?)"));
+  }
+  if (messages.empty()) {
+    messages.push_back(path + ": unexpected argument '" + left.front() + "' (autotelic " + path +
+                       " --help lists what it takes)");
+  }
+  return messages;
 }
 
 }  // namespace
@@ -232,6 +278,10 @@ int main(int argc, char** argv) {
                  "terminal while the run goes (one run, not with --seeds or --resume)")
       ->excludes(seeds_opt)
       ->excludes(resume_opt);
+  run_cmd->add_option(
+      "--live-rate", run.live_rate,
+      "With --live: hold the run to R steps per second, or \"real\" for 10 (the paper's robot's "
+      "rate); default: as fast as it goes");
 
   EvalArgs eval;
   CLI::App* eval_cmd =
@@ -245,6 +295,11 @@ int main(int argc, char** argv) {
   eval_cmd->add_flag("--force", eval.force, "Replace OUT if it exists and is not empty");
 
   CLI::App* keys_cmd = app.add_subcommand("keys", "List every config key with its type, default and meaning");
+  bool keys_markdown = false;
+  keys_cmd->add_flag(
+      "--markdown", keys_markdown,
+      "Print the keys as Markdown: a table per group (run, world, body.NAME, ...) of key, type, "
+      "default, range and meaning");
 
   std::vector<std::string> report_dirs;
   std::string report_out;
@@ -265,6 +320,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() != 0) {
+      if (const auto m = leftover_messages(app); !m.empty()) return report(m);
+    }
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
@@ -273,7 +331,8 @@ int main(int argc, char** argv) {
   if (*report_cmd) return report_command(report_dirs, report_out, report_tables);
   if (*sweep_cmd) return autotelic::cli::sweep_command(sweep);
   if (*keys_cmd) {
-    std::fputs(experiment::describe_keys().c_str(), stdout);
+    std::fputs((keys_markdown ? experiment::describe_keys_markdown() : experiment::describe_keys()).c_str(),
+               stdout);
     return 0;
   }
   return 0;
