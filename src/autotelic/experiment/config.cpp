@@ -165,7 +165,7 @@ void visit_keys(Config& c, V& visitor) {
   v.key("run.frames", c.run.frames,
         "write the camera images of the first this many steps to frames/ (--frames)", closed(0, 1000000));
   v.key("run.trial_steps", c.world.trial_steps,
-        "a world without a leg body: steps in a trial (one leg; BEYOND.md, Drives)", closed(1, 1000000));
+        "a world without a leg body: steps in a trial (one leg)", closed(1, 1000000));
 
   v.key("world.wall_radius_m", c.world.wall_radius_m, "radius of the circular wall, m", open_low(0, 1000));
   v.key("world.dt_s", c.world.dt_s, "length of one step, s", open_low(0, 10));
@@ -1118,7 +1118,7 @@ void check_senses(const Config& c, Problems& p) {
   for (const sim::SenseEntry& e : sim::sense_registry()) {
     if (!e.can_predict && s.settings(e.name).predict) {
       p.emplace_back("sense." + std::string(e.name) + ".predict",
-                     std::string(e.name) + " is input only (BEYOND.md): it cannot be predicted");
+                     std::string(e.name) + " is input only: it cannot be predicted");
     }
   }
   if (!senses_known(s)) return;
