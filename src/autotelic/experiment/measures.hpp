@@ -33,12 +33,12 @@ struct TrialRecord {
   double score = 0.0;  ///< mean over in-view steps of 1 - min(1, |bearing| / half-fov); 0 if never in view
   double bearing_score = 0.0;  ///< mean over all steps of 1 - |bearing| / 180 degrees
   double visible = 0.0;        ///< fraction of steps with the moving decoy in view
-  double tss =
-      std::numeric_limits<double>::quiet_NaN();  ///< mean over predicted steps of sum (S_t - P_(t-1))^2
-  int reward_pos = 0;                            ///< steps with r = +1
-  int reward_neg = 0;                            ///< steps with r = -1
-  int reward_zero = 0;                           ///< steps with r = 0 (no learning)
-  double tau_mean = 0.0;                         ///< mean temperature used at step 7
+  /// mean over predicted steps of sum (S_t - P_(t-1))^2
+  double tss = std::numeric_limits<double>::quiet_NaN();
+  int reward_pos = 0;          ///< steps with r = +1
+  int reward_neg = 0;          ///< steps with r = -1
+  int reward_zero = 0;         ///< steps with r = 0 (no learning)
+  double tau_mean = 0.0;       ///< mean temperature used at step 7
   double interest_mean = 0.0;  ///< mean over the signal's steps of its interest (0 for none; BEYOND.md)
   bool has_value = false;      ///< an actor-critic's trial: value_mean and td_error_mean are set
   double value_mean = 0.0;     ///< mean over the trial's steps of V(S_t, C_t)
@@ -56,8 +56,8 @@ struct TrialRecord {
   double distance_m = 0.0;     ///< m driven over the trial
   double restless_mean = 0.0;  ///< mean over the trial's steps of the restlessness, in [0, 1]
   int parts = 0;               ///< parts of a mixed signal with an interest of their own (0: no mix)
-  std::array<double, agent::kMaxMixParts>
-      part_interest{};  ///< per part, in the mix's order: its interest_mean
+  /// per part, in the mix's order: its interest_mean
+  std::array<double, agent::kMaxMixParts> part_interest{};
 };
 
 /// The paper's measures as an observer: sums over the steps of one trial (no allocation), written into the

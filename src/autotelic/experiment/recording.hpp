@@ -70,8 +70,8 @@ struct RecordedStep {
   float tau = 0.0f;           ///< temperature used at step 7
   float centroid_col = 0.0f;  ///< the map's centroid, cells (column 0..width-1)
   float centroid_row = 0.0f;  ///< cells (row 0..height-1)
-  float heading_rad =
-      0.0f;  ///< the developing robot's heading when S_t was seen, counter-clockwise from east
+  /// the developing robot's heading when S_t was seen, counter-clockwise from east
+  float heading_rad = 0.0f;
   // A mobile robot's (Recording::mobile; 0 otherwise):
   float x_m = 0.0f;     ///< the developing robot's centre when S_t was seen, m east of the arena centre
   float y_m = 0.0f;     ///< m north
@@ -90,8 +90,8 @@ struct RecordedPose {
   float heading_rad = 0.0f;  ///< counter-clockwise from east
   float bearing_rad = 0.0f;  ///< bearing from the developing robot's heading, left positive
   std::uint8_t in_view = 0;  ///< 1 when some part of it was in S_t
-  std::uint8_t present =
-      1;  ///< 0 while it is gone (food eaten); formats 2 and 3 keep no such flag and read 1
+  /// 0 while it is gone (food eaten); formats 2 and 3 keep no such flag and read 1
+  std::uint8_t present = 1;
 };
 
 /// Every step of one recorded trial. Buffers hold `capacity` steps; the first `steps` are filled.

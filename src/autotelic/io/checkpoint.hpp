@@ -19,11 +19,11 @@
 
 namespace autotelic::io {
 
-inline constexpr unsigned kCheckpointFormatVersion =
-    7;  // 3: the world stream, the arena and the signal's state; 4: interest_mean; 5: value_mean,
-        // td_error_mean; 6: the banks of S (after the version) and each trial's tss per bank; 7: the heading
-        // only in the arena's state, which gains the robot's position and drives, the trial and food timers;
-        // each trial record gains the drives' measures and a mixed signal's parts
+/// The checkpoint format. 3: the world stream, the arena and the signal's state; 4: interest_mean;
+/// 5: value_mean, td_error_mean; 6: the banks of S (after the version) and each trial's tss per bank;
+/// 7: the heading only in the arena's state, which gains the robot's position and drives, the trial and
+/// food timers; each trial record gains the drives' measures and a mixed signal's parts.
+inline constexpr unsigned kCheckpointFormatVersion = 7;
 
 /// The checkpoint bytes of `state` (at a trial boundary).
 std::string encode_checkpoint(const experiment::RunState& state);

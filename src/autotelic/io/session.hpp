@@ -30,8 +30,8 @@ struct SessionOptions {
 
 /// How a session ended: the process exit code and what to tell the user ("" when there is nothing to say).
 struct SessionResult {
-  int exit_code =
-      0;  ///< 0 done, 1 I/O failure, 2 bad input, 3 non-finite numbers, 128 + N stopped by signal N
+  /// 0 done, 1 I/O failure, 2 bad input, 3 non-finite numbers, 128 + N stopped by signal N
+  int exit_code = 0;
   std::string message;
 };
 

@@ -2,11 +2,13 @@
 // A sweep: many runs of one base config over a grid of keys and a range of seeds, planned once into a folder
 // and run there by any number of processes, on this machine or as the elements of a Slurm job array.
 //
-//   DIR/sweep.toml     the sweep, resolved (format, version, base = "base.toml", seeds, trials, [grid],
-//   [set]) DIR/base.toml      the base config, resolved (experiment::to_toml) DIR/tasks.tsv      one row per
-//   task: task id, point id, seed, the point's grid overrides DIR/points/POINT/seed-K/   one run folder per
-//   task (io/session.hpp), finished when summary.json is there DIR/claims/T.G     who runs task T: generation
-//   G of its claim (created exclusively, by link()) DIR/sweep.sbatch   the Slurm job array (sweep_sbatch)
+//   DIR/sweep.toml     the sweep, resolved (format, version, base = "base.toml", seeds, trials,
+//                      [grid], [set])
+//   DIR/base.toml      the base config, resolved (experiment::to_toml)
+//   DIR/tasks.tsv      one row per task: task id, point id, seed, the point's grid overrides
+//   DIR/points/POINT/seed-K/   one run folder per task (io/session.hpp), finished when summary.json is there
+//   DIR/claims/T.G     who runs task T: generation G of its claim (created exclusively, by link())
+//   DIR/sweep.sbatch   the Slurm job array (sweep_sbatch)
 //
 // Points are the product of the grid's lists, the first key varying slowest (keys in file order); tasks are
 // points x seeds, seeds varying fastest. Ids follow that order, so the same sweep file always gives the same
@@ -146,8 +148,8 @@ struct SweepRunOptions {
   int jobs = 1;           ///< tasks at once (threads)
   std::vector<int> only;  ///< the tasks to run (empty: all)
   ClaimParams claims;
-  SessionOptions
-      session;  ///< its stop flag ends the sweep at the next trial boundary; on_trial runs per task
+  /// its stop flag ends the sweep at the next trial boundary; on_trial runs per task
+  SessionOptions session;
   std::function<void(const SweepTask&, const SessionResult&)> on_task;  ///< after each task this process ran
 };
 

@@ -41,8 +41,8 @@ struct SrnParams {
   int hidden = 30;    ///< H
   int motor_out = 8;  ///< Mout: one unit per motor bit (16 for a mobile robot: turn, then drive)
   int prediction = 400;  ///< P: the predicted next image
-  int value =
-      0;  ///< V: the actor-critic's linear value unit on the motor pass's hidden layer (1), or none (0)
+  /// V: the actor-critic's linear value unit on the motor pass's hidden layer (1), or none (0)
+  int value = 0;
   float init_range = 0.1f;  ///< weights and biases start uniform in [-init_range, init_range]
   float momentum = 0.0f;    ///< dW = eta * delta * a + momentum * dW_prev (conx's default is 0.9)
   float flat_spot = 0.1f;   ///< conx's sigmoid-prime offset: delta = error * (a(1 - a) + flat_spot)

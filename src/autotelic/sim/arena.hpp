@@ -139,11 +139,11 @@ struct BodyParams {
   bool carries_legs = false;  ///< the trial's two legs are this body's journey (put back due north at each)
   int appear_trial = 1;       ///< first trial it is in the world
   int vanish_trial = 0;       ///< first trial it is gone again (0: never)
-  WallFollowParams
-      wall_follow;         ///< wall-follow (and the speed, sensor range and avoid distance of random-walk)
+  /// wall-follow (and the speed, sensor range and avoid distance of random-walk)
+  WallFollowParams wall_follow;
   bool clockwise = false;  ///< wall-follow without the legs: which way round it goes
-  double angular_speed_deg_s =
-      6.0;                       ///< orbit: degrees per second about the centre, counter-clockwise positive
+  /// orbit: degrees per second about the centre, counter-clockwise positive
+  double angular_speed_deg_s = 6.0;
   double turn_sigma_deg = 10.0;  ///< random-walk: standard deviation of each step's heading change, degrees
   float gray_lo = 0.1f;          ///< flicker: its gray level is uniform in [gray_lo, gray_hi] each step
   float gray_hi = 1.0f;

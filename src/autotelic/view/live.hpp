@@ -21,8 +21,8 @@ namespace autotelic::view {
 /// How a frame of the live view is laid out.
 struct LiveLayout {
   int scale = 2;  ///< terminal cells per image pixel across (and half-cells down)
-  double error_threshold =
-      0.0;  ///< map cells above this are drawn as counted: the signal's MapInfo (live_layout)
+  /// map cells above this are drawn as counted: the signal's MapInfo (live_layout)
+  double error_threshold = 0.0;
   learn::MapKind map_kind = learn::MapKind::kError;  ///< what the map holds (the signal's MapInfo)
   bool color = true;  ///< ANSI colours; false draws shades with plain characters
 };

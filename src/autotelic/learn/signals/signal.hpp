@@ -50,9 +50,9 @@ struct SignalInput {
   std::span<const float> p_prev;  ///< P_(t-1), the prediction of S_t
   std::span<const float> s_prev;  ///< S_(t-1)'s predicted banks
   int level_prev = 4;  ///< the motor level 0..8 of M_(t-1), the action that led from S_(t-1) to S_t
-  double external_score =
-      0.0;  ///< the paper's score of S_t's leg body (1 - min(1, |bearing| / half-fov)
-            ///< in view, else 0): what an external signal rewards; internal ones ignore it
+  /// the paper's score of S_t's leg body (1 - min(1, |bearing| / half-fov) in view, else 0): what an
+  /// external signal rewards; internal ones ignore it
+  double external_score = 0.0;
   const core::BankLayout* banks = nullptr;  ///< the banks of S and P; nullptr or empty: the camera alone
   double wellbeing = 0.0;  ///< W_t, the robot's well-being at step t (BEYOND.md, Drives: energy - pain -
                            ///< restlessness, weighted; 0 for a robot without drives): what `drives` reads
