@@ -1,6 +1,6 @@
 #pragma once
 // Invariant checks. AUTOTELIC_ASSERT guards an invariant and is on in debug builds only;
-// bad user input never reaches an assert: it is reported as an error value (see run/config.hpp).
+// bad user input never reaches an assert: it is reported as an error value (see experiment/config.hpp).
 
 #include <cstdio>
 #include <cstdlib>

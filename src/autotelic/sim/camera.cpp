@@ -351,8 +351,8 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
     }
   }
 
-  // Pool the blob image into width x height blocks, each cell the mean of its block (cleared by a memset:
-  // core::fill's gray is not known to be 0 in its own unit).
+  // Pool the blob image into width x height blocks, each cell the mean of its block. The image is cleared to
+  // 0 first (std::fill) because only the cells under some blob are written below.
   std::fill(f.image.data.begin(), f.image.data.end(), 0.0f);
   const int block_w = p.rays / p.width;
   const int block_h = p.blob_rows / p.height;

@@ -1,7 +1,7 @@
 #pragma once
 // The paper's map route from a map to r and tau (SPEC.md, Reinforcement): weigh the map's cells, take their
 // centroid, and compare it with the previous step's. Every centroid signal (error-centroid,
-// error-magnitude-centroid, visual-centroid) is this rule over its own map.
+// error-magnitude-centroid, visual-centroid, progress-centroid) is this rule over its own map.
 
 #include <span>
 #include <string>
