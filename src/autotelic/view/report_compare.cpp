@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <initializer_list>
 #include <iterator>
 #include <map>
+#include <string_view>
 #include <utility>
 
 #include "autotelic/experiment/config.hpp"
@@ -21,6 +23,11 @@ namespace {
 
 constexpr const char* kColors[] = {"#1b3a87", "#d35400", "#1e8449", "#7d3c98", "#616a6b",
                                    "#b7950b", "#c0392b", "#16a085", "#2c3e50", "#e84393"};
+
+// Appends every piece of `parts` to `s`, in order.
+void append(std::string& s, std::initializer_list<std::string_view> parts) {
+  for (std::string_view p : parts) s += p;
+}
 
 bool is_world_key(const std::string& k) {
   return k.rfind("world.", 0) == 0 || k.rfind("body.", 0) == 0 || k.rfind("camera.", 0) == 0;
@@ -212,29 +219,33 @@ std::vector<ComparisonRow> comparison_rows(const Comparison& cmp, const std::vec
 }
 
 std::string comparison_markdown(const std::vector<Group>& groups) {
+  // Built by appending pieces to one string: `"text" + std::string&&` inserts at the front of a temporary,
+  // where g++ 12 warns of a memcpy overlap that cannot happen (-Wrestrict, GCC bug 105651).
   std::string s;
   auto md = [](const Quartiles& q) {
-    return std::isnan(q.median) ? std::string("-")
-                                : num(q.median, 2) + " [" + num(q.q1, 2) + ", " + num(q.q3, 2) + "]";
+    std::string t;
+    if (std::isnan(q.median)) return t.append("-");
+    append(t, {num(q.median, 2), " [", num(q.q1, 2), ", ", num(q.q3, 2), "]"});
+    return t;
   };
   for (const Comparison& cmp : compare_groups(groups)) {
     const RunFolder& first = *cmp.groups.front()->runs.front();
     const std::vector<Phase> phases = phases_of(first.config, cmp.trials);
-    s += "### " + cmp.world + " (" + std::to_string(cmp.trials) +
-         " trials)\n\n| experiment | seeds | score | visible |";
+    append(s, {"### ", cmp.world, " (", std::to_string(cmp.trials),
+               " trials)\n\n| experiment | seeds | score | visible |"});
     std::string rule = "| --- | --- | --- | --- |";
     for (const Phase& p : phases) {
       for (int b : p.bodies) {
         if (b >= static_cast<int>(first.bodies.size())) continue;
-        s += " att. " + first.bodies[b] + ", " + p.name + " |";
+        append(s, {" att. ", first.bodies[b], ", ", p.name, " |"});
         rule += " --- |";
       }
     }
-    s += "\n" + rule + "\n";
+    append(s, {"\n", rule, "\n"});
     for (const ComparisonRow& r : comparison_rows(cmp, phases)) {
-      s += "| " + r.label + " | " + std::to_string(r.seeds) + " | " + md(r.score) + " | " + md(r.visible) +
-           " |";
-      for (const Quartiles& q : r.attention) s += " " + md(q) + " |";
+      append(s,
+             {"| ", r.label, " | ", std::to_string(r.seeds), " | ", md(r.score), " | ", md(r.visible), " |"});
+      for (const Quartiles& q : r.attention) append(s, {" ", md(q), " |"});
       s += "\n";
     }
     s += "\n";
