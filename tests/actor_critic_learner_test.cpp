@@ -247,7 +247,9 @@ TEST(ActorCriticLearner, TheRewardIsTheScaledInterestOrTheMapsR) {
   for (int k = 0; k < 40; ++k) {
     StepInfo info;
     learner_step(m, square_at(3 + (k * 5) % 30), info);
-    if (info.has_td_error) EXPECT_EQ(info.td_error, info.r) << k;
+    if (info.has_td_error) {
+      EXPECT_EQ(info.td_error, info.r) << k;
+    }
   }
 }
 
