@@ -88,6 +88,30 @@ TEST(CompareGroups, LabelsNameTheKeysThatDiffer) {
   EXPECT_EQ(cmp[0].labels[1], "learning.signal = rnd");
 }
 
+TEST(DifferenceLabels, NameEveryGroupByItsOwnValueAcrossWorlds) {
+  Config wide = with_signal("error-centroid");
+  wide.world.wall_radius_m = 3.0;
+  std::vector<RunFolder> runs = {run_of(with_signal("error-centroid"), 1, 10, 0.5, 0.2),
+                                 run_of(wide, 1, 10, 0.5, 0.2)};
+  const std::vector<Group> groups = view::group_runs(runs);
+  const std::vector<std::string> labels = view::difference_labels({&groups[0], &groups[1]});
+  ASSERT_EQ(labels.size(), 2u);
+  EXPECT_EQ(labels[1], "world.wall_radius_m = 3.0");
+  EXPECT_NE(labels[0], labels[1]);
+}
+
+TEST(DifferenceLabels, PastMaxKeysTheRestAreCounted) {
+  Config other = with_signal("rnd");
+  other.signal.centroid.error_threshold = 0.35;
+  other.world.wall_radius_m = 3.0;
+  std::vector<RunFolder> runs = {run_of(with_signal("error-centroid"), 1, 10, 0.5, 0.2),
+                                 run_of(other, 1, 10, 0.5, 0.2)};
+  const std::vector<Group> groups = view::group_runs(runs);
+  const std::vector<std::string> labels = view::difference_labels({&groups[0], &groups[1]}, 1);
+  ASSERT_EQ(labels.size(), 2u);
+  EXPECT_NE(labels[1].find(" and 2 more keys"), std::string::npos) << labels[1];
+}
+
 TEST(CompareGroups, OtherWorldsAreNotCompared) {
   Config wide = with_signal("rnd");
   wide.world.wall_radius_m = 3.0;

@@ -146,6 +146,14 @@ TEST(Groups, DescriptionComesFromTheSignalsMap) {
   EXPECT_EQ(view::describe(c).rfind("external reinforcement, visual-centroid: ", 0), 0u) << view::describe(c);
 }
 
+TEST(Groups, ErrorCentroidSaysPlainlyThatEveryCellCountsAlike) {
+  experiment::Config c;
+  c.learning.signal = "error-centroid";
+  const std::string d = view::describe(c);
+  EXPECT_EQ(d.find("weigh 1"), std::string::npos) << d;
+  EXPECT_NE(d.find("each counted alike whatever its error"), std::string::npos) << d;
+}
+
 TEST(Groups, RepresentativeRunHasTheMedianMeanScore) {
   const std::vector<RunFolder> runs = {run_of("a", 1, {0.2, 0.2}), run_of("b", 2, {0.9, 0.9}),
                                        run_of("c", 3, {0.5, 0.5})};

@@ -219,6 +219,103 @@ TEST(Report, LongRunsAreAveragedDownToAFewHundredPointsPerLine) {
   EXPECT_GE(ticks(fig5, "tick-x").back(), 2000.0);
 }
 
+// A synthetic run of `trials` trials at `score`, seed `seed`, in folder `dir`.
+RunFolder synthetic_run(const std::string& dir, std::uint64_t seed, int trials, double score) {
+  RunFolder r;
+  r.dir = dir;
+  r.config.run.seed = seed;
+  r.config.run.trials = trials;
+  r.config.record.trials.text = "";
+  for (int t = 1; t <= trials; ++t) {
+    TrialRecord rec;
+    rec.trial = t;
+    rec.steps = 360;
+    rec.score = score;
+    rec.tss = 0.5;
+    r.trials.push_back(rec);
+  }
+  return r;
+}
+
+// The text of every <td> of the row of the overview table that links to experiment `name`.
+std::string overview_row(const std::string& html, const std::string& name) {
+  const std::size_t table = html.find("<table class=\"overview\"");
+  const std::size_t at = html.find("href=\"#exp-" + name + "\"", table);
+  if (table == std::string::npos || at == std::string::npos) return "";
+  const std::size_t from = html.rfind("<tr>", at);
+  return html.substr(from, html.find("</tr>", at) - from);
+}
+
+TEST(Report, MA5IsSpelledOutBesideTheTablesThatUseIt) {
+  const std::string html = report_html(read_all({runs().learner.string()}));
+  ASSERT_TRUE(contains(html, "MA5"));
+  // Under the overview and under the experiment's table of runs.
+  EXPECT_EQ(count(html, "MA5: the mean score over 5 consecutive trials"), 2);
+}
+
+TEST(Report, ALearnersScoreCaptionSaysThePapersScoreDeclinesToo) {
+  const std::string html = report_html(read_all({runs().learner.string(), runs().handcoded.string()}));
+  const std::string decline = "about 0.87 at trial 44, then declining over the 2000 trials";
+  const std::size_t learner = html.find("id=\"exp-learner\""), hand = html.find("id=\"exp-hand\"");
+  ASSERT_NE(learner, std::string::npos);
+  ASSERT_NE(hand, std::string::npos);
+  ASSERT_LT(learner, hand);
+  EXPECT_EQ(count(html.substr(learner, hand - learner), decline), 1);
+  EXPECT_EQ(count(html.substr(hand), decline), 0);  // the tracker does not learn: nothing declines
+}
+
+TEST(Report, OverviewNamesExperimentsByTheKeysInWhichTheyDiffer) {
+  std::vector<RunFolder> folders = {synthetic_run("sweep/points/p000/seed-1", 1, 10, 0.6),
+                                    synthetic_run("sweep/points/p001/seed-1", 1, 10, 0.6)};
+  folders[0].config.signal.centroid.error_threshold = 0.2;
+  folders[1].config.signal.centroid.error_threshold = 0.3;
+  const std::string html = report_html(folders);
+  const std::string p0 = overview_row(html, "p000"), p1 = overview_row(html, "p001");
+  ASSERT_FALSE(p0.empty()) << html.substr(0, 4000);
+  EXPECT_TRUE(contains(p0, "signal.error_threshold = 0.2")) << p0;
+  EXPECT_TRUE(contains(p1, "signal.error_threshold = 0.3")) << p1;
+  // Nothing else differs: the label names that key alone.
+  EXPECT_EQ(count(p0, " = "), 1) << p0;
+}
+
+TEST(Report, OneExperimentAloneHasNoDifferingKeysColumn) {
+  const std::string html = report_html(read_all({runs().learner.string()}));
+  EXPECT_FALSE(contains(html, "differs from the others in"));
+}
+
+TEST(Svg, LegendEntriesWrapInsideTheChart) {
+  svg::Chart c;
+  c.id = "many";
+  for (int k = 0; k < 12; ++k)
+    c.legend.push_back({"p00" + std::to_string(k) + " (2 seeds)", "#123", false, "", 2.0});
+  const std::string out = svg::render(c);
+  // Every entry's text starts and, at a generous 6.6 px a character, ends inside the <svg>.
+  int entries = 0;
+  const std::string mark = "class=\"legend\" x=\"";
+  for (std::size_t at = out.find(mark); at != std::string::npos; at = out.find(mark, at + 1)) {
+    const double x = std::stod(out.substr(at + mark.size()));
+    const std::size_t from = out.find('>', at) + 1;
+    const std::string text = out.substr(from, out.find('<', from) - from);
+    EXPECT_LE(x + 6.6 * static_cast<double>(text.size()), c.width_px) << text;
+    ++entries;
+  }
+  EXPECT_EQ(entries, 12);
+  // The rows past the first make the chart taller, so the plot keeps its height.
+  EXPECT_FALSE(contains(out, "height=\"300\""));
+  svg::Chart one = c;
+  one.legend.resize(2);
+  EXPECT_TRUE(contains(svg::render(one), "height=\"300\""));
+}
+
+TEST(Svg, ALegendEntryLongerThanARowIsSqueezedNotCut) {
+  svg::Chart c;
+  c.id = "long";
+  c.legend.push_back({std::string(200, 'x'), "#123", false, "", 2.0});
+  const std::string out = svg::render(c);
+  EXPECT_TRUE(contains(out, "lengthAdjust=\"spacingAndGlyphs\""));
+  EXPECT_TRUE(contains(out, std::string(200, 'x')));
+}
+
 TEST(Svg, NiceTicksCoverTheirRangeAtAnEvenStep) {
   const std::pair<double, double> cases[] = {{1, 150},    {1, 2000}, {0, 1}, {0.013, 0.87},
                                              {-180, 180}, {5, 5},    {1, 2}};

@@ -120,12 +120,32 @@ svg { max-width: 100%; height: auto; }
 }
 )";
 
+// Beside a learner's score: the paper's score falls after its peak too, so a late fall is not a fault.
+constexpr const char* kDeclineNote =
+    " In the paper's experiment 2 (internal reinforcement) the score also falls after its peak (Meeden et "
+    "al. 2004, Figure 5: about 0.87 at trial 44, then declining over the 2000 trials, with no number given "
+    "at the end), so a late score well below the peak, even near 0.5, is the shape the paper shows and not "
+    "by itself a bug; here the decline is steeper than the paper suggests (docs/reproduction.md).";
+
+// What MA5 means, under each table that has it.
+constexpr const char* kMa5Note =
+    "<p class=\"note\">MA5: the mean score over 5 consecutive trials, a trial and the four before it (the "
+    "trials so far before trial 5). 0.80 is the level the paper's experiment 2 passes within about 40 "
+    "trials.</p>\n";
+
 std::string overview_html(const std::vector<Group>& groups, double hand_level) {
-  std::string s =
-      "<table class=\"overview\"><tr><th>experiment</th><th>what</th><th>seeds</th><th>trials</th>"
-      "<th>median of mean score</th><th>median score, last 10</th><th>seeds whose MA5 reaches "
-      "0.80</th></tr>\n";
-  for (const Group& g : groups) {
+  // Experiments that share a folder name or a description are told apart by the keys in which they
+  // differ (as the comparison sections name them).
+  std::vector<const Group*> all;
+  for (const Group& g : groups) all.push_back(&g);
+  const bool named = groups.size() > 1;
+  const std::vector<std::string> labels = named ? difference_labels(all, 4) : std::vector<std::string>();
+  std::string s = "<table class=\"overview\"><tr><th>experiment</th>";
+  if (named) s += "<th>differs from the others in</th>";
+  s += "<th>what</th><th>seeds</th><th>trials</th><th>median of mean score</th><th>median score, last "
+       "10</th><th>seeds whose MA5 reaches 0.80</th></tr>\n";
+  for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+    const Group& g = groups[gi];
     std::vector<double> means, last10;
     int learned = 0;
     for (const RunFolder* r : g.runs) {
@@ -135,13 +155,15 @@ std::string overview_html(const std::vector<Group>& groups, double hand_level) {
           mean_of(std::vector<double>(score.end() - std::min<std::size_t>(10, score.size()), score.end())));
       learned += first_moving_average_at(*r, kLearnedLevel) > 0;
     }
-    s += "<tr><td class=\"k\"><a href=\"#" + escape("exp-" + g.name) + "\">" + escape(g.name) +
-         "</a></td><td class=\"doc\">" + escape(g.description) + "</td><td>" + std::to_string(g.runs.size()) +
+    s += "<tr><td class=\"k\"><a href=\"#" + escape("exp-" + g.name) + "\">" + escape(g.name) + "</a></td>";
+    if (named) s += "<td class=\"k\">" + escape(labels[gi]) + "</td>";
+    s += "<td class=\"doc\">" + escape(g.description) + "</td><td>" + std::to_string(g.runs.size()) +
          "</td><td>" + std::to_string(g.trials) + "</td><td>" + fmt(quantile(means, 0.5)) + "</td><td>" +
          fmt(quantile(last10, 0.5)) + "</td><td>" + std::to_string(learned) + " of " +
          std::to_string(g.runs.size()) + "</td></tr>\n";
   }
   s += "</table>\n";
+  s += kMa5Note;
   const svg::Chart chart = overview_chart(groups, hand_level);
   if (!chart.lines.empty()) s += "<figure>" + svg::render(chart) + "</figure>\n";
   return s;
@@ -166,7 +188,7 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
        std::string(std::isnan(hand_level) || g.handcoded
                        ? ""
                        : " The dashed red line is the hand-coded tracker's mean score.") +
-       "</figcaption></figure>\n";
+       std::string(g.handcoded ? "" : kDeclineNote) + "</figcaption></figure>\n";
   if (g.trials > kFigure3Trials) {
     const ChartSpan all = span_for(g.trials, 0);
     s += "<h3>Figure 5: score, all " + std::to_string(g.trials) + " trials</h3>\n<figure>";
@@ -281,7 +303,7 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
          "and 6.</p>\n";
   }
 
-  s += "<h3>Runs</h3>\n" + summary_table(g);
+  s += "<h3>Runs</h3>\n" + summary_table(g) + kMa5Note;
   s += "<h3>Config</h3>\n" + config_table(g);
   s += "</section>\n";
   return s;

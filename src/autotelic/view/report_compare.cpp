@@ -76,6 +76,50 @@ svg::Chart per_group_chart(const Comparison& cmp, BodyMeasure value, int body, c
 
 }  // namespace
 
+std::vector<std::string> difference_labels(const std::vector<const Group*>& groups, int max_keys) {
+  // key -> its value per group, "" where a group has no such key (a body or a mix part of its own)
+  std::map<std::string, std::vector<std::string>> seen;
+  std::vector<std::string> order;
+  for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+    for (const auto& [k, v] : experiment::key_values(groups[gi]->runs.front()->config)) {
+      if (is_bookkeeping(k)) continue;
+      auto [it, fresh] = seen.try_emplace(k, groups.size());
+      if (fresh) order.push_back(k);
+      it->second[gi] = v;
+    }
+  }
+  std::vector<std::string> differing;
+  for (const std::string& k : order) {
+    const std::vector<std::string>& v = seen[k];
+    if (std::adjacent_find(v.begin(), v.end(), std::not_equal_to<>()) != v.end()) differing.push_back(k);
+  }
+  std::vector<std::string> labels;
+  for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+    // The hand-coded tracker has no learner: its learner's keys say nothing of it. A learner among
+    // trackers is named by its learner's keys.
+    const bool tracker = groups[gi]->handcoded;
+    std::string label;
+    int shown = 0, left = 0;
+    for (const std::string& k : differing) {
+      if (tracker && !(k.rfind("run.", 0) == 0 || k.rfind("tracker.", 0) == 0)) continue;
+      if (!tracker && (k == "run.controller" || k.rfind("tracker.", 0) == 0) && differing.size() > 1)
+        continue;
+      if (seen[k][gi].empty()) continue;
+      if (max_keys > 0 && shown == max_keys) {
+        ++left;
+        continue;
+      }
+      std::string v = seen[k][gi];
+      if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
+      label += (label.empty() ? "" : ", ") + k + " = " + v;
+      ++shown;
+    }
+    if (left > 0) label += " and " + std::to_string(left) + " more key" + (left == 1 ? "" : "s");
+    labels.push_back(label.empty() ? groups[gi]->name : label);
+  }
+  return labels;
+}
+
 std::vector<Phase> phases_of(const Config& config, int trials) {
   const int tenth = std::max(1, trials / 10);
   std::vector<Phase> phases;
@@ -119,6 +163,7 @@ std::vector<Comparison> compare_groups(const std::vector<Group>& groups) {
   std::vector<Comparison> out;
   std::vector<std::string> worlds;
   std::vector<std::vector<std::pair<std::string, std::string>>> values;  // per group
+  values.reserve(groups.size());
   for (const Group& g : groups) values.push_back(experiment::key_values(g.runs.front()->config));
   for (std::size_t i = 0; i < groups.size(); ++i) {
     std::string world;
@@ -141,40 +186,8 @@ std::vector<Comparison> compare_groups(const std::vector<Group>& groups) {
     c.groups.push_back(&groups[i]);
     c.trials = std::max(c.trials, groups[i].trials);
   }
-  // Labels: the keys in which a world's groups differ.
-  for (Comparison& c : out) {
-    std::map<std::string, std::vector<std::string>> seen;  // key -> its value per group
-    std::vector<std::string> order;
-    for (const Group* g : c.groups) {
-      const auto& kv = values[static_cast<std::size_t>(g - groups.data())];
-      for (const auto& [k, v] : kv) {
-        if (is_world_key(k) || is_bookkeeping(k)) continue;
-        auto [it, fresh] = seen.try_emplace(k);
-        if (fresh) order.push_back(k);
-        it->second.push_back(v);
-      }
-    }
-    std::vector<std::string> differing;
-    for (const std::string& k : order) {
-      const std::vector<std::string>& v = seen[k];
-      if (std::adjacent_find(v.begin(), v.end(), std::not_equal_to<>()) != v.end()) differing.push_back(k);
-    }
-    for (std::size_t gi = 0; gi < c.groups.size(); ++gi) {
-      // The hand-coded tracker has no learner: its learner's keys say nothing of it. A learner among
-      // trackers is named by its learner's keys.
-      const bool tracker = c.groups[gi]->handcoded;
-      std::string label;
-      for (const std::string& k : differing) {
-        if (tracker && !(k.rfind("run.", 0) == 0 || k.rfind("tracker.", 0) == 0)) continue;
-        if (!tracker && (k == "run.controller" || k.rfind("tracker.", 0) == 0) && differing.size() > 1)
-          continue;
-        std::string v = seen[k][gi];
-        if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
-        label += (label.empty() ? "" : ", ") + k + " = " + v;
-      }
-      c.labels.push_back(label.empty() ? c.groups[gi]->name : label);
-    }
-  }
+  // Labels: the keys in which a world's groups differ (its world keys are the same in all of them).
+  for (Comparison& c : out) c.labels = difference_labels(c.groups);
   std::erase_if(out, [](const Comparison& c) { return c.groups.size() < 2; });
   return out;
 }

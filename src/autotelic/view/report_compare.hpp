@@ -22,6 +22,12 @@ struct Phase {
 /// tenth from each trial where a body appears or vanishes, and the last tenth; each with the bodies there.
 std::vector<Phase> phases_of(const experiment::Config& config, int trials);
 
+/// Per group, the keys in which `groups` differ from one another, "key = value, ..." in config order (the
+/// bookkeeping keys run.* and record.* left out; a hand-coded tracker by its run.* and tracker.* keys only, a
+/// learner among trackers without them); past `max_keys` keys (0: no limit) the rest are counted ("and 3 more
+/// keys"). A group that differs in no key is named by its folder.
+std::vector<std::string> difference_labels(const std::vector<const Group*>& groups, int max_keys = 0);
+
 /// Experiments that share a world.
 struct Comparison {
   std::string world;                 ///< the world in words: its bodies

@@ -32,7 +32,33 @@ void path_data(std::string& d, const Frame& f, const std::vector<double>& x, con
   }
 }
 
-double legend_width(const LegendEntry& e) { return 34.0 + 6.4 * static_cast<double>(e.label.size()); }
+// A legend entry's width at font-size 11, px: its line or box, a gap, and about 6.6 px a character (Helvetica's
+// digits and capitals are wider than its average letter, so this errs wide).
+double legend_width(const LegendEntry& e) { return 34.0 + 6.6 * static_cast<double>(e.label.size()); }
+
+constexpr double kLegendRow = 16.0;  // px between the legend's rows
+
+// Where each legend entry goes (x, and its row from 0): left to right above the plot, a new row whenever the
+// next entry would pass the plot's right edge, so that no entry is cut off by the <svg>'s edge.
+struct LegendPlace {
+  double x;
+  int row;
+};
+std::vector<LegendPlace> place_legend(const Chart& c) {
+  std::vector<LegendPlace> out;
+  const double right = c.width_px - kRight;
+  double lx = kLeft;
+  int row = 0;
+  for (const LegendEntry& e : c.legend) {
+    if (lx > kLeft && lx + legend_width(e) - 6.0 > right) {
+      lx = kLeft;
+      ++row;
+    }
+    out.push_back({lx, row});
+    lx += legend_width(e);
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -115,14 +141,18 @@ std::string escape(std::string_view text) {
 std::string render(const Chart& c) {
   const std::vector<double> xt = nice_ticks(c.x_min, c.x_max, c.x_ticks);
   const std::vector<double> yt = nice_ticks(c.y_min, c.y_max, c.y_ticks);
-  const Frame f{kLeft,      c.width_px - kRight, kTop,       c.height_px - kBottom,
-                xt.front(), xt.back(),           yt.front(), yt.back()};
+  // Each legend row past the first makes the <svg> taller by a row, so the plot keeps its height.
+  const std::vector<LegendPlace> legend = place_legend(c);
+  const double extra = legend.empty() ? 0.0 : kLegendRow * legend.back().row;
+  const int height_px = c.height_px + static_cast<int>(extra);
+  const Frame f{kLeft,      c.width_px - kRight, kTop + extra, height_px - kBottom,
+                xt.front(), xt.back(),           yt.front(),   yt.back()};
   const std::string clip = "clip-" + c.id;
   std::string s;
   s.reserve(16384);
   s += "<svg class=\"chart\" id=\"" + escape(c.id) + "\" width=\"" + std::to_string(c.width_px) +
-       "\" height=\"" + std::to_string(c.height_px) + "\" viewBox=\"0 0 " + std::to_string(c.width_px) + " " +
-       std::to_string(c.height_px) + "\" role=\"img\" aria-label=\"" + escape(c.title) + "\">\n";
+       "\" height=\"" + std::to_string(height_px) + "\" viewBox=\"0 0 " + std::to_string(c.width_px) + " " +
+       std::to_string(height_px) + "\" role=\"img\" aria-label=\"" + escape(c.title) + "\">\n";
   s += "<defs><clipPath id=\"" + clip + "\"><rect x=\"" + num(f.x0) + "\" y=\"" + num(f.y0 - 1) +
        "\" width=\"" + num(f.x1 - f.x0) + "\" height=\"" + num(f.y1 - f.y0 + 2) + "\"/></clipPath></defs>\n";
   s += "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
@@ -189,15 +219,16 @@ std::string render(const Chart& c) {
        "\" y2=\"" + num(f.y1) + "\" stroke=\"#333\"/>\n";
   s += "<line class=\"axis-y\" x1=\"" + num(f.x0) + "\" x2=\"" + num(f.x0) + "\" y1=\"" + num(f.y0) +
        "\" y2=\"" + num(f.y1) + "\" stroke=\"#333\"/>\n";
-  s += std::string("<text x=\"") + num(0.5 * (f.x0 + f.x1)) + "\" y=\"" + num(c.height_px - 8.0) + "\" " +
+  s += std::string("<text x=\"") + num(0.5 * (f.x0 + f.x1)) + "\" y=\"" + num(height_px - 8.0) + "\" " +
        kFont + " font-size=\"12\" text-anchor=\"middle\">" + escape(c.x_label) + "</text>\n";
   s += std::string("<text transform=\"translate(14 ") + num(0.5 * (f.y0 + f.y1)) + ") rotate(-90)\" " +
        kFont + " font-size=\"12\" text-anchor=\"middle\">" + escape(c.y_label) + "</text>\n";
 
-  // The legend, one row above the plot.
-  double lx = f.x0;
-  const double ly = 36.0;
-  for (const LegendEntry& e : c.legend) {
+  // The legend, in rows above the plot.
+  for (std::size_t i = 0; i < c.legend.size(); ++i) {
+    const LegendEntry& e = c.legend[i];
+    const double lx = legend[i].x;
+    const double ly = 36.0 + kLegendRow * legend[i].row;
     if (e.box) {
       s += "<rect x=\"" + num(lx) + "\" y=\"" + num(ly - 6) + "\" width=\"22\" height=\"10\" fill=\"" +
            e.color + "\" fill-opacity=\"0.5\"/>\n";
@@ -206,9 +237,13 @@ std::string render(const Chart& c) {
            num(ly - 1) + "\" stroke=\"" + e.color + "\" stroke-width=\"" + num(e.width_px, 2) + "\"" +
            (e.dash.empty() ? "" : " stroke-dasharray=\"" + e.dash + "\"") + "/>\n";
     }
+    // An entry too long for a row of its own is squeezed to the row's width rather than cut.
+    const double room = c.width_px - kRight - (lx + 27);
+    const bool squeeze = legend_width(e) - 34.0 > room;
     s += std::string("<text class=\"legend\" x=\"") + num(lx + 27) + "\" y=\"" + num(ly + 3) + "\" " + kFont +
-         " font-size=\"11\">" + escape(e.label) + "</text>\n";
-    lx += legend_width(e);
+         " font-size=\"11\"" +
+         (squeeze ? " textLength=\"" + num(room) + "\" lengthAdjust=\"spacingAndGlyphs\"" : "") + ">" +
+         escape(e.label) + "</text>\n";
   }
   s += "</svg>\n";
   return s;

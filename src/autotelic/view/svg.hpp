@@ -68,19 +68,20 @@ struct LegendEntry {
 
 /// A line chart. The axes run over nice ticks that cover [x_min, x_max] and [y_min, y_max].
 struct Chart {
-  std::string id;                       ///< id attribute of the <svg>
-  std::string title;                    ///< drawn above the plot
-  std::string x_label;                  ///< under the x axis
-  std::string y_label;                  ///< beside the y axis
-  double x_min = 0.0, x_max = 1.0;      ///< data range the x axis must cover (it rounds out to nice ticks)
-  double y_min = 0.0, y_max = 1.0;      ///< data range the y axis must cover
-  int x_ticks = 6, y_ticks = 5;         ///< about this many ticks
-  int width_px = 760, height_px = 300;  ///< size of the whole <svg>, px
-  std::vector<Area> areas;              ///< drawn first
-  std::vector<Line> lines;              ///< then these, in order
+  std::string id;                   ///< id attribute of the <svg>
+  std::string title;                ///< drawn above the plot
+  std::string x_label;              ///< under the x axis
+  std::string y_label;              ///< beside the y axis
+  double x_min = 0.0, x_max = 1.0;  ///< data range the x axis must cover (it rounds out to nice ticks)
+  double y_min = 0.0, y_max = 1.0;  ///< data range the y axis must cover
+  int x_ticks = 6, y_ticks = 5;     ///< about this many ticks
+  int width_px = 760;               ///< width of the whole <svg>, px
+  int height_px = 300;              ///< its height, px, and 16 px more per legend row past the first
+  std::vector<Area> areas;          ///< drawn first
+  std::vector<Line> lines;          ///< then these, in order
   std::vector<Level> levels;
   std::vector<Mark> marks;
-  std::vector<LegendEntry> legend;
+  std::vector<LegendEntry> legend;  ///< in rows above the plot, a new row where one would pass its edge
 };
 
 /// The chart as an <svg> element.

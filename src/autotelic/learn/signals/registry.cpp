@@ -11,9 +11,11 @@ namespace autotelic::learn {
 namespace {
 
 const std::array<SignalEntry, 10> kRegistry = {{
-    {"error-centroid", "cells of S_t - P_(t-1) above signal.error_threshold weigh 1 (experiment 2)",
+    {"error-centroid",
+     "the centroid of the cells of S_t - P_(t-1) above signal.error_threshold, each counted alike "
+     "whatever its error (experiment 2)",
      [](const SignalParams& p, std::uint64_t) { return make_error_centroid(p.centroid, Weighting::kCount); }},
-    {"error-magnitude-centroid", "the same cells weighed by their error",
+    {"error-magnitude-centroid", "the same cells, each weighted by its error",
      [](const SignalParams& p, std::uint64_t) {
        return make_error_centroid(p.centroid, Weighting::kMagnitude);
      }},
