@@ -32,8 +32,8 @@ void path_data(std::string& d, const Frame& f, const std::vector<double>& x, con
   }
 }
 
-// A legend entry's width at font-size 11, px: its line or box, a gap, and about 6.6 px a character (Helvetica's
-// digits and capitals are wider than its average letter, so this errs wide).
+// A legend entry's width at font-size 11, px: its line or box, a gap, and about 6.6 px a character
+// (Helvetica's digits and capitals are wider than its average letter, so this errs wide).
 double legend_width(const LegendEntry& e) { return 34.0 + 6.6 * static_cast<double>(e.label.size()); }
 
 constexpr double kLegendRow = 16.0;  // px between the legend's rows
