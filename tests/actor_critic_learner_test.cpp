@@ -296,7 +296,8 @@ TEST(ActorCriticLearner, StepDoesNotAllocate) {
 
 namespace {
 
-// A mobile robot's actor-critic (BEYOND.md, Drives): Min of 2 units (turn / 8, drive / 8), Mout of 16 bits.
+// A mobile robot's actor-critic (docs/how-to/drives.md): Min of 2 units (turn / 8, drive / 8), Mout of 16
+// bits.
 Learner mobile_actor_critic(std::uint64_t seed = 1, const std::string& signal = "error-centroid") {
   LearningParams p;
   p.learner = LearnerKind::kActorCritic;

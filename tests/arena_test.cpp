@@ -185,7 +185,7 @@ TEST(Arena, WithoutALegBodyALegEndsAtTrialSteps) {
   ArenaParams p;
   p.bodies[0].carries_legs = false;
   p.trial_steps =
-      25;  // BEYOND.md, Drives: a trial is one leg of run.trial_steps (max_leg_steps is the legs')
+      25;  // docs/how-to/drives.md: a trial is one leg of run.trial_steps (max_leg_steps is the legs')
   ArenaState s = make_arena(p, 0.0);
   EXPECT_EQ(s.leg_body, -1);
   core::Rng world(1, core::Stream::kWorld);

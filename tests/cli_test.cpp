@@ -355,8 +355,8 @@ TEST(Cli, BadMixesExitTwoNamingTheKeyAndLeaveNoFolder) {
   }
 }
 
-// The mobile robot, food and drives (BEYOND.md, Drives): a negative rate, a mobile robot whose world still
-// has the paper's legs, and food that walks.
+// The mobile robot, food and drives (docs/how-to/drives.md): a negative rate, a mobile robot whose world
+// still has the paper's legs, and food that walks.
 TEST(Cli, BadDrivesAndMobileSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
   const std::pair<const char*, const char*> cases[] = {
       {"--set drives.energy_decay=-0.1", "drives.energy_decay"},

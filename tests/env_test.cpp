@@ -147,7 +147,7 @@ TEST(Env, AStepNeverAllocates) {
 
 namespace {
 
-// The paper's world with the camera, the sonar ring and the error sense (BEYOND.md, Senses).
+// The paper's world with the camera, the sonar ring and the error sense (docs/how-to/senses.md).
 experiment::Config camera_sonar_error() {
   const experiment::ConfigResult r = experiment::config_from_overrides(
       {"senses=[\"camera\", \"sonar\", \"error\"]", "signal.fusion=\"bearing\""});
@@ -187,7 +187,7 @@ TEST(Env, PredictionErrorOverSeveralBanksIsTheErrorOfThePredictedBanks) {
   EXPECT_GT(compared, 50);
 }
 
-// The error sense of S_(t+1) is E_t, the module's comparison of the step before (BEYOND.md: E_(t-1)).
+// The error sense of S_(t+1) is E_t, the module's comparison of the step before (docs/beyond.md: E_(t-1)).
 TEST(Env, TheErrorSenseShowsTheModulesLastError) {
   experiment::Env env = experiment::make_env(camera_sonar_error(), {{"prediction-error", 1.0}});
   experiment::reset_env(env, 3);
@@ -223,8 +223,8 @@ int drive_at(int k) { return (k * 5 + 3) % 9 < 3 ? 4 : 8 - (k % 3); }
 
 }  // namespace
 
-// BEYOND.md, Drives: drive level 8 goes forward at robot.max_speed_mps along the heading (unless it bumps),
-// level 4 stays.
+// docs/how-to/drives.md: drive level 8 goes forward at robot.max_speed_mps along the heading (unless it
+// bumps), level 4 stays.
 TEST(Env, AMobileRobotDrivesAtItsDriveLevel) {
   const experiment::Config& config = scenes::homeostasis();
   experiment::Env env = experiment::make_env(config, {{"score", 1.0}});

@@ -184,7 +184,7 @@ TEST(Learner, AGivenSignalOfTheConfigsNameStepsLikeTheNamedOne) {
 
 namespace {
 
-// A mobile robot's learner (BEYOND.md, Drives): Min of 2 units (turn / 8, drive / 8), Mout of 16 bits.
+// A mobile robot's learner (docs/how-to/drives.md): Min of 2 units (turn / 8, drive / 8), Mout of 16 bits.
 learn::SrnParams mobile_network() {
   learn::SrnParams p;
   p.motor_in = 2;

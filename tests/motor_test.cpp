@@ -51,7 +51,7 @@ TEST(Motor, DriveGroupsCountsMapToSpeedsAsTheTurnGroupsDo) {
   }
 }
 
-// A mobile robot's 16 bits (BEYOND.md, Drives): bits 0-7 the turn group, bits 8-15 the drive group.
+// A mobile robot's 16 bits (docs/how-to/drives.md): bits 0-7 the turn group, bits 8-15 the drive group.
 TEST(Motor, EachGroupsLevelCountsTheOnesOfItsOwnEightBits) {
   const std::array<float, 16> bits = {1, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 1, 1};
   EXPECT_EQ(group_level(bits, kTurnGroup), 3);

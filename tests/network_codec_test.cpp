@@ -147,7 +147,7 @@ TEST(NumericGuard, ScansTheValueUnit) {
 
 namespace {
 
-// A mobile robot's network (BEYOND.md, Drives): Min of 2 units (turn, drive), Mout of 16 bits.
+// A mobile robot's network (docs/how-to/drives.md): Min of 2 units (turn, drive), Mout of 16 bits.
 Srn mobile_network(std::uint64_t seed, int value) {
   SrnParams p;
   p.motor_in = 2;

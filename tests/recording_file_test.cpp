@@ -109,7 +109,7 @@ TEST(RecordingFile, KeepsTheBodiesNamesAndPoses) {
 
 namespace {
 
-// The paper's learner with the camera and the sonar ring (BEYOND.md, Senses), recording trial 1.
+// The paper's learner with the camera and the sonar ring (docs/how-to/senses.md), recording trial 1.
 Config camera_and_sonar() {
   const ConfigResult r = config_from_overrides(
       {"senses=[\"camera\", \"sonar\"]", "run.trials=1", "run.seed=2", "record.trials=\"1\""});

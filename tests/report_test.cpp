@@ -459,7 +459,7 @@ TEST_F(ReportCli, ExistingReportIsLeftAloneOnBadInput) {
 
 namespace {
 
-// A learner run of tiny_learner.toml with the camera and the sonar ring (BEYOND.md, Senses) in `dir`.
+// A learner run of tiny_learner.toml with the camera and the sonar ring (docs/how-to/senses.md) in `dir`.
 void run_with_sonar(const fs::path& dir) {
   const Outcome o = sh("run " + data("tiny_learner.toml") + " --set 'senses=[\"camera\", \"sonar\"]' --out " +
                        dir.string());

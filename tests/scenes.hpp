@@ -38,7 +38,7 @@ inline const experiment::Config& handcoded() {
   return c;
 }
 
-/// configs/homeostasis.toml: a mobile robot with food and drives (BEYOND.md, Drives).
+/// configs/homeostasis.toml: a mobile robot with food and drives (docs/how-to/drives.md).
 inline const experiment::Config& homeostasis() {
   static const experiment::Config c = load_scene(std::string(AUTOTELIC_CONFIGS) + "/homeostasis.toml");
   return c;

@@ -1,5 +1,5 @@
-// The senses as the step sees them (sim/senses/registry.hpp, BEYOND.md Senses): the layout of S and P, every
-// bank observed into S, the error bank as E_(t-1), the bearing fusion of the map route, the network's
+// The senses as the step sees them (sim/senses/registry.hpp, docs/how-to/senses.md): the layout of S and P,
+// every bank observed into S, the error bank as E_(t-1), the bearing fusion of the map route, the network's
 // gradient over several banks, and the refusals of bad senses.
 
 #include <gtest/gtest.h>

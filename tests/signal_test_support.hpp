@@ -29,8 +29,8 @@ inline std::vector<float> grid(std::initializer_list<std::pair<int, int>> cells,
 
 inline const std::vector<float> kNothing = grid({});
 
-// The threshold these hand-made maps are drawn for (SPEC.md's 0.3, not the shipped default), and a mix of
-// a map-route and a scalar-route signal for `mix` (which a config must give parts).
+// The threshold these hand-made maps are drawn for (the model's (docs/model.md) 0.3, not the shipped
+// default), and a mix of a map-route and a scalar-route signal for `mix` (which a config must give parts).
 inline SignalParams params_at_0_3() {
   SignalParams p;
   p.centroid.error_threshold = 0.3;

@@ -222,7 +222,7 @@ TEST(PredictBackprop, FollowsTheFiniteDifferenceGradient) {
       [&](Srn& n) { predict_backprop(n, kMin, s, c, target, kEta); }, kEta);
 }
 
-// A mobile robot's network (BEYOND.md, Drives): two Min units, turn / 8 and drive / 8, and 16 Mout bits.
+// A mobile robot's network (docs/how-to/drives.md): two Min units, turn / 8 and drive / 8, and 16 Mout bits.
 TEST(PredictBackprop, FollowsTheFiniteDifferenceGradientWithTwoMotorInputs) {
   SrnParams p = small_params();
   p.motor_in = 2;

@@ -98,7 +98,7 @@ TEST(VectorEnv, AnEndedEpisodeIsResetByTheNextStepItsActionIgnored) {
   EXPECT_GT(k, 100);
 }
 
-// BEYOND.md, Drives: a mobile robot's batch takes a drive level per env beside its turn level; env i goes
+// docs/how-to/drives.md: a mobile robot's batch takes a drive level per env beside its turn level; env i goes
 // where a single env of its seed goes with the same two levels.
 TEST(VectorEnv, MobileEnvsDriveAsSingleEnvsOfTheSameLevels) {
   const std::vector<experiment::RewardTerm> terms{{"drives", 1.0}};

@@ -75,8 +75,8 @@ TEST(World, ABodyBehindTheRobotIsNotInView) {
   EXPECT_FALSE(decoy_in_view(w));  // and the decoy, due north, is now 90 degrees left
 }
 
-// A mobile robot off the centre (BEYOND.md, Drives): the camera and the sonar ride on it. Robot at (1, 0.5)
-// facing north, one box at (0.5, 1.2): by hand its bearing is atan2(0.7, -0.5) - pi/2 = 0.6202 rad (35.5
+// A mobile robot off the centre (docs/how-to/drives.md): the camera and the sonar ride on it. Robot at (1,
+// 0.5) facing north, one box at (0.5, 1.2): by hand its bearing is atan2(0.7, -0.5) - pi/2 = 0.6202 rad (35.5
 // degrees left); from the centre it would be atan2(1.2, 0.5) - pi/2 = -0.3948 rad (22.6 degrees right).
 namespace {
 

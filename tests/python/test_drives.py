@@ -1,4 +1,4 @@
-"""The mobile robot from Python (BEYOND.md, Drives): Run.step()'s drives and position, ArenaEnv and
+"""The mobile robot from Python (docs/how-to/drives.md): Run.step()'s drives and position, ArenaEnv and
 VectorArenaEnv with a (turn, drive) action, their infos, and the drives signal as an env reward."""
 
 import math

@@ -1,4 +1,4 @@
-"""Senses from Python (issue 18, BEYOND.md "Senses"): Run.banks and Run.prediction_banks, the tss_BANK columns,
+"""Senses from Python (docs/how-to/senses.md): Run.banks and Run.prediction_banks, the tss_BANK columns,
 ArenaEnv's and VectorArenaEnv's Dict observations when more than the camera is configured, the curiosity
 module over several banks, and the refusals."""
 

@@ -1,4 +1,4 @@
-// The actor-critic's step (BEYOND.md, Learners; Sutton & Barto 2018, section 13.5): the paper's steps 1-2
+// The actor-critic's step (docs/how-to/learners.md; Sutton & Barto 2018, section 13.5): the paper's steps 1-2
 // and 6-8 on the same SRN, with steps 3-5 replaced by a TD(lambda) actor-critic. One call per line.
 //
 // Order at time t, S_t given:

@@ -33,7 +33,7 @@ struct StepInfo {
   /// The same per predicted bank, in P's order, when S has more than one bank (else unset).
   std::array<double, kMaxBanks> bank_tss{};
   learn::Centroid centroid;   ///< the centroid of the step-2 map (absent when none), for recordings
-  double interest = 0.0;      ///< the signal's interest (BEYOND.md), set with tss (0 without a signal)
+  double interest = 0.0;      ///< the signal's interest (docs/beyond.md), set with tss (0 without a signal)
   bool has_value = false;     ///< the actor-critic: value is V(S_t, C_t) of the motor pass M_t was drawn
   double value = 0.0;         ///< from, after this step's update (the next step's V(S_(t-1), C_(t-1)))
   bool has_td_error = false;  ///< the actor-critic, from a leg's second step: td_error is delta_t
@@ -57,7 +57,7 @@ struct Percept {
   const core::Image& image;  ///< the camera's image (in S_t when the camera is one of the senses)
   std::span<const float> s;  ///< S_t, every bank in the layout's order
   double leg_body_score;     ///< 1 - min(1, |bearing| / half-fov) while the leg body is in view, else 0
-  double wellbeing = 0.0;    ///< W_t (BEYOND.md, Drives): energy - pain - restlessness, weighted; 0 for a
+  double wellbeing = 0.0;    ///< W_t (docs/how-to/drives.md): energy - pain - restlessness, weighted; 0 for a
                              ///< robot without drives (what the `drives` signal reads)
 };
 

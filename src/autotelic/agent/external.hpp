@@ -15,7 +15,7 @@ class ActionController final : public Controller {
   /// The level 0..8 the next decide() returns (4, stop, until set).
   void set_level(int level);
   int level() const { return level_; }
-  /// The drive group's level 0..8 the next decide() hands to the step in info.drive_level (BEYOND.md,
+  /// The drive group's level 0..8 the next decide() hands to the step in info.drive_level (docs/beyond.md,
   /// Drives; 4, still, until set). A fixed robot ignores it.
   void set_drive_level(int level);
   int drive_level() const { return drive_level_; }

@@ -76,7 +76,7 @@ void begin_leg_learner(Learner& l) {
   l.has_previous = false;
   std::fill(l.e_last.begin(), l.e_last.end(), 0.0f);
   l.signal->reset();
-  if (l.params.learner == LearnerKind::kActorCritic) learn::clear_traces(l.traces);  // BEYOND.md: per leg
+  if (l.params.learner == LearnerKind::kActorCritic) learn::clear_traces(l.traces);  // per leg
 }
 
 int learner_step(Learner& l, const Percept& in, StepInfo& info) {
@@ -95,7 +95,7 @@ learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
   }
   const std::span<const float> s = l.s_target;
   const std::span<const float> s_prev = l.s_prev_p.empty() ? std::span<const float>(l.s_prev) : l.s_prev_p;
-  learn::Feedback fb;  // a leg's first step only acts: r = 0, tau = 0 (SPEC.md, first steps of a leg)
+  learn::Feedback fb;  // a leg's first step only acts: r = 0, tau = 0 (docs/model.md, first steps of a leg)
   if (l.has_previous) {
     // step 2: compare S_t to P_(t-1); step 3: reinforcement r and temperature tau
     learn::SignalInput signal_in{s, l.p_prev, s_prev, l.level_prev, in.leg_body_score};

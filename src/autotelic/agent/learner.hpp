@@ -1,6 +1,6 @@
 #pragma once
 // The developing robot: the SRN, a reinforcement signal and one of two learners of its motor output
-// (BEYOND.md, Learners). `crbp` is the paper's ten steps; `actor-critic` keeps steps 1-2 and 6-8 and
+// (docs/how-to/learners.md). `crbp` is the paper's ten steps; `actor-critic` keeps steps 1-2 and 6-8 and
 // replaces steps 3-5 by a Bernoulli actor and a linear critic with eligibility traces (actor_critic.cpp).
 // Both share the network, the signal, the memory of the previous step and the steps written once here.
 
@@ -81,7 +81,8 @@ struct Learner {
   int level_prev = 0;            ///< motor level of M_(t-1) (its turn group's)
   int drive_level_prev = sim::kStopLevel;  ///< drive level of M_(t-1) (a mobile robot; else kStopLevel)
 
-  // Several banks (BEYOND.md, Senses): P holds only the predicted ones, so S_t is gathered into P's layout.
+  // Several banks (docs/how-to/senses.md): P holds only the predicted ones, so S_t is gathered into P's
+  // layout.
   std::span<const float> s_target;  ///< this step's S_t in P's layout (S_t itself, or s_gathered): set by
                                     ///< compare_step, what step 6 learns toward and the signals compare
   std::vector<float> s_gathered;    ///< S_t's predicted banks (empty when P is S)
@@ -102,7 +103,7 @@ struct Learner {
 /// A learner whose weights come from the network-init stream of run seed `seed` and whose CRBP sampling
 /// uses its motor stream. `learning.signal` must name a registered signal. The network is the paper's robot's
 /// (motor_in 1, motor_out 8: one turn group) or a mobile one's (motor_in 2, motor_out 16: turn, then drive;
-/// BEYOND.md, Drives).
+/// docs/how-to/drives.md).
 Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
                      const learn::CrbpParams& crbp, const learn::SignalParams& signal, std::uint64_t seed);
 
@@ -112,7 +113,7 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
                      const learn::CrbpParams& crbp, std::unique_ptr<learn::Signal> signal,
                      std::uint64_t seed);
 
-/// A leg starts: C is reset to 0.5 [paper] and the previous step is forgotten (SPEC.md, first steps).
+/// A leg starts: C is reset to 0.5 [paper] and the previous step is forgotten (docs/model.md, first steps).
 void begin_leg_learner(Learner& learner);
 
 /// Steps 2 to 8 at time t, given S_t (step 1), by the learner `learning.learner` names; returns the motor

@@ -1,5 +1,5 @@
 #pragma once
-// The banks of S and P (BEYOND.md, Senses): S is the concatenation of the senses' banks in the config's
+// The banks of S and P (docs/how-to/senses.md): S is the concatenation of the senses' banks in the config's
 // order, P that of the predicted ones. The learner and the signals see banks (name, shape, each cell's
 // bearing), never robots; sim/senses/ makes the layout from the senses.
 

@@ -76,7 +76,7 @@ std::string body_key(const sim::BodyParams& b, std::string_view field) {
   return "body." + b.name + "." + std::string(field);
 }
 
-// Every key of one body (BEYOND.md, Worlds). Ranges as for the rest: generous, finite.
+// Every key of one body (docs/how-to/worlds.md). Ranges as for the rest: generous, finite.
 template <class V>
 void visit_body(sim::BodyParams& b, Keys<V>& v) {
   const auto k = [&](std::string_view field) { return body_key(b, field); };
@@ -164,8 +164,8 @@ void visit_keys(Config& c, V& visitor) {
         "checkpoint every this many trials (0: only on SIGINT/SIGTERM)", closed(0, 100000000));
   v.key("run.frames", c.run.frames,
         "write the camera images of the first this many steps to frames/ (--frames)", closed(0, 1000000));
-  v.key("run.trial_steps", c.world.trial_steps,
-        "a world without a leg body: steps in a trial (one leg)", closed(1, 1000000));
+  v.key("run.trial_steps", c.world.trial_steps, "a world without a leg body: steps in a trial (one leg)",
+        closed(1, 1000000));
 
   v.key("world.wall_radius_m", c.world.wall_radius_m, "radius of the circular wall, m", open_low(0, 1000));
   v.key("world.dt_s", c.world.dt_s, "length of one step, s", open_low(0, 10));
@@ -177,7 +177,7 @@ void visit_keys(Config& c, V& visitor) {
   v.key("world.max_leg_steps", c.world.max_leg_steps,
         "a leg that has not reached due south ends after this many steps", closed(1, 1000000));
 
-  // The mobile robot, food and drives (BEYOND.md, Drives).
+  // The mobile robot, food and drives (docs/how-to/drives.md).
   v.key("robot.mobile", c.world.mobile.mobile,
         "the developing robot drives too: Mout gains the 8-bit drive group, Min its level (false: fixed at "
         "the centre, the paper's)");
@@ -420,7 +420,7 @@ void derive(Config& c) {
   c.network.state = c.network.prediction = static_cast<int>(std::clamp<long long>(cells, 0, 1 << 30));
   c.network.context = c.network.hidden;
   c.network.value = c.learning.learner == agent::LearnerKind::kActorCritic ? 1 : 0;
-  // A mobile robot's second motor group (BEYOND.md, Drives): Mout 8 + 8 bits, Min the two levels.
+  // A mobile robot's second motor group (docs/how-to/drives.md): Mout 8 + 8 bits, Min the two levels.
   c.network.motor_in = c.world.mobile.mobile ? 2 : 1;
   c.network.motor_out = c.world.mobile.mobile ? 2 * sim::kMotorBits : sim::kMotorBits;
   c.signal.centroid.width = c.camera.width;
@@ -925,7 +925,7 @@ void apply_overrides(Config& c, const std::vector<std::string>& overrides, Origi
 }
 
 // The declared ranges, then what no single key's range can say: how keys fit together, names from a list.
-// The mobile robot and food (BEYOND.md, Drives): the robot fits inside the wall, and eaten food can come
+// The mobile robot and food (docs/how-to/drives.md): the robot fits inside the wall, and eaten food can come
 // back (respawn needs a place out of the robot's reach inside the arena).
 void check_mobile(const Config& c, Problems& p) {
   const sim::ArenaParams& w = c.world;
@@ -949,7 +949,7 @@ void check_mobile(const Config& c, Problems& p) {
   }
 }
 
-// The bodies one by one, then together (BEYOND.md, Worlds): each fits in the arena where it starts, its
+// The bodies one by one, then together (docs/how-to/worlds.md): each fits in the arena where it starts, its
 // trials and gray levels make sense, at most one carries the legs, and there are few enough for the camera.
 void check_bodies(const Config& c, Problems& p) {
   const sim::ArenaParams& w = c.world;
@@ -1036,7 +1036,7 @@ void check_bodies(const Config& c, Problems& p) {
 
 void check_senses(const Config& c, Problems& p);
 
-// The mix (BEYOND.md, Drives): its parts known signals other than itself, at most kMaxMixParts, and for
+// The mix (docs/how-to/drives.md): its parts known signals other than itself, at most kMaxMixParts, and for
 // learning.signal = "mix" at least one part of weight above 0. The weights' range is each key's.
 void check_mix(const Config& c, Problems& p) {
   const auto& parts = c.signal.mix.parts;
@@ -1102,7 +1102,7 @@ Problems check(const Config& c) {
   return p;
 }
 
-// The senses (BEYOND.md, Senses): known, each once, input-only ones unpredicted, something to predict, a
+// The senses (docs/how-to/senses.md): known, each once, input-only ones unpredicted, something to predict, a
 // fusion the predicted banks can give, and a signal that can read them.
 void check_senses(const Config& c, Problems& p) {
   const sim::SensesParams& s = c.senses;

@@ -98,8 +98,8 @@ ConfigResult load_config_text(std::string_view text, const std::string& source_n
 /// Applies overrides to a default Config and validates (no file).
 ConfigResult config_from_overrides(const std::vector<std::string>& overrides);
 
-/// True when the run's trials carry the drives' measures (BEYOND.md, Drives): a mobile robot, or the drives
-/// on.
+/// True when the run's trials carry the drives' measures (docs/how-to/drives.md): a mobile robot, or the
+/// drives on.
 inline bool has_drive_measures(const Config& config) {
   return config.world.mobile.mobile || config.world.drives.enabled;
 }

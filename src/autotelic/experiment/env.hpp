@@ -6,7 +6,7 @@
 //
 // After each step the observation is what the action led to: observe_ahead does the next step's step 1
 // (at a trial's end, where no next step follows, the frame is rendered from a copy of the world stream).
-// The observation is S_t, every bank of the config's senses (BEYOND.md, Senses; the camera image alone in
+// The observation is S_t, every bank of the config's senses (docs/how-to/senses.md; the camera image alone in
 // the paper): sim::sensed(run->world). The curiosity module reads all of S and predicts its predicted
 // banks; the `error` sense shows the module's E_(t-1) (zeros without a module, and at a leg's start).
 
@@ -57,7 +57,7 @@ struct Env {
   std::optional<learn::Curiosity> curiosity;  ///< made at a reset when there is a signal part and none yet
   std::uint64_t seed = 0;                     ///< the seed of the last reset
   double half_fov_rad = 0.0;
-  bool mobile = false;  ///< robot.mobile: an action is a turn level and a drive level (BEYOND.md, Drives)
+  bool mobile = false;  ///< robot.mobile: an action is a turn level and a drive level (docs/how-to/drives.md)
   double episode_return = 0.0;  ///< the sum of the rewards since the last reset
   EnvStep last;                 ///< the last step's (zero after a reset)
 };

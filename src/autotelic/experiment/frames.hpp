@@ -1,7 +1,7 @@
 #pragma once
 // `--frames N`: the pictures of S_t of a run's first N steps, kept in memory by an observer of the step until
 // io/frames.hpp writes them as PNGs. With the camera alone (the paper's) a frame is the camera image; with
-// several banks (BEYOND.md, Senses) it is a picture of every bank (bank_picture below).
+// several banks (docs/how-to/senses.md) it is a picture of every bank (bank_picture below).
 
 #include <span>
 #include <string>

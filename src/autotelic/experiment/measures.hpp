@@ -1,5 +1,6 @@
 #pragma once
-// The per-trial measures of SPEC.md (Measures): score, bearing_score, visible, tss, and the mix of r and tau.
+// The per-trial measures of docs/model.md (Measures): score, bearing_score, visible, tss, and the mix of r
+// and tau.
 
 #include <algorithm>
 #include <array>
@@ -12,13 +13,13 @@
 
 namespace autotelic::experiment {
 
-/// The paper's score of one step (SPEC.md, Measures): 1 - min(1, |bearing| / half-fov) while the leg body
-/// is in view, else 0. The trial's score is its mean over the in-view steps; external-score's interest.
+/// The paper's score of one step (docs/model.md, Measures): 1 - min(1, |bearing| / half-fov) while the leg
+/// body is in view, else 0. The trial's score is its mean over the in-view steps; external-score's interest.
 inline double step_score(double bearing_rad, bool in_view, double half_fov_rad) {
   return in_view ? 1.0 - std::min(1.0, std::abs(bearing_rad) / half_fov_rad) : 0.0;
 }
 
-/// Where the robot looked at one body over a trial (BEYOND.md, Measures per body), fractions of the trial's
+/// Where the robot looked at one body over a trial (docs/how-to/run-folder.md), fractions of the trial's
 /// steps.
 struct BodyMeasures {
   double in_view = 0.0;    ///< any part of it in view
@@ -39,7 +40,7 @@ struct TrialRecord {
   int reward_neg = 0;          ///< steps with r = -1
   int reward_zero = 0;         ///< steps with r = 0 (no learning)
   double tau_mean = 0.0;       ///< mean temperature used at step 7
-  double interest_mean = 0.0;  ///< mean over the signal's steps of its interest (0 for none; BEYOND.md)
+  double interest_mean = 0.0;  ///< mean over the signal's steps of its interest (0 for none; docs/beyond.md)
   bool has_value = false;      ///< an actor-critic's trial: value_mean and td_error_mean are set
   double value_mean = 0.0;     ///< mean over the trial's steps of V(S_t, C_t)
   double td_error_mean = 0.0;  ///< mean over the steps with a TD error of delta_t
@@ -47,7 +48,7 @@ struct TrialRecord {
   std::array<double, agent::kMaxBanks> bank_tss{};   ///< per predicted bank, in P's order: tss over its cells
   int bodies = 0;                                    ///< the world's bodies, in camera order
   std::array<BodyMeasures, sim::kMaxBodies> body{};  ///< body[0 .. bodies)
-  bool has_drives = false;  ///< a robot with drives (BEYOND.md, Drives): energy_mean .. restless_mean are set
+  bool has_drives = false;     ///< a robot with drives (docs/drives.md): energy_mean .. restless_mean are set
   double energy_mean = 0.0;    ///< mean over the trial's steps of the energy, in [0, 1]
   double energy_min = 0.0;     ///< the least energy of the trial's steps
   double starving = 0.0;       ///< fraction of the trial's steps at energy 0
@@ -204,7 +205,7 @@ class BodyAttention final : public Observer {
   std::array<int, sim::kMaxBodies> in_view_{}, centred_{}, attention_{};
 };
 
-/// The drives' measures per trial as an observer (BEYOND.md, Drives): the drives as each step saw them
+/// The drives' measures per trial as an observer (docs/how-to/drives.md): the drives as each step saw them
 /// (energy's mean and least, the share of steps starving at energy 0, restlessness's mean), and what the
 /// robot did in the trial's steps (bumps, meals, distance: the arena's totals at the trial's end less those
 /// at its first step). No allocation.

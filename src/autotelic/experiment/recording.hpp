@@ -3,7 +3,7 @@
 // For each recorded step: S_t (every bank: with the camera alone, its image), the prediction P_(t-1) and the
 // map of step 2 (E_t) over P's banks, its centroid, r, tau, the motor level, and the arena (the developing
 // robot's heading, every body's pose; with drives, the robot's position and drives too). The banks
-// (BEYOND.md, Senses) are the config's, Config::learning.banks: empty for the paper's camera alone.
+// (docs/how-to/senses.md) are the config's, Config::learning.banks: empty for the paper's camera alone.
 //
 // The buffers of every recorded trial are sized when the run starts (a trial has at most
 // 2 * world.max_leg_steps steps, or run.trial_steps without a leg body); the recorder, an observer of the
@@ -75,7 +75,7 @@ struct RecordedStep {
   // A mobile robot's (Recording::mobile; 0 otherwise):
   float x_m = 0.0f;     ///< the developing robot's centre when S_t was seen, m east of the arena centre
   float y_m = 0.0f;     ///< m north
-  float energy = 0.0f;  ///< its drives then (BEYOND.md, Drives), each in [0, 1]
+  float energy = 0.0f;  ///< its drives then (docs/how-to/drives.md), each in [0, 1]
   float pain = 0.0f;
   float restless = 0.0f;
 

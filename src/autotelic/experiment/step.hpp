@@ -76,7 +76,8 @@ inline bool run_finished(const RunState& s) {
   return static_cast<int>(s.trials.size()) >= s.config.run.trials;
 }
 
-/// The developing robot's first heading for `config` and the world stream after drawing it (SPEC.md Trials).
+/// The developing robot's first heading for `config` and the world stream after drawing it (docs/model.md
+/// Trials).
 double initial_heading_rad(const Config& config, core::Rng& world);
 
 }  // namespace autotelic::experiment

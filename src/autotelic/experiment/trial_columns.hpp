@@ -107,8 +107,8 @@ constexpr double& item(TrialRecord& r, int k) {
   return (r.*Array)[static_cast<std::size_t>(k)];
 }
 
-/// The paper's columns (SPEC.md, Measures), in three groups because the checkpoint keeps them in another
-/// order than trials.csv.
+/// The paper's columns (docs/model.md, Measures), in three groups because the checkpoint keeps them in
+/// another order than trials.csv.
 inline constexpr TrialColumn kView[] = {
     {"trial", field<&TrialRecord::trial>},     {"steps", field<&TrialRecord::steps>},
     {"score", field<&TrialRecord::score>},     {"bearing_score", field<&TrialRecord::bearing_score>},
@@ -121,22 +121,22 @@ inline constexpr TrialColumn kRewards[] = {
 };
 inline constexpr TrialColumn kTau[] = {{"tau_mean", field<&TrialRecord::tau_mean>}};
 
-/// Where the robot looked at each body (BEYOND.md, Measures per body).
+/// Where the robot looked at each body (docs/how-to/run-folder.md).
 inline constexpr TrialColumn kBodies[] = {
     {"in_view_", body<&BodyMeasures::in_view>},
     {"centred_", body<&BodyMeasures::centred>},
     {"attention_", body<&BodyMeasures::attention>},
 };
-/// The signal's mean interest (BEYOND.md, Signals).
+/// The signal's mean interest (docs/how-to/signals.md).
 inline constexpr TrialColumn kInterest[] = {{"interest_mean", field<&TrialRecord::interest_mean>}};
 /// The actor-critic's mean V(S_t, C_t) and mean TD error.
 inline constexpr TrialColumn kValue[] = {
     {"value_mean", field<&TrialRecord::value_mean>},
     {"td_error_mean", field<&TrialRecord::td_error_mean>},
 };
-/// Each predicted bank's tss (BEYOND.md, Senses); empty for a trial without predictions.
+/// Each predicted bank's tss (docs/how-to/senses.md); empty for a trial without predictions.
 inline constexpr TrialColumn kBanks[] = {{"tss_", item<&TrialRecord::bank_tss>, true}};
-/// The drives' measures (BEYOND.md, Drives).
+/// The drives' measures (docs/how-to/drives.md).
 inline constexpr TrialColumn kDrives[] = {
     {"energy_mean", field<&TrialRecord::energy_mean>},
     {"energy_min", field<&TrialRecord::energy_min>},
@@ -146,7 +146,7 @@ inline constexpr TrialColumn kDrives[] = {
     {"distance_m", field<&TrialRecord::distance_m>},
     {"restless_mean", field<&TrialRecord::restless_mean>},
 };
-/// Each part's mean interest in a mixed signal (BEYOND.md, Drives).
+/// Each part's mean interest in a mixed signal (docs/how-to/drives.md).
 inline constexpr TrialColumn kParts[] = {{"interest_", item<&TrialRecord::part_interest>, true}};
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

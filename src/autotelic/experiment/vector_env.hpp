@@ -71,7 +71,7 @@ struct BatchOut {
   double* episode_score = nullptr;
   double* episode_visible = nullptr;
   double* episode_attention = nullptr;  ///< [body * num_envs + env]
-  // The drives and the robot's place (BEYOND.md, Drives): sim::ArenaState's drives, events and robot_pos.
+  // The drives and the robot's place (docs/how-to/drives.md): sim::ArenaState's drives, events and robot_pos.
   double* energy = nullptr;
   double* pain = nullptr;
   double* restless = nullptr;

@@ -10,7 +10,8 @@
 // kRecordGroups order), the controller's state (u64 length, bytes: for the learner a whole
 // network file, the motor stream, the signal's state and the actor-critic's traces and reward scale), then a
 // u64 core::checksum64 of every byte before it. At a trial boundary the leg body is put back and the learner
-// forgets its previous step (SPEC.md); the other bodies go on where they were, so the arena is kept whole.
+// forgets its previous step (docs/model.md); the other bodies go on where they were, so the arena is kept
+// whole.
 
 #include <string>
 #include <string_view>

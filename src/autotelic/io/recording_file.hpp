@@ -17,8 +17,8 @@
 //     banks' s_size and p_size in version 3 (and 4 with banks);
 //   last a u64 FNV-1a checksum of every byte before it.
 // A recording of the camera alone (Recording::layout empty, the paper's) is written as version 2, byte for
-// byte what earlier builds wrote; one of several banks (BEYOND.md, Senses) as version 3; one of a run with
-// drives (Recording::mobile, BEYOND.md, Drives) as version 4, banks or not. All three are read.
+// byte what earlier builds wrote; one of several banks (docs/how-to/senses.md) as version 3; one of a run
+// with drives (Recording::mobile, docs/how-to/drives.md) as version 4, banks or not. All three are read.
 // Version 1 (before the world was a list of bodies) kept the moving decoy's pose only; it is refused with a
 // message saying so.
 

@@ -55,7 +55,7 @@ experiment::TrialColumnSet trial_column_set(const experiment::Config& config);
 std::vector<std::string> mix_part_names(const experiment::Config& config);
 
 /// trials.csv's header for column set `columns`: the paper's columns, then in_view_NAME, centred_NAME,
-/// attention_NAME for each body (BEYOND.md, Measures per body), interest_mean, value_mean and
+/// attention_NAME for each body (docs/how-to/run-folder.md), interest_mean, value_mean and
 /// td_error_mean, tss_BANK for each bank, the drives' energy_mean, energy_min, starving, bumps, meals,
 /// distance_m, restless_mean, and interest_NAME for each part of a mixed signal, as far as `columns` has
 /// them (experiment::kCsvGroups).

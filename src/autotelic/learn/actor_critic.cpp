@@ -150,7 +150,7 @@ float value_of(const Srn& net) {
 }
 
 // The kTau policy's steepness is crbp_alpha(tau): alpha_max at tau 0, where CRBP itself thresholds
-// (BEYOND.md: tau 0 is the steepest sigmoid, not a hard threshold, so the policy keeps a gradient).
+// (docs/beyond.md: tau 0 is the steepest sigmoid, not a hard threshold, so the policy keeps a gradient).
 void bit_probabilities(AcSampling sampling, const CrbpParams& crbp, double tau,
                        std::span<const float> motor_out, std::span<float> probs) {
   AUTOTELIC_ASSERT(probs.size() == motor_out.size());

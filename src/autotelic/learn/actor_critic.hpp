@@ -1,7 +1,7 @@
 #pragma once
-// The actor-critic's pieces on the paper's SRN (BEYOND.md, Learners): a Bernoulli policy over the Mout units
-// (8, or 16 on a mobile robot) [Williams 1992, Bernoulli-logistic units], the gradient of ln pi through the
-// motor pass, a linear value unit V on the motor pass's hidden layer, the eligibility traces of both and
+// The actor-critic's pieces on the paper's SRN (docs/how-to/learners.md): a Bernoulli policy over the Mout
+// units (8, or 16 on a mobile robot) [Williams 1992, Bernoulli-logistic units], the gradient of ln pi through
+// the motor pass, a linear value unit V on the motor pass's hidden layer, the eligibility traces of both and
 // their TD(lambda) update [Sutton & Barto 2018, section 13.5, actor-critic with eligibility traces], and the
 // running spread that scales a scalar signal's interest into a reward. agent/learner.cpp's actor_critic_step
 // puts them together.

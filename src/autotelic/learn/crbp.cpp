@@ -12,7 +12,7 @@ double crbp_alpha(const CrbpParams& params, double tau) {
 }
 
 double crbp_bit_probability(const CrbpParams& params, double tau, double x) {
-  // At tau = 0 the paper's translation is deterministic (SPEC.md, CRBP with temperature).
+  // At tau = 0 the paper's translation is deterministic (docs/model.md, CRBP with temperature).
   if (tau == 0.0) return x > 0.5 ? 1.0 : 0.0;
   const double alpha = crbp_alpha(params, tau);
   // A fair coin at alpha 0 (tau 100, the step after a perfect prediction): exp(+-0) is exactly 1, so this

@@ -9,7 +9,7 @@ namespace autotelic::learn {
 
 namespace {
 
-constexpr float kContextReset = 0.5f;  // SPEC.md, first steps of a leg
+constexpr float kContextReset = 0.5f;  // docs/model.md, first steps of a leg
 
 }  // namespace
 

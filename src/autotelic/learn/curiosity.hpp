@@ -5,10 +5,10 @@
 // owns one and keeps it across its resets, as ICM's and RND's modules are kept; only a leg start makes it
 // forget the leg (its context, its previous prediction and the signals' per-leg memory).
 //
-// A part's reward is what the actor-critic takes from its signal (BEYOND.md, Learners): a map-route
+// A part's reward is what the actor-critic takes from its signal (docs/how-to/learners.md): a map-route
 // signal's r (+1, 0, -1), a scalar-route signal's interest (unscaled: the agent may normalise it).
 //
-// Several senses (BEYOND.md, Senses): the network reads all of S and predicts P, the predicted banks; the
+// Several senses (docs/how-to/senses.md): the network reads all of S and predicts P, the predicted banks; the
 // target and what the signals compare are S's predicted banks, gathered into P's layout (as the learner's).
 
 #include <array>
@@ -71,7 +71,7 @@ Curiosity make_curiosity(const SrnParams& network, float eta_predict, const Sign
 void begin_leg_curiosity(Curiosity& cur);
 
 /// Step 8 before the action: P_t from M_t (its input `min`, net.params.motor_in values: a mobile robot's
-/// turn and drive, BEYOND.md, Drives; and its turn level), S_t (every bank) and C_t.
+/// turn and drive, docs/how-to/drives.md; and its turn level), S_t (every bank) and C_t.
 void predict(Curiosity& cur, std::span<const float> min, int level, std::span<const float> s);
 
 /// The same for the paper's single Min unit.
@@ -83,7 +83,7 @@ inline void predict(Curiosity& cur, float min, int level, std::span<const float>
 /// (the prediction pass of M_t, S_t, C_t toward S_(t+1)), whose hidden pattern becomes C_(t+1).
 /// `s_next` is all of S_(t+1); `external_score` its score (external-score's interest). Without a P_t it
 /// compares nothing (and `error` keeps the last comparison's). `wellbeing` is W_(t+1), what the drives
-/// signal reads (BEYOND.md, Drives; 0 with the drives off).
+/// signal reads (docs/how-to/drives.md; 0 with the drives off).
 CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double external_score,
                       double wellbeing = 0.0);
 

@@ -22,7 +22,7 @@
 namespace autotelic::learn {
 
 // Calls f(i, s[i]) for every nonzero s[i], in increasing i. The camera image is mostly background
-// (exactly 0, SPEC.md Camera), so whole blocks of 16 are skipped after an integer test of their bits
+// (exactly 0, docs/model.md Camera), so whole blocks of 16 are skipped after an integer test of their bits
 // (sign bits masked: -0 counts as zero).
 template <class F>
 inline void for_each_nonzero(std::span<const float> s, F&& f) {

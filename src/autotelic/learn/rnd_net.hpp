@@ -1,5 +1,5 @@
 #pragma once
-// Random network distillation (Burda et al. 2018; BEYOND.md, Signals, `rnd`): a fixed random target
+// Random network distillation (Burda et al. 2018; docs/how-to/signals.md, `rnd`): a fixed random target
 // network f and a trained predictor g of the same shape, inputs -> hidden sigmoid units -> linear outputs,
 // on the normalised camera image x = clip((S_t - mean) / sigma, -clip, clip) with per-pixel running
 // statistics. interest = mean over the outputs of (g(x) - f(x))^2; g follows plain SGD toward f(x).
@@ -33,7 +33,7 @@
 
 namespace autotelic::learn {
 
-/// The networks' sizes and training constants. Defaults from BEYOND.md (Signals, `rnd`).
+/// The networks' sizes and training constants. Defaults from docs/beyond.md (Signals, `rnd`).
 struct RndParams {
   int inputs = 400;    ///< the 40 x 10 camera image
   int hidden = 32;     ///< sigmoid hidden units of each network

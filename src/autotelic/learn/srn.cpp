@@ -13,7 +13,7 @@
 namespace autotelic::learn {
 namespace {
 
-constexpr float kNetClip = 15.0f;  // SPEC.md, Network: sigmoid(clip(net, -15, 15)), as conx
+constexpr float kNetClip = 15.0f;  // docs/model.md, Network: sigmoid(clip(net, -15, 15)), as conx
 constexpr int kLanes = 16;         // partial sums of the hidden-delta dot product (srn.hpp)
 constexpr int kRowGroup = 6;       // rows added per sweep over the outputs (srn.hpp, output net)
 
@@ -238,7 +238,7 @@ struct OutputBank {
   int n;
 };
 
-// The output side of one backprop pass (SPEC.md, Network; conx 6.13 with its flat-spot offset): output
+// The output side of one backprop pass (docs/model.md, Network; conx 6.13 with its flat-spot offset): output
 // deltas, then per hidden unit j its delta from the weights before this pass's update, and the update
 // of the bank's weights and bias.
 template <bool kMomentum>

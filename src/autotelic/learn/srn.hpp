@@ -1,7 +1,7 @@
 #pragma once
-// The paper's simple recurrent network (Figure 1) with conx 6.13 bank semantics (SPEC.md, Network).
+// The paper's simple recurrent network (Figure 1) with conx 6.13 bank semantics (docs/model.md, Network).
 //
-// Banks: inputs Min(1), S(400), C(30); hidden H(30); outputs Mout(8), P(400). A mobile robot (BEYOND.md,
+// Banks: inputs Min(1), S(400), C(30); hidden H(30); outputs Mout(8), P(400). A mobile robot (docs/beyond.md,
 // Drives) has Min(2) (turn level / 8, drive level / 8) and Mout(16) (the turn group's 8 bits, then the drive
 // group's). Every bank is fully
 // connected to H; H, Mout and P have biases. Two passes use two subsets of the banks:
@@ -33,7 +33,7 @@
 
 namespace autotelic::learn {
 
-/// The network's sizes and training constants. Defaults from SPEC.md.
+/// The network's sizes and training constants. Defaults from docs/model.md.
 struct SrnParams {
   int motor_in = 1;   ///< Min: the motor action, one unit in [0, 1] per motor group; 1 or 2 (a mobile robot)
   int state = 400;    ///< S: the 40 x 10 camera image
@@ -67,7 +67,7 @@ struct SrnTensors {
 /// Fields are public for inspection, saving and tests; change them only through the functions below.
 struct Srn {
   SrnParams params;
-  /// The banks of S and P it was made for (BEYOND.md, Senses), recorded in network.bin; empty: the camera
+  /// The banks of S and P it was made for (docs/how-to/senses.md), recorded in network.bin; empty: the camera
   /// alone (the paper's).
   core::BankLayout banks;
   SrnTensors w;   ///< weights and biases

@@ -542,7 +542,7 @@ void step(const ArenaParams& params, ArenaState& s, MotorCommand command, core::
   }
   const bool at_south =
       s.leg_body >= 0 && (s.leg == Leg::kLeftward ? s.leg_travel_rad >= kPi : s.leg_travel_rad <= -kPi);
-  // Without a leg body a trial is one leg of trial_steps (BEYOND.md, Drives).
+  // Without a leg body a trial is one leg of trial_steps (docs/how-to/drives.md).
   s.leg_done = at_south || s.leg_steps >= (s.leg_body >= 0 ? params.max_leg_steps : params.trial_steps);
 }
 

@@ -1,9 +1,9 @@
 #pragma once
-// The paper's world, a headless stand-in for Stage 1.3 (SPEC.md, World): a circular arena, the developing
-// robot (fixed at its centre and turning only, the paper's; or mobile, BEYOND.md's Drives), and a list of
-// bodies, each with its own behaviour: the paper's moving decoy (the body named "decoy", which follows the
-// wall and carries the two legs of a trial), an optional stationary decoy, and food. Positions in metres,
-// angles in radians counter-clockwise from east (+x); north is +y.
+// The paper's world, a headless stand-in for Stage 1.3 (docs/model.md, World): a circular arena, the
+// developing robot (fixed at its centre and turning only, the paper's; or mobile, docs/beyond.md's Drives),
+// and a list of bodies, each with its own behaviour: the paper's moving decoy (the body named "decoy", which
+// follows the wall and carries the two legs of a trial), an optional stationary decoy, and food. Positions in
+// metres, angles in radians counter-clockwise from east (+x); north is +y.
 
 #include <algorithm>
 #include <array>
@@ -91,7 +91,7 @@ struct RobotShape {
 enum class Shape {
   kPioneer,  ///< the robots' box (RobotShape)
   kPanel,    ///< a flat upright rectangle, panel_width_m wide, its face toward the centre
-  kFood,     ///< a short bright cylinder, food_radius_m, eaten within FoodParams::reach_m (BEYOND.md, Drives)
+  kFood,     ///< a short bright cylinder, food_radius_m, eaten within FoodParams::reach_m (docs/drives.md)
 };
 
 /// What a body does by itself.
@@ -114,7 +114,7 @@ bool parse_behaviour(std::string_view name, Behaviour& out);
 std::string shape_names();
 std::string behaviour_names();
 
-/// The wall-following behaviour. Defaults from SPEC.md; the control gains are ours.
+/// The wall-following behaviour. Defaults from docs/model.md; the control gains are ours.
 struct WallFollowParams {
   double path_radius_m = 1.5;      ///< distance from the centre it keeps, so wall_radius - this from the wall
   double speed_mps = 0.27;         ///< forward speed (Pyro's Avoid brain: 0.3 x 900 mm/s)
@@ -124,7 +124,7 @@ struct WallFollowParams {
   double avoid_distance_m = 0.45;  ///< a front reading below this turns it away from the wall at full rate
 };
 
-/// One body of the world: its name, look, behaviour and where and when it is (BEYOND.md, Worlds).
+/// One body of the world: its name, look, behaviour and where and when it is (docs/how-to/worlds.md).
 struct BodyParams {
   std::string name;
   bool enabled = true;  ///< false: not in the world at all
@@ -154,7 +154,7 @@ BodyParams paper_decoy();
 /// The paper's optional stationary decoy (off by default); its pose is our default.
 BodyParams paper_stationary_decoy();
 
-/// When a mobile robot goes back to where it started the run (BEYOND.md, Drives).
+/// When a mobile robot goes back to where it started the run (docs/how-to/drives.md).
 enum class ResetPose {
   kNever,      ///< its pose carries over from trial to trial
   kEachTrial,  ///< back to the centre, facing its first heading, at each trial start
@@ -164,7 +164,7 @@ inline constexpr core::Named<ResetPose> kResetPoseNames[] = {{ResetPose::kNever,
                                                              {ResetPose::kEachTrial, "each-trial"}};
 constexpr std::span<const core::Named<ResetPose>> choices(ResetPose) { return kResetPoseNames; }
 
-/// The developing robot's body beyond its box (BEYOND.md, Drives).
+/// The developing robot's body beyond its box (docs/how-to/drives.md).
 struct RobotParams {
   bool mobile = false;  ///< false: fixed at the centre, turning only (the paper's); true: it drives too
   double max_speed_mps = 0.3;  ///< a mobile robot's speed with every drive bit on (backward with none)
@@ -179,7 +179,7 @@ struct FoodParams {
   double height_m = 0.2;    ///< its height in the camera, m (a robot is 0.6)
 };
 
-/// The homeostatic variables, each in [0, 1] (BEYOND.md, Drives; after Gadanho & Hallam 1998), and the
+/// The homeostatic variables, each in [0, 1] (docs/how-to/drives.md; after Gadanho & Hallam 1998), and the
 /// well-being they make: W = w_energy * energy - w_pain * pain - w_restless * restlessness.
 struct DriveParams {
   bool enabled = false;          ///< false: no drives (W stays 0)

@@ -243,7 +243,7 @@ void render(const CameraParams& p, Vec2 eye, double heading_rad, std::span<const
     int first = 0, last = -1;
     f.bearing_rad[b] = column_span(p, eye, heading_rad, bodies[b], along.set(b, {}), first, last, &sure[b]);
     if (!bodies[b].present || first > last) continue;  // away this trial, or out of view: no ray meets it
-    if (bodies[b].gray == 0.0f) {  // gray 0: invisible, rays pass it by (BEYOND.md); only the sonar feels it
+    if (bodies[b].gray == 0.0f) {  // gray 0: invisible, rays pass it by; only the sonar feels it
       unseen_in_lens[b] = true;
       continue;
     }

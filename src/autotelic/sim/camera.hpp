@@ -1,7 +1,7 @@
 #pragma once
 // The developing robot's camera: Stage 1.3's blobfinder (160 rays over a 120 degree lens, the first robot a
 // ray meets, one-column gaps bridged, a synthetic blob height from range) pooled into the paper's 40 x 10
-// gray image in [0, 1] (SPEC.md, Camera).
+// gray image in [0, 1] (docs/model.md, Camera).
 
 #include <array>
 #include <span>
@@ -15,7 +15,7 @@
 
 namespace autotelic::sim {
 
-/// Constant parameters of the camera. Defaults from SPEC.md.
+/// Constant parameters of the camera. Defaults from docs/model.md.
 struct CameraParams {
   double fov_deg = 120.0;       ///< lens angle, centred on the heading
   int rays = 160;               ///< blob-image columns, one ray each, cast clockwise from the left edge
@@ -28,8 +28,9 @@ struct CameraParams {
   double dropout = 0.0;         ///< probability that a gray pixel reads 0 (0: none)
 };
 
-/// Camera noise on the gray image (BEYOND.md): each pixel gets noise_sigma * N(0, 1) and is clipped to [0,
-/// 1], then reads 0 with probability dropout; draws from `rng` (the world stream) only what is switched on.
+/// Camera noise on the gray image (docs/beyond.md): each pixel gets noise_sigma * N(0, 1) and is clipped to
+/// [0, 1], then reads 0 with probability dropout; draws from `rng` (the world stream) only what is switched
+/// on.
 void add_noise(const CameraParams& params, core::Rng& rng, core::Image& image);
 
 /// One blob: a run of columns of one robot, with its rectangle in the blob image.

@@ -1,6 +1,6 @@
 #pragma once
 // The paper's 8-bit motor code: the number of ones k sets the rotation speed, bit order is irrelevant. A
-// mobile robot has a second group of 8, `drive`, read the same way for its speed (BEYOND.md, Drives).
+// mobile robot has a second group of 8, `drive`, read the same way for its speed (docs/how-to/drives.md).
 
 #include <span>
 
@@ -12,7 +12,7 @@ namespace autotelic::sim {
 inline constexpr int kMotorBits = 8;
 inline constexpr int kStopLevel = 4;
 
-/// A mobile robot's motor groups (BEYOND.md, Drives): Mout's bits 0-7 turn, bits 8-15 drive.
+/// A mobile robot's motor groups (docs/how-to/drives.md): Mout's bits 0-7 turn, bits 8-15 drive.
 inline constexpr int kTurnGroup = 0;
 inline constexpr int kDriveGroup = 1;
 inline constexpr int kMotorGroupsMobile = 2;

@@ -104,8 +104,8 @@ std::string map_title(const LiveLayout& layout) {
                                                         : "error map E_t = S_t - P_(t-1)";
 }
 
-// Several banks (BEYOND.md, Senses): S_t of every bank, then P_(t-1) and E_t of the predicted ones, each a
-// picture of its banks side by side (experiment::bank_picture); the centroid is on the camera's cells.
+// Several banks (docs/how-to/senses.md): S_t of every bank, then P_(t-1) and E_t of the predicted ones, each
+// a picture of its banks side by side (experiment::bank_picture); the centroid is on the camera's cells.
 void draw_banks(std::string& out, const experiment::StepView& v, const LiveLayout& layout) {
   const sim::World& w = *v.world;
   const agent::StepInfo& info = *v.info;
@@ -145,7 +145,7 @@ void draw_banks(std::string& out, const experiment::StepView& v, const LiveLayou
   });
 }
 
-// The drives (BEYOND.md, Drives) in one line.
+// The drives (docs/how-to/drives.md) in one line.
 std::string drives_line(const sim::World& w) {
   const sim::DriveState& d = w.state.drives;
   return "energy " + fixed(d.energy, 2) + "  pain " + fixed(d.pain, 2) + "  restless " +

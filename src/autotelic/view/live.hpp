@@ -1,13 +1,13 @@
 #pragma once
 // `autotelic run --live`: the run drawn in the terminal while it goes. The camera image S_t and the error map
 // E_t as Unicode half-blocks in ANSI 256 colours, with the trial, the score so far, r, tau and the motor
-// level. With several banks (BEYOND.md, Senses): S_t of every bank, P_(t-1) and E_t of the predicted ones,
-// each a picture of its banks side by side (experiment::bank_picture: the sonar a ring around the robot). A
-// run with drives (BEYOND.md, Drives) also shows the arena from above (the robot where it is, food that is
-// there) and a line of its drives: energy, pain, restlessness and well-being W. It
-// is an observer of the step (experiment/step.hpp), so a run without --live pays nothing for it; with it, the
-// step only checks the clock and a redraw happens at most max_per_s times a second. `--live-rate` paces the
-// run by sleeping here, in the observer, never in the step.
+// level. With several banks (docs/how-to/senses.md): S_t of every bank, P_(t-1) and E_t of the predicted
+// ones, each a picture of its banks side by side (experiment::bank_picture: the sonar a ring around the
+// robot). A run with drives (docs/how-to/drives.md) also shows the arena from above (the robot where it is,
+// food that is there) and a line of its drives: energy, pain, restlessness and well-being W. It is an
+// observer of the step (experiment/step.hpp), so a run without --live pays nothing for it; with it, the step
+// only checks the clock and a redraw happens at most max_per_s times a second. `--live-rate` paces the run by
+// sleeping here, in the observer, never in the step.
 
 #include <chrono>
 #include <cstdio>

@@ -219,7 +219,7 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
          ".</figcaption></figure>\n";
   }
 
-  // Where the robot looked, per body (BEYOND.md): for runs whose trials.csv has the per-body columns.
+  // Where the robot looked, per body (docs/beyond.md): for runs whose trials.csv has the per-body columns.
   if (!g.runs.front()->bodies.empty()) {
     const ChartSpan all = span_for(g.trials, 0);
     s += "<h3>Attention per body</h3>\n<figure>";
@@ -232,7 +232,7 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
         "a trial add up to at most 1.</figcaption></figure>\n";
   }
 
-  // The drives per trial (BEYOND.md, Drives): for runs whose trials.csv has the drives' columns.
+  // The drives per trial (docs/how-to/drives.md): for runs whose trials.csv has the drives' columns.
   if (!g.runs.front()->trials.empty() && g.runs.front()->trials.front().has_drives) {
     const ChartSpan all = span_for(g.trials, 0);
     s += "<h3>Drives per trial</h3>\n<figure class=\"drives\" id=\"drives-" + gid + "\">";
@@ -358,7 +358,7 @@ ReportStatus write_report(const std::vector<std::string>& args, const std::strin
   std::vector<RunFolder> runs(dirs.size());
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     if (std::string e = io::read_run_folder(dirs[i], runs[i]); !e.empty()) return {e, true};
-    // The strips draw the recording by the config's banks (BEYOND.md, Senses): they must be the same.
+    // The strips draw the recording by the config's banks (docs/how-to/senses.md): they must be the same.
     if (runs[i].recording) {
       if (std::string e = experiment::check_recorded_banks(*runs[i].recording, runs[i].config.learning.banks);
           !e.empty())

@@ -1,5 +1,5 @@
 #pragma once
-// Experiments side by side (BEYOND.md, Experiments): the experiments of a report that share a world (its
+// Experiments side by side (docs/beyond.md): the experiments of a report that share a world (its
 // bodies and camera) are compared in one section, each labelled by the keys in which it differs from the
 // others (the signal, a control's rates, a sensitivity study's value), with the score per signal, the
 // attention on each body per signal, and a table of score, visible and attention shares per phase.

@@ -125,7 +125,7 @@ Picture error_picture(const std::int8_t* e, int width, int height, double thresh
   return p;
 }
 
-// Several banks (BEYOND.md, Senses): the recorded values `v` of one step (S_t, or P_(t-1)) drawn as `pic`
+// Several banks (docs/how-to/senses.md): the recorded values `v` of one step (S_t, or P_(t-1)) drawn as `pic`
 // lays them out, light as gray_picture draws them; the robot inside a ring red, as in Figure 2.
 Picture banks_gray_picture(const experiment::BankPicture& pic, const std::uint8_t* v) {
   Picture p(pic.width * kImageScale, pic.height * kImageScale);
@@ -515,7 +515,7 @@ std::string arena_svg(const Config& c, const TrialRecording* tr, int at_step, co
   double heading = experiment::initial_heading_rad(c, world_stream);
   sim::ArenaState start = sim::make_arena(w, heading);
   std::vector<sim::Body> bodies = start.bodies;
-  // A robot with drives moves (BEYOND.md, Drives): it is drawn where the recording has it, with its path;
+  // A robot with drives moves (docs/how-to/drives.md): it is drawn where the recording has it, with its path;
   // the paper's fixed robot stays at the centre, drawn as it always was.
   const bool mobile = experiment::has_drive_measures(c);
   core::Vec2 robot = start.robot_pos;
@@ -759,7 +759,7 @@ std::string strip_html(const RunFolder& run, const TrialRecording& tr, int from,
   const int w = run.recording->width, h = run.recording->height;
   const std::size_t ns = static_cast<std::size_t>(run.recording->s_cells());
   const std::size_t n = static_cast<std::size_t>(run.recording->p_cells());
-  // Several banks (BEYOND.md, Senses): each column a picture of its banks side by side.
+  // Several banks (docs/how-to/senses.md): each column a picture of its banks side by side.
   const bool several = !run.recording->layout.banks.empty();
   const experiment::BankPicture sp = experiment::bank_picture(strip_banks(run), false);
   const experiment::BankPicture pp = experiment::bank_picture(strip_banks(run), true);

@@ -75,12 +75,12 @@ svg::Chart tau_chart(const Group& group, const ChartSpan& span, const std::strin
 /// error, for runs whose trials.csv has value_mean and td_error_mean.
 svg::Chart value_chart(const Group& group, const ChartSpan& span, const std::string& id);
 
-/// Where the robot looked (BEYOND.md, Measures per body): per body, the share of steps it had the robot's
+/// Where the robot looked (docs/how-to/run-folder.md): per body, the share of steps it had the robot's
 /// attention per trial, the median across seeds ("attention-line") and its interquartile band
 /// ("attention-band"), with a vertical line ("event-line") where a body appears or vanishes.
 svg::Chart attention_chart(const Group& group, const ChartSpan& span, const std::string& id);
 
-/// The drives per trial (BEYOND.md, Drives), for runs whose trials.csv has the drives' columns: one chart
+/// The drives per trial (docs/how-to/drives.md), for runs whose trials.csv has the drives' columns: one chart
 /// each of energy_mean, energy_min, starving, meals and bumps, drawn as seed_chart draws (each seed a line,
 /// with several seeds the median and its band), with ids `id`-energy-mean, -energy-min, -starving, -meals and
 /// -bumps.

@@ -168,7 +168,7 @@ void CentroidRoute::reset() {
 
 Feedback CentroidRoute::follow(std::span<const float> whole) {
   const float threshold = threshold_;
-  long long cells = 0;  // above the threshold: the map route's interest (BEYOND.md)
+  long long cells = 0;  // above the threshold: the map route's interest (docs/beyond.md)
   Centroid now;
   if (params_.fusion == Fusion::kBearing) {
     now = bearing_centroid(params_, whole, threshold, weighting_ == Weighting::kMagnitude, cells);

@@ -1,6 +1,6 @@
 #pragma once
-// The paper's map route from a map to r and tau (SPEC.md, Reinforcement): weigh the map's cells, take their
-// centroid, and compare it with the previous step's. Every centroid signal (error-centroid,
+// The paper's map route from a map to r and tau (docs/model.md, Reinforcement): weigh the map's cells, take
+// their centroid, and compare it with the previous step's. Every centroid signal (error-centroid,
 // error-magnitude-centroid, visual-centroid, progress-centroid) is this rule over its own map.
 
 #include <span>
@@ -13,7 +13,7 @@
 
 namespace autotelic::learn {
 
-/// Which cells the map route's centroid is taken over (`signal.fusion`, BEYOND.md Senses).
+/// Which cells the map route's centroid is taken over (`signal.fusion`, docs/how-to/senses.md).
 enum class Fusion {
   kCamera,   ///< "camera": the paper's 2-D centroid on the camera bank alone
   kBearing,  ///< "bearing": the weighted mean bearing of the cells above threshold in every predicted bank
@@ -22,12 +22,14 @@ inline constexpr core::Named<Fusion> kFusionNames[] = {{Fusion::kCamera, "camera
                                                        {Fusion::kBearing, "bearing"}};
 constexpr std::span<const core::Named<Fusion>> choices(Fusion) { return kFusionNames; }
 
-/// Constants of the centroid rules. Defaults from SPEC.md; the grid's size and centre follow the camera.
+/// Constants of the centroid rules. Defaults from docs/model.md; the grid's size and centre follow the
+/// camera.
 struct CentroidParams {
   int width = 40;
   int height = 10;
   double error_threshold = 0.2;  ///< a cell counts when S_t - P_(t-1) exceeds this ("significantly greater");
-                                 ///< SPEC.md's 0.3 lost the decoy too early (docs/reproduction.md)
+                                 ///< the model's (docs/model.md) 0.3 lost the decoy too early
+                                 ///(docs/reproduction.md)
   double center_col = 19.5;      ///< the map centre
   double center_row = 4.5;
   double stay_put_cells = 0.5;  ///< the centroid "stayed put" when it moved less than this
@@ -53,7 +55,7 @@ Centroid weighted_centroid(std::span<const float> weights, int width, int height
 /// Makes the slots of the bearing fusion from cell_bearing_rad and cell_weight.
 void set_fusion_cells(CentroidParams& params);
 
-/// The fused bearing centroid (BEYOND.md): the weighted circular mean of the bearings of the cells of
+/// The fused bearing centroid (docs/beyond.md): the weighted circular mean of the bearings of the cells of
 /// `map` (P's layout) above `threshold`, each weighing its bank's weight (times its value, kMagnitude), as
 /// a Centroid in camera columns from the centre; `cells` gets how many with a bearing counted.
 /// `slot_sums` (params.slot_weight.size() zeros) is scratch, left zero again. Never allocates.

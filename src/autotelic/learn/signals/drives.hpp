@@ -1,5 +1,5 @@
 #pragma once
-// "drives" (BEYOND.md, Drives; the scalar route, after Gadanho & Hallam 1998): the robot's well-being
+// "drives" (docs/how-to/drives.md; the scalar route, after Gadanho & Hallam 1998): the robot's well-being
 // W_t = energy - pain - restlessness (weighted), handed in by the open step as SignalInput::wellbeing.
 // interest_t = W_t - W_(t-1) (`drives.reward = "change"`, the default: the change Gadanho & Hallam
 // reinforce) or W_t (`"level"`). Under CRBP it goes through reinforcement comparison and the boredom tau

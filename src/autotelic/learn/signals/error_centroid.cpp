@@ -16,7 +16,7 @@ class ErrorCentroid final : public Signal {
   void reset() override { route_.reset(); }
 
   Feedback step(const SignalInput& in, std::span<float> map) override {
-    // Step 2: E_t = S_t - P_(t-1) (SPEC.md, Reinforcement); step 3: its centroid against the last one.
+    // Step 2: E_t = S_t - P_(t-1) (docs/model.md, Reinforcement); step 3: its centroid against the last one.
     error_map(in, map);
     return route_.follow(map);
   }

@@ -1,7 +1,7 @@
 #pragma once
-// Experiment 2's internal signal (SPEC.md, Reinforcement): the error map E_t = S_t - P_(t-1), its cells above
-// signal.error_threshold weighed by 1 ("error-centroid") or by their error ("error-magnitude-centroid"),
-// their centroid through the paper's rule.
+// Experiment 2's internal signal (docs/model.md, Reinforcement): the error map E_t = S_t - P_(t-1), its cells
+// above signal.error_threshold weighed by 1 ("error-centroid") or by their error
+// ("error-magnitude-centroid"), their centroid through the paper's rule.
 
 #include <memory>
 

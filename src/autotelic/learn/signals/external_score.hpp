@@ -1,9 +1,9 @@
 #pragma once
-// "external-score" (BEYOND.md, Learners; the scalar route): interest_t = the paper's per-step score of the
-// leg body, 1 - min(1, |bearing| / 60 degrees) when it is in view, else 0, handed in by the open step as
-// SignalInput::external_score. Not a motivation but a teacher: the learners' sanity check, and the ceiling
-// of what a learner can do on this task. Under CRBP it goes through reinforcement comparison and the
-// boredom tau like every scalar signal; the actor-critic takes its interest as the reward.
+// "external-score" (docs/how-to/learners.md; the scalar route): interest_t = the paper's per-step score of
+// the leg body, 1 - min(1, |bearing| / 60 degrees) when it is in view, else 0, handed in by the open step as
+// SignalInput::external_score. Not a motivation but a teacher: the learners' sanity check, and the ceiling of
+// what a learner can do on this task. Under CRBP it goes through reinforcement comparison and the boredom tau
+// like every scalar signal; the actor-critic takes its interest as the reward.
 
 #include <memory>
 

@@ -1,5 +1,5 @@
 #pragma once
-// "learning-progress" (BEYOND.md, Signals; the scalar route): Intelligent Adaptive Curiosity (Oudeyer,
+// "learning-progress" (docs/how-to/signals.md; the scalar route): Intelligent Adaptive Curiosity (Oudeyer,
 // Kaplan & Hafner 2007). The step's squared error e_t = sum (S_t - P_(t-1))^2 is filed in the region of
 // the transition that produced it: by default the motor level of M_(t-1) (9) times where the visual
 // centroid of S_(t-1) lay (none, left, centre or right third of the view), 36 regions; or one region
@@ -26,7 +26,7 @@ inline constexpr core::Named<LpRegions> kLpRegionNames[] = {{LpRegions::kMotorVi
                                                             {LpRegions::kGlobal, "global"}};
 constexpr std::span<const core::Named<LpRegions>> choices(LpRegions) { return kLpRegionNames; }
 
-/// The regions' constants. Defaults from BEYOND.md.
+/// The regions' constants. Defaults from docs/beyond.md.
 struct LearningProgressParams {
   ProgressWindow window;                      ///< window 10, theta 20
   LpRegions regions = LpRegions::kMotorView;  ///< motor level x third of the view, or one region

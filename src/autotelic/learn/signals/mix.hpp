@@ -1,5 +1,5 @@
 #pragma once
-// "mix" (BEYOND.md, Drives: mixing signals): `learning.signal = "mix"` with `[signal.mix]`, a table of
+// "mix" (docs/how-to/drives.md: mixing signals): `learning.signal = "mix"` with `[signal.mix]`, a table of
 // signal names to weights w_i. Every part sees the same SignalInput and keeps its own state and route.
 // - CRBP: r = the sign of sum_i w_i r_i, tau = the largest tau_i.
 // - actor-critic: Feedback::reward = R_t = sum_i w_i R_i, where R_i is what the actor-critic takes from

@@ -29,7 +29,7 @@ double squared_error(std::span<const float> s, std::span<const float> p) {
 
 double fused_squared_error(const SignalInput& in) {
   if (in.banks == nullptr || in.banks->predicted_count() <= 1) return squared_error(in.s, in.p_prev);
-  // Several predicted banks (BEYOND.md, Senses): each bank's sum over its cell count, times its weight.
+  // Several predicted banks (docs/how-to/senses.md): each bank's sum over its cell count, times its weight.
   double sum = 0.0;
   for (const core::Bank& b : in.banks->banks) {
     if (!b.predicted) continue;

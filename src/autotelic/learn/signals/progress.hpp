@@ -1,5 +1,5 @@
 #pragma once
-// Learning progress over a sliding history of errors (Oudeyer, Kaplan & Hafner 2007; BEYOND.md, Signals):
+// Learning progress over a sliding history of errors (Oudeyer, Kaplan & Hafner 2007; docs/how-to/signals.md):
 // with the last (theta + window) errors newest first, progress = mean(e[window .. window + theta)) -
 // mean(e[0 .. theta)), the fall of the error from an older stretch to the newest. Shared by
 // progress-centroid (a history per pixel) and learning-progress (a history per region).

@@ -37,7 +37,7 @@ struct SignalEntry {
   std::string_view summary;  ///< one line for `autotelic keys`
   std::unique_ptr<Signal> (*make)(const SignalParams&, std::uint64_t seed);
   /// True for a signal that reads the camera image as an image (its view's thirds, a network on its
-  /// pixels): it refuses any senses but the camera alone (BEYOND.md, Senses).
+  /// pixels): it refuses any senses but the camera alone (docs/how-to/senses.md).
   bool camera_only = false;
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// "rnd" (BEYOND.md, Signals; the scalar route): random network distillation (Burda et al. 2018). A fixed
+// "rnd" (docs/how-to/signals.md; the scalar route): random network distillation (Burda et al. 2018). A fixed
 // random target network and a trained predictor (learn/rnd_net.hpp) see the normalised image; interest_t is
 // the predictor's mean squared miss, which falls on images seen often and stays high on unfamiliar ones.
 // The first signal.rnd_warmup_steps steps only gather the normaliser's statistics and give r = 0;
@@ -15,7 +15,7 @@
 
 namespace autotelic::learn {
 
-/// rnd's constants. Defaults from BEYOND.md.
+/// rnd's constants. Defaults from docs/beyond.md.
 struct RndSignalParams {
   RndParams net;            ///< 400 -> 32 sigmoid -> 16 linear, SGD rate 0.01, clip 5
   int warmup_steps = 1000;  ///< steps that only gather the normaliser's statistics (r = 0)

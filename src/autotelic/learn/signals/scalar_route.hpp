@@ -1,6 +1,6 @@
 #pragma once
-// The scalar route from one number to r and tau (BEYOND.md, Reinforcement comparison): the step's interest
-// against a running baseline b and spread s (Sutton & Barto's reinforcement comparison) gives r; the
+// The scalar route from one number to r and tau (docs/beyond.md, Reinforcement comparison): the step's
+// interest against a running baseline b and spread s (Sutton & Barto's reinforcement comparison) gives r; the
 // paper's boredom rule on the error map gives tau. prediction-error, learning-progress and rnd share it.
 
 #include <memory>
@@ -14,7 +14,7 @@
 
 namespace autotelic::learn {
 
-/// How the scalar route compares and explores. Defaults from BEYOND.md.
+/// How the scalar route compares and explores. Defaults from docs/beyond.md.
 /// The scalar route's temperature rule (`signal.comparison_tau_rule`).
 enum class TauRule {
   kBoredom,   ///< "boredom": tau 100 when no cell of E_t exceeds the error threshold, else 0

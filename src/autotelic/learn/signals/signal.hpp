@@ -1,6 +1,6 @@
 #pragma once
 // Steps 2 and 3: from what the robot saw and what it had predicted, a reinforcement r in {-1, 0, +1} and
-// a temperature tau in [0, 100]. One small interface, several signals (SPEC.md, Reinforcement), each in
+// a temperature tau in [0, 100]. One small interface, several signals (docs/model.md, Reinforcement), each in
 // its own file and found by name in registry.hpp.
 
 #include <array>
@@ -24,7 +24,7 @@ struct Centroid {
   double row = 0.0;
 };
 
-/// The most signals a `mix` may weigh (`[signal.mix]`, BEYOND.md Drives): Feedback and the learner's
+/// The most signals a `mix` may weigh (`[signal.mix]`, docs/how-to/drives.md): Feedback and the learner's
 /// StepInfo carry one interest per part in arrays of this size.
 inline constexpr int kMaxMixParts = 8;
 
@@ -33,7 +33,7 @@ struct Feedback {
   int r = 0;              ///< +1 reward, -1 punishment, 0 skip learning (steps 5 and 6)
   double tau = 0.0;       ///< temperature for step 7
   Centroid centroid;      ///< the centroid of this step's map (for logs and figures)
-  double interest = 0.0;  ///< the signal's own measure of the step (BEYOND.md): on the map route the
+  double interest = 0.0;  ///< the signal's own measure of the step (docs/beyond.md): on the map route the
                           ///< number of cells above the threshold, on the scalar route the one number
   /// Route::kMixed only: the actor-critic's reward R_t, the weighted sum of the parts' rewards (each part's
   /// r on the map route, its interest over its running spread on the scalar route). 0 otherwise.
@@ -42,7 +42,7 @@ struct Feedback {
   std::array<double, kMaxMixParts> part_interest{};  ///< the mix's parts' interests, in part order
 };
 
-/// What a signal sees at step t (BEYOND.md, Signals): S_t, P_(t-1), and what the robot saw and did at
+/// What a signal sees at step t (docs/how-to/signals.md): S_t, P_(t-1), and what the robot saw and did at
 /// t - 1. A signal is only asked from a leg's second step on, so all of it exists. S is in P's layout: the
 /// predicted banks (the camera image alone, in the paper).
 struct SignalInput {
@@ -54,11 +54,11 @@ struct SignalInput {
   /// external signal rewards; internal ones ignore it
   double external_score = 0.0;
   const core::BankLayout* banks = nullptr;  ///< the banks of S and P; nullptr or empty: the camera alone
-  double wellbeing = 0.0;  ///< W_t, the robot's well-being at step t (BEYOND.md, Drives: energy - pain -
+  double wellbeing = 0.0;  ///< W_t, the robot's well-being at step t (docs/how-to/drives.md: energy - pain -
                            ///< restlessness, weighted; 0 for a robot without drives): what `drives` reads
 };
 
-/// How a signal turns what it measures into reinforcement (BEYOND.md, the two routes). The actor-critic
+/// How a signal turns what it measures into reinforcement (docs/beyond.md, the two routes). The actor-critic
 /// takes a map-route signal's r as its reward, a scalar-route signal's interest, and a mix's
 /// Feedback::reward.
 enum class Route {

@@ -1,7 +1,7 @@
 #pragma once
-// Experiment 1's external signal (SPEC.md, External reinforcement): the map is the camera image S_t itself,
-// a pixel above 0 weighs 1; r is 0 unless this image and the previous one both have a centroid, tau is 0.
-// P_(t-1) is not read.
+// Experiment 1's external signal (docs/model.md, External reinforcement): the map is the camera image S_t
+// itself, a pixel above 0 weighs 1; r is 0 unless this image and the previous one both have a centroid, tau
+// is 0. P_(t-1) is not read.
 
 #include <memory>
 

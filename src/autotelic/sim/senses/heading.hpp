@@ -1,5 +1,5 @@
 #pragma once
-// A compass (BEYOND.md, Senses): a bank of cells, a bump at the developing robot's heading. Input only.
+// A compass (docs/how-to/senses.md): a bank of cells, a bump at the developing robot's heading. Input only.
 
 #include <span>
 
@@ -8,7 +8,7 @@ namespace autotelic::sim {
 /// The compass's cells by default.
 inline constexpr int kHeadingCells = 12;
 
-/// Constant parameters of the compass. Defaults from BEYOND.md.
+/// Constant parameters of the compass. Defaults from docs/beyond.md.
 struct HeadingParams {
   int cells = kHeadingCells;     ///< compass directions, evenly spaced, > 0
   double bump_width_deg = 30.0;  ///< how far either side of the heading the bump reaches, > 0

@@ -1,7 +1,7 @@
 #pragma once
-// The senses by name (BEYOND.md, Senses): what `senses` may list, each sense's bank (its shape and its cells'
-// bearings) and the pure function that writes its cells of S_t. A fifth sense is one file beside this one
-// and a line in the registry (registry.cpp); the learner and the signals only ever see the banks.
+// The senses by name (docs/how-to/senses.md): what `senses` may list, each sense's bank (its shape and its
+// cells' bearings) and the pure function that writes its cells of S_t. A fifth sense is one file beside this
+// one and a line in the registry (registry.cpp); the learner and the signals only ever see the banks.
 
 #include <span>
 #include <string>
@@ -21,7 +21,7 @@ struct World;
 /// What every sense has: `sense.NAME.predict` and `sense.NAME.weight`.
 struct SenseSettings {
   bool predict = true;  ///< its bank is in P too (the network predicts it and the signals read its error)
-  double weight = 1.0;  ///< how much its cells count in the fused signals (BEYOND.md)
+  double weight = 1.0;  ///< how much its cells count in the fused signals (docs/beyond.md)
 };
 
 /// The senses of the developing robot: which, in which order, and each one's constants.
@@ -29,8 +29,8 @@ struct SensesParams {
   std::vector<std::string> names = {"camera"};  ///< `senses`: S's banks in order; the paper's is the camera
   SenseSettings camera{true, 1.0};
   SenseSettings sonar{true, 1.0};
-  SenseSettings heading{false, 1.0};  ///< input only (BEYOND.md)
-  SenseSettings error{false, 1.0};    ///< input only (BEYOND.md)
+  SenseSettings heading{false, 1.0};  ///< input only (docs/beyond.md)
+  SenseSettings error{false, 1.0};    ///< input only (docs/beyond.md)
   SonarParams sonar_ring;             ///< `sonar.*`
   HeadingParams compass;              ///< the compass's cells and bump
 

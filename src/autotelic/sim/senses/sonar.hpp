@@ -1,6 +1,7 @@
 #pragma once
-// The Pioneer 2's ring of 16 sonars (BEYOND.md, Senses): each cell reads the nearest wall or body within its
-// cone, up to a maximum range. Unlike the camera it feels every present body all around, whatever its gray.
+// The Pioneer 2's ring of 16 sonars (docs/how-to/senses.md): each cell reads the nearest wall or body within
+// its cone, up to a maximum range. Unlike the camera it feels every present body all around, whatever its
+// gray.
 
 #include <array>
 #include <span>
@@ -23,7 +24,7 @@ inline constexpr std::array<double, kSonarCells> kSonarBearingDeg = {
 /// The most rays one cone takes (SonarParams::rays).
 inline constexpr int kMaxSonarRays = 32;
 
-/// Constant parameters of the sonar ring. Defaults from BEYOND.md.
+/// Constant parameters of the sonar ring. Defaults from docs/beyond.md.
 struct SonarParams {
   double cone_deg = 15.0;    ///< each sonar's cone, full angle (`sonar.cone_deg`), at most 180
   int rays = 5;              ///< rays per cone, 1..kMaxSonarRays, spread evenly across it, edges included
