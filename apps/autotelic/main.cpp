@@ -253,7 +253,7 @@ int main(int argc, char** argv) {
                           "Run seeds A..B (\"A-B\"), each into OUT/seed-K; bytes per seed as with --seed K");
   run_cmd
       ->add_option("--jobs", run.jobs,
-                   "With --seeds: run this many seeds at once (default: the number of cores)")
+                   "With --seeds or --resume: run this many seeds at once (default: the number of cores)")
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--trials", run.trials, "Number of trials (same as --set run.trials=N)")
       ->check(CLI::PositiveNumber);

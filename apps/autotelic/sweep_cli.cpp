@@ -183,7 +183,8 @@ CLI::App* add_sweep_command(CLI::App& app, SweepArgs& a) {
   CLI::App* sweep =
       app.add_subcommand("sweep", "Plan, run (here or as a Slurm job array) and aggregate a sweep");
   sweep->require_subcommand(1);
-  a.plan = sweep->add_subcommand("plan", "Validate a sweep file and write DIR/sweep.toml and DIR/tasks.tsv");
+  a.plan = sweep->add_subcommand(
+      "plan", "Validate a sweep file and write DIR/sweep.toml, DIR/base.toml and DIR/tasks.tsv");
   a.plan->add_option("sweep", a.file, "Sweep file (TOML; see sweeps/ and docs/sweeps.md)")->required();
   a.plan->add_option("--out", a.out, "Sweep folder to write")->required();
   a.plan->add_option(

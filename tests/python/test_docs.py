@@ -158,8 +158,8 @@ def test_tutorial_runnable_blocks_run(tmp_path, cli):
         result = subprocess.run(["bash", "-euo", "pipefail", "-c", block], cwd=tmp_path, capture_output=True,
                                 text=True, timeout=600)
         assert result.returncode == 0, f"{block}\n{result.stdout}\n{result.stderr}"
-    assert (tmp_path / "runs" / "figure3.html").exists()
-    assert (tmp_path / "runs" / "signals" / "points.csv").exists()
+    assert (tmp_path / "runs" / "tutorial" / "figure3.html").exists()
+    assert (tmp_path / "runs" / "tutorial" / "signals" / "points.csv").exists()
 
 
 def test_readme_is_short_and_its_links_resolve():
@@ -176,3 +176,13 @@ def test_the_docs_stand_alone():
     citing = [str(p.relative_to(ROOT)) for p in [ROOT / "README.md", *DOCS.rglob("*.md")]
               if "SPEC.md" in p.read_text() or "BEYOND.md" in p.read_text()]
     assert citing == []
+
+
+def test_readme_and_home_page_give_the_same_results_table():
+    def table(text):
+        section = text.split("## What the paper's experiments give", 1)[1].split("\n## ", 1)[0]
+        return [line for line in section.splitlines() if line.startswith("|")]
+
+    readme = table((ROOT / "README.md").read_text())
+    assert len(readme) >= 5
+    assert readme == table((DOCS / "index.md").read_text())
