@@ -194,11 +194,10 @@ int eval_command(const EvalArgs& a) {
 
 // The subcommand that was parsed deepest ("sweep plan" is plan, not sweep), and its path of names.
 const CLI::App* parsed_leaf(const CLI::App& app, std::string& path) {
-  for (const CLI::App* sub : app.get_subcommands()) {  // the parsed ones
-    path += (path.empty() ? "" : " ") + sub->get_name();
-    return parsed_leaf(*sub, path);
-  }
-  return &app;
+  const std::vector<CLI::App*> parsed = app.get_subcommands();  // at most one: each level requires one
+  if (parsed.empty()) return &app;
+  path += (path.empty() ? "" : " ") + parsed.front()->get_name();
+  return parsed_leaf(*parsed.front(), path);
 }
 
 // What CLI11 left over in the parsed subcommand, said the way a user can fix it: each unknown flag with
