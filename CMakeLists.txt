@@ -13,7 +13,7 @@ option(AUTOTELIC_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(AUTOTELIC_TESTS "Build the GoogleTest suite in tests/" ON)
 option(AUTOTELIC_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies the sanitizers, no tests)" OFF)
 
-# Results must not depend on what the compiler fuses or reorders (STYLE.md, Randomness).
+# Results must not depend on what the compiler fuses or reorders (CONTRIBUTING.md, Randomness).
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
 if(AUTOTELIC_FUZZ)
   # The fuzz build skips file checksums (AUTOTELIC_FUZZING) everywhere, so nothing else is built with it.
@@ -39,12 +39,26 @@ find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
 if(Python3_FOUND)
   find_package(pybind11 CONFIG QUIET)
 endif()
-set(autotelic_python_default OFF)
-if(pybind11_FOUND AND NOT AUTOTELIC_SANITIZE AND NOT AUTOTELIC_FUZZ)
-  set(autotelic_python_default ON)
+# AUTO decides anew at every configure, so a build folder configured before pybind11 was installed builds the
+# module once it is (an ON or OFF that CMake cached would outlive the install). scripts/configure passes AUTO.
+set(AUTOTELIC_PYTHON AUTO CACHE STRING
+    "Build the Python module autotelic (python/, needs pybind11): AUTO (where pybind11 is found), ON or OFF")
+set_property(CACHE AUTOTELIC_PYTHON PROPERTY STRINGS AUTO ON OFF)
+string(TOUPPER "${AUTOTELIC_PYTHON}" autotelic_python_choice)
+set(autotelic_build_python OFF)
+if(autotelic_python_choice STREQUAL "AUTO")
+  if(pybind11_FOUND AND NOT AUTOTELIC_SANITIZE AND NOT AUTOTELIC_FUZZ)
+    set(autotelic_build_python ON)
+  endif()
+elseif(AUTOTELIC_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "AUTOTELIC_PYTHON=ON needs pybind11 and Python's headers "
+                        "(scripts/deps installs pybind11-dev python3-pybind11 python3-dev)")
+  endif()
+  set(autotelic_build_python ON)
 endif()
-option(AUTOTELIC_PYTHON "Build the Python module autotelic (python/, needs pybind11)" ${autotelic_python_default})
-if(AUTOTELIC_PYTHON)
+message(STATUS "autotelic: the Python module is ${autotelic_build_python} (AUTOTELIC_PYTHON=${AUTOTELIC_PYTHON})")
+if(autotelic_build_python)
   # The libraries are linked into a shared Python module; position-independent code changes no result.
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
@@ -69,7 +83,7 @@ add_subdirectory(src/autotelic/experiment)
 add_subdirectory(src/autotelic/io)
 add_subdirectory(src/autotelic/view)
 add_subdirectory(apps/autotelic)
-if(AUTOTELIC_PYTHON)
+if(autotelic_build_python)
   add_subdirectory(python)
 endif()
 

@@ -85,9 +85,14 @@ add_test(NAME kill_resume
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_learner.toml 4 7)
 set_tests_properties(kill_resume PROPERTIES TIMEOUT 600)
 
-# Includes run one way down the layout (STYLE.md); the check itself must catch an upward include.
+# Includes run one way down the layout (CONTRIBUTING.md); the check itself must catch an upward include.
 add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.sh ${PROJECT_SOURCE_DIR}/scripts/check_layout
                              ${PROJECT_SOURCE_DIR})
+
+# The README's two commands in either order: a build folder configured before pybind11 was installed gains
+# the Python module at scripts/build's next configure.
+add_test(NAME configure_python COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/configure_python_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(configure_python PROPERTIES TIMEOUT 300)
 
 # scripts/reproduce's verdict beside the paper (scripts/paper_verdict) on hand-made trials.csv files.
 add_test(NAME paper_verdict COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_verdict_test.sh
