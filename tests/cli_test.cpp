@@ -111,6 +111,46 @@ TEST(Cli, BadFlagsExitTwo) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(Cli, ABadNumberNamesTheFlagTheValueAndTheRangeInWordsAndExitsTwoWithNoFolder) {
+  const fs::path out = fresh_dir("bad-number");
+  const std::string cfg = data("tiny_handcoded.toml"), o = " --out " + out.string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"run " + cfg + " --seed 1-3" + o,
+       "autotelic: run: --seed: '1-3' is not a whole number of 0 or more; for several seeds, --seeds 1-3\n"},
+      {"run " + cfg + " --seed abc" + o,
+       "autotelic: run: --seed: 'abc' is not a whole number of 0 or more; for several seeds, --seeds abc\n"},
+      {"run " + cfg + " --trials -5" + o, "autotelic: run: --trials: '-5' is not a whole number of 1 or more\n"},
+      {"run " + cfg + " --trials 99999999999999999999" + o,
+       "autotelic: run: --trials: '99999999999999999999' is not a whole number of 1 or more\n"},
+      {"run " + cfg + " --frames 2.5" + o, "autotelic: run: --frames: '2.5' is not a whole number of 0 or more\n"},
+      {"eval net.bin " + cfg + " --trials 0" + o,
+       "autotelic: eval: --trials: '0' is not a whole number of 1 or more\n"},
+      {"sweep run " + out.string() + " --jobs x",
+       "autotelic: sweep run: --jobs: 'x' is not a whole number of 1 or more\n"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Outcome r = sh(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.output;
+    EXPECT_EQ(r.output, message) << args;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+}
+
+TEST(Cli, AMistypedCommandNamesTheNearestCommandAndExitsTwo) {
+  const std::string cfg = data("tiny_handcoded.toml");
+  const std::pair<std::string, std::string> cases[] = {
+      {"runs " + cfg, "autotelic: unknown command 'runs' (did you mean run?)\n"},
+      {"reprot x", "autotelic: unknown command 'reprot' (did you mean report?)\n"},
+      {"zzzzzz", "autotelic: unknown command 'zzzzzz' (autotelic --help lists them)\n"},
+      {"sweep plann s.toml", "autotelic: sweep: unknown command 'plann' (did you mean plan?)\n"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Outcome r = sh(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.output;
+    EXPECT_EQ(r.output, message) << args;
+  }
+}
+
 TEST(Cli, AnUnknownFlagNamesTheNearestFlagOfItsSubcommandAndExitsTwoWithNoFolder) {
   const fs::path out = fresh_dir("unknown-flag");
   const std::string cfg = data("tiny_handcoded.toml"), o = " --out " + out.string();

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -22,13 +23,19 @@
 #include "autotelic/view/live.hpp"
 #include "autotelic/view/report.hpp"
 #include "sweep_cli.hpp"
+#include "whole_number.hpp"
 
 namespace {
 
 namespace experiment = autotelic::experiment;
 namespace io = autotelic::io;
 namespace view = autotelic::view;
+using autotelic::cli::kIntMax;
+using autotelic::cli::whole_number;
 using io::kExitBadInput;
+
+// --seed is a long long (-1: not given).
+constexpr long long kSeedMax = std::numeric_limits<long long>::max();
 
 // Set by SIGINT / SIGTERM; runs checkpoint and stop at the next trial boundary.
 std::atomic<int> g_stop_signal{0};
@@ -206,9 +213,20 @@ const CLI::App* parsed_leaf(const CLI::App& app, std::string& path) {
 std::vector<std::string> leftover_messages(const CLI::App& app) {
   std::string path;
   const CLI::App* leaf = parsed_leaf(app, path);
-  if (leaf == &app) return {};
   const std::vector<std::string> left = leaf->remaining();
   if (left.empty()) return {};
+  // A word where a command is due ("autotelic runs", "autotelic sweep plann"): the nearest command.
+  const std::vector<const CLI::App*> commands = leaf->get_subcommands([](const CLI::App*) { return true; });
+  if (!commands.empty() && !left.front().empty() && left.front()[0] != '-') {
+    std::vector<std::string> names;
+    for (const CLI::App* c : commands) names.push_back(c->get_name());
+    const std::string near = autotelic::core::nearest(left.front(), names);
+    const std::string where = path.empty() ? "" : path + ": ";
+    const std::string help = "autotelic " + (path.empty() ? "" : path + " ") + "--help";
+    return {where + "unknown command '" + left.front() + "'" +
+            (near.empty() ? " (" + help + " lists them)" : " (did you mean " + near + "?)")};
+  }
+  if (leaf == &app) return {};
   std::vector<std::string> flags;  // without their dashes
   for (const CLI::Option* o : leaf->get_options()) {
     for (const std::string& n : o->get_lnames()) flags.push_back(n);
@@ -246,23 +264,23 @@ int main(int argc, char** argv) {
                    "Override a config key, e.g. --set world.wall_radius_m=2.5 (repeatable)")
       ->take_all();
   CLI::Option* seed_opt = run_cmd->add_option("--seed", run.seed, "Run seed (same as --set run.seed=N)")
-                              ->check(CLI::NonNegativeNumber);
+                              ->check(whole_number(0, kSeedMax, "; for several seeds, --seeds VALUE"));
   CLI::Option* seeds_opt =
       run_cmd->add_option("--seeds", run.seeds,
                           "Run seeds A..B (\"A-B\"), each into OUT/seed-K; bytes per seed as with --seed K");
   run_cmd
       ->add_option("--jobs", run.jobs,
                    "With --seeds or --resume: run this many seeds at once (default: the number of cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, kIntMax));
   run_cmd->add_option("--trials", run.trials, "Number of trials (same as --set run.trials=N)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, kIntMax));
   run_cmd->add_option("--out", run.out,
                       "Run folder to write: config.toml, trials.csv, summary.json, network.bin, frames/");
   run_cmd
       ->add_option(
           "--frames", run.frames,
           "Also write the camera images of the first N steps to OUT/frames/ (same as --set run.frames=N)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(0, kIntMax));
   run_cmd->add_flag("--force", run.force, "Replace OUT if it exists and is not empty");
   CLI::Option* resume_opt = run_cmd->add_option("--resume", run.resume,
                                                 "Continue the run (or every unfinished seed) in DIR from its "
@@ -288,8 +306,8 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("network", eval.network, "A network.bin from a run folder")->required();
   eval_cmd->add_option("config", eval.config, "TOML config file of the world to evaluate in")->required();
   eval_cmd->add_option("--set", eval.sets, "Override a config key (repeatable)")->take_all();
-  eval_cmd->add_option("--seed", eval.seed, "Run seed")->check(CLI::NonNegativeNumber);
-  eval_cmd->add_option("--trials", eval.trials, "Number of trials")->check(CLI::PositiveNumber);
+  eval_cmd->add_option("--seed", eval.seed, "Run seed")->check(whole_number(0, kSeedMax));
+  eval_cmd->add_option("--trials", eval.trials, "Number of trials")->check(whole_number(1, kIntMax));
   eval_cmd->add_option("--out", eval.out, "Also write a run folder");
   eval_cmd->add_flag("--force", eval.force, "Replace OUT if it exists and is not empty");
 
@@ -321,6 +339,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() != 0) {
       if (const auto m = leftover_messages(app); !m.empty()) return report(m);
+      // A flag's value its check refused (whole_number): said with the command's path, as above.
+      if (dynamic_cast<const CLI::ValidationError*>(&e) != nullptr) {
+        std::string path;
+        parsed_leaf(app, path);
+        return report({(path.empty() ? "" : path + ": ") + e.what()});
+      }
     }
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;

@@ -12,6 +12,7 @@
 #include "autotelic/io/atomic_file.hpp"
 #include "autotelic/io/sweep.hpp"
 #include "autotelic/view/sweep_aggregate.hpp"
+#include "whole_number.hpp"
 
 namespace autotelic::cli {
 namespace {
@@ -191,7 +192,7 @@ CLI::App* add_sweep_command(CLI::App& app, SweepArgs& a) {
       "--seeds", a.seeds,
       "Seeds A..B (\"A-B\", or one seed A) of every point, in place of the sweep file's seeds");
   a.plan->add_option("--trials", a.trials, "Trials per run, in place of the sweep file's trials")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, kIntMax));
   a.plan
       ->add_option("--set", a.sets,
                    "Override a key of the base config for every point, e.g. --set run.checkpoint_every=10 "
@@ -200,33 +201,33 @@ CLI::App* add_sweep_command(CLI::App& app, SweepArgs& a) {
 
   a.run = sweep->add_subcommand("run", "Run the sweep's unfinished tasks that no other process holds");
   a.run->add_option("dir", a.dir, "Sweep folder")->required();
-  a.run->add_option("--jobs", a.jobs, "Tasks at once")->check(CLI::PositiveNumber);
+  a.run->add_option("--jobs", a.jobs, "Tasks at once")->check(whole_number(1, kIntMax));
   CLI::Option* task =
-      a.run->add_option("--task", a.task, "Run only task I (tasks.tsv)")->check(CLI::NonNegativeNumber);
+      a.run->add_option("--task", a.task, "Run only task I (tasks.tsv)")->check(whole_number(0, kIntMax));
   CLI::Option* array = a.run->add_flag("--array-task", a.array_task,
                                        "Run the tasks of Slurm array element SLURM_ARRAY_TASK_ID");
   task->excludes(array);
   a.run
       ->add_option("--tasks-per-element", a.tasks_per_element,
                    "With --array-task: tasks per element (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, kIntMax));
 
   a.slurm = sweep->add_subcommand("slurm", "Write DIR/sweep.sbatch, a Slurm job array of the sweep");
   a.slurm->add_option("dir", a.dir, "Sweep folder (on a file system every node shares)")->required();
   a.slurm->add_option("--partition", a.partition, "Partition (default: the cluster's)");
   a.slurm->add_option("--time", a.time, "Time limit per element, e.g. 02:00:00");
   a.slurm->add_option("--cpus-per-task", a.cpus_per_task, "CPUs per element; its tasks run this many at once")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, kIntMax));
   a.slurm->add_option("--max-parallel", a.max_parallel, "Elements at once (default: no limit)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, kIntMax));
   a.slurm
       ->add_option("--tasks-per-element", a.tasks_per_element,
                    "Tasks per element (default: the fewest that fit MaxArraySize)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, kIntMax));
   a.slurm
       ->add_option("--signal-before", a.signal_before_s,
                    "Seconds before the time limit at which elements checkpoint and requeue (default 120)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, kIntMax));
   a.slurm->add_flag("--submit", a.submit, "Submit it with sbatch and print the job id");
 
   a.status = sweep->add_subcommand("status", "Count the sweep's tasks: done, running, pending, failed");
