@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""The Python bindings' speed figures (issues 11 and 19); a benchmark, not a test: it prints, never fails.
+"""The Python bindings' speed figures ; a benchmark, not a test: it prints, never fails.
 
-1. ArenaEnv.step in a plain Python loop, steps/s (target >= 100k; no slower than before issue 19).
+1. ArenaEnv.step in a plain Python loop, steps/s (target >= 100k).
 2. Run.run_trials(N) beside the command line's N-trial run of the same config and seed (target within 5%).
 3. A Python signal: steps/s of a run whose signal is a trivial Python callable (r = 0: no learning), beside
    the C++ signal with learning off (the same steps skipped), and the extra cost per step beside the cost of

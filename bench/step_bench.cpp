@@ -47,7 +47,8 @@ void full_step_signal(benchmark::State& state, const char* signal) {
   full_step(state, c);
 }
 
-// The full step of paper-internal (error-centroid) with either learner (issue 17: actor-critic at most 1.3x).
+// The full step of paper-internal (error-centroid) with either learner (target: the actor-critic at most
+// 1.3x crbp's).
 void full_step_learner(benchmark::State& state, agent::LearnerKind learner) {
   experiment::Config c = scenes::paper_internal();
   c.learning.learner = learner;
@@ -56,7 +57,7 @@ void full_step_learner(benchmark::State& state, agent::LearnerKind learner) {
 }
 
 // The full step of configs/sonar.toml (camera + sonar, fused by bearing) against the camera alone in the same
-// world (issue 18: at most 1.15x). Both trained by the paper's error-centroid on crbp.
+// world (the target: at most 1.15x). Both trained by the paper's error-centroid on crbp.
 void BM_FullStepSonar(benchmark::State& state) {
   full_step(state, scenes::load_scene(std::string(AUTOTELIC_CONFIGS) + "/sonar.toml"));
 }

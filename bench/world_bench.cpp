@@ -37,7 +37,7 @@ void BM_WorldStepAndRenderTwoDecoys(benchmark::State& state) {
   run_world(state, arena);
 }
 
-// The richer world: two Pioneers (the decoy and one orbiting), a random walker and a flicker panel.
+// A richer world: two Pioneers (the decoy and one orbiting), a random walker and a flicker panel.
 sim::ArenaParams four_bodies() {
   sim::ArenaParams arena;
   sim::BodyParams orbiter;
@@ -165,7 +165,7 @@ void run_sonar(benchmark::State& state, const sim::ArenaParams& arena, const sim
   state.SetItemsProcessed(state.iterations());
 }
 
-// The target: at most 0.15 us a step in the paper's world.
+// The target: at most 0.15 us a step in the paper's world.
 void BM_SonarPaperWorld(benchmark::State& state) { run_sonar(state, sim::ArenaParams{}, sim::SonarParams{}); }
 
 void BM_SonarTwoDecoys(benchmark::State& state) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The experiments of docs/drives.md (issue 20, docs/how-to/drives.md): does curiosity help a robot that must feed
+"""The experiments of docs/drives.md (docs/how-to/drives.md): does curiosity help a robot that must feed
 itself, or distract it? configs/homeostasis.toml (a mobile robot, the paper's wall, the wall-following decoy
 without legs, three food sources, drives on) under the `drives` signal alone, `error-centroid` alone, `mix`es
 of both at three ratios, and motor learning off; both learners; then the same with the decoy removed.

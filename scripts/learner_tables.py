@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The tables of docs/beyond.md's learner sections (issue 17): every point of the given sweep folders as one
+"""The tables of docs/beyond.md's learner sections: every point of the given sweep folders as one
 row, with its learner, signal and control, per world.
 
 Usage: scripts/learner_tables.py STUDY_DIR > tables.md

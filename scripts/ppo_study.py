@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The PPO results of docs/python.md (issue 19): examples/ppo_arena.py with its defaults, 3 seeds each.
+"""The PPO results of docs/python.md: examples/ppo_arena.py with its defaults, 3 seeds each.
 
 1. reward "score" in the paper's world: when the running mean score of 32 episodes first reaches 0.8 (env
    steps, wall time), and score and visible over the last tenth of the episodes.

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The learners' sanity gate (issue 17, docs/beyond.md) over sweep folders.
+"""The learners' sanity gate (docs/beyond.md) over sweep folders.
 
 Usage: scripts/sanity_gate.py SWEEP_DIR [SWEEP_DIR ...] [--signal NAME] [--from A --to B]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The experiments of docs/senses.md (issue 18, docs/how-to/senses.md): the camera against camera + sonar fused by
+"""The experiments of docs/senses.md (docs/how-to/senses.md): the camera against camera + sonar fused by
 bearing, a gray-0 walker the camera cannot see, the noisy TV with sonar, the compass and the robot's own
 error as inputs, and the sonar's weight; both learners, 10 seeds each.
 
@@ -32,7 +32,7 @@ CAMERA = {"senses": ["camera"], "signal.fusion": "camera"}
 
 # name: (config, overrides, control's name or None, the experiment it answers)
 # name: (config, overrides, the controls it is tested against, the experiment it answers). The controls of
-# the sonar: the camera alone (the issue's comparison) and the camera alone fused by bearing (the same 1-D
+# the sonar: the camera alone (the study's comparison) and the camera alone fused by bearing (the same 1-D
 # rule without the sonar), so that what the sonar does is told apart from what the fusion rule does.
 CONDITIONS = {
     "camera": ("configs/paper-internal.toml", CAMERA, (), 1),

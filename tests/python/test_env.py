@@ -1,5 +1,5 @@
 """ArenaEnv against the rules of Gymnasium's env checker (gymnasium.utils.env_checker), written out since
-Debian has no gymnasium package, and the environment's own contract (issue 11)."""
+Debian has no gymnasium package, and the environment's own contract."""
 
 import math
 

@@ -1,5 +1,5 @@
 """VectorArenaEnv against Gymnasium 1.0's VectorEnv rules (written out: Debian has no gymnasium), any
-signal as a reward for either env, and the curiosity module's life (issue 19)."""
+signal as a reward for either env, and the curiosity module's life."""
 
 import threading
 import time
