@@ -13,6 +13,7 @@
 #include "autotelic/io/network_file.hpp"
 #include "autotelic/io/run_folder.hpp"
 #include "autotelic/learn/network_codec.hpp"
+#include "scenes.hpp"
 #include "test_support.hpp"
 
 using namespace autotelic;
@@ -88,6 +89,26 @@ std::uint32_t version_of(const std::string& bytes) {
 TEST(Checkpoint, ItIsFormatSeven) {
   EXPECT_EQ(version_of(encode_checkpoint(after_trials(small_config(1), 2))), kCheckpointFormatVersion);
   EXPECT_EQ(kCheckpointFormatVersion, 7u);
+}
+
+// Golden checkpoints: the FNV-1a hash of the bytes of a short seeded run's checkpoint, one per controller
+// state the format carries, so that any change of the layout (or of what a trial leaves behind) fails here
+// and asks for a new format version.
+std::uint64_t checkpoint_hash(const Config& c, int trials) {
+  return core::fnv1a64(encode_checkpoint(after_trials(c, trials)));
+}
+
+TEST(Checkpoint, GoldenBytesOfThePapersLearner) {
+  EXPECT_EQ(checkpoint_hash(scenes::with(scenes::paper_internal(), 3, 11), 2), 9983650929363866876ULL);
+}
+
+TEST(Checkpoint, GoldenBytesOfTheActorCritic) {
+  const Config c = scenes::load_scene(std::string(AUTOTELIC_TEST_DATA) + "/ac_map.toml");
+  EXPECT_EQ(checkpoint_hash(scenes::with(c, 3, 11), 2), 15785226441312029530ULL);
+}
+
+TEST(Checkpoint, GoldenBytesOfAMobileRobotWithDrives) {
+  EXPECT_EQ(checkpoint_hash(scenes::with(scenes::homeostasis(), 3, 11), 1), 14523144760545699822ULL);
 }
 
 TEST(Checkpoint, DrivesAndMixPartsRoundTrip) {
