@@ -137,7 +137,8 @@ TEST(Arena, DevelopingRobotTurnIsCappedAtMaxRate) {
 TEST(Arena, BearingOfDecoyDueNorthFromAnEastFacingRobotIsLeftNinety) {
   ArenaParams p;
   ArenaState s = make_arena(p, 0.0);
-  EXPECT_NEAR(decoy_bearing_rad(s), kPi / 2, 1e-12);
+  ASSERT_GE(s.leg_body, 0);
+  EXPECT_NEAR(bearing_rad(s, s.leg_body), kPi / 2, 1e-12);
 }
 
 TEST(Arena, TheWorldIsItsEnabledBodiesInOrder) {
@@ -195,7 +196,6 @@ TEST(Arena, WithoutALegBodyALegEndsAtTrialSteps) {
     ++steps;
   }
   EXPECT_EQ(steps, 25);
-  EXPECT_EQ(decoy_bearing_rad(s), 0.0);
 }
 
 namespace {

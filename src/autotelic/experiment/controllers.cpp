@@ -22,8 +22,6 @@ const std::array<ControllerEntry, 2> kRegistry = {{
 
 }  // namespace
 
-std::span<const ControllerEntry> controller_registry() { return kRegistry; }
-
 const ControllerEntry* find_controller(std::string_view name) {
   for (const ControllerEntry& e : kRegistry) {
     if (e.name == name) return &e;

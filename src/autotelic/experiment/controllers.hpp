@@ -3,7 +3,6 @@
 // whether a run learns asks `learns` here rather than testing names.
 
 #include <memory>
-#include <span>
 #include <string>
 #include <string_view>
 
@@ -19,9 +18,6 @@ struct ControllerEntry {
   bool learns;               ///< it has a network, a signal and a learner (`learning.*`, `network.*`)
   std::unique_ptr<agent::Controller> (*make)(const Config&);
 };
-
-/// Every controller, in the order messages list them.
-std::span<const ControllerEntry> controller_registry();
 
 /// The controller named `name`, or nullptr.
 const ControllerEntry* find_controller(std::string_view name);

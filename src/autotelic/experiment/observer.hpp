@@ -21,7 +21,7 @@ struct StepView {
   std::span<const float> prediction;      ///< P_(t-1); empty when there was none
   std::span<const float> map;             ///< E_t (the signal's map) when info->has_prediction; else empty
   int level = 0;                          ///< motor level step 9 is about to perform
-  double decoy_bearing_rad = 0.0;  ///< the leg body's bearing from the heading (sim::decoy_bearing_rad)
+  double decoy_bearing_rad = 0.0;  ///< the leg body's bearing from the heading (sim::seen_decoy_bearing_rad)
   bool decoy_in_view = false;      ///< any part of it in S_t
 };
 

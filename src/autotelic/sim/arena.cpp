@@ -644,8 +644,6 @@ double bearing_rad(const ArenaState& s, int index) {
   return core::wrap_angle(std::atan2(to.y, to.x) - s.heading_rad);
 }
 
-double decoy_bearing_rad(const ArenaState& s) { return s.leg_body >= 0 ? bearing_rad(s, s.leg_body) : 0.0; }
-
 int find_body(const ArenaParams& params, const ArenaState& s, const std::string& name) {
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
     if (params.bodies[s.body_params[i]].name == name) return static_cast<int>(i);

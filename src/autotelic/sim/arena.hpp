@@ -344,9 +344,6 @@ std::array<double, kRangeSensorDeg.size()> read_ranges(const ArenaParams& params
 /// left positive.
 double bearing_rad(const ArenaState& state, int index);
 
-/// The bearing of the leg body (the paper's moving decoy); 0 when there is none.
-double decoy_bearing_rad(const ArenaState& state);
-
 /// The index into state.bodies of the enabled body named `name`, or -1.
 int find_body(const ArenaParams& params, const ArenaState& state, const std::string& name);
 

@@ -442,14 +442,4 @@ bool body_in_view(const CameraFrame& f, int index) {
   return index >= 0 && index < kMaxBodies && f.in_view[index];
 }
 
-void blob_image(const CameraParams& p, const CameraFrame& f, core::Image& out) {
-  if (out.width != p.rays || out.height != p.blob_rows) out = core::Image(p.rays, p.blob_rows);
-  core::fill(out, 0.0f);
-  for (int c = 0; c < p.rays; ++c) {
-    for (int row = f.column_top[c]; row >= 0 && row <= f.column_bottom[c]; ++row) {
-      out.at(c, row) = f.column_gray[c];
-    }
-  }
-}
-
 }  // namespace autotelic::sim

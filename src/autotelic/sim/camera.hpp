@@ -80,9 +80,6 @@ void render(const CameraParams& params, core::Vec2 eye, double heading_rad, std:
 /// True when some ray of the last render met body `index` first (any part of it is in view).
 bool body_in_view(const CameraFrame& frame, int index);
 
-/// The full-resolution blob image (rays x blob_rows, values 0..1) of the last render, for pictures.
-void blob_image(const CameraParams& params, const CameraFrame& frame, core::Image& out);
-
 /// A blob's range and half-height in rows (floor(atan2(robot_height / 2, range) / deg_per_row)) from a
 /// box's frame and the unit direction `dir` of its centre column's ray, with an approximate atan: true
 /// when they are sure to be those of the exact range and atan2 (the ray runs more than 1e-9 m inside the
