@@ -278,7 +278,12 @@ std::unique_ptr<PyRun> load_run(const std::string& dir) {
   std::string bytes;
   if (std::string e = io::read_file(dir + "/" + io::kCheckpointFile, bytes); !e.empty())
     throw py::value_error(e);
-  if (std::string e = io::decode_checkpoint(bytes, run->state()); !e.empty())
+  std::string toml;
+  std::vector<std::string> keys;
+  if (std::string e = io::read_file(dir + "/" + io::kConfigFile, toml); !e.empty()) throw py::value_error(e);
+  if (std::string e = io::config_toml_keys(toml, dir + "/" + io::kConfigFile, keys); !e.empty())
+    throw py::value_error(e);
+  if (std::string e = io::decode_checkpoint(bytes, run->state(), &keys); !e.empty())
     throw py::value_error(dir + "/" + io::kCheckpointFile + ": " + e);
   return run;
 }

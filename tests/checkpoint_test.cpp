@@ -13,6 +13,7 @@
 #include "autotelic/io/network_file.hpp"
 #include "autotelic/io/run_folder.hpp"
 #include "autotelic/learn/network_codec.hpp"
+#include "checkpoint_support.hpp"
 #include "scenes.hpp"
 #include "test_support.hpp"
 
@@ -21,10 +22,14 @@ using namespace autotelic::experiment;
 using namespace autotelic::io;
 using autotelic::learn::encode_network;
 namespace fs = std::filesystem;
+using autotelic::testing_support::as_format7;
 using autotelic::testing_support::damaged;
+using autotelic::testing_support::key_names_without;
+using autotelic::testing_support::key_values_without;
 using autotelic::testing_support::Outcome;
 using autotelic::testing_support::sh;
 using autotelic::testing_support::slurp;
+using autotelic::testing_support::with_key_values;
 
 namespace {
 
@@ -86,29 +91,124 @@ std::uint32_t version_of(const std::string& bytes) {
   return v;
 }
 
-TEST(Checkpoint, ItIsFormatSeven) {
+TEST(Checkpoint, ItIsFormatEight) {
   EXPECT_EQ(version_of(encode_checkpoint(after_trials(small_config(1), 2))), kCheckpointFormatVersion);
-  EXPECT_EQ(kCheckpointFormatVersion, 7u);
+  EXPECT_EQ(kCheckpointFormatVersion, 8u);
+  EXPECT_EQ(kOldestCheckpointFormatVersion, 7u);
 }
 
 // Golden checkpoints: the FNV-1a hash of the bytes of a short seeded run's checkpoint, one per controller
 // state the format carries, so that any change of the layout (or of what a trial leaves behind) fails here
-// and asks for a new format version.
-std::uint64_t checkpoint_hash(const Config& c, int trials) {
-  return core::fnv1a64(encode_checkpoint(after_trials(c, trials)));
+// and asks for a new format version. Each also pins its format 7 bytes (as the builds before format 8 wrote
+// them): format 8 changed only the config's tie, and the format 7 checkpoints the tests read are real ones.
+struct GoldenHashes {
+  std::uint64_t format8 = 0;
+  std::uint64_t format7 = 0;
+};
+
+GoldenHashes checkpoint_hashes(const Config& c, int trials) {
+  const RunState s = after_trials(c, trials);
+  const std::string bytes = encode_checkpoint(s);
+  return {core::fnv1a64(bytes), core::fnv1a64(as_format7(bytes, s, config_hash(c)))};
 }
 
 TEST(Checkpoint, GoldenBytesOfThePapersLearner) {
-  EXPECT_EQ(checkpoint_hash(scenes::with(scenes::paper_internal(), 3, 11), 2), 9983650929363866876ULL);
+  const GoldenHashes h = checkpoint_hashes(scenes::with(scenes::paper_internal(), 3, 11), 2);
+  EXPECT_EQ(h.format8, 6352540482889006298ULL);
+  EXPECT_EQ(h.format7, 9983650929363866876ULL);
 }
 
 TEST(Checkpoint, GoldenBytesOfTheActorCritic) {
   const Config c = scenes::load_scene(std::string(AUTOTELIC_TEST_DATA) + "/ac_map.toml");
-  EXPECT_EQ(checkpoint_hash(scenes::with(c, 3, 11), 2), 15785226441312029530ULL);
+  const GoldenHashes h = checkpoint_hashes(scenes::with(c, 3, 11), 2);
+  EXPECT_EQ(h.format8, 10869701772924306620ULL);
+  EXPECT_EQ(h.format7, 15785226441312029530ULL);
 }
 
 TEST(Checkpoint, GoldenBytesOfAMobileRobotWithDrives) {
-  EXPECT_EQ(checkpoint_hash(scenes::with(scenes::homeostasis(), 3, 11), 1), 14523144760545699822ULL);
+  const GoldenHashes h = checkpoint_hashes(scenes::with(scenes::homeostasis(), 3, 11), 1);
+  EXPECT_EQ(h.format8, 43132872827541999ULL);
+  EXPECT_EQ(h.format7, 14523144760545699822ULL);
+}
+
+TEST(Checkpoint, AFormatSevenCheckpointResumesToTheUninterruptedRun) {
+  const Config c = small_config(3);
+  RunState straight = after_trials(c, 6);
+  RunState first = after_trials(c, 2);
+  const std::string bytes = as_format7(encode_checkpoint(first), first, config_hash(c));
+  ASSERT_EQ(version_of(bytes), 7u);
+  RunState resumed = start_run(c);
+  ASSERT_EQ(decode_checkpoint(bytes, resumed), "");
+  while (!run_finished(resumed)) run_trial(resumed);
+  EXPECT_EQ(trials_csv(resumed.trials), trials_csv(straight.trials));
+  EXPECT_EQ(encode_network(*resumed.controller->network()), encode_network(*straight.controller->network()));
+}
+
+// A build before drives.w_restless hashed the config without it; its config.toml does not name the key.
+TEST(Checkpoint, AFormatSevenCheckpointOfABuildBeforeAKeyResumesWithTheKeysItsFileNames) {
+  const Config c = small_config(3);
+  const RunState first = after_trials(c, 2);
+  const std::vector<std::string> written = key_names_without(c, "drives.w_restless");
+  const std::string bytes = as_format7(encode_checkpoint(first), first, config_hash(c, written));
+  RunState s = start_run(c);
+  EXPECT_EQ(decode_checkpoint(bytes, s, &written), "");
+  RunState all = start_run(c);  // without the file's keys every key counts: the hash is another config's
+  EXPECT_NE(decode_checkpoint(bytes, all).find("another config than config.toml (format 7"),
+            std::string::npos);
+}
+
+TEST(Checkpoint, FormatSevenHashOverEveryKeyIsTheOldHash) {
+  const Config c = scenes::homeostasis();
+  std::vector<std::string> every;
+  for (const auto& kv : key_values(c)) every.push_back(kv.first);
+  EXPECT_EQ(config_hash(c, every), config_hash(c));
+}
+
+TEST(Checkpoint, TomlValuesTextOfEveryKeyIsToTomlValues) {
+  for (const char* scene : {"/../tests/data/busy_world.toml", "/../tests/data/homeostasis_ac_mix.toml",
+                            "/../tests/data/signal_mix.toml", "/paper-internal.toml", "/homeostasis.toml",
+                            "/sonar.toml", "/ghost.toml"}) {
+    const Config c = scenes::load_scene(std::string(AUTOTELIC_CONFIGS) + scene);
+    EXPECT_EQ(toml_values_text(key_values(c)), to_toml_values(c)) << scene;
+  }
+}
+
+TEST(Checkpoint, AKeyTheCheckpointLacksIsNoDifferenceAtItsDefault) {
+  const Config c = small_config(3);
+  const RunState first = after_trials(c, 2);
+  const std::string bytes =
+      with_key_values(encode_checkpoint(first), first, key_values_without(c, "drives.w_restless"));
+  RunState s = start_run(c);
+  EXPECT_EQ(decode_checkpoint(bytes, s), "");
+  EXPECT_EQ(s.trials.size(), 2u);
+}
+
+TEST(Checkpoint, AKeyTheCheckpointLacksAwayFromItsDefaultIsRefusedNamingIt) {
+  Config c = small_config(3);
+  const RunState first = after_trials(c, 2);
+  const std::string bytes =
+      with_key_values(encode_checkpoint(first), first, key_values_without(c, "drives.w_restless"));
+  c.world.drives.w_restless = 2.0;
+  RunState s = start_run(c);
+  EXPECT_EQ(decode_checkpoint(bytes, s),
+            "the checkpoint was made with another config than config.toml: drives.w_restless: absent in the "
+            "checkpoint, 2.0 in config.toml");
+  // The same when config.toml names the key (as one that sets it to 2.0 does).
+  RunState named = start_run(c);
+  const std::vector<std::string> every = key_names_without(c, "");
+  EXPECT_NE(decode_checkpoint(bytes, named, &every).find("drives.w_restless"), std::string::npos);
+}
+
+TEST(Checkpoint, AKeyThisBuildDoesNotKnowIsRefusedNamingIt) {
+  const Config c = small_config(3);
+  const RunState first = after_trials(c, 2);
+  auto values = key_values(c);
+  values.emplace_back("run.retired", "4");
+  const std::string bytes = with_key_values(encode_checkpoint(first), first, values);
+  RunState s = start_run(c);
+  EXPECT_EQ(decode_checkpoint(bytes, s),
+            "the checkpoint was made with another config than config.toml: run.retired: 4 in the checkpoint, "
+            "no such key in config.toml");
 }
 
 TEST(Checkpoint, DrivesAndMixPartsRoundTrip) {
@@ -150,20 +250,25 @@ TEST(Checkpoint, DrivesAndMixPartsRoundTrip) {
 
 TEST(Checkpoint, AnotherFormatVersionIsRefusedNamingBoth) {
   std::string bytes = encode_checkpoint(after_trials(small_config(1), 1));
-  for (std::uint32_t v : {6u, 8u}) {
+  for (std::uint32_t v : {6u, 9u}) {
     std::memcpy(bytes.data() + 8, &v, sizeof v);
     const std::uint64_t sum = core::checksum64(std::string_view(bytes).substr(0, bytes.size() - 8));
     std::memcpy(bytes.data() + bytes.size() - 8, &sum, sizeof sum);
     RunState s = start_run(small_config(1));
     EXPECT_EQ(decode_checkpoint(bytes, s),
-              "checkpoint format version " + std::to_string(v) + ", this build reads version 7");
+              "checkpoint format version " + std::to_string(v) + ", this build reads versions 7 to 8");
   }
 }
 
-TEST(Checkpoint, AnotherConfigIsRefused) {
+TEST(Checkpoint, AnotherConfigIsRefusedNamingEachKeyAndBothValues) {
   const std::string bytes = encode_checkpoint(after_trials(small_config(1), 1));
-  RunState other = start_run(small_config(2));
-  EXPECT_NE(decode_checkpoint(bytes, other).find("another config"), std::string::npos);
+  Config c = small_config(2);
+  c.run.checkpoint_every = 7;
+  RunState other = start_run(c);
+  EXPECT_EQ(
+      decode_checkpoint(bytes, other),
+      "the checkpoint was made with another config than config.toml: run.seed: 1 in the checkpoint, 2 in "
+      "config.toml; run.checkpoint_every: 100 in the checkpoint, 7 in config.toml");
 }
 
 TEST(Checkpoint, HundredsOfDamagedCheckpointsAreRefusedWithAMessage) {

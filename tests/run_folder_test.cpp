@@ -468,3 +468,35 @@ TEST(TrialsCsv, EveryGroupParsesBackToItsColumnSet) {
   EXPECT_EQ(io::trials_csv_header(read_set), io::trials_csv_header(set));
   EXPECT_EQ(io::trials_csv(read, read_set), io::trials_csv({r}, set));
 }
+
+std::vector<std::string> sorted(std::vector<std::string> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+TEST(ConfigToml, ItsKeysAreTheKeyValuesOfItsConfig) {
+  for (const char* scene : {"/paper-internal.toml", "/homeostasis.toml", "/../tests/data/busy_world.toml",
+                            "/../tests/data/signal_mix.toml"}) {
+    const experiment::ConfigResult r = experiment::load_config(std::string(AUTOTELIC_CONFIGS) + scene, {});
+    ASSERT_TRUE(r.ok()) << scene;
+    std::vector<std::string> names, keys;
+    for (const auto& kv : experiment::key_values(r.config)) names.push_back(kv.first);
+    ASSERT_EQ(io::config_toml_keys(experiment::to_toml(r.config), "config.toml", keys), "") << scene;
+    EXPECT_EQ(sorted(keys), sorted(names)) << scene;
+  }
+}
+
+TEST(ConfigToml, KeysAreNamedAsKeyValuesNamesThem) {
+  const std::string text =
+      "senses = [\"camera\"]\n[run]\nseed = 3\n[signal]\nmix.drives = 1.0\n"
+      "[[body]]\nname = \"ghost\"\nx_m = 1.0\n";
+  std::vector<std::string> keys;
+  ASSERT_EQ(io::config_toml_keys(text, "config.toml", keys), "");
+  EXPECT_EQ(sorted(keys), sorted({"senses", "run.seed", "signal.mix.drives", "body.ghost.x_m"}));
+}
+
+TEST(ConfigToml, ABrokenFileNamesItsLine) {
+  std::vector<std::string> keys;
+  const std::string e = io::config_toml_keys("[run]\nseed = 3\nseed = = 4\n", "dir/config.toml", keys);
+  EXPECT_TRUE(contains(e, "dir/config.toml:3: ")) << e;
+}

@@ -9,10 +9,15 @@
 #include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
+#include "autotelic/core/version.hpp"
 #include "autotelic/experiment/step.hpp"
+#include "autotelic/io/checkpoint.hpp"
 #include "autotelic/io/run_folder.hpp"
+#include "checkpoint_support.hpp"
 #include "scenes.hpp"
 #include "test_support.hpp"
 
@@ -33,6 +38,22 @@ experiment::Config small_run() {
   c.run.checkpoint_every = 2;
   c.record.trials = {"2,5"};
   return c;
+}
+
+// small_run() in `dir`, stopped by a SIGTERM at its checkpoint after trial 3.
+void run_stopped_after_three(const fs::path& dir) {
+  std::atomic<int> stop{0};
+  io::SessionOptions o;
+  o.stop = &stop;
+  o.on_trial = [&](int done, int) {
+    if (done == 3) stop = SIGTERM;
+  };
+  ASSERT_EQ(io::run_new(dir.string(), small_run(), o).exit_code, 128 + SIGTERM);
+  ASSERT_TRUE(fs::exists(dir / io::kCheckpointFile));
+}
+
+void overwrite(const fs::path& file, const std::string& bytes) {
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
 }
 
 }  // namespace
@@ -96,6 +117,57 @@ TEST(Session, AStopCheckpointsAtATrialBoundaryAndTheResumeGivesTheSameBytes) {
   EXPECT_NE(again.message.find("already finished"), std::string::npos);
   fs::remove_all(straight);
   fs::remove_all(stopped);
+}
+
+// A folder of a build before drives.w_restless: its config.toml does not name the key and its checkpoint
+// does not record it (format 8) or hashed the config without it (format 7). It resumes to the same bytes.
+TEST(Session, AFolderWhoseConfigTomlLacksAKeyAtItsDefaultResumesToTheSameBytes) {
+  const fs::path straight = scratch("lacks-straight");
+  ASSERT_EQ(io::run_new(straight.string(), small_run(), {}).exit_code, 0);
+  const std::string key = "drives.w_restless";
+  const experiment::Config c = small_run();
+  const experiment::RunState layout = experiment::start_run(c);
+  for (int format : {7, 8}) {
+    const fs::path d = scratch("lacks-" + std::to_string(format));
+    run_stopped_after_three(d);
+    const std::string toml = testing_support::without_key_line(slurp(d / io::kConfigFile), key);
+    ASSERT_EQ(toml.find("w_restless"), std::string::npos);
+    overwrite(d / io::kConfigFile, toml);
+    const std::string bytes = slurp(d / io::kCheckpointFile);
+    overwrite(d / io::kCheckpointFile,
+              format == 7 ? testing_support::as_format7(
+                                bytes, layout, io::config_hash(c, testing_support::key_names_without(c, key)))
+                          : testing_support::with_key_values(bytes, layout,
+                                                             testing_support::key_values_without(c, key)));
+    const io::SessionResult r = io::resume(d.string(), 1, {});
+    ASSERT_EQ(r.exit_code, 0) << format << ": " << r.message;
+    for (const char* f : {io::kTrialsFile, io::kSummaryFile, io::kNetworkFile, io::kRecordingFile}) {
+      EXPECT_EQ(slurp(d / f), slurp(straight / f)) << format << ": " << f;
+    }
+    fs::remove_all(d);
+  }
+  fs::remove_all(straight);
+}
+
+TEST(Session, AChangedKeyValueIsRefusedNamingTheKeyAndBothValuesAndWritesNothing) {
+  const fs::path d = scratch("changed");
+  run_stopped_after_three(d);
+  std::string toml = slurp(d / io::kConfigFile);
+  const std::string line = "\ncheckpoint_every = 2";
+  ASSERT_NE(toml.find(line), std::string::npos);
+  toml.replace(toml.find(line), line.size(), "\ncheckpoint_every = 3");
+  overwrite(d / io::kConfigFile, toml);
+  const std::string csv = slurp(d / io::kTrialsFile), checkpoint = slurp(d / io::kCheckpointFile);
+  const io::SessionResult r = io::resume(d.string(), 1, {});
+  EXPECT_EQ(r.exit_code, io::kExitBadInput);
+  EXPECT_NE(r.message.find("checkpoint.bin: the checkpoint was made with another config than config.toml: "
+                           "run.checkpoint_every: 2 in the checkpoint, 3 in config.toml"),
+            std::string::npos)
+      << r.message;
+  EXPECT_EQ(slurp(d / io::kTrialsFile), csv);
+  EXPECT_EQ(slurp(d / io::kCheckpointFile), checkpoint);
+  EXPECT_FALSE(fs::exists(d / io::kSummaryFile));
+  fs::remove_all(d);
 }
 
 TEST(Session, TheCallersObserverSeesEveryStepAndChangesNothing) {

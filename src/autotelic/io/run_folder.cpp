@@ -1,5 +1,7 @@
 #include "autotelic/io/run_folder.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -473,6 +475,47 @@ std::string read_run_folder(const std::string& dir, RunFolder& out) {
   if (in_file != recorded)
     return rec_path + ": holds trials " + trial_list(in_file) + " (" + referenced + ")";
   out.recording = std::move(rec);
+  return "";
+}
+
+namespace {
+
+// The keys of table `t` under `prefix` ("" or "a.b."); [[body]] tables by their name.
+void named_keys(const toml::table& t, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& [k, v] : t) {
+    const std::string key = prefix + std::string(k.str());
+    if (const toml::table* sub = v.as_table()) {
+      named_keys(*sub, key + ".", out);
+      continue;
+    }
+    const toml::array* list = v.as_array();
+    if (list == nullptr || list->empty() || !list->is_array_of_tables()) {
+      out.push_back(key);
+      continue;
+    }
+    for (const toml::node& item : *list) {
+      const toml::table& body = *item.as_table();
+      const std::string name = body["name"].value_or(std::string());
+      std::vector<std::string> fields;
+      named_keys(body, key + "." + name + ".", fields);
+      for (std::string& f : fields) {
+        if (f != key + "." + name + ".name") out.push_back(std::move(f));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::string config_toml_keys(std::string_view text, const std::string& path, std::vector<std::string>& out) {
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    return path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description());
+  }
+  out.clear();
+  named_keys(root, "", out);
   return "";
 }
 

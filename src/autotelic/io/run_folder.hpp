@@ -102,6 +102,11 @@ std::string summary_json(const experiment::Config& config,
 std::string parse_summary_json(std::string_view text, const std::string& path,
                                std::vector<std::pair<std::string, std::string>>& out);
 
+/// The keys config.toml's `text` (`path` for messages) names, as experiment::key_values names them:
+/// "table.key" (a dotted key in a table, "signal.mix.drives", joined the same way), a body's "body.NAME.key",
+/// a key outside every table by itself. Returns "" or the parse error naming path:line.
+std::string config_toml_keys(std::string_view text, const std::string& path, std::vector<std::string>& out);
+
 /// A finished run folder as read back.
 struct RunFolder {
   std::string dir;

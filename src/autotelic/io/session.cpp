@@ -225,6 +225,14 @@ std::string read_recording(const fs::path& path, Run& run) {
   return "";
 }
 
+// The keys `dir`'s config.toml names: a checkpoint of a build that knew fewer keys resumes with the others at
+// their defaults.
+std::string written_keys(const fs::path& dir, std::vector<std::string>& keys) {
+  std::string text;
+  if (std::string e = read_file(path_in(dir, kConfigFile), text); !e.empty()) return e;
+  return config_toml_keys(text, path_in(dir, kConfigFile), keys);
+}
+
 SessionResult resume_one(const fs::path& dir, const SessionOptions& options) {
   ConfigResult loaded = experiment::load_config(path_in(dir, kConfigFile), {});
   if (!loaded.ok()) return {kExitBadInput, loaded.errors.front()};
@@ -239,7 +247,9 @@ SessionResult resume_one(const fs::path& dir, const SessionOptions& options) {
   if (has_checkpoint) {
     if (std::string e = read_file(path_in(dir, kCheckpointFile), bytes); !e.empty())
       return {kExitBadInput, e};
-    if (std::string e = decode_checkpoint(bytes, run->state); !e.empty()) {
+    std::vector<std::string> keys;
+    if (std::string e = written_keys(dir, keys); !e.empty()) return {kExitBadInput, e};
+    if (std::string e = decode_checkpoint(bytes, run->state, &keys); !e.empty()) {
       return {kExitBadInput, path_in(dir, kCheckpointFile) + ": " + e};
     }
     f.frames_written =

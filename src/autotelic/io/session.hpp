@@ -49,6 +49,8 @@ SessionResult run_seeds(const std::string& dir, const experiment::Config& base,
                         const std::vector<std::uint64_t>& seeds, int jobs, const SessionOptions& options);
 
 /// Continues the run (or every unfinished seed of the multi-seed run) in `dir`. A finished run is left alone.
+/// The checkpoint must have been made with config.toml's values, key by key (a key config.toml does not name
+/// is at its default: no difference).
 SessionResult resume(const std::string& dir, int jobs, const SessionOptions& options);
 
 /// Parses "A-B" or "A" into seeds A..B; false on a malformed or reversed range.
