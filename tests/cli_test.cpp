@@ -9,7 +9,11 @@
 #include <sstream>
 #include <string>
 
+#include "autotelic/core/version.hpp"
 #include "autotelic/experiment/config.hpp"
+#include "autotelic/experiment/run.hpp"
+#include "autotelic/io/checkpoint.hpp"
+#include "autotelic/io/run_folder.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -24,6 +28,26 @@ namespace {
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::path(testing::TempDir()) / ("cli-" + name);
   fs::remove_all(d);
+  return d;
+}
+
+// A run folder of tests/data/tiny_learner.toml as a stop after trial 1 leaves it: `config` in config.toml,
+// `version` in VERSION and the checkpoint of a run of `checkpointed` (config when empty).
+fs::path stopped_folder(const std::string& name, const std::string& version, const std::string& config = "",
+                        const std::string& checkpointed = "") {
+  const fs::path d = fresh_dir(name);
+  fs::create_directories(d);
+  const autotelic::experiment::Config c =
+      autotelic::experiment::load_config(data("tiny_learner.toml"), {}).config;
+  const auto with = [&](const std::string& set) {
+    return set.empty() ? c : autotelic::experiment::load_config(data("tiny_learner.toml"), {set}).config;
+  };
+  autotelic::experiment::RunState s =
+      autotelic::experiment::start_run(with(checkpointed.empty() ? config : checkpointed));
+  autotelic::experiment::run_trial(s);
+  std::ofstream(d / autotelic::io::kConfigFile) << autotelic::experiment::to_toml(with(config));
+  std::ofstream(d / autotelic::io::kVersionFile) << version << "\n";
+  std::ofstream(d / autotelic::io::kCheckpointFile, std::ios::binary) << autotelic::io::encode_checkpoint(s);
   return d;
 }
 
@@ -464,4 +488,39 @@ TEST(Cli, AnActorCriticRunWritesItsColumnsAndReruns) {
   ASSERT_EQ(sh("run " + data("tiny_learner.toml") + " --out " + c.string()).code, 0);
   const std::string crbp = slurp(c / "trials.csv");
   EXPECT_EQ(crbp.find("value_mean"), std::string::npos);
+}
+
+TEST(Cli, ResumeRefusesAChangedKeyNamingItAndBothValuesWithExitTwo) {
+  const fs::path d = stopped_folder("resume-changed", autotelic::kVersion, "run.checkpoint_every=5",
+                                    "run.checkpoint_every=4");
+  const Outcome o = sh("run --resume " + d.string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("run.checkpoint_every: 4 in the checkpoint, 5 in config.toml"), std::string::npos)
+      << o.output;
+  EXPECT_FALSE(fs::exists(d / "trials.csv"));
+  EXPECT_FALSE(fs::exists(d / "summary.json"));
+}
+
+TEST(Cli, ResumeOfAFolderOfAnotherVersionWarnsOnStderrNamingBothAndFinishes) {
+  const fs::path d = stopped_folder("resume-version", "0.0.1+000000000000");
+  const Outcome o = sh("run --resume " + d.string());
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("autotelic: warning: " + d.string() +
+                          ": started by autotelic 0.0.1+000000000000, "
+                          "resumed by autotelic " +
+                          autotelic::kVersion),
+            std::string::npos)
+      << o.output;
+  EXPECT_EQ(slurp(d / "resumed.log"),
+            autotelic::io::resumed_log_line(1, autotelic::kVersion, "0.0.1+000000000000") + "\n");
+  EXPECT_TRUE(fs::exists(d / "summary.json"));
+}
+
+TEST(Cli, ResumeOfAFolderOfThisVersionSaysNothingOfVersions) {
+  const fs::path d = stopped_folder("resume-same", autotelic::kVersion);
+  const Outcome o = sh("run --resume " + d.string());
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_EQ(o.output.find("warning"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(d / "resumed.log"));
+  EXPECT_TRUE(fs::exists(d / "summary.json"));
 }

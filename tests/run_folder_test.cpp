@@ -500,3 +500,10 @@ TEST(ConfigToml, ABrokenFileNamesItsLine) {
   const std::string e = io::config_toml_keys("[run]\nseed = 3\nseed = = 4\n", "dir/config.toml", keys);
   EXPECT_TRUE(contains(e, "dir/config.toml:3: ")) << e;
 }
+
+TEST(ResumedLog, ALineNamesTheTrialAndBothVersions) {
+  EXPECT_EQ(
+      io::resumed_log_line(3, "0.2.0+abc", "0.1.0+def"),
+      "after trial 3: resumed by autotelic 0.2.0+abc, the folder was started by autotelic 0.1.0+def; its "
+      "files may differ from an unbroken run's");
+}

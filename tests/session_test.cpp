@@ -112,6 +112,7 @@ TEST(Session, AStopCheckpointsAtATrialBoundaryAndTheResumeGivesTheSameBytes) {
     EXPECT_EQ(slurp(stopped / f), slurp(straight / f)) << f;
   }
   EXPECT_FALSE(fs::exists(stopped / io::kCheckpointFile));
+  EXPECT_FALSE(fs::exists(stopped / io::kResumedLogFile));  // the same version: nothing to note
   const io::SessionResult again = io::resume(stopped.string(), 1, {});
   EXPECT_EQ(again.exit_code, 0);
   EXPECT_NE(again.message.find("already finished"), std::string::npos);
@@ -167,6 +168,45 @@ TEST(Session, AChangedKeyValueIsRefusedNamingTheKeyAndBothValuesAndWritesNothing
   EXPECT_EQ(slurp(d / io::kTrialsFile), csv);
   EXPECT_EQ(slurp(d / io::kCheckpointFile), checkpoint);
   EXPECT_FALSE(fs::exists(d / io::kSummaryFile));
+  fs::remove_all(d);
+}
+
+// A sweep resumed after an upgrade must not fail: the folder goes on, the user is told and resumed.log keeps
+// it, since its files may then differ from an unbroken run's (here, one build: they do not).
+TEST(Session, AFolderStartedByAnotherVersionResumesWithAWarningAndALineInResumedLog) {
+  const fs::path straight = scratch("version-straight"), d = scratch("version");
+  ASSERT_EQ(io::run_new(straight.string(), small_run(), {}).exit_code, 0);
+  run_stopped_after_three(d);
+  const std::string old_version = "0.0.1+000000000000";
+  overwrite(d / io::kVersionFile, old_version + "\n");
+  std::vector<std::string> warnings;
+  io::SessionOptions o;
+  o.on_warning = [&](const std::string& w) { warnings.push_back(w); };
+  const io::SessionResult r = io::resume(d.string(), 1, o);
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("started by autotelic " + old_version), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find(std::string("resumed by autotelic ") + kVersion), std::string::npos)
+      << warnings[0];
+  EXPECT_NE(warnings[0].find((d / io::kResumedLogFile).string()), std::string::npos) << warnings[0];
+  EXPECT_EQ(slurp(d / io::kResumedLogFile), io::resumed_log_line(3, kVersion, old_version) + "\n");
+  EXPECT_EQ(slurp(d / io::kVersionFile), old_version + "\n");  // the folder's start, as it was
+  for (const char* f : {io::kTrialsFile, io::kNetworkFile, io::kRecordingFile}) {
+    EXPECT_EQ(slurp(d / f), slurp(straight / f)) << f;
+  }
+  fs::remove_all(straight);
+  fs::remove_all(d);
+}
+
+TEST(Session, EachResumeByAnotherVersionAddsItsLine) {
+  const fs::path d = scratch("version-twice");
+  run_stopped_after_three(d);
+  overwrite(d / io::kVersionFile, "0.0.1+000000000000\n");
+  overwrite(d / io::kResumedLogFile, "after trial 1: an earlier line\n");
+  ASSERT_EQ(io::resume(d.string(), 1, {}).exit_code, 0);
+  EXPECT_EQ(
+      slurp(d / io::kResumedLogFile),
+      "after trial 1: an earlier line\n" + io::resumed_log_line(3, kVersion, "0.0.1+000000000000") + "\n");
   fs::remove_all(d);
 }
 

@@ -96,6 +96,7 @@ int default_jobs(int jobs) {
 io::SessionOptions session_options() {
   io::SessionOptions o;
   o.stop = &g_stop_signal;
+  o.on_warning = [](const std::string& w) { std::fprintf(stderr, "autotelic: warning: %s\n", w.c_str()); };
   if (isatty(STDERR_FILENO)) {
     o.on_trial = progress_bar;
     o.on_seed = [](std::uint64_t, int done, int total) { progress_bar(done, total); };

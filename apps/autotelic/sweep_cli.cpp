@@ -98,6 +98,9 @@ int run_command(const SweepArgs& a) {
   }
   install_handlers();
   o.session.stop = &g_sweep_stop;
+  o.session.on_warning = [](const std::string& w) {
+    std::fprintf(stderr, "autotelic: warning: %s\n", w.c_str());
+  };
   std::mutex mu;
   o.on_task = [&](const io::SweepTask& t, const io::SessionResult& r) {
     std::lock_guard lock(mu);

@@ -519,6 +519,12 @@ std::string config_toml_keys(std::string_view text, const std::string& path, std
   return "";
 }
 
+std::string resumed_log_line(int trials_done, const std::string& version, const std::string& started_by) {
+  return "after trial " + std::to_string(trials_done) + ": resumed by autotelic " + version +
+         ", the folder was started by autotelic " + started_by +
+         "; its files may differ from an unbroken run's";
+}
+
 std::string check_out_dir(const std::string& dir, bool force) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) return "";

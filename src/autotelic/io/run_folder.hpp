@@ -25,6 +25,8 @@ inline constexpr const char* kNetworkFile = "network.bin";
 inline constexpr const char* kRecordingFile = "recording.bin";
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 inline constexpr const char* kSeedsFile = "seeds.txt";
+/// One line per resume by a build of another version than VERSION's (docs/reference/files.md).
+inline constexpr const char* kResumedLogFile = "resumed.log";
 
 /// The paper's columns of trials.csv, every file's first (experiment::kCsvGroups' first kPaperGroups groups).
 /// Others follow (experiment/trial_columns.hpp); more may be added at the end; none is renamed.
@@ -106,6 +108,11 @@ std::string parse_summary_json(std::string_view text, const std::string& path,
 /// "table.key" (a dotted key in a table, "signal.mix.drives", joined the same way), a body's "body.NAME.key",
 /// a key outside every table by itself. Returns "" or the parse error naming path:line.
 std::string config_toml_keys(std::string_view text, const std::string& path, std::vector<std::string>& out);
+
+/// The line `dir`'s resumed.log gains when this build (`version`) resumes a folder that VERSION says was
+/// started by `started_by`, after `trials_done` trials: "after trial N: resumed by autotelic VERSION, the
+/// folder was started by autotelic STARTED_BY; its files may differ from an unbroken run's".
+std::string resumed_log_line(int trials_done, const std::string& version, const std::string& started_by);
 
 /// A finished run folder as read back.
 struct RunFolder {

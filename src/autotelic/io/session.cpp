@@ -233,6 +233,30 @@ std::string written_keys(const fs::path& dir, std::vector<std::string>& keys) {
   return config_toml_keys(text, path_in(dir, kConfigFile), keys);
 }
 
+// A folder that another version started goes on (a sweep resumed after an upgrade must not fail), but its
+// files may then differ from an unbroken run's: the user is warned and resumed.log keeps a line of it.
+std::string note_other_version(const fs::path& dir, int trials_done, const SessionOptions& options) {
+  std::string started_by;
+  if (!read_file(path_in(dir, kVersionFile), started_by).empty()) started_by = "(unknown: no VERSION file)";
+  while (!started_by.empty() && (started_by.back() == '\n' || started_by.back() == '\r'))
+    started_by.pop_back();
+  if (started_by == kVersion) return "";
+  std::string log;
+  std::error_code ec;
+  if (fs::exists(dir / kResumedLogFile, ec)) {
+    if (std::string e = read_file(path_in(dir, kResumedLogFile), log); !e.empty()) return e;
+  }
+  log += resumed_log_line(trials_done, kVersion, started_by) + "\n";
+  if (std::string e = write_atomic(path_in(dir, kResumedLogFile), log); !e.empty()) return e;
+  if (options.on_warning) {
+    options.on_warning(dir.string() + ": started by autotelic " + started_by + ", resumed by autotelic " +
+                       kVersion + " after trial " + std::to_string(trials_done) +
+                       "; its files may differ from an unbroken run's (noted in " +
+                       path_in(dir, kResumedLogFile) + ")");
+  }
+  return "";
+}
+
 SessionResult resume_one(const fs::path& dir, const SessionOptions& options) {
   ConfigResult loaded = experiment::load_config(path_in(dir, kConfigFile), {});
   if (!loaded.ok()) return {kExitBadInput, loaded.errors.front()};
@@ -256,6 +280,8 @@ SessionResult resume_one(const fs::path& dir, const SessionOptions& options) {
         std::min<long long>(run->state.steps_done, static_cast<long long>(loaded.config.run.frames));
     if (std::string e = read_recording(dir / kRecordingFile, *run); !e.empty()) return {kExitBadInput, e};
   }
+  const int done = static_cast<int>(run->state.trials.size());
+  if (std::string e = note_other_version(dir, done, options); !e.empty()) return {kExitIo, e};
   return drive(f, *run, has_checkpoint ? bytes : std::string(), options);
 }
 

@@ -26,6 +26,9 @@ struct SessionOptions {
   std::function<void(int trials_done, int trials_total)> on_trial;  ///< progress of a single run
   experiment::Observer* watch = nullptr;  ///< watches a single run's steps (the live view); not owned
   std::function<void(std::uint64_t seed, int done, int total)> on_seed;  ///< progress of a multi-seed run
+  /// What the user should know though the run goes on (a folder started by another version resumed); may
+  /// be called from several threads at once.
+  std::function<void(const std::string& warning)> on_warning;
 };
 
 /// How a session ended: the process exit code and what to tell the user ("" when there is nothing to say).
@@ -50,7 +53,8 @@ SessionResult run_seeds(const std::string& dir, const experiment::Config& base,
 
 /// Continues the run (or every unfinished seed of the multi-seed run) in `dir`. A finished run is left alone.
 /// The checkpoint must have been made with config.toml's values, key by key (a key config.toml does not name
-/// is at its default: no difference).
+/// is at its default: no difference); a run folder that VERSION says another version started goes on, with
+/// a warning (options.on_warning) and a line in its resumed.log.
 SessionResult resume(const std::string& dir, int jobs, const SessionOptions& options);
 
 /// Parses "A-B" or "A" into seeds A..B; false on a malformed or reversed range.
