@@ -57,5 +57,43 @@ for r in $(seq 1 12); do
 done
 runs=$runs_done
 echo "kill-resume: $kills kills over $runs runs; $identical of $runs final folders identical to uninterrupted runs"
+
+# A folder as another build left it: VERSION of another version, config.toml without a key at its default (a
+# build before the key). It resumes, warns naming both versions, notes it in resumed.log, and its other files
+# are the uninterrupted run's (one build made them all).
+old_ok=0
+old=$work/old
+"$bin" run "$config" "${common[@]}" --seed 1 --set run.checkpoint_every=1 --out "$old" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 1000); do
+  [ -f "$old/checkpoint.bin" ] && break
+  sleep 0.01
+done
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+if [ ! -f "$old/checkpoint.bin" ] || [ -f "$old/summary.json" ]; then
+  echo "old folder: the run was not stopped at a checkpoint"
+else
+  echo "0.0.1+000000000000" >"$old/VERSION"
+  sed -i '/^w_restless = 1\.0 /d' "$old/config.toml"
+  out=$("$bin" run --resume "$old" 2>&1)
+  rc=$?
+  if grep -q '^w_restless' "$old/config.toml"; then
+    echo "old folder: config.toml still names drives.w_restless"
+  elif [ "$rc" -ne 0 ]; then
+    echo "old folder: resume failed (rc $rc): $out"
+  elif ! grep -q "warning: $old: started by autotelic 0.0.1+000000000000, resumed by autotelic " <<<"$out"; then
+    echo "old folder: no warning naming both versions: $out"
+  elif ! grep -q "the folder was started by autotelic 0.0.1+000000000000" "$old/resumed.log" 2>/dev/null; then
+    echo "old folder: resumed.log does not note the resume"
+  elif ! diff -r -x VERSION -x config.toml -x resumed.log "$work/ref-1" "$old" >/dev/null; then
+    echo "old folder: final folder differs from the uninterrupted run"
+    diff -r -x VERSION -x config.toml -x resumed.log "$work/ref-1" "$old" | head -5
+  else
+    old_ok=1
+    echo "kill-resume: a folder of another version lacking a key resumed, warned and noted it"
+  fi
+fi
+[ "$old_ok" -eq 1 ] || exit 1
 [ "$kills" -ge 20 ] || { echo "kill-resume: fewer than 20 kills landed"; exit 1; }
 [ "$identical" -eq "$runs" ]
