@@ -277,7 +277,10 @@ class Run:
 
     @classmethod
     def load(cls, path) -> "Run":
-        """The run saved in ``path`` by :meth:`save`; it goes on to the same bytes as if never stopped."""
+        """The run saved in ``path`` by :meth:`save`; it goes on to the same bytes as if never stopped.
+
+        A key of ``path``/config.toml whose value differs from the saved run's raises ValueError naming it
+        and both values; a key config.toml does not name is at its default."""
         return cls(_core_run=_core.Run.load(str(path)))
 
     def checkpoint_bytes(self) -> bytes:

@@ -172,6 +172,32 @@ def test_load_of_a_damaged_checkpoint_raises_value_error(internal, tmp_path):
         autotelic.Run.load(tmp_path / "ckpt")
 
 
+def test_load_of_a_save_whose_config_changed_a_key_names_the_key_and_both_values(internal, tmp_path):
+    run = autotelic.Run(internal)
+    run.run_trials(1)
+    run.save(tmp_path / "ckpt")
+    toml = tmp_path / "ckpt" / "config.toml"
+    text = toml.read_text()
+    line = next(l for l in text.splitlines() if l.startswith("checkpoint_every = "))
+    was = int(line.split()[2])
+    toml.write_text(text.replace(line, f"checkpoint_every = {was + 1}"))
+    message = f"run.checkpoint_every: {was} in the checkpoint, {was + 1} in config.toml"
+    with pytest.raises(ValueError, match=message):
+        autotelic.Run.load(tmp_path / "ckpt")
+
+
+def test_load_of_a_save_whose_config_lacks_a_key_at_its_default_goes_on(internal, tmp_path):
+    run = autotelic.Run(internal)
+    run.run_trials(1)
+    run.save(tmp_path / "ckpt")
+    toml = tmp_path / "ckpt" / "config.toml"
+    lines = toml.read_text().splitlines(keepends=True)
+    kept = [l for l in lines if not l.startswith("w_restless = 1.0 ")]
+    assert len(kept) == len(lines) - 1
+    toml.write_text("".join(kept))
+    assert autotelic.Run.load(tmp_path / "ckpt").trials_done == 1
+
+
 def test_load_of_a_missing_folder_raises_value_error(tmp_path):
     with pytest.raises(ValueError, match="config.toml"):
         autotelic.Run.load(tmp_path / "nothing")
