@@ -3,12 +3,21 @@
 
 Usage: scripts/analyze.py RUN_DIR_OR_SEEDS_DIR... [--markdown] [--label NAME]
 A folder holding seed-K/ folders counts as all of them. Standard library only.
+
+MA5 is the mean score of 5 trials, trials t-4..t, defined from trial 5 on. The peak MA5, its trial and the
+first trial whose MA5 reaches 0.80 are `autotelic report --ma5`'s (the program at $AUTOTELIC, else
+build/bin/autotelic), so that the rule lives in the program alone; the MA5s at trial 10 and at the peak are
+of full windows too.
 """
 import csv
 import math
 import os
 import statistics
+import subprocess
 import sys
+
+AUTOTELIC = os.environ.get("AUTOTELIC") or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..",
+                                                        "build", "bin", "autotelic")
 
 
 def run_dirs(paths):
@@ -30,7 +39,21 @@ def read_trials(d):
 
 
 def moving_average(xs, n=5):
-    return [statistics.fmean(xs[max(0, i - n + 1): i + 1]) for i in range(len(xs))]
+    """The mean of xs[i-n+1..i] for each i, nan before a full window (as the program's MA5)."""
+    return [statistics.fmean(xs[i - n + 1: i + 1]) if i >= n - 1 else math.nan for i in range(len(xs))]
+
+
+def program_ma5(d):
+    """`autotelic report --ma5` of one run folder: (peak MA5 or nan, its trial or 0, first trial >= 0.80 or 0)."""
+    try:
+        out = subprocess.run([AUTOTELIC, "report", "--ma5", d], capture_output=True, text=True)
+    except OSError as e:
+        sys.exit(f"analyze: cannot run {AUTOTELIC} ({e.strerror}); build it with scripts/build or set AUTOTELIC")
+    if out.returncode != 0:
+        sys.exit(out.stderr.strip() or f"analyze: {AUTOTELIC} report --ma5 {d} failed")
+    row = next(csv.DictReader(out.stdout.splitlines()))
+    peak = float(row["peak_ma5"]) if row["peak_ma5"] else math.nan
+    return peak, int(row["peak_trial"]), int(row["first_ma5_080"])
 
 
 def around(xs, trial, half=5):
@@ -39,19 +62,13 @@ def around(xs, trial, half=5):
     return statistics.fmean(xs[lo - 1: hi]) if lo <= hi and trial <= len(xs) else math.nan
 
 
-def first_pass(xs, level):
-    for i, x in enumerate(xs):
-        if x >= level:
-            return i + 1
-    return None
-
-
 def summarise(d):
     t = read_trials(d)
     score, visible, tss = t["score"], t["visible"], t["tss"]
     ma = moving_average(score)
     ma_vis = moving_average(visible)
-    peak_i = max(range(len(ma)), key=lambda i: ma[i])
+    peak_ma, peak_trial, first_08 = program_ma5(d)
+    peak_i = peak_trial - 1
     tss_valid = [x for x in tss if not math.isnan(x)]
     n = len(score)
     early = statistics.fmean(tss_valid[: max(1, n // 10)]) if tss_valid else math.nan
@@ -63,16 +80,16 @@ def summarise(d):
         "score_by10": statistics.fmean(score[:10]),
         "score_at10": ma[min(9, n - 1)],
         "vis_at10": ma_vis[min(9, n - 1)],
-        "first_ma_08": first_pass(ma, 0.8),
-        "peak_ma": ma[peak_i],
-        "peak_trial": peak_i + 1,
+        "first_ma_08": first_08 if first_08 > 0 else None,
+        "peak_ma": peak_ma,
+        "peak_trial": peak_trial if peak_trial > 0 else None,
         "s150": around(score, 150),
         "s500": around(score, 500),
         "s2000": around(score, 2000),
         "v150": around(visible, 150),
         "v2000": around(visible, 2000),
         "vis_mean": statistics.fmean(visible),
-        "ma_vis_at_peak": ma_vis[peak_i],
+        "ma_vis_at_peak": ma_vis[peak_i] if peak_trial > 0 else math.nan,
         "tss_early": early,
         "tss_late": late,
         "score_mean": statistics.fmean(score),

@@ -89,9 +89,9 @@ set_tests_properties(kill_resume PROPERTIES TIMEOUT 600)
 add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.sh ${PROJECT_SOURCE_DIR}/scripts/check_layout
                              ${PROJECT_SOURCE_DIR})
 
-# scripts/reproduce's verdict beside the paper (scripts/paper_verdict) on hand-made trials.csv files.
+# scripts/reproduce's verdict beside the paper (scripts/paper_verdict) on run folders with hand-made scores.
 add_test(NAME paper_verdict COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_verdict_test.sh
-                                    ${PROJECT_SOURCE_DIR}/scripts/paper_verdict)
+                                    ${PROJECT_SOURCE_DIR}/scripts/paper_verdict $<TARGET_FILE:autotelic>)
 
 # The same with random walkers, a flickering panel and camera noise: their state is in every checkpoint.
 add_test(NAME kill_resume_busy_world

@@ -107,8 +107,34 @@ TEST(MovingAverage, FirstTrialWhoseFiveTrialMeanReachesTheLevel) {
   EXPECT_EQ(view::first_moving_average_at(r, 0.7), 9);
   EXPECT_EQ(view::first_moving_average_at(r, 0.5), 8);
   EXPECT_EQ(view::first_moving_average_at(r, 1.01), 0);
-  // Before the fifth trial the mean is over the trials so far.
-  EXPECT_EQ(view::first_moving_average_at(run_of("s", 1, {0.9, 0.0}), 0.8), 1);
+}
+
+TEST(MovingAverage, IsDefinedFromTheFifthTrialOn) {
+  const std::vector<double> ma = view::moving_average({1, 1, 1, 1, 0.5, 0});
+  ASSERT_EQ(ma.size(), 6u);
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(std::isnan(ma[i])) << "trial " << i + 1;
+  EXPECT_NEAR(ma[4], 0.9, kExact);  // (1 + 1 + 1 + 1 + 0.5) / 5
+  EXPECT_NEAR(ma[5], 0.7, kExact);  // (1 + 1 + 1 + 0.5 + 0) / 5
+}
+
+TEST(MovingAverage, AHighStartBeforeAFullWindowDoesNotCount) {
+  // A partial window at trial 1 would be 0.9; the first full window (trials 1-5) is 0.26.
+  const RunFolder r = run_of("s", 1, {0.9, 0.1, 0.1, 0.1, 0.1, 0.1});
+  EXPECT_EQ(view::first_moving_average_at(r, 0.8), 0);
+  const view::MovingAveragePeak peak = view::peak_moving_average(r);
+  EXPECT_EQ(peak.trial, 5);
+  EXPECT_NEAR(peak.value, 0.26, kExact);
+  EXPECT_EQ(view::first_moving_average_at(run_of("short", 1, {1, 1, 1, 1}), 0.8), 0);
+  EXPECT_EQ(view::peak_moving_average(run_of("short", 1, {1, 1, 1, 1})).trial, 0);
+}
+
+TEST(MovingAverage, PeakIsTheFirstOfEqualsWithinTheTrialsAsked) {
+  // MA5: trial 5 0.2, 6 0.4, 7 0.4, 8 0.6, 9 0.8.
+  const RunFolder r = run_of("r", 1, {0, 0, 0, 0, 1, 1, 0, 1, 1});
+  EXPECT_EQ(view::peak_moving_average(r, 7).trial, 6);
+  EXPECT_NEAR(view::peak_moving_average(r, 7).value, 0.4, kExact);
+  EXPECT_EQ(view::peak_moving_average(r).trial, 9);
+  EXPECT_EQ(view::peak_moving_average(r, 100).trial, 9);
 }
 
 TEST(Groups, FolderNameIsTheParentOfASeedFolder) {

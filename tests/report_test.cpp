@@ -565,3 +565,81 @@ TEST(Report, APaperRunHasNeitherTheRobotsPathNorTheDrives) {
   EXPECT_FALSE(contains(html, "id=\"drives-g1"));
   EXPECT_FALSE(contains(html, "Drives per trial"));
 }
+
+TEST(Report, AWorldWithoutALegBodyHasNoScoreSection) {
+  const fs::path d = scratch("no-legs-" + std::to_string(getpid()));
+  run_homeostasis(d / "runs");
+  const std::vector<RunFolder> folders = read_all({(d / "runs").string()});
+  const std::string html = report_html(folders);
+  EXPECT_TRUE(contains(html, "No score (Figures 3 and 5): this world has no leg body"));
+  EXPECT_TRUE(svg_with_id(html, "fig3-g1").empty());
+  EXPECT_FALSE(contains(html, "about 0.87 at trial 44"));  // the paper's peak and decline: not this world's
+  EXPECT_FALSE(contains(html, "0 of 2</td>"));             // no "MA5 reaches 0.80: 0 of 2"
+  EXPECT_TRUE(contains(html, "no leg body: no score"));
+  EXPECT_TRUE(svg_with_id(html, "overview-score").empty());  // no line to draw
+  // Its summary.json has no score either: null, not 0.
+  for (const RunFolder& r : folders) {
+    for (const auto& [k, v] : r.summary) {
+      if (k.find("score") != std::string::npos || k == "best_trial") EXPECT_EQ(v, "null") << k;
+    }
+  }
+  fs::remove_all(d);
+}
+
+TEST(Report, OverviewChartNamesItsLinesByTheKeysInWhichTheyDiffer) {
+  std::vector<RunFolder> folders = {synthetic_run("sweep/points/p000/seed-1", 1, 10, 0.6),
+                                    synthetic_run("sweep/points/p001/seed-1", 1, 10, 0.6)};
+  folders[0].config.signal.centroid.error_threshold = 0.2;
+  folders[1].config.signal.centroid.error_threshold = 0.3;
+  const std::string chart = svg_with_id(report_html(folders), "overview-score");
+  ASSERT_FALSE(chart.empty());
+  EXPECT_TRUE(contains(chart, "signal.error_threshold = 0.2 (1 seeds)")) << chart;
+  EXPECT_TRUE(contains(chart, "signal.error_threshold = 0.3 (1 seeds)")) << chart;
+  EXPECT_FALSE(contains(chart, "p000")) << chart;
+}
+
+TEST(Report, Ma5CsvGivesThePeakAndFirstPassOfFullWindows) {
+  // Trial 1 alone is 0.9; no full window reaches 0.80 before trial 9 (trials 5-9 all 0.9).
+  RunFolder r = synthetic_run("x/seed-1", 1, 10, 0.1);
+  r.trials[0].score = 0.9;
+  for (int i = 4; i < 10; ++i) r.trials[i].score = 0.9;
+  EXPECT_EQ(moving_average_csv({r}), "run,trials,peak_ma5,peak_trial,first_ma5_080\nx/seed-1,10,0.9,9,9\n");
+  RunFolder shorter = synthetic_run("a,b", 1, 3, 1.0);
+  EXPECT_EQ(moving_average_csv({shorter}), "run,trials,peak_ma5,peak_trial,first_ma5_080\n\"a,b\",3,,0,0\n");
+}
+
+TEST_F(ReportCli, Ma5PrintsCsvAndWritesNoFile) {
+  const fs::path d = scratch("ma5-" + std::to_string(getpid()));
+  const Outcome o = sh("report " + runs().learner.string() + " --ma5");
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_EQ(o.output.rfind("run,trials,peak_ma5,peak_trial,first_ma5_080\n", 0), 0u) << o.output;
+  EXPECT_EQ(count(o.output, "\n"), 1 + kSeeds) << o.output;
+  EXPECT_FALSE(fs::exists(runs().learner / "report.html"));
+  const Outcome bad = sh("report " + runs().learner.string() + " --ma5 --out " + (d / "r.html").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_TRUE(contains(bad.output, "--ma5 prints CSV and writes no file")) << bad.output;
+  EXPECT_FALSE(fs::exists(d / "r.html"));
+  const Outcome missing = sh("report " + (d / "nowhere").string() + " --ma5");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_TRUE(contains(missing.output, "no such folder")) << missing.output;
+  fs::remove_all(d);
+}
+
+TEST(Report, ConfigTableNamesKeysAsAutotelicKeysDoes) {
+  const std::vector<RunFolder> folders = read_all({runs().learner.string()});
+  const std::string html = report_html(folders);
+  const std::size_t table = html.find("<table class=\"config\">");
+  ASSERT_NE(table, std::string::npos);
+  const std::string config = html.substr(table, html.find("</table>", table) - table);
+  for (const auto& [key, value] : autotelic::experiment::key_values(folders.front().config))
+    EXPECT_TRUE(contains(config, "<td class=\"k\">" + key + "</td>")) << key;
+  EXPECT_TRUE(contains(config, "<td class=\"k\">body.decoy.gray</td>"));
+  EXPECT_TRUE(contains(config, "<td class=\"k\">senses</td>"));
+  EXPECT_FALSE(contains(config, "[body]"));
+  EXPECT_FALSE(contains(config, "<td class=\"k\">.senses</td>"));
+  // The seeds of the experiment stand in run.seed's row, and each body key has its meaning.
+  EXPECT_TRUE(contains(config, "<td class=\"k\">run.seed</td><td class=\"k\">1, 2, 3</td>"));
+  const std::size_t gray = config.find("<td class=\"k\">body.decoy.gray</td>");
+  const std::size_t doc = config.find("<td class=\"doc\">", gray);
+  EXPECT_NE(config.substr(doc + 16, 5), "</td>");
+}

@@ -214,6 +214,21 @@ TEST(SummaryJson, ParsesBackToItsKeysInOrderAndItsValues) {
   EXPECT_EQ(out[9].second, "5");
 }
 
+TEST(SummaryJson, AWorldWithoutALegBodyHasNullScores) {
+  experiment::Config c;
+  for (sim::BodyParams& b : c.world.bodies) b.carries_legs = false;
+  std::vector<TrialRecord> t = {record(1, 0.0), record(2, 0.0)};
+  std::vector<std::pair<std::string, std::string>> out;
+  ASSERT_EQ(io::parse_summary_json(io::summary_json(c, t), "summary.json", out), "");
+  ASSERT_EQ(out.size(), 10u);
+  EXPECT_EQ(out[4].second, "2");
+  for (std::size_t i = 5; i < out.size(); ++i) EXPECT_EQ(out[i].second, "null") << out[i].first;
+  // The same trials in the paper's world, with its decoy, are scored.
+  c = experiment::Config{};
+  ASSERT_EQ(io::parse_summary_json(io::summary_json(c, t), "summary.json", out), "");
+  EXPECT_EQ(out[5].second, "0.0");
+}
+
 TEST(SummaryJson, ScoresAreRoundedToSixDecimals) {
   experiment::Config c;
   const std::string text = io::summary_json(c, {record(1, 1.0 / 3.0)});

@@ -105,13 +105,15 @@ TEST(SweepAggregate, PointsCsvHoldsTheHandComputedFiguresOfHandMadeFolders) {
   std::string header, row;
   std::getline(points, header);
   EXPECT_EQ(header,
-            "point,world.wall_radius_m,figure,seeds,median,q1,q3,iqr,mean,mean_ci95_low,mean_ci95_high,iqm");
+            "point,world.wall_radius_m,figure,seeds,median,q1,q3,iqr,mean,mean_ci95_low,mean_ci95_high,iqm,"
+            "ci_note");
   std::getline(points, row);
   const view::SeedStats st = view::seed_stats({0.1, 0.4, 0.2, 0.9});
   char ci[64];
   std::snprintf(ci, sizeof ci, "%.6f,%.6f", st.ci_low, st.ci_high);
   EXPECT_EQ(row, "p000,2.0,mean_score,4,0.300000,0.175000,0.525000,0.350000,0.400000," + std::string(ci) +
-                     ",0.300000");
+                     ",0.300000,rests on 4 seeds: rough");
+  EXPECT_EQ(s.few_seed_points, 1);
   EXPECT_NE(slurp(d / "results.csv").find("\n3,p000,2.0,4,0.9,"), std::string::npos);
   EXPECT_TRUE(fs::exists(d / "report.html"));
 }

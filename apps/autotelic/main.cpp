@@ -113,6 +113,17 @@ io::SessionResult run_live(const std::string& out, const experiment::Config& con
   return io::run_new(out, config, o);
 }
 
+// Prints each run's MA5 figures as CSV (view::moving_average_csv); writes no file.
+int ma5_command(const std::vector<std::string>& dirs, const std::string& out, const std::string& tables) {
+  if (!out.empty() || !tables.empty())
+    return report({"report: --ma5 prints CSV and writes no file: drop --out and --tables"});
+  std::vector<io::RunFolder> runs;
+  const view::ReportStatus status = view::read_runs(dirs, runs);
+  if (!status.error.empty()) return report({status.error});
+  std::fputs(view::moving_average_csv(runs).c_str(), stdout);
+  return 0;
+}
+
 // Writes the HTML report of run folders; bad input exits 2 and leaves no file behind.
 int report_command(const std::vector<std::string>& dirs, std::string out, const std::string& tables) {
   if (out.empty()) out = dirs.size() == 1 ? dirs.front() + "/report.html" : "report.html";
@@ -312,6 +323,12 @@ int main(int argc, char** argv) {
   std::string report_tables;
   report_cmd->add_option("--tables", report_tables,
                          "Also write the tables comparing experiments that share a world, as Markdown, here");
+  bool report_ma5 = false;
+  report_cmd->add_flag(
+      "--ma5", report_ma5,
+      "Print, in place of the report, a CSV line per run: its trials, peak MA5 (the mean score "
+      "of 5 trials, from trial 5 on), the peak's trial and the first trial whose MA5 reaches "
+      "0.80 (0: never)");
 
   autotelic::cli::SweepArgs sweep;
   CLI::App* sweep_cmd = autotelic::cli::add_sweep_command(app, sweep);
@@ -327,6 +344,7 @@ int main(int argc, char** argv) {
   }
   if (*run_cmd) return run_command(run);
   if (*eval_cmd) return eval_command(eval);
+  if (*report_cmd && report_ma5) return ma5_command(report_dirs, report_out, report_tables);
   if (*report_cmd) return report_command(report_dirs, report_out, report_tables);
   if (*sweep_cmd) return autotelic::cli::sweep_command(sweep);
   if (*keys_cmd) {

@@ -174,6 +174,15 @@ int aggregate_command(const SweepArgs& a) {
       stderr,
       "autotelic: wrote %s/results.csv, points.csv and report.html (%d runs; %d unfinished left out)\n",
       a.dir.c_str(), s.runs, s.missing);
+  std::fprintf(stderr, "autotelic: the report: %s/report.html\n", a.dir.c_str());
+  if (s.few_seed_points > 0) {
+    std::fprintf(stderr,
+                 "autotelic: %d point%s rest%s on fewer than %d seeds: %s bootstrap interval%s "
+                 "(points.csv, ci_note) say%s little\n",
+                 s.few_seed_points, s.few_seed_points == 1 ? "" : "s", s.few_seed_points == 1 ? "s" : "",
+                 view::kFewSeeds, s.few_seed_points == 1 ? "its" : "their", s.few_seed_points == 1 ? "" : "s",
+                 s.few_seed_points == 1 ? "s" : "");
+  }
   return 0;
 }
 

@@ -355,11 +355,13 @@ std::string summary_json(const Config& config, const std::vector<TrialRecord>& t
   j["controller"] = config.run.controller;
   j["signal"] = config.learning.signal;
   j["trials"] = n;
-  j["mean_score"] = round6(mean_score(trials, 0));
-  j["mean_score_last10"] = round6(mean_score(trials, last10));
-  j["final_score"] = round6(n ? trials.back().score : 0.0);
-  j["best_score"] = round6(best);
-  j["best_trial"] = best_trial;
+  // Without a leg body the score is 0 every trial: null says there is none rather than a score of 0.
+  const bool scored = sim::has_leg_body(config.world);
+  j["mean_score"] = scored ? Json(round6(mean_score(trials, 0))) : Json(nullptr);
+  j["mean_score_last10"] = scored ? Json(round6(mean_score(trials, last10))) : Json(nullptr);
+  j["final_score"] = scored ? Json(round6(n ? trials.back().score : 0.0)) : Json(nullptr);
+  j["best_score"] = scored ? Json(round6(best)) : Json(nullptr);
+  j["best_trial"] = scored ? Json(best_trial) : Json(nullptr);
   // `replace`: a config string that is not UTF-8 is written with U+FFFD rather than throwing.
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }

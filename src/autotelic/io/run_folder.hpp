@@ -92,7 +92,8 @@ std::string parse_trials_csv(std::string_view text, const std::string& path,
                              std::vector<experiment::TrialRecord>& out);
 
 /// summary.json's text, one JSON object whose keys are, in order: version, seed, controller, signal, trials,
-/// mean_score, mean_score_last10, final_score, best_score, best_trial. Scores are rounded to 6 decimals.
+/// mean_score, mean_score_last10, final_score, best_score, best_trial. Scores are rounded to 6 decimals. A
+/// world without a leg body (sim::has_leg_body) has no score: those five are null.
 std::string summary_json(const experiment::Config& config,
                          const std::vector<experiment::TrialRecord>& trials);
 

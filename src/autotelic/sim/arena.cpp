@@ -646,6 +646,11 @@ double bearing_rad(const ArenaState& s, int index) {
 
 double decoy_bearing_rad(const ArenaState& s) { return s.leg_body >= 0 ? bearing_rad(s, s.leg_body) : 0.0; }
 
+bool has_leg_body(const ArenaParams& params) {
+  return std::any_of(params.bodies.begin(), params.bodies.end(),
+                     [](const BodyParams& b) { return b.enabled && b.carries_legs; });
+}
+
 int find_body(const ArenaParams& params, const ArenaState& s, const std::string& name) {
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
     if (params.bodies[s.body_params[i]].name == name) return static_cast<int>(i);

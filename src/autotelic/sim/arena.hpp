@@ -347,6 +347,10 @@ double bearing_rad(const ArenaState& state, int index);
 /// The bearing of the leg body (the paper's moving decoy); 0 when there is none.
 double decoy_bearing_rad(const ArenaState& state);
 
+/// True when an enabled body of `params` carries the legs (the paper's moving decoy): only then does a trial's
+/// score measure anything (docs/model.md, Measures); without one it is 0 every trial.
+bool has_leg_body(const ArenaParams& params);
+
 /// The index into state.bodies of the enabled body named `name`, or -1.
 int find_body(const ArenaParams& params, const ArenaState& state, const std::string& name);
 

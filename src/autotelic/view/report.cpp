@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 #include <system_error>
 
 #include "autotelic/core/version.hpp"
@@ -36,10 +35,19 @@ std::string fmt(double v, int digits = 3) { return std::isnan(v) ? "&ndash;" : n
 // A summary.json number to three decimals (the text as it is when it is not a number).
 std::string summary_number(const RunFolder& r, std::string_view key) {
   const std::string v = summary_value(r, key);
+  if (v == "null") return "&ndash;";  // no score: the world has no leg body
   double x = 0.0;
   const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
   return !v.empty() && ec == std::errc() && end == v.data() + v.size() && std::isfinite(x) ? fmt(x)
                                                                                            : escape(v);
+}
+
+// A CSV field (RFC 4180): quoted, its quotes doubled, when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& v) {
+  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
+  std::string s = "\"";
+  for (char c : v) s += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return s + "\"";
 }
 
 std::string summary_table(const Group& g) {
@@ -57,36 +65,49 @@ std::string summary_table(const Group& g) {
     s += "<tr><td class=\"k\">" + escape(r->dir) + "</td><td>" + escape(summary_value(*r, "seed")) +
          "</td><td>" + escape(summary_value(*r, "trials")) + "</td><td>" + summary_number(*r, "mean_score") +
          "</td><td>" + summary_number(*r, "mean_score_last10") + "</td><td>" +
-         summary_number(*r, "final_score") + "</td><td>" + summary_number(*r, "best_score") + " (" +
-         escape(summary_value(*r, "best_trial")) + ")</td><td>" +
-         (reached > 0 ? std::to_string(reached) : "never") + "</td><td>" +
-         fmt(mean_of(column(*r, &TrialRecord::visible))) + "</td><td>" + fmt(mean_of(first)) + "</td><td>" +
-         fmt(mean_of(last)) + "</td></tr>\n";
+         summary_number(*r, "final_score") + "</td><td>" +
+         (g.scored ? summary_number(*r, "best_score") + " (" + escape(summary_value(*r, "best_trial")) + ")"
+                   : std::string("&ndash;")) +
+         "</td><td>" +
+         (!g.scored     ? "&ndash;"
+          : reached > 0 ? std::to_string(reached)
+                        : "never") +
+         "</td><td>" + fmt(mean_of(column(*r, &TrialRecord::visible))) + "</td><td>" + fmt(mean_of(first)) +
+         "</td><td>" + fmt(mean_of(last)) + "</td></tr>\n";
   }
   return s + "</table>\n";
 }
 
-// config.toml as a table of key, value and meaning; seeds listed for the whole experiment.
+// The meaning of `key` as `autotelic keys` gives it: a body's key (body.NAME.KEY) by the same key of any
+// body, since every body has the same keys and list_keys names the default bodies only.
+std::string key_doc(const std::vector<experiment::KeyInfo>& keys, const std::string& key) {
+  for (const experiment::KeyInfo& k : keys) {
+    if (k.name == key) return k.doc;
+  }
+  if (key.rfind("body.", 0) != 0) return "";
+  const std::size_t dot = key.find('.', 5);
+  if (dot == std::string::npos) return "";
+  const std::string rest = key.substr(dot);
+  for (const experiment::KeyInfo& k : keys) {
+    if (k.name.rfind("body.", 0) == 0 && k.name.size() > rest.size() &&
+        k.name.compare(k.name.size() - rest.size(), rest.size(), rest) == 0 &&
+        k.name.find('.', 5) == k.name.size() - rest.size())
+      return k.doc;
+  }
+  return "";
+}
+
+// The resolved config as a table of key, value and meaning, every key named as `autotelic keys` names it
+// (experiment::key_values); seeds listed for the whole experiment.
 std::string config_table(const Group& g) {
   std::string seeds;
   for (const RunFolder* r : g.runs) seeds += (seeds.empty() ? "" : ", ") + std::to_string(r->config.run.seed);
+  const std::vector<experiment::KeyInfo> keys = experiment::list_keys();
   std::string s = "<table class=\"config\"><tr><th>key</th><th>value</th><th>meaning</th></tr>\n";
-  std::string table;
-  std::istringstream in(g.runs.front()->config_toml);
-  for (std::string line; std::getline(in, line);) {
-    if (line.size() > 2 && line.front() == '[' && line.back() == ']') {
-      table = line.substr(1, line.size() - 2);
-      continue;
-    }
-    const std::size_t eq = line.find(" = ");
-    if (eq == std::string::npos) continue;
-    const std::size_t hash = line.find("  # ", eq);
-    const std::string key = table + "." + line.substr(0, eq);
-    std::string value = line.substr(eq + 3, hash == std::string::npos ? std::string::npos : hash - eq - 3);
-    if (key == "run.seed") value = seeds;
+  for (const auto& [key, toml_value] : experiment::key_values(g.runs.front()->config)) {
+    const std::string value = key == "run.seed" ? seeds : toml_value;
     s += "<tr><td class=\"k\">" + escape(key) + "</td><td class=\"k\">" + escape(value) +
-         "</td><td class=\"doc\">" + (hash == std::string::npos ? "" : escape(line.substr(hash + 4))) +
-         "</td></tr>\n";
+         "</td><td class=\"doc\">" + escape(key_doc(keys, key)) + "</td></tr>\n";
   }
   return s + "</table>\n";
 }
@@ -129,8 +150,8 @@ constexpr const char* kDeclineNote =
 
 // What MA5 means, under each table that has it.
 constexpr const char* kMa5Note =
-    "<p class=\"note\">MA5: the mean score over 5 consecutive trials, a trial and the four before it (the "
-    "trials so far before trial 5). 0.80 is the level the paper's experiment 2 passes within about 40 "
+    "<p class=\"note\">MA5: the mean score over 5 consecutive trials, a trial and the four before it "
+    "(defined from trial 5 on). 0.80 is the level the paper's experiment 2 passes within about 40 "
     "trials.</p>\n";
 
 std::string overview_html(const std::vector<Group>& groups, double hand_level) {
@@ -158,13 +179,15 @@ std::string overview_html(const std::vector<Group>& groups, double hand_level) {
     s += "<tr><td class=\"k\"><a href=\"#" + escape("exp-" + g.name) + "\">" + escape(g.name) + "</a></td>";
     if (named) s += "<td class=\"k\">" + escape(labels[gi]) + "</td>";
     s += "<td class=\"doc\">" + escape(g.description) + "</td><td>" + std::to_string(g.runs.size()) +
-         "</td><td>" + std::to_string(g.trials) + "</td><td>" + fmt(quantile(means, 0.5)) + "</td><td>" +
-         fmt(quantile(last10, 0.5)) + "</td><td>" + std::to_string(learned) + " of " +
-         std::to_string(g.runs.size()) + "</td></tr>\n";
+         "</td><td>" + std::to_string(g.trials) + "</td><td>" +
+         (g.scored ? fmt(quantile(means, 0.5)) + "</td><td>" + fmt(quantile(last10, 0.5)) + "</td><td>" +
+                         std::to_string(learned) + " of " + std::to_string(g.runs.size())
+                   : std::string("&ndash;</td><td>&ndash;</td><td>&ndash; (no leg body: no score)")) +
+         "</td></tr>\n";
   }
   s += "</table>\n";
   s += kMa5Note;
-  const svg::Chart chart = overview_chart(groups, hand_level);
+  const svg::Chart chart = overview_chart(groups, hand_level, labels);
   if (!chart.lines.empty()) s += "<figure>" + svg::render(chart) + "</figure>\n";
   return s;
 }
@@ -176,25 +199,34 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
   s += "<p>" + std::to_string(g.runs.size()) + (g.runs.size() == 1 ? " run" : " seeds") + ", " +
        std::to_string(g.trials) + " trials each.</p>\n";
 
-  // Figures 3 and 5: the score.
+  // Figures 3 and 5: the score, of a world with a leg body only (without one it is 0 every trial).
   const ChartSpan first = span_for(g.trials, kFigure3Trials);
-  s += "<h3>Figure 3: score, trials 1&ndash;" + std::to_string(first.last_trial) + "</h3>\n<figure>";
-  s += svg::render(score_chart(g, first, g.handcoded ? kNoValue : hand_level, "fig3-" + gid,
-                               "Score per trial, trials 1-" + std::to_string(first.last_trial)));
-  s += "<figcaption>Score: over the steps with the moving decoy in view, the mean of 1 &minus; min(1, |b| / "
-       "60&deg;), b "
-       "its bearing from the heading (0.5 is what a random heading gives). Each seed a thin line, " +
-       per_point(first) + "; the dark line is the median across seeds and the band its interquartile range." +
-       std::string(std::isnan(hand_level) || g.handcoded
-                       ? ""
-                       : " The dashed red line is the hand-coded tracker's mean score.") +
-       std::string(g.handcoded ? "" : kDeclineNote) + "</figcaption></figure>\n";
-  if (g.trials > kFigure3Trials) {
-    const ChartSpan all = span_for(g.trials, 0);
-    s += "<h3>Figure 5: score, all " + std::to_string(g.trials) + " trials</h3>\n<figure>";
-    s += svg::render(score_chart(g, all, g.handcoded ? kNoValue : hand_level, "fig5-" + gid,
-                                 "Score per trial, all " + std::to_string(g.trials) + " trials"));
-    s += "<figcaption>As Figure 3 over the whole run, " + per_point(all) + ".</figcaption></figure>\n";
+  if (!g.scored) {
+    s += "<p class=\"note\">No score (Figures 3 and 5): this world has no leg body (no body with "
+         "carries_legs, the paper's moving decoy), and the score measures how well the robot centres it. Its "
+         "measures are those below.</p>\n";
+  }
+  if (g.scored) {
+    s += "<h3>Figure 3: score, trials 1&ndash;" + std::to_string(first.last_trial) + "</h3>\n<figure>";
+    s += svg::render(score_chart(g, first, g.handcoded ? kNoValue : hand_level, "fig3-" + gid,
+                                 "Score per trial, trials 1-" + std::to_string(first.last_trial)));
+    s +=
+        "<figcaption>Score: over the steps with the moving decoy in view, the mean of 1 &minus; min(1, |b| / "
+        "60&deg;), b "
+        "its bearing from the heading (0.5 is what a random heading gives). Each seed a thin line, " +
+        per_point(first) +
+        "; the dark line is the median across seeds and the band its interquartile range." +
+        std::string(std::isnan(hand_level) || g.handcoded
+                        ? ""
+                        : " The dashed red line is the hand-coded tracker's mean score.") +
+        std::string(g.handcoded ? "" : kDeclineNote) + "</figcaption></figure>\n";
+    if (g.trials > kFigure3Trials) {
+      const ChartSpan all = span_for(g.trials, 0);
+      s += "<h3>Figure 5: score, all " + std::to_string(g.trials) + " trials</h3>\n<figure>";
+      s += svg::render(score_chart(g, all, g.handcoded ? kNoValue : hand_level, "fig5-" + gid,
+                                   "Score per trial, all " + std::to_string(g.trials) + " trials"));
+      s += "<figcaption>As Figure 3 over the whole run, " + per_point(all) + ".</figcaption></figure>\n";
+    }
   }
 
   // Figure 7: prediction error, with the mix of r and the temperature.
@@ -351,11 +383,11 @@ ReportStatus write_report(const std::vector<std::string>& args, const std::strin
   return write_report(args, out_path, "");
 }
 
-ReportStatus write_report(const std::vector<std::string>& args, const std::string& out_path,
-                          const std::string& tables_path) {
+ReportStatus read_runs(const std::vector<std::string>& args, std::vector<RunFolder>& runs) {
+  runs.clear();
   std::vector<std::string> dirs;
   if (std::string e = io::find_run_folders(args, dirs); !e.empty()) return {e, true};
-  std::vector<RunFolder> runs(dirs.size());
+  runs.resize(dirs.size());
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     if (std::string e = io::read_run_folder(dirs[i], runs[i]); !e.empty()) return {e, true};
     // The strips draw the recording by the config's banks (docs/how-to/senses.md): they must be the same.
@@ -367,6 +399,24 @@ ReportStatus write_report(const std::vector<std::string>& args, const std::strin
                 true};
     }
   }
+  return {};
+}
+
+std::string moving_average_csv(const std::vector<RunFolder>& runs) {
+  std::string s = "run,trials,peak_ma5,peak_trial,first_ma5_080\n";
+  for (const RunFolder& r : runs) {
+    const MovingAveragePeak peak = peak_moving_average(r);
+    s += csv_field(r.dir) + "," + std::to_string(r.trials.size()) + "," +
+         (peak.trial > 0 ? num(peak.value, 6) : "") + "," + std::to_string(peak.trial) + "," +
+         std::to_string(first_moving_average_at(r, kLearnedLevel)) + "\n";
+  }
+  return s;
+}
+
+ReportStatus write_report(const std::vector<std::string>& args, const std::string& out_path,
+                          const std::string& tables_path) {
+  std::vector<RunFolder> runs;
+  if (ReportStatus status = read_runs(args, runs); !status.error.empty()) return status;
   const std::string html = report_html(runs);
   const fs::path target(out_path);
   std::error_code ec;

@@ -31,6 +31,15 @@ struct ReportStatus {
   bool bad_input = false;  ///< the error is in the input (exit 2), not in writing the file (exit 1)
 };
 
+/// Reads the folders `args` names (io::find_run_folders, io::read_run_folder) into `runs`, checking each
+/// recording against its config's banks; on bad input the status says what is wrong (bad_input set).
+ReportStatus read_runs(const std::vector<std::string>& args, std::vector<io::RunFolder>& runs);
+
+/// `autotelic report --ma5`: the header `run,trials,peak_ma5,peak_trial,first_ma5_080` and a line per run of
+/// `runs`: its folder, its trials, its peak MA5 of score (view::peak_moving_average, to 6 decimals; empty
+/// before trial 5) and that peak's trial, and the first trial whose MA5 reaches kLearnedLevel (0: never).
+std::string moving_average_csv(const std::vector<io::RunFolder>& runs);
+
 /// Reads the folders `args` names (io::find_run_folders, io::read_run_folder) and writes their report to
 /// `out_path`, whole or not at all (io::write_atomic); the folder of `out_path` is made when missing.
 ReportStatus write_report(const std::vector<std::string>& args, const std::string& out_path);

@@ -475,7 +475,8 @@ svg::Chart value_chart(const Group& g, const ChartSpan& span, const std::string&
   return c;
 }
 
-svg::Chart overview_chart(const std::vector<Group>& groups, double hand_level) {
+svg::Chart overview_chart(const std::vector<Group>& groups, double hand_level,
+                          const std::vector<std::string>& labels) {
   int longest = 0;
   for (const Group& g : groups) longest = std::max(longest, g.trials);
   const ChartSpan span = span_for(longest, kFigure3Trials);
@@ -489,14 +490,16 @@ svg::Chart overview_chart(const std::vector<Group>& groups, double hand_level) {
   c.y_min = 0;
   c.y_max = 1;
   std::size_t k = 0;
-  for (const Group& g : groups) {
-    if (g.handcoded) continue;
+  for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+    const Group& g = groups[gi];
+    if (g.handcoded || !g.scored) continue;
     const char* color = kGroupColors[k++ % std::size(kGroupColors)];
     const int n = std::min(span.last_trial, g.trials);
     const Spread sp = spread(g.runs, n, &TrialRecord::score);
     const Binned med = bin_means(sp.median, n, span.bin);
-    c.lines.push_back({med.x, med.y, "group-line", color, 2.0, 1.0, "", g.name});
-    c.legend.push_back({g.name + " (" + std::to_string(g.runs.size()) + " seeds)", color, false, "", 2.0});
+    const std::string& name = gi < labels.size() ? labels[gi] : g.name;
+    c.lines.push_back({med.x, med.y, "group-line", color, 2.0, 1.0, "", name});
+    c.legend.push_back({name + " (" + std::to_string(g.runs.size()) + " seeds)", color, false, "", 2.0});
   }
   if (!std::isnan(hand_level)) {
     c.levels.push_back(

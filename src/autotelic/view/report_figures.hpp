@@ -86,9 +86,12 @@ svg::Chart attention_chart(const Group& group, const ChartSpan& span, const std:
 /// -bumps.
 std::vector<svg::Chart> drives_charts(const Group& group, const ChartSpan& span, const std::string& id);
 
-/// The median score per trial of every learning experiment over trials 1-150, with the hand-coded tracker's
-/// level (`hand_level`, NaN for none). No lines when every experiment is hand-coded.
-svg::Chart overview_chart(const std::vector<Group>& groups, double hand_level);
+/// The median score per trial of every learning experiment whose world has a leg body over trials 1-150,
+/// with the hand-coded tracker's level (`hand_level`, NaN for none). Each line is named by its group's entry
+/// of `labels` (the overview's difference_labels) where there is one, else by the group's folder. No lines
+/// when no experiment learns with a score.
+svg::Chart overview_chart(const std::vector<Group>& groups, double hand_level,
+                          const std::vector<std::string>& labels = {});
 
 /// Figure 2: the arena of `config` from above at step `at_step` (from 0) of `trial`, or at the start of a
 /// trial when `trial` is null (or does not hold the world's bodies): an <svg> element with id `id`.

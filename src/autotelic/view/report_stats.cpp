@@ -101,15 +101,36 @@ std::vector<double> column(const RunFolder& run, Measure measure) {
   return v;
 }
 
+std::vector<double> moving_average(const std::vector<double>& v) {
+  std::vector<double> ma(v.size(), kNoValue);
+  // Each window summed afresh: five additions a trial, and no running sum to carry a NaN or rounding along.
+  for (std::size_t i = kMovingAverageTrials - 1; i < v.size(); ++i) {
+    double sum = 0.0;
+    for (std::size_t k = i + 1 - kMovingAverageTrials; k <= i; ++k) sum += v[k];
+    ma[i] = sum / kMovingAverageTrials;
+  }
+  return ma;
+}
+
 int first_moving_average_at(const RunFolder& run, double level) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < run.trials.size(); ++i) {
-    sum += run.trials[i].score;
-    if (i >= kMovingAverageTrials) sum -= run.trials[i - kMovingAverageTrials].score;
-    const double n = static_cast<double>(std::min<std::size_t>(i + 1, kMovingAverageTrials));
-    if (sum / n >= level) return static_cast<int>(i) + 1;
+  const std::vector<double> ma = moving_average(column(run, &TrialRecord::score));
+  for (std::size_t i = 0; i < ma.size(); ++i) {
+    if (ma[i] >= level) return static_cast<int>(i) + 1;
   }
   return 0;
+}
+
+MovingAveragePeak peak_moving_average(const RunFolder& run, int last_trial) {
+  const std::vector<double> ma = moving_average(column(run, &TrialRecord::score));
+  const std::size_t n = last_trial > 0 ? std::min<std::size_t>(last_trial, ma.size()) : ma.size();
+  MovingAveragePeak peak;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isnan(ma[i]) && (peak.trial == 0 || ma[i] > peak.value)) {
+      peak.value = ma[i];
+      peak.trial = static_cast<int>(i) + 1;
+    }
+  }
+  return peak;
 }
 
 std::string folder_name(const std::string& dir) {
@@ -155,6 +176,7 @@ std::vector<Group> group_runs(const std::vector<RunFolder>& runs) {
       g.name = folder_name(r.dir);
       g.description = describe(r.config);
       g.handcoded = !experiment::controller_learns(r.config.run.controller);
+      g.scored = sim::has_leg_body(r.config.world);
       groups.push_back(std::move(g));
       groups.back().runs.push_back(&r);
     } else {

@@ -63,15 +63,32 @@ Binned bin_means(const std::vector<double>& v, int n, int bin);
 /// `measure` of every trial of `run`, trial 1 first.
 std::vector<double> column(const io::RunFolder& run, Measure measure);
 
-/// The first trial (from 1) whose kMovingAverageTrials-trial moving average of score reaches `level` (a
-/// trial before the fifth averages the trials so far), or 0 when none does.
+/// MA5, the one definition the report, `autotelic report --ma5` and the scripts share: the moving average of
+/// `v` over full windows of kMovingAverageTrials trials. Element i (trial i + 1) is the mean of trials
+/// i + 2 - kMovingAverageTrials .. i + 1; it is kNoValue before trial kMovingAverageTrials (no full window)
+/// and where a window holds a NaN.
+std::vector<double> moving_average(const std::vector<double>& v);
+
+/// The first trial (from 1, at least kMovingAverageTrials) whose MA5 of score reaches `level`, or 0 when
+/// none does (a run of fewer than kMovingAverageTrials trials has none).
 int first_moving_average_at(const io::RunFolder& run, double level);
+
+/// The highest MA5 of score and its trial (the first of equals); trial 0 and kNoValue for a run of fewer
+/// than kMovingAverageTrials trials.
+struct MovingAveragePeak {
+  double value = kNoValue;
+  int trial = 0;
+};
+
+/// The MA5 peak of score over trials 1..`last_trial` of `run` (0: all its trials).
+MovingAveragePeak peak_moving_average(const io::RunFolder& run, int last_trial = 0);
 
 /// The runs of one experiment.
 struct Group {
   std::string name;                        ///< the folder's name (the parent of seed-K/)
   std::string description;                 ///< the controller and signal in words
   bool handcoded = false;                  ///< the hand-coded tracker's runs
+  bool scored = true;                      ///< the world has a leg body (sim::has_leg_body): a score
   std::vector<const io::RunFolder*> runs;  ///< in the order given; not owned
   int trials = 0;                          ///< trials of the longest run
 };

@@ -115,6 +115,11 @@ AggregateStatus aggregate_sweep(const std::string& dir) {
       const auto it = std::find_if(summary.begin(), summary.end(),
                                    [&](const auto& kv) { return kv.first == kSweepFigures[f]; });
       if (it == summary.end()) return {path + ": no " + kSweepFigures[f], true};
+      // null: the run's world has no leg body, so no score (io::summary_json); an empty field, no value.
+      if (it->second == "null") {
+        add(results, "");
+        continue;
+      }
       const double v = std::strtod(it->second.c_str(), nullptr);
       values[t.point][f].push_back(v);
       add(results, it->second);
@@ -125,21 +130,27 @@ AggregateStatus aggregate_sweep(const std::string& dir) {
   }
   std::string points = "point";
   for (const auto& a : plan.spec.grid) add(points, csv_field(a.key));
-  points += ",figure,seeds,median,q1,q3,iqr,mean,mean_ci95_low,mean_ci95_high,iqm\n";
+  points += ",figure,seeds,median,q1,q3,iqr,mean,mean_ci95_low,mean_ci95_high,iqm,ci_note\n";
   for (std::size_t p = 0; p < plan.points.size(); ++p) {
+    bool few = false;
     for (std::size_t f = 0; f < kSweepFigures.size(); ++f) {
       const auto& v = values[p][f];
       if (v.empty()) continue;
       const SeedStats s = seed_stats(v);
+      few = few || s.n < kFewSeeds;
+      const std::string note =
+          s.n < kFewSeeds ? "rests on " + std::to_string(s.n) + (s.n == 1 ? " seed" : " seeds") + ": rough"
+                          : "";
       points += plan.points[p].id;
       for (const auto& o : plan.points[p].overrides) add(points, csv_field(plain(o.substr(o.find('=') + 1))));
       for (const std::string& field :
            {kSweepFigures[f], std::to_string(s.n), number(s.median), number(s.q1), number(s.q3),
-            number(s.q3 - s.q1), number(s.mean), number(s.ci_low), number(s.ci_high), number(s.iqm)}) {
+            number(s.q3 - s.q1), number(s.mean), number(s.ci_low), number(s.ci_high), number(s.iqm), note}) {
         add(points, field);
       }
       points += "\n";
     }
+    status.few_seed_points += few;
   }
   if (finished.empty()) return {dir + ": no finished task yet; nothing to aggregate", true};
   if (std::string e = io::write_atomic(dir + "/results.csv", results); !e.empty()) return {e, false};

@@ -1,7 +1,8 @@
 #pragma once
 // `autotelic sweep aggregate`: a sweep folder's finished runs gathered into DIR/results.csv (one row per
 // task: the point's values, the seed, the run's summary figures), DIR/points.csv (per point and figure:
-// seeds, median, interquartile range, mean with a bootstrap 95% interval, interquartile mean as in rliable)
+// seeds, median, interquartile range, mean with a bootstrap 95% interval, interquartile mean as in rliable,
+// and a note where the interval rests on few seeds)
 // and DIR/report.html (view/report.hpp, the runs grouped by point).
 
 #include <cstdint>
@@ -19,6 +20,10 @@ inline const std::vector<std::string> kSweepFigures = {"mean_score", "mean_score
 inline constexpr int kBootstrapResamples = 10000;
 /// The bootstrap's generator seed: the same folder gives the same intervals.
 inline constexpr std::uint64_t kBootstrapSeed = 20040601;
+
+/// A point of fewer seeds than this rests on few seeds: its bootstrap interval is rough (points.csv's
+/// ci_note says so).
+inline constexpr int kFewSeeds = 5;
 
 /// One figure across a point's seeds.
 struct SeedStats {
@@ -44,10 +49,11 @@ SeedStats seed_stats(const std::vector<double>& v);
 
 /// What aggregate_sweep did.
 struct AggregateStatus {
-  std::string error;       ///< "" when the files were written
-  bool bad_input = false;  ///< the error is in the folder (exit 2), not in writing (exit 1)
-  int runs = 0;            ///< finished runs gathered
-  int missing = 0;         ///< tasks not finished (left out)
+  std::string error;        ///< "" when the files were written
+  bool bad_input = false;   ///< the error is in the folder (exit 2), not in writing (exit 1)
+  int runs = 0;             ///< finished runs gathered
+  int missing = 0;          ///< tasks not finished (left out)
+  int few_seed_points = 0;  ///< points with finished runs of fewer than kFewSeeds seeds
 };
 
 /// Writes DIR/results.csv, DIR/points.csv and DIR/report.html of the sweep folder `dir`, each whole or not
