@@ -580,7 +580,9 @@ TEST(Report, AWorldWithoutALegBodyHasNoScoreSection) {
   // Its summary.json has no score either: null, not 0.
   for (const RunFolder& r : folders) {
     for (const auto& [k, v] : r.summary) {
-      if (k.find("score") != std::string::npos || k == "best_trial") EXPECT_EQ(v, "null") << k;
+      if (k.find("score") != std::string::npos || k == "best_trial") {
+        EXPECT_EQ(v, "null") << k;
+      }
     }
   }
   fs::remove_all(d);

@@ -1,25 +1,20 @@
 #pragma once
-// The report's figures, each as SVG or HTML text for the page (view/report.hpp):
+// The report's charts of per-trial measures, each as SVG for the page (view/report.hpp):
 //   Figures 3 and 5  score per trial: each seed a thin line, the median across seeds and its interquartile
 //                    band, the hand-coded tracker's level
 //   Figure 7         TSS per trial, the mix of r (+, -, 0) per trial and the mean temperature per trial
-//   Figure 2         the arena from above at a recorded step: the wall, the developing robot and its field of
-//                    view, every body of the world, the leg body's path; a mobile robot where it was, its
-//                    path and the places food was at
 //   Drives           energy, starving, meals and bumps per trial, for runs with drives
-//   Figures 4 and 6  strips of four recorded steps: camera image, prediction and the signal's map, as PNG
-//                    images inline (data URIs)
-// and the overview chart of every experiment's median score. Where things are in the arena is asked of sim
-// (sim::make_arena) and of the recording; what a signal's map shows, of the signal (learn::Signal::map_info).
+//   Attention        the share of steps each body had the robot's attention
+// and the overview chart of every experiment's median score. The pictures of the arena and of recorded steps
+// (Figures 2, 4 and 6) are view/report_pictures.hpp's, included here.
 
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "autotelic/experiment/config.hpp"
-#include "autotelic/experiment/recording.hpp"
 #include "autotelic/io/run_folder.hpp"
 #include "autotelic/learn/signals/signal.hpp"
+#include "autotelic/view/report_pictures.hpp"
 #include "autotelic/view/report_stats.hpp"
 #include "autotelic/view/svg.hpp"
 
@@ -29,10 +24,6 @@ namespace autotelic::view {
 inline constexpr int kFigure3Trials = 150;
 /// A chart over many trials averages consecutive trials down to at most this many points per line.
 inline constexpr int kMaxChartPoints = 400;
-/// The paper's Figures 4 and 6 show four consecutive steps.
-inline constexpr int kStripRows = 4;
-/// Image pixels per camera cell: a 40 x 10 image becomes 240 x 60 pixels.
-inline constexpr int kImageScale = 6;
 
 /// The trials a chart spans and how many consecutive trials each of its points averages.
 struct ChartSpan {
@@ -46,12 +37,6 @@ ChartSpan span_for(int trials, int limit);
 
 /// The span's points in words, for captions: "one point per trial" or "each point the mean of N trials".
 std::string per_point(const ChartSpan& span);
-
-/// "seed K" for a run.
-std::string seed_label(const io::RunFolder& run);
-
-/// What the signal of `config` says of its map (kind and threshold); the default MapInfo for an unknown one.
-learn::MapInfo map_info_of(const experiment::Config& config);
 
 /// `measure` over span's trials: each seed a thin line ("seed-line") and, with more than one seed, the
 /// median across seeds ("median-line") and its interquartile band ("iqr-band"). The y axis spans the data.
@@ -92,33 +77,5 @@ std::vector<svg::Chart> drives_charts(const Group& group, const ChartSpan& span,
 /// when no experiment learns with a score.
 svg::Chart overview_chart(const std::vector<Group>& groups, double hand_level,
                           const std::vector<std::string>& labels = {});
-
-/// Figure 2: the arena of `config` from above at step `at_step` (from 0) of `trial`, or at the start of a
-/// trial when `trial` is null (or does not hold the world's bodies): an <svg> element with id `id`.
-std::string arena_svg(const experiment::Config& config, const experiment::TrialRecording* trial, int at_step,
-                      const std::string& id);
-
-/// The paper's phase of `trial`: "early phase" (to 35), "middle phase" (to 60), "late phase".
-const char* phase_of(int trial);
-
-/// The first of kStripRows consecutive steps of one leg worth showing: of the windows in which the leg body
-/// is in view and a prediction existed at every step, the one with the leg body closest to the centre of
-/// view (the earliest of equals); failing that, the middle of the trial.
-int strip_start(const experiment::TrialRecording& trial);
-
-/// What the columns of a strip show, for its caption.
-std::string strip_legend(const experiment::Config& config);
-
-/// Figures 4 and 6: the leg body's bearing over `trial` and a table of steps from..from+kStripRows-1 of it
-/// (camera image, prediction, the signal's map, feedback), captioned `caption`, in a <figure> with id `id`.
-/// `run` holds the recording `trial` belongs to.
-std::string strip_html(const io::RunFolder& run, const experiment::TrialRecording& trial, int from,
-                       const std::string& caption, const std::string& id);
-
-/// `bytes` in base64 (RFC 4648, with '=' padding).
-std::string base64(std::string_view bytes);
-
-/// A PNG image of `width` x `height` RGB pixels (`rgb`, 3 bytes a pixel, rows top first) as a data: URI.
-std::string png_data_uri(const std::vector<unsigned char>& rgb, int width, int height);
 
 }  // namespace autotelic::view
