@@ -193,7 +193,10 @@ uniq=$(cat "$work/a.out" "$work/b.out" | cut -d' ' -f2 | sort -u | wc -l)
 diff -r "$work/ref/points" "$work/both/points" >/dev/null || fail "concurrent sweep differs from the unbroken one"
 
 # Aggregate: the tables and the report, and the same bytes twice (the bootstrap is seeded).
-"$bin" sweep aggregate "$work/ref" 2>/dev/null || fail "aggregate"
+said=$("$bin" sweep aggregate "$work/ref" 2>&1) || fail "aggregate"
+grep -q "the report: $work/ref/report.html" <<<"$said" || fail "aggregate did not say where the report is: $said"
+grep -q "4 points rest on fewer than 5 seeds" <<<"$said" || fail "aggregate did not say its points rest on few seeds: $said"
+grep -q ",rests on 2 seeds: rough$" "$work/ref/points.csv" || fail "points.csv has no ci_note for a point of 2 seeds"
 [ "$(wc -l < "$work/ref/results.csv")" -eq 9 ] || fail "results.csv rows"
 [ "$(wc -l < "$work/ref/points.csv")" -eq 17 ] || fail "points.csv rows (4 points x 4 figures)"
 grep -q "<html" "$work/ref/report.html" || fail "report.html"
