@@ -175,3 +175,23 @@ TEST(CompareGroups, TheTrackerIsNamedByItsControllerOnly) {
   EXPECT_EQ(cmp[0].labels[0], "learning.signal = error-centroid");  // not run.controller = learner
   EXPECT_EQ(cmp[0].labels[2], "run.controller = handcoded");        // not its unused signal
 }
+
+TEST(ComparisonHtml, AWorldWithoutALegBodyHasNoScoreChartOrColumn) {
+  Config a = with_signal("error-centroid"), b = with_signal("prediction-error");
+  for (Config* c : {&a, &b}) {
+    for (sim::BodyParams& body : c->world.bodies) body.carries_legs = false;
+  }
+  std::vector<RunFolder> runs = {run_of(a, 1, 20, 0.0, 0.25), run_of(b, 1, 20, 0.0, 0.5)};
+  const std::vector<Group> groups = view::group_runs(runs);
+  const std::string html = view::comparison_html(groups);
+  ASSERT_NE(html.find("<section class=\"comparison\""), std::string::npos);
+  EXPECT_EQ(html.find("cmp1-score"), std::string::npos);
+  EXPECT_NE(html.find("cmp1-att-decoy"), std::string::npos);
+  EXPECT_NE(html.find("</td><td>1</td><td>&ndash;</td>"), std::string::npos) << html;  // the score cell
+  const std::string md = view::comparison_markdown(groups);
+  EXPECT_NE(md.find("| learning.signal = error-centroid | 1 | - | 0.5 [0.5, 0.5] |"), std::string::npos) << md;
+  // With the paper's decoy the same runs have a score chart.
+  std::vector<RunFolder> scored = {run_of(with_signal("error-centroid"), 1, 20, 0.0, 0.25),
+                                   run_of(with_signal("prediction-error"), 1, 20, 0.0, 0.5)};
+  EXPECT_NE(view::comparison_html(view::group_runs(scored)).find("cmp1-score"), std::string::npos);
+}

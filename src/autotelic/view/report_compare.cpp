@@ -217,7 +217,7 @@ std::vector<ComparisonRow> comparison_rows(const Comparison& cmp, const std::vec
     const Group& g = *cmp.groups[gi];
     ComparisonRow row{cmp.labels[gi],
                       static_cast<int>(g.runs.size()),
-                      across_seeds(g, 1, g.trials, score_of, 0),
+                      g.scored ? across_seeds(g, 1, g.trials, score_of, 0) : Quartiles{},  // no leg body
                       across_seeds(g, 1, g.trials, visible_of, 0),
                       {}};
     for (const Phase& p : phases) {
@@ -281,7 +281,9 @@ std::string comparison_html(const std::vector<Group>& groups) {
     const RunFolder& first = *cmp.groups.front()->runs.front();
     s += "<section class=\"comparison\" id=\"" + id + "\">\n<h3>" + escape(cmp.world) + " (" +
          std::to_string(cmp.trials) + " trials)</h3>\n<figure>";
-    s += svg::render(per_group_chart(cmp, score_of, 0, id + "-score", "Score per trial", "score"));
+    // A world without a leg body has no score (sim::has_leg_body): no chart of a flat 0.
+    if (cmp.groups.front()->scored)
+      s += svg::render(per_group_chart(cmp, score_of, 0, id + "-score", "Score per trial", "score"));
     for (std::size_t b = 0; b < first.bodies.size(); ++b) {
       s += svg::render(per_group_chart(cmp, attention_of, static_cast<int>(b), id + "-att-" + first.bodies[b],
                                        "Attention on " + first.bodies[b] + " per trial",
