@@ -43,14 +43,20 @@ def moving_average(xs, n=5):
     return [statistics.fmean(xs[i - n + 1: i + 1]) if i >= n - 1 else math.nan for i in range(len(xs))]
 
 
+def fail(message):
+    """Bad input (a folder the program refuses, or no program): the message on stderr, exit code 2."""
+    print(message, file=sys.stderr)
+    sys.exit(2)
+
+
 def program_ma5(d):
     """`autotelic report --ma5` of one run folder: (peak MA5 or nan, its trial or 0, first trial >= 0.80 or 0)."""
     try:
         out = subprocess.run([AUTOTELIC, "report", "--ma5", d], capture_output=True, text=True)
     except OSError as e:
-        sys.exit(f"analyze: cannot run {AUTOTELIC} ({e.strerror}); build it with scripts/build or set AUTOTELIC")
+        fail(f"analyze: cannot run {AUTOTELIC} ({e.strerror}); build it with scripts/build or set AUTOTELIC")
     if out.returncode != 0:
-        sys.exit(out.stderr.strip() or f"analyze: {AUTOTELIC} report --ma5 {d} failed")
+        fail(out.stderr.strip() or f"analyze: {AUTOTELIC} report --ma5 {d} failed")
     row = next(csv.DictReader(out.stdout.splitlines()))
     peak = float(row["peak_ma5"]) if row["peak_ma5"] else math.nan
     return peak, int(row["peak_trial"]), int(row["first_ma5_080"])

@@ -12,7 +12,6 @@
 namespace autotelic::view {
 using experiment::TrialRecord;
 using io::RunFolder;
-using svg::escape;
 using svg::num;
 namespace {
 
