@@ -205,8 +205,7 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
     s += "<p class=\"note\">No score (Figures 3 and 5): this world has no leg body (no body with "
          "carries_legs, the paper's moving decoy), and the score measures how well the robot centres it. Its "
          "measures are those below.</p>\n";
-  }
-  if (g.scored) {
+  } else {
     s += "<h3>Figure 3: score, trials 1&ndash;" + std::to_string(first.last_trial) + "</h3>\n<figure>";
     s += svg::render(score_chart(g, first, g.handcoded ? kNoValue : hand_level, "fig3-" + gid,
                                  "Score per trial, trials 1-" + std::to_string(first.last_trial)));
