@@ -50,7 +50,8 @@ def fail(message):
 
 
 def program_ma5(d):
-    """`autotelic report --ma5` of one run folder: (peak MA5 or nan, its trial or 0, first trial >= 0.80 or 0)."""
+    """`autotelic report --ma5` of one run folder: (peak MA5 or nan, its trial or 0, first trial >= 0.80 or
+    0)."""
     try:
         out = subprocess.run([AUTOTELIC, "report", "--ma5", d], capture_output=True, text=True)
     except OSError as e:
