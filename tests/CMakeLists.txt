@@ -61,6 +61,7 @@ autotelic_test(trial_spec_test autotelic::experiment)
 autotelic_test(report_test autotelic::view)
 autotelic_test(report_stats_test autotelic::view)
 autotelic_test(report_figures_test autotelic::view)
+autotelic_test(report_pictures_test autotelic::view)
 autotelic_test(report_compare_test autotelic::view)
 autotelic_test(run_folder_test autotelic::io)
 autotelic_test(learner_test autotelic::agent)
@@ -94,9 +95,9 @@ add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.sh ${P
 add_test(NAME configure_python COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/configure_python_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(configure_python PROPERTIES TIMEOUT 300)
 
-# scripts/reproduce's verdict beside the paper (scripts/paper_verdict) on hand-made trials.csv files.
+# scripts/reproduce's verdict beside the paper (scripts/paper_verdict) on run folders with hand-made scores.
 add_test(NAME paper_verdict COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_verdict_test.sh
-                                    ${PROJECT_SOURCE_DIR}/scripts/paper_verdict)
+                                    ${PROJECT_SOURCE_DIR}/scripts/paper_verdict $<TARGET_FILE:autotelic>)
 
 # The same with random walkers, a flickering panel and camera noise: their state is in every checkpoint.
 add_test(NAME kill_resume_busy_world

@@ -644,6 +644,11 @@ double bearing_rad(const ArenaState& s, int index) {
   return core::wrap_angle(std::atan2(to.y, to.x) - s.heading_rad);
 }
 
+bool has_leg_body(const ArenaParams& params) {
+  return std::any_of(params.bodies.begin(), params.bodies.end(),
+                     [](const BodyParams& b) { return b.enabled && b.carries_legs; });
+}
+
 int find_body(const ArenaParams& params, const ArenaState& s, const std::string& name) {
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
     if (params.bodies[s.body_params[i]].name == name) return static_cast<int>(i);
