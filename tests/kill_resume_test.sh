@@ -63,14 +63,18 @@ echo "kill-resume: $kills kills over $runs runs; $identical of $runs final folde
 # are the uninterrupted run's (one build made them all).
 old_ok=0
 old=$work/old
-"$bin" run "$config" "${common[@]}" --seed 1 --set run.checkpoint_every=1 --out "$old" >/dev/null 2>&1 &
-pid=$!
-for _ in $(seq 1 1000); do
-  [ -f "$old/checkpoint.bin" ] && break
-  sleep 0.01
+for _ in 1 2 3 4 5; do  # again if the run ended between its first checkpoint and the kill
+  rm -rf "$old"
+  "$bin" run "$config" "${common[@]}" --seed 1 --set run.checkpoint_every=1 --out "$old" >/dev/null 2>&1 &
+  pid=$!
+  for _ in $(seq 1 1000); do
+    [ -f "$old/checkpoint.bin" ] && break
+    sleep 0.01
+  done
+  kill -9 "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  [ -f "$old/checkpoint.bin" ] && [ ! -f "$old/summary.json" ] && break
 done
-kill -9 "$pid" 2>/dev/null
-wait "$pid" 2>/dev/null
 if [ ! -f "$old/checkpoint.bin" ] || [ -f "$old/summary.json" ]; then
   echo "old folder: the run was not stopped at a checkpoint"
 else
