@@ -577,6 +577,10 @@ TEST(Report, AWorldWithoutALegBodyHasNoScoreSection) {
   EXPECT_FALSE(contains(html, "0 of 2</td>"));             // no "MA5 reaches 0.80: 0 of 2"
   EXPECT_TRUE(contains(html, "no leg body: no score"));
   EXPECT_TRUE(svg_with_id(html, "overview-score").empty());  // no line to draw
+  EXPECT_FALSE(contains(html, "the run whose mean score is the median"));
+  // No MA5 either: --ma5 gives no peak and no first pass.
+  EXPECT_EQ(moving_average_csv(folders), "run,trials,peak_ma5,peak_trial,first_ma5_080\n" + folders[0].dir +
+                                             ",6,,0,0\n" + folders[1].dir + ",6,,0,0\n");
   // Its summary.json has no score either: null, not 0.
   for (const RunFolder& r : folders) {
     for (const auto& [k, v] : r.summary) {

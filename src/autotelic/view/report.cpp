@@ -8,6 +8,7 @@
 
 #include "autotelic/core/version.hpp"
 #include "autotelic/io/atomic_file.hpp"
+#include "autotelic/sim/arena.hpp"
 #include "autotelic/view/report_compare.hpp"
 #include "autotelic/view/report_figures.hpp"
 #include "autotelic/view/report_stats.hpp"
@@ -328,7 +329,9 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
   }
   if (!strips.empty()) {
     s += "<h3>Figures 4 and 6: recorded steps</h3>\n<p class=\"note\">From " + escape(rep.dir) +
-         ", the run whose mean score is the median of this experiment's.</p>\n" + strips;
+         (g.scored ? ", the run whose mean score is the median of this experiment's.</p>\n"
+                   : ", the experiment's middle seed (this world has no score to take a median of).</p>\n") +
+         strips;
   } else {
     s += "<p class=\"note\">No recorded steps: set record.trials (e.g. \"first,44,last\") to see Figures 4 "
          "and 6.</p>\n";
@@ -404,10 +407,12 @@ ReportStatus read_runs(const std::vector<std::string>& args, std::vector<RunFold
 std::string moving_average_csv(const std::vector<RunFolder>& runs) {
   std::string s = "run,trials,peak_ma5,peak_trial,first_ma5_080\n";
   for (const RunFolder& r : runs) {
-    const MovingAveragePeak peak = peak_moving_average(r);
+    // A world without a leg body has no score, so no MA5: an empty peak and trial 0, as for a short run.
+    const bool scored = sim::has_leg_body(r.config.world);
+    const MovingAveragePeak peak = scored ? peak_moving_average(r) : MovingAveragePeak{};
     s += csv_field(r.dir) + "," + std::to_string(r.trials.size()) + "," +
          (peak.trial > 0 ? num(peak.value, 6) : "") + "," + std::to_string(peak.trial) + "," +
-         std::to_string(first_moving_average_at(r, kLearnedLevel)) + "\n";
+         std::to_string(scored ? first_moving_average_at(r, kLearnedLevel) : 0) + "\n";
   }
   return s;
 }

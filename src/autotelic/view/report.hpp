@@ -37,7 +37,8 @@ ReportStatus read_runs(const std::vector<std::string>& args, std::vector<io::Run
 
 /// `autotelic report --ma5`: the header `run,trials,peak_ma5,peak_trial,first_ma5_080` and a line per run of
 /// `runs`: its folder, its trials, its peak MA5 of score (view::peak_moving_average, to 6 decimals; empty
-/// before trial 5) and that peak's trial, and the first trial whose MA5 reaches kLearnedLevel (0: never).
+/// before trial 5) and that peak's trial, and the first trial whose MA5 reaches kLearnedLevel (0: never). A
+/// world without a leg body (sim::has_leg_body) has no score: its peak is empty and both trials 0.
 std::string moving_average_csv(const std::vector<io::RunFolder>& runs);
 
 /// Reads the folders `args` names (io::find_run_folders, io::read_run_folder) and writes their report to

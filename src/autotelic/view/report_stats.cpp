@@ -8,6 +8,7 @@
 
 #include "autotelic/experiment/controllers.hpp"
 #include "autotelic/learn/signals/registry.hpp"
+#include "autotelic/sim/arena.hpp"
 
 namespace autotelic::view {
 using experiment::Config;
