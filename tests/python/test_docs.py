@@ -171,11 +171,40 @@ def test_readme_is_short_and_its_links_resolve():
             assert (ROOT / target).exists(), target
 
 
-def test_the_docs_stand_alone():
-    """Nothing points at the design notes that are not in the repository."""
-    citing = [str(p.relative_to(ROOT)) for p in [ROOT / "README.md", *DOCS.rglob("*.md")]
-              if "SPEC.md" in p.read_text() or "BEYOND.md" in p.read_text()]
+# What the repository must not cite: design notes and guides that are not in it, and tracker issue numbers
+# (the patterns are assembled so that this file does not match itself).
+OUTSIDE = re.compile(r"\b(?:" + "|".join(["SP" + "EC", "BEY" + "OND", "ST" + "YLE"]) + r")\.md\b")
+ISSUE_NUMBER = re.compile(r"\b[Ii]" + r"ssues? #?[0-9]+\b")
+
+
+def tracked_text_files():
+    """Every file git tracks in the repository, as text (binary files, such as images, are left out)."""
+    if not (ROOT / ".git").exists():
+        pytest.skip("not a git checkout")
+    names = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, check=True, capture_output=True).stdout
+    for name in names.decode().split("\0"):
+        path = ROOT / name
+        if not name or not path.is_file():
+            continue
+        data = path.read_bytes()
+        if b"\0" in data:
+            continue
+        yield name, data.decode(errors="replace")
+
+
+def test_the_repository_stands_alone():
+    """No tracked file (code, comments, docs, configs, sweeps, scripts, tests) points at the design notes or
+    guides that are not in the repository, or at a tracker's issue by number."""
+    citing = [f"{name}:{n}: {line.strip()}" for name, text in tracked_text_files()
+              for n, line in enumerate(text.splitlines(), 1)
+              if OUTSIDE.search(line) or ISSUE_NUMBER.search(line)]
     assert citing == []
+
+
+def test_the_stand_alone_check_catches_a_citation():
+    assert OUTSIDE.search("see " + "SP" + "EC.md, section 3") and OUTSIDE.search("(ST" + "YLE.md: Randomness)")
+    assert ISSUE_NUMBER.search("the builds of " + "iss" + "ue 19") and ISSUE_NUMBER.search("I" + "ssue 17: the gate")
+    assert not OUTSIDE.search("docs/beyond.md") and not ISSUE_NUMBER.search("a known issue of Gymnasium")
 
 
 def test_readme_and_home_page_give_the_same_results_table():

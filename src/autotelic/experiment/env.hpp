@@ -1,5 +1,5 @@
 #pragma once
-// An environment for an agent written elsewhere (issue 19; python/'s ArenaEnv and VectorArenaEnv): a run
+// An environment for an agent written elsewhere (python/'s ArenaEnv and VectorArenaEnv): a run
 // whose controller performs the caller's action, stepped by experiment::step, and a reward made of weighted
 // parts: the paper's score, or any signal of the registry read from a curiosity module beside the world
 // (learn/curiosity.hpp). An episode is one trial; it is truncated at the trial's end, never terminated.

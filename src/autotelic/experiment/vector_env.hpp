@@ -1,5 +1,5 @@
 #pragma once
-// Many environments stepped at once (issue 19; python/'s VectorArenaEnv): each Env as env.hpp steps it, the
+// Many environments stepped at once (python/'s VectorArenaEnv): each Env as env.hpp steps it, the
 // batch spread over a fixed pool of threads, with Gymnasium 1.0's next-step autoreset. Every env is
 // independent (its own run, stream and curiosity module), so the results do not depend on the threads.
 

@@ -1,5 +1,5 @@
 #pragma once
-// A curiosity module beside a world, for any agent (issue 19): the paper's forward model, the prediction
+// A curiosity module beside a world, for any agent: the paper's forward model, the prediction
 // half of the SRN (Min, S, C -> H -> P, trained by step 6 on every step from the agent's own actions), and
 // the registry's signals reading its predictions, each as one weighted part of a reward. An environment
 // owns one and keeps it across its resets, as ICM's and RND's modules are kept; only a leg start makes it

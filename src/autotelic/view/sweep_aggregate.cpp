@@ -60,7 +60,7 @@ void bootstrap_mean_interval(const std::vector<double>& v, double level, int res
   for (double& m : means) {
     double sum = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      // uniform() < 1, so the index is below n; the generator is the project's own (STYLE.md: Randomness).
+      // uniform() < 1, so the index is below n; the generator is the project's own (CONTRIBUTING.md: Randomness).
       sum += v[std::min(n - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(n)))];
     }
     m = sum / static_cast<double>(n);
