@@ -32,6 +32,7 @@ target_sources(rnd_net_test PRIVATE alloc_counter.cpp)
 autotelic_test(crbp_test autotelic::learn)
 autotelic_test(actor_critic_test autotelic::learn)
 target_sources(actor_critic_test PRIVATE alloc_counter.cpp)
+autotelic_test(reward_test autotelic::learn)
 foreach(signal_test centroid_rule_test error_centroid_test visual_centroid_test registry_test progress_test
                     scalar_route_test progress_centroid_test prediction_error_test learning_progress_test rnd_test)
   autotelic_test(${signal_test} autotelic::learn)

@@ -41,10 +41,11 @@ void context_step(Learner& l) {
 // R_t: a map-route signal's r; a scalar-route signal's interest, over its running spread (ac.reward_norm);
 // a mix's weighted sum of its parts' rewards, each made by this same rule (learn/signals/mix.hpp).
 double reward(Learner& l, const learn::Feedback& fb) {
-  if (l.mixed_reward) return fb.reward;
-  if (!l.scalar_reward) return fb.r;
-  if (l.params.ac.reward_norm == learn::RewardNorm::kNone) return fb.interest;
-  return learn::scaled_reward(l.reward_scale, l.params.ac.reward_rate, fb.interest);
+  const learn::Route route = l.mixed_reward    ? learn::Route::kMixed
+                             : l.scalar_reward ? learn::Route::kScalar
+                                               : learn::Route::kMap;
+  return learn::signal_reward(route, fb, learn::scaling_of(l.params.ac.reward_norm),
+                              {.rate = l.params.ac.reward_rate}, l.reward_scale);
 }
 
 // The TD error of the step, and the weights' update along it (TD(lambda) with traces).

@@ -240,17 +240,6 @@ AUTOTELIC_KERNEL void apply_traces(Srn& net, Traces& z, float actor_step, float 
   if (actor_step != 0.0f || critic_step != 0.0f) ++net.weight_version;
 }
 
-double scaled_reward(RewardScale& scale, double rate, double interest) {
-  ++scale.count;
-  const double a = std::max(rate, 1.0 / static_cast<double>(scale.count));
-  const double d = interest - scale.mean;
-  scale.mean += a * d;
-  // The exponentially weighted variance (West 1979): v <- (1 - a) (v + a d^2).
-  scale.variance = (1.0 - a) * (scale.variance + a * d * d);
-  const double sd = std::sqrt(scale.variance);
-  return sd > kMinRelativeSpread * (1.0 + std::abs(scale.mean)) ? interest / sd : 0.0;
-}
-
 void save_actor_critic(const Traces& z, const RewardScale& scale, core::ByteWriter& out) {
   for (const std::vector<float>* t : {&z.w_s_h, &z.w_c_h, &z.b_h, &z.w_h_mout, &z.b_mout, &z.w_h_v, &z.b_v})
     out.put_floats(*t);

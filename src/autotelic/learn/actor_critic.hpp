@@ -2,9 +2,9 @@
 // The actor-critic's pieces on the paper's SRN (docs/how-to/learners.md): a Bernoulli policy over the Mout
 // units (8, or 16 on a mobile robot) [Williams 1992, Bernoulli-logistic units], the gradient of ln pi through
 // the motor pass, a linear value unit V on the motor pass's hidden layer, the eligibility traces of both and
-// their TD(lambda) update [Sutton & Barto 2018, section 13.5, actor-critic with eligibility traces], and the
-// running spread that scales a scalar signal's interest into a reward. agent/learner.cpp's actor_critic_step
-// puts them together.
+// their TD(lambda) update [Sutton & Barto 2018, section 13.5, actor-critic with eligibility traces]; the
+// running spread that scales a scalar signal's interest into a reward is learn/reward.hpp's.
+// agent/learner.cpp's actor_critic_step puts them together.
 //
 // Gradients are the exact derivatives of the logistic units (no flat spot: that is conx's backprop, not a
 // gradient), in float, in fixed loop orders (the same bits on every build, as srn.hpp). The actor's weights
@@ -20,6 +20,7 @@
 #include "autotelic/core/choices.hpp"
 #include "autotelic/core/rng.hpp"
 #include "autotelic/learn/crbp.hpp"
+#include "autotelic/learn/reward.hpp"
 #include "autotelic/learn/srn.hpp"
 
 namespace autotelic::learn {
@@ -28,12 +29,6 @@ namespace autotelic::learn {
 enum class AcSampling {
   kUnit,  ///< unit k draws 1 with probability o_k (Ackley & Littman's biased coin; tau unused)
   kTau,   ///< with CRBP's probability at the signal's tau; tau 0 is the steepest sigmoid (alpha_max)
-};
-
-/// How a scalar-route signal's interest becomes the reward.
-enum class RewardNorm {
-  kStd,   ///< interest over a running standard deviation of the interest
-  kNone,  ///< the interest itself
 };
 
 /// The actor-critic's constants (the config's `ac.*` keys). Defaults chosen on the external tasks only
@@ -53,9 +48,6 @@ struct ActorCriticParams {
 inline constexpr core::Named<AcSampling> kAcSamplingNames[] = {{AcSampling::kUnit, "unit"},
                                                                {AcSampling::kTau, "tau"}};
 constexpr std::span<const core::Named<AcSampling>> choices(AcSampling) { return kAcSamplingNames; }
-inline constexpr core::Named<RewardNorm> kRewardNormNames[] = {{RewardNorm::kStd, "std"},
-                                                               {RewardNorm::kNone, "none"}};
-constexpr std::span<const core::Named<RewardNorm>> choices(RewardNorm) { return kRewardNormNames; }
 
 /// One eligibility trace per weight: the actor's (the motor pass's weights) and the critic's (V's). Sized
 /// like the network's tensors, storage order the same.
@@ -127,22 +119,6 @@ void ascend_motor_gradient(Srn& net, std::span<const float> s, std::span<const f
 /// critic_step * its trace, then every trace *= decay (gamma * lambda). Bumps weight_version when a weight
 /// was stepped (a step of 0 leaves those weights alone).
 void apply_traces(Srn& net, Traces& z, float actor_step, float critic_step, float decay);
-
-/// The running mean and variance of a scalar signal's interest (exponential, with rate max(rate, 1 / n)
-/// for the n-th interest, so that the first ones are plain averages).
-struct RewardScale {
-  long long count = 0;
-  double mean = 0.0;
-  double variance = 0.0;
-};
-
-/// Below this spread, relative to 1 + |mean|, the interest has not varied: its reward is 0 (a nearly constant
-/// interest would otherwise give a huge one).
-inline constexpr double kMinRelativeSpread = 1e-6;
-
-/// Adds `interest` to the statistics, then returns interest / their standard deviation (0 while it is below
-/// kMinRelativeSpread * (1 + |mean|)).
-double scaled_reward(RewardScale& scale, double rate, double interest);
 
 /// Appends the traces and the reward scale (a checkpoint's part of the actor-critic).
 void save_actor_critic(const Traces& z, const RewardScale& scale, core::ByteWriter& out);

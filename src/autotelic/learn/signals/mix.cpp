@@ -99,9 +99,7 @@ class Mix final : public Signal {
  private:
   // R_i, as the actor-critic takes it from a part alone (agent/actor_critic.cpp's reward).
   double part_reward(Part& p, const Feedback& part) const {
-    if (p.signal->route() != Route::kScalar) return part.r;
-    if (norm_ == RewardNorm::kNone) return part.interest;
-    return scaled_reward(p.scale, rate_, part.interest);
+    return signal_reward(p.signal->route(), part, scaling_of(norm_), {.rate = rate_}, p.scale);
   }
 
   std::vector<Part> parts_;
