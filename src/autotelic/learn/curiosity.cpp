@@ -3,15 +3,10 @@
 #include <algorithm>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/learn/forward_model.hpp"
 #include "autotelic/learn/signals/prediction_error.hpp"
 
 namespace autotelic::learn {
-
-namespace {
-
-constexpr float kContextReset = 0.5f;  // docs/model.md, first steps of a leg
-
-}  // namespace
 
 Curiosity make_curiosity(const SrnParams& network, float eta_predict, const SignalParams& signal,
                          std::span<const CuriosityTerm> terms, std::uint64_t seed,
@@ -54,7 +49,7 @@ void predict(Curiosity& cur, std::span<const float> min, int level, std::span<co
   AUTOTELIC_ASSERT(s.size() == cur.s_prev.size());
   AUTOTELIC_ASSERT(min.size() == static_cast<std::size_t>(cur.net.params.motor_in));
   std::copy(s.begin(), s.end(), cur.s_prev.begin());
-  if (!cur.s_prev_p.empty()) core::gather_predicted(cur.banks, s, cur.s_prev_p);
+  in_prediction_layout(cur.banks, s, cur.s_prev_p);
   // step 8: P_t from M_t, S_t, C_t (Mout disabled)
   predict_forward(cur.net, min, cur.s_prev, cur.c);
   std::copy(min.begin(), min.end(), cur.min_prev.begin());
@@ -69,16 +64,13 @@ CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double exte
   if (!cur.predicted) return out;
   out.compared = true;
   // S_(t+1) and S_t in P's layout: themselves with the camera alone, else their predicted banks gathered.
-  std::span<const float> target = s_next, s_prev = cur.s_prev;
-  if (!cur.s_next_p.empty()) {
-    core::gather_predicted(cur.banks, s_next, cur.s_next_p);
-    target = cur.s_next_p;
-    s_prev = cur.s_prev_p;
-  }
+  const std::span<const float> target = in_prediction_layout(cur.banks, s_next, cur.s_next_p);
+  const std::span<const float> s_prev =
+      cur.s_prev_p.empty() ? std::span<const float>(cur.s_prev) : cur.s_prev_p;
   AUTOTELIC_ASSERT(target.size() == cur.net.prediction.size());
   const std::span<const float> p = cur.net.prediction;
   out.tss = squared_error(target, p);
-  for (std::size_t i = 0; i < p.size(); ++i) cur.error[i] = target[i] - p[i];
+  prediction_error_map(target, p, cur.error);
   // steps 2 and 3: each part's signal compares S_(t+1) with P_t
   SignalInput in{target, p, s_prev, cur.level_prev, external_score};
   in.banks = &cur.banks;
@@ -92,8 +84,7 @@ CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double exte
   }
   // step 6: the pass of M_t, S_t, C_t toward S_(t+1) (its forward pass is predict's); C_(t+1) = its hidden
   const std::span<const float> min(cur.min_prev.data(), static_cast<std::size_t>(cur.net.params.motor_in));
-  predict_backprop(cur.net, min, cur.s_prev, cur.c, target, cur.eta_predict);
-  std::copy(cur.net.pred_hidden.begin(), cur.net.pred_hidden.end(), cur.c.begin());
+  train_prediction(cur.net, min, cur.s_prev, cur.c, target, cur.eta_predict, cur.c);
   cur.predicted = false;
   return out;
 }

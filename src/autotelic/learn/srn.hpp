@@ -111,6 +111,9 @@ void motor_forward(Srn& net, std::span<const float> s, std::span<const float> c)
 /// The most Min units a network can have (a mobile robot's turn and drive).
 inline constexpr int kMaxMotorIn = 2;
 
+/// Every C unit's value at a leg's start [paper] (docs/model.md, first steps of a leg).
+inline constexpr float kContextReset = 0.5f;
+
 /// Prediction pass forward (step 8; step 6 reuses it): Min, S, C -> H -> P, `min` of motor_in values.
 /// Fills pred_hidden, prediction; leaves hidden_net (the motor pass's) alone.
 void predict_forward(Srn& net, std::span<const float> min, std::span<const float> s,
