@@ -4,6 +4,7 @@
 #include <array>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/learn/forward_model.hpp"
 #include "autotelic/learn/network_codec.hpp"
 #include "autotelic/learn/signals/prediction_error.hpp"
 #include "autotelic/sim/motor.hpp"
@@ -11,7 +12,7 @@
 namespace autotelic::agent {
 namespace {
 
-constexpr float kContextReset = 0.5f;
+using learn::kContextReset;
 
 void copy(std::span<const float> from, std::vector<float>& to) {
   std::copy(from.begin(), from.end(), to.begin());
@@ -87,12 +88,7 @@ learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
   // S_t in P's layout: itself when every bank is predicted (the paper), else its predicted banks gathered.
   AUTOTELIC_ASSERT(l.params.banks.banks.empty() ||
                    in.s.size() == static_cast<std::size_t>(l.params.banks.s_size));
-  if (l.s_gathered.empty()) {
-    l.s_target = in.s;
-  } else {
-    core::gather_predicted(l.params.banks, in.s, l.s_gathered);
-    l.s_target = l.s_gathered;
-  }
+  l.s_target = learn::in_prediction_layout(l.params.banks, in.s, l.s_gathered);
   const std::span<const float> s = l.s_target;
   const std::span<const float> s_prev = l.s_prev_p.empty() ? std::span<const float>(l.s_prev) : l.s_prev_p;
   learn::Feedback fb;  // a leg's first step only acts: r = 0, tau = 0 (docs/model.md, first steps of a leg)
@@ -119,8 +115,11 @@ learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
     }
   }
   if (l.keeps_error) {  // what the `error` sense shows at t + 1
-    for (std::size_t i = 0; i < l.e_last.size(); ++i)
-      l.e_last[i] = l.has_previous ? s[i] - l.p_prev[i] : 0.0f;
+    if (l.has_previous) {
+      learn::prediction_error_map(s, l.p_prev, l.e_last);
+    } else {
+      std::fill(l.e_last.begin(), l.e_last.end(), 0.0f);
+    }
   }
   l.compared = l.has_previous;
   info.has_feedback = true;
@@ -172,9 +171,8 @@ int crbp_step(Learner& l, const Percept& in, StepInfo& info) {
     learn::motor_backprop(l.net, l.s_prev, l.c_prev, l.target, eta);
     // step 6: prediction backprop on M_(t-1), S_(t-1), C_(t-1) toward S_t (Mout disabled); C_t = its hidden
     std::array<float, learn::kMaxMotorIn> min{};
-    learn::predict_backprop(l.net, motor_inputs(l, l.level_prev, l.drive_level_prev, min), l.s_prev, l.c_prev,
-                            l.s_target, l.params.eta_predict);
-    copy(l.net.pred_hidden, l.c);
+    learn::train_prediction(l.net, motor_inputs(l, l.level_prev, l.drive_level_prev, min), l.s_prev, l.c_prev,
+                            l.s_target, l.params.eta_predict, l.c);
   } else if (l.has_previous && (l.params.context_on_skip == ContextOnSkip::kHidden || !l.params.enabled)) {
     // The step-8 pass of t-1 saw what step 6 would have; without learning it is exactly step 6's pattern.
     copy(l.net.pred_hidden, l.c);
