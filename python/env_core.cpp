@@ -1,6 +1,7 @@
 // The environments' cores: EnvCore (one env, under autotelic.ArenaEnv) and VectorEnvCore (a batch, under
-// autotelic.VectorArenaEnv), thin bindings over experiment/env.hpp and experiment/vector_env.hpp. Their
-// infos are built with the C API and keys made once: they are on env.step's path. The observation is the
+// autotelic.VectorArenaEnv), thin bindings over experiment/vector_env.hpp: a single env is a batch of one.
+// experiment::write_env makes every info value; here they become Python's, with the C API and keys made
+// once (they are on env.step's path). The observation is the
 // camera image, (height, width), or with more senses than the camera (docs/how-to/senses.md) a dict of each
 // bank's cells of S_t, name -> (height, width), in the senses' order.
 
@@ -11,9 +12,11 @@
 
 #include <array>
 #include <cstring>
-#include <numbers>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -82,61 +85,80 @@ void set(PyObject* d, const py::str& key, const py::object& value) {
   PyDict_SetItem(d, key.ptr(), value.ptr());
 }
 
-double to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
-
-// The motor level an action names: an integer (Python's, numpy's or a 0-d integer array) in 0..8.
-int motor_level(PyObject* action) {
-  if (PyBool_Check(action) || !PyIndex_Check(action)) {
-    throw py::type_error("action: expected an integer motor level 0..8, got " +
-                         std::string(Py_TYPE(action)->tp_name) + " " + py::repr(action).cast<std::string>());
+// The one check of actions, into turn[i] and (a mobile robot) drive[i] for i < n. A single env's action
+// (`batch` false, n = 1): an integer motor level 0..8 (Python's, numpy's or a 0-d integer array; anything else
+// raises TypeError), or a mobile robot's two integer levels (turn, drive) as a sequence or array of length 2
+// (docs/how-to/drives.md). A batch's: (n,) motor levels, or (n, 2) for a mobile robot. Anything else wrong
+// raises ValueError naming it.
+void read_actions(py::handle action, bool batch, bool mobile, int n, std::span<int> turn,
+                  std::span<int> drive) {
+  PyObject* const obj = action.ptr();
+  const auto type_of = [&] { return std::string(Py_TYPE(obj)->tp_name); };
+  if (!batch && !mobile) {
+    if (PyBool_Check(obj) || !PyIndex_Check(obj)) {
+      throw py::type_error("action: expected an integer motor level 0..8, got " + type_of() + " " +
+                           py::repr(action).cast<std::string>());
+    }
+    const long level = PyLong_AsLong(py::reinterpret_steal<py::object>(PyNumber_Index(obj)).ptr());
+    if (level == -1 && PyErr_Occurred()) throw py::error_already_set();
+    if (level < 0 || level > sim::kMotorBits) {
+      throw py::value_error("action: expected a motor level 0..8, got " + std::to_string(level));
+    }
+    turn[0] = static_cast<int>(level);
+    return;
   }
-  const long level = PyLong_AsLong(py::reinterpret_steal<py::object>(PyNumber_Index(action)).ptr());
-  if (level == -1 && PyErr_Occurred()) throw py::error_already_set();
-  if (level < 0 || level > sim::kMotorBits) {
-    throw py::value_error("action: expected a motor level 0..8, got " + std::to_string(level));
-  }
-  return static_cast<int>(level);
-}
-
-// A mobile robot's action (docs/how-to/drives.md): two integer levels (turn, drive), each 0..8, as a sequence
-// or array of length 2. Anything else raises ValueError naming what is wrong.
-std::array<int, 2> motor_levels(py::handle action) {
-  if (PyUnicode_Check(action.ptr()) || PyBytes_Check(action.ptr()) || PyDict_Check(action.ptr()) ||
-      PyAnySet_Check(action.ptr())) {
-    throw py::value_error("action: expected two integer levels (turn, drive), each 0..8, got " +
-                          std::string(Py_TYPE(action.ptr())->tp_name) + " " +
-                          py::repr(action).cast<std::string>());
+  if (!batch && (PyUnicode_Check(obj) || PyBytes_Check(obj) || PyDict_Check(obj) || PyAnySet_Check(obj))) {
+    throw py::value_error("action: expected two integer levels (turn, drive), each 0..8, got " + type_of() +
+                          " " + py::repr(action).cast<std::string>());
   }
   py::array a = py::array::ensure(action);
   if (!a) {
+    if (batch) throw py::error_already_set();
     PyErr_Clear();
-    throw py::value_error("action: expected two integer levels (turn, drive), each 0..8, got " +
-                          std::string(Py_TYPE(action.ptr())->tp_name));
+    throw py::value_error("action: expected two integer levels (turn, drive), each 0..8, got " + type_of());
   }
-  if (a.ndim() != 1 || a.shape(0) != 2) {
+  const int columns = mobile ? 2 : 1;
+  const bool shaped = batch ? a.ndim() == columns && a.shape(0) == n && (!mobile || a.shape(1) == 2)
+                            : a.ndim() == 1 && a.shape(0) == 2;
+  if (!shaped) {
     std::string shape = "(";
     for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
     shape += a.ndim() == 1 ? ",)" : ")";
-    throw py::value_error("action: expected two levels (turn, drive), shape (2,), got shape " + shape);
+    throw py::value_error(
+        batch ? "actions: expected shape (" + std::to_string(n) + (mobile ? ", 2)" : ",)") + ", got " + shape
+              : "action: expected two levels (turn, drive), shape (2,), got shape " + shape);
   }
   const char kind = a.dtype().kind();
   if (kind != 'i' && kind != 'u') {
-    throw py::value_error("action: expected integer levels (turn, drive) 0..8, got dtype " +
-                          py::str(a.dtype()).cast<std::string>());
+    throw py::value_error(
+        std::string(batch ? "actions: expected integer motor levels 0..8, got dtype "
+                          : "action: expected integer levels (turn, drive) 0..8, got dtype ") +
+        py::str(a.dtype()).cast<std::string>());
   }
-  const auto ints = py::array_t<std::int64_t, py::array::forcecast>::ensure(a);
+  const auto ints = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
+  const std::int64_t* p = ints.data();
   static constexpr const char* kGroup[2] = {"turn", "drive"};
-  std::array<int, 2> out{};
-  for (int g = 0; g < 2; ++g) {
-    const std::int64_t level = ints.at(g);
-    if (level < 0 || level > sim::kMotorBits) {
-      throw py::value_error(std::string("action: expected a ") + kGroup[g] + " level 0..8, got " +
-                            std::to_string(level));
+  for (int i = 0; i < n; ++i) {
+    for (int g = 0; g < columns; ++g) {
+      const std::int64_t level = p[i * columns + g];
+      if (level >= 0 && level <= sim::kMotorBits) continue;
+      if (!batch) {
+        throw py::value_error(std::string("action: expected a ") + kGroup[g] + " level 0..8, got " +
+                              std::to_string(level));
+      }
+      const std::string what = !mobile ? "motor" : kGroup[g];
+      throw py::value_error("actions: expected " + what + " levels 0..8, got " + std::to_string(level) +
+                            " at env " + std::to_string(i));
     }
-    out[g] = static_cast<int>(level);
+    turn[i] = static_cast<int>(p[i * columns]);
+    if (mobile) drive[i] = static_cast<int>(p[i * columns + 1]);
   }
-  return out;
 }
+
+// A value of the buffers as a new Python reference.
+PyObject* to_python(double v) { return PyFloat_FromDouble(v); }
+PyObject* to_python(bool v) { return PyBool_FromLong(v); }
+PyObject* to_python(std::int32_t v) { return PyLong_FromLong(v); }
 
 struct Keys {
   py::str bearing{"bearing"}, visible{"visible"}, present{"present"}, leg{"leg"}, trial{"trial"},
@@ -147,32 +169,29 @@ struct Keys {
   py::str m_bearing{"_bearing"}, m_visible{"_visible"}, m_present{"_present"}, m_leg{"_leg"}, m_step{"_step"},
       m_bodies{"_bodies"}, m_interest{"_interest"}, m_tss{"_tss"}, m_measures{"_measures"};
   py::str m_r{"_r"}, m_l{"_l"}, m_score{"_score"};
-  // The drives and the robot's place (docs/how-to/drives.md), in the order of drive_keys(), and their masks.
-  std::array<py::str, 9> drives{py::str("energy"),    py::str("pain"),   py::str("restless"),
-                                py::str("wellbeing"), py::str("bumped"), py::str("meals"),
-                                py::str("moved_m"),   py::str("x_m"),    py::str("y_m")};
-  std::array<py::str, 9> m_drives{py::str("_energy"),    py::str("_pain"),   py::str("_restless"),
-                                  py::str("_wellbeing"), py::str("_bumped"), py::str("_meals"),
-                                  py::str("_moved_m"),   py::str("_x_m"),    py::str("_y_m")};
+  // The drives and the robot's place (experiment::for_each_drive_field), and their masks.
+  std::array<py::str, experiment::kDriveFields> drives, m_drives;
+  Keys() {
+    std::size_t k = 0;
+    experiment::for_each_drive_field([&](std::string_view name, auto, auto) {
+      drives[k] = py::str(std::string(name));
+      m_drives[k] = py::str("_" + std::string(name));
+      ++k;
+    });
+  }
 };
 
-// The drives' info values of `world`, in Keys::drives' order, as new references.
-std::array<PyObject*, 9> drive_values(const sim::World& world) {
-  const sim::ArenaState& st = world.state;
-  return {PyFloat_FromDouble(st.drives.energy),   PyFloat_FromDouble(st.drives.pain),
-          PyFloat_FromDouble(st.drives.restless), PyFloat_FromDouble(st.drives.wellbeing),
-          PyBool_FromLong(st.events.bumped),      PyLong_FromLong(st.events.meals),
-          PyFloat_FromDouble(st.events.moved_m),  PyFloat_FromDouble(st.robot_pos.x),
-          PyFloat_FromDouble(st.robot_pos.y)};
-}
-
-// One environment (ArenaEnv's core).
+// One environment (ArenaEnv's core): a batch of one (experiment/vector_env.hpp), whose outputs go to buffers
+// of its own, from which step() and info() make Python's values.
 class EnvCore {
  public:
   EnvCore(const Config& config, const RewardParts& reward)
-      : env_(experiment::make_env(config, reward_terms(reward, config))),
+      : vec_(config, reward_terms(reward, config), 1, 1),
+        buffers_(1, 0, vec_.bodies, experiment::has_drive_measures(config)),
+        out_(buffers_.out()),
         banks_(observed_banks(config)),
         drives_(experiment::has_drive_measures(config)) {
+    out_.obs = nullptr;  // observation() copies S from the world
     for (const std::string& name : io::body_names(config)) {
       names_.push_back(py::str(name));
       attention_keys_.push_back(py::str("attention_" + name));
@@ -180,69 +199,67 @@ class EnvCore {
   }
 
   py::object reset(std::uint64_t seed) {
-    experiment::reset_env(env_, seed);
+    const std::uint64_t seeds[1] = {seed};
+    experiment::reset_all(vec_, seeds, out_);
     return observation();
   }
 
   py::tuple step(py::handle action) {
-    if (!env_.run) throw std::runtime_error("step: call reset() first");
-    if (!env_.run->trials.empty())
+    const experiment::Env& env = vec_.envs[0];
+    if (!env.run) throw std::runtime_error("step: call reset() first");
+    if (!env.run->trials.empty())
       throw std::runtime_error("step: the episode ended (truncated); call reset()");
-    experiment::EnvStep s;
-    if (env_.mobile) {
-      const std::array<int, 2> levels = motor_levels(action);
-      s = experiment::step_env(env_, levels[0], levels[1]);
-    } else {
-      s = experiment::step_env(env_, motor_level(action.ptr()));
-    }
-    return py::make_tuple(observation(), s.reward, false, s.truncated, info());
+    read_actions(action, false, env.mobile, 1, levels_, drive_levels_);
+    experiment::step_all(vec_, levels_, drive_levels_, no_reset_, out_);
+    return py::make_tuple(observation(), buffers_.reward[0], false, buffers_.truncated[0], info());
   }
 
   py::dict info() const {
-    if (!env_.run) throw std::runtime_error("info: call reset() first");
-    const experiment::RunState& run = *env_.run;
-    const sim::World& world = run.world;
+    const experiment::Env& env = vec_.envs[0];
+    if (!env.run) throw std::runtime_error("info: call reset() first");
+    const experiment::BatchBuffers& b = buffers_;
     py::dict d;
     PyObject* dp = d.ptr();
-    set(dp, keys_.bearing, PyFloat_FromDouble(to_deg(sim::seen_decoy_bearing_rad(world))));
-    set(dp, keys_.visible, PyBool_FromLong(sim::decoy_in_view(world)));
-    set(dp, keys_.leg, world.state.leg == sim::Leg::kLeftward ? keys_.leftward : keys_.rightward);
+    set(dp, keys_.bearing, to_python(b.bearing_deg[0]));
+    set(dp, keys_.visible, to_python(b.visible[0]));
+    set(dp, keys_.leg, b.leg[0] == 0 ? keys_.leftward : keys_.rightward);
     set(dp, keys_.trial, PyLong_FromLong(1));
-    set(dp, keys_.step, PyLong_FromLong(run.in_trial || !run.trials.empty() ? run.step_in_trial : 0));
-    set(dp, keys_.interest, PyFloat_FromDouble(env_.last.interest));
-    set(dp, keys_.tss, PyFloat_FromDouble(env_.last.tss));
+    set(dp, keys_.step, to_python(b.step[0]));
+    set(dp, keys_.interest, to_python(b.interest[0]));
+    set(dp, keys_.tss, to_python(b.tss[0]));
     py::dict bodies;
-    const std::size_t n = std::min(names_.size(), world.state.bodies.size());
+    const std::size_t n = std::min(names_.size(), env.run->world.state.bodies.size());
     for (std::size_t i = 0; i < n; ++i) {
       py::dict m;
-      set(m.ptr(), keys_.bearing,
-          PyFloat_FromDouble(to_deg(sim::seen_bearing_rad(world, static_cast<int>(i)))));
-      set(m.ptr(), keys_.visible, PyBool_FromLong(sim::in_view(world, static_cast<int>(i))));
-      set(m.ptr(), keys_.present, PyBool_FromLong(world.state.bodies[i].present));
+      set(m.ptr(), keys_.bearing, to_python(b.body_bearing_deg[i]));
+      set(m.ptr(), keys_.visible, to_python(b.body_visible[i]));
+      set(m.ptr(), keys_.present, to_python(b.body_present[i]));
       set(bodies.ptr(), names_[i], m);
     }
     set(dp, keys_.bodies, bodies);
     if (drives_) {
-      const std::array<PyObject*, 9> values = drive_values(world);
-      for (std::size_t k = 0; k < values.size(); ++k) set(dp, keys_.drives[k], values[k]);
+      std::size_t k = 0;
+      experiment::for_each_drive_field([&](std::string_view, auto member, auto) {
+        set(dp, keys_.drives[k++], to_python((out_.*member)[0]));
+      });
     }
-    if (!run.trials.empty()) {  // the episode ended: the trial's measures
-      const experiment::TrialRecord& row = run.trials.back();
+    if (b.ended[0]) {  // the episode ended: the trial's measures
       py::dict m;
-      set(m.ptr(), keys_.r, PyFloat_FromDouble(env_.episode_return));
-      set(m.ptr(), keys_.l, PyLong_FromLong(row.steps));
-      set(m.ptr(), keys_.score, PyFloat_FromDouble(row.score));
-      set(m.ptr(), keys_.visible, PyFloat_FromDouble(row.visible));
-      for (std::size_t b = 0; b < std::min<std::size_t>(attention_keys_.size(), row.bodies); ++b)
-        set(m.ptr(), attention_keys_[b], PyFloat_FromDouble(row.body[b].attention));
+      set(m.ptr(), keys_.r, to_python(b.episode_return[0]));
+      set(m.ptr(), keys_.l, to_python(b.episode_length[0]));
+      set(m.ptr(), keys_.score, to_python(b.episode_score[0]));
+      set(m.ptr(), keys_.visible, to_python(b.episode_visible[0]));
+      const int bodies_seen = env.run->trials.back().bodies;
+      for (std::size_t k = 0; k < std::min<std::size_t>(attention_keys_.size(), bodies_seen); ++k)
+        set(m.ptr(), attention_keys_[k], to_python(b.episode_attention[k]));
       set(dp, keys_.measures, m);
     }
     return d;
   }
 
   py::dict scene() const {
-    if (!env_.run) throw std::runtime_error("render: call reset() first");
-    return scene_of(env_);
+    if (!env().run) throw std::runtime_error("render: call reset() first");
+    return scene_of(env());
   }
 
   // What render() draws: the wall, the developing robot (its place and heading) and every present body's
@@ -263,13 +280,13 @@ class EnvCore {
   }
 
   py::object observation() const {
-    if (!env_.run) throw std::runtime_error("observation: call reset() first");
-    return observation_of(env_.run->world, banks_);
+    if (!env().run) throw std::runtime_error("observation: call reset() first");
+    return observation_of(env().run->world, banks_);
   }
 
   py::array camera() const {
-    if (!env_.run) throw std::runtime_error("render: call reset() first");
-    return camera_of(env_.run->world);
+    if (!env().run) throw std::runtime_error("render: call reset() first");
+    return camera_of(env().run->world);
   }
 
   // P_t: the module's prediction of the observation the last step returned (a copy): the image, or with
@@ -285,16 +302,23 @@ class EnvCore {
     return d;
   }
 
-  py::object prediction() const { return prediction_of(env_, banks_); }
-  void reset_curiosity() { experiment::reset_curiosity(env_); }
-  bool ready() const { return env_.run != nullptr; }
-  bool has_curiosity() const { return !env_.curiosity_terms.empty(); }
-  bool mobile() const { return env_.mobile; }
+  py::object prediction() const { return prediction_of(env(), banks_); }
+  void reset_curiosity() { experiment::reset_curiosity(vec_.envs[0]); }
+  bool ready() const { return env().run != nullptr; }
+  bool has_curiosity() const { return !env().curiosity_terms.empty(); }
+  bool mobile() const { return env().mobile; }
 
  private:
-  experiment::Env env_;
-  core::BankLayout banks_;  ///< the observation's banks; empty: the camera image alone
-  bool drives_ = false;     ///< the info holds the drives (experiment::has_drive_measures)
+  const experiment::Env& env() const { return vec_.envs[0]; }
+
+  experiment::VectorEnv vec_;         ///< the batch of one
+  experiment::BatchBuffers buffers_;  ///< its outputs (its observation aside)
+  experiment::BatchOut out_;          ///< pointing at buffers_
+  core::BankLayout banks_;            ///< the observation's banks; empty: the camera image alone
+  bool drives_ = false;               ///< the info holds the drives (experiment::has_drive_measures)
+  std::array<int, 1> levels_{sim::kStopLevel}, drive_levels_{sim::kStopLevel};
+  std::array<std::uint64_t, 1> no_reset_{
+      0};  ///< the batch's reset seed, never used: step() refuses an ended episode
   std::vector<py::str> names_, attention_keys_;
   Keys keys_;
 };
@@ -306,6 +330,7 @@ class VectorEnvCore {
   VectorEnvCore(const Config& config, const RewardParts& reward, int num_envs, int threads)
       : vec_(config, reward_terms(reward, config), num_envs, threads),
         n_(num_envs),
+        buffers_(num_envs, 0, vec_.bodies, false),
         banks_(observed_banks(config)),
         mobile_(config.world.mobile.mobile),
         drives_(experiment::has_drive_measures(config)) {
@@ -320,16 +345,6 @@ class VectorEnvCore {
     none_ = py::array_t<bool>(n_);
     std::fill(none_.mutable_data(), none_.mutable_data() + n_, false);
     py::detail::array_proxy(none_.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-    const std::size_t n = n_, nb = names_.size();
-    body_bearing_.assign(nb * n, 0.0);
-    body_visible_.assign(nb * n, 0);
-    body_present_.assign(nb * n, 0);
-    ended_.assign(n, 0);
-    ep_return_.assign(n, 0.0);
-    ep_score_.assign(n, 0.0);
-    ep_visible_.assign(n, 0.0);
-    ep_length_.assign(n, 0);
-    ep_attention_.assign(nb * n, 0.0);
     levels_.assign(n_, sim::kStopLevel);
     if (mobile_) drive_levels_.assign(n_, sim::kStopLevel);
     const auto& c = config.camera;
@@ -352,7 +367,7 @@ class VectorEnvCore {
 
   py::tuple step(py::handle actions, const py::array_t<std::uint64_t, py::array::c_style>& reset_seeds) {
     if (!started_) throw std::runtime_error("step: call reset() first");
-    read_levels(actions);
+    read_actions(actions, true, mobile_, n_, levels_, drive_levels_);
     if (reset_seeds.ndim() != 1 || reset_seeds.shape(0) != n_)
       throw py::value_error("reset_seeds: expected " + std::to_string(n_) + " seeds");
     Batch b = allocate();
@@ -412,18 +427,14 @@ class VectorEnvCore {
 
  private:
   // One step's outputs: numpy arrays handed to the caller, beside the per-body and per-episode values, which
-  // the step writes into the core's own buffers (copied out after it: fewer arrays made per step).
+  // the step writes into the core's own buffers_ (copied out after it: fewer arrays made per step).
   struct Batch {
     py::array_t<float> obs;
     py::array_t<double> reward, bearing, interest, tss;
     py::array_t<bool> truncated, visible;
     py::array_t<std::int8_t> leg;
     py::array_t<std::int32_t> step;
-    // The drives (a config with drives measures): energy, pain, restless, wellbeing, moved_m, x_m, y_m
-    // (Keys::drives' order without bumped and meals), bumped, meals.
-    std::array<py::array_t<double>, 7> drives;
-    py::array_t<bool> bumped;
-    py::array_t<std::int32_t> meals;
+    std::array<py::object, experiment::kDriveFields> drives;  ///< experiment::for_each_drive_field's order
     experiment::BatchOut out;
   };
 
@@ -432,40 +443,6 @@ class VectorEnvCore {
       throw py::index_error("env index " + std::to_string(index) + " out of range 0.." +
                             std::to_string(n_ - 1));
     return index;
-  }
-
-  // The actions into levels_ (and a mobile robot's drive_levels_): (n,) motor levels, or for a mobile
-  // robot (n, 2) levels (turn, drive), every one an integer 0..8; anything else raises ValueError.
-  void read_levels(py::handle actions) {
-    py::array a = py::array::ensure(actions);
-    if (!a) throw py::error_already_set();
-    const int columns = mobile_ ? 2 : 1;
-    if (a.ndim() != columns || a.shape(0) != n_ || (mobile_ && a.shape(1) != 2)) {
-      std::string shape = "(";
-      for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
-      shape += a.ndim() == 1 ? ",)" : ")";
-      throw py::value_error("actions: expected shape (" + std::to_string(n_) + (mobile_ ? ", 2)" : ",)") +
-                            ", got " + shape);
-    }
-    const char kind = a.dtype().kind();
-    if (kind != 'i' && kind != 'u') {
-      throw py::value_error("actions: expected integer motor levels 0..8, got dtype " +
-                            py::str(a.dtype()).cast<std::string>());
-    }
-    const auto ints = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
-    const std::int64_t* p = ints.data();
-    for (int i = 0; i < n_; ++i) {
-      for (int g = 0; g < columns; ++g) {
-        const std::int64_t level = p[i * columns + g];
-        if (level < 0 || level > sim::kMotorBits) {
-          const std::string what = !mobile_ ? "motor levels" : g == 0 ? "turn levels" : "drive levels";
-          throw py::value_error("actions: expected " + what + " 0..8, got " + std::to_string(level) +
-                                " at env " + std::to_string(i));
-        }
-      }
-      levels_[i] = static_cast<int>(p[i * columns]);
-      if (mobile_) drive_levels_[i] = static_cast<int>(p[i * columns + 1]);
-    }
   }
 
   Batch allocate() {
@@ -483,6 +460,8 @@ class VectorEnvCore {
     b.interest = py::array_t<double>(n);
     b.tss = py::array_t<double>(n);
     experiment::BatchOut& o = b.out;
+    o = buffers_.out();  // the per-body and per-episode values; the rest are the caller's arrays
+    o.terminated = nullptr;
     o.obs = b.obs.mutable_data();
     o.reward = b.reward.mutable_data();
     o.truncated = b.truncated.mutable_data();
@@ -492,28 +471,14 @@ class VectorEnvCore {
     o.step = b.step.mutable_data();
     o.interest = b.interest.mutable_data();
     o.tss = b.tss.mutable_data();
-    o.body_bearing_deg = body_bearing_.data();
-    o.body_visible = reinterpret_cast<bool*>(body_visible_.data());
-    o.body_present = reinterpret_cast<bool*>(body_present_.data());
-    o.ended = reinterpret_cast<bool*>(ended_.data());
-    o.episode_return = ep_return_.data();
-    o.episode_length = ep_length_.data();
-    o.episode_score = ep_score_.data();
-    o.episode_visible = ep_visible_.data();
-    o.episode_attention = ep_attention_.data();
     if (drives_) {
-      for (py::array_t<double>& a : b.drives) a = py::array_t<double>(n);
-      b.bumped = py::array_t<bool>(n);
-      b.meals = py::array_t<std::int32_t>(n);
-      o.energy = b.drives[0].mutable_data();
-      o.pain = b.drives[1].mutable_data();
-      o.restless = b.drives[2].mutable_data();
-      o.wellbeing = b.drives[3].mutable_data();
-      o.moved_m = b.drives[4].mutable_data();
-      o.x_m = b.drives[5].mutable_data();
-      o.y_m = b.drives[6].mutable_data();
-      o.bumped = b.bumped.mutable_data();
-      o.meals = b.meals.mutable_data();
+      std::size_t k = 0;
+      experiment::for_each_drive_field([&](std::string_view, auto member, auto) {
+        using T = std::remove_pointer_t<std::remove_reference_t<decltype(o.*member)>>;
+        py::array_t<T> a(n);
+        o.*member = a.mutable_data();
+        b.drives[k++] = std::move(a);
+      });
     }
     return b;
   }
@@ -572,45 +537,44 @@ class VectorEnvCore {
     py::dict bodies;
     for (std::size_t k = 0; k < names_.size(); ++k) {
       py::dict m;
-      set(m.ptr(), keys_.bearing, copied<double>(body_bearing_.data() + k * n));
+      set(m.ptr(), keys_.bearing, copied<double>(buffers_.body_bearing_deg.data() + k * n));
       set(m.ptr(), keys_.m_bearing, all);
-      set(m.ptr(), keys_.visible, copied<bool>(body_visible_.data() + k * n));
+      set(m.ptr(), keys_.visible, copied<bool>(buffers_.body_visible.get() + k * n));
       set(m.ptr(), keys_.m_visible, all);
-      set(m.ptr(), keys_.present, copied<bool>(body_present_.data() + k * n));
+      set(m.ptr(), keys_.present, copied<bool>(buffers_.body_present.get() + k * n));
       set(m.ptr(), keys_.m_present, all);
       set(bodies.ptr(), names_[k], m);
       set(bodies.ptr(), py::str("_" + names_[k].cast<std::string>()), all);
     }
     set(dp, keys_.bodies, bodies);
     set(dp, keys_.m_bodies, all);
-    if (drives_) {  // Keys::drives: energy, pain, restless, wellbeing, bumped, meals, moved_m, x_m, y_m
-      const std::array<py::object, 9> values{b.drives[0], b.drives[1], b.drives[2], b.drives[3], b.bumped,
-                                             b.meals,     b.drives[4], b.drives[5], b.drives[6]};
-      for (std::size_t k = 0; k < values.size(); ++k) {
-        set(dp, keys_.drives[k], values[k]);
+    if (drives_) {
+      for (std::size_t k = 0; k < b.drives.size(); ++k) {
+        set(dp, keys_.drives[k], b.drives[k]);
         set(dp, keys_.m_drives[k], all);
       }
     }
-    if (std::any_of(ended_.begin(), ended_.end(), [](std::uint8_t e) { return e != 0; })) {
+    experiment::BatchBuffers& e = buffers_;
+    if (std::any_of(e.ended.get(), e.ended.get() + n, [](bool ended) { return ended; })) {
       // The measures of the envs whose episode ended; 0 elsewhere.
       for (std::size_t i = 0; i < n; ++i) {
-        if (ended_[i]) continue;
-        ep_return_[i] = ep_score_[i] = ep_visible_[i] = 0.0;
-        ep_length_[i] = 0;
-        for (std::size_t k = 0; k < names_.size(); ++k) ep_attention_[k * n + i] = 0.0;
+        if (e.ended[i]) continue;
+        e.episode_return[i] = e.episode_score[i] = e.episode_visible[i] = 0.0;
+        e.episode_length[i] = 0;
+        for (std::size_t k = 0; k < names_.size(); ++k) e.episode_attention[k * n + i] = 0.0;
       }
       py::dict m;
-      const py::object mask = copied<bool>(ended_.data());
-      set(m.ptr(), keys_.r, copied<double>(ep_return_.data()));
+      const py::object mask = copied<bool>(e.ended.get());
+      set(m.ptr(), keys_.r, copied<double>(e.episode_return.data()));
       set(m.ptr(), keys_.m_r, mask);
-      set(m.ptr(), keys_.l, copied<std::int32_t>(ep_length_.data()));
+      set(m.ptr(), keys_.l, copied<std::int32_t>(e.episode_length.data()));
       set(m.ptr(), keys_.m_l, mask);
-      set(m.ptr(), keys_.score, copied<double>(ep_score_.data()));
+      set(m.ptr(), keys_.score, copied<double>(e.episode_score.data()));
       set(m.ptr(), keys_.m_score, mask);
-      set(m.ptr(), keys_.visible, copied<double>(ep_visible_.data()));
+      set(m.ptr(), keys_.visible, copied<double>(e.episode_visible.data()));
       set(m.ptr(), keys_.m_visible, mask);
       for (std::size_t k = 0; k < attention_keys_.size(); ++k) {
-        set(m.ptr(), attention_keys_[k], copied<double>(ep_attention_.data() + k * n));
+        set(m.ptr(), attention_keys_[k], copied<double>(e.episode_attention.data() + k * n));
         set(m.ptr(), attention_masks_[k], mask);
       }
       set(dp, keys_.measures, m);
@@ -621,18 +585,16 @@ class VectorEnvCore {
 
   experiment::VectorEnv vec_;
   int n_ = 0, height_ = 0, width_ = 0;
-  core::BankLayout banks_;  ///< the observation's banks; empty: the camera image alone
-  bool mobile_ = false;     ///< robot.mobile: an action is (turn, drive)
-  bool drives_ = false;     ///< the infos hold the drives (experiment::has_drive_measures)
+  experiment::BatchBuffers buffers_;  ///< the per-body and per-episode outputs, copied out after each step
+  core::BankLayout banks_;            ///< the observation's banks; empty: the camera image alone
+  bool mobile_ = false;               ///< robot.mobile: an action is (turn, drive)
+  bool drives_ = false;               ///< the infos hold the drives (experiment::has_drive_measures)
   bool started_ = false;
   std::vector<int> levels_;
   std::vector<int> drive_levels_;  ///< a mobile robot's (empty for a fixed one)
   py::array_t<bool> all_;          ///< every env: the masks of the keys every env has (read-only, shared)
   py::array_t<bool> none_;         ///< no env: the terminations (never terminated; read-only, shared)
   py::dtype leg_dtype_{"<U9"};
-  std::vector<double> body_bearing_, ep_return_, ep_score_, ep_visible_, ep_attention_;  ///< [body * n + env]
-  std::vector<std::uint8_t> body_visible_, body_present_, ended_;
-  std::vector<std::int32_t> ep_length_;
   std::vector<py::str> names_, attention_keys_, attention_masks_;
   Keys keys_;
 };

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <string_view>
 #include <vector>
 
+#include "alloc_counter.hpp"
 #include "scenes.hpp"
 
 using namespace autotelic;
@@ -135,4 +137,56 @@ TEST(VectorEnv, MobileEnvsDriveAsSingleEnvsOfTheSameLevels) {
     }
   }
   EXPECT_GT(moved, 1.0);
+}
+
+// A single env is a batch of one (python/'s ArenaEnv): its outputs in BatchBuffers are the env's own step,
+// world and drives, through the one table of the drives' fields.
+TEST(VectorEnv, ABatchOfOneWritesTheEnvsStepWorldAndDrivesIntoItsBuffers) {
+  const std::vector<experiment::RewardTerm> terms{{"drives", 1.0}};
+  experiment::VectorEnv v(scenes::homeostasis(), terms, 1, 1);
+  experiment::BatchBuffers buffers(1, 0, v.bodies, true);
+  experiment::BatchOut out = buffers.out();
+  out.obs = nullptr;
+  const std::uint64_t seed[1] = {40};
+  experiment::reset_all(v, seed, out);
+  experiment::Env single = experiment::make_env(scenes::homeostasis(), terms);
+  experiment::reset_env(single, 40);
+  std::vector<int> turn(1), drive(1);
+  int fields = 0;
+  experiment::for_each_drive_field([&](std::string_view, auto, auto) { ++fields; });
+  EXPECT_EQ(fields, experiment::kDriveFields);
+  for (int k = 0; k < 100; ++k) {
+    turn[0] = (k * 5) % 9;
+    drive[0] = k % 3 ? 8 : k % 9;
+    experiment::step_all(v, turn, drive, seed, out);
+    const experiment::EnvStep s = experiment::step_env(single, turn[0], drive[0]);
+    const sim::ArenaState& st = single.run->world.state;
+    ASSERT_EQ(buffers.reward[0], s.reward) << "step " << k;
+    ASSERT_EQ(buffers.interest[0], s.interest) << "step " << k;
+    ASSERT_EQ(buffers.step[0], single.run->step_in_trial) << "step " << k;
+    ASSERT_EQ(buffers.visible[0], sim::decoy_in_view(single.run->world)) << "step " << k;
+    ASSERT_EQ(*out.energy, st.drives.energy) << "step " << k;
+    ASSERT_EQ(*out.wellbeing, st.drives.wellbeing) << "step " << k;
+    ASSERT_EQ(*out.bumped, st.events.bumped) << "step " << k;
+    ASSERT_EQ(*out.meals, st.events.meals) << "step " << k;
+    ASSERT_EQ(*out.x_m, st.robot_pos.x) << "step " << k;
+    ASSERT_EQ(*out.y_m, st.robot_pos.y) << "step " << k;
+  }
+}
+
+TEST(VectorEnv, ABatchOfOneStepsWithoutAllocating) {
+  experiment::VectorEnv v(scenes::paper_internal(), {{"score", 1.0}, {"prediction-error", 1.0}}, 1, 1);
+  experiment::BatchBuffers buffers(1, 400, v.bodies, true);
+  const experiment::BatchOut out = buffers.out();
+  const std::uint64_t seed[1] = {41};
+  experiment::reset_all(v, seed, out);
+  std::vector<int> turn(1, 2), drive;
+  experiment::step_all(v, turn, drive, seed, out);
+  const long before = testing_support::allocations();
+  for (int k = 0; k < 200 && v.envs[0].run->trials.empty(); ++k) {
+    turn[0] = (k * 7) % 9;
+    experiment::step_all(v, turn, drive, seed, out);
+  }
+  EXPECT_EQ(testing_support::allocations(), before);
+  EXPECT_GT(v.envs[0].run->step_in_trial, 100);
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <numbers>
+#include <string_view>
+#include <type_traits>
 
 #include "autotelic/core/check.hpp"
 
@@ -114,6 +116,67 @@ void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
   for (int left = active_.load(); left != 0; left = active_.load()) active_.wait(left);
 }
 
+BatchBuffers::BatchBuffers(int num_envs, int s_size, int bodies, bool drives)
+    : num_envs(num_envs), bodies(bodies) {
+  const std::size_t n = num_envs, nb = static_cast<std::size_t>(bodies) * n;
+  obs.assign(n * s_size, 0.0f);
+  for (std::vector<double>* v :
+       {&reward, &bearing_deg, &interest, &tss, &episode_return, &episode_score, &episode_visible})
+    v->assign(n, 0.0);
+  body_bearing_deg.assign(nb, 0.0);
+  episode_attention.assign(nb, 0.0);
+  for (std::unique_ptr<bool[]>* v : {&terminated, &truncated, &visible, &ended})
+    *v = std::make_unique<bool[]>(n);
+  body_visible = std::make_unique<bool[]>(nb);
+  body_present = std::make_unique<bool[]>(nb);
+  leg.assign(n, 0);
+  step.assign(n, 0);
+  episode_length.assign(n, 0);
+  if (drives) {
+    drive_reals.assign(kDriveFields * n, 0.0);
+    drive_flags = std::make_unique<bool[]>(kDriveFields * n);
+    drive_counts.assign(kDriveFields * n, 0);
+  }
+}
+
+BatchOut BatchBuffers::out() {
+  BatchOut o;
+  o.obs = obs.empty() ? nullptr : obs.data();  // no S kept: not written
+  o.reward = reward.data();
+  o.terminated = terminated.get();
+  o.truncated = truncated.get();
+  o.bearing_deg = bearing_deg.data();
+  o.visible = visible.get();
+  o.leg = leg.data();
+  o.step = step.data();
+  o.interest = interest.data();
+  o.tss = tss.data();
+  o.body_bearing_deg = body_bearing_deg.data();
+  o.body_visible = body_visible.get();
+  o.body_present = body_present.get();
+  o.ended = ended.get();
+  o.episode_return = episode_return.data();
+  o.episode_length = episode_length.data();
+  o.episode_score = episode_score.data();
+  o.episode_visible = episode_visible.data();
+  o.episode_attention = episode_attention.data();
+  if (drive_reals.empty()) return o;
+  const std::size_t n = num_envs;
+  std::size_t k = 0;
+  for_each_drive_field([&](std::string_view, auto member, auto) {
+    using T = std::remove_pointer_t<std::remove_reference_t<decltype(o.*member)>>;
+    if constexpr (std::is_same_v<T, double>) {
+      o.*member = drive_reals.data() + k * n;
+    } else if constexpr (std::is_same_v<T, bool>) {
+      o.*member = drive_flags.get() + k * n;
+    } else {
+      o.*member = drive_counts.data() + k * n;
+    }
+    ++k;
+  });
+  return o;
+}
+
 VectorEnv::VectorEnv(const Config& config, const std::vector<RewardTerm>& terms, int num_envs, int threads)
     : pool(std::max(1, std::min(threads, num_envs))) {
   AUTOTELIC_ASSERT(num_envs >= 1);
@@ -146,16 +209,9 @@ void write_env(const VectorEnv& v, int i, const BatchOut& out) {
     if (out.body_visible) out.body_visible[k] = sim::in_view(world, b);
     if (out.body_present) out.body_present[k] = world.state.bodies[b].present;
   }
-  const sim::ArenaState& st = world.state;
-  if (out.energy) out.energy[i] = st.drives.energy;
-  if (out.pain) out.pain[i] = st.drives.pain;
-  if (out.restless) out.restless[i] = st.drives.restless;
-  if (out.wellbeing) out.wellbeing[i] = st.drives.wellbeing;
-  if (out.bumped) out.bumped[i] = st.events.bumped;
-  if (out.meals) out.meals[i] = st.events.meals;
-  if (out.moved_m) out.moved_m[i] = st.events.moved_m;
-  if (out.x_m) out.x_m[i] = st.robot_pos.x;
-  if (out.y_m) out.y_m[i] = st.robot_pos.y;
+  for_each_drive_field([&](std::string_view, auto member, auto value) {
+    if (out.*member) (out.*member)[i] = value(world.state);
+  });
   const bool ended = !run.trials.empty();
   if (out.ended) out.ended[i] = ended;
   if (!ended) return;
@@ -207,22 +263,38 @@ void reset_all(VectorEnv& v, std::span<const std::uint64_t> seeds, const BatchOu
   });
 }
 
+namespace {
+
+// What a batch step's chunks read: one reference for the pool's function to capture, so that it fits in
+// std::function's own storage (a step allocates nothing).
+struct StepArgs {
+  VectorEnv& v;
+  std::span<const int> levels, drive_levels;
+  std::span<const std::uint64_t> reset_seeds;
+  const BatchOut& out;
+};
+
+void step_chunk(const StepArgs& a, int begin, int end) {
+  for (int i = begin; i < end; ++i) {
+    Env& env = a.v.envs[i];
+    if (a.v.autoreset[i]) {
+      reset_env(env, a.reset_seeds[i]);  // its last step is zero: reward 0, not truncated
+    } else {
+      step_env(env, a.levels[i], a.drive_levels.empty() ? sim::kStopLevel : a.drive_levels[i]);
+    }
+    write_obs(a.v, i, a.out);
+  }
+  write_slice(a.v, begin, end, a.out);
+}
+
+}  // namespace
+
 void step_all(VectorEnv& v, std::span<const int> levels, std::span<const int> drive_levels,
               std::span<const std::uint64_t> reset_seeds, const BatchOut& out) {
   AUTOTELIC_ASSERT(levels.size() == v.envs.size() && reset_seeds.size() == v.envs.size());
   AUTOTELIC_ASSERT(drive_levels.empty() || drive_levels.size() == v.envs.size());
-  v.pool.run(static_cast<int>(v.envs.size()), [&](int begin, int end) {
-    for (int i = begin; i < end; ++i) {
-      Env& env = v.envs[i];
-      if (v.autoreset[i]) {
-        reset_env(env, reset_seeds[i]);  // its last step is zero: reward 0, not truncated
-      } else {
-        step_env(env, levels[i], drive_levels.empty() ? sim::kStopLevel : drive_levels[i]);
-      }
-      write_obs(v, i, out);
-    }
-    write_slice(v, begin, end, out);
-  });
+  const StepArgs args{v, levels, drive_levels, reset_seeds, out};
+  v.pool.run(static_cast<int>(v.envs.size()), [&args](int begin, int end) { step_chunk(args, begin, end); });
 }
 
 }  // namespace autotelic::experiment

@@ -83,6 +83,48 @@ struct BatchOut {
   double* y_m = nullptr;
 };
 
+/// The drives and the robot's place (docs/how-to/drives.md) as the infos hold them, the one table of them:
+/// calls f(name, member, value) for each, in the infos' order, with `name` its info key, `member` its
+/// BatchOut array (a pointer to member) and `value` a function from sim::ArenaState to its value.
+template <class F>
+constexpr void for_each_drive_field(F&& f) {
+  using S = sim::ArenaState;
+  f("energy", &BatchOut::energy, [](const S& s) { return s.drives.energy; });
+  f("pain", &BatchOut::pain, [](const S& s) { return s.drives.pain; });
+  f("restless", &BatchOut::restless, [](const S& s) { return s.drives.restless; });
+  f("wellbeing", &BatchOut::wellbeing, [](const S& s) { return s.drives.wellbeing; });
+  f("bumped", &BatchOut::bumped, [](const S& s) { return static_cast<bool>(s.events.bumped); });
+  f("meals", &BatchOut::meals, [](const S& s) { return static_cast<std::int32_t>(s.events.meals); });
+  f("moved_m", &BatchOut::moved_m, [](const S& s) { return s.events.moved_m; });
+  f("x_m", &BatchOut::x_m, [](const S& s) { return s.robot_pos.x; });
+  f("y_m", &BatchOut::y_m, [](const S& s) { return s.robot_pos.y; });
+}
+
+/// How many fields for_each_drive_field lists.
+inline constexpr int kDriveFields = 9;
+
+/// Memory of its own for every output of a batch of `num_envs` envs in a world of `bodies` bodies (the
+/// drives' only with `drives`), sized once: what a caller writes into when it copies the outputs out (a
+/// single env's info, a vector env's per-body and per-episode values). out() points a BatchOut at it.
+struct BatchBuffers {
+  int num_envs = 0, bodies = 0;
+  std::vector<float> obs;
+  std::vector<double> reward, bearing_deg, interest, tss, episode_return, episode_score, episode_visible;
+  std::vector<double> body_bearing_deg, episode_attention;  ///< [body * num_envs + env]
+  std::unique_ptr<bool[]> terminated, truncated, visible, ended;
+  std::unique_ptr<bool[]> body_visible, body_present;  ///< [body * num_envs + env]
+  std::vector<std::int8_t> leg;
+  std::vector<std::int32_t> step, episode_length;
+  /// The drives' fields, kDriveFields slots of num_envs values in each type (empty without drives).
+  std::vector<double> drive_reals;
+  std::unique_ptr<bool[]> drive_flags;
+  std::vector<std::int32_t> drive_counts;
+
+  /// S's cells per env (the camera alone: its image), bodies, and whether the drives are kept.
+  BatchBuffers(int num_envs, int s_size, int bodies, bool drives);
+  BatchOut out();
+};
+
 /// The batch: its envs, which of them reset at the next step, and the pool.
 struct VectorEnv {
   std::vector<Env> envs;
