@@ -20,9 +20,11 @@
 #include <utility>
 #include <vector>
 
+#include "autotelic/core/choices.hpp"
 #include "autotelic/experiment/env.hpp"
 #include "autotelic/experiment/vector_env.hpp"
 #include "autotelic/io/run_folder.hpp"
+#include "autotelic/learn/reward.hpp"
 #include "autotelic/sim/motor.hpp"
 #include "autotelic/sim/senses/registry.hpp"
 
@@ -34,6 +36,16 @@ namespace {
 
 using experiment::Config;
 using RewardParts = std::vector<std::pair<std::string, double>>;
+
+// The scaling `name` names (learn/reward.hpp); ValueError naming the known ones otherwise.
+learn::RewardScaling reward_scaling(const std::string& name) {
+  learn::RewardScaling scaling = learn::RewardScaling::kNone;
+  if (!core::parse_named(learn::choices(scaling), name, scaling)) {
+    throw py::value_error("reward_scale: expected one of " + core::names_of(learn::choices(scaling)) +
+                          ", got \"" + name + "\"");
+  }
+  return scaling;
+}
 
 std::vector<experiment::RewardTerm> reward_terms(const RewardParts& parts, const Config& config) {
   std::vector<experiment::RewardTerm> terms;
@@ -185,8 +197,8 @@ struct Keys {
 // of its own, from which step() and info() make Python's values.
 class EnvCore {
  public:
-  EnvCore(const Config& config, const RewardParts& reward)
-      : vec_(config, reward_terms(reward, config), 1, 1),
+  EnvCore(const Config& config, const RewardParts& reward, const std::string& reward_scale)
+      : vec_(config, reward_terms(reward, config), 1, 1, reward_scaling(reward_scale)),
         buffers_(1, 0, vec_.bodies, experiment::has_drive_measures(config)),
         out_(buffers_.out()),
         banks_(observed_banks(config)),
@@ -327,8 +339,9 @@ class EnvCore {
 // keep them), then releases the GIL while the pool steps the envs into them.
 class VectorEnvCore {
  public:
-  VectorEnvCore(const Config& config, const RewardParts& reward, int num_envs, int threads)
-      : vec_(config, reward_terms(reward, config), num_envs, threads),
+  VectorEnvCore(const Config& config, const RewardParts& reward, int num_envs, int threads,
+                const std::string& reward_scale)
+      : vec_(config, reward_terms(reward, config), num_envs, threads, reward_scaling(reward_scale)),
         n_(num_envs),
         buffers_(num_envs, 0, vec_.bodies, false),
         banks_(observed_banks(config)),
@@ -603,7 +616,8 @@ class VectorEnvCore {
 
 void bind_envs(py::module_& m) {
   py::class_<EnvCore>(m, "EnvCore", "One environment's core (experiment/env.hpp): ArenaEnv's.")
-      .def(py::init<const Config&, const RewardParts&>(), py::arg("config"), py::arg("reward"))
+      .def(py::init<const Config&, const RewardParts&, const std::string&>(), py::arg("config"),
+           py::arg("reward"), py::arg("reward_scale") = "none")
       .def("reset", &EnvCore::reset, py::arg("seed"),
            "A new episode of run seed `seed`; its first observation.")
       .def("step", &EnvCore::step, py::arg("action"), "(obs, reward, terminated, truncated, info).")
@@ -621,8 +635,8 @@ void bind_envs(py::module_& m) {
 
   py::class_<VectorEnvCore>(m, "VectorEnvCore",
                             "A batch of environments (experiment/vector_env.hpp): VectorArenaEnv's core.")
-      .def(py::init<const Config&, const RewardParts&, int, int>(), py::arg("config"), py::arg("reward"),
-           py::arg("num_envs"), py::arg("threads"))
+      .def(py::init<const Config&, const RewardParts&, int, int, const std::string&>(), py::arg("config"),
+           py::arg("reward"), py::arg("num_envs"), py::arg("threads"), py::arg("reward_scale") = "none")
       .def("reset", &VectorEnvCore::reset, py::arg("seeds"), "Every env reset with its seed: (obs, infos).")
       .def("step", &VectorEnvCore::step, py::arg("actions"), py::arg("reset_seeds"),
            "One step of every env (GIL released): (obs, rewards, terminations, truncations, infos).")

@@ -273,3 +273,71 @@ TEST(Env, AMobileStepWithAModuleNeverAllocates) {
     experiment::step_env(env, level_at(k), drive_at(k));
   EXPECT_EQ(testing_support::allocations(), before);
 }
+
+// reward_scale "interest-std" (learn/reward.hpp): each scalar-route signal part's interest over its own
+// running spread before it is weighed, as the mix and the actor-critic take it; the score part as it is.
+TEST(Env, InterestStdScalesEachSignalPartOverItsOwnSpread) {
+  const experiment::Config& config = scenes::paper_internal();
+  const std::vector<experiment::RewardTerm> terms{{"score", 1.0}, {"prediction-error", 0.5}};
+  experiment::Env raw = experiment::make_env(config, terms);
+  experiment::Env scaled = experiment::make_env(config, terms, learn::RewardScaling::kInterestStd);
+  experiment::reset_env(raw, 3);
+  experiment::reset_env(scaled, 3);
+  learn::RewardScale expected;
+  int scaled_steps = 0;
+  for (int k = 0; k < 200; ++k) {
+    const experiment::EnvStep a = experiment::step_env(raw, level_at(k));
+    const experiment::EnvStep b = experiment::step_env(scaled, level_at(k));
+    ASSERT_EQ(a.interest, b.interest) << "step " << k;  // the same world and module
+    if (a.tss == 0.0) {                                 // nothing compared: the score part alone
+      ASSERT_EQ(b.reward, a.reward) << "step " << k;
+      continue;
+    }
+    const double interest = raw.curiosity->part_reward[0];
+    const double r = learn::scaled_reward(expected, config.learning.ac.reward_rate, interest);
+    ASSERT_NEAR(b.reward, a.reward - 0.5 * interest + 0.5 * r, kTol) << "step " << k;
+    ASSERT_EQ(scaled.curiosity->part_reward[0], r) << "step " << k;
+    scaled_steps += r != 0.0;
+  }
+  EXPECT_GT(scaled_steps, 150);
+}
+
+// reward_scale "return-std": the raw sum over the running spread of its discounted return (ac.gamma), the
+// return restarting at each reset and the spread kept.
+TEST(Env, ReturnStdScalesTheSumOverTheSpreadOfItsDiscountedReturn) {
+  const experiment::Config& config = scenes::paper_internal();
+  const std::vector<experiment::RewardTerm> terms{{"score", 1.0}};
+  experiment::Env raw = experiment::make_env(config, terms);
+  experiment::Env scaled = experiment::make_env(config, terms, learn::RewardScaling::kReturnStd);
+  const learn::RewardScaleParams params{.rate = config.learning.ac.reward_rate,
+                                        .gamma = config.learning.ac.gamma};
+  learn::RewardScale expected;
+  double differ = 0;
+  for (int episode = 0; episode < 2; ++episode) {
+    experiment::reset_env(raw, 5 + episode);
+    experiment::reset_env(scaled, 5 + episode);
+    learn::begin_episode(expected);
+    for (int k = 0; raw.run->trials.empty(); ++k) {
+      const experiment::EnvStep a = experiment::step_env(raw, level_at(k));
+      const experiment::EnvStep b = experiment::step_env(scaled, level_at(k));
+      const double r = learn::scale_reward(learn::RewardScaling::kReturnStd, params, expected, a.reward);
+      ASSERT_EQ(b.reward, r) << "episode " << episode << " step " << k;
+      differ += std::abs(b.reward - a.reward);
+    }
+  }
+  EXPECT_EQ(scaled.return_scale.count, expected.count);
+  EXPECT_GT(differ, 1.0);
+}
+
+TEST(Env, AScaledStepNeverAllocates) {
+  for (learn::RewardScaling scaling :
+       {learn::RewardScaling::kInterestStd, learn::RewardScaling::kReturnStd}) {
+    experiment::Env env =
+        experiment::make_env(scenes::paper_internal(), {{"score", 1.0}, {"prediction-error", 1.0}}, scaling);
+    experiment::reset_env(env, 6);
+    experiment::step_env(env, 4);
+    const long before = testing_support::allocations();
+    for (int k = 0; k < 300 && env.run->trials.empty(); ++k) experiment::step_env(env, level_at(k));
+    EXPECT_EQ(testing_support::allocations(), before);
+  }
+}

@@ -53,7 +53,20 @@ def _reward_parts(reward) -> list:
     raise TypeError(f"reward: expected a name or a dict of names to weights, got {type(reward).__name__}")
 
 
-def _reward_range(reward) -> tuple:
+REWARD_SCALES = ("none", "interest-std", "return-std")
+
+
+def _reward_scale(reward_scale) -> str:
+    """``reward_scale`` checked: one of REWARD_SCALES (learn/reward.hpp), else ValueError naming them."""
+    if not isinstance(reward_scale, str) or reward_scale not in REWARD_SCALES:
+        raise ValueError(f"reward_scale: expected one of {', '.join(map(repr, REWARD_SCALES))}, "
+                         f"got {reward_scale!r}")
+    return reward_scale
+
+
+def _reward_range(reward, reward_scale: str = "none") -> tuple:
+    if reward_scale != "none":
+        return (-float("inf"), float("inf"))
     if reward == "score":
         return (0.0, 1.0)
     if reward == "none":
@@ -105,7 +118,14 @@ class ArenaEnv(_Base):
     model (the prediction half of its network, Min, S, C -> H -> P, trained by step 6 on every step from the
     agent's own actions). A map-route signal rewards its r (+1, 0, -1), a scalar-route one its interest. The
     module keeps learning across resets (``reset`` re-seeds the world, never the module);
-    :meth:`reset_curiosity` makes it new. ``render_mode``: "rgb_array" (the arena from above beside the
+    :meth:`reset_curiosity` makes it new.
+
+    ``reward_scale``: "none" (the default: the weighted sum of the raw parts), "interest-std" (each
+    scalar-route signal part's interest over its own running standard deviation before it is weighed, as
+    ``learning.signal = "mix"`` and the actor-critic's ``ac.reward_norm = "std"`` take it; "score" and
+    map-route parts as they are) or "return-std" (the raw sum over the running standard deviation of its
+    discounted return, discount ``ac.gamma``, as Gymnasium's NormalizeReward). Both spreads run at rate
+    ``ac.reward_rate``. ``render_mode``: "rgb_array" (the arena from above beside the
     camera image, uint8 H x W x 3), "ansi" (text) or None.
 
     The observation is the (10, 40) float32 camera image in [0, 1], a ``Box``. When the config's ``senses``
@@ -131,7 +151,8 @@ class ArenaEnv(_Base):
 
     metadata = {"render_modes": ["rgb_array", "ansi"], "render_fps": 10}
 
-    def __init__(self, config=None, *, render_mode: Optional[str] = None, reward: Reward = "score"):
+    def __init__(self, config=None, *, render_mode: Optional[str] = None, reward: Reward = "score",
+                 reward_scale: str = "none"):
         from . import _as_config  # noqa: PLC0415 - the package imports this module
 
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
@@ -139,10 +160,11 @@ class ArenaEnv(_Base):
         self.config = _as_config(config)
         self.render_mode = render_mode
         self.reward_kind = reward
-        self._core = _core.EnvCore(self.config._core, _reward_parts(reward))
+        self.reward_scale = _reward_scale(reward_scale)
+        self._core = _core.EnvCore(self.config._core, _reward_parts(reward), self.reward_scale)
         self.observation_space = _observation_space(self.config)
         self.action_space = _action_space(self._core)
-        self.reward_range = _reward_range(reward)
+        self.reward_range = _reward_range(reward, self.reward_scale)
         self.np_random = np.random.default_rng()
         self._np_random_seed = None
         self._closed = False
@@ -160,7 +182,7 @@ class ArenaEnv(_Base):
             from . import _as_config  # noqa: PLC0415
 
             self.config = _as_config(options["config"])
-            self._core = _core.EnvCore(self.config._core, _reward_parts(self.reward_kind))
+            self._core = _core.EnvCore(self.config._core, _reward_parts(self.reward_kind), self.reward_scale)
             self.observation_space = _observation_space(self.config)
             self.action_space = _action_space(self._core)
         obs = self._core.reset(run_seed)

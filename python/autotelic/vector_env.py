@@ -14,7 +14,7 @@ import numpy as np
 
 from . import _core, render as _render
 from . import spaces as _spaces
-from .env import Reward, _SEED_BOUND, _observation_space, _reward_parts, _reward_range, _seed_of
+from .env import Reward, _SEED_BOUND, _observation_space, _reward_parts, _reward_range, _reward_scale, _seed_of
 
 try:
     import gymnasium as _gym
@@ -31,7 +31,8 @@ except ImportError:
 
 
 class VectorArenaEnv(_Base):
-    """``num_envs`` arenas of ``config`` (the paper's world by default), with ArenaEnv's ``reward``.
+    """``num_envs`` arenas of ``config`` (the paper's world by default), with ArenaEnv's ``reward`` and
+    ``reward_scale`` (each env scales its own rewards).
 
     Gymnasium 1.0's conventions: ``reset(seed=, options=)`` returns ``(obs, infos)``; ``step(actions)``
     returns ``(obs, rewards, terminations, truncations, infos)``, arrays of length ``num_envs``. An env
@@ -55,7 +56,7 @@ class VectorArenaEnv(_Base):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10, **_AUTORESET}
 
     def __init__(self, num_envs: int, config=None, *, reward: Reward = "score", threads: int = 0,
-                 render_mode: Optional[str] = None):
+                 render_mode: Optional[str] = None, reward_scale: str = "none"):
         from . import _as_config  # noqa: PLC0415 - the package imports this module
         import os  # noqa: PLC0415
 
@@ -73,9 +74,10 @@ class VectorArenaEnv(_Base):
         self.num_envs = int(num_envs)
         self.render_mode = render_mode
         self.reward_kind = reward
+        self.reward_scale = _reward_scale(reward_scale)
         cores = os.cpu_count() or 1
         self._core = _core.VectorEnvCore(self.config._core, _reward_parts(reward), self.num_envs,
-                                         int(threads) if threads else cores)
+                                         int(threads) if threads else cores, self.reward_scale)
         self.single_observation_space = _observation_space(self.config)
         self.observation_space = _observation_space(self.config, self.num_envs)
         if self._core.mobile:  # a turn and a drive level per env
@@ -84,7 +86,7 @@ class VectorArenaEnv(_Base):
         else:
             self.single_action_space = _spaces_discrete(9)
             self.action_space = _MultiDiscrete(np.full(self.num_envs, 9, dtype=np.int64))
-        self.reward_range = _reward_range(reward)
+        self.reward_range = _reward_range(reward, self.reward_scale)
         self.body_names = list(self._core.body_names)
         self._rngs = [np.random.default_rng() for _ in range(self.num_envs)]
         self._reset_seeds = np.zeros(self.num_envs, dtype=np.uint64)

@@ -38,8 +38,13 @@ std::string check_reward(std::span<const RewardTerm> terms, const Config& config
 namespace {
 
 learn::Curiosity make_module(const Env& env) {
-  return learn::make_curiosity(env.config.network, env.config.learning.eta_predict, env.config.signal,
-                               env.curiosity_terms, env.seed, env.config.learning.banks);
+  learn::Curiosity cur =
+      learn::make_curiosity(env.config.network, env.config.learning.eta_predict, env.config.signal,
+                            env.curiosity_terms, env.seed, env.config.learning.banks);
+  if (env.reward_scale == learn::RewardScaling::kInterestStd)
+    cur.scaling = learn::RewardScaling::kInterestStd;
+  cur.scale_params = env.scale_params;
+  return cur;
 }
 
 // The `error` sense of the observation: the module's E_(t-1) (zeros without one or at a leg's start).
@@ -52,9 +57,11 @@ void fill_error(Env& env) {
 
 }  // namespace
 
-Env make_env(const Config& config, const std::vector<RewardTerm>& terms) {
+Env make_env(const Config& config, const std::vector<RewardTerm>& terms, learn::RewardScaling reward_scale) {
   AUTOTELIC_ASSERT(check_reward(terms, config).empty());
   Env env;
+  env.reward_scale = reward_scale;
+  env.scale_params = {.rate = config.learning.ac.reward_rate, .gamma = config.learning.ac.gamma};
   env.config = config;
   env.config.run.trials = 1;                // an episode is one trial
   env.config.run.controller = "handcoded";  // replaced by the action controller at each reset
@@ -86,6 +93,7 @@ void reset_env(Env& env, std::uint64_t seed) {
   if (!env.curiosity_terms.empty() && !env.curiosity) env.curiosity = make_module(env);
   if (env.curiosity) learn::begin_leg_curiosity(*env.curiosity);
   fill_error(env);
+  learn::begin_episode(env.return_scale);
   env.episode_return = 0.0;
   env.last = {};
 }
@@ -129,6 +137,8 @@ EnvStep step_env(Env& env, int level, int drive_level) {
       out.tss = c.tss;
     }
   }
+  if (env.reward_scale == learn::RewardScaling::kReturnStd)
+    out.reward = learn::scale_reward(env.reward_scale, env.scale_params, env.return_scale, out.reward);
   env.episode_return += out.reward;
   env.last = out;
   return out;

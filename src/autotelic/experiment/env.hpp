@@ -40,7 +40,7 @@ std::string check_reward(std::span<const RewardTerm> terms, const Config& config
 
 /// What one step gave, beside the observation (sim::sensed(world)).
 struct EnvStep {
-  double reward = 0.0;     ///< sum over the parts of weight * part
+  double reward = 0.0;     ///< sum over the parts of weight * part, scaled as the env's reward_scale says
   double interest = 0.0;   ///< the signals' weighted interest (0 without a signal or a comparison)
   double tss = 0.0;        ///< sum over P of (S_(t+1) - P_t)^2 of the module (0 without one or a comparison)
   bool truncated = false;  ///< the trial ended at this step
@@ -60,11 +60,20 @@ struct Env {
   bool mobile = false;  ///< robot.mobile: an action is a turn level and a drive level (docs/how-to/drives.md)
   double episode_return = 0.0;  ///< the sum of the rewards since the last reset
   EnvStep last;                 ///< the last step's (zero after a reset)
+  /// How the reward is scaled (learn/reward.hpp): "none" (the raw sum, the default); "interest-std" (each
+  /// scalar-route signal part's interest over its own running spread, as the actor-critic and the mix take
+  /// it; the score and map-route parts as they are); "return-std" (the raw sum over the running spread of
+  /// its discounted return, discount learning.ac.gamma). Rates: learning.ac.reward_rate.
+  learn::RewardScaling reward_scale = learn::RewardScaling::kNone;
+  learn::RewardScaleParams scale_params;
+  learn::RewardScale return_scale;  ///< "return-std": the return's running spread (kept across episodes)
 };
 
 /// An environment of `config`'s world (run.controller and run.trials are set aside) with the reward
-/// `terms` (check_reward(terms, config) must have passed). It has no episode until reset_env.
-Env make_env(const Config& config, const std::vector<RewardTerm>& terms);
+/// `terms` (check_reward(terms, config) must have passed), scaled by `reward_scale`. It has no episode until
+/// reset_env.
+Env make_env(const Config& config, const std::vector<RewardTerm>& terms,
+             learn::RewardScaling reward_scale = learn::RewardScaling::kNone);
 
 /// A new episode: run seed `seed`'s world at the start of its first trial, observed: S_0. The
 /// curiosity module is kept (made from `seed` if there is none) and begins a leg. Allocates.

@@ -177,11 +177,12 @@ BatchOut BatchBuffers::out() {
   return o;
 }
 
-VectorEnv::VectorEnv(const Config& config, const std::vector<RewardTerm>& terms, int num_envs, int threads)
+VectorEnv::VectorEnv(const Config& config, const std::vector<RewardTerm>& terms, int num_envs, int threads,
+                     learn::RewardScaling reward_scale)
     : pool(std::max(1, std::min(threads, num_envs))) {
   AUTOTELIC_ASSERT(num_envs >= 1);
   envs.reserve(num_envs);
-  for (int i = 0; i < num_envs; ++i) envs.push_back(make_env(config, terms));
+  for (int i = 0; i < num_envs; ++i) envs.push_back(make_env(config, terms, reward_scale));
   autoreset.assign(num_envs, 0);
   bodies = static_cast<int>(config.world.bodies.size());
 }

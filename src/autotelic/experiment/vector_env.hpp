@@ -131,7 +131,8 @@ struct VectorEnv {
   std::vector<std::uint8_t> autoreset;  ///< env i's episode ended: the next step resets it
   int bodies = 0;                       ///< bodies of the world (per-body outputs)
   WorkerPool pool;
-  VectorEnv(const Config& config, const std::vector<RewardTerm>& terms, int num_envs, int threads);
+  VectorEnv(const Config& config, const std::vector<RewardTerm>& terms, int num_envs, int threads,
+            learn::RewardScaling reward_scale = learn::RewardScaling::kNone);
 };
 
 /// Every env reset with seeds[i]; writes the observations and infos (reward 0, flags false).

@@ -27,6 +27,7 @@ Curiosity make_curiosity(const SrnParams& network, float eta_predict, const Sign
     cur.weights.push_back(t.weight);
   }
   cur.part_reward.assign(terms.size(), 0.0);
+  cur.scales.assign(terms.size(), RewardScale{});
   cur.c.assign(shape.context, kContextReset);
   cur.s_prev.assign(shape.state, 0.0f);
   if (!banks.p_is_s()) {
@@ -77,7 +78,7 @@ CuriosityStep observe(Curiosity& cur, std::span<const float> s_next, double exte
   in.wellbeing = wellbeing;
   for (std::size_t k = 0; k < cur.signals.size(); ++k) {
     const Feedback fb = cur.signals[k]->step(in, cur.map);
-    const double r = cur.signals[k]->route() == Route::kMap ? static_cast<double>(fb.r) : fb.interest;
+    const double r = signal_reward(cur.signals[k]->route(), fb, cur.scaling, cur.scale_params, cur.scales[k]);
     cur.part_reward[k] = r;
     out.reward += cur.weights[k] * r;
     out.interest += cur.weights[k] * fb.interest;

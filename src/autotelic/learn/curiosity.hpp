@@ -5,8 +5,10 @@
 // owns one and keeps it across its resets, as ICM's and RND's modules are kept; only a leg start makes it
 // forget the leg (its context, its previous prediction and the signals' per-leg memory).
 //
-// A part's reward is what the actor-critic takes from its signal (docs/how-to/learners.md): a map-route
-// signal's r (+1, 0, -1), a scalar-route signal's interest (unscaled: the agent may normalise it).
+// A part's reward is what the actor-critic takes from its signal (docs/how-to/learners.md, learn/reward.hpp's
+// signal_reward): a map-route signal's r (+1, 0, -1), a scalar-route signal's interest, unscaled by default
+// (the agent may normalise it) or over its own running spread ("interest-std", as the actor-critic and the
+// mix scale it).
 //
 // Several senses (docs/how-to/senses.md): the network reads all of S and predicts P, the predicted banks; the
 // target and what the signals compare are S's predicted banks, gathered into P's layout (as the learner's).
@@ -19,6 +21,7 @@
 #include <vector>
 
 #include "autotelic/core/bank.hpp"
+#include "autotelic/learn/reward.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/learn/srn.hpp"
 
@@ -46,6 +49,9 @@ struct Curiosity {
   std::vector<std::unique_ptr<Signal>> signals;  ///< one per part
   std::vector<double> weights;                   ///< one per part
   std::vector<double> part_reward;               ///< the last transition's reward of each part (unweighted)
+  RewardScaling scaling = RewardScaling::kNone;  ///< how a scalar-route part's interest is scaled
+  RewardScaleParams scale_params;                ///< its rate
+  std::vector<RewardScale> scales;               ///< one per part: the running spread of its interest
   std::vector<float> c;                          ///< C_t
   core::BankLayout banks;                        ///< S's banks and P's; empty: the camera alone (S is P)
   std::vector<float> s_prev;                     ///< S_t while the transition to S_(t+1) is made
