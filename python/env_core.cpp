@@ -1,9 +1,9 @@
 // The environments' cores: EnvCore (one env, under autotelic.ArenaEnv) and VectorEnvCore (a batch, under
 // autotelic.VectorArenaEnv), thin bindings over experiment/vector_env.hpp: a single env is a batch of one.
 // experiment::write_env makes every info value; here they become Python's, with the C API and keys made
-// once (they are on env.step's path). The observation is the
-// camera image, (height, width), or with more senses than the camera (docs/how-to/senses.md) a dict of each
-// bank's cells of S_t, name -> (height, width), in the senses' order.
+// once (they are on env.step's path). The observation is the camera image, (height, width), or with more
+// senses than the camera (docs/how-to/senses.md) a dict of each bank's cells of S_t, name -> (height,
+// width), in the senses' order.
 
 #include "env_core.hpp"
 
