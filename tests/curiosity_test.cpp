@@ -154,3 +154,33 @@ TEST(Curiosity, WithSeveralBanksTheInputOnlyBankChangesThePredictionNotTheTarget
   EXPECT_NEAR(learn::observe(b, std::vector<float>{0.4f, 0.5f, 0.6f, 1.0f, 1.0f}, 0.0).tss,
               learn::squared_error(target, pb), kTol);
 }
+
+// RewardScaling::kInterestStd (learn/reward.hpp): each scalar-route part's interest over its own running
+// spread, a map-route part's r as it is; the unscaled twin module shows each part's raw value.
+TEST(Curiosity, InterestStdScalesEachScalarPartOverItsOwnSpread) {
+  const std::vector<learn::CuriosityTerm> terms{
+      {"prediction-error", 0.5}, {"rnd", 2.0}, {"error-centroid", 1.0}};
+  learn::Curiosity raw = make(terms), scaled = make(terms);
+  scaled.scaling = learn::RewardScaling::kInterestStd;
+  scaled.scale_params.rate = 0.05;
+  learn::begin_leg_curiosity(raw);
+  learn::begin_leg_curiosity(scaled);
+  std::vector<learn::RewardScale> expected(2);
+  int scaled_steps = 0;
+  for (int k = 0; k < 60; ++k) {
+    const std::vector<float> s = image(10 + k % 7), next = image(10 + (k + 1) % 7);
+    learn::predict(raw, 0.125f * (k % 9), k % 9, s);
+    learn::predict(scaled, 0.125f * (k % 9), k % 9, s);
+    const learn::CuriosityStep a = learn::observe(raw, next, 0.0);
+    const learn::CuriosityStep b = learn::observe(scaled, next, 0.0);
+    ASSERT_EQ(a.interest, b.interest) << "step " << k;
+    const double pe = learn::scaled_reward(expected[0], 0.05, raw.part_reward[0]);
+    const double rnd = learn::scaled_reward(expected[1], 0.05, raw.part_reward[1]);
+    ASSERT_EQ(scaled.part_reward[0], pe) << "step " << k;
+    ASSERT_EQ(scaled.part_reward[1], rnd) << "step " << k;
+    ASSERT_EQ(scaled.part_reward[2], raw.part_reward[2]) << "step " << k;  // the map route's r
+    ASSERT_NEAR(b.reward, 0.5 * pe + 2.0 * rnd + raw.part_reward[2], kTol) << "step " << k;
+    scaled_steps += pe != raw.part_reward[0];
+  }
+  EXPECT_GT(scaled_steps, 50);
+}
