@@ -4,6 +4,7 @@
 
 #include "autotelic/agent/controller.hpp"
 #include "autotelic/core/image.hpp"
+#include "autotelic/core/keys.hpp"
 
 namespace autotelic::agent {
 
@@ -12,6 +13,15 @@ struct TrackerParams {
   double gain = 1.0;      ///< motor levels per cell of centroid offset from the image centre
   int search_levels = 4;  ///< levels from stop used to turn toward where the decoy was last seen
 };
+
+/// The hand-coded tracker's config keys (`tracker.*`).
+template <class V>
+void visit_keys(TrackerParams& t, core::Keys<V>& v) {
+  v.key("tracker.gain", t.gain, "hand-coded tracker: motor levels per cell of centroid offset",
+        core::open_low(0, 100));
+  v.key("tracker.search_levels", t.search_levels, "hand-coded tracker: levels from stop when searching",
+        core::closed(0, 4));
+}
 
 struct TrackerState {
   bool last_seen_left = true;  ///< side of the image where the decoy was last seen

@@ -1,7 +1,8 @@
 #pragma once
 // The run's configuration: one TOML file plus `--set key=value` overrides, parsed once here into a Config
 // of the modules' parameter structs. Defaults live in those structs and nowhere else; every key is listed
-// once, in visit_keys (config.cpp), which parsing, validation, printing and `autotelic keys` all share.
+// once, beside its struct in its room's visit_keys, composed in config_keys.hpp, which parsing
+// (config_read.cpp), validation (config_check.cpp), printing and `autotelic keys` (config_write.cpp) share.
 
 #include <cstdint>
 #include <optional>
@@ -12,6 +13,7 @@
 
 #include "autotelic/agent/learner.hpp"
 #include "autotelic/agent/tracker.hpp"
+#include "autotelic/core/keys.hpp"
 #include "autotelic/experiment/trial_spec.hpp"
 #include "autotelic/learn/crbp.hpp"
 #include "autotelic/learn/signals/registry.hpp"
@@ -61,16 +63,8 @@ struct ConfigResult {
   bool ok() const { return errors.empty(); }
 };
 
-/// The values a numeric key accepts: lo to hi, each end closed (the bound itself is accepted) or open.
-/// Declared once per key, beside it, in visit_keys (config.cpp); an infinite end is always open.
-struct Range {
-  double lo = 0.0;
-  double hi = 0.0;
-  bool lo_open = false;  ///< true: lo itself is refused
-  bool hi_open = false;  ///< true: hi itself is refused
-  /// True when `v` lies in the range; never for NaN.
-  bool contains(double v) const;
-};
+/// The values a numeric key accepts (core/keys.hpp), declared beside each key in its room's visit_keys.
+using Range = core::Range;
 
 /// One key of a Config, as `autotelic keys` describes it.
 struct KeyInfo {

@@ -3,6 +3,7 @@
 
 #include <span>
 
+#include "autotelic/core/keys.hpp"
 #include "autotelic/core/rng.hpp"
 
 namespace autotelic::learn {
@@ -11,6 +12,13 @@ namespace autotelic::learn {
 struct CrbpParams {
   double alpha_max = 50.0;  ///< steepness at tau = 0+: alpha = alpha_max * (1 - tau / 100) [SPEC default]
 };
+
+/// CRBP's config key (`learning.alpha_max`).
+template <class V>
+void visit_keys(CrbpParams& p, core::Keys<V>& v) {
+  v.key("learning.alpha_max", p.alpha_max, "CRBP steepness: alpha = alpha_max (1 - tau / 100)",
+        core::closed(0, 1000));
+}
 
 /// The steepness alpha(tau) of the binarising sigmoid; 0 at tau = 100 (a fair coin).
 double crbp_alpha(const CrbpParams& params, double tau);

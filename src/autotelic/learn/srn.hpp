@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "autotelic/core/bank.hpp"
+#include "autotelic/core/keys.hpp"
 #include "autotelic/core/rng.hpp"
 
 namespace autotelic::learn {
@@ -47,6 +48,18 @@ struct SrnParams {
   float momentum = 0.0f;    ///< dW = eta * delta * a + momentum * dW_prev (conx's default is 0.9)
   float flat_spot = 0.1f;   ///< conx's sigmoid-prime offset: delta = error * (a(1 - a) + flat_spot)
 };
+
+/// The network's config keys (`network.*`); its bank sizes follow from the camera and the senses.
+template <class V>
+void visit_keys(SrnParams& n, core::Keys<V>& v) {
+  v.key("network.hidden", n.hidden, "hidden units (the context bank has as many)", core::closed(1, 4096));
+  v.key("network.init_range", n.init_range, "weights and biases start uniform in [-init_range, init_range]",
+        core::closed(0, 10));
+  v.key("network.momentum", n.momentum, "momentum of every weight update (conx's default is 0.9)",
+        core::open_high(0, 1));
+  v.key("network.flat_spot", n.flat_spot, "conx's sigmoid-prime offset added to a(1 - a)",
+        core::closed(0, 1));
+}
 
 /// One set of tensors of the network's shape: the weights, or their last changes (momentum).
 /// Input-to-hidden matrices are stored [input][hidden], hidden-to-output ones [hidden][output].

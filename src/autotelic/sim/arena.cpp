@@ -48,45 +48,6 @@ void wall_follow(const ArenaParams& params, const WallFollowParams& wf, Body& b,
 constexpr double kPanelThickness_m = 0.02;  // a panel is a flat board: thin, but a ray still meets it
 constexpr double kClearance_m = 0.02;       // a random walker keeps at least this much air around it
 
-struct Named {
-  const char* name;
-  int value;
-};
-constexpr Named kShapes[] = {{"pioneer", static_cast<int>(Shape::kPioneer)},
-                             {"panel", static_cast<int>(Shape::kPanel)},
-                             {"food", static_cast<int>(Shape::kFood)}};
-constexpr Named kBehaviours[] = {{"wall-follow", static_cast<int>(Behaviour::kWallFollow)},
-                                 {"stationary", static_cast<int>(Behaviour::kStationary)},
-                                 {"orbit", static_cast<int>(Behaviour::kOrbit)},
-                                 {"random-walk", static_cast<int>(Behaviour::kRandomWalk)},
-                                 {"flicker", static_cast<int>(Behaviour::kFlicker)}};
-
-template <std::size_t N>
-const char* name_of(const Named (&table)[N], int value) {
-  for (const Named& n : table) {
-    if (n.value == value) return n.name;
-  }
-  return "?";
-}
-
-template <std::size_t N>
-bool value_of(const Named (&table)[N], std::string_view name, int& out) {
-  for (const Named& n : table) {
-    if (name == n.name) {
-      out = n.value;
-      return true;
-    }
-  }
-  return false;
-}
-
-template <std::size_t N>
-std::string names_of(const Named (&table)[N]) {
-  std::string s;
-  for (const Named& n : table) s += (s.empty() ? "" : ", ") + std::string(n.name);
-  return s;
-}
-
 double half_diagonal(const Body& b) { return 0.5 * std::hypot(b.length_m, b.width_m); }
 
 // The developing robot as a box, for the sensors of bodies that see other bodies.
@@ -151,22 +112,20 @@ void random_walk(const ArenaParams& params, const BodyParams& bp, ArenaState& s,
 
 }  // namespace
 
-const char* shape_name(Shape shape) { return name_of(kShapes, static_cast<int>(shape)); }
-const char* behaviour_name(Behaviour behaviour) { return name_of(kBehaviours, static_cast<int>(behaviour)); }
-bool parse_shape(std::string_view name, Shape& out) {
-  int v = 0;
-  if (!value_of(kShapes, name, v)) return false;
-  out = static_cast<Shape>(v);
-  return true;
+const char* shape_name(Shape shape) {
+  const std::string_view n = core::name_of(choices(shape), shape);
+  return n.empty() ? "?" : n.data();  // the names are string literals: NUL-terminated
 }
+const char* behaviour_name(Behaviour behaviour) {
+  const std::string_view n = core::name_of(choices(behaviour), behaviour);
+  return n.empty() ? "?" : n.data();
+}
+bool parse_shape(std::string_view name, Shape& out) { return core::parse_named(choices(out), name, out); }
 bool parse_behaviour(std::string_view name, Behaviour& out) {
-  int v = 0;
-  if (!value_of(kBehaviours, name, v)) return false;
-  out = static_cast<Behaviour>(v);
-  return true;
+  return core::parse_named(choices(out), name, out);
 }
-std::string shape_names() { return names_of(kShapes); }
-std::string behaviour_names() { return names_of(kBehaviours); }
+std::string shape_names() { return core::names_of(choices(Shape{})); }
+std::string behaviour_names() { return core::names_of(choices(Behaviour{})); }
 
 Body start_pose(const ArenaParams& params, const BodyParams& bp) {
   double heading = core::deg_to_rad(bp.heading_deg);

@@ -104,7 +104,20 @@ enum class Behaviour {
 };
 
 /// The names configs use: "pioneer", "panel", "food"; "wall-follow", "stationary", "orbit", "random-walk",
-/// "flicker".
+/// "flicker". A config refuses another name as an unknown shape or behaviour (choice_noun).
+inline constexpr core::Named<Shape> kShapeNames[] = {
+    {Shape::kPioneer, "pioneer"}, {Shape::kPanel, "panel"}, {Shape::kFood, "food"}};
+constexpr std::span<const core::Named<Shape>> choices(Shape) { return kShapeNames; }
+constexpr std::string_view choice_noun(Shape) { return "shape"; }
+inline constexpr core::Named<Behaviour> kBehaviourNames[] = {{Behaviour::kWallFollow, "wall-follow"},
+                                                             {Behaviour::kStationary, "stationary"},
+                                                             {Behaviour::kOrbit, "orbit"},
+                                                             {Behaviour::kRandomWalk, "random-walk"},
+                                                             {Behaviour::kFlicker, "flicker"}};
+constexpr std::span<const core::Named<Behaviour>> choices(Behaviour) { return kBehaviourNames; }
+constexpr std::string_view choice_noun(Behaviour) { return "behaviour"; }
+
+/// The name of a shape or behaviour ("?" for a value without one).
 const char* shape_name(Shape shape);
 const char* behaviour_name(Behaviour behaviour);
 /// The shape or behaviour `name` names; false for an unknown name.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "autotelic/core/image.hpp"
+#include "autotelic/core/keys.hpp"
 #include "autotelic/core/rng.hpp"
 #include "autotelic/core/vec2.hpp"
 #include "autotelic/sim/arena.hpp"
@@ -27,6 +28,25 @@ struct CameraParams {
   double noise_sigma = 0.0;     ///< Gaussian noise added to each gray pixel, then clipped to [0, 1] (0: none)
   double dropout = 0.0;         ///< probability that a gray pixel reads 0 (0: none)
 };
+
+/// The camera's config keys (`camera.*`).
+template <class V>
+void visit_keys(CameraParams& cam, core::Keys<V>& v) {
+  using core::closed, core::open, core::open_high, core::open_low;
+  v.key("camera.fov_deg", cam.fov_deg, "lens angle, degrees, centred on the heading", open(0, 180));
+  v.key("camera.rays", cam.rays, "blobfinder rays (blob-image columns); a multiple of camera.width",
+        closed(1, 16384));
+  v.key("camera.blob_rows", cam.blob_rows, "blob-image rows; a multiple of camera.height", closed(1, 16384));
+  v.key("camera.robot_height_m", cam.robot_height_m, "synthetic robot height for blob rows, m",
+        open_low(0, 100));
+  v.key("camera.deg_per_row", cam.deg_per_row, "vertical angle of one blob-image row, degrees",
+        open_low(0, 90));
+  v.key("camera.width", cam.width, "gray image columns (S and P banks are width x height)", closed(1, 1024));
+  v.key("camera.height", cam.height, "gray image rows", closed(1, 1024));
+  v.key("camera.noise_sigma", cam.noise_sigma,
+        "Gaussian noise added to each gray pixel, clipped to [0, 1] (0: none)", closed(0, 1));
+  v.key("camera.dropout", cam.dropout, "probability that a gray pixel reads 0 (0: none)", open_high(0, 1));
+}
 
 /// Camera noise on the gray image (docs/beyond.md): each pixel gets noise_sigma * N(0, 1) and is clipped to
 /// [0, 1], then reads 0 with probability dropout; draws from `rng` (the world stream) only what is switched

@@ -9,6 +9,7 @@
 
 #include "autotelic/core/bytes.hpp"
 #include "autotelic/core/choices.hpp"
+#include "autotelic/core/keys.hpp"
 #include "autotelic/learn/signals/signal.hpp"
 
 namespace autotelic::learn {
@@ -48,6 +49,22 @@ struct CentroidParams {
   std::vector<double> slot_wsin, slot_wcos, slot_weight;
   std::vector<int> cell_slot;
 };
+
+/// The map route's config keys (`signal.fusion`, `signal.error_threshold`, `signal.stay_put_cells`,
+/// `signal.centred_cells`).
+template <class V>
+void visit_keys(CentroidParams& cp, core::Keys<V>& v) {
+  v.key("signal.fusion", cp.fusion,
+        "the map route over several banks: " + core::names_of(choices(cp.fusion)) +
+            " (camera: the paper's 2-D centroid on the camera bank; bearing: the weighted mean bearing of "
+            "the cells above threshold in every predicted bank)");
+  v.key("signal.error_threshold", cp.error_threshold, "a cell counts when S_t - P_(t-1) exceeds this",
+        core::closed(0, 1));
+  v.key("signal.stay_put_cells", cp.stay_put_cells, "centroid moved less than this: it stayed put (cells)",
+        core::closed(0, 1024));
+  v.key("signal.centred_cells", cp.centred_cells, "centroid within this of the centre: centred (cells)",
+        core::closed(0, 1024));
+}
 
 /// The centroid of `weights` (width x height, non-negative); absent when all are zero.
 Centroid weighted_centroid(std::span<const float> weights, int width, int height);

@@ -14,6 +14,7 @@
 #include <span>
 
 #include "autotelic/core/choices.hpp"
+#include "autotelic/core/keys.hpp"
 #include "autotelic/learn/signals/centroid_rule.hpp"
 #include "autotelic/learn/signals/scalar_route.hpp"
 
@@ -32,6 +33,14 @@ constexpr std::span<const core::Named<DrivesReward>> choices(DrivesReward) { ret
 struct DrivesSignalParams {
   DrivesReward reward = DrivesReward::kChange;  ///< `drives.reward`
 };
+
+/// The drives signal's config key (`drives.reward`).
+template <class V>
+void visit_keys(DrivesSignalParams& p, core::Keys<V>& v) {
+  v.key("drives.reward", p.reward,
+        "the drives signal's interest: " + core::names_of(choices(p.reward)) +
+            " (change: W_t - W_(t-1), what Gadanho & Hallam reinforce; level: W_t)");
+}
 
 std::unique_ptr<Signal> make_drives_signal(const CentroidParams& centroid, const DrivesSignalParams& params,
                                            const ComparisonParams& comparison);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "autotelic/core/choices.hpp"
+#include "autotelic/core/keys.hpp"
 #include "autotelic/learn/signals/centroid_rule.hpp"
 #include "autotelic/learn/signals/progress.hpp"
 #include "autotelic/learn/signals/scalar_route.hpp"
@@ -31,6 +32,19 @@ struct LearningProgressParams {
   ProgressWindow window;                      ///< window 10, theta 20
   LpRegions regions = LpRegions::kMotorView;  ///< motor level x third of the view, or one region
 };
+
+/// learning-progress's config keys (`signal.lp_*`).
+template <class V>
+void visit_keys(LearningProgressParams& p, core::Keys<V>& v) {
+  v.key("signal.lp_window", p.window.window,
+        "learning-progress: how far back the older stretch of a region's errors starts (steps)",
+        core::closed(1, 1000));
+  v.key("signal.lp_theta", p.window.theta, "learning-progress: how many errors each stretch averages",
+        core::closed(1, 1000));
+  v.key("signal.lp_regions", p.regions,
+        "learning-progress regions: " + core::names_of(choices(p.regions)) +
+            " (motor level x third of the view where S_(t-1)'s visual centroid lay, or one)");
+}
 
 /// Regions of the view by the visual centroid of an image (pixels above 0): 0 none, 1 left, 2 centre,
 /// 3 right third of the columns (column < width / 3 is left, < 2 width / 3 centre).

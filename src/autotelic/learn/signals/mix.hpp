@@ -14,7 +14,9 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 
+#include "autotelic/core/keys.hpp"
 #include "autotelic/learn/actor_critic.hpp"
 #include "autotelic/learn/signals/signal.hpp"
 
@@ -29,6 +31,19 @@ struct MixParams {
   RewardNorm reward_norm = ActorCriticParams{}.reward_norm;  ///< how a scalar part's interest is scaled
   double reward_rate = ActorCriticParams{}.reward_rate;      ///< rate of its running mean and variance
 };
+
+/// The mix's keys: signal.mix.NAME, one per part.
+inline constexpr std::string_view kMixPrefix = "signal.mix.";
+
+/// The mix's parts, one key each (signal.mix.NAME), in name order; the config adds a part where a file or
+/// --set names one, so that a default config lists none.
+template <class V>
+void visit_keys(MixParams& p, core::Keys<V>& v) {
+  for (auto& [name, weight] : p.parts) {
+    v.key(std::string(kMixPrefix) + name, weight,
+          "mix: the weight of signal " + name + " (learning.signal = \"mix\")", core::closed(0, 1000));
+  }
+}
 
 /// The mix of `params.mix.parts`, each part made by make_signal from `params` and `seed`; nullptr when a
 /// part is unknown, is "mix" itself, or there are more than kMaxMixParts. Without parts it is a mix of

@@ -19,8 +19,10 @@ const std::array<SignalEntry, 10> kRegistry = {{
      [](const SignalParams& p, std::uint64_t) {
        return make_error_centroid(p.centroid, Weighting::kMagnitude);
      }},
-    {"visual-centroid", "pixels of S_t above 0; learns only while the decoy is in view (experiment 1)",
-     [](const SignalParams& p, std::uint64_t) { return make_visual_centroid(p.centroid); }},
+    {.name = "visual-centroid",
+     .summary = "pixels of S_t above 0; learns only while the decoy is in view (experiment 1)",
+     .make = [](const SignalParams& p, std::uint64_t) { return make_visual_centroid(p.centroid); },
+     .counts_lit_cells = true},
     {"progress-centroid",
      "cells whose squared error fell by more than signal.progress_threshold (learning progress per pixel)",
      [](const SignalParams& p, std::uint64_t) { return make_progress_centroid(p.centroid, p.progress); }},
@@ -40,12 +42,15 @@ const std::array<SignalEntry, 10> kRegistry = {{
     {"external-score",
      "the paper's per-step score of the leg body (external: the learners' sanity check; the scalar route)",
      [](const SignalParams& p, std::uint64_t) { return make_external_score(p.centroid, p.comparison); }},
-    {"drives", "the change of the robot's well-being W_t (or its level: drives.reward; the scalar route)",
-     [](const SignalParams& p, std::uint64_t) {
-       return make_drives_signal(p.centroid, p.drives, p.comparison);
-     }},
-    {"mix", "the signals of [signal.mix], weighed: r the sign of their weighted r, tau the largest",
-     [](const SignalParams& p, std::uint64_t seed) { return make_mix(p, seed); }},
+    {.name = "drives",
+     .summary = "the change of the robot's well-being W_t (or its level: drives.reward; the scalar route)",
+     .make = [](const SignalParams& p,
+                std::uint64_t) { return make_drives_signal(p.centroid, p.drives, p.comparison); },
+     .reads_wellbeing = true},
+    {.name = "mix",
+     .summary = "the signals of [signal.mix], weighed: r the sign of their weighted r, tau the largest",
+     .make = [](const SignalParams& p, std::uint64_t seed) { return make_mix(p, seed); },
+     .mixes = true},
 }};
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "autotelic/core/keys.hpp"
 #include "autotelic/learn/signals/centroid_rule.hpp"
 #include "autotelic/learn/signals/drives.hpp"
 #include "autotelic/learn/signals/learning_progress.hpp"
@@ -31,6 +32,17 @@ struct SignalParams {
   MixParams mix;                ///< mix: its parts and their weights
 };
 
+/// The signals' config keys (`signal.*`) but the drives' (`drives.reward`, listed with the drives).
+template <class V>
+void visit_keys(SignalParams& s, core::Keys<V>& v) {
+  visit_keys(s.centroid, v);
+  visit_keys(s.progress, v);
+  visit_keys(s.learning_progress, v);
+  visit_keys(s.comparison, v);
+  visit_keys(s.rnd, v);
+  visit_keys(s.mix, v);
+}
+
 /// One registered signal.
 struct SignalEntry {
   std::string_view name;     ///< as in configs
@@ -39,6 +51,14 @@ struct SignalEntry {
   /// True for a signal that reads the camera image as an image (its view's thirds, a network on its
   /// pixels): it refuses any senses but the camera alone (docs/how-to/senses.md).
   bool camera_only = false;
+  /// True for a signal made of other signals (mix): it cannot be a part of itself, and the config checks
+  /// its parts as it checks a signal.
+  bool mixes = false;
+  /// True for a signal that reads the drives' well-being (drives): with the drives off it never reinforces.
+  bool reads_wellbeing = false;
+  /// True for a signal that counts every cell of S_t above 0, not an error (visual-centroid): a predicted
+  /// bank that always reads something (SenseEntry::always_reads) outweighs the camera in a bearing fusion.
+  bool counts_lit_cells = false;
 };
 
 /// The entry of `name`, or nullptr.

@@ -10,6 +10,7 @@
 
 #include "autotelic/core/bytes.hpp"
 #include "autotelic/core/choices.hpp"
+#include "autotelic/core/keys.hpp"
 #include "autotelic/learn/signals/signal.hpp"
 
 namespace autotelic::learn {
@@ -30,6 +31,20 @@ struct ComparisonParams {
   TauRule tau_rule = TauRule::kBoredom;  ///< how tau is set
   double tau = 0.0;                      ///< the constant tau of tau_rule "constant"
 };
+
+/// The scalar route's config keys (`signal.comparison_*`).
+template <class V>
+void visit_keys(ComparisonParams& p, core::Keys<V>& v) {
+  v.key("signal.comparison_rate", p.rate,
+        "scalar route: rate of the running baseline and spread of the interest", core::closed(0, 1));
+  v.key("signal.comparison_dead_zone", p.dead_zone,
+        "scalar route: r = 0 while |interest - baseline| <= this x spread", core::closed(0, 1000));
+  v.key("signal.comparison_tau_rule", p.tau_rule,
+        "scalar route's tau: " + core::names_of(choices(p.tau_rule)) +
+            " (boredom: 100 when no cell of E_t exceeds signal.error_threshold, else 0)");
+  v.key("signal.comparison_tau", p.tau, "scalar route: tau when signal.comparison_tau_rule is \"constant\"",
+        core::closed(0, 100));
+}
 
 /// Reinforcement comparison and the boredom rule, remembering b and s across legs.
 class ScalarRoute {

@@ -62,7 +62,7 @@ const std::array<SenseEntry, 4> kRegistry = {{
     {"camera", "the 40 x 10 gray image of the 120 degree blobfinder camera (the paper's); predicted", true,
      camera_bank, camera_sense},
     {"sonar", "the Pioneer 2's ring of 16 sonars: 1 - range / sonar.max_range_m each; predicted", true,
-     sonar_bank, sonar_sense},
+     sonar_bank, sonar_sense, true},
     {"heading", "a 12-cell compass, a bump of 30 degrees at the heading; input only", false, heading_bank,
      heading_sense},
     {"error", "E_(t-1), the last error map of the predicted banks; input only", false, error_bank,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "autotelic/core/bank.hpp"
+#include "autotelic/core/keys.hpp"
 #include "autotelic/core/rng.hpp"
 #include "autotelic/sim/camera.hpp"
 #include "autotelic/sim/senses/heading.hpp"
@@ -49,6 +50,8 @@ struct SenseEntry {
   /// Writes its cells of S_t into `out` from `world` (after the camera's render), drawing any noise from
   /// `rng`, the world stream. Never allocates.
   void (*sense)(World& world, core::Rng& rng, std::span<float> out);
+  /// True when some cell of its bank reads above 0 whatever the world holds (every sonar sees the wall).
+  bool always_reads = false;
 };
 
 /// Every sense, in the order `autotelic keys` lists them.
@@ -65,5 +68,35 @@ core::BankLayout make_bank_layout(const SensesParams& senses, const CameraParams
 
 /// True when `senses` is the paper's: the camera alone, predicted (S is the camera image itself).
 bool camera_alone(const SensesParams& senses);
+
+/// `senses`, the one key outside a table (TOML writes it before the first one).
+template <class V>
+void visit_senses_key(SensesParams& senses, core::Keys<V>& v) {
+  v.key("senses", senses.names,
+        "the banks of S in order (P: the predicted ones): any of " + sense_names() +
+            ", each once ([\"camera\"]: the paper)");
+}
+
+/// Every registered sense's `sense.NAME.predict` and `sense.NAME.weight`, then the sonar ring's `sonar.*`.
+template <class V>
+void visit_keys(SensesParams& senses, core::Keys<V>& v) {
+  for (const SenseEntry& e : sense_registry()) {
+    const std::string n(e.name);
+    SenseSettings& s = senses.settings(e.name);
+    v.key("sense." + n + ".predict", s.predict,
+          e.can_predict ? "the " + n + " bank is in P too (predicted, and read by the signals)"
+                        : "the " + n + " bank is input only: must stay false");
+    v.key("sense." + n + ".weight", s.weight,
+          "how much the " + n + " bank's cells count in the fused signals (signal.fusion, the scalar route)",
+          core::closed(0, 1000));
+  }
+  SonarParams& sonar = senses.sonar_ring;
+  v.key("sonar.cone_deg", sonar.cone_deg, "each sonar's cone, full angle, degrees", core::open_low(0, 180));
+  v.key("sonar.rays", sonar.rays, "rays spread across each sonar's cone", core::closed(1, kMaxSonarRays));
+  v.key("sonar.max_range_m", sonar.max_range_m,
+        "a sonar reads nothing beyond this, m (a cell is 1 - range / max_range)", core::open_low(0, 1000));
+  v.key("sonar.noise_sigma", sonar.noise_sigma,
+        "Gaussian noise on each sonar's range, m, from the world stream (0: none)", core::closed(0, 100));
+}
 
 }  // namespace autotelic::sim
