@@ -465,3 +465,22 @@ TEST(Cli, AnActorCriticRunWritesItsColumnsAndReruns) {
   const std::string crbp = slurp(c / "trials.csv");
   EXPECT_EQ(crbp.find("value_mean"), std::string::npos);
 }
+
+// --init-network's path goes into the config as a TOML string: a quote or a backslash in it must neither
+// break the config nor change the path, and config.toml must keep it readable.
+TEST(Cli, AnInitNetworkPathWithAQuoteAndABackslashRunsAndItsConfigTomlReadsBack) {
+  const fs::path first = fresh_dir("init-source");
+  ASSERT_EQ(sh("run " + data("tiny_learner.toml") + " --trials 1 --out " + first.string()).code, 0);
+  const fs::path odd = fresh_dir("init-odd") / "a \"quoted\" \\ dir";
+  fs::create_directories(odd);
+  fs::copy_file(first / "network.bin", odd / "network.bin");
+  const fs::path out = fresh_dir("init-quoted");
+  // Single quotes keep the shell off the double quotes and the backslash.
+  const Outcome o = sh("run " + data("tiny_learner.toml") + " --trials 1 --init-network '" +
+                       (odd / "network.bin").string() + "' --out " + out.string());
+  ASSERT_EQ(o.code, 0) << o.output;
+  const autotelic::experiment::ConfigResult back =
+      autotelic::experiment::load_config((out / "config.toml").string(), {});
+  ASSERT_TRUE(back.ok()) << back.errors.front();
+  EXPECT_EQ(back.config.run.init_network, (odd / "network.bin").string());
+}

@@ -206,6 +206,32 @@ TEST(Config, IntegerIsAcceptedForANumberButNotTheOtherWay) {
   EXPECT_FALSE(load_config(f, {"run.trials=2.5"}).ok());
 }
 
+// A string key's value is written as a TOML basic string: a quote, a backslash, a newline, a tab or another
+// control character in it reads back unchanged (a bare newline would end the string and break the file).
+TEST(Config, AStringWithAQuoteABackslashAndControlCharactersReadsBackFromToToml) {
+  Config c;
+  c.run.init_network = "runs/a \"b\" \\ c\nd\te\x01" "f\x7f/network.bin";
+  ASSERT_TRUE(validate(c).empty());
+  const std::string text = autotelic::experiment::to_toml(c);
+  EXPECT_TRUE(contains(text, "init_network = \"runs/a \\\"b\\\" \\\\ c\\nd\\te\\u0001f\\u007F/network.bin\""))
+      << text;
+  const ConfigResult back = autotelic::experiment::load_config_text(text, "config.toml", {});
+  ASSERT_TRUE(back.ok()) << back.errors.front();
+  EXPECT_EQ(back.config.run.init_network, c.run.init_network);
+  EXPECT_EQ(autotelic::experiment::to_toml(back.config), text);
+}
+
+// file_lines: where in the file each key it sets is, for messages that point into a config.toml.
+TEST(Config, FileLinesGiveTheLineOfEachKeyTheFileSetsAndNoneForAnOverride) {
+  const ConfigResult r = autotelic::experiment::load_config_text(
+      "[run]\ntrials = 3\n\n[record]\ntrials = \"last\"\n\n[decoy]\ngray = 0.5\n", "c.toml",
+      {"world.dt_s=0.2", "run.trials=4"});
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  EXPECT_EQ(r.file_lines,
+            (std::map<std::string, int>{
+                {"run.trials", 2}, {"record.trials", 5}, {"decoy.gray", 8}, {"body.decoy.gray", 8}}));
+}
+
 TEST(Config, ResolvedTomlReadsBackToTheSameConfig) {
   ConfigResult r = load_config(data("tiny_handcoded.toml"),
                                {"network.momentum=0.9", "decoy.gray=0.7", "stationary_decoy.enabled=true"});
@@ -747,4 +773,46 @@ TEST(Mix, PartsMayBeGivenForAnotherSignal) {
   // A sweep over learning.signal may keep one [signal.mix] for its mix runs.
   const ConfigResult r = config_from_overrides({"signal.mix.drives=1"});
   EXPECT_TRUE(r.ok()) << r.errors.front();
+}
+
+// The camera-only rules ask the registries' flags: a signal that counts lit cells (visual-centroid), fused
+// by bearing with a bank that always reads something (the sonar ring), is refused, alone or as a mix's part.
+TEST(Senses, ALitCellSignalFusedByBearingWithThePredictedSonarIsRefusedAloneAndInAMix) {
+  const std::string why =
+      "\"visual-centroid\" counts every cell above 0, and every sonar reads the wall: fused by bearing, the "
+      "ring would always outweigh the camera (use signal.fusion = \"camera\")";
+  EXPECT_EQ(only_error(config_from_overrides({"senses=[\"camera\", \"sonar\"]", "signal.fusion=bearing",
+                                              "learning.signal=visual-centroid"})),
+            "--set learning.signal=visual-centroid: learning.signal: " + why);
+  EXPECT_EQ(only_error(config_from_overrides({"senses=[\"camera\", \"sonar\"]", "signal.fusion=bearing",
+                                              "learning.signal=mix", "signal.mix.visual-centroid=1"})),
+            "--set signal.mix.visual-centroid=1: signal.mix.visual-centroid: " + why);
+  EXPECT_TRUE(config_from_overrides({"senses=[\"camera\", \"sonar\"]", "signal.fusion=bearing",
+                                     "sense.sonar.predict=false", "learning.signal=visual-centroid"})
+                  .ok());
+}
+
+// A mix whose drives part weighs something reads the well-being; with the drives off it is warned of.
+TEST(Mix, ADrivesPartOfWeightAboveZeroWithTheDrivesOffIsWarnedOf) {
+  const ConfigResult warned =
+      config_from_overrides({"learning.signal=mix", "signal.mix.error-centroid=1", "signal.mix.drives=0.5"});
+  ASSERT_TRUE(warned.ok()) << warned.errors.front();
+  ASSERT_EQ(warned.warnings.size(), 1u);
+  EXPECT_EQ(warned.warnings.front().rfind("drives.enabled: the drives signal reads well-being", 0), 0u);
+  EXPECT_TRUE(
+      config_from_overrides({"learning.signal=mix", "signal.mix.error-centroid=1", "signal.mix.drives=0"})
+          .warnings.empty());
+  EXPECT_TRUE(config_from_overrides({"learning.signal=mix", "signal.mix.error-centroid=1",
+                                     "signal.mix.drives=0.5", "drives.enabled=true"})
+                  .warnings.empty());
+}
+
+// A body's shape and behaviour are choices like the others, refused in their own words.
+TEST(Bodies, AnUnknownShapeOrBehaviourIsRefusedNamingTheKnownOnes) {
+  EXPECT_EQ(only_error(config_from_overrides({"body.decoy.shape=cube"})),
+            "--set body.decoy.shape=cube: body.decoy.shape: unknown shape \"cube\" (known: pioneer, panel, "
+            "food)");
+  EXPECT_EQ(only_error(config_from_overrides({"body.decoy.behaviour=dance"})),
+            "--set body.decoy.behaviour=dance: body.decoy.behaviour: unknown behaviour \"dance\" (known: "
+            "wall-follow, stationary, orbit, random-walk, flicker)");
 }

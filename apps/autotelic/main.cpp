@@ -16,6 +16,7 @@
 #include "autotelic/core/version.hpp"
 #include "autotelic/experiment/config.hpp"
 #include "autotelic/experiment/step.hpp"
+#include "autotelic/experiment/toml_value.hpp"
 #include "autotelic/io/network_file.hpp"
 #include "autotelic/io/run_folder.hpp"
 #include "autotelic/io/session.hpp"
@@ -142,7 +143,7 @@ int run_command(const RunArgs& a) {
   if (a.seed >= 0) sets.push_back("run.seed=" + std::to_string(a.seed));
   if (a.trials >= 0) sets.push_back("run.trials=" + std::to_string(a.trials));
   if (a.frames >= 0) sets.push_back("run.frames=" + std::to_string(a.frames));
-  if (!a.init_network.empty()) sets.push_back("run.init_network=\"" + a.init_network + "\"");
+  if (!a.init_network.empty()) sets.push_back("run.init_network=" + experiment::toml_string(a.init_network));
   experiment::ConfigResult loaded = experiment::load_config(a.config, sets);
   if (!loaded.ok()) return report(loaded.errors);
   for (const std::string& w : loaded.warnings) std::fprintf(stderr, "autotelic: warning: %s\n", w.c_str());
@@ -167,7 +168,7 @@ int eval_command(const EvalArgs& a) {
   sets.push_back("run.controller=learner");
   sets.push_back("learning.enabled=false");
   sets.push_back("run.checkpoint_every=0");
-  sets.push_back("run.init_network=\"" + a.network + "\"");
+  sets.push_back("run.init_network=" + experiment::toml_string(a.network));
   if (a.seed >= 0) sets.push_back("run.seed=" + std::to_string(a.seed));
   if (a.trials >= 0) sets.push_back("run.trials=" + std::to_string(a.trials));
   experiment::ConfigResult loaded = experiment::load_config(a.config, sets);

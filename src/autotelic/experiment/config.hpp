@@ -5,6 +5,7 @@
 // (config_read.cpp), validation (config_check.cpp), printing and `autotelic keys` (config_write.cpp) share.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -60,6 +61,9 @@ struct ConfigResult {
   Config config;
   std::vector<std::string> errors;    ///< each names the file or flag, the line where there is one, the key
   std::vector<std::string> warnings;  ///< allowed but likely not meant (config_warnings), each naming its key
+  /// The line of the file each key the file sets is on (a paper's alias under both its names); none for a
+  /// key left at its default or set only by an override.
+  std::map<std::string, int> file_lines;
   bool ok() const { return errors.empty(); }
 };
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -350,7 +351,7 @@ ConfigResult finish(Config c, const Origins& origins, std::vector<std::string> e
       errors.push_back((it != origins.end() ? it->second + ": " : std::string()) + key + ": " + msg);
     }
   }
-  ConfigResult result{std::move(c), std::move(errors), {}};
+  ConfigResult result{std::move(c), std::move(errors), {}, {}};
   if (result.ok()) result.warnings = config_warnings(result.config);
   return result;
 }
@@ -363,7 +364,7 @@ ConfigResult load_config(const std::string& path, const std::vector<std::string>
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
-  auto refuse = [&](const std::string& why) { return ConfigResult{Config{}, {path + ": " + why}, {}}; };
+  auto refuse = [&](const std::string& why) { return ConfigResult{Config{}, {path + ": " + why}, {}, {}}; };
   if (st.type() == fs::file_type::not_found) return refuse("no such config file");
   if (ec) return refuse("cannot read the config: " + ec.message());
   if (fs::is_directory(st)) return refuse("is a directory, not a TOML config file");
@@ -390,11 +391,20 @@ ConfigResult load_config_text(std::string_view text, const std::string& path,
     } else {
       errors.push_back(path + ":" + std::to_string(e.source().begin.line) + ": malformed TOML: " + desc);
     }
-    return {std::move(c), std::move(errors), {}};
+    return {std::move(c), std::move(errors), {}, {}};
   }
   apply_table(c, parsed, path, origins, errors);
+  // Each key the file set and its line, from its origin "PATH:LINE" (before an override replaces it).
+  std::map<std::string, int> file_lines;
+  for (const auto& [key, where] : origins) {
+    const std::string_view line = std::string_view(where).substr(path.size() + 1);
+    int n = 0;
+    if (std::from_chars(line.data(), line.data() + line.size(), n).ec == std::errc()) file_lines[key] = n;
+  }
   apply_overrides(c, overrides, origins, errors);
-  return finish(std::move(c), origins, std::move(errors));
+  ConfigResult result = finish(std::move(c), origins, std::move(errors));
+  result.file_lines = std::move(file_lines);
+  return result;
 }
 
 ConfigResult config_from_overrides(const std::vector<std::string>& overrides) {

@@ -72,11 +72,6 @@ std::string where(const std::string& path, std::string_view text, std::size_t po
   return path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
 }
 
-// The line of `text` holding byte `pos`, from 1.
-int line_of(std::string_view text, std::size_t pos) {
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + std::min(pos, text.size()), '\n'));
-}
-
 bool is_run_folder(const fs::path& dir) {
   std::error_code ec;
   return fs::is_regular_file(dir / kTrialsFile, ec) || fs::is_regular_file(dir / kSummaryFile, ec);
@@ -103,15 +98,6 @@ std::string trial_list(const std::vector<int>& trials) {
   std::string s;
   for (int t : trials) s += (s.empty() ? "" : ", ") + std::to_string(t);
   return s;
-}
-
-// The line of config.toml's [record] trials key, for messages (0 when absent). Written by
-// experiment::to_toml as "[record]" and then "trials = ..." at the start of a line.
-int record_key_line(std::string_view toml) {
-  const std::size_t table = toml.find("[record]");
-  if (table == std::string_view::npos) return 0;
-  const std::size_t key = toml.find("\ntrials", table);
-  return key == std::string_view::npos ? 0 : line_of(toml, key + 1);
 }
 
 // One field of a row as trials.csv writes it: an int column's integer, a real's 6 decimals ("" for NaN).
@@ -447,14 +433,15 @@ std::string read_run_folder(const std::string& dir, RunFolder& out) {
   if (std::string e = read_file(summary_path, text); !e.empty()) return e;
   if (std::string e = parse_summary_json(text, summary_path, out.summary); !e.empty()) return e;
 
-  // A config.toml written before recordings existed has no [record] table and references no recording.
+  // A config.toml written before recordings existed has no record.trials and references no recording.
+  const auto record_line = loaded.file_lines.find("record.trials");
   std::vector<int> recorded;
-  if (record_key_line(out.config_toml) > 0) {
+  if (record_line != loaded.file_lines.end()) {
     experiment::parse_recorded_trials(out.config.record.trials.text, out.config.run.trials, recorded);
   }
   if (recorded.empty()) return "";
   const std::string rec_path = (d / kRecordingFile).string();
-  const std::string referenced = config_path + ":" + std::to_string(record_key_line(out.config_toml)) +
+  const std::string referenced = config_path + ":" + std::to_string(record_line->second) +
                                  ": record.trials names trials " + trial_list(recorded);
   if (!fs::is_regular_file(rec_path, ec)) return rec_path + ": missing (" + referenced + ")";
   experiment::Recording rec;

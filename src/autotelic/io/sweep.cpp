@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
@@ -19,6 +18,8 @@
 #include <tuple>
 
 #include "autotelic/core/version.hpp"
+#include "autotelic/experiment/toml_node.hpp"
+#include "autotelic/experiment/toml_value.hpp"
 #include "autotelic/io/atomic_file.hpp"
 #include "autotelic/io/run_folder.hpp"
 
@@ -26,52 +27,8 @@ namespace autotelic::io {
 namespace fs = std::filesystem;
 namespace {
 
-std::string quote(std::string_view s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    switch (ch) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out + "\"";
-}
-
-// A TOML value as the text an override takes ("key=" + text): strings quoted, floats the shortest way that
-// reads back to them.
-std::string toml_text(const toml::node& n) {
-  if (const auto* s = n.as_string()) return quote(s->get());
-  if (const auto* i = n.as_integer()) return std::to_string(i->get());
-  if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
-  if (const auto* f = n.as_floating_point()) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, f->get());
-    std::string t(buf, r.ptr);
-    if (t.find_first_of(".eEin") == std::string::npos) t += ".0";
-    return t;
-  }
-  if (const auto* a = n.as_array()) {
-    std::string t = "[";
-    for (std::size_t k = 0; k < a->size(); ++k) {
-      if (k > 0) t += ", ";
-      t += toml_text(*a->get(k));
-    }
-    return t + "]";
-  }
-  return "";
-}
+// Strings in sweep.toml as config.toml writes them.
+std::string quote(std::string_view s) { return experiment::toml_string(s); }
 
 // The keys of a table, flattened to "a.b.c" (a dotted or nested key and a quoted one are the same), each
 // with its node, in file order.
@@ -183,7 +140,7 @@ std::vector<std::string> read_sweep_file(const std::string& path, SweepSpec& out
       flatten(*v.as_table(), "", keys);
       for (const auto& [name, node] : keys) {
         if (key == "set") {
-          out.sets.push_back(name + "=" + toml_text(*node));
+          out.sets.push_back(name + "=" + experiment::toml_text(*node));
           continue;
         }
         const toml::array* list = node->as_array();
@@ -195,7 +152,7 @@ std::vector<std::string> read_sweep_file(const std::string& path, SweepSpec& out
           errors.push_back(at(*node, "grid." + name) + ": empty list (a grid key needs a value)");
         SweepAxis axis{name, {}};
         for (const toml::node& value : *list) {
-          const std::string t = toml_text(value);
+          const std::string t = experiment::toml_text(value);
           if (std::find(axis.values.begin(), axis.values.end(), t) != axis.values.end()) {
             errors.push_back(at(value, "grid." + name) + ": " + t + " is listed twice");
           }
@@ -254,15 +211,8 @@ std::vector<std::string> override_sweep(SweepSpec& spec, const SweepOverrides& o
                        " is a key of the sweep's [grid], which gives its values");
       continue;
     }
-    // As `run --set` reads it: a TOML value, or else a bare string; kept as TOML text for sweep.toml.
-    std::string value;
-    try {
-      const toml::table parsed = toml::parse("v = " + text);
-      if (parsed.size() == 1 && parsed.get("v")) value = toml_text(*parsed.get("v"));
-    } catch (const toml::parse_error&) {
-    }
-    if (value.empty()) value = quote(text);
-    const std::string entry = key + "=" + value;
+    // As `run --set` reads it, kept as TOML text for sweep.toml.
+    const std::string entry = key + "=" + experiment::set_value_toml(text);
     const auto same = std::find_if(spec.sets.begin(), spec.sets.end(),
                                    [&](const std::string& s) { return s.substr(0, s.find('=')) == key; });
     if (same != spec.sets.end()) {
