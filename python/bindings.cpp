@@ -21,6 +21,7 @@
 #include "autotelic/experiment/controllers.hpp"
 #include "autotelic/experiment/run.hpp"
 #include "autotelic/experiment/step.hpp"
+#include "autotelic/experiment/toml_value.hpp"
 #include "autotelic/experiment/trial_columns.hpp"
 #include "autotelic/io/atomic_file.hpp"
 #include "autotelic/io/checkpoint.hpp"
@@ -341,6 +342,9 @@ PYBIND11_MODULE(_core, m) {
   py::class_<Config>(m, "Config", "A resolved config (experiment::Config).")
       .def(
           "to_toml", [](const Config& c) { return experiment::to_toml(c); }, "Every key as TOML.")
+      .def(
+          "key_values", [](const Config& c) { return experiment::key_values(c); },
+          "Every key (aliases not) and its value as TOML text, in the order of `autotelic keys`.")
       .def_property_readonly("seed", [](const Config& c) { return c.run.seed; })
       .def_property_readonly("trials", [](const Config& c) { return c.run.trials; })
       .def_property_readonly(
@@ -396,6 +400,9 @@ PYBIND11_MODULE(_core, m) {
         return out;
       },
       "Every key: name, type, default (TOML), doc, range (lo, hi, lo_open, hi_open) or None.");
+  m.def(
+      "toml_string", [](const std::string& text) { return experiment::toml_string(text); }, py::arg("text"),
+      "text as a TOML basic string, as config.toml writes one (quote, backslash and controls escaped).");
   m.def("signal_names", [] { return learn::signal_names(); });
   m.def(
       "signal_info",

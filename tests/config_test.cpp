@@ -210,7 +210,9 @@ TEST(Config, IntegerIsAcceptedForANumberButNotTheOtherWay) {
 // control character in it reads back unchanged (a bare newline would end the string and break the file).
 TEST(Config, AStringWithAQuoteABackslashAndControlCharactersReadsBackFromToToml) {
   Config c;
-  c.run.init_network = "runs/a \"b\" \\ c\nd\te\x01" "f\x7f/network.bin";
+  c.run.init_network =
+      "runs/a \"b\" \\ c\nd\te\x01"
+      "f\x7f/network.bin";
   ASSERT_TRUE(validate(c).empty());
   const std::string text = autotelic::experiment::to_toml(c);
   EXPECT_TRUE(contains(text, "init_network = \"runs/a \\\"b\\\" \\\\ c\\nd\\te\\u0001f\\u007F/network.bin\""))

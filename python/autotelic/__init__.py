@@ -61,8 +61,8 @@ def _toml_value(key: str, value: Any) -> str:
         return repr(int(value))
     if isinstance(value, _numbers.Real):  # a numpy float's str is its shortest digits; its repr is not TOML
         return str(value) if type(value).__module__ == "numpy" else repr(float(value))
-    if isinstance(value, str):
-        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(value, str):  # as config.toml writes a string (C++'s one writer of TOML values)
+        return _core.toml_string(value)
     if isinstance(value, (list, tuple)):  # an array, such as senses = ["camera", "sonar"]
         return "[" + ", ".join(_toml_value(key, v) for v in value) + "]"
     raise ValueError(f"{key}: cannot set it to {value!r}: expected a bool, number, string or a list of them")
@@ -112,21 +112,6 @@ def _configured(load: Callable[[list], _core.Config], overrides: list) -> Config
     return Config(core)
 
 
-def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict:
-    """A TOML document as {"table.key": value}; an array of named tables ([[body]]) as "body.NAME.key"."""
-    out = {}
-    for k, v in table.items():
-        name = prefix + k
-        if isinstance(v, dict):
-            out.update(_flatten(v, name + "."))
-        elif isinstance(v, list) and v and all(isinstance(t, dict) and "name" in t for t in v):
-            for t in v:
-                out.update(_flatten({key: val for key, val in t.items() if key != "name"}, f"{name}.{t['name']}."))
-        else:
-            out[name] = v
-    return out
-
-
 class Config:
     """A resolved, validated config: ``cfg["learning.eta_predict"]``, ``cfg.keys()``, ``cfg.to_toml()``.
 
@@ -136,7 +121,8 @@ class Config:
     def __init__(self, core: "_core.Config"):
         self._core = core
         self._toml = core.to_toml()
-        self._values = _flatten(_tomllib.loads(self._toml))
+        # Each key's value as config.toml writes it, read by the TOML reader (every key is one line of TOML).
+        self._values = {k: _tomllib.loads("v = " + v)["v"] for k, v in core.key_values()}
 
     def __getitem__(self, key: str) -> Any:
         for name in (key, "body." + key):  # the paper's decoy.KEY is body.decoy.KEY

@@ -47,6 +47,25 @@ def test_to_toml_reads_back_to_the_same_config():
     assert again.to_toml() == cfg.to_toml()
 
 
+def test_a_string_with_a_quote_a_backslash_and_a_newline_is_set_and_read_back_unchanged():
+    path = 'runs/a "b" \\ c\nd\te/network.bin'
+    cfg = autotelic.load_config(set={"run.init_network": path})
+    assert cfg["run.init_network"] == path
+    again = autotelic.Config(autotelic._core.load_config_text(cfg.to_toml(), "x", []))
+    assert again["run.init_network"] == path
+
+
+def test_toml_string_is_the_config_writers_escape():
+    assert autotelic._core.toml_string('a"b\\c\n\x01') == '"a\\"b\\\\c\\n\\u0001"'
+
+
+def test_every_key_and_value_matches_the_config_toml():
+    cfg = autotelic.load_config(set={"senses": ["camera", "sonar"], "signal.mix.rnd": 0.5})
+    assert cfg.keys() == [name for name, _ in cfg._core.key_values()]
+    assert cfg["senses"] == ["camera", "sonar"] and cfg["signal.mix.rnd"] == 0.5
+    assert cfg["body.decoy.shape"] == "pioneer" and cfg["decoy.gray"] == cfg["body.decoy.gray"]
+
+
 def test_an_unknown_key_raises_value_error_naming_it():
     with pytest.raises(ValueError, match="learning.no_such_key"):
         autotelic.load_config(set={"learning.no_such_key": 1})
