@@ -33,7 +33,6 @@ bool good_body_name(std::string_view name) {
   });
 }
 
-// True when learning.signal is a signal made of the [signal.mix] parts.
 bool mixes(const Config& c) {
   const learn::SignalEntry* s = learn::find_signal(c.learning.signal);
   return s != nullptr && s->mixes;
@@ -63,7 +62,6 @@ struct RangeChecker {
   }
 };
 
-// The declared ranges, then what no single key's range can say: how keys fit together, names from a list.
 // The mobile robot and food (docs/how-to/drives.md): the robot fits inside the wall, and eaten food can come
 // back (respawn needs a place out of the robot's reach inside the arena).
 void check_mobile(const Config& c, Problems& p) {
@@ -277,6 +275,7 @@ void check_senses(const Config& c, Problems& p) {
 
 }  // namespace
 
+// The declared ranges, then what no single key's range can say: how keys fit together, names from a list.
 Problems check(const Config& c) {
   Problems p;
   Config copy = c;  // visit_keys hands out mutable fields; the checker only reads them
