@@ -80,6 +80,27 @@ TEST(SweepOverride, SeedsTrialsAndSetsReplaceTheFilesAndSweepTomlKeepsThem) {
   EXPECT_NE(toml.find("\"run.controller\" = \"handcoded\"\n"), std::string::npos) << toml;
 }
 
+// A --set string with a quote, a backslash and a control character is kept as the config writes it, so
+// that sweep.toml stays valid TOML and each task's config gets the string back unchanged.
+TEST(SweepOverride, AStringWithAQuoteABackslashAndAControlCharacterReachesTheTaskUnchanged) {
+  io::SweepSpec s = two_by_three();
+  const std::string path = "runs/a\"b\\c\x01.bin";
+  ASSERT_TRUE(io::override_sweep(s, {"", 0, {"run.init_network=" + path}}).empty());
+  EXPECT_EQ(s.sets.back(), "run.init_network=\"runs/a\\\"b\\\\c\\u0001.bin\"");
+  io::SweepPlan plan;
+  ASSERT_TRUE(io::plan_sweep(s, "s.toml", plan).empty());
+  const experiment::ConfigResult c = io::task_config(plan, plan.tasks[0]);
+  ASSERT_TRUE(c.ok()) << c.errors.front();
+  EXPECT_EQ(c.config.run.init_network, path);
+  const fs::path dir = scratch("quoted-set");
+  write(dir / io::kSweepBaseFile, s.base_toml);
+  write(dir / "sweep.toml", io::sweep_toml(s));
+  io::SweepSpec back;
+  const std::vector<std::string> errors = io::read_sweep_file((dir / "sweep.toml").string(), back);
+  ASSERT_TRUE(errors.empty()) << errors.front();
+  EXPECT_EQ(back.sets, s.sets);
+}
+
 TEST(SweepOverride, NothingGivenLeavesTheSpecAsItWas) {
   io::SweepSpec s = two_by_three();
   ASSERT_TRUE(io::override_sweep(s, {}).empty());
