@@ -27,9 +27,6 @@ namespace autotelic::io {
 namespace fs = std::filesystem;
 namespace {
 
-// Strings in sweep.toml as config.toml writes them.
-std::string quote(std::string_view s) { return experiment::toml_string(s); }
-
 // The keys of a table, flattened to "a.b.c" (a dotted or nested key and a quoted one are the same), each
 // with its node, in file order.
 void flatten(const toml::table& t, const std::string& prefix,
@@ -298,16 +295,17 @@ experiment::ConfigResult task_config(const SweepPlan& plan, const SweepTask& tas
 }
 
 std::string sweep_toml(const SweepSpec& spec) {
+  using experiment::toml_string;  // strings as config.toml writes them
   std::ostringstream o;
   o << "# A sweep as `autotelic sweep plan` resolved it; tasks.tsv lists its tasks.\n"
-    << "format = " << kSweepFormat << "\nversion = " << quote(kVersion)
-    << "\nbase = " << quote(kSweepBaseFile) << "\nseeds = " << quote(spec.seeds)
+    << "format = " << kSweepFormat << "\nversion = " << toml_string(kVersion)
+    << "\nbase = " << toml_string(kSweepBaseFile) << "\nseeds = " << toml_string(spec.seeds)
     << "\ntrials = " << spec.trials << "\n\n[grid]\n";
-  for (const auto& a : spec.grid) o << quote(a.key) << " = [" << join(a.values, ", ") << "]\n";
+  for (const auto& a : spec.grid) o << toml_string(a.key) << " = [" << join(a.values, ", ") << "]\n";
   o << "\n[set]\n";
   for (const auto& s : spec.sets) {
     const auto eq = s.find('=');
-    o << quote(s.substr(0, eq)) << " = " << s.substr(eq + 1) << "\n";
+    o << toml_string(s.substr(0, eq)) << " = " << s.substr(eq + 1) << "\n";
   }
   return o.str();
 }
