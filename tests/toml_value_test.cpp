@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "autotelic/core/rng.hpp"
 #include "autotelic/experiment/config.hpp"
 
 using autotelic::experiment::format_value;
@@ -27,6 +28,39 @@ TEST(TomlString, EveryAsciiCharacterReadsBackThroughAConfig) {
   const autotelic::experiment::ConfigResult r = autotelic::experiment::load_config_text(text, "all.toml", {});
   ASSERT_TRUE(r.ok()) << r.errors.front();
   EXPECT_EQ(r.config.run.init_network, all);
+}
+
+// Random strings of ASCII (controls, quotes and backslashes often) and two-byte UTF-8: each one written by
+// to_toml reads back unchanged, as a --set value too.
+TEST(TomlString, ManyRandomStringsReadBackThroughToTomlAndSet) {
+  constexpr int kCases = 300;
+  constexpr int kMaxLength = 24;
+  const char kOften[] = {'"', '\\', '\n', '\t', '\r', '\x01', '\x7f', '\'', '=', '#'};
+  autotelic::core::Rng rng(7);
+  for (int n = 0; n < kCases; ++n) {
+    std::string text;
+    const int length = static_cast<int>(rng.uniform() * kMaxLength);
+    for (int i = 0; i < length; ++i) {
+      const double pick = rng.uniform();
+      if (pick < 0.3) {
+        text += kOften[static_cast<int>(rng.uniform() * sizeof kOften)];
+      } else if (pick < 0.9) {
+        text += static_cast<char>(static_cast<int>(rng.uniform() * 128));
+      } else {
+        text += "\xc3\xa9";  // e acute
+      }
+    }
+    autotelic::experiment::Config c;
+    c.run.init_network = text;
+    const autotelic::experiment::ConfigResult back =
+        autotelic::experiment::load_config_text(autotelic::experiment::to_toml(c), "random.toml", {});
+    ASSERT_TRUE(back.ok()) << n << ": " << back.errors.front();
+    EXPECT_EQ(back.config.run.init_network, text) << n;
+    const autotelic::experiment::ConfigResult set =
+        autotelic::experiment::config_from_overrides({"run.init_network=" + toml_string(text)});
+    ASSERT_TRUE(set.ok()) << n << ": " << set.errors.front();
+    EXPECT_EQ(set.config.run.init_network, text) << n;
+  }
 }
 
 TEST(FormatValue, NumbersKeepADecimalPointAndListsAreArraysOfStrings) {
