@@ -61,14 +61,23 @@ before=$(cat "$work/plan/sweep.toml")
 out=$("$bin" sweep plan "$work/other.toml" --out "$work/plan" 2>&1)
 [ $? -eq 2 ] && grep -q "another sweep" <<<"$out" || fail "another sweep into a planned folder: $out"
 [ "$(cat "$work/plan/sweep.toml")" = "$before" ] || fail "another sweep changed the planned folder"
-# A folder planned by another version is refused by run, status, slurm, aggregate and plan.
+# A folder planned by another version (a sweep resumed after an upgrade) goes on: status, run, slurm and
+# aggregate warn naming both versions, run notes it in DIR/resumed.log; plan into it is refused.
 cp -r "$work/plan" "$work/oldver"
 sed -i 's/^version = .*/version = "0.0.1+000000000000"/' "$work/oldver/sweep.toml"
-for cmd in run status slurm aggregate; do
+for cmd in status run slurm aggregate; do
   out=$("$bin" sweep $cmd "$work/oldver" 2>&1)
-  [ $? -eq 2 ] && grep -q "version" <<<"$out" || fail "$cmd of another version's folder: $out"
+  [ $? -eq 0 ] || fail "$cmd of another version's folder: exit code: $out"
+  grep -q "warning: .*planned by autotelic 0.0.1+000000000000, run by autotelic " <<<"$out" ||
+    fail "$cmd of another version's folder: no warning naming both versions: $out"
 done
-[ -e "$work/oldver/points" ] && fail "run of another version's folder ran something"
+[ "$(ls "$work"/oldver/points/*/seed-*/summary.json | wc -l)" -eq "$(($(wc -l <"$work/oldver/tasks.tsv") - 1))" ] ||
+  fail "run of another version's folder did not finish its tasks"
+grep -q "^sweep run by autotelic .*; planned by autotelic 0.0.1+000000000000$" "$work/oldver/resumed.log" ||
+  fail "run of another version's folder: resumed.log: $(cat "$work/oldver/resumed.log" 2>&1)"
+out=$("$bin" sweep status "$work/plan" 2>&1)
+grep -q "warning" <<<"$out" && fail "status of this version's folder warns: $out"
+[ -e "$work/plan/resumed.log" ] && fail "this version's folder has a resumed.log"
 out=$("$bin" sweep plan "$work/plan.toml" --out "$work/oldver" 2>&1)
 [ $? -eq 2 ] && grep -q "version" <<<"$out" || fail "plan into another version's folder: $out"
 mkdir -p "$work/notasweep" && touch "$work/notasweep/x"

@@ -74,9 +74,21 @@ int plan_command(const SweepArgs& a) {
   return 0;
 }
 
+// A folder another version planned goes on, with a warning on stderr naming both versions.
+void warn_of_version(const std::string& dir, const io::SweepPlan& plan) {
+  if (const std::string w = io::version_warning(dir, plan); !w.empty())
+    std::fprintf(stderr, "autotelic: warning: %s\n", w.c_str());
+}
+
 int run_command(const SweepArgs& a) {
   io::SweepPlan plan;
   if (std::string e = io::open_sweep(a.dir, plan); !e.empty()) return bad(e);
+  warn_of_version(a.dir, plan);
+  // Recorded in the folder as well: its runs may then differ from an unbroken sweep's.
+  if (std::string e = io::note_sweep_version(a.dir, plan); !e.empty()) {
+    std::fprintf(stderr, "autotelic: %s\n", e.c_str());
+    return io::kExitIo;
+  }
   io::SweepRunOptions o;
   o.jobs = a.jobs;
   const int n = static_cast<int>(plan.tasks.size());
@@ -122,6 +134,7 @@ int run_command(const SweepArgs& a) {
 int slurm_command(const SweepArgs& a) {
   io::SweepPlan plan;
   if (std::string e = io::open_sweep(a.dir, plan); !e.empty()) return bad(e);
+  warn_of_version(a.dir, plan);
   std::string config;
   const int rc = capture("scontrol show config 2>/dev/null", config);
   const int max_array = rc == 0 ? io::parse_max_array_size(config) : io::kDefaultMaxArraySize;
@@ -155,6 +168,7 @@ int slurm_command(const SweepArgs& a) {
 int status_command(const SweepArgs& a) {
   io::SweepPlan plan;
   if (std::string e = io::open_sweep(a.dir, plan); !e.empty()) return bad(e);
+  warn_of_version(a.dir, plan);
   const io::SweepStatus s = io::sweep_status(a.dir, plan);
   const int total = static_cast<int>(plan.tasks.size());
   if (isatty(STDOUT_FILENO)) {
@@ -169,6 +183,7 @@ int status_command(const SweepArgs& a) {
 }
 
 int aggregate_command(const SweepArgs& a) {
+  if (io::SweepPlan plan; io::open_sweep(a.dir, plan).empty()) warn_of_version(a.dir, plan);
   const view::AggregateStatus s = view::aggregate_sweep(a.dir);
   if (!s.error.empty()) {
     std::fprintf(stderr, "autotelic: %s\n", s.error.c_str());

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <condition_variable>
 #include <filesystem>
 #include <mutex>
@@ -223,7 +224,7 @@ std::vector<std::string> override_sweep(SweepSpec& spec, const SweepOverrides& o
 
 std::vector<std::string> plan_sweep(const SweepSpec& spec, const std::string& source, SweepPlan& out) {
   std::vector<std::string> errors;
-  out = SweepPlan{spec, {}, {}};
+  out = SweepPlan{spec, {}, {}, kVersion};
   std::vector<std::uint64_t> seeds;
   if (!parse_seed_range(spec.seeds, seeds)) {
     errors.push_back(source + ": seeds: \"" + spec.seeds +
@@ -340,6 +341,10 @@ std::string write_sweep_folder(const std::string& dir_text, const SweepPlan& pla
       }
       SweepPlan other;
       if (const std::string e = open_sweep(dir_text, other); !e.empty()) return e;
+      if (other.planned_by != kVersion) {
+        return dir_text + ": version: planned by autotelic " + other.planned_by + ", this is " + kVersion +
+               "; plan into a new folder";
+      }
       return dir_text + ": holds another sweep (its sweep.toml differs); plan into a new folder";
     }
     if (!fs::is_empty(dir, ec)) return dir_text + ": exists, is not empty and holds no sweep";
@@ -383,16 +388,37 @@ std::string open_sweep(const std::string& dir_text, SweepPlan& out) {
            ", this build reads sweep folders of format " + std::to_string(kSweepFormat);
   }
   const auto version = root["version"].value<std::string>();
-  if (!version || *version != kVersion) {
-    return path + ": version: planned by autotelic " + version.value_or("(unknown)") + ", this is " +
-           kVersion + "; its runs would not be comparable (plan it again into a new folder)";
-  }
+  if (!version || version->empty()) return path + ": version: missing (the build that planned the sweep)";
   SweepSpec spec;
   if (auto errors = read_sweep_file(path, spec); !errors.empty()) return errors.front();
   if (auto errors = plan_sweep(spec, path, out); !errors.empty()) return errors.front();
   std::string tasks;
   if (std::string e = read_file((dir / kTasksFile).string(), tasks); !e.empty()) return e;
   if (tasks != tasks_tsv(out)) return (dir / kTasksFile).string() + ": does not match sweep.toml's plan";
+  out.planned_by = *version;
+  return "";
+}
+
+std::string version_warning(const std::string& dir, const SweepPlan& plan) {
+  if (plan.planned_by == kVersion) return "";
+  return dir + ": planned by autotelic " + plan.planned_by + ", run by autotelic " + kVersion +
+         "; its runs may differ byte for byte from the planner's (each resumed run's resumed.log says so)";
+}
+
+std::string sweep_resumed_log_line(const std::string& version, const std::string& planned_by) {
+  return "sweep run by autotelic " + version + "; planned by autotelic " + planned_by;
+}
+
+std::string note_sweep_version(const std::string& dir, const SweepPlan& plan) {
+  if (plan.planned_by == kVersion) return "";
+  const std::string path = dir + "/" + kResumedLogFile;
+  const std::string line = sweep_resumed_log_line(kVersion, plan.planned_by) + "\n";
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) return path + ": " + std::strerror(errno);
+  const ssize_t n = ::write(fd, line.data(), line.size());
+  const int write_errno = errno;
+  ::close(fd);
+  if (n != static_cast<ssize_t>(line.size())) return path + ": " + std::strerror(n < 0 ? write_errno : EIO);
   return "";
 }
 

@@ -77,6 +77,7 @@ struct SweepPlan {
   SweepSpec spec;
   std::vector<SweepPoint> points;
   std::vector<SweepTask> tasks;
+  std::string planned_by;  ///< open_sweep: the version of the build that planned the folder (its sweep.toml)
 };
 
 /// Reads the sweep file `path`: `base` (a config file, relative to the sweep file), `seeds`, `trials`,
@@ -116,9 +117,21 @@ std::string tasks_tsv(const SweepPlan& plan);
 /// `bad_input` says whether that reason is the caller's (exit 2: `dir` holds something else) or the disk's.
 std::string write_sweep_folder(const std::string& dir, const SweepPlan& plan, bool& already, bool& bad_input);
 
-/// Reads the sweep folder `dir` back and checks it: its format, its version (this build's) and tasks.tsv.
-/// Returns "" or an error naming the file.
+/// Reads the sweep folder `dir` back and checks it: its format and tasks.tsv. A folder planned by another
+/// build's version is read too (`out.planned_by` says which, version_warning what to tell the user): a
+/// sweep resumed after an upgrade goes on. Returns "" or an error naming the file.
 std::string open_sweep(const std::string& dir, SweepPlan& out);
+
+/// "" for a folder this build planned; else the warning that its runs may differ byte for byte from those
+/// of the build that planned it, naming both versions.
+std::string version_warning(const std::string& dir, const SweepPlan& plan);
+
+/// The line DIR/resumed.log gains when a build of another version than the planner's runs the sweep.
+std::string sweep_resumed_log_line(const std::string& version, const std::string& planned_by);
+
+/// For a folder another version planned, appends sweep_resumed_log_line to DIR/resumed.log (one append, so
+/// that processes on several nodes each add a whole line); nothing for this build's own. "" or the reason.
+std::string note_sweep_version(const std::string& dir, const SweepPlan& plan);
 
 /// The run folder of `task`: DIR/points/POINT/seed-K.
 std::string task_dir(const std::string& dir, const SweepPlan& plan, const SweepTask& task);
