@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "autotelic/agent/learner.hpp"
+#include "autotelic/core/vec2.hpp"
 #include "autotelic/core/version.hpp"
 #include "autotelic/experiment/config.hpp"
 #include "autotelic/experiment/controllers.hpp"
@@ -219,7 +220,7 @@ class PyRun {
     d["r"] = last_.has_feedback ? py::object(py::int_(last_.r)) : py::object(py::none());
     d["tau"] = last_.has_feedback ? py::object(py::float_(last_.tau)) : py::object(py::none());
     d["motor_level"] = last_.level;
-    d["bearing"] = last_.bearing_rad * 180.0 / std::numbers::pi;
+    d["bearing"] = core::rad_to_deg(last_.bearing_rad);
     d["visible"] = last_.visible;
     d["value"] = last_.has_value ? py::object(py::float_(last_.value)) : py::object(py::none());
     d["td_error"] = last_.has_td_error ? py::object(py::float_(last_.td_error)) : py::object(py::none());
@@ -534,7 +535,7 @@ PYBIND11_MODULE(_core, m) {
                                return weights(*r.network(), self);
                              })
       .def_property_readonly(
-          "heading", [](PyRun& r) { return r.state().world.state.heading_rad * 180.0 / std::numbers::pi; })
+          "heading", [](PyRun& r) { return core::rad_to_deg(r.state().world.state.heading_rad); })
       .def_property_readonly(
           "position",
           [](PyRun& r) {

@@ -30,7 +30,11 @@ inline double wrap_angle(double rad) {
   return a - std::numbers::pi;
 }
 
-inline double deg_to_rad(double deg) { return deg * (std::numbers::pi / 180.0); }
-inline double rad_to_deg(double rad) { return rad * (180.0 / std::numbers::pi); }
+/// pi, the one constant every room uses.
+inline constexpr double kPi = std::numbers::pi;
+
+/// Degrees to radians and back, the one conversion every room uses.
+constexpr double deg_to_rad(double deg) { return deg * (std::numbers::pi / 180.0); }
+constexpr double rad_to_deg(double rad) { return rad * (180.0 / std::numbers::pi); }
 
 }  // namespace autotelic::core

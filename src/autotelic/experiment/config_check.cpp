@@ -8,6 +8,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "autotelic/core/vec2.hpp"
 #include "autotelic/experiment/config.hpp"
 #include "autotelic/experiment/config_keys.hpp"
 #include "autotelic/experiment/toml_value.hpp"
@@ -122,7 +123,7 @@ void check_bodies(const Config& c, Problems& p) {
         for (double sy : {-0.5, 0.5}) {
           const core::Vec2 corner =
               start.pos + (sx * start.length_m) * core::unit(start.heading_rad) +
-              (sy * start.width_m) * core::unit(start.heading_rad + 0.5 * 3.14159265358979);
+              (sy * start.width_m) * core::unit(start.heading_rad + 0.5 * core::kPi);
           far = std::max(far, core::norm(corner));
         }
       }

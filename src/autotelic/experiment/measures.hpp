@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "autotelic/agent/controller.hpp"
+#include "autotelic/core/vec2.hpp"
 #include "autotelic/experiment/observer.hpp"
 #include "autotelic/sim/camera.hpp"
 
@@ -91,7 +92,7 @@ class TrialMeasures final : public Observer {
   void add_view(double bearing_rad, bool in_view) {
     ++steps_;
     const double b = std::abs(bearing_rad);
-    bearing_sum_ += 1.0 - b / kPi;
+    bearing_sum_ += 1.0 - b / core::kPi;
     if (in_view) {
       ++visible_;
       score_sum_ += step_score(b, true, half_fov_rad_);
@@ -151,8 +152,7 @@ class TrialMeasures final : public Observer {
   int steps() const { return steps_; }
 
  private:
-  static constexpr double kPi = 3.14159265358979323846;
-  double half_fov_rad_;
+    double half_fov_rad_;
   int banks_ = 0;
   std::array<double, agent::kMaxBanks> bank_tss_sum_{};
   int parts_ = 0;  ///< a mixed signal's parts (0: none)
@@ -168,8 +168,8 @@ class TrialMeasures final : public Observer {
 /// the trial's row at its end. A body away for the trial (appear_trial, vanish_trial) counts nowhere.
 class BodyAttention final : public Observer {
  public:
-  static constexpr double kCentredRad = 15.0 * 3.14159265358979323846 / 180.0;
-  static constexpr double kAttendedRad = 30.0 * 3.14159265358979323846 / 180.0;
+  static constexpr double kCentredRad = core::deg_to_rad(15.0);
+  static constexpr double kAttendedRad = core::deg_to_rad(30.0);
 
   void on_step(const RunState&, const StepView& v) override {
     const sim::World& w = *v.world;

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/core/vec2.hpp"
 
 namespace autotelic::experiment {
 
@@ -22,7 +23,6 @@ void relax() {
 #endif
 }
 
-double to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
 }  // namespace
 
@@ -197,7 +197,7 @@ void write_env(const VectorEnv& v, int i, const BatchOut& out) {
   const sim::World& world = run.world;
   const std::size_t n = v.envs.size();
   write_obs(v, i, out);
-  if (out.bearing_deg) out.bearing_deg[i] = to_deg(sim::seen_decoy_bearing_rad(world));
+  if (out.bearing_deg) out.bearing_deg[i] = core::rad_to_deg(sim::seen_decoy_bearing_rad(world));
   if (out.visible) out.visible[i] = sim::decoy_in_view(world);
   if (out.leg) out.leg[i] = world.state.leg == sim::Leg::kLeftward ? 0 : 1;
   if (out.step) out.step[i] = run.in_trial || !run.trials.empty() ? run.step_in_trial : 0;
@@ -206,7 +206,7 @@ void write_env(const VectorEnv& v, int i, const BatchOut& out) {
   const int bodies = std::min<int>(v.bodies, static_cast<int>(world.state.bodies.size()));
   for (int b = 0; b < bodies; ++b) {
     const std::size_t k = static_cast<std::size_t>(b) * n + i;
-    if (out.body_bearing_deg) out.body_bearing_deg[k] = to_deg(sim::seen_bearing_rad(world, b));
+    if (out.body_bearing_deg) out.body_bearing_deg[k] = core::rad_to_deg(sim::seen_bearing_rad(world, b));
     if (out.body_visible) out.body_visible[k] = sim::in_view(world, b);
     if (out.body_present) out.body_present[k] = world.state.bodies[b].present;
   }

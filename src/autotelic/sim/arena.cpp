@@ -12,7 +12,7 @@ namespace autotelic::sim {
 namespace {
 
 using core::Vec2;
-constexpr double kPi = std::numbers::pi;
+using core::kPi;
 
 // Leg 1 faces west and sweeps counter-clockwise (wall on its right); leg 2 faces east and sweeps
 // clockwise (wall on its left) [paper].

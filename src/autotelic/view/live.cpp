@@ -1,3 +1,4 @@
+#include "autotelic/core/vec2.hpp"
 #include "autotelic/view/live.hpp"
 
 #include <sys/ioctl.h>
@@ -240,7 +241,7 @@ std::string live_frame(const experiment::RunState& state, const experiment::Step
     if (!w.state.bodies[b].present) {
       out += "away";
     } else {
-      out += fixed(w.frame.bearing_rad[b] * 180.0 / 3.14159265358979323846, 0) + "deg" +
+      out += fixed(core::rad_to_deg(w.frame.bearing_rad[b]), 0) + "deg" +
              (w.frame.in_view[b] ? " in view" : "");
     }
   }

@@ -1,3 +1,4 @@
+#include "autotelic/core/vec2.hpp"
 #include "autotelic/view/report_pictures.hpp"
 
 #include <stb/stb_image_write.h>  // the implementation is compiled in io/frames.cpp
@@ -197,7 +198,7 @@ std::string bearing_chart(const TrialRecording& tr, int from, const std::string&
   l.width_px = 1.2;
   for (int k = 0; k < tr.steps; ++k) {
     l.x.push_back(k + 1);
-    l.y.push_back(leg_bearing(tr, k) * 180.0 / std::numbers::pi);
+    l.y.push_back(core::rad_to_deg(leg_bearing(tr, k)));
   }
   c.lines.push_back(l);
   // The other bodies, thinner, where they are in the world.
@@ -210,13 +211,13 @@ std::string bearing_chart(const TrialRecording& tr, int from, const std::string&
     o.width_px = 0.9;
     for (int k = 0; k < tr.steps; ++k) {
       o.x.push_back(k + 1);
-      o.y.push_back(tr.at(k, b).bearing_rad * 180.0 / std::numbers::pi);
+      o.y.push_back(core::rad_to_deg(tr.at(k, b).bearing_rad));
     }
     c.lines.push_back(o);
   }
   c.levels.push_back({half_fov_deg, "fov-line", "#777", "edge of view", "4 3"});
   c.levels.push_back({-half_fov_deg, "fov-line", "#777", "", "4 3"});
-  c.marks.push_back({static_cast<double>(from + 1), leg_bearing(tr, from) * 180.0 / std::numbers::pi,
+  c.marks.push_back({static_cast<double>(from + 1), core::rad_to_deg(leg_bearing(tr, from)),
                      "rows shown below", "#c0392b"});
   return svg::render(c);
 }

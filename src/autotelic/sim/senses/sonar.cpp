@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/core/vec2.hpp"
 #include "autotelic/sim/geometry.hpp"
 
 namespace autotelic::sim {
@@ -27,7 +28,7 @@ constexpr Vec2 unit_deg(double deg) {
   double a = negative ? -deg : deg;
   const bool back = a > 90.0;  // cos(180 - a) = -cos(a), sin(180 - a) = sin(a)
   if (back) a = 180.0 - a;
-  const double x = a * (std::numbers::pi / 180.0);
+  const double x = core::deg_to_rad(a);
   double c = 0.0, s = 0.0, term = 1.0;  // term: x^n / n!
   for (int n = 0; n < 30; ++n) {
     const double signed_term = (n / 2) % 2 == 0 ? term : -term;
