@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "autotelic/agent/learners.hpp"
 #include "autotelic/experiment/step.hpp"
 #include "autotelic/learn/network_codec.hpp"
 #include "scenes.hpp"
@@ -49,10 +50,10 @@ void full_step_signal(benchmark::State& state, const char* signal) {
 
 // The full step of paper-internal (error-centroid) with either learner (target: the actor-critic at most
 // 1.3x crbp's).
-void full_step_learner(benchmark::State& state, agent::LearnerKind learner) {
+void full_step_learner(benchmark::State& state, const char* learner) {
   experiment::Config c = scenes::paper_internal();
   c.learning.learner = learner;
-  c.network.value = learner == agent::LearnerKind::kActorCritic ? 1 : 0;
+  c.network.value = agent::learner_value_units(learner);
   full_step(state, c);
 }
 
@@ -117,8 +118,8 @@ BENCHMARK_CAPTURE(full_step_signal, progress_centroid, "progress-centroid");
 BENCHMARK_CAPTURE(full_step_signal, prediction_error, "prediction-error");
 BENCHMARK_CAPTURE(full_step_signal, learning_progress, "learning-progress");
 BENCHMARK_CAPTURE(full_step_signal, rnd, "rnd");
-BENCHMARK_CAPTURE(full_step_learner, crbp, agent::LearnerKind::kCrbp)->Name("full_step_learner/crbp");
-BENCHMARK_CAPTURE(full_step_learner, actor_critic, agent::LearnerKind::kActorCritic)
+BENCHMARK_CAPTURE(full_step_learner, crbp, "crbp")->Name("full_step_learner/crbp");
+BENCHMARK_CAPTURE(full_step_learner, actor_critic, "actor-critic")
     ->Name("full_step_learner/actor-critic");
 BENCHMARK(BM_Trial)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NumericGuardPerTrial);

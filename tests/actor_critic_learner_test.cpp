@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include "autotelic/agent/actor_critic.hpp"
 #include "autotelic/agent/learner.hpp"
 #include "autotelic/learn/network_codec.hpp"
 #include "autotelic/sim/motor.hpp"
@@ -20,6 +21,13 @@ using namespace autotelic;
 using namespace autotelic::agent;
 
 namespace {
+
+// The actor-critic's own memory of a learner it trains.
+const ActorCriticMemory& memory(const Learner& l) {
+  const ActorCriticMemory* m = actor_critic_memory(l);
+  EXPECT_NE(m, nullptr);
+  return *m;
+}
 
 constexpr int kRight = 5;  // a level of 5 or more turns right: the earning action
 
@@ -63,7 +71,7 @@ core::Image square_at(int col) {
   return img;
 }
 
-LearningParams task_params(LearnerKind kind, double gamma) {
+LearningParams task_params(const char* kind, double gamma) {
   LearningParams p;
   p.learner = kind;
   p.ac.gamma = gamma;
@@ -75,7 +83,7 @@ LearningParams task_params(LearnerKind kind, double gamma) {
 }
 
 // The share of right turns at image A over the last 500 of 3000 episodes.
-double right_share(LearnerKind kind, double now, double later, double left_now, std::uint64_t seed,
+double right_share(const char* kind, double now, double later, double left_now, std::uint64_t seed,
                    double gamma = 0.9) {
   Learner l = make_learner(task_params(kind, gamma), learn::SrnParams{}, learn::CrbpParams{},
                            std::make_unique<DelayedReward>(now, later, left_now), seed);
@@ -97,33 +105,31 @@ double right_share(LearnerKind kind, double now, double later, double left_now, 
 
 // Turning right costs 1 at once and earns 2 two steps later: a return of -1 + 0.9 * 2 = 0.8 against left's 0.
 TEST(DelayedReward, TheActorCriticLearnsARewardTwoStepsLate) {
-  for (std::uint64_t seed : {1, 2, 3, 4})
-    EXPECT_GT(right_share(LearnerKind::kActorCritic, -1, 2, 0, seed), 0.9);
+  for (std::uint64_t seed : {1, 2, 3, 4}) EXPECT_GT(right_share("actor-critic", -1, 2, 0, seed), 0.9);
 }
 
 // CRBP credits the right turn with the cost only, and the later reward with the action after it.
 TEST(DelayedReward, CrbpDoesNotLearnARewardTwoStepsLate) {
-  for (std::uint64_t seed : {1, 2, 3, 4}) EXPECT_LT(right_share(LearnerKind::kCrbp, -1, 2, 0, seed), 0.1);
+  for (std::uint64_t seed : {1, 2, 3, 4}) EXPECT_LT(right_share("crbp", -1, 2, 0, seed), 0.1);
 }
 
 // With gamma 0 the return is the step's own reward: the actor-critic then shuns the cost as CRBP does (it is
 // the return, not the learner's machinery, that wins above).
 TEST(DelayedReward, WithoutDiscountTheActorCriticShunsTheCostToo) {
-  for (std::uint64_t seed : {1, 2, 3})
-    EXPECT_LT(right_share(LearnerKind::kActorCritic, -1, 2, 0, seed, 0.0), 0.1);
+  for (std::uint64_t seed : {1, 2, 3}) EXPECT_LT(right_share("actor-critic", -1, 2, 0, seed, 0.0), 0.1);
 }
 
 // The harness is not what stops CRBP: a reward at once (right +1, left -1) it learns (here in 6 of seeds
 // 1-8).
 TEST(DelayedReward, CrbpLearnsTheRewardWhenItComesAtOnce) {
-  for (std::uint64_t seed : {1, 2, 3}) EXPECT_GT(right_share(LearnerKind::kCrbp, 1, 0, -1, seed), 0.9);
+  for (std::uint64_t seed : {1, 2, 3}) EXPECT_GT(right_share("crbp", 1, 0, -1, seed), 0.9);
 }
 
 namespace {
 
 Learner paper_actor_critic(std::uint64_t seed = 1, const std::string& signal = "error-centroid") {
   LearningParams p;
-  p.learner = LearnerKind::kActorCritic;
+  p.learner = "actor-critic";
   p.signal = signal;
   return make_learner(p, learn::SrnParams{}, learn::CrbpParams{}, learn::SignalParams{}, seed);
 }
@@ -193,8 +199,8 @@ TEST(ActorCriticLearner, ALegStartClearsTheTraces) {
   Learner l = paper_actor_critic();
   drive(l, 20);
   begin_leg_learner(l);
-  for (float v : l.traces.w_s_h) ASSERT_EQ(v, 0.0f);
-  for (float v : l.traces.w_h_v) ASSERT_EQ(v, 0.0f);
+  for (float v : memory(l).traces.w_s_h) ASSERT_EQ(v, 0.0f);
+  for (float v : memory(l).traces.w_h_v) ASSERT_EQ(v, 0.0f);
 }
 
 TEST(ActorCriticLearner, SameSeedSameLevels) {
@@ -215,7 +221,7 @@ TEST(ActorCriticLearner, SaveAndRestoreGoOnWithTheSameBits) {
     // A checkpoint is taken at a trial boundary, where a leg starts: drive() starts one at step 150.
     EXPECT_EQ(drive(a, 200, 150), drive(b, 200, 150)) << signal;
     EXPECT_EQ(learn::encode_network(a.net), learn::encode_network(b.net)) << signal;
-    EXPECT_EQ(a.reward_scale.variance, b.reward_scale.variance) << signal;
+    EXPECT_EQ(memory(a).reward_scale.variance, memory(b).reward_scale.variance) << signal;
   }
 }
 
@@ -226,7 +232,7 @@ TEST(ActorCriticLearner, TheRewardIsTheScaledInterestOrTheMapsR) {
     Learner l = paper_actor_critic(1, "external-score");
     l.params.ac.eta_actor = l.params.ac.eta_critic = 0.0f;
     l.params.ac.reward_norm = norm;
-    EXPECT_TRUE(l.scalar_reward);
+    EXPECT_TRUE(memory(l).scalar_reward);
     learn::RewardScale expected;
     begin_leg_learner(l);
     for (int k = 0; k < 40; ++k) {
@@ -241,7 +247,7 @@ TEST(ActorCriticLearner, TheRewardIsTheScaledInterestOrTheMapsR) {
     }
   }
   Learner m = paper_actor_critic(1, "error-centroid");
-  EXPECT_FALSE(m.scalar_reward);
+  EXPECT_FALSE(memory(m).scalar_reward);
   m.params.ac.eta_actor = m.params.ac.eta_critic = 0.0f;
   begin_leg_learner(m);
   for (int k = 0; k < 40; ++k) {
@@ -300,7 +306,7 @@ namespace {
 // bits.
 Learner mobile_actor_critic(std::uint64_t seed = 1, const std::string& signal = "error-centroid") {
   LearningParams p;
-  p.learner = LearnerKind::kActorCritic;
+  p.learner = "actor-critic";
   p.signal = signal;
   learn::SrnParams net;
   net.motor_in = 2;
@@ -323,10 +329,10 @@ bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
 
 TEST(MobileActorCritic, HasBernoulliUnitsAndTracesForAllSixteenBits) {
   const Learner l = mobile_actor_critic();
-  EXPECT_EQ(l.probs.size(), 16u);
-  EXPECT_EQ(l.unit_grad.size(), 16u);
-  EXPECT_EQ(l.traces.w_h_mout.size(), 30u * 16u);
-  EXPECT_EQ(l.traces.b_mout.size(), 16u);
+  EXPECT_EQ(memory(l).probs.size(), 16u);
+  EXPECT_EQ(memory(l).unit_grad.size(), 16u);
+  EXPECT_EQ(memory(l).traces.w_h_mout.size(), 30u * 16u);
+  EXPECT_EQ(memory(l).traces.b_mout.size(), 16u);
 }
 
 // decide() returns the turn group's level (bits 0-7), info.drive_level the drive group's (bits 8-15).
@@ -403,7 +409,7 @@ TEST(MobileActorCritic, SaveAndRestoreGoOnWithTheSameBits) {
   core::ByteReader in(out.bytes());
   ASSERT_EQ(restore_learner(b, in), "");
   EXPECT_EQ(in.remaining(), 0u);
-  EXPECT_EQ(b.traces.w_h_mout, a.traces.w_h_mout);
+  EXPECT_EQ(memory(b).traces.w_h_mout, memory(a).traces.w_h_mout);
   for (int k = 150; k < 350; ++k) {
     if (k % 50 == 0) {
       begin_leg_learner(a);

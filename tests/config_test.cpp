@@ -640,7 +640,7 @@ TEST(Learners, TheActorCriticGetsAValueUnitAndReadsBack) {
       {"learning.learner=actor-critic", "ac.gamma=0.95", "ac.sampling=tau", "ac.reward_norm=none"});
   ASSERT_TRUE(r.ok()) << r.errors.front();
   EXPECT_EQ(r.config.network.value, 1);
-  EXPECT_EQ(r.config.learning.learner, autotelic::agent::LearnerKind::kActorCritic);
+  EXPECT_EQ(r.config.learning.learner, "actor-critic");
   EXPECT_EQ(r.config.learning.ac.sampling, autotelic::learn::AcSampling::kTau);
   const ConfigResult back =
       autotelic::experiment::load_config_text(autotelic::experiment::to_toml(r.config), "config.toml", {});

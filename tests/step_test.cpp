@@ -61,7 +61,7 @@ TEST(Step, GoldenHashOfAShortExternalRun) {
 
 TEST(Step, GoldenHashesOfShortActorCriticRuns) {
   Config map = short_learner_run(1);
-  map.learning.learner = agent::LearnerKind::kActorCritic;
+  map.learning.learner = "actor-critic";
   map.network.value = 1;
   Config scalar = map;
   scalar.learning.signal = "prediction-error";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "autotelic/agent/learners.hpp"
 #include "autotelic/core/check.hpp"
 #include "autotelic/learn/network_codec.hpp"
 #include "autotelic/learn/signals/prediction_error.hpp"
@@ -34,9 +35,10 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
   Learner l;
   l.params = learning;
   l.crbp = crbp;
-  const bool actor_critic = learning.learner == LearnerKind::kActorCritic;
+  const LearnerEntry* entry = find_learner(learning.learner);
+  AUTOTELIC_ASSERT(entry != nullptr);  // the config refuses another name
   learn::SrnParams shape = network;
-  shape.value = actor_critic ? 1 : 0;  // the critic's unit; it draws no weights, so the rest is the same
+  shape.value = entry->value_units;  // the critic's unit; it draws no weights, so the rest is the same
   core::Rng init(seed, core::Stream::kNetworkInit);
   AUTOTELIC_ASSERT(network.motor_in >= 1 && network.motor_in <= sim::kMotorGroupsMobile);
   AUTOTELIC_ASSERT(network.motor_out == network.motor_in * sim::kMotorBits);  // one Min unit per group
@@ -44,13 +46,6 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
   l.net.banks = learning.banks;
   l.signal = std::move(signal);
   AUTOTELIC_ASSERT(l.signal != nullptr);
-  if (actor_critic) {
-    l.scalar_reward = l.signal->route() == learn::Route::kScalar;
-    l.mixed_reward = l.signal->route() == learn::Route::kMixed;
-    l.traces = learn::make_traces(shape);
-    l.probs.assign(network.motor_out, 0.0f);
-    l.unit_grad.assign(network.motor_out, 0.0f);
-  }
   l.motor = core::Rng(seed, core::Stream::kMotor);
   const int n_s = network.state, n_c = network.context, n_m = network.motor_out;
   l.s_prev.assign(n_s, 0.0f);
@@ -68,6 +63,7 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
   }
   l.keeps_error = learning.banks.find("error") != nullptr;
   if (l.keeps_error) l.e_last.assign(network.prediction, 0.0f);
+  l.state = entry->make(l);
   return l;
 }
 
@@ -76,11 +72,7 @@ void begin_leg_learner(Learner& l) {
   l.has_previous = false;
   std::fill(l.e_last.begin(), l.e_last.end(), 0.0f);
   l.signal->reset();
-  if (l.params.learner == LearnerKind::kActorCritic) learn::clear_traces(l.traces);  // per leg
-}
-
-int learner_step(Learner& l, const Percept& in, StepInfo& info) {
-  return l.params.learner == LearnerKind::kCrbp ? crbp_step(l, in, info) : actor_critic_step(l, in, info);
+  l.state->begin_leg(l);
 }
 
 learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
@@ -188,13 +180,31 @@ int crbp_step(Learner& l, const Percept& in, StepInfo& info) {
   return predict_step(l, s, info);  // step 8
 }
 
+namespace {
+
+// CRBP keeps nothing of its own: the shared memory of the previous step is all its steps need.
+class CrbpState final : public LearnerState {
+ public:
+  int step(Learner& l, const Percept& in, StepInfo& info) override { return crbp_step(l, in, info); }
+};
+
+}  // namespace
+
+LearnerEntry crbp_learner() {
+  LearnerEntry e;
+  e.name = "crbp";
+  e.summary = "the paper's steps 3-5";
+  e.make = [](const Learner&) -> std::unique_ptr<LearnerState> { return std::make_unique<CrbpState>(); };
+  return e;
+}
+
 void save_learner(const Learner& l, core::ByteWriter& out) {
   const std::size_t block = out.begin_block();
   learn::append_network(l.net, out);
   out.end_block(block);
   for (std::uint64_t w : l.motor.state()) out.put(w);
   l.signal->save(out);
-  if (l.params.learner == LearnerKind::kActorCritic) learn::save_actor_critic(l.traces, l.reward_scale, out);
+  l.state->save(out);
 }
 
 std::string restore_learner(Learner& l, core::ByteReader& in) {
@@ -215,10 +225,7 @@ std::string restore_learner(Learner& l, core::ByteReader& in) {
   l.motor.set_state(rng);
   if (std::string e = l.signal->restore(in); !e.empty())
     return "signal " + std::string(l.signal->name()) + ": " + e;
-  if (l.params.learner == LearnerKind::kActorCritic) {
-    if (std::string e = learn::restore_actor_critic(l.traces, l.reward_scale, in); !e.empty()) return e;
-  }
-  return "";
+  return l.state->restore(in);
 }
 
 std::string adopt_network(Learner& l, const learn::Srn& loaded) {

@@ -1,8 +1,10 @@
 #pragma once
-// The developing robot: the SRN, a reinforcement signal and one of two learners of its motor output
-// (docs/how-to/learners.md). `crbp` is the paper's ten steps; `actor-critic` keeps steps 1-2 and 6-8 and
-// replaces steps 3-5 by a Bernoulli actor and a linear critic with eligibility traces (actor_critic.cpp).
-// Both share the network, the signal, the memory of the previous step and the steps written once here.
+// The developing robot: the SRN, a reinforcement signal and a learner of its motor output, one of the
+// registry's (learners.hpp; docs/how-to/learners.md). `crbp` is the paper's ten steps; `actor-critic` keeps
+// steps 1-2 and 6-8 and replaces steps 3-5 by a Bernoulli actor and a linear critic with eligibility traces
+// (actor_critic.cpp). All share the network, the signal, the memory of the previous step and the steps
+// written once here; what is a learner's own (its step, its memory, its part of a checkpoint) is its
+// LearnerState.
 
 #include <array>
 #include <cstdint>
@@ -26,16 +28,6 @@
 
 namespace autotelic::agent {
 
-/// Which learner trains the motor output.
-enum class LearnerKind {
-  kCrbp,         ///< the paper's Complementary Reinforcement Backpropagation (steps 3-5)
-  kActorCritic,  ///< a Bernoulli actor and a linear critic with TD(lambda) traces
-};
-
-inline constexpr core::Named<LearnerKind> kLearnerNames[] = {{LearnerKind::kCrbp, "crbp"},
-                                                             {LearnerKind::kActorCritic, "actor-critic"}};
-constexpr std::span<const core::Named<LearnerKind>> choices(LearnerKind) { return kLearnerNames; }
-
 /// C_t on a step whose r = 0 skips CRBP's learning (`learning.context_on_skip`).
 enum class ContextOnSkip {
   kKeep,    ///< "keep": C_(t-1)
@@ -47,16 +39,33 @@ constexpr std::span<const core::Named<ContextOnSkip>> choices(ContextOnSkip) { r
 
 /// How the steps use the network and the signal.
 struct LearningParams {
-  LearnerKind learner = LearnerKind::kCrbp;  ///< who trains the motor output
-  learn::ActorCriticParams ac;               ///< the actor-critic's constants (`ac.*`)
-  std::string signal = "error-centroid";     ///< reinforcement source (learn/signals/registry.hpp)
-  float eta_reward = 0.5f;                   ///< step 5 learning rate when r = +1
-  float eta_punish = 0.1f;                   ///< step 5 learning rate when r = -1
-  float eta_predict = 0.1f;                  ///< step 6 learning rate
+  std::string learner = "crbp";  ///< who trains the motor output: a registered learner (learners.hpp)
+  learn::ActorCriticParams ac;   ///< the actor-critic's constants (`ac.*`)
+  std::string signal = "error-centroid";  ///< reinforcement source (learn/signals/registry.hpp)
+  float eta_reward = 0.5f;                ///< step 5 learning rate when r = +1
+  float eta_punish = 0.1f;                ///< step 5 learning rate when r = -1
+  float eta_predict = 0.1f;               ///< step 6 learning rate
   ContextOnSkip context_on_skip = ContextOnSkip::kKeep;  ///< C_t when r = 0 skips learning
   bool enabled = true;  ///< false: never learn (steps 4-6 skipped; `autotelic eval`)
   /// S's and P's banks (derived from `senses`, not a key); empty: S is P, the camera alone.
   core::BankLayout banks;
+};
+
+struct Learner;
+
+/// What is a learner's own: its step (steps 2 to 8, or what replaces them), the memory only it keeps and its
+/// part of a checkpoint. Made by its registry entry (learners.hpp) once the shared parts are sized.
+class LearnerState {
+ public:
+  virtual ~LearnerState() = default;
+  /// Steps 2 to 8 at time t, given S_t (step 1); returns the motor level of M_t for step 9. Never allocates.
+  virtual int step(Learner& learner, const Percept& in, StepInfo& info) = 0;
+  /// A leg starts (after the shared parts forgot the previous step).
+  virtual void begin_leg(Learner&) {}
+  /// Appends what it carries across a leg start (after the network, the motor stream and the signal).
+  virtual void save(core::ByteWriter&) const {}
+  /// Restores what save() wrote; "" or what is wrong with the bytes.
+  virtual std::string restore(core::ByteReader&) { return ""; }
 };
 
 /// The learner's constant settings, network, signal and the memory of the previous step.
@@ -90,20 +99,14 @@ struct Learner {
   bool keeps_error = false;         ///< the `error` sense reads e_last
   std::vector<float> e_last;        ///< E_t = S_t - P_(t-1) over P at the last step (zeros at a leg's first)
 
-  // The actor-critic's memory (learner kActorCritic only; empty for crbp).
-  bool scalar_reward = false;       ///< the signal is on the scalar route: R_t is its (scaled) interest
-  bool mixed_reward = false;        ///< the signal is a mix: R_t is its Feedback::reward
-  learn::Traces traces;             ///< eligibility traces of the actor and the critic
-  learn::RewardScale reward_scale;  ///< running spread of the interest (ac.reward_norm = "std")
-  float value_prev = 0.0f;          ///< V(S_(t-1), C_(t-1)), after the update of step t-1
-  std::vector<float> probs;         ///< the policy's bit probabilities at step 7
-  std::vector<float> unit_grad;     ///< a gradient at Mout's net inputs (d ln pi, or d H)
+  std::unique_ptr<LearnerState> state;  ///< the learner `params.learner` names: its step and own memory
 };
 
 /// A learner whose weights come from the network-init stream of run seed `seed` and whose CRBP sampling
-/// uses its motor stream. `learning.signal` must name a registered signal. The network is the paper's robot's
-/// (motor_in 1, motor_out 8: one turn group) or a mobile one's (motor_in 2, motor_out 16: turn, then drive;
-/// docs/how-to/drives.md).
+/// uses its motor stream. `learning.learner` must name a registered learner, `learning.signal` a registered
+/// signal. The network is the paper's robot's (motor_in 1, motor_out 8: one turn group) or a mobile one's
+/// (motor_in 2, motor_out 16: turn, then drive; docs/how-to/drives.md), with the value units its learner's
+/// entry derives.
 Learner make_learner(const LearningParams& learning, const learn::SrnParams& network,
                      const learn::CrbpParams& crbp, const learn::SignalParams& signal, std::uint64_t seed);
 
@@ -118,14 +121,12 @@ void begin_leg_learner(Learner& learner);
 
 /// Steps 2 to 8 at time t, given S_t (step 1), by the learner `learning.learner` names; returns the motor
 /// level of M_t for step 9.
-int learner_step(Learner& learner, const Percept& in, StepInfo& info);
+inline int learner_step(Learner& learner, const Percept& in, StepInfo& info) {
+  return learner.state->step(learner, in, info);
+}
 
 /// The paper's steps 2 to 8 (CRBP).
 int crbp_step(Learner& learner, const Percept& in, StepInfo& info);
-
-/// The actor-critic's step (actor_critic.cpp): steps 2 and 3 for the signal, step 6 on every step, the
-/// motor pass for pi and V, the TD error and the traces' update, M_t drawn from pi, step 8.
-int actor_critic_step(Learner& learner, const Percept& in, StepInfo& info);
 
 /// Steps 2 and 3, both learners': E_t and the signal's r, tau and interest (r = 0, tau = 0 at a leg's first
 /// step, which only acts). Fills info's feedback, tss and interest.
@@ -141,7 +142,8 @@ int predict_step(Learner& learner, std::span<const float> s, StepInfo& info);
 std::span<const float> motor_inputs(const Learner& learner, int turn, int drive,
                                     std::array<float, learn::kMaxMotorIn>& out);
 
-/// Appends what the learner carries across a leg start: its network, the motor stream and the signal.
+/// Appends what the learner carries across a leg start: its network, the motor stream, the signal, then its
+/// LearnerState's part.
 void save_learner(const Learner& learner, core::ByteWriter& out);
 
 /// Restores what save_learner wrote into a learner made from the same config; "" or an error.

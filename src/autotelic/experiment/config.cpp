@@ -18,9 +18,11 @@
 #include <type_traits>
 #include <utility>
 
+#include "autotelic/agent/learners.hpp"
 #include "autotelic/core/check.hpp"
 #include "autotelic/core/nearest.hpp"
 #include "autotelic/experiment/controllers.hpp"
+#include "autotelic/experiment/key_visitor.hpp"
 #include "autotelic/experiment/trial_spec.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/sim/camera.hpp"
@@ -268,9 +270,8 @@ void visit_keys(Config& c, V& visitor) {
   v.key("network.flat_spot", c.network.flat_spot, "conx's sigmoid-prime offset added to a(1 - a)",
         closed(0, 1));
 
-  v.key("learning.learner", c.learning.learner,
-        "who trains the motor output: " + core::names_of(choices(c.learning.learner)) +
-            " (crbp: the paper's steps 3-5; actor-critic: TD(lambda) with traces, the ac.* keys)");
+  ConfigKeyVisitor<V> learner_keys(visitor);                // the learners' keys (agent/learners.hpp)
+  agent::visit_learner_choice(c.learning, learner_keys);  // learning.learner
   v.key("learning.signal", c.learning.signal,
         "reinforcement source: " + learn::signal_names() + " (mix: the signals of [signal.mix], weighed)");
   v.key("learning.eta_reward", c.learning.eta_reward, "step 5 learning rate on reward (r = +1)",
@@ -285,24 +286,7 @@ void visit_keys(Config& c, V& visitor) {
   v.key("learning.alpha_max", c.crbp.alpha_max, "CRBP steepness: alpha = alpha_max (1 - tau / 100)",
         closed(0, 1000));
 
-  learn::ActorCriticParams& ac = c.learning.ac;
-  v.key("ac.gamma", ac.gamma, "actor-critic: discount of the return (below 1: legs never end the task)",
-        open_high(0, 1));
-  v.key("ac.lambda", ac.lambda, "actor-critic: trace decay (the traces fall by gamma x lambda per step)",
-        closed(0, 1));
-  v.key("ac.eta_actor", ac.eta_actor, "actor-critic: the actor's rate (0: the motor-learning-off control)",
-        closed(0, 10));
-  v.key("ac.eta_critic", ac.eta_critic, "actor-critic: the critic's rate", closed(0, 10));
-  v.key("ac.entropy", ac.entropy, "actor-critic: weight of the policy's entropy bonus (0: none)",
-        closed(0, 100));
-  v.key("ac.reward_norm", ac.reward_norm,
-        std::string("actor-critic, scalar-route signals: the reward is the interest over its running ") +
-            "standard deviation (\"std\") or the interest (\"none\")");
-  v.key("ac.reward_rate", ac.reward_rate, "actor-critic: rate of the interest's running mean and variance",
-        open_low(0, 1));
-  v.key("ac.sampling", ac.sampling,
-        std::string("actor-critic: a bit is 1 with probability o (\"unit\") or CRBP's at the signal's tau ") +
-            "(\"tau\"; tau 0 is the steepest sigmoid)");
+  agent::visit_learner_keys(c.learning, learner_keys);  // each learner's own (ac.*)
 
   v.key("signal.fusion", c.signal.centroid.fusion,
         "the map route over several banks: " + core::names_of(choices(c.signal.centroid.fusion)) +
@@ -419,7 +403,7 @@ void derive(Config& c) {
   const long long cells = static_cast<long long>(c.camera.width) * c.camera.height;
   c.network.state = c.network.prediction = static_cast<int>(std::clamp<long long>(cells, 0, 1 << 30));
   c.network.context = c.network.hidden;
-  c.network.value = c.learning.learner == agent::LearnerKind::kActorCritic ? 1 : 0;
+  c.network.value = agent::learner_value_units(c.learning.learner);
   // A mobile robot's second motor group (docs/how-to/drives.md): Mout 8 + 8 bits, Min the two levels.
   c.network.motor_in = c.world.mobile.mobile ? 2 : 1;
   c.network.motor_out = c.world.mobile.mobile ? 2 * sim::kMotorBits : sim::kMotorBits;

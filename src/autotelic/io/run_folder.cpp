@@ -12,6 +12,7 @@
 #include <span>
 #include <system_error>
 
+#include "autotelic/agent/learners.hpp"
 #include "autotelic/core/version.hpp"
 #include "autotelic/experiment/controllers.hpp"
 #include "autotelic/experiment/trial_spec.hpp"
@@ -176,8 +177,8 @@ std::vector<std::string> body_names(const Config& config) {
 }
 
 bool has_value_columns(const Config& config) {
-  return experiment::controller_learns(config.run.controller) &&
-         config.learning.learner == agent::LearnerKind::kActorCritic;
+  const agent::LearnerEntry* learner = agent::find_learner(config.learning.learner);
+  return experiment::controller_learns(config.run.controller) && learner != nullptr && learner->value_columns;
 }
 
 std::vector<std::string> tss_bank_names(const Config& config) {

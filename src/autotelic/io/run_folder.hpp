@@ -33,7 +33,8 @@ inline constexpr const char* kResumedLogFile = "resumed.log";
 inline constexpr const char* kTrialsCsvHeader =
     "trial,steps,score,bearing_score,visible,tss,reward_pos,reward_neg,reward_zero,tau_mean";
 
-/// Whether a run's trials.csv has the actor-critic's columns (learning.learner = "actor-critic").
+/// Whether a run's trials.csv has value_mean and td_error_mean: its learner's entry has them (the
+/// actor-critic's; agent/learners.hpp).
 bool has_value_columns(const experiment::Config& config);
 
 /// The predicted banks whose tss_BANK columns a run's trials.csv has, in P's order (none for the camera

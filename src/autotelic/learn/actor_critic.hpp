@@ -3,7 +3,7 @@
 // units (8, or 16 on a mobile robot) [Williams 1992, Bernoulli-logistic units], the gradient of ln pi through
 // the motor pass, a linear value unit V on the motor pass's hidden layer, the eligibility traces of both and
 // their TD(lambda) update [Sutton & Barto 2018, section 13.5, actor-critic with eligibility traces], and the
-// running spread that scales a scalar signal's interest into a reward. agent/learner.cpp's actor_critic_step
+// running spread that scales a scalar signal's interest into a reward. agent/actor_critic.cpp
 // puts them together.
 //
 // Gradients are the exact derivatives of the logistic units (no flat spot: that is conx's backprop, not a

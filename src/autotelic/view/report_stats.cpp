@@ -157,8 +157,7 @@ std::string describe(const Config& c) {
   for (const learn::SignalEntry& e : learn::signal_registry()) {
     if (e.name == c.learning.signal) s += ": " + std::string(e.summary);
   }
-  if (c.learning.learner != agent::LearnerKind::kCrbp)
-    s += "; learner " + std::string(core::name_of(choices(c.learning.learner), c.learning.learner));
+  if (c.learning.learner != agent::LearningParams{}.learner) s += "; learner " + c.learning.learner;
   return s;
 }
 
