@@ -98,6 +98,43 @@ TEST(World, TheCameraAloneIsTheFramesImageItself) {
 
 // The error bank of S_(t+1) is E_t = S_t - P_(t-1) over the predicted banks, cell for cell; zeros at a
 // leg's first step (no prediction yet).
+// Every cell a sense writes lies within its entry's bounds, over a run that moves: the camera's, sonar's and
+// compass's in [0, 1], the error bank's in [-1, 1] (S and P in [0, 1]).
+TEST(SenseEntry, EveryBanksCellsLieWithinItsBounds) {
+  const experiment::Config c =
+      config_of({"senses=camera,sonar,heading,error", "signal.fusion=bearing", "camera.noise_sigma=0.3"});
+  experiment::RunState s = experiment::start_run(c);
+  const core::BankLayout& l = s.world.layout;
+  for (int t = 0; t < 200; ++t) {
+    experiment::step(s);
+    experiment::observe_ahead(s);
+    for (int b = 0; b < static_cast<int>(l.banks.size()); ++b) {
+      const sim::SenseEntry* e = sim::find_sense(l.banks[static_cast<std::size_t>(b)].name);
+      ASSERT_NE(e, nullptr);
+      for (float v : sim::bank_cells(s.world, b)) {
+        ASSERT_GE(v, e->low) << e->name << " at t " << t;
+        ASSERT_LE(v, e->high) << e->name << " at t " << t;
+      }
+    }
+  }
+  EXPECT_EQ(sim::find_sense("error")->low, -1.0f);
+  EXPECT_EQ(sim::find_sense("camera")->low, 0.0f);
+}
+
+// Only the error sense is fed from the learner's last error; the others from the world.
+TEST(SenseEntry, TheErrorSenseAloneReadsTheLastError) {
+  for (const sim::SenseEntry& e : sim::sense_registry()) {
+    EXPECT_EQ(e.source == sim::SenseSource::kLastError, e.name == "error") << e.name;
+  }
+  const core::BankLayout with = sim::make_bank_layout(senses_of({"camera", "error"}), sim::CameraParams{});
+  const core::BankLayout without = sim::make_bank_layout(senses_of({"camera", "sonar"}), sim::CameraParams{});
+  EXPECT_TRUE(sim::reads_last_error(with));
+  EXPECT_FALSE(sim::reads_last_error(without));
+  EXPECT_EQ(sim::source_of(with.banks[1]), sim::SenseSource::kLastError);
+  EXPECT_EQ(with.banks[1].width, 40);  // shaped like P, the one predicted bank (the camera's image)
+  EXPECT_EQ(with.banks[1].height, 10);
+}
+
 TEST(ErrorSense, IsTheLastStepsErrorOfThePredictedBanks) {
   // The compass first: S's offsets and P's differ, so P's cells must be gathered from S.
   const experiment::Config c = config_of({"senses=heading,camera,sonar,error", "signal.fusion=bearing"});

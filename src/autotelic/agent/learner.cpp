@@ -8,6 +8,7 @@
 #include "autotelic/learn/network_codec.hpp"
 #include "autotelic/learn/signals/prediction_error.hpp"
 #include "autotelic/sim/motor.hpp"
+#include "autotelic/sim/senses/registry.hpp"
 
 namespace autotelic::agent {
 namespace {
@@ -61,7 +62,7 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
     l.s_gathered.assign(network.prediction, 0.0f);
     l.s_prev_p.assign(network.prediction, 0.0f);
   }
-  l.keeps_error = learning.banks.find("error") != nullptr;
+  l.keeps_error = sim::reads_last_error(learning.banks);
   if (l.keeps_error) l.e_last.assign(network.prediction, 0.0f);
   l.state = entry->make(l);
   return l;

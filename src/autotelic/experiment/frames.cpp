@@ -5,6 +5,7 @@
 
 #include "autotelic/core/check.hpp"
 #include "autotelic/experiment/step.hpp"
+#include "autotelic/sim/senses/registry.hpp"
 
 namespace autotelic::experiment {
 namespace {
@@ -71,7 +72,7 @@ BankPicture bank_picture(const core::BankLayout& layout, bool predicted_only) {
   for (const core::Bank& b : layout.banks) {
     if (predicted_only) {
       if (b.predicted) placed.push_back(place(b, b.p_offset, b.name));
-    } else if (b.name != "error") {
+    } else if (sim::source_of(b) != sim::SenseSource::kLastError) {
       placed.push_back(place(b, b.s_offset, b.name));
     } else {
       // E_(t-1) holds the predicted banks in P's order: each piece is drawn in its own bank's shape.

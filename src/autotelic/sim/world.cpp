@@ -25,7 +25,7 @@ World make_world(const ArenaParams& arena, const CameraParams& camera, const Sen
     const SenseEntry* entry = find_sense(w.layout.banks[i].name);
     AUTOTELIC_ASSERT(entry != nullptr);  // validate() refused any other name
     w.sense_of.push_back(entry);
-    if (w.layout.banks[i].name == "error") w.error_bank = static_cast<int>(i);
+    if (entry->source == SenseSource::kLastError) w.error_bank = static_cast<int>(i);
   }
   // The camera alone keeps the paper's path: frame.image is S_t, no copy.
   if (!camera_alone(senses)) w.s.assign(static_cast<std::size_t>(w.layout.s_size), 0.0f);

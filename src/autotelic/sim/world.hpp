@@ -23,7 +23,8 @@ struct World {
                       ///< frame.image is S_t
   std::vector<const SenseEntry*> sense_of;  ///< per bank of the layout, its sense
   std::vector<float> s;                     ///< S_t when there is more than the camera (else empty)
-  int error_bank = -1;                      ///< the index of the `error` bank in the layout, or -1
+  int error_bank =
+      -1;  ///< the index of the bank fed from the last error (the `error` sense) in the layout, or -1
 };
 
 /// A world with the developing robot at `heading_rad` and the paper's one sense, its buffers sized.

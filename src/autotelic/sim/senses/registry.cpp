@@ -66,7 +66,7 @@ const std::array<SenseEntry, 4> kRegistry = {{
     {"heading", "a 12-cell compass, a bump of 30 degrees at the heading; input only", false, heading_bank,
      heading_sense},
     {"error", "E_(t-1), the last error map of the predicted banks; input only", false, error_bank,
-     error_sense},
+     error_sense, -1.0f, 1.0f, SenseSource::kLastError},  // E = S - P, S and P in [0, 1]
 }};
 
 }  // namespace
@@ -98,6 +98,16 @@ std::string sense_names() {
   return names;
 }
 
+SenseSource source_of(const core::Bank& b) {
+  const SenseEntry* entry = find_sense(b.name);
+  return entry != nullptr ? entry->source : SenseSource::kWorld;
+}
+
+bool reads_last_error(const core::BankLayout& layout) {
+  return std::any_of(layout.banks.begin(), layout.banks.end(),
+                     [](const core::Bank& b) { return source_of(b) == SenseSource::kLastError; });
+}
+
 bool camera_alone(const SensesParams& senses) {
   return senses.names.size() == 1 && senses.names[0] == "camera" && senses.camera.predict;
 }
@@ -119,7 +129,7 @@ core::BankLayout make_bank_layout(const SensesParams& senses, const CameraParams
     layout.p_size += b.size();
   }
   for (core::Bank& b : layout.banks) {
-    if (b.name == "error") {
+    if (source_of(b) == SenseSource::kLastError) {
       // One predicted bank: E keeps its shape (a 40 x 10 error image); several: one strip in P's order.
       const auto one = std::count_if(layout.banks.begin(), layout.banks.end(),
                                      [](const core::Bank& x) { return x.predicted; });

@@ -39,6 +39,13 @@ struct SensesParams {
   SenseSettings& settings(std::string_view name);
 };
 
+/// Where a sense's cells come from.
+enum class SenseSource {
+  kWorld,      ///< its `sense` function, from the world (after the camera's render)
+  kLastError,  ///< E_(t-1) over the predicted banks, which the step writes (fill_error_bank): the learner's,
+               ///< not the world's; its bank is shaped like P (the one predicted bank's shape, else a strip)
+};
+
 /// One registered sense.
 struct SenseEntry {
   std::string_view name;     ///< as in configs
@@ -49,6 +56,9 @@ struct SenseEntry {
   /// Writes its cells of S_t into `out` from `world` (after the camera's render), drawing any noise from
   /// `rng`, the world stream. Never allocates.
   void (*sense)(World& world, core::Rng& rng, std::span<float> out);
+  float low = 0.0f;   ///< the least value a cell takes (the environments' observation bounds)
+  float high = 1.0f;  ///< the greatest
+  SenseSource source = SenseSource::kWorld;
 };
 
 /// Every sense, in the order `autotelic keys` lists them.
@@ -62,6 +72,12 @@ std::string sense_names();
 
 /// The layout of S and P for `senses` (validated: known names, none twice, input-only senses unpredicted).
 core::BankLayout make_bank_layout(const SensesParams& senses, const CameraParams& camera);
+
+/// True when a bank of `layout` is fed from the learner's last error (SenseSource::kLastError).
+bool reads_last_error(const core::BankLayout& layout);
+
+/// The source of bank `b`'s sense (kWorld for a name no sense has).
+SenseSource source_of(const core::Bank& b);
 
 /// True when `senses` is the paper's: the camera alone, predicted (S is the camera image itself).
 bool camera_alone(const SensesParams& senses);
