@@ -29,6 +29,7 @@
 #include "autotelic/io/session.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/sim/motor.hpp"
+#include "autotelic/sim/senses/registry.hpp"
 #include "env_core.hpp"
 #include "python_signal.hpp"
 
@@ -357,11 +358,15 @@ PYBIND11_MODULE(_core, m) {
               d["name"] = b.name;
               d["shape"] = py::make_tuple(b.height, b.width);
               d["predicted"] = b.predicted;
+              const sim::SenseEntry* sense = sim::find_sense(b.name);
+              d["low"] = sense->low;
+              d["high"] = sense->high;
               out.append(d);
             }
             return out;
           },
-          "S's banks in order (the senses): dicts of name, shape (height, width) and predicted.")
+          "S's banks in order (the senses): dicts of name, shape (height, width), predicted, and low\n"
+          "and high (the least and greatest value of its cells).")
       .def_property_readonly("camera_shape",
                              [](const Config& c) { return py::make_tuple(c.camera.height, c.camera.width); })
       .def(py::pickle(

@@ -61,20 +61,17 @@ def _reward_range(reward) -> tuple:
     return (-float("inf"), float("inf"))
 
 
-_BANK_BOUNDS = {"error": (-1.0, 1.0)}  # E = S - P; every other sense's cells lie in [0, 1]
-
-
 def _observation_space(config, batch: Optional[int] = None):
     """The observation space of ``config``'s senses: the camera alone is a Box (height, width) in [0, 1];
-    more senses a Dict of one float32 Box (height, width) per sense, in the senses' order (error in [-1, 1],
-    the others in [0, 1]). With ``batch`` every shape gains a leading ``batch``."""
+    more senses a Dict of one float32 Box (height, width) per sense, in the senses' order, within its sense's
+    bounds (error in [-1, 1], the others in [0, 1]). With ``batch`` every shape gains a leading ``batch``."""
     lead = () if batch is None else (batch,)
     banks = config._core.banks
     if [b["name"] for b in banks] == ["camera"] and banks[0]["predicted"]:
         return _Box(0.0, 1.0, lead + tuple(config._core.camera_shape), np.float32)
     # An OrderedDict: gymnasium's Dict sorts the names of a plain dict; the senses' order is S's.
     return _Dict(collections.OrderedDict(
-        (b["name"], _Box(*_BANK_BOUNDS.get(b["name"], (0.0, 1.0)), lead + tuple(b["shape"]), np.float32))
+        (b["name"], _Box(b["low"], b["high"], lead + tuple(b["shape"]), np.float32))
         for b in banks))
 
 

@@ -228,3 +228,12 @@ def test_read_run_gives_the_tss_bank_columns_of_trials_csv(configs, tmp_path):
     out = autotelic.run(cfg, tmp_path / "r")
     cols = autotelic.read_run(out)
     assert list(cols)[-2:] == ["tss_camera", "tss_sonar"] and cols["tss_sonar"][0] > 0.0
+
+
+def test_each_bank_carries_its_senses_bounds_and_the_observation_space_keeps_them():
+    cfg = autotelic.load_config(set={"senses": ["camera", "sonar", "heading", "error"], "signal.fusion": "bearing"})
+    bounds = {b["name"]: (b["low"], b["high"]) for b in cfg._core.banks}
+    assert bounds == {"camera": (0.0, 1.0), "sonar": (0.0, 1.0), "heading": (0.0, 1.0), "error": (-1.0, 1.0)}
+    space = autotelic.ArenaEnv(cfg).observation_space
+    for name, (low, high) in bounds.items():
+        assert float(space[name].low.min()) == low and float(space[name].high.max()) == high, name
