@@ -172,6 +172,14 @@ TEST(Groups, DescriptionComesFromTheSignalsMap) {
   EXPECT_EQ(view::describe(c).rfind("external reinforcement, visual-centroid: ", 0), 0u) << view::describe(c);
 }
 
+TEST(Groups, DescriptionNamesALearnerOtherThanThePapers) {
+  experiment::Config c;
+  EXPECT_EQ(view::describe(c).find("; learner"), std::string::npos) << view::describe(c);
+  c.learning.learner = "actor-critic";
+  const std::string d = view::describe(c);
+  EXPECT_EQ(d.substr(d.size() - std::string("; learner actor-critic").size()), "; learner actor-critic") << d;
+}
+
 TEST(Groups, ErrorCentroidSaysPlainlyThatEveryCellCountsAlike) {
   experiment::Config c;
   c.learning.signal = "error-centroid";
