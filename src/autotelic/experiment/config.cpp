@@ -8,6 +8,7 @@
 #include <limits>
 #include <utility>
 
+#include "autotelic/agent/learners.hpp"
 #include "autotelic/core/check.hpp"
 #include "autotelic/experiment/config_keys.hpp"
 #include "autotelic/sim/motor.hpp"
@@ -60,7 +61,7 @@ void detail::derive(Config& c) {
   const long long cells = static_cast<long long>(c.camera.width) * c.camera.height;
   c.network.state = c.network.prediction = static_cast<int>(std::clamp<long long>(cells, 0, 1 << 30));
   c.network.context = c.network.hidden;
-  c.network.value = c.learning.learner == agent::LearnerKind::kActorCritic ? 1 : 0;
+  c.network.value = agent::learner_value_units(c.learning.learner);
   // A mobile robot's second motor group (docs/how-to/drives.md): Mout 8 + 8 bits, Min the two levels.
   c.network.motor_in = c.world.mobile.mobile ? 2 : 1;
   c.network.motor_out = c.world.mobile.mobile ? 2 * sim::kMotorBits : sim::kMotorBits;

@@ -8,11 +8,13 @@
 #include <utility>
 #include <vector>
 
+#include "autotelic/agent/learners.hpp"
 #include "autotelic/agent/tracker.hpp"
 #include "autotelic/core/choices.hpp"
 #include "autotelic/core/keys.hpp"
 #include "autotelic/experiment/config.hpp"
 #include "autotelic/experiment/controllers.hpp"
+#include "autotelic/experiment/key_visitor.hpp"
 #include "autotelic/learn/crbp.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/learn/srn.hpp"
@@ -67,9 +69,8 @@ void visit_keys(Config& c, V& visitor) {
   agent::visit_keys(c.tracker, v);
   learn::visit_keys(c.network, v);
 
-  v.key("learning.learner", c.learning.learner,
-        "who trains the motor output: " + core::names_of(choices(c.learning.learner)) +
-            " (crbp: the paper's steps 3-5; actor-critic: TD(lambda) with traces, the ac.* keys)");
+  ConfigKeyVisitor<V> learner_keys(visitor);              // the learners' keys (agent/learners.hpp)
+  agent::visit_learner_choice(c.learning, learner_keys);  // learning.learner
   v.key("learning.signal", c.learning.signal,
         "reinforcement source: " + learn::signal_names() + " (mix: the signals of [signal.mix], weighed)");
   v.key("learning.eta_reward", c.learning.eta_reward, "step 5 learning rate on reward (r = +1)",
@@ -83,24 +84,7 @@ void visit_keys(Config& c, V& visitor) {
         "false: the learner never learns (steps 4-6 skipped), as in `autotelic eval`");
   learn::visit_keys(c.crbp, v);
 
-  learn::ActorCriticParams& ac = c.learning.ac;
-  v.key("ac.gamma", ac.gamma, "actor-critic: discount of the return (below 1: legs never end the task)",
-        open_high(0, 1));
-  v.key("ac.lambda", ac.lambda, "actor-critic: trace decay (the traces fall by gamma x lambda per step)",
-        closed(0, 1));
-  v.key("ac.eta_actor", ac.eta_actor, "actor-critic: the actor's rate (0: the motor-learning-off control)",
-        closed(0, 10));
-  v.key("ac.eta_critic", ac.eta_critic, "actor-critic: the critic's rate", closed(0, 10));
-  v.key("ac.entropy", ac.entropy, "actor-critic: weight of the policy's entropy bonus (0: none)",
-        closed(0, 100));
-  v.key("ac.reward_norm", ac.reward_norm,
-        std::string("actor-critic, scalar-route signals: the reward is the interest over its running ") +
-            "standard deviation (\"std\") or the interest (\"none\")");
-  v.key("ac.reward_rate", ac.reward_rate, "actor-critic: rate of the interest's running mean and variance",
-        open_low(0, 1));
-  v.key("ac.sampling", ac.sampling,
-        std::string("actor-critic: a bit is 1 with probability o (\"unit\") or CRBP's at the signal's tau ") +
-            "(\"tau\"; tau 0 is the steepest sigmoid)");
+  agent::visit_learner_keys(c.learning, learner_keys);  // each learner's own (ac.*)
 
   learn::visit_keys(c.signal, v);
   visit_keys(c.record, v);

@@ -4,7 +4,7 @@
 // the motor pass, a linear value unit V on the motor pass's hidden layer, the eligibility traces of both and
 // their TD(lambda) update [Sutton & Barto 2018, section 13.5, actor-critic with eligibility traces]; the
 // running spread that scales a scalar signal's interest into a reward is learn/reward.hpp's.
-// agent/learner.cpp's actor_critic_step puts them together.
+// agent/actor_critic.cpp puts them together.
 //
 // Gradients are the exact derivatives of the logistic units (no flat spot: that is conx's backprop, not a
 // gradient), in float, in fixed loop orders (the same bits on every build, as srn.hpp). The actor's weights
