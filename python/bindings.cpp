@@ -96,8 +96,8 @@ py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std:
   return d;
 }
 
-// A run's trials.csv columns (trials[from..]) as its config names them. No config has a mixed signal yet:
-// its part names wait for [signal.mix].
+// A run's trials.csv columns (trials[from..]) as its config names them (io::trial_column_set: its bodies,
+// banks, the mix's parts, the learner's and the drives' columns).
 py::dict run_columns(const experiment::RunState& s, std::size_t from) {
   return trials_columns(s.trials, from, io::trial_column_set(s.config));
 }
