@@ -119,7 +119,6 @@ BENCHMARK_CAPTURE(full_step_signal, prediction_error, "prediction-error");
 BENCHMARK_CAPTURE(full_step_signal, learning_progress, "learning-progress");
 BENCHMARK_CAPTURE(full_step_signal, rnd, "rnd");
 BENCHMARK_CAPTURE(full_step_learner, crbp, "crbp")->Name("full_step_learner/crbp");
-BENCHMARK_CAPTURE(full_step_learner, actor_critic, "actor-critic")
-    ->Name("full_step_learner/actor-critic");
+BENCHMARK_CAPTURE(full_step_learner, actor_critic, "actor-critic")->Name("full_step_learner/actor-critic");
 BENCHMARK(BM_Trial)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NumericGuardPerTrial);

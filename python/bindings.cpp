@@ -539,8 +539,8 @@ PYBIND11_MODULE(_core, m) {
                                if (!r.network()) return py::none();
                                return weights(*r.network(), self);
                              })
-      .def_property_readonly(
-          "heading", [](PyRun& r) { return core::rad_to_deg(r.state().world.state.heading_rad); })
+      .def_property_readonly("heading",
+                             [](PyRun& r) { return core::rad_to_deg(r.state().world.state.heading_rad); })
       .def_property_readonly(
           "position",
           [](PyRun& r) {

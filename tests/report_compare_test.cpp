@@ -189,7 +189,8 @@ TEST(ComparisonHtml, AWorldWithoutALegBodyHasNoScoreChartOrColumn) {
   EXPECT_NE(html.find("cmp1-att-decoy"), std::string::npos);
   EXPECT_NE(html.find("</td><td>1</td><td>&ndash;</td>"), std::string::npos) << html;  // the score cell
   const std::string md = view::comparison_markdown(groups);
-  EXPECT_NE(md.find("| learning.signal = error-centroid | 1 | - | 0.5 [0.5, 0.5] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| learning.signal = error-centroid | 1 | - | 0.5 [0.5, 0.5] |"), std::string::npos)
+      << md;
   // With the paper's decoy the same runs have a score chart.
   std::vector<RunFolder> scored = {run_of(with_signal("error-centroid"), 1, 20, 0.0, 0.25),
                                    run_of(with_signal("prediction-error"), 1, 20, 0.0, 0.5)};

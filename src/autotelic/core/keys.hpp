@@ -8,8 +8,8 @@
 
 #include <array>
 #include <charconv>
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <span>
 #include <string>

@@ -121,9 +121,8 @@ void check_bodies(const Config& c, Problems& p) {
       double far = 0.0;
       for (double sx : {-0.5, 0.5}) {
         for (double sy : {-0.5, 0.5}) {
-          const core::Vec2 corner =
-              start.pos + (sx * start.length_m) * core::unit(start.heading_rad) +
-              (sy * start.width_m) * core::unit(start.heading_rad + 0.5 * core::kPi);
+          const core::Vec2 corner = start.pos + (sx * start.length_m) * core::unit(start.heading_rad) +
+                                    (sy * start.width_m) * core::unit(start.heading_rad + 0.5 * core::kPi);
           far = std::max(far, core::norm(corner));
         }
       }

@@ -152,7 +152,7 @@ class TrialMeasures final : public Observer {
   int steps() const { return steps_; }
 
  private:
-    double half_fov_rad_;
+  double half_fov_rad_;
   int banks_ = 0;
   std::array<double, agent::kMaxBanks> bank_tss_sum_{};
   int parts_ = 0;  ///< a mixed signal's parts (0: none)

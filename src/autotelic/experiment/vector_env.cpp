@@ -23,7 +23,6 @@ void relax() {
 #endif
 }
 
-
 }  // namespace
 
 WorkerPool::WorkerPool(int threads) {

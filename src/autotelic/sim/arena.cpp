@@ -11,8 +11,8 @@
 namespace autotelic::sim {
 namespace {
 
-using core::Vec2;
 using core::kPi;
+using core::Vec2;
 
 // Leg 1 faces west and sweeps counter-clockwise (wall on its right); leg 2 faces east and sweeps
 // clockwise (wall on its left) [paper].

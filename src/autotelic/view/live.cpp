@@ -1,4 +1,3 @@
-#include "autotelic/core/vec2.hpp"
 #include "autotelic/view/live.hpp"
 
 #include <sys/ioctl.h>
@@ -11,6 +10,7 @@
 #include <system_error>
 #include <thread>
 
+#include "autotelic/core/vec2.hpp"
 #include "autotelic/experiment/frames.hpp"
 
 namespace autotelic::view {
@@ -241,8 +241,8 @@ std::string live_frame(const experiment::RunState& state, const experiment::Step
     if (!w.state.bodies[b].present) {
       out += "away";
     } else {
-      out += fixed(core::rad_to_deg(w.frame.bearing_rad[b]), 0) + "deg" +
-             (w.frame.in_view[b] ? " in view" : "");
+      out +=
+          fixed(core::rad_to_deg(w.frame.bearing_rad[b]), 0) + "deg" + (w.frame.in_view[b] ? " in view" : "");
     }
   }
   out += "\x1b[K\n";

@@ -1,4 +1,3 @@
-#include "autotelic/core/vec2.hpp"
 #include "autotelic/view/report_pictures.hpp"
 
 #include <stb/stb_image_write.h>  // the implementation is compiled in io/frames.cpp
@@ -10,6 +9,7 @@
 #include <numbers>
 #include <utility>
 
+#include "autotelic/core/vec2.hpp"
 #include "autotelic/experiment/controllers.hpp"
 #include "autotelic/experiment/frames.hpp"
 #include "autotelic/experiment/step.hpp"
