@@ -351,6 +351,7 @@ class VectorEnvCore {
       names_.push_back(py::str(name));
       attention_keys_.push_back(py::str("attention_" + name));
       attention_masks_.push_back(py::str("_attention_" + name));
+      body_masks_.push_back(py::str("_" + name));
     }
     all_ = py::array_t<bool>(n_);
     std::fill(all_.mutable_data(), all_.mutable_data() + n_, true);
@@ -557,7 +558,7 @@ class VectorEnvCore {
       set(m.ptr(), keys_.present, copied<bool>(buffers_.body_present.get() + k * n));
       set(m.ptr(), keys_.m_present, all);
       set(bodies.ptr(), names_[k], m);
-      set(bodies.ptr(), py::str("_" + names_[k].cast<std::string>()), all);
+      set(bodies.ptr(), body_masks_[k], all);
     }
     set(dp, keys_.bodies, bodies);
     set(dp, keys_.m_bodies, all);
@@ -608,7 +609,7 @@ class VectorEnvCore {
   py::array_t<bool> all_;          ///< every env: the masks of the keys every env has (read-only, shared)
   py::array_t<bool> none_;         ///< no env: the terminations (never terminated; read-only, shared)
   py::dtype leg_dtype_{"<U9"};
-  std::vector<py::str> names_, attention_keys_, attention_masks_;
+  std::vector<py::str> names_, attention_keys_, attention_masks_, body_masks_;  ///< made once, not per step
   Keys keys_;
 };
 

@@ -1,5 +1,7 @@
 """autotelic.load_config, Config and keys(): the command line's config code, its errors as ValueError."""
 
+import tomllib
+
 import pytest
 
 import autotelic
@@ -61,7 +63,26 @@ def test_toml_string_is_the_config_writers_escape():
 
 def test_every_key_and_value_matches_the_config_toml():
     cfg = autotelic.load_config(set={"senses": ["camera", "sonar"], "signal.mix.rnd": 0.5})
-    assert cfg.keys() == [name for name, _ in cfg._core.key_values()]
+    # config.toml read by Python's own TOML reader, its tables flattened to dotted keys ([[body]] by name).
+    doc = tomllib.loads(cfg.to_toml())
+    flat = {}
+    for key, value in doc.items():
+        if key == "body":
+            for body in value:
+                flat.update({f"body.{body['name']}.{k}": v for k, v in body.items() if k != "name"})
+        elif isinstance(value, dict):
+            stack = [(key, value)]
+            while stack:
+                prefix, table = stack.pop()
+                for k, v in table.items():
+                    if isinstance(v, dict):
+                        stack.append((f"{prefix}.{k}", v))
+                    else:
+                        flat[f"{prefix}.{k}"] = v
+        else:
+            flat[key] = value
+    assert sorted(flat) == sorted(cfg.keys()) and len(flat) > 100
+    assert {k: cfg[k] for k in flat} == flat
     assert cfg["senses"] == ["camera", "sonar"] and cfg["signal.mix.rnd"] == 0.5
     assert cfg["body.decoy.shape"] == "pioneer" and cfg["decoy.gray"] == cfg["body.decoy.gray"]
 

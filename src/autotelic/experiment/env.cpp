@@ -11,7 +11,7 @@ namespace autotelic::experiment {
 std::string check_reward(std::span<const RewardTerm> terms) {
   if (terms.empty()) return "reward: no part given (\"none\" gives 0)";
   for (const RewardTerm& t : terms) {
-    if (t.name != "score" && t.name != "none" && !learn::make_signal(t.name, {})) {
+    if (t.name != "score" && t.name != "none" && learn::find_signal(t.name) == nullptr) {
       return "reward: unknown \"" + t.name +
              "\"; expected \"score\", \"none\" or a signal: " + learn::signal_names();
     }
