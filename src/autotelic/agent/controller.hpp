@@ -39,6 +39,12 @@ struct StepInfo {
   bool has_td_error = false;  ///< the actor-critic, from a leg's second step: td_error is delta_t
   double td_error = 0.0;  ///< R_t + gamma V(S_t, C_t) - V(S_(t-1), C_(t-1)), V(S_t, C_t) before the update
   int drive_level = sim::kStopLevel;  ///< the drive group's level 0..8 (a mobile robot; kStopLevel: still)
+  /// PPO: an update ended at this step (its rollout was full); its statistics over the update's minibatches
+  /// follow (docs/how-to/learners.md).
+  bool has_update = false;
+  double approx_kl = 0.0;      ///< mean over minibatches of the approximate KL, mean of (ratio - 1) - ln ratio
+  double clip_fraction = 0.0;  ///< fraction of the samples whose ratio was outside [1 - clip, 1 + clip]
+  double entropy = 0.0;        ///< mean entropy of the policy over the samples (nats)
   /// The signal `mix`: how many parts it has (0 for any other signal) and each part's interest, in part
   /// order (learn/signals/mix.hpp), set with interest.
   int parts = 0;

@@ -27,6 +27,9 @@ struct LearnerEntry {
   int value_units = 0;
   /// Its columns of trials.csv: value_mean and td_error_mean (it sets StepInfo's value and td_error).
   bool value_columns = false;
+  /// Its columns of trials.csv: ppo_value_mean, ppo_approx_kl, ppo_clip_fraction, ppo_entropy (it sets
+  /// StepInfo's value on every step and has_update with its statistics when an update ends).
+  bool ppo_columns = false;
 };
 
 /// The paper's CRBP (learner.cpp) and the actor-critic (actor_critic.cpp): the registry's first entries.
