@@ -24,23 +24,6 @@
 namespace autotelic::agent {
 namespace {
 
-// Step 6 on every step that has a previous one, and C_t: the prediction pass's hidden pattern. With
-// learning off, step 8 of t - 1 saw exactly what step 6 would have. At a leg's first step C_t keeps the
-// leg's 0.5 reset.
-void context_step(Learner& l) {
-  std::swap(l.c_prev, l.c);
-  if (!l.has_previous) {
-    std::copy(l.c_prev.begin(), l.c_prev.end(), l.c.begin());
-    return;
-  }
-  if (l.params.enabled) {
-    std::array<float, learn::kMaxMotorIn> min{};
-    learn::predict_backprop(l.net, motor_inputs(l, l.level_prev, l.drive_level_prev, min), l.s_prev, l.c_prev,
-                            l.s_target, l.params.eta_predict);
-  }
-  std::copy(l.net.pred_hidden.begin(), l.net.pred_hidden.end(), l.c.begin());
-}
-
 // R_t: a map-route signal's r; a scalar-route signal's interest, over its running spread (ac.reward_norm);
 // a mix's weighted sum of its parts' rewards, each made by this same rule (learn/signals/mix.hpp).
 double reward(const Learner& l, ActorCriticMemory& m, const learn::Feedback& fb) {

@@ -65,6 +65,7 @@ Learner make_learner(const LearningParams& learning, const learn::SrnParams& net
   }
   l.keeps_error = sim::reads_last_error(learning.banks);
   if (l.keeps_error) l.e_last.assign(network.prediction, 0.0f);
+  l.seed = seed;
   l.state = entry->make(l);
   return l;
 }
@@ -123,6 +124,22 @@ learn::Feedback compare_step(Learner& l, const Percept& in, StepInfo& info) {
   info.parts = fb.parts;
   info.part_interest = fb.part_interest;
   return fb;
+}
+
+// With learning off, step 8 of t - 1 saw exactly what step 6 would have. At a leg's first step C_t keeps
+// the leg's 0.5 reset.
+void context_step(Learner& l) {
+  std::swap(l.c_prev, l.c);
+  if (!l.has_previous) {
+    std::copy(l.c_prev.begin(), l.c_prev.end(), l.c.begin());
+    return;
+  }
+  if (l.params.enabled) {
+    std::array<float, learn::kMaxMotorIn> min{};
+    learn::predict_backprop(l.net, motor_inputs(l, l.level_prev, l.drive_level_prev, min), l.s_prev, l.c_prev,
+                            l.s_target, l.params.eta_predict);
+  }
+  std::copy(l.net.pred_hidden.begin(), l.net.pred_hidden.end(), l.c.begin());
 }
 
 std::span<const float> motor_inputs(const Learner& l, int turn, int drive,
@@ -260,7 +277,8 @@ std::string adopt_network(Learner& l, const learn::Srn& loaded) {
 }
 
 std::string LearnerController::first_non_finite() const {
-  return learn::first_non_finite_tensor(learner_.net);
+  std::string name = learn::first_non_finite_tensor(learner_.net);
+  return name.empty() ? learner_.state->first_non_finite() : name;
 }
 
 }  // namespace autotelic::agent

@@ -22,6 +22,7 @@
 #include "autotelic/core/rng.hpp"
 #include "autotelic/learn/actor_critic.hpp"
 #include "autotelic/learn/crbp.hpp"
+#include "autotelic/learn/ppo.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 #include "autotelic/learn/srn.hpp"
 #include "autotelic/sim/motor.hpp"
@@ -41,6 +42,7 @@ constexpr std::span<const core::Named<ContextOnSkip>> choices(ContextOnSkip) { r
 struct LearningParams {
   std::string learner = "crbp";  ///< who trains the motor output: a registered learner (learners.hpp)
   learn::ActorCriticParams ac;   ///< the actor-critic's constants (`ac.*`)
+  learn::PpoParams ppo;          ///< PPO's constants (`ppo.*`)
   std::string signal = "error-centroid";  ///< reinforcement source (learn/signals/registry.hpp)
   float eta_reward = 0.5f;                ///< step 5 learning rate when r = +1
   float eta_punish = 0.1f;                ///< step 5 learning rate when r = -1
@@ -66,6 +68,8 @@ class LearnerState {
   virtual void save(core::ByteWriter&) const {}
   /// Restores what save() wrote; "" or what is wrong with the bytes.
   virtual std::string restore(core::ByteReader&) { return ""; }
+  /// The name of the first of its own tensors (beyond the SRN's) holding a NaN or an infinity, or "".
+  virtual std::string first_non_finite() const { return ""; }
 };
 
 /// The learner's constant settings, network, signal and the memory of the previous step.
@@ -75,6 +79,7 @@ struct Learner {
   learn::Srn net;
   std::unique_ptr<learn::Signal> signal;
   core::Rng motor{0};  ///< CRBP sampling stream
+  std::uint64_t seed = 0;  ///< the run seed it was made from (a learner's own networks draw from its streams)
 
   bool has_previous = false;     ///< P_(t-1), S_(t-1), C_(t-1), M_(t-1) exist (false at a leg's first step)
   bool compared = false;         ///< the last step compared S_t with P_(t-1) (p_used holds it)
@@ -131,6 +136,11 @@ int crbp_step(Learner& learner, const Percept& in, StepInfo& info);
 /// Steps 2 and 3, both learners': E_t and the signal's r, tau and interest (r = 0, tau = 0 at a leg's first
 /// step, which only acts). Fills info's feedback, tss and interest.
 learn::Feedback compare_step(Learner& learner, const Percept& in, StepInfo& info);
+
+/// Step 6 on every step that has a previous one (the learners that learn the prediction on every step, not
+/// only when r != 0 as CRBP), then C_t: the prediction pass's hidden pattern (the leg's 0.5 reset at its
+/// first step).
+void context_step(Learner& learner);
 
 /// Step 8 after M_t is in learner.m, both learners': P_t from M_t, S_t, C_t, then S_t, P_t, M_t become the
 /// previous step's. Returns M_t's motor level (its turn group's) and sets info.drive_level (a mobile robot's

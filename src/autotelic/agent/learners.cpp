@@ -8,7 +8,7 @@ namespace {
 // The registry: the built-in learners, then any registered since (a registry, like the signals' table, not
 // state of a run: nothing a run does changes it).
 std::vector<LearnerEntry>& registry() {
-  static std::vector<LearnerEntry> entries = {crbp_learner(), actor_critic_learner()};
+  static std::vector<LearnerEntry> entries = {crbp_learner(), actor_critic_learner(), ppo_learner()};
   return entries;
 }
 

@@ -8,6 +8,8 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "autotelic/agent/learner.hpp"
 #include "autotelic/core/keys.hpp"
@@ -23,6 +25,10 @@ struct LearnerEntry {
   std::unique_ptr<LearnerState> (*make)(const Learner& learner);
   /// Its own keys (the actor-critic's `ac.*`), each with its range; nullptr for none.
   void (*keys)(LearningParams& learning, core::KeyVisitor& visitor) = nullptr;
+  /// What its keys' ranges cannot say (how they fit together): adds (key, message) problems; nullptr for
+  /// none. Asked only of the learner a config names.
+  void (*check)(const LearningParams& learning, std::vector<std::pair<std::string, std::string>>& problems) =
+      nullptr;
   /// The sizes it derives: the network's value units (`network.value`: 1 for the critic's V, else 0).
   int value_units = 0;
   /// Its columns of trials.csv: value_mean and td_error_mean (it sets StepInfo's value and td_error).
@@ -32,9 +38,11 @@ struct LearnerEntry {
   bool ppo_columns = false;
 };
 
-/// The paper's CRBP (learner.cpp) and the actor-critic (actor_critic.cpp): the registry's first entries.
+/// The paper's CRBP (learner.cpp), the actor-critic (actor_critic.cpp) and PPO (ppo.cpp): the registry's
+/// first entries.
 LearnerEntry crbp_learner();
 LearnerEntry actor_critic_learner();
+LearnerEntry ppo_learner();
 
 /// Every learner, in the order `learning.learner`'s documentation lists them.
 std::span<const LearnerEntry> learner_registry();

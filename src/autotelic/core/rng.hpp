@@ -14,6 +14,7 @@ enum class Stream : std::uint64_t {
   kMotor = 2,        ///< CRBP bit sampling (step 7)
   kWorld = 3,        ///< world set-up: the developing robot's initial heading
   kSignal = 4,       ///< a signal's own randomness: rnd's target and predictor networks
+  kPolicyInit = 5,   ///< a learner's own networks beside the SRN: PPO's mlp actor and critic
 };
 
 /// xoshiro256** (Blackman & Vigna). A plain value: copy it to fork, compare it to check a resume.

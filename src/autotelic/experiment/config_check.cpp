@@ -8,6 +8,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "autotelic/agent/learners.hpp"
 #include "autotelic/core/vec2.hpp"
 #include "autotelic/experiment/config.hpp"
 #include "autotelic/experiment/config_keys.hpp"
@@ -299,6 +300,9 @@ Problems check(const Config& c) {
            std::to_string(cam.blob_rows) + ")");
   need(learn::find_signal(c.learning.signal) != nullptr, "learning.signal",
        "unknown signal \"" + c.learning.signal + "\" (known: " + learn::signal_names() + ")");
+  if (const agent::LearnerEntry* learner = agent::find_learner(c.learning.learner);
+      learner != nullptr && learner->check != nullptr)
+    learner->check(c.learning, p);
   check_mix(c, p);
   check_senses(c, p);
   std::vector<int> recorded;

@@ -32,9 +32,10 @@ void for_each_pair(SrnTensors& w, Traces& z, F&& actor, G&& critic) {
 // out.X += scale * d(f)/dX through the last motor pass on (s, c), for the motor pass's tensors X; `out` is
 // a Traces or the network's SrnTensors (the same field names). The hidden units' gradients are all made
 // from the H->Mout weights before any of them changes.
+// With value_grad nonzero the function also has that gradient at V, through H and into H->V and V's bias.
 template <class Out>
 void add_motor_gradient_to(Srn& net, std::span<const float> s, std::span<const float> c,
-                           std::span<const float> unit_grad, float scale, Out& out) {
+                           std::span<const float> unit_grad, float scale, Out& out, float value_grad = 0.0f) {
   const SrnParams& p = net.params;
   AUTOTELIC_ASSERT(static_cast<int>(unit_grad.size()) == p.motor_out);
   AUTOTELIC_ASSERT(static_cast<int>(s.size()) == p.state && static_cast<int>(c.size()) == p.context);
@@ -46,7 +47,12 @@ void add_motor_gradient_to(Srn& net, std::span<const float> s, std::span<const f
       float back = 0.0f;
       for (int k = 0; k < nm; ++k)
         back += net.w.w_h_mout[static_cast<std::size_t>(j) * nm + k] * unit_grad[k];
+      if (value_grad != 0.0f) back += net.w.w_h_v[static_cast<std::size_t>(j)] * value_grad;
       gh[j] = back * (h[j] * (1.0f - h[j]));
+    }
+    if (value_grad != 0.0f) {
+      for (int j = 0; j < nh; ++j) out.w_h_v[static_cast<std::size_t>(j)] += scale * value_grad * h[j];
+      out.b_v[0] += scale * value_grad;
     }
     for (int j = 0; j < nh; ++j) {
       const float a = scale * h[j];
@@ -218,6 +224,13 @@ void entropy_gradient(AcSampling sampling, const CrbpParams& crbp, double tau,
 AUTOTELIC_KERNEL void add_motor_gradient(Srn& net, std::span<const float> s, std::span<const float> c,
                                          std::span<const float> unit_grad, Traces& z) {
   add_motor_gradient_to(net, s, c, unit_grad, 1.0f, z);
+}
+
+AUTOTELIC_KERNEL void add_policy_gradient(Srn& net, std::span<const float> s, std::span<const float> c,
+                                          std::span<const float> unit_grad, float value_grad,
+                                          SrnTensors& grad) {
+  AUTOTELIC_ASSERT(net.params.value == 1);
+  add_motor_gradient_to(net, s, c, unit_grad, 1.0f, grad, value_grad);
 }
 
 void add_value_gradient(const Srn& net, Traces& z) {

@@ -107,6 +107,13 @@ void entropy_gradient(AcSampling sampling, const CrbpParams& crbp, double tau,
 void add_motor_gradient(Srn& net, std::span<const float> s, std::span<const float> c,
                         std::span<const float> unit_grad, Traces& z);
 
+/// Adds to `grad` (tensors of the motor pass's shape) the gradient, through the last motor pass on (s, c),
+/// of a function whose gradient is `unit_grad` at Mout's net inputs and `value_grad` at V, through the
+/// shared hidden layer (PPO's srn policy: the actor's and the value's losses on one network). Uses
+/// net.delta_hidden as scratch; changes no weight.
+void add_policy_gradient(Srn& net, std::span<const float> s, std::span<const float> c,
+                         std::span<const float> unit_grad, float value_grad, SrnTensors& grad);
+
 /// Adds dV / dw of the last motor pass to the critic's traces: h_j for w_h_v, 1 for b_v.
 void add_value_gradient(const Srn& net, Traces& z);
 
