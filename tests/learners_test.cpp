@@ -91,8 +91,8 @@ TEST(LearnerRegistry, HoldsCrbpAndTheActorCriticFirst) {
   EXPECT_TRUE(registry[1].value_columns);
   EXPECT_EQ(registry[0].keys, nullptr);
   EXPECT_NE(registry[1].keys, nullptr);
-  EXPECT_EQ(find_learner("ppo"), nullptr);
-  EXPECT_EQ(learner_value_units("ppo"), 0);
+  EXPECT_EQ(find_learner("sarsa"), nullptr);
+  EXPECT_EQ(learner_value_units("sarsa"), 0);
 }
 
 TEST(LearnerRegistry, TheActorCriticsKeysAreItsEntrys) {
@@ -122,16 +122,16 @@ TEST(LearnerRegistry, RefusesANameTakenOrEmptyAndAnEntryWithoutMake) {
 
 TEST(LearnerRegistry, AnUnknownLearnerIsRefusedNamingTheRegisteredOnes) {
   register_cycle();
-  const ConfigResult r = config_from_overrides({"learning.learner=ppo"});
+  const ConfigResult r = config_from_overrides({"learning.learner=sarsa"});
   ASSERT_EQ(r.errors.size(), 1u);
   EXPECT_NE(r.errors[0].find("learning.learner"), std::string::npos) << r.errors[0];
-  EXPECT_NE(r.errors[0].find("crbp, actor-critic, cycle"), std::string::npos) << r.errors[0];
+  EXPECT_NE(r.errors[0].find("crbp, actor-critic, ppo, cycle"), std::string::npos) << r.errors[0];
   EXPECT_EQ(r.config.learning.learner, "crbp");  // left as it was
 }
 
 TEST(LearnerRegistry, ValidateRefusesAnUnknownLearnerInACodeBuiltConfig) {
   Config c;
-  c.learning.learner = "ppo";
+  c.learning.learner = "sarsa";
   const std::vector<std::string> problems = validate(c);
   EXPECT_TRUE(std::any_of(problems.begin(), problems.end(), [](const std::string& p) {
     return p.find("learning.learner") != std::string::npos;

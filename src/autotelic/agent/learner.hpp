@@ -78,7 +78,7 @@ struct Learner {
   learn::CrbpParams crbp;
   learn::Srn net;
   std::unique_ptr<learn::Signal> signal;
-  core::Rng motor{0};  ///< CRBP sampling stream
+  core::Rng motor{0};      ///< CRBP sampling stream
   std::uint64_t seed = 0;  ///< the run seed it was made from (a learner's own networks draw from its streams)
 
   bool has_previous = false;     ///< P_(t-1), S_(t-1), C_(t-1), M_(t-1) exist (false at a leg's first step)

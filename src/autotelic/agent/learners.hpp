@@ -27,8 +27,8 @@ struct LearnerEntry {
   void (*keys)(LearningParams& learning, core::KeyVisitor& visitor) = nullptr;
   /// What its keys' ranges cannot say (how they fit together): adds (key, message) problems; nullptr for
   /// none. Asked only of the learner a config names.
-  void (*check)(const LearningParams& learning, std::vector<std::pair<std::string, std::string>>& problems) =
-      nullptr;
+  void (*check)(const LearningParams& learning,
+                std::vector<std::pair<std::string, std::string>>& problems) = nullptr;
   /// The sizes it derives: the network's value units (`network.value`: 1 for the critic's V, else 0).
   int value_units = 0;
   /// Its columns of trials.csv: value_mean and td_error_mean (it sets StepInfo's value and td_error).

@@ -80,11 +80,14 @@ std::size_t tensor_values(const PolicyTensors& t) {
   return size;
 }
 
-// The mlp's input: S_t, then Min (the levels of M_(t-1) over 8).
+// The mlp's input: S_t, then Min (the levels of M_(t-1) over 8; at a leg's first step, which has no
+// M_(t-1), the still level of each group, so that a leg start forgets the last leg as checkpoints do).
 std::span<const float> mlp_input(const Learner& l, PpoMemory& m, std::span<const float> s) {
   std::copy(s.begin(), s.end(), m.x.begin());
   std::array<float, learn::kMaxMotorIn> min{};
-  const std::span<const float> levels = motor_inputs(l, l.level_prev, l.drive_level_prev, min);
+  const std::span<const float> levels = l.has_previous
+                                            ? motor_inputs(l, l.level_prev, l.drive_level_prev, min)
+                                            : motor_inputs(l, sim::kStopLevel, sim::kStopLevel, min);
   std::copy(levels.begin(), levels.end(), m.x.begin() + static_cast<std::ptrdiff_t>(s.size()));
   return m.x;
 }
@@ -95,7 +98,8 @@ std::span<float> group_probs(PpoMemory& m, int g) { return row(m.probs, g, kPpoL
 // The mlp's policy at its last forward pass: softmax per group of the actor's logits.
 void mlp_policy(PpoMemory& m) {
   for (int g = 0; g < m.groups; ++g)
-    learn::softmax(std::span<const float>(m.actor.y).subspan(n(g) * kPpoLevels, kPpoLevels), group_probs(m, g));
+    learn::softmax(std::span<const float>(m.actor.y).subspan(n(g) * kPpoLevels, kPpoLevels),
+                   group_probs(m, g));
 }
 
 // The bits of a motor level: the first `level` of the group on (sim::group_level counts them).
@@ -126,53 +130,13 @@ double value_now(Learner& l, PpoMemory& m, std::span<const float> s) {
 struct UpdateStats {
   double approx_kl = 0.0, clipped = 0.0, entropy = 0.0;
   int samples = 0;
+  void add(const PpoSampleTerms& t) {
+    approx_kl += t.approx_kl;
+    clipped += t.clipped ? 1.0 : 0.0;
+    entropy += t.entropy;
+    ++samples;
+  }
 };
-
-// One sample's losses and their gradients, weighted by 1 / minibatch size, added to the gradients.
-void add_sample_gradient(Learner& l, PpoMemory& m, int k, double advantage, double weight, UpdateStats& stats) {
-  const learn::PpoParams& p = l.params.ppo;
-  const learn::Rollout& r = m.rollout;
-  const std::span<const float> x = row(r.x, k, r.x_size), a = row(r.action, k, r.action_size);
-  double logp = 0.0, entropy = 0.0, value = 0.0;
-  if (p.policy == PpoPolicy::kSrn) {
-    const std::span<const float> c = row(r.c, k, r.c_size);
-    learn::motor_forward(l.net, x, c);
-    logp = learn::log_probability(l.net.motor_out, a);
-    entropy = learn::entropy(l.net.motor_out);
-    value = learn::value_of(l.net);
-  } else {
-    learn::mlp_forward(m.actor, x);
-    mlp_policy(m);
-    for (int g = 0; g < m.groups; ++g) {
-      logp += learn::log_category(group_probs(m, g), static_cast<int>(a[n(g)]));
-      entropy += learn::category_entropy(group_probs(m, g));
-    }
-    learn::mlp_forward(m.critic, x);
-    value = m.critic.y[0];
-  }
-  const learn::Surrogate sur = learn::clipped_surrogate(logp, r.logp[n(k)], advantage, p.clip);
-  const double d_logp = weight * sur.d_logp, d_entropy = -weight * p.ent_coef;
-  const auto d_value = static_cast<float>(weight * p.vf_coef * (value - r.ret[n(k)]));  // 0.5 (V - G)^2
-  if (p.policy == PpoPolicy::kSrn) {
-    const std::span<const float> c = row(r.c, k, r.c_size);
-    learn::entropy_gradient(learn::AcSampling::kUnit, l.crbp, 0.0, l.net.motor_out, l.net.motor_out,
-                            m.entropy_grad);
-    for (std::size_t i = 0; i < m.unit_grad.size(); ++i)  // d ln pi / d net = bit - o (Bernoulli units)
-      m.unit_grad[i] = static_cast<float>(d_logp * (a[i] - l.net.motor_out[i]) + d_entropy * m.entropy_grad[i]);
-    learn::add_policy_gradient(l.net, x, c, m.unit_grad, d_value, m.grad);
-  } else {
-    for (int g = 0; g < m.groups; ++g)
-      learn::category_gradient(group_probs(m, g), static_cast<int>(a[n(g)]), d_logp, d_entropy,
-                               row(m.unit_grad, g, kPpoLevels));
-    learn::mlp_backward(m.actor, x, m.unit_grad, m.actor_grad);
-    const std::array<float, 1> dv = {d_value};
-    learn::mlp_backward(m.critic, x, dv, m.critic_grad);
-  }
-  stats.approx_kl += sur.approx_kl;
-  stats.clipped += sur.clipped ? 1.0 : 0.0;
-  stats.entropy += entropy;
-  ++stats.samples;
-}
 
 // The minibatch's advantages, normalised (mean 0, unbiased standard deviation 1, + 1e-8), into m.advantage.
 void normalise_advantages(PpoMemory& m, std::span<const int> batch) {
@@ -201,7 +165,7 @@ void update(Learner& l, PpoMemory& m, std::span<const float> s, StepInfo& info) 
       const PolicyTensors tensors = policy_tensors(l, m);
       learn::zero_gradients(tensors.view());
       for (int i = 0; i < batch; ++i)
-        add_sample_gradient(l, m, ids[n(i)], m.advantage[n(i)], 1.0 / batch, stats);
+        stats.add(add_sample_gradient(l, m, ids[n(i)], m.advantage[n(i)], 1.0 / batch));
       learn::clip_gradients(tensors.view(), p.max_grad_norm);
       learn::adam_step(tensors.view(), m.adam, p.lr);
       ++l.net.weight_version;  // the srn's motor pass changed (the mlp's leaves it alone, harmlessly)
@@ -253,13 +217,13 @@ double act(Learner& l, PpoMemory& m, std::span<const float> s) {
 }
 
 int ppo_step(Learner& l, PpoMemory& m, const Percept& in, StepInfo& info) {
-  const learn::Feedback fb = compare_step(l, in, info);                  // steps 2 and 3: the signal
-  context_step(l);                                                       // step 6 and C_t
-  if (m.rollout.reward_pending) store_reward(l, m, fb);                  // R_t of M_(t-1)
-  if (m.rollout.count == m.rollout.capacity) update(l, m, in.s, info);   // GAE and the epochs
-  info.value = act(l, m, in.s);                                          // M_t drawn from pi(. | S_t, C_t)
+  const learn::Feedback fb = compare_step(l, in, info);                 // steps 2 and 3: the signal
+  context_step(l);                                                      // step 6 and C_t
+  if (m.rollout.reward_pending) store_reward(l, m, fb);                 // R_t of M_(t-1)
+  if (m.rollout.count == m.rollout.capacity) update(l, m, in.s, info);  // GAE and the epochs
+  info.value = act(l, m, in.s);                                         // M_t drawn from pi(. | S_t, C_t)
   info.has_value = true;
-  return predict_step(l, in.s, info);                                    // step 8
+  return predict_step(l, in.s, info);  // step 8
 }
 
 // PPO's state: its memory and its checkpoint part (the reward scale, the rollout so far, Adam, the mlp).
@@ -274,8 +238,12 @@ class PpoState final : public LearnerState {
       memory.rollout = learn::make_rollout(p.rollout_steps, n_s, l.net.params.context, n_m);
       learn::SrnTensors& g = memory.grad;
       const learn::SrnTensors& w = l.net.w;
-      for (auto [to, from] : {std::pair{&g.w_s_h, &w.w_s_h}, {&g.w_c_h, &w.w_c_h}, {&g.b_h, &w.b_h},
-                              {&g.w_h_mout, &w.w_h_mout}, {&g.b_mout, &w.b_mout}, {&g.w_h_v, &w.w_h_v},
+      for (auto [to, from] : {std::pair{&g.w_s_h, &w.w_s_h},
+                              {&g.w_c_h, &w.w_c_h},
+                              {&g.b_h, &w.b_h},
+                              {&g.w_h_mout, &w.w_h_mout},
+                              {&g.b_mout, &w.b_mout},
+                              {&g.w_h_v, &w.w_h_v},
                               {&g.b_v, &w.b_v}})
         to->assign(from->size(), 0.0f);
       memory.unit_grad.assign(n(n_m), 0.0f);
@@ -361,7 +329,8 @@ void visit_ppo_keys(LearningParams& learning, core::KeyVisitor& v) {
   v.key("ppo.ent_coef", p.ent_coef, "PPO: weight of the entropy bonus", closed_range(0, 1000));
   v.key("ppo.max_grad_norm", p.max_grad_norm, "PPO: the global gradient norm is clipped to this",
         core::open_low_range(0, 1e9));
-  v.key("ppo.hidden", p.hidden, "PPO, mlp policy: units in each of its two tanh layers", closed_range(1, 4096));
+  v.key("ppo.hidden", p.hidden, "PPO, mlp policy: units in each of its two tanh layers",
+        closed_range(1, 4096));
   v.key("ppo.reward_rate", p.reward_rate,
         "PPO, scalar-route signals: rate of the running spread of the discounted return that scales the "
         "interest",
@@ -372,11 +341,59 @@ void visit_ppo_keys(LearningParams& learning, core::KeyVisitor& v) {
 void check_ppo(const LearningParams& learning, std::vector<std::pair<std::string, std::string>>& problems) {
   const learn::PpoParams& p = learning.ppo;
   if (p.minibatches < 1 || p.rollout_steps % p.minibatches != 0 || p.minibatches > p.rollout_steps)
-    problems.emplace_back("ppo.minibatches", "must divide ppo.rollout_steps (" + std::to_string(p.rollout_steps) +
-                                                 ") (got " + std::to_string(p.minibatches) + ")");
+    problems.emplace_back("ppo.minibatches", "must divide ppo.rollout_steps (" +
+                                                 std::to_string(p.rollout_steps) + ") (got " +
+                                                 std::to_string(p.minibatches) + ")");
 }
 
 }  // namespace
+
+PpoSampleTerms add_sample_gradient(Learner& l, PpoMemory& m, int k, double advantage, double weight) {
+  const learn::PpoParams& p = l.params.ppo;
+  const learn::Rollout& r = m.rollout;
+  const std::span<const float> x = row(r.x, k, r.x_size), a = row(r.action, k, r.action_size);
+  double logp = 0.0, entropy = 0.0, value = 0.0;
+  if (p.policy == PpoPolicy::kSrn) {
+    const std::span<const float> c = row(r.c, k, r.c_size);
+    learn::motor_forward(l.net, x, c);
+    logp = learn::log_probability(l.net.motor_out, a);
+    entropy = learn::entropy(l.net.motor_out);
+    value = learn::value_of(l.net);
+  } else {
+    learn::mlp_forward(m.actor, x);
+    mlp_policy(m);
+    for (int g = 0; g < m.groups; ++g) {
+      logp += learn::log_category(group_probs(m, g), static_cast<int>(a[n(g)]));
+      entropy += learn::category_entropy(group_probs(m, g));
+    }
+    learn::mlp_forward(m.critic, x);
+    value = m.critic.y[0];
+  }
+  const learn::Surrogate sur = learn::clipped_surrogate(logp, r.logp[n(k)], advantage, p.clip);
+  const double d_logp = weight * sur.d_logp, d_entropy = -weight * p.ent_coef;
+  const auto d_value = static_cast<float>(weight * p.vf_coef * (value - r.ret[n(k)]));  // 0.5 (V - G)^2
+  if (p.policy == PpoPolicy::kSrn) {
+    const std::span<const float> c = row(r.c, k, r.c_size);
+    learn::entropy_gradient(learn::AcSampling::kUnit, l.crbp, 0.0, l.net.motor_out, l.net.motor_out,
+                            m.entropy_grad);
+    for (std::size_t i = 0; i < m.unit_grad.size(); ++i)  // d ln pi / d net = bit - o (Bernoulli units)
+      m.unit_grad[i] =
+          static_cast<float>(d_logp * (a[i] - l.net.motor_out[i]) + d_entropy * m.entropy_grad[i]);
+    learn::add_policy_gradient(l.net, x, c, m.unit_grad, d_value, m.grad);
+  } else {
+    for (int g = 0; g < m.groups; ++g)
+      learn::category_gradient(group_probs(m, g), static_cast<int>(a[n(g)]), d_logp, d_entropy,
+                               row(m.unit_grad, g, kPpoLevels));
+    learn::mlp_backward(m.actor, x, m.unit_grad, m.actor_grad);
+    const std::array<float, 1> dv = {d_value};
+    learn::mlp_backward(m.critic, x, dv, m.critic_grad);
+  }
+  return {.loss = weight * (sur.loss - p.ent_coef * entropy +
+                            p.vf_coef * 0.5 * (value - r.ret[n(k)]) * (value - r.ret[n(k)])),
+          .approx_kl = sur.approx_kl,
+          .entropy = entropy,
+          .clipped = sur.clipped};
+}
 
 LearnerEntry ppo_learner() {
   LearnerEntry e;
@@ -390,9 +407,11 @@ LearnerEntry ppo_learner() {
   return e;
 }
 
-const PpoMemory* ppo_memory(const Learner& l) {
-  const auto* state = dynamic_cast<const PpoState*>(l.state.get());
+PpoMemory* ppo_memory(Learner& l) {
+  auto* state = dynamic_cast<PpoState*>(l.state.get());
   return state != nullptr ? &state->memory : nullptr;
 }
+
+const PpoMemory* ppo_memory(const Learner& l) { return ppo_memory(const_cast<Learner&>(l)); }
 
 }  // namespace autotelic::agent

@@ -147,7 +147,8 @@ void category_gradient(std::span<const float> probs, int k, double d_logp, doubl
   for (std::size_t i = 0; i < probs.size(); ++i) {
     const double p = probs[i];
     const double lp = std::log(std::max(p, kProbFloor));
-    grad[i] = static_cast<float>(d_logp * ((static_cast<int>(i) == k ? 1.0 : 0.0) - p) - d_entropy * p * (lp + h));
+    grad[i] =
+        static_cast<float>(d_logp * ((static_cast<int>(i) == k ? 1.0 : 0.0) - p) - d_entropy * p * (lp + h));
   }
 }
 
@@ -161,7 +162,8 @@ Rollout make_rollout(int capacity, int x_size, int c_size, int action_size) {
   r.x.assign(n(capacity) * n(x_size), 0.0f);
   r.c.assign(n(capacity) * n(c_size), 0.0f);
   r.action.assign(n(capacity) * n(action_size), 0.0f);
-  for (std::vector<float>* v : {&r.logp, &r.value, &r.reward, &r.advantage, &r.ret}) v->assign(n(capacity), 0.0f);
+  for (std::vector<float>* v : {&r.logp, &r.value, &r.reward, &r.advantage, &r.ret})
+    v->assign(n(capacity), 0.0f);
   r.order.assign(n(capacity), 0);
   return r;
 }

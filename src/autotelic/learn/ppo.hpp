@@ -28,18 +28,18 @@ constexpr std::span<const core::Named<PpoPolicy>> choices(PpoPolicy) { return kP
 /// then held fixed.
 struct PpoParams {
   PpoPolicy policy = PpoPolicy::kSrn;
-  int rollout_steps = 512;      ///< transitions per rollout; an update after each
-  int epochs = 4;               ///< passes over the rollout per update
-  int minibatches = 4;          ///< shuffled minibatches per pass (they divide rollout_steps)
-  double lr = 2.5e-4;           ///< Adam's rate (0: the motor-learning-off control)
-  double clip = 0.2;            ///< the ratio's clip
-  double gamma = 0.99;          ///< discount of the return
-  double lambda = 0.95;         ///< GAE's lambda
-  double vf_coef = 0.5;         ///< weight of the value loss
-  double ent_coef = 0.01;       ///< weight of the entropy bonus
-  double max_grad_norm = 0.5;   ///< the global gradient norm is clipped to this
-  int hidden = 64;              ///< the mlp policy's units per layer
-  double reward_rate = 0.001;   ///< rate of the running spread of the discounted return (reward scaling)
+  int rollout_steps = 512;     ///< transitions per rollout; an update after each
+  int epochs = 4;              ///< passes over the rollout per update
+  int minibatches = 4;         ///< shuffled minibatches per pass (they divide rollout_steps)
+  double lr = 2.5e-4;          ///< Adam's rate (0: the motor-learning-off control)
+  double clip = 0.2;           ///< the ratio's clip
+  double gamma = 0.99;         ///< discount of the return
+  double lambda = 0.95;        ///< GAE's lambda
+  double vf_coef = 0.5;        ///< weight of the value loss
+  double ent_coef = 0.01;      ///< weight of the entropy bonus
+  double max_grad_norm = 0.5;  ///< the global gradient norm is clipped to this
+  int hidden = 64;             ///< the mlp policy's units per layer
+  double reward_rate = 0.001;  ///< rate of the running spread of the discounted return (reward scaling)
 };
 
 /// Adam's constants [Kingma & Ba 2015]; eps as CleanRL's (1e-5).
