@@ -639,7 +639,7 @@ TEST(Config, AKeyOfChoicesListsThemAndTakesOnlyAWholeOne) {
 TEST(Learners, AnUnknownLearnerListsTheLearners) {
   EXPECT_EQ(
       only_error(config_from_overrides({"learning.learner=bogus"})),
-      "--set learning.learner=bogus: learning.learner: must be one of crbp, actor-critic (got \"bogus\")");
+      "--set learning.learner=bogus: learning.learner: must be one of crbp, actor-critic, ppo (got \"bogus\")");
 }
 
 TEST(Learners, BadSamplingOrRewardNormListsTheChoices) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -311,4 +312,41 @@ TEST(PpoLearner, StepDoesNotAllocateUpdatesIncluded) {
       EXPECT_GE(updates, 3);
     }
   }
+}
+
+// network.bin keeps the mlp beside the SRN (network format 5); a learner given it acts as the saved one.
+TEST(PpoLearner, TheNetworkFileKeepsTheMlpPolicy) {
+  Learner a = paper_ppo(learn::PpoPolicy::kMlp, 6, "prediction-error", 32);
+  drive(a, 120);
+  LearnerController saved(std::move(a));
+  const std::string bytes = learn::encode_network(*saved.network(), saved.own_tensors());
+  learn::Srn loaded;
+  std::string error;
+  ASSERT_TRUE(learn::decode_network(bytes, loaded, error)) << error;
+  EXPECT_EQ(loaded.extra.size(), 12u);
+  LearnerController b(paper_ppo(learn::PpoPolicy::kMlp, 99, "prediction-error", 32));
+  ASSERT_EQ(b.adopt_network(loaded), "");
+  EXPECT_EQ(ppo_memory(b.learner())->actor.w.w1, ppo_memory(saved.learner())->actor.w.w1);
+  EXPECT_EQ(ppo_memory(b.learner())->critic.w.b3, ppo_memory(saved.learner())->critic.w.b3);
+  // A policy of another size is refused by name; an srn policy refuses an mlp's file.
+  Learner wide = paper_ppo(learn::PpoPolicy::kMlp, 1, "prediction-error", 32);
+  LearningParams p = ppo_params(learn::PpoPolicy::kMlp, 32);
+  p.ppo.hidden = 16;
+  LearnerController small(make_learner(p, learn::SrnParams{}, learn::CrbpParams{}, learn::SignalParams{}, 1));
+  EXPECT_NE(small.adopt_network(loaded).find("ppo.hidden"), std::string::npos);
+  LearnerController srn(paper_ppo(learn::PpoPolicy::kSrn, 1));
+  EXPECT_NE(srn.adopt_network(loaded), "");
+  // Without the mlp (a crbp network) only the SRN is taken.
+  learn::Srn plain;
+  ASSERT_TRUE(learn::decode_network(learn::encode_network(*saved.network()), plain, error)) << error;
+  EXPECT_TRUE(plain.extra.empty());
+  EXPECT_EQ(b.adopt_network(plain), "");
+}
+
+TEST(PpoLearner, OtherNetworksKeepTheirFileFormat) {
+  Learner l = paper_ppo(learn::PpoPolicy::kSrn, 1);
+  const std::string bytes = learn::encode_network(l.net);
+  std::uint32_t version = 0;
+  std::memcpy(&version, bytes.data() + 8, sizeof version);
+  EXPECT_EQ(version, learn::kNetworkFormatVersion);  // a value unit, no banks, no extra tensors: version 3
 }

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -146,6 +147,19 @@ int report_command(const std::vector<std::string>& dirs, std::string out, const 
   return 0;
 }
 
+// The kill/resume tests' fault point: with AUTOTELIC_TEST_KILL_IN_UPDATE=N the process kills itself
+// (SIGKILL, as a crash or the scheduler would) in the middle of its N-th PPO update.
+long long kill_in_update = 0;
+void kill_in_the_update(long long update) {
+  if (update == kill_in_update) std::raise(SIGKILL);
+}
+void install_test_fault(experiment::Config& c) {
+  const char* n = std::getenv("AUTOTELIC_TEST_KILL_IN_UPDATE");
+  if (n == nullptr || *n == '\0') return;
+  kill_in_update = std::atoll(n);
+  c.learning.fault_in_update = kill_in_the_update;
+}
+
 int run_command(const RunArgs& a) {
   install_stop_handlers();
   if (!a.resume.empty()) {
@@ -165,6 +179,7 @@ int run_command(const RunArgs& a) {
   if (!a.init_network.empty()) sets.push_back("run.init_network=" + experiment::toml_string(a.init_network));
   experiment::ConfigResult loaded = experiment::load_config(a.config, sets);
   if (!loaded.ok()) return report(loaded.errors);
+  install_test_fault(loaded.config);
   for (const std::string& w : loaded.warnings) std::fprintf(stderr, "autotelic: warning: %s\n", w.c_str());
   std::vector<std::uint64_t> seeds;
   if (!a.seeds.empty() && !io::parse_seed_range(a.seeds, seeds)) {

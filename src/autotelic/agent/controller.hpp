@@ -7,6 +7,7 @@
 #include <array>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "autotelic/core/bytes.hpp"
 #include "autotelic/core/image.hpp"
@@ -42,7 +43,7 @@ struct StepInfo {
   /// PPO: an update ended at this step (its rollout was full); its statistics over the update's minibatches
   /// follow (docs/how-to/learners.md).
   bool has_update = false;
-  double approx_kl = 0.0;      ///< mean over minibatches of the approximate KL, mean of (ratio - 1) - ln ratio
+  double approx_kl = 0.0;  ///< mean over minibatches of the approximate KL, mean of (ratio - 1) - ln ratio
   double clip_fraction = 0.0;  ///< fraction of the samples whose ratio was outside [1 - clip, 1 + clip]
   double entropy = 0.0;        ///< mean entropy of the policy over the samples (nats)
   /// The signal `mix`: how many parts it has (0 for any other signal) and each part's interest, in part
@@ -88,7 +89,9 @@ class Controller {
   /// E_t = S_t - P_(t-1) over the predicted banks at the last decide() (zeros at a leg's first step), what
   /// the `error` sense shows at t + 1; empty for a controller that does not predict or does not keep it.
   virtual std::span<const float> last_error() const { return {}; }
-  /// Takes the weights of a saved network; "" or why not (no network, other sizes).
+  /// Its own tensors beside the network (PPO's mlp policy), for network.bin; none for the others.
+  virtual std::vector<learn::NamedTensor> own_tensors() const { return {}; }
+  /// Takes the weights of a saved network (and its extra tensors); "" or why not (no network, other sizes).
   virtual std::string adopt_network(const learn::Srn&) { return "this controller has no network"; }
   /// The name of the first of its tensors holding a NaN or an infinity, or "" (the run's numeric guard,
   /// after every trial): a controller without weights has none.

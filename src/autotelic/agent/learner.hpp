@@ -51,6 +51,9 @@ struct LearningParams {
   bool enabled = true;  ///< false: never learn (steps 4-6 skipped; `autotelic eval`)
   /// S's and P's banks (derived from `senses`, not a key); empty: S is P, the camera alone.
   core::BankLayout banks;
+  /// A fault point for the kill/resume tests (never a key): called with the update's number (from 1, in
+  /// this process) after the first minibatch of every PPO update, the middle of the update.
+  void (*fault_in_update)(long long update) = nullptr;
 };
 
 struct Learner;
@@ -70,6 +73,10 @@ class LearnerState {
   virtual std::string restore(core::ByteReader&) { return ""; }
   /// The name of the first of its own tensors (beyond the SRN's) holding a NaN or an infinity, or "".
   virtual std::string first_non_finite() const { return ""; }
+  /// Its own networks' tensors beside the SRN, named, for network.bin (PPO's mlp); none for the others.
+  virtual std::vector<learn::NamedTensor> own_tensors() const { return {}; }
+  /// Takes own tensors read from a network file; none given keeps its own. "" or why not.
+  virtual std::string adopt_own_tensors(std::span<const learn::NamedTensor>) { return ""; }
 };
 
 /// The learner's constant settings, network, signal and the memory of the previous step.
@@ -180,8 +187,10 @@ class LearnerController final : public Controller {
     return learner_.keeps_error ? std::span<const float>(learner_.e_last) : std::span<const float>();
   }
   std::string adopt_network(const learn::Srn& loaded) override {
-    return agent::adopt_network(learner_, loaded);
+    if (std::string e = agent::adopt_network(learner_, loaded); !e.empty()) return e;
+    return learner_.state->adopt_own_tensors(loaded.extra);
   }
+  std::vector<learn::NamedTensor> own_tensors() const override { return learner_.state->own_tensors(); }
   std::string first_non_finite() const override;
   void save(core::ByteWriter& out) const override { save_learner(learner_, out); }
   std::string restore(core::ByteReader& in) override { return restore_learner(learner_, in); }

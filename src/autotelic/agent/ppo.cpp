@@ -169,6 +169,7 @@ void update(Learner& l, PpoMemory& m, std::span<const float> s, StepInfo& info) 
       learn::clip_gradients(tensors.view(), p.max_grad_norm);
       learn::adam_step(tensors.view(), m.adam, p.lr);
       ++l.net.weight_version;  // the srn's motor pass changed (the mlp's leaves it alone, harmlessly)
+      if (epoch == 0 && b == 0 && l.params.fault_in_update != nullptr) l.params.fault_in_update(++m.updates);
     }
   }
   r.count = 0;
@@ -224,6 +225,21 @@ int ppo_step(Learner& l, PpoMemory& m, const Percept& in, StepInfo& info) {
   info.value = act(l, m, in.s);                                         // M_t drawn from pi(. | S_t, C_t)
   info.has_value = true;
   return predict_step(l, in.s, info);  // step 8
+}
+
+// Calls f(name, tensor) for the mlp's tensors, the actor's then the critic's (none for the srn policy).
+template <class Memory, class F>
+void for_each_own(Memory& m, F&& f) {
+  if (m.actor.in == 0) return;
+  const char* names[2][6] = {
+      {"ppo.actor.w1", "ppo.actor.b1", "ppo.actor.w2", "ppo.actor.b2", "ppo.actor.w3", "ppo.actor.b3"},
+      {"ppo.critic.w1", "ppo.critic.b1", "ppo.critic.w2", "ppo.critic.b2", "ppo.critic.w3", "ppo.critic.b3"}};
+  int net = 0;
+  for (auto* mlp : {&m.actor.w, &m.critic.w}) {
+    int k = 0;
+    mlp->for_each([&](auto& t) { f(names[net][k++], t); });
+    ++net;
+  }
 }
 
 // PPO's state: its memory and its checkpoint part (the reward scale, the rollout so far, Adam, the mlp).
@@ -296,6 +312,29 @@ class PpoState final : public LearnerState {
     }
     memory.reward_scale = s;
     return "";
+  }
+  std::vector<learn::NamedTensor> own_tensors() const override {
+    std::vector<learn::NamedTensor> out;
+    for_each_own(memory, [&](const char* name, const std::vector<float>& t) { out.push_back({name, t}); });
+    return out;
+  }
+  std::string adopt_own_tensors(std::span<const learn::NamedTensor> extra) override {
+    if (extra.empty()) return "";  // a network without them (another learner's): the mlp keeps its own
+    if (memory.actor.in == 0)
+      return "the network file holds a policy beside the SRN, where ppo.policy is \"srn\"";
+    std::string error;
+    std::size_t k = 0;
+    for_each_own(memory, [&](const char* name, std::vector<float>& t) {
+      if (!error.empty()) return;
+      if (k >= extra.size() || extra[k].name != name || extra[k].values.size() != t.size()) {
+        error = std::string("the network file's ppo policy does not match the config's (tensor ") + name +
+                ", ppo.hidden " + std::to_string(memory.actor.hidden) + ")";
+        return;
+      }
+      t = extra[k++].values;
+    });
+    if (error.empty() && k != extra.size()) error = "the network file holds more tensors than the ppo policy";
+    return error;
   }
   std::string first_non_finite() const override {
     if (memory.actor.in == 0) return "";

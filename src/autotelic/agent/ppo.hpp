@@ -18,6 +18,7 @@ struct PpoMemory {
   learn::Rollout rollout;                   ///< the transitions since the last update
   learn::Adam adam;                         ///< over the policy's tensors, in policy_tensors order
   int groups = 1;                           ///< motor groups: 1, or 2 on a mobile robot
+  long long updates = 0;                    ///< updates in this process (for the tests' fault point)
 
   // ppo.policy = "srn": the gradient of the motor pass's tensors and the value unit's.
   learn::SrnTensors grad;

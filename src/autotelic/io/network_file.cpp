@@ -4,8 +4,9 @@
 
 namespace autotelic::io {
 
-std::string save_network(const std::string& path, const learn::Srn& net) {
-  return write_atomic(path, learn::encode_network(net));
+std::string save_network(const std::string& path, const learn::Srn& net,
+                         std::span<const learn::NamedTensor> extra) {
+  return write_atomic(path, learn::encode_network(net, extra));
 }
 
 std::string load_network(const std::string& path, learn::Srn& net) {

@@ -1,6 +1,7 @@
 #pragma once
 // network.bin on disk: the bytes of learn/network_codec.hpp, written atomically and read back.
 
+#include <span>
 #include <string>
 
 #include "autotelic/agent/controller.hpp"
@@ -9,8 +10,10 @@
 
 namespace autotelic::io {
 
-/// Writes `net` to `path` atomically (io/atomic_file.hpp). Returns "" or an error.
-std::string save_network(const std::string& path, const learn::Srn& net);
+/// Writes `net` (and a learner's own tensors beside it) to `path` atomically (io/atomic_file.hpp). Returns ""
+/// or an error.
+std::string save_network(const std::string& path, const learn::Srn& net,
+                         std::span<const learn::NamedTensor> extra = {});
 
 /// Reads `path` into `net`. Returns "" or an error naming the file.
 std::string load_network(const std::string& path, learn::Srn& net);

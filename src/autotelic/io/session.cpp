@@ -182,7 +182,9 @@ std::string write_final(Folder& f, const Run& run) {
   if (std::string e = write_atomic(path_in(f.dir, kTrialsFile), trials_csv_so_far(f, s)); !e.empty())
     return e;
   if (const learn::Srn* net = s.controller->network()) {
-    if (std::string e = save_network(path_in(f.dir, kNetworkFile), *net); !e.empty()) return e;
+    if (std::string e = save_network(path_in(f.dir, kNetworkFile), *net, s.controller->own_tensors());
+        !e.empty())
+      return e;
   }
   if (std::string e = write_recording(f, run); !e.empty()) return e;
   std::error_code ec;

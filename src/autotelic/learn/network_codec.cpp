@@ -33,6 +33,28 @@ bool get_tensors(core::ByteReader& r, SrnTensors& t) {
   return true;
 }
 
+// A learner's own named tensors (version 5), all of the bytes before the checksum.
+bool get_extra(core::ByteReader& r, std::vector<NamedTensor>& extra) {
+  constexpr std::uint32_t kMaxTensors = 256, kMaxName = 128;
+  std::uint32_t count = 0;
+  if (!r.get(count) || count > kMaxTensors) return false;
+  for (std::uint32_t k = 0; k < count; ++k) {
+    NamedTensor t;
+    std::uint32_t length = 0;
+    std::uint64_t values = 0;
+    if (!r.get(length) || length > kMaxName || r.remaining() < length) return false;
+    t.name.resize(length);
+    if (!r.take(t.name.data(), length) || !r.get(values)) return false;
+    if (r.remaining() < sizeof(std::uint64_t) ||
+        values > (r.remaining() - sizeof(std::uint64_t)) / sizeof(float))
+      return false;
+    t.values.resize(static_cast<std::size_t>(values));
+    if (!r.get_floats(t.values)) return false;
+    extra.push_back(std::move(t));
+  }
+  return r.remaining() == sizeof(std::uint64_t);
+}
+
 }  // namespace
 
 void put_banks(core::ByteWriter& out, const core::BankLayout& layout) {
@@ -77,19 +99,21 @@ bool get_banks(core::ByteReader& in, core::BankLayout& layout) {
   return true;
 }
 
-std::string encode_network(const Srn& net) {
+std::string encode_network(const Srn& net, std::span<const NamedTensor> extra) {
   core::ByteWriter out;
-  append_network(net, out);
+  append_network(net, out, extra);
   return out.bytes();
 }
 
-void append_network(const Srn& net, core::ByteWriter& out) {
+void append_network(const Srn& net, core::ByteWriter& out, std::span<const NamedTensor> extra) {
   const SrnParams& p = net.params;
   const bool with_value = p.value > 0;
   const std::size_t start = out.size();
-  const bool with_banks = !net.banks.banks.empty();
+  const bool with_extra = !extra.empty();
+  const bool with_banks = !net.banks.banks.empty() || with_extra;
   out.put_raw(std::string_view(kMagic, sizeof kMagic));
-  out.put<std::uint32_t>(with_banks   ? kNetworkFormatBanks
+  out.put<std::uint32_t>(with_extra   ? kNetworkFormatExtra
+                         : with_banks ? kNetworkFormatBanks
                          : with_value ? kNetworkFormatVersion
                                       : kNetworkFormatNoValue);
   out.put<std::uint32_t>(with_value ? kSizeCountValue : kSizeCount);
@@ -102,6 +126,15 @@ void append_network(const Srn& net, core::ByteWriter& out) {
   out.put<float>(p.flat_spot);
   put_tensors(out, net.w, with_value);
   put_tensors(out, net.dw, with_value);
+  if (with_extra) {
+    out.put<std::uint32_t>(static_cast<std::uint32_t>(extra.size()));
+    for (const NamedTensor& t : extra) {
+      out.put<std::uint32_t>(static_cast<std::uint32_t>(t.name.size()));
+      out.put_raw(t.name);
+      out.put<std::uint64_t>(t.values.size());
+      out.put_floats(t.values);
+    }
+  }
   out.put<std::uint64_t>(core::checksum64(std::string_view(out.bytes()).substr(start)));
 }
 
@@ -125,12 +158,13 @@ bool decode_network(const std::string& bytes, Srn& net, std::string& error) {
   r.get(version);
   r.get(count);
   if (version != kNetworkFormatVersion && version != kNetworkFormatNoValue &&
-      version != kNetworkFormatBanks) {
+      version != kNetworkFormatBanks && version != kNetworkFormatExtra) {
     error = "format version " + std::to_string(version) + ", this build reads versions " +
-            std::to_string(kNetworkFormatNoValue) + " to " + std::to_string(kNetworkFormatBanks);
+            std::to_string(kNetworkFormatNoValue) + " to " + std::to_string(kNetworkFormatExtra);
     return false;
   }
-  const bool any_count = version == kNetworkFormatBanks && (count == kSizeCount || count == kSizeCountValue);
+  const bool listed_banks = version == kNetworkFormatBanks || version == kNetworkFormatExtra;
+  const bool any_count = listed_banks && (count == kSizeCount || count == kSizeCountValue);
   const std::uint32_t expected_count = version == kNetworkFormatVersion ? kSizeCountValue : kSizeCount;
   if (count != expected_count && !any_count) {
     error = "unexpected header (" + std::to_string(count) + " sizes)";
@@ -160,12 +194,12 @@ bool decode_network(const std::string& bytes, Srn& net, std::string& error) {
   p.prediction = sizes[5];
   p.value = count == kSizeCountValue ? sizes[6] : 0;
   core::BankLayout banks;
-  if (version == kNetworkFormatBanks) {
+  if (listed_banks) {
     if (!get_banks(r, banks)) {
       error = "bad bank layout in the header";
       return false;
     }
-    if (banks.s_size != p.state || banks.p_size != p.prediction) {
+    if (!banks.banks.empty() && (banks.s_size != p.state || banks.p_size != p.prediction)) {
       error = "the bank layout (" + banks.describe() + ") does not match the network sizes " +
               std::to_string(p.state) + "/" + std::to_string(p.prediction) + " (state/prediction)";
       return false;
@@ -178,7 +212,8 @@ bool decode_network(const std::string& bytes, Srn& net, std::string& error) {
   // The payload's length must match the sizes exactly before anything is allocated from them.
   const std::size_t per_set = static_cast<std::size_t>(p.motor_in + p.state + p.context + 1) * p.hidden +
                               static_cast<std::size_t>(p.hidden + 1) * (p.motor_out + p.prediction + p.value);
-  if (r.remaining() != 2 * per_set * sizeof(float) + sizeof(std::uint64_t)) {
+  const std::size_t tensors = 2 * per_set * sizeof(float) + sizeof(std::uint64_t);
+  if (version == kNetworkFormatExtra ? r.remaining() < tensors : r.remaining() != tensors) {
     error = "file length does not match the network sizes in its header";
     return false;
   }
@@ -186,6 +221,10 @@ bool decode_network(const std::string& bytes, Srn& net, std::string& error) {
   Srn loaded = make_srn(p, unused);
   if (!get_tensors(r, loaded.w) || !get_tensors(r, loaded.dw)) {
     error = "truncated tensors";
+    return false;
+  }
+  if (version == kNetworkFormatExtra && !get_extra(r, loaded.extra)) {
+    error = "bad or truncated extra tensors";
     return false;
   }
   loaded.banks = std::move(banks);

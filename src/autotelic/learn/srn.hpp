@@ -26,6 +26,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "autotelic/core/bank.hpp"
@@ -61,6 +62,12 @@ void visit_keys(SrnParams& n, core::Keys<V>& v) {
         core::closed(0, 1));
 }
 
+/// A tensor of a learner's own network beside the SRN (PPO's mlp policy), as a network file keeps it.
+struct NamedTensor {
+  std::string name;
+  std::vector<float> values;
+};
+
 /// One set of tensors of the network's shape: the weights, or their last changes (momentum).
 /// Input-to-hidden matrices are stored [input][hidden], hidden-to-output ones [hidden][output].
 struct SrnTensors {
@@ -84,6 +91,9 @@ struct Srn {
   /// alone (the paper's).
   core::BankLayout banks;
   SrnTensors w;   ///< weights and biases
+  /// Tensors of the learner's own networks beside it, as read from a network file (PPO's mlp policy); empty
+  /// for every other learner and in a live learner (which keeps them itself). The passes never read them.
+  std::vector<NamedTensor> extra;
   SrnTensors dw;  ///< previous weight change, for momentum. Kept only when momentum != 0; with
                   ///< momentum 0 it is never read and stays 0 (writing it would double the memory traffic)
 
