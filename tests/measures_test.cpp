@@ -182,3 +182,61 @@ TEST(TrialMeasures, InterestIsZeroWithoutPredictionsAndStartsAfreshEachTrial) {
   m.finish(r);
   EXPECT_NEAR(r.interest_mean, 2.0, kTol);
 }
+
+TEST(TrialMeasures, PpoMeansAreOverTheUpdatesThatEndedEachCountedOnce) {
+  HandMade h(1);
+  TrialMeasures m(kHalfFov, 0, true);
+  const RunState run = start_run(Config{});
+  h.info.has_value = true;
+  const double values[] = {1.0, 2.0, 3.0, 6.0};
+  for (std::size_t i = 0; i < 4; ++i) {
+    h.info.value = values[i];
+    h.info.has_update = i == 1 || i == 3;  // two updates end, each at one step
+    h.info.approx_kl = i == 1 ? 0.01 : 0.03;
+    h.info.clip_fraction = i == 1 ? 0.1 : 0.3;
+    h.info.entropy = i == 1 ? 5.0 : 4.0;
+    m.on_step(run, h.at({{true, 0.0}}));
+  }
+  TrialRecord r;
+  m.finish(r);
+  EXPECT_TRUE(r.has_ppo);
+  EXPECT_NEAR(r.ppo_value_mean, 3.0, kTol);
+  EXPECT_NEAR(r.ppo_approx_kl, 0.02, kTol);
+  EXPECT_NEAR(r.ppo_clip_fraction, 0.2, kTol);
+  EXPECT_NEAR(r.ppo_entropy, 4.5, kTol);
+}
+
+TEST(TrialMeasures, PpoStatisticsAreEmptyInATrialWithoutAnUpdate) {
+  HandMade h(1);
+  TrialMeasures m(kHalfFov, 0, true);
+  const RunState run = start_run(Config{});
+  h.info.has_value = true;
+  h.info.value = 2.0;
+  h.info.has_update = true;
+  h.info.approx_kl = 0.5;
+  m.on_step(run, h.at({{true, 0.0}}));
+  TrialRecord first;
+  first.trial = 1;
+  first.steps = 1;
+  m.on_trial_end(run, first);
+  EXPECT_NEAR(first.ppo_approx_kl, 0.5, kTol);
+  h.info.has_update = false;  // the next trial's step: no update ends
+  m.on_step(run, h.at({{true, 0.0}}));
+  TrialRecord second;
+  m.finish(second);
+  EXPECT_TRUE(second.has_ppo);  // the trial of a PPO run still, its value set
+  EXPECT_NEAR(second.ppo_value_mean, 2.0, kTol);
+  EXPECT_TRUE(std::isnan(second.ppo_approx_kl));
+  EXPECT_TRUE(std::isnan(second.ppo_clip_fraction));
+  EXPECT_TRUE(std::isnan(second.ppo_entropy));
+}
+
+TEST(TrialMeasures, ARunWithoutPpoColumnsHasNoPpoMeasures) {
+  TrialMeasures m(kHalfFov);
+  m.add_view(0.0, true);
+  m.add_update(0.1, 0.2, 0.3);
+  TrialRecord r;
+  m.finish(r);
+  EXPECT_FALSE(r.has_ppo);
+  EXPECT_FALSE(has_ppo_measures(Config{}));  // crbp's entry has no ppo_columns
+}

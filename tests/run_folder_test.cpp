@@ -370,14 +370,28 @@ TrialRecord drives_record(int trial) {
   return r;
 }
 
-// Every conditional group there: two bodies, the actor-critic's, two banks, the drives, two parts.
+// Every conditional group there: two bodies, the actor-critic's, two banks, the drives, two parts, PPO's.
 experiment::TrialColumnSet every_group() {
   experiment::TrialColumnSet set = with_bodies({"decoy", "walker"});
   set.value = true;
   set.tss_banks = {"camera", "sonar"};
   set.drives = true;
   set.mix_parts = {"curiosity", "drives"};
+  set.ppo = true;
   return set;
+}
+
+// A trial of a PPO run; `updated`: an update ended in it (else its statistics are empty).
+TrialRecord ppo_record(int trial, bool updated) {
+  TrialRecord r = record(trial, 0.5);
+  r.has_ppo = true;
+  r.ppo_value_mean = -0.375;
+  if (updated) {
+    r.ppo_approx_kl = 0.015625;
+    r.ppo_clip_fraction = 0.25;
+    r.ppo_entropy = 5.5;
+  }
+  return r;
 }
 
 std::vector<std::string> header_fields(const std::string& header) {
@@ -477,6 +491,8 @@ TEST(TrialsCsv, EveryGroupParsesBackToItsColumnSet) {
   r.bodies = 2;
   r.has_value = true;
   r.banks = 2;
+  r.has_ppo = true;
+  r.ppo_approx_kl = 0.5;
   std::vector<TrialRecord> read;
   experiment::TrialColumnSet read_set;
   ASSERT_EQ(io::parse_trials_csv(io::trials_csv({r}, set), "trials.csv", read, read_set), "");
@@ -521,4 +537,63 @@ TEST(ResumedLog, ALineNamesTheTrialAndBothVersions) {
       io::resumed_log_line(3, "0.2.0+abc", "0.1.0+def"),
       "after trial 3: resumed by autotelic 0.2.0+abc, the folder was started by autotelic 0.1.0+def; its "
       "files may differ from an unbroken run's");
+}
+
+TEST(TrialsCsv, PpoColumnsComeLastAndAreEmptyWithoutAnUpdate) {
+  experiment::TrialColumnSet set;
+  set.drives = true;
+  set.mix_parts = {"curiosity"};
+  set.ppo = true;
+  TrialRecord updated = ppo_record(1, true);
+  updated.has_drives = true;
+  updated.parts = 1;
+  updated.part_interest[0] = 0.5;
+  TrialRecord idle = ppo_record(2, false);
+  idle.has_drives = true;
+  const std::string csv = io::trials_csv({updated, idle}, set);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  const std::string ppo = ",ppo_value_mean,ppo_approx_kl,ppo_clip_fraction,ppo_entropy";
+  EXPECT_EQ(header.substr(header.size() - ppo.size()), ppo);
+  EXPECT_NE(header.find("interest_curiosity" + ppo), std::string::npos) << header;  // after every group
+  EXPECT_NE(csv.find(",0.500000,-0.375000,0.015625,0.250000,5.500000\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",-0.375000,,,\n"), std::string::npos) << csv;  // trial 2: no update ended
+}
+
+TEST(TrialsCsv, PpoColumnsParseBackWithTheirEmptyFields) {
+  experiment::TrialColumnSet set;
+  set.ppo = true;
+  const std::vector<TrialRecord> written = {ppo_record(1, true), ppo_record(2, false)};
+  const std::string csv = io::trials_csv(written, set);
+  std::vector<TrialRecord> read;
+  experiment::TrialColumnSet read_set;
+  ASSERT_EQ(io::parse_trials_csv(csv, "trials.csv", read, read_set), "");
+  EXPECT_TRUE(read_set.ppo);
+  EXPECT_FALSE(read_set.value);
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_TRUE(read[0].has_ppo);
+  EXPECT_NEAR(read[0].ppo_value_mean, -0.375, kCsvTolerance);
+  EXPECT_NEAR(read[0].ppo_approx_kl, 0.015625, kCsvTolerance);
+  EXPECT_NEAR(read[0].ppo_clip_fraction, 0.25, kCsvTolerance);
+  EXPECT_NEAR(read[0].ppo_entropy, 5.5, kCsvTolerance);
+  EXPECT_TRUE(read[1].has_ppo);
+  EXPECT_TRUE(std::isnan(read[1].ppo_approx_kl));
+  EXPECT_TRUE(std::isnan(read[1].ppo_clip_fraction));
+  EXPECT_TRUE(std::isnan(read[1].ppo_entropy));
+  EXPECT_EQ(io::trials_csv(read, read_set), csv);
+  // ppo_value_mean is never empty: a field left so is refused, naming its column.
+  std::string bad = csv;
+  bad.replace(bad.find(",-0.375000,,,"), 13, ",,,,");
+  EXPECT_EQ(io::parse_trials_csv(bad, "trials.csv", read),
+            "trials.csv:3: column ppo_value_mean: expected a number");
+}
+
+TEST(TrialsCsv, AFileWithoutPpoColumnsLeavesTheRowsWithoutPpo) {
+  std::vector<TrialRecord> read;
+  experiment::TrialColumnSet read_set;
+  ASSERT_EQ(io::parse_trials_csv(io::trials_csv({record(1, 0.5)}, with_bodies({"decoy"})), "trials.csv", read,
+                                 read_set),
+            "");
+  EXPECT_FALSE(read_set.ppo);
+  ASSERT_EQ(read.size(), 1u);
+  EXPECT_FALSE(read[0].has_ppo);
 }

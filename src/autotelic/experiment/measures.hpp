@@ -60,14 +60,24 @@ struct TrialRecord {
   int parts = 0;               ///< parts of a mixed signal with an interest of their own (0: no mix)
   /// per part, in the mix's order: its interest_mean
   std::array<double, agent::kMaxMixParts> part_interest{};
+  /// a PPO run's trial (its learner's entry has ppo_columns): ppo_value_mean .. ppo_entropy are set
+  bool has_ppo = false;
+  double ppo_value_mean = 0.0;  ///< mean over the trial's steps of V (StepInfo::value)
+  /// the means over the PPO updates that ended in the trial, each update weighted alike (NaN for a trial in
+  /// which none ended): approximate KL, fraction of samples clipped, policy entropy (nats)
+  double ppo_approx_kl = std::numeric_limits<double>::quiet_NaN();
+  double ppo_clip_fraction = std::numeric_limits<double>::quiet_NaN();
+  double ppo_entropy = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The paper's measures as an observer: sums over the steps of one trial (no allocation), written into the
 /// trial's row at its end and cleared for the next.
 class TrialMeasures final : public Observer {
  public:
-  /// `banks`: how many predicted banks have a tss of their own (0: the camera alone).
-  explicit TrialMeasures(double half_fov_rad, int banks = 0) : half_fov_rad_(half_fov_rad), banks_(banks) {}
+  /// `banks`: how many predicted banks have a tss of their own (0: the camera alone); `ppo`: the rows have
+  /// the PPO measures (experiment::has_ppo_measures).
+  explicit TrialMeasures(double half_fov_rad, int banks = 0, bool ppo = false)
+      : half_fov_rad_(half_fov_rad), banks_(banks), ppo_(ppo) {}
 
   void on_step(const RunState&, const StepView& v) override {
     add_view(v.decoy_bearing_rad, v.decoy_in_view);
@@ -82,10 +92,11 @@ class TrialMeasures final : public Observer {
     }
     if (v.info->has_value) add_value(v.info->value);
     if (v.info->has_td_error) add_td_error(v.info->td_error);
+    if (v.info->has_update) add_update(v.info->approx_kl, v.info->clip_fraction, v.info->entropy);
   }
   void on_trial_end(const RunState&, TrialRecord& row) override {
     finish(row);
-    *this = TrialMeasures(half_fov_rad_, banks_);
+    *this = TrialMeasures(half_fov_rad_, banks_, ppo_);
   }
 
   /// Adds one observed step: the decoy's bearing from the heading and whether any of it is in view.
@@ -121,6 +132,14 @@ class TrialMeasures final : public Observer {
     ++td_steps_;
   }
 
+  /// Adds the statistics of a PPO update that ended at this step.
+  void add_update(double approx_kl, double clip_fraction, double entropy) {
+    kl_sum_ += approx_kl;
+    clip_sum_ += clip_fraction;
+    entropy_sum_ += entropy;
+    ++updates_;
+  }
+
   /// Writes the measures of the steps so far into `r` (its trial and steps are left alone).
   void finish(TrialRecord& r) const {
     r.score = visible_ > 0 ? score_sum_ / visible_ : 0.0;
@@ -136,6 +155,12 @@ class TrialMeasures final : public Observer {
     r.has_value = value_steps_ > 0;
     r.value_mean = value_steps_ > 0 ? value_sum_ / value_steps_ : 0.0;
     r.td_error_mean = td_steps_ > 0 ? td_sum_ / td_steps_ : 0.0;
+    r.has_ppo = ppo_;
+    r.ppo_value_mean = r.value_mean;
+    constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+    r.ppo_approx_kl = updates_ > 0 ? kl_sum_ / updates_ : kNone;
+    r.ppo_clip_fraction = updates_ > 0 ? clip_sum_ / updates_ : kNone;
+    r.ppo_entropy = updates_ > 0 ? entropy_sum_ / updates_ : kNone;
     r.banks = banks_;
     for (int k = 0; k < banks_; ++k) {
       r.bank_tss[static_cast<std::size_t>(k)] = tss_steps_ > 0
@@ -162,6 +187,9 @@ class TrialMeasures final : public Observer {
   double score_sum_ = 0.0, bearing_sum_ = 0.0, tss_sum_ = 0.0, tau_sum_ = 0.0, interest_sum_ = 0.0;
   int value_steps_ = 0, td_steps_ = 0;
   double value_sum_ = 0.0, td_sum_ = 0.0;
+  bool ppo_ = false;
+  int updates_ = 0;  ///< PPO updates that ended in the trial
+  double kl_sum_ = 0.0, clip_sum_ = 0.0, entropy_sum_ = 0.0;
 };
 
 /// The measures per body as an observer: counts over the steps of one trial (no allocation), written into

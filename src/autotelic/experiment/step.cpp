@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numbers>
 
+#include "autotelic/agent/learners.hpp"
 #include "autotelic/core/check.hpp"
 #include "autotelic/experiment/controllers.hpp"
 
@@ -19,6 +20,11 @@ double initial_heading_rad(const Config& config, core::Rng& world) {
   return world.uniform(0.0, 2.0 * std::numbers::pi);
 }
 
+bool has_ppo_measures(const Config& config) {
+  const agent::LearnerEntry* learner = agent::find_learner(config.learning.learner);
+  return controller_learns(config.run.controller) && learner != nullptr && learner->ppo_columns;
+}
+
 RunState start_run(const Config& config) {
   RunState s;
   s.config = config;
@@ -27,7 +33,8 @@ RunState start_run(const Config& config) {
       sim::make_world(config.world, config.camera, config.senses, initial_heading_rad(config, s.world_rng));
   s.controller = make_controller(config);
   const int own_tss = sim::camera_alone(config.senses) ? 0 : s.world.layout.predicted_count();
-  s.measures = std::make_unique<TrialMeasures>(core::deg_to_rad(0.5 * config.camera.fov_deg), own_tss);
+  s.measures = std::make_unique<TrialMeasures>(core::deg_to_rad(0.5 * config.camera.fov_deg), own_tss,
+                                               has_ppo_measures(config));
   s.attention = std::make_unique<BodyAttention>();
   // Rows for the whole run at once when it is of a usual length (a longer one grows at trial ends, never in
   // a step).

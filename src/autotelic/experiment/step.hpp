@@ -52,6 +52,10 @@ enum class Boundary {
 /// The controller `config.run.controller` names, set up from the run's seed.
 std::unique_ptr<agent::Controller> make_controller(const Config& config);
 
+/// Whether a run's trials carry the PPO measures (ppo_value_mean .. ppo_entropy): its controller learns
+/// and its learner's entry has ppo_columns (agent/learners.hpp).
+bool has_ppo_measures(const Config& config);
+
 /// A run at its start: world laid out, controller made, no trial done; `observers` holds the measures.
 RunState start_run(const Config& config);
 

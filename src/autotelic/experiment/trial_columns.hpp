@@ -53,6 +53,7 @@ struct TrialColumnSet {
   std::vector<std::string> tss_banks;  ///< tss_BANK for each predicted bank (senses beyond the camera)
   bool drives = false;                 ///< energy_mean .. restless_mean (a robot with drives)
   std::vector<std::string> mix_parts;  ///< interest_NAME for each part of a mixed signal
+  bool ppo = false;                    ///< ppo_value_mean .. ppo_entropy (a learner with ppo_columns)
 };
 
 /// The paper's columns only (io::kTrialsCsvHeader, as the golden runs' hashes read them).
@@ -148,6 +149,14 @@ inline constexpr TrialColumn kDrives[] = {
 };
 /// Each part's mean interest in a mixed signal (docs/how-to/drives.md).
 inline constexpr TrialColumn kParts[] = {{"interest_", item<&TrialRecord::part_interest>, true}};
+/// PPO's mean V and its updates' statistics (docs/how-to/learners.md); the latter empty for a trial in which
+/// no update ended.
+inline constexpr TrialColumn kPpo[] = {
+    {"ppo_value_mean", field<&TrialRecord::ppo_value_mean>},
+    {"ppo_approx_kl", field<&TrialRecord::ppo_approx_kl>, true},
+    {"ppo_clip_fraction", field<&TrialRecord::ppo_clip_fraction>, true},
+    {"ppo_entropy", field<&TrialRecord::ppo_entropy>, true},
+};
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -176,12 +185,15 @@ inline constexpr TrialColumnGroup kPartGroup{.columns = trial_columns::kParts,
                                              .count = &TrialRecord::parts,
                                              .max_items = agent::kMaxMixParts,
                                              .missing = trial_columns::kNaN};
+inline constexpr TrialColumnGroup kPpoGroup{
+    .columns = trial_columns::kPpo, .present = &TrialColumnSet::ppo, .flag = &TrialRecord::has_ppo};
 
 /// The groups of trials.csv in its order: the paper's columns (the first kPaperGroups), the bodies',
-/// interest_mean, the actor-critic's, tss_BANK, the drives', interest_NAME. Python's columns keep it too.
+/// interest_mean, the actor-critic's, tss_BANK, the drives', interest_NAME, PPO's. Python's columns keep it
+/// too.
 inline constexpr const TrialColumnGroup* kCsvGroups[] = {
     &kViewGroup,  &kRewardGroup, &kTauGroup,   &kBodyGroup, &kInterestGroup,
-    &kValueGroup, &kBankGroup,   &kDriveGroup, &kPartGroup,
+    &kValueGroup, &kBankGroup,   &kDriveGroup, &kPartGroup, &kPpoGroup,
 };
 /// The first groups of kCsvGroups, every file's first columns: the paper's (io::kTrialsCsvHeader).
 inline constexpr int kPaperGroups = 3;
