@@ -1,12 +1,13 @@
 // The learner registry (agent/learners.hpp): the built-in entries, and a learner defined in this file
 // alone, registered from it, that a config names, the open step drives, a checkpoint carries and a resume
-// continues bit for bit, as a new learner would be.
+// continues bit for bit, as a new learner would be; and one with PPO's trials.csv columns.
 
 #include "autotelic/agent/learners.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -164,4 +165,185 @@ TEST(RegisteredLearner, AResumedRunIsTheUnbrokenOne) {
   run_to_end(resumed);
   EXPECT_EQ(io::trials_csv(resumed.trials), io::trials_csv(straight.trials));
   EXPECT_EQ(io::encode_checkpoint(resumed), io::encode_checkpoint(straight));
+}
+
+namespace {
+
+// A learner with PPO's columns: the cycle learner's turns, a value V on every step and, at two steps of every
+// kRolloutSteps (kFirstUpdate and kSecondUpdate), an update's statistics, so that a trial has two updates,
+// one or none.
+constexpr std::uint64_t kRolloutSteps = 1000, kFirstUpdate = 50, kSecondUpdate = 60;
+
+class RolloutState final : public LearnerState {
+ public:
+  int step(Learner& l, const Percept& in, StepInfo& info) override {
+    compare_step(l, in, info);
+    std::swap(l.c_prev, l.c);
+    std::copy(l.c_prev.begin(), l.c_prev.end(), l.c.begin());
+    learn::motor_forward(l.net, in.s, l.c);
+    const int level = static_cast<int>(turns_ % kCycle);
+    for (int k = 0; k < sim::kMotorBits; ++k) l.m[static_cast<std::size_t>(k)] = k < level ? 1.0f : 0.0f;
+    info.has_value = true;
+    info.value = 0.25 * static_cast<double>(turns_ % 5);
+    const std::uint64_t at = turns_ % kRolloutSteps;
+    if (at == kFirstUpdate || at == kSecondUpdate) {
+      const double k = static_cast<double>(2 * (turns_ / kRolloutSteps) + (at == kSecondUpdate ? 1 : 0));
+      info.has_update = true;
+      info.approx_kl = 0.001 * (k + 1);
+      info.clip_fraction = 0.125 * (k + 1);
+      info.entropy = 5.0 - 0.5 * k;
+    }
+    ++turns_;
+    return predict_step(l, in.s, info);
+  }
+  void save(core::ByteWriter& out) const override { out.put(turns_); }
+  std::string restore(core::ByteReader& in) override {
+    return in.get(turns_) ? "" : "truncated rollout counter";
+  }
+
+ private:
+  std::uint64_t turns_ = 0;
+};
+
+void register_rollout() {
+  static const std::string registered = [] {
+    LearnerEntry e;
+    e.name = "rollout";
+    e.summary = "the cycle learner with PPO's columns (a test's)";
+    e.make = [](const Learner&) -> std::unique_ptr<LearnerState> { return std::make_unique<RolloutState>(); };
+    e.ppo_columns = true;
+    return register_learner(e);
+  }();
+  ASSERT_EQ(registered, "");
+}
+
+Config rollout_config(int trials) {
+  register_rollout();
+  const ConfigResult r =
+      config_from_overrides({"learning.learner=rollout", "run.trials=" + std::to_string(trials)});
+  EXPECT_TRUE(r.ok()) << (r.errors.empty() ? "" : r.errors.front());
+  return r.config;
+}
+
+// Per trial, by hand from the steps' infos: the sum of V and the steps, and the updates' sums and count.
+struct PpoSums final : Observer {
+  struct Trial {
+    double value = 0.0, kl = 0.0, clip = 0.0, entropy = 0.0;
+    int steps = 0, updates = 0;
+  };
+  std::vector<Trial> trials{Trial{}};
+  void on_step(const RunState&, const StepView& v) override {
+    Trial& t = trials.back();
+    t.value += v.info->value;
+    ++t.steps;
+    if (!v.info->has_update) return;
+    t.kl += v.info->approx_kl;
+    t.clip += v.info->clip_fraction;
+    t.entropy += v.info->entropy;
+    ++t.updates;
+  }
+  void on_trial_end(const RunState&, TrialRecord&) override { trials.emplace_back(); }
+};
+
+// The fields of trials.csv's line `line` (0: the header).
+std::vector<std::string> csv_fields(const std::string& csv, int line) {
+  std::size_t at = 0;
+  for (int i = 0; i < line; ++i) at = csv.find('\n', at) + 1;
+  const std::string text = csv.substr(at, csv.find('\n', at) - at);
+  std::vector<std::string> out;
+  for (std::size_t from = 0;;) {
+    const std::size_t comma = text.find(',', from);
+    out.push_back(text.substr(from, comma - from));
+    if (comma == std::string::npos) return out;
+    from = comma + 1;
+  }
+}
+
+constexpr double kCsvTolerance = 1e-6;  // trials.csv's 6 decimals
+
+}  // namespace
+
+TEST(RegisteredLearner, PpoColumnsComeLastWithTheMeansOfTheTrialsUpdates) {
+  RunState s = start_run(rollout_config(4));
+  PpoSums sums;
+  s.observers.push_back(&sums);
+  run_to_end(s);
+  ASSERT_TRUE(io::has_ppo_columns(s.config));
+  const std::string csv = io::trials_csv(s.trials, io::trial_column_set(s.config));
+  const std::vector<std::string> header = csv_fields(csv, 0);
+  ASSERT_GE(header.size(), 4u);
+  EXPECT_EQ(
+      std::vector<std::string>(header.end() - 4, header.end()),
+      (std::vector<std::string>{"ppo_value_mean", "ppo_approx_kl", "ppo_clip_fraction", "ppo_entropy"}));
+  int none = 0, two = 0;
+  for (int t = 0; t < 4; ++t) {
+    const PpoSums::Trial& h = sums.trials[static_cast<std::size_t>(t)];
+    const std::vector<std::string> f = csv_fields(csv, t + 1);
+    ASSERT_EQ(f.size(), header.size()) << t;
+    const std::string* ppo = &f[f.size() - 4];
+    EXPECT_NEAR(std::stod(ppo[0]), h.value / h.steps, kCsvTolerance) << t;
+    if (h.updates == 0) {
+      ++none;
+      for (int k = 1; k < 4; ++k) EXPECT_EQ(ppo[k], "") << t;
+      continue;
+    }
+    two += h.updates == 2;
+    EXPECT_NEAR(std::stod(ppo[1]), h.kl / h.updates, kCsvTolerance) << t;
+    EXPECT_NEAR(std::stod(ppo[2]), h.clip / h.updates, kCsvTolerance) << t;
+    EXPECT_NEAR(std::stod(ppo[3]), h.entropy / h.updates, kCsvTolerance) << t;
+  }
+  // The run has a trial in which no update ended and one in which two did (kFirstUpdate, kSecondUpdate).
+  EXPECT_GT(none, 0);
+  EXPECT_GT(two, 0);
+}
+
+TEST(RegisteredLearner, PpoColumnsParseBackToTheSameRows) {
+  RunState s = start_run(rollout_config(4));
+  run_to_end(s);
+  const experiment::TrialColumnSet set = io::trial_column_set(s.config);
+  const std::string csv = io::trials_csv(s.trials, set);
+  std::vector<TrialRecord> read;
+  experiment::TrialColumnSet read_set;
+  ASSERT_EQ(io::parse_trials_csv(csv, "trials.csv", read, read_set), "");
+  EXPECT_TRUE(read_set.ppo);
+  ASSERT_EQ(read.size(), 4u);
+  for (const TrialRecord& r : read) EXPECT_TRUE(r.has_ppo) << r.trial;
+  EXPECT_EQ(std::count_if(read.begin(), read.end(),
+                          [](const TrialRecord& r) { return std::isnan(r.ppo_approx_kl); }),
+            std::count_if(s.trials.begin(), s.trials.end(),
+                          [](const TrialRecord& r) { return std::isnan(r.ppo_approx_kl); }));
+  EXPECT_EQ(io::trials_csv(read, read_set), csv);
+}
+
+TEST(RegisteredLearner, APpoRunsCheckpointKeepsItsColumnsAndResumesToTheSameBytes) {
+  const Config c = rollout_config(4);
+  const experiment::TrialColumnSet set = io::trial_column_set(c);
+  RunState straight = start_run(c);
+  run_to_end(straight);
+  RunState first = start_run(c);
+  run_trial(first);
+  run_trial(first);
+  const std::string bytes = io::encode_checkpoint(first);
+  RunState resumed = start_run(c);
+  ASSERT_EQ(io::decode_checkpoint(bytes, resumed), "");
+  // The records as they were, PPO's fields and the empty ones included.
+  EXPECT_EQ(io::trials_csv(resumed.trials, set), io::trials_csv(first.trials, set));
+  run_to_end(resumed);
+  EXPECT_EQ(io::trials_csv(resumed.trials, set), io::trials_csv(straight.trials, set));
+  EXPECT_EQ(io::encode_checkpoint(resumed), io::encode_checkpoint(straight));
+}
+
+TEST(RegisteredLearner, ACrbpRunsHeaderHasNoPpoColumns) {
+  register_rollout();
+  const ConfigResult r = config_from_overrides({});
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(io::has_ppo_columns(r.config));
+  const std::string header = io::trials_csv_header(io::trial_column_set(r.config));
+  EXPECT_EQ(header.find("ppo_"), std::string::npos) << header;
+  EXPECT_EQ(header,
+            std::string(io::kTrialsCsvHeader) + ",in_view_decoy,centred_decoy,attention_decoy,interest_mean");
+  // A PPO learner under the hand-coded controller learns nothing: no PPO columns either.
+  Config handcoded = rollout_config(1);
+  handcoded.run.controller = "handcoded";
+  EXPECT_FALSE(io::has_ppo_columns(handcoded));
 }

@@ -2,7 +2,7 @@
 // The columns of a trial's record in one table: trials.csv's writer and parser (io/run_folder), the
 // checkpoint's trial records (io/checkpoint) and Python's trial columns (python/bindings.cpp) all read it.
 // A new column is one row in its group here; a new group is one array here, a line in kCsvGroups and one in
-// the checkpoint's record layout.
+// the checkpoint's record layout (kRecordGroups, or kRunRecordGroups for a group only some runs have).
 
 #include <limits>
 #include <span>

@@ -4,12 +4,14 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <map>
 #include <span>
 #include <string_view>
 
 #include "autotelic/core/rng.hpp"
 #include "autotelic/experiment/trial_columns.hpp"
+#include "autotelic/io/run_folder.hpp"
 #include "autotelic/learn/network_codec.hpp"
 
 namespace autotelic::io {
@@ -33,8 +35,23 @@ constexpr const experiment::TrialColumnGroup* kRecordGroups[] = {
     &experiment::kValueGroup, &experiment::kRewardGroup, &experiment::kBodyGroup,
     &experiment::kBankGroup,  &experiment::kDriveGroup,  &experiment::kPartGroup,
 };
-void put_record(core::ByteWriter& out, const TrialRecord& r) {
-  for (const experiment::TrialColumnGroup* g : kRecordGroups) {
+// Groups only the runs whose trials.csv has them keep (trial_column_set of the run's config, which the
+// checkpoint's key values tie it to): after kRecordGroups, laid out as those are. A run without them has the
+// record it had before they existed, byte for byte.
+constexpr const experiment::TrialColumnGroup* kRunRecordGroups[] = {&experiment::kPpoGroup};
+
+// The groups of a record of a run with trials.csv columns `set`, in the checkpoint's order.
+std::vector<const experiment::TrialColumnGroup*> record_groups(const experiment::TrialColumnSet& set) {
+  std::vector<const experiment::TrialColumnGroup*> groups(std::begin(kRecordGroups), std::end(kRecordGroups));
+  for (const experiment::TrialColumnGroup* g : kRunRecordGroups) {
+    if (g->repeats(set) > 0) groups.push_back(g);
+  }
+  return groups;
+}
+
+void put_record(core::ByteWriter& out, const TrialRecord& r,
+                std::span<const experiment::TrialColumnGroup* const> groups) {
+  for (const experiment::TrialColumnGroup* g : groups) {
     if (g->flag) out.put<std::uint8_t>(r.*g->flag ? 1 : 0);
     if (g->count) out.put<std::int32_t>(r.*g->count);
     const int items = g->count ? r.*g->count : 1;
@@ -49,8 +66,9 @@ void put_record(core::ByteWriter& out, const TrialRecord& r) {
   }
 }
 
-bool get_record(core::ByteReader& in, TrialRecord& r) {
-  for (const experiment::TrialColumnGroup* g : kRecordGroups) {
+bool get_record(core::ByteReader& in, TrialRecord& r,
+                std::span<const experiment::TrialColumnGroup* const> groups) {
+  for (const experiment::TrialColumnGroup* g : groups) {
     if (g->flag) {
       std::uint8_t flag = 0;
       if (!in.get(flag) || flag > 1) return false;
@@ -215,7 +233,8 @@ void encode_checkpoint(const RunState& s, std::string& bytes) {
   sim::save_arena(s.world.state, out);
   out.end_block(arena);
   out.put<std::uint32_t>(static_cast<std::uint32_t>(s.trials.size()));
-  for (const TrialRecord& r : s.trials) put_record(out, r);
+  const auto groups = record_groups(trial_column_set(s.config));
+  for (const TrialRecord& r : s.trials) put_record(out, r, groups);
   const std::size_t block = out.begin_block();
   s.controller->save(out);
   out.end_block(block);
@@ -263,9 +282,10 @@ std::string decode_checkpoint(std::string_view bytes, RunState& s,
            ")";
   }
   s.trials.clear();
+  const auto groups = record_groups(trial_column_set(s.config));
   for (std::uint32_t i = 0; i < count; ++i) {
     TrialRecord r;
-    if (!get_record(in, r)) return "truncated trial records";
+    if (!get_record(in, r, groups)) return "truncated trial records";
     if (r.trial != static_cast<int>(i) + 1) return "trial records out of order";
     s.trials.push_back(r);
   }

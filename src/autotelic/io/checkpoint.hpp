@@ -7,11 +7,12 @@
 // resumes the run it came from, compared key by key), i64 steps done, the world stream's four state words,
 // the arena's state (u64 length, bytes: sim::save_arena, the developing robot's pose and drives, every body's
 // pose and memory), u32 trial count and that many trial records (experiment/trial_columns.hpp's groups, in
-// io/checkpoint.cpp's kRecordGroups order), the controller's state (u64 length, bytes: for the learner a
-// whole network file, the motor stream, the signal's state, then its learner's own: none for crbp, the
-// actor-critic's traces and reward scale), then a u64 core::checksum64 of every byte before it. At a trial
-// boundary the leg body is put back and the learner forgets its previous step (docs/model.md); the other
-// bodies go on where they were, so the arena is kept whole.
+// io/checkpoint.cpp's kRecordGroups order, then for a run whose trials.csv has them the groups of
+// kRunRecordGroups: PPO's for a learner with ppo_columns), the controller's state (u64 length, bytes: for
+// the learner a whole network file, the motor stream, the signal's state, then its learner's own: none for
+// crbp, the actor-critic's traces and reward scale), then a u64 core::checksum64 of every byte before it. At
+// a trial boundary the leg body is put back and the learner forgets its previous step (docs/model.md); the
+// other bodies go on where they were, so the arena is kept whole.
 
 #include <cstdint>
 #include <string>

@@ -15,6 +15,7 @@
 #include "autotelic/agent/learners.hpp"
 #include "autotelic/core/version.hpp"
 #include "autotelic/experiment/controllers.hpp"
+#include "autotelic/experiment/step.hpp"
 #include "autotelic/experiment/trial_spec.hpp"
 #include "autotelic/io/atomic_file.hpp"
 #include "autotelic/io/recording_file.hpp"
@@ -167,6 +168,8 @@ bool has_value_columns(const Config& config) {
   return experiment::controller_learns(config.run.controller) && learner != nullptr && learner->value_columns;
 }
 
+bool has_ppo_columns(const Config& config) { return experiment::has_ppo_measures(config); }
+
 std::vector<std::string> tss_bank_names(const Config& config) {
   std::vector<std::string> names;
   if (sim::camera_alone(config.senses)) return names;
@@ -184,6 +187,7 @@ experiment::TrialColumnSet trial_column_set(const Config& config, bool drives,
   set.tss_banks = tss_bank_names(config);
   set.drives = drives;
   set.mix_parts = mix_parts;
+  set.ppo = has_ppo_columns(config);
   return set;
 }
 

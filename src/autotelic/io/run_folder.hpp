@@ -37,6 +37,10 @@ inline constexpr const char* kTrialsCsvHeader =
 /// actor-critic's; agent/learners.hpp).
 bool has_value_columns(const experiment::Config& config);
 
+/// Whether a run's trials.csv has ppo_value_mean, ppo_approx_kl, ppo_clip_fraction and ppo_entropy: its
+/// controller learns and its learner's entry has ppo_columns (experiment::has_ppo_measures).
+bool has_ppo_columns(const experiment::Config& config);
+
 /// The predicted banks whose tss_BANK columns a run's trials.csv has, in P's order (none for the camera
 /// alone).
 std::vector<std::string> tss_bank_names(const experiment::Config& config);
@@ -46,7 +50,7 @@ std::vector<std::string> body_names(const experiment::Config& config);
 
 /// The columns of `config`'s run's trials.csv: its bodies, interest_mean, the actor-critic's when it has
 /// them, its predicted banks; the drives' columns when `drives`; interest_NAME for each of `mix_parts` (the
-/// parts of a mixed signal, in the mix's order).
+/// parts of a mixed signal, in the mix's order); PPO's when its learner has them (has_ppo_columns).
 experiment::TrialColumnSet trial_column_set(const experiment::Config& config, bool drives,
                                             const std::vector<std::string>& mix_parts);
 
@@ -60,8 +64,8 @@ std::vector<std::string> mix_part_names(const experiment::Config& config);
 /// trials.csv's header for column set `columns`: the paper's columns, then in_view_NAME, centred_NAME,
 /// attention_NAME for each body (docs/how-to/run-folder.md), interest_mean, value_mean and
 /// td_error_mean, tss_BANK for each bank, the drives' energy_mean, energy_min, starving, bumps, meals,
-/// distance_m, restless_mean, and interest_NAME for each part of a mixed signal, as far as `columns` has
-/// them (experiment::kCsvGroups).
+/// distance_m, restless_mean, interest_NAME for each part of a mixed signal, and ppo_value_mean,
+/// ppo_approx_kl, ppo_clip_fraction, ppo_entropy, as far as `columns` has them (experiment::kCsvGroups).
 std::string trials_csv_header(const experiment::TrialColumnSet& columns);
 
 /// trials.csv as a run writes it: the header of trials_csv_header and every column of every row. A row
