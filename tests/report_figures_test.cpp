@@ -120,3 +120,34 @@ TEST(Attention, OneLineAndBandPerBodyAndALineWhereABodyAppears) {
   EXPECT_DOUBLE_EQ(decoy.y[3], 0.5);
   EXPECT_DOUBLE_EQ(decoy.y[10], 0.2);
 }
+
+TEST(PpoCharts, FourChartsWhoseLinesSkipTheTrialsWithoutAnUpdate) {
+  RunFolder r = run_with_signal("error-centroid", 6);
+  for (TrialRecord& t : r.trials) {
+    t.has_ppo = true;
+    t.ppo_value_mean = 0.5 * t.trial;
+    if (t.trial == 2 || t.trial == 5) {  // the updates ended in trials 2 and 5 only
+      t.ppo_approx_kl = 0.01 * t.trial;
+      t.ppo_clip_fraction = 0.1 * t.trial;
+      t.ppo_entropy = 3.0;
+    }
+  }
+  view::Group g;
+  g.runs = {&r};
+  const std::vector<view::svg::Chart> charts = view::ppo_charts(g, view::span_for(6, 0), "p");
+  ASSERT_EQ(charts.size(), 4u);
+  EXPECT_EQ(charts[0].id, "p-value");
+  EXPECT_EQ(charts[1].id, "p-approx-kl");
+  EXPECT_EQ(charts[2].id, "p-clip-fraction");
+  EXPECT_EQ(charts[3].id, "p-entropy");
+  ASSERT_EQ(charts[0].lines.size(), 1u);
+  EXPECT_EQ(charts[0].lines[0].y.size(), 6u);  // the value: every trial
+  const view::svg::Line& kl = charts[1].lines.at(0);
+  EXPECT_EQ(kl.x, (std::vector<double>{2.0, 5.0}));
+  ASSERT_EQ(kl.y.size(), 2u);
+  EXPECT_DOUBLE_EQ(kl.y[0], 0.02);
+  EXPECT_DOUBLE_EQ(kl.y[1], 0.05);
+  EXPECT_EQ(charts[2].y_min, 0.0);  // a fraction: the whole of [0, 1]
+  EXPECT_EQ(charts[2].y_max, 1.0);
+  EXPECT_EQ(count(view::svg::render(charts[1]), "nan"), 0);
+}

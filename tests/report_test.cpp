@@ -649,3 +649,50 @@ TEST(Report, ConfigTableNamesKeysAsAutotelicKeysDoes) {
   const std::size_t doc = config.find("<td class=\"doc\">", gray);
   EXPECT_NE(config.substr(doc + 16, 5), "</td>");
 }
+
+namespace {
+
+// Two seeds of a synthetic PPO run: an update ended in every third trial only.
+std::vector<RunFolder> ppo_runs() {
+  std::vector<RunFolder> runs = {synthetic_run("ppo/seed-1", 1, 12, 0.6),
+                                 synthetic_run("ppo/seed-2", 2, 12, 0.6)};
+  for (RunFolder& r : runs) {
+    for (TrialRecord& t : r.trials) {
+      t.has_ppo = true;
+      t.ppo_value_mean = 0.1 * t.trial;
+      if (t.trial % 3 != 0) continue;
+      t.ppo_approx_kl = 0.01;
+      t.ppo_clip_fraction = 0.2;
+      t.ppo_entropy = 5.0 - 0.1 * t.trial;
+    }
+  }
+  return runs;
+}
+
+}  // namespace
+
+TEST(Report, APpoRunHasItsFourMeasuresPerTrial) {
+  const std::string html = report_html(ppo_runs());
+  EXPECT_TRUE(contains(html, "PPO per trial"));
+  for (const char* id : {"ppo-g1-value", "ppo-g1-approx-kl", "ppo-g1-clip-fraction", "ppo-g1-entropy"}) {
+    const std::string chart = svg_with_id(html, id);
+    EXPECT_FALSE(chart.empty()) << id;
+    EXPECT_EQ(count(chart, "class=\"seed-line\""), 2) << id;
+    EXPECT_EQ(count(chart, "class=\"median-line\""), 1) << id;
+  }
+  // The trials without an update are skipped: the entropy's line runs through trials 3, 6, 9 and 12 unbroken.
+  const std::string entropy = svg_with_id(html, "ppo-g1-entropy");
+  const std::size_t line = entropy.find("class=\"median-line\"");
+  const std::size_t d = entropy.find(" d=\"", line) + 4;
+  const std::string path = entropy.substr(d, entropy.find('"', d) - d);
+  EXPECT_EQ(count(path, "M"), 1) << path;
+  EXPECT_EQ(count(path, "L"), 3) << path;
+  for (const char* bad : {"\"nan", "nan\"", ">nan", "nan<", " nan "})
+    EXPECT_FALSE(contains(html, bad)) << bad;
+}
+
+TEST(Report, ARunWithoutPpoColumnsHasNoPpoFigure) {
+  const std::string html = report_html(read_all({runs().learner.string()}));
+  EXPECT_FALSE(contains(html, "PPO per trial"));
+  EXPECT_FALSE(contains(html, "id=\"ppo-g1"));
+}

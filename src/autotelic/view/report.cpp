@@ -278,6 +278,22 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
          ".</figcaption></figure>\n";
   }
 
+  // PPO per trial (docs/how-to/run-folder.md): for runs whose trials.csv has PPO's columns.
+  if (!g.runs.front()->trials.empty() && g.runs.front()->trials.front().has_ppo) {
+    const ChartSpan all = span_for(g.trials, 0);
+    s += "<h3>PPO per trial</h3>\n<figure class=\"ppo\" id=\"ppo-" + gid + "\">";
+    for (const svg::Chart& c : ppo_charts(g, all, "ppo-" + gid)) s += svg::render(c);
+    s += "<figcaption>PPO per trial (" + per_point(all) +
+         "): the mean value V over the trial's steps, then over the updates that ended in the trial (each "
+         "counted once) the approximate KL between the policy before and after, the fraction of samples "
+         "whose probability ratio was clipped and the policy's entropy; a trial in which no update ended "
+         "has none of these three, and their lines go through the trials that do. Each seed a thin line" +
+         std::string(g.runs.size() > 1 ? "; the dark line is the median across seeds and the band its "
+                                         "interquartile range"
+                                       : "") +
+         ".</figcaption></figure>\n";
+  }
+
   // Figure 2 and Figures 4 and 6, from the representative run's recording.
   const RunFolder& rep = representative(g);
   const TrialRecording* shown = nullptr;

@@ -120,6 +120,64 @@ std::vector<svg::Chart> drives_charts(const Group& g, const ChartSpan& span, con
   return charts;
 }
 
+namespace {
+
+// `c` with only the points that have a value: a measure some trials leave empty (PPO's updates') is drawn
+// through the trials that have it rather than broken at every trial without one.
+void skip_empty(svg::Chart& c) {
+  for (svg::Line& l : c.lines) {
+    svg::Line kept = l;
+    kept.x.clear();
+    kept.y.clear();
+    for (std::size_t i = 0; i < std::min(l.x.size(), l.y.size()); ++i) {
+      if (std::isnan(l.y[i])) continue;
+      kept.x.push_back(l.x[i]);
+      kept.y.push_back(l.y[i]);
+    }
+    l = std::move(kept);
+  }
+  for (svg::Area& a : c.areas) {
+    svg::Area kept = a;
+    kept.x.clear();
+    kept.lo.clear();
+    kept.hi.clear();
+    for (std::size_t i = 0; i < std::min({a.x.size(), a.lo.size(), a.hi.size()}); ++i) {
+      if (std::isnan(a.lo[i]) || std::isnan(a.hi[i])) continue;
+      kept.x.push_back(a.x[i]);
+      kept.lo.push_back(a.lo[i]);
+      kept.hi.push_back(a.hi[i]);
+    }
+    a = std::move(kept);
+  }
+}
+
+}  // namespace
+
+std::vector<svg::Chart> ppo_charts(const Group& g, const ChartSpan& span, const std::string& id) {
+  std::vector<svg::Chart> charts;
+  auto add = [&](Measure measure, const std::string& suffix, const char* title, const char* y_label,
+                 bool unit_range) {
+    svg::Chart c = seed_chart(g, span, measure, id + suffix);
+    skip_empty(c);
+    c.title = title;
+    c.y_label = y_label;
+    if (unit_range) {
+      c.y_min = 0.0;
+      c.y_max = 1.0;
+    }
+    c.height_px = 200;
+    charts.push_back(std::move(c));
+  };
+  add(&TrialRecord::ppo_value_mean, "-value", "PPO: mean value V per trial", "V", false);
+  add(&TrialRecord::ppo_approx_kl, "-approx-kl", "PPO: approximate KL of the updates that ended in a trial",
+      "approximate KL", false);
+  add(&TrialRecord::ppo_clip_fraction, "-clip-fraction",
+      "PPO: fraction of samples clipped in the updates that ended in a trial", "fraction of samples", true);
+  add(&TrialRecord::ppo_entropy, "-entropy", "PPO: policy entropy in the updates that ended in a trial",
+      "entropy (nats)", false);
+  return charts;
+}
+
 svg::Chart attention_chart(const Group& g, const ChartSpan& span, const std::string& id) {
   static constexpr const char* kBodyColors[] = {"#1b3a87", "#c0392b", "#27ae60",
                                                 "#8e44ad", "#e67e22", "#16a085"};

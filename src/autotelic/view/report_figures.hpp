@@ -4,6 +4,7 @@
 //                    band, the hand-coded tracker's level
 //   Figure 7         TSS per trial, the mix of r (+, -, 0) per trial and the mean temperature per trial
 //   Drives           energy, starving, meals and bumps per trial, for runs with drives
+//   PPO              the mean value and the updates' approximate KL, clip fraction and entropy per trial
 //   Attention        the share of steps each body had the robot's attention
 // and the overview chart of every experiment's median score. The pictures of the arena and of recorded steps
 // (Figures 2, 4 and 6) are view/report_pictures.hpp's, included here.
@@ -70,6 +71,12 @@ svg::Chart attention_chart(const Group& group, const ChartSpan& span, const std:
 /// with several seeds the median and its band), with ids `id`-energy-mean, -energy-min, -starving, -meals and
 /// -bumps.
 std::vector<svg::Chart> drives_charts(const Group& group, const ChartSpan& span, const std::string& id);
+
+/// PPO per trial (docs/how-to/run-folder.md), for runs whose trials.csv has PPO's columns: one chart each
+/// of ppo_value_mean, ppo_approx_kl, ppo_clip_fraction (y from 0 to 1) and ppo_entropy, drawn as seed_chart
+/// draws but through the trials that have a value only (no update ended in the others), with ids
+/// `id`-value, -approx-kl, -clip-fraction and -entropy.
+std::vector<svg::Chart> ppo_charts(const Group& group, const ChartSpan& span, const std::string& id);
 
 /// The median score per trial of every learning experiment whose world has a leg body over trials 1-150,
 /// with the hand-coded tracker's level (`hand_level`, NaN for none). Each line is named by its group's entry
