@@ -68,13 +68,15 @@ py::array view(const float* data, std::vector<py::ssize_t> shape, py::handle own
 // the paper's, then in_view_NAME, centred_NAME, attention_NAME for each of `columns.bodies`, interest_mean,
 // for an actor-critic run (its rows have a value) value_mean and td_error_mean, tss_BANK for each of
 // `columns.tss_banks` (NaN where a row has none), for a robot with drives (its rows have them) energy_mean ..
-// restless_mean, and interest_NAME for each of `columns.mix_parts`. Int columns are int64, the others
-// float64.
+// restless_mean, interest_NAME for each of `columns.mix_parts`, and for a run of a learner with PPO's
+// columns (its rows have them) ppo_value_mean, ppo_approx_kl, ppo_clip_fraction and ppo_entropy (NaN where no
+// update ended). Int columns are int64, the others float64.
 py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
                         experiment::TrialColumnSet columns) {
   const std::size_t n = trials.size() > from ? trials.size() - from : 0;
   columns.value = n > 0 && trials[from].has_value;
   columns.drives = n > 0 && trials[from].has_drives;
+  columns.ppo = n > 0 && trials[from].has_ppo;
   py::dict d;
   for (const experiment::TrialColumnGroup* g : experiment::kCsvGroups) {
     for (int item = 0; item < g->repeats(columns); ++item) {

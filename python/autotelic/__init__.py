@@ -196,8 +196,10 @@ class Trials(dict):
     centred_NAME and attention_NAME for each body of the world, then interest_mean (the signal's mean
     interest per trial), then for an actor-critic run value_mean and td_error_mean, when the senses are
     more than the camera tss_BANK for each predicted bank (the trial's mean squared error of its cells), for
-    a robot with drives energy_mean, energy_min, starving, bumps, meals, distance_m and restless_mean, and
-    for a mixed signal interest_NAME for each of its parts (the order of experiment/trial_columns.hpp)."""
+    a robot with drives energy_mean, energy_min, starving, bumps, meals, distance_m and restless_mean, for
+    a mixed signal interest_NAME for each of its parts, and for a learner with PPO's columns ppo_value_mean,
+    ppo_approx_kl, ppo_clip_fraction and ppo_entropy (NaN in a trial in which no update ended), in the order
+    of experiment/trial_columns.hpp."""
 
     def to_pandas(self):
         """The same as a pandas DataFrame (needs pandas)."""

@@ -278,6 +278,21 @@ def test_parsed_trials_gain_the_drives_and_mix_part_columns_when_the_file_has_th
     assert cols["interest_drives"][0] == -0.25
 
 
+PPO_COLUMNS = ["ppo_value_mean", "ppo_approx_kl", "ppo_clip_fraction", "ppo_entropy"]
+
+
+def test_parsed_trials_gain_the_ppo_columns_last_nan_where_no_update_ended():
+    header = ",".join(PAPER_COLUMNS + ["interest_mean"] + DRIVE_COLUMNS + PPO_COLUMNS)
+    drives = "0.625,0.0625,0.25,7,3,1.875,0.375"
+    rows = ["1,360,0.5,0.75,0.25,1.5,10,20,330,50,0.125," + drives + ",-0.5,0.015625,0.25,5.5",
+            "2,360,0.5,0.75,0.25,1.5,10,20,330,50,0.125," + drives + ",-0.25,,,"]
+    cols = autotelic._core.parse_trials_csv(header + "\n" + "\n".join(rows) + "\n", "<trials.csv>")
+    assert list(cols)[-4:] == PPO_COLUMNS
+    assert cols["ppo_value_mean"].tolist() == [-0.5, -0.25]
+    assert cols["ppo_approx_kl"][0] == 0.015625 and cols["ppo_entropy"][0] == 5.5
+    assert all(np.isnan(cols[c][1]) for c in PPO_COLUMNS[1:])
+
+
 def test_a_paper_run_has_no_drives_or_mix_part_columns(internal):
     cols = autotelic.Run(internal).run_trials(1)
     assert list(cols) == COLUMNS
