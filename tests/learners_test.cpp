@@ -5,9 +5,13 @@
 #include "autotelic/agent/learners.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <csignal>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,8 +20,10 @@
 #include "autotelic/experiment/step.hpp"
 #include "autotelic/io/checkpoint.hpp"
 #include "autotelic/io/run_folder.hpp"
+#include "autotelic/io/session.hpp"
 #include "autotelic/learn/network_codec.hpp"
 #include "autotelic/sim/motor.hpp"
+#include "test_support.hpp"
 
 using namespace autotelic;
 using namespace autotelic::agent;
@@ -346,4 +352,35 @@ TEST(RegisteredLearner, ACrbpRunsHeaderHasNoPpoColumns) {
   Config handcoded = rollout_config(1);
   handcoded.run.controller = "handcoded";
   EXPECT_FALSE(io::has_ppo_columns(handcoded));
+}
+
+TEST(RegisteredLearner, APpoRunsFolderStoppedAndResumedHasTheUnbrokenOnesBytes) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(testing::TempDir()) / ("learners-ppo-" + std::to_string(getpid()));
+  fs::remove_all(root);
+  Config c = rollout_config(4);
+  c.run.checkpoint_every = 1;
+  ASSERT_EQ(io::run_new((root / "straight").string(), c, {}).exit_code, 0);
+  std::atomic<int> stop{0};
+  io::SessionOptions o;
+  o.stop = &stop;
+  o.on_trial = [&](int done, int) {
+    if (done == 2) stop = SIGTERM;
+  };
+  ASSERT_EQ(io::run_new((root / "stopped").string(), c, o).exit_code, 128 + SIGTERM);
+  ASSERT_TRUE(fs::exists(root / "stopped" / io::kCheckpointFile));
+  const io::SessionResult resumed = io::resume((root / "stopped").string(), 1, {});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.message;
+  for (const char* f : {io::kTrialsFile, io::kSummaryFile, io::kNetworkFile}) {
+    EXPECT_EQ(testing_support::slurp(root / "stopped" / f), testing_support::slurp(root / "straight" / f))
+        << f;
+  }
+  io::RunFolder folder;
+  ASSERT_EQ(io::read_run_folder((root / "stopped").string(), folder), "");
+  ASSERT_EQ(folder.trials.size(), 4u);
+  for (const TrialRecord& r : folder.trials) EXPECT_TRUE(r.has_ppo) << r.trial;
+  const std::string csv = testing_support::slurp(root / "stopped" / io::kTrialsFile);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_TRUE(header.ends_with(",ppo_value_mean,ppo_approx_kl,ppo_clip_fraction,ppo_entropy")) << header;
+  fs::remove_all(root);
 }
