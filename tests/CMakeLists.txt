@@ -139,6 +139,15 @@ foreach(kind scalar map)
   set_tests_properties(kill_resume_ac_${kind} PROPERTIES TIMEOUT 600)
 endforeach()
 
+# PPO with each policy: its rollout so far, Adam's moments and the ppo_* columns of trials.csv are in every
+# checkpoint (its records keep the PPO group).
+foreach(policy srn mlp)
+  add_test(NAME kill_resume_ppo_${policy}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/ppo_${policy}.toml 4 7 ${ac_trials})
+  set_tests_properties(kill_resume_ppo_${policy} PROPERTIES TIMEOUT 600)
+endforeach()
+
 # A mix under the actor-critic: each part's state and its running spread are in every checkpoint.
 add_test(NAME kill_resume_mix
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>

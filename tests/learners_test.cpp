@@ -384,3 +384,16 @@ TEST(RegisteredLearner, APpoRunsFolderStoppedAndResumedHasTheUnbrokenOnesBytes) 
   EXPECT_TRUE(header.ends_with(",ppo_value_mean,ppo_approx_kl,ppo_clip_fraction,ppo_entropy")) << header;
   fs::remove_all(root);
 }
+
+TEST(LearnerRegistry, OfTheBuiltInLearnersPpoAloneHasPpoColumnsAndItsRunsEndWithThem) {
+  for (const char* name : {"crbp", "actor-critic", "ppo"}) {
+    ASSERT_NE(find_learner(name), nullptr) << name;
+    EXPECT_EQ(find_learner(name)->ppo_columns, std::string(name) == "ppo") << name;
+  }
+  const ConfigResult r = config_from_overrides({"learning.learner=ppo"});
+  ASSERT_TRUE(r.ok()) << (r.errors.empty() ? "" : r.errors.front());
+  ASSERT_TRUE(io::has_ppo_columns(r.config));
+  EXPECT_FALSE(io::has_value_columns(r.config));  // its V is ppo_value_mean
+  EXPECT_TRUE(io::trials_csv_header(io::trial_column_set(r.config))
+                  .ends_with(",interest_mean,ppo_value_mean,ppo_approx_kl,ppo_clip_fraction,ppo_entropy"));
+}
