@@ -70,13 +70,14 @@ py::array view(const float* data, std::vector<py::ssize_t> shape, py::handle own
 // `columns.tss_banks` (NaN where a row has none), for a robot with drives (its rows have them) energy_mean ..
 // restless_mean, interest_NAME for each of `columns.mix_parts`, and for a run of a learner with PPO's
 // columns (its rows have them) ppo_value_mean, ppo_approx_kl, ppo_clip_fraction and ppo_entropy (NaN where no
-// update ended). Int columns are int64, the others float64.
+// update ended). The learners' groups need `columns` and the rows both: PPO's rows have a value too, but its
+// file has no value_mean. Int columns are int64, the others float64.
 py::dict trials_columns(const std::vector<experiment::TrialRecord>& trials, std::size_t from,
                         experiment::TrialColumnSet columns) {
   const std::size_t n = trials.size() > from ? trials.size() - from : 0;
-  columns.value = n > 0 && trials[from].has_value;
+  columns.value = columns.value && n > 0 && trials[from].has_value;
   columns.drives = n > 0 && trials[from].has_drives;
-  columns.ppo = n > 0 && trials[from].has_ppo;
+  columns.ppo = columns.ppo && n > 0 && trials[from].has_ppo;
   py::dict d;
   for (const experiment::TrialColumnGroup* g : experiment::kCsvGroups) {
     for (int item = 0; item < g->repeats(columns); ++item) {

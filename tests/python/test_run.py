@@ -293,6 +293,16 @@ def test_parsed_trials_gain_the_ppo_columns_last_nan_where_no_update_ended():
     assert all(np.isnan(cols[c][1]) for c in PPO_COLUMNS[1:])
 
 
+def test_a_ppo_run_ends_with_the_ppo_columns_as_its_file_does(internal):
+    run = autotelic.Run(internal.replace(set={"learning.learner": "ppo"}))
+    cols = run.run_trials(4)
+    assert list(cols)[-4:] == PPO_COLUMNS
+    assert list(cols) == run.trials_csv().splitlines()[0].split(",")  # no value_mean: its V is ppo_value_mean
+    updated = ~np.isnan(cols["ppo_approx_kl"])
+    assert updated.any() and not updated.all()  # a rollout of 512 steps ends in some 360-step trials only
+    assert (np.isnan(cols["ppo_entropy"]) == ~updated).all()
+
+
 def test_a_paper_run_has_no_drives_or_mix_part_columns(internal):
     cols = autotelic.Run(internal).run_trials(1)
     assert list(cols) == COLUMNS
