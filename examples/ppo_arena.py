@@ -1,17 +1,30 @@
 """PPO in the paper's arena: CleanRL's single-file ppo.py (discrete actions) in PyTorch on autotelic.VectorArenaEnv.
 
-The policy sees the 40 x 10 camera image (flattened to 400 values) and picks a motor level 0..8; an episode is
-one trial. The reward is the env's: "score" (the task with a known answer: the hand-coded tracker scores
-about 0.94), "visual-centroid", "none", an intrinsic signal ("prediction-error", "rnd", "error-centroid", ...)
-or a weighted mix of them. Writes one CSV row per finished episode and, with --plot, its score, visible and
-attention per body against env steps.
+Every env of autotelic runs. The policy sees the observation flattened: the 40 x 10 camera image (400 values),
+or with more senses (a Dict observation: camera, sonar, heading, error) each bank flattened and concatenated in
+the order of S's banks (the config's senses); with --prev-action also the previous step's action levels / 8
+(the paper's Min; the stop level 4 before an episode's first action). The action is a motor level 0..8
+(Discrete(9)), or for a mobile robot (robot.mobile, configs/homeostasis.toml) a turn and a drive level
+(MultiDiscrete([9, 9])): one categorical head per group, the log-probability and the entropy summed over the
+heads. An episode is one trial. The reward is the env's: "score" (the task with a known answer: the
+hand-coded tracker scores about 0.94), "visual-centroid", "drives", "none", an intrinsic signal
+("prediction-error", "rnd", "error-centroid", ...) or a weighted mix of them. Writes one CSV row per finished
+episode (with drives also its meals, starving, energy and the other drive measures of trials.csv, summed from
+the env's per-step info) and, with --plot, its score, visible and attention per body against env steps.
 
 The defaults are CleanRL's but for 16 envs, a learning rate of 2.5e-3 (not 2.5e-4), rewards divided by the
 running std of the discounted return, and truncated episodes bootstrapped from V(final obs); chosen on
 "score", where they reach a running mean score of 0.8 in 17k-35k env steps and 0.94 by 300k (3 seeds).
 
-Usage: python3 examples/ppo_arena.py [--reward score | NAME | NAME=W,NAME=W] [--config TOML]
-       [--total-steps N] [--num-envs N] [--num-steps N] [--seed N] [--out CSV] [--plot PNG]
+Matched to the C++ learner (learning.learner = "ppo", ppo.policy = "mlp"): each ppo.* key has its flag,
+ppo.rollout_steps --num-steps with --num-envs 1 (its one stream of experience), ppo.epochs --update-epochs,
+ppo.minibatches --num-minibatches, ppo.lr --learning-rate, ppo.clip --clip-coef, ppo.gamma --gamma,
+ppo.lambda --gae-lambda, ppo.vf_coef --vf-coef, ppo.ent_coef --ent-coef, ppo.max_grad_norm --max-grad-norm,
+ppo.hidden --hidden; and --no-anneal-lr, --norm-adv, --norm-reward (the return's running std), --prev-action
+(its inputs are S and Min). --set passes config keys as `autotelic run --set` does.
+
+Usage: python3 examples/ppo_arena.py [--reward score | NAME | NAME=W,NAME=W] [--config TOML] [--set KEY=VALUE]
+       [--total-steps N] [--num-envs N] [--num-steps N] [--prev-action] [--seed N] [--out CSV] [--plot PNG]
 """
 
 import argparse
@@ -50,9 +63,11 @@ def parse_args(argv=None) -> argparse.Namespace:
     flag = argparse.BooleanOptionalAction
     p.add_argument("--reward", type=parse_reward, default="score", help="a name, or name=weight,name=weight")
     p.add_argument("--config", default=None, help="a TOML config (default: the paper's world)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="a config key over the config's, as autotelic run --set (repeatable)")
     p.add_argument("--total-steps", type=int, default=500_000, help="env steps (all envs together)")
     p.add_argument("--num-envs", type=int, default=16)
-    p.add_argument("--num-steps", type=int, default=128, help="rollout length per env and update")
+    p.add_argument("--num-steps", type=int, default=128, help="rollout length per env and update (ppo.rollout_steps)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--threads", type=int, default=1, help="threads stepping the envs (0: one per core)")
     p.add_argument("--torch-threads", type=int, default=1)
@@ -71,7 +86,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--vf-coef", type=float, default=0.5)
     p.add_argument("--max-grad-norm", type=float, default=0.5)
     p.add_argument("--target-kl", type=float, default=None)
-    p.add_argument("--hidden", type=int, default=64, help="units in each of the two hidden layers")
+    p.add_argument("--hidden", type=int, default=64, help="units in each of the two hidden layers (ppo.hidden)")
+    p.add_argument("--prev-action", action=flag, default=False,
+                   help="append the previous step's action levels / 8 (the paper's Min) to the observation")
     p.add_argument("--norm-reward", action=flag, default=True,
                    help="divide rewards by a running std of the discounted return (CleanRL's continuous PPO)")
     p.add_argument("--bootstrap-truncated", action=flag, default=True,
@@ -102,10 +119,13 @@ def layer_init(layer: nn.Linear, std: float = np.sqrt(2), bias_const: float = 0.
 
 
 class Agent(nn.Module):
-    """Separate actor and critic MLPs (inputs-hidden-hidden, tanh) on the flattened image."""
+    """Separate actor and critic MLPs (inputs-hidden-hidden, tanh) on the flattened observation; the actor
+    has one categorical head per action group (``nvec``: [9], or [9, 9] for a mobile robot's turn and drive)."""
 
-    def __init__(self, inputs: int, actions: int, hidden: int):
+    def __init__(self, inputs: int, nvec, hidden: int):
         super().__init__()
+        self.nvec = [int(k) for k in nvec]
+        actions = sum(self.nvec)
 
         def mlp(outputs, std):
             return nn.Sequential(layer_init(Linear(inputs, hidden)), nn.Tanh(),
@@ -119,10 +139,13 @@ class Agent(nn.Module):
         return self.critic(x)
 
     def get_action_and_value(self, x, action=None):
-        probs = Categorical(logits=self.actor(x))
+        """Actions (batch, groups), their log-probabilities and entropies (each summed over the heads), V."""
+        heads = [Categorical(logits=logits) for logits in torch.split(self.actor(x), self.nvec, dim=1)]
         if action is None:
-            action = probs.sample()
-        return action, probs.log_prob(action), probs.entropy(), self.critic(x)
+            action = torch.stack([h.sample() for h in heads], dim=1)
+        logprob = sum(h.log_prob(action[:, k]) for k, h in enumerate(heads))
+        entropy = sum(h.entropy() for h in heads)
+        return action, logprob, entropy, self.critic(x)
 
 
 class RewardScale:
@@ -145,9 +168,48 @@ class RewardScale:
         return reward / np.sqrt(self.var + self.epsilon)
 
 
-def episode_rows(infos, global_step: int, wall_s: float, bodies) -> list:
+DRIVE_COLUMNS = ["energy_mean", "energy_min", "starving", "bumps", "meals", "distance_m", "restless_mean"]
+
+
+class DriveTotals:
+    """Each env's drive measures of its episode so far, as trials.csv has them for a trial (energy_mean,
+    energy_min, starving: the fraction of steps at energy 0, bumps, meals, distance_m, restless_mean), summed
+    from the per-step infos (energy, bumped, meals, moved_m, restless) over the steps that performed an action.
+    The env's episode measures (infos["measures"]) hold no drives."""
+
+    def __init__(self, num_envs: int):
+        self.steps = np.zeros(num_envs, dtype=np.int64)
+        self.energy_sum, self.restless_sum, self.distance_m = (np.zeros(num_envs) for _ in range(3))
+        self.energy_min = np.full(num_envs, np.inf)
+        self.starving, self.bumps, self.meals = (np.zeros(num_envs, dtype=np.int64) for _ in range(3))
+
+    def add(self, infos, acted: np.ndarray) -> None:
+        """One step of every env; ``acted`` False where it was an autoreset (no step of an episode)."""
+        energy = np.asarray(infos["energy"], dtype=np.float64)
+        self.steps += acted
+        self.energy_sum += np.where(acted, energy, 0.0)
+        self.energy_min = np.where(acted, np.minimum(self.energy_min, energy), self.energy_min)
+        self.starving += acted & (energy <= 0.0)
+        self.bumps += acted & np.asarray(infos["bumped"], dtype=bool)
+        self.meals += np.where(acted, np.asarray(infos["meals"], dtype=np.int64), 0)
+        self.distance_m += np.where(acted, np.asarray(infos["moved_m"], dtype=np.float64), 0.0)
+        self.restless_sum += np.where(acted, np.asarray(infos["restless"], dtype=np.float64), 0.0)
+
+    def take(self, i: int) -> dict:
+        """Env ``i``'s episode's measures; its totals start again."""
+        n = max(int(self.steps[i]), 1)
+        row = {"energy_mean": self.energy_sum[i] / n, "energy_min": self.energy_min[i],
+               "starving": self.starving[i] / n, "bumps": int(self.bumps[i]), "meals": int(self.meals[i]),
+               "distance_m": self.distance_m[i], "restless_mean": self.restless_sum[i] / n}
+        self.steps[i] = self.starving[i] = self.bumps[i] = self.meals[i] = 0
+        self.energy_sum[i] = self.restless_sum[i] = self.distance_m[i] = 0.0
+        self.energy_min[i] = np.inf
+        return {k: (v if isinstance(v, int) else float(v)) for k, v in row.items()}
+
+
+def episode_rows(infos, global_step: int, wall_s: float, bodies, drives: DriveTotals = None) -> list:
     """The CSV rows of the episodes that ended at this step: infos["measures"] under its mask (or
-    infos["episode"], Gymnasium's RecordEpisodeStatistics name)."""
+    infos["episode"], Gymnasium's RecordEpisodeStatistics name), and with ``drives`` its drive measures."""
     key = next((k for k in ("measures", "episode") if k in infos), None)
     if key is None:
         return []
@@ -159,8 +221,19 @@ def episode_rows(infos, global_step: int, wall_s: float, bodies) -> list:
                "score": float(ep["score"][i]), "visible": float(ep["visible"][i])}
         for name in bodies:
             row[f"attention_{name}"] = float(ep[f"attention_{name}"][i])
+        if drives is not None:
+            row.update(drives.take(i))
         rows.append(row)
     return rows
+
+
+def flatten(obs, keys, num_envs: int) -> torch.Tensor:
+    """(num_envs, inputs) float32: the camera image (``keys`` None), or the banks of a Dict observation
+    flattened and concatenated in the order ``keys``."""
+    if keys is None:
+        return torch.from_numpy(np.asarray(obs, dtype=np.float32).reshape(num_envs, -1))
+    return torch.from_numpy(np.concatenate([np.asarray(obs[k], dtype=np.float32).reshape(num_envs, -1)
+                                            for k in keys], axis=1))
 
 
 def running(values, window: int, how=np.median) -> np.ndarray:
@@ -179,7 +252,8 @@ def plot(rows, bodies, window: int, target: float, path: str, title: str) -> Non
     fig, ax = plt.subplots(figsize=(8, 4.5))
     steps = np.array([r["global_step"] for r in rows])
     last = np.append(steps[1:] != steps[:-1], True)  # one point per step at which episodes ended
-    for key in ["score", "visible"] + [f"attention_{b}" for b in bodies]:
+    drives = [k for k in ("energy_mean", "starving") if k in rows[0]]
+    for key in ["score", "visible"] + [f"attention_{b}" for b in bodies] + drives:
         ax.plot(steps[last], running([r[key] for r in rows], window)[last], label=key, lw=1.5)
     ax.axhline(target, color="gray", ls="--", lw=1, label=f"score {target}")
     ax.set(xlabel="env steps", ylabel=f"running median ({window} episodes)", ylim=(0, 1.02), title=title)
@@ -198,19 +272,36 @@ def main(argv=None) -> list:
     torch.set_num_threads(args.torch_threads)
     torch.use_deterministic_algorithms(True)
 
-    envs = autotelic.VectorArenaEnv(args.num_envs, args.config, reward=args.reward, threads=args.threads)
+    config = autotelic.load_config(args.config, set=args.set) if args.set else args.config
+    envs = autotelic.VectorArenaEnv(args.num_envs, config, reward=args.reward, threads=args.threads)
     bodies = list(envs.body_names)
-    obs_size = int(np.prod(envs.single_observation_space.shape))
     n, steps = args.num_envs, args.num_steps
     batch_size = n * steps
     num_updates = max(1, args.total_steps // batch_size)
+    # Discrete(9): one group of 9 levels; a mobile robot's MultiDiscrete([9, 9]): turn and drive.
+    space = envs.single_action_space
+    nvec = [int(k) for k in np.atleast_1d(space.nvec)] if hasattr(space, "nvec") else [int(space.n)]
+    groups = len(nvec)
+    stop = torch.tensor([(k - 1) / 2 for k in nvec])  # each group's stop level (4 of 0..8)
+
+    first_obs, first_infos = envs.reset(seed=args.seed)
+    keys = list(first_obs.keys()) if isinstance(first_obs, dict) else None  # S's banks, in S's order
+    drives = DriveTotals(n) if "energy" in first_infos else None  # the infos hold the drives
+    prev = stop.repeat(n, 1)  # the previous step's action levels (Min * 8)
+
+    def observe(o):
+        x = flatten(o, keys, n)
+        return torch.cat([x, prev / (torch.tensor(nvec) - 1)], dim=1) if args.prev_action else x
+
+    next_obs = observe(first_obs)
+    obs_size = next_obs.shape[1]
 
     scale = RewardScale(n, args.gamma) if args.norm_reward else None
-    agent = Agent(obs_size, int(envs.single_action_space.n), args.hidden)
+    agent = Agent(obs_size, nvec, args.hidden)
     optimizer = optim.Adam(agent.parameters(), lr=args.learning_rate, eps=1e-5)
 
     obs = torch.zeros((steps, n, obs_size))
-    actions = torch.zeros((steps, n), dtype=torch.long)
+    actions = torch.zeros((steps, n, groups), dtype=torch.long)
     logprobs = torch.zeros((steps, n))
     rewards = torch.zeros((steps, n))
     terminated = torch.zeros((steps, n))
@@ -219,10 +310,9 @@ def main(argv=None) -> list:
     values = torch.zeros((steps, n))
 
     columns = ["global_step", "wall_s", "env", "episode_return", "length", "score", "visible"]
-    columns += [f"attention_{b}" for b in bodies]
+    columns += [f"attention_{b}" for b in bodies] + (DRIVE_COLUMNS if drives else [])
     rows, reached = [], None
     global_step, start = 0, time.time()
-    next_obs = torch.from_numpy(np.asarray(envs.reset(seed=args.seed)[0], dtype=np.float32).reshape(n, -1))
     next_reset = torch.zeros(n, dtype=torch.bool)  # Gymnasium 1.0: the next step call resets these envs
 
     for update in range(1, num_updates + 1):
@@ -239,15 +329,19 @@ def main(argv=None) -> list:
             actions[step] = action
             logprobs[step] = logprob
 
-            o, reward, term, trunc, infos = envs.step(action.numpy())
+            o, reward, term, trunc, infos = envs.step(action.numpy() if groups > 1 else action[:, 0].numpy())
             reward = np.asarray(reward, dtype=np.float64)
             rewards[step] = torch.from_numpy((scale(reward, term | trunc) if scale else reward).astype(np.float32))
             terminated[step] = torch.from_numpy(term.astype(np.float32))
             ended[step] = torch.from_numpy((term | trunc).astype(np.float32))
-            next_obs = torch.from_numpy(np.asarray(o, dtype=np.float32).reshape(n, -1))
+            if drives is not None:
+                drives.add(infos, acted[step].numpy())
+            # An autoreset step ignored its action: the new episode starts from the stop levels.
+            prev = torch.where(acted[step][:, None], action.float(), stop)
+            next_obs = observe(o)
             next_reset = torch.from_numpy(term | trunc)
 
-            for row in episode_rows(infos, global_step, time.time() - start, bodies):
+            for row in episode_rows(infos, global_step, time.time() - start, bodies, drives):
                 rows.append(row)
                 recent = [r["score"] for r in rows[-args.window:]]
                 if reached is None and len(recent) == args.window and np.mean(recent) >= args.target_score:
@@ -268,7 +362,7 @@ def main(argv=None) -> list:
             returns = advantages + values
 
         b_obs = obs.reshape(-1, obs_size)
-        b_logprobs, b_actions = logprobs.reshape(-1), actions.reshape(-1)
+        b_logprobs, b_actions = logprobs.reshape(-1), actions.reshape(-1, groups)
         b_advantages, b_returns, b_values = advantages.reshape(-1), returns.reshape(-1), values.reshape(-1)
         b_inds = np.flatnonzero(acted.reshape(-1).numpy())
         clipfracs = []
@@ -309,8 +403,10 @@ def main(argv=None) -> list:
             recent = rows[-args.window:]
             mean = (lambda key: np.mean([r[key] for r in recent]) if recent else float("nan"))
             sps = global_step / (time.time() - start)
+            fed = (f"meals {mean('meals'):.2f} starving {mean('starving'):.3f} energy {mean('energy_mean'):.3f} "
+                   if drives else "")
             print(f"update {update}/{num_updates} step {global_step} sps {sps:.0f} episodes {len(rows)} "
-                  f"score {mean('score'):.3f} visible {mean('visible'):.3f} return {mean('episode_return'):.2f} "
+                  f"score {mean('score'):.3f} visible {mean('visible'):.3f} return {mean('episode_return'):.2f} {fed}"
                   f"pg {pg_loss.item():.3f} v {v_loss.item():.4f} ent {entropy_loss.item():.3f} "
                   f"kl {approx_kl.item():.4f} clip {np.mean(clipfracs):.3f}", flush=True)
 
