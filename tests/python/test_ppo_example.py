@@ -67,3 +67,91 @@ def test_a_malformed_mix_is_refused(ppo, bad, capsys):
         ppo["parse_args"](["--reward", bad])
     assert exit.value.code == 2
     assert "--reward" in capsys.readouterr().err
+
+
+DRIVES = ["energy_mean", "energy_min", "starving", "bumps", "meals", "distance_m", "restless_mean"]
+HOMEOSTASIS = str(EXAMPLE.parents[1] / "configs" / "homeostasis.toml")
+SONAR = str(EXAMPLE.parents[1] / "configs" / "sonar.toml")
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        return reader.fieldnames, list(reader)
+
+
+def test_one_head_per_motor_group_summed(ppo):
+    torch = pytest.importorskip("torch")
+    torch.manual_seed(0)
+    agent = ppo["Agent"](7, [9, 9], 16)
+    x = torch.rand(5, 7)
+    action, logprob, entropy, value = agent.get_action_and_value(x)
+    assert action.shape == (5, 2) and logprob.shape == entropy.shape == (5,) and value.shape == (5, 1)
+    assert int(action.min()) >= 0 and int(action.max()) <= 8
+    logits = agent.actor(x)
+    assert logits.shape == (5, 18)
+    turn, drive = torch.log_softmax(logits[:, :9], 1), torch.log_softmax(logits[:, 9:], 1)
+    expected = turn.gather(1, action[:, :1]).flatten() + drive.gather(1, action[:, 1:]).flatten()
+    assert torch.allclose(logprob, expected, atol=1e-6)
+    # Near-uniform heads at init (the actor's last layer has gain 0.01): entropy about 2 ln 9.
+    assert torch.allclose(entropy, torch.full((5,), 2 * math.log(9)), atol=1e-3)
+    _, again, _, _ = agent.get_action_and_value(x, action)
+    assert torch.equal(again, logprob)
+
+
+def test_a_dict_observation_is_flattened_in_the_order_of_its_banks(ppo):
+    np = pytest.importorskip("numpy")
+    obs = {"camera": np.zeros((2, 10, 40), np.float32), "sonar": np.ones((2, 1, 16), np.float32)}
+    x = ppo["flatten"](obs, ["camera", "sonar"], 2)
+    assert tuple(x.shape) == (2, 416)
+    assert float(x[:, :400].sum()) == 0 and float(x[:, 400:].sum()) == 32
+
+
+def test_a_mobile_robot_with_drives_trains_with_the_cpp_learners_settings(ppo, tmp_path, capsys):
+    # One stream of experience, rollouts of 512, no annealing, Min in the input: the C++ learner's settings.
+    out = tmp_path / "drives.csv"
+    rows = ppo["main"](["--config", HOMEOSTASIS, "--reward", "drives", "--seed", "2", "--num-envs", "1",
+                        "--num-steps", "512", "--total-steps", "1024", "--no-anneal-lr", "--prev-action",
+                        "--update-epochs", "2", "--out", str(out)])
+    header, written = read_csv(out)
+    bodies = autotelic.VectorArenaEnv(1, HOMEOSTASIS).body_names
+    assert header == FIXED + [f"attention_{b}" for b in bodies] + DRIVES
+    assert len(written) == len(rows) == 2  # two trials of 360 steps in 1024
+    decay = autotelic.load_config(HOMEOSTASIS)["drives.energy_decay"]
+    for row in written:
+        v = {k: float(x) for k, x in row.items()}
+        assert all(math.isfinite(x) for x in v.values()), row
+        assert v["length"] == 360 and v["meals"] >= 0 and v["bumps"] >= 0 and v["distance_m"] >= 0
+        assert 0 <= v["starving"] <= 1 and 0 <= v["energy_min"] <= v["energy_mean"] <= 1
+        if v["meals"] == 0:  # energy falls from drives.energy_start = 1 by the decay on each of the trial's steps
+            assert v["energy_min"] == pytest.approx(1 - decay * v["length"])
+            assert v["energy_mean"] == pytest.approx(1 - decay * (v["length"] + 1) / 2)
+    assert "meals " in capsys.readouterr().out
+
+
+def test_a_dict_observation_env_trains_and_writes_its_csv(ppo, tmp_path):
+    out = tmp_path / "sonar.csv"
+    rows = ppo["main"](["--config", SONAR, "--set", 'senses=["camera", "sonar", "heading"]',
+                        "--reward", "score", "--seed", "1", "--num-envs", "2", "--num-steps", "64",
+                        "--total-steps", "768", "--prev-action", "--quiet", "--out", str(out)])
+    header, written = read_csv(out)
+    assert header == FIXED + [f"attention_{b}" for b in autotelic.VectorArenaEnv(1).body_names]
+    assert len(written) == len(rows) == 2
+    assert all(float(r["length"]) == 360 and 0 <= float(r["score"]) <= 1 for r in written)
+
+
+def test_prev_action_adds_one_input_per_motor_group(ppo, monkeypatch):
+    sizes = []
+    agent = ppo["Agent"]
+
+    def recording(inputs, nvec, hidden):
+        sizes.append((inputs, list(nvec)))
+        return agent(inputs, nvec, hidden)
+
+    monkeypatch.setitem(ppo["main"].__globals__, "Agent", recording)
+    common = ["--num-envs", "1", "--num-steps", "16", "--total-steps", "16", "--quiet"]
+    ppo["main"](common + ["--config", HOMEOSTASIS, "--reward", "drives"])
+    ppo["main"](common + ["--config", HOMEOSTASIS, "--reward", "drives", "--prev-action"])
+    ppo["main"](common + ["--config", SONAR, "--prev-action"])
+    ppo["main"](common + ["--prev-action"])
+    assert sizes == [(400, [9, 9]), (402, [9, 9]), (417, [9]), (401, [9])]
