@@ -1,16 +1,16 @@
 """PPO in the paper's arena: CleanRL's single-file ppo.py (discrete actions) in PyTorch on autotelic.VectorArenaEnv.
 
 Every env of autotelic runs. The policy sees the observation flattened: the 40 x 10 camera image (400 values),
-or with more senses (a Dict observation: camera, sonar, heading, error) each bank flattened and concatenated in
-the order of S's banks (the config's senses); with --prev-action also the previous step's action levels / 8
+or with more senses (a Dict observation: camera, sonar, heading, error) each bank flattened and concatenated
+in the order of S's banks (the config's senses); with --prev-action also the previous step's action levels / 8
 (the paper's Min; the stop level 4 before an episode's first action). The action is a motor level 0..8
 (Discrete(9)), or for a mobile robot (robot.mobile, configs/homeostasis.toml) a turn and a drive level
 (MultiDiscrete([9, 9])): one categorical head per group, the log-probability and the entropy summed over the
-heads. An episode is one trial. The reward is the env's: "score" (the task with a known answer: the
-hand-coded tracker scores about 0.94), "visual-centroid", "drives", "none", an intrinsic signal
-("prediction-error", "rnd", "error-centroid", ...) or a weighted mix of them. Writes one CSV row per finished
-episode (with drives also its meals, starving, energy and the other drive measures of trials.csv, summed from
-the env's per-step info) and, with --plot, its score, visible and attention per body against env steps.
+heads. An episode is one trial. The reward is the env's: "score" (the task with a known answer: the hand-coded
+tracker scores about 0.94), "visual-centroid", "drives", "none", an intrinsic signal ("prediction-error",
+"rnd", "error-centroid", ...) or a weighted mix of them. Writes one CSV row per finished episode (with drives
+also its meals, starving, energy and the other drive measures of trials.csv, summed from the env's per-step
+info) and, with --plot, its score, visible and attention per body against env steps.
 
 The defaults are CleanRL's but for 16 envs, a learning rate of 2.5e-3 (not 2.5e-4), rewards divided by the
 running std of the discounted return, and truncated episodes bootstrapped from V(final obs); chosen on
@@ -67,7 +67,8 @@ def parse_args(argv=None) -> argparse.Namespace:
                    help="a config key over the config's, as autotelic run --set (repeatable)")
     p.add_argument("--total-steps", type=int, default=500_000, help="env steps (all envs together)")
     p.add_argument("--num-envs", type=int, default=16)
-    p.add_argument("--num-steps", type=int, default=128, help="rollout length per env and update (ppo.rollout_steps)")
+    p.add_argument("--num-steps", type=int, default=128,
+                   help="rollout length per env and update (ppo.rollout_steps)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--threads", type=int, default=1, help="threads stepping the envs (0: one per core)")
     p.add_argument("--torch-threads", type=int, default=1)
@@ -86,7 +87,8 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--vf-coef", type=float, default=0.5)
     p.add_argument("--max-grad-norm", type=float, default=0.5)
     p.add_argument("--target-kl", type=float, default=None)
-    p.add_argument("--hidden", type=int, default=64, help="units in each of the two hidden layers (ppo.hidden)")
+    p.add_argument("--hidden", type=int, default=64,
+                   help="units in each of the two hidden layers (ppo.hidden)")
     p.add_argument("--prev-action", action=flag, default=False,
                    help="append the previous step's action levels / 8 (the paper's Min) to the observation")
     p.add_argument("--norm-reward", action=flag, default=True,
@@ -120,7 +122,7 @@ def layer_init(layer: nn.Linear, std: float = np.sqrt(2), bias_const: float = 0.
 
 class Agent(nn.Module):
     """Separate actor and critic MLPs (inputs-hidden-hidden, tanh) on the flattened observation; the actor
-    has one categorical head per action group (``nvec``: [9], or [9, 9] for a mobile robot's turn and drive)."""
+    has one categorical head per action group (``nvec``: [9], or [9, 9]: a mobile robot's turn and drive)."""
 
     def __init__(self, inputs: int, nvec, hidden: int):
         super().__init__()
@@ -174,8 +176,8 @@ DRIVE_COLUMNS = ["energy_mean", "energy_min", "starving", "bumps", "meals", "dis
 class DriveTotals:
     """Each env's drive measures of its episode so far, as trials.csv has them for a trial (energy_mean,
     energy_min, starving: the fraction of steps at energy 0, bumps, meals, distance_m, restless_mean), summed
-    from the per-step infos (energy, bumped, meals, moved_m, restless) over the steps that performed an action.
-    The env's episode measures (infos["measures"]) hold no drives."""
+    from the per-step infos (energy, bumped, meals, moved_m, restless) over the steps that performed an
+    action. The env's episode measures (infos["measures"]) hold no drives."""
 
     def __init__(self, num_envs: int):
         self.steps = np.zeros(num_envs, dtype=np.int64)
@@ -403,10 +405,11 @@ def main(argv=None) -> list:
             recent = rows[-args.window:]
             mean = (lambda key: np.mean([r[key] for r in recent]) if recent else float("nan"))
             sps = global_step / (time.time() - start)
-            fed = (f"meals {mean('meals'):.2f} starving {mean('starving'):.3f} energy {mean('energy_mean'):.3f} "
-                   if drives else "")
+            fed = (f"meals {mean('meals'):.2f} starving {mean('starving'):.3f} "
+                   f"energy {mean('energy_mean'):.3f} " if drives else "")
             print(f"update {update}/{num_updates} step {global_step} sps {sps:.0f} episodes {len(rows)} "
-                  f"score {mean('score'):.3f} visible {mean('visible'):.3f} return {mean('episode_return'):.2f} {fed}"
+                  f"score {mean('score'):.3f} visible {mean('visible'):.3f} return {mean('episode_return'):.2f} "
+                  f"{fed}"
                   f"pg {pg_loss.item():.3f} v {v_loss.item():.4f} ent {entropy_loss.item():.3f} "
                   f"kl {approx_kl.item():.4f} clip {np.mean(clipfracs):.3f}", flush=True)
 
