@@ -139,13 +139,28 @@ foreach(kind scalar map)
   set_tests_properties(kill_resume_ac_${kind} PROPERTIES TIMEOUT 600)
 endforeach()
 
-# PPO with each policy: its rollout so far, Adam's moments and the ppo_* columns of trials.csv are in every
-# checkpoint (its records keep the PPO group).
+# PPO with each policy (the srn on a scalar signal, the mlp on the mobile robot with a mix): its rollout so
+# far, Adam's moments, the mlp and the ppo_* columns of trials.csv are in every checkpoint (its records keep
+# the PPO group). Killed at random instants (mid-rollout), and at the fault point in the middle of an update.
+if(AUTOTELIC_SANITIZE)
+  set(ppo_srn_trials 20)
+  set(ppo_mlp_trials 6)
+  set(ppo_updates 2 5)
+else()
+  set(ppo_srn_trials 200)
+  set(ppo_mlp_trials 60)
+  set(ppo_updates 3 40 150)
+endif()
 foreach(policy srn mlp)
+  set(ppo_trials ${ppo_${policy}_trials})
   add_test(NAME kill_resume_ppo_${policy}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/data/ppo_${policy}.toml 4 7 ${ac_trials})
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/ppo_${policy}.toml 4 7 ${ppo_trials})
   set_tests_properties(kill_resume_ppo_${policy} PROPERTIES TIMEOUT 600)
+  add_test(NAME kill_in_update_ppo_${policy}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_in_update_test.sh $<TARGET_FILE:autotelic>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/ppo_${policy}.toml ${ppo_trials} ${ppo_updates})
+  set_tests_properties(kill_in_update_ppo_${policy} PROPERTIES TIMEOUT 600)
 endforeach()
 
 # A mix under the actor-critic: each part's state and its running spread are in every checkpoint.
