@@ -48,11 +48,12 @@ void full_step_signal(benchmark::State& state, const char* signal) {
   full_step(state, c);
 }
 
-// The full step of paper-internal (error-centroid) with either learner (target: the actor-critic at most
-// 1.3x crbp's).
-void full_step_learner(benchmark::State& state, const char* learner) {
+// The full step of paper-internal (error-centroid) with each learner (targets: the actor-critic at most
+// 1.3x crbp's; PPO's srn policy at most 3x, its update amortised over the rollout; the mlp's for the figure).
+void full_step_learner(benchmark::State& state, const char* learner, learn::PpoPolicy policy) {
   experiment::Config c = scenes::paper_internal();
   c.learning.learner = learner;
+  c.learning.ppo.policy = policy;
   c.network.value = agent::learner_value_units(learner);
   full_step(state, c);
 }
@@ -118,7 +119,10 @@ BENCHMARK_CAPTURE(full_step_signal, progress_centroid, "progress-centroid");
 BENCHMARK_CAPTURE(full_step_signal, prediction_error, "prediction-error");
 BENCHMARK_CAPTURE(full_step_signal, learning_progress, "learning-progress");
 BENCHMARK_CAPTURE(full_step_signal, rnd, "rnd");
-BENCHMARK_CAPTURE(full_step_learner, crbp, "crbp")->Name("full_step_learner/crbp");
-BENCHMARK_CAPTURE(full_step_learner, actor_critic, "actor-critic")->Name("full_step_learner/actor-critic");
+BENCHMARK_CAPTURE(full_step_learner, crbp, "crbp", learn::PpoPolicy::kSrn)->Name("full_step_learner/crbp");
+BENCHMARK_CAPTURE(full_step_learner, actor_critic, "actor-critic", learn::PpoPolicy::kSrn)
+    ->Name("full_step_learner/actor-critic");
+BENCHMARK_CAPTURE(full_step_learner, ppo, "ppo", learn::PpoPolicy::kSrn)->Name("full_step_learner/ppo");
+BENCHMARK_CAPTURE(full_step_learner, ppo_mlp, "ppo", learn::PpoPolicy::kMlp)->Name("full_step_learner/ppo-mlp");
 BENCHMARK(BM_Trial)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NumericGuardPerTrial);

@@ -161,6 +161,9 @@ foreach(policy srn mlp)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_in_update_test.sh $<TARGET_FILE:autotelic>
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/ppo_${policy}.toml ${ppo_trials} ${ppo_updates})
   set_tests_properties(kill_in_update_ppo_${policy} PROPERTIES TIMEOUT 600)
+  add_test(NAME seeds_jobs_ppo_${policy}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/seeds_jobs_test.sh $<TARGET_FILE:autotelic>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/ppo_${policy}.toml ${ppo_${policy}_trials})
 endforeach()
 
 # A mix under the actor-critic: each part's state and its running spread are in every checkpoint.
