@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """The experiments of docs/drives.md (docs/how-to/drives.md): does curiosity help a robot that must feed
 itself, or distract it? configs/homeostasis.toml (a mobile robot, the paper's wall, the wall-following decoy
-without legs, three food sources, drives on) under the `drives` signal alone, `error-centroid` alone, `mix`es
-of both at three ratios, and motor learning off; both learners; then the same with the decoy removed.
+without legs, three food sources, drives on) under the `drives` signal alone, `error-centroid` and
+`prediction-error` alone, `mix`es of drives with each at two or three ratios, motor learning off, and the
+hand-coded forager (the ceiling); the three learners (crbp, actor-critic, ppo); then the same with the decoy
+removed.
 
 Each run is `autotelic run` (C++ speed); its trials.csv gives, per seed: over the last 100 trials the means of
 energy_mean, starving, meals, bumps, distance_m, attention on the decoy and on food (the three foods'
@@ -12,6 +14,7 @@ two-sided permutation test of the medians of each condition against `drives` alo
 learning off) go to OUT/tables.md.
 
 Usage: scripts/drives_study.py [OUT_DIR] [--seeds N] [--trials N] [--jobs N] [--bin AUTOTELIC] [--only NAME,..]
+       [--learners crbp,actor-critic,ppo]
 (default OUT_DIR runs/drives, the binary build/bin/autotelic; scripts/build first)."""
 
 import argparse
@@ -39,14 +42,21 @@ BASE = {
     "mix-1:1": dict(MIX, **{"signal.mix.drives": 1.0, "signal.mix.error-centroid": 1.0}),
     "mix-3:1": dict(MIX, **{"signal.mix.drives": 3.0, "signal.mix.error-centroid": 1.0}),
     "mix-1:3": dict(MIX, **{"signal.mix.drives": 1.0, "signal.mix.error-centroid": 3.0}),
+    "prediction-error": {"learning.signal": "prediction-error"},
+    "mix-pe-1:1": dict(MIX, **{"signal.mix.drives": 1.0, "signal.mix.prediction-error": 1.0,
+                               "signal.mix.error-centroid": 0.0}),
+    "mix-pe-3:1": dict(MIX, **{"signal.mix.drives": 3.0, "signal.mix.prediction-error": 1.0,
+                               "signal.mix.error-centroid": 0.0}),
     "off": {"learning.signal": "drives"},  # plus each learner's motor-off rates
+    "forager": {"run.controller": "forager"},  # the ceiling: no learner
 }
 CONDITIONS = {}
 for name, sets in BASE.items():
     CONDITIONS[name] = (sets, 1)
     CONDITIONS["nodecoy-" + name] = (dict(sets, **NO_DECOY), 3)
-MOTOR_OFF = {"crbp": {"learning.eta_reward": 0.0, "learning.eta_punish": 0.0}, "actor-critic": {"ac.eta_actor": 0.0}}
-LEARNERS = {"crbp": {}, "actor-critic": {"learning.learner": "actor-critic"}}
+MOTOR_OFF = {"crbp": {"learning.eta_reward": 0.0, "learning.eta_punish": 0.0}, "actor-critic": {"ac.eta_actor": 0.0},
+             "ppo": {"ppo.lr": 0.0}}
+LEARNERS = {"crbp": {}, "actor-critic": {"learning.learner": "actor-critic"}, "ppo": {"learning.learner": "ppo"}}
 LAST = 100  # trials the late measures average over
 FIRST_MEALS = 5
 MEASURES = ["energy", "starving", "meals", "bumps", "distance", "att_decoy", "att_food", "first5"]
@@ -131,12 +141,12 @@ def summary(xs):
     return f"{statistics.median(xs):.3g} [{q[0]:.3g}, {q[2]:.3g}]"
 
 
-def tables(out, seeds):
+def tables(out, seeds, learners):
     lines = ["# Drives study (scripts/drives_study.py)", "",
              f"Medians [quartiles] over {seeds} seeds; late = the last {LAST} trials; first5 = the trial by which "
              f"the first {FIRST_MEALS} meals were eaten. p: permutation test of the medians against `drives` "
              "alone (p_drives) and against motor learning off (p_off), same learner and world.", ""]
-    for learner in LEARNERS:
+    for learner in learners:
         for world, prefix in (("with the decoy", ""), ("without the decoy", "nodecoy-")):
             lines += [f"## {learner}, {world}", "",
                       "| condition | " + " | ".join(MEASURES) + " |", "|---" * (len(MEASURES) + 1) + "|"]
@@ -174,7 +184,11 @@ def main():
     ap.add_argument("--jobs", type=int, default=os.cpu_count())
     ap.add_argument("--bin", default=str(ROOT / "build" / "bin" / "autotelic"))
     ap.add_argument("--only", default="")
+    ap.add_argument("--learners", default=",".join(LEARNERS))
     a = ap.parse_args()
+    learners = [l for l in a.learners.split(",") if l]
+    if not learners or set(learners) - set(LEARNERS):
+        sys.exit(f"drives_study.py: --learners: names among {', '.join(LEARNERS)} (got {a.learners!r})")
     if a.seeds < 1 or a.trials < LAST or a.jobs < 1:
         sys.exit(f"drives_study.py: --seeds and --jobs must be >= 1 and --trials >= {LAST}")
     names = [n for n in CONDITIONS if not a.only or n in a.only.split(",")]
@@ -182,11 +196,11 @@ def main():
     if unknown:
         sys.exit(f"drives_study.py: unknown condition(s) {', '.join(sorted(unknown))}")
     out = pathlib.Path(a.out)
-    jobs = [(a.bin, out, n, l, k, a.trials) for n in names for l in LEARNERS for k in range(1, a.seeds + 1)]
+    jobs = [(a.bin, out, n, l, k, a.trials) for n in names for l in learners for k in range(1, a.seeds + 1)]
     with multiprocessing.Pool(a.jobs) as pool:
         for _ in pool.imap_unordered(run_one, jobs):
             pass
-    tables(out, a.seeds)
+    tables(out, a.seeds, learners)
     print((out / "tables.md").read_text())
 
 

@@ -585,3 +585,38 @@ TEST(Cli, AnInitNetworkPathWithAQuoteAndABackslashRunsAndItsConfigTomlReadsBack)
   ASSERT_TRUE(back.ok()) << back.errors.front();
   EXPECT_EQ(back.config.run.init_network, (odd / "network.bin").string());
 }
+
+// Every ppo.* key refuses a bad value, and the minibatches must divide the rollout, before a folder is made.
+TEST(Cli, BadPpoSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"ppo.policy=transformer", "ppo.policy"},
+      {"ppo.rollout_steps=1", "ppo.rollout_steps"},
+      {"ppo.rollout_steps=12.5", "ppo.rollout_steps"},
+      {"ppo.epochs=0", "ppo.epochs"},
+      {"ppo.minibatches=0", "ppo.minibatches"},
+      {"ppo.minibatches=5", "ppo.minibatches"},  // does not divide 512
+      {"ppo.minibatches=1024", "ppo.minibatches"},
+      {"ppo.lr=-0.1", "ppo.lr"},
+      {"ppo.lr=2", "ppo.lr"},
+      {"ppo.clip=0", "ppo.clip"},
+      {"ppo.gamma=1", "ppo.gamma"},
+      {"ppo.lambda=1.5", "ppo.lambda"},
+      {"ppo.vf_coef=-1", "ppo.vf_coef"},
+      {"ppo.ent_coef=-0.01", "ppo.ent_coef"},
+      {"ppo.max_grad_norm=0", "ppo.max_grad_norm"},
+      {"ppo.hidden=0", "ppo.hidden"},
+      {"ppo.reward_rate=0", "ppo.reward_rate"},
+      {"ppo.gamma=fast", "ppo.gamma"},
+  };
+  for (const auto& [set, key] : cases) {
+    const fs::path out = fresh_dir(std::string("ppo-") + key);
+    const Outcome o = sh("run " + data("ppo_srn.toml") + " --set ppo.rollout_steps=512 --set " + set +
+                         " --out " + out.string());
+    EXPECT_EQ(o.code, 2) << set << ": " << o.output;
+    EXPECT_NE(o.output.find(key + std::string(": ")), std::string::npos) << set << ": " << o.output;
+    EXPECT_FALSE(fs::exists(out)) << set;
+  }
+  const Outcome ok = sh("run " + data("ppo_srn.toml") + " --set ppo.minibatches=8 --trials 1 --out " +
+                        fresh_dir("ppo-ok").string());
+  EXPECT_EQ(ok.code, 0) << ok.output;
+}
