@@ -1,8 +1,9 @@
 #pragma once
 // Who turns the developing robot: a controller sees the camera image S_t and chooses a motor level. There
-// are three: the learner (learner.hpp: the SRN with one of the registered learners of its motor output,
-// learners.hpp: `crbp`, the paper's ten steps, or `actor-critic`), the hand-coded tracker (tracker.hpp), and
-// the external controller (external.hpp), which performs the level its caller sets.
+// are four: the learner (learner.hpp: the SRN with one of the registered learners of its motor output,
+// learners.hpp: `crbp`, the paper's ten steps, or `actor-critic`), the hand-coded tracker (tracker.hpp), the
+// hand-coded forager of a mobile robot (forager.hpp), and the external controller (external.hpp), which
+// performs the level its caller sets.
 
 #include <array>
 #include <span>

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "autotelic/agent/forager.hpp"
 #include "autotelic/agent/learner.hpp"
 #include "autotelic/agent/tracker.hpp"
 #include "autotelic/core/keys.hpp"
@@ -29,7 +30,7 @@ namespace autotelic::experiment {
 struct RunParams {
   std::uint64_t seed = 1;              ///< the run's one seed; every random stream derives from it
   int trials = 10;                     ///< trials to run (a trial is both legs)
-  std::string controller = "learner";  ///< "learner" (the paper's developing robot) or "handcoded"
+  std::string controller = "learner";  ///< "learner" (the paper's developing robot), "handcoded", "forager"
   bool random_heading = true;          ///< developing robot's first heading uniform in [0, 360) from the seed
   double initial_heading_deg = 0.0;    ///< its first heading when random_heading is false
   std::string init_network;            ///< a saved network.bin to start from ("" for fresh weights)
@@ -49,6 +50,7 @@ struct Config {
   sim::CameraParams camera;
   sim::SensesParams senses;  ///< `senses`, `sense.*`, `sonar.*`: S's banks
   agent::TrackerParams tracker;
+  agent::ForagerParams forager;  ///< `forager.*`: the hand-coded forager (a mobile robot)
   learn::SrnParams network;
   learn::CrbpParams crbp;
   learn::SignalParams signal;

@@ -288,6 +288,14 @@ Problems check(const Config& c) {
        "only a learning controller has a network (run.controller is \"" + c.run.controller + "\")");
   need(find_controller(c.run.controller) != nullptr, "run.controller",
        "must be one of " + controller_names() + " (got \"" + c.run.controller + "\")");
+  if (const ControllerEntry* e = find_controller(c.run.controller)) {
+    need(!e->drives || c.world.mobile.mobile, "run.controller",
+         "\"" + c.run.controller + "\" drives the robot: it needs robot.mobile = true");
+    need(!e->reads_gray || agent::camera_reads_gray(c.camera), "run.controller",
+         "\"" + c.run.controller +
+             "\" reads a body's gray at the camera's horizon, between two image rows: it needs an even "
+             "camera.height (or camera.blob_rows equal to it)");
+  }
   check_bodies(c, p);
   const auto& cam = c.camera;
   // The ranges keep width and height >= 1; a Config built in code may not, and % must not divide by 0.

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "autotelic/agent/forager.hpp"
 #include "autotelic/agent/learners.hpp"
 #include "autotelic/agent/tracker.hpp"
 #include "autotelic/core/choices.hpp"
@@ -67,6 +68,7 @@ void visit_keys(Config& c, V& visitor) {
   sim::visit_keys(c.camera, v);
   sim::visit_keys(c.senses, v);
   agent::visit_keys(c.tracker, v);
+  agent::visit_keys(c.forager, v);
   learn::visit_keys(c.network, v);
 
   ConfigKeyVisitor<V> learner_keys(visitor);              // the learners' keys (agent/learners.hpp)

@@ -2,13 +2,14 @@
 
 #include <array>
 
+#include "autotelic/agent/forager.hpp"
 #include "autotelic/agent/learner.hpp"
 #include "autotelic/agent/tracker.hpp"
 
 namespace autotelic::experiment {
 namespace {
 
-const std::array<ControllerEntry, 2> kRegistry = {{
+const std::array<ControllerEntry, 3> kRegistry = {{
     {"learner", "the developing robot", true,
      [](const Config& c) -> std::unique_ptr<agent::Controller> {
        return std::make_unique<agent::LearnerController>(
@@ -18,6 +19,11 @@ const std::array<ControllerEntry, 2> kRegistry = {{
      [](const Config& c) -> std::unique_ptr<agent::Controller> {
        return std::make_unique<agent::TrackerController>(c.tracker);
      }},
+    {"forager", "hand-coded forager", false,
+     [](const Config& c) -> std::unique_ptr<agent::Controller> {
+       return std::make_unique<agent::ForagerController>(c.forager, c.camera);
+     },
+     true, true},
 }};
 
 }  // namespace

@@ -17,6 +17,8 @@ struct ControllerEntry {
   std::string_view summary;  ///< in words, for reports
   bool learns;               ///< it has a network, a signal and a learner (`learning.*`, `network.*`)
   std::unique_ptr<agent::Controller> (*make)(const Config&);
+  bool drives = false;      ///< it sets the drive level: a mobile robot's (robot.mobile)
+  bool reads_gray = false;  ///< it reads a body's gray at the camera's horizon (agent::camera_reads_gray)
 };
 
 /// The controller named `name`, or nullptr.
