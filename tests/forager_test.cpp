@@ -177,6 +177,20 @@ TEST(Forager, AnUnchangedImageWhileDrivingForwardIsABumpAndItBacksOff) {
   EXPECT_EQ(drive, sim::kMotorBits);
 }
 
+TEST(Forager, TurningToAndFroWhileDrivingForwardIsABump) {
+  ForagerParams p;
+  p.stuck_steps = 2;
+  ForagerState st = make_forager_state(kCam);
+  const core::Image a = with_blob(18, 21), b = with_blob(19, 22);  // pinned, it swings across the food
+  int drive = -1;
+  forager_level(p, kCam, st, a, drive);
+  forager_level(p, kCam, st, b, drive);
+  forager_level(p, kCam, st, a, drive);  // back to the image before: once
+  ASSERT_EQ(drive, sim::kMotorBits);
+  forager_level(p, kCam, st, b, drive);  // twice: a bump
+  EXPECT_EQ(drive, 0);
+}
+
 TEST(Forager, AChangingImageWhileDrivingForwardIsNoBump) {
   const ForagerParams p;
   ForagerState st = make_forager_state(kCam);

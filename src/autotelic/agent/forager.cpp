@@ -108,19 +108,25 @@ FoodBlob target_food(const ForagerParams& p, const ForagerCamera& cam, const cor
 ForagerState make_forager_state(const ForagerCamera& cam) {
   ForagerState s;
   s.last_image.assign(static_cast<std::size_t>(cam.width) * cam.height, 0.0f);
+  s.image_before = s.last_image;
   return s;
 }
 
 namespace {
 
 // A bump is not in what the forager is given; a robot pushing against the wall or a body stays where it
-// is, so its image does not change while it drives forward. Remembers this image for the next step.
+// is, so its image does not change while it drives forward, or, turning to and fro across the food it
+// steers to, goes back to the one before. Keeps this image for the next steps.
 bool bumped(const ForagerParams& p, ForagerState& st, const core::Image& s) {
-  const bool same = st.has_last_image &&
-                    std::equal(s.data.begin(), s.data.end(), st.last_image.begin(), st.last_image.end());
+  const auto same_as = [&](const std::vector<float>& kept) {
+    return std::equal(s.data.begin(), s.data.end(), kept.begin(), kept.end());
+  };
+  const bool same =
+      (st.images_kept >= 1 && same_as(st.last_image)) || (st.images_kept >= 2 && same_as(st.image_before));
   st.unchanged_steps = st.drove_forward && same ? st.unchanged_steps + 1 : 0;
+  std::swap(st.image_before, st.last_image);
   std::copy(s.data.begin(), s.data.end(), st.last_image.begin());
-  st.has_last_image = true;
+  st.images_kept = std::min(st.images_kept + 1, 2);
   if (st.unchanged_steps < p.stuck_steps) return false;
   st.unchanged_steps = 0;
   return true;
@@ -163,20 +169,21 @@ void ForagerController::save(core::ByteWriter& out) const {
   out.put<std::uint8_t>(state_.drove_forward ? 1 : 0);
   out.put<std::int32_t>(state_.unchanged_steps);
   out.put<std::int32_t>(state_.backoff_left);
-  out.put<std::uint8_t>(state_.has_last_image ? 1 : 0);
+  out.put<std::uint8_t>(static_cast<std::uint8_t>(state_.images_kept));
   out.put_floats(state_.last_image);
+  out.put_floats(state_.image_before);
 }
 
 std::string ForagerController::restore(core::ByteReader& in) {
-  std::uint8_t left = 0, forward = 0, has_image = 0;
+  std::uint8_t left = 0, forward = 0, kept = 0;
   std::int32_t unchanged = 0, backoff = 0;
   double target = -1.0;
   ForagerState s = make_forager_state(cam_);
   if (!in.get(left) || !in.get(target) || !in.get(forward) || !in.get(unchanged) || !in.get(backoff) ||
-      !in.get(has_image) || !in.get_floats(s.last_image)) {
+      !in.get(kept) || !in.get_floats(s.last_image) || !in.get_floats(s.image_before)) {
     return "forager state cut short";
   }
-  if (left > 1 || forward > 1 || has_image > 1 || unchanged < 0 || backoff < 0 || !(target < cam_.width)) {
+  if (left > 1 || forward > 1 || kept > 2 || unchanged < 0 || backoff < 0 || !(target < cam_.width)) {
     return "bad forager state";
   }
   s.last_seen_left = left == 1;
@@ -184,7 +191,7 @@ std::string ForagerController::restore(core::ByteReader& in) {
   s.drove_forward = forward == 1;
   s.unchanged_steps = unchanged;
   s.backoff_left = backoff;
-  s.has_last_image = has_image == 1;
+  s.images_kept = kept;
   state_ = std::move(s);
   return "";
 }

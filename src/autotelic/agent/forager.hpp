@@ -3,7 +3,8 @@
 // task's. From the camera image alone it turns toward the widest blob of the food's gray in view (the
 // nearest), drives forward when that blob is within a few columns of the image's centre, turns in place to
 // search (toward the side food was last seen) when none is in view, and backs off after a bump, which it
-// infers from the image too: driving forward, the image stayed the same.
+// infers from the image too: driving forward, the image stayed the same (or went back to the one before:
+// pinned at the wall, it may turn to and fro across the food).
 
 #include <string>
 #include <vector>
@@ -19,11 +20,11 @@ namespace autotelic::agent {
 struct ForagerParams {
   double food_gray = 0.8;        ///< the food's gray level (configs/homeostasis.toml's food)
   double gray_tolerance = 0.04;  ///< a column is food when its gray is within this of food_gray
-  int centre_columns = 2;  ///< drive forward when the blob's centre is within this many columns of the centre
-  double gain = 1.0;       ///< turn levels per column of the blob's offset from the image's centre
+  int centre_columns = 6;  ///< drive forward when the blob's centre is within this many columns of the centre
+  double gain = 4.0;       ///< turn levels per column of the blob's offset from the image's centre
   int search_levels = 4;   ///< levels from stop of the in-place turn while no food is in view
   int backoff_steps = 8;   ///< steps it drives backward (turning as it searches) after a bump
-  int stuck_steps = 2;     ///< forward steps in a row with the image unchanged that it takes for a bump
+  int stuck_steps = 6;     ///< forward steps in a row with the image unchanged that it takes for a bump
   int switch_columns = 2;  ///< another food must be this many columns wider to take over from its target
 };
 
@@ -106,13 +107,14 @@ inline constexpr double kTrackColumns = 4.0;
 
 /// What the forager carries from step to step.
 struct ForagerState {
-  bool last_seen_left = true;     ///< side of the image where food was last seen
-  double target_centre = -1.0;    ///< the centre column of the food it turned to last step (negative: none)
-  bool drove_forward = false;     ///< the last step's drive level was forward
-  int unchanged_steps = 0;        ///< forward steps in a row after which the image was the same
-  int backoff_left = 0;           ///< steps of backing off still to go
-  bool has_last_image = false;    ///< last_image holds the last step's image
-  std::vector<float> last_image;  ///< the last step's image, sized when made
+  bool last_seen_left = true;       ///< side of the image where food was last seen
+  double target_centre = -1.0;      ///< the centre column of the food it turned to last step (negative: none)
+  bool drove_forward = false;       ///< the last step's drive level was forward
+  int unchanged_steps = 0;          ///< forward steps in a row after which the image was the same
+  int backoff_left = 0;             ///< steps of backing off still to go
+  int images_kept = 0;              ///< how many of the last two steps' images are kept (0, 1 or 2)
+  std::vector<float> last_image;    ///< the last step's image, sized when made
+  std::vector<float> image_before;  ///< the image of the step before it
 };
 
 /// A state for images of `cam`'s size.
