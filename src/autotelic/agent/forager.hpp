@@ -19,12 +19,13 @@ namespace autotelic::agent {
 /// The forager's constants (ours).
 struct ForagerParams {
   double food_gray = 0.8;        ///< the food's gray level (configs/homeostasis.toml's food)
-  double gray_tolerance = 0.04;  ///< a column is food when its gray is within this of food_gray
+  double gray_tolerance = 0.04;  ///< a column is food when its gray is within this of food_gray (food_fill)
   int centre_columns = 6;  ///< drive forward when the blob's centre is within this many columns of the centre
   double gain = 4.0;       ///< turn levels per column of the blob's offset from the image's centre
   int search_levels = 4;   ///< levels from stop of the in-place turn while no food is in view
   int backoff_steps = 8;   ///< steps it drives backward (turning as it searches) after a bump
-  int stuck_steps = 6;     ///< forward steps in a row with the image unchanged that it takes for a bump
+  int stuck_steps = 6;     ///< forward steps in a row with the image unchanged (or back to the one before)
+                           ///< that it takes for a bump
   int switch_columns = 2;  ///< another food must be this many columns wider to take over from its target
 };
 
@@ -34,7 +35,9 @@ void visit_keys(ForagerParams& f, core::Keys<V>& v) {
   using core::closed, core::open_low;
   v.key("forager.food_gray", f.food_gray, "forager: the gray level of the food it seeks", open_low(0, 1));
   v.key("forager.gray_tolerance", f.gray_tolerance,
-        "forager: a column is food when its gray is within this of forager.food_gray", closed(0, 1));
+        "forager: a column is food when its gray is within this of forager.food_gray times the part of "
+        "the column food fills (a whole number of rays); keep it below the gap to any other body's gray",
+        closed(0, 1));
   v.key("forager.centre_columns", f.centre_columns,
         "forager: drive forward when the food's centre is within this many columns of the image's centre",
         closed(0, 1024));
@@ -45,7 +48,8 @@ void visit_keys(ForagerParams& f, core::Keys<V>& v) {
   v.key("forager.backoff_steps", f.backoff_steps,
         "forager: steps it drives backward after a bump (0: never backs off)", closed(0, 10000));
   v.key("forager.stuck_steps", f.stuck_steps,
-        "forager: forward steps in a row with the camera image unchanged that it takes for a bump",
+        "forager: forward steps in a row with the camera image unchanged (or back to the one before) that it "
+        "takes for a bump",
         closed(1, 10000));
   v.key("forager.switch_columns", f.switch_columns,
         "forager: another food must be this many columns wider to take over from the one it turns to",
