@@ -165,6 +165,11 @@ add_test(NAME kill_resume_homeostasis_ac_mix
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/homeostasis_ac_mix.toml 4 7 ${ac_trials})
 set_tests_properties(kill_resume_homeostasis_ac_mix PROPERTIES TIMEOUT 600)
+# The hand-coded forager on the same world: its target, back-off and last two images survive checkpoints.
+add_test(NAME kill_resume_forager
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/homeostasis_forager.toml 4 7 1000)
+set_tests_properties(kill_resume_forager PROPERTIES TIMEOUT 600)
 
 # Sweeps from the command line: planning, refusals, idempotence, SIGKILL and rerun, two concurrent runs.
 add_test(NAME sweep_cli

@@ -124,6 +124,17 @@ TEST(Cli, HugeLearningRatesWeightRangeAndFlatSpotExitTwoBeforeAnyFolder) {
   }
 }
 
+TEST(Cli, TheForagerOnAFixedRobotExitsTwoNamingTheKeyWithNoFolder) {
+  const fs::path out = fresh_dir("forager-fixed");
+  const Outcome o =
+      sh("run " + data("tiny_handcoded.toml") + " --set run.controller=forager --out " + out.string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("run.controller: \"forager\" drives the robot: it needs robot.mobile = true"),
+            std::string::npos)
+      << o.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, BadFlagsExitTwo) {
   const fs::path out = fresh_dir("badflags");
   const std::string cfg = data("tiny_handcoded.toml");
