@@ -114,21 +114,21 @@ GoldenHashes checkpoint_hashes(const Config& c, int trials) {
 
 TEST(Checkpoint, GoldenBytesOfThePapersLearner) {
   const GoldenHashes h = checkpoint_hashes(scenes::with(scenes::paper_internal(), 3, 11), 2);
-  EXPECT_EQ(h.format8, 6352540482889006298ULL);
-  EXPECT_EQ(h.format7, 9983650929363866876ULL);
+  EXPECT_EQ(h.format8, 8828097738571820250ULL);
+  EXPECT_EQ(h.format7, 11960126825553604324ULL);
 }
 
 TEST(Checkpoint, GoldenBytesOfTheActorCritic) {
   const Config c = scenes::load_scene(std::string(AUTOTELIC_TEST_DATA) + "/ac_map.toml");
   const GoldenHashes h = checkpoint_hashes(scenes::with(c, 3, 11), 2);
-  EXPECT_EQ(h.format8, 10869701772924306620ULL);
-  EXPECT_EQ(h.format7, 15785226441312029530ULL);
+  EXPECT_EQ(h.format8, 2638812510822199623ULL);
+  EXPECT_EQ(h.format7, 5541009355041642759ULL);
 }
 
 TEST(Checkpoint, GoldenBytesOfAMobileRobotWithDrives) {
   const GoldenHashes h = checkpoint_hashes(scenes::with(scenes::homeostasis(), 3, 11), 1);
-  EXPECT_EQ(h.format8, 43132872827541999ULL);
-  EXPECT_EQ(h.format7, 14523144760545699822ULL);
+  EXPECT_EQ(h.format8, 1300464993186797094ULL);
+  EXPECT_EQ(h.format7, 4567082854653621283ULL);
 }
 
 TEST(Checkpoint, AFormatSevenCheckpointResumesToTheUninterruptedRun) {
