@@ -2,11 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <numbers>
 #include <span>
 #include <string>
-#include <vector>
 
 #include "alloc_counter.hpp"
 #include "autotelic/experiment/config.hpp"
@@ -49,7 +49,8 @@ int decide_once(const core::Image& img, int& drive) {
   return forager_level(ForagerParams{}, kCam, st, img, drive);
 }
 
-// A food body (sim/arena.cpp's make) at `range_m` straight ahead of a camera at the origin facing east.
+// A food body (as sim/arena.cpp makes one) at `range_m` and `bearing_rad` (left positive) from a camera at
+// the origin facing east, its face toward the camera.
 sim::Body food_ahead(double range_m, double bearing_rad = 0.0) {
   sim::Body b;
   b.length_m = b.width_m = 0.2;
