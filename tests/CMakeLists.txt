@@ -52,6 +52,8 @@ endforeach()
 autotelic_test(config_test autotelic::experiment)
 autotelic_test(toml_value_test autotelic::experiment)
 autotelic_test(tracker_test autotelic::view)
+autotelic_test(forager_test autotelic::experiment)
+target_sources(forager_test PRIVATE alloc_counter.cpp)
 autotelic_test(external_test autotelic::experiment)
 autotelic_test(env_test autotelic::experiment)
 target_sources(env_test PRIVATE alloc_counter.cpp)
@@ -195,6 +197,11 @@ add_test(NAME kill_resume_homeostasis_ac_mix
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/homeostasis_ac_mix.toml 4 7 ${ac_trials})
 set_tests_properties(kill_resume_homeostasis_ac_mix PROPERTIES TIMEOUT 600)
+# The hand-coded forager on the same world: its target, back-off and last two images survive checkpoints.
+add_test(NAME kill_resume_forager
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/homeostasis_forager.toml 4 7 1000)
+set_tests_properties(kill_resume_forager PROPERTIES TIMEOUT 600)
 
 # Sweeps from the command line: planning, refusals, idempotence, SIGKILL and rerun, two concurrent runs.
 add_test(NAME sweep_cli
