@@ -72,10 +72,12 @@ def label(sweep, base, sweep_set, over):
     if setting("run.controller", over, sweep_set, base) == "handcoded":
         return "-", "hand-coded tracker", ""
     signal = over.get("learning.signal", "").strip('"')
-    off = (learner == "crbp" and "motor_off" in sweep) or (learner == "actor-critic" and "motor_off" in sweep)
+    off = learner in ("crbp", "actor-critic", "ppo") and "motor_off" in sweep
     control = "motor learning off" if off else "motor learning on"
     if learner == "actor-critic" and off:
         signal = "(any: the actor does not learn)"
+    if learner == "ppo" and off:
+        signal = "(any: the policy does not learn)"
     appear = over.get("body.newcomer.appear_trial")
     if appear is not None:
         control += ", newcomer from trial " + appear
@@ -107,7 +109,7 @@ def main():
     rows = {w: [] for w in WINDOWS}
     for sweep in sorted(os.listdir(study)):
         d = os.path.join(study, sweep)
-        if not os.path.isfile(os.path.join(d, "tasks.tsv")) or sweep.startswith("gate_"):
+        if not os.path.isfile(os.path.join(d, "tasks.tsv")) or sweep.startswith(("gate_", "ppo_gate_")):  # the gates: their own scripts
             continue
         world = world_of(d)
         if world is None:
