@@ -123,6 +123,7 @@ BENCHMARK_CAPTURE(full_step_learner, crbp, "crbp", learn::PpoPolicy::kSrn)->Name
 BENCHMARK_CAPTURE(full_step_learner, actor_critic, "actor-critic", learn::PpoPolicy::kSrn)
     ->Name("full_step_learner/actor-critic");
 BENCHMARK_CAPTURE(full_step_learner, ppo, "ppo", learn::PpoPolicy::kSrn)->Name("full_step_learner/ppo");
-BENCHMARK_CAPTURE(full_step_learner, ppo_mlp, "ppo", learn::PpoPolicy::kMlp)->Name("full_step_learner/ppo-mlp");
+BENCHMARK_CAPTURE(full_step_learner, ppo_mlp, "ppo", learn::PpoPolicy::kMlp)
+    ->Name("full_step_learner/ppo-mlp");
 BENCHMARK(BM_Trial)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NumericGuardPerTrial);

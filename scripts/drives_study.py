@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """The experiments of docs/drives.md (docs/how-to/drives.md): does curiosity help a robot that must feed
 itself, or distract it? configs/homeostasis.toml (a mobile robot, the paper's wall, the wall-following decoy
-without legs, three food sources, drives on) under the `drives` signal alone, `error-centroid` and
-`prediction-error` alone, `mix`es of drives with each at two or three ratios, motor learning off, and the
-hand-coded forager (the ceiling); the three learners (crbp, actor-critic, ppo); then the same with the decoy
-removed.
+without legs, three food sources, drives on) under the `drives` signal alone, `error-centroid` alone, `mix`es
+of both at three ratios, and motor learning off; crbp and the actor-critic; then the same with the decoy
+removed. With --extra also `prediction-error` alone, its mixes with drives at 1:1 and 3:1, and the hand-coded
+forager (the ceiling); --learners adds ppo.
 
 Each run is `autotelic run` (C++ speed); its trials.csv gives, per seed: over the last 100 trials the means of
 energy_mean, starving, meals, bumps, distance_m, attention on the decoy and on food (the three foods'
@@ -14,7 +14,7 @@ two-sided permutation test of the medians of each condition against `drives` alo
 learning off) go to OUT/tables.md.
 
 Usage: scripts/drives_study.py [OUT_DIR] [--seeds N] [--trials N] [--jobs N] [--bin AUTOTELIC] [--only NAME,..]
-       [--learners crbp,actor-critic,ppo]
+       [--learners crbp,actor-critic,ppo] [--extra]
 (default OUT_DIR runs/drives, the binary build/bin/autotelic; scripts/build first)."""
 
 import argparse
@@ -42,16 +42,18 @@ BASE = {
     "mix-1:1": dict(MIX, **{"signal.mix.drives": 1.0, "signal.mix.error-centroid": 1.0}),
     "mix-3:1": dict(MIX, **{"signal.mix.drives": 3.0, "signal.mix.error-centroid": 1.0}),
     "mix-1:3": dict(MIX, **{"signal.mix.drives": 1.0, "signal.mix.error-centroid": 3.0}),
+    "off": {"learning.signal": "drives"},  # plus each learner's motor-off rates
+}
+EXTRA = {
     "prediction-error": {"learning.signal": "prediction-error"},
     "mix-pe-1:1": dict(MIX, **{"signal.mix.drives": 1.0, "signal.mix.prediction-error": 1.0,
                                "signal.mix.error-centroid": 0.0}),
     "mix-pe-3:1": dict(MIX, **{"signal.mix.drives": 3.0, "signal.mix.prediction-error": 1.0,
                                "signal.mix.error-centroid": 0.0}),
-    "off": {"learning.signal": "drives"},  # plus each learner's motor-off rates
     "forager": {"run.controller": "forager"},  # the ceiling: no learner
 }
 CONDITIONS = {}
-for name, sets in BASE.items():
+for name, sets in {**BASE, **EXTRA}.items():
     CONDITIONS[name] = (sets, 1)
     CONDITIONS["nodecoy-" + name] = (dict(sets, **NO_DECOY), 3)
 MOTOR_OFF = {"crbp": {"learning.eta_reward": 0.0, "learning.eta_punish": 0.0}, "actor-critic": {"ac.eta_actor": 0.0},
@@ -151,7 +153,7 @@ def tables(out, seeds, learners):
             lines += [f"## {learner}, {world}", "",
                       "| condition | " + " | ".join(MEASURES) + " |", "|---" * (len(MEASURES) + 1) + "|"]
             data = {}
-            for name in BASE:
+            for name in {**BASE, **EXTRA}:
                 got = [json.loads((out / (prefix + name) / learner / f"seed-{k}.json").read_text())
                        for k in range(1, seeds + 1)
                        if (out / (prefix + name) / learner / f"seed-{k}.json").exists()]
@@ -184,14 +186,19 @@ def main():
     ap.add_argument("--jobs", type=int, default=os.cpu_count())
     ap.add_argument("--bin", default=str(ROOT / "build" / "bin" / "autotelic"))
     ap.add_argument("--only", default="")
-    ap.add_argument("--learners", default=",".join(LEARNERS))
+    ap.add_argument("--learners", default="crbp,actor-critic")
+    ap.add_argument("--extra", action="store_true", help="also prediction-error, its mixes and the forager")
     a = ap.parse_args()
     learners = [l for l in a.learners.split(",") if l]
     if not learners or set(learners) - set(LEARNERS):
         sys.exit(f"drives_study.py: --learners: names among {', '.join(LEARNERS)} (got {a.learners!r})")
     if a.seeds < 1 or a.trials < LAST or a.jobs < 1:
         sys.exit(f"drives_study.py: --seeds and --jobs must be >= 1 and --trials >= {LAST}")
-    names = [n for n in CONDITIONS if not a.only or n in a.only.split(",")]
+    extra = set(EXTRA) | {"nodecoy-" + n for n in EXTRA}
+    if a.only:
+        names = [n for n in CONDITIONS if n in a.only.split(",")]
+    else:
+        names = [n for n in CONDITIONS if a.extra or n not in extra]
     unknown = set(a.only.split(",")) - set(CONDITIONS) if a.only else set()
     if unknown:
         sys.exit(f"drives_study.py: unknown condition(s) {', '.join(sorted(unknown))}")

@@ -621,7 +621,8 @@ TEST(Signals, ABadRegionsOrTauRuleListsTheValidOnes) {
 // piece of one nor the list itself.
 TEST(Config, AKeyOfChoicesListsThemAndTakesOnlyAWholeOne) {
   EXPECT_EQ(only_error(config_from_overrides({"run.controller=robot"})),
-            "--set run.controller=robot: run.controller: must be one of learner, handcoded, forager (got \"robot\")");
+            "--set run.controller=robot: run.controller: must be one of learner, handcoded, forager (got "
+            "\"robot\")");
   EXPECT_EQ(only_error(config_from_overrides({"learning.context_on_skip=drop"})),
             "--set learning.context_on_skip=drop: learning.context_on_skip: must be one of keep, hidden (got "
             "\"drop\")");
@@ -637,9 +638,9 @@ TEST(Config, AKeyOfChoicesListsThemAndTakesOnlyAWholeOne) {
 }
 
 TEST(Learners, AnUnknownLearnerListsTheLearners) {
-  EXPECT_EQ(
-      only_error(config_from_overrides({"learning.learner=bogus"})),
-      "--set learning.learner=bogus: learning.learner: must be one of crbp, actor-critic, ppo (got \"bogus\")");
+  EXPECT_EQ(only_error(config_from_overrides({"learning.learner=bogus"})),
+            "--set learning.learner=bogus: learning.learner: must be one of crbp, actor-critic, ppo (got "
+            "\"bogus\")");
 }
 
 TEST(Learners, BadSamplingOrRewardNormListsTheChoices) {

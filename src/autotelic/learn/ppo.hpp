@@ -27,7 +27,8 @@ constexpr std::span<const core::Named<PpoPolicy>> choices(PpoPolicy) { return kP
 /// PPO's constants (the config's `ppo.*` keys). Defaults chosen on the two sanity gates only (docs/beyond.md),
 /// then held fixed.
 struct PpoParams {
-  PpoPolicy policy = PpoPolicy::kMlp;  ///< "mlp": the srn policy fails the tracking gate (docs/beyond.md)
+  /// "mlp": the srn policy fails the tracking gate (docs/beyond.md)
+  PpoPolicy policy = PpoPolicy::kMlp;
   int rollout_steps = 512;     ///< transitions per rollout; an update after each
   int epochs = 4;              ///< passes over the rollout per update
   int minibatches = 4;         ///< shuffled minibatches per pass (they divide rollout_steps)

@@ -91,11 +91,12 @@ struct Srn {
   /// alone (the paper's).
   core::BankLayout banks;
   SrnTensors w;   ///< weights and biases
+  SrnTensors dw;  ///< previous weight change, for momentum. Kept only when momentum != 0; with
+                  ///< momentum 0 it is never read and stays 0 (writing it would double the memory traffic)
+
   /// Tensors of the learner's own networks beside it, as read from a network file (PPO's mlp policy); empty
   /// for every other learner and in a live learner (which keeps them itself). The passes never read them.
   std::vector<NamedTensor> extra;
-  SrnTensors dw;  ///< previous weight change, for momentum. Kept only when momentum != 0; with
-                  ///< momentum 0 it is never read and stays 0 (writing it would double the memory traffic)
 
   /// Bumped by every weight update; a pass's cached activations are valid while it is unchanged.
   std::uint64_t weight_version = 0;
