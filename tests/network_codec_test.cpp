@@ -67,7 +67,7 @@ TEST(NetworkCodec, HundredsOfDamagedNetworksAreRefusedWithAMessage) {
 
 TEST(NetworkCodec, AnotherFormatVersionIsRefusedByNumber) {
   std::string bytes = encode_network(filled_network(1));
-  bytes[8] = static_cast<char>(kNetworkFormatBanks + 1);
+  bytes[8] = static_cast<char>(kNetworkFormatExtra + 1);
   const std::uint64_t sum = core::checksum64(std::string_view(bytes).substr(0, bytes.size() - 8));
   std::memcpy(bytes.data() + bytes.size() - 8, &sum, sizeof sum);  // a whole file of another version
   Srn net;
