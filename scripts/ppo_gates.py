@@ -16,6 +16,9 @@ import csv
 import os
 import statistics
 import sys
+import tomllib
+
+from sanity_gate import points  # the sweep's points and seeds from tasks.tsv, as the actor-critic's gate reads them
 
 GATES = {
     "track": {"lo": 201, "hi": 300, "figure": "score", "bar": 0.80, "second": "visible", "second_bar": 0.50,
@@ -35,16 +38,6 @@ def window_means(path, lo, hi, columns):
     return [sum(float(r[c]) for r in rows) / len(rows) for c in columns]
 
 
-def points(sweep_dir):
-    """{point: (overrides text, [seed, ...])} from tasks.tsv."""
-    out = {}
-    with open(os.path.join(sweep_dir, "tasks.tsv"), newline="") as f:
-        for row in csv.DictReader(f, delimiter="\t"):
-            label, seeds = out.setdefault(row["point"], (row["overrides"], []))
-            seeds.append(int(row["seed"]))
-    return out
-
-
 def main(argv):
     if len(argv) < 2 or argv[0] not in GATES:
         print(__doc__, file=sys.stderr)
@@ -55,6 +48,8 @@ def main(argv):
         if not os.path.isfile(os.path.join(d, "tasks.tsv")):
             print(f"ppo_gates: {d}: not a sweep folder (no tasks.tsv)", file=sys.stderr)
             return 2
+        with open(os.path.join(d, "sweep.toml"), "rb") as f:
+            fixed = tomllib.load(f).get("set", {})  # a policy the sweep sets for all its points
         for point, (label, seeds) in points(d).items():
             firsts, seconds = [], []
             for s in seeds:
@@ -69,7 +64,7 @@ def main(argv):
             passing = sum(x >= g["bar"] for x in firsts)
             second = statistics.median(seconds)
             ok = passing >= SEEDS_BAR and g["second_ok"](second, g["second_bar"]) and len(firsts) >= 10
-            policy = "mlp" if 'ppo.policy="mlp"' in label else "srn"
+            policy = "mlp" if 'ppo.policy="mlp"' in label or fixed.get("ppo.policy") == "mlp" else "srn"
             rows.append((policy, passing, statistics.median(firsts), second, len(firsts), ok, label,
                          os.path.basename(d)))
     rows.sort(key=lambda r: (r[0], -r[1], -r[2]))

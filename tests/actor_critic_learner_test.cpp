@@ -49,18 +49,7 @@ double right_share(const char* kind, double now, double later, double left_now, 
                    double gamma = 0.9) {
   Learner l = make_learner(task_params(kind, gamma), learn::SrnParams{}, learn::CrbpParams{},
                            std::make_unique<DelayedReward>(now, later, left_now), seed);
-  const core::Image images[3] = {square_at(5), square_at(30), square_at(-1)};
-  constexpr int kEpisodes = 3000, kCounted = 500;
-  int right = 0;
-  for (int e = 0; e < kEpisodes; ++e) {
-    begin_leg_learner(l);
-    for (int t = 0; t < 3; ++t) {
-      StepInfo info;
-      const int level = learner_step(l, images[t], info);
-      if (t == 0 && e >= kEpisodes - kCounted) right += level >= kRight;
-    }
-  }
-  return static_cast<double>(right) / kCounted;
+  return testing_support::right_share(l);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "autotelic/agent/learner.hpp"
 #include "autotelic/core/image.hpp"
 #include "autotelic/learn/signals/signal.hpp"
 
@@ -51,6 +52,23 @@ inline core::Image square_at(int col) {
   for (int row = 3; row < 7 && col >= 0; ++row)
     for (int c = col; c < col + 4; ++c) img.at(c, row) = 1.0f;
   return img;
+}
+
+// The share of right turns at image A over the last 500 of 3000 episodes of the task (a leg each: images A,
+// B, then C), for a learner made with a DelayedReward signal.
+inline double right_share(agent::Learner& l) {
+  const core::Image images[3] = {square_at(5), square_at(30), square_at(-1)};
+  constexpr int kEpisodes = 3000, kCounted = 500;
+  int right = 0;
+  for (int e = 0; e < kEpisodes; ++e) {
+    agent::begin_leg_learner(l);
+    for (int t = 0; t < 3; ++t) {
+      agent::StepInfo info;
+      const int level = agent::learner_step(l, images[t], info);
+      if (t == 0 && e >= kEpisodes - kCounted) right += level >= kRight;
+    }
+  }
+  return static_cast<double>(right) / kCounted;
 }
 
 }  // namespace autotelic::testing_support

@@ -73,18 +73,7 @@ std::vector<int> drive(Learner& l, int n, int from = 0) {
 double right_share(const LearningParams& p, double now, double later, std::uint64_t seed) {
   Learner l = make_learner(p, learn::SrnParams{}, learn::CrbpParams{},
                            std::make_unique<DelayedReward>(now, later, 0.0), seed);
-  const core::Image images[3] = {square_at(5), square_at(30), square_at(-1)};
-  constexpr int kEpisodes = 3000, kCounted = 500;
-  int right = 0;
-  for (int e = 0; e < kEpisodes; ++e) {
-    begin_leg_learner(l);
-    for (int t = 0; t < 3; ++t) {
-      StepInfo info;
-      const int level = learner_step(l, images[t], info);
-      if (t == 0 && e >= kEpisodes - kCounted) right += level >= kRight;
-    }
-  }
-  return static_cast<double>(right) / kCounted;
+  return testing_support::right_share(l);
 }
 
 }  // namespace

@@ -24,8 +24,8 @@ inline constexpr core::Named<PpoPolicy> kPpoPolicyNames[] = {{PpoPolicy::kSrn, "
                                                              {PpoPolicy::kMlp, "mlp"}};
 constexpr std::span<const core::Named<PpoPolicy>> choices(PpoPolicy) { return kPpoPolicyNames; }
 
-/// PPO's constants (the config's `ppo.*` keys). Defaults chosen on the two sanity gates only (docs/beyond.md),
-/// then held fixed.
+/// PPO's constants (the config's `ppo.*` keys). Defaults: CleanRL's values, the centre of the search on the two
+/// sanity gates (docs/beyond.md), which no other point improved on both gates; held fixed.
 struct PpoParams {
   /// "mlp": the srn policy fails the tracking gate (docs/beyond.md)
   PpoPolicy policy = PpoPolicy::kMlp;
