@@ -3,7 +3,7 @@
 # sys.path (scripts/python puts it in .venv) imports the package as built.
 set(autotelic_python_dir ${CMAKE_BINARY_DIR}/python/autotelic)
 
-pybind11_add_module(autotelic_python bindings.cpp env_core.cpp python_signal.cpp)
+pybind11_add_module(autotelic_python agent_run.cpp bindings.cpp env_core.cpp python_signal.cpp)
 set_target_properties(autotelic_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${autotelic_python_dir})
 target_link_libraries(autotelic_python PRIVATE autotelic::io)
 # pybind11 links with a bare -flto, which makes g++'s lto-wrapper warn that it runs its LTRANS jobs one by one;
@@ -12,7 +12,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_link_options(autotelic_python PRIVATE -flto=auto)
 endif()
 
-set(autotelic_python_files __init__.py env.py vector_env.py spaces.py render.py _core.pyi py.typed)
+set(autotelic_python_files __init__.py env.py vector_env.py recorder.py spaces.py render.py _core.pyi py.typed)
 set(autotelic_python_copies)
 foreach(f ${autotelic_python_files})
   add_custom_command(OUTPUT ${autotelic_python_dir}/${f}

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "agent_run.hpp"
 #include "autotelic/agent/learner.hpp"
 #include "autotelic/core/vec2.hpp"
 #include "autotelic/core/version.hpp"
@@ -553,6 +554,7 @@ PYBIND11_MODULE(_core, m) {
           "The developing robot's centre (x, y) in m (the arena's centre for a fixed robot).");
 
   bind_envs(m);
+  bind_agent_run(m);
 
   m.def("run_session", &run_session, py::arg("config"), py::arg("out"), py::arg("seeds"), py::arg("jobs"),
         py::arg("force"), "autotelic run into `out` (GIL released).");

@@ -175,12 +175,12 @@ PyObject* to_python(std::int32_t v) { return PyLong_FromLong(v); }
 struct Keys {
   py::str bearing{"bearing"}, visible{"visible"}, present{"present"}, leg{"leg"}, trial{"trial"},
       step{"step"}, bodies{"bodies"}, interest{"interest"}, tss{"tss"}, measures{"measures"};
-  py::str r{"r"}, l{"l"}, score{"score"};
+  py::str r{"r"}, l{"l"};
   py::str leftward{"leftward"}, rightward{"rightward"};
   // Gymnasium's masks of a vector env's infos: "_" + key.
   py::str m_bearing{"_bearing"}, m_visible{"_visible"}, m_present{"_present"}, m_leg{"_leg"}, m_step{"_step"},
       m_bodies{"_bodies"}, m_interest{"_interest"}, m_tss{"_tss"}, m_measures{"_measures"};
-  py::str m_r{"_r"}, m_l{"_l"}, m_score{"_score"};
+  py::str m_r{"_r"}, m_l{"_l"};
   // The drives and the robot's place (experiment::for_each_drive_field), and their masks.
   std::array<py::str, experiment::kDriveFields> drives, m_drives;
   Keys() {
@@ -193,6 +193,33 @@ struct Keys {
   }
 };
 
+// A column of an episode's info["measures"] beside r and l: one of trials.csv's of an agent run in the env's
+// world (io::agent_column_set) but trial, which a recorder numbers. Made once per env, with its key.
+struct MeasureColumn {
+  py::str key;
+  const experiment::TrialColumnGroup* group;
+  const experiment::TrialColumn* column;
+  int item;
+  /// Its value in `row` (an int column's exactly), as trials.csv writes it.
+  double value(const experiment::TrialRecord& row) const { return group->value(*column, row, item); }
+  bool integer() const { return column->kind == experiment::ColumnKind::kInt; }
+};
+
+// The one list of an episode's measures, for ArenaEnv's info and VectorArenaEnv's infos alike.
+std::vector<MeasureColumn> measure_columns(const Config& config) {
+  const experiment::TrialColumnSet set = io::agent_column_set(config);
+  std::vector<MeasureColumn> out;
+  for (const experiment::TrialColumnGroup* g : experiment::kCsvGroups) {
+    for (int item = 0; item < g->repeats(set); ++item) {
+      for (const experiment::TrialColumn& c : g->columns) {
+        if (c.name == "trial") continue;
+        out.push_back({py::str(g->column_name(c, set, item)), g, &c, item});
+      }
+    }
+  }
+  return out;
+}
+
 // One environment (ArenaEnv's core): a batch of one (experiment/vector_env.hpp), whose outputs go to buffers
 // of its own, from which step() and info() make Python's values.
 class EnvCore {
@@ -202,12 +229,11 @@ class EnvCore {
         buffers_(1, 0, vec_.bodies, experiment::has_drive_measures(config)),
         out_(buffers_.out()),
         banks_(observed_banks(config)),
-        drives_(experiment::has_drive_measures(config)) {
+        drives_(experiment::has_drive_measures(config)),
+        leg_body_(sim::has_leg_body(config.world)),
+        measures_(measure_columns(config)) {
     out_.obs = nullptr;  // observation() copies S from the world
-    for (const std::string& name : io::body_names(config)) {
-      names_.push_back(py::str(name));
-      attention_keys_.push_back(py::str("attention_" + name));
-    }
+    for (const std::string& name : io::body_names(config)) names_.push_back(py::str(name));
   }
 
   py::object reset(std::uint64_t seed) {
@@ -232,8 +258,10 @@ class EnvCore {
     const experiment::BatchBuffers& b = buffers_;
     py::dict d;
     PyObject* dp = d.ptr();
-    set(dp, keys_.bearing, to_python(b.bearing_deg[0]));
-    set(dp, keys_.visible, to_python(b.visible[0]));
+    if (leg_body_) {  // without a leg body there is no bearing to give: 0 would read as "centred"
+      set(dp, keys_.bearing, to_python(b.bearing_deg[0]));
+      set(dp, keys_.visible, to_python(b.visible[0]));
+    }
     set(dp, keys_.leg, b.leg[0] == 0 ? keys_.leftward : keys_.rightward);
     set(dp, keys_.trial, PyLong_FromLong(1));
     set(dp, keys_.step, to_python(b.step[0]));
@@ -255,15 +283,16 @@ class EnvCore {
         set(dp, keys_.drives[k++], to_python((out_.*member)[0]));
       });
     }
-    if (b.ended[0]) {  // the episode ended: the trial's measures
+    if (b.ended[0]) {  // the episode ended: the trial's measures, its trials.csv row
       py::dict m;
       set(m.ptr(), keys_.r, to_python(b.episode_return[0]));
       set(m.ptr(), keys_.l, to_python(b.episode_length[0]));
-      set(m.ptr(), keys_.score, to_python(b.episode_score[0]));
-      set(m.ptr(), keys_.visible, to_python(b.episode_visible[0]));
-      const int bodies_seen = env.run->trials.back().bodies;
-      for (std::size_t k = 0; k < std::min<std::size_t>(attention_keys_.size(), bodies_seen); ++k)
-        set(m.ptr(), attention_keys_[k], to_python(b.episode_attention[k]));
+      const experiment::TrialRecord& row = b.episode_row[0];
+      for (const MeasureColumn& c : measures_) {
+        const double v = c.value(row);
+        set(m.ptr(), c.key,
+            c.integer() ? PyLong_FromLongLong(static_cast<long long>(v)) : PyFloat_FromDouble(v));
+      }
       set(dp, keys_.measures, m);
     }
     return d;
@@ -323,15 +352,17 @@ class EnvCore {
  private:
   const experiment::Env& env() const { return vec_.envs[0]; }
 
-  experiment::VectorEnv vec_;         ///< the batch of one
-  experiment::BatchBuffers buffers_;  ///< its outputs (its observation aside)
-  experiment::BatchOut out_;          ///< pointing at buffers_
-  core::BankLayout banks_;            ///< the observation's banks; empty: the camera image alone
-  bool drives_ = false;               ///< the info holds the drives (experiment::has_drive_measures)
+  experiment::VectorEnv vec_;            ///< the batch of one
+  experiment::BatchBuffers buffers_;     ///< its outputs (its observation aside)
+  experiment::BatchOut out_;             ///< pointing at buffers_
+  core::BankLayout banks_;               ///< the observation's banks; empty: the camera image alone
+  bool drives_ = false;                  ///< the info holds the drives (experiment::has_drive_measures)
+  bool leg_body_ = false;                ///< the world has a leg body: the info has its bearing and visible
+  std::vector<MeasureColumn> measures_;  ///< info["measures"]'s columns beside r and l
   std::array<int, 1> levels_{sim::kStopLevel}, drive_levels_{sim::kStopLevel};
   std::array<std::uint64_t, 1> no_reset_{
       0};  ///< the batch's reset seed, never used: step() refuses an ended episode
-  std::vector<py::str> names_, attention_keys_;
+  std::vector<py::str> names_;
   Keys keys_;
 };
 
@@ -346,13 +377,15 @@ class VectorEnvCore {
         buffers_(num_envs, 0, vec_.bodies, false),
         banks_(observed_banks(config)),
         mobile_(config.world.mobile.mobile),
-        drives_(experiment::has_drive_measures(config)) {
+        drives_(experiment::has_drive_measures(config)),
+        leg_body_(sim::has_leg_body(config.world)),
+        measures_(measure_columns(config)) {
     for (const std::string& name : io::body_names(config)) {
       names_.push_back(py::str(name));
-      attention_keys_.push_back(py::str("attention_" + name));
-      attention_masks_.push_back(py::str("_attention_" + name));
       body_masks_.push_back(py::str("_" + name));
     }
+    for (const MeasureColumn& c : measures_)
+      measure_masks_.push_back(py::str("_" + c.key.cast<std::string>()));
     all_ = py::array_t<bool>(n_);
     std::fill(all_.mutable_data(), all_.mutable_data() + n_, true);
     py::detail::array_proxy(all_.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
@@ -536,10 +569,12 @@ class VectorEnvCore {
     PyObject* dp = d.ptr();
     const py::object all = all_;
     const std::size_t n = n_;
-    set(dp, keys_.bearing, b.bearing);
-    set(dp, keys_.m_bearing, all);
-    set(dp, keys_.visible, b.visible);
-    set(dp, keys_.m_visible, all);
+    if (leg_body_) {  // without a leg body there is no bearing to give: 0 would read as "centred"
+      set(dp, keys_.bearing, b.bearing);
+      set(dp, keys_.m_bearing, all);
+      set(dp, keys_.visible, b.visible);
+      set(dp, keys_.m_visible, all);
+    }
     set(dp, keys_.leg, leg_names(b.leg));
     set(dp, keys_.m_leg, all);
     set(dp, keys_.step, b.step);
@@ -570,12 +605,12 @@ class VectorEnvCore {
     }
     experiment::BatchBuffers& e = buffers_;
     if (std::any_of(e.ended.get(), e.ended.get() + n, [](bool ended) { return ended; })) {
-      // The measures of the envs whose episode ended; 0 elsewhere.
+      // The measures of the envs whose episode ended, each its trials.csv row; 0 elsewhere.
       for (std::size_t i = 0; i < n; ++i) {
         if (e.ended[i]) continue;
-        e.episode_return[i] = e.episode_score[i] = e.episode_visible[i] = 0.0;
+        e.episode_return[i] = 0.0;
         e.episode_length[i] = 0;
-        for (std::size_t k = 0; k < names_.size(); ++k) e.episode_attention[k * n + i] = 0.0;
+        e.episode_row[i] = experiment::TrialRecord{};
       }
       py::dict m;
       const py::object mask = copied<bool>(e.ended.get());
@@ -583,13 +618,20 @@ class VectorEnvCore {
       set(m.ptr(), keys_.m_r, mask);
       set(m.ptr(), keys_.l, copied<std::int32_t>(e.episode_length.data()));
       set(m.ptr(), keys_.m_l, mask);
-      set(m.ptr(), keys_.score, copied<double>(e.episode_score.data()));
-      set(m.ptr(), keys_.m_score, mask);
-      set(m.ptr(), keys_.visible, copied<double>(e.episode_visible.data()));
-      set(m.ptr(), keys_.m_visible, mask);
-      for (std::size_t k = 0; k < attention_keys_.size(); ++k) {
-        set(m.ptr(), attention_keys_[k], copied<double>(e.episode_attention.data() + k * n));
-        set(m.ptr(), attention_masks_[k], mask);
+      for (std::size_t k = 0; k < measures_.size(); ++k) {
+        const MeasureColumn& c = measures_[k];
+        if (c.integer()) {
+          py::array_t<std::int64_t> a(n_);
+          for (std::size_t i = 0; i < n; ++i)
+            a.mutable_data()[i] = e.ended[i] ? static_cast<std::int64_t>(c.value(e.episode_row[i])) : 0;
+          set(m.ptr(), c.key, a);
+        } else {
+          py::array_t<double> a(n_);
+          for (std::size_t i = 0; i < n; ++i)
+            a.mutable_data()[i] = e.ended[i] ? c.value(e.episode_row[i]) : 0.0;
+          set(m.ptr(), c.key, a);
+        }
+        set(m.ptr(), measure_masks_[k], mask);
       }
       set(dp, keys_.measures, m);
       set(dp, keys_.m_measures, mask);
@@ -609,7 +651,9 @@ class VectorEnvCore {
   py::array_t<bool> all_;          ///< every env: the masks of the keys every env has (read-only, shared)
   py::array_t<bool> none_;         ///< no env: the terminations (never terminated; read-only, shared)
   py::dtype leg_dtype_{"<U9"};
-  std::vector<py::str> names_, attention_keys_, attention_masks_, body_masks_;  ///< made once, not per step
+  bool leg_body_ = false;                ///< the world has a leg body: the infos have its bearing and visible
+  std::vector<MeasureColumn> measures_;  ///< infos["measures"]'s columns beside r and l
+  std::vector<py::str> names_, body_masks_, measure_masks_;  ///< made once, not per step
   Keys keys_;
 };
 

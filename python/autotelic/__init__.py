@@ -21,11 +21,12 @@ import typing as _typing
 from . import _core
 from .env import ArenaEnv
 from .vector_env import VectorArenaEnv
+from .recorder import RunRecorder
 
 if _typing.TYPE_CHECKING:
     from typing import Any, Callable, Iterable, Mapping, Optional, Sequence, Union
 
-__all__ = ["Config", "Run", "Trials", "ArenaEnv", "VectorArenaEnv", "load_config", "keys", "signals", "run",
+__all__ = ["Config", "Run", "Trials", "ArenaEnv", "VectorArenaEnv", "RunRecorder", "load_config", "keys", "signals", "run",
            "read_run", "version"]
 
 version = _core.version

@@ -61,8 +61,9 @@ def rgb_array(scene: dict, obs: np.ndarray) -> np.ndarray:
 def ansi(scene: dict, obs: np.ndarray, info: dict) -> str:
     """The camera image as text, one character per cell, under a line of heading, leg and bearing."""
     heading = math.degrees(scene["heading"]) % 360
-    head = (f"heading {heading:6.1f} deg  leg {info['leg']}  decoy bearing {info['bearing']:6.1f} deg"
-            f"  visible {info['visible']}")
+    head = f"heading {heading:6.1f} deg  leg {info['leg']}"
+    if "bearing" in info:  # a world without a leg body has no decoy bearing
+        head += f"  decoy bearing {info['bearing']:6.1f} deg  visible {info['visible']}"
     idx = np.clip((obs * (len(_SHADES) - 1)).round().astype(int), 0, len(_SHADES) - 1)
     lines = ["".join(_SHADES[i] for i in row) for row in idx]
     border = "+" + "-" * obs.shape[1] + "+"

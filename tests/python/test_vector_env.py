@@ -1,6 +1,7 @@
 """VectorArenaEnv against Gymnasium 1.0's VectorEnv rules (written out: Debian has no gymnasium), any
 signal as a reward for either env, and the curiosity module's life."""
 
+import math
 import threading
 import time
 
@@ -67,8 +68,9 @@ def _same_info(single, infos, i):
             assert body[key] == infos["bodies"][name][key][i], (name, key)
     if "measures" in single:
         assert infos["_measures"][i]
-        for key, value in single["measures"].items():
-            assert value == infos["measures"][key][i], key
+        for key, value in single["measures"].items():  # NaN where trials.csv has an empty field
+            other = infos["measures"][key][i]
+            assert value == other or (math.isnan(value) and math.isnan(other)), key
     else:
         assert "measures" not in infos or not infos["_measures"][i]
 
@@ -280,7 +282,10 @@ def test_info_has_interest_and_tss_and_measures_at_the_end():
         assert info["interest"] >= 0 and info["tss"] >= 0
     m = info["measures"]
     assert m["l"] == k and m["r"] == pytest.approx(total)
-    assert set(m) == {"r", "l", "score", "visible", "attention_decoy"}
+    # r and l, then the episode's trials.csv row as a C++ run of the world has it (its trial aside)
+    assert list(m) == ["r", "l"] + [c for c in autotelic._core.agent_world_columns(env.config._core) if c != "trial"]
+    assert {"score", "visible", "attention_decoy", "interest_mean", "tss"} <= set(m)
+    assert m["steps"] == k and m["tss"] > 0 and m["interest_mean"] >= 0
     with pytest.raises(RuntimeError, match="reset"):
         env.step(0)
 

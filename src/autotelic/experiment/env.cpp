@@ -95,6 +95,8 @@ void reset_env(Env& env, std::uint64_t seed) {
   fill_error(env);
   learn::begin_episode(env.return_scale);
   env.episode_return = 0.0;
+  env.interest_sum = env.tss_sum = 0.0;
+  env.compared_steps = 0;
   env.last = {};
 }
 
@@ -135,7 +137,18 @@ EnvStep step_env(Env& env, int level, int drive_level) {
       out.reward += c.reward;
       out.interest = c.interest;
       out.tss = c.tss;
+      if (c.compared) {
+        env.interest_sum += c.interest;
+        env.tss_sum += c.tss;
+        ++env.compared_steps;
+      }
     }
+  }
+  if (out.truncated && env.compared_steps > 0) {
+    // The trial's row was written inside step(), before this last comparison: the module's means go in now.
+    TrialRecord& row = run.trials.back();
+    row.interest_mean = env.interest_sum / env.compared_steps;
+    row.tss = env.tss_sum / env.compared_steps;
   }
   if (env.reward_scale == learn::RewardScaling::kReturnStd)
     out.reward = learn::scale_reward(env.reward_scale, env.scale_params, env.return_scale, out.reward);

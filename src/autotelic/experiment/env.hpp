@@ -59,7 +59,11 @@ struct Env {
   double half_fov_rad = 0.0;
   bool mobile = false;  ///< robot.mobile: an action is a turn level and a drive level (docs/how-to/drives.md)
   double episode_return = 0.0;  ///< the sum of the rewards since the last reset
-  EnvStep last;                 ///< the last step's (zero after a reset)
+  /// The module's sums over the episode's compared steps (CuriosityStep::compared): at the trial's end its
+  /// row's interest_mean and tss are their means, as a learner's run has them (TrialMeasures).
+  double interest_sum = 0.0, tss_sum = 0.0;
+  int compared_steps = 0;
+  EnvStep last;  ///< the last step's (zero after a reset)
   /// How the reward is scaled (learn/reward.hpp): "none" (the raw sum, the default); "interest-std" (each
   /// scalar-route signal part's interest over its own running spread, as the actor-critic and the mix take
   /// it; the score and map-route parts as they are); "return-std" (the raw sum over the running spread of
@@ -81,7 +85,9 @@ void reset_env(Env& env, std::uint64_t seed);
 
 /// One time step performing motor level `level` (0..8; checked by the caller) on an env that was reset and
 /// whose episode has not ended; a mobile robot also drives at `drive_level` (0..8: backward .. 4 still ..
-/// forward; a fixed robot ignores it). Never allocates.
+/// forward; a fixed robot ignores it). At the trial's end its row (run->trials.back()) holds the measures of
+/// a run of the world, with the module's interest_mean and tss (NaN without a module or a comparison).
+/// Never allocates.
 EnvStep step_env(Env& env, int level, int drive_level = sim::kStopLevel);
 
 /// Forgets what the curiosity module learnt: it is made again from the seed of the last reset.

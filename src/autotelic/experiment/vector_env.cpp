@@ -131,6 +131,7 @@ BatchBuffers::BatchBuffers(int num_envs, int s_size, int bodies, bool drives)
   leg.assign(n, 0);
   step.assign(n, 0);
   episode_length.assign(n, 0);
+  episode_row.assign(n, TrialRecord{});
   if (drives) {
     drive_reals.assign(kDriveFields * n, 0.0);
     drive_flags = std::make_unique<bool[]>(kDriveFields * n);
@@ -159,6 +160,7 @@ BatchOut BatchBuffers::out() {
   o.episode_score = episode_score.data();
   o.episode_visible = episode_visible.data();
   o.episode_attention = episode_attention.data();
+  o.episode_row = episode_row.data();
   if (drive_reals.empty()) return o;
   const std::size_t n = num_envs;
   std::size_t k = 0;
@@ -184,6 +186,7 @@ VectorEnv::VectorEnv(const Config& config, const std::vector<RewardTerm>& terms,
   for (int i = 0; i < num_envs; ++i) envs.push_back(make_env(config, terms, reward_scale));
   autoreset.assign(num_envs, 0);
   bodies = static_cast<int>(config.world.bodies.size());
+  leg_body = sim::has_leg_body(config.world);
 }
 
 namespace {
@@ -196,8 +199,10 @@ void write_env(const VectorEnv& v, int i, const BatchOut& out) {
   const sim::World& world = run.world;
   const std::size_t n = v.envs.size();
   write_obs(v, i, out);
-  if (out.bearing_deg) out.bearing_deg[i] = core::rad_to_deg(sim::seen_decoy_bearing_rad(world));
-  if (out.visible) out.visible[i] = sim::decoy_in_view(world);
+  if (v.leg_body) {  // without one there is no bearing: 0 would read as "centred"
+    if (out.bearing_deg) out.bearing_deg[i] = core::rad_to_deg(sim::seen_decoy_bearing_rad(world));
+    if (out.visible) out.visible[i] = sim::decoy_in_view(world);
+  }
   if (out.leg) out.leg[i] = world.state.leg == sim::Leg::kLeftward ? 0 : 1;
   if (out.step) out.step[i] = run.in_trial || !run.trials.empty() ? run.step_in_trial : 0;
   if (out.interest) out.interest[i] = env.last.interest;
@@ -220,6 +225,7 @@ void write_env(const VectorEnv& v, int i, const BatchOut& out) {
   if (out.episode_length) out.episode_length[i] = row.steps;
   if (out.episode_score) out.episode_score[i] = row.score;
   if (out.episode_visible) out.episode_visible[i] = row.visible;
+  if (out.episode_row) out.episode_row[i] = row;
   for (int b = 0; b < std::min(bodies, row.bodies); ++b) {
     if (out.episode_attention)
       out.episode_attention[static_cast<std::size_t>(b) * n + i] = row.body[b].attention;

@@ -56,8 +56,8 @@ struct BatchOut {
   double* reward = nullptr;
   bool* terminated = nullptr;
   bool* truncated = nullptr;
-  double* bearing_deg = nullptr;  ///< the leg body's seen bearing
-  bool* visible = nullptr;        ///< the leg body in view
+  double* bearing_deg = nullptr;  ///< the leg body's seen bearing (not written in a world without one)
+  bool* visible = nullptr;        ///< the leg body in view (not written in a world without one)
   std::int8_t* leg = nullptr;     ///< 0 leftward, 1 rightward
   std::int32_t* step = nullptr;   ///< steps of the episode so far
   double* interest = nullptr;
@@ -71,6 +71,7 @@ struct BatchOut {
   double* episode_score = nullptr;
   double* episode_visible = nullptr;
   double* episode_attention = nullptr;  ///< [body * num_envs + env]
+  TrialRecord* episode_row = nullptr;   ///< the ended episode's trials.csv row (env.hpp, step_env)
   // The drives and the robot's place (docs/how-to/drives.md): sim::ArenaState's drives, events and robot_pos.
   double* energy = nullptr;
   double* pain = nullptr;
@@ -115,6 +116,7 @@ struct BatchBuffers {
   std::unique_ptr<bool[]> body_visible, body_present;  ///< [body * num_envs + env]
   std::vector<std::int8_t> leg;
   std::vector<std::int32_t> step, episode_length;
+  std::vector<TrialRecord> episode_row;
   /// The drives' fields, kDriveFields slots of num_envs values in each type (empty without drives).
   std::vector<double> drive_reals;
   std::unique_ptr<bool[]> drive_flags;
@@ -130,6 +132,7 @@ struct VectorEnv {
   std::vector<Env> envs;
   std::vector<std::uint8_t> autoreset;  ///< env i's episode ended: the next step resets it
   int bodies = 0;                       ///< bodies of the world (per-body outputs)
+  bool leg_body = false;                ///< the world has a leg body (sim::has_leg_body): a bearing to write
   WorkerPool pool;
   VectorEnv(const Config& config, const std::vector<RewardTerm>& terms, int num_envs, int threads,
             learn::RewardScaling reward_scale = learn::RewardScaling::kNone);

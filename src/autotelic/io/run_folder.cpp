@@ -202,6 +202,49 @@ experiment::TrialColumnSet trial_column_set(const Config& config) {
   return trial_column_set(config, experiment::has_drive_measures(config), mix_part_names(config));
 }
 
+experiment::TrialColumnSet agent_column_set(const Config& config) {
+  experiment::TrialColumnSet set = trial_column_set(config, experiment::has_drive_measures(config), {});
+  set.value = false;
+  set.ppo = false;
+  return set;
+}
+
+std::string agent_json(const AgentInfo& info) {
+  Json j;
+  j["agent"] = info.name;
+  j["reward"] = info.reward;
+  j["reward_scale"] = info.reward_scale;
+  j["num_envs"] = info.num_envs;
+  j["columns"] = info.columns;
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+std::string parse_agent_json(std::string_view text, const std::string& path, AgentInfo& out) {
+  std::vector<std::pair<std::string, std::string>> keys;
+  if (std::string e = parse_summary_json(text, path, keys); !e.empty()) return e;
+  const Json j = Json::parse(text);
+  out = AgentInfo{};
+  const auto text_of = [&](const char* key, std::string& v) -> std::string {
+    if (!j.contains(key) || !j[key].is_string()) return path + ": " + key + ": expected a string";
+    v = j[key].get<std::string>();
+    return "";
+  };
+  if (std::string e = text_of("agent", out.name); !e.empty()) return e;
+  if (std::string e = text_of("reward", out.reward); !e.empty()) return e;
+  if (std::string e = text_of("reward_scale", out.reward_scale); !e.empty()) return e;
+  if (!j.contains("num_envs") || !j["num_envs"].is_number_integer() || j["num_envs"].get<long long>() < 1 ||
+      j["num_envs"].get<long long>() > std::numeric_limits<int>::max())
+    return path + ": num_envs: expected an integer of 1 or more";
+  out.num_envs = j["num_envs"].get<int>();
+  if (!j.contains("columns") || !j["columns"].is_array())
+    return path + ": columns: expected an array of names";
+  for (const Json& c : j["columns"]) {
+    if (!c.is_string()) return path + ": columns: expected an array of names";
+    out.columns.push_back(c.get<std::string>());
+  }
+  return "";
+}
+
 std::string trials_csv_header(const experiment::TrialColumnSet& columns) {
   std::string h;
   for (const experiment::TrialColumnGroup* g : experiment::kCsvGroups) {
@@ -432,6 +475,13 @@ std::string read_run_folder(const std::string& dir, RunFolder& out) {
   if (std::string e = parse_trials_csv(text, trials_path, out.trials, columns); !e.empty()) return e;
   out.bodies = std::move(columns.bodies);
   out.mix_parts = std::move(columns.mix_parts);
+  if (fs::is_regular_file(d / kAgentFile, ec)) {
+    const std::string agent_path = (d / kAgentFile).string();
+    AgentInfo agent;
+    if (std::string e = read_file(agent_path, text); !e.empty()) return e;
+    if (std::string e = parse_agent_json(text, agent_path, agent); !e.empty()) return e;
+    out.agent = std::move(agent);
+  }
   if (static_cast<int>(out.trials.size()) != out.config.run.trials) {
     return trials_path + ":" + std::to_string(out.trials.size() + 1) + ": " +
            std::to_string(out.trials.size()) +

@@ -3,6 +3,8 @@
 // trials.csv, summary.json, VERSION; beside them network.bin (io/network_file.hpp), recording.bin
 // (io/recording_file.hpp), checkpoint.bin (io/checkpoint.hpp) and frames/ (io/frames.hpp). io/session.hpp
 // runs a folder's life from start to finish; read_run_folder reads a finished one back (the report's input).
+// An agent written elsewhere (Python's RunRecorder, io/agent_run.hpp) writes a run folder too: config.toml,
+// VERSION, trials.csv with its own columns at the end, agent.json (who it is) and summary.json.
 
 #include <optional>
 #include <string>
@@ -27,6 +29,8 @@ inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 inline constexpr const char* kSeedsFile = "seeds.txt";
 /// One line per resume by a build of another version than VERSION's (docs/reference/files.md).
 inline constexpr const char* kResumedLogFile = "resumed.log";
+/// An agent run's own file (io/agent_run.hpp): the agent, its reward and its columns.
+inline constexpr const char* kAgentFile = "agent.json";
 
 /// The paper's columns of trials.csv, every file's first (experiment::kCsvGroups' first kPaperGroups groups).
 /// Others follow (experiment/trial_columns.hpp); more may be added at the end; none is renamed.
@@ -47,6 +51,12 @@ std::vector<std::string> tss_bank_names(const experiment::Config& config);
 
 /// The names of the bodies `config`'s world holds, in camera order: the per-body columns of trials.csv.
 std::vector<std::string> body_names(const experiment::Config& config);
+
+/// The columns an agent run (io/agent_run.hpp) has of trials.csv for `config`'s world: those of
+/// trial_column_set(config) but the learner's (value_mean, td_error_mean, PPO's, a mixed signal's parts),
+/// which an agent written elsewhere has none of: the paper's, the bodies', interest_mean, tss_BANK and,
+/// with drives, the drives'.
+experiment::TrialColumnSet agent_column_set(const experiment::Config& config);
 
 /// The columns of `config`'s run's trials.csv: its bodies, interest_mean, the actor-critic's when it has
 /// them, its predicted banks; the drives' columns when `drives`; interest_NAME for each of `mix_parts` (the
@@ -120,6 +130,28 @@ std::string config_toml_keys(std::string_view text, const std::string& path, std
 /// folder was started by autotelic STARTED_BY; its files may differ from an unbroken run's".
 std::string resumed_log_line(int trials_done, const std::string& version, const std::string& started_by);
 
+/// agent.json: an agent written elsewhere that wrote a run folder (io/agent_run.hpp).
+struct AgentInfo {
+  std::string name;                   ///< the agent as its author names it ("ppo_arena.py")
+  std::string reward;                 ///< the env's reward as text ("score", "drives=1,prediction-error=0.1")
+  std::string reward_scale = "none";  ///< the env's reward scaling (learn/reward.hpp)
+  int num_envs = 1;                   ///< the envs of one agent run (one seed; not independent replicates)
+  std::vector<std::string> columns;   ///< the agent's own columns of trials.csv, after env and global_step
+  bool operator==(const AgentInfo&) const = default;
+};
+
+/// The columns of trials.csv that every agent run has after the world's, before the agent's own: the env
+/// whose episode the row is and the env steps taken so far (all envs together) when it ended.
+inline constexpr const char* kAgentRunColumns[] = {"env", "global_step"};
+
+/// agent.json's text: one JSON object whose keys are, in order: agent, reward, reward_scale, num_envs,
+/// columns (an array of names).
+std::string agent_json(const AgentInfo& info);
+
+/// Parses agent.json's text (`path` for messages) into `out`. Returns "" or an error naming path (and
+/// line:column, or the key).
+std::string parse_agent_json(std::string_view text, const std::string& path, AgentInfo& out);
+
 /// A finished run folder as read back.
 struct RunFolder {
   std::string dir;
@@ -130,6 +162,8 @@ struct RunFolder {
   std::vector<experiment::TrialRecord> trials;               ///< trials.csv, trial 1 first
   std::vector<std::pair<std::string, std::string>> summary;  ///< summary.json: keys and their JSON texts
   std::optional<experiment::Recording> recording;            ///< recording.bin, when the run recorded trials
+  std::optional<AgentInfo>
+      agent;  ///< agent.json: an agent written elsewhere ran it (no recording, no network)
 };
 
 /// The run folders `args` names, in order: each argument is a run folder (it holds trials.csv or
@@ -137,8 +171,8 @@ struct RunFolder {
 /// argument.
 std::string find_run_folders(const std::vector<std::string>& args, std::vector<std::string>& dirs);
 
-/// Reads the finished run folder `dir`: config.toml, trials.csv (as many rows as run.trials), summary.json
-/// and, when config.toml records trials, recording.bin (the trials record.trials names, each with the step
+/// Reads the finished run folder `dir`: config.toml, trials.csv (as many rows as run.trials), summary.json,
+/// agent.json when there is one (an agent run) and, when config.toml records trials, recording.bin (the trials record.trials names, each with the step
 /// count of its trials.csv row). Returns "" or an error naming the file (and line).
 std::string read_run_folder(const std::string& dir, RunFolder& out);
 

@@ -24,6 +24,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // A summary.json value as text: a JSON string without its quotes, anything else as written.
+// `names` joined by ", ".
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
 std::string summary_value(const RunFolder& r, std::string_view key) {
   for (const auto& [k, v] : r.summary) {
     if (k == key) return v.size() >= 2 && v.front() == '"' ? v.substr(1, v.size() - 2) : v;
@@ -199,6 +206,16 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
   s += "<h2>" + escape(g.name) + " &mdash; " + escape(g.description) + "</h2>\n";
   s += "<p>" + std::to_string(g.runs.size()) + (g.runs.size() == 1 ? " run" : " seeds") + ", " +
        std::to_string(g.trials) + " trials each.</p>\n";
+  if (g.agent) {
+    s += "<p class=\"note\">Runs of an agent written elsewhere (agent.json): each trial is one finished "
+         "episode of one of its " +
+         std::to_string(g.agent->num_envs) +
+         " envs, in the order the episodes ended, with the world's measures of a C++ run; trials.csv then "
+         "holds env, global_step and the agent's own columns" +
+         (g.agent->columns.empty() ? std::string() : " (" + escape(join(g.agent->columns)) + ")") +
+         ". Such a run keeps no recording.bin (no recorded steps, no path in Figure 2) and no network.bin; "
+         "its TSS and interest are the env's curiosity module's, and it has no r or temperature.</p>\n";
+  }
 
   // Figures 3 and 5: the score, of a world with a leg body only (without one it is 0 every trial).
   const ChartSpan first = span_for(g.trials, kFigure3Trials);
@@ -219,7 +236,7 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
         std::string(std::isnan(hand_level) || g.handcoded
                         ? ""
                         : " The dashed red line is the hand-coded tracker's mean score.") +
-        std::string(g.handcoded ? "" : kDeclineNote) + "</figcaption></figure>\n";
+        std::string(g.handcoded || g.agent ? "" : kDeclineNote) + "</figcaption></figure>\n";
     if (g.trials > kFigure3Trials) {
       const ChartSpan all = span_for(g.trials, 0);
       s += "<h3>Figure 5: score, all " + std::to_string(g.trials) + " trials</h3>\n<figure>";
@@ -230,7 +247,13 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
   }
 
   // Figure 7: prediction error, with the mix of r and the temperature.
-  if (!g.handcoded) {
+  if (g.agent) {
+    const ChartSpan all = span_for(g.trials, 0);
+    s += "<h3>Figure 7: prediction error (TSS) per trial</h3>\n<figure>";
+    s += svg::render(tss_chart(g, all, "fig7-tss-" + gid));
+    s += "<figcaption>TSS of the env's curiosity module (" + per_point(all) +
+         "); empty where the reward has no signal, whose module would predict.</figcaption></figure>\n";
+  } else if (!g.handcoded) {
     const ChartSpan all = span_for(g.trials, 0);
     s += "<h3>Figure 7: prediction error (TSS) per trial; the mix of r and the temperature</h3>\n<figure>";
     s += svg::render(tss_chart(g, all, "fig7-tss-" + gid));
@@ -348,6 +371,9 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
          (g.scored ? ", the run whose mean score is the median of this experiment's.</p>\n"
                    : ", the experiment's middle seed (this world has no score to take a median of).</p>\n") +
          strips;
+  } else if (g.agent) {
+    s += "<p class=\"note\">No recorded steps: an agent run keeps none (Figures 4 and 6 need a C++ run's "
+         "recording.bin).</p>\n";
   } else {
     s += "<p class=\"note\">No recorded steps: set record.trials (e.g. \"first,44,last\") to see Figures 4 "
          "and 6.</p>\n";

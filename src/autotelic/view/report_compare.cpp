@@ -115,6 +115,9 @@ std::vector<std::string> difference_labels(const std::vector<const Group*>& grou
       ++shown;
     }
     if (left > 0) label += " and " + std::to_string(left) + " more key" + (left == 1 ? "" : "s");
+    // An agent's runs may share every key with a C++ run's: its agent and reward tell them apart.
+    if (const io::AgentInfo* a = groups[gi]->agent)
+      label = "agent " + a->name + ", reward " + a->reward + (label.empty() ? "" : ", " + label);
     labels.push_back(label.empty() ? groups[gi]->name : label);
   }
   return labels;

@@ -162,20 +162,28 @@ std::string describe(const Config& c) {
   return s;
 }
 
+std::string describe(const io::AgentInfo& agent) {
+  return "agent " + agent.name + " (written elsewhere; " + std::to_string(agent.num_envs) +
+         (agent.num_envs == 1 ? " env" : " envs") + " per run), reward " + agent.reward +
+         (agent.reward_scale == "none" ? "" : ", scaled " + agent.reward_scale);
+}
+
 std::vector<Group> group_runs(const std::vector<RunFolder>& runs) {
   std::vector<Group> groups;
   std::vector<std::string> keys;  // per group, its config with the seed zeroed, as TOML
   for (const RunFolder& r : runs) {
     Config c = r.config;
     c.run.seed = 0;
-    const std::string key = to_toml(c);
+    // An agent's runs are not a C++ run's of the same config: its agent.json is part of what they share.
+    const std::string key = to_toml(c) + (r.agent ? io::agent_json(*r.agent) : std::string());
     const auto at = std::find(keys.begin(), keys.end(), key);
     if (at == keys.end()) {
       keys.push_back(key);
       Group g;
       g.name = folder_name(r.dir);
-      g.description = describe(r.config);
-      g.handcoded = !experiment::controller_learns(r.config.run.controller);
+      g.agent = r.agent ? &*r.agent : nullptr;
+      g.description = g.agent ? describe(*g.agent) : describe(r.config);
+      g.handcoded = !g.agent && !experiment::controller_learns(r.config.run.controller);
       g.scored = sim::has_leg_body(r.config.world);
       groups.push_back(std::move(g));
       groups.back().runs.push_back(&r);

@@ -89,6 +89,7 @@ struct Group {
   std::string description;                 ///< the controller and signal in words
   bool handcoded = false;                  ///< the hand-coded tracker's runs
   bool scored = true;                      ///< the world has a leg body (sim::has_leg_body): a score
+  const io::AgentInfo* agent = nullptr;    ///< an agent written elsewhere ran them (agent.json); not owned
   std::vector<const io::RunFolder*> runs;  ///< in the order given; not owned
   int trials = 0;                          ///< trials of the longest run
 };
@@ -98,6 +99,9 @@ std::string folder_name(const std::string& dir);
 
 /// The controller and signal of `config` in words (the signal's own summary from learn's registry).
 std::string describe(const experiment::Config& config);
+
+/// An agent run's agent and reward in words (agent.json), as describe gives a C++ run's.
+std::string describe(const io::AgentInfo& agent);
 
 /// `runs` grouped into experiments, in the order of each experiment's first run: two runs are in one when
 /// their resolved configs are the same but for run.seed. The groups point into `runs`.
