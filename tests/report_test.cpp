@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "autotelic/io/agent_run.hpp"
 #include "autotelic/io/run_folder.hpp"
 #include "autotelic/view/svg.hpp"
 #include "test_support.hpp"
@@ -695,4 +696,24 @@ TEST(Report, ARunWithoutPpoColumnsHasNoPpoFigure) {
   const std::string html = report_html(read_all({runs().learner.string()}));
   EXPECT_FALSE(contains(html, "PPO per trial"));
   EXPECT_FALSE(contains(html, "id=\"ppo-g1"));
+}
+
+TEST(Report, AnAgentRunIsItsOwnExperimentBesideACppRunOfTheSameConfig) {
+  // The learner's seed-1 rows as an agent's episodes, in a folder of an agent written elsewhere.
+  RunFolder learner;
+  ASSERT_EQ(read_run_folder((runs().learner / "seed-1").string(), learner), "");
+  const fs::path dir = scratch("agent-" + std::to_string(getpid())) / "ppo";
+  AgentRunWriter w;
+  ASSERT_EQ(w.open(dir.string(), learner.config, {"ppo_arena.py", "score", "none", 2, {"loss"}}), "");
+  const double loss[] = {0.5};
+  for (const TrialRecord& r : learner.trials) ASSERT_EQ(w.append(r, r.trial % 2, 100 * r.trial, loss), "");
+  ASSERT_EQ(w.close(), "");
+  const std::string html = report_html(read_all({runs().learner.string(), dir.string()}));
+  EXPECT_EQ(count(html, "<section class=\"experiment\""), 2);
+  EXPECT_TRUE(contains(html, "agent ppo_arena.py (written elsewhere; 2 envs per run), reward score"));
+  EXPECT_TRUE(contains(html, "id=\"fig3-g2\""));
+  EXPECT_TRUE(contains(html, "id=\"fig7-tss-g2\""));
+  EXPECT_FALSE(contains(html, "id=\"fig7-rmix-g2\""));  // an agent has no r of the paper's
+  EXPECT_TRUE(contains(html, "an agent run keeps none"));
+  EXPECT_EQ(count(svg_with_id(html, "fig3-g2"), "class=\"seed-line\""), 1);
 }
