@@ -81,12 +81,13 @@ void bind_agent_run(py::module_& m) {
           "open",
           [](io::AgentRunWriter& w, const std::string& dir, const experiment::Config& config,
              const std::string& agent, const std::string& reward, const std::string& reward_scale,
-             int num_envs, const std::vector<std::string>& columns) {
-            const io::AgentInfo info{agent, reward, reward_scale, num_envs, columns};
+             int num_envs, const std::vector<std::string>& columns,
+             const std::vector<std::pair<std::string, std::string>>& settings) {
+            const io::AgentInfo info{agent, reward, reward_scale, num_envs, columns, settings};
             if (std::string e = w.open(dir, config, info); !e.empty()) throw py::value_error(e);
           },
           py::arg("dir"), py::arg("config"), py::arg("agent"), py::arg("reward"), py::arg("reward_scale"),
-          py::arg("num_envs"), py::arg("columns"),
+          py::arg("num_envs"), py::arg("columns"), py::arg("settings"),
           "A new folder, or an unfinished one of the same config and agent to append to; ValueError naming "
           "what is wrong, with nothing written.")
       .def(

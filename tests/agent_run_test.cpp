@@ -66,7 +66,7 @@ TrialRecord episode(const experiment::Config& config, int steps, double score) {
 }
 
 io::AgentInfo agent_info(std::vector<std::string> columns = {"loss"}) {
-  return {"test-agent", "drives=1,prediction-error=0.1", "none", 4, std::move(columns)};
+  return {"test-agent", "drives=1,prediction-error=0.1", "none", 4, std::move(columns), {{"lr", "0.001"}}};
 }
 
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
@@ -205,6 +205,9 @@ TEST(AgentRun, AnotherConfigAgentOrFolderIsRefusedAndLeftAlone) {
   EXPECT_TRUE(contains(w.open(dir.string(), other, agent_info()), "another config"))
       << w.open(dir.string(), other, agent_info());
   EXPECT_TRUE(contains(w.open(dir.string(), config, agent_info({"other"})), "another agent"));
+  io::AgentInfo other_settings = agent_info();
+  other_settings.settings[0].second = "0.01";
+  EXPECT_TRUE(contains(w.open(dir.string(), config, other_settings), "another agent"));
   experiment::Config more_trials = config;
   more_trials.run.trials = 7;  // run.trials is the rows: not compared
   EXPECT_EQ(w.open(dir.string(), more_trials, agent_info()), "");

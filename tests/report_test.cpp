@@ -704,7 +704,9 @@ TEST(Report, AnAgentRunIsItsOwnExperimentBesideACppRunOfTheSameConfig) {
   ASSERT_EQ(read_run_folder((runs().learner / "seed-1").string(), learner), "");
   const fs::path dir = scratch("agent-" + std::to_string(getpid())) / "ppo";
   AgentRunWriter w;
-  ASSERT_EQ(w.open(dir.string(), learner.config, {"ppo_arena.py", "score", "none", 2, {"loss"}}), "");
+  ASSERT_EQ(w.open(dir.string(), learner.config,
+                   {"ppo_arena.py", "score", "none", 2, {"loss"}, {{"learning_rate", "0.0025"}}}),
+            "");
   const double loss[] = {0.5};
   for (const TrialRecord& r : learner.trials) ASSERT_EQ(w.append(r, r.trial % 2, 100 * r.trial, loss), "");
   ASSERT_EQ(w.close(), "");
@@ -715,5 +717,6 @@ TEST(Report, AnAgentRunIsItsOwnExperimentBesideACppRunOfTheSameConfig) {
   EXPECT_TRUE(contains(html, "id=\"fig7-tss-g2\""));
   EXPECT_FALSE(contains(html, "id=\"fig7-rmix-g2\""));  // an agent has no r of the paper's
   EXPECT_TRUE(contains(html, "an agent run keeps none"));
+  EXPECT_TRUE(contains(html, "Its settings: learning_rate = 0.0025."));
   EXPECT_EQ(count(svg_with_id(html, "fig3-g2"), "class=\"seed-line\""), 1);
 }

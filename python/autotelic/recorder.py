@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 import numbers
 import os
-from typing import Any, Callable, Iterable, Optional, Sequence, Union
+from typing import Any, Callable, Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
@@ -49,7 +49,9 @@ class RunRecorder(_Base):
 
     ``seed``: the agent run's seed, config.toml's run.seed and summary.json's seed (None: the env config's
     run.seed). ``agent``: the agent's name, as agent.json, summary.json's controller and the report name it
-    ("ppo_arena.py"). ``agent_columns``: the names of the agent's own columns of trials.csv, after env and
+    ("ppo_arena.py"). ``agent_settings``: the agent's own settings (its hyperparameters), name -> value,
+    kept as text in agent.json; runs of one experiment share them, so the report groups runs by them as by
+    the config, and names those that differ. ``agent_columns``: the names of the agent's own columns of trials.csv, after env and
     global_step: letters, digits and _, none a column of the world's, of env or global_step, nor starting
     with in_view_, centred_, attention_, tss_ or interest_ (trials.csv's reader would take it for one).
 
@@ -60,7 +62,7 @@ class RunRecorder(_Base):
 
     ``run_dir`` must not exist, or be empty: the folder is made whole or not at all. An unfinished folder of
     an agent run (one whose recorder was killed, or closed before any episode ended) with the same config
-    (run.trials aside), agent, reward and columns is appended to: its rows are kept (a row cut by a kill in
+    (run.trials aside), agent, reward, settings and columns is appended to: its rows are kept (a row cut by a kill in
     the middle of its write is dropped), trial numbers and ``global_step`` go on from its last row. A
     finished folder (it has summary.json) is refused, as is anything else; a bad ``run_dir`` or column
     raises ValueError naming it, and nothing is written.
@@ -73,7 +75,7 @@ class RunRecorder(_Base):
     """
 
     def __init__(self, env, run_dir, *, seed: Optional[int] = None, agent: str = "python",
-                 agent_columns: Iterable[str] = ()):
+                 agent_columns: Iterable[str] = (), agent_settings: Optional[Mapping[str, Any]] = None):
         from . import VectorArenaEnv  # noqa: PLC0415 - the package imports this module
 
         base = getattr(env, "unwrapped", env)
@@ -90,6 +92,9 @@ class RunRecorder(_Base):
                 raise ValueError(f"agent_columns: expected names (str), got {c!r}")
         if not isinstance(agent, str) or not agent:
             raise ValueError(f"agent: expected a name, got {agent!r}")
+        if agent_settings is not None and not isinstance(agent_settings, Mapping):
+            raise ValueError(f"agent_settings: expected a mapping of names to values, got {agent_settings!r}")
+        settings = [(str(k), str(v)) for k, v in (agent_settings or {}).items()]
         if _gym is not None:
             super().__init__(env)
         else:
@@ -101,7 +106,7 @@ class RunRecorder(_Base):
         self.seed = config["run.seed"]
         self._writer = _core.AgentRunWriter()
         self._writer.open(self.run_dir, config._core, agent, _reward_text(base.reward_kind), base.reward_scale,
-                          base.num_envs, columns)
+                          base.num_envs, columns, settings)
         self.world_columns = [c for c in self._writer.world_columns if c != "trial"]
         self.global_step = int(self._writer.last_global_step)
         self._values: dict = {}

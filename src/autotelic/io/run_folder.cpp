@@ -216,6 +216,8 @@ std::string agent_json(const AgentInfo& info) {
   j["reward_scale"] = info.reward_scale;
   j["num_envs"] = info.num_envs;
   j["columns"] = info.columns;
+  j["settings"] = Json::object();
+  for (const auto& [name, value] : info.settings) j["settings"][name] = value;
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
@@ -241,6 +243,13 @@ std::string parse_agent_json(std::string_view text, const std::string& path, Age
   for (const Json& c : j["columns"]) {
     if (!c.is_string()) return path + ": columns: expected an array of names";
     out.columns.push_back(c.get<std::string>());
+  }
+  if (j.contains("settings")) {  // absent: none
+    if (!j["settings"].is_object()) return path + ": settings: expected an object of names to strings";
+    for (const auto& [name, value] : j["settings"].items()) {
+      if (!value.is_string()) return path + ": settings: " + name + ": expected a string";
+      out.settings.emplace_back(name, value.get<std::string>());
+    }
   }
   return "";
 }

@@ -137,6 +137,9 @@ struct AgentInfo {
   std::string reward_scale = "none";  ///< the env's reward scaling (learn/reward.hpp)
   int num_envs = 1;                   ///< the envs of one agent run (one seed; not independent replicates)
   std::vector<std::string> columns;   ///< the agent's own columns of trials.csv, after env and global_step
+  /// The agent's own settings (its hyperparameters), name and value as text, in the agent's order: runs of
+  /// one experiment share them (the report groups by them as by the config).
+  std::vector<std::pair<std::string, std::string>> settings;
   bool operator==(const AgentInfo&) const = default;
 };
 
@@ -145,7 +148,7 @@ struct AgentInfo {
 inline constexpr const char* kAgentRunColumns[] = {"env", "global_step"};
 
 /// agent.json's text: one JSON object whose keys are, in order: agent, reward, reward_scale, num_envs,
-/// columns (an array of names).
+/// columns (an array of names), settings (an object of names to strings).
 std::string agent_json(const AgentInfo& info);
 
 /// Parses agent.json's text (`path` for messages) into `out`. Returns "" or an error naming path (and

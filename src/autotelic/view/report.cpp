@@ -31,6 +31,13 @@ std::string join(const std::vector<std::string>& names) {
   return s;
 }
 
+// " Its settings: a = 1, b = 2." of an agent that has some (agent.json), escaped.
+std::string settings_text(const io::AgentInfo& agent) {
+  std::string s;
+  for (const auto& [name, value] : agent.settings) s += (s.empty() ? "" : ", ") + name + " = " + value;
+  return s.empty() ? s : " Its settings: " + escape(s) + ".";
+}
+
 std::string summary_value(const RunFolder& r, std::string_view key) {
   for (const auto& [k, v] : r.summary) {
     if (k == key) return v.size() >= 2 && v.front() == '"' ? v.substr(1, v.size() - 2) : v;
@@ -214,7 +221,8 @@ std::string experiment_html(const Group& g, std::size_t index, double hand_level
          "holds env, global_step and the agent's own columns" +
          (g.agent->columns.empty() ? std::string() : " (" + escape(join(g.agent->columns)) + ")") +
          ". Such a run keeps no recording.bin (no recorded steps, no path in Figure 2) and no network.bin; "
-         "its TSS and interest are the env's curiosity module's, and it has no r or temperature.</p>\n";
+         "its TSS and interest are the env's curiosity module's, and it has no r or temperature." +
+         settings_text(*g.agent) + "</p>\n";
   }
 
   // Figures 3 and 5: the score, of a world with a leg body only (without one it is 0 every trial).

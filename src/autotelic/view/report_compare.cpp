@@ -93,6 +93,24 @@ std::vector<std::string> difference_labels(const std::vector<const Group*>& grou
     const std::vector<std::string>& v = seen[k];
     if (std::adjacent_find(v.begin(), v.end(), std::not_equal_to<>()) != v.end()) differing.push_back(k);
   }
+  // An agent's settings that differ between the agents' groups, as config keys that differ.
+  std::vector<std::string> agent_differing;
+  for (const Group* g : groups) {
+    if (!g->agent) continue;
+    for (const auto& [name, value] : g->agent->settings) {
+      if (std::find(agent_differing.begin(), agent_differing.end(), name) != agent_differing.end()) continue;
+      for (const Group* h : groups) {
+        if (!h->agent) continue;
+        const auto& other = h->agent->settings;
+        const auto at =
+            std::find_if(other.begin(), other.end(), [&](const auto& kv) { return kv.first == name; });
+        if (at == other.end() || at->second != value) {
+          agent_differing.push_back(name);
+          break;
+        }
+      }
+    }
+  }
   std::vector<std::string> labels;
   for (std::size_t gi = 0; gi < groups.size(); ++gi) {
     // The hand-coded tracker has no learner: its learner's keys say nothing of it. A learner among
@@ -116,8 +134,14 @@ std::vector<std::string> difference_labels(const std::vector<const Group*>& grou
     }
     if (left > 0) label += " and " + std::to_string(left) + " more key" + (left == 1 ? "" : "s");
     // An agent's runs may share every key with a C++ run's: its agent and reward tell them apart.
-    if (const io::AgentInfo* a = groups[gi]->agent)
-      label = "agent " + a->name + ", reward " + a->reward + (label.empty() ? "" : ", " + label);
+    if (const io::AgentInfo* a = groups[gi]->agent) {
+      std::string own = "agent " + a->name + ", reward " + a->reward;
+      for (const auto& [name, value] : a->settings) {
+        if (std::find(agent_differing.begin(), agent_differing.end(), name) != agent_differing.end())
+          own += ", " + name + " = " + value;
+      }
+      label = own + (label.empty() ? "" : ", " + label);
+    }
     labels.push_back(label.empty() ? groups[gi]->name : label);
   }
   return labels;
