@@ -23,8 +23,17 @@ ppo.lambda --gae-lambda, ppo.vf_coef --vf-coef, ppo.ent_coef --ent-coef, ppo.max
 ppo.hidden --hidden; and --no-anneal-lr, --norm-adv, --norm-reward (the return's running std), --prev-action
 (its inputs are S and Min). --set passes config keys as `autotelic run --set` does.
 
+With --run-dir DIR the run is also an autotelic run folder (autotelic.RunRecorder): config.toml,
+agent.json (this script, its reward and its settings), trials.csv (one row per finished episode: the world's
+columns of a C++ run, env, global_step, then this agent's episode_return, learning_rate, pg_loss, v_loss,
+entropy, approx_kl and clip_fraction, the last update's before the episode ended; empty before the first)
+and summary.json, which `autotelic report` and `autotelic sweep aggregate` read beside C++ runs. A sweep
+runs it as `ppo_arena.py --config POINT.toml --seed K --run-dir OUT [--NAME VALUE ...]`: --config a whole
+resolved config, --seed the agent's seed (run.seed of the folder), every other flag as below.
+
 Usage: python3 examples/ppo_arena.py [--reward score | NAME | NAME=W,NAME=W] [--config TOML] [--set KEY=VALUE]
        [--total-steps N] [--num-envs N] [--num-steps N] [--prev-action] [--seed N] [--out CSV] [--plot PNG]
+       [--run-dir DIR]
 """
 
 import argparse
@@ -59,34 +68,40 @@ def parse_reward(text: str):
 
 def parse_args(argv=None) -> argparse.Namespace:
     """The flags; CleanRL's names and defaults where they apply."""
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+                                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     flag = argparse.BooleanOptionalAction
     p.add_argument("--reward", type=parse_reward, default="score", help="a name, or name=weight,name=weight")
     p.add_argument("--config", default=None, help="a TOML config (default: the paper's world)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="a config key over the config's, as autotelic run --set (repeatable)")
     p.add_argument("--total-steps", type=int, default=500_000, help="env steps (all envs together)")
-    p.add_argument("--num-envs", type=int, default=16)
+    p.add_argument("--num-envs", type=int, default=16, help="envs stepped together (one agent run)")
     p.add_argument("--num-steps", type=int, default=128,
                    help="rollout length per env and update (ppo.rollout_steps)")
-    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--seed", type=int, default=1,
+                   help="the agent's seed: torch, numpy, env i's first reset seed + i, the run folder's run.seed")
     p.add_argument("--threads", type=int, default=1, help="threads stepping the envs (0: one per core)")
-    p.add_argument("--torch-threads", type=int, default=1)
+    p.add_argument("--torch-threads", type=int, default=1, help="torch.set_num_threads")
     p.add_argument("--out", default=None, help="CSV, one row per finished episode")
     p.add_argument("--plot", default=None, help="PNG of score, visible and attention per body")
+    p.add_argument("--run-dir", default=None, metavar="DIR",
+                   help="also write the run as an autotelic run folder here (autotelic.RunRecorder); it must "
+                        "not exist, be empty, or be this run's unfinished folder, which is appended to")
     p.add_argument("--learning-rate", type=float, default=2.5e-3, help="CleanRL: 2.5e-4 (slower here)")
-    p.add_argument("--anneal-lr", action=flag, default=True)
-    p.add_argument("--gamma", type=float, default=0.99)
-    p.add_argument("--gae-lambda", type=float, default=0.95)
-    p.add_argument("--num-minibatches", type=int, default=4)
-    p.add_argument("--update-epochs", type=int, default=4)
-    p.add_argument("--norm-adv", action=flag, default=True)
-    p.add_argument("--clip-coef", type=float, default=0.2)
-    p.add_argument("--clip-vloss", action=flag, default=True)
-    p.add_argument("--ent-coef", type=float, default=0.01)
-    p.add_argument("--vf-coef", type=float, default=0.5)
-    p.add_argument("--max-grad-norm", type=float, default=0.5)
-    p.add_argument("--target-kl", type=float, default=None)
+    p.add_argument("--anneal-lr", action=flag, default=True, help="the learning rate falls linearly to 0")
+    p.add_argument("--gamma", type=float, default=0.99, help="discount (ppo.gamma)")
+    p.add_argument("--gae-lambda", type=float, default=0.95, help="GAE's lambda (ppo.lambda)")
+    p.add_argument("--num-minibatches", type=int, default=4, help="minibatches per epoch (ppo.minibatches)")
+    p.add_argument("--update-epochs", type=int, default=4, help="epochs per update (ppo.epochs)")
+    p.add_argument("--norm-adv", action=flag, default=True, help="normalise advantages per minibatch")
+    p.add_argument("--clip-coef", type=float, default=0.2, help="the ratio's clip (ppo.clip)")
+    p.add_argument("--clip-vloss", action=flag, default=True, help="clip the value loss as the ratio")
+    p.add_argument("--ent-coef", type=float, default=0.01, help="entropy bonus (ppo.ent_coef)")
+    p.add_argument("--vf-coef", type=float, default=0.5, help="value loss weight (ppo.vf_coef)")
+    p.add_argument("--max-grad-norm", type=float, default=0.5, help="gradient norm clip (ppo.max_grad_norm)")
+    p.add_argument("--target-kl", type=float, default=None,
+                   help="stop an update's epochs past this KL (None: never)")
     p.add_argument("--hidden", type=int, default=64,
                    help="units in each of the two hidden layers (ppo.hidden)")
     p.add_argument("--prev-action", action=flag, default=False,
@@ -95,7 +110,7 @@ def parse_args(argv=None) -> argparse.Namespace:
                    help="divide rewards by a running std of the discounted return (CleanRL's continuous PPO)")
     p.add_argument("--bootstrap-truncated", action=flag, default=True,
                    help="bootstrap from V(final obs) where an episode is truncated (CleanRL: no)")
-    p.add_argument("--target-score", type=float, default=0.8)
+    p.add_argument("--target-score", type=float, default=0.8, help="the running mean score reported as reached")
     p.add_argument("--window", type=int, default=32, help="episodes in the running mean and median")
     p.add_argument("--quiet", action="store_true", help="no progress line per update")
     args = p.parse_args(argv)
@@ -168,6 +183,18 @@ class RewardScale:
         self.count = total
         self.discounted[ended] = 0.0
         return reward / np.sqrt(self.var + self.epsilon)
+
+
+# The agent's own columns of the run folder's trials.csv (--run-dir), after env and global_step.
+AGENT_COLUMNS = ["episode_return", "learning_rate", "pg_loss", "v_loss", "entropy", "approx_kl", "clip_fraction"]
+# The flags that do not change what the agent learns: left out of agent.json's settings.
+NOT_SETTINGS = {"config", "set", "seed", "reward", "out", "plot", "run_dir", "quiet", "threads", "torch_threads",
+                "target_score", "window"}
+
+
+def settings(args: argparse.Namespace) -> dict:
+    """The agent's settings for agent.json: every flag that changes what it learns, as given."""
+    return {k: v for k, v in vars(args).items() if k not in NOT_SETTINGS}
 
 
 DRIVE_COLUMNS = ["energy_mean", "energy_min", "starving", "bumps", "meals", "distance_m", "restless_mean"]
@@ -277,6 +304,11 @@ def main(argv=None) -> list:
     config = autotelic.load_config(args.config, set=args.set) if args.set else args.config
     envs = autotelic.VectorArenaEnv(args.num_envs, config, reward=args.reward, threads=args.threads)
     bodies = list(envs.body_names)
+    recorder = None
+    if args.run_dir:  # the run as an autotelic run folder: one row per finished episode, as they end
+        recorder = envs = autotelic.RunRecorder(envs, args.run_dir, seed=args.seed, agent="ppo_arena.py",
+                                                agent_columns=AGENT_COLUMNS, agent_settings=settings(args))
+        recorder.log(episode_return=lambda i, m: m["r"])
     n, steps = args.num_envs, args.num_steps
     batch_size = n * steps
     num_updates = max(1, args.total_steps // batch_size)
@@ -400,6 +432,11 @@ def main(argv=None) -> list:
                 optimizer.step()
             if args.target_kl is not None and approx_kl > args.target_kl:
                 break
+
+        if recorder is not None:  # the rows of the episodes that end from now on carry this update's
+            recorder.log(learning_rate=optimizer.param_groups[0]["lr"], pg_loss=pg_loss.item(),
+                         v_loss=v_loss.item(), entropy=entropy_loss.item(), approx_kl=approx_kl.item(),
+                         clip_fraction=float(np.mean(clipfracs)))
 
         if not args.quiet:
             recent = rows[-args.window:]

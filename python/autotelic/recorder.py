@@ -112,12 +112,15 @@ class RunRecorder(_Base):
         self._values: dict = {}
         self._recorder_closed = False
 
-    if _gym is None:
-        def __getattr__(self, name):
-            return getattr(self.env, name)
+    def __getattr__(self, name):
+        """The wrapped env's attributes (body_names, config, prediction, ...), as a plain attribute here."""
+        if name == "env" or name.startswith("__"):
+            raise AttributeError(name)
+        return getattr(self.env, name)
 
-        def reset(self, **kwargs):
-            return self.env.reset(**kwargs)
+    def reset(self, **kwargs):
+        """The env's reset (nothing is written)."""
+        return self.env.reset(**kwargs)
 
     @property
     def rows(self) -> int:
