@@ -229,9 +229,9 @@ TEST(AgentRun, BadInputLeavesNoFolder) {
   EXPECT_TRUE(
       contains(w.open((base / "a").string(), config, agent_info({"score"})), "agent column \"score\""));
   EXPECT_TRUE(contains(w.open((base / "b").string(), config, agent_info({"x", "x"})), "named twice"));
-  EXPECT_TRUE(contains(w.open((base / "no" / "c").string(), config, agent_info()), "does not exist"));
-  EXPECT_TRUE(contains(w.open("", config, agent_info()), "run_dir"));
   std::ofstream(base / "file") << "x";
+  EXPECT_TRUE(contains(w.open((base / "file" / "c").string(), config, agent_info()), "cannot create"));
+  EXPECT_TRUE(contains(w.open("", config, agent_info()), "run_dir"));
   EXPECT_TRUE(contains(w.open((base / "file").string(), config, agent_info()), "not a folder"));
   EXPECT_FALSE(w.is_open());
   std::vector<std::string> left;

@@ -60,9 +60,10 @@ class RunRecorder(_Base):
     :meth:`step`, autoreset steps included, as CleanRL counts them); each row has its value after the step at
     which its episode ended.
 
-    ``run_dir`` must not exist, or be empty: the folder is made whole or not at all. An unfinished folder of
-    an agent run (one whose recorder was killed, or closed before any episode ended) with the same config
-    (run.trials aside), agent, reward, settings and columns is appended to: its rows are kept (a row cut by a kill in
+    ``run_dir`` must not exist (its parent folders are made, as ``autotelic run`` makes them), or be empty:
+    the folder is made whole or not at all. An unfinished folder of an agent run (one whose recorder was
+    killed, or closed before any episode ended) with the same config (run.trials aside), agent, reward,
+    settings and columns is appended to: its rows are kept (a row cut by a kill in
     the middle of its write is dropped), trial numbers and ``global_step`` go on from its last row. A
     finished folder (it has summary.json) is refused, as is anything else; a bad ``run_dir`` or column
     raises ValueError naming it, and nothing is written.

@@ -1,9 +1,11 @@
 """examples/ppo_arena.py: PPO on VectorArenaEnv trains for a few thousand steps and writes sound episode rows."""
 
 import csv
+import json
 import math
 import pathlib
 import runpy
+import subprocess
 
 import pytest
 
@@ -155,3 +157,39 @@ def test_prev_action_adds_one_input_per_motor_group(ppo, monkeypatch):
     ppo["main"](common + ["--config", SONAR, "--prev-action"])
     ppo["main"](common + ["--prev-action"])
     assert sizes == [(400, [9, 9]), (402, [9, 9]), (417, [9]), (401, [9])]
+
+
+def test_run_dir_writes_a_run_folder_the_report_reads_with_the_same_bytes_for_the_same_seed(ppo, tmp_path, cli):
+    # The sweep's calling convention: a whole resolved config, the agent's seed, the folder, then flags.
+    point = tmp_path / "point.toml"
+    point.write_text(autotelic.load_config(HOMEOSTASIS, seed=4).to_toml())
+    flags = ["--reward", "drives=1,prediction-error=0.1", "--num-envs", "2", "--num-steps", "64",
+             "--total-steps", "1536", "--learning-rate", "0.001", "--quiet"]
+    for name in ("a", "b"):
+        ppo["main"](["--config", str(point), "--seed", "4", "--run-dir", str(tmp_path / name)] + flags)
+    for f in ("trials.csv", "summary.json", "config.toml", "agent.json"):
+        assert (tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes(), f
+    header, written = read_csv(tmp_path / "a" / "trials.csv")
+    world = autotelic._core.agent_world_columns(autotelic.load_config(point)._core)
+    assert header == world + ["env", "global_step"] + ppo["AGENT_COLUMNS"]
+    assert len(written) == 4 and all(math.isfinite(float(r["episode_return"])) for r in written)
+    agent = json.loads((tmp_path / "a" / "agent.json").read_text())
+    assert agent["reward"] == "drives=1,prediction-error=0.1" and agent["num_envs"] == 2
+    assert agent["settings"]["learning_rate"] == "0.001" and "run_dir" not in agent["settings"]
+    assert json.loads((tmp_path / "a" / "summary.json").read_text())["seed"] == 4
+    assert len(autotelic.read_run(tmp_path / "a")["trial"]) == 4
+    out = subprocess.run([str(cli), "report", str(tmp_path / "a"), "--out", str(tmp_path / "r.html")],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+
+
+def test_help_shows_every_default(ppo, capsys):
+    with pytest.raises(SystemExit):
+        ppo["parse_args"](["--help"])
+    text = capsys.readouterr().out
+    options = [line.split()[0].rstrip(",") for line in text.splitlines() if line.startswith("  --")]
+    assert "--run-dir" in options and len(options) > 20
+    blocks = text.split("\n  --")[1:]
+    for block in blocks:
+        name = block.split()[0].rstrip(",")
+        assert "default:" in block or name == "help", name
