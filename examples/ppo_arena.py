@@ -9,8 +9,8 @@ in the order of S's banks (the config's senses); with --prev-action also the pre
 heads. An episode is one trial. The reward is the env's: "score" (the task with a known answer: the hand-coded
 tracker scores about 0.94), "visual-centroid", "drives", "none", an intrinsic signal ("prediction-error",
 "rnd", "error-centroid", ...) or a weighted mix of them. Writes one CSV row per finished episode (with drives
-also its meals, starving, energy and the other drive measures of trials.csv, summed from the env's per-step
-info) and, with --plot, its score, visible and attention per body against env steps.
+also its meals, starving, energy and the other drive measures of trials.csv, from the episode's
+infos["measures"]) and, with --plot, its score, visible and attention per body against env steps.
 
 The defaults are CleanRL's but for 16 envs, a learning rate of 2.5e-3 (not 2.5e-4), rewards divided by the
 running std of the discounted return, and truncated episodes bootstrapped from V(final obs); chosen on
@@ -200,45 +200,10 @@ def settings(args: argparse.Namespace) -> dict:
 DRIVE_COLUMNS = ["energy_mean", "energy_min", "starving", "bumps", "meals", "distance_m", "restless_mean"]
 
 
-class DriveTotals:
-    """Each env's drive measures of its episode so far, as trials.csv has them for a trial (energy_mean,
-    energy_min, starving: the fraction of steps at energy 0, bumps, meals, distance_m, restless_mean), summed
-    from the per-step infos (energy, bumped, meals, moved_m, restless) over the steps that performed an
-    action. The env's episode measures (infos["measures"]) hold no drives."""
-
-    def __init__(self, num_envs: int):
-        self.steps = np.zeros(num_envs, dtype=np.int64)
-        self.energy_sum, self.restless_sum, self.distance_m = (np.zeros(num_envs) for _ in range(3))
-        self.energy_min = np.full(num_envs, np.inf)
-        self.starving, self.bumps, self.meals = (np.zeros(num_envs, dtype=np.int64) for _ in range(3))
-
-    def add(self, infos, acted: np.ndarray) -> None:
-        """One step of every env; ``acted`` False where it was an autoreset (no step of an episode)."""
-        energy = np.asarray(infos["energy"], dtype=np.float64)
-        self.steps += acted
-        self.energy_sum += np.where(acted, energy, 0.0)
-        self.energy_min = np.where(acted, np.minimum(self.energy_min, energy), self.energy_min)
-        self.starving += acted & (energy <= 0.0)
-        self.bumps += acted & np.asarray(infos["bumped"], dtype=bool)
-        self.meals += np.where(acted, np.asarray(infos["meals"], dtype=np.int64), 0)
-        self.distance_m += np.where(acted, np.asarray(infos["moved_m"], dtype=np.float64), 0.0)
-        self.restless_sum += np.where(acted, np.asarray(infos["restless"], dtype=np.float64), 0.0)
-
-    def take(self, i: int) -> dict:
-        """Env ``i``'s episode's measures; its totals start again."""
-        n = max(int(self.steps[i]), 1)
-        row = {"energy_mean": self.energy_sum[i] / n, "energy_min": self.energy_min[i],
-               "starving": self.starving[i] / n, "bumps": int(self.bumps[i]), "meals": int(self.meals[i]),
-               "distance_m": self.distance_m[i], "restless_mean": self.restless_sum[i] / n}
-        self.steps[i] = self.starving[i] = self.bumps[i] = self.meals[i] = 0
-        self.energy_sum[i] = self.restless_sum[i] = self.distance_m[i] = 0.0
-        self.energy_min[i] = np.inf
-        return {k: (v if isinstance(v, int) else float(v)) for k, v in row.items()}
-
-
-def episode_rows(infos, global_step: int, wall_s: float, bodies, drives: DriveTotals = None) -> list:
+def episode_rows(infos, global_step: int, wall_s: float, bodies, drives: bool = False) -> list:
     """The CSV rows of the episodes that ended at this step: infos["measures"] under its mask (or
-    infos["episode"], Gymnasium's RecordEpisodeStatistics name), and with ``drives`` its drive measures."""
+    infos["episode"], Gymnasium's RecordEpisodeStatistics name), and with ``drives`` its drive measures (the
+    episode's trials.csv columns, which the measures hold)."""
     key = next((k for k in ("measures", "episode") if k in infos), None)
     if key is None:
         return []
@@ -250,8 +215,8 @@ def episode_rows(infos, global_step: int, wall_s: float, bodies, drives: DriveTo
                "score": float(ep["score"][i]), "visible": float(ep["visible"][i])}
         for name in bodies:
             row[f"attention_{name}"] = float(ep[f"attention_{name}"][i])
-        if drives is not None:
-            row.update(drives.take(i))
+        if drives:
+            row.update({k: (int(ep[k][i]) if k in ("bumps", "meals") else float(ep[k][i])) for k in DRIVE_COLUMNS})
         rows.append(row)
     return rows
 
@@ -320,7 +285,7 @@ def main(argv=None) -> list:
 
     first_obs, first_infos = envs.reset(seed=args.seed)
     keys = list(first_obs.keys()) if isinstance(first_obs, dict) else None  # S's banks, in S's order
-    drives = DriveTotals(n) if "energy" in first_infos else None  # the infos hold the drives
+    drives = "energy" in first_infos  # the infos hold the drives, and the episode measures theirs
     prev = stop.repeat(n, 1)  # the previous step's action levels (Min * 8)
 
     def observe(o):
@@ -368,8 +333,6 @@ def main(argv=None) -> list:
             rewards[step] = torch.from_numpy((scale(reward, term | trunc) if scale else reward).astype(np.float32))
             terminated[step] = torch.from_numpy(term.astype(np.float32))
             ended[step] = torch.from_numpy((term | trunc).astype(np.float32))
-            if drives is not None:
-                drives.add(infos, acted[step].numpy())
             # An autoreset step ignored its action: the new episode starts from the stop levels.
             prev = torch.where(acted[step][:, None], action.float(), stop)
             next_obs = observe(o)

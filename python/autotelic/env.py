@@ -134,10 +134,18 @@ class ArenaEnv(_Base):
     then reads every bank and predicts the predicted ones; "rnd" and "learning-progress", which read the
     camera image alone, raise ValueError naming ``senses``.
 
-    ``info`` holds bearing (degrees), visible, leg, trial, step, interest (the signals' weighted interest of
-    the step), tss (the module's summed squared prediction error of the step), per body (``info["bodies"]``)
-    its bearing, visible and present, and at the step that ends the episode ``info["measures"]``: the
-    trial's r (the return), l (its steps), score, visible and attention_NAME per body.
+    ``info`` holds bearing (degrees) and visible of the moving decoy (the leg body; both absent in a world
+    without one, such as configs/homeostasis.toml, where a bearing of 0 would read as centred), leg, trial,
+    step, interest (the signals' weighted interest of the step), tss (the module's summed squared prediction
+    error of the step), per body (``info["bodies"]``) its bearing, visible and present, and at the step that
+    ends the episode ``info["measures"]``: r (the return), l (its steps), then the episode's row of
+    trials.csv as a C++ run of the world writes it, every column but trial: steps, score, bearing_score,
+    visible, tss, reward_pos, reward_neg, reward_zero, tau_mean (no r or temperature of the paper's here:
+    0), in_view_NAME, centred_NAME and attention_NAME per body, interest_mean, tss_BANK per predicted bank
+    and, with the drives' measures, energy_mean, energy_min, starving, bumps, meals, distance_m and
+    restless_mean (``autotelic.RunRecorder`` writes that row). tss, interest_mean and tss_BANK are the
+    module's means over the episode's compared steps (tss NaN, as trials.csv's empty field, without a
+    signal in the reward).
 
     A mobile robot (``robot.mobile = true``, configs/homeostasis.toml; docs/how-to/drives.md) has the action
     space ``MultiDiscrete([9, 9])``: a turn level and a drive level. With the drives' measures (a mobile

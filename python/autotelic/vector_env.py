@@ -38,9 +38,10 @@ class VectorArenaEnv(_Base):
     returns ``(obs, rewards, terminations, truncations, infos)``, arrays of length ``num_envs``. An env
     whose episode (one trial) ended is reset by the next ``step`` (its action ignored, reward 0, both flags
     False): ``metadata["autoreset_mode"]`` is next step. ``infos`` is a dict of arrays with Gymnasium's
-    ``_name`` masks: bearing, visible, leg, step, interest, tss, ``bodies`` (per body bearing, visible and
-    present) and, for the envs whose episode ended at this step, ``measures`` (r, l, score, visible and
-    attention_NAME per body, masked by ``_measures``). With the drives' measures (a mobile robot, or
+    ``_name`` masks: bearing and visible (not in a world without a leg body), leg, step, interest, tss,
+    ``bodies`` (per body bearing, visible and present) and, for the envs whose episode ended at this step,
+    ``measures`` (masked by ``_measures``; 0 for the others): r, l and the episode's trials.csv row, ArenaEnv's
+    ``info["measures"]`` batched. With the drives' measures (a mobile robot, or
     ``drives.enabled``) also energy, pain, restless, wellbeing, bumped, meals, moved_m, x_m and y_m.
     A mobile robot's actions are (num_envs, 2): a turn and a drive level per env (``single_action_space``
     ``MultiDiscrete([9, 9])``).

@@ -125,9 +125,10 @@ def test_a_mobile_robot_with_drives_trains_with_the_cpp_learners_settings(ppo, t
         assert all(math.isfinite(x) for x in v.values()), row
         assert v["length"] == 360 and v["meals"] >= 0 and v["bumps"] >= 0 and v["distance_m"] >= 0
         assert 0 <= v["starving"] <= 1 and 0 <= v["energy_min"] <= v["energy_mean"] <= 1
-        if v["meals"] == 0:  # energy falls from drives.energy_start = 1 by the decay on each step
-            assert v["energy_min"] == pytest.approx(1 - decay * v["length"])
-            assert v["energy_mean"] == pytest.approx(1 - decay * (v["length"] + 1) / 2)
+        if v["meals"] == 0:  # energy falls from drives.energy_start = 1 by the decay on each step, and
+            # trials.csv's measures see it as each step began (the C++ run's DriveMeasures)
+            assert v["energy_min"] == pytest.approx(1 - decay * (v["length"] - 1))
+            assert v["energy_mean"] == pytest.approx(1 - decay * (v["length"] - 1) / 2)
     assert "meals " in capsys.readouterr().out
 
 

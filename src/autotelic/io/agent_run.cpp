@@ -61,8 +61,8 @@ std::string make_folder(const fs::path& dir, const Config& config, const AgentIn
                         const std::string& header) {
   std::error_code ec;
   const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
-  if (!fs::is_directory(parent, ec))
-    return dir.string() + ": its parent folder " + parent.string() + " does not exist";
+  fs::create_directories(parent, ec);  // as `autotelic run --out` makes a folder's parents
+  if (ec) return "cannot create " + dir.string() + ": " + ec.message();
   const fs::path tmp = parent / (".starting-" + dir.filename().string() + "-" + std::to_string(::getpid()));
   fs::remove_all(tmp, ec);
   fs::create_directory(tmp, ec);
