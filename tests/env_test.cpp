@@ -341,3 +341,33 @@ TEST(Env, AScaledStepNeverAllocates) {
     EXPECT_EQ(testing_support::allocations(), before);
   }
 }
+
+// An episode's row is what a run of the world measures, with the module's interest_mean and tss: their means
+// over the episode's compared steps (a leg's first transition compares nothing).
+TEST(Env, AnEpisodesRowHasTheModulesMeanInterestAndTss) {
+  experiment::Env env = experiment::make_env(scenes::paper_internal(), {{"prediction-error", 0.5}});
+  experiment::reset_env(env, 4);
+  double interest = 0.0, tss = 0.0;
+  int compared = 0, k = 0;
+  experiment::EnvStep s;
+  do {
+    s = experiment::step_env(env, level_at(k++));
+    if (s.tss == 0.0) continue;
+    interest += s.interest;
+    tss += s.tss;
+    ++compared;
+  } while (!s.truncated);
+  const experiment::TrialRecord& row = env.run->trials.back();
+  EXPECT_GT(compared, k - 3);
+  EXPECT_NEAR(row.tss, tss / compared, kTol);
+  EXPECT_NEAR(row.interest_mean, interest / compared, kTol);
+  EXPECT_NEAR(row.interest_mean, 0.5 * row.tss, kTol);  // prediction-error's interest is its tss, weighed
+
+  experiment::Env plain = experiment::make_env(scenes::paper_internal(), {{"score", 1.0}});
+  experiment::reset_env(plain, 4);
+  k = 0;
+  do s = experiment::step_env(plain, level_at(k++));
+  while (!s.truncated);
+  EXPECT_TRUE(std::isnan(plain.run->trials.back().tss));  // no module: no tss, as trials.csv's empty field
+  EXPECT_EQ(plain.run->trials.back().interest_mean, 0.0);
+}

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <string_view>
 #include <vector>
 
@@ -164,7 +165,7 @@ TEST(VectorEnv, ABatchOfOneWritesTheEnvsStepWorldAndDrivesIntoItsBuffers) {
     ASSERT_EQ(buffers.reward[0], s.reward) << "step " << k;
     ASSERT_EQ(buffers.interest[0], s.interest) << "step " << k;
     ASSERT_EQ(buffers.step[0], single.run->step_in_trial) << "step " << k;
-    ASSERT_EQ(buffers.visible[0], sim::decoy_in_view(single.run->world)) << "step " << k;
+    ASSERT_FALSE(buffers.visible[0]) << "step " << k;  // no leg body: never written
     ASSERT_EQ(*out.energy, st.drives.energy) << "step " << k;
     ASSERT_EQ(*out.wellbeing, st.drives.wellbeing) << "step " << k;
     ASSERT_EQ(*out.bumped, st.events.bumped) << "step " << k;
@@ -189,4 +190,46 @@ TEST(VectorEnv, ABatchOfOneStepsWithoutAllocating) {
   }
   EXPECT_EQ(testing_support::allocations(), before);
   EXPECT_GT(v.envs[0].run->step_in_trial, 100);
+}
+
+// Without a leg body (docs/how-to/drives.md) there is no bearing to give: 0 would read as "centred".
+TEST(VectorEnv, WithoutALegBodyNoBearingOrVisibleIsWritten) {
+  for (const bool leg : {false, true}) {
+    experiment::VectorEnv v(leg ? scenes::paper_internal() : scenes::homeostasis(), {{"score", 1.0}}, 1, 1);
+    EXPECT_EQ(v.leg_body, leg);
+    double bearing = 123.0;
+    bool visible = true;
+    experiment::BatchOut out;
+    out.bearing_deg = &bearing;
+    out.visible = &visible;
+    const std::uint64_t seed[1] = {5};
+    experiment::reset_all(v, seed, out);
+    std::vector<int> turn(1, 2);
+    for (int k = 0; k < 20; ++k) experiment::step_all(v, turn, seed, out);
+    EXPECT_EQ(bearing == 123.0, !leg) << leg;
+  }
+}
+
+// An ended episode's row goes out whole: the world's trials.csv row of its trial.
+TEST(VectorEnv, AnEndedEpisodesRowIsItsTrialsRecord) {
+  experiment::VectorEnv v(scenes::paper_internal(), {{"prediction-error", 1.0}}, 1, 1);
+  experiment::BatchBuffers buffers(1, 0, v.bodies, false);
+  experiment::BatchOut out = buffers.out();
+  const std::uint64_t seed[1] = {6};
+  experiment::reset_all(v, seed, out);
+  std::vector<int> turn(1);
+  for (int k = 0; k < 2000 && !buffers.ended[0]; ++k) {
+    turn[0] = (k * 5) % 9;
+    experiment::step_all(v, turn, seed, out);
+  }
+  ASSERT_TRUE(buffers.ended[0]);
+  const experiment::TrialRecord& row = v.envs[0].run->trials.back();
+  const experiment::TrialRecord& out_row = buffers.episode_row[0];
+  EXPECT_EQ(out_row.steps, row.steps);
+  EXPECT_EQ(out_row.score, row.score);
+  EXPECT_EQ(out_row.tss, row.tss);
+  EXPECT_EQ(out_row.interest_mean, row.interest_mean);
+  EXPECT_EQ(out_row.bodies, row.bodies);
+  EXPECT_EQ(out_row.body[0].attention, row.body[0].attention);
+  EXPECT_FALSE(std::isnan(out_row.tss));
 }
