@@ -220,7 +220,10 @@ std::string AgentRunWriter::append(const TrialRecord& row, int env, long long gl
   }
   line_ += '\n';
   if (std::string e = write_all(fd_, line_, trials_path); !e.empty()) {
+    // Part of the row may be in the file: no row may follow it. Opened again, the folder drops it.
     trials_.pop_back();
+    ::close(fd_);
+    fd_ = -1;
     return e;
   }
   // summary.json reads the score as written, so that a folder appended after a kill (whose earlier rows are

@@ -47,7 +47,8 @@ class AgentRunWriter {
 
   /// Appends one finished episode's row: `row`'s world columns (its trial set to the row's number, from 1),
   /// `env`, `global_step` and one value per agent column (NaN: an empty field; 6 decimals), in one write.
-  /// Returns "" or an error naming the file.
+  /// Returns "" or an error naming the file; after a failed write the writer is closed (open the folder
+  /// again to go on: it drops a row cut in its write).
   std::string append(const experiment::TrialRecord& row, int env, long long global_step,
                      std::span<const double> agent_values);
 
