@@ -100,6 +100,7 @@ class RunRecorder(_Base):
             super().__init__(env)
         else:
             self.env = env
+        self.metadata = getattr(env, "metadata", {})  # autoreset_mode: the env's (next step)
         self.run_dir = os.fspath(run_dir)
         self.agent = agent
         self.agent_columns = columns
@@ -173,6 +174,11 @@ class RunRecorder(_Base):
             if self._writer.rows > 0:
                 self._writer.close()
         self.env.close(**kwargs)
+        self.closed = True
+
+    def __del__(self):
+        """Nothing: a recorder dropped without :meth:`close` leaves its folder unfinished, to be appended to
+        (gymnasium's VectorEnv would close it, and so finish the folder, when it is garbage collected)."""
 
     def __enter__(self):
         return self

@@ -296,3 +296,14 @@ def test_the_ansi_render_of_a_world_without_a_leg_body_names_no_decoy_bearing(co
     env = autotelic.ArenaEnv(_config(configs, "homeostasis.toml"), render_mode="ansi")
     env.reset(seed=1)
     assert "decoy bearing" not in env.render()
+
+
+def test_a_recorder_dropped_without_close_leaves_its_folder_unfinished(tmp_path):
+    import gc  # noqa: PLC0415
+
+    rec, _ = _record(None, tmp_path / "run", episodes=2, close=False)
+    del rec
+    gc.collect()
+    assert not (tmp_path / "run" / "summary.json").exists()
+    rec, _ = _record(None, tmp_path / "run", episodes=4)
+    assert len(_rows(tmp_path / "run" / "trials.csv")) == 4 and (tmp_path / "run" / "summary.json").exists()
