@@ -230,7 +230,6 @@ class EnvCore {
         out_(buffers_.out()),
         banks_(observed_banks(config)),
         drives_(experiment::has_drive_measures(config)),
-        leg_body_(sim::has_leg_body(config.world)),
         measures_(measure_columns(config)) {
     out_.obs = nullptr;  // observation() copies S from the world
     for (const std::string& name : io::body_names(config)) names_.push_back(py::str(name));
@@ -258,7 +257,7 @@ class EnvCore {
     const experiment::BatchBuffers& b = buffers_;
     py::dict d;
     PyObject* dp = d.ptr();
-    if (leg_body_) {  // without a leg body there is no bearing to give: 0 would read as "centred"
+    if (vec_.leg_body) {  // without a leg body there is no bearing to give: 0 would read as "centred"
       set(dp, keys_.bearing, to_python(b.bearing_deg[0]));
       set(dp, keys_.visible, to_python(b.visible[0]));
     }
@@ -357,7 +356,6 @@ class EnvCore {
   experiment::BatchOut out_;             ///< pointing at buffers_
   core::BankLayout banks_;               ///< the observation's banks; empty: the camera image alone
   bool drives_ = false;                  ///< the info holds the drives (experiment::has_drive_measures)
-  bool leg_body_ = false;                ///< the world has a leg body: the info has its bearing and visible
   std::vector<MeasureColumn> measures_;  ///< info["measures"]'s columns beside r and l
   std::array<int, 1> levels_{sim::kStopLevel}, drive_levels_{sim::kStopLevel};
   std::array<std::uint64_t, 1> no_reset_{
@@ -378,7 +376,6 @@ class VectorEnvCore {
         banks_(observed_banks(config)),
         mobile_(config.world.mobile.mobile),
         drives_(experiment::has_drive_measures(config)),
-        leg_body_(sim::has_leg_body(config.world)),
         measures_(measure_columns(config)) {
     for (const std::string& name : io::body_names(config)) {
       names_.push_back(py::str(name));
@@ -569,7 +566,7 @@ class VectorEnvCore {
     PyObject* dp = d.ptr();
     const py::object all = all_;
     const std::size_t n = n_;
-    if (leg_body_) {  // without a leg body there is no bearing to give: 0 would read as "centred"
+    if (vec_.leg_body) {  // without a leg body there is no bearing to give: 0 would read as "centred"
       set(dp, keys_.bearing, b.bearing);
       set(dp, keys_.m_bearing, all);
       set(dp, keys_.visible, b.visible);
@@ -651,8 +648,7 @@ class VectorEnvCore {
   py::array_t<bool> all_;          ///< every env: the masks of the keys every env has (read-only, shared)
   py::array_t<bool> none_;         ///< no env: the terminations (never terminated; read-only, shared)
   py::dtype leg_dtype_{"<U9"};
-  bool leg_body_ = false;                ///< the world has a leg body: the infos have its bearing and visible
-  std::vector<MeasureColumn> measures_;  ///< infos["measures"]'s columns beside r and l
+  std::vector<MeasureColumn> measures_;                      ///< infos["measures"]'s columns beside r and l
   std::vector<py::str> names_, body_masks_, measure_masks_;  ///< made once, not per step
   Keys keys_;
 };
