@@ -247,3 +247,32 @@ TEST(AgentRun, AFolderWithoutRowsIsNotFinished) {
   EXPECT_FALSE(fs::exists(dir / io::kSummaryFile));
   EXPECT_EQ(first_line(slurp(dir / io::kTrialsFile)) + "\n", slurp(dir / io::kTrialsFile));
 }
+
+TEST(AgentJson, IsReadBackAsWrittenAndABadOneIsRefusedByName) {
+  io::AgentInfo info = agent_info({"a", "b"});
+  info.settings.push_back({"hidden", "64"});
+  io::AgentInfo back;
+  ASSERT_EQ(io::parse_agent_json(io::agent_json(info), "agent.json", back), "");
+  EXPECT_EQ(back, info);
+  for (const std::string bad : {"{\"agent\": 1}", "[]", "{", R"({"agent": "x", "reward": "score",
+      "reward_scale": "none", "num_envs": 0, "columns": []})",
+                                R"({"agent": "x", "reward": "score", "reward_scale": "none", "num_envs": 2,
+      "columns": [1]})"}) {
+    const std::string e = io::parse_agent_json(bad, "dir/agent.json", back);
+    EXPECT_TRUE(e.starts_with("dir/agent.json:")) << bad << ": " << e;
+  }
+}
+
+TEST(AgentRun, ABadAgentJsonIsNamedWhenTheFolderIsRead) {
+  const fs::path dir = scratch("bad-json") / "run";
+  const experiment::Config config = config_of("", 1);
+  io::AgentRunWriter w;
+  ASSERT_EQ(w.open(dir.string(), config, agent_info()), "");
+  const double loss[] = {0.5};
+  ASSERT_EQ(w.append(episode(config, 300, 0.5), 0, 4, loss), "");
+  ASSERT_EQ(w.close(), "");
+  std::ofstream(dir / io::kAgentFile) << "{\"agent\": ";
+  io::RunFolder f;
+  const std::string e = io::read_run_folder(dir.string(), f);
+  EXPECT_TRUE(contains(e, (dir / io::kAgentFile).string() + ":")) << e;
+}
