@@ -254,10 +254,11 @@ TEST(AgentJson, IsReadBackAsWrittenAndABadOneIsRefusedByName) {
   io::AgentInfo back;
   ASSERT_EQ(io::parse_agent_json(io::agent_json(info), "agent.json", back), "");
   EXPECT_EQ(back, info);
-  for (const std::string bad : {"{\"agent\": 1}", "[]", "{", R"({"agent": "x", "reward": "score",
-      "reward_scale": "none", "num_envs": 0, "columns": []})",
-                                R"({"agent": "x", "reward": "score", "reward_scale": "none", "num_envs": 2,
-      "columns": [1]})"}) {
+  const std::string fields = R"("agent": "x", "reward": "score", "reward_scale": "none", )";
+  for (const std::string& bad :
+       {std::string(R"({"agent": 1})"), std::string("[]"), std::string("{"),
+        "{" + fields + R"("num_envs": 0, "columns": []})", "{" + fields + R"("num_envs": 2, "columns": [1]})",
+        "{" + fields + R"("num_envs": 2, "columns": [], "settings": {"a": 1}})"}) {
     const std::string e = io::parse_agent_json(bad, "dir/agent.json", back);
     EXPECT_TRUE(e.starts_with("dir/agent.json:")) << bad << ": " << e;
   }
