@@ -215,6 +215,105 @@ cmp -s "$work/ref/points.csv" "$work/points.first" || fail "aggregate twice: dif
 out=$("$bin" sweep aggregate "$work/plan" 2>&1)
 [ $? -eq 2 ] && [ ! -e "$work/plan/results.csv" ] || fail "aggregate of a sweep with nothing finished: $out"
 
+# Agent sweeps: `agent` names a program the sweep starts per task with --config, --seed, --run-dir and its
+# agent.NAME keys. The stand-in agent runs autotelic itself into the run folder; an agent has no checkpoint,
+# so a task killed and rerun starts anew and ends with the same bytes.
+cat > "$work/agent.sh" <<AGENT
+#!/usr/bin/env bash
+set -eu
+trials=2
+while [ \$# -gt 0 ]; do
+  case \$1 in
+    --config) config=\$2; shift 2 ;;
+    --seed) seed=\$2; shift 2 ;;
+    --run-dir) dir=\$2; shift 2 ;;
+    --trials) trials=\$2; shift 2 ;;
+    --fail) echo "stand-in agent: told to fail" >&2; exit 3 ;;
+    --no-fail) shift ;;
+    --quiet-exit) exit 0 ;;
+    *) echo "stand-in agent: unknown argument \$1" >&2; exit 2 ;;
+  esac
+done
+exec "$bin" run "\$config" --seed "\$seed" --trials "\$trials" --out "\$dir" --set run.checkpoint_every=1
+AGENT
+chmod +x "$work/agent.sh"
+agent_sweep() {  # agent_sweep NAME AGENT [EXTRA TOML LINES]
+  local name=$1 agent=$2
+  shift 2
+  printf '%s\n' "agent = \"$agent\"" "base = \"$base\"" 'seeds = "1-2"' '[grid]' '"agent.trials" = [150, 200]' \
+    '"world.wall_radius_m" = [2.0]' "$@" > "$work/$name.toml"
+}
+agent_sweep agents agent.sh
+out=$("$bin" sweep plan "$work/agents.toml" --out "$work/agents")
+grep -q "2 points x 2 seeds = 4 tasks of agent agent.sh" <<<"$out" || fail "agent plan: $out"
+grep -q "^agent = \"$work/agent.sh\"$" "$work/agents/sweep.toml" || fail "agent plan: sweep.toml: $(cat "$work/agents/sweep.toml")"
+"$bin" sweep plan "$work/agents/sweep.toml" --out "$work/agents-replan" >/dev/null &&
+  cmp -s "$work/agents/sweep.toml" "$work/agents-replan/sweep.toml" || fail "agent replan of the resolved sweep.toml"
+cp -r "$work/agents" "$work/agents-killed"
+out=$("$bin" sweep run "$work/agents" --jobs 2 2>&1) || fail "agent sweep run: $out"
+[ "$(ls "$work"/agents/points/*/seed-*/summary.json | wc -l)" -eq 4 ] || fail "agent sweep: not 4 finished runs"
+[ "$(tail -n +2 "$work/agents/points/p001/seed-2/trials.csv" | wc -l)" -eq 200 ] || fail "agent sweep: agent.trials not passed"
+grep -q "^wall_radius_m = 2.0 " "$work/agents/agent/task-0.toml" || fail "agent sweep: the task's config: $(head "$work/agents/agent/task-0.toml")"
+grep -q "^seed = 1 " "$work/agents/agent/task-0.toml" || fail "agent sweep: the task's config has no run.seed"
+grep -q "agent" "$work/agents/points/p000/seed-1/config.toml" && fail "agent sweep: an agent key reached the run's config"
+RANDOM=777
+kills=0
+for k in $(seq 1 20); do
+  "$bin" sweep status "$work/agents-killed" 2>/dev/null | grep -q "^pending 0$" && break
+  "$bin" sweep run "$work/agents-killed" --jobs 2 >/dev/null 2>&1 &
+  pid=$!
+  sleep "0.$(( RANDOM % 50 + 30 ))"
+  kill -9 "$pid" 2>/dev/null && kills=$((kills + 1))
+  wait "$pid" 2>/dev/null
+  sleep 0.2
+  pgrep -f "$work/agents-killed/" >/dev/null && fail "an agent outlived its killed sweep: $(pgrep -af "$work/agents-killed/")"
+done
+"$bin" sweep run "$work/agents-killed" --jobs 2 >/dev/null 2>&1 || fail "agent sweep run after the kills"
+[ "$kills" -ge 1 ] || fail "no kill landed mid agent sweep"
+diff -r "$work/agents/points" "$work/agents-killed/points" >"$work/agents.diff" 2>&1 ||
+  fail "killed and rerun agent sweep differs from the unbroken one: $(head -c 600 "$work/agents.diff")"
+# ^C: the agents stop, their tasks are released, and the next run starts them anew.
+"$bin" sweep plan "$work/agents.toml" --out "$work/agents-int" >/dev/null
+"$bin" sweep run "$work/agents-int" --jobs 2 >/dev/null 2>"$work/int.err" &
+pid=$!
+sleep 0.3
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+[ "$rc" -eq 130 ] || fail "agent sweep stopped by SIGINT: exit $rc: $(cat "$work/int.err")"
+grep -q "start anew" "$work/int.err" || fail "agent sweep stopped: the message: $(cat "$work/int.err")"
+pgrep -f "$work/agents-int/" >/dev/null && fail "an agent outlived its stopped sweep"
+"$bin" sweep run "$work/agents-int" --jobs 2 >/dev/null 2>&1 && diff -r "$work/agents/points" "$work/agents-int/points" >/dev/null ||
+  fail "agent sweep stopped and rerun differs from the unbroken one"
+# A ".py" agent runs under $AUTOTELIC_PYTHON.
+cp "$work/agent.sh" "$work/agent_py.py" && chmod -x "$work/agent_py.py"
+agent_sweep pyagent agent_py.py
+"$bin" sweep plan "$work/pyagent.toml" --out "$work/pyagent" >/dev/null || fail "plan of a .py agent"
+AUTOTELIC_PYTHON=bash "$bin" sweep run "$work/pyagent" --task 0 >/dev/null 2>&1 &&
+  cmp -s "$work/agents/points/p000/seed-1/trials.csv" "$work/pyagent/points/p000/seed-1/trials.csv" ||
+  fail "a .py agent under AUTOTELIC_PYTHON: $(cat "$work/pyagent/agent/task-0.log" 2>&1)"
+# An agent that fails: the task is marked failed with its stderr's tail; one that writes no summary.json too.
+agent_sweep failing agent.sh '[set]' '"agent.fail" = true'
+"$bin" sweep plan "$work/failing.toml" --out "$work/failing" >/dev/null
+out=$("$bin" sweep run "$work/failing" --task 0 2>&1)
+[ $? -eq 3 ] || fail "a failing agent: exit code: $out"
+out=$("$bin" sweep status "$work/failing")
+grep -q "^failed 1$" <<<"$out" && grep -q "failed: task 0 (p000 seed 1): exit 3: agent $work/agent.sh exited 3: stand-in agent: told to fail" <<<"$out" ||
+  fail "a failing agent: status: $out"
+agent_sweep silent agent.sh '[set]' '"agent.quiet-exit" = true'
+"$bin" sweep plan "$work/silent.toml" --out "$work/silent" >/dev/null
+out=$("$bin" sweep run "$work/silent" --task 0 2>&1)
+[ $? -ne 0 ] && grep -q "left no .*summary.json" <<<"$out" || fail "an agent that writes nothing: $out"
+agent_sweep nofail agent.sh '[set]' '"agent.fail" = false'
+"$bin" sweep plan "$work/nofail.toml" --out "$work/nofail" >/dev/null && "$bin" sweep run "$work/nofail" --task 0 >/dev/null 2>&1 ||
+  fail "agent.fail = false as --no-fail: $(cat "$work/nofail/agent/task-0.log" 2>&1)"
+touch "$work/not_executable"
+refused agent_missing "no_such_agent.py: no such file" "agent = \"no_such_agent.py\"" "$b" 'seeds = "1"'
+refused agent_not_executable "not executable" "agent = \"not_executable\"" "$b" 'seeds = "1"'
+refused agent_key_without_agent "names no .agent." "$b" 'seeds = "1"' '[set]' '"agent.trials" = 2'
+refused agent_list_argument "agent.trials: \[1, 2\]" "agent = \"agent.sh\"" "$b" 'seeds = "1"' '[set]' '"agent.trials" = [1, 2]'
+refused agent_not_a_string "agent: expected a string" 'agent = 3' "$b" 'seeds = "1"'
+
 # The worked examples of docs/sweeps.md plan as they are.
 if [ -n "$sweeps" ]; then
   n=0

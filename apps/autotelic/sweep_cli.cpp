@@ -68,9 +68,11 @@ int plan_command(const SweepArgs& a) {
     std::fprintf(stderr, "autotelic: %s\n", e.c_str());
     return bad_input ? kExitBadInput : io::kExitIo;
   }
-  std::printf("%zu points x %zu seeds = %zu tasks of %d trials%s %s\n", plan.points.size(),
+  const std::string what = plan.spec.agent.empty() ? std::to_string(plan.spec.trials) + " trials"
+                                                   : "agent " + fs::path(plan.spec.agent).filename().string();
+  std::printf("%zu points x %zu seeds = %zu tasks of %s%s %s\n", plan.points.size(),
               plan.tasks.size() / std::max<std::size_t>(1, plan.points.size()), plan.tasks.size(),
-              plan.spec.trials, already ? " already planned in" : " planned in", a.out.c_str());
+              what.c_str(), already ? " already planned in" : " planned in", a.out.c_str());
   return 0;
 }
 

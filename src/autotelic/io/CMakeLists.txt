@@ -1,5 +1,5 @@
 find_package(nlohmann_json 3 REQUIRED)
-add_library(autotelic_io atomic_file.cpp checkpoint.cpp frames.cpp network_file.cpp recording_file.cpp
+add_library(autotelic_io agent_task.cpp atomic_file.cpp checkpoint.cpp frames.cpp network_file.cpp recording_file.cpp
             run_folder.cpp session.cpp sweep.cpp)
 add_library(autotelic::io ALIAS autotelic_io)
 target_link_libraries(autotelic_io PUBLIC autotelic::experiment PRIVATE nlohmann_json::nlohmann_json

@@ -21,6 +21,7 @@
 #include "autotelic/core/version.hpp"
 #include "autotelic/experiment/toml_node.hpp"
 #include "autotelic/experiment/toml_value.hpp"
+#include "autotelic/io/agent_task.hpp"
 #include "autotelic/io/atomic_file.hpp"
 #include "autotelic/io/run_folder.hpp"
 
@@ -74,6 +75,10 @@ std::string claim_text(const std::string& state, const ClaimParams& params, cons
   return o.str();
 }
 
+bool is_agent_key(const std::string& override_or_key) {
+  return override_or_key.rfind(kAgentKeyPrefix, 0) == 0;
+}
+
 ClaimInfo parse_claim(const std::string& text, int generation) {
   ClaimInfo c;
   c.generation = generation;
@@ -116,6 +121,15 @@ std::vector<std::string> read_sweep_file(const std::string& path, SweepSpec& out
         errors.push_back(at(v, key) + ": expected a string (a config file)");
       else
         base_path = v.as_string()->get();
+    } else if (key == "agent") {
+      if (!v.is_string() || v.as_string()->get().empty()) {
+        errors.push_back(at(v, key) + ": expected a string (the agent program)");
+      } else {
+        const fs::path agent(v.as_string()->get());
+        out.agent = fs::absolute(agent.is_absolute() ? agent : fs::path(path).parent_path() / agent)
+                        .lexically_normal()
+                        .string();
+      }
     } else if (key == "seeds") {
       if (v.is_string())
         out.seeds = v.as_string()->get();
@@ -159,7 +173,8 @@ std::vector<std::string> read_sweep_file(const std::string& path, SweepSpec& out
         out.grid.push_back(std::move(axis));
       }
     } else if (key != "format" && key != "version") {
-      errors.push_back(at(v, key) + ": unknown key (a sweep file has base, seeds, trials, [grid], [set])");
+      errors.push_back(at(v, key) +
+                       ": unknown key (a sweep file has base, seeds, trials, agent, [grid], [set])");
     }
   }
   if (base_path.empty()) errors.push_back(path + ": base: missing (the config file the sweep starts from)");
@@ -247,6 +262,30 @@ std::vector<std::string> plan_sweep(const SweepSpec& spec, const std::string& so
       errors.push_back(source + ": " + k + ": set by the sweep's `" +
                        (std::string(k) == "run.seed" ? "seeds" : "trials") + "`, not [grid] or [set]");
   }
+  if (spec.agent.empty()) {
+    for (const std::string& k : seen) {
+      if (is_agent_key(k))
+        errors.push_back(source + ": " + k + ": an agent's argument, but the sweep names no `agent`");
+    }
+  } else {
+    std::error_code ec;
+    if (!fs::is_regular_file(spec.agent, ec)) {
+      errors.push_back(source + ": agent: " + spec.agent + ": no such file");
+    } else if (spec.agent.size() < 3 || spec.agent.compare(spec.agent.size() - 3, 3, ".py") != 0) {
+      if (::access(spec.agent.c_str(), X_OK) != 0)
+        errors.push_back(source + ": agent: " + spec.agent + ": not executable (nor a .py file)");
+    }
+    std::vector<std::string> args;
+    for (const auto& s : spec.sets) {
+      if (std::string e = agent_arguments({s}, args); !e.empty()) errors.push_back(source + ": set." + e);
+    }
+    for (const auto& a : spec.grid) {
+      for (const auto& v : a.values) {
+        if (std::string e = agent_arguments({a.key + "=" + v}, args); !e.empty())
+          errors.push_back(source + ": grid." + e);
+      }
+    }
+  }
   if (!errors.empty()) return errors;
   std::size_t points = 1;
   for (const auto& a : spec.grid) {
@@ -287,12 +326,23 @@ std::vector<std::string> plan_sweep(const SweepSpec& spec, const std::string& so
 }
 
 experiment::ConfigResult task_config(const SweepPlan& plan, const SweepTask& task) {
-  std::vector<std::string> overrides = plan.spec.sets;
-  const auto& point = plan.points[task.point].overrides;
-  overrides.insert(overrides.end(), point.begin(), point.end());
+  std::vector<std::string> overrides;
+  for (const auto* list : {&plan.spec.sets, &plan.points[task.point].overrides}) {
+    for (const std::string& o : *list) {
+      if (!is_agent_key(o)) overrides.push_back(o);
+    }
+  }
   overrides.push_back("run.seed=" + std::to_string(task.seed));
   overrides.push_back("run.trials=" + std::to_string(plan.spec.trials));
   return experiment::load_config_text(plan.spec.base_toml, kSweepBaseFile, overrides);
+}
+
+std::vector<std::string> task_agent_arguments(const SweepPlan& plan, const SweepTask& task) {
+  std::vector<std::string> overrides = plan.spec.sets, args;
+  const auto& point = plan.points[task.point].overrides;
+  overrides.insert(overrides.end(), point.begin(), point.end());
+  agent_arguments(overrides, args);  // plan_sweep checked them
+  return args;
 }
 
 std::string sweep_toml(const SweepSpec& spec) {
@@ -301,7 +351,9 @@ std::string sweep_toml(const SweepSpec& spec) {
   o << "# A sweep as `autotelic sweep plan` resolved it; tasks.tsv lists its tasks.\n"
     << "format = " << kSweepFormat << "\nversion = " << toml_string(kVersion)
     << "\nbase = " << toml_string(kSweepBaseFile) << "\nseeds = " << toml_string(spec.seeds)
-    << "\ntrials = " << spec.trials << "\n\n[grid]\n";
+    << "\ntrials = " << spec.trials << "\n";
+  if (!spec.agent.empty()) o << "agent = " << toml_string(spec.agent) << "\n";
+  o << "\n[grid]\n";
   for (const auto& a : spec.grid) o << toml_string(a.key) << " = [" << join(a.values, ", ") << "]\n";
   o << "\n[set]\n";
   for (const auto& s : spec.sets) {
@@ -484,6 +536,38 @@ std::string renew_claim(const std::string& path, const std::string& state, const
   return write_atomic(path, claim_text(state, params, flat), false);
 }
 
+namespace {
+
+// Task `task` of an agent sweep, from the start: its folder (of a run begun before) removed, its config
+// written to DIR/agent/task-T.toml, the agent run with its log in DIR/agent/task-T.log.
+SessionResult run_agent_task(const std::string& dir, const SweepPlan& plan, const SweepTask& task,
+                             const std::atomic<int>* stop) {
+  const std::string run_dir = task_dir(dir, plan, task), agent_dir = dir + "/" + kAgentDir;
+  const std::string stem = agent_dir + "/task-" + std::to_string(task.id);
+  std::error_code ec;
+  fs::remove_all(run_dir, ec);
+  if (ec) return {kExitIo, "cannot remove the unfinished " + run_dir + ": " + ec.message()};
+  fs::create_directories(fs::path(run_dir).parent_path(), ec);
+  if (!ec) fs::create_directories(agent_dir, ec);
+  if (ec) return {kExitIo, "cannot create " + agent_dir + ": " + ec.message()};
+  const experiment::ConfigResult c = task_config(plan, task);
+  if (!c.ok()) return {kExitBadInput, c.errors.front()};
+  if (std::string e = write_atomic(stem + ".toml", experiment::to_toml(c.config)); !e.empty()) {
+    return {kExitIo, e};
+  }
+  std::vector<std::string> args = {"--config",  stem + ".toml", "--seed", std::to_string(task.seed),
+                                   "--run-dir", run_dir};
+  const std::vector<std::string> own = task_agent_arguments(plan, task);
+  args.insert(args.end(), own.begin(), own.end());
+  SessionResult r = run_agent(agent_argv(plan.spec.agent, args), stem + ".log", stop);
+  if (r.exit_code == 0 && !task_done(run_dir)) {
+    r = {kExitIo, "agent " + plan.spec.agent + " exited 0 but left no " + run_dir + "/" + kSummaryFile};
+  }
+  return r;
+}
+
+}  // namespace
+
 SweepRunResult run_sweep(const std::string& dir, const SweepPlan& plan, const SweepRunOptions& options) {
   const std::string claims_dir = dir + "/" + kClaimsDir;
   std::error_code ec;
@@ -534,7 +618,9 @@ SweepRunResult run_sweep(const std::string& dir, const SweepPlan& plan, const Sw
         held.insert(claim);
       }
       SessionResult r;
-      if (fs::exists(fs::path(run_dir) / kConfigFile, ec)) {
+      if (!plan.spec.agent.empty()) {
+        r = run_agent_task(dir, plan, task, options.session.stop);
+      } else if (fs::exists(fs::path(run_dir) / kConfigFile, ec)) {
         r = resume(run_dir, 1, per_task);
       } else {
         const experiment::ConfigResult c = task_config(plan, task);
@@ -569,10 +655,10 @@ SweepRunResult run_sweep(const std::string& dir, const SweepPlan& plan, const Sw
     result.session = {128 + options.session.stop->load(), ""};
   }
   if (result.session.exit_code >= 128) {
-    result.session.message = dir +
-                             ": stopped; the unfinished tasks continue from their checkpoints with "
-                             "`autotelic sweep run " +
-                             dir + "`";
+    result.session.message = dir + ": stopped; the unfinished tasks " +
+                             (plan.spec.agent.empty() ? "continue from their checkpoints"
+                                                      : "start anew (an agent has no checkpoint)") +
+                             " with `autotelic sweep run " + dir + "`";
   }
   return result;
 }

@@ -9,10 +9,15 @@
 //   DIR/points/POINT/seed-K/   one run folder per task (io/session.hpp), finished when summary.json is there
 //   DIR/claims/T.G     who runs task T: generation G of its claim (created exclusively, by link())
 //   DIR/sweep.sbatch   the Slurm job array (sweep_sbatch)
+//   DIR/agent/task-T.toml, task-T.log   an agent sweep's: task T's config, its agent's stdout and stderr
 //
 // Points are the product of the grid's lists, the first key varying slowest (keys in file order); tasks are
 // points x seeds, seeds varying fastest. Ids follow that order, so the same sweep file always gives the same
 // ids. A task's config is the base, then [set], then the point's values, then run.seed and run.trials.
+//
+// Agents. A sweep file that names `agent` (a program, relative to the sweep file) runs it for each task
+// instead of a C++ learner (io/agent_task.hpp): keys `agent.NAME` in [set] and [grid] are its arguments, not
+// config keys. An agent has no checkpoint: a task found begun is started anew.
 //
 // Claims. A process runs task T only while it holds T's newest claim, a file T.G written whole and linked
 // into place (link() fails when the name exists, so at most one process holds each generation) that names its
@@ -39,6 +44,7 @@ inline constexpr const char* kTasksFile = "tasks.tsv";
 inline constexpr const char* kSweepScriptFile = "sweep.sbatch";
 inline constexpr const char* kPointsDir = "points";
 inline constexpr const char* kClaimsDir = "claims";
+inline constexpr const char* kAgentDir = "agent";
 /// The version of the sweep folder's layout, kept in sweep.toml as `format`.
 inline constexpr int kSweepFormat = 1;
 /// Slurm's default MaxArraySize, used where no `scontrol show config` says otherwise.
@@ -57,6 +63,7 @@ struct SweepSpec {
   std::vector<std::string> sets;  ///< fixed overrides, "key=value", in file order
   std::string seeds;              ///< "A-B" or "A"
   int trials = 0;                 ///< trials per run
+  std::string agent;              ///< the agent program, absolute ("": the config's C++ learner)
 };
 
 /// One point of the grid: its id ("p000") and one value of every axis as overrides ("key=value").
@@ -81,7 +88,8 @@ struct SweepPlan {
 };
 
 /// Reads the sweep file `path`: `base` (a config file, relative to the sweep file), `seeds`, `trials`,
-/// `[grid]` (every key a list) and `[set]`; keys may be dotted or quoted. Returns the errors, each naming the
+/// `agent` (a program, relative to the sweep file), `[grid]` (every key a list) and `[set]`; keys may be
+/// dotted or quoted. Returns the errors, each naming the
 /// file and key; empty means fine.
 std::vector<std::string> read_sweep_file(const std::string& path, SweepSpec& out);
 
@@ -103,8 +111,12 @@ std::vector<std::string> override_sweep(SweepSpec& spec, const SweepOverrides& o
 /// `source` names the sweep file in messages. Returns the errors; empty means fine.
 std::vector<std::string> plan_sweep(const SweepSpec& spec, const std::string& source, SweepPlan& out);
 
-/// The config of `task`.
+/// The config of `task` (without the agent's arguments).
 experiment::ConfigResult task_config(const SweepPlan& plan, const SweepTask& task);
+
+/// The arguments `task`'s agent gets after --config, --seed and --run-dir: its `agent.NAME` keys, [set]'s
+/// then the point's (io::agent_arguments).
+std::vector<std::string> task_agent_arguments(const SweepPlan& plan, const SweepTask& task);
 
 /// The resolved sweep.toml of `spec`, with this build's version.
 std::string sweep_toml(const SweepSpec& spec);
