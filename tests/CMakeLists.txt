@@ -218,4 +218,12 @@ if(NOT AUTOTELIC_SANITIZE)
                      ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_learner.toml ${mode})
     set_tests_properties(slurm_${mode} PROPERTIES TIMEOUT 420 LABELS slurm RESOURCE_LOCK slurm)
   endforeach()
+  # The PyTorch PPO agent's sweep (sweeps/ppo_python.toml) at a tiny size, where the module is built.
+  if(autotelic_build_python)
+    add_test(NAME slurm_agent
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:autotelic>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_learner.toml agent
+                     ${PROJECT_SOURCE_DIR}/sweeps/ppo_python.toml ${Python3_EXECUTABLE} ${PROJECT_BINARY_DIR}/python)
+    set_tests_properties(slurm_agent PROPERTIES TIMEOUT 420 LABELS slurm RESOURCE_LOCK slurm)
+  endif()
 endif()

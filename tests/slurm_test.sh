@@ -4,10 +4,17 @@
 # that every task folder equals an unbroken local sweep's byte for byte. With `requeue` it also requeues a
 # running array element (`scontrol requeue`) and checks that it resumes to the same bytes.
 # With `bench` it runs 20 tasks of 60 trials and prints the time from submission to the last task done
-# against `sweep run --jobs 2` (docs/sweeps.md); TASKS_PER_ELEMENT (default 1) packs the array. Where Slurm cannot start, it fails loudly.
-# Usage: tests/slurm_test.sh AUTOTELIC_BIN BASE_CONFIG [plain|requeue|bench]
+# against `sweep run --jobs 2` (docs/sweeps.md); TASKS_PER_ELEMENT (default 1) packs the array. With `agent`
+# it runs the agent sweep AGENT_SWEEP (a Python agent under PYTHON with PYTHONPATH_DIR on its path) at a tiny
+# size, and checks each task's trials.csv against the local sweep's and that `sweep aggregate` reads them.
+# Where Slurm cannot start, it fails loudly.
+# Usage: tests/slurm_test.sh AUTOTELIC_BIN BASE_CONFIG [plain|requeue|bench|agent AGENT_SWEEP PYTHON PYTHONPATH_DIR]
 set -u
 bin=$1 base=$2 mode=${3:-plain}
+if [ "$mode" = agent ]; then
+  agent_sweep=$4
+  export AUTOTELIC_PYTHON=$5 PYTHONPATH=$6 MPLBACKEND=Agg
+fi
 fail() { echo "slurm-test: FAIL: $*" >&2; for f in "$work"/*.log; do [ -f "$f" ] && { echo "== $f" >&2; tail -20 "$f" >&2; }; done; exit 1; }
 [ "$(id -u)" -eq 0 ] || { echo "slurm-test: FAIL: must run as root (CI does) to start slurmctld and slurmd" >&2; exit 1; }
 "$(dirname "$0")/../scripts/deps" || { echo "slurm-test: FAIL: scripts/deps could not install slurm-wlm and munge" >&2; exit 1; }
@@ -102,8 +109,13 @@ trials = $trials
 [set]
 "run.checkpoint_every" = 1
 SWEEP
-"$bin" sweep plan "$work/sweep.toml" --out "$work/local" >/dev/null || fail "sweep plan"
-"$bin" sweep plan "$work/sweep.toml" --out "$work/cluster" >/dev/null || fail "sweep plan"
+file=$work/sweep.toml plan=()
+if [ "$mode" = agent ]; then
+  # Its base and agent are relative to it; two episodes (trials of 360 steps) per env in each run.
+  file=$agent_sweep plan=(--set agent.total-steps=1024 --set agent.num-envs=2 --set agent.num-steps=128)
+fi
+"$bin" sweep plan "$file" --out "$work/local" "${plan[@]}" >/dev/null || fail "sweep plan"
+"$bin" sweep plan "$file" --out "$work/cluster" "${plan[@]}" >/dev/null || fail "sweep plan"
 local_start=$(date +%s.%N)
 "$bin" sweep run "$work/local" --jobs 2 >/dev/null 2>&1 || fail "local sweep run"
 local_s=$(awk -v a="$local_start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
@@ -146,7 +158,17 @@ if [ "$mode" = requeue ]; then
 fi
 
 for t in $(tail -n +2 "$work/local/tasks.tsv" | cut -f2,3 --output-delimiter=/seed-); do
-  [ -f "$work/cluster/points/$t/summary.json" ] || fail "task $t did not finish under Slurm: $(cat "$work/cluster/slurm/"*.out)"
-  diff -r "$work/local/points/$t" "$work/cluster/points/$t" >/dev/null || fail "task $t differs from the local sweep"
+  [ -f "$work/cluster/points/$t/summary.json" ] || fail "task $t did not finish under Slurm: $(cat "$work/cluster/slurm/"*.out "$work/cluster/agent/"*.log 2>&1 | tail -30)"
+  if [ "$mode" = agent ]; then
+    [ "$(tail -n +2 "$work/cluster/points/$t/trials.csv" | wc -l)" -ge 2 ] || fail "task $t: fewer than 2 episodes in trials.csv"
+    cmp -s "$work/local/points/$t/trials.csv" "$work/cluster/points/$t/trials.csv" || fail "task $t: trials.csv differs from the local sweep's"
+  else
+    diff -r "$work/local/points/$t" "$work/cluster/points/$t" >/dev/null || fail "task $t differs from the local sweep"
+  fi
 done
+if [ "$mode" = agent ]; then
+  "$bin" sweep aggregate "$work/cluster" >/dev/null 2>&1 || fail "sweep aggregate of the agent sweep"
+  [ "$(tail -n +2 "$work/cluster/results.csv" | wc -l)" -eq "$(tail -n +2 "$work/cluster/tasks.tsv" | wc -l)" ] ||
+    fail "sweep aggregate did not count every agent run: $(cat "$work/cluster/results.csv")"
+fi
 echo "slurm-test: every task folder equals the local sweep's ($mode)"
