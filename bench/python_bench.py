@@ -6,9 +6,10 @@
 3. A Python signal: steps/s of a run whose signal is a trivial Python callable (r = 0: no learning), beside
    the C++ signal with learning off (the same steps skipped), and the extra cost per step beside the cost of
    calling the same callable from Python.
-4. VectorArenaEnv(64, reward="score").step, env steps/s on 1 thread and on 2 (targets >= 2M on 2 threads,
-   2 threads >= 1.8x one), and with reward="prediction-error" (target >= 400k on 2 threads). Random actions
-   drawn beforehand; the autoresets are part of the loop.
+4. VectorArenaEnv(64).step, env steps/s on 1 thread, on 2 and with threads=0 (the pool that picks by the
+   batch's cost), medians of interleaved runs: reward="score" (threads=0 never below 0.95x of one thread)
+   and reward="prediction-error" (2 threads >= 1.7x one; 650k on 2 cores). Random actions drawn beforehand;
+   the autoresets are part of the loop.
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--trials 2000] [--build build]
 """
@@ -48,22 +49,30 @@ def env_steps_per_s(autotelic, steps):
     return steps / best_of(3, loop)
 
 
-def vector_steps_per_s(autotelic, num_envs, reward, threads, batches):
-    """Env steps/s of VectorArenaEnv(num_envs, reward=reward, threads=threads).step, best of 3."""
+def vector_rates(autotelic, num_envs, reward, threads_list, batches, rounds=7):
+    """Env steps/s of VectorArenaEnv(num_envs, reward=reward, threads=t).step for each t of threads_list: the
+    median of `rounds` timings of `batches` steps, the envs timed in turn within each round (interleaved, so
+    that the machine's other load falls on all alike). Random actions drawn beforehand; autoresets included."""
     import numpy as np
 
-    env = autotelic.VectorArenaEnv(num_envs, reward=reward, threads=threads)
-    env.reset(seed=1)
+    envs = [autotelic.VectorArenaEnv(num_envs, reward=reward, threads=t) for t in threads_list]
     actions = np.random.default_rng(0).integers(0, 9, (batches, num_envs))
-
-    def loop():
-        step = env.step
-        for a in actions:
-            step(a)
-
-    rate = num_envs * batches / best_of(3, loop)
-    env.close()
-    return rate
+    times = [[] for _ in envs]
+    for env in envs:
+        env.reset(seed=1)
+        for a in actions[:64]:  # warm up: caches, and the adaptive pool's first probe
+            env.step(a)
+    for _ in range(rounds):
+        for k, env in enumerate(envs):
+            step = env.step
+            t0 = time.perf_counter()
+            for a in actions:
+                step(a)
+            times[k].append(time.perf_counter() - t0)
+    in_use = [env.threads_in_use for env in envs]
+    for env in envs:
+        env.close()
+    return [num_envs * batches / float(np.median(t)) for t in times], in_use
 
 
 def run_trials_vs_cli(autotelic, build, trials):
@@ -139,14 +148,15 @@ def main():
 
 
 def vector_figures(autotelic, batches):
-    one = vector_steps_per_s(autotelic, 64, "score", 1, batches)
-    two = vector_steps_per_s(autotelic, 64, "score", 2, batches)
-    print(f"4. VectorArenaEnv(64, reward=\"score\").step: {one:,.0f} env steps/s on 1 thread, {two:,.0f} on 2 "
-          f"({two / one:.2f}x; targets >= 2,000,000 and >= 1.8x)")
-    pe_one = vector_steps_per_s(autotelic, 64, "prediction-error", 1, max(1, batches // 10))
-    pe_two = vector_steps_per_s(autotelic, 64, "prediction-error", 2, max(1, batches // 10))
+    (one, two, auto), used = vector_rates(autotelic, 64, "score", [1, 2, 0], batches)
+    print(f"4. VectorArenaEnv(64, reward=\"score\").step, medians of interleaved runs: {one:,.0f} env steps/s on"
+          f" 1 thread, {two:,.0f} on 2 ({two / one:.2f}x), {auto:,.0f} with threads=0 ({auto / one:.2f}x of one,"
+          f" using {used[2]}; target >= 0.95x)")
+    (pe_one, pe_two, pe_auto), used = vector_rates(autotelic, 64, "prediction-error", [1, 2, 0],
+                                                   max(1, batches // 10))
     print(f"   reward=\"prediction-error\": {pe_one:,.0f} env steps/s on 1 thread, {pe_two:,.0f} on 2 "
-          f"({pe_two / pe_one:.2f}x; target >= 400,000)")
+          f"({pe_two / pe_one:.2f}x; target >= 1.7x), {pe_auto:,.0f} with threads=0 (using {used[2]};"
+          f" target 650,000 on 2 cores)")
 
 
 if __name__ == "__main__":

@@ -438,6 +438,7 @@ class VectorEnvCore {
   int num_envs() const { return n_; }
   bool mobile() const { return mobile_; }
   int threads() const { return vec_.pool.threads(); }
+  int threads_in_use() const { return vec_.pool.threads_in_use(); }
 
  private:
   // One step's outputs: numpy arrays handed to the caller, beside the per-body and per-episode values, which
@@ -654,7 +655,8 @@ void bind_envs(py::module_& m) {
       .def_property_readonly("body_names", &VectorEnvCore::body_names)
       .def_property_readonly("num_envs", &VectorEnvCore::num_envs)
       .def_property_readonly("mobile", &VectorEnvCore::mobile)
-      .def_property_readonly("threads", &VectorEnvCore::threads);
+      .def_property_readonly("threads", &VectorEnvCore::threads)
+      .def_property_readonly("threads_in_use", &VectorEnvCore::threads_in_use);
 }
 
 }  // namespace autotelic::python

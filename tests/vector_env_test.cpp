@@ -70,10 +70,43 @@ TEST(WorkerPool, CoversEverySliceOnceOnAnyNumberOfThreads) {
   }
 }
 
+TEST(WorkerPool, AnAdaptivePoolCoversEverySliceOnceWhicheverItChooses) {
+  experiment::WorkerPool pool(3, true);
+  EXPECT_TRUE(pool.adaptive());
+  constexpr int n = 64,
+                rounds = experiment::WorkerPool::kProbeBatches + experiment::WorkerPool::kReprobeEvery + 40;
+  std::vector<std::atomic<int>> hits(n);
+  std::atomic<int> chunks{0};
+  for (int round = 0; round < rounds; ++round) {
+    pool.run(n, [&](int begin, int end) {
+      chunks.fetch_add(1);
+      for (int i = begin; i < end; ++i) hits[i].fetch_add(1);
+    });
+    const int in_use = pool.threads_in_use();
+    EXPECT_TRUE(in_use == 1 || in_use == 3) << in_use;
+  }
+  for (int i = 0; i < n; ++i) EXPECT_EQ(hits[i].load(), rounds) << i;
+  // The probes ran batches both ways: on the caller alone (one chunk) and split over the pool (many).
+  EXPECT_GT(chunks.load(), rounds);
+  EXPECT_FALSE(experiment::WorkerPool(1, true).adaptive());
+}
+
+TEST(WorkerPool, AnAdaptivePoolUsesTheCallerAloneForABatchTooCheapToShare) {
+  experiment::WorkerPool pool(2, true);
+  std::atomic<int> sum{0};
+  for (int round = 0; round < experiment::WorkerPool::kProbeBatches; ++round) {
+    pool.run(2, [&](int begin, int end) { sum.fetch_add(end - begin); });
+  }
+  // Two additions: waking a worker costs far more than it saves.
+  EXPECT_EQ(pool.threads_in_use(), 1);
+  EXPECT_EQ(sum.load(), 2 * experiment::WorkerPool::kProbeBatches);
+}
+
 TEST(VectorEnv, TheSameResultsOnOneTwoAndThreeThreads) {
   const std::vector<double> one = trace(1, 800);  // past the first trial's end: autoresets included
   EXPECT_EQ(trace(2, 800), one);
   EXPECT_EQ(trace(3, 800), one);
+  EXPECT_EQ(trace(0, 800), one);  // the adaptive pool
 }
 
 TEST(VectorEnv, AnEndedEpisodeIsResetByTheNextStepItsActionIgnored) {

@@ -49,7 +49,10 @@ class VectorArenaEnv(_Base):
     than the camera (the config's ``senses``) a dict of each sense's (num_envs, height, width) bank, and
     ``single_observation_space`` and ``observation_space`` are ``Dict`` spaces of one ``Box`` per sense.
 
-    ``threads``: how many threads step the batch (0: the machine's cores; never more than ``num_envs``).
+    ``threads``: how many threads step the batch (never more than ``num_envs``); 0: the cores this process may
+    use, in a pool that times the batch on one thread and on all and uses the faster (a cheap batch, such as
+    ``reward="score"``'s, is faster on one: waking the others costs more than they save), probing again every
+    4096 steps.
     Each env keeps its own curiosity module across resets; :meth:`reset_curiosity` makes them new.
     """
 
@@ -75,9 +78,8 @@ class VectorArenaEnv(_Base):
         self.render_mode = render_mode
         self.reward_kind = reward
         self.reward_scale = _reward_scale(reward_scale)
-        cores = os.cpu_count() or 1
-        self._core = _core.VectorEnvCore(self.config._core, _reward_parts(reward), self.num_envs,
-                                         int(threads) if threads else cores, self.reward_scale)
+        self._core = _core.VectorEnvCore(self.config._core, _reward_parts(reward), self.num_envs, int(threads),
+                                         self.reward_scale)
         self.single_observation_space = _observation_space(self.config)
         self.observation_space = _observation_space(self.config, self.num_envs)
         if self._core.mobile:  # a turn and a drive level per env
@@ -97,6 +99,11 @@ class VectorArenaEnv(_Base):
     def threads(self) -> int:
         """The threads that step the batch."""
         return self._core.threads
+
+    @property
+    def threads_in_use(self) -> int:
+        """The threads the next step uses: ``threads``, or 1 where ``threads=0``'s pool found one faster."""
+        return self._core.threads_in_use
 
     def reset(self, *, seed: Union[None, int, Sequence[Optional[int]]] = None, options: Optional[dict] = None):
         """New episodes of every env: ``seed`` an int (env i gets seed + i), a list of seeds (None: drawn)

@@ -1,5 +1,7 @@
 #include "autotelic/experiment/vector_env.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 #include <numbers>
@@ -25,9 +27,10 @@ void relax() {
 
 }  // namespace
 
-WorkerPool::WorkerPool(int threads) {
+WorkerPool::WorkerPool(int threads, bool adaptive) : adaptive_(adaptive && threads > 1) {
   ranges_ = std::make_unique<Range[]>(threads);
   for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { work(k); });
+  probe_left_ = adaptive_ ? kProbeBatches : 0;
 }
 
 WorkerPool::~WorkerPool() {
@@ -96,6 +99,44 @@ void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
     fn(0, n);
     return;
   }
+  if (!adaptive_) {
+    run_on_pool(n, fn);
+    return;
+  }
+  if (probe_left_ == 0) {
+    if (serial_) {
+      fn(0, n);
+    } else {
+      run_on_pool(n, fn);
+    }
+    if (++since_probe_ >= kReprobeEvery) probe_left_ = kProbeBatches;
+    return;
+  }
+  // Probing: odd batches on the caller alone, even ones on the pool.
+  const bool alone = probe_left_ % 2 == 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (alone) {
+    fn(0, n);
+  } else {
+    run_on_pool(n, fn);
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  --probe_left_;
+  probe_s_[alone ? 0 : 1][probe_left_ / 2] = s;
+  if (probe_left_ == 0) {
+    double median[2];
+    for (int k = 0; k < 2; ++k) {
+      double* v = probe_s_[k];
+      constexpr int m = kProbeBatches / 2;
+      std::sort(v, v + m);
+      median[k] = (v[m / 2 - 1] + v[m / 2]) / 2;
+    }
+    serial_ = median[0] <= median[1];
+    since_probe_ = 0;
+  }
+}
+
+void WorkerPool::run_on_pool(int n, const std::function<void(int, int)>& fn) {
   fn_ = &fn;
   n_ = n;
   const int t = threads();
@@ -176,9 +217,21 @@ BatchOut BatchBuffers::out() {
   return o;
 }
 
+namespace {
+
+// The cores this process may run on (its affinity: a Slurm task's share, not the machine's).
+int usable_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+}  // namespace
+
 VectorEnv::VectorEnv(const Config& config, const std::vector<RewardTerm>& terms, int num_envs, int threads,
                      learn::RewardScaling reward_scale)
-    : pool(std::max(1, std::min(threads, num_envs))) {
+    : pool(std::max(1, std::min(threads > 0 ? threads : usable_cores(), num_envs)), threads == 0) {
   AUTOTELIC_ASSERT(num_envs >= 1);
   envs.reserve(num_envs);
   for (int i = 0; i < num_envs; ++i) envs.push_back(make_env(config, terms, reward_scale));

@@ -21,17 +21,28 @@ namespace autotelic::experiment {
 /// are done. Each thread (the caller is thread 0) takes the chunks of its own slice first, the same slice at
 /// every batch, then takes what is left of the others' from their back: a thread that is late (asleep, or
 /// preempted by another process) only misses chunks. Workers spin briefly, then sleep, between batches.
+///
+/// An adaptive pool picks by the batch's cost: for a batch so cheap that waking the workers costs more than
+/// they save, the caller alone is faster. It times kProbeBatches batches, alternately on the caller alone and
+/// on the whole pool, uses whichever has the lower median, and probes again every kReprobeEvery batches (the
+/// load of the machine and the cost of a batch change). Which it uses never changes what fn computes.
 class WorkerPool {
  public:
-  explicit WorkerPool(int threads);
+  static constexpr int kProbeBatches = 16;    ///< 8 on the caller alone, 8 on the pool, interleaved
+  static constexpr int kReprobeEvery = 4096;  ///< batches between two probes
+  explicit WorkerPool(int threads, bool adaptive = false);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  bool adaptive() const { return adaptive_; }
+  /// The threads the next batch will use: threads(), or 1 when an adaptive pool found the caller alone faster.
+  int threads_in_use() const { return serial_ ? 1 : threads(); }
   /// fn must not throw.
   void run(int n, const std::function<void(int, int)>& fn);
 
  private:
+  void run_on_pool(int n, const std::function<void(int, int)>& fn);
   /// One thread's slice of a batch; a cache line each, since every thread takes from every slice.
   struct alignas(64) Range {
     std::atomic<std::uint64_t> slice{0};  ///< what is left of it, [next, end): next << 32 | end
@@ -46,6 +57,11 @@ class WorkerPool {
   std::atomic<std::uint64_t> open_{0};        ///< the generation of the open batch; 0 when closed
   std::atomic<int> active_{0};                ///< workers inside a batch
   std::atomic<bool> stop_{false};
+  bool adaptive_ = false;
+  bool serial_ = false;                        ///< an adaptive pool's choice: the caller alone
+  int probe_left_ = 0;                         ///< batches of the current probe still to time
+  int since_probe_ = 0;                        ///< batches since the last probe ended
+  double probe_s_[2][kProbeBatches / 2] = {};  ///< [0]: the caller alone, [1]: the pool; seconds
 };
 
 /// The per-env outputs of one batch step, each an array of num_envs (obs: num_envs * S's cells, every bank
@@ -131,6 +147,8 @@ struct VectorEnv {
   std::vector<std::uint8_t> autoreset;  ///< env i's episode ended: the next step resets it
   int bodies = 0;                       ///< bodies of the world (per-body outputs)
   WorkerPool pool;
+  /// `threads` 0: the machine's cores in an adaptive pool (WorkerPool), which uses one when a batch is too
+  /// cheap to share; else that many (at most num_envs).
   VectorEnv(const Config& config, const std::vector<RewardTerm>& terms, int num_envs, int threads,
             learn::RewardScaling reward_scale = learn::RewardScaling::kNone);
 };
