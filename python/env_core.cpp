@@ -210,9 +210,12 @@ class EnvCore {
     }
   }
 
-  py::object reset(std::uint64_t seed) {
+  // A new episode of run seed `seed`; with `restart` (a seeded reset) the module and the reward's scaling
+  // are made new from it.
+  py::object reset(std::uint64_t seed, bool restart) {
     const std::uint64_t seeds[1] = {seed};
-    experiment::reset_all(vec_, seeds, out_);
+    const std::uint8_t fresh[1] = {static_cast<std::uint8_t>(restart)};
+    experiment::reset_all(vec_, seeds, out_, fresh);
     return observation();
   }
 
@@ -366,14 +369,21 @@ class VectorEnvCore {
     width_ = c.width;
   }
 
-  py::tuple reset(const py::array_t<std::uint64_t, py::array::c_style>& seeds) {
+  // Every env reset with its seed; env i's module and reward scaling made new where restart[i] (its seed
+  // was given).
+  py::tuple reset(const py::array_t<std::uint64_t, py::array::c_style>& seeds,
+                  const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& restart) {
     if (seeds.ndim() != 1 || seeds.shape(0) != n_)
       throw py::value_error("seed: expected " + std::to_string(n_) + " seeds, got " +
                             std::to_string(seeds.size()));
+    if (restart.ndim() != 1 || restart.shape(0) != n_)
+      throw py::value_error("restart: expected " + std::to_string(n_) + " flags, got " +
+                            std::to_string(restart.size()));
     Batch b = allocate();
     {
       py::gil_scoped_release release;
-      experiment::reset_all(vec_, {seeds.data(), static_cast<std::size_t>(n_)}, b.out);
+      experiment::reset_all(vec_, {seeds.data(), static_cast<std::size_t>(n_)}, b.out,
+                            {restart.data(), static_cast<std::size_t>(n_)});
     }
     started_ = true;
     return py::make_tuple(batched_obs(b.obs), infos(b));
@@ -616,11 +626,23 @@ class VectorEnvCore {
 }  // namespace
 
 void bind_envs(py::module_& m) {
+  m.def(
+      "default_reward",
+      [](const Config& config) {
+        RewardParts parts;
+        for (const experiment::RewardTerm& t : experiment::default_reward(config))
+          parts.emplace_back(t.name, t.weight);
+        return parts;
+      },
+      py::arg("config"),
+      "The reward of an env of `config` given none: [(\"score\", 1.0)] where a body carries the legs, else "
+      "the config's learning.signal (a mix: its parts), as [(name, weight), ...].");
   py::class_<EnvCore>(m, "EnvCore", "One environment's core (experiment/env.hpp): ArenaEnv's.")
       .def(py::init<const Config&, const RewardParts&, const std::string&>(), py::arg("config"),
            py::arg("reward"), py::arg("reward_scale") = "none")
-      .def("reset", &EnvCore::reset, py::arg("seed"),
-           "A new episode of run seed `seed`; its first observation.")
+      .def("reset", &EnvCore::reset, py::arg("seed"), py::arg("restart") = false,
+           "A new episode of run seed `seed`; its first observation. With `restart` the curiosity module and "
+           "the reward's scaling are made new from `seed`, else they keep learning.")
       .def("step", &EnvCore::step, py::arg("action"), "(obs, reward, terminated, truncated, info).")
       .def("info", &EnvCore::info, "The info dict of the current step.")
       .def("scene", &EnvCore::scene, "What render() draws.")
@@ -638,7 +660,10 @@ void bind_envs(py::module_& m) {
                             "A batch of environments (experiment/vector_env.hpp): VectorArenaEnv's core.")
       .def(py::init<const Config&, const RewardParts&, int, int, const std::string&>(), py::arg("config"),
            py::arg("reward"), py::arg("num_envs"), py::arg("threads"), py::arg("reward_scale") = "none")
-      .def("reset", &VectorEnvCore::reset, py::arg("seeds"), "Every env reset with its seed: (obs, infos).")
+      .def(
+          "reset", &VectorEnvCore::reset, py::arg("seeds"), py::arg("restart"),
+          "Every env reset with its seed: (obs, infos). Env i's curiosity module and reward scaling are made "
+          "new from its seed where restart[i], else they keep learning.")
       .def("step", &VectorEnvCore::step, py::arg("actions"), py::arg("reset_seeds"),
            "One step of every env (GIL released): (obs, rewards, terminations, truncations, infos).")
       .def("autoreset", &VectorEnvCore::autoreset, "Which envs the next step resets.")

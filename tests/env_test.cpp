@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "alloc_counter.hpp"
@@ -340,4 +342,111 @@ TEST(Env, AScaledStepNeverAllocates) {
     for (int k = 0; k < 300 && env.run->trials.empty(); ++k) experiment::step_env(env, level_at(k));
     EXPECT_EQ(testing_support::allocations(), before);
   }
+}
+
+TEST(CheckReward, RefusesTheScoreInAWorldWithoutALegBodyAndNamesTheConfigsSignal) {
+  const experiment::Config& config = scenes::homeostasis();  // a mobile robot: no body carries the legs
+  for (const char* name : {"score", "external-score"}) {
+    const std::string e = experiment::check_reward(std::vector<experiment::RewardTerm>{{name, 1.0}}, config);
+    EXPECT_NE(e.find("reward: \"" + std::string(name) + "\" reads the score"), std::string::npos) << e;
+    EXPECT_NE(e.find("learning.signal \"drives\""), std::string::npos) << e;
+  }
+  EXPECT_EQ(experiment::check_reward(std::vector<experiment::RewardTerm>{{"drives", 1.0}}, config), "");
+  EXPECT_EQ(
+      experiment::check_reward(std::vector<experiment::RewardTerm>{{"score", 1.0}}, scenes::paper_internal()),
+      "");
+}
+
+namespace {
+
+// One reward of each kind (docs/python.md): the score, a map-route and a scalar-route signal, a dict, the
+// drives, and both scalings.
+struct RewardCase {
+  const char* what;
+  const experiment::Config* config;
+  std::vector<experiment::RewardTerm> terms;
+  learn::RewardScaling scaling = learn::RewardScaling::kNone;
+};
+
+std::vector<RewardCase> reward_cases() {
+  return {
+      {"score", &scenes::paper_internal(), {{"score", 1.0}}},
+      {"error-centroid (map route)", &scenes::paper_internal(), {{"error-centroid", 1.0}}},
+      {"prediction-error (scalar route)", &scenes::paper_internal(), {{"prediction-error", 1.0}}},
+      {"a dict", &scenes::paper_internal(), {{"score", 1.0}, {"rnd", -0.5}, {"visual-centroid", 0.25}}},
+      {"drives", &scenes::homeostasis(), {{"drives", 1.0}}},
+      {"interest-std",
+       &scenes::paper_internal(),
+       {{"prediction-error", 1.0}},
+       learn::RewardScaling::kInterestStd},
+      {"return-std", &scenes::paper_internal(), {{"score", 1.0}}, learn::RewardScaling::kReturnStd},
+  };
+}
+
+constexpr int kEpisodeSteps = 400;  // more than a trial: the whole episode
+
+// An episode's first `steps` rewards, interests, tss and sums of S_t after a reset of run seed `seed`.
+std::vector<double> episode_of(experiment::Env& env, std::uint64_t seed, experiment::ModuleReset module,
+                               int steps) {
+  experiment::reset_env(env, seed, module);
+  std::vector<double> out;
+  for (int k = 0; k < steps && env.run->trials.empty(); ++k) {
+    const experiment::EnvStep s = experiment::step_env(env, level_at(k), drive_at(k));
+    double sum = 0.0;
+    for (float x : sim::sensed(env.run->world)) sum += x;
+    out.insert(out.end(), {s.reward, s.interest, s.tss, sum});
+  }
+  return out;
+}
+
+}  // namespace
+
+// A seeded reset (ModuleReset::kRestart) begins everything the reward depends on again from the seed, so
+// the same seed and actions give the same episode however much the env learnt before.
+TEST(Env, ARestartingResetGivesTheSameEpisodeForEveryRewardKind) {
+  for (const RewardCase& c : reward_cases()) {
+    experiment::Env env = experiment::make_env(*c.config, c.terms, c.scaling);
+    const std::vector<double> first = episode_of(env, 7, experiment::ModuleReset::kRestart, kEpisodeSteps);
+    episode_of(env, 8, experiment::ModuleReset::kKeep, kEpisodeSteps);  // learns from another episode
+    EXPECT_EQ(episode_of(env, 7, experiment::ModuleReset::kRestart, kEpisodeSteps), first) << c.what;
+    experiment::Env fresh = experiment::make_env(*c.config, c.terms, c.scaling);
+    EXPECT_EQ(episode_of(fresh, 7, experiment::ModuleReset::kKeep, kEpisodeSteps), first) << c.what;
+  }
+}
+
+// A reset that keeps the module (an unseeded reset, an autoreset) goes on learning: the same seed then gives
+// another episode's rewards, for every kind whose reward has a state (the plain score has none).
+TEST(Env, AKeepingResetGoesOnLearningForEveryRewardKindWithAState) {
+  for (const RewardCase& c : reward_cases()) {
+    if (c.terms.size() == 1 && c.terms[0].name == "score" && c.scaling == learn::RewardScaling::kNone)
+      continue;
+    experiment::Env env = experiment::make_env(*c.config, c.terms, c.scaling);
+    const std::vector<double> first = episode_of(env, 7, experiment::ModuleReset::kRestart, kEpisodeSteps);
+    EXPECT_NE(episode_of(env, 7, experiment::ModuleReset::kKeep, kEpisodeSteps), first) << c.what;
+  }
+}
+
+TEST(Env, ARestartingResetMakesTheWeightsOfAFreshEnvOfItsSeed) {
+  experiment::Env used = experiment::make_env(scenes::paper_internal(), {{"prediction-error", 1.0}});
+  episode_of(used, 3, experiment::ModuleReset::kKeep, 200);
+  experiment::reset_env(used, 11, experiment::ModuleReset::kRestart);
+  experiment::Env fresh = experiment::make_env(scenes::paper_internal(), {{"prediction-error", 1.0}});
+  experiment::reset_env(fresh, 11);
+  EXPECT_EQ(used.curiosity->net.w.w_s_h, fresh.curiosity->net.w.w_s_h);
+  EXPECT_EQ(used.curiosity->net.w.w_h_p, fresh.curiosity->net.w.w_h_p);
+}
+
+TEST(DefaultReward, IsTheScoreWithALegBodyAndTheConfigsSignalWithout) {
+  const auto names = [](const std::vector<experiment::RewardTerm>& terms) {
+    std::vector<std::pair<std::string, double>> out;
+    for (const experiment::RewardTerm& t : terms) out.emplace_back(t.name, t.weight);
+    return out;
+  };
+  using Parts = std::vector<std::pair<std::string, double>>;
+  EXPECT_EQ(names(experiment::default_reward(scenes::paper_internal())), (Parts{{"score", 1.0}}));
+  EXPECT_EQ(names(experiment::default_reward(scenes::homeostasis())), (Parts{{"drives", 1.0}}));
+  experiment::Config mix = scenes::homeostasis();  // its [signal.mix]: drives 1, error-centroid 1
+  mix.learning.signal = "mix";
+  EXPECT_EQ(names(experiment::default_reward(mix)), (Parts{{"drives", 1.0}, {"error-centroid", 1.0}}));
+  EXPECT_EQ(experiment::check_reward(experiment::default_reward(mix), mix), "");
 }

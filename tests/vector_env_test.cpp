@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <span>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "alloc_counter.hpp"
@@ -189,4 +191,31 @@ TEST(VectorEnv, ABatchOfOneStepsWithoutAllocating) {
   }
   EXPECT_EQ(testing_support::allocations(), before);
   EXPECT_GT(v.envs[0].run->step_in_trial, 100);
+}
+
+// reset_all's restart: the envs it names begin their module again from their seed (a seeded reset), the
+// others keep learning (an unseeded reset); an autoreset keeps it too.
+TEST(VectorEnv, ResetAllRestartsTheModulesOfTheEnvsItNamesOnly) {
+  const std::vector<experiment::RewardTerm> terms{{"prediction-error", 1.0}};
+  experiment::VectorEnv v(scenes::paper_internal(), terms, 2, 2);
+  Outputs o;
+  const std::vector<std::uint64_t> seeds{5, 5}, again(2, 77);
+  std::vector<int> levels(2);
+  const auto rewards = [&](std::span<const std::uint8_t> restart) {
+    experiment::reset_all(v, seeds, o.out(), restart);
+    std::vector<double> env0, env1;
+    for (int k = 0; k < 60; ++k) {
+      levels[0] = levels[1] = (k * 7) % 9;
+      experiment::step_all(v, levels, again, o.out());
+      env0.push_back(o.reward[0]);
+      env1.push_back(o.reward[1]);
+    }
+    return std::pair{env0, env1};
+  };
+  const auto [first0, first1] = rewards({});
+  EXPECT_EQ(first0, first1);
+  const std::vector<std::uint8_t> restart{1, 0};
+  const auto [second0, second1] = rewards(restart);
+  EXPECT_EQ(second0, first0);  // made new from seed 5
+  EXPECT_NE(second1, first1);  // learnt from the first 60 steps
 }

@@ -53,6 +53,17 @@ def _reward_parts(reward) -> list:
     raise TypeError(f"reward: expected a name or a dict of names to weights, got {type(reward).__name__}")
 
 
+def _resolved_reward(reward, config):
+    """``reward``, or for None the reward of an env of ``config`` given none (experiment::default_reward):
+    "score" where a body carries the legs, else the config's learning.signal (a mix: a dict of its parts)."""
+    if reward is not None:
+        return reward
+    parts = _core.default_reward(config._core)
+    if len(parts) == 1 and parts[0][1] == 1.0:
+        return parts[0][0]
+    return dict(parts)
+
+
 REWARD_SCALES = ("none", "interest-std", "return-std")
 
 
@@ -109,13 +120,22 @@ class ArenaEnv(_Base):
     """The paper's arena (its bodies from ``config``, the paper's world by default).
 
     ``reward``: "score" (per step 1 - min(1, |bearing| / 60 degrees) while the moving decoy is in view, else
-    0), "none", any signal of :func:`autotelic.signals` ("visual-centroid", the paper's external r -1/0/+1;
+    0; the default where a body carries the legs, below), "none", any signal of :func:`autotelic.signals` ("visual-centroid", the paper's external r -1/0/+1;
     "prediction-error", "rnd", "learning-progress", "error-centroid", ...), or a dict of those names to
     weights, summed. A signal reads the predictions of a curiosity module the env owns: the paper's forward
     model (the prediction half of its network, Min, S, C -> H -> P, trained by step 6 on every step from the
-    agent's own actions). A map-route signal rewards its r (+1, 0, -1), a scalar-route one its interest. The
-    module keeps learning across resets (``reset`` re-seeds the world, never the module);
-    :meth:`reset_curiosity` makes it new.
+    agent's own actions). A map-route signal rewards its r (+1, 0, -1), a scalar-route one its interest.
+    ``reset(seed=s)`` makes the module new from seed s's initial weights, with its signals' state and the
+    reward's scaling, so the same seed and actions give the same observations, rewards and infos;
+    ``reset()`` without a seed keeps it learning. :meth:`reset_curiosity` makes it new.
+
+    ``reward=None`` (the default) is "score" where a body carries the legs (the paper's moving decoy, as in
+    every world with legs), and in a world without one (a mobile robot's, configs/homeostasis.toml) the
+    config's ``learning.signal``, what a :class:`Run`'s learner of that config is rewarded by (a "mix": its
+    ``signal.mix`` parts as a dict); ``reward_kind`` says which. A reward given is used as given: the
+    config's signal is then not read. A reward the world cannot give raises ValueError naming it: "score"
+    and "external-score" read the score of the body that carries the legs, so a world without one refuses
+    them, and the message names the config's signal.
 
     ``reward_scale``: "none" (the default: the weighted sum of the raw parts), "interest-std" (each
     scalar-route signal part's interest over its own running standard deviation before it is weighed, as
@@ -148,7 +168,7 @@ class ArenaEnv(_Base):
 
     metadata = {"render_modes": ["rgb_array", "ansi"], "render_fps": 10}
 
-    def __init__(self, config=None, *, render_mode: Optional[str] = None, reward: Reward = "score",
+    def __init__(self, config=None, *, render_mode: Optional[str] = None, reward: Optional[Reward] = None,
                  reward_scale: str = "none"):
         from . import _as_config  # noqa: PLC0415 - the package imports this module
 
@@ -156,19 +176,22 @@ class ArenaEnv(_Base):
             raise ValueError(f"render_mode: expected one of {self.metadata['render_modes']} or None, got {render_mode!r}")
         self.config = _as_config(config)
         self.render_mode = render_mode
-        self.reward_kind = reward
+        self._reward_given = reward
+        self.reward_kind = _resolved_reward(reward, self.config)
         self.reward_scale = _reward_scale(reward_scale)
-        self._core = _core.EnvCore(self.config._core, _reward_parts(reward), self.reward_scale)
+        self._core = _core.EnvCore(self.config._core, _reward_parts(self.reward_kind), self.reward_scale)
         self.observation_space = _observation_space(self.config)
         self.action_space = _action_space(self._core)
-        self.reward_range = _reward_range(reward, self.reward_scale)
+        self.reward_range = _reward_range(self.reward_kind, self.reward_scale)
         self.np_random = np.random.default_rng()
         self._np_random_seed = None
         self._closed = False
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         """A new run of the world: with ``seed`` its run.seed (and the env's generator reseeded), else a seed
-        drawn from the env's generator. ``options`` may hold {"config": Config}. Returns (obs, info)."""
+        drawn from the env's generator. With ``seed`` the curiosity module and the reward's scaling are made
+        new from it too (the same seed and actions give the same episode); without, they keep learning.
+        ``options`` may hold {"config": Config} (a new env of that config). Returns (obs, info)."""
         if seed is not None:
             run_seed = _seed_of(seed)
             self.np_random = np.random.default_rng(run_seed)
@@ -179,10 +202,12 @@ class ArenaEnv(_Base):
             from . import _as_config  # noqa: PLC0415
 
             self.config = _as_config(options["config"])
+            self.reward_kind = _resolved_reward(self._reward_given, self.config)
             self._core = _core.EnvCore(self.config._core, _reward_parts(self.reward_kind), self.reward_scale)
+            self.reward_range = _reward_range(self.reward_kind, self.reward_scale)
             self.observation_space = _observation_space(self.config)
             self.action_space = _action_space(self._core)
-        obs = self._core.reset(run_seed)
+        obs = self._core.reset(run_seed, seed is not None)
         return obs, self._core.info()
 
     def step(self, action):

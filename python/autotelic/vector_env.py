@@ -14,7 +14,8 @@ import numpy as np
 
 from . import _core, render as _render
 from . import spaces as _spaces
-from .env import Reward, _SEED_BOUND, _observation_space, _reward_parts, _reward_range, _reward_scale, _seed_of
+from .env import (Reward, _SEED_BOUND, _observation_space, _resolved_reward, _reward_parts, _reward_range,
+                  _reward_scale, _seed_of)
 
 try:
     import gymnasium as _gym
@@ -31,8 +32,9 @@ except ImportError:
 
 
 class VectorArenaEnv(_Base):
-    """``num_envs`` arenas of ``config`` (the paper's world by default), with ArenaEnv's ``reward`` and
-    ``reward_scale`` (each env scales its own rewards).
+    """``num_envs`` arenas of ``config`` (the paper's world by default), with ArenaEnv's ``reward`` (None:
+    "score" where a body carries the legs, else the config's ``learning.signal``; ``reward_kind`` says which)
+    and ``reward_scale`` (each env scales its own rewards).
 
     Gymnasium 1.0's conventions: ``reset(seed=, options=)`` returns ``(obs, infos)``; ``step(actions)``
     returns ``(obs, rewards, terminations, truncations, infos)``, arrays of length ``num_envs``. An env
@@ -50,12 +52,14 @@ class VectorArenaEnv(_Base):
     ``single_observation_space`` and ``observation_space`` are ``Dict`` spaces of one ``Box`` per sense.
 
     ``threads``: how many threads step the batch (0: the machine's cores; never more than ``num_envs``).
-    Each env keeps its own curiosity module across resets; :meth:`reset_curiosity` makes them new.
+    Each env has its own curiosity module. An env reset with a seed (``reset(seed=...)``) makes its module and
+    its reward's scaling new from that seed, as ArenaEnv does; an env reset without one (a None in the seed
+    list, ``reset()``) and every autoreset keep it learning. :meth:`reset_curiosity` makes them new.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10, **_AUTORESET}
 
-    def __init__(self, num_envs: int, config=None, *, reward: Reward = "score", threads: int = 0,
+    def __init__(self, num_envs: int, config=None, *, reward: Optional[Reward] = None, threads: int = 0,
                  render_mode: Optional[str] = None, reward_scale: str = "none"):
         from . import _as_config  # noqa: PLC0415 - the package imports this module
         import os  # noqa: PLC0415
@@ -73,10 +77,10 @@ class VectorArenaEnv(_Base):
         self.config = _as_config(config)
         self.num_envs = int(num_envs)
         self.render_mode = render_mode
-        self.reward_kind = reward
+        self.reward_kind = _resolved_reward(reward, self.config)
         self.reward_scale = _reward_scale(reward_scale)
         cores = os.cpu_count() or 1
-        self._core = _core.VectorEnvCore(self.config._core, _reward_parts(reward), self.num_envs,
+        self._core = _core.VectorEnvCore(self.config._core, _reward_parts(self.reward_kind), self.num_envs,
                                          int(threads) if threads else cores, self.reward_scale)
         self.single_observation_space = _observation_space(self.config)
         self.observation_space = _observation_space(self.config, self.num_envs)
@@ -86,7 +90,7 @@ class VectorArenaEnv(_Base):
         else:
             self.single_action_space = _spaces_discrete(9)
             self.action_space = _MultiDiscrete(np.full(self.num_envs, 9, dtype=np.int64))
-        self.reward_range = _reward_range(reward, self.reward_scale)
+        self.reward_range = _reward_range(self.reward_kind, self.reward_scale)
         self.body_names = list(self._core.body_names)
         self._rngs = [np.random.default_rng() for _ in range(self.num_envs)]
         self._reset_seeds = np.zeros(self.num_envs, dtype=np.uint64)
@@ -100,8 +104,9 @@ class VectorArenaEnv(_Base):
 
     def reset(self, *, seed: Union[None, int, Sequence[Optional[int]]] = None, options: Optional[dict] = None):
         """New episodes of every env: ``seed`` an int (env i gets seed + i), a list of seeds (None: drawn)
-        or None (each env draws its seed from its generator, as ArenaEnv does). Returns ``(obs, infos)``.
-        ``options`` is accepted for Gymnasium's signature; none is read."""
+        or None (each env draws its seed from its generator, as ArenaEnv does). An env given a seed makes its
+        curiosity module and reward scaling new from it; an env that draws one keeps them learning. Returns
+        ``(obs, infos)``. ``options`` is accepted for Gymnasium's signature; none is read."""
         self._check_open()
         if seed is None:
             seeds = [None] * self.num_envs
@@ -113,6 +118,7 @@ class VectorArenaEnv(_Base):
             base = _seed_of(seed)
             seeds = [base + i for i in range(self.num_envs)]
         run_seeds = np.empty(self.num_envs, dtype=np.uint64)
+        restart = np.zeros(self.num_envs, dtype=np.uint8)
         for i, s in enumerate(seeds):
             if s is None:
                 run_seeds[i] = int(self._rngs[i].integers(0, _SEED_BOUND))
@@ -120,7 +126,8 @@ class VectorArenaEnv(_Base):
                 s = _seed_of(s, f"seed[{i}]")
                 self._rngs[i] = np.random.default_rng(s)
                 run_seeds[i] = s
-        obs, infos = self._core.reset(run_seeds)
+                restart[i] = 1
+        obs, infos = self._core.reset(run_seeds, restart)
         self._started = True
         return obs, infos
 

@@ -207,3 +207,32 @@ def test_with_camera_noise_the_same_seed_and_actions_give_the_same_observations(
         np.testing.assert_array_equal(x, y)
     clean = autotelic.ArenaEnv().reset(seed=4)[0]
     assert not np.array_equal(a[0], clean)  # the noise is there
+
+
+def test_the_default_reward_is_the_score_where_a_body_carries_the_legs(env):
+    assert env.reward_kind == "score"
+    assert autotelic.VectorArenaEnv(1, threads=1).reward_kind == "score"
+
+
+def test_without_a_leg_body_the_default_reward_is_the_configs_signal(configs):
+    cfg = autotelic.load_config(str(configs / "homeostasis.toml"))
+    env = autotelic.ArenaEnv(cfg)
+    assert env.reward_kind == cfg["learning.signal"] == "drives"
+    env.reset(seed=1)
+    rewards = [env.step([k % 9, 8])[1] for k in range(100)]
+    assert any(r != 0.0 for r in rewards)
+    mix = cfg.replace(set={"learning.signal": "mix"})
+    assert autotelic.ArenaEnv(mix).reward_kind == {"drives": 1.0, "error-centroid": 1.0}
+    assert autotelic.VectorArenaEnv(2, mix, threads=1).reward_kind == {"drives": 1.0, "error-centroid": 1.0}
+    paper = autotelic.ArenaEnv()
+    paper.reset(options={"config": cfg})  # a new config: the default follows it
+    assert paper.reward_kind == "drives"
+
+
+@pytest.mark.parametrize("reward", ["score", "external-score", {"drives": 1.0, "score": 0.5}])
+def test_a_reward_the_world_cannot_give_raises_value_error_naming_it(configs, reward):
+    cfg = autotelic.load_config(str(configs / "homeostasis.toml"))
+    name = "score" if isinstance(reward, dict) else reward
+    for make in (lambda: autotelic.ArenaEnv(cfg, reward=reward), lambda: autotelic.VectorArenaEnv(1, cfg, reward=reward)):
+        with pytest.raises(ValueError, match=f'reward: "{name}" reads the score .* learning.signal "drives"'):
+            make()

@@ -237,35 +237,51 @@ def test_prediction_errors_reward_is_the_squared_error_of_the_modules_prediction
     assert compared > 90
 
 
-def test_the_module_persists_across_reset_and_reset_curiosity_clears_it():
-    def first_rewards(env, n=30):
-        env.reset(seed=8)
+def _drawn_seed(seed, k=1):
+    """The run seed the k-th unseeded reset after reset(seed=seed) draws (from the env's generator)."""
+    generator = np.random.default_rng(seed)
+    return [int(generator.integers(0, 2**63)) for _ in range(k)][-1]
+
+
+def test_the_module_persists_across_an_unseeded_reset_and_reset_curiosity_clears_it():
+    def rewards(env, n=30):
         return [env.step(k % 9)[1] for k in range(n)]
 
     used, fresh = autotelic.ArenaEnv(reward="prediction-error"), autotelic.ArenaEnv(reward="prediction-error")
-    before = first_rewards(used)
-    assert first_rewards(fresh) == before
-    after = first_rewards(used)  # the module learnt from the first episode's 30 steps
-    assert after != before
-    used.reset_curiosity()
-    assert first_rewards(used) == before
+    used.reset(seed=8)
+    fresh.reset(seed=8)
+    assert rewards(used) == rewards(fresh)
+    used.reset()  # the module learnt from the first episode's 30 steps, and keeps it
+    fresh.reset(seed=8)
+    fresh.reset()  # the same world seed, a module that learnt nothing
+    assert rewards(used) != rewards(fresh)
+    used.reset()
+    used.reset_curiosity()  # made again from the last reset's seed
+    again = autotelic.ArenaEnv(reward="prediction-error")
+    again.reset(seed=_drawn_seed(8, 2))
+    assert rewards(used) == rewards(again)
 
 
 def test_vector_reset_curiosity_clears_one_env_or_all():
     venv = autotelic.VectorArenaEnv(2, reward="prediction-error")
 
     def rewards():
-        venv.reset(seed=[8, 8])
         return np.array([venv.step(np.array([k % 9, k % 9]))[1] for k in range(20)])
 
+    venv.reset(seed=[8, 8])
     first = rewards()
     np.testing.assert_array_equal(first[:, 0], first[:, 1])
-    second = rewards()
-    assert (second != first).any()
+    venv.reset()  # both envs draw the same world seed; both modules keep what they learnt
     venv.reset_curiosity(0)
+    second = rewards()
+    assert (second[:, 0] != second[:, 1]).any()
+    single = autotelic.ArenaEnv(reward="prediction-error")
+    single.reset(seed=_drawn_seed(8))
+    np.testing.assert_array_equal(second[:, 0], [single.step(k % 9)[1] for k in range(20)])
+    venv.reset()
+    venv.reset_curiosity()
     third = rewards()
-    np.testing.assert_array_equal(third[:, 0], first[:, 0])
-    assert (third[:, 1] != first[:, 1]).any()
+    np.testing.assert_array_equal(third[:, 0], third[:, 1])
     assert venv.prediction(0).shape == (10, 40)
 
 

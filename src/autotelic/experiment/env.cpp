@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "autotelic/core/check.hpp"
+#include "autotelic/learn/signals/registry.hpp"
+#include "autotelic/sim/arena.hpp"
 #include "autotelic/sim/motor.hpp"
 
 namespace autotelic::experiment {
@@ -23,6 +25,27 @@ std::string check_reward(std::span<const RewardTerm> terms) {
 
 std::string check_reward(std::span<const RewardTerm> terms, const Config& config) {
   if (std::string e = check_reward(terms); !e.empty()) return e;
+  if (!sim::has_leg_body(config.world)) {
+    // The score is the leg body's (the paper's moving decoy): without one it is 0 on every step.
+    const auto reads_score = [](const std::string& name) {
+      const learn::SignalEntry* entry = learn::find_signal(name);
+      return name == "score" || (entry != nullptr && entry->reads_score);
+    };
+    for (const RewardTerm& t : terms) {
+      if (!reads_score(t.name)) continue;
+      const learn::SignalEntry* own = learn::find_signal(config.learning.signal);
+      std::string instead = "another reward";
+      if (own != nullptr && own->mixes) {
+        instead += ", such as the config's [signal.mix] parts as a dict of names to weights";
+      } else if (own != nullptr && !reads_score(config.learning.signal)) {
+        instead += ", such as the config's learning.signal \"" + config.learning.signal + "\"";
+      }
+      return "reward: \"" + t.name +
+             "\" reads the score of the body that carries the legs, and this world has none (no "
+             "body.NAME.carries_legs): it would be 0 on every step; give " +
+             instead;
+    }
+  }
   if (sim::camera_alone(config.senses)) return "";
   for (const RewardTerm& t : terms) {
     const learn::SignalEntry* entry = learn::find_signal(t.name);
@@ -33,6 +56,15 @@ std::string check_reward(std::span<const RewardTerm> terms, const Config& config
            "] (use senses = [\"camera\"] or another signal)";
   }
   return "";
+}
+
+std::vector<RewardTerm> default_reward(const Config& config) {
+  if (sim::has_leg_body(config.world)) return {{"score", 1.0}};
+  const learn::SignalEntry* own = learn::find_signal(config.learning.signal);
+  if (own == nullptr || !own->mixes) return {{config.learning.signal, 1.0}};
+  std::vector<RewardTerm> parts;
+  for (const auto& [name, weight] : config.signal.mix.parts) parts.push_back({name, weight});
+  return parts;
 }
 
 namespace {
@@ -77,7 +109,7 @@ Env make_env(const Config& config, const std::vector<RewardTerm>& terms, learn::
   return env;
 }
 
-void reset_env(Env& env, std::uint64_t seed) {
+void reset_env(Env& env, std::uint64_t seed, ModuleReset module) {
   env.seed = seed;
   env.config.run.seed = seed;
   env.run = std::make_unique<RunState>(start_run(env.config));
@@ -90,6 +122,12 @@ void reset_env(Env& env, std::uint64_t seed) {
   sim::start_trial(env.config.world, world.state, 1);
   core::Rng copy = env.run->world_rng;
   sim::observe(world, copy);
+  if (module == ModuleReset::kRestart) {
+    // Everything the reward depends on begins again from the seed: the module (its weights, its signals'
+    // state, the interest-std spreads) and the return-std spread.
+    if (!env.curiosity_terms.empty()) env.curiosity = make_module(env);
+    env.return_scale = {};
+  }
   if (!env.curiosity_terms.empty() && !env.curiosity) env.curiosity = make_module(env);
   if (env.curiosity) learn::begin_leg_curiosity(*env.curiosity);
   fill_error(env);

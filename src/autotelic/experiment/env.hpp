@@ -34,9 +34,15 @@ struct RewardTerm {
 /// message naming the first that does not ("reward: ...").
 std::string check_reward(std::span<const RewardTerm> terms);
 
-/// The same, and no signal that reads the camera image alone (rnd, learning-progress) when `config`'s
-/// senses are more than the camera ("reward: ... senses = [...]").
+/// The same, and a reward `config`'s world can give: no signal that reads the camera image alone (rnd,
+/// learning-progress) when its senses are more than the camera ("reward: ... senses = [...]"), and no part
+/// that reads the score ("score", external-score) in a world without a leg body, where it is 0 on every step.
 std::string check_reward(std::span<const RewardTerm> terms, const Config& config);
+
+/// The reward of an env of `config` given none: "score" where a body carries the legs (the paper's moving
+/// decoy); in a world without one, where the score is 0 on every step, what the config's learner is rewarded
+/// by: its learning.signal (a mix: the parts of its [signal.mix], with their weights).
+std::vector<RewardTerm> default_reward(const Config& config);
 
 /// What one step gave, beside the observation (sim::sensed(world)).
 struct EnvStep {
@@ -75,16 +81,26 @@ struct Env {
 Env make_env(const Config& config, const std::vector<RewardTerm>& terms,
              learn::RewardScaling reward_scale = learn::RewardScaling::kNone);
 
+/// What a reset does to the curiosity module and to the reward's scaling.
+enum class ModuleReset {
+  kKeep,     ///< they keep learning (the module made from the seed if there is none yet): an unseeded reset
+             ///< and an autoreset
+  kRestart,  ///< made new from the seed: the weights a learner of that run seed starts from, the signals'
+             ///< state and the reward's running spreads; the same seed and actions then give the same episode
+};
+
 /// A new episode: run seed `seed`'s world at the start of its first trial, observed: S_0. The
-/// curiosity module is kept (made from `seed` if there is none) and begins a leg. Allocates.
-void reset_env(Env& env, std::uint64_t seed);
+/// curiosity module is kept or made new as `module` says (made from `seed` if there is none) and begins a leg.
+/// Allocates.
+void reset_env(Env& env, std::uint64_t seed, ModuleReset module = ModuleReset::kKeep);
 
 /// One time step performing motor level `level` (0..8; checked by the caller) on an env that was reset and
 /// whose episode has not ended; a mobile robot also drives at `drive_level` (0..8: backward .. 4 still ..
 /// forward; a fixed robot ignores it). Never allocates.
 EnvStep step_env(Env& env, int level, int drive_level = sim::kStopLevel);
 
-/// Forgets what the curiosity module learnt: it is made again from the seed of the last reset.
+/// Forgets what the curiosity module learnt: it is made again from the seed of the last reset (the reward's
+/// "return-std" spread is kept; a kRestart reset makes both new).
 void reset_curiosity(Env& env);
 
 }  // namespace autotelic::experiment

@@ -252,11 +252,14 @@ void write_slice(VectorEnv& v, int begin, int end, const BatchOut& out) {
 
 }  // namespace
 
-void reset_all(VectorEnv& v, std::span<const std::uint64_t> seeds, const BatchOut& out) {
+void reset_all(VectorEnv& v, std::span<const std::uint64_t> seeds, const BatchOut& out,
+               std::span<const std::uint8_t> restart) {
   AUTOTELIC_ASSERT(seeds.size() == v.envs.size());
+  AUTOTELIC_ASSERT(restart.empty() || restart.size() == v.envs.size());
   v.pool.run(static_cast<int>(v.envs.size()), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
-      reset_env(v.envs[i], seeds[i]);
+      const bool fresh = !restart.empty() && restart[i] != 0;
+      reset_env(v.envs[i], seeds[i], fresh ? ModuleReset::kRestart : ModuleReset::kKeep);
       write_obs(v, i, out);
     }
     write_slice(v, begin, end, out);

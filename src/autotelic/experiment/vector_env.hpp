@@ -135,12 +135,15 @@ struct VectorEnv {
             learn::RewardScaling reward_scale = learn::RewardScaling::kNone);
 };
 
-/// Every env reset with seeds[i]; writes the observations and infos (reward 0, flags false).
-void reset_all(VectorEnv& v, std::span<const std::uint64_t> seeds, const BatchOut& out);
+/// Every env reset with seeds[i]; writes the observations and infos (reward 0, flags false). Env i's
+/// curiosity module and reward scaling are made new from seeds[i] where restart[i] is nonzero (a seeded
+/// reset, ModuleReset::kRestart) and keep learning elsewhere; an empty `restart` keeps every env's.
+void reset_all(VectorEnv& v, std::span<const std::uint64_t> seeds, const BatchOut& out,
+               std::span<const std::uint8_t> restart = {});
 
 /// One step of every env: env i performs levels[i] (0..8, checked by the caller), or, when its episode
 /// ended at the last step, is reset with reset_seeds[i] instead (its level ignored, reward 0, both flags
-/// false), as Gymnasium 1.0's next-step autoreset does. A mobile robot drives at drive_levels[i] (0..8;
+/// false; its curiosity module keeps learning), as Gymnasium 1.0's next-step autoreset does. A mobile robot drives at drive_levels[i] (0..8;
 /// empty: every env still).
 void step_all(VectorEnv& v, std::span<const int> levels, std::span<const int> drive_levels,
               std::span<const std::uint64_t> reset_seeds, const BatchOut& out);

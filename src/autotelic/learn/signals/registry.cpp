@@ -39,9 +39,13 @@ const std::array<SignalEntry, 10> kRegistry = {{
        return make_rnd_signal(p.centroid, p.rnd, p.comparison, seed);
      },
      true},
-    {"external-score",
-     "the paper's per-step score of the leg body (external: the learners' sanity check; the scalar route)",
-     [](const SignalParams& p, std::uint64_t) { return make_external_score(p.centroid, p.comparison); }},
+    {.name = "external-score",
+     .summary =
+         "the paper's per-step score of the leg body (external: the learners' sanity check; the scalar "
+         "route)",
+     .make = [](const SignalParams& p,
+                std::uint64_t) { return make_external_score(p.centroid, p.comparison); },
+     .reads_score = true},
     {.name = "drives",
      .summary = "the change of the robot's well-being W_t (or its level: drives.reward; the scalar route)",
      .make = [](const SignalParams& p,

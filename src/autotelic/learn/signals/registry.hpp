@@ -59,6 +59,9 @@ struct SignalEntry {
   /// True for a signal that counts every cell of S_t above 0, not an error (visual-centroid): a predicted
   /// bank that always reads something (SenseEntry::always_reads) outweighs the camera in a bearing fusion.
   bool counts_lit_cells = false;
+  /// True for a signal that reads the score of the leg body (external-score): in a world without a leg body
+  /// its interest is 0 on every step.
+  bool reads_score = false;
 };
 
 /// The entry of `name`, or nullptr.
