@@ -4,11 +4,16 @@
 Every public name (``autotelic.__all__``) gets a section; a class lists the members it defines itself
 (not those it inherits from ``dict``), each with its signature and its docstring. Run with PYTHONPATH at
 the build's python/ folder (scripts/docs does). Usage: python_reference.py [OUT]   (default: stdout)
+The page is the package as it reads without Gymnasium, wherever it is made: where gymnasium was imported,
+it is made in a fresh interpreter in which gymnasium does not import.
 """
 
 from __future__ import annotations
 
 import inspect
+import os
+import pathlib
+import subprocess
 import sys
 
 import autotelic
@@ -21,6 +26,11 @@ a test fails when a public name is missing here. How to use it: [Python and RL a
 ```python
 import autotelic   # with PYTHONPATH=build/python, or through .venv/bin/python (scripts/python)
 ```
+
+As the package reads without Gymnasium. Where gymnasium is installed, `ArenaEnv` is also a `gymnasium.Env`,
+`VectorArenaEnv` a `gymnasium.vector.VectorEnv`, their spaces are gymnasium's, and
+`VectorArenaEnv.metadata["autoreset_mode"]` is `gymnasium.vector.AutoresetMode.NEXT_STEP` (Gymnasium 1.1
+and later).
 """
 
 
@@ -114,6 +124,15 @@ def section(name: str, obj) -> list[str]:
 
 
 def reference() -> str:
+    """The page's text, as the package reads without Gymnasium."""
+    if sys.modules.get("gymnasium") is not None:
+        # Gymnasium changes the envs' bases and one metadata value: make the page where it does not import.
+        code = ("import sys; sys.modules['gymnasium'] = None; import python_reference; "
+                "sys.stdout.write(python_reference.reference())")
+        path = [str(pathlib.Path(__file__).resolve().parent)] + [p for p in sys.path if p]
+        env = dict(os.environ, PYTHONPATH=os.pathsep.join(path))
+        return subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                              check=True).stdout
     lines = [HEADER]
     for name in autotelic.__all__:
         lines += section(name, getattr(autotelic, name))
