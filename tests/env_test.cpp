@@ -1,5 +1,6 @@
 // The environment for an outside agent (experiment/env.hpp): one trial per episode, the observation is what
-// the action led to, a reward of weighted parts, and a curiosity module that outlives the episodes.
+// the action led to, a reward of weighted parts, and a curiosity module that outlives the episodes
+// unless a seeded reset restarts it.
 
 #include "autotelic/experiment/env.hpp"
 

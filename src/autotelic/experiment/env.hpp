@@ -53,15 +53,15 @@ struct EnvStep {
 };
 
 /// One environment: its config (one trial per episode), the reward's parts, the run of the current episode
-/// and the curiosity module, which outlives the episodes.
+/// and the curiosity module, which outlives the episodes unless a reset restarts it (ModuleReset).
 struct Env {
   Config config;
   double score_weight = 0.0;                          ///< the sum of the "score" parts' weights
   std::vector<learn::CuriosityTerm> curiosity_terms;  ///< the signal parts
   std::unique_ptr<RunState> run;                      ///< the current episode (null before the first reset)
   agent::ActionController* action = nullptr;          ///< run's controller
-  std::optional<learn::Curiosity> curiosity;  ///< made at a reset when there is a signal part and none yet
-  std::uint64_t seed = 0;                     ///< the seed of the last reset
+  std::optional<learn::Curiosity> curiosity;          ///< made by the first reset and each kRestart
+  std::uint64_t seed = 0;                             ///< the seed of the last reset
   double half_fov_rad = 0.0;
   bool mobile = false;  ///< robot.mobile: an action is a turn level and a drive level (docs/how-to/drives.md)
   double episode_return = 0.0;  ///< the sum of the rewards since the last reset
@@ -72,7 +72,7 @@ struct Env {
   /// its discounted return, discount learning.ac.gamma). Rates: learning.ac.reward_rate.
   learn::RewardScaling reward_scale = learn::RewardScaling::kNone;
   learn::RewardScaleParams scale_params;
-  learn::RewardScale return_scale;  ///< "return-std": the return's running spread (kept across episodes)
+  learn::RewardScale return_scale;  ///< "return-std": the return's running spread (new at a kRestart reset)
 };
 
 /// An environment of `config`'s world (run.controller and run.trials are set aside) with the reward
