@@ -1,5 +1,6 @@
-"""ArenaEnv against the rules of Gymnasium's env checker (gymnasium.utils.env_checker), written out since
-Debian has no gymnasium package, and the environment's own contract."""
+"""ArenaEnv against the rules of Gymnasium's env checker (gymnasium.utils.env_checker), written out so that
+they hold without gymnasium too (test_gymnasium.py runs the checker itself), and the environment's own
+contract."""
 
 import math
 

@@ -1,5 +1,6 @@
-"""VectorArenaEnv against Gymnasium 1.0's VectorEnv rules (written out: Debian has no gymnasium), any
-signal as a reward for either env, and the curiosity module's life."""
+"""VectorArenaEnv against Gymnasium 1.0's VectorEnv rules (written out so that they hold without gymnasium
+too; test_gymnasium.py steps it through Gymnasium's own vector wrappers), any signal as a reward for either
+env, and the curiosity module's life."""
 
 import threading
 import time
