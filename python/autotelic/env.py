@@ -120,19 +120,19 @@ class ArenaEnv(_Base):
     """The paper's arena (its bodies from ``config``, the paper's world by default).
 
     ``reward``: "score" (per step 1 - min(1, |bearing| / 60 degrees) while the moving decoy is in view, else
-    0; the default where a body carries the legs, below), "none", any signal of :func:`autotelic.signals` ("visual-centroid", the paper's external r -1/0/+1;
-    "prediction-error", "rnd", "learning-progress", "error-centroid", ...), or a dict of those names to
-    weights, summed. A signal reads the predictions of a curiosity module the env owns: the paper's forward
+    0; the default where a body carries the legs, below), "none", any signal of :func:`autotelic.signals`
+    ("visual-centroid", the paper's external r -1/0/+1; "prediction-error", "rnd", "learning-progress",
+    "error-centroid", ...), or a dict of those names to weights, summed. A signal reads the predictions of a curiosity module the env owns: the paper's forward
     model (the prediction half of its network, Min, S, C -> H -> P, trained by step 6 on every step from the
     agent's own actions). A map-route signal rewards its r (+1, 0, -1), a scalar-route one its interest.
     ``reset(seed=s)`` makes the module new from seed s's initial weights, with its signals' state and the
     reward's scaling, so the same seed and actions give the same observations, rewards and infos;
     ``reset()`` without a seed keeps it learning. :meth:`reset_curiosity` makes it new.
 
-    ``reward=None`` (the default) is "score" where a body carries the legs (the paper's moving decoy, as in
-    every world with legs), and in a world without one (a mobile robot's, configs/homeostasis.toml) the
-    config's ``learning.signal``, what a :class:`Run`'s learner of that config is rewarded by (a "mix": its
-    ``signal.mix`` parts as a dict); ``reward_kind`` says which. A reward given is used as given: the
+    ``reward=None`` (the default) is "score" where a body carries the legs (the paper's moving decoy), and
+    in a world without one (a mobile robot's, configs/homeostasis.toml) the config's ``learning.signal``,
+    what a :class:`Run`'s learner of that config is rewarded by (a "mix": its ``signal.mix`` parts as a
+    dict); ``reward_kind`` says which. A reward given is used as given: the
     config's signal is then not read. A reward the world cannot give raises ValueError naming it: "score"
     and "external-score" read the score of the body that carries the legs, so a world without one refuses
     them, and the message names the config's signal.
