@@ -7,7 +7,9 @@
 
 #include <atomic>
 #include <cmath>
+#include <span>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "alloc_counter.hpp"
@@ -71,10 +73,43 @@ TEST(WorkerPool, CoversEverySliceOnceOnAnyNumberOfThreads) {
   }
 }
 
+TEST(WorkerPool, AnAdaptivePoolCoversEverySliceOnceWhicheverItChooses) {
+  experiment::WorkerPool pool(3, true);
+  EXPECT_TRUE(pool.adaptive());
+  constexpr int n = 64,
+                rounds = experiment::WorkerPool::kProbeBatches + experiment::WorkerPool::kReprobeEvery + 40;
+  std::vector<std::atomic<int>> hits(n);
+  std::atomic<int> chunks{0};
+  for (int round = 0; round < rounds; ++round) {
+    pool.run(n, [&](int begin, int end) {
+      chunks.fetch_add(1);
+      for (int i = begin; i < end; ++i) hits[i].fetch_add(1);
+    });
+    const int in_use = pool.threads_in_use();
+    EXPECT_TRUE(in_use == 1 || in_use == 3) << in_use;
+  }
+  for (int i = 0; i < n; ++i) EXPECT_EQ(hits[i].load(), rounds) << i;
+  // The probes ran batches both ways: on the caller alone (one chunk) and split over the pool (many).
+  EXPECT_GT(chunks.load(), rounds);
+  EXPECT_FALSE(experiment::WorkerPool(1, true).adaptive());
+}
+
+TEST(WorkerPool, AnAdaptivePoolUsesTheCallerAloneForABatchTooCheapToShare) {
+  experiment::WorkerPool pool(2, true);
+  std::atomic<int> sum{0};
+  for (int round = 0; round < experiment::WorkerPool::kProbeBatches; ++round) {
+    pool.run(2, [&](int begin, int end) { sum.fetch_add(end - begin); });
+  }
+  // Two additions: waking a worker costs far more than it saves.
+  EXPECT_EQ(pool.threads_in_use(), 1);
+  EXPECT_EQ(sum.load(), 2 * experiment::WorkerPool::kProbeBatches);
+}
+
 TEST(VectorEnv, TheSameResultsOnOneTwoAndThreeThreads) {
   const std::vector<double> one = trace(1, 800);  // past the first trial's end: autoresets included
   EXPECT_EQ(trace(2, 800), one);
   EXPECT_EQ(trace(3, 800), one);
+  EXPECT_EQ(trace(0, 800), one);  // the adaptive pool
 }
 
 TEST(VectorEnv, AnEndedEpisodeIsResetByTheNextStepItsActionIgnored) {
@@ -232,4 +267,31 @@ TEST(VectorEnv, AnEndedEpisodesRowIsItsTrialsRecord) {
   EXPECT_EQ(out_row.bodies, row.bodies);
   EXPECT_EQ(out_row.body[0].attention, row.body[0].attention);
   EXPECT_FALSE(std::isnan(out_row.tss));
+}
+
+// reset_all's restart: the envs it names begin their module again from their seed (a seeded reset), the
+// others keep learning (an unseeded reset); an autoreset keeps it too.
+TEST(VectorEnv, ResetAllRestartsTheModulesOfTheEnvsItNamesOnly) {
+  const std::vector<experiment::RewardTerm> terms{{"prediction-error", 1.0}};
+  experiment::VectorEnv v(scenes::paper_internal(), terms, 2, 2);
+  Outputs o;
+  const std::vector<std::uint64_t> seeds{5, 5}, again(2, 77);
+  std::vector<int> levels(2);
+  const auto rewards = [&](std::span<const std::uint8_t> restart) {
+    experiment::reset_all(v, seeds, o.out(), restart);
+    std::vector<double> env0, env1;
+    for (int k = 0; k < 60; ++k) {
+      levels[0] = levels[1] = (k * 7) % 9;
+      experiment::step_all(v, levels, again, o.out());
+      env0.push_back(o.reward[0]);
+      env1.push_back(o.reward[1]);
+    }
+    return std::pair{env0, env1};
+  };
+  const auto [first0, first1] = rewards({});
+  EXPECT_EQ(first0, first1);
+  const std::vector<std::uint8_t> restart{1, 0};
+  const auto [second0, second1] = rewards(restart);
+  EXPECT_EQ(second0, first0);  // made new from seed 5
+  EXPECT_NE(second1, first1);  // learnt from the first 60 steps
 }

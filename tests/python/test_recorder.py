@@ -27,7 +27,7 @@ def _config(configs, name, **kwargs):
     return autotelic.load_config(configs / name, set={**extra, **kwargs.pop("set", {})}, **kwargs)
 
 
-def _record(config, run_dir, *, episodes, num_envs=2, seed=7, reward="score", columns=("loss",), actions_seed=0,
+def _record(config, run_dir, *, episodes, num_envs=2, seed=7, reward=None, columns=("loss",), actions_seed=0,
             close=True, **kwargs):
     """Random actions on a VectorArenaEnv under a RunRecorder until ``episodes`` rows; the infos of each step."""
     env = autotelic.VectorArenaEnv(num_envs, config, reward=reward, threads=1)
