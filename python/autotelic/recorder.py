@@ -115,10 +115,14 @@ class RunRecorder(_Base):
         self._recorder_closed = False
 
     def __getattr__(self, name):
-        """The wrapped env's attributes (body_names, config, prediction, ...), as a plain attribute here."""
+        """The wrapped env's attributes (body_names, config, prediction, ...), as a plain attribute here: the
+        env's own, else its VectorArenaEnv's (Gymnasium's wrappers do not pass them on)."""
         if name == "env" or name.startswith("__"):
             raise AttributeError(name)
-        return getattr(self.env, name)
+        try:
+            return getattr(self.env, name)
+        except AttributeError:
+            return getattr(getattr(self.env, "unwrapped", self.env), name)
 
     def reset(self, **kwargs):
         """The env's reset (nothing is written)."""

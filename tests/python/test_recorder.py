@@ -307,3 +307,19 @@ def test_a_recorder_dropped_without_close_leaves_its_folder_unfinished(tmp_path)
     assert not (tmp_path / "run" / "summary.json").exists()
     rec, _ = _record(None, tmp_path / "run", episodes=4)
     assert len(_rows(tmp_path / "run" / "trials.csv")) == 4 and (tmp_path / "run" / "summary.json").exists()
+
+
+def test_with_gymnasium_a_recorder_is_a_vector_wrapper_over_other_wrappers(gym, tmp_path):
+    env = gym.wrappers.vector.RecordEpisodeStatistics(autotelic.VectorArenaEnv(2, threads=1))
+    rec = autotelic.RunRecorder(env, tmp_path / "run", agent="test-agent", agent_columns=["ret"])
+    assert isinstance(rec, gym.vector.VectorWrapper) and rec.unwrapped is env.unwrapped
+    assert rec.metadata["autoreset_mode"] == env.unwrapped.metadata["autoreset_mode"]
+    assert rec.single_action_space == env.single_action_space and rec.body_names == ["decoy"]
+    rec.log(ret=lambda i, m: m["r"])
+    rec.reset(seed=2)
+    while rec.rows < 2:
+        _, _, _, _, infos = rec.step(np.full(2, 4))
+    assert "episode" in infos  # the inner wrapper's, passed on
+    rec.close()
+    rows = _rows(tmp_path / "run" / "trials.csv")
+    assert [float(r["ret"]) for r in rows] == pytest.approx(list(infos["episode"]["r"]), abs=1e-6)
