@@ -276,7 +276,9 @@ diff -r "$work/agents/points" "$work/agents-killed/points" >"$work/agents.diff" 
 "$bin" sweep plan "$work/agents.toml" --out "$work/agents-int" >/dev/null
 "$bin" sweep run "$work/agents-int" --jobs 2 >/dev/null 2>"$work/int.err" &
 pid=$!
-sleep 0.3
+# Once an agent runs (its config written): a ^C before the sweep's handlers are in would only kill it.
+for _ in $(seq 100); do [ -e "$work/agents-int/agent/task-0.log" ] && break; sleep 0.05; done
+sleep 0.1
 kill -INT "$pid"
 wait "$pid"
 rc=$?
