@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -150,4 +151,24 @@ TEST(PpoCharts, FourChartsWhoseLinesSkipTheTrialsWithoutAnUpdate) {
   EXPECT_EQ(charts[2].y_min, 0.0);  // a fraction: the whole of [0, 1]
   EXPECT_EQ(charts[2].y_max, 1.0);
   EXPECT_EQ(count(view::svg::render(charts[1]), "nan"), 0);
+}
+
+TEST(Svg, ABandWithoutValuesForSomeTrialsBreaksIntoClosedShapesOfTheRest) {
+  // A shorter run's trials past its end have no value: the band stops there, and starts again after a gap.
+  view::svg::Chart c;
+  c.x_max = 10;
+  c.y_min = 0;
+  c.y_max = 1;
+  const double gap = std::numeric_limits<double>::quiet_NaN();
+  c.areas.push_back(
+      {{1, 2, 3, 4, 5, 6}, {0.1, 0.1, gap, 0.2, 0.2, gap}, {0.5, 0.5, 0.5, 0.6, 0.6, 0.6}, "gap-band"});
+  const std::string svg = view::svg::render(c);
+  EXPECT_EQ(count(svg, "nan"), 0);
+  const std::string start = "<path class=\"gap-band\" d=\"";
+  const std::size_t at = svg.find(start);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t from = at + start.size();
+  const std::string d = svg.substr(from, svg.find('"', from) - from);
+  EXPECT_EQ(count(d, "M"), 2) << d;  // points 1-2 and 4-5
+  EXPECT_EQ(count(d, "Z"), 2) << d;
 }

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <utility>
 
+#include "autotelic/agent/learners.hpp"
+#include "autotelic/core/keys.hpp"
 #include "autotelic/experiment/config.hpp"
 #include "autotelic/view/report_figures.hpp"
 #include "autotelic/view/svg.hpp"
@@ -36,6 +38,40 @@ bool is_world_key(const std::string& k) {
 // Keys that say how a run was kept, not what it was: never a label.
 bool is_bookkeeping(const std::string& k) {
   return (k.rfind("run.", 0) == 0 && k != "run.controller") || k.rfind("record.", 0) == 0;
+}
+
+// Collects the names of the keys a room visits.
+class KeyNames final : public core::KeyVisitor {
+ public:
+  std::vector<std::string> names;
+  void key(std::string_view name, double&, std::string_view, const core::KeyRange&) override { add(name); }
+  void key(std::string_view name, float&, std::string_view, const core::KeyRange&) override { add(name); }
+  void key(std::string_view name, int&, std::string_view, const core::KeyRange&) override { add(name); }
+  void key(std::string_view name, bool&, std::string_view) override { add(name); }
+  void key(std::string_view name, std::string&, std::string_view) override { add(name); }
+  void choice(std::string_view name, std::string&, std::span<const std::string_view>,
+              std::string_view) override {
+    add(name);
+  }
+
+ private:
+  void add(std::string_view name) { names.emplace_back(name); }
+};
+
+// learning.learner and every learner's own keys (ac.*, ppo.*): an agent's run, which has no C++ learner, says
+// nothing by them.
+bool is_learner_key(const std::string& k) {
+  static const std::vector<std::string> keys = [] {
+    KeyNames v;
+    for (const agent::LearnerEntry& e : agent::learner_registry()) {
+      if (e.keys == nullptr) continue;
+      agent::LearningParams p;
+      e.keys(p, v);
+    }
+    v.names.emplace_back("learning.learner");
+    return v.names;
+  }();
+  return std::find(keys.begin(), keys.end(), k) != keys.end();
 }
 
 double score_of(const TrialRecord& t, int) { return t.score; }
@@ -115,10 +151,11 @@ std::vector<std::string> difference_labels(const std::vector<const Group*>& grou
   for (std::size_t gi = 0; gi < groups.size(); ++gi) {
     // The hand-coded tracker has no learner: its learner's keys say nothing of it. A learner among
     // trackers is named by its learner's keys.
-    const bool tracker = groups[gi]->handcoded;
+    const bool tracker = groups[gi]->handcoded, agent = groups[gi]->agent != nullptr;
     std::string label;
     int shown = 0, left = 0;
     for (const std::string& k : differing) {
+      if (agent && is_learner_key(k)) continue;
       if (tracker && !(k.rfind("run.", 0) == 0 || k.rfind("tracker.", 0) == 0)) continue;
       if (!tracker && (k == "run.controller" || k.rfind("tracker.", 0) == 0) && differing.size() > 1)
         continue;

@@ -177,11 +177,26 @@ std::string render(const Chart& c) {
 
   s += "<g clip-path=\"url(#" + clip + ")\">\n";
   for (const Area& a : c.areas) {
+    // One closed shape per stretch of points with both edges (a bin with no value, such as the trials past
+    // a shorter run's end, breaks the band rather than the path).
     std::string d;
     const std::size_t n = std::min({a.x.size(), a.lo.size(), a.hi.size()});
-    for (std::size_t i = 0; i < n; ++i) d += (i ? 'L' : 'M') + num(f.px(a.x[i])) + ' ' + num(f.py(a.hi[i]));
-    for (std::size_t i = n; i-- > 0;) d += 'L' + num(f.px(a.x[i])) + ' ' + num(f.py(a.lo[i]));
-    if (n > 0) d += 'Z';
+    const auto finite = [&](std::size_t i) {
+      return std::isfinite(a.x[i]) && std::isfinite(a.lo[i]) && std::isfinite(a.hi[i]);
+    };
+    for (std::size_t from = 0; from < n;) {
+      if (!finite(from)) {
+        ++from;
+        continue;
+      }
+      std::size_t to = from;
+      while (to < n && finite(to)) ++to;
+      for (std::size_t i = from; i < to; ++i)
+        d += (i == from ? 'M' : 'L') + num(f.px(a.x[i])) + ' ' + num(f.py(a.hi[i]));
+      for (std::size_t i = to; i-- > from;) d += 'L' + num(f.px(a.x[i])) + ' ' + num(f.py(a.lo[i]));
+      d += 'Z';
+      from = to;
+    }
     s += "<path class=\"" + escape(a.cls) + "\" d=\"" + d + "\" fill=\"" + a.color + "\" fill-opacity=\"" +
          num(a.opacity, 2) + "\" stroke=\"none\"/>\n";
   }
