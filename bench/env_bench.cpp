@@ -50,10 +50,34 @@ void batch_step(benchmark::State& state, const std::string& reward) {
 
 }  // namespace
 
+// One thread, a batch of range(0) envs: the cost per env step as the envs' networks outgrow the core's caches
+// (about 100 KB of weights each, read by the prediction and read and written by step 6).
+void batch_size(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  experiment::VectorEnv v(scenes::paper_internal(), {{"prediction-error", 1.0}}, n, 1);
+  std::vector<float> obs(static_cast<std::size_t>(n) * kObs);
+  std::vector<double> rewards(n);
+  experiment::BatchOut out;
+  out.obs = obs.data();
+  out.reward = rewards.data();
+  std::vector<std::uint64_t> seeds(n);
+  for (int i = 0; i < n; ++i) seeds[i] = 1 + i;
+  experiment::reset_all(v, seeds, out);
+  std::vector<int> levels(n);
+  int k = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < n; ++i) levels[i] = (k * 7 + i) % 9;
+    ++k;
+    experiment::step_all(v, levels, seeds, out);
+  }
+  state.SetItemsProcessed(state.iterations() * n);
+}
+
 BENCHMARK_CAPTURE(env_step, score, "score");
 BENCHMARK_CAPTURE(env_step, prediction_error, "prediction-error");
 BENCHMARK_CAPTURE(batch_step, score, "score")->Arg(1)->Arg(2)->UseRealTime();
 BENCHMARK_CAPTURE(batch_step, prediction_error, "prediction-error")->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK(batch_size)->Arg(1)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->UseRealTime();
 
 namespace {
 
