@@ -287,6 +287,19 @@ grep -q "start anew" "$work/int.err" || fail "agent sweep stopped: the message: 
 pgrep -f "$work/agents-int/" >/dev/null && fail "an agent outlived its stopped sweep"
 "$bin" sweep run "$work/agents-int" --jobs 2 >/dev/null 2>&1 && diff -r "$work/agents/points" "$work/agents-int/points" >/dev/null ||
   fail "agent sweep stopped and rerun differs from the unbroken one"
+# SIGTERM to the sweep and its agents at once (as Slurm's requeue and time limit send it): the tasks are
+# released, not failed, and the next run starts them anew.
+"$bin" sweep plan "$work/agents.toml" --out "$work/agents-term" >/dev/null
+"$bin" sweep run "$work/agents-term" --jobs 2 >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 100); do [ -e "$work/agents-term/agent/task-1.log" ] && break; sleep 0.05; done
+sleep 0.1
+pkill -TERM -f "$work/agents-term"
+wait "$pid"
+out=$("$bin" sweep status "$work/agents-term")
+grep -q "^failed 0$" <<<"$out" || fail "SIGTERM to the sweep and its agents failed a task: $out"
+"$bin" sweep run "$work/agents-term" --jobs 2 >/dev/null 2>&1 && diff -r "$work/agents/points" "$work/agents-term/points" >/dev/null ||
+  fail "agent sweep terminated and rerun differs from the unbroken one"
 # A ".py" agent runs under $AUTOTELIC_PYTHON.
 cp "$work/agent.sh" "$work/agent_py.py" && chmod -x "$work/agent_py.py"
 agent_sweep pyagent agent_py.py

@@ -142,6 +142,8 @@ SessionResult run_agent(const std::vector<std::string>& argv, const std::string&
     }
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {};
+  // Stopped with the sweep (Slurm's requeue signals every process of the job, the agent too): not a failure.
+  if (stop != nullptr && stop->load() != 0) return {128 + stop->load(), ""};
   const std::string tail = log_tail(log_path, 5);
   const std::string how = WIFEXITED(status)     ? "exited " + std::to_string(WEXITSTATUS(status))
                           : WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
