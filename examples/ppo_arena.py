@@ -155,14 +155,26 @@ class Agent(nn.Module):
     def get_value(self, x):
         return self.critic(x)
 
+    def heads(self, x):
+        """One Categorical per action group (argument checks off: the logits are the network's own)."""
+        return [Categorical(logits=logits, validate_args=False)
+                for logits in torch.split(self.actor(x), self.nvec, dim=1)]
+
     def get_action_and_value(self, x, action=None):
         """Actions (batch, groups), their log-probabilities and entropies (each summed over the heads), V."""
-        heads = [Categorical(logits=logits) for logits in torch.split(self.actor(x), self.nvec, dim=1)]
+        heads = self.heads(x)
         if action is None:
             action = torch.stack([h.sample() for h in heads], dim=1)
         logprob = sum(h.log_prob(action[:, k]) for k, h in enumerate(heads))
         entropy = sum(h.entropy() for h in heads)
         return action, logprob, entropy, self.critic(x)
+
+    def act(self, x):
+        """The rollout's sample: actions (batch, groups), their log-probabilities and V, as
+        get_action_and_value gives them but without the entropy, which the rollout does not use."""
+        heads = self.heads(x)
+        action = torch.stack([h.sample() for h in heads], dim=1)
+        return action, sum(h.log_prob(action[:, k]) for k, h in enumerate(heads)), self.critic(x)
 
 
 class RewardScale:
@@ -313,6 +325,8 @@ def main(argv=None) -> list:
     rows, reached = [], None
     global_step, start = 0, time.time()
     next_reset = torch.zeros(n, dtype=torch.bool)  # Gymnasium 1.0: the next step call resets these envs
+    # Seconds spent in the env's step, in the rollout's forward passes, in the whole rollout and in the update.
+    timer = dict.fromkeys(("env", "forward", "rollout", "update"), 0.0)
 
     for update in range(1, num_updates + 1):
         if args.anneal_lr:
@@ -322,31 +336,39 @@ def main(argv=None) -> list:
             global_step += n
             obs[step] = next_obs
             acted[step] = ~next_reset
-            with torch.no_grad():
-                action, logprob, _, value = agent.get_action_and_value(next_obs)
+            t0 = time.perf_counter()
+            with torch.inference_mode():
+                action, logprob, value = agent.act(next_obs)
             values[step] = value.flatten()
             actions[step] = action
             logprobs[step] = logprob
-
+            t1 = time.perf_counter()
             o, reward, term, trunc, infos = envs.step(action.numpy() if groups > 1 else action[:, 0].numpy())
+            t2 = time.perf_counter()
+            timer["forward"] += t1 - t0
+            timer["env"] += t2 - t1
+            done = term | trunc
             reward = np.asarray(reward, dtype=np.float64)
-            rewards[step] = torch.from_numpy((scale(reward, term | trunc) if scale else reward).astype(np.float32))
+            rewards[step] = torch.from_numpy((scale(reward, done) if scale else reward).astype(np.float32))
             terminated[step] = torch.from_numpy(term.astype(np.float32))
-            ended[step] = torch.from_numpy((term | trunc).astype(np.float32))
-            # An autoreset step ignored its action: the new episode starts from the stop levels.
-            prev = torch.where(acted[step][:, None], action.float(), stop)
+            ended[step] = torch.from_numpy(done.astype(np.float32))
+            if args.prev_action:  # an autoreset step ignored its action: the new episode starts from the stop levels
+                prev = torch.where(acted[step][:, None], action.float(), stop)
             next_obs = observe(o)
-            next_reset = torch.from_numpy(term | trunc)
+            next_reset = torch.from_numpy(done)
 
-            for row in episode_rows(infos, global_step, time.time() - start, bodies, drives):
-                rows.append(row)
-                recent = [r["score"] for r in rows[-args.window:]]
-                if reached is None and len(recent) == args.window and np.mean(recent) >= args.target_score:
-                    reached = (row["global_step"], row["wall_s"])
+            if done.any():  # the episodes' rows only at the steps where some end
+                for row in episode_rows(infos, global_step, time.time() - start, bodies, drives):
+                    rows.append(row)
+                    recent = [r["score"] for r in rows[-args.window:]]
+                    if reached is None and len(recent) == args.window and np.mean(recent) >= args.target_score:
+                        reached = (row["global_step"], row["wall_s"])
+            timer["rollout"] += time.perf_counter() - t0
 
         # GAE. With next-step autoreset the obs after an ended step is its episode's final obs, so
         # values[t + 1] (or next_value) is V(final obs): a truncated episode bootstraps from it, a terminated
         # one does not, and the lambda chain stops at every episode's end. Autoreset steps are left out below.
+        t0 = time.perf_counter()
         with torch.no_grad():
             next_value = agent.get_value(next_obs).reshape(1, -1)
             cut = terminated if args.bootstrap_truncated else ended
@@ -395,6 +417,7 @@ def main(argv=None) -> list:
                 optimizer.step()
             if args.target_kl is not None and approx_kl > args.target_kl:
                 break
+        timer["update"] += time.perf_counter() - t0
 
         if recorder is not None:  # the rows of the episodes that end from now on carry this update's
             recorder.log(learning_rate=optimizer.param_groups[0]["lr"], pg_loss=pg_loss.item(),
@@ -413,6 +436,7 @@ def main(argv=None) -> list:
                   f"pg {pg_loss.item():.3f} v {v_loss.item():.4f} ent {entropy_loss.item():.3f} "
                   f"kl {approx_kl.item():.4f} clip {np.mean(clipfracs):.3f}", flush=True)
 
+    threads_in_use = getattr(envs, "threads_in_use", "?")
     envs.close()
     wall = time.time() - start
     if args.out:
@@ -423,6 +447,10 @@ def main(argv=None) -> list:
     if args.plot and rows:
         plot(rows, bodies, args.window, args.target_score, args.plot, f"PPO, reward {args.reward}")
     print(f"{global_step} env steps in {wall:.1f} s ({global_step / wall:.0f} steps/s), {len(rows)} episodes")
+    share = {k: v / wall for k, v in timer.items()}
+    print(f"time: env step {share['env']:.1%}, rollout forward {share['forward']:.1%}, rest of the rollout "
+          f"{share['rollout'] - share['env'] - share['forward']:.1%}, GAE and update {share['update']:.1%}, "
+          f"env threads in use {threads_in_use}")
     if reached:
         print(f"running mean score of {args.window} episodes first reached {args.target_score} "
               f"at step {reached[0]} ({reached[1]:.1f} s)")
