@@ -309,7 +309,7 @@ def main(argv=None) -> list:
 
     scale = RewardScale(n, args.gamma) if args.norm_reward else None
     agent = Agent(obs_size, nvec, args.hidden)
-    optimizer = optim.Adam(agent.parameters(), lr=args.learning_rate, eps=1e-5)
+    optimizer = optim.Adam(agent.parameters(), lr=args.learning_rate, eps=1e-5, foreach=True)  # one op per step, not one per tensor
 
     obs = torch.zeros((steps, n, obs_size))
     actions = torch.zeros((steps, n, groups), dtype=torch.long)
