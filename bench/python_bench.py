@@ -10,13 +10,18 @@
    batch's cost), medians of interleaved runs: reward="score" (threads=0 never below 0.95x of one thread)
    and reward="prediction-error" (2 threads >= 1.7x one; 650k on 2 cores). Random actions drawn beforehand;
    the autoresets are part of the loop.
+5. examples/ppo_arena.py on reward="score" over 65,536 env steps: env steps/s and the env step's share of the
+   time, with the fast preset (64 envs, --num-steps 16, --num-minibatches 2, --threads 0; target >= 20k)
+   and with the example's defaults (16 envs, --num-steps 128), runs alternated, the best of 3 of each.
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--trials 2000] [--build build]
+       [--only-vector | --only-ppo]
 """
 
 import argparse
 import os
 import pathlib
+import re
 import subprocess
 import sys
 import tempfile
@@ -118,6 +123,37 @@ def signal_cost(autotelic, trials):
     return steps_c / t_c, steps_py / t_py, t_call
 
 
+PPO_PRESETS = {"fast preset": ["--num-envs", "64", "--num-steps", "16", "--num-minibatches", "2", "--threads", "0"],
+               "defaults": []}
+
+
+def ppo_rate(build, flags, steps):
+    """One run of examples/ppo_arena.py (reward "score", seed 1): (env steps/s, the env step's share of the
+    wall time, the rest of its time line), read from what it prints."""
+    cmd = [sys.executable, str(ROOT / "examples" / "ppo_arena.py"), "--reward", "score", "--seed", "1",
+           "--total-steps", str(steps), "--quiet"] + flags
+    env = dict(os.environ, PYTHONPATH=str(build / "python"), MPLBACKEND="Agg")
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True, env=env).stdout
+    rate = float(re.search(r"\((\d+) steps/s\)", out).group(1))
+    times = re.search(r"^time: (.*)$", out, re.M).group(1)
+    return rate, float(re.search(r"env step ([\d.]+)%", times).group(1)) / 100, times
+
+
+def ppo_figures(build, steps=65_536, repeats=3):
+    best = {}
+    for _ in range(repeats):
+        for name, flags in PPO_PRESETS.items():  # alternated, so that the machine's other load falls on both
+            run = ppo_rate(build, flags, steps)
+            if name not in best or run[0] > best[name][0]:
+                best[name] = run
+    (fast, fast_env, fast_times), (slow, slow_env, _) = best["fast preset"], best["defaults"]
+    print(f"5. examples/ppo_arena.py, reward \"score\", {steps:,} env steps, best of {repeats}: fast preset "
+          f"(64 envs, --num-steps 16, --num-minibatches 2, --threads 0) {fast:,.0f} env steps/s, the env step "
+          f"{fast_env:.1%} of the time (target >= 20,000); defaults (16 envs, --num-steps 128) {slow:,.0f}, the "
+          f"env step {slow_env:.1%}")
+    print(f"   fast preset's time: {fast_times}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--trials", type=int, default=2000, help="trials of figure 2")
@@ -125,6 +161,7 @@ def main():
     parser.add_argument("--env-steps", type=int, default=300_000)
     parser.add_argument("--batches", type=int, default=3000, help="batch steps of figure 4 (score)")
     parser.add_argument("--only-vector", action="store_true", help="figure 4 only")
+    parser.add_argument("--only-ppo", action="store_true", help="figure 5 only")
     parser.add_argument("--build", default=os.environ.get("AUTOTELIC_BUILD", str(ROOT / "build")))
     args = parser.parse_args()
     build = pathlib.Path(args.build)
@@ -134,6 +171,9 @@ def main():
     print(f"autotelic {autotelic.version}, Python {sys.version.split()[0]}, {os.cpu_count()} cores")
     if args.only_vector:
         vector_figures(autotelic, args.batches)
+        return
+    if args.only_ppo:
+        ppo_figures(build)
         return
     rate = env_steps_per_s(autotelic, args.env_steps)
     print(f"1. ArenaEnv.step, plain Python loop: {rate:,.0f} steps/s (target >= 100,000)")
@@ -145,6 +185,7 @@ def main():
     print(f"3. Python signal: {py_rate:,.0f} steps/s beside {c_rate:,.0f} with the C++ signal: "
           f"{extra * 1e6:.2f} us more per step; a bare Python call of the same callable: {t_call * 1e6:.2f} us")
     vector_figures(autotelic, args.batches)
+    ppo_figures(build)
 
 
 def vector_figures(autotelic, batches):

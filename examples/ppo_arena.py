@@ -15,6 +15,10 @@ infos["measures"]) and, with --plot, its score, visible and attention per body a
 The defaults are CleanRL's but for 16 envs, a learning rate of 2.5e-3 (not 2.5e-4), rewards divided by the
 running std of the discounted return, and truncated episodes bootstrapped from V(final obs); chosen on
 "score", where they reach a running mean score of 0.8 in 17k-35k env steps and 0.94 by 300k (3 seeds).
+The fast preset, --num-envs 64 --num-steps 16 --num-minibatches 2 --threads 0 (rollouts of 1024, minibatches
+of 512 as the defaults'), runs about 2.5x as many env steps a second on 2 cores and reaches 0.8 at 23k-46k
+env steps (docs/python.md, "Results"). At the end it prints where the time went: the env's step, the
+rollout's forward passes, the rest of the rollout, and GAE with the update.
 
 Matched to the C++ learner (learning.learner = "ppo", ppo.policy = "mlp"): each ppo.* key has its flag,
 ppo.rollout_steps --num-steps with --num-envs 1 (its one stream of experience), ppo.epochs --update-epochs,

@@ -46,6 +46,7 @@ def test_training_writes_one_sound_row_per_episode(ppo, tmp_path, capsys):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     printed = capsys.readouterr().out
     assert "update 1/" in printed and "first reached 0.8" in printed
+    assert "time: env step " in printed and "GAE and update " in printed
 
 
 def test_same_seed_gives_same_episodes(ppo):
