@@ -313,7 +313,8 @@ def main(argv=None) -> list:
 
     scale = RewardScale(n, args.gamma) if args.norm_reward else None
     agent = Agent(obs_size, nvec, args.hidden)
-    optimizer = optim.Adam(agent.parameters(), lr=args.learning_rate, eps=1e-5, foreach=True)  # one op per step, not one per tensor
+    # foreach: one op per step for all the tensors, not one per tensor; the same parameters, bit for bit
+    optimizer = optim.Adam(agent.parameters(), lr=args.learning_rate, eps=1e-5, foreach=True)
 
     obs = torch.zeros((steps, n, obs_size))
     actions = torch.zeros((steps, n, groups), dtype=torch.long)
@@ -392,15 +393,17 @@ def main(argv=None) -> list:
         for epoch in range(args.update_epochs):
             np.random.shuffle(b_inds)
             for mb in np.array_split(b_inds, args.num_minibatches):
-                mb = torch.from_numpy(mb)
-                _, newlogprob, entropy, newvalue = agent.get_action_and_value(b_obs[mb], b_actions[mb])
-                logratio = newlogprob - b_logprobs[mb]
+                mb = torch.from_numpy(mb)  # each buffer's rows gathered once, by index_select (faster than [mb])
+                mb_logprobs, mb_adv, mb_returns, mb_values = (
+                    t.index_select(0, mb) for t in (b_logprobs, b_advantages, b_returns, b_values))
+                _, newlogprob, entropy, newvalue = agent.get_action_and_value(b_obs.index_select(0, mb),
+                                                                              b_actions.index_select(0, mb))
+                logratio = newlogprob - mb_logprobs
                 ratio = logratio.exp()
                 with torch.no_grad():
                     approx_kl = ((ratio - 1) - logratio).mean()
                     clipfracs.append(((ratio - 1.0).abs() > args.clip_coef).float().mean().item())
 
-                mb_adv = b_advantages[mb]
                 if args.norm_adv and len(mb) > 1:
                     mb_adv = (mb_adv - mb_adv.mean()) / (mb_adv.std() + 1e-8)
                 pg_loss = torch.max(-mb_adv * ratio,
@@ -408,10 +411,10 @@ def main(argv=None) -> list:
 
                 newvalue = newvalue.view(-1)
                 if args.clip_vloss:
-                    v_clipped = b_values[mb] + torch.clamp(newvalue - b_values[mb], -args.clip_coef, args.clip_coef)
-                    v_loss = 0.5 * torch.max((newvalue - b_returns[mb]) ** 2, (v_clipped - b_returns[mb]) ** 2).mean()
+                    v_clipped = mb_values + torch.clamp(newvalue - mb_values, -args.clip_coef, args.clip_coef)
+                    v_loss = 0.5 * torch.max((newvalue - mb_returns) ** 2, (v_clipped - mb_returns) ** 2).mean()
                 else:
-                    v_loss = 0.5 * ((newvalue - b_returns[mb]) ** 2).mean()
+                    v_loss = 0.5 * ((newvalue - mb_returns) ** 2).mean()
 
                 entropy_loss = entropy.mean()
                 loss = pg_loss - args.ent_coef * entropy_loss + args.vf_coef * v_loss
