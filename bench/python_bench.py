@@ -129,14 +129,16 @@ PPO_PRESETS = {"fast preset": ["--num-envs", "64", "--num-steps", "16", "--num-m
 
 def ppo_rate(build, flags, steps):
     """One run of examples/ppo_arena.py (reward "score", seed 1): (env steps/s, the env step's share of the
-    wall time, the rest of its time line), read from what it prints."""
+    wall time, the rest of its time line, env steps per CPU second of the process), read from what it
+    prints. Per CPU second is the steadier figure on shared cores: another process's load slows the wall
+    clock, not the process's own CPU time."""
     cmd = [sys.executable, str(ROOT / "examples" / "ppo_arena.py"), "--reward", "score", "--seed", "1",
            "--total-steps", str(steps), "--quiet"] + flags
     env = dict(os.environ, PYTHONPATH=str(build / "python"), MPLBACKEND="Agg")
     out = subprocess.run(cmd, check=True, capture_output=True, text=True, env=env).stdout
-    rate = float(re.search(r"\((\d+) steps/s\)", out).group(1))
+    rate, cpu_rate = map(float, re.search(r"\((\d+) steps/s, (\d+) per CPU second\)", out).groups())
     times = re.search(r"^time: (.*)$", out, re.M).group(1)
-    return rate, float(re.search(r"env step ([\d.]+)%", times).group(1)) / 100, times
+    return rate, float(re.search(r"env step ([\d.]+)%", times).group(1)) / 100, times, cpu_rate
 
 
 def ppo_figures(build, steps=65_536, repeats=3):
@@ -146,11 +148,11 @@ def ppo_figures(build, steps=65_536, repeats=3):
             run = ppo_rate(build, flags, steps)
             if name not in best or run[0] > best[name][0]:
                 best[name] = run
-    (fast, fast_env, fast_times), (slow, slow_env, _) = best["fast preset"], best["defaults"]
+    (fast, fast_env, fast_times, fast_cpu), (slow, slow_env, _, slow_cpu) = best["fast preset"], best["defaults"]
     print(f"5. examples/ppo_arena.py, reward \"score\", {steps:,} env steps, best of {repeats}: fast preset "
           f"(64 envs, --num-steps 16, --num-minibatches 2, --threads 0) {fast:,.0f} env steps/s, the env step "
-          f"{fast_env:.1%} of the time (target >= 20,000); defaults (16 envs, --num-steps 128) {slow:,.0f}, the "
-          f"env step {slow_env:.1%}")
+          f"{fast_env:.1%} of the time (target >= 20,000), {fast_cpu:,.0f} per CPU second; defaults (16 envs, "
+          f"--num-steps 128) {slow:,.0f}, the env step {slow_env:.1%}, {slow_cpu:,.0f} per CPU second")
     print(f"   fast preset's time: {fast_times}")
 
 

@@ -328,7 +328,7 @@ def main(argv=None) -> list:
     columns = ["global_step", "wall_s", "env", "episode_return", "length", "score", "visible"]
     columns += [f"attention_{b}" for b in bodies] + (DRIVE_COLUMNS if drives else [])
     rows, reached = [], None
-    global_step, start = 0, time.time()
+    global_step, start, cpu_start = 0, time.time(), time.process_time()
     next_reset = torch.zeros(n, dtype=torch.bool)  # Gymnasium 1.0: the next step call resets these envs
     # Seconds spent in the env's step, in the rollout's forward passes, in the whole rollout and in the update.
     timer = dict.fromkeys(("env", "forward", "rollout", "update"), 0.0)
@@ -445,7 +445,7 @@ def main(argv=None) -> list:
 
     threads_in_use = getattr(envs, "threads_in_use", "?")
     envs.close()
-    wall = time.time() - start
+    wall, cpu = time.time() - start, time.process_time() - cpu_start  # cpu: the seconds of all its threads
     if args.out:
         with open(args.out, "w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=columns)
@@ -453,7 +453,8 @@ def main(argv=None) -> list:
             writer.writerows(rows)
     if args.plot and rows:
         plot(rows, bodies, args.window, args.target_score, args.plot, f"PPO, reward {args.reward}")
-    print(f"{global_step} env steps in {wall:.1f} s ({global_step / wall:.0f} steps/s), {len(rows)} episodes")
+    print(f"{global_step} env steps in {wall:.1f} s ({global_step / wall:.0f} steps/s, "
+          f"{global_step / cpu:.0f} per CPU second), {len(rows)} episodes")
     share = {k: v / wall for k, v in timer.items()}
     print(f"time: env step {share['env']:.1%}, rollout forward {share['forward']:.1%}, rest of the rollout "
           f"{share['rollout'] - share['env'] - share['forward']:.1%}, GAE and update {share['update']:.1%}, "
