@@ -17,8 +17,9 @@ running std of the discounted return, and truncated episodes bootstrapped from V
 "score", where they reach a running mean score of 0.8 in 17k-35k env steps and 0.94 by 300k (3 seeds).
 The fast preset, --num-envs 64 --num-steps 16 --num-minibatches 2 --threads 0 (rollouts of 1024, minibatches
 of 512 as the defaults'), runs 1.2x-1.5x as many env steps a second as the defaults on 2 cores, the env's
-step 1-2% of the time, and reaches 0.8 at 23k-46k env steps (docs/python.md, "Results"). At the end it prints where the time went: the env's step, the
-rollout's forward passes, the rest of the rollout, and GAE with the update.
+step 1-2% of the time, and reaches 0.8 at 23k-46k env steps (docs/python.md, "Results"). At the end it
+prints where the time went: the env's step, the rollout's forward passes, the rest of the rollout, and GAE
+with the update.
 
 Matched to the C++ learner (learning.learner = "ppo", ppo.policy = "mlp"): each ppo.* key has its flag,
 ppo.rollout_steps --num-steps with --num-envs 1 (its one stream of experience), ppo.epochs --update-epochs,
@@ -357,7 +358,7 @@ def main(argv=None) -> list:
             rewards[step] = torch.from_numpy((scale(reward, done) if scale else reward).astype(np.float32))
             terminated[step] = torch.from_numpy(term.astype(np.float32))
             ended[step] = torch.from_numpy(done.astype(np.float32))
-            if args.prev_action:  # an autoreset step ignored its action: the new episode starts from the stop levels
+            if args.prev_action:  # an autoreset step ignored its action: the new episode starts from stop
                 prev = torch.where(acted[step][:, None], action.float(), stop)
             next_obs = observe(o)
             next_reset = torch.from_numpy(done)
