@@ -102,6 +102,19 @@ def test_one_head_per_motor_group_summed(ppo):
     assert torch.equal(again, logprob)
 
 
+def test_the_rollouts_act_draws_what_get_action_and_value_draws(ppo):
+    torch = pytest.importorskip("torch")
+    torch.manual_seed(0)
+    agent = ppo["Agent"](7, [9, 9], 16)
+    x = torch.rand(5, 7)
+    torch.manual_seed(1)
+    action, logprob, _, value = agent.get_action_and_value(x)
+    torch.manual_seed(1)
+    with torch.inference_mode():
+        again, again_logprob, again_value = agent.act(x)
+    assert torch.equal(action, again) and torch.equal(logprob, again_logprob) and torch.equal(value, again_value)
+
+
 def test_a_dict_observation_is_flattened_in_the_order_of_its_banks(ppo):
     np = pytest.importorskip("numpy")
     obs = {"camera": np.zeros((2, 10, 40), np.float32), "sonar": np.ones((2, 1, 16), np.float32)}
