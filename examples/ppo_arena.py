@@ -15,6 +15,11 @@ infos["measures"]) and, with --plot, its score, visible and attention per body a
 The defaults are CleanRL's but for 16 envs, a learning rate of 2.5e-3 (not 2.5e-4), rewards divided by the
 running std of the discounted return, and truncated episodes bootstrapped from V(final obs); chosen on
 "score", where they reach a running mean score of 0.8 in 17k-35k env steps and 0.94 by 300k (3 seeds).
+The fast preset, --num-envs 64 --num-steps 16 --num-minibatches 2 --threads 0 (rollouts of 1024, minibatches
+of 512 as the defaults'), runs 1.1x-1.5x as many env steps a second as the defaults on 2 cores, the env's
+step 1-2% of the time, and reaches 0.8 at 23k-46k env steps (docs/python.md, "Results"). At the end it
+prints where the time went: the env's step, the rollout's forward passes, the rest of the rollout, and GAE
+with the update.
 
 Matched to the C++ learner (learning.learner = "ppo", ppo.policy = "mlp"): each ppo.* key has its flag,
 ppo.rollout_steps --num-steps with --num-envs 1 (its one stream of experience), ppo.epochs --update-epochs,
@@ -155,14 +160,26 @@ class Agent(nn.Module):
     def get_value(self, x):
         return self.critic(x)
 
+    def heads(self, x):
+        """One Categorical per action group (argument checks off: the logits are the network's own)."""
+        return [Categorical(logits=logits, validate_args=False)
+                for logits in torch.split(self.actor(x), self.nvec, dim=1)]
+
     def get_action_and_value(self, x, action=None):
         """Actions (batch, groups), their log-probabilities and entropies (each summed over the heads), V."""
-        heads = [Categorical(logits=logits) for logits in torch.split(self.actor(x), self.nvec, dim=1)]
+        heads = self.heads(x)
         if action is None:
             action = torch.stack([h.sample() for h in heads], dim=1)
         logprob = sum(h.log_prob(action[:, k]) for k, h in enumerate(heads))
         entropy = sum(h.entropy() for h in heads)
         return action, logprob, entropy, self.critic(x)
+
+    def act(self, x):
+        """The rollout's sample: actions (batch, groups), their log-probabilities and V, as
+        get_action_and_value gives them but without the entropy, which the rollout does not use."""
+        heads = self.heads(x)
+        action = torch.stack([h.sample() for h in heads], dim=1)
+        return action, sum(h.log_prob(action[:, k]) for k, h in enumerate(heads)), self.critic(x)
 
 
 class RewardScale:
@@ -297,7 +314,8 @@ def main(argv=None) -> list:
 
     scale = RewardScale(n, args.gamma) if args.norm_reward else None
     agent = Agent(obs_size, nvec, args.hidden)
-    optimizer = optim.Adam(agent.parameters(), lr=args.learning_rate, eps=1e-5)
+    # foreach: one op per step for all the tensors, not one per tensor; the same parameters, bit for bit
+    optimizer = optim.Adam(agent.parameters(), lr=args.learning_rate, eps=1e-5, foreach=True)
 
     obs = torch.zeros((steps, n, obs_size))
     actions = torch.zeros((steps, n, groups), dtype=torch.long)
@@ -311,8 +329,10 @@ def main(argv=None) -> list:
     columns = ["global_step", "wall_s", "env", "episode_return", "length", "score", "visible"]
     columns += [f"attention_{b}" for b in bodies] + (DRIVE_COLUMNS if drives else [])
     rows, reached = [], None
-    global_step, start = 0, time.time()
+    global_step, start, cpu_start = 0, time.time(), time.process_time()
     next_reset = torch.zeros(n, dtype=torch.bool)  # Gymnasium 1.0: the next step call resets these envs
+    # Seconds spent in the env's step, in the rollout's forward passes, in the whole rollout and in the update.
+    timer = dict.fromkeys(("env", "forward", "rollout", "update"), 0.0)
 
     for update in range(1, num_updates + 1):
         if args.anneal_lr:
@@ -322,31 +342,39 @@ def main(argv=None) -> list:
             global_step += n
             obs[step] = next_obs
             acted[step] = ~next_reset
-            with torch.no_grad():
-                action, logprob, _, value = agent.get_action_and_value(next_obs)
+            t0 = time.perf_counter()
+            with torch.inference_mode():
+                action, logprob, value = agent.act(next_obs)
             values[step] = value.flatten()
             actions[step] = action
             logprobs[step] = logprob
-
+            t1 = time.perf_counter()
             o, reward, term, trunc, infos = envs.step(action.numpy() if groups > 1 else action[:, 0].numpy())
+            t2 = time.perf_counter()
+            timer["forward"] += t1 - t0
+            timer["env"] += t2 - t1
+            done = term | trunc
             reward = np.asarray(reward, dtype=np.float64)
-            rewards[step] = torch.from_numpy((scale(reward, term | trunc) if scale else reward).astype(np.float32))
+            rewards[step] = torch.from_numpy((scale(reward, done) if scale else reward).astype(np.float32))
             terminated[step] = torch.from_numpy(term.astype(np.float32))
-            ended[step] = torch.from_numpy((term | trunc).astype(np.float32))
-            # An autoreset step ignored its action: the new episode starts from the stop levels.
-            prev = torch.where(acted[step][:, None], action.float(), stop)
+            ended[step] = torch.from_numpy(done.astype(np.float32))
+            if args.prev_action:  # an autoreset step ignored its action: the new episode starts from stop
+                prev = torch.where(acted[step][:, None], action.float(), stop)
             next_obs = observe(o)
-            next_reset = torch.from_numpy(term | trunc)
+            next_reset = torch.from_numpy(done)
 
-            for row in episode_rows(infos, global_step, time.time() - start, bodies, drives):
-                rows.append(row)
-                recent = [r["score"] for r in rows[-args.window:]]
-                if reached is None and len(recent) == args.window and np.mean(recent) >= args.target_score:
-                    reached = (row["global_step"], row["wall_s"])
+            if done.any():  # the episodes' rows only at the steps where some end
+                for row in episode_rows(infos, global_step, time.time() - start, bodies, drives):
+                    rows.append(row)
+                    recent = [r["score"] for r in rows[-args.window:]]
+                    if reached is None and len(recent) == args.window and np.mean(recent) >= args.target_score:
+                        reached = (row["global_step"], row["wall_s"])
+            timer["rollout"] += time.perf_counter() - t0
 
         # GAE. With next-step autoreset the obs after an ended step is its episode's final obs, so
         # values[t + 1] (or next_value) is V(final obs): a truncated episode bootstraps from it, a terminated
         # one does not, and the lambda chain stops at every episode's end. Autoreset steps are left out below.
+        t0 = time.perf_counter()
         with torch.no_grad():
             next_value = agent.get_value(next_obs).reshape(1, -1)
             cut = terminated if args.bootstrap_truncated else ended
@@ -366,15 +394,17 @@ def main(argv=None) -> list:
         for epoch in range(args.update_epochs):
             np.random.shuffle(b_inds)
             for mb in np.array_split(b_inds, args.num_minibatches):
-                mb = torch.from_numpy(mb)
-                _, newlogprob, entropy, newvalue = agent.get_action_and_value(b_obs[mb], b_actions[mb])
-                logratio = newlogprob - b_logprobs[mb]
+                mb = torch.from_numpy(mb)  # each buffer's rows gathered once, by index_select (faster than [mb])
+                mb_logprobs, mb_adv, mb_returns, mb_values = (
+                    t.index_select(0, mb) for t in (b_logprobs, b_advantages, b_returns, b_values))
+                _, newlogprob, entropy, newvalue = agent.get_action_and_value(b_obs.index_select(0, mb),
+                                                                              b_actions.index_select(0, mb))
+                logratio = newlogprob - mb_logprobs
                 ratio = logratio.exp()
                 with torch.no_grad():
                     approx_kl = ((ratio - 1) - logratio).mean()
                     clipfracs.append(((ratio - 1.0).abs() > args.clip_coef).float().mean().item())
 
-                mb_adv = b_advantages[mb]
                 if args.norm_adv and len(mb) > 1:
                     mb_adv = (mb_adv - mb_adv.mean()) / (mb_adv.std() + 1e-8)
                 pg_loss = torch.max(-mb_adv * ratio,
@@ -382,10 +412,10 @@ def main(argv=None) -> list:
 
                 newvalue = newvalue.view(-1)
                 if args.clip_vloss:
-                    v_clipped = b_values[mb] + torch.clamp(newvalue - b_values[mb], -args.clip_coef, args.clip_coef)
-                    v_loss = 0.5 * torch.max((newvalue - b_returns[mb]) ** 2, (v_clipped - b_returns[mb]) ** 2).mean()
+                    v_clipped = mb_values + torch.clamp(newvalue - mb_values, -args.clip_coef, args.clip_coef)
+                    v_loss = 0.5 * torch.max((newvalue - mb_returns) ** 2, (v_clipped - mb_returns) ** 2).mean()
                 else:
-                    v_loss = 0.5 * ((newvalue - b_returns[mb]) ** 2).mean()
+                    v_loss = 0.5 * ((newvalue - mb_returns) ** 2).mean()
 
                 entropy_loss = entropy.mean()
                 loss = pg_loss - args.ent_coef * entropy_loss + args.vf_coef * v_loss
@@ -395,6 +425,7 @@ def main(argv=None) -> list:
                 optimizer.step()
             if args.target_kl is not None and approx_kl > args.target_kl:
                 break
+        timer["update"] += time.perf_counter() - t0
 
         if recorder is not None:  # the rows of the episodes that end from now on carry this update's
             recorder.log(learning_rate=optimizer.param_groups[0]["lr"], pg_loss=pg_loss.item(),
@@ -413,8 +444,9 @@ def main(argv=None) -> list:
                   f"pg {pg_loss.item():.3f} v {v_loss.item():.4f} ent {entropy_loss.item():.3f} "
                   f"kl {approx_kl.item():.4f} clip {np.mean(clipfracs):.3f}", flush=True)
 
+    threads_in_use = getattr(envs, "threads_in_use", "?")
     envs.close()
-    wall = time.time() - start
+    wall, cpu = time.time() - start, time.process_time() - cpu_start  # cpu: the seconds of all its threads
     if args.out:
         with open(args.out, "w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=columns)
@@ -422,7 +454,12 @@ def main(argv=None) -> list:
             writer.writerows(rows)
     if args.plot and rows:
         plot(rows, bodies, args.window, args.target_score, args.plot, f"PPO, reward {args.reward}")
-    print(f"{global_step} env steps in {wall:.1f} s ({global_step / wall:.0f} steps/s), {len(rows)} episodes")
+    print(f"{global_step} env steps in {wall:.1f} s ({global_step / wall:.0f} steps/s, "
+          f"{global_step / cpu:.0f} per CPU second), {len(rows)} episodes")
+    share = {k: v / wall for k, v in timer.items()}
+    print(f"time: env step {share['env']:.1%}, rollout forward {share['forward']:.1%}, rest of the rollout "
+          f"{share['rollout'] - share['env'] - share['forward']:.1%}, GAE and update {share['update']:.1%}, "
+          f"env threads in use {threads_in_use}")
     if reached:
         print(f"running mean score of {args.window} episodes first reached {args.target_score} "
               f"at step {reached[0]} ({reached[1]:.1f} s)")

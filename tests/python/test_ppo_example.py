@@ -46,6 +46,7 @@ def test_training_writes_one_sound_row_per_episode(ppo, tmp_path, capsys):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     printed = capsys.readouterr().out
     assert "update 1/" in printed and "first reached 0.8" in printed
+    assert "time: env step " in printed and "GAE and update " in printed
 
 
 def test_same_seed_gives_same_episodes(ppo):
@@ -99,6 +100,19 @@ def test_one_head_per_motor_group_summed(ppo):
     assert torch.allclose(entropy, torch.full((5,), 2 * math.log(9)), atol=1e-3)
     _, again, _, _ = agent.get_action_and_value(x, action)
     assert torch.equal(again, logprob)
+
+
+def test_the_rollouts_act_draws_what_get_action_and_value_draws(ppo):
+    torch = pytest.importorskip("torch")
+    torch.manual_seed(0)
+    agent = ppo["Agent"](7, [9, 9], 16)
+    x = torch.rand(5, 7)
+    torch.manual_seed(1)
+    action, logprob, _, value = agent.get_action_and_value(x)
+    torch.manual_seed(1)
+    with torch.inference_mode():
+        again, again_logprob, again_value = agent.act(x)
+    assert torch.equal(action, again) and torch.equal(logprob, again_logprob) and torch.equal(value, again_value)
 
 
 def test_a_dict_observation_is_flattened_in_the_order_of_its_banks(ppo):
