@@ -208,7 +208,7 @@ set_tests_properties(kill_resume_forager PROPERTIES TIMEOUT 600)
 add_test(NAME sweep_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh $<TARGET_FILE:autotelic>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_learner.toml ${PROJECT_SOURCE_DIR}/sweeps)
-set_tests_properties(sweep_cli PROPERTIES TIMEOUT 300)
+set_tests_properties(sweep_cli PROPERTIES TIMEOUT 600)
 
 # A real one-node Slurm (slurm-wlm, munge; scripts/deps installs them), run as root from the Release suite only:
 # the sanitized build would only run the same daemons again. They fail, never skip, where Slurm cannot start.

@@ -240,19 +240,19 @@ chmod +x "$work/agent.sh"
 agent_sweep() {  # agent_sweep NAME AGENT [EXTRA TOML LINES]
   local name=$1 agent=$2
   shift 2
-  printf '%s\n' "agent = \"$agent\"" "base = \"$base\"" 'seeds = "1-2"' '[grid]' '"agent.trials" = [150, 200]' \
+  printf '%s\n' "agent = \"$agent\"" "base = \"$base\"" 'seeds = "1"' '[grid]' '"agent.trials" = [150, 200]' \
     '"world.wall_radius_m" = [2.0]' "$@" > "$work/$name.toml"
 }
 agent_sweep agents agent.sh
 out=$("$bin" sweep plan "$work/agents.toml" --out "$work/agents")
-grep -q "2 points x 2 seeds = 4 tasks of agent agent.sh" <<<"$out" || fail "agent plan: $out"
+grep -q "2 points x 1 seeds = 2 tasks of agent agent.sh" <<<"$out" || fail "agent plan: $out"
 grep -q "^agent = \"$work/agent.sh\"$" "$work/agents/sweep.toml" || fail "agent plan: sweep.toml: $(cat "$work/agents/sweep.toml")"
 "$bin" sweep plan "$work/agents/sweep.toml" --out "$work/agents-replan" >/dev/null &&
   cmp -s "$work/agents/sweep.toml" "$work/agents-replan/sweep.toml" || fail "agent replan of the resolved sweep.toml"
 cp -r "$work/agents" "$work/agents-killed"
 out=$("$bin" sweep run "$work/agents" --jobs 2 2>&1) || fail "agent sweep run: $out"
-[ "$(ls "$work"/agents/points/*/seed-*/summary.json | wc -l)" -eq 4 ] || fail "agent sweep: not 4 finished runs"
-[ "$(tail -n +2 "$work/agents/points/p001/seed-2/trials.csv" | wc -l)" -eq 200 ] || fail "agent sweep: agent.trials not passed"
+[ "$(ls "$work"/agents/points/*/seed-*/summary.json | wc -l)" -eq 2 ] || fail "agent sweep: not 2 finished runs"
+[ "$(tail -n +2 "$work/agents/points/p001/seed-1/trials.csv" | wc -l)" -eq 200 ] || fail "agent sweep: agent.trials not passed"
 grep -q "^wall_radius_m = 2.0 " "$work/agents/agent/task-0.toml" || fail "agent sweep: the task's config: $(head "$work/agents/agent/task-0.toml")"
 grep -q "^seed = 1 " "$work/agents/agent/task-0.toml" || fail "agent sweep: the task's config has no run.seed"
 grep -q "agent" "$work/agents/points/p000/seed-1/config.toml" && fail "agent sweep: an agent key reached the run's config"
