@@ -64,24 +64,12 @@ std::string make_folder(const fs::path& dir, const Config& config, const AgentIn
   fs::create_directories(parent, ec);  // as `autotelic run --out` makes a folder's parents
   if (ec) return "cannot create " + dir.string() + ": " + ec.message();
   const fs::path tmp = parent / (".starting-" + dir.filename().string() + "-" + std::to_string(::getpid()));
-  fs::remove_all(tmp, ec);
-  fs::create_directory(tmp, ec);
-  if (ec) return "cannot create " + tmp.string() + ": " + ec.message();
-  std::string e = write_atomic(path_in(tmp, kVersionFile), std::string(kVersion) + "\n");
-  if (e.empty()) e = write_atomic(path_in(tmp, kConfigFile), experiment::to_toml(written_config(config)));
-  if (e.empty()) e = write_atomic(path_in(tmp, kAgentFile), agent_json(info));
-  if (e.empty()) e = write_atomic(path_in(tmp, kTrialsFile), header + "\n");
-  if (e.empty()) {
-    fs::remove(dir, ec);  // an empty folder only (the caller checked)
-    ec.clear();
-    fs::rename(tmp, dir, ec);
-    if (ec) e = "cannot create " + dir.string() + ": " + ec.message();
-  }
-  if (!e.empty()) {
-    fs::remove_all(tmp, ec);
-    return e;
-  }
-  return sync_folder(parent.string());
+  return write_folder(dir.string(), tmp.string(),
+                      {{kVersionFile, std::string(kVersion) + "\n"},
+                       {kConfigFile, experiment::to_toml(written_config(config))},
+                       {kAgentFile, agent_json(info)},
+                       {kTrialsFile, header + "\n"}},
+                      false);
 }
 
 }  // namespace

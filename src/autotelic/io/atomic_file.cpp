@@ -82,6 +82,35 @@ std::string sync_folder(const std::string& dir) {
   return ok ? "" : "cannot sync folder " + dir;
 }
 
+std::string write_folder(const std::string& dir, const std::string& tmp,
+                         const std::vector<std::pair<std::string, std::string>>& files, bool replace) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp, ec);
+  if (ec) return "cannot create " + tmp + ": " + ec.message();
+  std::string e;
+  for (const auto& [name, bytes] : files) {
+    if (e.empty()) e = write_atomic((fs::path(tmp) / name).string(), bytes);
+  }
+  if (e.empty()) {
+    if (replace) {
+      fs::remove_all(dir, ec);
+    } else {
+      fs::remove(dir, ec);  // an empty folder only
+    }
+    ec.clear();
+    fs::rename(tmp, dir, ec);
+    if (ec) e = "cannot create " + dir + ": " + ec.message();
+  }
+  if (!e.empty()) {
+    fs::remove_all(tmp, ec);
+    return e;
+  }
+  const fs::path parent = fs::path(dir).parent_path();
+  return sync_folder(parent.empty() ? "." : parent.string());
+}
+
 std::string read_file(const std::string& path, std::string& out) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return path + ": is a folder, not a file";

@@ -4,6 +4,8 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace autotelic::io {
 
@@ -40,6 +42,13 @@ std::string write_atomic(const std::string& path, std::string_view bytes, bool d
 
 /// fsyncs the folder `dir` (so that a rename in it is on disk). Returns "" or an error.
 std::string sync_folder(const std::string& dir);
+
+/// The same for a folder: `files` (name, bytes) written into the temporary folder `tmp` (a sibling of `dir`),
+/// which is then renamed to `dir`, so that `dir` holds all of them or does not exist. An existing `dir` is
+/// removed first: with its content when `replace`, else only when empty (the caller checked). Returns "" or
+/// an error; `tmp` is gone either way.
+std::string write_folder(const std::string& dir, const std::string& tmp,
+                         const std::vector<std::pair<std::string, std::string>>& files, bool replace);
 
 /// Reads the whole file `path` into `out`. Returns "" or "PATH: cannot read".
 std::string read_file(const std::string& path, std::string& out);

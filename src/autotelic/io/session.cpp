@@ -315,26 +315,14 @@ void remove_dead_starts(const fs::path& parent, const std::string& prefix) {
 // (.starting-NAME-HOST-PID) that is then renamed into place, so that a folder without its config.toml (which
 // could not be resumed) never exists, whenever a kill comes.
 std::string start_folder(const fs::path& dir, const Config& config) {
-  std::error_code ec;
   const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
   const std::string prefix = ".starting-" + dir.filename().string() + "-" + this_host() + "-";
   remove_dead_starts(parent, prefix);
   const fs::path tmp = parent / (prefix + std::to_string(::getpid()));
-  fs::remove_all(tmp, ec);
-  fs::create_directories(tmp, ec);
-  if (ec) return "cannot create " + tmp.string() + ": " + ec.message();
-  std::string e = write_atomic(path_in(tmp, kVersionFile), std::string(kVersion) + "\n");
-  if (e.empty()) e = write_atomic(path_in(tmp, kConfigFile), experiment::to_toml(config));
-  if (e.empty()) {
-    fs::remove_all(dir, ec);  // the caller allowed replacing it (empty, or --force)
-    fs::rename(tmp, dir, ec);
-    if (ec) e = "cannot create " + dir.string() + ": " + ec.message();
-  }
-  if (!e.empty()) {
-    fs::remove_all(tmp, ec);
-    return e;
-  }
-  return sync_folder(parent.string());
+  // The caller allowed replacing `dir` (empty, or --force).
+  return write_folder(
+      dir.string(), tmp.string(),
+      {{kVersionFile, std::string(kVersion) + "\n"}, {kConfigFile, experiment::to_toml(config)}}, true);
 }
 // Runs `work(seed, folder)` for every seed, `jobs` at a time; the first failure's result wins.
 SessionResult for_each_seed(const fs::path& dir, const std::vector<std::uint64_t>& seeds, int jobs,
