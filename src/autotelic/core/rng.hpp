@@ -15,6 +15,14 @@ enum class Stream : std::uint64_t {
   kWorld = 3,        ///< world set-up: the developing robot's initial heading
   kSignal = 4,       ///< a signal's own randomness: rnd's target and predictor networks
   kPolicyInit = 5,   ///< a learner's own networks beside the SRN: PPO's mlp actor and critic
+  // The field's curiosity signals, each its own (docs/how-to/signals.md), so that two in one mix draw apart.
+  kIcm = 6,           ///< icm's networks
+  kDisagreement = 7,  ///< disagreement's random features, its ensemble and its bootstrap draws
+  kRe3 = 8,           ///< re3's random encoder
+  kE3b = 9,           ///< e3b's ICM networks
+  kRide = 10,         ///< ride's ICM networks and SimHash projection
+  kEpisodic = 11,     ///< episodic's ICM networks
+  kCount = 12,        ///< count's SimHash projection
 };
 
 /// xoshiro256** (Blackman & Vigna). A plain value: copy it to fork, compare it to check a resume.

@@ -1,5 +1,5 @@
 add_library(autotelic_learn srn.cpp forward_model.cpp rnd_net.cpp crbp.cpp network_codec.cpp actor_critic.cpp
-            reward.cpp curiosity.cpp mlp.cpp ppo.cpp
+            reward.cpp curiosity.cpp mlp.cpp ppo.cpp features.cpp icm_net.cpp
             signals/centroid_rule.cpp signals/error_centroid.cpp signals/visual_centroid.cpp signals/scalar_route.cpp
             signals/progress.cpp signals/progress_centroid.cpp signals/prediction_error.cpp signals/learning_progress.cpp
             signals/rnd.cpp signals/external_score.cpp signals/drives.cpp signals/mix.cpp

@@ -1,6 +1,8 @@
 #include "autotelic/learn/mlp.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 #include "autotelic/core/check.hpp"
 #include "autotelic/learn/kernels.hpp"
@@ -137,6 +139,53 @@ void mlp_backward(Mlp& net, std::span<const float> x, std::span<const float> dy,
   }
   add_outer(net.h1, net.d2, grad.w2, grad.b2);
   add_outer(x, net.d1, grad.w1, grad.b1);
+}
+
+void mlp_input_gradient(const Mlp& net, std::span<float> dx) {
+  AUTOTELIC_ASSERT(static_cast<int>(dx.size()) == net.in);
+  const std::size_t m = net.d1.size();
+  for (std::size_t i = 0; i < dx.size(); ++i) {
+    const float* row = &net.w.w1[i * m];
+    float s = 0.0f;
+    for (std::size_t j = 0; j < m; ++j) s += row[j] * net.d1[j];
+    dx[i] = s;
+  }
+}
+
+void mlp_sgd_step(Mlp& net, MlpTensors& grad, float rate) {
+  std::vector<float>* ws[] = {&net.w.w1, &net.w.b1, &net.w.w2, &net.w.b2, &net.w.w3, &net.w.b3};
+  std::vector<float>* gs[] = {&grad.w1, &grad.b1, &grad.w2, &grad.b2, &grad.w3, &grad.b3};
+  for (int k = 0; k < 6; ++k) {
+    std::vector<float>& w = *ws[k];
+    std::vector<float>& g = *gs[k];
+    AUTOTELIC_ASSERT(w.size() == g.size());
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      w[i] -= rate * g[i];
+      g[i] = 0.0f;
+    }
+  }
+}
+
+void save_mlp(const Mlp& net, core::ByteWriter& out) {
+  out.put<std::int32_t>(net.in);
+  out.put<std::int32_t>(net.hidden);
+  out.put<std::int32_t>(net.out);
+  net.w.for_each([&](const std::vector<float>& t) { out.put_floats(t); });
+}
+
+std::string restore_mlp(Mlp& net, core::ByteReader& in) {
+  std::int32_t sizes[3] = {};
+  for (std::int32_t& v : sizes) {
+    if (!in.get(v)) return "truncated mlp sizes";
+  }
+  if (sizes[0] != net.in || sizes[1] != net.hidden || sizes[2] != net.out) return "mlp of other sizes";
+  MlpTensors w = zero_tensors_like(net);
+  bool ok = true;
+  w.for_each([&](std::vector<float>& t) { ok = ok && in.get_floats(t); });
+  if (!ok) return "truncated mlp weights";
+  if (*first_non_finite(w)) return "non-finite mlp weights";
+  net.w = std::move(w);
+  return "";
 }
 
 const char* first_non_finite(const MlpTensors& t) {

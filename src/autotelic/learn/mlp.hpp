@@ -12,6 +12,9 @@
 #include <span>
 #include <vector>
 
+#include <string>
+
+#include "autotelic/core/bytes.hpp"
 #include "autotelic/core/rng.hpp"
 
 namespace autotelic::learn {
@@ -56,6 +59,21 @@ void mlp_forward(Mlp& net, std::span<const float> x);
 /// Adds to `grad` the gradient of a loss whose gradient at the outputs is `dy`, through the last forward
 /// pass, which must have been on `x`. Changes no weight.
 void mlp_backward(Mlp& net, std::span<const float> x, std::span<const float> dy, MlpTensors& grad);
+
+/// dL/dx of the last mlp_backward (the loss's gradient at the inputs, `in` values), from its deltas and the
+/// weights as they are: dx[i] = sum over j, increasing, of w1[i][j] d1[j]. For a network that feeds on
+/// another's outputs (the curiosity signals' models on a trained encoder).
+void mlp_input_gradient(const Mlp& net, std::span<float> dx);
+
+/// Plain SGD: every weight w <- w - rate * g (the tensors in for_each order), then `grad` is zeroed.
+void mlp_sgd_step(Mlp& net, MlpTensors& grad, float rate);
+
+/// Appends the sizes (in, hidden, out as int32) and every weight tensor in for_each order.
+void save_mlp(const Mlp& net, core::ByteWriter& out);
+
+/// Reads what save_mlp wrote into `net`, made with the same sizes: "" on success, else what is wrong
+/// (truncated bytes, other sizes, a non-finite weight), and `net` is left unchanged.
+std::string restore_mlp(Mlp& net, core::ByteReader& in);
 
 /// The name of the first tensor holding a NaN or an infinity, or "".
 const char* first_non_finite(const MlpTensors& t);

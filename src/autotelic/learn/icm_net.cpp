@@ -1,0 +1,1 @@
+#include "autotelic/learn/icm_net.hpp"
