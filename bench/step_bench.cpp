@@ -119,6 +119,13 @@ BENCHMARK_CAPTURE(full_step_signal, progress_centroid, "progress-centroid");
 BENCHMARK_CAPTURE(full_step_signal, prediction_error, "prediction-error");
 BENCHMARK_CAPTURE(full_step_signal, learning_progress, "learning-progress");
 BENCHMARK_CAPTURE(full_step_signal, rnd, "rnd");
+BENCHMARK_CAPTURE(full_step_signal, icm, "icm");
+BENCHMARK_CAPTURE(full_step_signal, disagreement, "disagreement");
+BENCHMARK_CAPTURE(full_step_signal, re3, "re3");
+BENCHMARK_CAPTURE(full_step_signal, e3b, "e3b");
+BENCHMARK_CAPTURE(full_step_signal, ride, "ride");
+BENCHMARK_CAPTURE(full_step_signal, episodic, "episodic");
+BENCHMARK_CAPTURE(full_step_signal, count, "count");
 BENCHMARK_CAPTURE(full_step_learner, crbp, "crbp", learn::PpoPolicy::kSrn)->Name("full_step_learner/crbp");
 BENCHMARK_CAPTURE(full_step_learner, actor_critic, "actor-critic", learn::PpoPolicy::kSrn)
     ->Name("full_step_learner/actor-critic");

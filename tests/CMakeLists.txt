@@ -45,6 +45,10 @@ foreach(signal_test centroid_rule_test error_centroid_test visual_centroid_test 
 endforeach()
 autotelic_test(external_score_test autotelic::experiment)
 target_sources(external_score_test PRIVATE alloc_counter.cpp)
+foreach(signal_test episodic_test ride_test)
+  autotelic_test(${signal_test} autotelic::learn)
+  target_sources(${signal_test} PRIVATE alloc_counter.cpp)
+endforeach()
 foreach(signal_test drives_test mix_test)
   autotelic_test(${signal_test} autotelic::experiment)
   target_sources(${signal_test} PRIVATE alloc_counter.cpp)
@@ -127,6 +131,22 @@ foreach(signal rnd learning_progress progress_centroid)
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/signal_${signal}.toml 4 7 400)
   set_tests_properties(kill_resume_${signal} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The field's curiosity signals, each alone in Release (their networks, memories and visit counts); under the
+# sanitizers one short run of a mix of all seven, each part's state in part order.
+if(AUTOTELIC_SANITIZE)
+  add_test(NAME kill_resume_field_mix
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/signal_field_mix.toml 2 7 12)
+  set_tests_properties(kill_resume_field_mix PROPERTIES TIMEOUT 600)
+else()
+  foreach(signal icm disagreement re3 e3b ride episodic count)
+    add_test(NAME kill_resume_${signal}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/data/signal_${signal}.toml 4 7 200)
+    set_tests_properties(kill_resume_${signal} PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()
 
 # The actor-critic with a scalar and a map signal: its traces, reward scale and value unit are in every
 # checkpoint. Shorter runs under the sanitizers (the actor-critic's step is the slowest there).

@@ -3,7 +3,7 @@ add_library(autotelic_learn srn.cpp forward_model.cpp rnd_net.cpp crbp.cpp netwo
             signals/centroid_rule.cpp signals/error_centroid.cpp signals/visual_centroid.cpp signals/scalar_route.cpp
             signals/progress.cpp signals/progress_centroid.cpp signals/prediction_error.cpp signals/learning_progress.cpp
             signals/rnd.cpp signals/external_score.cpp signals/drives.cpp signals/mix.cpp
-            signals/registry.cpp)
+            signals/episodic.cpp signals/ride.cpp signals/registry.cpp)
 add_library(autotelic::learn ALIAS autotelic_learn)
 target_link_libraries(autotelic_learn PUBLIC autotelic::core)
 # sqrtf vectorises only without errno; the square root is correctly rounded either way, so no result changes.

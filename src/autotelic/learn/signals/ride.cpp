@@ -1,0 +1,68 @@
+#include "autotelic/learn/signals/ride.hpp"
+
+#include <cmath>
+
+#include "autotelic/core/rng.hpp"
+#include "autotelic/learn/features.hpp"
+
+namespace autotelic::learn {
+namespace {
+
+class RideSignal final : public Signal {
+ public:
+  RideSignal(const CentroidParams& centroid, const IcmParams& icm, const RideSignalParams& params,
+             const ComparisonParams& comparison, std::uint64_t seed)
+      : route_(comparison, static_cast<float>(centroid.error_threshold)),
+        threshold_(static_cast<float>(centroid.error_threshold)),
+        init_(seed, core::Stream::kRide),
+        net_(make_icm(icm, init_)),
+        hash_(make_simhash(icm.features, params.bits, init_)),
+        counts_(make_code_counts(params.bits)) {}
+
+  void reset() override { clear_counts(counts_); }  // the networks span legs
+
+  Feedback step(const SignalInput& in, std::span<float> map) override {
+    error_map(in, map);  // step 2: E_t, for the boredom rule and the pictures
+    icm_observe(net_, in.s_prev, in.level_prev, in.s);
+    double impact = 0.0;  // ||phi_t - phi_(t-1)||, in double, in increasing feature order
+    for (std::size_t i = 0; i < net_.phi.size(); ++i) {
+      const double d = static_cast<double>(net_.phi[i]) - static_cast<double>(net_.phi_prev[i]);
+      impact += d * d;
+    }
+    const std::uint32_t visits = count_visit(counts_, simhash(hash_, net_.phi));
+    const double interest = std::sqrt(impact) / std::sqrt(static_cast<double>(visits));
+    return route_.follow(interest, map);
+  }
+
+  std::string_view name() const override { return "ride"; }
+  MapInfo map_info() const override { return {MapKind::kError, threshold_}; }
+  Route route() const override { return Route::kScalar; }
+  void save(core::ByteWriter& out) const override {
+    route_.save(out);
+    save_icm(net_, out);
+    save_counts(counts_, out);
+  }
+  std::string restore(core::ByteReader& in) override {
+    if (std::string e = route_.restore(in); !e.empty()) return e;
+    if (std::string e = restore_icm(net_, in); !e.empty()) return e;
+    return restore_counts(counts_, in);
+  }
+
+ private:
+  ScalarRoute route_;
+  float threshold_;
+  core::Rng init_;  ///< drawn from only while constructing: the networks, then the projection
+  IcmNet net_;
+  SimHash hash_;       ///< fixed
+  CodeCounts counts_;  ///< this leg's visits of each code
+};
+
+}  // namespace
+
+std::unique_ptr<Signal> make_ride_signal(const CentroidParams& centroid, const IcmParams& icm,
+                                         const RideSignalParams& params, const ComparisonParams& comparison,
+                                         std::uint64_t seed) {
+  return std::make_unique<RideSignal>(centroid, icm, params, comparison, seed);
+}
+
+}  // namespace autotelic::learn
