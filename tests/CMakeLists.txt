@@ -38,6 +38,8 @@ autotelic_test(reward_test autotelic::learn)
 autotelic_test(ppo_test autotelic::learn)
 autotelic_test(mlp_test autotelic::learn)
 target_sources(mlp_test PRIVATE alloc_counter.cpp)
+autotelic_test(icm_net_test autotelic::learn)
+target_sources(icm_net_test PRIVATE alloc_counter.cpp)
 foreach(signal_test centroid_rule_test error_centroid_test visual_centroid_test registry_test progress_test
                     scalar_route_test progress_centroid_test prediction_error_test learning_progress_test rnd_test)
   autotelic_test(${signal_test} autotelic::learn)

@@ -41,10 +41,12 @@ struct IcmNet {
   std::vector<float> phi_prev;  ///< features: phi(S_(t-1)) of the last icm_observe
   std::vector<float> phi;       ///< features: phi(S_t) of the last icm_observe, before its update
   // Scratch, sized once.
-  std::vector<float> inverse_in;  ///< 2 features
-  std::vector<float> forward_in;  ///< features + actions
-  std::vector<float> probs;       ///< actions: the inverse model's softmax
-  std::vector<float> d_logits, d_forward, d_inverse_in, d_phi;
+  std::vector<float> inverse_in;    ///< 2 features
+  std::vector<float> forward_in;    ///< features + actions
+  std::vector<float> probs;         ///< actions: the inverse model's softmax
+  std::vector<float> d_logits;      ///< actions: (1 - beta) dL_inverse/dlogit
+  std::vector<float> d_forward;     ///< features: beta dL_forward/df
+  std::vector<float> d_inverse_in;  ///< 2 features: (1 - beta) dL_inverse/d(phi_prev, phi), the encoder's dy
 };
 
 /// What one transition measured, before the update.
