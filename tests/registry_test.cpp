@@ -25,10 +25,10 @@ TEST(MakeSignal, MakesEveryListedSignal) {
   const std::string names = signal_names();
   EXPECT_EQ(names,
             "error-centroid, error-magnitude-centroid, visual-centroid, progress-centroid, prediction-error, "
-            "learning-progress, rnd, external-score, drives, mix");
+            "learning-progress, rnd, external-score, drives, mix, icm, e3b");
   for (const char* name :
        {"error-centroid", "error-magnitude-centroid", "visual-centroid", "progress-centroid",
-        "prediction-error", "learning-progress", "rnd", "external-score", "drives", "mix"}) {
+        "prediction-error", "learning-progress", "rnd", "external-score", "drives", "mix", "icm", "e3b"}) {
     const auto signal = make_signal(name, SignalParams{});
     ASSERT_NE(signal, nullptr) << name;
     EXPECT_EQ(signal->name(), name);

@@ -5,6 +5,7 @@ add_library(autotelic_learn srn.cpp forward_model.cpp rnd_net.cpp crbp.cpp netwo
             signals/rnd.cpp signals/external_score.cpp signals/drives.cpp signals/mix.cpp
             signals/registry.cpp)
 add_library(autotelic::learn ALIAS autotelic_learn)
+target_sources(autotelic_learn PRIVATE signals/icm.cpp signals/e3b.cpp)
 target_link_libraries(autotelic_learn PUBLIC autotelic::core)
 # sqrtf vectorises only without errno; the square root is correctly rounded either way, so no result changes.
 set_source_files_properties(rnd_net.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

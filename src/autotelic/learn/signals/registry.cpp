@@ -10,7 +10,7 @@
 namespace autotelic::learn {
 namespace {
 
-const std::array<SignalEntry, 10> kRegistry = {{
+const std::array<SignalEntry, 12> kRegistry = {{
     {"error-centroid",
      "the centroid of the cells of S_t - P_(t-1) above signal.error_threshold, each counted alike "
      "whatever its error (experiment 2)",
@@ -55,6 +55,18 @@ const std::array<SignalEntry, 10> kRegistry = {{
      .summary = "the signals of [signal.mix], weighed: r the sign of their weighted r, tau the largest",
      .make = [](const SignalParams& p, std::uint64_t seed) { return make_mix(p, seed); },
      .mixes = true},
+    {.name = "icm",
+     .summary = "intrinsic curiosity: a forward model's miss in the features an inverse model of the level "
+                "learns (the scalar route)",
+     .make = [](const SignalParams& p,
+                std::uint64_t seed) { return make_icm_signal(p.centroid, p.icm, p.comparison, seed); },
+     .camera_only = true},
+    {.name = "e3b",
+     .summary = "elliptical episodic bonus: how unlike the leg's earlier ICM features phi(S_t) is, "
+                "phi^T C^-1 phi (the scalar route)",
+     .make = [](const SignalParams& p,
+                std::uint64_t seed) { return make_e3b_signal(p.centroid, p.icm, p.e3b, p.comparison, seed); },
+     .camera_only = true},
 }};
 
 }  // namespace

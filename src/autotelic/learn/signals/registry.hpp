@@ -11,6 +11,8 @@
 #include "autotelic/core/keys.hpp"
 #include "autotelic/learn/signals/centroid_rule.hpp"
 #include "autotelic/learn/signals/drives.hpp"
+#include "autotelic/learn/signals/e3b.hpp"
+#include "autotelic/learn/signals/icm.hpp"
 #include "autotelic/learn/signals/learning_progress.hpp"
 #include "autotelic/learn/signals/mix.hpp"
 #include "autotelic/learn/signals/progress_centroid.hpp"
@@ -30,6 +32,8 @@ struct SignalParams {
   RndSignalParams rnd;          ///< rnd
   DrivesSignalParams drives;    ///< drives
   MixParams mix;                ///< mix: its parts and their weights
+  IcmSignalParams icm;          ///< the ICM networks of every signal built on them (icm, e3b)
+  E3bSignalParams e3b;          ///< e3b
 };
 
 /// The signals' config keys (`signal.*`) but the drives' (`drives.reward`, listed with the drives).
@@ -41,6 +45,8 @@ void visit_keys(SignalParams& s, core::Keys<V>& v) {
   visit_keys(s.comparison, v);
   visit_keys(s.rnd, v);
   visit_keys(s.mix, v);
+  visit_keys(s.icm, v);
+  visit_keys(s.e3b, v);
 }
 
 /// One registered signal.
