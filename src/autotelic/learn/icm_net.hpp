@@ -20,7 +20,12 @@
 
 namespace autotelic::learn {
 
-/// The networks' sizes and training constants. Defaults in docs/how-to/signals.md.
+/// The networks' sizes and training constants (keys `signal.icm_*`, learn/signals/icm.hpp). The rate and
+/// the hidden units were chosen on a task whose answer is known: naming the level taken on the paper
+/// learner's transitions (run seed 3, the first 80 of 100 trials), each predicted before the networks learn
+/// it. Of those with something in view in S_(t-1), rate 0.01 names 72% in one pass (the commonest level
+/// alone: 22%), 0.003 57%, 0.001 41%; 0.03 names 75%, but on the last 20 trials its forward error is 3.6
+/// times 0.01's and its accuracy half. 64 hidden units did no better than 32.
 struct IcmParams {
   int inputs = 400;    ///< the 40 x 10 camera image
   int features = 32;   ///< phi's units
