@@ -20,7 +20,12 @@
 
 namespace autotelic::learn {
 
-/// The networks' sizes and training constants. Defaults in docs/how-to/signals.md.
+/// The networks' sizes and training constants (keys `signal.icm_*`, learn/signals/icm.hpp). The rate and
+/// the hidden units were chosen on a task whose answer is known: naming the level taken on the paper
+/// learner's transitions (run seed 3, the first 80 of 100 trials), each predicted before the networks learn
+/// it. Of those with something in view in S_(t-1), rate 0.01 names 72% in one pass (the commonest level
+/// alone: 22%), 0.003 57%, 0.001 41%; 0.03 names 75%, but on the last 20 trials its forward error is 3.6
+/// times 0.01's and its accuracy half. 64 hidden units did no better than 32.
 struct IcmParams {
   int inputs = 400;    ///< the 40 x 10 camera image
   int features = 32;   ///< phi's units
@@ -41,10 +46,12 @@ struct IcmNet {
   std::vector<float> phi_prev;  ///< features: phi(S_(t-1)) of the last icm_observe
   std::vector<float> phi;       ///< features: phi(S_t) of the last icm_observe, before its update
   // Scratch, sized once.
-  std::vector<float> inverse_in;  ///< 2 features
-  std::vector<float> forward_in;  ///< features + actions
-  std::vector<float> probs;       ///< actions: the inverse model's softmax
-  std::vector<float> d_logits, d_forward, d_inverse_in, d_phi;
+  std::vector<float> inverse_in;    ///< 2 features
+  std::vector<float> forward_in;    ///< features + actions
+  std::vector<float> probs;         ///< actions: the inverse model's softmax
+  std::vector<float> d_logits;      ///< actions: (1 - beta) dL_inverse/dlogit
+  std::vector<float> d_forward;     ///< features: beta dL_forward/df
+  std::vector<float> d_inverse_in;  ///< 2 features: (1 - beta) dL_inverse/d(phi_prev, phi), the encoder's dy
 };
 
 /// What one transition measured, before the update.
