@@ -136,7 +136,7 @@ def main():
         print(f"### {world}\n")
         print("| learner | signal | control | seeds | " + " | ".join(h for h, *_ in windows) + " |")
         print("| --- | --- | --- | --- | " + " | ".join("---" for _ in windows) + " |")
-        order = {"crbp": 0, "actor-critic": 1, "-": 2}
+        order = {"crbp": 0, "actor-critic": 1, "ppo": 2, "-": 3}
         for learner, signal, control, n, cells, sweep in sorted(
                 rows[world], key=lambda r: (order[r[0]], "off" in r[2], r[2], r[1])):
             print(f"| {learner} | {signal} | {control} | {n} | " + " | ".join(cells) + " |")

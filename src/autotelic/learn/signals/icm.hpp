@@ -27,7 +27,7 @@ struct IcmSignalParams {
 template <class V>
 void visit_keys(IcmSignalParams& p, core::Keys<V>& v) {
   v.key("signal.icm_features", p.net.features,
-        "icm networks (icm, e3b, ...): the encoder's feature units phi", core::closed(1, 4096));
+        "icm networks (icm, e3b, ride, episodic): the encoder's feature units phi", core::closed(1, 4096));
   v.key("signal.icm_hidden", p.net.hidden, "icm networks: hidden units per layer of each of the three",
         core::closed(1, 4096));
   v.key("signal.icm_rate", p.net.rate, "icm networks: the SGD rate of all three", core::closed(0, 10));

@@ -10,7 +10,7 @@
 namespace autotelic::learn {
 namespace {
 
-const std::array<SignalEntry, 12> kRegistry = {{
+const std::array<SignalEntry, 14> kRegistry = {{
     {"error-centroid",
      "the centroid of the cells of S_t - P_(t-1) above signal.error_threshold, each counted alike "
      "whatever its error (experiment 2)",
@@ -66,6 +66,19 @@ const std::array<SignalEntry, 12> kRegistry = {{
                 "phi^T C^-1 phi (the scalar route)",
      .make = [](const SignalParams& p,
                 std::uint64_t seed) { return make_e3b_signal(p.centroid, p.icm, p.e3b, p.comparison, seed); },
+     .camera_only = true},
+    {.name = "ride",
+     .summary = "impact: how far the ICM features moved, over the root of the leg's visits of their SimHash "
+                "code (the scalar route)",
+     .make = [](const SignalParams& p,
+                std::uint64_t seed) { return make_ride_signal(p.centroid, p.icm.net, p.ride, p.comparison, seed); },
+     .camera_only = true},
+    {.name = "episodic",
+     .summary = "episodic novelty: the inverse kernel over phi(S_t)'s nearest of the leg's earlier ICM "
+                "features (the scalar route)",
+     .make = [](const SignalParams& p, std::uint64_t seed) {
+       return make_episodic_signal(p.centroid, p.icm.net, p.episodic, p.comparison, seed);
+     },
      .camera_only = true},
 }};
 

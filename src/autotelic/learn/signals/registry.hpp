@@ -12,10 +12,12 @@
 #include "autotelic/learn/signals/centroid_rule.hpp"
 #include "autotelic/learn/signals/drives.hpp"
 #include "autotelic/learn/signals/e3b.hpp"
+#include "autotelic/learn/signals/episodic.hpp"
 #include "autotelic/learn/signals/icm.hpp"
 #include "autotelic/learn/signals/learning_progress.hpp"
 #include "autotelic/learn/signals/mix.hpp"
 #include "autotelic/learn/signals/progress_centroid.hpp"
+#include "autotelic/learn/signals/ride.hpp"
 #include "autotelic/learn/signals/rnd.hpp"
 #include "autotelic/learn/signals/scalar_route.hpp"
 #include "autotelic/learn/signals/signal.hpp"
@@ -34,6 +36,8 @@ struct SignalParams {
   MixParams mix;                ///< mix: its parts and their weights
   IcmSignalParams icm;          ///< the ICM networks of every signal built on them (icm, e3b)
   E3bSignalParams e3b;          ///< e3b
+  RideSignalParams ride;        ///< ride
+  EpisodicSignalParams episodic;  ///< episodic
 };
 
 /// The signals' config keys (`signal.*`) but the drives' (`drives.reward`, listed with the drives).
@@ -47,6 +51,8 @@ void visit_keys(SignalParams& s, core::Keys<V>& v) {
   visit_keys(s.mix, v);
   visit_keys(s.icm, v);
   visit_keys(s.e3b, v);
+  visit_keys(s.ride, v);
+  visit_keys(s.episodic, v);
 }
 
 /// One registered signal.
