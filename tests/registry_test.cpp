@@ -25,10 +25,10 @@ TEST(MakeSignal, MakesEveryListedSignal) {
   const std::string names = signal_names();
   EXPECT_EQ(names,
             "error-centroid, error-magnitude-centroid, visual-centroid, progress-centroid, prediction-error, "
-            "learning-progress, rnd, external-score, drives, mix");
-  for (const char* name :
-       {"error-centroid", "error-magnitude-centroid", "visual-centroid", "progress-centroid",
-        "prediction-error", "learning-progress", "rnd", "external-score", "drives", "mix"}) {
+            "learning-progress, rnd, external-score, drives, mix, count, re3, disagreement");
+  for (const char* name : {"error-centroid", "error-magnitude-centroid", "visual-centroid",
+                           "progress-centroid", "prediction-error", "learning-progress", "rnd",
+                           "external-score", "drives", "mix", "count", "re3", "disagreement"}) {
     const auto signal = make_signal(name, SignalParams{});
     ASSERT_NE(signal, nullptr) << name;
     EXPECT_EQ(signal->name(), name);

@@ -4,6 +4,8 @@ add_library(autotelic_learn srn.cpp forward_model.cpp rnd_net.cpp crbp.cpp netwo
             signals/progress.cpp signals/progress_centroid.cpp signals/prediction_error.cpp signals/learning_progress.cpp
             signals/rnd.cpp signals/external_score.cpp signals/drives.cpp signals/mix.cpp
             signals/registry.cpp)
+# The field's curiosity signals on learn/features.hpp and learn/mlp.hpp.
+target_sources(autotelic_learn PRIVATE signals/count.cpp signals/re3.cpp signals/disagreement.cpp)
 add_library(autotelic::learn ALIAS autotelic_learn)
 target_link_libraries(autotelic_learn PUBLIC autotelic::core)
 # sqrtf vectorises only without errno; the square root is correctly rounded either way, so no result changes.

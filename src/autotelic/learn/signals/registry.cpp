@@ -10,7 +10,7 @@
 namespace autotelic::learn {
 namespace {
 
-const std::array<SignalEntry, 10> kRegistry = {{
+const std::array<SignalEntry, 13> kRegistry = {{
     {"error-centroid",
      "the centroid of the cells of S_t - P_(t-1) above signal.error_threshold, each counted alike "
      "whatever its error (experiment 2)",
@@ -55,6 +55,26 @@ const std::array<SignalEntry, 10> kRegistry = {{
      .summary = "the signals of [signal.mix], weighed: r the sign of their weighted r, tau the largest",
      .make = [](const SignalParams& p, std::uint64_t seed) { return make_mix(p, seed); },
      .mixes = true},
+    {.name = "count",
+     .summary = "count-based exploration: 1 / sqrt(visits) of the image's SimHash code over the run (the "
+                "scalar route)",
+     .make = [](const SignalParams& p,
+                std::uint64_t seed) { return make_count_signal(p.centroid, p.count, p.comparison, seed); },
+     .camera_only = true},
+    {.name = "re3",
+     .summary = "log(1 + distance) of a fixed random encoding of the image to its k-th nearest recent one "
+                "(the scalar route)",
+     .make = [](const SignalParams& p,
+                std::uint64_t seed) { return make_re3_signal(p.centroid, p.re3, p.comparison, seed); },
+     .camera_only = true},
+    {.name = "disagreement",
+     .summary = "the variance across an ensemble of forward models of their predictions of random features "
+                "(the scalar route)",
+     .make =
+         [](const SignalParams& p, std::uint64_t seed) {
+           return make_disagreement_signal(p.centroid, p.disagreement, p.comparison, seed);
+         },
+     .camera_only = true},
 }};
 
 }  // namespace

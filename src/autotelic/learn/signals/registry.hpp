@@ -10,10 +10,13 @@
 
 #include "autotelic/core/keys.hpp"
 #include "autotelic/learn/signals/centroid_rule.hpp"
+#include "autotelic/learn/signals/count.hpp"
+#include "autotelic/learn/signals/disagreement.hpp"
 #include "autotelic/learn/signals/drives.hpp"
 #include "autotelic/learn/signals/learning_progress.hpp"
 #include "autotelic/learn/signals/mix.hpp"
 #include "autotelic/learn/signals/progress_centroid.hpp"
+#include "autotelic/learn/signals/re3.hpp"
 #include "autotelic/learn/signals/rnd.hpp"
 #include "autotelic/learn/signals/scalar_route.hpp"
 #include "autotelic/learn/signals/signal.hpp"
@@ -30,6 +33,9 @@ struct SignalParams {
   RndSignalParams rnd;          ///< rnd
   DrivesSignalParams drives;    ///< drives
   MixParams mix;                ///< mix: its parts and their weights
+  CountSignalParams count;      ///< count
+  Re3SignalParams re3;          ///< re3
+  DisagreementSignalParams disagreement;  ///< disagreement
 };
 
 /// The signals' config keys (`signal.*`) but the drives' (`drives.reward`, listed with the drives).
@@ -41,6 +47,9 @@ void visit_keys(SignalParams& s, core::Keys<V>& v) {
   visit_keys(s.comparison, v);
   visit_keys(s.rnd, v);
   visit_keys(s.mix, v);
+  visit_keys(s.count, v);
+  visit_keys(s.re3, v);
+  visit_keys(s.disagreement, v);
 }
 
 /// One registered signal.
