@@ -593,6 +593,30 @@ TEST(Signals, TheSignalKeysSetTheirParameters) {
   EXPECT_EQ(s.rnd.net.inputs, r.config.network.state);  // the image, not a key
 }
 
+TEST(Signals, CountRe3AndDisagreementReadTheirKeysAndTheCameraSize) {
+  const ConfigResult r = config_from_overrides(
+      {"camera.width=20", "camera.height=5", "learning.signal=disagreement", "signal.count_bits=10",
+       "signal.re3_features=8", "signal.re3_k=5", "signal.re3_memory=50", "signal.disagreement_models=3",
+       "signal.disagreement_hidden=7", "signal.disagreement_rate=0.25"});
+  ASSERT_TRUE(r.errors.empty()) << r.errors.front();
+  const auto& s = r.config.signal;
+  EXPECT_EQ(s.count.bits, 10);
+  EXPECT_EQ(s.re3.features, 8);
+  EXPECT_EQ(s.re3.k, 5);
+  EXPECT_EQ(s.re3.memory, 50);
+  EXPECT_EQ(s.disagreement.models, 3);
+  EXPECT_EQ(s.disagreement.hidden, 7);
+  EXPECT_EQ(s.disagreement.rate, 0.25f);
+  for (int inputs : {s.count.inputs, s.re3.inputs, s.disagreement.inputs}) EXPECT_EQ(inputs, 100);
+  for (const std::string set :
+       {"signal.count_bits=0", "signal.count_bits=25", "signal.re3_k=0", "signal.re3_memory=0",
+        "signal.re3_features=0", "signal.disagreement_models=1", "signal.disagreement_hidden=0",
+        "signal.disagreement_rate=-1"}) {
+    const std::string e = only_error(config_from_overrides({set}));
+    EXPECT_NE(e.find(set.substr(0, set.find('='))), std::string::npos) << e;
+  }
+}
+
 TEST(Signals, OutOfRangeSignalParametersNameTheirKey) {
   for (const std::string set :
        {"signal.progress_window=0", "signal.progress_theta=0", "signal.progress_threshold=-0.1",

@@ -243,3 +243,19 @@ TEST(DisagreementSignal, WritesTheErrorMapOnTheScalarRoute) {
   EXPECT_EQ(signal.signal->route(), Route::kScalar);
   EXPECT_TRUE(find_signal("disagreement")->camera_only);
 }
+
+TEST(DisagreementSignal, ReadsAnImageOfTheCamerasSize) {
+  SignalParams p = params_at_0_3();
+  p.disagreement.inputs = 100;  // a 20 x 5 camera
+  const std::unique_ptr<Signal> signal = make_signal("disagreement", p, 1);
+  Rng rng(14);
+  std::vector<float> s(100), s_prev(100), p_prev(100, 0.0f), map(100);
+  for (int t = 0; t < 20; ++t) {
+    s_prev = s;
+    for (float& v : s) v = static_cast<float>(rng.uniform());
+    const Feedback fb = signal->step({s, p_prev, s_prev, t % 9}, map);
+    ASSERT_TRUE(std::isfinite(fb.interest)) << t;
+    ASSERT_GE(fb.interest, 0.0) << t;
+  }
+  EXPECT_EQ(map, s);
+}

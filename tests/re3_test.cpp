@@ -197,3 +197,19 @@ TEST(Re3Signal, WritesTheErrorMapOnTheScalarRoute) {
   EXPECT_EQ(re3.signal->route(), Route::kScalar);
   EXPECT_TRUE(find_signal("re3")->camera_only);
 }
+
+TEST(Re3Signal, ReadsAnImageOfTheCamerasSize) {
+  SignalParams p = params_at_0_3();
+  p.re3.inputs = 100;  // a 20 x 5 camera
+  const std::unique_ptr<Signal> signal = make_signal("re3", p, 1);
+  Rng rng(14);
+  std::vector<float> s(100), s_prev(100), p_prev(100, 0.0f), map(100);
+  for (int t = 0; t < 20; ++t) {
+    s_prev = s;
+    for (float& v : s) v = static_cast<float>(rng.uniform());
+    const Feedback fb = signal->step({s, p_prev, s_prev, t % 9}, map);
+    ASSERT_TRUE(std::isfinite(fb.interest)) << t;
+    ASSERT_GE(fb.interest, 0.0) << t;
+  }
+  EXPECT_EQ(map, s);
+}

@@ -71,6 +71,7 @@ void detail::derive(Config& c) {
   c.signal.centroid.center_row = 0.5 * (c.camera.height - 1);
   derive_banks(c);
   c.signal.rnd.net.inputs = c.network.state;
+  c.signal.count.inputs = c.signal.re3.inputs = c.signal.disagreement.inputs = c.network.state;
 }
 
 }  // namespace autotelic::experiment

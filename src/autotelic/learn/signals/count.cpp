@@ -8,15 +8,13 @@
 namespace autotelic::learn {
 namespace {
 
-constexpr int kImage = 400;  // the 40 x 10 camera image, the only bank count reads (camera_only)
-
 class CountSignal final : public Signal {
  public:
   CountSignal(const CentroidParams& centroid, const CountSignalParams& params,
               const ComparisonParams& comparison, std::uint64_t seed)
       : route_(comparison, static_cast<float>(centroid.error_threshold)),
         threshold_(static_cast<float>(centroid.error_threshold)),
-        hash_(make(params.bits, seed)),
+        hash_(make(params.inputs, params.bits, seed)),
         counts_(make_code_counts(params.bits)) {}
 
   void reset() override {}  // the counts are over the whole run [Tang et al. 2017], the baseline spans legs
@@ -45,9 +43,9 @@ class CountSignal final : public Signal {
 
  private:
   // The projection follows from the seed alone and never changes, so the state leaves it out.
-  static SimHash make(int bits, std::uint64_t seed) {
+  static SimHash make(int inputs, int bits, std::uint64_t seed) {
     core::Rng init(seed, core::Stream::kCount);
-    return make_simhash(kImage, bits, init);
+    return make_simhash(inputs, bits, init);
   }
 
   ScalarRoute route_;

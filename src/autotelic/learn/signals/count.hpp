@@ -16,7 +16,8 @@ namespace autotelic::learn {
 
 /// count's constants.
 struct CountSignalParams {
-  int bits = 16;  ///< the SimHash code's length k: 2^k counters [Tang et al. 2017]
+  int inputs = 400;  ///< the image's cells (not a key: the config sets it from camera.width x camera.height)
+  int bits = 16;     ///< the SimHash code's length k: 2^k counters [Tang et al. 2017]
 };
 
 /// count's config keys (`signal.count_*`).

@@ -10,8 +10,7 @@
 namespace autotelic::learn {
 namespace {
 
-constexpr int kImage = 400;  // the 40 x 10 camera image, the only bank disagreement reads
-constexpr int kLevels = 9;   // the motor levels 0..8
+constexpr int kLevels = 9;  // the motor levels 0..8
 
 std::size_t n(int a) { return static_cast<std::size_t>(a); }
 
@@ -23,7 +22,7 @@ class DisagreementSignal final : public Signal {
         threshold_(static_cast<float>(centroid.error_threshold)),
         rate_(params.rate),
         rng_(seed, core::Stream::kDisagreement),
-        phi_(make_mlp(kImage, kDisagreementEncoderHidden, kDisagreementFeatures, 1.0, rng_)),
+        phi_(make_mlp(params.inputs, kDisagreementEncoderHidden, kDisagreementFeatures, 1.0, rng_)),
         x_(n(kDisagreementFeatures + kLevels)),
         target_(n(kDisagreementFeatures)),
         predictions_(n(params.models) * n(kDisagreementFeatures)),

@@ -25,12 +25,13 @@ namespace autotelic::learn {
 
 /// disagreement's constants. Ensemble of 5 as Pathak et al. 2019.
 struct DisagreementSignalParams {
-  int models = 5;      ///< forward models in the ensemble
-  int hidden = 32;     ///< each model's hidden units per layer
+  int inputs = 400;  ///< the image's cells (not a key: the config sets it from camera.width x camera.height)
+  int models = 5;    ///< forward models in the ensemble
+  int hidden = 32;   ///< each model's hidden units per layer
   float rate = 0.01f;  ///< each model's SGD step
 };
 
-/// The fixed features phi: make_mlp(400, kDisagreementEncoderHidden, kDisagreementFeatures, 1.0) on the
+/// The fixed features phi: make_mlp(inputs, kDisagreementEncoderHidden, kDisagreementFeatures, 1.0) on the
 /// disagreement stream; each model then make_mlp(kDisagreementFeatures + 9, hidden, kDisagreementFeatures,
 /// 1.0), in model order.
 inline constexpr int kDisagreementFeatures = 32;

@@ -9,8 +9,6 @@
 namespace autotelic::learn {
 namespace {
 
-constexpr int kImage = 400;  // the 40 x 10 camera image, the only bank re3 reads (camera_only)
-
 class Re3Signal final : public Signal {
  public:
   Re3Signal(const CentroidParams& centroid, const Re3SignalParams& params, const ComparisonParams& comparison,
@@ -18,11 +16,11 @@ class Re3Signal final : public Signal {
       : route_(comparison, static_cast<float>(centroid.error_threshold)),
         threshold_(static_cast<float>(centroid.error_threshold)),
         k_(params.k),
-        encoder_(make(params.features, seed)),
+        encoder_(make(params.inputs, params.features, seed)),
         memory_(make_vector_memory(params.features, params.memory)),
         scratch_(static_cast<std::size_t>(params.k)) {}
 
-  void reset() override {}  // the memory spans legs [Seo et al. 2021 keep it over the whole buffer]
+  void reset() override {}  // the memory spans legs, as a replay buffer spans episodes, and the baseline too
 
   Feedback step(const SignalInput& in, std::span<float> map) override {
     error_map(in, map);  // step 2: E_t, for the boredom rule and the pictures
@@ -51,9 +49,9 @@ class Re3Signal final : public Signal {
 
  private:
   // The encoder follows from the seed alone and is never trained, so the state leaves it out.
-  static Mlp make(int features, std::uint64_t seed) {
+  static Mlp make(int inputs, int features, std::uint64_t seed) {
     core::Rng init(seed, core::Stream::kRe3);
-    return make_mlp(kImage, kRe3EncoderHidden, features, 1.0, init);
+    return make_mlp(inputs, kRe3EncoderHidden, features, 1.0, init);
   }
 
   ScalarRoute route_;

@@ -19,12 +19,13 @@ namespace autotelic::learn {
 
 /// re3's constants. Defaults from Seo et al. 2021 (k = 3), the memory a few trials of steps.
 struct Re3SignalParams {
+  int inputs = 400;   ///< the image's cells (not a key: the config sets it from camera.width x camera.height)
   int features = 32;  ///< the encoder's outputs
   int k = 3;          ///< the neighbour whose distance is the interest
   int memory = 1000;  ///< the encodings kept (the last ones, across legs)
 };
 
-/// The fixed encoder's hidden units per layer: make_mlp(400, kRe3EncoderHidden, features, 1.0) on the re3
+/// The fixed encoder's hidden units per layer: make_mlp(inputs, kRe3EncoderHidden, features, 1.0) on the re3
 /// stream.
 inline constexpr int kRe3EncoderHidden = 32;
 
