@@ -133,6 +133,14 @@ foreach(signal rnd learning_progress progress_centroid)
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/signal_${signal}.toml 4 7 400)
   set_tests_properties(kill_resume_${signal} PROPERTIES TIMEOUT 600)
 endforeach()
+# The same with the field's curiosity signals: count's visit counts, re3's memory of encodings and
+# disagreement's ensemble with its random state.
+foreach(signal count re3 disagreement)
+  add_test(NAME kill_resume_${signal}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:autotelic>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/signal_${signal}.toml 4 7 400)
+  set_tests_properties(kill_resume_${signal} PROPERTIES TIMEOUT 600)
+endforeach()
 
 # The actor-critic with a scalar and a map signal: its traces, reward scale and value unit are in every
 # checkpoint. Shorter runs under the sanitizers (the actor-critic's step is the slowest there).
