@@ -17,14 +17,15 @@ namespace autotelic::learn {
 /// count's constants.
 struct CountSignalParams {
   int inputs = 400;  ///< the image's cells (not a key: the config sets it from camera.width x camera.height)
-  int bits = 16;     ///< the SimHash code's length k: 2^k counters [Tang et al. 2017]
+  int bits = 16;     ///< the SimHash code's length k: a table of 2^k counters
 };
 
 /// count's config keys (`signal.count_*`).
 template <class V>
 void visit_keys(CountSignalParams& p, core::Keys<V>& v) {
   v.key("signal.count_bits", p.bits,
-        "count: bits of the image's SimHash code (2^bits visit counters, 4 bytes each)", core::closed(1, 24));
+        "count: bits of the image's SimHash code (a table of 2^bits visit counts, 8 bytes each)",
+        core::closed(1, 24));
 }
 
 /// count's interest for a code visited `n` (>= 1) times, this visit included: 1 / sqrt(n).

@@ -17,7 +17,7 @@
 
 namespace autotelic::learn {
 
-/// re3's constants. Defaults from Seo et al. 2021 (k = 3), the memory a few trials of steps.
+/// re3's constants: k = 3 as Seo et al. 2021, a memory of about three trials of 360 steps.
 struct Re3SignalParams {
   int inputs = 400;   ///< the image's cells (not a key: the config sets it from camera.width x camera.height)
   int features = 32;  ///< the encoder's outputs
