@@ -72,6 +72,7 @@ void detail::derive(Config& c) {
   derive_banks(c);
   c.signal.rnd.net.inputs = c.network.state;
   c.signal.icm.net.inputs = c.network.state;
+  c.signal.count.inputs = c.signal.re3.inputs = c.signal.disagreement.inputs = c.network.state;
 }
 
 }  // namespace autotelic::experiment

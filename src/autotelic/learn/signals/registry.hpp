@@ -10,6 +10,8 @@
 
 #include "autotelic/core/keys.hpp"
 #include "autotelic/learn/signals/centroid_rule.hpp"
+#include "autotelic/learn/signals/count.hpp"
+#include "autotelic/learn/signals/disagreement.hpp"
 #include "autotelic/learn/signals/drives.hpp"
 #include "autotelic/learn/signals/e3b.hpp"
 #include "autotelic/learn/signals/episodic.hpp"
@@ -18,6 +20,7 @@
 #include "autotelic/learn/signals/mix.hpp"
 #include "autotelic/learn/signals/progress_centroid.hpp"
 #include "autotelic/learn/signals/ride.hpp"
+#include "autotelic/learn/signals/re3.hpp"
 #include "autotelic/learn/signals/rnd.hpp"
 #include "autotelic/learn/signals/scalar_route.hpp"
 #include "autotelic/learn/signals/signal.hpp"
@@ -38,6 +41,9 @@ struct SignalParams {
   E3bSignalParams e3b;          ///< e3b
   RideSignalParams ride;        ///< ride
   EpisodicSignalParams episodic;  ///< episodic
+  CountSignalParams count;      ///< count
+  Re3SignalParams re3;          ///< re3
+  DisagreementSignalParams disagreement;  ///< disagreement
 };
 
 /// The signals' config keys (`signal.*`) but the drives' (`drives.reward`, listed with the drives).
@@ -53,6 +59,9 @@ void visit_keys(SignalParams& s, core::Keys<V>& v) {
   visit_keys(s.e3b, v);
   visit_keys(s.ride, v);
   visit_keys(s.episodic, v);
+  visit_keys(s.count, v);
+  visit_keys(s.re3, v);
+  visit_keys(s.disagreement, v);
 }
 
 /// One registered signal.
