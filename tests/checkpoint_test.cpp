@@ -101,7 +101,7 @@ TEST(Checkpoint, ItIsFormatEight) {
 // state the format carries, so that any change of the layout (or of what a trial leaves behind) fails here
 // and asks for a new format version. Each also pins its format 7 bytes (as the builds before format 8 wrote
 // them): format 8 changed only the config's tie, and the format 7 checkpoints the tests read are real ones.
-// A checkpoint keeps every key's value, so a new key (the ppo.* and forager.* keys) moves these hashes
+// A checkpoint keeps every key's value, so a new key (the ppo.* and forager.* keys, the field's curiosity signals' signal.* keys) moves these hashes
 // without any change of the layout.
 struct GoldenHashes {
   std::uint64_t format8 = 0;
@@ -116,21 +116,21 @@ GoldenHashes checkpoint_hashes(const Config& c, int trials) {
 
 TEST(Checkpoint, GoldenBytesOfThePapersLearner) {
   const GoldenHashes h = checkpoint_hashes(scenes::with(scenes::paper_internal(), 3, 11), 2);
-  EXPECT_EQ(h.format8, 15594321723236071380ULL);
-  EXPECT_EQ(h.format7, 5006137152036751468ULL);
+  EXPECT_EQ(h.format8, 4802024144894100791ULL);
+  EXPECT_EQ(h.format7, 7977875557712178803ULL);
 }
 
 TEST(Checkpoint, GoldenBytesOfTheActorCritic) {
   const Config c = scenes::load_scene(std::string(AUTOTELIC_TEST_DATA) + "/ac_map.toml");
   const GoldenHashes h = checkpoint_hashes(scenes::with(c, 3, 11), 2);
-  EXPECT_EQ(h.format8, 13371632169947328731ULL);
-  EXPECT_EQ(h.format7, 14768768152890265557ULL);
+  EXPECT_EQ(h.format8, 5925816441036692835ULL);
+  EXPECT_EQ(h.format7, 8326261124660797770ULL);
 }
 
 TEST(Checkpoint, GoldenBytesOfAMobileRobotWithDrives) {
   const GoldenHashes h = checkpoint_hashes(scenes::with(scenes::homeostasis(), 3, 11), 1);
-  EXPECT_EQ(h.format8, 10185671266507159175ULL);
-  EXPECT_EQ(h.format7, 13975325203108814995ULL);
+  EXPECT_EQ(h.format8, 11939313228785113618ULL);
+  EXPECT_EQ(h.format7, 13072926679728059538ULL);
 }
 
 TEST(Checkpoint, AFormatSevenCheckpointResumesToTheUninterruptedRun) {
