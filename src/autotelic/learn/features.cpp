@@ -118,10 +118,19 @@ int nearest_d2(VectorMemory& m, std::span<const float> q, int k, std::span<float
     }
     m.d2[n(j)] = s;
   }
-  const int found = std::min(k, m.size);
-  const auto first = m.d2.begin();
-  std::partial_sort(first, first + found, first + m.size);
-  std::copy(first, first + found, out.begin());
+  // The k smallest by insertion into the sorted front of `out`: k is small (3, 10) beside the memory, and most
+  // distances fail the first comparison.
+  int found = 0;
+  for (int j = 0; j < m.size && k > 0; ++j) {
+    const float d = m.d2[n(j)];
+    if (found == k && !(d < out[n(k - 1)])) continue;
+    int at = found < k ? found++ : k - 1;
+    while (at > 0 && d < out[n(at - 1)]) {
+      out[n(at)] = out[n(at - 1)];
+      --at;
+    }
+    out[n(at)] = d;
+  }
   return found;
 }
 

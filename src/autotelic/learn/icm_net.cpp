@@ -26,6 +26,8 @@ IcmNet make_icm(const IcmParams& params, core::Rng& init) {
   net.forward_grad = zero_tensors_like(net.forward);
   net.phi_prev.assign(n(f), 0.0f);
   net.phi.assign(n(f), 0.0f);
+  net.prev_h1.assign(n(params.hidden), 0.0f);
+  net.prev_h2.assign(n(params.hidden), 0.0f);
   net.inverse_in.assign(n(2 * f), 0.0f);
   net.forward_in.assign(n(f + a), 0.0f);
   net.probs.assign(n(a), 0.0f);
@@ -49,6 +51,8 @@ IcmLosses icm_observe(IcmNet& net, std::span<const float> s_prev, int level, std
 
   // Both ends of the transition through the encoder as it is; its activations are left on S_t.
   icm_encode(net, s_prev, net.phi_prev);
+  std::copy(net.encoder.h1.begin(), net.encoder.h1.end(), net.prev_h1.begin());  // for its backward
+  std::copy(net.encoder.h2.begin(), net.encoder.h2.end(), net.prev_h2.begin());
   icm_encode(net, s, net.phi);
 
   // The inverse model: softmax cross-entropy of the level, in double from the logits (log-sum-exp).
@@ -92,9 +96,10 @@ IcmLosses icm_observe(IcmNet& net, std::span<const float> s_prev, int level, std
   mlp_backward(net.inverse, net.inverse_in, net.d_logits, net.inverse_grad);
   mlp_input_gradient(net.inverse, net.d_inverse_in);
   const std::span<const float> d_in(net.d_inverse_in);
-  // The encoder's last pass was on S_t: its backward first, then S_(t-1)'s after a pass of its own.
+  // The encoder's last pass was on S_t: its backward first, then S_(t-1)'s on that pass's activations.
   mlp_backward(net.encoder, s, d_in.subspan(f, f), net.encoder_grad);
-  mlp_forward(net.encoder, s_prev);
+  std::copy(net.prev_h1.begin(), net.prev_h1.end(), net.encoder.h1.begin());
+  std::copy(net.prev_h2.begin(), net.prev_h2.end(), net.encoder.h2.begin());
   mlp_backward(net.encoder, s_prev, d_in.subspan(0, f), net.encoder_grad);
 
   // beta L_forward with phi_t a constant: dL/df_i = beta (2 / F) (f_i - phi_i); the forward model alone.
@@ -102,7 +107,7 @@ IcmLosses icm_observe(IcmNet& net, std::span<const float> s_prev, int level, std
   for (std::size_t i = 0; i < f; ++i) net.d_forward[i] = w_forward * (net.forward.y[i] - net.phi[i]);
   mlp_backward(net.forward, net.forward_in, net.d_forward, net.forward_grad);
 
-  mlp_sgd_step(net.encoder, net.encoder_grad, net.params.rate);
+  mlp_sgd_step(net.encoder, net.encoder_grad, net.params.rate, s, s_prev);
   mlp_sgd_step(net.inverse, net.inverse_grad, net.params.rate);
   mlp_sgd_step(net.forward, net.forward_grad, net.params.rate);
   return losses;

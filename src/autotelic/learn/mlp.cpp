@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 
 #include "autotelic/core/check.hpp"
@@ -152,10 +153,36 @@ void mlp_input_gradient(const Mlp& net, std::span<float> dx) {
   }
 }
 
-void mlp_sgd_step(Mlp& net, MlpTensors& grad, float rate) {
-  std::vector<float>* ws[] = {&net.w.w1, &net.w.b1, &net.w.w2, &net.w.b2, &net.w.w3, &net.w.b3};
-  std::vector<float>* gs[] = {&grad.w1, &grad.b1, &grad.w2, &grad.b2, &grad.w3, &grad.b3};
-  for (int k = 0; k < 6; ++k) {
+void mlp_sgd_step(Mlp& net, MlpTensors& grad, float rate, std::span<const float> x,
+                  std::span<const float> x_other) {
+  // w1 row by row: the row of an input that was 0 in every pass has a zero gradient (add_outer skips it), and
+  // w - rate * 0 is w, so such a row is left alone. With the passes' inputs given, the rows are found from
+  // them; else from the gradient's bits. The camera image is mostly background.
+  AUTOTELIC_ASSERT(x.empty() || static_cast<int>(x.size()) == net.in);
+  AUTOTELIC_ASSERT(x_other.empty() || static_cast<int>(x_other.size()) == net.in);
+  const std::size_t m = n(net.hidden);
+  for (std::size_t i = 0; i < n(net.in); ++i) {
+    float* g = &grad.w1[i * m];
+    if (!x.empty()) {
+      if (x[i] == 0.0f && (x_other.empty() || x_other[i] == 0.0f)) continue;
+    } else {
+      std::uint32_t bits = 0;  // any bit set: a value other than +0
+      for (std::size_t j = 0; j < m; ++j) {
+        std::uint32_t b;
+        std::memcpy(&b, &g[j], sizeof b);
+        bits |= b;
+      }
+      if (bits == 0) continue;
+    }
+    float* w = &net.w.w1[i * m];
+    for (std::size_t j = 0; j < m; ++j) {
+      w[j] -= rate * g[j];
+      g[j] = 0.0f;
+    }
+  }
+  std::vector<float>* ws[] = {&net.w.b1, &net.w.w2, &net.w.b2, &net.w.w3, &net.w.b3};
+  std::vector<float>* gs[] = {&grad.b1, &grad.w2, &grad.b2, &grad.w3, &grad.b3};
+  for (int k = 0; k < 5; ++k) {
     std::vector<float>& w = *ws[k];
     std::vector<float>& g = *gs[k];
     AUTOTELIC_ASSERT(w.size() == g.size());

@@ -65,8 +65,12 @@ void mlp_backward(Mlp& net, std::span<const float> x, std::span<const float> dy,
 /// another's outputs (the curiosity signals' models on a trained encoder).
 void mlp_input_gradient(const Mlp& net, std::span<float> dx);
 
-/// Plain SGD: every weight w <- w - rate * g (the tensors in for_each order), then `grad` is zeroed.
-void mlp_sgd_step(Mlp& net, MlpTensors& grad, float rate);
+/// Plain SGD: every weight w <- w - rate * g (the tensors in for_each order), then `grad` is zeroed. A row of
+/// w1 whose input was 0 in every backward pass since the last step has no gradient and is skipped (that
+/// changes nothing). `x` and `x_other`, when given, are those passes' inputs (every pass was on one of them):
+/// the rows to skip are then read from them instead of from the gradient.
+void mlp_sgd_step(Mlp& net, MlpTensors& grad, float rate, std::span<const float> x = {},
+                  std::span<const float> x_other = {});
 
 /// Appends the sizes (in, hidden, out as int32) and every weight tensor in for_each order.
 void save_mlp(const Mlp& net, core::ByteWriter& out);

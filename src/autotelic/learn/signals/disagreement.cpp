@@ -92,7 +92,7 @@ class DisagreementSignal final : public Signal {
       const float* y = &predictions_[m * n(kDisagreementFeatures)];
       for (std::size_t j = 0; j < n(kDisagreementFeatures); ++j) dy_[j] = y[j] - target_[j];
       mlp_backward(models_[m], x_, dy_, grads_[m]);
-      mlp_sgd_step(models_[m], grads_[m], rate_);
+      mlp_sgd_step(models_[m], grads_[m], rate_, x_);
     }
   }
 
