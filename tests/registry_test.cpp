@@ -23,14 +23,15 @@ TEST(MakeSignal, UnknownNameGivesNull) { EXPECT_EQ(make_signal("error-centroids"
 
 TEST(MakeSignal, MakesEveryListedSignal) {
   const std::string names = signal_names();
-  EXPECT_EQ(names,
-            "error-centroid, error-magnitude-centroid, visual-centroid, progress-centroid, prediction-error, "
-            "learning-progress, rnd, external-score, drives, icm, e3b, ride, episodic, count, re3, disagreement, "
-            "mix");
+  EXPECT_EQ(
+      names,
+      "error-centroid, error-magnitude-centroid, visual-centroid, progress-centroid, prediction-error, "
+      "learning-progress, rnd, external-score, drives, icm, e3b, ride, episodic, count, re3, disagreement, "
+      "mix");
   for (const char* name :
-       {"error-centroid", "error-magnitude-centroid", "visual-centroid", "progress-centroid", "prediction-error",
-        "learning-progress", "rnd", "external-score", "drives", "icm", "e3b", "ride", "episodic", "count", "re3",
-        "disagreement", "mix"}) {
+       {"error-centroid", "error-magnitude-centroid", "visual-centroid", "progress-centroid",
+        "prediction-error", "learning-progress", "rnd", "external-score", "drives", "icm", "e3b", "ride",
+        "episodic", "count", "re3", "disagreement", "mix"}) {
     const auto signal = make_signal(name, SignalParams{});
     ASSERT_NE(signal, nullptr) << name;
     EXPECT_EQ(signal->name(), name);

@@ -58,10 +58,10 @@ std::string restore_counts(CodeCounts& c, core::ByteReader& in);
 struct VectorMemory {
   int dim = 0;
   int capacity = 0;
-  int size = 0;              ///< vectors held, at most capacity
-  int next = 0;              ///< the slot the next vector goes to
-  std::vector<float> data;   ///< capacity x dim
-  std::vector<float> d2;     ///< capacity: scratch of nearest_d2
+  int size = 0;             ///< vectors held, at most capacity
+  int next = 0;             ///< the slot the next vector goes to
+  std::vector<float> data;  ///< capacity x dim
+  std::vector<float> d2;    ///< capacity: scratch of nearest_d2
 };
 
 /// An empty memory.

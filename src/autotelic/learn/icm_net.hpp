@@ -46,7 +46,8 @@ struct IcmNet {
   std::vector<float> phi_prev;  ///< features: phi(S_(t-1)) of the last icm_observe
   std::vector<float> phi;       ///< features: phi(S_t) of the last icm_observe, before its update
   // Scratch, sized once.
-  std::vector<float> prev_h1, prev_h2;  ///< hidden each: the encoder's activations on S_(t-1), for its backward
+  std::vector<float> prev_h1;       ///< hidden: the encoder's first layer on S_(t-1), for its backward
+  std::vector<float> prev_h2;       ///< hidden: its second layer on S_(t-1)
   std::vector<float> inverse_in;    ///< 2 features
   std::vector<float> forward_in;    ///< features + actions
   std::vector<float> probs;         ///< actions: the inverse model's softmax

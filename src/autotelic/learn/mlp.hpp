@@ -10,9 +10,8 @@
 
 #include <cstddef>
 #include <span>
-#include <vector>
-
 #include <string>
+#include <vector>
 
 #include "autotelic/core/bytes.hpp"
 #include "autotelic/core/rng.hpp"

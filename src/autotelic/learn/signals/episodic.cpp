@@ -9,10 +9,12 @@
 
 namespace autotelic::learn {
 
-double episodic_interest(std::span<const float> d2, int found, double mean_d2, const EpisodicSignalParams& p) {
+double episodic_interest(std::span<const float> d2, int found, double mean_d2,
+                         const EpisodicSignalParams& p) {
   double sum = 0.0;
   for (int j = 0; j < found; ++j) {
-    const double normalised = mean_d2 > 0.0 ? static_cast<double>(d2[static_cast<std::size_t>(j)]) / mean_d2 : 0.0;
+    const double normalised =
+        mean_d2 > 0.0 ? static_cast<double>(d2[static_cast<std::size_t>(j)]) / mean_d2 : 0.0;
     sum += p.eps / (normalised + p.eps);
   }
   return 1.0 / std::sqrt(sum + p.c);
@@ -80,8 +82,8 @@ class EpisodicSignal final : public Signal {
   float threshold_;
   EpisodicSignalParams params_;
   IcmNet net_;
-  VectorMemory memory_;       ///< this leg's features
-  std::vector<float> d2_;     ///< k: the step's nearest squared distances
+  VectorMemory memory_;          ///< this leg's features
+  std::vector<float> d2_;        ///< k: the step's nearest squared distances
   std::uint64_t distances_ = 0;  ///< squared neighbour distances seen so far
   double mean_d2_ = 0.0;         ///< their running mean d_m^2
 };

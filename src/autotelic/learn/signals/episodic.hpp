@@ -20,10 +20,10 @@ namespace autotelic::learn {
 
 /// episodic's constants. Defaults from docs/how-to/signals.md (NGU's k, eps and c).
 struct EpisodicSignalParams {
-  int k = 10;           ///< nearest neighbours
-  double eps = 0.001;   ///< the kernel's eps
-  double c = 0.001;     ///< the pseudo-count's constant
-  int memory = 1000;    ///< features held per leg (a leg of the paper's world is at most 1000 steps)
+  int k = 10;          ///< nearest neighbours
+  double eps = 0.001;  ///< the kernel's eps
+  double c = 0.001;    ///< the pseudo-count's constant
+  int memory = 1000;   ///< features held per leg (a leg of the paper's world is at most 1000 steps)
 };
 
 /// episodic's config keys (`signal.episodic_*`); its ICM networks take the `signal.icm_*` keys.

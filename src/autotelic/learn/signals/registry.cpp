@@ -66,15 +66,18 @@ const std::array<SignalEntry, 17> kRegistry = {{
     {.name = "ride",
      .summary = "impact: how far the ICM features moved, over the root of the leg's visits of their SimHash "
                 "code (the scalar route)",
-     .make = [](const SignalParams& p,
-                std::uint64_t seed) { return make_ride_signal(p.centroid, p.icm.net, p.ride, p.comparison, seed); },
+     .make =
+         [](const SignalParams& p, std::uint64_t seed) {
+           return make_ride_signal(p.centroid, p.icm.net, p.ride, p.comparison, seed);
+         },
      .camera_only = true},
     {.name = "episodic",
      .summary = "episodic novelty: the inverse kernel over phi(S_t)'s nearest of the leg's earlier ICM "
                 "features (the scalar route)",
-     .make = [](const SignalParams& p, std::uint64_t seed) {
-       return make_episodic_signal(p.centroid, p.icm.net, p.episodic, p.comparison, seed);
-     },
+     .make =
+         [](const SignalParams& p, std::uint64_t seed) {
+           return make_episodic_signal(p.centroid, p.icm.net, p.episodic, p.comparison, seed);
+         },
      .camera_only = true},
     {.name = "count",
      .summary = "count-based exploration: 1 / sqrt(visits) of the image's SimHash code over the run (the "

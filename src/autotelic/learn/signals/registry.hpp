@@ -19,8 +19,8 @@
 #include "autotelic/learn/signals/learning_progress.hpp"
 #include "autotelic/learn/signals/mix.hpp"
 #include "autotelic/learn/signals/progress_centroid.hpp"
-#include "autotelic/learn/signals/ride.hpp"
 #include "autotelic/learn/signals/re3.hpp"
+#include "autotelic/learn/signals/ride.hpp"
 #include "autotelic/learn/signals/rnd.hpp"
 #include "autotelic/learn/signals/scalar_route.hpp"
 #include "autotelic/learn/signals/signal.hpp"
@@ -33,16 +33,16 @@ struct SignalParams {
                             ///< progress-centroid) and the error threshold of the boredom rule
   ProgressCentroidParams progress;           ///< progress-centroid
   LearningProgressParams learning_progress;  ///< learning-progress
-  ComparisonParams comparison;  ///< the scalar route's (prediction-error, learning-progress, rnd, drives)
-  RndSignalParams rnd;          ///< rnd
-  DrivesSignalParams drives;    ///< drives
-  MixParams mix;                ///< mix: its parts and their weights
-  IcmSignalParams icm;          ///< the ICM networks of every signal built on them (icm, e3b)
-  E3bSignalParams e3b;          ///< e3b
-  RideSignalParams ride;        ///< ride
+  ComparisonParams comparison;    ///< the scalar route's (prediction-error, learning-progress, rnd, drives)
+  RndSignalParams rnd;            ///< rnd
+  DrivesSignalParams drives;      ///< drives
+  MixParams mix;                  ///< mix: its parts and their weights
+  IcmSignalParams icm;            ///< the ICM networks of every signal built on them (icm, e3b)
+  E3bSignalParams e3b;            ///< e3b
+  RideSignalParams ride;          ///< ride
   EpisodicSignalParams episodic;  ///< episodic
-  CountSignalParams count;      ///< count
-  Re3SignalParams re3;          ///< re3
+  CountSignalParams count;        ///< count
+  Re3SignalParams re3;            ///< re3
   DisagreementSignalParams disagreement;  ///< disagreement
 };
 
