@@ -116,21 +116,21 @@ GoldenHashes checkpoint_hashes(const Config& c, int trials) {
 
 TEST(Checkpoint, GoldenBytesOfThePapersLearner) {
   const GoldenHashes h = checkpoint_hashes(scenes::with(scenes::paper_internal(), 3, 11), 2);
-  EXPECT_EQ(h.format8, 4802024144894100791ULL);
-  EXPECT_EQ(h.format7, 7977875557712178803ULL);
+  EXPECT_EQ(h.format8, 8483095538574958494ULL);
+  EXPECT_EQ(h.format7, 11037827555749980115ULL);
 }
 
 TEST(Checkpoint, GoldenBytesOfTheActorCritic) {
   const Config c = scenes::load_scene(std::string(AUTOTELIC_TEST_DATA) + "/ac_map.toml");
   const GoldenHashes h = checkpoint_hashes(scenes::with(c, 3, 11), 2);
-  EXPECT_EQ(h.format8, 5925816441036692835ULL);
-  EXPECT_EQ(h.format7, 8326261124660797770ULL);
+  EXPECT_EQ(h.format8, 17655191174703399217ULL);
+  EXPECT_EQ(h.format7, 8754091484887890023ULL);
 }
 
 TEST(Checkpoint, GoldenBytesOfAMobileRobotWithDrives) {
   const GoldenHashes h = checkpoint_hashes(scenes::with(scenes::homeostasis(), 3, 11), 1);
-  EXPECT_EQ(h.format8, 11939313228785113618ULL);
-  EXPECT_EQ(h.format7, 13072926679728059538ULL);
+  EXPECT_EQ(h.format8, 15093803725190473219ULL);
+  EXPECT_EQ(h.format7, 11720567402694425418ULL);
 }
 
 TEST(Checkpoint, AFormatSevenCheckpointResumesToTheUninterruptedRun) {

@@ -402,6 +402,16 @@ TEST(Cli, BadSignalSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
       {"signal.comparison_rate=2", "signal.comparison_rate"},
       {"signal.lp_regions=pixels", "signal.lp_regions"},
       {"signal.comparison_tau_rule=warm", "signal.comparison_tau_rule"},
+      // The field's curiosity signals, one bad value of each one's keys.
+      {"signal.icm_rate=-1", "signal.icm_rate"},
+      {"signal.icm_beta=1.5", "signal.icm_beta"},
+      {"signal.e3b_ridge=0", "signal.e3b_ridge"},
+      {"signal.ride_bits=25", "signal.ride_bits"},
+      {"signal.episodic_k=0", "signal.episodic_k"},
+      {"signal.episodic_eps=0", "signal.episodic_eps"},
+      {"signal.count_bits=0", "signal.count_bits"},
+      {"signal.re3_memory=0", "signal.re3_memory"},
+      {"signal.disagreement_models=1", "signal.disagreement_models"},
   };
   for (const auto& [set, key] : cases) {
     const fs::path out = fresh_dir(std::string("signal-") + key);

@@ -125,7 +125,7 @@ TEST(EllipticalBonus, RestoreRefusesTruncatedBytesAndOtherSizes) {
   EXPECT_EQ(saved(fresh), bytes);
 }
 
-TEST(E3bSignal, TheInterestIsTheBonusOfTheFeaturesBeforeTheyJoinTheLeg) {
+TEST(E3bSignal, TheInterestIsTheBonusOfTheFeaturesBeforeTheyJoinTheTrial) {
   const SignalParams p = params_at_0_3();
   E3b e3b(p, 3);
   Rng init(3, Stream::kE3b), rng(4);
@@ -153,7 +153,7 @@ TEST(E3bSignal, TheBonusLiesBetweenZeroAndTheFreshBonusOverManyRandomImages) {
   std::vector<float> s_prev = random_image(rng);
   int reinforced = 0;
   for (int t = 0; t < 3000; ++t) {
-    if (t % 1000 == 0) e3b.signal->reset();  // legs of the longest default length
+    if (t % 1000 == 0) e3b.signal->begin_trial();  // trials of a thousand steps
     const std::vector<float> s = random_image(rng);
     const int level = static_cast<int>(rng.uniform() * 9);
     icm_observe(mirror, s_prev, level, s);
@@ -168,7 +168,7 @@ TEST(E3bSignal, TheBonusLiesBetweenZeroAndTheFreshBonusOverManyRandomImages) {
   EXPECT_GT(reinforced, 1500);
 }
 
-TEST(E3bSignal, ResetForgetsTheLegsFeaturesButNotTheNetworks) {
+TEST(E3bSignal, ATrialStartForgetsTheTrialsFeaturesButNotTheNetworks) {
   const SignalParams p = params_at_0_3();
   E3b e3b(p, 7);
   Rng init(7, Stream::kE3b), rng(8);
@@ -180,12 +180,26 @@ TEST(E3bSignal, ResetForgetsTheLegsFeaturesButNotTheNetworks) {
     last = e3b.step(a, 4, a).interest;
     if (t == 0) first = last;
   }
-  EXPECT_LT(last, first / 10);  // the same view over and over within a leg
-  e3b.signal->reset();
+  EXPECT_LT(last, first / 10);  // the same view over and over within a trial
+  e3b.signal->begin_trial();
   icm_observe(mirror, a, 4, a);
-  // A fresh C, and phi(a) from the networks trained over the last leg.
+  // A fresh C, and phi(a) from the networks trained over the last trial.
   const double expected = norm2(mirror.phi) / p.e3b.ridge;
   EXPECT_NEAR(e3b.step(a, 4, a).interest, expected, kRelTol * expected);
+}
+
+TEST(E3bSignal, ALegStartKeepsTheTrialsFeatures) {
+  const SignalParams p = params_at_0_3();
+  E3b e3b(p, 7);
+  Rng rng(8);
+  const std::vector<float> a = random_image(rng);
+  double first = 0.0;
+  for (int t = 0; t < 30; ++t) {
+    const double interest = e3b.step(a, 4, a).interest;
+    if (t == 0) first = interest;
+  }
+  e3b.signal->reset();  // the second leg: the view is not new
+  EXPECT_LT(e3b.step(a, 4, a).interest, first / 10);
 }
 
 TEST(E3bSignal, StepDoesNotAllocate) {
@@ -195,7 +209,7 @@ TEST(E3bSignal, StepDoesNotAllocate) {
   e3b.step(a, 1, b);
   const long before = autotelic::testing_support::allocations();
   for (int t = 0; t < 20; ++t) e3b.step(t % 2 ? a : b, t % 9, t % 2 ? b : a);
-  e3b.signal->reset();
+  e3b.signal->begin_trial();
   e3b.step(a, 4, b);
   EXPECT_EQ(autotelic::testing_support::allocations(), before);
 }
@@ -204,7 +218,7 @@ TEST(E3bSignal, RestoreIntoAFreshSignalGivesTheSameFeedbacksAndBytes) {
   E3b a;
   Rng rng(9);
   std::vector<float> s_prev = random_image(rng);
-  for (int t = 0; t < 50; ++t) {  // mid-leg: C holds 50 features
+  for (int t = 0; t < 50; ++t) {  // mid-trial: C holds 50 features
     const std::vector<float> s = random_image(rng);
     a.step(s_prev, t % 9, s);
     s_prev = s;

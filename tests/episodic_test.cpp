@@ -63,7 +63,7 @@ TEST(EpisodicInterest, TheInverseKernelByHand) {
   EXPECT_DOUBLE_EQ(episodic_interest(far, 3, 1.0, p), 1.0 / std::sqrt(3 * 0.001 / (100.0 + 0.001) + 0.001));
 }
 
-TEST(EpisodicSignal, AViewMetAgainInTheLegIsLessInterestingAndALegStartForgetsIt) {
+TEST(EpisodicSignal, AViewMetAgainInTheTrialIsLessInterestingAndATrialStartForgetsIt) {
   Episodic e;
   Rng rng(3);
   const std::vector<float> a = random_image(rng), b = random_image(rng);
@@ -72,8 +72,18 @@ TEST(EpisodicSignal, AViewMetAgainInTheLegIsLessInterestingAndALegStartForgetsIt
   double last = first.interest;
   for (int t = 0; t < 20; ++t) last = e.step(a, b).interest;
   EXPECT_LT(last, 0.5 * first.interest);
-  e.signal->reset();
+  e.signal->begin_trial();
   EXPECT_DOUBLE_EQ(e.step(a, b).interest, 1.0 / std::sqrt(0.001));
+}
+
+TEST(EpisodicSignal, ALegStartKeepsTheTrialsMemory) {
+  Episodic e;
+  Rng rng(3);
+  const std::vector<float> a = random_image(rng), b = random_image(rng);
+  const double first = e.step(a, b).interest;
+  for (int t = 0; t < 20; ++t) e.step(a, b);
+  e.signal->reset();  // the second leg: b's features are in the memory
+  EXPECT_LT(e.step(a, b).interest, 0.5 * first);
 }
 
 TEST(EpisodicSignal, InterestIsFiniteAndPositiveOnRandomImages) {
@@ -81,7 +91,7 @@ TEST(EpisodicSignal, InterestIsFiniteAndPositiveOnRandomImages) {
   Rng rng(5);
   std::vector<float> prev = random_image(rng);
   for (int t = 0; t < 600; ++t) {
-    if (t % 150 == 0) e.signal->reset();
+    if (t % 150 == 0) e.signal->begin_trial();
     const std::vector<float> s = random_image(rng);
     const Feedback fb = e.step(prev, s, static_cast<int>(rng.uniform() * 9));
     ASSERT_TRUE(std::isfinite(fb.interest)) << t;
@@ -102,7 +112,7 @@ TEST(EpisodicSignal, ItsStepDoesNotAllocate) {
   for (int t = 0; t < 60; ++t) e.step(images[t % 8], images[(t + 1) % 8]);
   const long before = autotelic::testing_support::allocations();
   for (int t = 0; t < 100; ++t) e.step(images[t % 8], images[(t + 3) % 8], t % 9);
-  e.signal->reset();
+  e.signal->begin_trial();
   e.step(images[0], images[1]);
   EXPECT_EQ(autotelic::testing_support::allocations(), before);
 }

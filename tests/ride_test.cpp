@@ -59,15 +59,24 @@ TEST(RideSignal, NoChangeNoInterest) {
   EXPECT_EQ(r.step(a, a).interest, 0.0);
 }
 
-TEST(RideSignal, TheNthVisitInALegGetsTheImpactOverRootN) {
+TEST(RideSignal, TheNthVisitInATrialGetsTheImpactOverRootN) {
   Ride r(frozen());
   Rng rng(3);
   const std::vector<float> a = random_image(rng), b = random_image(rng);
   const double impact = r.step(a, b).interest;  // the first visit of b's code: n = 1
   ASSERT_GT(impact, 0.0);
   for (int n = 2; n <= 9; ++n) EXPECT_NEAR(r.step(a, b).interest, impact / std::sqrt(n), 1e-12 * impact) << n;
-  r.signal->reset();  // a leg start empties the counts
+  r.signal->begin_trial();  // a trial start empties the counts
   EXPECT_NEAR(r.step(a, b).interest, impact, 1e-12 * impact);
+}
+
+TEST(RideSignal, ALegStartKeepsTheTrialsCounts) {
+  Ride r(frozen());
+  Rng rng(3);
+  const std::vector<float> a = random_image(rng), b = random_image(rng);
+  const double impact = r.step(a, b).interest;
+  r.signal->reset();  // the second leg: the second visit
+  EXPECT_NEAR(r.step(a, b).interest, impact / std::sqrt(2.0), 1e-12 * impact);
 }
 
 TEST(RideSignal, InterestIsFiniteAndNonNegativeOnRandomImages) {
@@ -75,7 +84,7 @@ TEST(RideSignal, InterestIsFiniteAndNonNegativeOnRandomImages) {
   Rng rng(5);
   std::vector<float> prev = random_image(rng);
   for (int t = 0; t < 600; ++t) {
-    if (t % 150 == 0) r.signal->reset();
+    if (t % 150 == 0) r.signal->begin_trial();
     const std::vector<float> s = random_image(rng);
     const Feedback fb = r.step(prev, s, static_cast<int>(rng.uniform() * 9));
     ASSERT_TRUE(std::isfinite(fb.interest)) << t;
@@ -92,7 +101,7 @@ TEST(RideSignal, ItsStepDoesNotAllocate) {
   r.step(images[0], images[1]);
   const long before = autotelic::testing_support::allocations();
   for (int t = 0; t < 100; ++t) r.step(images[t % 8], images[(t + 3) % 8], t % 9);
-  r.signal->reset();
+  r.signal->begin_trial();
   r.step(images[0], images[1]);
   EXPECT_EQ(autotelic::testing_support::allocations(), before);
 }

@@ -73,6 +73,8 @@ struct Percept {
 class Controller {
  public:
   virtual ~Controller() = default;
+  /// A trial starts, before its first leg's begin_leg().
+  virtual void begin_trial() {}
   /// A leg starts: the decoy was put back due north.
   virtual void begin_leg() = 0;
   /// Given S_t (step 1 done), the motor level 0..8 to perform at step 9 (the turn group's; a mobile

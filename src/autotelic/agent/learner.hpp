@@ -175,6 +175,7 @@ std::string adopt_network(Learner& learner, const learn::Srn& loaded);
 class LearnerController final : public Controller {
  public:
   explicit LearnerController(Learner learner) : learner_(std::move(learner)) {}
+  void begin_trial() override { learner_.signal->begin_trial(); }
   void begin_leg() override { begin_leg_learner(learner_); }
   int decide(const Percept& in, StepInfo& info) override { return learner_step(learner_, in, info); }
   const learn::Srn* network() const override { return &learner_.net; }

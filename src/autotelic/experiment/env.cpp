@@ -129,7 +129,10 @@ void reset_env(Env& env, std::uint64_t seed, ModuleReset module) {
     env.return_scale = {};
   }
   if (!env.curiosity_terms.empty() && !env.curiosity) env.curiosity = make_module(env);
-  if (env.curiosity) learn::begin_leg_curiosity(*env.curiosity);
+  if (env.curiosity) {  // the episode is a trial
+    learn::begin_trial_curiosity(*env.curiosity);
+    learn::begin_leg_curiosity(*env.curiosity);
+  }
   fill_error(env);
   learn::begin_episode(env.return_scale);
   env.episode_return = 0.0;
@@ -198,6 +201,7 @@ EnvStep step_env(Env& env, int level, int drive_level) {
 void reset_curiosity(Env& env) {
   if (!env.curiosity) return;
   env.curiosity = make_module(env);
+  learn::begin_trial_curiosity(*env.curiosity);
   learn::begin_leg_curiosity(*env.curiosity);
 }
 

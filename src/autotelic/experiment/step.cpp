@@ -94,6 +94,7 @@ Boundary step(RunState& s) {
     s.in_trial = true;
     s.step_in_trial = 0;
     sim::start_trial(world.arena, world.state, static_cast<int>(s.trials.size()) + 1);  // who is there
+    s.controller->begin_trial();
     start_leg(s, sim::Leg::kLeftward);
   }
   if (!s.observed) observe_now(s);  // step 1 (unless observe_ahead did it)

@@ -39,6 +39,10 @@ Curiosity make_curiosity(const SrnParams& network, float eta_predict, const Sign
   return cur;
 }
 
+void begin_trial_curiosity(Curiosity& cur) {
+  for (auto& s : cur.signals) s->begin_trial();
+}
+
 void begin_leg_curiosity(Curiosity& cur) {
   std::fill(cur.c.begin(), cur.c.end(), kContextReset);
   std::fill(cur.error.begin(), cur.error.end(), 0.0f);

@@ -73,6 +73,10 @@ Curiosity make_curiosity(const SrnParams& network, float eta_predict, const Sign
                          std::span<const CuriosityTerm> terms, std::uint64_t seed,
                          const core::BankLayout& banks = core::BankLayout{});
 
+/// A trial (the env's episode) starts, before its first leg's begin_leg_curiosity: every signal's
+/// begin_trial().
+void begin_trial_curiosity(Curiosity& cur);
+
 /// A leg starts (or the world was reset): C = 0.5 [paper], no prediction, every signal reset.
 void begin_leg_curiosity(Curiosity& cur);
 

@@ -139,7 +139,9 @@ void save_memory(const VectorMemory& m, core::ByteWriter& out) {
   out.put<std::int32_t>(m.capacity);
   out.put<std::int32_t>(m.size);
   out.put<std::int32_t>(m.next);
-  out.put_floats(m.data);
+  // The vectors held: slots 0..size-1 (until the ring is full, next == size).
+  out.put_raw(
+      std::string_view(reinterpret_cast<const char*>(m.data.data()), n(m.size) * n(m.dim) * sizeof(float)));
 }
 
 std::string restore_memory(VectorMemory& m, core::ByteReader& in) {
@@ -148,8 +150,8 @@ std::string restore_memory(VectorMemory& m, core::ByteReader& in) {
   if (dim != m.dim || capacity != m.capacity) return "vector memory of other sizes";
   if (size < 0 || size > capacity || next < 0 || next >= capacity || (size < capacity && next != size))
     return "bad vector memory position";
-  std::vector<float> data(m.data.size());
-  if (!in.get_floats(data)) return "truncated vector memory";
+  std::vector<float> data(m.data.size(), 0.0f);
+  if (!in.take(data.data(), n(size) * n(dim) * sizeof(float))) return "truncated vector memory";
   for (float v : data) {
     if (!std::isfinite(v)) return "non-finite vector in memory";
   }

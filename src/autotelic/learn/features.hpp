@@ -78,7 +78,7 @@ void memory_clear(VectorMemory& m);
 /// sum over i, increasing, of (q[i] - v[i])^2 in float.
 int nearest_d2(VectorMemory& m, std::span<const float> q, int k, std::span<float> out);
 
-/// Appends size, next and the stored vectors.
+/// Appends dim, capacity, size, next and the vectors held (size of them).
 void save_memory(const VectorMemory& m, core::ByteWriter& out);
 
 /// Reads what save_memory wrote into `m`, made with the same dim and capacity: "" or what is wrong (`m` then

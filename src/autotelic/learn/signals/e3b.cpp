@@ -90,11 +90,12 @@ class E3bSignal final : public Signal {
         net_(make(icm.net, seed)),
         bonus_(make_elliptical_bonus(icm.net.features, params.ridge)) {}
 
-  void reset() override { elliptical_reset(bonus_); }  // C is the leg's; the networks and baseline span legs
+  void reset() override {}  // C spans the trial's legs; the networks and the baseline span trials
+  void begin_trial() override { elliptical_reset(bonus_); }
 
   Feedback step(const SignalInput& in, std::span<float> map) override {
     error_map(in, map);  // step 2: E_t, for the boredom rule and the pictures
-    // Step 3: the networks learn the transition; phi(S_t), taken before their update, against this leg's
+    // Step 3: the networks learn the transition; phi(S_t), taken before their update, against this trial's
     // earlier features gives the bonus, then joins them.
     icm_observe(net_, in.s_prev, in.level_prev, in.s);
     const double interest = elliptical_bonus(bonus_, net_.phi);

@@ -2,9 +2,9 @@
 // "e3b" (docs/how-to/signals.md; the scalar route): exploration via elliptical episodic bonuses (Henaff et
 // al. 2022). Its own ICM networks (learn/icm_net.hpp, trained on each transition as icm trains them) give
 // the features phi_t = phi(S_t); interest_t = phi_t^T C^-1 phi_t with C = ridge I + the sum of phi phi^T
-// over the leg's earlier steps, so a view unlike anything of this leg, in the directions the encoder cares
-// about, is interesting, and one seen n times gets |phi|^2 / (ridge + n |phi|^2). reset() at a leg start
-// forgets C; the networks and the baseline span legs. Reinforcement comparison turns the interest into r,
+// over the trial's earlier steps, so a view unlike anything of this trial, in the directions the encoder cares
+// about, is interesting, and one seen n times gets |phi|^2 / (ridge + n |phi|^2). begin_trial() at a trial
+// start forgets C (the episode is the trial, as the env's); the networks and the baseline span trials. Reinforcement comparison turns the interest into r,
 // the boredom rule gives tau.
 
 #include <cstdint>
@@ -31,7 +31,7 @@ struct E3bSignalParams {
 template <class V>
 void visit_keys(E3bSignalParams& p, core::Keys<V>& v) {
   v.key("signal.e3b_ridge", p.ridge,
-        "e3b: C starts as this x I, so a feature new to the leg has bonus |phi|^2 / ridge",
+        "e3b: C starts as this x I, so a feature new to the trial has bonus |phi|^2 / ridge",
         core::open_low(0, 1e6));
 }
 

@@ -33,7 +33,8 @@ class EpisodicSignal final : public Signal {
         memory_(make_vector_memory(icm.features, params.memory)),
         d2_(static_cast<std::size_t>(params.k), 0.0f) {}
 
-  void reset() override { memory_clear(memory_); }  // the networks and d_m^2 span legs
+  void reset() override {}  // the memory spans the trial's legs; the networks and d_m^2 span trials
+  void begin_trial() override { memory_clear(memory_); }
 
   Feedback step(const SignalInput& in, std::span<float> map) override {
     error_map(in, map);  // step 2: E_t, for the boredom rule and the pictures
@@ -82,7 +83,7 @@ class EpisodicSignal final : public Signal {
   float threshold_;
   EpisodicSignalParams params_;
   IcmNet net_;
-  VectorMemory memory_;          ///< this leg's features
+  VectorMemory memory_;          ///< this trial's features
   std::vector<float> d2_;        ///< k: the step's nearest squared distances
   std::uint64_t distances_ = 0;  ///< squared neighbour distances seen so far
   double mean_d2_ = 0.0;         ///< their running mean d_m^2

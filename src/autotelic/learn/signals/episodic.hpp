@@ -1,10 +1,10 @@
 #pragma once
 // "episodic" (docs/how-to/signals.md; the scalar route): NGU's episodic novelty (Badia et al. 2020). The ICM
-// encoder's features phi_t (learn/icm_net.hpp, trained as icm's) are compared with this leg's earlier ones:
+// encoder's features phi_t (learn/icm_net.hpp, trained as icm's) are compared with this trial's earlier ones:
 // over the k nearest (squared distances d^2), the inverse kernel K = eps / (d^2 / d_m^2 + eps), d_m^2 the
 // running mean of every squared neighbour distance so far (over the whole run); interest_t =
-// 1 / sqrt(sum of K + c). A view met often in the leg has near neighbours and a small interest; the memory is
-// emptied at every leg start (the signal's episode: where the SRN's context is reset and P_(t-1) dropped).
+// 1 / sqrt(sum of K + c). A view met often in the trial has near neighbours and a small interest; the memory is
+// emptied at every trial start (the episode is the trial, as the env's: both legs of the moving decoy).
 // Memory of `signal.episodic_memory` features, the oldest replaced when full.
 
 #include <cstdint>
@@ -23,17 +23,17 @@ struct EpisodicSignalParams {
   int k = 10;          ///< nearest neighbours
   double eps = 0.001;  ///< the kernel's eps
   double c = 0.001;    ///< the pseudo-count's constant
-  int memory = 1000;   ///< features held per leg (a leg of the paper's world is at most 1000 steps)
+  int memory = 2000;   ///< features held per trial (one of the paper's world: about 360 steps, at most 2000)
 };
 
 /// episodic's config keys (`signal.episodic_*`); its ICM networks take the `signal.icm_*` keys.
 template <class V>
 void visit_keys(EpisodicSignalParams& p, core::Keys<V>& v) {
-  v.key("signal.episodic_k", p.k, "episodic: nearest neighbours of phi_t in the leg's memory",
+  v.key("signal.episodic_k", p.k, "episodic: nearest neighbours of phi_t in the trial's memory",
         core::closed(1, 1000));
   v.key("signal.episodic_eps", p.eps, "episodic: the inverse kernel's eps", core::open_low(0, 1));
   v.key("signal.episodic_c", p.c, "episodic: the constant under the square root", core::open_low(0, 1));
-  v.key("signal.episodic_memory", p.memory, "episodic: features remembered per leg (the oldest replaced)",
+  v.key("signal.episodic_memory", p.memory, "episodic: features remembered per trial (the oldest replaced)",
         core::closed(1, 100000));
 }
 

@@ -37,6 +37,9 @@ class Mix final : public Signal {
   void reset() override {
     for (Part& p : parts_) p.signal->reset();
   }
+  void begin_trial() override {
+    for (Part& p : parts_) p.signal->begin_trial();
+  }
 
   Feedback step(const SignalInput& in, std::span<float> map) override {
     Feedback fb;

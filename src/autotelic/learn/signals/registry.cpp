@@ -58,21 +58,22 @@ const std::array<SignalEntry, 17> kRegistry = {{
                 std::uint64_t seed) { return make_icm_signal(p.centroid, p.icm, p.comparison, seed); },
      .camera_only = true},
     {.name = "e3b",
-     .summary = "elliptical episodic bonus: how unlike the leg's earlier ICM features phi(S_t) is, "
+     .summary = "elliptical episodic bonus: how unlike the trial's earlier ICM features phi(S_t) is, "
                 "phi^T C^-1 phi (the scalar route)",
      .make = [](const SignalParams& p,
                 std::uint64_t seed) { return make_e3b_signal(p.centroid, p.icm, p.e3b, p.comparison, seed); },
      .camera_only = true},
     {.name = "ride",
-     .summary = "impact: how far the ICM features moved, over the root of the leg's visits of their SimHash "
-                "code (the scalar route)",
+     .summary =
+         "impact: how far the ICM features moved, over the root of the trial's visits of their SimHash "
+         "code (the scalar route)",
      .make =
          [](const SignalParams& p, std::uint64_t seed) {
            return make_ride_signal(p.centroid, p.icm.net, p.ride, p.comparison, seed);
          },
      .camera_only = true},
     {.name = "episodic",
-     .summary = "episodic novelty: the inverse kernel over phi(S_t)'s nearest of the leg's earlier ICM "
+     .summary = "episodic novelty: the inverse kernel over phi(S_t)'s nearest of the trial's earlier ICM "
                 "features (the scalar route)",
      .make =
          [](const SignalParams& p, std::uint64_t seed) {

@@ -19,7 +19,8 @@ class RideSignal final : public Signal {
         hash_(make_simhash(icm.features, params.bits, init_)),
         counts_(make_code_counts(params.bits)) {}
 
-  void reset() override { clear_counts(counts_); }  // the networks span legs
+  void reset() override {}  // the counts span the trial's legs; the networks span trials
+  void begin_trial() override { clear_counts(counts_); }
 
   Feedback step(const SignalInput& in, std::span<float> map) override {
     error_map(in, map);  // step 2: E_t, for the boredom rule and the pictures
@@ -54,7 +55,7 @@ class RideSignal final : public Signal {
   core::Rng init_;  ///< drawn from only while constructing: the networks, then the projection
   IcmNet net_;
   SimHash hash_;       ///< fixed
-  CodeCounts counts_;  ///< this leg's visits of each code
+  CodeCounts counts_;  ///< this trial's visits of each code
 };
 
 }  // namespace

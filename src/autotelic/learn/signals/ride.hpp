@@ -1,10 +1,10 @@
 #pragma once
 // "ride" (docs/how-to/signals.md; the scalar route): rewarding impact-driven exploration (Raileanu &
 // Rocktaschel 2020). The ICM encoder's features (learn/icm_net.hpp, trained as icm's) of S_(t-1) and S_t;
-// interest_t = ||phi_t - phi_(t-1)|| / sqrt(n), n this leg's visits of phi_t's SimHash code (this one
+// interest_t = ||phi_t - phi_(t-1)|| / sqrt(n), n this trial's visits of phi_t's SimHash code (this one
 // included; `signal.ride_bits` bits from a fixed Gaussian projection of the features, learn/features.hpp).
-// A step that changes what the robot's action controls draws it, once per leg and place. The counts are
-// emptied at every leg start (the signal's episode).
+// A step that changes what the robot's action controls draws it, once per trial and place. The counts
+// are emptied at every trial start (the episode is the trial, as the env's).
 
 #include <cstdint>
 #include <memory>
@@ -24,7 +24,7 @@ struct RideSignalParams {
 /// ride's config keys (`signal.ride_*`); its ICM networks take the `signal.icm_*` keys.
 template <class V>
 void visit_keys(RideSignalParams& p, core::Keys<V>& v) {
-  v.key("signal.ride_bits", p.bits, "ride: bits of the SimHash code of phi_t that the leg's visits count",
+  v.key("signal.ride_bits", p.bits, "ride: bits of the SimHash code of phi_t that the trial's visits count",
         core::closed(1, 24));
 }
 

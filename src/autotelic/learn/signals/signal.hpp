@@ -80,13 +80,18 @@ struct MapInfo {
   double threshold = 0.0;  ///< a cell counts when its value exceeds this
 };
 
-/// A source of reinforcement and temperature. One object per run; reset() at every leg start (what a
-/// signal learns over many legs, such as baselines, histories and networks, stays).
+/// A source of reinforcement and temperature. One object per run; begin_trial() at every trial start and
+/// reset() at every leg start (what a signal learns over many legs, such as baselines, histories and
+/// networks, stays).
 class Signal {
  public:
   virtual ~Signal() = default;
   /// Forgets what belongs to the previous steps of a leg (a leg start).
   virtual void reset() = 0;
+  /// A trial starts (before its first leg's reset()): forgets what belongs to the last trial, for a signal
+  /// whose episode is the trial (e3b's covariance, episodic's memory, ride's visit counts). In a world
+  /// without a leg body a trial has one leg.
+  virtual void begin_trial() {}
   /// Steps 2 and 3: writes the step's map (width * height values) to `map` and returns r, tau and the
   /// interest. Right after reset() there is no previous map, so a map-route signal's r is 0. Never
   /// allocates. A signal without a map of its own writes E_t = S_t - P_(t-1) there.
