@@ -101,8 +101,8 @@ TEST(Checkpoint, ItIsFormatEight) {
 // state the format carries, so that any change of the layout (or of what a trial leaves behind) fails here
 // and asks for a new format version. Each also pins its format 7 bytes (as the builds before format 8 wrote
 // them): format 8 changed only the config's tie, and the format 7 checkpoints the tests read are real ones.
-// A checkpoint keeps every key's value, so a new key (the ppo.* and forager.* keys, the field's curiosity signals' signal.* keys) moves these hashes
-// without any change of the layout.
+// A checkpoint keeps every key's value, so a new key (the ppo.* and forager.* keys, the field's curiosity
+// signals' signal.* keys) moves these hashes without any change of the layout.
 struct GoldenHashes {
   std::uint64_t format8 = 0;
   std::uint64_t format7 = 0;

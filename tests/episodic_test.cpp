@@ -138,12 +138,21 @@ TEST(EpisodicSignal, RestoringItsStateContinuesTheSameSteps) {
   EXPECT_EQ(saved(*a.signal), saved(*b.signal));
 }
 
-TEST(EpisodicSignal, RestoreRefusesTruncatedBytes) {
+TEST(EpisodicSignal, RestoreRefusesTruncatedBytesAndKeepsItsState) {
   Episodic a;
+  Rng rng(9);
+  std::vector<float> prev = random_image(rng);
+  for (int t = 0; t < 20; ++t) {  // a state unlike a fresh signal's: trained networks, a memory, counts
+    const std::vector<float> s = random_image(rng);
+    a.step(prev, s, t % 9);
+    prev = s;
+  }
   const std::string state = saved(*a.signal);
   for (std::size_t cut : {std::size_t{0}, std::size_t{10}, state.size() / 2, state.size() - 1}) {
     Episodic b;
+    const std::string before = saved(*b.signal);
     ByteReader in(std::string_view(state).substr(0, cut));
     EXPECT_NE(b.signal->restore(in), "") << cut;
+    EXPECT_EQ(saved(*b.signal), before) << cut;
   }
 }

@@ -118,8 +118,8 @@ int nearest_d2(VectorMemory& m, std::span<const float> q, int k, std::span<float
     }
     m.d2[n(j)] = s;
   }
-  // The k smallest by insertion into the sorted front of `out`: k is small (3, 10) beside the memory, and most
-  // distances fail the first comparison.
+  // The k smallest by insertion into the sorted front of `out`: k is small (3, 10) beside the memory, and
+  // most distances fail the first comparison.
   int found = 0;
   for (int j = 0; j < m.size && k > 0; ++j) {
     const float d = m.d2[n(j)];

@@ -8,6 +8,7 @@
 //
 // Each of the three is an Mlp (learn/mlp.hpp: two tanh layers of `hidden` units, a linear output), trained by
 // plain SGD, one transition per step. Every buffer is sized in make_icm; no per-step function allocates.
+// The softmax takes std::exp and std::log (as PPO's heads do): the bits are those of the C library's maths.
 
 #include <cstdint>
 #include <span>

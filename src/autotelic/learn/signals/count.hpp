@@ -24,7 +24,8 @@ struct CountSignalParams {
 template <class V>
 void visit_keys(CountSignalParams& p, core::Keys<V>& v) {
   v.key("signal.count_bits", p.bits,
-        "count: bits of the image's SimHash code (a table of 2^bits visit counts, 8 bytes each)",
+        "count: bits of the image's SimHash code (a table of 2^bits visit counts: 4 bytes each, and 4 more "
+        "reserved for the list of codes seen)",
         core::closed(1, 24));
 }
 

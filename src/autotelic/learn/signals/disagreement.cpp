@@ -64,6 +64,7 @@ class DisagreementSignal final : public Signal {
   void save(core::ByteWriter& out) const override {
     route_.save(out);
     for (std::uint64_t w : rng_.state()) out.put(w);
+    out.put<std::int32_t>(static_cast<std::int32_t>(models_.size()));
     for (const Mlp& model : models_) save_mlp(model, out);
   }
   std::string restore(core::ByteReader& in) override {
@@ -73,6 +74,10 @@ class DisagreementSignal final : public Signal {
     for (std::uint64_t& w : state) {
       if (!in.get(w)) return "truncated disagreement random state";
     }
+    if (state == std::array<std::uint64_t, 4>{}) return "bad disagreement random state (all zero)";
+    std::int32_t count = 0;
+    if (!in.get(count)) return "truncated disagreement model count";
+    if (count != static_cast<std::int32_t>(models_.size())) return "disagreement ensemble of another size";
     std::vector<Mlp> models = models_;
     for (Mlp& model : models) {
       if (std::string e = restore_mlp(model, in); !e.empty()) return "disagreement forward model: " + e;

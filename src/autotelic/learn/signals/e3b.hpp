@@ -2,10 +2,10 @@
 // "e3b" (docs/how-to/signals.md; the scalar route): exploration via elliptical episodic bonuses (Henaff et
 // al. 2022). Its own ICM networks (learn/icm_net.hpp, trained on each transition as icm trains them) give
 // the features phi_t = phi(S_t); interest_t = phi_t^T C^-1 phi_t with C = ridge I + the sum of phi phi^T
-// over the trial's earlier steps, so a view unlike anything of this trial, in the directions the encoder cares
-// about, is interesting, and one seen n times gets |phi|^2 / (ridge + n |phi|^2). begin_trial() at a trial
-// start forgets C (the episode is the trial, as the env's); the networks and the baseline span trials. Reinforcement comparison turns the interest into r,
-// the boredom rule gives tau.
+// over the trial's earlier steps, so a view unlike anything of this trial, in the directions the encoder
+// cares about, is interesting, and one seen n times gets |phi|^2 / (ridge + n |phi|^2). begin_trial() at a
+// trial start forgets C (the episode is the trial, as the env's); the networks and the baseline span trials.
+// Reinforcement comparison turns the interest into r, the boredom rule gives tau.
 
 #include <cstdint>
 #include <memory>
@@ -23,8 +23,8 @@ namespace autotelic::learn {
 
 /// e3b's own constant; its networks take the ICM keys (IcmSignalParams).
 struct E3bSignalParams {
-  double ridge =
-      0.1;  ///< C's start, ridge I [Henaff et al. 2022]: a fresh feature's bonus is |phi|^2 / ridge
+  /// C's start, ridge I [Henaff et al. 2022]: a fresh feature's bonus is |phi|^2 / ridge
+  double ridge = 0.1;
 };
 
 /// e3b's config key (`signal.e3b_ridge`).

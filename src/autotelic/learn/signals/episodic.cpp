@@ -1,7 +1,7 @@
 #include "autotelic/learn/signals/episodic.hpp"
 
-#include <array>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "autotelic/core/rng.hpp"
@@ -61,13 +61,18 @@ class EpisodicSignal final : public Signal {
     save_memory(memory_, out);
   }
   std::string restore(core::ByteReader& in) override {
-    if (std::string e = route_.restore(in); !e.empty()) return e;
+    // Into copies, the memory last (its restore changes nothing when it fails): all or nothing.
+    ScalarRoute route = route_;
+    if (std::string e = route.restore(in); !e.empty()) return e;
     std::uint64_t distances = 0;
     double mean_d2 = 0.0;
     if (!in.get(distances) || !in.get(mean_d2)) return "truncated episodic distance mean";
     if (!std::isfinite(mean_d2) || mean_d2 < 0.0) return "bad episodic distance mean";
-    if (std::string e = restore_icm(net_, in); !e.empty()) return e;
+    IcmNet net = net_;
+    if (std::string e = restore_icm(net, in); !e.empty()) return e;
     if (std::string e = restore_memory(memory_, in); !e.empty()) return e;
+    route_ = route;
+    net_ = std::move(net);
     distances_ = distances;
     mean_d2_ = mean_d2;
     return "";

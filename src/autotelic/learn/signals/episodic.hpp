@@ -1,10 +1,10 @@
 #pragma once
 // "episodic" (docs/how-to/signals.md; the scalar route): NGU's episodic novelty (Badia et al. 2020). The ICM
-// encoder's features phi_t (learn/icm_net.hpp, trained as icm's) are compared with this trial's earlier ones:
-// over the k nearest (squared distances d^2), the inverse kernel K = eps / (d^2 / d_m^2 + eps), d_m^2 the
-// running mean of every squared neighbour distance so far (over the whole run); interest_t =
-// 1 / sqrt(sum of K + c). A view met often in the trial has near neighbours and a small interest; the memory is
-// emptied at every trial start (the episode is the trial, as the env's: both legs of the moving decoy).
+// encoder's features phi_t (learn/icm_net.hpp, trained as icm's) are compared with this trial's earlier
+// ones: over the k nearest (squared distances d^2), the inverse kernel K = eps / (d^2 / d_m^2 + eps), d_m^2
+// the running mean of every squared neighbour distance so far (over the whole run); interest_t =
+// 1 / sqrt(sum of K + c). A view met often in the trial has near neighbours and a small interest; the memory
+// is emptied at every trial start (the episode is the trial, as the env's: both legs of the moving decoy).
 // Memory of `signal.episodic_memory` features, the oldest replaced when full.
 
 #include <cstdint>

@@ -22,8 +22,8 @@ struct IcmSignalParams {
   IcmParams net;  ///< 400 -> 32 features, 32 hidden units per layer, SGD rate 0.01, beta 0.2
 };
 
-/// The ICM networks' config keys (`signal.icm_*`); their inputs and classes follow from the camera image
-/// and the motor code.
+/// The ICM networks' config keys (`signal.icm_*`); their inputs follow from the camera image (the config sets
+/// IcmParams::inputs), their classes are the turn group's 9 motor levels.
 template <class V>
 void visit_keys(IcmSignalParams& p, core::Keys<V>& v) {
   v.key("signal.icm_features", p.net.features,

@@ -37,7 +37,7 @@ struct SignalParams {
   RndSignalParams rnd;            ///< rnd
   DrivesSignalParams drives;      ///< drives
   MixParams mix;                  ///< mix: its parts and their weights
-  IcmSignalParams icm;            ///< the ICM networks of every signal built on them (icm, e3b)
+  IcmSignalParams icm;            ///< the ICM networks of icm, e3b, ride and episodic (each its own)
   E3bSignalParams e3b;            ///< e3b
   RideSignalParams ride;          ///< ride
   EpisodicSignalParams episodic;  ///< episodic

@@ -1,6 +1,7 @@
 #include "autotelic/learn/signals/ride.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "autotelic/core/rng.hpp"
 #include "autotelic/learn/features.hpp"
@@ -12,12 +13,7 @@ class RideSignal final : public Signal {
  public:
   RideSignal(const CentroidParams& centroid, const IcmParams& icm, const RideSignalParams& params,
              const ComparisonParams& comparison, std::uint64_t seed)
-      : route_(comparison, static_cast<float>(centroid.error_threshold)),
-        threshold_(static_cast<float>(centroid.error_threshold)),
-        init_(seed, core::Stream::kRide),
-        net_(make_icm(icm, init_)),
-        hash_(make_simhash(icm.features, params.bits, init_)),
-        counts_(make_code_counts(params.bits)) {}
+      : RideSignal(centroid, icm, params, comparison, core::Rng(seed, core::Stream::kRide)) {}
 
   void reset() override {}  // the counts span the trial's legs; the networks span trials
   void begin_trial() override { clear_counts(counts_); }
@@ -44,15 +40,29 @@ class RideSignal final : public Signal {
     save_counts(counts_, out);
   }
   std::string restore(core::ByteReader& in) override {
-    if (std::string e = route_.restore(in); !e.empty()) return e;
-    if (std::string e = restore_icm(net_, in); !e.empty()) return e;
-    return restore_counts(counts_, in);
+    // Into copies, the counts last (their restore changes nothing when it fails): all or nothing.
+    ScalarRoute route = route_;
+    if (std::string e = route.restore(in); !e.empty()) return e;
+    IcmNet net = net_;
+    if (std::string e = restore_icm(net, in); !e.empty()) return e;
+    if (std::string e = restore_counts(counts_, in); !e.empty()) return e;
+    route_ = route;
+    net_ = std::move(net);
+    return "";
   }
 
  private:
+  // `init` draws the networks, then the projection.
+  RideSignal(const CentroidParams& centroid, const IcmParams& icm, const RideSignalParams& params,
+             const ComparisonParams& comparison, core::Rng&& init)
+      : route_(comparison, static_cast<float>(centroid.error_threshold)),
+        threshold_(static_cast<float>(centroid.error_threshold)),
+        net_(make_icm(icm, init)),
+        hash_(make_simhash(icm.features, params.bits, init)),
+        counts_(make_code_counts(params.bits)) {}
+
   ScalarRoute route_;
   float threshold_;
-  core::Rng init_;  ///< drawn from only while constructing: the networks, then the projection
   IcmNet net_;
   SimHash hash_;       ///< fixed
   CodeCounts counts_;  ///< this trial's visits of each code
