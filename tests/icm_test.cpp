@@ -165,7 +165,8 @@ TEST(IcmSignal, RestoreRefusesNetworksOfOtherSizes) {
   other.icm.net.features = 16;
   Icm a(other), b;
   a.step(bar(10), 6, bar(12));
-  ByteReader in(saved(*a.signal));
+  const std::string state = saved(*a.signal);  // the reader reads it in place: it must outlive the reader
+  ByteReader in(state);
   EXPECT_NE(b.signal->restore(in), "");
 }
 
