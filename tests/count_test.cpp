@@ -23,13 +23,6 @@ using namespace autotelic::signal_testing;
 
 namespace {
 
-// A camera-like image: a fifth of the pixels lit, each uniform in [0, 1].
-std::vector<float> random_image(Rng& rng) {
-  std::vector<float> s(kWidth * kHeight);
-  for (float& v : s) v = rng.uniform() < 0.2 ? static_cast<float>(rng.uniform()) : 0.0f;
-  return s;
-}
-
 struct Count {
   std::unique_ptr<Signal> signal;
   std::vector<float> map = std::vector<float>(kWidth * kHeight);
@@ -37,12 +30,6 @@ struct Count {
       : signal(make_signal("count", p, seed)) {}
   Feedback step(const std::vector<float>& s) { return signal->step({s, kNothing, kNothing, 4}, map); }
 };
-
-std::string saved(const Signal& s) {
-  ByteWriter out;
-  s.save(out);
-  return out.bytes();
-}
 
 }  // namespace
 
@@ -82,7 +69,7 @@ TEST(CountSignal, CountsTheCodesOfItsSeedsProjection) {
   CodeCounts n = make_code_counts(6);
   int shared = 0;
   for (int t = 0; t < 500; ++t) {
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     const std::uint32_t visits = count_visit(n, simhash(h, s));
     shared += visits > 1;
     ASSERT_EQ(count.step(s).interest, 1.0 / std::sqrt(static_cast<double>(visits))) << t;
@@ -95,7 +82,7 @@ TEST(CountSignal, InterestIsInZeroToOneOnManyRandomImages) {
   Rng rng(11);
   int below_one = 0;
   for (int t = 0; t < 2000; ++t) {
-    const Feedback fb = count.step(random_image(rng));
+    const Feedback fb = count.step(sparse_image(rng));
     ASSERT_TRUE(std::isfinite(fb.interest)) << t;
     ASSERT_GT(fb.interest, 0.0) << t;
     ASSERT_LE(fb.interest, 1.0) << t;
@@ -118,7 +105,7 @@ TEST(CountSignal, StepDoesNotAllocate) {
   Count count;
   Rng rng(12);
   std::vector<std::vector<float>> images;
-  for (int t = 0; t < 100; ++t) images.push_back(random_image(rng));
+  for (int t = 0; t < 100; ++t) images.push_back(sparse_image(rng));
   const long before = autotelic::testing_support::allocations();
   for (const std::vector<float>& s : images) count.step(s);
   count.signal->reset();
@@ -130,7 +117,7 @@ TEST(CountSignal, ARestoredSignalGoesOnAsTheSavedOne) {
   Count a(params_at_0_3(), 3);
   Rng rng(13);
   std::vector<std::vector<float>> images;
-  for (int t = 0; t < 30; ++t) images.push_back(random_image(rng));
+  for (int t = 0; t < 30; ++t) images.push_back(sparse_image(rng));
   for (int t = 0; t < 300; ++t) a.step(images[static_cast<std::size_t>(rng.uniform() * 30)]);
   const std::string bytes = saved(*a.signal);
   Count b(params_at_0_3(), 3);

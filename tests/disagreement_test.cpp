@@ -27,13 +27,6 @@ namespace {
 
 constexpr int kLevels = 9;
 
-// A camera-like image: a fifth of the pixels lit, each uniform in [0, 1].
-std::vector<float> random_image(Rng& rng) {
-  std::vector<float> s(kWidth * kHeight);
-  for (float& v : s) v = rng.uniform() < 0.2 ? static_cast<float>(rng.uniform()) : 0.0f;
-  return s;
-}
-
 int random_level(Rng& rng) { return static_cast<int>(rng.uniform() * kLevels); }
 
 struct Disagreement {
@@ -45,12 +38,6 @@ struct Disagreement {
     return signal->step({s, kNothing, s_prev, level}, map);
   }
 };
-
-std::string saved(const Signal& s) {
-  ByteWriter out;
-  s.save(out);
-  return out.bytes();
-}
 
 // The signal written out by hand from its header: phi and the models from the disagreement stream, then on
 // each step the ensemble's variance and a Bernoulli(1/2) draw per model for its SGD step.
@@ -108,9 +95,9 @@ TEST(DisagreementSignal, FollowsItsHeaderStepByStep) {
   Disagreement signal(p, 4);
   ByHand by_hand(p.disagreement, 4);
   Rng rng(5);
-  std::vector<float> s_prev = random_image(rng);
+  std::vector<float> s_prev = sparse_image(rng);
   for (int t = 0; t < 40; ++t) {
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     const int level = random_level(rng);
     const double expected = by_hand.step(s_prev, level, s);
     ASSERT_EQ(signal.step(s_prev, level, s).interest, expected) << t;
@@ -121,12 +108,12 @@ TEST(DisagreementSignal, FollowsItsHeaderStepByStep) {
 TEST(DisagreementSignal, InterestFallsOnARepeatedTransitionAndStaysHighOnNewOnes) {
   Disagreement signal;
   Rng rng(6);
-  const std::vector<float> a = random_image(rng), b = random_image(rng);
+  const std::vector<float> a = sparse_image(rng), b = sparse_image(rng);
   const double first = signal.step(a, 2, b).interest;
   double repeated = 0.0, fresh = 0.0;
   for (int t = 0; t < 3000; ++t) {
     const double r = signal.step(a, 2, b).interest;
-    const double f = signal.step(random_image(rng), random_level(rng), random_image(rng)).interest;
+    const double f = signal.step(sparse_image(rng), random_level(rng), sparse_image(rng)).interest;
     if (t >= 2900) {
       repeated += r / 100;
       fresh += f / 100;
@@ -139,9 +126,9 @@ TEST(DisagreementSignal, InterestFallsOnARepeatedTransitionAndStaysHighOnNewOnes
 TEST(DisagreementSignal, InterestIsFiniteAndNonNegativeOnManyRandomSteps) {
   Disagreement signal;
   Rng rng(7);
-  std::vector<float> s_prev = random_image(rng);
+  std::vector<float> s_prev = sparse_image(rng);
   for (int t = 0; t < 2000; ++t) {
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     const Feedback fb = signal.step(s_prev, random_level(rng), s);
     ASSERT_TRUE(std::isfinite(fb.interest)) << t;
     ASSERT_GE(fb.interest, 0.0) << t;
@@ -156,7 +143,7 @@ TEST(DisagreementSignal, SameSeedSameInterestsAndDifferentSeedDifferent) {
     Rng rng(8);  // the same steps for every seed
     std::vector<double> out;
     for (int t = 0; t < 30; ++t)
-      out.push_back(signal.step(random_image(rng), t % kLevels, random_image(rng)).interest);
+      out.push_back(signal.step(sparse_image(rng), t % kLevels, sparse_image(rng)).interest);
     return out;
   };
   EXPECT_EQ(interests(11), interests(11));
@@ -168,7 +155,7 @@ TEST(DisagreementSignal, StepDoesNotAllocate) {
   Disagreement signal;
   Rng rng(9);
   std::vector<std::vector<float>> images;
-  for (int t = 0; t < 60; ++t) images.push_back(random_image(rng));
+  for (int t = 0; t < 60; ++t) images.push_back(sparse_image(rng));
   const long before = autotelic::testing_support::allocations();
   for (std::size_t t = 1; t < images.size(); ++t)
     signal.step(images[t - 1], static_cast<int>(t % kLevels), images[t]);
@@ -180,7 +167,7 @@ TEST(DisagreementSignal, StepDoesNotAllocate) {
 TEST(DisagreementSignal, ARestoredSignalGoesOnAsTheSavedOne) {
   Disagreement a(params_at_0_3(), 3);
   Rng rng(10);
-  for (int t = 0; t < 200; ++t) a.step(random_image(rng), random_level(rng), random_image(rng));
+  for (int t = 0; t < 200; ++t) a.step(sparse_image(rng), random_level(rng), sparse_image(rng));
   const std::string bytes = saved(*a.signal);
   Disagreement b(params_at_0_3(), 3);
   ByteReader in(bytes);
@@ -188,7 +175,7 @@ TEST(DisagreementSignal, ARestoredSignalGoesOnAsTheSavedOne) {
   EXPECT_EQ(in.remaining(), 0u);
   EXPECT_EQ(saved(*b.signal), bytes);
   for (int t = 0; t < 100; ++t) {
-    const std::vector<float> s_prev = random_image(rng), s = random_image(rng);
+    const std::vector<float> s_prev = sparse_image(rng), s = sparse_image(rng);
     const int level = random_level(rng);
     const Feedback fa = a.step(s_prev, level, s), fb = b.step(s_prev, level, s);
     ASSERT_EQ(fa.interest, fb.interest) << t;
@@ -202,7 +189,7 @@ TEST(DisagreementSignal, TheModelsLearnAndTheSavedStateChanges) {
   Disagreement a;
   const std::string fresh = saved(*a.signal);
   Rng rng(12);
-  for (int t = 0; t < 10; ++t) a.step(random_image(rng), random_level(rng), random_image(rng));
+  for (int t = 0; t < 10; ++t) a.step(sparse_image(rng), random_level(rng), sparse_image(rng));
   const std::string after = saved(*a.signal);
   ASSERT_EQ(after.size(), fresh.size());
   EXPECT_NE(after, fresh);
@@ -214,7 +201,7 @@ TEST(DisagreementSignal, RestoreRefusesTruncatedBytesAndLeavesTheSignalAlone) {
   p.disagreement.hidden = 4;  // a small state, cut everywhere
   Disagreement a(p);
   Rng rng(11);
-  for (int t = 0; t < 5; ++t) a.step(random_image(rng), random_level(rng), random_image(rng));
+  for (int t = 0; t < 5; ++t) a.step(sparse_image(rng), random_level(rng), sparse_image(rng));
   const std::string bytes = saved(*a.signal);
   Disagreement b(p, 2);
   const std::string before = saved(*b.signal);

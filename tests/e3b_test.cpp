@@ -30,12 +30,6 @@ double norm2(const std::vector<float>& v) {
   return s;
 }
 
-std::vector<float> random_image(Rng& rng) {
-  std::vector<float> s(kWidth * kHeight);
-  for (float& v : s) v = rng.uniform() < 0.2 ? static_cast<float>(rng.uniform()) : 0.0f;
-  return s;
-}
-
 struct E3b {
   std::unique_ptr<Signal> signal;
   std::vector<float> map = std::vector<float>(kWidth * kHeight);
@@ -45,12 +39,6 @@ struct E3b {
     return signal->step({s, kNothing, s_prev, level}, map);
   }
 };
-
-std::string saved(const Signal& s) {
-  ByteWriter out;
-  s.save(out);
-  return out.bytes();
-}
 
 std::string saved(const EllipticalBonus& b) {
   ByteWriter out;
@@ -131,9 +119,9 @@ TEST(E3bSignal, TheInterestIsTheBonusOfTheFeaturesBeforeTheyJoinTheTrial) {
   Rng init(3, Stream::kE3b), rng(4);
   IcmNet mirror = make_icm(p.icm.net, init);  // the signal's own networks, drawn as it draws them
   EllipticalBonus bonus = make_elliptical_bonus(p.icm.net.features, p.e3b.ridge);
-  std::vector<float> s_prev = random_image(rng);
+  std::vector<float> s_prev = sparse_image(rng);
   for (int t = 0; t < 60; ++t) {
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     icm_observe(mirror, s_prev, t % 9, s);
     const double expected = elliptical_bonus(bonus, mirror.phi);
     if (t == 0) {
@@ -150,11 +138,11 @@ TEST(E3bSignal, TheBonusLiesBetweenZeroAndTheFreshBonusOverManyRandomImages) {
   E3b e3b(p, 5);
   Rng init(5, Stream::kE3b), rng(6);
   IcmNet mirror = make_icm(p.icm.net, init);  // gives each step's phi
-  std::vector<float> s_prev = random_image(rng);
+  std::vector<float> s_prev = sparse_image(rng);
   int reinforced = 0;
   for (int t = 0; t < 3000; ++t) {
     if (t % 1000 == 0) e3b.signal->begin_trial();  // trials of a thousand steps
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     const int level = static_cast<int>(rng.uniform() * 9);
     icm_observe(mirror, s_prev, level, s);
     const double fresh = norm2(mirror.phi) / p.e3b.ridge;
@@ -173,7 +161,7 @@ TEST(E3bSignal, ATrialStartForgetsTheTrialsFeaturesButNotTheNetworks) {
   E3b e3b(p, 7);
   Rng init(7, Stream::kE3b), rng(8);
   IcmNet mirror = make_icm(p.icm.net, init);  // trained alongside, never reset
-  const std::vector<float> a = random_image(rng);
+  const std::vector<float> a = sparse_image(rng);
   double first = 0.0, last = 0.0;
   for (int t = 0; t < 30; ++t) {
     icm_observe(mirror, a, 4, a);
@@ -192,7 +180,7 @@ TEST(E3bSignal, ALegStartKeepsTheTrialsFeatures) {
   const SignalParams p = params_at_0_3();
   E3b e3b(p, 7);
   Rng rng(8);
-  const std::vector<float> a = random_image(rng);
+  const std::vector<float> a = sparse_image(rng);
   double first = 0.0;
   for (int t = 0; t < 30; ++t) {
     const double interest = e3b.step(a, 4, a).interest;
@@ -205,7 +193,7 @@ TEST(E3bSignal, ALegStartKeepsTheTrialsFeatures) {
 TEST(E3bSignal, StepDoesNotAllocate) {
   E3b e3b;
   Rng rng(8);
-  const std::vector<float> a = random_image(rng), b = random_image(rng);
+  const std::vector<float> a = sparse_image(rng), b = sparse_image(rng);
   e3b.step(a, 1, b);
   const long before = autotelic::testing_support::allocations();
   for (int t = 0; t < 20; ++t) e3b.step(t % 2 ? a : b, t % 9, t % 2 ? b : a);
@@ -217,9 +205,9 @@ TEST(E3bSignal, StepDoesNotAllocate) {
 TEST(E3bSignal, RestoreIntoAFreshSignalGivesTheSameFeedbacksAndBytes) {
   E3b a;
   Rng rng(9);
-  std::vector<float> s_prev = random_image(rng);
+  std::vector<float> s_prev = sparse_image(rng);
   for (int t = 0; t < 50; ++t) {  // mid-trial: C holds 50 features
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     a.step(s_prev, t % 9, s);
     s_prev = s;
   }
@@ -230,7 +218,7 @@ TEST(E3bSignal, RestoreIntoAFreshSignalGivesTheSameFeedbacksAndBytes) {
   EXPECT_EQ(in.remaining(), 0u);
   EXPECT_EQ(saved(*b.signal), bytes);
   for (int t = 0; t < 50; ++t) {
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     ASSERT_TRUE(same(a.step(s_prev, t % 9, s), b.step(s_prev, t % 9, s))) << t;
     ASSERT_EQ(a.map, b.map) << t;
     s_prev = s;
@@ -241,7 +229,7 @@ TEST(E3bSignal, RestoreIntoAFreshSignalGivesTheSameFeedbacksAndBytes) {
 TEST(E3bSignal, RestoreRefusesTruncatedBytesAndKeepsItsState) {
   E3b a;
   Rng rng(10);
-  const std::vector<float> x = random_image(rng), y = random_image(rng);
+  const std::vector<float> x = sparse_image(rng), y = sparse_image(rng);
   a.step(x, 6, y);
   a.step(y, 2, x);
   const std::string bytes = saved(*a.signal);
@@ -275,7 +263,7 @@ TEST(E3bSignal, TheRidgeKeySetsTheFreshBonus) {
   E3b e3b(p, 3);
   Rng init(3, Stream::kE3b), rng(4);
   IcmNet mirror = make_icm(p.icm.net, init);
-  const std::vector<float> s_prev = random_image(rng), s = random_image(rng);
+  const std::vector<float> s_prev = sparse_image(rng), s = sparse_image(rng);
   icm_observe(mirror, s_prev, 0, s);
   const double expected = norm2(mirror.phi) / 2.0;
   EXPECT_NEAR(e3b.step(s_prev, 0, s).interest, expected, kRelTol * expected);

@@ -22,12 +22,6 @@ using namespace autotelic::signal_testing;
 
 namespace {
 
-std::vector<float> random_image(Rng& rng) {
-  std::vector<float> s(kWidth * kHeight);
-  for (float& v : s) v = static_cast<float>(rng.uniform());
-  return s;
-}
-
 struct Episodic {
   std::unique_ptr<Signal> signal;
   std::vector<float> map = std::vector<float>(kWidth * kHeight);
@@ -37,12 +31,6 @@ struct Episodic {
     return signal->step({s, kNothing, s_prev, level}, map);
   }
 };
-
-std::string saved(const Signal& s) {
-  ByteWriter out;
-  s.save(out);
-  return out.bytes();
-}
 
 }  // namespace
 

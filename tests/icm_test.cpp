@@ -22,13 +22,6 @@ using namespace autotelic::signal_testing;
 
 namespace {
 
-// A camera-like image: about a fifth of the pixels lit, uniform in [0, 1].
-std::vector<float> random_image(Rng& rng) {
-  std::vector<float> s(kWidth * kHeight);
-  for (float& v : s) v = rng.uniform() < 0.2 ? static_cast<float>(rng.uniform()) : 0.0f;
-  return s;
-}
-
 // A bright bar 3 columns wide, its left column at `col`.
 std::vector<float> bar(int col) {
   std::vector<float> g(kWidth * kHeight, 0.0f);
@@ -48,12 +41,6 @@ struct Icm {
   }
 };
 
-std::string saved(const Signal& s) {
-  ByteWriter out;
-  s.save(out);
-  return out.bytes();
-}
-
 bool same(const Feedback& a, const Feedback& b) {
   return a.r == b.r && a.tau == b.tau && a.interest == b.interest;
 }
@@ -65,9 +52,9 @@ TEST(IcmSignal, TheInterestIsTheForwardModelsMissBeforeItLearns) {
   Icm icm(p, 3);
   Rng init(3, Stream::kIcm), rng(4);
   IcmNet mirror = make_icm(p.icm.net, init);  // the signal's own networks, drawn as it draws them
-  std::vector<float> s_prev = random_image(rng);
+  std::vector<float> s_prev = sparse_image(rng);
   for (int t = 0; t < 30; ++t) {
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     const int level = t % 9;
     const double expected = icm_observe(mirror, s_prev, level, s).forward;
     ASSERT_EQ(icm.step(s_prev, level, s).interest, expected) << t;
@@ -95,10 +82,10 @@ TEST(IcmSignal, InterestFallsOnATransitionSeenAgainAndAgain) {
 TEST(IcmSignal, TheInterestIsFiniteAndNotNegativeOverManyRandomTransitions) {
   Icm icm;
   Rng rng(5);
-  std::vector<float> s_prev = random_image(rng);
+  std::vector<float> s_prev = sparse_image(rng);
   int reinforced = 0;
   for (int t = 0; t < 2000; ++t) {
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     const Feedback fb = icm.step(s_prev, static_cast<int>(rng.uniform() * 9), s);
     ASSERT_TRUE(std::isfinite(fb.interest)) << t;
     ASSERT_GE(fb.interest, 0.0) << t;
@@ -112,7 +99,7 @@ TEST(IcmSignal, TheInterestIsFiniteAndNotNegativeOverManyRandomTransitions) {
 TEST(IcmSignal, StepDoesNotAllocate) {
   Icm icm;
   Rng rng(6);
-  const std::vector<float> a = random_image(rng), b = random_image(rng);
+  const std::vector<float> a = sparse_image(rng), b = sparse_image(rng);
   icm.step(a, 1, b);
   const long before = autotelic::testing_support::allocations();
   for (int t = 0; t < 20; ++t) icm.step(t % 2 ? a : b, t % 9, t % 2 ? b : a);
@@ -124,9 +111,9 @@ TEST(IcmSignal, StepDoesNotAllocate) {
 TEST(IcmSignal, RestoreIntoAFreshSignalGivesTheSameFeedbacksAndBytes) {
   Icm a;
   Rng rng(7);
-  std::vector<float> s_prev = random_image(rng);
+  std::vector<float> s_prev = sparse_image(rng);
   for (int t = 0; t < 50; ++t) {
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     a.step(s_prev, t % 9, s);
     s_prev = s;
   }
@@ -137,7 +124,7 @@ TEST(IcmSignal, RestoreIntoAFreshSignalGivesTheSameFeedbacksAndBytes) {
   EXPECT_EQ(in.remaining(), 0u);
   EXPECT_EQ(saved(*b.signal), bytes);
   for (int t = 0; t < 50; ++t) {
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     ASSERT_TRUE(same(a.step(s_prev, t % 9, s), b.step(s_prev, t % 9, s))) << t;
     ASSERT_EQ(a.map, b.map) << t;
     s_prev = s;
@@ -173,16 +160,16 @@ TEST(IcmSignal, RestoreRefusesNetworksOfOtherSizes) {
 TEST(IcmSignal, TheNetworksAndTheBaselineSpanLegs) {
   Icm a, b;
   Rng rng(8);
-  std::vector<float> s_prev = random_image(rng);
+  std::vector<float> s_prev = sparse_image(rng);
   for (int t = 0; t < 40; ++t) {
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     a.step(s_prev, t % 9, s);
     b.step(s_prev, t % 9, s);
     s_prev = s;
   }
   a.signal->reset();
   EXPECT_EQ(saved(*a.signal), saved(*b.signal));
-  const std::vector<float> s = random_image(rng);
+  const std::vector<float> s = sparse_image(rng);
   EXPECT_TRUE(same(a.step(s_prev, 3, s), b.step(s_prev, 3, s)));
 }
 
@@ -191,9 +178,9 @@ TEST(IcmSignal, SameSeedSameInterestsAndDifferentSeedDifferent) {
     Icm icm(params_at_0_3(), seed);
     Rng rng(9);  // the same images for every seed
     std::vector<double> out;
-    std::vector<float> s_prev = random_image(rng);
+    std::vector<float> s_prev = sparse_image(rng);
     for (int t = 0; t < 20; ++t) {
-      const std::vector<float> s = random_image(rng);
+      const std::vector<float> s = sparse_image(rng);
       out.push_back(icm.step(s_prev, t % 9, s).interest);
       s_prev = s;
     }

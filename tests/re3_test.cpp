@@ -24,13 +24,6 @@ using namespace autotelic::signal_testing;
 
 namespace {
 
-// A camera-like image: a fifth of the pixels lit, each uniform in [0, 1].
-std::vector<float> random_image(Rng& rng) {
-  std::vector<float> s(kWidth * kHeight);
-  for (float& v : s) v = rng.uniform() < 0.2 ? static_cast<float>(rng.uniform()) : 0.0f;
-  return s;
-}
-
 SignalParams with(int k, int memory) {
   SignalParams p = params_at_0_3();
   p.re3.k = k;
@@ -45,12 +38,6 @@ struct Re3 {
       : signal(make_signal("re3", p, seed)) {}
   Feedback step(const std::vector<float>& s) { return signal->step({s, kNothing, kNothing, 4}, map); }
 };
-
-std::string saved(const Signal& s) {
-  ByteWriter out;
-  s.save(out);
-  return out.bytes();
-}
 
 // A memory of three known encodings in the plane: (0, 0), (3, 4) and (6, 8), 0, 5 and 10 from the origin.
 VectorMemory three_known() {
@@ -90,7 +77,7 @@ TEST(Re3Signal, ReadsItsSeedsEncoderAgainstTheEncodingsBefore) {
   VectorMemory m = make_vector_memory(p.re3.features, 20);
   std::vector<float> scratch(3);
   for (int t = 0; t < 60; ++t) {
-    const std::vector<float> s = random_image(rng);
+    const std::vector<float> s = sparse_image(rng);
     mlp_forward(encoder, s);
     const double expected = re3_interest(m, encoder.y, 3, scratch);
     memory_add(m, encoder.y);
@@ -130,7 +117,7 @@ TEST(Re3Signal, InterestIsFiniteAndNonNegativeOnManyRandomImages) {
   Rng rng(9);
   double sum = 0.0;
   for (int t = 0; t < 3000; ++t) {  // past the memory's 1000: the ring turns
-    const Feedback fb = re3.step(random_image(rng));
+    const Feedback fb = re3.step(sparse_image(rng));
     ASSERT_TRUE(std::isfinite(fb.interest)) << t;
     ASSERT_GE(fb.interest, 0.0) << t;
     sum += fb.interest;
@@ -142,7 +129,7 @@ TEST(Re3Signal, StepDoesNotAllocate) {
   Re3 re3(with(3, 50));
   Rng rng(10);
   std::vector<std::vector<float>> images;
-  for (int t = 0; t < 120; ++t) images.push_back(random_image(rng));
+  for (int t = 0; t < 120; ++t) images.push_back(sparse_image(rng));
   const long before = autotelic::testing_support::allocations();
   for (const std::vector<float>& s : images) re3.step(s);
   re3.signal->reset();
@@ -155,7 +142,7 @@ TEST(Re3Signal, ARestoredSignalGoesOnAsTheSavedOne) {
     const SignalParams p = with(3, 50);
     Re3 a(p, 3);
     Rng rng(11);
-    for (int t = 0; t < steps; ++t) a.step(random_image(rng));
+    for (int t = 0; t < steps; ++t) a.step(sparse_image(rng));
     const std::string bytes = saved(*a.signal);
     Re3 b(p, 3);
     ByteReader in(bytes);
@@ -163,7 +150,7 @@ TEST(Re3Signal, ARestoredSignalGoesOnAsTheSavedOne) {
     EXPECT_EQ(in.remaining(), 0u);
     EXPECT_EQ(saved(*b.signal), bytes);
     for (int t = 0; t < 100; ++t) {
-      const std::vector<float> s = random_image(rng);
+      const std::vector<float> s = sparse_image(rng);
       const Feedback fa = a.step(s), fb = b.step(s);
       ASSERT_EQ(fa.interest, fb.interest) << t;
       ASSERT_EQ(fa.r, fb.r) << t;

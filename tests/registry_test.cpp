@@ -115,12 +115,6 @@ SignalParams restore_params() {
   return p;
 }
 
-std::string saved(const Signal& s) {
-  autotelic::core::ByteWriter out;
-  s.save(out);
-  return out.bytes();
-}
-
 TEST(Signal, EveryStateSurvivesSaveAndRestoreAfterManyRandomSteps) {
   const SignalParams params = restore_params();
   for (const SignalEntry& e : signal_registry()) {

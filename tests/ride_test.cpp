@@ -22,12 +22,6 @@ using namespace autotelic::signal_testing;
 
 namespace {
 
-std::vector<float> random_image(Rng& rng) {
-  std::vector<float> s(kWidth * kHeight);
-  for (float& v : s) v = static_cast<float>(rng.uniform());
-  return s;
-}
-
 IcmParams frozen() {  // rate 0: the encoder stays as drawn, so the features of an image never change
   IcmParams p;
   p.rate = 0.0f;
@@ -43,12 +37,6 @@ struct Ride {
     return signal->step({s, kNothing, s_prev, level}, map);
   }
 };
-
-std::string saved(const Signal& s) {
-  ByteWriter out;
-  s.save(out);
-  return out.bytes();
-}
 
 }  // namespace
 

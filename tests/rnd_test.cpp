@@ -20,13 +20,6 @@ using namespace autotelic::signal_testing;
 
 namespace {
 
-// A camera-like image: every pixel uniform in [0, 1].
-std::vector<float> random_image(Rng& rng) {
-  std::vector<float> s(kWidth * kHeight);
-  for (float& v : s) v = static_cast<float>(rng.uniform());
-  return s;
-}
-
 SignalParams warmup(int steps) {
   SignalParams p = params_at_0_3();
   p.rnd.warmup_steps = steps;
@@ -39,12 +32,6 @@ struct Rnd {
   explicit Rnd(const SignalParams& p, std::uint64_t seed = 1) : signal(make_signal("rnd", p, seed)) {}
   Feedback step(const std::vector<float>& s) { return signal->step({s, kNothing, kNothing, 4}, map); }
 };
-
-std::string saved(const Signal& s) {
-  ByteWriter out;
-  s.save(out);
-  return out.bytes();
-}
 
 // Where the target's weights lie in the signal's saved state: after the comparison (1 + 8 + 8 bytes), the
 // step count (8) and the net's three sizes (3 x 4); as many floats as the target has.

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include "autotelic/core/bytes.hpp"
+#include "autotelic/core/rng.hpp"
 #include "autotelic/learn/signals/registry.hpp"
 
 namespace autotelic::signal_testing {
@@ -49,6 +51,27 @@ struct Driver {
     return signal->step({s, p_prev, s_prev, level_prev}, map);
   }
 };
+
+// A camera-like image: every pixel uniform in [0, 1].
+inline std::vector<float> random_image(core::Rng& rng) {
+  std::vector<float> s(kWidth * kHeight);
+  for (float& v : s) v = static_cast<float>(rng.uniform());
+  return s;
+}
+
+// A mostly dark image, as the camera's are: each pixel lit (uniform in [0, 1]) with probability 0.2, else 0.
+inline std::vector<float> sparse_image(core::Rng& rng) {
+  std::vector<float> s(kWidth * kHeight);
+  for (float& v : s) v = rng.uniform() < 0.2 ? static_cast<float>(rng.uniform()) : 0.0f;
+  return s;
+}
+
+// A signal's whole saved state.
+inline std::string saved(const Signal& s) {
+  core::ByteWriter out;
+  s.save(out);
+  return out.bytes();
+}
 
 // A square of 2 x 2 error cells whose centroid is (col + 0.5, row + 0.5).
 inline std::vector<float> square(int col, int row) {
