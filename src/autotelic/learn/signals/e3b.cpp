@@ -52,13 +52,15 @@ double elliptical_bonus(EllipticalBonus& b, std::span<const float> phi) {
   return s;
 }
 
-void elliptical_add(EllipticalBonus& b, std::span<const float> phi) {
-  const double denom = 1.0 + elliptical_bonus(b, phi);  // 1 + phi^T C^-1 phi, with u = C^-1 phi
+double elliptical_add(EllipticalBonus& b, std::span<const float> phi) {
+  const double bonus = elliptical_bonus(b, phi);  // phi^T C^-1 phi, with u = C^-1 phi
+  const double denom = 1.0 + bonus;
   const std::size_t d = n(b.dim);
   // u_i u_j = u_j u_i, so C^-1 stays exactly symmetric.
   for (std::size_t i = 0; i < d; ++i) {
     for (std::size_t j = 0; j < d; ++j) b.c_inv[i * d + j] -= b.u[i] * b.u[j] / denom;
   }
+  return bonus;
 }
 
 void save_elliptical(const EllipticalBonus& b, core::ByteWriter& out) {
@@ -98,8 +100,7 @@ class E3bSignal final : public Signal {
     // Step 3: the networks learn the transition; phi(S_t), taken before their update, against this trial's
     // earlier features gives the bonus, then joins them.
     icm_observe(net_, in.s_prev, in.level_prev, in.s);
-    const double interest = elliptical_bonus(bonus_, net_.phi);
-    elliptical_add(bonus_, net_.phi);
+    const double interest = elliptical_add(bonus_, net_.phi);
     return route_.follow(interest, map);
   }
 

@@ -54,8 +54,9 @@ void elliptical_reset(EllipticalBonus& b);
 /// C^-1[i][j] phi_j). Changes nothing but the scratch.
 double elliptical_bonus(EllipticalBonus& b, std::span<const float> phi);
 
-/// C <- C + phi phi^T: with u = C^-1 phi, C^-1 <- C^-1 - u u^T / (1 + phi^T u) (Sherman-Morrison).
-void elliptical_add(EllipticalBonus& b, std::span<const float> phi);
+/// C <- C + phi phi^T: with u = C^-1 phi, C^-1 <- C^-1 - u u^T / (1 + phi^T u) (Sherman-Morrison). Returns
+/// phi's bonus before it joined (elliptical_bonus's, from the same u).
+double elliptical_add(EllipticalBonus& b, std::span<const float> phi);
 
 /// Appends dim and C^-1.
 void save_elliptical(const EllipticalBonus& b, core::ByteWriter& out);
