@@ -224,7 +224,7 @@ std::vector<MeasureColumn> measure_columns(const Config& config) {
 // of its own, from which step() and info() make Python's values.
 class EnvCore {
  public:
-  EnvCore(const Config& config, const RewardParts& reward, const std::string& reward_scale)
+  EnvCore(const Config& config, const RewardParts& reward, const std::string& reward_scale, bool continuing)
       : vec_(config, reward_terms(reward, config), 1, 1, reward_scaling(reward_scale)),
         buffers_(1, 0, vec_.bodies, experiment::has_drive_measures(config)),
         out_(buffers_.out()),
@@ -232,6 +232,7 @@ class EnvCore {
         drives_(experiment::has_drive_measures(config)),
         measures_(measure_columns(config)) {
     out_.obs = nullptr;  // observation() copies S from the world
+    vec_.envs[0].continuing = continuing;
     for (const std::string& name : io::body_names(config)) names_.push_back(py::str(name));
   }
 
@@ -265,7 +266,7 @@ class EnvCore {
       set(dp, keys_.visible, to_python(b.visible[0]));
     }
     set(dp, keys_.leg, b.leg[0] == 0 ? keys_.leftward : keys_.rightward);
-    set(dp, keys_.trial, PyLong_FromLong(1));
+    set(dp, keys_.trial, PyLong_FromLong(vec_.envs[0].run->trials_before + 1));  // the world's
     set(dp, keys_.step, to_python(b.step[0]));
     set(dp, keys_.interest, to_python(b.interest[0]));
     set(dp, keys_.tss, to_python(b.tss[0]));
@@ -372,7 +373,7 @@ class EnvCore {
 class VectorEnvCore {
  public:
   VectorEnvCore(const Config& config, const RewardParts& reward, int num_envs, int threads,
-                const std::string& reward_scale)
+                const std::string& reward_scale, bool continuing)
       : vec_(config, reward_terms(reward, config), num_envs, threads, reward_scaling(reward_scale)),
         n_(num_envs),
         buffers_(num_envs, 0, vec_.bodies, false),
@@ -392,6 +393,7 @@ class VectorEnvCore {
     none_ = py::array_t<bool>(n_);
     std::fill(none_.mutable_data(), none_.mutable_data() + n_, false);
     py::detail::array_proxy(none_.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    for (experiment::Env& e : vec_.envs) e.continuing = continuing;
     levels_.assign(n_, sim::kStopLevel);
     if (mobile_) drive_levels_.assign(n_, sim::kStopLevel);
     const auto& c = config.camera;
@@ -679,8 +681,8 @@ void bind_envs(py::module_& m) {
       "The reward of an env of `config` given none: [(\"score\", 1.0)] where a body carries the legs, else "
       "the config's learning.signal (a mix: its parts), as [(name, weight), ...].");
   py::class_<EnvCore>(m, "EnvCore", "One environment's core (experiment/env.hpp): ArenaEnv's.")
-      .def(py::init<const Config&, const RewardParts&, const std::string&>(), py::arg("config"),
-           py::arg("reward"), py::arg("reward_scale") = "none")
+      .def(py::init<const Config&, const RewardParts&, const std::string&, bool>(), py::arg("config"),
+           py::arg("reward"), py::arg("reward_scale") = "none", py::arg("continuing") = false)
       .def("reset", &EnvCore::reset, py::arg("seed"), py::arg("restart") = false,
            "A new episode of run seed `seed`; its first observation. With `restart` the curiosity module and "
            "the reward's scaling are made new from `seed`, else they keep learning.")
@@ -699,8 +701,9 @@ void bind_envs(py::module_& m) {
 
   py::class_<VectorEnvCore>(m, "VectorEnvCore",
                             "A batch of environments (experiment/vector_env.hpp): VectorArenaEnv's core.")
-      .def(py::init<const Config&, const RewardParts&, int, int, const std::string&>(), py::arg("config"),
-           py::arg("reward"), py::arg("num_envs"), py::arg("threads"), py::arg("reward_scale") = "none")
+      .def(py::init<const Config&, const RewardParts&, int, int, const std::string&, bool>(),
+           py::arg("config"), py::arg("reward"), py::arg("num_envs"), py::arg("threads"),
+           py::arg("reward_scale") = "none", py::arg("continuing") = false)
       .def(
           "reset", &VectorEnvCore::reset, py::arg("seeds"), py::arg("restart"),
           "Every env reset with its seed: (obs, infos). Env i's curiosity module and reward scaling are made "

@@ -145,6 +145,13 @@ class ArenaEnv(_Base):
     ``ac.reward_rate``. ``render_mode``: "rgb_array" (the arena from above beside the
     camera image, uint8 H x W x 3), "ansi" (text) or None.
 
+    ``continuing``: False (the default): every reset starts a new world, the robot at its first place with
+    full energy and the food where the config puts it. True: the episodes are the trials of one world that
+    goes on, as a C++ run's do: ``reset()`` without a seed after an episode's end starts the world's next
+    trial where the last one left the robot, its drives and the food (eaten food back at random places),
+    and ``info["trial"]`` counts the world's trials; ``reset(seed=s)``, or one before any episode ended,
+    starts a new world.
+
     The observation is the (10, 40) float32 camera image in [0, 1], a ``Box``. When the config's ``senses``
     are more than the camera (``set={"senses": ["camera", "sonar"]}``, configs/sonar.toml) it is a dict of
     each sense's bank of S_t, name -> (height, width) float32 (the sonar ring (1, 16), the compass (1, 12),
@@ -177,9 +184,12 @@ class ArenaEnv(_Base):
     metadata = {"render_modes": ["rgb_array", "ansi"], "render_fps": 10}
 
     def __init__(self, config=None, *, render_mode: Optional[str] = None, reward: Optional[Reward] = None,
-                 reward_scale: str = "none"):
+                 reward_scale: str = "none", continuing: bool = False):
         from . import _as_config  # noqa: PLC0415 - the package imports this module
 
+        if not isinstance(continuing, (bool, np.bool_)):
+            raise ValueError(f"continuing: expected True or False, got {continuing!r}")
+        self.continuing = bool(continuing)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode: expected one of {self.metadata['render_modes']} or None, got {render_mode!r}")
         self.config = _as_config(config)
@@ -187,7 +197,8 @@ class ArenaEnv(_Base):
         self._reward_given = reward
         self.reward_kind = _resolved_reward(reward, self.config)
         self.reward_scale = _reward_scale(reward_scale)
-        self._core = _core.EnvCore(self.config._core, _reward_parts(self.reward_kind), self.reward_scale)
+        self._core = _core.EnvCore(self.config._core, _reward_parts(self.reward_kind), self.reward_scale,
+                                   self.continuing)
         self.observation_space = _observation_space(self.config)
         self.action_space = _action_space(self._core)
         self.reward_range = _reward_range(self.reward_kind, self.reward_scale)
@@ -197,8 +208,9 @@ class ArenaEnv(_Base):
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         """A new run of the world: with ``seed`` its run.seed (and the env's generator reseeded), else a seed
-        drawn from the env's generator. With ``seed`` the curiosity module and the reward's scaling are made
-        new from it too (the same seed and actions give the same episode); without, they keep learning.
+        drawn from the env's generator (a ``continuing`` env whose episode ended: the world's next trial). With
+        ``seed`` the curiosity module and the reward's scaling are made new from it too (the same seed and
+        actions give the same episode); without, they keep learning.
         ``options`` may hold {"config": Config} (a new env of that config). Returns (obs, info)."""
         if seed is not None:
             run_seed = _seed_of(seed)
@@ -211,7 +223,8 @@ class ArenaEnv(_Base):
 
             self.config = _as_config(options["config"])
             self.reward_kind = _resolved_reward(self._reward_given, self.config)
-            self._core = _core.EnvCore(self.config._core, _reward_parts(self.reward_kind), self.reward_scale)
+            self._core = _core.EnvCore(self.config._core, _reward_parts(self.reward_kind), self.reward_scale,
+                                       self.continuing)
             self.reward_range = _reward_range(self.reward_kind, self.reward_scale)
             self.observation_space = _observation_space(self.config)
             self.action_space = _action_space(self._core)

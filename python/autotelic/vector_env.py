@@ -52,6 +52,9 @@ class VectorArenaEnv(_Base):
     than the camera (the config's ``senses``) a dict of each sense's (num_envs, height, width) bank, and
     ``single_observation_space`` and ``observation_space`` are ``Dict`` spaces of one ``Box`` per sense.
 
+    ``continuing``: as ArenaEnv's; True: each env's episodes are the trials of its one world that goes on
+    (an autoreset and an unseeded reset after an episode's end start its next trial), as a C++ run's.
+
     ``threads``: how many threads step the batch (never more than ``num_envs``); 0: the cores this process may
     use, in a pool that times the batch on one thread and on all and uses the faster (a cheap batch, such as
     ``reward="score"``'s, is faster on one: waking the others costs more than they save), probing again every
@@ -64,7 +67,7 @@ class VectorArenaEnv(_Base):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10, **_AUTORESET}
 
     def __init__(self, num_envs: int, config=None, *, reward: Optional[Reward] = None, threads: int = 0,
-                 render_mode: Optional[str] = None, reward_scale: str = "none"):
+                 render_mode: Optional[str] = None, reward_scale: str = "none", continuing: bool = False):
         from . import _as_config  # noqa: PLC0415 - the package imports this module
         import os  # noqa: PLC0415
 
@@ -78,13 +81,16 @@ class VectorArenaEnv(_Base):
             raise ValueError(f"threads: expected 0 (the machine's cores) or more, got {threads}")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode: expected one of {self.metadata['render_modes']} or None, got {render_mode!r}")
+        if not isinstance(continuing, (bool, np.bool_)):
+            raise ValueError(f"continuing: expected True or False, got {continuing!r}")
+        self.continuing = bool(continuing)
         self.config = _as_config(config)
         self.num_envs = int(num_envs)
         self.render_mode = render_mode
         self.reward_kind = _resolved_reward(reward, self.config)
         self.reward_scale = _reward_scale(reward_scale)
         self._core = _core.VectorEnvCore(self.config._core, _reward_parts(self.reward_kind), self.num_envs,
-                                         int(threads), self.reward_scale)
+                                         int(threads), self.reward_scale, self.continuing)
         self.single_observation_space = _observation_space(self.config)
         self.observation_space = _observation_space(self.config, self.num_envs)
         if self._core.mobile:  # a turn and a drive level per env

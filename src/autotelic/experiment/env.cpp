@@ -110,16 +110,23 @@ Env make_env(const Config& config, const std::vector<RewardTerm>& terms, learn::
 }
 
 void reset_env(Env& env, std::uint64_t seed, ModuleReset module) {
-  env.seed = seed;
-  env.config.run.seed = seed;
-  env.run = std::make_unique<RunState>(start_run(env.config));
-  auto action = std::make_unique<agent::ActionController>();
-  env.action = action.get();
-  env.run->controller = std::move(action);
-  // Who is there in trial 1, as the first step() will say; S_0 from a copy of the world stream, since the
+  const bool goes_on = env.continuing && module == ModuleReset::kKeep && env.run && !env.run->trials.empty();
+  if (goes_on) {
+    // The world's next trial: its row is the next, the world stream and the state are the last trial's.
+    env.run->trials_before += static_cast<int>(env.run->trials.size());
+    env.run->trials.clear();
+  } else {
+    env.seed = seed;
+    env.config.run.seed = seed;
+    env.run = std::make_unique<RunState>(start_run(env.config));
+    auto action = std::make_unique<agent::ActionController>();
+    env.action = action.get();
+    env.run->controller = std::move(action);
+  }
+  // Who is there in the trial, as the first step() will say; S_0 from a copy of the world stream, since the
   // first step() starts the trial (and renders again) before it observes.
   sim::World& world = env.run->world;
-  sim::start_trial(env.config.world, world.state, 1);
+  sim::start_trial(env.config.world, world.state, current_trial(*env.run));
   core::Rng copy = env.run->world_rng;
   sim::observe(world, copy);
   if (module == ModuleReset::kRestart) {
@@ -134,7 +141,7 @@ void reset_env(Env& env, std::uint64_t seed, ModuleReset module) {
     learn::begin_leg_curiosity(*env.curiosity);
   }
   fill_error(env);
-  learn::begin_episode(env.return_scale);
+  if (!goes_on) learn::begin_episode(env.return_scale);  // a world that goes on has one discounted return
   env.episode_return = 0.0;
   env.interest_sum = env.tss_sum = 0.0;
   env.compared_steps = 0;

@@ -64,6 +64,10 @@ struct Env {
   std::uint64_t seed = 0;                             ///< the seed of the last reset
   double half_fov_rad = 0.0;
   bool mobile = false;  ///< robot.mobile: an action is a turn level and a drive level (docs/how-to/drives.md)
+  /// The world goes on (docs/python.md): a kKeep reset after an episode's end starts the world's next trial
+  /// where the last one left it (the robot, its drives, the food, the world stream), as a run's next trial
+  /// starts; a kRestart reset, or one before any episode ended, starts a new world.
+  bool continuing = false;
   double episode_return = 0.0;  ///< the sum of the rewards since the last reset
   /// The module's sums over the episode's compared steps (CuriosityStep::compared): at the trial's end its
   /// row's interest_mean and tss are their means, as a learner's run has them (TrialMeasures).
@@ -93,7 +97,8 @@ enum class ModuleReset {
              ///< state and the reward's running spreads; the same seed and actions then give the same episode
 };
 
-/// A new episode: run seed `seed`'s world at the start of its first trial, observed: S_0. The
+/// A new episode: run seed `seed`'s world at the start of its first trial, observed: S_0 (an env that goes
+/// on, reset with kKeep after an episode's end: the same world at its next trial, `seed` unused). The
 /// curiosity module is kept or made new as `module` says (made from `seed` if there is none) and begins a leg.
 /// Allocates.
 void reset_env(Env& env, std::uint64_t seed, ModuleReset module = ModuleReset::kKeep);

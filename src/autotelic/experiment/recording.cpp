@@ -117,7 +117,7 @@ void record_step(TrialRecording& rec, const StepView& v) {
 void Recorder::on_leg_start(const RunState& state, sim::Leg leg) {
   if (leg != sim::Leg::kLeftward) return;  // a trial starts with its leftward leg
   current_ = nullptr;
-  const int trial = static_cast<int>(state.trials.size()) + 1;
+  const int trial = current_trial(state);
   for (TrialRecording& tr : recording_.trials) {
     if (tr.trial == trial) {
       tr.steps = 0;

@@ -78,7 +78,7 @@ void observe_now(RunState& s) {
 
 void end_trial(RunState& s) {
   TrialRecord row;
-  row.trial = static_cast<int>(s.trials.size()) + 1;
+  row.trial = current_trial(s);
   row.steps = s.step_in_trial;
   for (Observer* o : s.observers) o->on_trial_end(s, row);
   s.trials.push_back(row);
@@ -93,7 +93,7 @@ Boundary step(RunState& s) {
   if (!s.in_trial) {
     s.in_trial = true;
     s.step_in_trial = 0;
-    sim::start_trial(world.arena, world.state, static_cast<int>(s.trials.size()) + 1);  // who is there
+    sim::start_trial(world.arena, world.state, current_trial(s));  // who is there
     s.controller->begin_trial();
     start_leg(s, sim::Leg::kLeftward);
   }
@@ -109,7 +109,7 @@ Boundary step(RunState& s) {
   ++s.steps_done;
   ++s.step_in_trial;
   StepView view;
-  view.trial = static_cast<int>(s.trials.size()) + 1;
+  view.trial = current_trial(s);
   view.step_in_trial = s.step_in_trial;
   view.leg = world.state.leg;
   view.world = &world;

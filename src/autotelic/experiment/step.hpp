@@ -35,10 +35,12 @@ struct RunState {
   std::unique_ptr<BodyAttention> attention;       ///< the measures per body, the second
   std::unique_ptr<DriveMeasures> drives;  ///< the drives' measures, the third (a mobile robot or drives on)
   std::vector<TrialRecord> trials;        ///< the trials done so far, in order
-  long long steps_done = 0;               ///< steps of the run so far
-  bool in_trial = false;                  ///< a trial has started and not ended
-  int step_in_trial = 0;                  ///< steps of the current trial so far
-  bool observed = false;  ///< step 1 of the next step is done (observe_ahead): world.frame shows S_t
+  int trials_before =
+      0;  ///< trials of the world before trials' first (an env that goes on: experiment/env.hpp)
+  long long steps_done = 0;  ///< steps of the run so far
+  bool in_trial = false;     ///< a trial has started and not ended
+  int step_in_trial = 0;     ///< steps of the current trial so far
+  bool observed = false;     ///< step 1 of the next step is done (observe_ahead): world.frame shows S_t
   std::vector<Observer*> observers;  ///< called in order; measures first; not owned
 };
 
@@ -76,6 +78,11 @@ void run_trial(RunState& state);
 void run_to_end(RunState& state);
 
 /// True when every trial of the config is done.
+/// The number of the trial going on or next, from 1.
+inline int current_trial(const RunState& s) {
+  return s.trials_before + static_cast<int>(s.trials.size()) + 1;
+}
+
 inline bool run_finished(const RunState& s) {
   return static_cast<int>(s.trials.size()) >= s.config.run.trials;
 }
