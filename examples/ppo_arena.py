@@ -26,7 +26,12 @@ ppo.rollout_steps --num-steps with --num-envs 1 (its one stream of experience), 
 ppo.minibatches --num-minibatches, ppo.lr --learning-rate, ppo.clip --clip-coef, ppo.gamma --gamma,
 ppo.lambda --gae-lambda, ppo.vf_coef --vf-coef, ppo.ent_coef --ent-coef, ppo.max_grad_norm --max-grad-norm,
 ppo.hidden --hidden; and --no-anneal-lr, --norm-adv, --norm-reward (the return's running std), --prev-action
-(its inputs are S and Min). --set passes config keys as `autotelic run --set` does.
+(its inputs are S and Min), --continuing (its world goes on from trial to trial, as the run's does). --set
+passes config keys as `autotelic run --set` does.
+
+The layers multiply with torch's matrix product where an optimised BLAS is loaded (Debian's OpenBLAS, which
+scripts/deps installs), else as 1 x 1 convolutions, which Debian's torch runs in oneDNN, faster than the
+reference BLAS (--linear).
 
 With --run-dir DIR the run is also an autotelic run folder (autotelic.RunRecorder): config.toml,
 agent.json (this script, its reward and its settings), trials.csv (one row per finished episode: the world's
@@ -88,6 +93,9 @@ def parse_args(argv=None) -> argparse.Namespace:
                    help="the agent's seed: torch, numpy, env i's first reset seed + i, the run folder's run.seed")
     p.add_argument("--threads", type=int, default=1, help="threads stepping the envs (0: one per core)")
     p.add_argument("--torch-threads", type=int, default=1, help="torch.set_num_threads")
+    p.add_argument("--linear", choices=("auto", "matmul", "conv"), default="auto",
+                   help="how the layers multiply: torch's matrix product, a 1 x 1 convolution (faster where "
+                        "the BLAS is the reference one), or auto: matmul where an optimised BLAS is loaded")
     p.add_argument("--out", default=None, help="CSV, one row per finished episode")
     p.add_argument("--plot", default=None, help="PNG of score, visible and attention per body")
     p.add_argument("--run-dir", default=None, metavar="DIR",
@@ -109,6 +117,8 @@ def parse_args(argv=None) -> argparse.Namespace:
                    help="stop an update's epochs past this KL (None: never)")
     p.add_argument("--hidden", type=int, default=64,
                    help="units in each of the two hidden layers (ppo.hidden)")
+    p.add_argument("--continuing", action=flag, default=False,
+                   help="the envs' worlds go on from trial to trial, as a C++ run's (VectorArenaEnv continuing)")
     p.add_argument("--prev-action", action=flag, default=False,
                    help="append the previous step's action levels / 8 (the paper's Min) to the observation")
     p.add_argument("--norm-reward", action=flag, default=True,
@@ -125,12 +135,30 @@ def parse_args(argv=None) -> argparse.Namespace:
     return args
 
 
-class Linear(nn.Linear):
-    """nn.Linear (the same parameters and maths) computed as a 1 x 1 convolution. Debian's torch does its
-    matrix products in the reference BLAS and its convolutions in oneDNN: this way PPO runs ~4x faster."""
+class ConvLinear(nn.Linear):
+    """nn.Linear (the same parameters and maths) computed as a 1 x 1 convolution, for a torch whose matrix
+    products go to the reference BLAS (Debian's, without OpenBLAS): its convolutions are oneDNN's, ~4x faster."""
 
     def forward(self, x):
         return F.conv2d(x[:, :, None, None], self.weight[:, :, None, None], self.bias).flatten(1)
+
+
+def optimised_blas() -> bool:
+    """Whether torch's matrix products go to an optimised BLAS: on Linux, whether this process has OpenBLAS,
+    BLIS or MKL loaded (Debian's torch takes whichever libblas.so.3 the system selects); elsewhere True."""
+    try:
+        with open("/proc/self/maps") as f:
+            maps = f.read()
+    except OSError:
+        return True
+    return any(name in maps for name in ("openblas", "blis", "libmkl"))
+
+
+def linear_choice(choice: str) -> str:
+    """--linear as used: "matmul" or "conv"; "auto" is matmul with an optimised BLAS."""
+    if choice == "auto":
+        return "matmul" if optimised_blas() else "conv"
+    return choice
 
 
 def layer_init(layer: nn.Linear, std: float = np.sqrt(2), bias_const: float = 0.0) -> nn.Linear:
@@ -144,15 +172,15 @@ class Agent(nn.Module):
     """Separate actor and critic MLPs (inputs-hidden-hidden, tanh) on the flattened observation; the actor
     has one categorical head per action group (``nvec``: [9], or [9, 9]: a mobile robot's turn and drive)."""
 
-    def __init__(self, inputs: int, nvec, hidden: int):
+    def __init__(self, inputs: int, nvec, hidden: int, linear=nn.Linear):
         super().__init__()
         self.nvec = [int(k) for k in nvec]
         actions = sum(self.nvec)
 
         def mlp(outputs, std):
-            return nn.Sequential(layer_init(Linear(inputs, hidden)), nn.Tanh(),
-                                 layer_init(Linear(hidden, hidden)), nn.Tanh(),
-                                 layer_init(Linear(hidden, outputs), std=std))
+            return nn.Sequential(layer_init(linear(inputs, hidden)), nn.Tanh(),
+                                 layer_init(linear(hidden, hidden)), nn.Tanh(),
+                                 layer_init(linear(hidden, outputs), std=std))
 
         self.critic = mlp(1, 1.0)
         self.actor = mlp(actions, 0.01)
@@ -282,9 +310,11 @@ def main(argv=None) -> list:
     torch.manual_seed(args.seed)
     torch.set_num_threads(args.torch_threads)
     torch.use_deterministic_algorithms(True)
+    args.linear = linear_choice(args.linear)  # agent.json records the one used
 
     config = autotelic.load_config(args.config, set=args.set) if args.set else args.config
-    envs = autotelic.VectorArenaEnv(args.num_envs, config, reward=args.reward, threads=args.threads)
+    envs = autotelic.VectorArenaEnv(args.num_envs, config, reward=args.reward, threads=args.threads,
+                                    continuing=args.continuing)
     bodies = list(envs.body_names)
     recorder = None
     if args.run_dir:  # the run as an autotelic run folder: one row per finished episode, as they end
@@ -313,7 +343,7 @@ def main(argv=None) -> list:
     obs_size = next_obs.shape[1]
 
     scale = RewardScale(n, args.gamma) if args.norm_reward else None
-    agent = Agent(obs_size, nvec, args.hidden)
+    agent = Agent(obs_size, nvec, args.hidden, nn.Linear if args.linear == "matmul" else ConvLinear)
     # foreach: one op per step for all the tensors, not one per tensor; the same parameters, bit for bit
     optimizer = optim.Adam(agent.parameters(), lr=args.learning_rate, eps=1e-5, foreach=True)
 

@@ -161,9 +161,9 @@ def test_prev_action_adds_one_input_per_motor_group(ppo, monkeypatch):
     sizes = []
     agent = ppo["Agent"]
 
-    def recording(inputs, nvec, hidden):
+    def recording(inputs, nvec, hidden, *linear):
         sizes.append((inputs, list(nvec)))
-        return agent(inputs, nvec, hidden)
+        return agent(inputs, nvec, hidden, *linear)
 
     monkeypatch.setitem(ppo["main"].__globals__, "Agent", recording)
     common = ["--num-envs", "1", "--num-steps", "16", "--total-steps", "16", "--quiet"]
