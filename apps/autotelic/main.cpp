@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -24,6 +25,8 @@
 #include "autotelic/io/session.hpp"
 #include "autotelic/view/live.hpp"
 #include "autotelic/view/report.hpp"
+#include "autotelic/view/serve_data.hpp"
+#include "serve_cli.hpp"
 #include "sweep_cli.hpp"
 #include "whole_number.hpp"
 
@@ -66,6 +69,7 @@ struct RunArgs {
   std::string init_network;
   bool live = false;
   std::string live_rate;  ///< --live-rate: steps per second or "real" ("": as fast as it goes)
+  autotelic::cli::ServeArgs serve;  ///< --serve [PORT] and its flags
 };
 
 struct EvalArgs {
@@ -160,18 +164,37 @@ void install_test_fault(experiment::Config& c) {
   c.learning.fault_in_update = kill_in_the_update;
 }
 
+// The run with its page served (--serve): the session is run by `session`, its end said by `done`.
+int run_served(const RunArgs& a, const view::ServedFolder& folder, double steps_per_s,
+               const std::function<io::SessionResult(const io::SessionOptions&)>& session,
+               const std::string& done) {
+  io::SessionOptions o = session_options();
+  return autotelic::cli::serve_run(a.serve, folder, steps_per_s, g_stop_signal, o, session,
+                                   [&](const io::SessionResult& r) { return finish(r, done); });
+}
+
 int run_command(const RunArgs& a) {
   install_stop_handlers();
+  const bool serve = a.serve.serve->count() > 0;
+  for (const auto& [given, flag] : {std::pair{a.serve.wait, "--serve-wait"}})
+    if (given && !serve) return report({std::string("run: ") + flag + " goes with --serve"});
+  double steps_per_s = 0.0;
+  if (!a.live_rate.empty()) {
+    if (!a.live && !serve)
+      return report({"run: --live-rate " + a.live_rate + " paces the live view: it needs --live or --serve"});
+    if (const std::string e = view::parse_live_rate(a.live_rate, steps_per_s); !e.empty()) return report({e});
+  }
   if (!a.resume.empty()) {
-    return finish(io::resume(a.resume, default_jobs(a.jobs), session_options()), "finished " + a.resume);
+    const int jobs = default_jobs(a.jobs);
+    if (!serve) return finish(io::resume(a.resume, jobs, session_options()), "finished " + a.resume);
+    view::ServedFolder folder;
+    if (std::string e = view::open_served_folder(a.resume, folder); !e.empty()) return report({"run: " + e});
+    return run_served(
+        a, folder, steps_per_s, [&](const io::SessionOptions& o) { return io::resume(a.resume, jobs, o); },
+        "finished " + a.resume);
   }
   if (a.config.empty() || a.out.empty())
     return report({"run: CONFIG and --out are required (or --resume DIR)"});
-  double steps_per_s = 0.0;
-  if (!a.live_rate.empty()) {
-    if (!a.live) return report({"run: --live-rate " + a.live_rate + " paces the live view: it needs --live"});
-    if (const std::string e = view::parse_live_rate(a.live_rate, steps_per_s); !e.empty()) return report({e});
-  }
   std::vector<std::string> sets = a.sets;
   if (a.seed >= 0) sets.push_back("run.seed=" + std::to_string(a.seed));
   if (a.trials >= 0) sets.push_back("run.trials=" + std::to_string(a.trials));
@@ -186,13 +209,26 @@ int run_command(const RunArgs& a) {
     return report({"--seeds " + a.seeds + ": expected A-B with A <= B (or one seed A)"});
   }
   if (const std::string e = io::check_out_dir(a.out, a.force); !e.empty()) return report({e});
+  const std::string wrote_seeds = "wrote " + std::to_string(seeds.size()) + " seed folders in " + a.out;
+  const std::string wrote_run =
+      "wrote " + a.out + " (" + std::to_string(loaded.config.run.trials) + " trials)";
+  if (serve) {
+    const int jobs = default_jobs(a.jobs);
+    return run_served(
+        a, view::live_folder(a.out, seeds, loaded.config.run.trials), steps_per_s,
+        [&](const io::SessionOptions& o) {
+          return seeds.empty() ? io::run_new(a.out, loaded.config, o)
+                               : io::run_seeds(a.out, loaded.config, seeds, jobs, o);
+        },
+        seeds.empty() ? wrote_run : wrote_seeds);
+  }
   if (!seeds.empty()) {
     return finish(io::run_seeds(a.out, loaded.config, seeds, default_jobs(a.jobs), session_options()),
-                  "wrote " + std::to_string(seeds.size()) + " seed folders in " + a.out);
+                  wrote_seeds);
   }
   return finish(a.live ? run_live(a.out, loaded.config, steps_per_s)
                        : io::run_new(a.out, loaded.config, session_options()),
-                "wrote " + a.out + " (" + std::to_string(loaded.config.run.trials) + " trials)");
+                wrote_run);
 }
 
 // Runs a saved network with learning off and prints its figures; --out also keeps the run folder.
@@ -317,16 +353,18 @@ int main(int argc, char** argv) {
                       "Start the learner from a saved network.bin (same as --set run.init_network=FILE)");
   seeds_opt->excludes(seed_opt);
   resume_opt->excludes(seed_opt)->excludes(seeds_opt);
+  autotelic::cli::add_serve_flags(*run_cmd, run.serve);
   run_cmd
       ->add_flag("--live", run.live,
                  "Show the camera image, the error map, the trial, the score, r and tau in the "
                  "terminal while the run goes (one run, not with --seeds or --resume)")
       ->excludes(seeds_opt)
-      ->excludes(resume_opt);
+      ->excludes(resume_opt)
+      ->excludes(run.serve.serve);
   run_cmd->add_option(
       "--live-rate", run.live_rate,
-      "With --live: hold the run to R steps per second, or \"real\" for 10 (the paper's robot's "
-      "rate); default: as fast as it goes");
+      "With --live or --serve: hold the run to R steps per second, or \"real\" for 10 (the paper's "
+      "robot's rate); default: as fast as it goes");
 
   EvalArgs eval;
   CLI::App* eval_cmd =
@@ -368,6 +406,9 @@ int main(int argc, char** argv) {
   autotelic::cli::SweepArgs sweep;
   CLI::App* sweep_cmd = autotelic::cli::add_sweep_command(app, sweep);
 
+  autotelic::cli::ServeArgs serve;
+  CLI::App* serve_cmd = autotelic::cli::add_serve_command(app, serve);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -388,6 +429,10 @@ int main(int argc, char** argv) {
   if (*report_cmd && report_ma5) return ma5_command(report_dirs, report_out, report_tables);
   if (*report_cmd) return report_command(report_dirs, report_out, report_tables);
   if (*sweep_cmd) return autotelic::cli::sweep_command(sweep);
+  if (*serve_cmd) {
+    install_stop_handlers();
+    return autotelic::cli::serve_command(serve, g_stop_signal);
+  }
   if (*keys_cmd) {
     std::fputs((keys_markdown ? experiment::describe_keys_markdown() : experiment::describe_keys()).c_str(),
                stdout);

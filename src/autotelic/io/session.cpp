@@ -198,7 +198,9 @@ SessionResult drive(Folder& f, Run& run, std::string last_good, const SessionOpt
   RunState& s = run.state;
   Checkpointer checkpointer(f, run, std::move(last_good), options);
   s.observers.push_back(&checkpointer);
-  if (options.watch != nullptr) s.observers.push_back(options.watch);
+  experiment::Observer* watch = options.watch;
+  if (watch == nullptr && options.watch_run) watch = options.watch_run(f.dir.string(), s.config);
+  if (watch != nullptr) s.observers.push_back(watch);
   while (!experiment::run_finished(s) && !checkpointer.result) experiment::run_trial(s);
   if (std::string e = checkpointer.wait(); !e.empty()) return {kExitIo, e};
   if (checkpointer.result) return *checkpointer.result;

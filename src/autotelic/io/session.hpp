@@ -25,6 +25,10 @@ struct SessionOptions {
   const std::atomic<int>* stop = nullptr;
   std::function<void(int trials_done, int trials_total)> on_trial;  ///< progress of a single run
   experiment::Observer* watch = nullptr;  ///< watches a single run's steps (the live view); not owned
+  /// Watches each run the session drives (a single run, each seed, each resumed run) when `watch` does
+  /// not: called with the run's folder and config from the thread that drives it, before its first step;
+  /// the observer it returns (nullptr: none) must outlive the run. The browser page (view/serve_feed.hpp).
+  std::function<experiment::Observer*(const std::string& dir, const experiment::Config& config)> watch_run;
   std::function<void(std::uint64_t seed, int done, int total)> on_seed;  ///< progress of a multi-seed run
   /// What the user should know though the run goes on (a folder started by another version resumed); may
   /// be called from several threads at once.
