@@ -252,3 +252,14 @@ if(NOT AUTOTELIC_SANITIZE)
     set_tests_properties(slurm_agent PROPERTIES TIMEOUT 420 LABELS slurm RESOURCE_LOCK slurm)
   endif()
 endif()
+
+# The browser page of `run --serve` and `serve DIR`: which files it serves, the live feed (no allocation, the
+# same bytes), the server end to end through the binary, and the page in headless Chromium (skips when
+# /usr/bin/chromium is absent).
+find_package(nlohmann_json 3 REQUIRED)
+autotelic_test(serve_paths_test autotelic::view)
+autotelic_test(serve_feed_test autotelic::view nlohmann_json::nlohmann_json)
+target_sources(serve_feed_test PRIVATE alloc_counter.cpp)
+autotelic_test(serve_test autotelic::view)
+autotelic_test(serve_browser_test autotelic::view)
+target_include_directories(serve_browser_test SYSTEM PRIVATE ${STB_INCLUDE_DIR})

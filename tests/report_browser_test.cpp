@@ -16,11 +16,14 @@
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb/stb_image.h>
 
+#include "chromium_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kChromium = "/usr/bin/chromium";
+using autotelic::testing_support::console_errors;
+using autotelic::testing_support::kChromium;
 constexpr int kWidthPx = 1200, kHeightPx = 3000;
 
 std::string slurp(const fs::path& p) {
@@ -45,27 +48,9 @@ fs::path work_dir() {
 // Runs headless Chromium on `page` with `args`; stdout to `out`, stderr (its log) to `log`. Returns the exit
 // code.
 int chromium(const fs::path& page, const std::string& args, const fs::path& out, const fs::path& log) {
-  const fs::path profile = work_dir() / ("profile-" + out.filename().string());
-  fs::create_directories(profile);
-  const std::string cmd = std::string("timeout 120 ") + kChromium +
-                          " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
-                          " --disable-background-networking --disable-component-update --disable-sync"
-                          " --hide-scrollbars --user-data-dir=" +
-                          profile.string() + " " + args + " file://" + fs::absolute(page).string() + " >" +
-                          out.string() + " 2>" + log.string();
-  return WEXITSTATUS(std::system(cmd.c_str()));
-}
-
-// Console errors in Chromium's log: uncaught exceptions and console.error lines.
-std::string console_errors(const std::string& log) {
-  std::string found;
-  std::istringstream in(log);
-  for (std::string line; std::getline(in, line);) {
-    if (contains(line, "CONSOLE") && (contains(line, "Uncaught") || contains(line, "ERROR:CONSOLE"))) {
-      found += line + "\n";
-    }
-  }
-  return found;
+  return autotelic::testing_support::run_chromium("file://" + fs::absolute(page).string(), args,
+                                                  work_dir() / ("profile-" + out.filename().string()), out,
+                                                  log);
 }
 
 // Every src= or href= that is not a data: URI or a link within the page, and every url() that is not #local.

@@ -68,7 +68,7 @@ struct RunArgs {
   std::string resume;
   std::string init_network;
   bool live = false;
-  std::string live_rate;  ///< --live-rate: steps per second or "real" ("": as fast as it goes)
+  std::string live_rate;            ///< --live-rate: steps per second or "real" ("": as fast as it goes)
   autotelic::cli::ServeArgs serve;  ///< --serve [PORT] and its flags
 };
 

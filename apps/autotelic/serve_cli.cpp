@@ -54,12 +54,15 @@ void add_serve_flags(CLI::App& run, ServeArgs& a) {
 
 CLI::App* add_serve_command(CLI::App& app, ServeArgs& a) {
   CLI::App* cmd = app.add_subcommand(
-      "serve", "Serve a page of a run, seeds or sweep folder on localhost (curves, median and band), until ^C");
-  cmd->add_option("dir", a.dir, "A run folder, a folder of seed-K run folders, or a sweep folder")->required();
+      "serve",
+      "Serve a page of a run, seeds or sweep folder on localhost (curves, median and band), until ^C");
+  cmd->add_option("dir", a.dir, "A run folder, a folder of seed-K run folders, or a sweep folder")
+      ->required();
   cmd->add_option("--port", a.port, "The port to listen on (default 8765; 0: any free port)")
       ->check(whole_number(0, 65535));
-  cmd->add_option("--host", a.host,
-                  "The address to listen on (default 127.0.0.1; another than a loopback address is warned about)");
+  cmd->add_option(
+      "--host", a.host,
+      "The address to listen on (default 127.0.0.1; another than a loopback address is warned about)");
   return cmd;
 }
 

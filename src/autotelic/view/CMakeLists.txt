@@ -16,8 +16,10 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(autotelic_view live.cpp report.cpp report_compare.cpp report_figures.cpp report_pictures.cpp
-            report_stats.cpp serve.cpp serve_data.cpp serve_feed.cpp serve_paths.cpp svg.cpp sweep_aggregate.cpp
+            report_stats.cpp serve.cpp serve_data.cpp serve_feed.cpp serve_paths.cpp svg.cpp
+            sweep_aggregate.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/serve_page.cpp)
 add_library(autotelic::view ALIAS autotelic_view)
-target_link_libraries(autotelic_view PUBLIC autotelic::io PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+target_link_libraries(autotelic_view PUBLIC autotelic::io PRIVATE PkgConfig::HTTPLIB
+                      nlohmann_json::nlohmann_json)
 target_include_directories(autotelic_view SYSTEM PRIVATE ${STB_INCLUDE_DIR})

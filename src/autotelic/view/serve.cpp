@@ -1,9 +1,8 @@
 #include "autotelic/view/serve.hpp"
 
 #include <arpa/inet.h>
-#include <signal.h>
-
 #include <httplib.h>
+#include <signal.h>
 
 #include <fstream>
 #include <sstream>
@@ -103,7 +102,8 @@ struct PageServer::Impl {
       const std::optional<fs::path> file =
           ec ? std::nullopt : served_file(root, std::string_view(path).substr(7));
       std::string bytes;
-      if (file && io::read_file(file->string(), bytes).empty()) return res.set_content(bytes, content_type(*file));
+      if (file && io::read_file(file->string(), bytes).empty())
+        return res.set_content(bytes, content_type(*file));
     }
     res.status = 404;
     res.set_content("not found\n", "text/plain");

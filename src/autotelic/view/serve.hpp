@@ -5,7 +5,8 @@
 //   /api/index                         the folder's runs and how far each is (view/serve_data.hpp)
 //   /api/trials?run=ID                 a run's trials.csv (the live rows while it runs)
 //   /api/frame?run=ID                  a live run's last frame
-//   /files/PATH                        a regular file inside the served folder, read only (view/serve_paths.hpp)
+//   /files/PATH                        a regular file inside the served folder, read only
+//                                      (view/serve_paths.hpp)
 // Everything else is a 404. Pages poll (no open streams), so a browser that goes away costs one request
 // that fails to be written. A Host header that names neither a loopback address nor the host bound to is
 // refused (403), so that another site's page cannot read the data through a name that resolves here.

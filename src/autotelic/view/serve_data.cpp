@@ -43,7 +43,8 @@ std::vector<std::uint64_t> seed_folders(const fs::path& dir) {
 
 std::vector<ServedRun> seed_runs(const std::vector<std::uint64_t>& seeds) {
   std::vector<ServedRun> runs;
-  for (const std::uint64_t s : seeds) runs.push_back({"seed-" + std::to_string(s), "seed " + std::to_string(s), ""});
+  for (const std::uint64_t s : seeds)
+    runs.push_back({"seed-" + std::to_string(s), "seed " + std::to_string(s), ""});
   return runs;
 }
 
@@ -58,10 +59,14 @@ std::string file_version(const fs::path& p) {
 
 const char* state_name(LiveState s) {
   switch (s) {
-    case LiveState::kRunning: return "running";
-    case LiveState::kFinished: return "finished";
-    case LiveState::kStopped: return "stopped";
-    case LiveState::kFailed: return "failed";
+    case LiveState::kRunning:
+      return "running";
+    case LiveState::kFinished:
+      return "finished";
+    case LiveState::kStopped:
+      return "stopped";
+    case LiveState::kFailed:
+      return "failed";
   }
   return "running";
 }
@@ -124,7 +129,8 @@ std::string open_served_folder(const std::string& dir_text, ServedFolder& out) {
     }
     for (const io::SweepTask& t : out.plan.tasks) {
       const std::string& point = out.plan.points[static_cast<std::size_t>(t.point)].id;
-      const std::string id = fs::path(io::task_dir(dir_text, out.plan, t)).lexically_relative(dir).generic_string();
+      const std::string id =
+          fs::path(io::task_dir(dir_text, out.plan, t)).lexically_relative(dir).generic_string();
       out.runs.push_back({id, point + " seed " + std::to_string(t.seed), point});
     }
     return "";
@@ -134,7 +140,8 @@ std::string open_served_folder(const std::string& dir_text, ServedFolder& out) {
     std::string range;
     if (std::string e = io::read_file((dir / io::kSeedsFile).string(), range); !e.empty()) return e;
     range.erase(std::remove(range.begin(), range.end(), '\n'), range.end());
-    if (!io::parse_seed_range(range, seeds)) return (dir / io::kSeedsFile).string() + ": malformed seed range";
+    if (!io::parse_seed_range(range, seeds))
+      return (dir / io::kSeedsFile).string() + ": malformed seed range";
   } else if (!present(dir / io::kConfigFile) && !present(dir / io::kTrialsFile)) {
     seeds = seed_folders(dir);
   }
@@ -171,7 +178,9 @@ ServedFolder live_folder(const std::string& dir, const std::vector<std::uint64_t
 
 std::string index_json(const ServedFolder& folder, const LiveHub* hub) {
   Json j;
-  j["kind"] = folder.kind == FolderKind::kSweep ? "sweep" : folder.kind == FolderKind::kSeeds ? "seeds" : "run";
+  j["kind"] = folder.kind == FolderKind::kSweep   ? "sweep"
+              : folder.kind == FolderKind::kSeeds ? "seeds"
+                                                  : "run";
   j["name"] = folder.dir.generic_string();
   j["trials"] = folder.trials;
   j["live"] = hub != nullptr;
@@ -212,7 +221,8 @@ std::string index_json(const ServedFolder& folder, const LiveHub* hub) {
 }
 
 bool run_trials_csv(const ServedFolder& folder, const LiveHub* hub, const std::string& id, std::string& out) {
-  const auto known = std::find_if(folder.runs.begin(), folder.runs.end(), [&](const ServedRun& r) { return r.id == id; });
+  const auto known =
+      std::find_if(folder.runs.begin(), folder.runs.end(), [&](const ServedRun& r) { return r.id == id; });
   if (known == folder.runs.end()) return false;
   const fs::path run_dir = folder.dir / id;
   const LiveFeed* feed = hub != nullptr ? hub->find(id) : nullptr;
@@ -285,7 +295,7 @@ std::string frame_json(const LiveFeed& feed) {
                                                          {"pain", f.drives.pain},
                                                          {"restless", f.drives.restless},
                                                          {"wellbeing", f.drives.wellbeing}}
-                                                   : Json(nullptr);
+                                                  : Json(nullptr);
   return j.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 

@@ -29,9 +29,9 @@ struct ServedFolder {
   std::filesystem::path dir;  ///< as given
   FolderKind kind = FolderKind::kRun;
   std::vector<ServedRun> runs;
-  int trials = 0;                            ///< trials per run (0: unknown)
-  std::vector<std::string> point_labels;     ///< a sweep's, per point: its grid values
-  bool sweep_open = false;                   ///< `plan` holds the sweep
+  int trials = 0;                         ///< trials per run (0: unknown)
+  std::vector<std::string> point_labels;  ///< a sweep's, per point: its grid values
+  bool sweep_open = false;                ///< `plan` holds the sweep
   io::SweepPlan plan;
 };
 

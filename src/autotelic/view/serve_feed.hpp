@@ -39,10 +39,10 @@ struct LiveFrame {
   double interest = 0.0;        ///< the signal's interest of the step
   bool has_prediction = false;  ///< prediction and map hold P_(t-1) and E_t
   bool centroid_present = false;
-  double centroid_col = 0.0, centroid_row = 0.0;  ///< on the camera's cells
-  std::vector<float> s;                           ///< S_t (the camera image alone, or every bank in order)
-  std::vector<float> prediction;                  ///< P_(t-1), P's cells
-  std::vector<float> map;                         ///< E_t (the signal's map), P's cells
+  double centroid_col = 0.0, centroid_row = 0.0;     ///< on the camera's cells
+  std::vector<float> s;                              ///< S_t (the camera image alone, or every bank in order)
+  std::vector<float> prediction;                     ///< P_(t-1), P's cells
+  std::vector<float> map;                            ///< E_t (the signal's map), P's cells
   learn::MapKind map_kind = learn::MapKind::kError;  ///< what the map holds (the signal's MapInfo)
   double map_threshold = 0.0;                        ///< map cells above it count toward the centroid
   double heading_rad = 0.0;
@@ -80,11 +80,11 @@ class LiveFeed final : public experiment::Observer {
 
   const experiment::Config config_;
   mutable std::mutex mu_;
-  LiveFrame frame_;                             ///< guarded by mu_
-  std::vector<experiment::TrialRecord> rows_;   ///< guarded by mu_; one slot per trial of the run
-  int rows_done_ = 0;                           ///< guarded by mu_
-  std::vector<core::Vec2> path_;                ///< the step thread's own ring of positions
-  int path_head_ = 0, path_len_ = 0;            ///< its next slot and fill
+  LiveFrame frame_;                            ///< guarded by mu_
+  std::vector<experiment::TrialRecord> rows_;  ///< guarded by mu_; one slot per trial of the run
+  int rows_done_ = 0;                          ///< guarded by mu_
+  std::vector<core::Vec2> path_;               ///< the step thread's own ring of positions
+  int path_head_ = 0, path_len_ = 0;           ///< its next slot and fill
   std::chrono::steady_clock::duration interval_;
   std::chrono::steady_clock::time_point next_{};
   double steps_per_s_ = 0.0;

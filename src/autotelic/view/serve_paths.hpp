@@ -18,6 +18,7 @@ std::optional<std::string> percent_decode(std::string_view text);
 /// The regular file that `relative` (the request's path after /files/, still percent-encoded, no query)
 /// names inside `root` (the served folder, canonical: std::filesystem::canonical), or nullopt when it is
 /// refused as above or is not a regular file.
-std::optional<std::filesystem::path> served_file(const std::filesystem::path& root, std::string_view relative);
+std::optional<std::filesystem::path> served_file(const std::filesystem::path& root,
+                                                 std::string_view relative);
 
 }  // namespace autotelic::view

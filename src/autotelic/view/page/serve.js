@@ -9,7 +9,9 @@ const PALETTE = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf
   '#7f7f7f', '#bcbd22'];
 const MEDIAN_COLOR = '#0b3d91';
 const DEFAULT_COLUMNS = ['score', 'visible', 'interest_mean', 'tss', 'energy_mean', 'restless_mean', 'meals'];
-const UNIT_COLUMNS = /^(score|bearing_score|visible|in_view_.*|centred_.*|attention_.*|energy_.*|starving|restless_mean)$/;
+// Columns whose values are fractions: their charts span at least [0, 1].
+const UNIT_COLUMNS =
+  /^(score|bearing_score|visible|in_view_.*|centred_.*|attention_.*|energy_.*|starving|restless_mean)$/;
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
 const page = {
@@ -111,8 +113,9 @@ function drawStatus(index) {
       setStatus('running: ' + done + ' of ' + index.runs.length + ' runs finished', 'running');
     } else {
       page.seenEnd = true;
-      const what = { finished: 'the run has ended', stopped: 'the run was stopped', failed: 'the run failed' };
-      setStatus((what[index.state] || index.state) + (index.message ? ': ' + index.message : ''), index.state);
+      const what = { finished: 'the run has ended', stopped: 'the run was stopped',
+        failed: 'the run failed' }[index.state] || index.state;
+      setStatus(what + (index.message ? ': ' + index.message : ''), index.state);
     }
     return;
   }
@@ -130,7 +133,8 @@ function runColor(index, run, k) {
 }
 
 function fileLink(parent, run, name) {
-  const prefix = run.id === '.' ? 'files/' : 'files/' + run.id.split('/').map(encodeURIComponent).join('/') + '/';
+  const prefix = run.id === '.' ? 'files/'
+    : 'files/' + run.id.split('/').map(encodeURIComponent).join('/') + '/';
   el(null, 'a', { href: prefix + name }, parent).textContent = name;
   parent.appendChild(document.createTextNode(' '));
 }
@@ -222,7 +226,8 @@ function drawChart(parent, column, index) {
   for (let k = 0; k <= 4; ++k) {
     const v = ymin + (ymax - ymin) * k / 4;
     el(SVG_NS, 'line', { class: 'grid', x1: L, x2: W - R, y1: y(v), y2: y(v) }, svg);
-    el(SVG_NS, 'text', { x: 4, y: y(v) + 4 }, svg).textContent = fixed(v, ymax - ymin < 5 ? 2 : ymax - ymin < 50 ? 1 : 0);
+    const digits = ymax - ymin < 5 ? 2 : ymax - ymin < 50 ? 1 : 0;
+    el(SVG_NS, 'text', { x: 4, y: y(v) + 4 }, svg).textContent = fixed(v, digits);
     const t = Math.round(1 + (trials - 1) * k / 4);
     el(SVG_NS, 'text', { x: x(t) - 8, y: H - 10 }, svg).textContent = String(t);
   }
@@ -249,7 +254,8 @@ function drawChart(parent, column, index) {
       el(SVG_NS, 'polyline', { class: 'run', stroke: runColor(index, r.run, r.k), 'data-run': r.run.id,
         'data-rows': r.data.rows, points: line(pts) }, svg);
       if (pts.length === 1) {
-        el(SVG_NS, 'circle', { cx: x(pts[0][0]), cy: y(pts[0][1]), r: 2.5, fill: runColor(index, r.run, r.k) }, svg);
+        const fill = runColor(index, r.run, r.k);
+        el(SVG_NS, 'circle', { cx: x(pts[0][0]), cy: y(pts[0][1]), r: 2.5, fill }, svg);
       }
     }
     if (s.med.length) {
@@ -325,7 +331,9 @@ function drawPicture(canvas, pic, rgbOf, marks) {
     img.data.set([rgb[0], rgb[1], rgb[2], 255], 4 * i);
   });
   for (const [col, row, rgb] of marks || []) {
-    if (col >= 0 && col < pic.w && row >= 0 && row < pic.h) img.data.set([...rgb, 255], 4 * (row * pic.w + col));
+    if (col >= 0 && col < pic.w && row >= 0 && row < pic.h) {
+      img.data.set([...rgb, 255], 4 * (row * pic.w + col));
+    }
   }
   ctx.putImageData(img, 0, 0);
 }
@@ -372,7 +380,8 @@ function drawArena(canvas, a) {
     }
     ctx.restore();
   }
-  const rx = px(a.robot[0]), ry = py(a.robot[1]), half = a.fov_deg * Math.PI / 360, reach = 2 * a.radius_m * s;
+  const rx = px(a.robot[0]), ry = py(a.robot[1]);
+  const half = a.fov_deg * Math.PI / 360, reach = 2 * a.radius_m * s;
   ctx.save();
   ctx.beginPath();
   ctx.arc(W / 2, H / 2, a.radius_m * s, 0, 2 * Math.PI);
@@ -406,7 +415,8 @@ function drawDrives(d) {
     const item = el(null, 'span', { 'data-drive': name }, box);
     item.appendChild(document.createTextNode(name + ' ' + fixed(v, 2) + ' '));
     const bar = el(null, 'span', { class: 'bar' }, item);
-    el(null, 'span', { style: 'width:' + Math.round(100 * Math.max(0, Math.min(1, Math.abs(v)))) + '%' }, bar);
+    const width = Math.round(100 * Math.max(0, Math.min(1, Math.abs(v))));
+    el(null, 'span', { style: 'width:' + width + '%' }, bar);
   }
 }
 
@@ -422,7 +432,8 @@ function drawFrame(f) {
   if (f.p) drawPicture($('prediction'), f.p, grayRgb); else clearPicture($('prediction'));
   if (f.e) {
     const at = f.e.camera_at || [0, 0];
-    const marks = f.centroid ? [[Math.round(f.centroid[0]) + at[0], Math.round(f.centroid[1]) + at[1], [255, 230, 0]]] : [];
+    const yellow = [255, 230, 0];
+    const marks = f.centroid ? [[Math.round(f.centroid[0]) + at[0], Math.round(f.centroid[1]) + at[1], yellow]] : [];
     const rgb = f.map_kind === 'image' ? grayRgb : (v) => errorRgb(v, f.threshold);
     drawPicture($('error'), f.e, rgb, marks);
     $('error-caption').textContent = (f.map_kind === 'image' ? 'visual map S_t' : f.map_kind === 'progress'
