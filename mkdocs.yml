@@ -23,7 +23,7 @@ nav:
       - Learners: how-to/learners.md
       - Senses: how-to/senses.md
       - Drives: how-to/drives.md
-      - See a run (report, live view): how-to/see.md
+      - See a run (report, live view, browser page): how-to/see.md
       - Resume a run: how-to/resume.md
       - Read a run folder: how-to/run-folder.md
       - Sweeps and Slurm: sweeps.md

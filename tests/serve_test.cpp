@@ -1,7 +1,8 @@
 // The browser page's server end to end, through the autotelic binary (`run --serve`, `serve DIR`;
-// view/serve.hpp): it refuses every way out of the folder it serves, answers 200 concurrent and bad requests while a run
-// goes without changing the run's bytes, stops when the run ends and on SIGINT (the folder resumes to the
-// same bytes), and refuses a port in use and a folder that is not a run's with exit code 2.
+// view/serve.hpp): it refuses every way out of the folder it serves, answers 200 concurrent and bad
+// requests while a run goes without changing the run's bytes, stops when the run ends and on SIGINT (the
+// folder resumes to the same bytes), and refuses a port in use and a folder that is not a run's with exit
+// code 2.
 
 #include <gtest/gtest.h>
 

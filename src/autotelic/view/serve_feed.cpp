@@ -64,12 +64,24 @@ void LiveFeed::on_step(const experiment::RunState& state, const experiment::Step
       own_path ? a.robot_pos : a.bodies[static_cast<std::size_t>(a.leg_body)].pos;
   path_head_ = (path_head_ + 1) % kLivePathSteps;
   path_len_ = std::min(path_len_ + 1, kLivePathSteps);
+  // The clock is read only every few steps: often enough to keep to the frame rate, seldom enough that a
+  // fast run does not pay for it (a clock read may cost a good part of a step).
+  if (++since_check_ < check_every_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (now < next_) return;
-  std::unique_lock lock(mu_, std::try_to_lock);
-  if (!lock.owns_lock()) return;  // the server is copying the last frame out: take the next one
-  next_ = now + interval_;
-  take(state, step);
+  const double per_step =
+      static_cast<double>((now - checked_at_).count()) / static_cast<double>(since_check_);
+  checked_at_ = now;
+  since_check_ = 0;
+  if (now >= next_) {
+    std::unique_lock lock(mu_, std::try_to_lock);
+    if (lock.owns_lock()) {  // else the server is copying the last frame out: take the next one
+      next_ = now + interval_;
+      take(state, step);
+    }
+  }
+  // Next read a quarter of the time left from here, at this pace of steps.
+  const double left = static_cast<double>(std::max(next_ - now, interval_ / 4).count());
+  check_every_ = static_cast<long long>(std::clamp(left / 4.0 / std::max(per_step, 1.0), 1.0, 4096.0));
 }
 
 void LiveFeed::take(const experiment::RunState& state, const experiment::StepView& v) {
@@ -143,8 +155,8 @@ LiveHub::LiveHub(std::string root, double max_per_s, double steps_per_s)
 
 experiment::Observer* LiveHub::watch(const std::string& dir, const experiment::Config& config) {
   namespace fs = std::filesystem;
-  std::string id = fs::path(dir).lexically_relative(root_).generic_string();
-  if (id.empty()) id = ".";
+  const fs::path rel = fs::path(dir).lexically_relative(root_);
+  const std::string id = rel.empty() ? std::string(".") : rel.generic_string();
   std::lock_guard lock(mu_);
   auto& feed = feeds_[id];
   if (!feed) feed = std::make_unique<LiveFeed>(config, max_per_s_, steps_per_s_);

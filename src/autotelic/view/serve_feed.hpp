@@ -87,6 +87,9 @@ class LiveFeed final : public experiment::Observer {
   int path_head_ = 0, path_len_ = 0;           ///< its next slot and fill
   std::chrono::steady_clock::duration interval_;
   std::chrono::steady_clock::time_point next_{};
+  std::chrono::steady_clock::time_point checked_at_{};  ///< the clock's last read
+  long long since_check_ = 0;                           ///< steps since then
+  long long check_every_ = 1;                           ///< steps between reads
   double steps_per_s_ = 0.0;
   long long steps_seen_ = 0;
   std::chrono::steady_clock::time_point paced_from_{};

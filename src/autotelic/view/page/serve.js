@@ -204,7 +204,7 @@ function spread(series, trials) {
 }
 
 function drawChart(parent, column, index) {
-  const W = 460, H = 210, L = 48, R = 10, T = 22, B = 30;
+  const W = 460, H = 210, L = 48, R = 20, T = 22, B = 30;
   const runs = index.runs.map((run, k) => ({ run, k, data: page.runs.get(run.id) }))
     .filter((r) => r.data && r.data.columns[column]);
   let trials = index.trials || 0, ymin = Infinity, ymax = -Infinity;
@@ -229,7 +229,7 @@ function drawChart(parent, column, index) {
     const digits = ymax - ymin < 5 ? 2 : ymax - ymin < 50 ? 1 : 0;
     el(SVG_NS, 'text', { x: 4, y: y(v) + 4 }, svg).textContent = fixed(v, digits);
     const t = Math.round(1 + (trials - 1) * k / 4);
-    el(SVG_NS, 'text', { x: x(t) - 8, y: H - 10 }, svg).textContent = String(t);
+    el(SVG_NS, 'text', { x: x(t), y: H - 10, 'text-anchor': 'middle' }, svg).textContent = String(t);
   }
   el(SVG_NS, 'line', { class: 'axis', x1: L, x2: L, y1: T, y2: H - B }, svg);
   el(SVG_NS, 'line', { class: 'axis', x1: L, x2: W - R, y1: H - B, y2: H - B }, svg);
@@ -433,7 +433,8 @@ function drawFrame(f) {
   if (f.e) {
     const at = f.e.camera_at || [0, 0];
     const yellow = [255, 230, 0];
-    const marks = f.centroid ? [[Math.round(f.centroid[0]) + at[0], Math.round(f.centroid[1]) + at[1], yellow]] : [];
+    const marks = f.centroid
+      ? [[Math.round(f.centroid[0]) + at[0], Math.round(f.centroid[1]) + at[1], yellow]] : [];
     const rgb = f.map_kind === 'image' ? grayRgb : (v) => errorRgb(v, f.threshold);
     drawPicture($('error'), f.e, rgb, marks);
     $('error-caption').textContent = (f.map_kind === 'image' ? 'visual map S_t' : f.map_kind === 'progress'
