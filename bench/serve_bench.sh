@@ -6,8 +6,7 @@ set -eu
 bin=$1 config=$2 repeats=${3:-9} trials=${4:-2000}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-now() { date +%s.%N; }
-since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.3f", b - a }'; }
+. "$(dirname "$0")/timing.sh"
 for r in $(seq "$repeats"); do
   order="plain serve"
   [ $((r % 2)) -eq 0 ] && order="serve plain"  # each goes first half the time

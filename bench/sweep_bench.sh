@@ -7,8 +7,7 @@ set -eu
 bin=$1 base=$2 repeats=${3:-5} trials=${4:-60}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-now() { date +%s.%N; }
-since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.3f", b - a }'; }
+. "$(dirname "$0")/timing.sh"
 cat > "$work/speed.toml" <<SWEEP
 base = "$base"
 seeds = "1-10"

@@ -31,12 +31,7 @@ constexpr const char* kNetworkCut =
     "--proxy-server=http://127.0.0.1:9 --host-resolver-rules='MAP * ~NOTFOUND , EXCLUDE 127.0.0.1'";
 
 fs::path work_dir() {
-  static const fs::path d = [] {
-    const fs::path p = fs::path(testing::TempDir()) / ("serve-browser-" + std::to_string(getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = ts::fresh_dir("serve-browser");
   return d;
 }
 

@@ -5,6 +5,7 @@
 
 #include <arpa/inet.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
@@ -21,6 +22,15 @@
 #include "test_support.hpp"
 
 namespace autotelic::testing_support {
+
+/// A fresh folder for this process's files: TempDir/PREFIX-PID, emptied.
+inline std::filesystem::path fresh_dir(const std::string& prefix) {
+  const std::filesystem::path p =
+      std::filesystem::path(testing::TempDir()) / (prefix + "-" + std::to_string(getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
 
 /// `autotelic ARGS...` running in the background, its stderr (and stdout) in `log`.
 struct Served {

@@ -26,12 +26,7 @@ namespace {
 constexpr const char* kPace = "500";
 
 fs::path work_dir() {
-  static const fs::path d = [] {
-    const fs::path p = fs::path(testing::TempDir()) / ("serve-" + std::to_string(getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = ts::fresh_dir("serve");
   return d;
 }
 
@@ -125,7 +120,7 @@ TEST(Serve, EveryWayOutOfTheFolderGets404) {
 TEST(Serve, TwoHundredConcurrentAndBadRequestsLeaveTheRunsBytesAlone) {
   const fs::path out = work_dir() / "busy";
   ts::Served s =
-      ts::start_autotelic(run_args(out, 3, {"--serve", "0", "--live-rate", kPace}), work_dir() / "busy.log");
+      ts::start_autotelic(run_args(out, 4, {"--serve", "0", "--live-rate", kPace}), work_dir() / "busy.log");
   ASSERT_GT(s.port, 0) << ts::slurp(s.log);
   const std::vector<std::string> targets = {"/",
                                             "/serve.js",
@@ -163,7 +158,7 @@ TEST(Serve, TwoHundredConcurrentAndBadRequestsLeaveTheRunsBytesAlone) {
   EXPECT_EQ(ok.load(), 200);
   EXPECT_EQ(ts::wait_exit(s), 0) << ts::slurp(s.log);  // the server stops with the run
   EXPECT_LT(ts::connect_local(s.port), 0);
-  expect_same_bytes(out, reference(3));
+  expect_same_bytes(out, reference(4));
 }
 
 TEST(Serve, SigintStopsTheRunAndTheServerAndTheFolderResumesToTheSameBytes) {
@@ -262,6 +257,23 @@ TEST(Serve, ATrialsCsvReplacedWhileReadIsServedWholeOrNotAtAll) {
   EXPECT_EQ(ts::get(s.port, "/api/index").status, 200);
   kill(s.pid, SIGINT);
   EXPECT_EQ(ts::wait_exit(s), 0);
+}
+
+TEST(Serve, ANonLoopbackHostIsWarnedAboutAndThePagesFlagsNeedServe) {
+  ts::Served s = ts::start_autotelic({"serve", seeds_folder().string(), "--port", "0", "--host", "0.0.0.0"},
+                                     work_dir() / "host.log");
+  ASSERT_GT(s.port, 0) << ts::slurp(s.log);
+  EXPECT_NE(ts::slurp(s.log).find("warning: --host 0.0.0.0 is not a loopback address"), std::string::npos);
+  kill(s.pid, SIGINT);
+  EXPECT_EQ(ts::wait_exit(s), 0);
+  for (const char* flag : {"--serve-wait", "--serve-fps 5", "--host 127.0.0.1"}) {
+    const fs::path out = work_dir() / "unserved";
+    const ts::Outcome o =
+        ts::sh("run " + ts::data("tiny_learner.toml") + " " + flag + " --out " + out.string());
+    EXPECT_EQ(o.code, 2) << flag << o.output;
+    EXPECT_NE(o.output.find("goes with --serve"), std::string::npos) << o.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
 }
 
 }  // namespace

@@ -176,8 +176,11 @@ int run_served(const RunArgs& a, const view::ServedFolder& folder, double steps_
 int run_command(const RunArgs& a) {
   install_stop_handlers();
   const bool serve = a.serve.serve->count() > 0;
-  for (const auto& [given, flag] : {std::pair{a.serve.wait, "--serve-wait"}})
-    if (given && !serve) return report({std::string("run: ") + flag + " goes with --serve"});
+  if (!serve) {
+    for (const CLI::Option* o : {a.serve.fps_opt, a.serve.wait_opt, a.serve.host_opt}) {
+      if (o->count() > 0) return report({"run: " + o->get_name() + " goes with --serve"});
+    }
+  }
   double steps_per_s = 0.0;
   if (!a.live_rate.empty()) {
     if (!a.live && !serve)

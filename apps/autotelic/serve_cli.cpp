@@ -44,12 +44,15 @@ void add_serve_flags(CLI::App& run, ServeArgs& a) {
                 ->expected(0, 1)
                 ->default_str("8765")
                 ->check(whole_number(0, 65535));
-  run.add_option("--serve-fps", a.fps, "With --serve: frames a second the page gets at most (default 10)")
-      ->check(CLI::Range(0.1, 1000.0));
-  run.add_flag("--serve-wait", a.wait, "With --serve: keep serving after the run ends, until ^C");
-  run.add_option("--host", a.host,
-                 "With --serve: the address to listen on (default 127.0.0.1; another than a loopback "
-                 "address is warned about)");
+  a.fps_opt =
+      run.add_option("--serve-fps", a.fps, "With --serve: frames a second the page gets at most (default 10)")
+          ->check(CLI::Range(0.1, 1000.0));
+  a.wait_opt =
+      run.add_flag("--serve-wait", a.wait, "With --serve: keep serving after the run ends, until ^C");
+  a.host_opt =
+      run.add_option("--host", a.host,
+                     "With --serve: the address to listen on (default 127.0.0.1; another than a loopback "
+                     "address is warned about)");
 }
 
 CLI::App* add_serve_command(CLI::App& app, ServeArgs& a) {

@@ -16,7 +16,8 @@ namespace autotelic::cli {
 /// The page's flags, of `run --serve` and of `serve`.
 struct ServeArgs {
   CLI::Option* serve = nullptr;  ///< `run --serve`; given when its count is 1
-  int port = 8765;               ///< view::kDefaultServePort
+  CLI::Option *fps_opt = nullptr, *wait_opt = nullptr, *host_opt = nullptr;  ///< `run`'s, which need --serve
+  int port = 8765;                                                           ///< view::kDefaultServePort
   std::string host = "127.0.0.1";
   double fps = 10.0;  ///< view::kDefaultServeFps
   bool wait = false;  ///< `run --serve-wait`: keep serving after the run until ^C

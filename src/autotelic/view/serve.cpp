@@ -18,6 +18,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr std::size_t kServeThreads = 32;
+
 // The page may load only what the program serves: its own script and styles, data: images.
 constexpr const char* kPolicy =
     "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; connect-src 'self'; "
@@ -114,6 +116,10 @@ PageServer::PageServer(ServedFolder folder, const LiveHub* hub) : impl_(std::mak
   impl_->folder = std::move(folder);
   impl_->hub = hub;
   httplib::Server& s = impl_->server;
+  // Each open connection holds a worker until it closes: a browser keeps several open (keep-alive), so the
+  // pool is larger than the library's default of 8, and an idle connection is let go after 2 s.
+  s.new_task_queue = [] { return new httplib::ThreadPool(kServeThreads); };
+  s.set_keep_alive_timeout(2);
   s.set_read_timeout(5, 0);
   s.set_write_timeout(5, 0);
   s.set_payload_max_length(64 * 1024);  // GET only: no request needs a body
