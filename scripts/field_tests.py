@@ -12,13 +12,12 @@ Usage: scripts/field_tests.py STUDY_DIR > tests.md
 import csv
 import os
 import pathlib
-import random
 import re
 import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from window_test import format_p, per_seed  # noqa: E402
+from window_test import permutation_p, per_seed  # noqa: E402
 
 COLUMN, FIRST, LAST = "attention_tv", 451, 500
 # (learner, the signals' sweep, the control's sweep; None: one control point for every signal)
@@ -37,18 +36,6 @@ def points_by_signal(sweep_dir):
             m = re.search(r'learning\.signal="([^"]*)"', r["overrides"])
             out.setdefault(m.group(1) if m else "", pathlib.Path(sweep_dir, "points", r["point"]))
     return out
-
-
-def permutation_p(a, b):
-    observed = abs(statistics.fmean(a) - statistics.fmean(b))
-    pooled, n = a + b, len(a)
-    rng = random.Random(2004)
-    count, draws = 0, 100_000
-    for _ in range(draws):
-        rng.shuffle(pooled)
-        if abs(statistics.fmean(pooled[:n]) - statistics.fmean(pooled[n:])) >= observed - 1e-12:
-            count += 1
-    return format_p(count, draws)
 
 
 def main():

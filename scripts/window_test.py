@@ -35,13 +35,8 @@ def format_p(count: int, draws: int) -> str:
     return f"{p:.4f}" if p >= 0.001 else f"{p:.1e}"
 
 
-def main() -> int:
-    if len(sys.argv) != 5 or "-" not in sys.argv[4]:
-        print(__doc__, file=sys.stderr)
-        return 2
-    first, last = (int(x) for x in sys.argv[4].split("-"))
-    a = per_seed(pathlib.Path(sys.argv[1]), sys.argv[3], first, last)
-    b = per_seed(pathlib.Path(sys.argv[2]), sys.argv[3], first, last)
+def permutation_p(a, b) -> str:
+    """The two-sided permutation test's p of the difference of the means of a and b, formatted."""
     observed = abs(statistics.fmean(a) - statistics.fmean(b))
     pooled, n = a + b, len(a)
     rng = random.Random(2004)
@@ -50,10 +45,20 @@ def main() -> int:
         rng.shuffle(pooled)
         if abs(statistics.fmean(pooled[:n]) - statistics.fmean(pooled[n:])) >= observed - 1e-12:
             count += 1
+    return format_p(count, draws)
+
+
+def main() -> int:
+    if len(sys.argv) != 5 or "-" not in sys.argv[4]:
+        print(__doc__, file=sys.stderr)
+        return 2
+    first, last = (int(x) for x in sys.argv[4].split("-"))
+    a = per_seed(pathlib.Path(sys.argv[1]), sys.argv[3], first, last)
+    b = per_seed(pathlib.Path(sys.argv[2]), sys.argv[3], first, last)
     print(f"{sys.argv[3]}, trials {first}-{last}: A median {statistics.median(a):.3f} ({len(a)} seeds), "
           f"B median {statistics.median(b):.3f} ({len(b)} seeds), difference of medians "
           f"{statistics.median(a) - statistics.median(b):+.3f}, of means {statistics.fmean(a) - statistics.fmean(b):+.3f}, "
-          f"permutation p = {format_p(count, draws)}")
+          f"permutation p = {permutation_p(a, b)}")
     return 0
 
 
