@@ -16,10 +16,10 @@ The defaults are CleanRL's but for 16 envs, a learning rate of 2.5e-3 (not 2.5e-
 running std of the discounted return, and truncated episodes bootstrapped from V(final obs); chosen on
 "score", where they reach a running mean score of 0.8 in 17k-35k env steps and 0.94 by 300k (3 seeds).
 The fast preset, --num-envs 64 --num-steps 16 --num-minibatches 2 --threads 0 (rollouts of 1024, minibatches
-of 512 as the defaults'), runs 1.1x-1.5x as many env steps a second as the defaults on 2 cores, the env's
-step 1-2% of the time, and reaches 0.8 at 23k-46k env steps (docs/python.md, "Results"). At the end it
-prints where the time went: the env's step, the rollout's forward passes, the rest of the rollout, and GAE
-with the update.
+of 512 as the defaults'), runs 1.1x-1.5x as many env steps a second as the defaults on 2 cores (about 30k
+against 26k with OpenBLAS), the env's step 1-3% of the time, and reaches 0.8 at 23k-46k env steps
+(docs/python.md, "Results"). At the end it prints where the time went: the env's step, the rollout's forward
+passes, the rest of the rollout, and GAE with the update.
 
 Matched to the C++ learner (learning.learner = "ppo", ppo.policy = "mlp"): each ppo.* key has its flag,
 ppo.rollout_steps --num-steps with --num-envs 1 (its one stream of experience), ppo.epochs --update-epochs,
@@ -137,7 +137,8 @@ def parse_args(argv=None) -> argparse.Namespace:
 
 class ConvLinear(nn.Linear):
     """nn.Linear (the same parameters and maths) computed as a 1 x 1 convolution, for a torch whose matrix
-    products go to the reference BLAS (Debian's, without OpenBLAS): its convolutions are oneDNN's, ~4x faster."""
+    products go to the reference BLAS (Debian's, without OpenBLAS): its convolutions are oneDNN's, ~4x
+    faster."""
 
     def forward(self, x):
         return F.conv2d(x[:, :, None, None], self.weight[:, :, None, None], self.bias).flatten(1)
