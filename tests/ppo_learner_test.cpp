@@ -1,6 +1,7 @@
 // The PPO learner (agent/ppo.cpp) with both policies: a reward two steps late, which it learns and CRBP does
 // not; its loss gradient against finite differences; what an update reports; save and restore mid-rollout;
-// the mobile robot's two motor groups; and no allocation in the step, updates included.
+// the mobile robot's two motor groups; held actions (ppo.action_repeat); and no allocation in the step,
+// updates included.
 
 #include <gtest/gtest.h>
 
@@ -43,9 +44,11 @@ PpoMemory& memory(Learner& l) {
 }
 
 Learner paper_ppo(learn::PpoPolicy policy, std::uint64_t seed = 1,
-                  const std::string& signal = "error-centroid", int rollout = 64, bool mobile = false) {
+                  const std::string& signal = "error-centroid", int rollout = 64, bool mobile = false,
+                  int repeat = 1) {
   LearningParams p = ppo_params(policy, rollout);
   p.signal = signal;
+  p.ppo.action_repeat = repeat;
   learn::SrnParams net;
   if (mobile) {
     net.motor_in = 2;
@@ -232,23 +235,65 @@ TEST(PpoLearner, SameSeedSameLevels) {
   }
 }
 
-// A checkpoint is taken at a trial boundary, mid-rollout: restored, the run goes on with the same bits.
+// A checkpoint is taken at a trial boundary, mid-rollout: restored, the run goes on with the same bits, with
+// a draw every step and with each draw held for 3 steps (the held action's reward so far is in the rollout).
 TEST(PpoLearner, SaveAndRestoreMidRolloutGoOnWithTheSameBits) {
   for (learn::PpoPolicy policy : kPolicies) {
     for (const char* signal : {"error-centroid", "prediction-error"}) {
-      Learner a = paper_ppo(policy, 2, signal, 64);
-      drive(a, 150);  // two updates, 22 transitions into the third rollout
-      ASSERT_EQ(memory(a).rollout.count, 22);
-      core::ByteWriter out;
-      save_learner(a, out);
-      Learner b = paper_ppo(policy, 2, signal, 64);
-      core::ByteReader in(out.bytes());
-      ASSERT_EQ(restore_learner(b, in), "") << signal;
-      EXPECT_EQ(in.remaining(), 0u);
-      EXPECT_EQ(drive(a, 200, 150), drive(b, 200, 150)) << name_of(policy) << " " << signal;
-      EXPECT_EQ(learn::encode_network(a.net), learn::encode_network(b.net));
-      EXPECT_EQ(memory(a).actor.w.w1, memory(b).actor.w.w1);
-      EXPECT_EQ(memory(a).adam.m, memory(b).adam.m);
+      for (int repeat : {1, 3}) {
+        Learner a = paper_ppo(policy, 2, signal, 64, false, repeat);
+        drive(a, 150);  // repeat 1: two updates, 22 transitions into the third rollout
+        ASSERT_EQ(memory(a).rollout.count, repeat == 1 ? 22 : 51);  // repeat 3: 17 draws a leg of 50 steps
+        core::ByteWriter out;
+        save_learner(a, out);
+        Learner b = paper_ppo(policy, 2, signal, 64, false, repeat);
+        core::ByteReader in(out.bytes());
+        ASSERT_EQ(restore_learner(b, in), "") << signal;
+        EXPECT_EQ(in.remaining(), 0u);
+        EXPECT_EQ(drive(a, 200, 150), drive(b, 200, 150))
+            << name_of(policy) << " " << signal << " " << repeat;
+        EXPECT_EQ(learn::encode_network(a.net), learn::encode_network(b.net));
+        EXPECT_EQ(memory(a).actor.w.w1, memory(b).actor.w.w1);
+        EXPECT_EQ(memory(a).adam.m, memory(b).adam.m);
+      }
+    }
+  }
+}
+
+// ppo.action_repeat 3: each drawn action is held 3 steps from a leg's start (a leg start draws anew), one
+// transition per draw, whose reward is the sum of the rewards of the steps after it up to the next draw.
+TEST(PpoLearner, AHeldActionIsOneTransitionWithItsStepsRewardsSummed) {
+  for (learn::PpoPolicy policy : kPolicies) {
+    for (bool mobile : {false, true}) {
+      Learner l = paper_ppo(policy, 4, "error-centroid", 64, mobile, 3);  // map route: the reward is r
+      std::vector<int> codes, draws;
+      std::vector<double> r;
+      for (int k = 0; k < 100; ++k) {
+        if (k % 50 == 0) begin_leg_learner(l);
+        StepInfo info;
+        const int level = learner_step(l, Percept(square_at(3 + (k * 7) % 33), 0.0), info);
+        codes.push_back(level + 9 * info.drive_level);
+        r.push_back(info.r);
+        EXPECT_EQ(info.has_value, (k % 50) % 3 == 0) << k;  // a draw reports V(S_t); a held step does not
+        if (info.has_value) draws.push_back(k);
+        EXPECT_FALSE(info.has_update);
+      }
+      for (int k = 0; k < 100; ++k) {
+        if ((k % 50) % 3 != 0) {
+          EXPECT_EQ(codes[k], codes[k - 1]) << name_of(policy) << " step " << k;
+        }
+      }
+      const learn::Rollout& rollout = memory(l).rollout;
+      ASSERT_EQ(rollout.count, 34);
+      ASSERT_EQ(draws.size(), 34u);
+      int changes = 0;
+      for (std::size_t j = 0; j + 1 < draws.size(); ++j) {
+        double sum = 0.0;
+        for (int t = draws[j] + 1; t <= draws[j + 1]; ++t) sum += r[t];
+        EXPECT_EQ(rollout.reward[j], static_cast<float>(sum)) << name_of(policy) << " transition " << j;
+        changes += codes[draws[j]] != codes[draws[j + 1]];
+      }
+      EXPECT_GT(changes, 10) << "the draws are not all the same action";
     }
   }
 }

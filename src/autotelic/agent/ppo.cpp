@@ -12,7 +12,9 @@
 //               loss and the entropy bonus, after a global gradient-norm clip
 //   act         pi and V at S_t; M_t drawn (Bernoulli bits, or a category per motor group) and stored
 //   step 8      P_t (predict_step)
-// Legs and trials never end the task: nothing terminates, the advantages run across them.
+// Legs and trials never end the task: nothing terminates, the advantages run across them. With
+// ppo.action_repeat k > 1 a drawn action is held for k steps (a leg start draws anew): one transition per
+// draw, its reward the sum of the held steps' rewards, and the update and act wait for the next draw.
 
 #include "autotelic/agent/ppo.hpp"
 
@@ -107,13 +109,14 @@ void set_level_bits(std::span<float> bits, int group, int level) {
   for (int k = 0; k < sim::kMotorBits; ++k) bits[n(group * sim::kMotorBits + k)] = k < level ? 1.0f : 0.0f;
 }
 
-// R_t for the transition stored at t - 1.
-void store_reward(const Learner& l, PpoMemory& m, const learn::Feedback& fb) {
+// R_t, the reward of the last transition stored when it was drawn at t - 1, else added to it (held since).
+void add_reward(const Learner& l, PpoMemory& m, const learn::Feedback& fb) {
   const learn::PpoParams& p = l.params.ppo;
-  const double r = learn::signal_reward(m.route, fb, learn::RewardScaling::kReturnStd,
-                                        {.rate = p.reward_rate, .gamma = p.gamma}, m.reward_scale);
-  m.rollout.reward[n(m.rollout.count - 1)] = static_cast<float>(r);
-  m.rollout.reward_pending = false;
+  const auto r =
+      static_cast<float>(learn::signal_reward(m.route, fb, learn::RewardScaling::kReturnStd,
+                                              {.rate = p.reward_rate, .gamma = p.gamma}, m.reward_scale));
+  float& reward = m.rollout.reward[n(m.rollout.count - 1)];
+  reward = m.hold == p.action_repeat - 1 ? r : reward + r;
 }
 
 // V(S_t) on the current weights, the value the rollout's last transition bootstraps from.
@@ -211,6 +214,7 @@ double act(Learner& l, PpoMemory& m, std::span<const float> s) {
     std::copy(x.begin(), x.end(), row(r.x, r.count, r.x_size).begin());
     r.logp[n(r.count)] = static_cast<float>(logp);
     r.value[n(r.count)] = static_cast<float>(value);
+    r.reward[n(r.count)] = 0.0f;  // the rewards of its steps add up here
     ++r.count;
     r.reward_pending = true;
   }
@@ -218,12 +222,19 @@ double act(Learner& l, PpoMemory& m, std::span<const float> s) {
 }
 
 int ppo_step(Learner& l, PpoMemory& m, const Percept& in, StepInfo& info) {
-  const learn::Feedback fb = compare_step(l, in, info);                 // steps 2 and 3: the signal
-  context_step(l);                                                      // step 6 and C_t
-  if (m.rollout.reward_pending) store_reward(l, m, fb);                 // R_t of M_(t-1)
+  const learn::Feedback fb = compare_step(l, in, info);  // steps 2 and 3: the signal
+  context_step(l);                                       // step 6 and C_t
+  if (m.rollout.reward_pending) add_reward(l, m, fb);    // R_t of M_(t-1)
+  if (m.hold > 0) {                                      // M_t is M_(t-1), held
+    --m.hold;
+    learn::motor_forward(l.net, in.s, l.c);  // the hidden net step 8 reuses
+    std::copy(l.m_prev.begin(), l.m_prev.end(), l.m.begin());
+    return predict_step(l, in.s, info);
+  }
   if (m.rollout.count == m.rollout.capacity) update(l, m, in.s, info);  // GAE and the epochs
   info.value = act(l, m, in.s);                                         // M_t drawn from pi(. | S_t, C_t)
   info.has_value = true;
+  m.hold = l.params.ppo.action_repeat - 1;
   return predict_step(l, in.s, info);  // step 8
 }
 
@@ -281,6 +292,7 @@ class PpoState final : public LearnerState {
     memory.adam = learn::make_adam(tensor_values(policy_tensors(mutable_l, memory)));
   }
   int step(Learner& l, const Percept& in, StepInfo& info) override { return ppo_step(l, memory, in, info); }
+  void begin_leg(Learner&) override { memory.hold = 0; }  // checkpoints come at leg starts: hold is not saved
   void save(core::ByteWriter& out) const override {
     out.put(memory.reward_scale.count);
     out.put(memory.reward_scale.mean);
@@ -368,6 +380,10 @@ void visit_ppo_keys(LearningParams& learning, core::KeyVisitor& v) {
   v.key("ppo.ent_coef", p.ent_coef, "PPO: weight of the entropy bonus", closed_range(0, 1000));
   v.key("ppo.max_grad_norm", p.max_grad_norm, "PPO: the global gradient norm is clipped to this",
         core::open_low_range(0, 1e9));
+  v.key("ppo.action_repeat", p.action_repeat,
+        "PPO: steps each drawn action is held (one transition per draw, the held steps' rewards summed; a "
+        "leg start draws anew)",
+        closed_range(1, 1000));
   v.key("ppo.hidden", p.hidden, "PPO, mlp policy: units in each of its two tanh layers",
         closed_range(1, 4096));
   v.key("ppo.reward_rate", p.reward_rate,

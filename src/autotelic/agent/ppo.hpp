@@ -19,6 +19,7 @@ struct PpoMemory {
   learn::Adam adam;                         ///< over the policy's tensors, in policy_tensors order
   int groups = 1;                           ///< motor groups: 1, or 2 on a mobile robot
   long long updates = 0;                    ///< updates in this process (for the tests' fault point)
+  int hold = 0;                             ///< steps the last drawn action is still held (0 at a leg start)
 
   // ppo.policy = "srn": the gradient of the motor pass's tensors and the value unit's.
   learn::SrnTensors grad;

@@ -40,6 +40,7 @@ struct PpoParams {
   double ent_coef = 0.01;      ///< weight of the entropy bonus
   double max_grad_norm = 0.5;  ///< the global gradient norm is clipped to this
   int hidden = 64;             ///< the mlp policy's units per layer
+  int action_repeat = 1;       ///< steps each drawn action is held (1: a draw every step)
   double reward_rate = 0.001;  ///< rate of the running spread of the discounted return (reward scaling)
 };
 
@@ -119,7 +120,7 @@ struct Rollout {
   int capacity = 0;
   int x_size = 0, c_size = 0, action_size = 0;
   int count = 0;                ///< transitions stored
-  bool reward_pending = false;  ///< the last one still waits for its reward
+  bool reward_pending = false;  ///< the last one still gathers its reward (the rewards of the steps it acts)
   std::vector<float> x, c, action, logp, value, reward;
   std::vector<float> advantage, ret;  ///< the update's GAE
   std::vector<int> order;             ///< the update's shuffled sample order
