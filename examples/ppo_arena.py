@@ -25,9 +25,9 @@ Matched to the C++ learner (learning.learner = "ppo", ppo.policy = "mlp"): each 
 ppo.rollout_steps --num-steps with --num-envs 1 (its one stream of experience), ppo.epochs --update-epochs,
 ppo.minibatches --num-minibatches, ppo.lr --learning-rate, ppo.clip --clip-coef, ppo.gamma --gamma,
 ppo.lambda --gae-lambda, ppo.vf_coef --vf-coef, ppo.ent_coef --ent-coef, ppo.max_grad_norm --max-grad-norm,
-ppo.hidden --hidden; and --no-anneal-lr, --norm-adv, --norm-reward (the return's running std), --prev-action
-(its inputs are S and Min), --continuing (its world goes on from trial to trial, as the run's does). --set
-passes config keys as `autotelic run --set` does.
+ppo.hidden --hidden, ppo.action_repeat --action-repeat; and --no-anneal-lr, --norm-adv, --norm-reward (the
+return's running std), --prev-action (its inputs are S and Min), --continuing (its world goes on from trial
+to trial, as the run's does). --set passes config keys as `autotelic run --set` does.
 
 The layers multiply with torch's matrix product where an optimised BLAS is loaded (Debian's OpenBLAS, which
 scripts/deps installs), else as 1 x 1 convolutions, which Debian's torch runs in oneDNN, faster than the
@@ -115,6 +115,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--max-grad-norm", type=float, default=0.5, help="gradient norm clip (ppo.max_grad_norm)")
     p.add_argument("--target-kl", type=float, default=None,
                    help="stop an update's epochs past this KL (None: never)")
+    p.add_argument("--action-repeat", type=int, default=1,
+                   help="env steps each drawn action is held, its steps' rewards summed; an episode's end "
+                        "cuts it (ppo.action_repeat)")
     p.add_argument("--hidden", type=int, default=64,
                    help="units in each of the two hidden layers (ppo.hidden)")
     p.add_argument("--continuing", action=flag, default=False,
@@ -129,7 +132,8 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--window", type=int, default=32, help="episodes in the running mean and median")
     p.add_argument("--quiet", action="store_true", help="no progress line per update")
     args = p.parse_args(argv)
-    for name in ("total_steps", "num_envs", "num_steps", "num_minibatches", "update_epochs", "window"):
+    for name in ("total_steps", "num_envs", "num_steps", "num_minibatches", "update_epochs", "window",
+                 "action_repeat"):
         if getattr(args, name) < 1:
             p.error(f"--{name.replace('_', '-')}: expected 1 or more, got {getattr(args, name)}")
     return args
@@ -324,7 +328,7 @@ def main(argv=None) -> list:
         recorder.log(episode_return=lambda i, m: m["r"])
     n, steps = args.num_envs, args.num_steps
     batch_size = n * steps
-    num_updates = max(1, args.total_steps // batch_size)
+    num_updates = max(1, args.total_steps // (batch_size * args.action_repeat))
     # Discrete(9): one group of 9 levels; a mobile robot's MultiDiscrete([9, 9]): turn and drive.
     space = envs.single_action_space
     nvec = [int(k) for k in np.atleast_1d(space.nvec)] if hasattr(space, "nvec") else [int(space.n)]
@@ -370,7 +374,6 @@ def main(argv=None) -> list:
             optimizer.param_groups[0]["lr"] = (1.0 - (update - 1.0) / num_updates) * args.learning_rate
 
         for step in range(steps):
-            global_step += n
             obs[step] = next_obs
             acted[step] = ~next_reset
             t0 = time.perf_counter()
@@ -379,27 +382,34 @@ def main(argv=None) -> list:
             values[step] = value.flatten()
             actions[step] = action
             logprobs[step] = logprob
-            t1 = time.perf_counter()
-            o, reward, term, trunc, infos = envs.step(action.numpy() if groups > 1 else action[:, 0].numpy())
-            t2 = time.perf_counter()
-            timer["forward"] += t1 - t0
-            timer["env"] += t2 - t1
-            done = term | trunc
-            reward = np.asarray(reward, dtype=np.float64)
-            rewards[step] = torch.from_numpy((scale(reward, done) if scale else reward).astype(np.float32))
+            timer["forward"] += time.perf_counter() - t0
+            # The action is held for --action-repeat env steps, their (scaled) rewards summed; an episode's
+            # end in any env cuts the hold for all (with one env, as the C++ learner's leg start), and an
+            # autoreset step (its action ignored, left out of the update) is held alone.
+            summed = np.zeros(n)
+            for _ in range(1 if next_reset.any() else args.action_repeat):
+                global_step += n
+                t1 = time.perf_counter()
+                o, reward, term, trunc, infos = envs.step(action.numpy() if groups > 1 else action[:, 0].numpy())
+                timer["env"] += time.perf_counter() - t1
+                done = term | trunc
+                reward = np.asarray(reward, dtype=np.float64)
+                summed += scale(reward, done) if scale else reward
+                if done.any():  # the episodes' rows only at the steps where some end
+                    for row in episode_rows(infos, global_step, time.time() - start, bodies, drives):
+                        rows.append(row)
+                        recent = [r["score"] for r in rows[-args.window:]]
+                        if (reached is None and len(recent) == args.window
+                                and np.mean(recent) >= args.target_score):
+                            reached = (row["global_step"], row["wall_s"])
+                    break
+            rewards[step] = torch.from_numpy(summed.astype(np.float32))
             terminated[step] = torch.from_numpy(term.astype(np.float32))
             ended[step] = torch.from_numpy(done.astype(np.float32))
             if args.prev_action:  # an autoreset step ignored its action: the new episode starts from stop
                 prev = torch.where(acted[step][:, None], action.float(), stop)
             next_obs = observe(o)
             next_reset = torch.from_numpy(done)
-
-            if done.any():  # the episodes' rows only at the steps where some end
-                for row in episode_rows(infos, global_step, time.time() - start, bodies, drives):
-                    rows.append(row)
-                    recent = [r["score"] for r in rows[-args.window:]]
-                    if reached is None and len(recent) == args.window and np.mean(recent) >= args.target_score:
-                        reached = (row["global_step"], row["wall_s"])
             timer["rollout"] += time.perf_counter() - t0
 
         # GAE. With next-step autoreset the obs after an ended step is its episode's final obs, so

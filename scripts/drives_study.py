@@ -4,7 +4,8 @@ itself, or distract it? configs/homeostasis.toml (a mobile robot, the paper's wa
 without legs, three food sources, drives on) under the `drives` signal alone, `error-centroid` alone, `mix`es
 of both at three ratios, and motor learning off; crbp and the actor-critic; then the same with the decoy
 removed. With --extra also `prediction-error` alone, its mixes with drives at 1:1 and 3:1, and the hand-coded
-forager (the ceiling); --learners adds ppo.
+forager (the ceiling); with --signals also the other four internal signals (error-magnitude-centroid,
+progress-centroid, learning-progress, rnd) alone and mixed with drives at 1:1 and 3:1; --learners adds ppo.
 
 Each run is `autotelic run` (C++ speed); its trials.csv gives, per seed: over the last 100 trials the means of
 energy_mean, starving, meals, bumps, distance_m, attention on the decoy and on food (the three foods'
@@ -14,7 +15,7 @@ two-sided permutation test of the medians of each condition against `drives` alo
 learning off) go to OUT/tables.md.
 
 Usage: scripts/drives_study.py [OUT_DIR] [--seeds N] [--trials N] [--jobs N] [--bin AUTOTELIC] [--only NAME,..]
-       [--learners crbp,actor-critic,ppo] [--extra]
+       [--learners crbp,actor-critic,ppo] [--extra] [--signals]
 (default OUT_DIR runs/drives, the binary build/bin/autotelic; scripts/build first)."""
 
 import argparse
@@ -52,8 +53,15 @@ EXTRA = {
                                "signal.mix.error-centroid": 0.0}),
     "forager": {"run.controller": "forager"},  # the ceiling: no learner
 }
+# The other internal signals, each alone and mixed with drives (error-centroid's weight 0 in the mix).
+SIGNALS = {}
+for sig in ("error-magnitude-centroid", "progress-centroid", "learning-progress", "rnd"):
+    SIGNALS[sig] = {"learning.signal": sig}
+    for w in (1, 3):
+        SIGNALS[f"mix-{sig}-{w}:1"] = dict(MIX, **{"signal.mix.drives": float(w), f"signal.mix.{sig}": 1.0,
+                                                   "signal.mix.error-centroid": 0.0})
 CONDITIONS = {}
-for name, sets in {**BASE, **EXTRA}.items():
+for name, sets in {**BASE, **EXTRA, **SIGNALS}.items():
     CONDITIONS[name] = (sets, 1)
     CONDITIONS["nodecoy-" + name] = (dict(sets, **NO_DECOY), 3)
 MOTOR_OFF = {"crbp": {"learning.eta_reward": 0.0, "learning.eta_punish": 0.0}, "actor-critic": {"ac.eta_actor": 0.0},
@@ -153,7 +161,7 @@ def tables(out, seeds, learners):
             lines += [f"## {learner}, {world}", "",
                       "| condition | " + " | ".join(MEASURES) + " |", "|---" * (len(MEASURES) + 1) + "|"]
             data = {}
-            for name in {**BASE, **EXTRA}:
+            for name in {**BASE, **EXTRA, **SIGNALS}:
                 got = [json.loads((out / (prefix + name) / learner / f"seed-{k}.json").read_text())
                        for k in range(1, seeds + 1)
                        if (out / (prefix + name) / learner / f"seed-{k}.json").exists()]
@@ -188,6 +196,7 @@ def main():
     ap.add_argument("--only", default="")
     ap.add_argument("--learners", default="crbp,actor-critic")
     ap.add_argument("--extra", action="store_true", help="also prediction-error, its mixes and the forager")
+    ap.add_argument("--signals", action="store_true", help="also the other four internal signals and mixes")
     a = ap.parse_args()
     learners = [l for l in a.learners.split(",") if l]
     if not learners or set(learners) - set(LEARNERS):
@@ -195,10 +204,11 @@ def main():
     if a.seeds < 1 or a.trials < LAST or a.jobs < 1:
         sys.exit(f"drives_study.py: --seeds and --jobs must be >= 1 and --trials >= {LAST}")
     extra = set(EXTRA) | {"nodecoy-" + n for n in EXTRA}
+    signals = set(SIGNALS) | {"nodecoy-" + n for n in SIGNALS}
     if a.only:
         names = [n for n in CONDITIONS if n in a.only.split(",")]
     else:
-        names = [n for n in CONDITIONS if a.extra or n not in extra]
+        names = [n for n in CONDITIONS if (a.extra or n not in extra) and (a.signals or n not in signals)]
     unknown = set(a.only.split(",")) - set(CONDITIONS) if a.only else set()
     if unknown:
         sys.exit(f"drives_study.py: unknown condition(s) {', '.join(sorted(unknown))}")

@@ -8,8 +8,9 @@ Usage: scripts/ppo_gates.py track SWEEP_DIR [...]   the tracking gate: external-
                                                     trial, the median seed starves on <= 25% of steps
 
 Each row: the sweep and the point's overrides (tasks.tsv), the seeds, the seeds past the bar, the medians, and
-pass or fail. Rows are sorted by policy, then seeds past the bar, then the median figure; the best passing
-point per policy follows (the defaults' rule: most seeds past the bar, then the highest median).
+pass or fail. A point of more than 10 seeds passes with the same share past the bar (16 of 20). Rows are
+sorted by policy, then seeds past the bar, then the median figure; the best passing point per policy follows
+(the defaults' rule: most seeds past the bar, then the highest median).
 """
 
 import csv
@@ -26,7 +27,7 @@ GATES = {
     "feed": {"lo": 901, "hi": 1000, "figure": "meals", "bar": 1.0, "second": "starving", "second_bar": 0.25,
              "second_ok": lambda v, bar: v <= bar},
 }
-SEEDS_BAR = 8
+SEEDS_BAR = 8  # of every 10 seeds
 
 
 def window_means(path, lo, hi, columns):
@@ -63,7 +64,7 @@ def main(argv):
                 continue
             passing = sum(x >= g["bar"] for x in firsts)
             second = statistics.median(seconds)
-            ok = passing >= SEEDS_BAR and g["second_ok"](second, g["second_bar"]) and len(firsts) >= 10
+            ok = passing * 10 >= SEEDS_BAR * len(firsts) and g["second_ok"](second, g["second_bar"]) and len(firsts) >= 10
             policy = "mlp" if 'ppo.policy="mlp"' in label or fixed.get("ppo.policy") == "mlp" else "srn"
             rows.append((policy, passing, statistics.median(firsts), second, len(firsts), ok, label,
                          os.path.basename(d)))

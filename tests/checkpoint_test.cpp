@@ -102,7 +102,8 @@ TEST(Checkpoint, ItIsFormatEight) {
 // and asks for a new format version. Each also pins its format 7 bytes (as the builds before format 8 wrote
 // them): format 8 changed only the config's tie, and the format 7 checkpoints the tests read are real ones.
 // A checkpoint keeps every key's value, so a new key (the ppo.* and forager.* keys, the field's curiosity
-// signals' signal.* keys) moves these hashes without any change of the layout.
+// signals' signal.* keys, ppo.action_repeat) or a new default moves these hashes without any change of the
+// layout.
 struct GoldenHashes {
   std::uint64_t format8 = 0;
   std::uint64_t format7 = 0;
@@ -116,21 +117,21 @@ GoldenHashes checkpoint_hashes(const Config& c, int trials) {
 
 TEST(Checkpoint, GoldenBytesOfThePapersLearner) {
   const GoldenHashes h = checkpoint_hashes(scenes::with(scenes::paper_internal(), 3, 11), 2);
-  EXPECT_EQ(h.format8, 8483095538574958494ULL);
-  EXPECT_EQ(h.format7, 11037827555749980115ULL);
+  EXPECT_EQ(h.format8, 8230885367243477363ULL);
+  EXPECT_EQ(h.format7, 15477476512111766135ULL);
 }
 
 TEST(Checkpoint, GoldenBytesOfTheActorCritic) {
   const Config c = scenes::load_scene(std::string(AUTOTELIC_TEST_DATA) + "/ac_map.toml");
   const GoldenHashes h = checkpoint_hashes(scenes::with(c, 3, 11), 2);
-  EXPECT_EQ(h.format8, 17655191174703399217ULL);
-  EXPECT_EQ(h.format7, 8754091484887890023ULL);
+  EXPECT_EQ(h.format8, 11742882162346976457ULL);
+  EXPECT_EQ(h.format7, 2701506025837149552ULL);
 }
 
 TEST(Checkpoint, GoldenBytesOfAMobileRobotWithDrives) {
   const GoldenHashes h = checkpoint_hashes(scenes::with(scenes::homeostasis(), 3, 11), 1);
-  EXPECT_EQ(h.format8, 15093803725190473219ULL);
-  EXPECT_EQ(h.format7, 11720567402694425418ULL);
+  EXPECT_EQ(h.format8, 3272071499096733550ULL);
+  EXPECT_EQ(h.format7, 9941795085116239244ULL);
 }
 
 TEST(Checkpoint, AFormatSevenCheckpointResumesToTheUninterruptedRun) {

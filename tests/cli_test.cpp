@@ -626,6 +626,9 @@ TEST(Cli, BadPpoSettingsExitTwoNamingTheKeyAndLeaveNoFolder) {
       {"ppo.ent_coef=-0.01", "ppo.ent_coef"},
       {"ppo.max_grad_norm=0", "ppo.max_grad_norm"},
       {"ppo.hidden=0", "ppo.hidden"},
+      {"ppo.action_repeat=0", "ppo.action_repeat"},
+      {"ppo.action_repeat=1.5", "ppo.action_repeat"},
+      {"ppo.action_repeat=1001", "ppo.action_repeat"},
       {"ppo.reward_rate=0", "ppo.reward_rate"},
       {"ppo.gamma=fast", "ppo.gamma"},
   };

@@ -34,6 +34,7 @@ LearningParams ppo_params(learn::PpoPolicy policy, int rollout = 64) {
   p.ppo.policy = policy;
   p.ppo.rollout_steps = rollout;
   p.ppo.minibatches = 4;
+  p.ppo.action_repeat = 1;  // a draw every step unless a test says otherwise
   return p;
 }
 

@@ -7,6 +7,7 @@ import pathlib
 import runpy
 import subprocess
 
+import numpy as np
 import pytest
 
 pytest.importorskip("torch")
@@ -172,6 +173,30 @@ def test_prev_action_adds_one_input_per_motor_group(ppo, monkeypatch):
     ppo["main"](common + ["--config", SONAR, "--prev-action"])
     ppo["main"](common + ["--prev-action"])
     assert sizes == [(400, [9, 9]), (402, [9, 9]), (417, [9]), (401, [9])]
+
+
+def test_action_repeat_holds_each_drawn_action_and_an_episode_end_draws_anew(ppo, monkeypatch):
+    steps = []
+    venv = autotelic.VectorArenaEnv
+
+    class Recording(venv):
+        def step(self, actions):
+            steps.append(np.array(actions, copy=True))
+            return super().step(actions)
+
+    monkeypatch.setattr(autotelic, "VectorArenaEnv", Recording)
+    rows = ppo["main"](["--config", HOMEOSTASIS, "--reward", "drives", "--num-envs", "1", "--num-steps", "32",
+                        "--total-steps", "1000", "--action-repeat", "3", "--prev-action", "--quiet"])
+    # 1000 // (32 draws x 3 steps) = 10 updates of 32 draws; each episode of 360 steps is 120 draws, and the
+    # autoreset step after it (its action ignored) is a draw of its own.
+    assert len(rows) == 2
+    draws = [*range(0, 360, 3), 360, *range(361, 721, 3), 721, *range(722, len(steps), 3)]
+    for d, nxt in zip(draws, draws[1:] + [len(steps)]):
+        for k in range(d + 1, nxt):
+            assert (steps[k] == steps[d]).all(), k
+    changed = sum(not (steps[d] == steps[n]).all() for d, n in zip(draws, draws[1:]))
+    assert changed > len(draws) // 2  # the draws are not one action held throughout
+    assert len(draws) == 10 * 32
 
 
 def test_run_dir_writes_a_run_folder_the_report_reads_with_the_same_bytes_for_the_same_seed(ppo, tmp_path, cli):

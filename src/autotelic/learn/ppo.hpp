@@ -24,12 +24,13 @@ inline constexpr core::Named<PpoPolicy> kPpoPolicyNames[] = {{PpoPolicy::kSrn, "
                                                              {PpoPolicy::kMlp, "mlp"}};
 constexpr std::span<const core::Named<PpoPolicy>> choices(PpoPolicy) { return kPpoPolicyNames; }
 
-/// PPO's constants (the config's `ppo.*` keys). Defaults: CleanRL's values, the centre of the search on the two
-/// sanity gates (docs/beyond.md), which no other point improved on both gates; held fixed.
+/// PPO's constants (the config's `ppo.*` keys). Defaults: CleanRL's values but for actions held 4 steps and
+/// rollouts of 256 draws, the one point of the search on the two sanity gates (docs/beyond.md) that passed
+/// both; held fixed.
 struct PpoParams {
-  /// "mlp": the srn policy fails the tracking gate (docs/beyond.md)
+  /// "mlp": the srn policy fails both gates (docs/beyond.md)
   PpoPolicy policy = PpoPolicy::kMlp;
-  int rollout_steps = 512;     ///< transitions per rollout; an update after each
+  int rollout_steps = 256;     ///< transitions (draws) per rollout; an update after each
   int epochs = 4;              ///< passes over the rollout per update
   int minibatches = 4;         ///< shuffled minibatches per pass (they divide rollout_steps)
   double lr = 2.5e-4;          ///< Adam's rate (0: the motor-learning-off control)
@@ -40,7 +41,7 @@ struct PpoParams {
   double ent_coef = 0.01;      ///< weight of the entropy bonus
   double max_grad_norm = 0.5;  ///< the global gradient norm is clipped to this
   int hidden = 64;             ///< the mlp policy's units per layer
-  int action_repeat = 1;       ///< steps each drawn action is held (1: a draw every step)
+  int action_repeat = 4;       ///< steps each drawn action is held (1: a draw every step)
   double reward_rate = 0.001;  ///< rate of the running spread of the discounted return (reward scaling)
 };
 
