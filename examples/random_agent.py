@@ -27,7 +27,7 @@ def main(argv=None) -> float:
     parser.add_argument("--reward", default="score", help="the envs' reward: score, drives, a signal's name")
     parser.add_argument("--continuing", action="store_true", help="the world goes on from episode to episode")
     parser.add_argument("--hold", type=int, default=1, help="steps each drawn action is held")
-    parser.add_argument("--quiet", action="store_true", help="no picture, only the last line")
+    parser.add_argument("--quiet", action="store_true", help="no picture and no line per episode")
     args = parser.parse_args(argv)
     if args.episodes < 1 or args.hold < 1:
         parser.error(f"--episodes and --hold: expected 1 or more, got {args.episodes} and {args.hold}")

@@ -110,6 +110,7 @@ void set_level_bits(std::span<float> bits, int group, int level) {
 }
 
 // R_t, the reward of the last transition stored when it was drawn at t - 1, else added to it (held since).
+// The first is stored, not added to act's 0, so that a draw every step keeps its rewards' bytes (a -0 too).
 void add_reward(const Learner& l, PpoMemory& m, const learn::Feedback& fb) {
   const learn::PpoParams& p = l.params.ppo;
   const auto r =
